@@ -1,0 +1,8 @@
+//! seakeep: closed-form seakeeping, operability and risk models evaluated from colour-coded
+//! Excel workbooks, with colour-coded result workbooks and JSON for design tools.
+//!
+//! Layers: [`workbook`] (cells, sheets, colours), [`engine`] (quantities, plugin formulas,
+//! registries), [`models`] (pure physics), [`kinds`] (one module per workbook kind), [`cli`].
+#![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+pub mod models;

@@ -1,0 +1,511 @@
+//! Closed-form RAOs of Jensen, Mansour & Olsen (2004): heave, pitch, roll and the vertical
+//! bending moment amidships (spec/cfe.md). All quantities SI, per metre of wave amplitude.
+
+use super::{heading_cos_sin, positive, sinc, ModelError, G, KNOT, RHO};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+/// Which wave number the Smith correction factor κ uses (spec/cfe.md §1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SmithFactor {
+    /// κ = exp(−k T) (default; the authors' own department).
+    Full,
+    /// κ = exp(−k_e T) with k_e = k |cos μ|.
+    Effective,
+}
+
+/// Which roll model is used (spec/cfe.md §3, §3.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RollModel {
+    /// S@S closed form: fitted sectional damping and Haskind excitation.
+    Full,
+    /// Effective wave slope with the IMO coefficient r_e.
+    Slope,
+}
+
+/// Ship particulars as entered (SI: m, s; dimensionless coefficients).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShipParticulars {
+    /// Length between perpendiculars L, m.
+    pub lpp: f64,
+    /// Moulded waterline breadth B0, m.
+    pub breadth: f64,
+    /// Draught T, m.
+    pub draught: f64,
+    /// Block coefficient C_B.
+    pub block_coefficient: f64,
+    /// Water-plane coefficient C_WP.
+    pub waterplane_coefficient: f64,
+    /// Transverse metacentric height GM (free-surface corrected), m.
+    pub gm: f64,
+    /// Centre of gravity above the baseline KG, m.
+    pub kg: f64,
+    /// Natural roll period T_N, s; 0 selects the IMO estimate.
+    pub roll_period: f64,
+    /// δ of the two-part roll hull.
+    pub roll_split: f64,
+    /// Extra roll damping μ_r as a fraction of critical (the value selected by the
+    /// stabilisation switch).
+    pub roll_added_damping: f64,
+    /// Pitch-moment reduction c_p (the value selected by the stabilisation switch).
+    pub pitch_damping: f64,
+    /// Smith-factor switch.
+    pub smith_factor: SmithFactor,
+    /// Roll model switch.
+    pub roll_model: RollModel,
+    /// Effective wave slope coefficient r_e; `None` = 0.73 + 0.6 (KG − T)/T.
+    pub effective_wave_slope: Option<f64>,
+}
+
+/// One sectional roll-damping fit (spec/cfe.md §3), pre-multiplied.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct DampingFit {
+    /// ρ A_s B_s² √(2g/B_s) · a
+    pre: f64,
+    b: f64,
+    d: f64,
+    /// Section ratio r = B_s/T_s after clamping.
+    ratio: f64,
+    /// True when T_s had to be clamped.
+    clamped: bool,
+}
+
+impl DampingFit {
+    fn new(area: f64, breadth: f64, draught: f64) -> Self {
+        let t_s = draught.max(breadth / 6.0).min(breadth);
+        let r = breadth / t_s;
+        let (a, b, d) = if r >= 3.0 {
+            (0.256 * r - 0.286, -0.11 * r - 2.55, 0.033 * r - 1.419)
+        } else {
+            (-3.94 * r + 13.69, -2.12 * r - 1.89, 1.16 * r - 7.97)
+        };
+        Self {
+            pre: RHO * area * breadth * breadth * (2.0 * G / breadth).sqrt() * a,
+            b,
+            d,
+            ratio: r,
+            clamped: t_s != draught,
+        }
+    }
+
+    /// b44 at ln ω_f, given ω_f^(−1.3).
+    #[inline]
+    fn eval(&self, ln_wf: f64, wf_m13: f64) -> f64 {
+        self.pre * (self.b * wf_m13 + self.d * ln_wf).exp()
+    }
+}
+
+/// A validated ship with every derived constant of the closed-form models.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ship {
+    p: ShipParticulars,
+    box_breadth: f64,
+    displacement_kg: f64,
+    c44: f64,
+    roll_period: f64,
+    roll_period_estimated: bool,
+    omega_n: f64,
+    b44_crit: f64,
+    fit0: DampingFit,
+    fit1: DampingFit,
+    r_e: f64,
+    omega_0: f64,
+    vbm_scale: f64,
+    f_c_psi: f64,
+}
+
+/// Speed and heading of one condition, with exact cos μ and sin μ at multiples of 90°.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Condition {
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Heading, degrees (0 following, 90 beam from starboard, 180 head).
+    pub heading_deg: f64,
+    /// cos μ.
+    pub cos_mu: f64,
+    /// sin μ.
+    pub sin_mu: f64,
+}
+
+impl Condition {
+    /// A condition from speed in knots and heading in degrees.
+    ///
+    /// # Errors
+    /// Negative or non-finite speed, non-finite heading.
+    pub fn new(speed_kn: f64, heading_deg: f64) -> Result<Self, ModelError> {
+        if !(speed_kn.is_finite() && speed_kn >= 0.0) {
+            return Err(ModelError::new("speed_kn", format!("must be ≥ 0, found {speed_kn}")));
+        }
+        if !heading_deg.is_finite() {
+            return Err(ModelError::new("heading_deg", "must be a finite number"));
+        }
+        let (c, s) = heading_cos_sin(heading_deg);
+        Ok(Self {
+            speed: speed_kn * KNOT,
+            heading_deg: heading_deg.rem_euclid(360.0),
+            cos_mu: c,
+            sin_mu: s,
+        })
+    }
+
+    /// The wave frequency at which ω_e = 0 (following seas at speed), if any.
+    pub fn zero_encounter_omega(&self) -> Option<f64> {
+        (self.speed > 0.0 && self.cos_mu > 0.0).then(|| G / (self.speed * self.cos_mu))
+    }
+}
+
+/// Complex RAOs at one wave frequency (spec/cfe.md §2.1, §3, §4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rao {
+    /// Wave frequency ω, rad/s.
+    pub omega: f64,
+    /// Encounter frequency ω_e (signed), rad/s.
+    pub omega_e: f64,
+    /// Wave number k = ω²/g, 1/m.
+    pub k: f64,
+    /// Heave, m/m, positive up.
+    pub heave: Complex64,
+    /// Pitch, rad/m, positive bow up.
+    pub pitch: Complex64,
+    /// Roll, rad/m, positive port up.
+    pub roll: Complex64,
+    /// |VBM| amidships, N·m/m (no phase is defined).
+    pub vbm: f64,
+}
+
+impl Ship {
+    /// Validates the particulars and derives the model constants.
+    ///
+    /// # Errors
+    /// The first particular outside its range (spec/sheets.md §0).
+    pub fn new(p: ShipParticulars) -> Result<Self, ModelError> {
+        positive("lpp_m", p.lpp)?;
+        positive("breadth_m", p.breadth)?;
+        positive("draught_m", p.draught)?;
+        positive("gm_m", p.gm)?;
+        positive("kg_m", p.kg)?;
+        let cb = p.block_coefficient;
+        if !(cb.is_finite() && cb > 0.0 && cb <= 1.0) {
+            return Err(ModelError::new("block_coefficient", format!("must lie in (0, 1], found {cb}")));
+        }
+        let cwp = p.waterplane_coefficient;
+        if !(cwp.is_finite() && cwp >= cb && cwp <= 1.0) {
+            return Err(ModelError::new(
+                "waterplane_coefficient",
+                format!("must lie in [C_B, 1] = [{cb}, 1], found {cwp}"),
+            ));
+        }
+        let delta = p.roll_split;
+        if !(delta.is_finite() && delta > 0.0 && delta < cwp) {
+            return Err(ModelError::new("roll_split", format!("must lie in (0, C_WP) = (0, {cwp}), found {delta}")));
+        }
+        if !(p.roll_period.is_finite() && p.roll_period >= 0.0) {
+            return Err(ModelError::new("roll_period_s", "must be 0 (IMO estimate) or positive"));
+        }
+        if !(p.roll_added_damping.is_finite() && p.roll_added_damping >= 0.01) {
+            return Err(ModelError::new(
+                "roll_added_damping",
+                format!("must be at least 0.01 of critical, found {}", p.roll_added_damping),
+            ));
+        }
+        if !(p.pitch_damping.is_finite() && (0.0..=1.0).contains(&p.pitch_damping)) {
+            return Err(ModelError::new("pitch_damping", format!("must lie in [0, 1], found {}", p.pitch_damping)));
+        }
+        let (l, b0, t) = (p.lpp, p.breadth, p.draught);
+        let r_e = p
+            .effective_wave_slope
+            .unwrap_or(0.73 + 0.6 * (p.kg - t) / t);
+        if p.roll_model == RollModel::Slope && !(r_e > 0.0 && r_e <= 1.5) {
+            return Err(ModelError::new(
+                "effective_wave_slope",
+                format!("must lie in (0, 1.5], found {r_e}; enter a value"),
+            ));
+        }
+        // Two-part roll hull (spec/cfe.md §3).
+        let gamma_r = ((cwp - delta) / (1.0 - delta)).max(1.0 / 6.0);
+        let b1 = gamma_r * b0;
+        let a0 = cb * b0 * t / (delta + gamma_r * (1.0 - delta));
+        let a1 = gamma_r * a0;
+        let displacement_kg = RHO * cb * l * b0 * t;
+        let c44 = G * displacement_kg * p.gm;
+        let (roll_period, estimated) = if p.roll_period > 0.0 {
+            (p.roll_period, false)
+        } else {
+            (imo_roll_period(l, b0, t, p.gm), true)
+        };
+        let cbp = cb.max(0.6);
+        let psi = 2.5 * (1.0 - cbp);
+        Ok(Self {
+            box_breadth: cb * b0,
+            displacement_kg,
+            c44,
+            roll_period,
+            roll_period_estimated: estimated,
+            omega_n: 2.0 * PI / roll_period,
+            b44_crit: c44 * roll_period / PI,
+            fit0: DampingFit::new(a0, b0, t),
+            fit1: DampingFit::new(a1, b1, t),
+            r_e,
+            omega_0: (0.5 * G / t).sqrt(),
+            vbm_scale: RHO * G * b0 * l * l,
+            f_c_psi: psi,
+            p,
+        })
+    }
+
+    /// The particulars as validated.
+    pub fn particulars(&self) -> &ShipParticulars {
+        &self.p
+    }
+    /// Natural roll period used, s (input, or the IMO estimate when the input was 0).
+    pub fn roll_period(&self) -> f64 {
+        self.roll_period
+    }
+    /// True when the roll period came from the IMO estimate.
+    pub fn roll_period_estimated(&self) -> bool {
+        self.roll_period_estimated
+    }
+    /// Displacement ρ C_B L B0 T, kg.
+    pub fn displacement_kg(&self) -> f64 {
+        self.displacement_kg
+    }
+    /// Effective wave slope coefficient r_e used by the slope model.
+    pub fn effective_wave_slope(&self) -> f64 {
+        self.r_e
+    }
+    /// Froude number V / √(g L).
+    pub fn froude_number(&self, speed_m_s: f64) -> f64 {
+        speed_m_s / (G * self.p.lpp).sqrt()
+    }
+    /// Heave and pitch natural frequency √(g / (2T)), rad/s.
+    pub fn heave_natural_frequency(&self) -> f64 {
+        (G / (2.0 * self.p.draught)).sqrt()
+    }
+
+    /// Warnings about the validity of the model for this ship (spec/cfe.md §3).
+    pub fn warnings(&self) -> Vec<String> {
+        let mut w = Vec::new();
+        for (name, fit) in [("full-breadth (B0)", &self.fit0), ("narrow (B1)", &self.fit1)] {
+            if fit.clamped {
+                w.push(format!(
+                    "roll damping fit: the {name} section draught was clamped so that B/T = {:.3} lies in [1, 6]",
+                    fit.ratio
+                ));
+            }
+            if (fit.ratio - 3.0).abs() <= 0.3 {
+                w.push(format!(
+                    "roll damping fit: the {name} section ratio B/T = {:.3} lies within 10 % of 3, where the published fit is discontinuous",
+                    fit.ratio
+                ));
+            }
+        }
+        if self.p.roll_model == RollModel::Slope && self.p.roll_added_damping >= 0.5 {
+            w.push(format!(
+                "roll_model = slope runs with roll_added_damping = {} ≥ 0.5; the slope model expects about 0.1 (the S@S values 1 and 2 belong to the full model)",
+                self.p.roll_added_damping
+            ));
+        }
+        w
+    }
+
+    /// Complex RAOs at wave frequency ω (> 0) for one condition.
+    pub fn rao(&self, cond: &Condition, omega: f64) -> Rao {
+        let p = &self.p;
+        let (l, t) = (p.lpp, p.draught);
+        let k = omega * omega / G;
+        let alpha = 1.0 - omega * cond.speed * cond.cos_mu / G;
+        let omega_e = alpha * omega;
+        let c = k * cond.cos_mu;
+        let ke = c.abs();
+        let kappa = match p.smith_factor {
+            SmithFactor::Full => (-k * t).exp(),
+            SmithFactor::Effective => (-ke * t).exp(),
+        };
+
+        // Heave and pitch (spec/cfe.md §2.1). A²/(kB|α|³) and A²/(kBα²) written with sinc so
+        // that α → 0 and k → 0 are regular.
+        let bb = self.box_breadth;
+        let a2 = alpha * alpha;
+        let x = k * bb * a2 / 2.0;
+        let sx = sinc(x);
+        let decay = (-2.0 * k * t * a2).exp();
+        let damp_f = sx * sx * k * bb * alpha.abs() * decay; // A²/(kB|α|³)
+        let damp_d = sx * sx * k * bb * a2 * decay; // A²/(kBα²)
+        let f_c = Complex64::new(1.0 - k * t, damp_f) * kappa;
+        let d = Complex64::new(1.0 - 2.0 * k * t * a2, alpha.signum() * damp_d);
+        let q = f_c / d;
+        let u = c * l / 2.0;
+        let heave = q * sinc(u);
+        let pitch_factor = if u.abs() < 1e-3 {
+            c * (1.0 - u * u / 10.0)
+        } else {
+            6.0 / (u * u * l) * (u.sin() - u * u.cos())
+        };
+        let mut pitch = Complex64::new(0.0, -1.0) * q * pitch_factor;
+        if p.pitch_damping > 0.0 {
+            let r = omega_e.abs() / self.omega_0 - 1.0;
+            pitch *= 1.0 - p.pitch_damping * (-4.0 * r * r).exp();
+        }
+
+        // Roll (spec/cfe.md §3).
+        let wf = omega_e.abs().max(1e-3);
+        let ln_wf = wf.ln();
+        let wf_m13 = (-1.3 * ln_wf).exp();
+        let b0 = self.fit0.eval(ln_wf, wf_m13);
+        let b1 = self.fit1.eval(ln_wf, wf_m13);
+        let delta = p.roll_split;
+        let b44_hyd = l * (delta * b0 + (1.0 - delta) * b1);
+        let restoring = self.c44 * (1.0 - omega_e * omega_e / (self.omega_n * self.omega_n));
+        let roll = if cond.sin_mu == 0.0 {
+            Complex64::new(0.0, 0.0)
+        } else {
+            match p.roll_model {
+                RollModel::Full => {
+                    let part = |len: f64, centre: f64| {
+                        Complex64::from_polar(len * sinc(c * len / 2.0), -c * centre)
+                    };
+                    let e = part(delta * l, -l / 2.0 + delta * l / 2.0) * b0.sqrt()
+                        + part((1.0 - delta) * l, delta * l / 2.0) * b1.sqrt();
+                    let m_c = Complex64::new(0.0, -cond.sin_mu * (RHO * G * G / wf).sqrt()) * e;
+                    let b44 = b44_hyd + p.roll_added_damping * self.b44_crit;
+                    m_c / Complex64::new(restoring, omega_e * b44)
+                }
+                RollModel::Slope => {
+                    let zeta = p.roll_added_damping + b44_hyd / self.b44_crit;
+                    let m_c = Complex64::new(0.0, -cond.sin_mu * self.r_e * self.c44 * k * sinc(ke * l / 2.0));
+                    m_c / Complex64::new(restoring, 2.0 * zeta * omega_e / self.omega_n * self.c44)
+                }
+            }
+        };
+
+        // Vertical bending moment amidships (spec/cfe.md §4).
+        let vbm = if cond.cos_mu == 0.0 {
+            0.0
+        } else {
+            let xl = ke * l;
+            let bracket_over_x2 = if xl < 0.2 {
+                let x2 = xl * xl;
+                x2 / 384.0 * (1.0 - x2 / 60.0 + x2 * x2 * 384.0 / (13440.0 * 256.0))
+            } else {
+                (1.0 - (xl / 2.0).cos() - xl / 4.0 * (xl / 2.0).sin()) / (xl * xl)
+            };
+            let fn2 = cond.speed * cond.speed / (G * l);
+            let f_v = 1.0 + 3.0 * fn2;
+            let psi = self.f_c_psi;
+            let f_c = (1.0 - psi).powi(2) + 0.6 * alpha * (2.0 - psi);
+            let phi = kappa * (1.0 - k * t) * bracket_over_x2 * f_v * f_c * cond.cos_mu.abs().cbrt();
+            phi.abs() * self.vbm_scale
+        };
+
+        Rao {
+            omega,
+            omega_e,
+            k,
+            heave,
+            pitch,
+            roll,
+            vbm,
+        }
+    }
+
+    /// The published magnitude of the full roll model's exciting moment (spec/cfe.md §3), for
+    /// testing against the complex Haskind form.
+    pub fn roll_exciting_moment_magnitude(&self, cond: &Condition, omega: f64) -> f64 {
+        let k = omega * omega / G;
+        let omega_e = omega * (1.0 - omega * cond.speed * cond.cos_mu / G);
+        let ke = (k * cond.cos_mu).abs();
+        let wf = omega_e.abs().max(1e-3);
+        let (ln_wf, l, delta) = (wf.ln(), self.p.lpp, self.p.roll_split);
+        let wf_m13 = (-1.3 * ln_wf).exp();
+        let b0 = self.fit0.eval(ln_wf, wf_m13);
+        let b1 = self.fit1.eval(ln_wf, wf_m13);
+        let pre = cond.sin_mu.abs() * (RHO * G * G / wf).sqrt();
+        if ke < 1e-12 {
+            return pre * (b0.sqrt() * delta * l + b1.sqrt() * (1.0 - delta) * l);
+        }
+        let s1 = (delta * l * ke / 2.0).sin();
+        let s2 = ((1.0 - delta) * l * ke / 2.0).sin();
+        pre * 2.0 / ke
+            * (b0 * s1 * s1 + b1 * s2 * s2 + 2.0 * (b0 * b1).sqrt() * s1 * s2 * (ke * l / 2.0).cos())
+                .max(0.0)
+                .sqrt()
+    }
+}
+
+/// The magnitude form of the heave and pitch model as printed (spec/cfe.md §2), with its
+/// intermediate terms; used to check the complex form of §2.1 and the published check values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeavePitchTerms {
+    /// k = ω²/g.
+    pub k: f64,
+    /// α = 1 − ω V cos μ / g.
+    pub alpha: f64,
+    /// A = 2 sin(k B α²/2) exp(−k T α²).
+    pub a: f64,
+    /// Smith factor κ.
+    pub kappa: f64,
+    /// f.
+    pub f: f64,
+    /// η.
+    pub eta: f64,
+    /// F = κ f sin(u)/u.
+    pub big_f: f64,
+    /// G = κ f 24/((k_e L)² L) [sin u − u cos u].
+    pub big_g: f64,
+}
+
+impl HeavePitchTerms {
+    /// |H_heave| = η |F|.
+    pub fn heave(&self) -> f64 {
+        self.eta * self.big_f.abs()
+    }
+    /// |H_pitch| = η |G| (without active stabilisation).
+    pub fn pitch(&self) -> f64 {
+        self.eta * self.big_g.abs()
+    }
+}
+
+impl Ship {
+    /// Evaluates the printed magnitude formulas of spec/cfe.md §2 (k_e L > 0 required).
+    pub fn heave_pitch_terms(&self, cond: &Condition, omega: f64) -> HeavePitchTerms {
+        let (l, t, bb) = (self.p.lpp, self.p.draught, self.box_breadth);
+        let k = omega * omega / G;
+        let alpha = 1.0 - omega * cond.speed * cond.cos_mu / G;
+        let ke = (k * cond.cos_mu).abs();
+        let kappa = match self.p.smith_factor {
+            SmithFactor::Full => (-k * t).exp(),
+            SmithFactor::Effective => (-ke * t).exp(),
+        };
+        let a = 2.0 * (k * bb * alpha * alpha / 2.0).sin() * (-k * t * alpha * alpha).exp();
+        let f = ((1.0 - k * t).powi(2) + (a * a / (k * bb * alpha.powi(3))).powi(2)).sqrt();
+        let eta = 1.0
+            / ((1.0 - 2.0 * k * t * alpha * alpha).powi(2) + (a * a / (k * bb * alpha * alpha)).powi(2)).sqrt();
+        let u = ke * l / 2.0;
+        HeavePitchTerms {
+            k,
+            alpha,
+            a,
+            kappa,
+            f,
+            eta,
+            big_f: kappa * f * u.sin() / u,
+            big_g: kappa * f * 24.0 / ((ke * l).powi(2) * l) * (u.sin() - u * u.cos()),
+        }
+    }
+}
+
+/// IMO estimate of the natural roll period T_N = 2 C B / √GM,
+/// C = 0.373 + 0.023 B/T − 0.043 L/100 [S] (spec/cfe.md §3).
+pub fn imo_roll_period(lpp: f64, breadth: f64, draught: f64, gm: f64) -> f64 {
+    let c = 0.373 + 0.023 * breadth / draught - 0.043 * lpp / 100.0;
+    2.0 * c * breadth / gm.sqrt()
+}
+
+/// Block coefficient from displacement: C_B = Δ / (1.025 L B0 T) (Δ in t) (spec/sheets.md §0).
+pub fn block_coefficient_from_displacement(displacement_t: f64, lpp: f64, breadth: f64, draught: f64) -> f64 {
+    displacement_t / (RHO / 1000.0 * lpp * breadth * draught)
+}
+
+#[cfg(test)]
+#[path = "cfe_tests.rs"]
+mod tests;

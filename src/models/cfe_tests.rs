@@ -1,0 +1,361 @@
+use super::*;
+use crate::models::phase_deg;
+
+fn s175() -> Ship {
+    Ship::new(ShipParticulars {
+        lpp: 175.0,
+        breadth: 25.4,
+        draught: 9.5,
+        block_coefficient: 0.572,
+        waterplane_coefficient: 0.676,
+        gm: 1.0,
+        kg: 9.5,
+        roll_period: 0.0,
+        roll_split: 0.4,
+        roll_added_damping: 1.0,
+        pitch_damping: 0.0,
+        smith_factor: SmithFactor::Full,
+        roll_model: RollModel::Full,
+        effective_wave_slope: None,
+    })
+    .unwrap()
+}
+
+fn with(f: impl FnOnce(&mut ShipParticulars)) -> Ship {
+    let mut p = s175().particulars().clone();
+    f(&mut p);
+    Ship::new(p).unwrap()
+}
+
+/// Agreement to 4 significant figures: |a − b| ≤ 0.5 in the 4th digit of b.
+fn sig4(a: f64, b: f64) -> bool {
+    if b == 0.0 {
+        return a.abs() < 5e-5;
+    }
+    let mag = 10f64.powf(b.abs().log10().floor() - 3.0);
+    (a - b).abs() <= 0.5 * mag * 1.0001
+}
+
+#[test]
+fn s175_head_sea_check_values() {
+    // spec/cfe.md §5: λ/L, ω, ω_e, |H_heave|, |H_pitch|/k, Φ_M, VBM MN·m/m
+    let table = [
+        (1.00, 0.5935, 0.8910, 0.0000, 0.2506, 0.02394, 187.3),
+        (1.50, 0.4846, 0.6829, 0.9172, 1.3858, 0.01970, 154.1),
+        (2.00, 0.4197, 0.5684, 1.0124, 1.2309, 0.01384, 108.3),
+    ];
+    let ship = s175();
+    let v = 0.2 * (G * 175.0).sqrt();
+    let cond = Condition::new(v / KNOT, 180.0).unwrap();
+    for (ratio, w, we, heave, pk, phi, vbm) in table {
+        let omega = (2.0 * PI * G / (ratio * 175.0)).sqrt();
+        let r = ship.rao(&cond, omega);
+        assert!(sig4(omega, w), "ω {omega} vs {w}");
+        assert!(sig4(r.omega_e, we), "ω_e {} vs {we}", r.omega_e);
+        assert!(sig4(r.heave.norm(), heave), "heave {} vs {heave} at λ/L={ratio}", r.heave.norm());
+        assert!(sig4(r.pitch.norm() / r.k, pk), "pitch/k {} vs {pk}", r.pitch.norm() / r.k);
+        let phi_m = r.vbm / (RHO * G * 25.4 * 175.0 * 175.0);
+        assert!(sig4(phi_m, phi), "Φ_M {phi_m} vs {phi}");
+        assert!(sig4(r.vbm / 1e6, vbm), "VBM {} vs {vbm}", r.vbm / 1e6);
+    }
+}
+
+#[test]
+fn intermediate_check_values_oblique_seas() {
+    let ship = Ship::new(ShipParticulars {
+        lpp: 82.8,
+        breadth: 19.2,
+        draught: 6.0,
+        block_coefficient: 0.65,
+        waterplane_coefficient: 0.8,
+        gm: 1.5,
+        kg: 6.0,
+        roll_period: 0.0,
+        roll_split: 0.4,
+        roll_added_damping: 1.0,
+        pitch_damping: 0.0,
+        smith_factor: SmithFactor::Full,
+        roll_model: RollModel::Full,
+        effective_wave_slope: None,
+    })
+    .unwrap();
+    let cond = Condition::new(5.0 / KNOT, 75.0).unwrap();
+    let omega = 2.0 * PI / 10.0;
+    let t = ship.heave_pitch_terms(&cond, omega);
+    let checks = [
+        (t.k, 0.040243),
+        (t.alpha, 0.917115),
+        (t.a, 0.342230),
+        (t.kappa, 0.785482),
+        (t.f, 0.816566),
+        (t.eta, 1.525886),
+        (t.big_f, 0.621704),
+        (t.big_g, 0.0065572),
+        (t.heave(), 0.9487),
+        (t.pitch(), 0.010006),
+    ];
+    for (i, (got, want)) in checks.iter().enumerate() {
+        assert!(sig4(*got, *want), "term {i}: {got} vs {want}");
+    }
+    // The complex form of §2.1 has exactly the printed magnitudes.
+    let r = ship.rao(&cond, omega);
+    assert!((r.heave.norm() - t.heave()).abs() < 1e-12);
+    assert!((r.pitch.norm() - t.pitch()).abs() < 1e-12);
+}
+
+#[test]
+fn complex_form_matches_printed_magnitudes_everywhere() {
+    let ship = s175();
+    for kn in [0.0, 10.0, 25.0] {
+        for mu in [0.0, 30.0, 60.0, 120.0, 150.0, 180.0] {
+            let cond = Condition::new(kn, mu).unwrap();
+            for i in 1..60 {
+                let omega = 0.05 * i as f64;
+                let r = ship.rao(&cond, omega);
+                let t = ship.heave_pitch_terms(&cond, omega);
+                if t.alpha.abs() < 1e-6 {
+                    continue;
+                }
+                assert!((r.heave.norm() - t.heave()).abs() < 1e-9 * (1.0 + t.heave()), "{kn} {mu} {omega}");
+                assert!((r.pitch.norm() - t.pitch()).abs() < 1e-9 * (1.0 + t.pitch()), "{kn} {mu} {omega}");
+            }
+        }
+    }
+}
+
+#[test]
+fn long_wave_limits() {
+    let ship = s175();
+    for kn in [0.0, 15.0] {
+        for mu in [0.0, 45.0, 90.0, 135.0, 180.0, 225.0, 300.0] {
+            let cond = Condition::new(kn, mu).unwrap();
+            let omega = 0.01;
+            let r = ship.rao(&cond, omega);
+            assert!((r.heave.norm() - 1.0).abs() < 1e-3, "heave {mu}: {}", r.heave.norm());
+            let want = cond.cos_mu.abs();
+            assert!((r.pitch.norm() / r.k - want).abs() < 2e-3, "pitch/k {mu}: {}", r.pitch.norm() / r.k);
+        }
+    }
+    // head seas: H_pitch → i k (bow follows the wave slope)
+    let cond = Condition::new(0.0, 180.0).unwrap();
+    let r = ship.rao(&cond, 0.005);
+    assert!((phase_deg(r.pitch) - 90.0).abs() < 0.1, "{}", phase_deg(r.pitch));
+    assert!(phase_deg(r.heave).abs() < 0.1);
+}
+
+#[test]
+fn roll_phase_limit_is_the_transverse_slope() {
+    // Both roll models: long waves in beam seas from starboard give the phase of −i k sin μ.
+    for model in [RollModel::Full, RollModel::Slope] {
+        let ship = with(|p| {
+            p.roll_model = model;
+            p.roll_added_damping = 0.1;
+        });
+        // The full model's fitted damping underflows below about 0.01 rad/s, so its limit is
+        // taken at 0.02 rad/s, where the oscillator damping still shifts the phase by < 1°.
+        let w = if model == RollModel::Full { 0.02 } else { 0.002 };
+        let cond = Condition::new(0.0, 90.0).unwrap();
+        let r = ship.rao(&cond, w);
+        assert!(r.roll.norm() > 0.0);
+        assert!((phase_deg(r.roll) + 90.0).abs() < 1.0, "{model:?}: {}", phase_deg(r.roll));
+        let cond = Condition::new(0.0, 270.0).unwrap();
+        let r = ship.rao(&cond, w);
+        assert!((phase_deg(r.roll) - 90.0).abs() < 1.0, "{model:?}: {}", phase_deg(r.roll));
+    }
+    // the slope model's amplitude tends to r_e times the wave slope
+    let ship = with(|p| {
+        p.roll_model = RollModel::Slope;
+        p.roll_added_damping = 0.1;
+    });
+    let cond = Condition::new(0.0, 90.0).unwrap();
+    let r = ship.rao(&cond, 0.01);
+    assert!((r.roll.norm() / r.k / ship.effective_wave_slope() - 1.0).abs() < 1e-3);
+}
+
+#[test]
+fn beam_and_head_sea_properties() {
+    let ship = s175();
+    let beam = Condition::new(20.0, 90.0).unwrap();
+    let head = Condition::new(20.0, 180.0).unwrap();
+    for i in 1..100 {
+        let omega = 0.05 * i as f64;
+        let b = ship.rao(&beam, omega);
+        assert_eq!(b.vbm, 0.0);
+        assert_eq!(b.pitch.norm(), 0.0);
+        assert_eq!(b.omega_e, omega, "no Doppler shift in beam seas");
+        let h = ship.rao(&head, omega);
+        assert_eq!(h.roll.norm(), 0.0);
+    }
+}
+
+#[test]
+fn heading_symmetry_of_amplitudes() {
+    for model in [RollModel::Full, RollModel::Slope] {
+        let ship = with(|p| p.roll_model = model);
+        for kn in [0.0, 12.0, 30.0] {
+            for mu in (0..=180).step_by(15) {
+                let a = Condition::new(kn, mu as f64).unwrap();
+                let b = Condition::new(kn, 360.0 - mu as f64).unwrap();
+                for i in 1..50 {
+                    let omega = 0.1 * i as f64;
+                    let (ra, rb) = (ship.rao(&a, omega), ship.rao(&b, omega));
+                    let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * (1.0 + x.abs());
+                    assert!(close(ra.heave.norm(), rb.heave.norm()));
+                    assert!(close(ra.pitch.norm(), rb.pitch.norm()));
+                    assert!(close(ra.roll.norm(), rb.roll.norm()), "{mu} {omega}");
+                    // the VBM bracket cancels near its zeros: compare against the moment scale
+                    assert!((ra.vbm - rb.vbm).abs() < 1e-9 * 1e9, "{kn} {mu} {omega}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn continuity_across_series_switches() {
+    // sinc, the pitch factor and the VBM bracket switch to series at small arguments.
+    let ship = s175();
+    let l = 175.0;
+    // pitch factor switch at |u| = 1e-3: u = c L / 2 = k cosμ L / 2, head seas c = −k
+    let cond = Condition::new(0.0, 180.0).unwrap();
+    let k_switch = 2e-3 / l;
+    let w_switch = (k_switch * G).sqrt();
+    let below = ship.rao(&cond, w_switch * (1.0 - 1e-9));
+    let above = ship.rao(&cond, w_switch * (1.0 + 1e-9));
+    assert!((below.pitch.norm() / above.pitch.norm() - 1.0).abs() < 1e-7);
+    assert!((below.heave.norm() / above.heave.norm() - 1.0).abs() < 1e-7);
+    // VBM bracket switch at k_e L = 0.2
+    let w_vbm = (0.2 / l * G).sqrt();
+    let b = ship.rao(&cond, w_vbm * (1.0 - 1e-9));
+    let a = ship.rao(&cond, w_vbm * (1.0 + 1e-9));
+    assert!((b.vbm / a.vbm - 1.0).abs() < 1e-7, "{} {}", b.vbm, a.vbm);
+    // and the VBM behaves like (k_e L)⁴/384 · ... for small k_e L
+    assert!(crate::models::sinc(0.999e-3) - (0.999e-3f64).sin() / 0.999e-3 < 1e-15);
+}
+
+#[test]
+fn raos_finite_for_every_speed_heading_and_frequency() {
+    for model in [RollModel::Full, RollModel::Slope] {
+        for smith in [SmithFactor::Full, SmithFactor::Effective] {
+            let ship = with(|p| {
+                p.roll_model = model;
+                p.smith_factor = smith;
+                p.pitch_damping = 0.5;
+            });
+            for kn in 0..=45 {
+                for mu in (0..360).step_by(5) {
+                    let cond = Condition::new(kn as f64, mu as f64).unwrap();
+                    for i in 0..=99 {
+                        let omega = 0.05 + (5.0 - 0.05) * i as f64 / 99.0;
+                        let r = ship.rao(&cond, omega);
+                        assert!(
+                            r.heave.re.is_finite()
+                                && r.heave.im.is_finite()
+                                && r.pitch.re.is_finite()
+                                && r.pitch.im.is_finite()
+                                && r.roll.re.is_finite()
+                                && r.roll.im.is_finite()
+                                && r.vbm.is_finite(),
+                            "{model:?} {smith:?} {kn} kn {mu}° ω={omega}"
+                        );
+                    }
+                    // exactly at ω_e = 0
+                    if let Some(w0) = cond.zero_encounter_omega() {
+                        let r = ship.rao(&cond, w0);
+                        assert!(r.roll.norm().is_finite() && r.heave.norm().is_finite());
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn haskind_complex_moment_matches_published_magnitude() {
+    let ship = s175();
+    for kn in [0.0, 15.0] {
+        for mu in [30.0, 60.0, 90.0, 120.0, 150.0] {
+            let cond = Condition::new(kn, mu).unwrap();
+            for i in 1..40 {
+                let omega = 0.1 * i as f64;
+                let r = ship.rao(&cond, omega);
+                let we = r.omega_e;
+                // reconstruct |M_c| from H_roll and the oscillator
+                let wf = we.abs().max(1e-3);
+                let ln = wf.ln();
+                let m13 = (-1.3 * ln).exp();
+                let b44 = 175.0 * (0.4 * ship.fit0.eval(ln, m13) + 0.6 * ship.fit1.eval(ln, m13))
+                    + 1.0 * ship.b44_crit;
+                let den = num_complex::Complex64::new(ship.c44 * (1.0 - we * we / ship.omega_n.powi(2)), we * b44);
+                let m_c = (r.roll * den).norm();
+                let want = ship.roll_exciting_moment_magnitude(&cond, omega);
+                assert!((m_c / want - 1.0).abs() < 1e-9, "{kn} {mu} {omega}: {m_c} vs {want}");
+            }
+        }
+    }
+}
+
+#[test]
+fn smith_switch_leaves_head_seas_unchanged_and_changes_beam_heave() {
+    let full = s175();
+    let eff = with(|p| p.smith_factor = SmithFactor::Effective);
+    let head = Condition::new(10.0, 180.0).unwrap();
+    let beam = Condition::new(0.0, 90.0).unwrap();
+    for i in 1..40 {
+        let w = 0.1 * i as f64;
+        assert_eq!(full.rao(&head, w).heave, eff.rao(&head, w).heave);
+    }
+    // beam-sea heave in short waves: → 0 with full, → ½ with effective (spec/cfe.md §1)
+    let hf = full.rao(&beam, 4.0).heave.norm();
+    let he = eff.rao(&beam, 4.0).heave.norm();
+    assert!(hf < 1e-3, "{hf}");
+    assert!((he - 0.5).abs() < 0.05, "{he}");
+}
+
+#[test]
+fn active_pitch_stabilisation_halves_pitch_at_omega_0() {
+    let ship = s175();
+    let stab = with(|p| p.pitch_damping = 0.5);
+    let cond = Condition::new(0.0, 180.0).unwrap();
+    let w0 = (0.5 * G / 9.5f64).sqrt();
+    let a = ship.rao(&cond, w0).pitch.norm();
+    let b = stab.rao(&cond, w0).pitch.norm();
+    assert!((b / a - 0.5).abs() < 1e-12);
+}
+
+#[test]
+fn imo_roll_period_frigate() {
+    let t = imo_roll_period(124.5, 14.7, 4.64, 1.224);
+    let c: f64 = 0.373 + 0.023 * 14.7 / 4.64 - 0.043 * 1.245;
+    assert!((c - 0.39233).abs() < 5e-6);
+    assert!((t - 10.43).abs() < 0.005, "{t}");
+}
+
+#[test]
+fn validation_rejects_bad_particulars() {
+    let p = s175().particulars().clone();
+    let bad = |f: &dyn Fn(&mut ShipParticulars)| {
+        let mut q = p.clone();
+        f(&mut q);
+        Ship::new(q).is_err()
+    };
+    assert!(bad(&|q| q.lpp = -1.0));
+    assert!(bad(&|q| q.block_coefficient = 1.2));
+    assert!(bad(&|q| q.waterplane_coefficient = 0.5));
+    assert!(bad(&|q| q.roll_split = 0.7));
+    assert!(bad(&|q| q.roll_added_damping = 0.001));
+    assert!(bad(&|q| q.pitch_damping = 2.0));
+    assert!(bad(&|q| q.gm = f64::NAN));
+    assert!(bad(&|q| {
+        q.roll_model = RollModel::Slope;
+        q.effective_wave_slope = Some(2.0)
+    }));
+}
+
+#[test]
+fn zero_encounter_point_only_in_following_seas_at_speed() {
+    assert!(Condition::new(0.0, 0.0).unwrap().zero_encounter_omega().is_none());
+    assert!(Condition::new(20.0, 180.0).unwrap().zero_encounter_omega().is_none());
+    let w = Condition::new(20.0, 0.0).unwrap().zero_encounter_omega().unwrap();
+    assert!((w - G / (20.0 * KNOT)).abs() < 1e-12);
+}

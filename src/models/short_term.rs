@@ -1,0 +1,270 @@
+//! Short-term response statistics in one sea state: spectral moments of every response on a
+//! converged grid and the most probable peaks in a reference period (spec/waves.md §3–6,
+//! spec/responses.md).
+
+use super::cfe::{Condition, Rao, Ship};
+use super::responses::{msi_pct, mii_per_hour, point_rao, EventRates, Operator, Point, PointMoments, PointRao};
+use super::waves::{converge, peak, Grid, Moments, PeakBasis, SeaState};
+use super::{ModelError, G};
+
+/// Wave spreading (spec/waves.md §4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Spreading {
+    /// All energy at the mean heading (default).
+    LongCrested,
+    /// (2/π) cos² θ over ±90°, 13 directions 15° apart.
+    Cos2,
+}
+
+impl Spreading {
+    /// Heading offsets (deg) and weights (summing to 1); zero-weight ends are dropped.
+    pub fn directions(&self) -> Vec<(f64, f64)> {
+        match self {
+            Spreading::LongCrested => vec![(0.0, 1.0)],
+            Spreading::Cos2 => {
+                let raw: Vec<(f64, f64)> = (0..13)
+                    .map(|j| {
+                        let th = -90.0 + 15.0 * j as f64;
+                        let c = if th.abs() == 90.0 { 0.0 } else { th.to_radians().cos() };
+                        (th, c * c)
+                    })
+                    .collect();
+                let total: f64 = raw.iter().map(|r| r.1).sum();
+                raw.into_iter()
+                    .filter(|r| r.1 > 0.0)
+                    .map(|(t, w)| (t, w / total))
+                    .collect()
+            }
+        }
+    }
+}
+
+/// Reference period and cycle counting for peaks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PeakRule {
+    /// T_ref, s; 0 = no peaks (RMS only).
+    pub reference_period: f64,
+    /// Which Tz counts the cycles.
+    pub basis: PeakBasis,
+}
+
+impl PeakRule {
+    /// Most probable peak and expected largest value of a response; `None` when T_ref = 0.
+    /// `wave_tz` is the nominal Tz of the sea state.
+    pub fn peak(&self, m: &Moments, wave_tz: f64) -> Option<super::waves::Peak> {
+        if self.reference_period <= 0.0 {
+            return None;
+        }
+        let sigma = m.sigma();
+        if sigma <= 0.0 {
+            return Some(super::waves::Peak {
+                most_probable: 0.0,
+                expected: 0.0,
+                clamped: false,
+            });
+        }
+        let tz = match self.basis {
+            PeakBasis::Wave => wave_tz,
+            PeakBasis::Response => m.tz_response().unwrap_or(wave_tz),
+        };
+        Some(peak(sigma, self.reference_period / tz))
+    }
+}
+
+/// Everything the short-term analysis needs.
+#[derive(Debug, Clone)]
+pub struct ShortTermCase {
+    /// The ship.
+    pub ship: Ship,
+    /// Speed and mean heading.
+    pub condition: Condition,
+    /// The sea state.
+    pub sea: SeaState,
+    /// Spreading.
+    pub spreading: Spreading,
+    /// Horizontal accelerations include the tilt component of gravity.
+    pub include_gravity: bool,
+    /// The operator for LFE and MII.
+    pub operator: Operator,
+    /// Points: the selected point first, then any listed locations.
+    pub points: Vec<Point>,
+}
+
+/// The moments of every response, on the converged grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShortTermMoments {
+    /// Heave, m.
+    pub heave: Moments,
+    /// Pitch, rad.
+    pub pitch: Moments,
+    /// Roll, rad.
+    pub roll: Moments,
+    /// VBM amidships, N·m.
+    pub vbm: Moments,
+    /// One entry per point of the case.
+    pub points: Vec<PointMoments>,
+    /// Simpson point count used.
+    pub grid_points: usize,
+    /// False when 6401 points did not meet the 0.1 % test.
+    pub converged: bool,
+    /// The final grid (wave frequencies, rad/s).
+    pub grid: Grid,
+}
+
+impl ShortTermCase {
+    /// Integrates every response over the sea state on a converged grid (spec/waves.md §3).
+    ///
+    /// # Errors
+    /// A degenerate integration range.
+    pub fn moments(&self) -> Result<ShortTermMoments, ModelError> {
+        let (lo, hi) = self.sea.integration_range();
+        let directions: Vec<(Condition, f64)> = self
+            .spreading
+            .directions()
+            .into_iter()
+            .map(|(off, w)| {
+                Condition::new(self.condition.speed / super::KNOT, self.condition.heading_deg + off)
+                    .map(|c| (c, w))
+            })
+            .collect::<Result<_, _>>()?;
+        let (m, n, ok) = converge(lo, hi, |grid| {
+            let m = self.integrate(grid, &directions);
+            let mut sig = vec![m.heave.sigma(), m.pitch.sigma(), m.roll.sigma(), m.vbm.sigma()];
+            for p in &m.points {
+                sig.extend(p.sigmas());
+            }
+            Ok((m, sig))
+        })?;
+        Ok(ShortTermMoments {
+            grid_points: n,
+            converged: ok,
+            ..m
+        })
+    }
+
+    fn integrate(&self, grid: &Grid, directions: &[(Condition, f64)]) -> ShortTermMoments {
+        let mut out = ShortTermMoments {
+            heave: Moments::default(),
+            pitch: Moments::default(),
+            roll: Moments::default(),
+            vbm: Moments::default(),
+            points: vec![PointMoments::default(); self.points.len()],
+            grid_points: grid.len(),
+            converged: true,
+            grid: grid.clone(),
+        };
+        for (cond, dw) in directions {
+            for (omega, sw) in grid.omega.iter().zip(&grid.weight) {
+                let w = sw * dw * self.sea.density(*omega);
+                let r = self.ship.rao(cond, *omega);
+                out.heave.add(w, r.omega_e, r.heave.norm_sqr());
+                out.pitch.add(w, r.omega_e, r.pitch.norm_sqr());
+                out.roll.add(w, r.omega_e, r.roll.norm_sqr());
+                out.vbm.add(w, r.omega_e, r.vbm * r.vbm);
+                for (p, pm) in self.points.iter().zip(out.points.iter_mut()) {
+                    let pr = point_rao(&r, cond, p, self.include_gravity, &self.operator);
+                    pm.add(w, r.omega_e, &pr);
+                }
+            }
+        }
+        out
+    }
+
+    /// RAOs at the mean heading on `grid`, with the point transfer functions of `point`.
+    pub fn rao_rows(&self, grid: &Grid, point: &Point) -> Vec<(Rao, PointRao)> {
+        grid.omega
+            .iter()
+            .map(|w| {
+                let r = self.ship.rao(&self.condition, *w);
+                let p = point_rao(&r, &self.condition, point, self.include_gravity, &self.operator);
+                (r, p)
+            })
+            .collect()
+    }
+}
+
+/// The statistics reported at one point (spec/sheets.md §1). `None` = not available
+/// (a `_max_` key with T_ref = 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointStatistics {
+    /// Most probable peak vertical motion, m.
+    pub vertical_motion_max: Option<f64>,
+    /// RMS vertical acceleration, m/s².
+    pub acc_vertical_rms: f64,
+    /// Peak vertical acceleration, m/s².
+    pub acc_vertical_max: Option<f64>,
+    /// Peak longitudinal acceleration, m/s².
+    pub acc_longitudinal_max: Option<f64>,
+    /// Peak transverse acceleration, m/s².
+    pub acc_transverse_max: Option<f64>,
+    /// Peak horizontal acceleration (σ_h² = σ_x² + σ_y²), m/s².
+    pub acc_horizontal_max: Option<f64>,
+    /// Peak relative motion, m.
+    pub relative_motion_max: Option<f64>,
+    /// Peak relative velocity, m/s.
+    pub relative_velocity_max: Option<f64>,
+    /// Slams per hour.
+    pub slams_per_hour: f64,
+    /// Slams in the reference period.
+    pub slams_in_period: f64,
+    /// Deck wetness events per hour.
+    pub deck_wetness_per_hour: f64,
+    /// Deck wetness events in the reference period.
+    pub deck_wetness_in_period: f64,
+    /// Emergences per hour.
+    pub emergence_per_hour: f64,
+    /// MSI, %.
+    pub msi_pct: f64,
+    /// RMS lateral force estimator, m/s².
+    pub lfe_rms: f64,
+    /// Motion-induced interruptions per hour.
+    pub mii_per_hour: f64,
+    /// Expected largest values beside the peaks, in the same order as the `_max` fields.
+    pub expected: [Option<f64>; 7],
+    /// True when any peak was clamped to σ (N < e^½).
+    pub clamped: bool,
+}
+
+impl PointStatistics {
+    /// Statistics from the moments at a point.
+    pub fn new(m: &PointMoments, point: &Point, rule: &PeakRule, wave_tz: f64, lpp: f64, operator: &Operator) -> Self {
+        let hor = m.acc_horizontal();
+        let peaks = [
+            rule.peak(&m.vertical, wave_tz),
+            rule.peak(&m.acc_vertical, wave_tz),
+            rule.peak(&m.acc_longitudinal, wave_tz),
+            rule.peak(&m.acc_transverse, wave_tz),
+            rule.peak(&hor, wave_tz),
+            rule.peak(&m.relative, wave_tz),
+            rule.peak(&m.relative_velocity, wave_tz),
+        ];
+        let mp = |i: usize| peaks[i].map(|p| p.most_probable);
+        let ev = EventRates::new(&m.relative, &m.relative_velocity, point, lpp);
+        let t = rule.reference_period;
+        Self {
+            vertical_motion_max: mp(0),
+            acc_vertical_rms: m.acc_vertical.sigma(),
+            acc_vertical_max: mp(1),
+            acc_longitudinal_max: mp(2),
+            acc_transverse_max: mp(3),
+            acc_horizontal_max: mp(4),
+            relative_motion_max: mp(5),
+            relative_velocity_max: mp(6),
+            slams_per_hour: ev.events(ev.p_slam, 3600.0),
+            slams_in_period: ev.events(ev.p_slam, t),
+            deck_wetness_per_hour: ev.events(ev.p_wetness, 3600.0),
+            deck_wetness_in_period: ev.events(ev.p_wetness, t),
+            emergence_per_hour: ev.events(ev.p_emergence, 3600.0),
+            msi_pct: msi_pct(&m.acc_vertical),
+            lfe_rms: m.lfe.sigma(),
+            mii_per_hour: mii_per_hour(&m.x1, &m.x2, operator),
+            expected: peaks.map(|p| p.map(|p| p.expected)),
+            clamped: peaks.iter().flatten().any(|p| p.clamped),
+        }
+    }
+}
+
+/// Converts m/s² to g.
+pub fn in_g(a: f64) -> f64 {
+    a / G
+}

@@ -1,0 +1,502 @@
+//! Wave spectra, encounter frequency, integration grids, spectral moments and short-term
+//! statistics (spec/waves.md).
+
+use super::{positive, ModelError, G};
+use std::f64::consts::PI;
+
+/// Lower end of the integration range as a multiple of ω_p (spec/waves.md §3).
+pub const GRID_LOW: f64 = 0.2;
+/// Upper end of the integration range as a multiple of ω_p (spec/waves.md §3).
+pub const GRID_HIGH: f64 = 6.0;
+/// First Simpson point count (spec/waves.md §3).
+pub const GRID_START: usize = 401;
+/// Largest Simpson point count (spec/waves.md §3).
+pub const GRID_MAX: usize = 6401;
+/// Relative change of any σ that forces another doubling (spec/waves.md §3).
+pub const GRID_TOLERANCE: f64 = 1e-3;
+/// Buckley steepness limit H/λ [S] (spec/waves.md §7).
+pub const BUCKLEY_STEEPNESS: f64 = 0.049;
+
+/// Encounter frequency ω_e = ω − k V cos μ with k = ω²/g [V] (spec/waves.md §1).
+///
+/// `cos_mu` is the cosine of the heading (0° following, 180° head seas); ω_e is signed.
+pub fn encounter_frequency(omega: f64, speed_m_s: f64, cos_mu: f64) -> f64 {
+    omega * (1.0 - omega * speed_m_s * cos_mu / G)
+}
+
+/// The normalised JONSWAP shape for one peak enhancement γ [S] (spec/waves.md §2).
+///
+/// Holds the exact normalisation C(γ) and the period ratios Tz/Tp and T1/Tp, all computed over
+/// [0, ∞) once per γ: the Pierson–Moskowitz moments are closed-form
+/// (m_n = 5/64 · 1.25^((n−4)/4) · Γ(1 − n/4) for Hs = 1, ω_p = 1) and only the enhancement
+/// (γ^r − 1)·S_PM, which vanishes outside 0.4 < ω/ω_p < 2.5, is integrated numerically.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpectrumShape {
+    gamma: f64,
+    c_gamma: f64,
+    tz_over_tp: f64,
+    t1_over_tp: f64,
+}
+
+impl SpectrumShape {
+    /// Builds the shape for γ in [1, 10].
+    ///
+    /// # Errors
+    /// `gamma` outside [1, 10] or not finite.
+    pub fn new(gamma: f64) -> Result<Self, ModelError> {
+        if !(gamma.is_finite() && (1.0..=10.0).contains(&gamma)) {
+            return Err(ModelError::new(
+                "gamma",
+                format!("must lie in [1, 10], found {gamma}"),
+            ));
+        }
+        // Dimensionless PM moments m0, m1, m2 over [0, ∞) (Hs = 1, ω_p = 1).
+        let pm = |n: f64| {
+            5.0 / 64.0 * 1.25_f64.powf((n - 4.0) / 4.0) * statrs::function::gamma::gamma(1.0 - n / 4.0)
+        };
+        let mut m = [pm(0.0), pm(1.0), pm(2.0)];
+        if gamma != 1.0 {
+            let ln_g = gamma.ln();
+            let excess = |x: f64| {
+                let s = if x <= 1.0 { 0.07 } else { 0.09 };
+                let r = (-(x - 1.0).powi(2) / (2.0 * s * s)).exp();
+                (r * ln_g).exp_m1() * pm_shape(x)
+            };
+            // Two smooth pieces, split at the σ switch x = 1.
+            for (lo, hi) in [(0.4, 1.0), (1.0, 2.5)] {
+                let n = 4000;
+                let h = (hi - lo) / n as f64;
+                for i in 0..=n {
+                    let x = lo + h * i as f64;
+                    let w = if i == 0 || i == n {
+                        1.0
+                    } else if i % 2 == 1 {
+                        4.0
+                    } else {
+                        2.0
+                    } * h
+                        / 3.0;
+                    let e = excess(x) * w;
+                    m[0] += e;
+                    m[1] += e * x;
+                    m[2] += e * x * x;
+                }
+            }
+        }
+        Ok(Self {
+            gamma,
+            c_gamma: if gamma == 1.0 { 1.0 } else { (1.0 / 16.0) / m[0] },
+            tz_over_tp: (m[0] / m[2]).sqrt(),
+            t1_over_tp: m[0] / m[1],
+        })
+    }
+
+    /// Peak enhancement γ.
+    pub fn gamma(&self) -> f64 {
+        self.gamma
+    }
+    /// Exact normalisation C(γ), so that ∫ S dω = Hs²/16.
+    pub fn c_gamma(&self) -> f64 {
+        self.c_gamma
+    }
+    /// Tz / Tp for this γ.
+    pub fn tz_over_tp(&self) -> f64 {
+        self.tz_over_tp
+    }
+    /// T1 / Tp for this γ.
+    pub fn t1_over_tp(&self) -> f64 {
+        self.t1_over_tp
+    }
+
+    /// Spectral density S(ω) in m²·s for Hs and ω_p.
+    pub fn density(&self, hs: f64, omega_p: f64, omega: f64) -> f64 {
+        if omega <= 0.0 {
+            return 0.0;
+        }
+        let x = omega / omega_p;
+        let base = hs * hs / omega_p * pm_shape(x);
+        if self.gamma == 1.0 {
+            base
+        } else {
+            let s = if omega <= omega_p { 0.07 } else { 0.09 };
+            let r = (-(x - 1.0).powi(2) / (2.0 * s * s)).exp();
+            self.c_gamma * base * self.gamma.powf(r)
+        }
+    }
+}
+
+/// Dimensionless Pierson–Moskowitz shape (5/16) x⁻⁵ exp(−1.25 x⁻⁴) (Hs = 1, ω_p = 1).
+fn pm_shape(x: f64) -> f64 {
+    if x <= 0.0 {
+        return 0.0;
+    }
+    let x4 = x * x * x * x;
+    5.0 / 16.0 / (x4 * x) * (-1.25 / x4).exp()
+}
+
+/// One sea state: Hs and the peak period, with the shape of its γ (spec/waves.md §2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeaState {
+    hs: f64,
+    tp: f64,
+    shape: SpectrumShape,
+}
+
+impl SeaState {
+    /// Sea state from Hs and the mean zero up-crossing period Tz (exact per γ).
+    ///
+    /// # Errors
+    /// Hs or Tz not positive.
+    pub fn from_tz(hs: f64, tz: f64, shape: SpectrumShape) -> Result<Self, ModelError> {
+        positive("hs_m", hs)?;
+        positive("tz_s", tz)?;
+        Ok(Self {
+            hs,
+            tp: tz / shape.tz_over_tp,
+            shape,
+        })
+    }
+
+    /// Sea state from Hs and the peak period Tp.
+    ///
+    /// # Errors
+    /// Hs or Tp not positive.
+    pub fn from_tp(hs: f64, tp: f64, shape: SpectrumShape) -> Result<Self, ModelError> {
+        positive("hs_m", hs)?;
+        positive("tp_s", tp)?;
+        Ok(Self { hs, tp, shape })
+    }
+
+    /// Significant wave height, m.
+    pub fn hs(&self) -> f64 {
+        self.hs
+    }
+    /// Peak period, s.
+    pub fn tp(&self) -> f64 {
+        self.tp
+    }
+    /// Mean zero up-crossing period, s.
+    pub fn tz(&self) -> f64 {
+        self.tp * self.shape.tz_over_tp
+    }
+    /// Mean period T1, s.
+    pub fn t1(&self) -> f64 {
+        self.tp * self.shape.t1_over_tp
+    }
+    /// Peak frequency ω_p = 2π/Tp, rad/s.
+    pub fn omega_p(&self) -> f64 {
+        2.0 * PI / self.tp
+    }
+    /// The spectrum's shape.
+    pub fn shape(&self) -> &SpectrumShape {
+        &self.shape
+    }
+    /// S(ω), m²·s.
+    pub fn density(&self, omega: f64) -> f64 {
+        self.shape.density(self.hs, self.omega_p(), omega)
+    }
+    /// Nominal steepness H/λ = 2π Hs / (g Tp²) (spec/waves.md §7).
+    pub fn steepness(&self) -> f64 {
+        2.0 * PI * self.hs / (G * self.tp * self.tp)
+    }
+    /// The integration range [0.2 ω_p, 6 ω_p] (spec/waves.md §3).
+    pub fn integration_range(&self) -> (f64, f64) {
+        (GRID_LOW * self.omega_p(), GRID_HIGH * self.omega_p())
+    }
+}
+
+/// Equally spaced points with composite-Simpson weights.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grid {
+    /// Abscissae ω, rad/s.
+    pub omega: Vec<f64>,
+    /// Simpson weights (including h/3).
+    pub weight: Vec<f64>,
+}
+
+impl Grid {
+    /// Composite Simpson grid of `n` points (odd, ≥ 3) on [lo, hi].
+    ///
+    /// # Errors
+    /// An even or too small `n`, or an empty range.
+    pub fn simpson(lo: f64, hi: f64, n: usize) -> Result<Self, ModelError> {
+        if n < 3 || n % 2 == 0 {
+            return Err(ModelError::new("grid", format!("needs an odd count ≥ 3, found {n}")));
+        }
+        if !(lo.is_finite() && hi.is_finite() && hi > lo) {
+            return Err(ModelError::new("grid", format!("empty range [{lo}, {hi}]")));
+        }
+        let h = (hi - lo) / (n - 1) as f64;
+        let omega = (0..n).map(|i| lo + h * i as f64).collect();
+        let weight = (0..n)
+            .map(|i| {
+                let c = if i == 0 || i == n - 1 {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                c * h / 3.0
+            })
+            .collect();
+        Ok(Self { omega, weight })
+    }
+
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.omega.len()
+    }
+    /// True when the grid has no points (never, for a built grid).
+    pub fn is_empty(&self) -> bool {
+        self.omega.is_empty()
+    }
+}
+
+/// Runs `eval` on Simpson grids of 401, 801, … points over [lo, hi] until doubling changes no
+/// σ it returns by more than 0.1 % (spec/waves.md §3). Returns the result on the last grid
+/// whose doubling passed, the point count used and whether the test passed before 6401 points.
+///
+/// # Errors
+/// Whatever `eval` returns.
+pub fn converge<T>(
+    lo: f64,
+    hi: f64,
+    mut eval: impl FnMut(&Grid) -> Result<(T, Vec<f64>), ModelError>,
+) -> Result<(T, usize, bool), ModelError> {
+    let mut n = GRID_START;
+    let (mut current, mut sigmas) = eval(&Grid::simpson(lo, hi, n)?)?;
+    while n < GRID_MAX {
+        let n2 = 2 * n - 1;
+        let (next, sigmas2) = eval(&Grid::simpson(lo, hi, n2)?)?;
+        let changed = sigmas.iter().zip(&sigmas2).any(|(a, b)| {
+            let scale = a.abs().max(b.abs());
+            scale > 0.0 && (a - b).abs() > GRID_TOLERANCE * scale
+        });
+        if !changed {
+            return Ok((current, n, true));
+        }
+        current = next;
+        sigmas = sigmas2;
+        n = n2;
+    }
+    Ok((current, n, false))
+}
+
+/// Spectral moments m0 and m2 of one response (spec/waves.md §5).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Moments {
+    /// ∫ |H|² S dω.
+    pub m0: f64,
+    /// ∫ ω_e² |H|² S dω.
+    pub m2: f64,
+}
+
+impl Moments {
+    /// Adds one weighted integration point: `w` = Simpson weight × S(ω) × spreading weight.
+    #[inline]
+    pub fn add(&mut self, w: f64, omega_e: f64, amp2: f64) {
+        let a = w * amp2;
+        self.m0 += a;
+        self.m2 += a * omega_e * omega_e;
+    }
+    /// RMS value σ = √m0.
+    pub fn sigma(&self) -> f64 {
+        self.m0.max(0.0).sqrt()
+    }
+    /// Mean zero up-crossing period T_zr = 2π √(m0/m2); `None` for a zero response.
+    pub fn tz_response(&self) -> Option<f64> {
+        if self.m0 > 0.0 && self.m2 > 0.0 {
+            Some(2.0 * PI * (self.m0 / self.m2).sqrt())
+        } else {
+            None
+        }
+    }
+    /// Up-crossings per second ν0 = 1/T_zr (0 for a zero response).
+    pub fn nu0(&self) -> f64 {
+        self.tz_response().map_or(0.0, |t| 1.0 / t)
+    }
+    /// Scales both moments (σ² scales with Hs²).
+    pub fn scaled(&self, factor: f64) -> Self {
+        Self {
+            m0: self.m0 * factor,
+            m2: self.m2 * factor,
+        }
+    }
+}
+
+/// How the number of cycles in the reference period is counted (spec/waves.md §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PeakBasis {
+    /// N = T_ref / Tz of the waves (S@S rule, default).
+    Wave,
+    /// N = T_ref / T_zr of the response itself.
+    Response,
+}
+
+/// A most probable peak and the expected largest value beside it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Peak {
+    /// Most probable peak σ √(2 ln N).
+    pub most_probable: f64,
+    /// Expected largest value σ (√(2 ln N) + 0.5772/√(2 ln N)).
+    pub expected: f64,
+    /// True when N < e^½ and the peak was set to σ.
+    pub clamped: bool,
+}
+
+/// Most probable peak in N cycles [S] (spec/waves.md §6). For N < e^½ the peak is σ (and
+/// the expected largest value σ (1 + 0.5772)), flagged `clamped` so the caller can warn.
+pub fn peak(sigma: f64, n_cycles: f64) -> Peak {
+    let two_ln_n = 2.0 * n_cycles.ln();
+    if !(two_ln_n >= 1.0) {
+        return Peak {
+            most_probable: sigma,
+            expected: sigma * (1.0 + EULER_GAMMA),
+            clamped: true,
+        };
+    }
+    let s = two_ln_n.sqrt();
+    Peak {
+        most_probable: sigma * s,
+        expected: sigma * (s + EULER_GAMMA / s),
+        clamped: false,
+    }
+}
+
+/// The Euler–Mascheroni constant as the S@S sheets used it (0.5772).
+pub const EULER_GAMMA: f64 = 0.5772;
+
+/// Rayleigh probability that an amplitude exceeds `x` (spec/waves.md §6).
+pub fn rayleigh_exceedance(x: f64, m0: f64) -> f64 {
+    if m0 <= 0.0 {
+        return if x > 0.0 { 0.0 } else { 1.0 };
+    }
+    (-x * x / (2.0 * m0)).exp()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rel(a: f64, b: f64) -> f64 {
+        (a - b).abs() / b.abs()
+    }
+
+    #[test]
+    fn pm_normalisation_and_period_ratios() {
+        let s = SpectrumShape::new(1.0).unwrap();
+        assert_eq!(s.c_gamma(), 1.0);
+        assert!((s.tz_over_tp() - 0.710_371).abs() < 5e-7, "{}", s.tz_over_tp());
+        assert!((s.t1_over_tp() - 0.771_771).abs() < 5e-7, "{}", s.t1_over_tp());
+    }
+
+    #[test]
+    fn jonswap_33_ratios_and_exact_normalisation() {
+        let s = SpectrumShape::new(3.3).unwrap();
+        assert!((s.tz_over_tp() - 0.777_399).abs() < 5e-7, "{}", s.tz_over_tp());
+        assert!((s.t1_over_tp() - 0.834_328).abs() < 5e-7, "{}", s.t1_over_tp());
+        // data/cfe_validation.md: exact C(3.3) = 0.655 760, not 1 − 0.287 ln γ = 0.657 344.
+        assert!((s.c_gamma() - 0.655_760).abs() < 5e-7, "{}", s.c_gamma());
+    }
+
+    /// Integrates S over [0, ∞) numerically on a fine grid with the analytic ω⁻⁵ tail.
+    fn m0_numeric(ss: &SeaState) -> f64 {
+        let hi = 30.0 * ss.omega_p();
+        let g = Grid::simpson(1e-6, hi, 200_001).unwrap();
+        let body: f64 = g.omega.iter().zip(&g.weight).map(|(w, c)| ss.density(*w) * c).sum();
+        // tail: S ≈ C (5/16) Hs² ωp⁴ ω⁻⁵ → ∫ = C (5/64) Hs² ωp⁴ hi⁻⁴ (exp factor ≈ 1)
+        let c = ss.shape().c_gamma();
+        body + c * 5.0 / 64.0 * ss.hs().powi(2) * ss.omega_p().powi(4) / hi.powi(4)
+    }
+
+    #[test]
+    fn m0_is_hs2_over_16_for_several_gammas() {
+        for gamma in [1.0, 2.0, 3.3, 7.0] {
+            let ss = SeaState::from_tz(3.0, 8.0, SpectrumShape::new(gamma).unwrap()).unwrap();
+            let m0 = m0_numeric(&ss);
+            assert!(rel(m0, 9.0 / 16.0) < 1e-7, "γ={gamma}: {m0}");
+        }
+    }
+
+    #[test]
+    fn tz_of_the_spectrum_used_equals_the_tz_entered() {
+        for gamma in [1.0, 3.3, 5.0] {
+            let ss = SeaState::from_tz(2.0, 7.3, SpectrumShape::new(gamma).unwrap()).unwrap();
+            let g = Grid::simpson(1e-6, 60.0 * ss.omega_p(), 400_001).unwrap();
+            let (mut m0, mut m2) = (0.0, 0.0);
+            for (w, c) in g.omega.iter().zip(&g.weight) {
+                let s = ss.density(*w) * c;
+                m0 += s;
+                m2 += s * w * w;
+            }
+            // m2 tail ∫ C (5/16) Hs² ωp⁴ ω⁻³ = C (5/32) Hs² ωp⁴ hi⁻²
+            let hi = 60.0 * ss.omega_p();
+            m2 += ss.shape().c_gamma() * 5.0 / 32.0 * 4.0 * ss.omega_p().powi(4) / (hi * hi);
+            let tz = 2.0 * PI * (m0 / m2).sqrt();
+            assert!(rel(tz, 7.3) < 1e-6, "γ={gamma}: Tz={tz}");
+        }
+    }
+
+    #[test]
+    fn spectrum_regression_values() {
+        // data/cfe_validation.md, Hs = 3 m, Tp = 10 s.
+        let pm = SeaState::from_tp(3.0, 10.0, SpectrumShape::new(1.0).unwrap()).unwrap();
+        let js = SeaState::from_tp(3.0, 10.0, SpectrumShape::new(3.3).unwrap()).unwrap();
+        let w = [0.4, 0.6, 0.8, 1.2];
+        let pm_ref = [2.120772e-2, 1.253755, 0.8313778, 0.1603626];
+        let js_ref = [1.390719e-2, 2.169711, 0.5517095, 0.1051593];
+        for i in 0..4 {
+            assert!(rel(pm.density(w[i]), pm_ref[i]) < 1e-6, "PM at {}", w[i]);
+            assert!(rel(js.density(w[i]), js_ref[i]) < 1e-6, "JS at {}", w[i]);
+        }
+    }
+
+    #[test]
+    fn truncated_range_holds_0_99904_of_pm() {
+        let ss = SeaState::from_tz(1.0, 6.0, SpectrumShape::new(1.0).unwrap()).unwrap();
+        let (lo, hi) = ss.integration_range();
+        let g = Grid::simpson(lo, hi, 6401).unwrap();
+        let m0: f64 = g.omega.iter().zip(&g.weight).map(|(w, c)| ss.density(*w) * c).sum();
+        assert!((m0 * 16.0 - 0.999_04).abs() < 1e-5, "{}", m0 * 16.0);
+    }
+
+    #[test]
+    fn encounter_frequency_head_and_following() {
+        // head seas at 10 m/s, ω = 0.5: ω_e = 0.5 (1 + 0.5·10/9.81)
+        assert!(rel(encounter_frequency(0.5, 10.0, -1.0), 0.5 * (1.0 + 5.0 / 9.81)) < 1e-15);
+        // following seas: zero at ω = g/(V)
+        assert!(encounter_frequency(9.81 / 10.0, 10.0, 1.0).abs() < 1e-15);
+        assert_eq!(encounter_frequency(0.7, 0.0, 0.3), 0.7);
+    }
+
+    #[test]
+    fn peak_rule() {
+        let p = peak(2.0, 100.0);
+        assert!(rel(p.most_probable, 2.0 * (2.0 * 100f64.ln()).sqrt()) < 1e-15);
+        assert!(p.expected > p.most_probable);
+        let c = peak(2.0, 1.5);
+        assert!(c.clamped);
+        assert_eq!(c.most_probable, 2.0);
+        // exactly at N = e^½ the formula gives σ
+        let e = peak(1.0, 0.5f64.exp());
+        assert!((e.most_probable - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn simpson_is_exact_for_cubics() {
+        let g = Grid::simpson(0.0, 2.0, 5).unwrap();
+        let v: f64 = g.omega.iter().zip(&g.weight).map(|(x, w)| x * x * x * w).sum();
+        assert!((v - 4.0).abs() < 1e-14);
+        assert!(Grid::simpson(0.0, 1.0, 4).is_err());
+    }
+
+    #[test]
+    fn bad_shape_inputs() {
+        assert!(SpectrumShape::new(0.5).is_err());
+        assert!(SpectrumShape::new(f64::NAN).is_err());
+        let s = SpectrumShape::new(1.0).unwrap();
+        assert!(SeaState::from_tz(-1.0, 5.0, s).is_err());
+        assert!(SeaState::from_tz(1.0, 0.0, s).is_err());
+    }
+}
