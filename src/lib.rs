@@ -6,3 +6,5 @@
 #![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 pub mod models;
+pub mod workbook;
+pub mod engine;

@@ -1,0 +1,485 @@
+//! Plugin formulas (SPEC.md §6): named evalexpr expressions in floating point, evaluated in
+//! dependency order like spreadsheet cells.
+//!
+//! Dialect: evalexpr 11 with every integer literal read as a float (`1/2` = 0.5), `^` for
+//! powers (`-2^2` = −4, unlike Excel's 4), `&&`, `||`, `!`, comparisons, `if(c, a, b)`, and the
+//! functions of [`FUNCTIONS`]. Assignment and `;` are rejected.
+
+use super::{Quantities, Scalar};
+use crate::workbook::{tables::FormulaRow, Problem};
+use evalexpr::{
+    build_operator_tree, ContextWithMutableFunctions, ContextWithMutableVariables, EvalexprError, Function,
+    HashMapContext, Node, Operator, Value,
+};
+use std::collections::{HashMap, HashSet};
+
+/// The functions available to formulas, with a one-line description (`seakeep models`).
+pub const FUNCTIONS: &[(&str, &str)] = &[
+    ("sqrt(x)", "square root"),
+    ("exp(x)", "e to the power x"),
+    ("ln(x)", "natural logarithm"),
+    ("log10(x)", "decimal logarithm"),
+    ("pow(x, y)", "x to the power y (same as x ^ y)"),
+    ("sin(x), cos(x), tan(x)", "trigonometric functions of an angle in radians"),
+    ("asin(x), acos(x), atan(x)", "inverse trigonometric functions, radians"),
+    ("atan2(y, x)", "angle of the point (x, y), radians"),
+    ("abs(x)", "absolute value"),
+    ("min(a, b, …), max(a, b, …)", "smallest and largest argument"),
+    ("floor(x), ceil(x), round(x)", "rounding"),
+    ("deg(x), rad(x)", "radians to degrees, degrees to radians"),
+    ("erf(x)", "error function (statrs)"),
+    ("norm_cdf(x)", "standard normal cumulative distribution (statrs)"),
+    ("pi()", "π"),
+    ("if(c, a, b)", "a when c is true, else b"),
+];
+
+/// One parsed formula.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Formula {
+    /// Name (a new quantity).
+    pub name: String,
+    /// Expression as entered.
+    pub expression: String,
+    /// Unit (for people).
+    pub unit: String,
+    /// Description.
+    pub description: String,
+    /// Sheet and zero-based row it came from.
+    pub origin: (String, u32),
+    tree: Node,
+    deps: Vec<String>,
+}
+
+/// A set of formulas in evaluation order.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct FormulaSet {
+    formulas: Vec<Formula>,
+}
+
+fn is_identifier(s: &str) -> bool {
+    let mut c = s.chars();
+    c.next().is_some_and(|f| f.is_ascii_lowercase() || f == '_')
+        && c.all(|x| x.is_ascii_lowercase() || x.is_ascii_digit() || x == '_')
+}
+
+/// The up to three known names closest to `name`.
+pub fn closest<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> Vec<String> {
+    let mut scored: Vec<(usize, &str)> = known
+        .into_iter()
+        .map(|k| {
+            let d = strsim::levenshtein(name, k);
+            let d = if k.contains(name) || name.contains(k) { d.min(2) } else { d };
+            (d, k)
+        })
+        .filter(|(d, k)| *d <= (name.len().max(k.len()) / 3).max(2))
+        .collect();
+    scored.sort();
+    scored.into_iter().take(3).map(|(_, k)| k.to_string()).collect()
+}
+
+/// Reads integer literals as floats and rejects assignment and chaining.
+fn normalise(node: &mut Node) -> Result<(), String> {
+    match node.operator() {
+        Operator::Assign
+        | Operator::AddAssign
+        | Operator::SubAssign
+        | Operator::MulAssign
+        | Operator::DivAssign
+        | Operator::ModAssign
+        | Operator::ExpAssign
+        | Operator::AndAssign
+        | Operator::OrAssign => return Err("assignment is not allowed in a formula".into()),
+        Operator::Chain => return Err("';' is not allowed in a formula".into()),
+        Operator::Const { value: Value::Int(i) } => {
+            let f = *i as f64;
+            *node.operator_mut() = Operator::Const { value: Value::Float(f) };
+        }
+        Operator::Const { value: Value::String(_) } => return Err("text values are not allowed in a formula".into()),
+        _ => {}
+    }
+    for child in node.children_mut() {
+        normalise(child)?;
+    }
+    Ok(())
+}
+
+fn function_names() -> HashSet<&'static str> {
+    [
+        "sqrt", "exp", "ln", "log10", "pow", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "abs", "min", "max",
+        "floor", "ceil", "round", "deg", "rad", "erf", "norm_cdf", "pi", "if",
+    ]
+    .into_iter()
+    .collect()
+}
+
+impl FormulaSet {
+    /// Parses formula rows read from `sheet`. `known` holds every variable the kind provides
+    /// (scalar input keys and result keys).
+    ///
+    /// # Errors
+    /// Every problem found: bad or duplicate names, names equal to a key, syntax errors,
+    /// assignment, unknown variables or functions (with the closest known names), cycles.
+    pub fn parse(sheet: &str, rows: &[FormulaRow], known: &[String]) -> Result<Self, Vec<Problem>> {
+        let mut problems = Vec::new();
+        let known_set: HashSet<&str> = known.iter().map(String::as_str).collect();
+        let names: Vec<&str> = rows.iter().map(|r| r.name.as_str()).collect();
+        let mut seen: HashMap<&str, u32> = HashMap::new();
+        let funcs = function_names();
+        let mut parsed = Vec::new();
+        for r in rows {
+            let at = |col: u32, msg: String| Problem::cell(sheet, r.row, col, msg).with_key(&r.name);
+            if !is_identifier(&r.name) {
+                problems.push(at(0, format!("formula name '{}' must be snake_case (a–z, 0–9, _)", r.name)));
+                continue;
+            }
+            if let Some(first) = seen.insert(r.name.as_str(), r.row) {
+                problems.push(at(0, format!("formula '{}' is defined twice (also in row {})", r.name, first + 1)));
+                continue;
+            }
+            if known_set.contains(r.name.as_str()) {
+                problems.push(at(0, format!("formula name '{}' is already an input or result key", r.name)));
+                continue;
+            }
+            let mut tree = match build_operator_tree(&r.expression) {
+                Ok(t) => t,
+                Err(e) => {
+                    problems.push(at(1, format!("formula '{}': cannot parse '{}': {e}", r.name, r.expression)));
+                    continue;
+                }
+            };
+            if let Err(e) = normalise(&mut tree) {
+                problems.push(at(1, format!("formula '{}': {e}", r.name)));
+                continue;
+            }
+            let mut deps: Vec<String> = Vec::new();
+            for v in tree.iter_variable_identifiers() {
+                if !known_set.contains(v) && !names.contains(&v) {
+                    let near = closest(v, known.iter().map(String::as_str).chain(names.iter().copied()));
+                    let hint = if near.is_empty() { String::new() } else { format!("; did you mean {}?", near.join(", ")) };
+                    problems.push(at(1, format!("formula '{}' uses the unknown name '{v}'{hint}", r.name)));
+                } else if !deps.iter().any(|d| d == v) {
+                    deps.push(v.to_string());
+                }
+            }
+            for f in tree.iter_function_identifiers() {
+                if !funcs.contains(f) {
+                    let near = closest(f, funcs.iter().copied());
+                    let hint = if near.is_empty() { String::new() } else { format!("; did you mean {}?", near.join(", ")) };
+                    problems.push(at(1, format!("formula '{}' calls the unknown function '{f}'{hint}", r.name)));
+                }
+            }
+            parsed.push(Formula {
+                name: r.name.clone(),
+                expression: r.expression.clone(),
+                unit: r.unit.clone(),
+                description: r.description.clone(),
+                origin: (sheet.to_string(), r.row),
+                tree,
+                deps,
+            });
+        }
+        if !problems.is_empty() {
+            return Err(problems);
+        }
+        order(parsed).map(|formulas| Self { formulas })
+    }
+
+    /// Formulas in evaluation order.
+    pub fn formulas(&self) -> &[Formula] {
+        &self.formulas
+    }
+    /// True when there are no formulas.
+    pub fn is_empty(&self) -> bool {
+        self.formulas.is_empty()
+    }
+
+    /// Evaluates every formula with `vars` as variables and returns the values in
+    /// evaluation order.
+    ///
+    /// # Errors
+    /// A formula that uses a quantity not available in this case, fails to evaluate, or
+    /// gives a non-finite or non-scalar value.
+    pub fn evaluate(&self, vars: &Quantities) -> Result<Vec<(String, Scalar)>, Vec<Problem>> {
+        let mut ctx = context();
+        let mut out = Vec::new();
+        let mut problems = Vec::new();
+        let mut failed: HashSet<&str> = HashSet::new();
+        for f in &self.formulas {
+            let at = |msg: String| Problem::cell(&f.origin.0, f.origin.1, 1, msg).with_key(&f.name);
+            let mut ok = true;
+            for d in &f.deps {
+                if failed.contains(d.as_str()) {
+                    ok = false;
+                    continue;
+                }
+                let value = vars.get(d).or_else(|| out.iter().find(|(n, _)| n == d).map(|(_, v)| Some(*v)));
+                match value {
+                    Some(Some(Scalar::Number(x))) => set(&mut ctx, d, Value::Float(x)),
+                    Some(Some(Scalar::Bool(b))) => set(&mut ctx, d, Value::Boolean(b)),
+                    _ => {
+                        problems.push(at(format!("formula '{}': '{d}' is not available in this case", f.name)));
+                        ok = false;
+                    }
+                }
+            }
+            if !ok {
+                failed.insert(&f.name);
+                continue;
+            }
+            match f.tree.eval_with_context(&ctx) {
+                Ok(Value::Float(x)) if x.is_finite() => out.push((f.name.clone(), Scalar::Number(x))),
+                Ok(Value::Int(i)) => out.push((f.name.clone(), Scalar::Number(i as f64))),
+                Ok(Value::Boolean(b)) => out.push((f.name.clone(), Scalar::Bool(b))),
+                Ok(Value::Float(x)) => {
+                    problems.push(at(format!("formula '{}' gives the non-finite value {x}", f.name)));
+                    failed.insert(&f.name);
+                }
+                Ok(v) => {
+                    problems.push(at(format!("formula '{}' must give a number or a boolean, gives {v}", f.name)));
+                    failed.insert(&f.name);
+                }
+                Err(e) => {
+                    problems.push(at(format!("formula '{}' cannot be evaluated: {e}", f.name)));
+                    failed.insert(&f.name);
+                }
+            }
+        }
+        if problems.is_empty() {
+            Ok(out)
+        } else {
+            Err(problems)
+        }
+    }
+}
+
+fn set(ctx: &mut HashMapContext, name: &str, v: Value) {
+    // Setting a variable cannot fail for a fresh name or one of the same type; a type
+    // change (number ↔ boolean) is not possible because each name has one source.
+    let _ = ctx.set_value(name.to_string(), v);
+}
+
+/// Orders formulas so that each comes after the formulas it uses (Kahn's algorithm); a
+/// cycle is an error naming the formulas on it.
+fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<Problem>> {
+    let names: Vec<String> = formulas.iter().map(|f| f.name.clone()).collect();
+    let idx = |n: &str| names.iter().position(|m| m == n);
+    let n = formulas.len();
+    let mut indegree = vec![0usize; n];
+    let mut users: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (i, f) in formulas.iter().enumerate() {
+        for d in &f.deps {
+            if let Some(j) = idx(d) {
+                indegree[i] += 1;
+                users[j].push(i);
+            }
+        }
+    }
+    // Stable: among ready formulas keep the sheet order.
+    let mut ready: Vec<usize> = (0..n).filter(|i| indegree[*i] == 0).collect();
+    let mut done = Vec::new();
+    while let Some(pos) = ready.iter().enumerate().min_by_key(|(_, i)| **i).map(|(p, _)| p) {
+        let i = ready.remove(pos);
+        done.push(i);
+        for &u in &users[i] {
+            indegree[u] -= 1;
+            if indegree[u] == 0 {
+                ready.push(u);
+            }
+        }
+    }
+    if done.len() < n {
+        // Walk from a remaining formula along remaining dependencies until a name repeats.
+        let rest: Vec<usize> = (0..n).filter(|i| !done.contains(i)).collect();
+        let mut path: Vec<usize> = vec![rest[0]];
+        loop {
+            let cur = path[path.len() - 1];
+            let Some(next) = formulas[cur].deps.iter().filter_map(|d| idx(d)).find(|j| rest.contains(j)) else { break };
+            if let Some(p) = path.iter().position(|x| *x == next) {
+                path.drain(..p);
+                break;
+            }
+            path.push(next);
+        }
+        let cycle: Vec<&str> = path.iter().map(|i| names[*i].as_str()).collect();
+        let first = &formulas[path[0]];
+        let msg = format!("formulas form a cycle: {} → {}", cycle.join(" → "), cycle[0]);
+        return Err(vec![Problem::cell(&first.origin.0, first.origin.1, 1, msg).with_key(&first.name)]);
+    }
+    let mut slots: Vec<Option<Formula>> = formulas.into_iter().map(Some).collect();
+    Ok(done.into_iter().filter_map(|i| slots[i].take()).collect())
+}
+
+fn num_arg(v: &Value) -> Result<f64, EvalexprError> {
+    v.as_number()
+}
+
+fn nums(v: &Value) -> Result<Vec<f64>, EvalexprError> {
+    match v {
+        Value::Tuple(t) => t.iter().map(num_arg).collect(),
+        other => Ok(vec![num_arg(other)?]),
+    }
+}
+
+fn unary(ctx: &mut HashMapContext, name: &str, f: fn(f64) -> f64) {
+    let _ = ctx.set_function(name.to_string(), Function::new(move |a| Ok(Value::Float(f(num_arg(a)?)))));
+}
+
+/// A context with the seakeep functions.
+fn context() -> HashMapContext {
+    let mut ctx = HashMapContext::new();
+    unary(&mut ctx, "sqrt", f64::sqrt);
+    unary(&mut ctx, "exp", f64::exp);
+    unary(&mut ctx, "ln", f64::ln);
+    unary(&mut ctx, "log10", f64::log10);
+    unary(&mut ctx, "sin", f64::sin);
+    unary(&mut ctx, "cos", f64::cos);
+    unary(&mut ctx, "tan", f64::tan);
+    unary(&mut ctx, "asin", f64::asin);
+    unary(&mut ctx, "acos", f64::acos);
+    unary(&mut ctx, "atan", f64::atan);
+    unary(&mut ctx, "abs", f64::abs);
+    unary(&mut ctx, "floor", f64::floor);
+    unary(&mut ctx, "ceil", f64::ceil);
+    unary(&mut ctx, "round", f64::round);
+    unary(&mut ctx, "deg", f64::to_degrees);
+    unary(&mut ctx, "rad", f64::to_radians);
+    unary(&mut ctx, "erf", statrs::function::erf::erf);
+    unary(&mut ctx, "norm_cdf", |x| 0.5 * statrs::function::erf::erfc(-x / std::f64::consts::SQRT_2));
+    let two = |f: fn(f64, f64) -> f64| {
+        Function::new(move |a| {
+            let v = nums(a)?;
+            if v.len() != 2 {
+                return Err(EvalexprError::WrongFunctionArgumentAmount { expected: 2..=2, actual: v.len() });
+            }
+            Ok(Value::Float(f(v[0], v[1])))
+        })
+    };
+    let _ = ctx.set_function("atan2".into(), two(f64::atan2));
+    let _ = ctx.set_function("pow".into(), two(f64::powf));
+    let fold = |f: fn(f64, f64) -> f64| {
+        Function::new(move |a| {
+            let v = nums(a)?;
+            v.iter().copied().reduce(f).map(Value::Float).ok_or(EvalexprError::WrongFunctionArgumentAmount { expected: 1..=usize::MAX, actual: 0 })
+        })
+    };
+    let _ = ctx.set_function("min".into(), fold(f64::min));
+    let _ = ctx.set_function("max".into(), fold(f64::max));
+    let _ = ctx.set_function("pi".into(), Function::new(|_| Ok(Value::Float(std::f64::consts::PI))));
+    ctx
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rows(list: &[(&str, &str)]) -> Vec<FormulaRow> {
+        list.iter()
+            .enumerate()
+            .map(|(i, (n, e))| FormulaRow {
+                row: i as u32 + 1,
+                name: n.to_string(),
+                expression: e.to_string(),
+                unit: String::new(),
+                description: String::new(),
+            })
+            .collect()
+    }
+
+    fn vars() -> (Vec<String>, Quantities) {
+        let mut q = Quantities::new();
+        q.number("roll_max_deg", Some(12.5));
+        q.number("msi_pct", Some(4.0));
+        q.number("acc_vertical_rms_g", Some(0.03));
+        q.set("active_stabilisation", Some(Scalar::Bool(false)));
+        q.number("heave_max_m", None);
+        let names = q.iter().map(|e| e.0.clone()).collect();
+        (names, q)
+    }
+
+    fn eval(list: &[(&str, &str)]) -> Result<Vec<(String, Scalar)>, Vec<Problem>> {
+        let (names, q) = vars();
+        FormulaSet::parse("Formulas", &rows(list), &names)?.evaluate(&q)
+    }
+
+    #[test]
+    fn float_arithmetic() {
+        let r = eval(&[("half", "1/2"), ("p", "-2^2"), ("m", "7 % 4"), ("f", "max(1, 3, 2) + min(4, 5)")]).unwrap();
+        assert_eq!(r[0], ("half".into(), Scalar::Number(0.5)));
+        assert_eq!(r[1].1, Scalar::Number(-4.0));
+        assert_eq!(r[2].1, Scalar::Number(3.0));
+        assert_eq!(r[3].1, Scalar::Number(7.0));
+    }
+
+    #[test]
+    fn functions() {
+        let r = eval(&[
+            ("a", "sqrt(16) + ln(exp(2)) + log10(1000)"),
+            ("b", "deg(rad(30))"),
+            ("c", "norm_cdf(0)"),
+            ("d", "erf(0.5)"),
+            ("e", "atan2(1, 1) * 4 - pi()"),
+            ("f", "if(roll_max_deg > 10, 1, 0)"),
+        ])
+        .unwrap();
+        assert_eq!(r[0].1, Scalar::Number(9.0));
+        assert!((r[1].1.number().unwrap() - 30.0).abs() < 1e-12);
+        assert_eq!(r[2].1, Scalar::Number(0.5));
+        assert!((r[3].1.number().unwrap() - 0.520_499_877_813_046_5).abs() < 1e-9, "{:?}", r[3]);
+        assert!(r[4].1.number().unwrap().abs() < 1e-15);
+        assert_eq!(r[5].1, Scalar::Number(1.0));
+    }
+
+    #[test]
+    fn dependency_order_is_independent_of_row_order() {
+        let a = eval(&[("c", "b * 2"), ("b", "a + 1"), ("a", "roll_max_deg")]).unwrap();
+        let b = eval(&[("a", "roll_max_deg"), ("b", "a + 1"), ("c", "b * 2")]).unwrap();
+        let get = |r: &Vec<(String, Scalar)>, n: &str| r.iter().find(|x| x.0 == n).map(|x| x.1);
+        for n in ["a", "b", "c"] {
+            assert_eq!(get(&a, n), get(&b, n));
+        }
+        assert_eq!(get(&a, "c"), Some(Scalar::Number(27.0)));
+        assert_eq!(a[0].0, "a");
+    }
+
+    #[test]
+    fn booleans() {
+        let r = eval(&[
+            ("comfort_ok", "msi_pct < 10 && acc_vertical_rms_g < 0.05"),
+            ("stab", "!active_stabilisation"),
+            ("margin_deg", "25.0 - roll_max_deg"),
+        ])
+        .unwrap();
+        assert_eq!(r[0].1, Scalar::Bool(true));
+        assert_eq!(r[1].1, Scalar::Bool(true));
+        assert_eq!(r[2].1, Scalar::Number(12.5));
+    }
+
+    #[test]
+    fn cycle_is_named() {
+        let e = eval(&[("x", "roll_max_deg"), ("a", "c + 1"), ("b", "a + 1"), ("c", "b + x")]).unwrap_err();
+        assert_eq!(e.len(), 1);
+        let m = &e[0].message;
+        assert!(m.contains("cycle") && m.contains('a') && m.contains('b') && m.contains('c'), "{m}");
+        assert!(!m.contains("x →"), "{m}");
+        assert!(eval(&[("a", "a + 1")]).unwrap_err()[0].message.contains("a → a"));
+    }
+
+    #[test]
+    fn unknown_names_suggest_close_ones() {
+        let e = eval(&[("m", "roll_mx_deg * 2")]).unwrap_err();
+        assert!(e[0].message.contains("'roll_mx_deg'") && e[0].message.contains("roll_max_deg"), "{}", e[0].message);
+        assert_eq!(e[0].cell.as_deref(), Some("B2"));
+        let e = eval(&[("m", "sqr(4)")]).unwrap_err();
+        assert!(e[0].message.contains("sqrt"), "{}", e[0].message);
+    }
+
+    #[test]
+    fn rejected_forms() {
+        for (n, ex) in [("a", "b = 2"), ("a", "1; 2"), ("a", "\"text\""), ("a", "1 +"), ("roll_max_deg", "1"), ("Bad", "1")] {
+            assert!(eval(&[(n, ex)]).is_err(), "{ex}");
+        }
+        assert!(eval(&[("a", "1"), ("a", "2")]).unwrap_err()[0].message.contains("twice"));
+        assert!(eval(&[("a", "1/0")]).unwrap_err()[0].message.contains("non-finite"));
+        assert!(eval(&[("a", "heave_max_m * 2")]).unwrap_err()[0].message.contains("not available"));
+    }
+}

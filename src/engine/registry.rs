@@ -1,0 +1,162 @@
+//! The registry of compiled-in models (SPEC.md §7). Every model is described behind the
+//! [`Model`] trait; workbook kinds wire models together and `seakeep models` lists them.
+
+/// Reliability tags of SPEC.md (verified, reconstructed, standard, engineering substitute).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum Tag {
+    /// [V] verified in two or more independent sources.
+    V,
+    /// [R] reconstructed from the verified model.
+    R,
+    /// [S] standard textbook or rule formula.
+    S,
+    /// [E] engineering substitute chosen here.
+    E,
+}
+
+/// A compiled-in model.
+pub trait Model: Sync {
+    /// Short identifier, e.g. `cfe-heave-pitch`.
+    fn id(&self) -> &'static str;
+    /// One-line description.
+    fn title(&self) -> &'static str;
+    /// The spec section that fixes it.
+    fn spec(&self) -> &'static str;
+    /// Reliability tags of its parts.
+    fn tags(&self) -> &'static [Tag];
+    /// The workbook kinds that use it.
+    fn used_by(&self) -> &'static [&'static str];
+    /// The rust function(s) that implement it.
+    fn implementation(&self) -> &'static str;
+}
+
+/// A model described by constants (all compiled-in models are).
+#[derive(Debug, Clone, Copy)]
+pub struct Described {
+    id: &'static str,
+    title: &'static str,
+    spec: &'static str,
+    tags: &'static [Tag],
+    used_by: &'static [&'static str],
+    implementation: &'static str,
+}
+
+impl Model for Described {
+    fn id(&self) -> &'static str {
+        self.id
+    }
+    fn title(&self) -> &'static str {
+        self.title
+    }
+    fn spec(&self) -> &'static str {
+        self.spec
+    }
+    fn tags(&self) -> &'static [Tag] {
+        self.tags
+    }
+    fn used_by(&self) -> &'static [&'static str] {
+        self.used_by
+    }
+    fn implementation(&self) -> &'static str {
+        self.implementation
+    }
+}
+
+const ST: &[&str] = &["short-term"];
+
+/// Every compiled-in model.
+pub static MODELS: &[Described] = &[
+    Described {
+        id: "wave-spectrum",
+        title: "ITTC/Bretschneider and JONSWAP spectra with exact normalisation C(γ) and Tz/T1/Tp ratios",
+        spec: "spec/waves.md §2",
+        tags: &[Tag::S],
+        used_by: ST,
+        implementation: "models::waves::SpectrumShape, SeaState",
+    },
+    Described {
+        id: "encounter-frequency",
+        title: "encounter frequency ω_e = ω − k V cos μ",
+        spec: "spec/waves.md §1",
+        tags: &[Tag::V],
+        used_by: ST,
+        implementation: "models::waves::encounter_frequency",
+    },
+    Described {
+        id: "spectral-moments",
+        title: "spectral moments on a converged Simpson grid over [0.2, 6] ω_p, cos² spreading",
+        spec: "spec/waves.md §3–5",
+        tags: &[Tag::S],
+        used_by: ST,
+        implementation: "models::waves::converge, models::short_term::ShortTermCase::moments",
+    },
+    Described {
+        id: "cfe-heave-pitch",
+        title: "closed-form complex heave and pitch RAOs, Smith factor full|effective, active pitch stabilisation",
+        spec: "spec/cfe.md §1–2",
+        tags: &[Tag::V, Tag::R],
+        used_by: ST,
+        implementation: "models::cfe::Ship::rao",
+    },
+    Described {
+        id: "cfe-roll",
+        title: "closed-form roll: S@S two-part hull with fitted damping and Haskind excitation, or effective wave slope",
+        spec: "spec/cfe.md §3",
+        tags: &[Tag::V, Tag::R, Tag::S, Tag::E],
+        used_by: ST,
+        implementation: "models::cfe::Ship::rao",
+    },
+    Described {
+        id: "cfe-vbm",
+        title: "closed-form vertical wave bending moment amidships",
+        spec: "spec/cfe.md §4",
+        tags: &[Tag::V],
+        used_by: ST,
+        implementation: "models::cfe::Ship::rao",
+    },
+    Described {
+        id: "point-responses",
+        title: "motions, velocities and accelerations at points; relative motion and velocity",
+        spec: "spec/responses.md §1–2",
+        tags: &[Tag::V, Tag::R],
+        used_by: ST,
+        implementation: "models::responses::point_rao",
+    },
+    Described {
+        id: "slamming-wetness",
+        title: "slamming (Ochi), deck wetness and emergence rates",
+        spec: "spec/responses.md §2",
+        tags: &[Tag::S, Tag::R],
+        used_by: ST,
+        implementation: "models::responses::EventRates",
+    },
+    Described {
+        id: "msi",
+        title: "motion sickness incidence (O'Hanlon & McCauley, Lloyd's form), 2 h",
+        spec: "spec/responses.md §3",
+        tags: &[Tag::S],
+        used_by: ST,
+        implementation: "models::responses::msi_pct",
+    },
+    Described {
+        id: "lfe-mii",
+        title: "lateral force estimator and motion induced interruptions (Graham)",
+        spec: "spec/responses.md §4",
+        tags: &[Tag::S, Tag::R],
+        used_by: ST,
+        implementation: "models::responses::mii_per_hour",
+    },
+    Described {
+        id: "short-term-peaks",
+        title: "most probable peak σ√(2 ln N) and expected largest value in a reference period",
+        spec: "spec/waves.md §6",
+        tags: &[Tag::S],
+        used_by: ST,
+        implementation: "models::waves::peak, models::short_term::PeakRule",
+    },
+];
+
+/// All models as trait objects.
+pub fn models() -> impl Iterator<Item = &'static dyn Model> {
+    MODELS.iter().map(|m| m as &dyn Model)
+}

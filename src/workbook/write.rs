@@ -1,0 +1,334 @@
+//! Writing colour-coded workbooks with rust_xlsxwriter (SPEC.md §5). A workbook is described
+//! as [`SheetOut`]s of cells with a [`Fill`] role; it is written to a temporary file in the
+//! target folder and renamed, so a failed write never leaves a half file.
+
+use rust_xlsxwriter::{
+    Chart, ChartType, Color, DocProperties, ExcelDateTime, Format, FormatBorder, Note, Workbook, XlsxError,
+};
+use std::collections::HashMap;
+use std::io::Write as _;
+use std::path::Path;
+
+/// The colour code (SPEC.md §5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Fill {
+    /// Light green `#CCFFCC`: input entered by the user.
+    Input,
+    /// Yellow `#FFFF99`: result of the model.
+    Result,
+    /// Grey `#D9D9D9`: intermediate quantity, or a default applied by the model.
+    Intermediate,
+    /// Green `#92D050`: guidance (headings, conventions, hints).
+    Guidance,
+    /// Light red: a failed check in a result grid.
+    Fail,
+    /// No fill.
+    Plain,
+}
+
+impl Fill {
+    fn color(self) -> Option<u32> {
+        match self {
+            Fill::Input => Some(0xCCFFCC),
+            Fill::Result => Some(0xFFFF99),
+            Fill::Intermediate => Some(0xD9D9D9),
+            Fill::Guidance => Some(0x92D050),
+            Fill::Fail => Some(0xFFC7CE),
+            Fill::Plain => None,
+        }
+    }
+}
+
+/// A value to write.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Out {
+    /// An empty (but possibly filled) cell.
+    Blank,
+    /// A number.
+    Number(f64),
+    /// Text.
+    Text(String),
+    /// A boolean.
+    Bool(bool),
+}
+
+impl From<f64> for Out {
+    fn from(x: f64) -> Self {
+        if x.is_finite() {
+            Out::Number(x)
+        } else {
+            Out::Blank
+        }
+    }
+}
+impl From<&str> for Out {
+    fn from(s: &str) -> Self {
+        Out::Text(s.to_string())
+    }
+}
+impl From<String> for Out {
+    fn from(s: String) -> Self {
+        Out::Text(s)
+    }
+}
+impl From<bool> for Out {
+    fn from(b: bool) -> Self {
+        Out::Bool(b)
+    }
+}
+impl From<Option<f64>> for Out {
+    fn from(x: Option<f64>) -> Self {
+        x.map_or(Out::Blank, Out::from)
+    }
+}
+
+/// One cell to write.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CellOut {
+    /// Value.
+    pub value: Out,
+    /// Fill role.
+    pub fill: Fill,
+    /// Bold (headers).
+    pub bold: bool,
+    /// Number format, e.g. `0.000`.
+    pub num_format: Option<&'static str>,
+    /// Cell comment (input cells: default, unit, range).
+    pub comment: Option<String>,
+    /// Format as text (the Expression column of `Formulas`).
+    pub text_format: bool,
+}
+
+impl CellOut {
+    /// A cell with a value and a fill.
+    pub fn new(value: impl Into<Out>, fill: Fill) -> Self {
+        Self {
+            value: value.into(),
+            fill,
+            bold: false,
+            num_format: None,
+            comment: None,
+            text_format: false,
+        }
+    }
+    /// Bold.
+    pub fn bold(mut self) -> Self {
+        self.bold = true;
+        self
+    }
+    /// With a number format.
+    pub fn format(mut self, f: &'static str) -> Self {
+        self.num_format = Some(f);
+        self
+    }
+    /// With a comment.
+    pub fn comment(mut self, c: impl Into<String>) -> Self {
+        self.comment = Some(c.into());
+        self
+    }
+    /// Formatted as text.
+    pub fn as_text(mut self) -> Self {
+        self.text_format = true;
+        self
+    }
+}
+
+/// A chart: series of columns of a sheet against one x column.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChartOut {
+    /// Chart kind.
+    pub kind: ChartKind,
+    /// Title.
+    pub title: String,
+    /// X-axis title.
+    pub x_title: String,
+    /// Y-axis title.
+    pub y_title: String,
+    /// Zero-based column of x values (or categories).
+    pub x_col: u16,
+    /// Series: name and zero-based column.
+    pub series: Vec<(String, u16)>,
+    /// Zero-based first and last data rows.
+    pub rows: (u32, u32),
+    /// Logarithmic y axis.
+    pub log_y: bool,
+    /// Zero-based anchor cell (row, column).
+    pub anchor: (u32, u16),
+}
+
+/// Chart kinds in use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ChartKind {
+    /// x–y lines.
+    Lines,
+    /// Column chart by category.
+    Columns,
+    /// Radar chart by category.
+    Radar,
+}
+
+/// One sheet to write.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SheetOut {
+    /// Sheet name.
+    pub name: String,
+    /// Cells by zero-based (row, column).
+    pub cells: Vec<(u32, u16, CellOut)>,
+    /// Column widths (characters).
+    pub widths: Vec<(u16, f64)>,
+    /// Freeze panes at (row, column).
+    pub freeze: Option<(u32, u16)>,
+    /// Charts.
+    pub charts: Vec<ChartOut>,
+}
+
+impl SheetOut {
+    /// An empty sheet.
+    pub fn new(name: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            ..Self::default()
+        }
+    }
+    /// Puts a cell.
+    pub fn put(&mut self, row: u32, col: u16, cell: CellOut) {
+        self.cells.push((row, col, cell));
+    }
+    /// A table: a bold header row at `row` and then one row per record, all with `fill`.
+    pub fn table(&mut self, row: u32, header: &[String], rows: &[Vec<Out>], fill: Fill) {
+        for (c, h) in header.iter().enumerate() {
+            self.put(row, c as u16, CellOut::new(h.as_str(), Fill::Guidance).bold());
+        }
+        for (i, r) in rows.iter().enumerate() {
+            for (c, v) in r.iter().enumerate() {
+                self.put(row + 1 + i as u32, c as u16, CellOut::new(v.clone(), fill).format("0.000000"));
+            }
+        }
+        self.freeze = Some((row + 1, 0));
+        for c in 0..header.len() {
+            self.widths.push((c as u16, 16.0));
+        }
+    }
+}
+
+/// A failure to write the result.
+#[derive(Debug, thiserror::Error)]
+pub enum WriteError {
+    /// The xlsx writer refused the content.
+    #[error("cannot build the workbook: {0}")]
+    Xlsx(#[from] XlsxError),
+    /// The file system refused the write.
+    #[error("cannot write {path}: {source}")]
+    Io {
+        /// Target path.
+        path: String,
+        /// Cause.
+        source: std::io::Error,
+    },
+}
+
+/// Builds the workbook bytes. Document properties are fixed so that regenerated files
+/// compare equal.
+///
+/// # Errors
+/// Invalid sheet names or ranges.
+pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
+    let mut wb = Workbook::new();
+    let created = ExcelDateTime::from_ymd(2026, 1, 1)?;
+    wb.set_properties(
+        &DocProperties::new()
+            .set_title("seakeep workbook")
+            .set_author("seakeep")
+            .set_creation_datetime(&created),
+    );
+    let mut formats: HashMap<(Fill, bool, Option<&'static str>, bool), Format> = HashMap::new();
+    for s in sheets {
+        let ws = wb.add_worksheet();
+        ws.set_name(&s.name)?;
+        for (c, w) in &s.widths {
+            ws.set_column_width(*c, *w)?;
+        }
+        for (row, col, cell) in &s.cells {
+            let key = (cell.fill, cell.bold, cell.num_format, cell.text_format);
+            let fmt = formats.entry(key).or_insert_with(|| {
+                let mut f = Format::new();
+                if let Some(c) = cell.fill.color() {
+                    f = f.set_background_color(Color::RGB(c)).set_border(FormatBorder::Thin).set_border_color(Color::RGB(0xA6A6A6));
+                }
+                if cell.bold {
+                    f = f.set_bold();
+                }
+                if let Some(n) = cell.num_format {
+                    f = f.set_num_format(n);
+                }
+                if cell.text_format {
+                    f = f.set_num_format("@");
+                }
+                f
+            });
+            match &cell.value {
+                Out::Blank => ws.write_blank(*row, *col, fmt)?,
+                Out::Number(x) => ws.write_number_with_format(*row, *col, *x, fmt)?,
+                Out::Text(t) => ws.write_string_with_format(*row, *col, t, fmt)?,
+                Out::Bool(b) => ws.write_boolean_with_format(*row, *col, *b, fmt)?,
+            };
+            if let Some(c) = &cell.comment {
+                ws.insert_note(*row, *col, &Note::new(c).set_author("seakeep").add_author_prefix(false))?;
+            }
+        }
+        if let Some((r, c)) = s.freeze {
+            ws.set_freeze_panes(r, c)?;
+        }
+        for ch in &s.charts {
+            let mut chart = Chart::new(match ch.kind {
+                ChartKind::Lines => ChartType::ScatterStraight,
+                ChartKind::Columns => ChartType::Column,
+                ChartKind::Radar => ChartType::Radar,
+            });
+            chart.title().set_name(&ch.title);
+            chart.x_axis().set_name(&ch.x_title);
+            chart.y_axis().set_name(&ch.y_title);
+            if ch.log_y {
+                chart.y_axis().set_log_base(10);
+            }
+            for (name, col) in &ch.series {
+                chart
+                    .add_series()
+                    .set_name(name.as_str())
+                    .set_categories((s.name.as_str(), ch.rows.0, ch.x_col, ch.rows.1, ch.x_col))
+                    .set_values((s.name.as_str(), ch.rows.0, *col, ch.rows.1, *col));
+            }
+            ws.insert_chart(ch.anchor.0, ch.anchor.1, &chart)?;
+        }
+    }
+    wb.save_to_buffer()
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same folder and a rename.
+///
+/// # Errors
+/// The folder cannot be written or the rename fails.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
+    let io = |source| WriteError::Io {
+        path: path.display().to_string(),
+        source,
+    };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    let mut tmp = tempfile::Builder::new().prefix(".seakeep-").suffix(".tmp").tempfile_in(&dir).map_err(io)?;
+    tmp.write_all(bytes).map_err(io)?;
+    tmp.as_file().sync_all().map_err(io)?;
+    tmp.persist(path).map_err(|e| io(e.error))?;
+    Ok(())
+}
+
+/// Builds and writes a workbook atomically.
+///
+/// # Errors
+/// See [`to_bytes`] and [`write_atomic`].
+pub fn save(path: &Path, sheets: &[SheetOut]) -> Result<(), WriteError> {
+    let bytes = to_bytes(sheets)?;
+    write_atomic(path, &bytes)
+}
