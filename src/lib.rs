@@ -8,3 +8,5 @@
 pub mod models;
 pub mod workbook;
 pub mod engine;
+pub mod kinds;
+pub mod cli;

@@ -18,7 +18,7 @@ pub struct Point {
     pub z_rel: f64,
     /// Local draught at the point's x (slamming, emergence), m.
     pub local_draught: f64,
-    /// Freeboard at the point's x (deck wetness), m.
+    /// Freeboard at the point's x (deck wetness), m; infinite when not given.
     pub freeboard: f64,
 }
 
@@ -42,7 +42,10 @@ impl Point {
             }
         }
         positive("local_draught_m", local_draught)?;
-        positive("freeboard_m", freeboard)?;
+        // An infinite freeboard stands for "no deck at risk" (no deck wetness).
+        if !(freeboard > 0.0) {
+            return Err(ModelError::new("freeboard_m", format!("must be a positive number, found {freeboard}")));
+        }
         Ok(Self {
             x_m: x - lpp / 2.0,
             y,

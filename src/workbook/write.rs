@@ -279,6 +279,9 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
         if let Some((r, c)) = s.freeze {
             ws.set_freeze_panes(r, c)?;
         }
+        // Print (and PDF export) one page wide, landscape, so a sheet reads as one picture.
+        ws.set_landscape();
+        ws.set_print_fit_to_pages(1, 0);
         for ch in &s.charts {
             let mut chart = Chart::new(match ch.kind {
                 ChartKind::Lines => ChartType::ScatterStraight,
@@ -318,6 +321,17 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
         _ => std::path::PathBuf::from("."),
     };
     let mut tmp = tempfile::Builder::new().prefix(".seakeep-").suffix(".tmp").tempfile_in(&dir).map_err(io)?;
+    // A temporary file is private (0600); the result gets the target's permissions, or
+    // ordinary ones for a new file.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let perms = match std::fs::metadata(path) {
+            Ok(m) => m.permissions(),
+            Err(_) => std::fs::Permissions::from_mode(0o644),
+        };
+        tmp.as_file().set_permissions(perms).map_err(io)?;
+    }
     tmp.write_all(bytes).map_err(io)?;
     tmp.as_file().sync_all().map_err(io)?;
     tmp.persist(path).map_err(|e| io(e.error))?;

@@ -1,0 +1,339 @@
+//! The command line (SPEC.md §2): `run`, `check`, `template`, `models`; exit codes 0
+//! (success), 2 (invalid input, every problem listed), 1 (internal or output error).
+
+use crate::engine::formulas::FUNCTIONS;
+use crate::engine::registry::models;
+use crate::engine::Scalar;
+use crate::kinds::{self, Kind, RunOutput, TCell, KIND_NAMES, VERSION};
+use crate::workbook::write::{save, to_bytes, write_atomic};
+use crate::workbook::{Book, Problem};
+use clap::{Parser, Subcommand};
+use serde_json::{json, Map, Value as J};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// seakeep: closed-form seakeeping, operability and risk models from colour-coded workbooks.
+#[derive(Debug, Parser)]
+#[command(name = "seakeep", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Run a workbook and write the result workbook (and JSON with --json).
+    Run {
+        /// Input workbook (.xlsx, .xlsm, .xls, .ods).
+        input: PathBuf,
+        /// Output file, or a directory (existing, or ending in '/'); default <stem>.results.xlsx beside the input.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Write the JSON document to FILE, or to stdout with '-'.
+        #[arg(long, value_name = "FILE|-")]
+        json: Option<String>,
+        /// Hide console warnings (they stay in the Log sheet and the JSON).
+        #[arg(long)]
+        quiet: bool,
+        /// External RAO table as CSV (operability kind).
+        #[arg(long, value_name = "FILE.csv")]
+        rao: Option<PathBuf>,
+        /// Simulated maxima as CSV (capsize-risk kind).
+        #[arg(long, value_name = "FILE.csv")]
+        samples: Option<PathBuf>,
+    },
+    /// Validate a workbook and run every model; write no workbook.
+    Check {
+        /// Input workbook.
+        input: PathBuf,
+        /// Write the JSON document to FILE, or to stdout with '-'.
+        #[arg(long, value_name = "FILE|-")]
+        json: Option<String>,
+    },
+    /// Write the example-filled, colour-coded input workbook of a kind.
+    Template {
+        /// short-term, long-term-vbm, availability, operability or capsize-risk.
+        kind: String,
+        /// Output file (default ./KIND.xlsx).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+    },
+    /// List kinds, models, keys and plugin-formula functions.
+    Models {
+        /// As JSON on stdout.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// An outcome that maps to an exit code.
+enum Failure {
+    /// Exit 2: invalid input.
+    Input(Option<&'static str>, Vec<Problem>),
+    /// Exit 1: internal error or output that cannot be written.
+    Internal(String),
+}
+
+/// Parses the arguments and runs the command.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Run { input, output, json, quiet, rao, samples } => {
+            run(&input, output.as_deref(), json.as_deref(), quiet, rao.as_deref(), samples.as_deref(), true)
+        }
+        Command::Check { input, json } => run(&input, None, json.as_deref(), false, None, None, false),
+        Command::Template { kind, output } => template(&kind, output),
+        Command::Models { json } => list_models(json),
+    }
+}
+
+fn output_path(input: &Path, output: Option<&Path>) -> Result<PathBuf, Problem> {
+    let stem = input.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_else(|| "seakeep".into());
+    let name = format!("{stem}.results.xlsx");
+    let path = match output {
+        None => input.with_file_name(name),
+        Some(o) => {
+            let s = o.to_string_lossy();
+            if o.is_dir() {
+                o.join(name)
+            } else if s.ends_with('/') || s.ends_with(std::path::MAIN_SEPARATOR) {
+                std::fs::create_dir_all(o).map_err(|e| Problem::general(format!("cannot create the folder {}: {e}", o.display())))?;
+                o.join(name)
+            } else {
+                o.to_path_buf()
+            }
+        }
+    };
+    if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("xlsx")) {
+        return Err(Problem::general(format!("the output {} must be an .xlsx file", path.display())));
+    }
+    let canon = |p: &Path| -> Option<PathBuf> {
+        if let Ok(c) = p.canonicalize() {
+            return Some(c);
+        }
+        let parent = match p.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        parent.canonicalize().ok().map(|d| d.join(p.file_name().unwrap_or_default()))
+    };
+    if let (Some(a), Some(b)) = (canon(input), canon(&path)) {
+        if a == b {
+            return Err(Problem::general(format!(
+                "the output {} is the input workbook; choose another output with -o",
+                path.display()
+            )));
+        }
+    }
+    Ok(path)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run(input: &Path, output: Option<&Path>, json: Option<&str>, quiet: bool, rao: Option<&Path>, samples: Option<&Path>, write: bool) -> ExitCode {
+    let outcome = (|| -> Result<(&'static dyn Kind, RunOutput, Option<PathBuf>), Failure> {
+        let out_path = if write {
+            Some(output_path(input, output).map_err(|p| Failure::Input(None, vec![p]))?)
+        } else {
+            None
+        };
+        let book = Book::open(input).map_err(|p| Failure::Input(None, vec![p]))?;
+        let kind = kinds::detect(&book).map_err(|p| Failure::Input(None, vec![p]))?;
+        for (flag, given, owner) in [("--rao", rao.is_some(), "operability"), ("--samples", samples.is_some(), "capsize-risk")] {
+            if given && kind.name() != owner {
+                return Err(Failure::Input(
+                    Some(kind.name()),
+                    vec![Problem::general(format!("{flag} applies to the {owner} kind, not to {}", kind.name()))],
+                ));
+            }
+        }
+        let result = kind.run(&book).map_err(|p| Failure::Input(Some(kind.name()), p))?;
+        if let Some(path) = &out_path {
+            save(path, &result.workbook).map_err(|e| Failure::Internal(e.to_string()))?;
+        }
+        Ok((kind, result, out_path))
+    })();
+    match outcome {
+        Ok((kind, result, path)) => {
+            if !quiet {
+                for w in &result.warnings {
+                    eprintln!("warning: {w}");
+                }
+            }
+            if let Some(p) = &path {
+                if !quiet {
+                    eprintln!("wrote {}", p.display());
+                }
+            } else if !quiet {
+                eprintln!("{}: {} is valid ({} results)", kind.name(), input.display(), result.results.len());
+            }
+            let doc = success_json(kind, input, &result);
+            match emit_json(json, &doc) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::from(1)
+                }
+            }
+        }
+        Err(Failure::Input(kind, problems)) => {
+            for p in &problems {
+                eprintln!("error: {p}");
+            }
+            eprintln!("{} problem(s) found in {}; nothing was written", problems.len(), input.display());
+            let doc = json!({
+                "seakeep": VERSION,
+                "kind": kind,
+                "input": input.display().to_string(),
+                "ok": false,
+                "warnings": [],
+                "errors": problems,
+            });
+            if let Err(e) = emit_json(json, &doc) {
+                eprintln!("error: {e}");
+                return ExitCode::from(1);
+            }
+            ExitCode::from(2)
+        }
+        Err(Failure::Internal(msg)) => {
+            eprintln!("error: {msg}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn scalar_json(v: Option<Scalar>) -> J {
+    match v {
+        Some(Scalar::Number(x)) if x.is_finite() => json!(x),
+        Some(Scalar::Bool(b)) => json!(b),
+        _ => J::Null,
+    }
+}
+
+/// The JSON document of a successful run (SPEC.md §3).
+pub fn success_json(kind: &dyn Kind, input: &Path, r: &RunOutput) -> J {
+    let mut results = Map::new();
+    for e in &r.results {
+        let v = match (e.key.starts_with("n_") && e.key != "n_peaks", e.value) {
+            (true, Some(Scalar::Number(x))) if x.fract() == 0.0 => json!(x as i64),
+            _ => scalar_json(e.value),
+        };
+        results.insert(e.key.clone(), v);
+    }
+    let mut tables = Map::new();
+    for t in &r.tables {
+        let rows: Vec<J> = t
+            .rows
+            .iter()
+            .map(|row| {
+                J::Array(
+                    row.iter()
+                        .map(|c| match c {
+                            TCell::Num(x) => json!(x),
+                            TCell::Text(s) => json!(s),
+                            TCell::Bool(b) => json!(b),
+                            TCell::Null => J::Null,
+                        })
+                        .collect(),
+                )
+            })
+            .collect();
+        tables.insert(t.name.to_string(), json!({ "columns": t.columns, "rows": rows }));
+    }
+    json!({
+        "seakeep": VERSION,
+        "kind": kind.name(),
+        "input": input.display().to_string(),
+        "ok": true,
+        "results": results,
+        "tables": tables,
+        "warnings": r.warnings,
+        "errors": [],
+    })
+}
+
+fn emit_json(target: Option<&str>, doc: &J) -> Result<(), String> {
+    let Some(t) = target else { return Ok(()) };
+    let text = serde_json::to_string_pretty(doc).map_err(|e| e.to_string())? + "\n";
+    if t == "-" {
+        print!("{text}");
+        Ok(())
+    } else {
+        write_atomic(Path::new(t), text.as_bytes()).map_err(|e| e.to_string())
+    }
+}
+
+fn template(kind: &str, output: Option<PathBuf>) -> ExitCode {
+    let Some(k) = kinds::by_name(kind) else {
+        let known: Vec<&str> = KIND_NAMES.iter().map(|k| k.0).collect();
+        if known.contains(&kind) {
+            eprintln!("error: the {kind} kind is specified but not implemented in seakeep {VERSION} yet");
+        } else {
+            eprintln!("error: unknown kind '{kind}'; the kinds are {}", known.join(", "));
+        }
+        return ExitCode::from(2);
+    };
+    let path = output.unwrap_or_else(|| PathBuf::from(format!("{kind}.xlsx")));
+    match to_bytes(&k.template()).map_err(|e| e.to_string()).and_then(|b| write_atomic(&path, &b).map_err(|e| e.to_string())) {
+        Ok(()) => {
+            eprintln!("wrote {}", path.display());
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn list_models(as_json: bool) -> ExitCode {
+    let kinds_json: Vec<J> = KIND_NAMES
+        .iter()
+        .map(|(name, sig)| {
+            let k = kinds::by_name(name);
+            json!({
+                "kind": name,
+                "signature_sheet": sig,
+                "implemented": k.is_some(),
+                "models": k.map(|k| k.models().to_vec()).unwrap_or_default(),
+                "input_keys": k.map(|k| kinds::schema::input_keys(k.sheets())).unwrap_or_default(),
+                "result_keys": k.map(|k| k.result_keys().iter().map(|r| r.key).collect::<Vec<_>>()).unwrap_or_default(),
+            })
+        })
+        .collect();
+    let models_json: Vec<J> = models()
+        .map(|m| json!({"id": m.id(), "title": m.title(), "spec": m.spec(), "tags": m.tags(), "used_by": m.used_by(), "implementation": m.implementation()}))
+        .collect();
+    let functions: Vec<J> = FUNCTIONS.iter().map(|(f, d)| json!({"function": f, "description": d})).collect();
+    if as_json {
+        let doc = json!({"seakeep": VERSION, "kinds": kinds_json, "models": models_json, "functions": functions});
+        match serde_json::to_string_pretty(&doc) {
+            Ok(s) => println!("{s}"),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return ExitCode::from(1);
+            }
+        }
+        return ExitCode::SUCCESS;
+    }
+    println!("seakeep {VERSION}\n\nKinds:");
+    for (name, sig) in KIND_NAMES {
+        let state = if kinds::by_name(name).is_some() { "" } else { "  (not implemented yet)" };
+        println!("  {name:<15} signature sheet '{sig}'{state}");
+    }
+    println!("\nModels:");
+    for m in models() {
+        let tags: Vec<String> = m.tags().iter().map(|t| format!("[{t:?}]")).collect();
+        println!("  {:<20} {} {} ({})", m.id(), tags.join(""), m.title(), m.spec());
+    }
+    for k in kinds::KINDS {
+        println!("\nKind {}: input keys", k.name());
+        println!("  {}", kinds::schema::input_keys(k.sheets()).join(", "));
+        println!("Kind {}: result keys", k.name());
+        println!("  {}", k.result_keys().iter().map(|r| r.key).collect::<Vec<_>>().join(", "));
+    }
+    println!("\nPlugin-formula functions (evalexpr, floating point):");
+    for (f, d) in FUNCTIONS {
+        println!("  {f:<28} {d}");
+    }
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,728 @@
+//! Workbook schemas: sheets, keys, units, defaults and ranges of a kind. The template writer,
+//! the reader and the echo of the inputs in the result workbook all use the same schema, so
+//! they cannot drift (SPEC.md §4).
+
+use crate::engine::formulas::closest;
+use crate::workbook::tables::{self, FORMULA_HEADER, PARAM_HEADER};
+use crate::workbook::write::{CellOut, Fill, Out, SheetOut};
+use crate::workbook::{coerce, Book, Problem, Value};
+use std::collections::HashMap;
+
+/// A bound of a numeric range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Bound {
+    /// No bound.
+    Open,
+    /// ≥ or ≤ the value.
+    Incl(f64),
+    /// > or < the value.
+    Excl(f64),
+}
+
+/// The type of a value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Ty {
+    /// A number with a range.
+    Number(Bound, Bound),
+    /// A number that is 0 or positive (`roll_period_s`).
+    ZeroOrPositive,
+    /// A yes/no switch.
+    Switch,
+    /// One word of a list.
+    Word(&'static [&'static str]),
+    /// A name (text).
+    Name,
+}
+
+/// The default of a key.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Default {
+    /// Required: no default.
+    Required,
+    /// A number.
+    Num(f64),
+    /// A word of an enumeration.
+    Word(&'static str),
+    /// A switch value.
+    Switch(bool),
+    /// The value of another key.
+    Key(&'static str),
+    /// Computed by the model; the text says how.
+    Computed(&'static str),
+}
+
+/// The example value a template writes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Example {
+    /// A number.
+    Num(f64),
+    /// A word or name.
+    Text(&'static str),
+    /// A switch.
+    Switch(bool),
+    /// Left empty (optional keys whose default is another key or computed).
+    Empty,
+}
+
+/// One key of a parameter table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Param {
+    /// Key (snake_case; the suffix fixes the unit).
+    pub key: &'static str,
+    /// Human-readable name (column B).
+    pub label: &'static str,
+    /// Unit text (column D).
+    pub unit: &'static str,
+    /// Type and range.
+    pub ty: Ty,
+    /// Default.
+    pub default: Default,
+    /// Template value.
+    pub example: Example,
+    /// Note (column E).
+    pub note: &'static str,
+}
+
+/// A row of a parameter sheet: a section title or a key.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Row {
+    /// A section title in column B.
+    Section(&'static str),
+    /// A key.
+    Param(Param),
+}
+
+/// One column of a list table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Column {
+    /// Header key.
+    pub key: &'static str,
+    /// Type.
+    pub ty: Ty,
+    /// True when every record needs a value.
+    pub required: bool,
+    /// Unit or meaning, for the comment.
+    pub unit: &'static str,
+}
+
+/// A list table and its template records.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct List {
+    /// Columns in template order.
+    pub columns: &'static [Column],
+    /// Columns whose values together must be unique.
+    pub unique: &'static [&'static str],
+    /// Template records (one value per column; `Example::Empty` leaves it blank).
+    pub examples: &'static [&'static [Example]],
+}
+
+/// What a sheet holds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Content {
+    /// A parameter table (and optionally a list below).
+    Params(&'static [Row], Option<List>),
+    /// A list table only.
+    List(List),
+    /// The formula table.
+    Formulas,
+}
+
+/// One sheet of a kind.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SheetSpec {
+    /// Sheet name.
+    pub name: &'static str,
+    /// False for optional sheets.
+    pub required: bool,
+    /// Guidance lines above the first header.
+    pub guidance: &'static [&'static str],
+    /// Tables.
+    pub content: Content,
+}
+
+/// A value read from a parameter or list cell.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Val {
+    /// A number.
+    Num(f64),
+    /// A switch.
+    Bool(bool),
+    /// A word of an enumeration (canonical spelling).
+    Word(&'static str),
+    /// A name.
+    Text(String),
+}
+
+impl Val {
+    /// The number, if any.
+    pub fn num(&self) -> Option<f64> {
+        match self {
+            Val::Num(x) => Some(*x),
+            _ => None,
+        }
+    }
+    fn out(&self) -> Out {
+        match self {
+            Val::Num(x) => Out::Number(*x),
+            Val::Bool(b) => Out::Text(if *b { "yes".into() } else { "no".into() }),
+            Val::Word(w) => Out::Text((*w).into()),
+            Val::Text(t) => Out::Text(t.clone()),
+        }
+    }
+}
+
+/// Where a parameter value came from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Origin {
+    /// Read from a cell (sheet, zero-based row).
+    Cell(String, u32),
+    /// The default was applied.
+    Default,
+}
+
+/// The parameters of a workbook, typed and range-checked.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Params {
+    values: HashMap<String, (Val, Origin)>,
+    /// Keys that are missing or blank (defaults still to apply).
+    pub blank: Vec<String>,
+}
+
+impl Params {
+    /// The value of a key, if given or defaulted.
+    pub fn get(&self, key: &str) -> Option<&Val> {
+        self.values.get(key).map(|v| &v.0)
+    }
+    /// A number (given or defaulted).
+    pub fn num(&self, key: &str) -> Option<f64> {
+        self.get(key).and_then(Val::num)
+    }
+    /// A switch (given or defaulted).
+    pub fn switch(&self, key: &str) -> Option<bool> {
+        match self.get(key) {
+            Some(Val::Bool(b)) => Some(*b),
+            _ => None,
+        }
+    }
+    /// A word (given or defaulted).
+    pub fn word(&self, key: &str) -> Option<&'static str> {
+        match self.get(key) {
+            Some(Val::Word(w)) => Some(w),
+            _ => None,
+        }
+    }
+    /// Where a key came from.
+    pub fn origin(&self, key: &str) -> Option<&Origin> {
+        self.values.get(key).map(|v| &v.1)
+    }
+    /// Sets a value (used for defaults and variants).
+    pub fn set(&mut self, key: &str, v: Val, origin: Origin) {
+        self.values.insert(key.to_string(), (v, origin));
+    }
+    /// The cell a key was read from, for messages.
+    pub fn cell(&self, key: &str) -> Option<(String, u32)> {
+        match self.origin(key) {
+            Some(Origin::Cell(s, r)) => Some((s.clone(), *r)),
+            _ => None,
+        }
+    }
+}
+
+fn unit_words(unit: &str) -> &str {
+    match unit {
+        "m" => "metres",
+        "s" => "seconds",
+        "kn" => "knots",
+        "deg" => "degrees",
+        "t" => "tonnes",
+        "g" => "g",
+        "h" => "hours",
+        "EUR" => "EUR",
+        _ => unit,
+    }
+}
+
+/// The expectation phrase of a type, e.g. "a positive number (metres)".
+pub fn expectation(ty: &Ty, unit: &str) -> String {
+    let u = if unit.is_empty() || unit == "—" { String::new() } else { format!(" ({})", unit_words(unit)) };
+    match ty {
+        Ty::Number(Bound::Excl(a), Bound::Open) if *a == 0.0 => format!("a positive number{u}"),
+        Ty::Number(Bound::Incl(a), Bound::Open) => format!("a number ≥ {a}{u}"),
+        Ty::Number(Bound::Excl(a), Bound::Open) => format!("a number > {a}{u}"),
+        Ty::Number(Bound::Open, Bound::Open) => format!("a number{u}"),
+        Ty::Number(lo, hi) => {
+            let l = match lo {
+                Bound::Incl(a) => format!("[{a}"),
+                Bound::Excl(a) => format!("({a}"),
+                Bound::Open => "(−∞".into(),
+            };
+            let h = match hi {
+                Bound::Incl(a) => format!("{a}]"),
+                Bound::Excl(a) => format!("{a})"),
+                Bound::Open => "∞)".into(),
+            };
+            format!("a number in {l}, {h}{u}")
+        }
+        Ty::ZeroOrPositive => format!("0 or a positive number{u}"),
+        Ty::Switch => "yes or no".into(),
+        Ty::Word(w) => format!("one of {}", w.join(", ")),
+        Ty::Name => "a name (text)".into(),
+    }
+}
+
+/// Coerces and range-checks one cell value.
+///
+/// # Errors
+/// "found …" text for the message.
+pub fn coerce_value(ty: &Ty, v: &Value) -> Result<Val, String> {
+    match ty {
+        Ty::Number(lo, hi) => {
+            let x = coerce::number(v)?;
+            let ok_lo = match lo {
+                Bound::Open => true,
+                Bound::Incl(a) => x >= *a,
+                Bound::Excl(a) => x > *a,
+            };
+            let ok_hi = match hi {
+                Bound::Open => true,
+                Bound::Incl(a) => x <= *a,
+                Bound::Excl(a) => x < *a,
+            };
+            if ok_lo && ok_hi {
+                Ok(Val::Num(x))
+            } else {
+                Err(format!("found {x}"))
+            }
+        }
+        Ty::ZeroOrPositive => {
+            let x = coerce::number(v)?;
+            if x >= 0.0 {
+                Ok(Val::Num(x))
+            } else {
+                Err(format!("found {x}"))
+            }
+        }
+        Ty::Switch => coerce::switch(v).map(Val::Bool),
+        Ty::Word(w) => coerce::word(v, w).map(Val::Word),
+        Ty::Name => coerce::name(v).map(Val::Text),
+    }
+}
+
+fn params_of(spec: &SheetSpec) -> impl Iterator<Item = &'static Param> {
+    let rows: &'static [Row] = match spec.content {
+        Content::Params(rows, _) => rows,
+        _ => &[],
+    };
+    rows.iter().filter_map(|r| match r {
+        Row::Param(p) => Some(p),
+        Row::Section(_) => None,
+    })
+}
+
+fn list_of(spec: &SheetSpec) -> Option<List> {
+    match spec.content {
+        Content::Params(_, l) => l,
+        Content::List(l) => Some(l),
+        Content::Formulas => None,
+    }
+}
+
+/// Checks that every required sheet is present.
+pub fn check_sheets(book: &Book, sheets: &[SheetSpec]) -> Vec<Problem> {
+    sheets
+        .iter()
+        .filter(|s| s.required && book.sheet(s.name).is_none())
+        .map(|s| {
+            Problem::general(format!(
+                "the required sheet '{}' is missing (sheets found: {})",
+                s.name,
+                book.sheet_names().join(", ")
+            ))
+        })
+        .collect()
+}
+
+/// Reads, types and range-checks every parameter of the kind's sheets. Defaults are not
+/// applied here (see [`apply_defaults`]).
+///
+/// # Errors
+/// Every problem found: unknown keys (with close matches, or the sheet they belong on),
+/// duplicates (naming both cells), bad values, missing required keys.
+pub fn read_params(book: &Book, sheets: &[SheetSpec]) -> Result<Params, Vec<Problem>> {
+    let mut problems = Vec::new();
+    let mut out = Params::default();
+    let mut seen: HashMap<String, (String, u32)> = HashMap::new();
+    for spec in sheets {
+        let Content::Params(_, list) = spec.content else { continue };
+        let Some(sheet) = book.sheet(spec.name) else { continue };
+        let list_keys: Vec<&str> = list.map(|l| l.columns.iter().map(|c| c.key).collect()).unwrap_or_default();
+        let rows = match tables::param_table(sheet, &list_keys) {
+            Ok(Some((_, rows))) => rows,
+            Ok(None) => {
+                problems.push(Problem::sheet(
+                    &sheet.name,
+                    format!("no parameter table: expected the header '{}' in columns A–E", PARAM_HEADER.join(" | ")),
+                ));
+                continue;
+            }
+            Err(p) => {
+                problems.extend(p);
+                continue;
+            }
+        };
+        for r in rows {
+            let here = Problem::cell(&sheet.name, r.row, 0, String::new()).with_key(&r.key);
+            if let Some((s, row)) = seen.get(&r.key) {
+                problems.push(Problem {
+                    message: format!(
+                        "the key '{}' appears twice: here and at {}!{}",
+                        r.key,
+                        s,
+                        crate::workbook::address(*row, 0)
+                    ),
+                    ..here
+                });
+                continue;
+            }
+            seen.insert(r.key.clone(), (sheet.name.clone(), r.row));
+            let Some(param) = params_of(spec).find(|p| p.key == r.key) else {
+                let elsewhere = sheets.iter().find(|s| params_of(s).any(|p| p.key == r.key));
+                let message = match elsewhere {
+                    Some(s) => format!("the key '{}' belongs on sheet '{}'", r.key, s.name),
+                    None => {
+                        let near = closest(&r.key, params_of(spec).map(|p| p.key));
+                        if near.is_empty() {
+                            format!("unknown key '{}'", r.key)
+                        } else {
+                            format!("unknown key '{}'; did you mean {}?", r.key, near.join(", "))
+                        }
+                    }
+                };
+                problems.push(Problem { message, ..here });
+                continue;
+            };
+            match &r.value {
+                None => out.blank.push(r.key.clone()),
+                Some(v) => match coerce_value(&param.ty, v) {
+                    Ok(val) => out.set(&r.key, val, Origin::Cell(sheet.name.clone(), r.row)),
+                    Err(found) => problems.push(
+                        Problem::cell(
+                            &sheet.name,
+                            r.row,
+                            2,
+                            format!("'{}' must be {}, {found}", r.key, expectation(&param.ty, param.unit)),
+                        )
+                        .with_key(&r.key),
+                    ),
+                },
+            }
+        }
+        for p in params_of(spec) {
+            if p.default == Default::Required && !seen.contains_key(p.key) {
+                problems.push(
+                    Problem::sheet(&sheet.name, format!("the required key '{}' ({}) is missing", p.key, p.label))
+                        .with_key(p.key),
+                );
+            } else if p.default == Default::Required && out.blank.iter().any(|b| b == p.key) {
+                let (s, row) = seen.get(p.key).cloned().unwrap_or_default();
+                problems.push(
+                    Problem::cell(&s, row, 2, format!("the required key '{}' has no value; enter {}", p.key, expectation(&p.ty, p.unit)))
+                        .with_key(p.key),
+                );
+            }
+        }
+    }
+    if problems.is_empty() {
+        Ok(out)
+    } else {
+        Err(problems)
+    }
+}
+
+/// Applies the literal defaults (numbers, words, switches) of every key that was missing or
+/// blank; defaults naming another key or computed by the model are left to the kind.
+pub fn apply_defaults(params: &mut Params, sheets: &[SheetSpec]) {
+    for spec in sheets {
+        for p in params_of(spec) {
+            if params.get(p.key).is_some() {
+                continue;
+            }
+            let v = match p.default {
+                Default::Num(x) => Val::Num(x),
+                Default::Word(w) => Val::Word(w),
+                Default::Switch(b) => Val::Bool(b),
+                Default::Key(k) => match params.get(k) {
+                    Some(v) => v.clone(),
+                    None => continue,
+                },
+                Default::Required | Default::Computed(_) => continue,
+            };
+            params.set(p.key, v, Origin::Default);
+        }
+    }
+}
+
+/// A typed record of a list table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Record {
+    /// Sheet and zero-based row.
+    pub row: u32,
+    /// Values by column key (`None` = blank optional cell).
+    pub values: HashMap<&'static str, Option<Val>>,
+}
+
+impl Record {
+    /// A number of the record.
+    pub fn num(&self, key: &str) -> Option<f64> {
+        self.values.get(key).and_then(|v| v.as_ref()).and_then(Val::num)
+    }
+    /// A name of the record.
+    pub fn text(&self, key: &str) -> Option<&str> {
+        match self.values.get(key) {
+            Some(Some(Val::Text(t))) => Some(t),
+            _ => None,
+        }
+    }
+}
+
+/// Reads the list table of a sheet.
+///
+/// # Errors
+/// Unknown or missing columns, blank required cells, bad values, duplicate records.
+pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Problem>> {
+    let Some(list) = list_of(spec) else { return Ok(Vec::new()) };
+    let Some(sheet) = book.sheet(spec.name) else { return Ok(Vec::new()) };
+    let keys: Vec<&str> = list.columns.iter().map(|c| c.key).collect();
+    let from = match spec.content {
+        Content::Params(..) => tables::param_table(sheet, &keys).ok().flatten().map_or(0, |(h, _)| h + 1),
+        _ => 0,
+    };
+    let Some(table) = tables::list_table(sheet, &keys, from) else {
+        return if matches!(spec.content, Content::List(_)) {
+            Err(vec![Problem::sheet(
+                &sheet.name,
+                format!("no list table: expected a header row starting with one of {} in column A", keys.join(", ")),
+            )])
+        } else {
+            Ok(Vec::new())
+        };
+    };
+    let mut problems = Vec::new();
+    let mut cols: Vec<Option<&Column>> = Vec::new();
+    for (k, c) in &table.columns {
+        match list.columns.iter().find(|x| x.key == k) {
+            Some(col) => cols.push(Some(col)),
+            None => {
+                let near = closest(k, keys.iter().copied());
+                let hint = if near.is_empty() { format!("; the columns are {}", keys.join(", ")) } else { format!("; did you mean {}?", near.join(", ")) };
+                problems.push(Problem::cell(&sheet.name, table.header_row, *c, format!("unknown column '{k}'{hint}")));
+                cols.push(None);
+            }
+        }
+    }
+    for c in list.columns.iter().filter(|c| c.required) {
+        if table.column(c.key).is_none() {
+            problems.push(Problem::sheet(&sheet.name, format!("the list table has no column '{}'", c.key)));
+        }
+    }
+    let mut records = Vec::new();
+    let mut seen: HashMap<String, u32> = HashMap::new();
+    for (row, cells) in &table.records {
+        let mut values = HashMap::new();
+        for ((col, cell), (_, c)) in cols.iter().zip(cells).zip(&table.columns) {
+            let Some(col) = col else { continue };
+            match cell {
+                None if col.required => problems.push(Problem::cell(
+                    &sheet.name,
+                    *row,
+                    *c,
+                    format!("'{}' needs a value: {}", col.key, expectation(&col.ty, col.unit)),
+                )),
+                None => {
+                    values.insert(col.key, None);
+                }
+                Some(v) => match coerce_value(&col.ty, v) {
+                    Ok(val) => {
+                        values.insert(col.key, Some(val));
+                    }
+                    Err(found) => problems.push(Problem::cell(
+                        &sheet.name,
+                        *row,
+                        *c,
+                        format!("'{}' must be {}, {found}", col.key, expectation(&col.ty, col.unit)),
+                    )),
+                },
+            }
+        }
+        if !list.unique.is_empty() {
+            let id: Vec<String> = list
+                .unique
+                .iter()
+                .map(|k| match values.get(k) {
+                    Some(Some(Val::Num(x))) => format!("{x}"),
+                    Some(Some(Val::Text(t))) => t.to_lowercase(),
+                    Some(Some(v)) => format!("{v:?}"),
+                    _ => String::new(),
+                })
+                .collect();
+            let id = id.join(" | ");
+            if let Some(first) = seen.insert(id.clone(), *row) {
+                problems.push(Problem::cell(
+                    &sheet.name,
+                    *row,
+                    0,
+                    format!("duplicate record '{id}' (also in row {})", first + 1),
+                ));
+            }
+        }
+        records.push(Record { row: *row, values });
+    }
+    if problems.is_empty() {
+        Ok(records)
+    } else {
+        Err(problems)
+    }
+}
+
+/// The comment on an input cell: default, unit and range.
+pub fn comment(p: &Param) -> String {
+    let d = match p.default {
+        Default::Required => "required (no default)".to_string(),
+        Default::Num(x) => format!("default {x}"),
+        Default::Word(w) => format!("default {w}"),
+        Default::Switch(b) => format!("default {}", if b { "yes" } else { "no" }),
+        Default::Key(k) => format!("default: the value of {k}"),
+        Default::Computed(c) => format!("default: {c}"),
+    };
+    let unit = if p.unit.is_empty() { "—" } else { p.unit };
+    format!("{}: {d}. Unit: {unit}. Valid: {}.", p.key, expectation(&p.ty, p.unit))
+}
+
+fn example_out(e: &Example) -> Out {
+    match e {
+        Example::Num(x) => Out::Number(*x),
+        Example::Text(t) => Out::Text((*t).into()),
+        Example::Switch(b) => Out::Text(if *b { "yes".into() } else { "no".into() }),
+        Example::Empty => Out::Blank,
+    }
+}
+
+/// What to write into a sheet: the template's examples or the values read.
+#[derive(Debug, Clone, Copy)]
+pub enum Fillin<'a> {
+    /// The template (example values).
+    Template,
+    /// The values actually used, for the echo in a result workbook.
+    Echo(&'a Params, &'a [Record], &'a [tables::FormulaRow]),
+}
+
+/// Renders one sheet of a kind in the colour code: guidance, parameter table, list table or
+/// formula table.
+pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
+    let mut s = SheetOut::new(spec.name);
+    let mut row = 0u32;
+    for g in spec.guidance {
+        s.put(row, 0, CellOut::new(*g, Fill::Guidance));
+        row += 1;
+    }
+    row += 1;
+    s.widths = vec![(0, 28.0), (1, 50.0), (2, 14.0), (3, 16.0), (4, 60.0)];
+    let mut list_header_row = row;
+    if let Content::Params(rows, _) = spec.content {
+        for (c, h) in ["Key", "Parameter", "Value", "Unit", "Note"].iter().enumerate() {
+            s.put(row, c as u16, CellOut::new(*h, Fill::Guidance).bold());
+        }
+        s.freeze = Some((row + 1, 0));
+        row += 1;
+        for r in rows {
+            match r {
+                Row::Section(t) => {
+                    s.put(row, 1, CellOut::new(*t, Fill::Plain).bold());
+                }
+                Row::Param(p) => {
+                    s.put(row, 0, CellOut::new(p.key, Fill::Plain));
+                    s.put(row, 1, CellOut::new(p.label, Fill::Plain));
+                    s.put(row, 3, CellOut::new(p.unit, Fill::Plain));
+                    let (value, cell_fill, note) = match fill {
+                        Fillin::Template => (example_out(&p.example), Fill::Input, p.note.to_string()),
+                        Fillin::Echo(params, _, _) => match (params.get(p.key), params.origin(p.key)) {
+                            (Some(v), Some(Origin::Cell(..))) => (v.out(), Fill::Input, p.note.to_string()),
+                            (Some(v), _) => (v.out(), Fill::Intermediate, "default applied".to_string()),
+                            (None, _) => (Out::Blank, Fill::Intermediate, "not used".to_string()),
+                        },
+                    };
+                    s.put(row, 2, CellOut::new(value, cell_fill).comment(comment(p)));
+                    if !note.is_empty() {
+                        s.put(row, 4, CellOut::new(note, Fill::Plain));
+                    }
+                }
+            }
+            row += 1;
+        }
+        row += 1;
+        list_header_row = row;
+    }
+    if let Some(list) = list_of(spec) {
+        let records: Vec<Vec<Out>> = match fill {
+            Fillin::Template => list.examples.iter().map(|r| r.iter().map(example_out).collect()).collect(),
+            Fillin::Echo(_, recs, _) => recs
+                .iter()
+                .map(|r| {
+                    list.columns
+                        .iter()
+                        .map(|c| r.values.get(c.key).and_then(|v| v.as_ref()).map_or(Out::Blank, Val::out))
+                        .collect()
+                })
+                .collect(),
+        };
+        for (c, col) in list.columns.iter().enumerate() {
+            let note = format!(
+                "{}: {}{}. Valid: {}.",
+                col.key,
+                if col.required { "required" } else { "optional" },
+                if col.unit.is_empty() { String::new() } else { format!(", {}", col.unit) },
+                expectation(&col.ty, "")
+            );
+            s.put(list_header_row, c as u16, CellOut::new(col.key, Fill::Guidance).bold().comment(note));
+        }
+        for (i, r) in records.iter().enumerate() {
+            for (c, v) in r.iter().enumerate() {
+                s.put(list_header_row + 1 + i as u32, c as u16, CellOut::new(v.clone(), Fill::Input));
+            }
+        }
+        if matches!(spec.content, Content::List(_)) {
+            s.freeze = Some((list_header_row + 1, 0));
+        }
+    }
+    if let Content::Formulas = spec.content {
+        for (c, h) in FORMULA_HEADER.iter().enumerate() {
+            let title = ["Name", "Expression", "Unit", "Description"][c];
+            let _ = h;
+            s.put(row, c as u16, CellOut::new(title, Fill::Guidance).bold());
+        }
+        s.widths = vec![(0, 28.0), (1, 60.0), (2, 10.0), (3, 60.0)];
+        s.freeze = Some((row + 1, 0));
+        if let Fillin::Echo(_, _, formulas) = fill {
+            for (i, f) in formulas.iter().enumerate() {
+                let r = row + 1 + i as u32;
+                s.put(r, 0, CellOut::new(f.name.as_str(), Fill::Input));
+                s.put(r, 1, CellOut::new(f.expression.as_str(), Fill::Input).as_text());
+                s.put(r, 2, CellOut::new(f.unit.as_str(), Fill::Input));
+                s.put(r, 3, CellOut::new(f.description.as_str(), Fill::Input));
+            }
+        }
+        // keep the Expression column text-formatted for new rows too
+        for i in 0..50u32 {
+            let r = row + 1 + i;
+            if !s.cells.iter().any(|(rr, c, _)| *rr == r && *c == 1) {
+                s.put(r, 1, CellOut::new(Out::Blank, Fill::Plain).as_text());
+            }
+        }
+    }
+    s
+}
+
+/// Every scalar input key of the kind (the variables formulas may use).
+pub fn input_keys(sheets: &[SheetSpec]) -> Vec<&'static str> {
+    sheets.iter().flat_map(params_of).map(|p| p.key).collect()
+}
