@@ -65,11 +65,15 @@ pub fn resolve(params: &mut Params, sheet: &str) -> Result<(Ship, Vec<String>), 
             let cb = block_coefficient_from_displacement(d, l, b, t);
             if let Some(g) = given {
                 if (cb - g).abs() > 0.02 * g {
+                    let where_d = params
+                        .cell("displacement_t")
+                        .map(|(s, r)| format!(" at {s}!{}", crate::workbook::address(r, 2)))
+                        .unwrap_or_default();
                     return Err(vec![at(
                         params,
                         "block_coefficient",
                         format!(
-                            "block_coefficient {g} and displacement_t {d} (C_B = {cb:.4}) differ by more than 2 %; give one of them"
+                            "block_coefficient {g} and displacement_t {d}{where_d} (C_B = {cb:.4}) differ by more than 2 %; give one of them"
                         ),
                     )]);
                 }

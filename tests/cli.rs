@@ -1,0 +1,368 @@
+//! The command line end to end: bad input (exit 2, located messages, nothing written, input
+//! untouched), output paths, JSON, plugin formulas through a workbook, templates.
+
+mod common;
+
+use common::*;
+use seakeep::workbook::write::Out;
+use seakeep::workbook::{Book, Value};
+use std::path::Path;
+
+struct Case {
+    dir: tempfile::TempDir,
+}
+
+impl Case {
+    fn new() -> Self {
+        Self { dir: tempfile::tempdir().expect("tempdir") }
+    }
+    fn path(&self, name: &str) -> std::path::PathBuf {
+        self.dir.path().join(name)
+    }
+    fn out_dir(&self) -> std::path::PathBuf {
+        self.dir.path().join("out")
+    }
+}
+
+/// Runs a bad input: exit 2, every expected fragment in stderr, errors located in the JSON,
+/// no output workbook, input byte-identical.
+fn assert_bad(case: &Case, input: &Path, extra: &[&str], expect: &[&str]) -> serde_json::Value {
+    let before = std::fs::read(input).expect("input exists");
+    let json = case.path("errors.json");
+    let out = format!("{}/", case.out_dir().display());
+    let mut args = vec!["run", input.to_str().expect("utf8"), "-o", &out, "--json", json.to_str().expect("utf8")];
+    args.extend_from_slice(extra);
+    let (code, stdout, stderr) = run(&args);
+    assert_eq!(code, 2, "exit code; stderr:\n{stderr}");
+    assert!(stdout.is_empty(), "stdout must stay empty: {stdout}");
+    for e in expect {
+        assert!(stderr.contains(e), "stderr lacks {e:?}:\n{stderr}");
+    }
+    let written: Vec<_> = std::fs::read_dir(case.out_dir())
+        .map(|d| d.filter_map(Result::ok).map(|e| e.path()).collect())
+        .unwrap_or_default();
+    assert!(written.is_empty(), "no output may be written: {written:?}");
+    assert_eq!(std::fs::read(input).expect("input"), before, "input changed");
+    let doc: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+    assert_eq!(doc["ok"], false);
+    assert!(doc.get("results").is_none() && doc.get("tables").is_none());
+    assert!(!doc["errors"].as_array().expect("errors").is_empty());
+    doc
+}
+
+fn bad_param(key: &str, value: Out, expect: &[&str]) {
+    let case = Case::new();
+    let mut s = template("short-term");
+    set_param(&mut s, "Short_term_stat", key, value);
+    let p = case.path("bad.xlsx");
+    save(&s, &p);
+    let doc = assert_bad(&case, &p, &[], expect);
+    let e = &doc["errors"][0];
+    assert_eq!(e["sheet"], "Short_term_stat");
+    assert_eq!(e["key"], key);
+    assert!(e["cell"].as_str().is_some_and(|c| c.starts_with('C')), "{e}");
+}
+
+#[test]
+fn text_in_a_number_cell() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    set_param(&mut s, "Short_term_stat", "lpp_m", Out::Text("abc".into()));
+    let p = case.path("bad.xlsx");
+    save(&s, &p);
+    let row = key_row(&s, "Short_term_stat", "lpp_m") + 1;
+    let want = format!("Short_term_stat!C{row}: 'lpp_m' must be a positive number (metres), found \"abc\"");
+    assert_bad(&case, &p, &[], &[&want]);
+}
+
+#[test]
+fn number_stored_as_text() {
+    bad_param("breadth_m", Out::Text("17.1".into()), &["'breadth_m'", "number stored as text"]);
+}
+
+#[test]
+fn negative_hs() {
+    bad_param("hs_m", Out::Number(-2.0), &["'hs_m' must be a positive number (metres), found -2"]);
+}
+
+#[test]
+fn heading_as_text() {
+    bad_param("heading_deg", Out::Text("head seas".into()), &["'heading_deg' must be a number (degrees), found \"head seas\""]);
+}
+
+#[test]
+fn switch_and_enumeration_words() {
+    bad_param("active_stabilisation", Out::Text("maybe".into()), &["'active_stabilisation' must be yes or no"]);
+    bad_param("roll_model", Out::Text("linear".into()), &["'roll_model' must be one of full, slope"]);
+}
+
+#[test]
+fn range_checks_from_the_model() {
+    bad_param("roll_split", Out::Number(0.9), &["'roll_split'", "C_WP"]);
+    bad_param("roll_added_damping_off", Out::Number(0.001), &["'roll_added_damping_off'"]);
+}
+
+#[test]
+fn missing_required_key() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    remove_param(&mut s, "Short_term_stat", "hs_m");
+    remove_param(&mut s, "Short_term_stat", "gm_m");
+    let p = case.path("bad.xlsx");
+    save(&s, &p);
+    let doc = assert_bad(&case, &p, &[], &["Short_term_stat: the required key 'hs_m'", "the required key 'gm_m'"]);
+    assert_eq!(doc["errors"].as_array().map(Vec::len), Some(2), "all problems at once");
+}
+
+#[test]
+fn unknown_key_suggests_the_close_one() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    let row = key_row(&s, "Short_term_stat", "operator_cg_height_m") + 1;
+    put(&mut s, "Short_term_stat", row, 0, Out::Text("hs_mm".into()));
+    put(&mut s, "Short_term_stat", row, 2, Out::Number(1.0));
+    let p = case.path("bad.xlsx");
+    save(&s, &p);
+    assert_bad(&case, &p, &[], &[&format!("Short_term_stat!A{}: unknown key 'hs_mm'; did you mean hs_m", row + 1)]);
+}
+
+#[test]
+fn duplicate_key_names_both_cells() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    let first = key_row(&s, "Short_term_stat", "tz_s") + 1;
+    let row = key_row(&s, "Short_term_stat", "operator_cg_height_m") + 1;
+    put(&mut s, "Short_term_stat", row, 0, Out::Text("tz_s".into()));
+    put(&mut s, "Short_term_stat", row, 2, Out::Number(7.0));
+    let p = case.path("bad.xlsx");
+    save(&s, &p);
+    assert_bad(&case, &p, &[], &[&format!("appears twice: here and at Short_term_stat!A{first}")]);
+}
+
+#[test]
+fn missing_signature_sheet() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    s[0].name = "Short term".into();
+    let p = case.path("bad.xlsx");
+    save(&s, &p);
+    let doc = assert_bad(&case, &p, &[], &["no signature sheet", "'Short term'"]);
+    assert_eq!(doc["kind"], serde_json::Value::Null);
+}
+
+#[test]
+fn formula_cell_without_cached_value() {
+    let case = Case::new();
+    let s = template("short-term");
+    let row = key_row(&s, "Short_term_stat", "lpp_m");
+    let p = case.path("bad.xlsx");
+    save_with_uncached_formula(&s, &p, ("Short_term_stat", row, 2), "40+48");
+    assert_bad(&case, &p, &[], &[&format!("Short_term_stat!C{}", row + 1), "recalculate"]);
+}
+
+#[test]
+fn corrupt_xlsx() {
+    let case = Case::new();
+    let p = case.path("corrupt.xlsx");
+    std::fs::write(&p, b"PK\x03\x04 this is not really a zip archive").expect("write");
+    let doc = assert_bad(&case, &p, &[], &["not a readable workbook"]);
+    assert_eq!(doc["errors"][0]["sheet"], serde_json::Value::Null);
+}
+
+#[test]
+fn empty_file() {
+    let case = Case::new();
+    let p = case.path("empty.xlsx");
+    std::fs::write(&p, b"").expect("write");
+    assert_bad(&case, &p, &[], &["empty file"]);
+}
+
+#[test]
+fn missing_file() {
+    let case = Case::new();
+    let p = case.path("nothing.xlsx");
+    let (code, _, err) = run(&["run", p.to_str().expect("utf8")]);
+    assert_eq!(code, 2);
+    assert!(err.contains("cannot read"), "{err}");
+}
+
+#[test]
+fn plugin_formula_cycle() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    add_formulas(&mut s, &[("a_margin", "b_margin + 1"), ("b_margin", "c_margin * 2"), ("c_margin", "a_margin - roll_max_deg")]);
+    let p = case.path("bad.xlsx");
+    save(&s, &p);
+    let doc = assert_bad(&case, &p, &[], &["Formulas!B", "cycle", "a_margin", "b_margin", "c_margin"]);
+    assert_eq!(doc["errors"][0]["sheet"], "Formulas");
+}
+
+#[test]
+fn unknown_variable_in_a_formula() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    add_formulas(&mut s, &[("margin_deg", "25 - roll_maxx_deg")]);
+    let p = case.path("bad.xlsx");
+    save(&s, &p);
+    let doc = assert_bad(&case, &p, &[], &["formula 'margin_deg' uses the unknown name 'roll_maxx_deg'; did you mean roll_max_deg"]);
+    assert_eq!(doc["errors"][0]["key"], "margin_deg");
+}
+
+#[test]
+fn output_path_equal_to_input() {
+    let case = Case::new();
+    let p = case.path("same.xlsx");
+    save(&template("short-term"), &p);
+    let before = std::fs::read(&p).expect("read");
+    let (code, _, err) = run(&["run", p.to_str().expect("utf8"), "-o", p.to_str().expect("utf8")]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("is the input workbook"), "{err}");
+    assert_eq!(std::fs::read(&p).expect("read"), before);
+    // also through another spelling of the same path
+    let other = format!("{}/./same.xlsx", case.dir.path().display());
+    let (code, _, _) = run(&["run", p.to_str().expect("utf8"), "-o", &other]);
+    assert_eq!(code, 2);
+}
+
+#[test]
+fn locations_problems_are_all_reported() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    let first = key_row(&s, "Locations", "bridge");
+    put(&mut s, "Locations", first + 1, 0, Out::Text("bridge".into()));
+    put(&mut s, "Locations", first + 2, 3, Out::Text("high".into()));
+    put(&mut s, "Locations", first - 1, 6, Out::Text("colour".into()));
+    let p = case.path("bad.xlsx");
+    save(&s, &p);
+    let doc = assert_bad(&case, &p, &[], &["duplicate record 'bridge'", "'z_m' must be a number", "unknown column 'colour'"]);
+    assert!(doc["errors"].as_array().expect("errors").len() >= 3);
+}
+
+#[test]
+fn inconsistent_displacement_and_block_coefficient() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    set_param(&mut s, "Short_term_stat", "displacement_t", Out::Number(3000.0));
+    let p = case.path("bad.xlsx");
+    save(&s, &p);
+    let cb = key_row(&s, "Short_term_stat", "block_coefficient") + 1;
+    let d = key_row(&s, "Short_term_stat", "displacement_t") + 1;
+    assert_bad(&case, &p, &[], &[&format!("Short_term_stat!C{cb}: block_coefficient 0.4 and displacement_t 3000 at Short_term_stat!C{d}"), "differ by more than 2 %"]);
+}
+
+#[test]
+fn rao_flag_on_the_wrong_kind() {
+    let case = Case::new();
+    let p = case.path("st.xlsx");
+    save(&template("short-term"), &p);
+    assert_bad(&case, &p, &["--rao", "x.csv"], &["--rao applies to the operability kind"]);
+}
+
+#[test]
+fn every_template_runs_and_output_paths_follow_the_rules() {
+    let case = Case::new();
+    let t = case.path("short-term.xlsx");
+    let (code, _, err) = run(&["template", "short-term", "-o", t.to_str().expect("utf8")]);
+    assert_eq!(code, 0, "{err}");
+    // default output beside the input
+    let (code, out, err) = run(&["run", t.to_str().expect("utf8")]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.is_empty());
+    assert!(case.path("short-term.results.xlsx").is_file());
+    // a new directory given with a trailing slash is created
+    let d = format!("{}/new/dir/", case.dir.path().display());
+    let (code, _, err) = run(&["run", t.to_str().expect("utf8"), "-o", &d, "--quiet"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.is_empty(), "--quiet: {err}");
+    assert!(case.path("new/dir/short-term.results.xlsx").is_file());
+    // an explicit file; not .xlsx is refused
+    let f = case.path("x.xlsx");
+    assert_eq!(run(&["run", t.to_str().expect("utf8"), "-o", f.to_str().expect("utf8")]).0, 0);
+    assert!(f.is_file());
+    assert_eq!(run(&["run", t.to_str().expect("utf8"), "-o", case.path("x.csv").to_str().expect("utf8")]).0, 2);
+    // unknown and unimplemented kinds
+    assert_eq!(run(&["template", "weather"]).0, 2);
+    // no temporary files left behind
+    let leftovers: Vec<_> = std::fs::read_dir(case.dir.path())
+        .expect("dir")
+        .filter_map(Result::ok)
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty());
+}
+
+#[test]
+fn check_validates_without_writing() {
+    let case = Case::new();
+    let p = case.path("st.xlsx");
+    save(&template("short-term"), &p);
+    let (code, out, err) = run(&["check", p.to_str().expect("utf8"), "--json", "-"]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("json on stdout");
+    assert_eq!(doc["ok"], true);
+    assert_eq!(doc["kind"], "short-term");
+    assert!(!case.path("st.results.xlsx").exists());
+}
+
+#[test]
+fn plugin_formulas_in_json_and_workbook() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    // rows in reverse dependency order
+    add_formulas(
+        &mut s,
+        &[
+            ("double_margin", "2 * roll_margin_deg"),
+            ("roll_margin_deg", "25.0 - roll_max_deg"),
+            ("half", "1/2"),
+            ("comfort_ok", "msi_pct < 10 && acc_vertical_rms_g < 0.05"),
+            ("stabilised", "active_stabilisation"),
+            ("speed_ms", "speed_kn * 1852 / 3600"),
+        ],
+    );
+    let p = case.path("f.xlsx");
+    save(&s, &p);
+    let out = case.path("f.results.xlsx");
+    let (code, json, err) = run(&["run", p.to_str().expect("utf8"), "-o", out.to_str().expect("utf8"), "--json", "-"]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&json).expect("json");
+    let r = &doc["results"];
+    let roll = r["roll_max_deg"].as_f64().expect("roll");
+    assert_eq!(r["half"], 0.5);
+    assert!((r["roll_margin_deg"].as_f64().expect("m") - (25.0 - roll)).abs() < 1e-12);
+    assert!((r["double_margin"].as_f64().expect("d") - 2.0 * (25.0 - roll)).abs() < 1e-12);
+    assert_eq!(r["comfort_ok"], false);
+    assert_eq!(r["stabilised"], false);
+    assert!((r["speed_ms"].as_f64().expect("v") - 38.0 * 1852.0 / 3600.0).abs() < 1e-12);
+    // formulas come after every result key, in evaluation order
+    let keys: Vec<&String> = r.as_object().expect("obj").keys().collect();
+    assert_eq!(keys.last().map(|k| k.as_str()), Some("speed_ms"));
+    assert_eq!(keys[keys.len() - 7].as_str(), "mii_per_minute");
+    // and in the Results sheet
+    let book = Book::open(&out).expect("result workbook");
+    let results = book.sheet("Results").expect("Results sheet");
+    let find = |key: &str| {
+        results
+            .cells()
+            .find(|(_, v)| **v == Value::Text(key.into()))
+            .map(|((r, _), _)| *r)
+            .and_then(|r| results.get(r, 2).cloned())
+    };
+    assert_eq!(find("half"), Some(Value::Number(0.5)));
+    assert_eq!(find("comfort_ok"), Some(Value::Bool(false)));
+    // the echoed Formulas sheet keeps the expressions
+    let f = book.sheet("Formulas").expect("Formulas echoed");
+    assert!(f.cells().any(|(_, v)| *v == Value::Text("25.0 - roll_max_deg".into())));
+}
+
+#[test]
+fn models_listing() {
+    let (code, out, _) = run(&["models", "--json"]);
+    assert_eq!(code, 0);
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("json");
+    assert!(doc["models"].as_array().expect("models").iter().any(|m| m["id"] == "cfe-roll"));
+    assert!(doc["functions"].as_array().expect("f").iter().any(|f| f["function"] == "norm_cdf(x)"));
+    let (code, out, _) = run(&["models"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("short-term") && out.contains("norm_cdf"));
+}

@@ -1,0 +1,118 @@
+//! Helpers shared by the integration tests: building workbooks from the templates,
+//! running the binary.
+#![allow(dead_code)]
+
+use rust_xlsxwriter::{Formula, Workbook};
+use seakeep::kinds::by_name;
+use seakeep::workbook::write::{CellOut, Fill, Out, SheetOut};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The binary under test.
+pub fn bin() -> PathBuf {
+    PathBuf::from(env!("CARGO_BIN_EXE_seakeep"))
+}
+
+/// The project root.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Runs the binary; returns (exit code, stdout, stderr).
+pub fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(bin()).args(args).output().expect("binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// The template sheets of a kind.
+pub fn template(kind: &str) -> Vec<SheetOut> {
+    by_name(kind).expect("kind").template()
+}
+
+fn sheet_mut<'a>(sheets: &'a mut [SheetOut], name: &str) -> &'a mut SheetOut {
+    sheets.iter_mut().find(|s| s.name == name).expect("sheet")
+}
+
+/// The zero-based row whose column A holds `key` on `sheet`.
+pub fn key_row(sheets: &[SheetOut], sheet: &str, key: &str) -> u32 {
+    let s = sheets.iter().find(|s| s.name == sheet).expect("sheet");
+    s.cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text(key.into()))
+        .map(|(r, _, _)| *r)
+        .expect("key row")
+}
+
+/// Sets column `col` of the row of `key`.
+pub fn set_cell(sheets: &mut [SheetOut], sheet: &str, key: &str, col: u16, value: Out) {
+    let row = key_row(sheets, sheet, key);
+    let s = sheet_mut(sheets, sheet);
+    s.cells.retain(|(r, c, _)| !(*r == row && *c == col));
+    s.put(row, col, CellOut::new(value, Fill::Input));
+}
+
+/// Sets the value (column C) of a parameter.
+pub fn set_param(sheets: &mut [SheetOut], sheet: &str, key: &str, value: Out) {
+    set_cell(sheets, sheet, key, 2, value);
+}
+
+/// Removes the whole row of a parameter.
+pub fn remove_param(sheets: &mut [SheetOut], sheet: &str, key: &str) {
+    let row = key_row(sheets, sheet, key);
+    sheet_mut(sheets, sheet).cells.retain(|(r, _, _)| *r != row);
+}
+
+/// Puts a cell at (row, col) of a sheet.
+pub fn put(sheets: &mut [SheetOut], sheet: &str, row: u32, col: u16, value: Out) {
+    let s = sheet_mut(sheets, sheet);
+    s.cells.retain(|(r, c, _)| !(*r == row && *c == col));
+    s.put(row, col, CellOut::new(value, Fill::Input));
+}
+
+/// Appends formula rows to the `Formulas` sheet.
+pub fn add_formulas(sheets: &mut [SheetOut], rows: &[(&str, &str)]) {
+    let header = key_row(sheets, "Formulas", "Name");
+    let s = sheet_mut(sheets, "Formulas");
+    for (i, (n, e)) in rows.iter().enumerate() {
+        let r = header + 1 + i as u32;
+        s.cells.retain(|(rr, _, _)| *rr != r);
+        s.put(r, 0, CellOut::new(*n, Fill::Input));
+        s.put(r, 1, CellOut::new(*e, Fill::Input));
+    }
+}
+
+/// Saves sheets as .xlsx with the library writer.
+pub fn save(sheets: &[SheetOut], path: &Path) {
+    seakeep::workbook::write::save(path, sheets).expect("save");
+}
+
+/// Saves sheets with plain values and one formula cell without a cached value at
+/// (sheet, row, col), as a workbook saved by a program that does not calculate.
+pub fn save_with_uncached_formula(sheets: &[SheetOut], path: &Path, at: (&str, u32, u16), formula: &str) {
+    let mut wb = Workbook::new();
+    for s in sheets {
+        let ws = wb.add_worksheet();
+        ws.set_name(&s.name).expect("name");
+        ws.set_formula_result_default("");
+        for (r, c, cell) in &s.cells {
+            if (s.name.as_str(), *r, *c) == at {
+                continue;
+            }
+            match &cell.value {
+                Out::Number(x) => ws.write_number(*r, *c, *x).map(|_| ()),
+                Out::Text(t) => ws.write_string(*r, *c, t).map(|_| ()),
+                Out::Bool(b) => ws.write_boolean(*r, *c, *b).map(|_| ()),
+                Out::Blank => Ok(()),
+            }
+            .expect("write");
+        }
+        if s.name == at.0 {
+            ws.write_formula(at.1, at.2, Formula::new(formula)).expect("formula");
+        }
+    }
+    wb.save(path).expect("save");
+}
