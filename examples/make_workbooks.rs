@@ -23,11 +23,36 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(|(r, _, _)| *r)
         .ok_or("no formula header")?;
     let rows = [
-        ("roll_margin_deg", "25.0 - roll_max_deg", "deg", "margin of the peak roll to a 25° limit"),
-        ("vbm_peak_factor", "vbm_max_mnm / vbm_rms_mnm", "—", "peak over RMS VBM, √(2 ln N)"),
-        ("comfort_ok", "msi_pct < 10 && acc_vertical_rms_g < 0.05", "—", "passenger comfort check"),
-        ("hsc_level1_ok", "acc_vertical_max_g <= 1.0 && acc_horizontal_max_g <= 0.2", "—", "HSC safety level 1 at the point"),
-        ("slams_per_minute", "slams_per_hour / 60", "1/min", "slam rate per minute"),
+        (
+            "roll_margin_deg",
+            "25.0 - roll_max_deg",
+            "deg",
+            "margin of the peak roll to a 25° limit",
+        ),
+        (
+            "vbm_peak_factor",
+            "vbm_max_mnm / vbm_rms_mnm",
+            "—",
+            "peak over RMS VBM, √(2 ln N)",
+        ),
+        (
+            "comfort_ok",
+            "msi_pct < 10 && acc_vertical_rms_g < 0.05",
+            "—",
+            "passenger comfort check",
+        ),
+        (
+            "hsc_level1_ok",
+            "acc_vertical_max_g <= 1.0 && acc_horizontal_max_g <= 0.2",
+            "—",
+            "HSC safety level 1 at the point",
+        ),
+        (
+            "slams_per_minute",
+            "slams_per_hour / 60",
+            "1/min",
+            "slam rate per minute",
+        ),
     ];
     formulas.cells.retain(|(r, _, _)| *r <= header);
     for (i, (n, e, u, d)) in rows.iter().enumerate() {
@@ -37,7 +62,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         formulas.put(r, 2, CellOut::new(*u, Fill::Input));
         formulas.put(r, 3, CellOut::new(*d, Fill::Input));
     }
-    save(std::path::Path::new("workbooks/short_term_fast_ferry.xlsx"), &sheets)?;
+    save(
+        std::path::Path::new("workbooks/short_term_fast_ferry.xlsx"),
+        &sheets,
+    )?;
     eprintln!("wrote workbooks/short_term_fast_ferry.xlsx");
     Ok(())
 }

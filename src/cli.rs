@@ -78,17 +78,35 @@ enum Failure {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
-        Command::Run { input, output, json, quiet, rao, samples } => {
-            run(&input, output.as_deref(), json.as_deref(), quiet, rao.as_deref(), samples.as_deref(), true)
+        Command::Run {
+            input,
+            output,
+            json,
+            quiet,
+            rao,
+            samples,
+        } => run(
+            &input,
+            output.as_deref(),
+            json.as_deref(),
+            quiet,
+            rao.as_deref(),
+            samples.as_deref(),
+            true,
+        ),
+        Command::Check { input, json } => {
+            run(&input, None, json.as_deref(), false, None, None, false)
         }
-        Command::Check { input, json } => run(&input, None, json.as_deref(), false, None, None, false),
         Command::Template { kind, output } => template(&kind, output),
         Command::Models { json } => list_models(json),
     }
 }
 
 fn output_path(input: &Path, output: Option<&Path>) -> Result<PathBuf, Problem> {
-    let stem = input.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_else(|| "seakeep".into());
+    let stem = input
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_else(|| "seakeep".into());
     let name = format!("{stem}.results.xlsx");
     let path = match output {
         None => input.with_file_name(name),
@@ -97,15 +115,23 @@ fn output_path(input: &Path, output: Option<&Path>) -> Result<PathBuf, Problem> 
             if o.is_dir() {
                 o.join(name)
             } else if s.ends_with('/') || s.ends_with(std::path::MAIN_SEPARATOR) {
-                std::fs::create_dir_all(o).map_err(|e| Problem::general(format!("cannot create the folder {}: {e}", o.display())))?;
+                std::fs::create_dir_all(o).map_err(|e| {
+                    Problem::general(format!("cannot create the folder {}: {e}", o.display()))
+                })?;
                 o.join(name)
             } else {
                 o.to_path_buf()
             }
         }
     };
-    if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("xlsx")) {
-        return Err(Problem::general(format!("the output {} must be an .xlsx file", path.display())));
+    if !path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("xlsx"))
+    {
+        return Err(Problem::general(format!(
+            "the output {} must be an .xlsx file",
+            path.display()
+        )));
     }
     let canon = |p: &Path| -> Option<PathBuf> {
         if let Ok(c) = p.canonicalize() {
@@ -115,7 +141,10 @@ fn output_path(input: &Path, output: Option<&Path>) -> Result<PathBuf, Problem> 
             Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
             _ => PathBuf::from("."),
         };
-        parent.canonicalize().ok().map(|d| d.join(p.file_name().unwrap_or_default()))
+        parent
+            .canonicalize()
+            .ok()
+            .map(|d| d.join(p.file_name().unwrap_or_default()))
     };
     if let (Some(a), Some(b)) = (canon(input), canon(&path)) {
         if a == b {
@@ -129,7 +158,15 @@ fn output_path(input: &Path, output: Option<&Path>) -> Result<PathBuf, Problem> 
 }
 
 #[allow(clippy::too_many_arguments)]
-fn run(input: &Path, output: Option<&Path>, json: Option<&str>, quiet: bool, rao: Option<&Path>, samples: Option<&Path>, write: bool) -> ExitCode {
+fn run(
+    input: &Path,
+    output: Option<&Path>,
+    json: Option<&str>,
+    quiet: bool,
+    rao: Option<&Path>,
+    samples: Option<&Path>,
+    write: bool,
+) -> ExitCode {
     let outcome = (|| -> Result<(&'static dyn Kind, RunOutput, Option<PathBuf>), Failure> {
         let out_path = if write {
             Some(output_path(input, output).map_err(|p| Failure::Input(None, vec![p]))?)
@@ -138,15 +175,23 @@ fn run(input: &Path, output: Option<&Path>, json: Option<&str>, quiet: bool, rao
         };
         let book = Book::open(input).map_err(|p| Failure::Input(None, vec![p]))?;
         let kind = kinds::detect(&book).map_err(|p| Failure::Input(None, vec![p]))?;
-        for (flag, given, owner) in [("--rao", rao.is_some(), "operability"), ("--samples", samples.is_some(), "capsize-risk")] {
+        for (flag, given, owner) in [
+            ("--rao", rao.is_some(), "operability"),
+            ("--samples", samples.is_some(), "capsize-risk"),
+        ] {
             if given && kind.name() != owner {
                 return Err(Failure::Input(
                     Some(kind.name()),
-                    vec![Problem::general(format!("{flag} applies to the {owner} kind, not to {}", kind.name()))],
+                    vec![Problem::general(format!(
+                        "{flag} applies to the {owner} kind, not to {}",
+                        kind.name()
+                    ))],
                 ));
             }
         }
-        let result = kind.run(&book).map_err(|p| Failure::Input(Some(kind.name()), p))?;
+        let result = kind
+            .run(&book)
+            .map_err(|p| Failure::Input(Some(kind.name()), p))?;
         if let Some(path) = &out_path {
             save(path, &result.workbook).map_err(|e| Failure::Internal(e.to_string()))?;
         }
@@ -164,7 +209,12 @@ fn run(input: &Path, output: Option<&Path>, json: Option<&str>, quiet: bool, rao
                     eprintln!("wrote {}", p.display());
                 }
             } else if !quiet {
-                eprintln!("{}: {} is valid ({} results)", kind.name(), input.display(), result.results.len());
+                eprintln!(
+                    "{}: {} is valid ({} results)",
+                    kind.name(),
+                    input.display(),
+                    result.results.len()
+                );
             }
             let doc = success_json(kind, input, &result);
             match emit_json(json, &doc) {
@@ -179,7 +229,11 @@ fn run(input: &Path, output: Option<&Path>, json: Option<&str>, quiet: bool, rao
             for p in &problems {
                 eprintln!("error: {p}");
             }
-            eprintln!("{} problem(s) found in {}; nothing was written", problems.len(), input.display());
+            eprintln!(
+                "{} problem(s) found in {}; nothing was written",
+                problems.len(),
+                input.display()
+            );
             let doc = json!({
                 "seakeep": VERSION,
                 "kind": kind,
@@ -237,7 +291,10 @@ pub fn success_json(kind: &dyn Kind, input: &Path, r: &RunOutput) -> J {
                 )
             })
             .collect();
-        tables.insert(t.name.to_string(), json!({ "columns": t.columns, "rows": rows }));
+        tables.insert(
+            t.name.to_string(),
+            json!({ "columns": t.columns, "rows": rows }),
+        );
     }
     json!({
         "seakeep": VERSION,
@@ -266,14 +323,22 @@ fn template(kind: &str, output: Option<PathBuf>) -> ExitCode {
     let Some(k) = kinds::by_name(kind) else {
         let known: Vec<&str> = KIND_NAMES.iter().map(|k| k.0).collect();
         if known.contains(&kind) {
-            eprintln!("error: the {kind} kind is specified but not implemented in seakeep {VERSION} yet");
+            eprintln!(
+                "error: the {kind} kind is specified but not implemented in seakeep {VERSION} yet"
+            );
         } else {
-            eprintln!("error: unknown kind '{kind}'; the kinds are {}", known.join(", "));
+            eprintln!(
+                "error: unknown kind '{kind}'; the kinds are {}",
+                known.join(", ")
+            );
         }
         return ExitCode::from(2);
     };
     let path = output.unwrap_or_else(|| PathBuf::from(format!("{kind}.xlsx")));
-    match to_bytes(&k.template()).map_err(|e| e.to_string()).and_then(|b| write_atomic(&path, &b).map_err(|e| e.to_string())) {
+    match to_bytes(&k.template())
+        .map_err(|e| e.to_string())
+        .and_then(|b| write_atomic(&path, &b).map_err(|e| e.to_string()))
+    {
         Ok(()) => {
             eprintln!("wrote {}", path.display());
             ExitCode::SUCCESS
@@ -303,7 +368,10 @@ fn list_models(as_json: bool) -> ExitCode {
     let models_json: Vec<J> = models()
         .map(|m| json!({"id": m.id(), "title": m.title(), "spec": m.spec(), "tags": m.tags(), "used_by": m.used_by(), "implementation": m.implementation()}))
         .collect();
-    let functions: Vec<J> = FUNCTIONS.iter().map(|(f, d)| json!({"function": f, "description": d})).collect();
+    let functions: Vec<J> = FUNCTIONS
+        .iter()
+        .map(|(f, d)| json!({"function": f, "description": d}))
+        .collect();
     if as_json {
         let doc = json!({"seakeep": VERSION, "kinds": kinds_json, "models": models_json, "functions": functions});
         match serde_json::to_string_pretty(&doc) {
@@ -317,19 +385,36 @@ fn list_models(as_json: bool) -> ExitCode {
     }
     println!("seakeep {VERSION}\n\nKinds:");
     for (name, sig) in KIND_NAMES {
-        let state = if kinds::by_name(name).is_some() { "" } else { "  (not implemented yet)" };
+        let state = if kinds::by_name(name).is_some() {
+            ""
+        } else {
+            "  (not implemented yet)"
+        };
         println!("  {name:<15} signature sheet '{sig}'{state}");
     }
     println!("\nModels:");
     for m in models() {
         let tags: Vec<String> = m.tags().iter().map(|t| format!("[{t:?}]")).collect();
-        println!("  {:<20} {} {} ({})", m.id(), tags.join(""), m.title(), m.spec());
+        println!(
+            "  {:<20} {} {} ({})",
+            m.id(),
+            tags.join(""),
+            m.title(),
+            m.spec()
+        );
     }
     for k in kinds::KINDS {
         println!("\nKind {}: input keys", k.name());
         println!("  {}", kinds::schema::input_keys(k.sheets()).join(", "));
         println!("Kind {}: result keys", k.name());
-        println!("  {}", k.result_keys().iter().map(|r| r.key).collect::<Vec<_>>().join(", "));
+        println!(
+            "  {}",
+            k.result_keys()
+                .iter()
+                .map(|r| r.key)
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
     }
     println!("\nPlugin-formula functions (evalexpr, floating point):");
     for (f, d) in FUNCTIONS {

@@ -4,9 +4,10 @@
 //! Layers: [`workbook`] (cells, sheets, colours), [`engine`] (quantities, plugin formulas,
 //! registries), [`models`] (pure physics), [`kinds`] (one module per workbook kind), [`cli`].
 #![deny(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+#![cfg_attr(test, allow(clippy::unwrap_used, clippy::expect_used, clippy::panic))]
 
-pub mod models;
-pub mod workbook;
+pub mod cli;
 pub mod engine;
 pub mod kinds;
-pub mod cli;
+pub mod models;
+pub mod workbook;

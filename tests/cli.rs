@@ -14,7 +14,9 @@ struct Case {
 
 impl Case {
     fn new() -> Self {
-        Self { dir: tempfile::tempdir().expect("tempdir") }
+        Self {
+            dir: tempfile::tempdir().expect("tempdir"),
+        }
     }
     fn path(&self, name: &str) -> std::path::PathBuf {
         self.dir.path().join(name)
@@ -30,7 +32,14 @@ fn assert_bad(case: &Case, input: &Path, extra: &[&str], expect: &[&str]) -> ser
     let before = std::fs::read(input).expect("input exists");
     let json = case.path("errors.json");
     let out = format!("{}/", case.out_dir().display());
-    let mut args = vec!["run", input.to_str().expect("utf8"), "-o", &out, "--json", json.to_str().expect("utf8")];
+    let mut args = vec![
+        "run",
+        input.to_str().expect("utf8"),
+        "-o",
+        &out,
+        "--json",
+        json.to_str().expect("utf8"),
+    ];
     args.extend_from_slice(extra);
     let (code, stdout, stderr) = run(&args);
     assert_eq!(code, 2, "exit code; stderr:\n{stderr}");
@@ -42,8 +51,13 @@ fn assert_bad(case: &Case, input: &Path, extra: &[&str], expect: &[&str]) -> ser
         .map(|d| d.filter_map(Result::ok).map(|e| e.path()).collect())
         .unwrap_or_default();
     assert!(written.is_empty(), "no output may be written: {written:?}");
-    assert_eq!(std::fs::read(input).expect("input"), before, "input changed");
-    let doc: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+    assert_eq!(
+        std::fs::read(input).expect("input"),
+        before,
+        "input changed"
+    );
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
     assert_eq!(doc["ok"], false);
     assert!(doc.get("results").is_none() && doc.get("tables").is_none());
     assert!(!doc["errors"].as_array().expect("errors").is_empty());
@@ -60,7 +74,10 @@ fn bad_param(key: &str, value: Out, expect: &[&str]) {
     let e = &doc["errors"][0];
     assert_eq!(e["sheet"], "Short_term_stat");
     assert_eq!(e["key"], key);
-    assert!(e["cell"].as_str().is_some_and(|c| c.starts_with('C')), "{e}");
+    assert!(
+        e["cell"].as_str().is_some_and(|c| c.starts_with('C')),
+        "{e}"
+    );
 }
 
 #[test]
@@ -71,35 +88,61 @@ fn text_in_a_number_cell() {
     let p = case.path("bad.xlsx");
     save(&s, &p);
     let row = key_row(&s, "Short_term_stat", "lpp_m") + 1;
-    let want = format!("Short_term_stat!C{row}: 'lpp_m' must be a positive number (metres), found \"abc\"");
+    let want = format!(
+        "Short_term_stat!C{row}: 'lpp_m' must be a positive number (metres), found \"abc\""
+    );
     assert_bad(&case, &p, &[], &[&want]);
 }
 
 #[test]
 fn number_stored_as_text() {
-    bad_param("breadth_m", Out::Text("17.1".into()), &["'breadth_m'", "number stored as text"]);
+    bad_param(
+        "breadth_m",
+        Out::Text("17.1".into()),
+        &["'breadth_m'", "number stored as text"],
+    );
 }
 
 #[test]
 fn negative_hs() {
-    bad_param("hs_m", Out::Number(-2.0), &["'hs_m' must be a positive number (metres), found -2"]);
+    bad_param(
+        "hs_m",
+        Out::Number(-2.0),
+        &["'hs_m' must be a positive number (metres), found -2"],
+    );
 }
 
 #[test]
 fn heading_as_text() {
-    bad_param("heading_deg", Out::Text("head seas".into()), &["'heading_deg' must be a number (degrees), found \"head seas\""]);
+    bad_param(
+        "heading_deg",
+        Out::Text("head seas".into()),
+        &["'heading_deg' must be a number (degrees), found \"head seas\""],
+    );
 }
 
 #[test]
 fn switch_and_enumeration_words() {
-    bad_param("active_stabilisation", Out::Text("maybe".into()), &["'active_stabilisation' must be yes or no"]);
-    bad_param("roll_model", Out::Text("linear".into()), &["'roll_model' must be one of full, slope"]);
+    bad_param(
+        "active_stabilisation",
+        Out::Text("maybe".into()),
+        &["'active_stabilisation' must be yes or no"],
+    );
+    bad_param(
+        "roll_model",
+        Out::Text("linear".into()),
+        &["'roll_model' must be one of full, slope"],
+    );
 }
 
 #[test]
 fn range_checks_from_the_model() {
     bad_param("roll_split", Out::Number(0.9), &["'roll_split'", "C_WP"]);
-    bad_param("roll_added_damping_off", Out::Number(0.001), &["'roll_added_damping_off'"]);
+    bad_param(
+        "roll_added_damping_off",
+        Out::Number(0.001),
+        &["'roll_added_damping_off'"],
+    );
 }
 
 #[test]
@@ -110,8 +153,20 @@ fn missing_required_key() {
     remove_param(&mut s, "Short_term_stat", "gm_m");
     let p = case.path("bad.xlsx");
     save(&s, &p);
-    let doc = assert_bad(&case, &p, &[], &["Short_term_stat: the required key 'hs_m'", "the required key 'gm_m'"]);
-    assert_eq!(doc["errors"].as_array().map(Vec::len), Some(2), "all problems at once");
+    let doc = assert_bad(
+        &case,
+        &p,
+        &[],
+        &[
+            "Short_term_stat: the required key 'hs_m'",
+            "the required key 'gm_m'",
+        ],
+    );
+    assert_eq!(
+        doc["errors"].as_array().map(Vec::len),
+        Some(2),
+        "all problems at once"
+    );
 }
 
 #[test]
@@ -123,7 +178,15 @@ fn unknown_key_suggests_the_close_one() {
     put(&mut s, "Short_term_stat", row, 2, Out::Number(1.0));
     let p = case.path("bad.xlsx");
     save(&s, &p);
-    assert_bad(&case, &p, &[], &[&format!("Short_term_stat!A{}: unknown key 'hs_mm'; did you mean hs_m", row + 1)]);
+    assert_bad(
+        &case,
+        &p,
+        &[],
+        &[&format!(
+            "Short_term_stat!A{}: unknown key 'hs_mm'; did you mean hs_m",
+            row + 1
+        )],
+    );
 }
 
 #[test]
@@ -136,7 +199,14 @@ fn duplicate_key_names_both_cells() {
     put(&mut s, "Short_term_stat", row, 2, Out::Number(7.0));
     let p = case.path("bad.xlsx");
     save(&s, &p);
-    assert_bad(&case, &p, &[], &[&format!("appears twice: here and at Short_term_stat!A{first}")]);
+    assert_bad(
+        &case,
+        &p,
+        &[],
+        &[&format!(
+            "appears twice: here and at Short_term_stat!A{first}"
+        )],
+    );
 }
 
 #[test]
@@ -157,7 +227,12 @@ fn formula_cell_without_cached_value() {
     let row = key_row(&s, "Short_term_stat", "lpp_m");
     let p = case.path("bad.xlsx");
     save_with_uncached_formula(&s, &p, ("Short_term_stat", row, 2), "40+48");
-    assert_bad(&case, &p, &[], &[&format!("Short_term_stat!C{}", row + 1), "recalculate"]);
+    assert_bad(
+        &case,
+        &p,
+        &[],
+        &[&format!("Short_term_stat!C{}", row + 1), "recalculate"],
+    );
 }
 
 #[test]
@@ -190,10 +265,22 @@ fn missing_file() {
 fn plugin_formula_cycle() {
     let case = Case::new();
     let mut s = template("short-term");
-    add_formulas(&mut s, &[("a_margin", "b_margin + 1"), ("b_margin", "c_margin * 2"), ("c_margin", "a_margin - roll_max_deg")]);
+    add_formulas(
+        &mut s,
+        &[
+            ("a_margin", "b_margin + 1"),
+            ("b_margin", "c_margin * 2"),
+            ("c_margin", "a_margin - roll_max_deg"),
+        ],
+    );
     let p = case.path("bad.xlsx");
     save(&s, &p);
-    let doc = assert_bad(&case, &p, &[], &["Formulas!B", "cycle", "a_margin", "b_margin", "c_margin"]);
+    let doc = assert_bad(
+        &case,
+        &p,
+        &[],
+        &["Formulas!B", "cycle", "a_margin", "b_margin", "c_margin"],
+    );
     assert_eq!(doc["errors"][0]["sheet"], "Formulas");
 }
 
@@ -204,7 +291,12 @@ fn unknown_variable_in_a_formula() {
     add_formulas(&mut s, &[("margin_deg", "25 - roll_maxx_deg")]);
     let p = case.path("bad.xlsx");
     save(&s, &p);
-    let doc = assert_bad(&case, &p, &[], &["formula 'margin_deg' uses the unknown name 'roll_maxx_deg'; did you mean roll_max_deg"]);
+    let doc = assert_bad(
+        &case,
+        &p,
+        &[],
+        &["formula 'margin_deg' uses the unknown name 'roll_maxx_deg'; did you mean roll_max_deg"],
+    );
     assert_eq!(doc["errors"][0]["key"], "margin_deg");
 }
 
@@ -214,7 +306,12 @@ fn output_path_equal_to_input() {
     let p = case.path("same.xlsx");
     save(&template("short-term"), &p);
     let before = std::fs::read(&p).expect("read");
-    let (code, _, err) = run(&["run", p.to_str().expect("utf8"), "-o", p.to_str().expect("utf8")]);
+    let (code, _, err) = run(&[
+        "run",
+        p.to_str().expect("utf8"),
+        "-o",
+        p.to_str().expect("utf8"),
+    ]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("is the input workbook"), "{err}");
     assert_eq!(std::fs::read(&p).expect("read"), before);
@@ -229,12 +326,33 @@ fn locations_problems_are_all_reported() {
     let case = Case::new();
     let mut s = template("short-term");
     let first = key_row(&s, "Locations", "bridge");
-    put(&mut s, "Locations", first + 1, 0, Out::Text("bridge".into()));
+    put(
+        &mut s,
+        "Locations",
+        first + 1,
+        0,
+        Out::Text("bridge".into()),
+    );
     put(&mut s, "Locations", first + 2, 3, Out::Text("high".into()));
-    put(&mut s, "Locations", first - 1, 6, Out::Text("colour".into()));
+    put(
+        &mut s,
+        "Locations",
+        first - 1,
+        6,
+        Out::Text("colour".into()),
+    );
     let p = case.path("bad.xlsx");
     save(&s, &p);
-    let doc = assert_bad(&case, &p, &[], &["duplicate record 'bridge'", "'z_m' must be a number", "unknown column 'colour'"]);
+    let doc = assert_bad(
+        &case,
+        &p,
+        &[],
+        &[
+            "duplicate record 'bridge'",
+            "'z_m' must be a number",
+            "unknown column 'colour'",
+        ],
+    );
     assert!(doc["errors"].as_array().expect("errors").len() >= 3);
 }
 
@@ -242,7 +360,12 @@ fn locations_problems_are_all_reported() {
 fn inconsistent_displacement_and_block_coefficient() {
     let case = Case::new();
     let mut s = template("short-term");
-    set_param(&mut s, "Short_term_stat", "displacement_t", Out::Number(3000.0));
+    set_param(
+        &mut s,
+        "Short_term_stat",
+        "displacement_t",
+        Out::Number(3000.0),
+    );
     let p = case.path("bad.xlsx");
     save(&s, &p);
     let cb = key_row(&s, "Short_term_stat", "block_coefficient") + 1;
@@ -255,7 +378,12 @@ fn rao_flag_on_the_wrong_kind() {
     let case = Case::new();
     let p = case.path("st.xlsx");
     save(&template("short-term"), &p);
-    assert_bad(&case, &p, &["--rao", "x.csv"], &["--rao applies to the operability kind"]);
+    assert_bad(
+        &case,
+        &p,
+        &["--rao", "x.csv"],
+        &["--rao applies to the operability kind"],
+    );
 }
 
 #[test]
@@ -277,9 +405,27 @@ fn every_template_runs_and_output_paths_follow_the_rules() {
     assert!(case.path("new/dir/short-term.results.xlsx").is_file());
     // an explicit file; not .xlsx is refused
     let f = case.path("x.xlsx");
-    assert_eq!(run(&["run", t.to_str().expect("utf8"), "-o", f.to_str().expect("utf8")]).0, 0);
+    assert_eq!(
+        run(&[
+            "run",
+            t.to_str().expect("utf8"),
+            "-o",
+            f.to_str().expect("utf8")
+        ])
+        .0,
+        0
+    );
     assert!(f.is_file());
-    assert_eq!(run(&["run", t.to_str().expect("utf8"), "-o", case.path("x.csv").to_str().expect("utf8")]).0, 2);
+    assert_eq!(
+        run(&[
+            "run",
+            t.to_str().expect("utf8"),
+            "-o",
+            case.path("x.csv").to_str().expect("utf8")
+        ])
+        .0,
+        2
+    );
     // unknown and unimplemented kinds
     assert_eq!(run(&["template", "weather"]).0, 2);
     // no temporary files left behind
@@ -323,7 +469,14 @@ fn plugin_formulas_in_json_and_workbook() {
     let p = case.path("f.xlsx");
     save(&s, &p);
     let out = case.path("f.results.xlsx");
-    let (code, json, err) = run(&["run", p.to_str().expect("utf8"), "-o", out.to_str().expect("utf8"), "--json", "-"]);
+    let (code, json, err) = run(&[
+        "run",
+        p.to_str().expect("utf8"),
+        "-o",
+        out.to_str().expect("utf8"),
+        "--json",
+        "-",
+    ]);
     assert_eq!(code, 0, "{err}");
     let doc: serde_json::Value = serde_json::from_str(&json).expect("json");
     let r = &doc["results"];
@@ -352,7 +505,9 @@ fn plugin_formulas_in_json_and_workbook() {
     assert_eq!(find("comfort_ok"), Some(Value::Bool(false)));
     // the echoed Formulas sheet keeps the expressions
     let f = book.sheet("Formulas").expect("Formulas echoed");
-    assert!(f.cells().any(|(_, v)| *v == Value::Text("25.0 - roll_max_deg".into())));
+    assert!(f
+        .cells()
+        .any(|(_, v)| *v == Value::Text("25.0 - roll_max_deg".into())));
 }
 
 #[test]
@@ -360,8 +515,16 @@ fn models_listing() {
     let (code, out, _) = run(&["models", "--json"]);
     assert_eq!(code, 0);
     let doc: serde_json::Value = serde_json::from_str(&out).expect("json");
-    assert!(doc["models"].as_array().expect("models").iter().any(|m| m["id"] == "cfe-roll"));
-    assert!(doc["functions"].as_array().expect("f").iter().any(|f| f["function"] == "norm_cdf(x)"));
+    assert!(doc["models"]
+        .as_array()
+        .expect("models")
+        .iter()
+        .any(|m| m["id"] == "cfe-roll"));
+    assert!(doc["functions"]
+        .as_array()
+        .expect("f")
+        .iter()
+        .any(|f| f["function"] == "norm_cdf(x)"));
     let (code, out, _) = run(&["models"]);
     assert_eq!(code, 0);
     assert!(out.contains("short-term") && out.contains("norm_cdf"));

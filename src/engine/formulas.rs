@@ -8,8 +8,8 @@
 use super::{Quantities, Scalar};
 use crate::workbook::{tables::FormulaRow, Problem};
 use evalexpr::{
-    build_operator_tree, ContextWithMutableFunctions, ContextWithMutableVariables, EvalexprError, Function,
-    HashMapContext, Node, Operator, Value,
+    build_operator_tree, ContextWithMutableFunctions, ContextWithMutableVariables, EvalexprError,
+    Function, HashMapContext, Node, Operator, Value,
 };
 use std::collections::{HashMap, HashSet};
 
@@ -20,15 +20,27 @@ pub const FUNCTIONS: &[(&str, &str)] = &[
     ("ln(x)", "natural logarithm"),
     ("log10(x)", "decimal logarithm"),
     ("pow(x, y)", "x to the power y (same as x ^ y)"),
-    ("sin(x), cos(x), tan(x)", "trigonometric functions of an angle in radians"),
-    ("asin(x), acos(x), atan(x)", "inverse trigonometric functions, radians"),
+    (
+        "sin(x), cos(x), tan(x)",
+        "trigonometric functions of an angle in radians",
+    ),
+    (
+        "asin(x), acos(x), atan(x)",
+        "inverse trigonometric functions, radians",
+    ),
     ("atan2(y, x)", "angle of the point (x, y), radians"),
     ("abs(x)", "absolute value"),
-    ("min(a, b, …), max(a, b, …)", "smallest and largest argument"),
+    (
+        "min(a, b, …), max(a, b, …)",
+        "smallest and largest argument",
+    ),
     ("floor(x), ceil(x), round(x)", "rounding"),
     ("deg(x), rad(x)", "radians to degrees, degrees to radians"),
     ("erf(x)", "error function (statrs)"),
-    ("norm_cdf(x)", "standard normal cumulative distribution (statrs)"),
+    (
+        "norm_cdf(x)",
+        "standard normal cumulative distribution (statrs)",
+    ),
     ("pi()", "π"),
     ("if(c, a, b)", "a when c is true, else b"),
 ];
@@ -68,13 +80,21 @@ pub fn closest<'a>(name: &str, known: impl IntoIterator<Item = &'a str>) -> Vec<
         .into_iter()
         .map(|k| {
             let d = strsim::levenshtein(name, k);
-            let d = if k.contains(name) || name.contains(k) { d.min(2) } else { d };
+            let d = if k.contains(name) || name.contains(k) {
+                d.min(2)
+            } else {
+                d
+            };
             (d, k)
         })
         .filter(|(d, k)| *d <= (name.len().max(k.len()) / 3).max(2))
         .collect();
     scored.sort();
-    scored.into_iter().take(3).map(|(_, k)| k.to_string()).collect()
+    scored
+        .into_iter()
+        .take(3)
+        .map(|(_, k)| k.to_string())
+        .collect()
 }
 
 /// Reads integer literals as floats and rejects assignment and chaining.
@@ -90,11 +110,17 @@ fn normalise(node: &mut Node) -> Result<(), String> {
         | Operator::AndAssign
         | Operator::OrAssign => return Err("assignment is not allowed in a formula".into()),
         Operator::Chain => return Err("';' is not allowed in a formula".into()),
-        Operator::Const { value: Value::Int(i) } => {
+        Operator::Const {
+            value: Value::Int(i),
+        } => {
             let f = *i as f64;
-            *node.operator_mut() = Operator::Const { value: Value::Float(f) };
+            *node.operator_mut() = Operator::Const {
+                value: Value::Float(f),
+            };
         }
-        Operator::Const { value: Value::String(_) } => return Err("text values are not allowed in a formula".into()),
+        Operator::Const {
+            value: Value::String(_),
+        } => return Err("text values are not allowed in a formula".into()),
         _ => {}
     }
     for child in node.children_mut() {
@@ -105,8 +131,8 @@ fn normalise(node: &mut Node) -> Result<(), String> {
 
 fn function_names() -> HashSet<&'static str> {
     [
-        "sqrt", "exp", "ln", "log10", "pow", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "abs", "min", "max",
-        "floor", "ceil", "round", "deg", "rad", "erf", "norm_cdf", "pi", "if",
+        "sqrt", "exp", "ln", "log10", "pow", "sin", "cos", "tan", "asin", "acos", "atan", "atan2",
+        "abs", "min", "max", "floor", "ceil", "round", "deg", "rad", "erf", "norm_cdf", "pi", "if",
     ]
     .into_iter()
     .collect()
@@ -127,23 +153,43 @@ impl FormulaSet {
         let funcs = function_names();
         let mut parsed = Vec::new();
         for r in rows {
-            let at = |col: u32, msg: String| Problem::cell(sheet, r.row, col, msg).with_key(&r.name);
+            let at =
+                |col: u32, msg: String| Problem::cell(sheet, r.row, col, msg).with_key(&r.name);
             if !is_identifier(&r.name) {
-                problems.push(at(0, format!("formula name '{}' must be snake_case (a–z, 0–9, _)", r.name)));
+                problems.push(at(
+                    0,
+                    format!("formula name '{}' must be snake_case (a–z, 0–9, _)", r.name),
+                ));
                 continue;
             }
             if let Some(first) = seen.insert(r.name.as_str(), r.row) {
-                problems.push(at(0, format!("formula '{}' is defined twice (also in row {})", r.name, first + 1)));
+                problems.push(at(
+                    0,
+                    format!(
+                        "formula '{}' is defined twice (also in row {})",
+                        r.name,
+                        first + 1
+                    ),
+                ));
                 continue;
             }
             if known_set.contains(r.name.as_str()) {
-                problems.push(at(0, format!("formula name '{}' is already an input or result key", r.name)));
+                problems.push(at(
+                    0,
+                    format!(
+                        "formula name '{}' is already an input or result key",
+                        r.name
+                    ),
+                ));
                 continue;
             }
             let mut tree = match build_operator_tree(&r.expression) {
                 Ok(t) => t,
                 Err(e) => {
-                    problems.push(at(1, format!("formula '{}': cannot parse '{}': {e}", r.name, r.expression)));
+                    problems.push(at(
+                        1,
+                        format!("formula '{}': cannot parse '{}': {e}", r.name, r.expression),
+                    ));
                     continue;
                 }
             };
@@ -154,9 +200,22 @@ impl FormulaSet {
             let mut deps: Vec<String> = Vec::new();
             for v in tree.iter_variable_identifiers() {
                 if !known_set.contains(v) && !names.contains(&v) {
-                    let near = closest(v, known.iter().map(String::as_str).chain(names.iter().copied()));
-                    let hint = if near.is_empty() { String::new() } else { format!("; did you mean {}?", near.join(", ")) };
-                    problems.push(at(1, format!("formula '{}' uses the unknown name '{v}'{hint}", r.name)));
+                    let near = closest(
+                        v,
+                        known
+                            .iter()
+                            .map(String::as_str)
+                            .chain(names.iter().copied()),
+                    );
+                    let hint = if near.is_empty() {
+                        String::new()
+                    } else {
+                        format!("; did you mean {}?", near.join(", "))
+                    };
+                    problems.push(at(
+                        1,
+                        format!("formula '{}' uses the unknown name '{v}'{hint}", r.name),
+                    ));
                 } else if !deps.iter().any(|d| d == v) {
                     deps.push(v.to_string());
                 }
@@ -164,8 +223,18 @@ impl FormulaSet {
             for f in tree.iter_function_identifiers() {
                 if !funcs.contains(f) {
                     let near = closest(f, funcs.iter().copied());
-                    let hint = if near.is_empty() { String::new() } else { format!("; did you mean {}?", near.join(", ")) };
-                    problems.push(at(1, format!("formula '{}' calls the unknown function '{f}'{hint}", r.name)));
+                    let hint = if near.is_empty() {
+                        String::new()
+                    } else {
+                        format!("; did you mean {}?", near.join(", "))
+                    };
+                    problems.push(at(
+                        1,
+                        format!(
+                            "formula '{}' calls the unknown function '{f}'{hint}",
+                            r.name
+                        ),
+                    ));
                 }
             }
             parsed.push(Formula {
@@ -212,12 +281,17 @@ impl FormulaSet {
                     ok = false;
                     continue;
                 }
-                let value = vars.get(d).or_else(|| out.iter().find(|(n, _)| n == d).map(|(_, v)| Some(*v)));
+                let value = vars
+                    .get(d)
+                    .or_else(|| out.iter().find(|(n, _)| n == d).map(|(_, v)| Some(*v)));
                 match value {
                     Some(Some(Scalar::Number(x))) => set(&mut ctx, d, Value::Float(x)),
                     Some(Some(Scalar::Bool(b))) => set(&mut ctx, d, Value::Boolean(b)),
                     _ => {
-                        problems.push(at(format!("formula '{}': '{d}' is not available in this case", f.name)));
+                        problems.push(at(format!(
+                            "formula '{}': '{d}' is not available in this case",
+                            f.name
+                        )));
                         ok = false;
                     }
                 }
@@ -227,15 +301,23 @@ impl FormulaSet {
                 continue;
             }
             match f.tree.eval_with_context(&ctx) {
-                Ok(Value::Float(x)) if x.is_finite() => out.push((f.name.clone(), Scalar::Number(x))),
+                Ok(Value::Float(x)) if x.is_finite() => {
+                    out.push((f.name.clone(), Scalar::Number(x)))
+                }
                 Ok(Value::Int(i)) => out.push((f.name.clone(), Scalar::Number(i as f64))),
                 Ok(Value::Boolean(b)) => out.push((f.name.clone(), Scalar::Bool(b))),
                 Ok(Value::Float(x)) => {
-                    problems.push(at(format!("formula '{}' gives the non-finite value {x}", f.name)));
+                    problems.push(at(format!(
+                        "formula '{}' gives the non-finite value {x}",
+                        f.name
+                    )));
                     failed.insert(&f.name);
                 }
                 Ok(v) => {
-                    problems.push(at(format!("formula '{}' must give a number or a boolean, gives {v}", f.name)));
+                    problems.push(at(format!(
+                        "formula '{}' must give a number or a boolean, gives {v}",
+                        f.name
+                    )));
                     failed.insert(&f.name);
                 }
                 Err(e) => {
@@ -277,7 +359,12 @@ fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<Problem>> {
     // Stable: among ready formulas keep the sheet order.
     let mut ready: Vec<usize> = (0..n).filter(|i| indegree[*i] == 0).collect();
     let mut done = Vec::new();
-    while let Some(pos) = ready.iter().enumerate().min_by_key(|(_, i)| **i).map(|(p, _)| p) {
+    while let Some(pos) = ready
+        .iter()
+        .enumerate()
+        .min_by_key(|(_, i)| **i)
+        .map(|(p, _)| p)
+    {
         let i = ready.remove(pos);
         done.push(i);
         for &u in &users[i] {
@@ -293,7 +380,14 @@ fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<Problem>> {
         let mut path: Vec<usize> = vec![rest[0]];
         loop {
             let cur = path[path.len() - 1];
-            let Some(next) = formulas[cur].deps.iter().filter_map(|d| idx(d)).find(|j| rest.contains(j)) else { break };
+            let Some(next) = formulas[cur]
+                .deps
+                .iter()
+                .filter_map(|d| idx(d))
+                .find(|j| rest.contains(j))
+            else {
+                break;
+            };
             if let Some(p) = path.iter().position(|x| *x == next) {
                 path.drain(..p);
                 break;
@@ -302,8 +396,14 @@ fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<Problem>> {
         }
         let cycle: Vec<&str> = path.iter().map(|i| names[*i].as_str()).collect();
         let first = &formulas[path[0]];
-        let msg = format!("formulas form a cycle: {} → {}", cycle.join(" → "), cycle[0]);
-        return Err(vec![Problem::cell(&first.origin.0, first.origin.1, 1, msg).with_key(&first.name)]);
+        let msg = format!(
+            "formulas form a cycle: {} → {}",
+            cycle.join(" → "),
+            cycle[0]
+        );
+        return Err(vec![
+            Problem::cell(&first.origin.0, first.origin.1, 1, msg).with_key(&first.name)
+        ]);
     }
     let mut slots: Vec<Option<Formula>> = formulas.into_iter().map(Some).collect();
     Ok(done.into_iter().filter_map(|i| slots[i].take()).collect())
@@ -321,7 +421,10 @@ fn nums(v: &Value) -> Result<Vec<f64>, EvalexprError> {
 }
 
 fn unary(ctx: &mut HashMapContext, name: &str, f: fn(f64) -> f64) {
-    let _ = ctx.set_function(name.to_string(), Function::new(move |a| Ok(Value::Float(f(num_arg(a)?)))));
+    let _ = ctx.set_function(
+        name.to_string(),
+        Function::new(move |a| Ok(Value::Float(f(num_arg(a)?)))),
+    );
 }
 
 /// A context with the seakeep functions.
@@ -344,12 +447,17 @@ fn context() -> HashMapContext {
     unary(&mut ctx, "deg", f64::to_degrees);
     unary(&mut ctx, "rad", f64::to_radians);
     unary(&mut ctx, "erf", statrs::function::erf::erf);
-    unary(&mut ctx, "norm_cdf", |x| 0.5 * statrs::function::erf::erfc(-x / std::f64::consts::SQRT_2));
+    unary(&mut ctx, "norm_cdf", |x| {
+        0.5 * statrs::function::erf::erfc(-x / std::f64::consts::SQRT_2)
+    });
     let two = |f: fn(f64, f64) -> f64| {
         Function::new(move |a| {
             let v = nums(a)?;
             if v.len() != 2 {
-                return Err(EvalexprError::WrongFunctionArgumentAmount { expected: 2..=2, actual: v.len() });
+                return Err(EvalexprError::WrongFunctionArgumentAmount {
+                    expected: 2..=2,
+                    actual: v.len(),
+                });
             }
             Ok(Value::Float(f(v[0], v[1])))
         })
@@ -359,12 +467,20 @@ fn context() -> HashMapContext {
     let fold = |f: fn(f64, f64) -> f64| {
         Function::new(move |a| {
             let v = nums(a)?;
-            v.iter().copied().reduce(f).map(Value::Float).ok_or(EvalexprError::WrongFunctionArgumentAmount { expected: 1..=usize::MAX, actual: 0 })
+            v.iter().copied().reduce(f).map(Value::Float).ok_or(
+                EvalexprError::WrongFunctionArgumentAmount {
+                    expected: 1..=usize::MAX,
+                    actual: 0,
+                },
+            )
         })
     };
     let _ = ctx.set_function("min".into(), fold(f64::min));
     let _ = ctx.set_function("max".into(), fold(f64::max));
-    let _ = ctx.set_function("pi".into(), Function::new(|_| Ok(Value::Float(std::f64::consts::PI))));
+    let _ = ctx.set_function(
+        "pi".into(),
+        Function::new(|_| Ok(Value::Float(std::f64::consts::PI))),
+    );
     ctx
 }
 
@@ -403,7 +519,13 @@ mod tests {
 
     #[test]
     fn float_arithmetic() {
-        let r = eval(&[("half", "1/2"), ("p", "-2^2"), ("m", "7 % 4"), ("f", "max(1, 3, 2) + min(4, 5)")]).unwrap();
+        let r = eval(&[
+            ("half", "1/2"),
+            ("p", "-2^2"),
+            ("m", "7 % 4"),
+            ("f", "max(1, 3, 2) + min(4, 5)"),
+        ])
+        .unwrap();
         assert_eq!(r[0], ("half".into(), Scalar::Number(0.5)));
         assert_eq!(r[1].1, Scalar::Number(-4.0));
         assert_eq!(r[2].1, Scalar::Number(3.0));
@@ -424,7 +546,11 @@ mod tests {
         assert_eq!(r[0].1, Scalar::Number(9.0));
         assert!((r[1].1.number().unwrap() - 30.0).abs() < 1e-12);
         assert_eq!(r[2].1, Scalar::Number(0.5));
-        assert!((r[3].1.number().unwrap() - 0.520_499_877_813_046_5).abs() < 1e-9, "{:?}", r[3]);
+        assert!(
+            (r[3].1.number().unwrap() - 0.520_499_877_813_046_5).abs() < 1e-9,
+            "{:?}",
+            r[3]
+        );
         assert!(r[4].1.number().unwrap().abs() < 1e-15);
         assert_eq!(r[5].1, Scalar::Number(1.0));
     }
@@ -456,18 +582,33 @@ mod tests {
 
     #[test]
     fn cycle_is_named() {
-        let e = eval(&[("x", "roll_max_deg"), ("a", "c + 1"), ("b", "a + 1"), ("c", "b + x")]).unwrap_err();
+        let e = eval(&[
+            ("x", "roll_max_deg"),
+            ("a", "c + 1"),
+            ("b", "a + 1"),
+            ("c", "b + x"),
+        ])
+        .unwrap_err();
         assert_eq!(e.len(), 1);
         let m = &e[0].message;
-        assert!(m.contains("cycle") && m.contains('a') && m.contains('b') && m.contains('c'), "{m}");
+        assert!(
+            m.contains("cycle") && m.contains('a') && m.contains('b') && m.contains('c'),
+            "{m}"
+        );
         assert!(!m.contains("x →"), "{m}");
-        assert!(eval(&[("a", "a + 1")]).unwrap_err()[0].message.contains("a → a"));
+        assert!(eval(&[("a", "a + 1")]).unwrap_err()[0]
+            .message
+            .contains("a → a"));
     }
 
     #[test]
     fn unknown_names_suggest_close_ones() {
         let e = eval(&[("m", "roll_mx_deg * 2")]).unwrap_err();
-        assert!(e[0].message.contains("'roll_mx_deg'") && e[0].message.contains("roll_max_deg"), "{}", e[0].message);
+        assert!(
+            e[0].message.contains("'roll_mx_deg'") && e[0].message.contains("roll_max_deg"),
+            "{}",
+            e[0].message
+        );
         assert_eq!(e[0].cell.as_deref(), Some("B2"));
         let e = eval(&[("m", "sqr(4)")]).unwrap_err();
         assert!(e[0].message.contains("sqrt"), "{}", e[0].message);
@@ -475,11 +616,24 @@ mod tests {
 
     #[test]
     fn rejected_forms() {
-        for (n, ex) in [("a", "b = 2"), ("a", "1; 2"), ("a", "\"text\""), ("a", "1 +"), ("roll_max_deg", "1"), ("Bad", "1")] {
+        for (n, ex) in [
+            ("a", "b = 2"),
+            ("a", "1; 2"),
+            ("a", "\"text\""),
+            ("a", "1 +"),
+            ("roll_max_deg", "1"),
+            ("Bad", "1"),
+        ] {
             assert!(eval(&[(n, ex)]).is_err(), "{ex}");
         }
-        assert!(eval(&[("a", "1"), ("a", "2")]).unwrap_err()[0].message.contains("twice"));
-        assert!(eval(&[("a", "1/0")]).unwrap_err()[0].message.contains("non-finite"));
-        assert!(eval(&[("a", "heave_max_m * 2")]).unwrap_err()[0].message.contains("not available"));
+        assert!(eval(&[("a", "1"), ("a", "2")]).unwrap_err()[0]
+            .message
+            .contains("twice"));
+        assert!(eval(&[("a", "1/0")]).unwrap_err()[0]
+            .message
+            .contains("non-finite"));
+        assert!(eval(&[("a", "heave_max_m * 2")]).unwrap_err()[0]
+            .message
+            .contains("not available"));
     }
 }

@@ -117,7 +117,10 @@ pub trait Kind: Sync {
     fn run(&self, book: &Book) -> Result<RunOutput, Vec<Problem>>;
     /// The template workbook (example-filled, colour-coded).
     fn template(&self) -> Vec<SheetOut> {
-        self.sheets().iter().map(|s| schema::render(s, schema::Fillin::Template)).collect()
+        self.sheets()
+            .iter()
+            .map(|s| schema::render(s, schema::Fillin::Template))
+            .collect()
     }
 }
 
@@ -143,19 +146,36 @@ pub fn by_name(name: &str) -> Option<&'static dyn Kind> {
 /// # Errors
 /// No signature sheet, several, or the signature of a kind this version does not implement.
 pub fn detect(book: &Book) -> Result<&'static dyn Kind, Problem> {
-    let found: Vec<(&str, &str)> = KIND_NAMES.iter().copied().filter(|(_, sig)| book.sheet(sig).is_some()).collect();
+    let found: Vec<(&str, &str)> = KIND_NAMES
+        .iter()
+        .copied()
+        .filter(|(_, sig)| book.sheet(sig).is_some())
+        .collect();
     match found.as_slice() {
         [] => Err(Problem::general(format!(
             "no signature sheet found ({}); the workbook has the sheets {}",
-            KIND_NAMES.iter().map(|(k, s)| format!("'{s}' for {k}")).collect::<Vec<_>>().join(", "),
-            book.sheet_names().iter().map(|s| format!("'{s}'")).collect::<Vec<_>>().join(", ")
+            KIND_NAMES
+                .iter()
+                .map(|(k, s)| format!("'{s}' for {k}"))
+                .collect::<Vec<_>>()
+                .join(", "),
+            book.sheet_names()
+                .iter()
+                .map(|s| format!("'{s}'"))
+                .collect::<Vec<_>>()
+                .join(", ")
         ))),
         [(name, _)] => by_name(name).ok_or_else(|| {
-            Problem::general(format!("the {name} kind is specified but not implemented in seakeep {VERSION} yet"))
+            Problem::general(format!(
+                "the {name} kind is specified but not implemented in seakeep {VERSION} yet"
+            ))
         }),
         many => Err(Problem::general(format!(
             "the workbook has the signature sheets of several kinds: {}",
-            many.iter().map(|(k, s)| format!("'{s}' ({k})")).collect::<Vec<_>>().join(", ")
+            many.iter()
+                .map(|(k, s)| format!("'{s}' ({k})"))
+                .collect::<Vec<_>>()
+                .join(", ")
         ))),
     }
 }
@@ -164,7 +184,10 @@ pub fn detect(book: &Book) -> Result<&'static dyn Kind, Problem> {
 ///
 /// # Errors
 /// Every problem of the formula table.
-pub fn read_formulas(book: &Book, variables: &[String]) -> Result<(Vec<FormulaRow>, FormulaSet), Vec<Problem>> {
+pub fn read_formulas(
+    book: &Book,
+    variables: &[String],
+) -> Result<(Vec<FormulaRow>, FormulaSet), Vec<Problem>> {
     let Some(sheet) = book.sheet("Formulas") else {
         return Ok((Vec::new(), FormulaSet::default()));
     };
@@ -178,7 +201,11 @@ pub fn read_formulas(book: &Book, variables: &[String]) -> Result<(Vec<FormulaRo
 ///
 /// # Errors
 /// Evaluation problems.
-pub fn append_formulas(results: &mut Vec<ResultEntry>, inputs: &Quantities, set: &FormulaSet) -> Result<(), Vec<Problem>> {
+pub fn append_formulas(
+    results: &mut Vec<ResultEntry>,
+    inputs: &Quantities,
+    set: &FormulaSet,
+) -> Result<(), Vec<Problem>> {
     if set.is_empty() {
         return Ok(());
     }
@@ -191,7 +218,11 @@ pub fn append_formulas(results: &mut Vec<ResultEntry>, inputs: &Quantities, set:
         let v = values.iter().find(|(n, _)| *n == f.name).map(|(_, v)| *v);
         results.push(ResultEntry {
             key: f.name.clone(),
-            quantity: if f.description.is_empty() { f.expression.clone() } else { f.description.clone() },
+            quantity: if f.description.is_empty() {
+                f.expression.clone()
+            } else {
+                f.description.clone()
+            },
             unit: f.unit.clone(),
             value: v,
             note: format!("plugin formula: {}", f.expression),
@@ -204,7 +235,10 @@ pub fn append_formulas(results: &mut Vec<ResultEntry>, inputs: &Quantities, set:
 pub fn results_sheet(kind: &dyn Kind, input: &str, results: &[ResultEntry]) -> SheetOut {
     let mut s = SheetOut::new("Results");
     let header = [
-        ("Model", format!("seakeep {} — {}", kind.name(), kind.description())),
+        (
+            "Model",
+            format!("seakeep {} — {}", kind.name(), kind.description()),
+        ),
         ("seakeep version", VERSION.to_string()),
         ("Input file", input.to_string()),
         ("Date", today()),
@@ -214,7 +248,10 @@ pub fn results_sheet(kind: &dyn Kind, input: &str, results: &[ResultEntry]) -> S
         s.put(i as u32, 1, CellOut::new(v.as_str(), Fill::Guidance));
     }
     let top = 5;
-    for (c, h) in ["Key", "Quantity", "Value", "Unit", "Note"].iter().enumerate() {
+    for (c, h) in ["Key", "Quantity", "Value", "Unit", "Note"]
+        .iter()
+        .enumerate()
+    {
         s.put(top, c as u16, CellOut::new(*h, Fill::Guidance).bold());
     }
     for (i, r) in results.iter().enumerate() {
@@ -224,10 +261,25 @@ pub fn results_sheet(kind: &dyn Kind, input: &str, results: &[ResultEntry]) -> S
         let (v, note) = match r.value {
             Some(Scalar::Number(x)) => (Out::Number(x), r.note.clone()),
             Some(Scalar::Bool(b)) => (Out::Bool(b), r.note.clone()),
-            None => (Out::Blank, if r.note.is_empty() { "not available".into() } else { format!("not available; {}", r.note) }),
+            None => (
+                Out::Blank,
+                if r.note.is_empty() {
+                    "not available".into()
+                } else {
+                    format!("not available; {}", r.note)
+                },
+            ),
         };
         let cell = CellOut::new(v.clone(), Fill::Result);
-        s.put(row, 2, if matches!(v, Out::Number(_)) { cell.format("0.0000") } else { cell });
+        s.put(
+            row,
+            2,
+            if matches!(v, Out::Number(_)) {
+                cell.format("0.0000")
+            } else {
+                cell
+            },
+        );
         s.put(row, 3, CellOut::new(r.unit.as_str(), Fill::Plain));
         if !note.is_empty() {
             s.put(row, 4, CellOut::new(note, Fill::Plain));

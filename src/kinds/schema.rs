@@ -244,7 +244,11 @@ fn unit_words(unit: &str) -> &str {
 
 /// The expectation phrase of a type, e.g. "a positive number (metres)".
 pub fn expectation(ty: &Ty, unit: &str) -> String {
-    let u = if unit.is_empty() || unit == "—" { String::new() } else { format!(" ({})", unit_words(unit)) };
+    let u = if unit.is_empty() || unit == "—" {
+        String::new()
+    } else {
+        format!(" ({})", unit_words(unit))
+    };
     match ty {
         Ty::Number(Bound::Excl(a), Bound::Open) if *a == 0.0 => format!("a positive number{u}"),
         Ty::Number(Bound::Incl(a), Bound::Open) => format!("a number ≥ {a}{u}"),
@@ -353,15 +357,24 @@ pub fn read_params(book: &Book, sheets: &[SheetSpec]) -> Result<Params, Vec<Prob
     let mut out = Params::default();
     let mut seen: HashMap<String, (String, u32)> = HashMap::new();
     for spec in sheets {
-        let Content::Params(_, list) = spec.content else { continue };
-        let Some(sheet) = book.sheet(spec.name) else { continue };
-        let list_keys: Vec<&str> = list.map(|l| l.columns.iter().map(|c| c.key).collect()).unwrap_or_default();
+        let Content::Params(_, list) = spec.content else {
+            continue;
+        };
+        let Some(sheet) = book.sheet(spec.name) else {
+            continue;
+        };
+        let list_keys: Vec<&str> = list
+            .map(|l| l.columns.iter().map(|c| c.key).collect())
+            .unwrap_or_default();
         let rows = match tables::param_table(sheet, &list_keys) {
             Ok(Some((_, rows))) => rows,
             Ok(None) => {
                 problems.push(Problem::sheet(
                     &sheet.name,
-                    format!("no parameter table: expected the header '{}' in columns A–E", PARAM_HEADER.join(" | ")),
+                    format!(
+                        "no parameter table: expected the header '{}' in columns A–E",
+                        PARAM_HEADER.join(" | ")
+                    ),
                 ));
                 continue;
             }
@@ -410,7 +423,11 @@ pub fn read_params(book: &Book, sheets: &[SheetSpec]) -> Result<Params, Vec<Prob
                             &sheet.name,
                             r.row,
                             2,
-                            format!("'{}' must be {}, {found}", r.key, expectation(&param.ty, param.unit)),
+                            format!(
+                                "'{}' must be {}, {found}",
+                                r.key,
+                                expectation(&param.ty, param.unit)
+                            ),
                         )
                         .with_key(&r.key),
                     ),
@@ -420,14 +437,26 @@ pub fn read_params(book: &Book, sheets: &[SheetSpec]) -> Result<Params, Vec<Prob
         for p in params_of(spec) {
             if p.default == Default::Required && !seen.contains_key(p.key) {
                 problems.push(
-                    Problem::sheet(&sheet.name, format!("the required key '{}' ({}) is missing", p.key, p.label))
-                        .with_key(p.key),
+                    Problem::sheet(
+                        &sheet.name,
+                        format!("the required key '{}' ({}) is missing", p.key, p.label),
+                    )
+                    .with_key(p.key),
                 );
             } else if p.default == Default::Required && out.blank.iter().any(|b| b == p.key) {
                 let (s, row) = seen.get(p.key).cloned().unwrap_or_default();
                 problems.push(
-                    Problem::cell(&s, row, 2, format!("the required key '{}' has no value; enter {}", p.key, expectation(&p.ty, p.unit)))
-                        .with_key(p.key),
+                    Problem::cell(
+                        &s,
+                        row,
+                        2,
+                        format!(
+                            "the required key '{}' has no value; enter {}",
+                            p.key,
+                            expectation(&p.ty, p.unit)
+                        ),
+                    )
+                    .with_key(p.key),
                 );
             }
         }
@@ -474,7 +503,10 @@ pub struct Record {
 impl Record {
     /// A number of the record.
     pub fn num(&self, key: &str) -> Option<f64> {
-        self.values.get(key).and_then(|v| v.as_ref()).and_then(Val::num)
+        self.values
+            .get(key)
+            .and_then(|v| v.as_ref())
+            .and_then(Val::num)
     }
     /// A name of the record.
     pub fn text(&self, key: &str) -> Option<&str> {
@@ -490,18 +522,28 @@ impl Record {
 /// # Errors
 /// Unknown or missing columns, blank required cells, bad values, duplicate records.
 pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Problem>> {
-    let Some(list) = list_of(spec) else { return Ok(Vec::new()) };
-    let Some(sheet) = book.sheet(spec.name) else { return Ok(Vec::new()) };
+    let Some(list) = list_of(spec) else {
+        return Ok(Vec::new());
+    };
+    let Some(sheet) = book.sheet(spec.name) else {
+        return Ok(Vec::new());
+    };
     let keys: Vec<&str> = list.columns.iter().map(|c| c.key).collect();
     let from = match spec.content {
-        Content::Params(..) => tables::param_table(sheet, &keys).ok().flatten().map_or(0, |(h, _)| h + 1),
+        Content::Params(..) => tables::param_table(sheet, &keys)
+            .ok()
+            .flatten()
+            .map_or(0, |(h, _)| h + 1),
         _ => 0,
     };
     let Some(table) = tables::list_table(sheet, &keys, from) else {
         return if matches!(spec.content, Content::List(_)) {
             Err(vec![Problem::sheet(
                 &sheet.name,
-                format!("no list table: expected a header row starting with one of {} in column A", keys.join(", ")),
+                format!(
+                    "no list table: expected a header row starting with one of {} in column A",
+                    keys.join(", ")
+                ),
             )])
         } else {
             Ok(Vec::new())
@@ -514,15 +556,27 @@ pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Probl
             Some(col) => cols.push(Some(col)),
             None => {
                 let near = closest(k, keys.iter().copied());
-                let hint = if near.is_empty() { format!("; the columns are {}", keys.join(", ")) } else { format!("; did you mean {}?", near.join(", ")) };
-                problems.push(Problem::cell(&sheet.name, table.header_row, *c, format!("unknown column '{k}'{hint}")));
+                let hint = if near.is_empty() {
+                    format!("; the columns are {}", keys.join(", "))
+                } else {
+                    format!("; did you mean {}?", near.join(", "))
+                };
+                problems.push(Problem::cell(
+                    &sheet.name,
+                    table.header_row,
+                    *c,
+                    format!("unknown column '{k}'{hint}"),
+                ));
                 cols.push(None);
             }
         }
     }
     for c in list.columns.iter().filter(|c| c.required) {
         if table.column(c.key).is_none() {
-            problems.push(Problem::sheet(&sheet.name, format!("the list table has no column '{}'", c.key)));
+            problems.push(Problem::sheet(
+                &sheet.name,
+                format!("the list table has no column '{}'", c.key),
+            ));
         }
     }
     let mut records = Vec::new();
@@ -536,7 +590,11 @@ pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Probl
                     &sheet.name,
                     *row,
                     *c,
-                    format!("'{}' needs a value: {}", col.key, expectation(&col.ty, col.unit)),
+                    format!(
+                        "'{}' needs a value: {}",
+                        col.key,
+                        expectation(&col.ty, col.unit)
+                    ),
                 )),
                 None => {
                     values.insert(col.key, None);
@@ -549,7 +607,11 @@ pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Probl
                         &sheet.name,
                         *row,
                         *c,
-                        format!("'{}' must be {}, {found}", col.key, expectation(&col.ty, col.unit)),
+                        format!(
+                            "'{}' must be {}, {found}",
+                            col.key,
+                            expectation(&col.ty, col.unit)
+                        ),
                     )),
                 },
             }
@@ -595,7 +657,11 @@ pub fn comment(p: &Param) -> String {
         Default::Computed(c) => format!("default: {c}"),
     };
     let unit = if p.unit.is_empty() { "—" } else { p.unit };
-    format!("{}: {d}. Unit: {unit}. Valid: {}.", p.key, expectation(&p.ty, p.unit))
+    format!(
+        "{}: {d}. Unit: {unit}. Valid: {}.",
+        p.key,
+        expectation(&p.ty, p.unit)
+    )
 }
 
 fn example_out(e: &Example) -> Out {
@@ -629,7 +695,10 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
     s.widths = vec![(0, 28.0), (1, 50.0), (2, 14.0), (3, 16.0), (4, 60.0)];
     let mut list_header_row = row;
     if let Content::Params(rows, _) = spec.content {
-        for (c, h) in ["Key", "Parameter", "Value", "Unit", "Note"].iter().enumerate() {
+        for (c, h) in ["Key", "Parameter", "Value", "Unit", "Note"]
+            .iter()
+            .enumerate()
+        {
             s.put(row, c as u16, CellOut::new(*h, Fill::Guidance).bold());
         }
         s.freeze = Some((row + 1, 0));
@@ -644,12 +713,22 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
                     s.put(row, 1, CellOut::new(p.label, Fill::Plain));
                     s.put(row, 3, CellOut::new(p.unit, Fill::Plain));
                     let (value, cell_fill, note) = match fill {
-                        Fillin::Template => (example_out(&p.example), Fill::Input, p.note.to_string()),
-                        Fillin::Echo(params, _, _) => match (params.get(p.key), params.origin(p.key)) {
-                            (Some(v), Some(Origin::Cell(..))) => (v.out(), Fill::Input, p.note.to_string()),
-                            (Some(v), _) => (v.out(), Fill::Intermediate, "default applied".to_string()),
-                            (None, _) => (Out::Blank, Fill::Intermediate, "not used".to_string()),
-                        },
+                        Fillin::Template => {
+                            (example_out(&p.example), Fill::Input, p.note.to_string())
+                        }
+                        Fillin::Echo(params, _, _) => {
+                            match (params.get(p.key), params.origin(p.key)) {
+                                (Some(v), Some(Origin::Cell(..))) => {
+                                    (v.out(), Fill::Input, p.note.to_string())
+                                }
+                                (Some(v), _) => {
+                                    (v.out(), Fill::Intermediate, "default applied".to_string())
+                                }
+                                (None, _) => {
+                                    (Out::Blank, Fill::Intermediate, "not used".to_string())
+                                }
+                            }
+                        }
                     };
                     s.put(row, 2, CellOut::new(value, cell_fill).comment(comment(p)));
                     if !note.is_empty() {
@@ -664,13 +743,22 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
     }
     if let Some(list) = list_of(spec) {
         let records: Vec<Vec<Out>> = match fill {
-            Fillin::Template => list.examples.iter().map(|r| r.iter().map(example_out).collect()).collect(),
+            Fillin::Template => list
+                .examples
+                .iter()
+                .map(|r| r.iter().map(example_out).collect())
+                .collect(),
             Fillin::Echo(_, recs, _) => recs
                 .iter()
                 .map(|r| {
                     list.columns
                         .iter()
-                        .map(|c| r.values.get(c.key).and_then(|v| v.as_ref()).map_or(Out::Blank, Val::out))
+                        .map(|c| {
+                            r.values
+                                .get(c.key)
+                                .and_then(|v| v.as_ref())
+                                .map_or(Out::Blank, Val::out)
+                        })
                         .collect()
                 })
                 .collect(),
@@ -680,14 +768,26 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
                 "{}: {}{}. Valid: {}.",
                 col.key,
                 if col.required { "required" } else { "optional" },
-                if col.unit.is_empty() { String::new() } else { format!(", {}", col.unit) },
+                if col.unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(", {}", col.unit)
+                },
                 expectation(&col.ty, "")
             );
-            s.put(list_header_row, c as u16, CellOut::new(col.key, Fill::Guidance).bold().comment(note));
+            s.put(
+                list_header_row,
+                c as u16,
+                CellOut::new(col.key, Fill::Guidance).bold().comment(note),
+            );
         }
         for (i, r) in records.iter().enumerate() {
             for (c, v) in r.iter().enumerate() {
-                s.put(list_header_row + 1 + i as u32, c as u16, CellOut::new(v.clone(), Fill::Input));
+                s.put(
+                    list_header_row + 1 + i as u32,
+                    c as u16,
+                    CellOut::new(v.clone(), Fill::Input),
+                );
             }
         }
         if matches!(spec.content, Content::List(_)) {
@@ -706,7 +806,11 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
             for (i, f) in formulas.iter().enumerate() {
                 let r = row + 1 + i as u32;
                 s.put(r, 0, CellOut::new(f.name.as_str(), Fill::Input));
-                s.put(r, 1, CellOut::new(f.expression.as_str(), Fill::Input).as_text());
+                s.put(
+                    r,
+                    1,
+                    CellOut::new(f.expression.as_str(), Fill::Input).as_text(),
+                );
                 s.put(r, 2, CellOut::new(f.unit.as_str(), Fill::Input));
                 s.put(r, 3, CellOut::new(f.description.as_str(), Fill::Input));
             }

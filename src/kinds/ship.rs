@@ -2,13 +2,23 @@
 //! validated [`Ship`].
 
 use super::schema::{Bound, Default as D, Example as X, Origin, Param, Params, Row, Ty, Val};
-use crate::models::cfe::{block_coefficient_from_displacement, RollModel, Ship, ShipParticulars, SmithFactor};
+use crate::models::cfe::{
+    block_coefficient_from_displacement, RollModel, Ship, ShipParticulars, SmithFactor,
+};
 use crate::workbook::Problem;
 
 const POS: Ty = Ty::Number(Bound::Excl(0.0), Bound::Open);
 
 /// Builds a parameter row.
-pub const fn p(key: &'static str, label: &'static str, unit: &'static str, ty: Ty, default: D, example: X, note: &'static str) -> Row {
+pub const fn p(
+    key: &'static str,
+    label: &'static str,
+    unit: &'static str,
+    ty: Ty,
+    default: D,
+    example: X,
+    note: &'static str,
+) -> Row {
     Row::Param(Param {
         key,
         label,
@@ -23,26 +33,186 @@ pub const fn p(key: &'static str, label: &'static str, unit: &'static str, ty: T
 /// The ship rows, with example values of the SuperSeaCat-3-like fast ferry.
 pub const SHIP_ROWS: &[Row] = &[
     Row::Section("Ship (fast monohull ferry, SuperSeaCat Three-like)"),
-    p("lpp_m", "length between perpendiculars Lpp", "m", POS, D::Required, X::Num(88.0), "assumed (length overall about 100 m)"),
-    p("breadth_m", "moulded waterline breadth B0", "m", POS, D::Required, X::Num(17.1), "published"),
-    p("draught_m", "draught T", "m", POS, D::Required, X::Num(2.7), "published (about)"),
-    p("displacement_t", "displacement Δ (C_B = Δ / (1.025 Lpp B0 T))", "t", POS, D::Computed("from block_coefficient"), X::Empty, "give this or block_coefficient"),
-    p("block_coefficient", "block coefficient C_B", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("from displacement_t"), X::Num(0.40), "assumed"),
-    p("waterplane_coefficient", "water-plane coefficient C_WP", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("(1 + 2 C_B)/3"), X::Num(0.72), "assumed; in [C_B, 1]"),
-    p("gm_m", "transverse metacentric height GM (free-surface corrected)", "m", POS, D::Required, X::Num(2.0), "assumed"),
-    p("kg_m", "centre of gravity above the baseline KG", "m", POS, D::Required, X::Num(6.0), "assumed; the closed form puts the CG at x = Lpp/2"),
-    p("roll_period_s", "natural roll period T_N (0 = IMO estimate)", "s", Ty::ZeroOrPositive, D::Num(0.0), X::Num(0.0), "IMO: T_N = 2 C B0/√GM"),
-    p("roll_split", "δ of the two-part roll hull", "—", Ty::Number(Bound::Excl(0.0), Bound::Excl(1.0)), D::Num(0.4), X::Num(0.4), "[E] default 0.4; must be < C_WP"),
-    p("active_stabilisation", "active stabilisation fitted and working", "yes/no", Ty::Switch, D::Switch(false), X::Switch(false), "selects the _on or _off values below"),
-    p("roll_added_damping_off", "extra roll damping μ_r without stabilisation (fraction of critical)", "—", Ty::Number(Bound::Incl(0.01), Bound::Open), D::Num(1.0), X::Num(1.0), "S@S calibration for a fast monohull (full roll model)"),
-    p("roll_added_damping_on", "extra roll damping μ_r with stabilisation", "—", Ty::Number(Bound::Incl(0.01), Bound::Open), D::Num(2.0), X::Num(2.0), "S@S calibration"),
-    p("pitch_damping_off", "pitch-moment reduction c_p without stabilisation", "—", Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)), D::Num(0.0), X::Num(0.0), "S@S value"),
-    p("pitch_damping_on", "pitch-moment reduction c_p with stabilisation", "—", Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)), D::Num(0.5), X::Num(0.5), "S@S value"),
-    p("smith_factor", "Smith correction factor κ", "full|effective", Ty::Word(&["full", "effective"]), D::Word("full"), X::Text("full"), "full: exp(−kT); effective: exp(−k|cos μ|T)"),
-    p("roll_model", "roll model", "full|slope", Ty::Word(&["full", "slope"]), D::Word("full"), X::Text("full"), "full: S@S closed form; slope: effective wave slope (other hulls, μ_r ≈ 0.1)"),
-    p("effective_wave_slope", "effective wave slope coefficient r_e (slope model)", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.5)), D::Computed("0.73 + 0.6 (KG − T)/T"), X::Empty, "IMO weather-criterion coefficient"),
-    p("include_gravity", "horizontal accelerations include the tilt of gravity", "yes/no", Ty::Switch, D::Switch(false), X::Switch(false), "no matches the replaced workbooks; MII and LFE always include it"),
-    p("spreading", "wave spreading", "long-crested|cos2", Ty::Word(&["long-crested", "cos2"]), D::Word("long-crested"), X::Text("long-crested"), "cos2: (2/π) cos² θ over ±90°"),
+    p(
+        "lpp_m",
+        "length between perpendiculars Lpp",
+        "m",
+        POS,
+        D::Required,
+        X::Num(88.0),
+        "assumed (length overall about 100 m)",
+    ),
+    p(
+        "breadth_m",
+        "moulded waterline breadth B0",
+        "m",
+        POS,
+        D::Required,
+        X::Num(17.1),
+        "published",
+    ),
+    p(
+        "draught_m",
+        "draught T",
+        "m",
+        POS,
+        D::Required,
+        X::Num(2.7),
+        "published (about)",
+    ),
+    p(
+        "displacement_t",
+        "displacement Δ (C_B = Δ / (1.025 Lpp B0 T))",
+        "t",
+        POS,
+        D::Computed("from block_coefficient"),
+        X::Empty,
+        "give this or block_coefficient",
+    ),
+    p(
+        "block_coefficient",
+        "block coefficient C_B",
+        "—",
+        Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)),
+        D::Computed("from displacement_t"),
+        X::Num(0.40),
+        "assumed",
+    ),
+    p(
+        "waterplane_coefficient",
+        "water-plane coefficient C_WP",
+        "—",
+        Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)),
+        D::Computed("(1 + 2 C_B)/3"),
+        X::Num(0.72),
+        "assumed; in [C_B, 1]",
+    ),
+    p(
+        "gm_m",
+        "transverse metacentric height GM (free-surface corrected)",
+        "m",
+        POS,
+        D::Required,
+        X::Num(2.0),
+        "assumed",
+    ),
+    p(
+        "kg_m",
+        "centre of gravity above the baseline KG",
+        "m",
+        POS,
+        D::Required,
+        X::Num(6.0),
+        "assumed; the closed form puts the CG at x = Lpp/2",
+    ),
+    p(
+        "roll_period_s",
+        "natural roll period T_N (0 = IMO estimate)",
+        "s",
+        Ty::ZeroOrPositive,
+        D::Num(0.0),
+        X::Num(0.0),
+        "IMO: T_N = 2 C B0/√GM",
+    ),
+    p(
+        "roll_split",
+        "δ of the two-part roll hull",
+        "—",
+        Ty::Number(Bound::Excl(0.0), Bound::Excl(1.0)),
+        D::Num(0.4),
+        X::Num(0.4),
+        "[E] default 0.4; must be < C_WP",
+    ),
+    p(
+        "active_stabilisation",
+        "active stabilisation fitted and working",
+        "yes/no",
+        Ty::Switch,
+        D::Switch(false),
+        X::Switch(false),
+        "selects the _on or _off values below",
+    ),
+    p(
+        "roll_added_damping_off",
+        "extra roll damping μ_r without stabilisation (fraction of critical)",
+        "—",
+        Ty::Number(Bound::Incl(0.01), Bound::Open),
+        D::Num(1.0),
+        X::Num(1.0),
+        "S@S calibration for a fast monohull (full roll model)",
+    ),
+    p(
+        "roll_added_damping_on",
+        "extra roll damping μ_r with stabilisation",
+        "—",
+        Ty::Number(Bound::Incl(0.01), Bound::Open),
+        D::Num(2.0),
+        X::Num(2.0),
+        "S@S calibration",
+    ),
+    p(
+        "pitch_damping_off",
+        "pitch-moment reduction c_p without stabilisation",
+        "—",
+        Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)),
+        D::Num(0.0),
+        X::Num(0.0),
+        "S@S value",
+    ),
+    p(
+        "pitch_damping_on",
+        "pitch-moment reduction c_p with stabilisation",
+        "—",
+        Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)),
+        D::Num(0.5),
+        X::Num(0.5),
+        "S@S value",
+    ),
+    p(
+        "smith_factor",
+        "Smith correction factor κ",
+        "full|effective",
+        Ty::Word(&["full", "effective"]),
+        D::Word("full"),
+        X::Text("full"),
+        "full: exp(−kT); effective: exp(−k|cos μ|T)",
+    ),
+    p(
+        "roll_model",
+        "roll model",
+        "full|slope",
+        Ty::Word(&["full", "slope"]),
+        D::Word("full"),
+        X::Text("full"),
+        "full: S@S closed form; slope: effective wave slope (other hulls, μ_r ≈ 0.1)",
+    ),
+    p(
+        "effective_wave_slope",
+        "effective wave slope coefficient r_e (slope model)",
+        "—",
+        Ty::Number(Bound::Excl(0.0), Bound::Incl(1.5)),
+        D::Computed("0.73 + 0.6 (KG − T)/T"),
+        X::Empty,
+        "IMO weather-criterion coefficient",
+    ),
+    p(
+        "include_gravity",
+        "horizontal accelerations include the tilt of gravity",
+        "yes/no",
+        Ty::Switch,
+        D::Switch(false),
+        X::Switch(false),
+        "no matches the replaced workbooks; MII and LFE always include it",
+    ),
+    p(
+        "spreading",
+        "wave spreading",
+        "long-crested|cos2",
+        Ty::Word(&["long-crested", "cos2"]),
+        D::Word("long-crested"),
+        X::Text("long-crested"),
+        "cos2: (2/π) cos² θ over ±90°",
+    ),
 ];
 
 /// Resolves C_B, C_WP and the stabilisation switch into a validated ship; returns warnings.
@@ -56,10 +226,21 @@ pub fn resolve(params: &mut Params, sheet: &str) -> Result<(Ship, Vec<String>), 
         None => Problem::sheet(sheet, msg).with_key(key),
     };
     let num = |params: &Params, k: &str| params.num(k).unwrap_or(f64::NAN);
-    let (l, b, t) = (num(params, "lpp_m"), num(params, "breadth_m"), num(params, "draught_m"));
-    let cb = match (params.num("displacement_t"), params.num("block_coefficient")) {
+    let (l, b, t) = (
+        num(params, "lpp_m"),
+        num(params, "breadth_m"),
+        num(params, "draught_m"),
+    );
+    let cb = match (
+        params.num("displacement_t"),
+        params.num("block_coefficient"),
+    ) {
         (None, None) => {
-            return Err(vec![Problem::sheet(sheet, "give displacement_t or block_coefficient (exactly one is required)").with_key("block_coefficient")])
+            return Err(vec![Problem::sheet(
+                sheet,
+                "give displacement_t or block_coefficient (exactly one is required)",
+            )
+            .with_key("block_coefficient")])
         }
         (Some(d), given) => {
             let cb = block_coefficient_from_displacement(d, l, b, t);
@@ -79,7 +260,11 @@ pub fn resolve(params: &mut Params, sheet: &str) -> Result<(Ship, Vec<String>), 
                 }
             }
             if !(cb > 0.0 && cb <= 1.0) {
-                return Err(vec![at(params, "displacement_t", format!("displacement_t {d} gives C_B = {cb:.4}, outside (0, 1]"))]);
+                return Err(vec![at(
+                    params,
+                    "displacement_t",
+                    format!("displacement_t {d} gives C_B = {cb:.4}, outside (0, 1]"),
+                )]);
             }
             params.set("block_coefficient", Val::Num(cb), Origin::Default);
             cb
@@ -89,7 +274,9 @@ pub fn resolve(params: &mut Params, sheet: &str) -> Result<(Ship, Vec<String>), 
     if params.num("waterplane_coefficient").is_none() {
         let cwp = (1.0 + 2.0 * cb) / 3.0;
         params.set("waterplane_coefficient", Val::Num(cwp), Origin::Default);
-        warnings.push(format!("waterplane_coefficient not given: C_WP = (1 + 2 C_B)/3 = {cwp:.4} used"));
+        warnings.push(format!(
+            "waterplane_coefficient not given: C_WP = (1 + 2 C_B)/3 = {cwp:.4} used"
+        ));
     }
     let stab = params.switch("active_stabilisation").unwrap_or(false);
     let (mu_key, cp_key) = if stab {
@@ -109,8 +296,16 @@ pub fn resolve(params: &mut Params, sheet: &str) -> Result<(Ship, Vec<String>), 
         roll_split: params.num("roll_split").unwrap_or(0.4),
         roll_added_damping: num(params, mu_key),
         pitch_damping: num(params, cp_key),
-        smith_factor: if params.word("smith_factor") == Some("effective") { SmithFactor::Effective } else { SmithFactor::Full },
-        roll_model: if params.word("roll_model") == Some("slope") { RollModel::Slope } else { RollModel::Full },
+        smith_factor: if params.word("smith_factor") == Some("effective") {
+            SmithFactor::Effective
+        } else {
+            SmithFactor::Full
+        },
+        roll_model: if params.word("roll_model") == Some("slope") {
+            RollModel::Slope
+        } else {
+            RollModel::Full
+        },
         effective_wave_slope: params.num("effective_wave_slope"),
     };
     let ship = Ship::new(particulars).map_err(|e| {

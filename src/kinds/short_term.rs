@@ -1,14 +1,20 @@
 //! Kind `short-term`: the S@S short-term analysis in one sea state (spec/sheets.md §1).
 
-use super::schema::{self, Bound, Column, Content, Default as D, Example as X, Fillin, List, Params, Row, SheetSpec, Ty, Val};
+use super::schema::{
+    self, Bound, Column, Content, Default as D, Example as X, Fillin, List, Params, Row, SheetSpec,
+    Ty, Val,
+};
 use super::ship::{p, resolve, SHIP_ROWS};
-use super::{append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultEntry, ResultKey, RunOutput, TCell, Table};
+use super::{
+    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultEntry,
+    ResultKey, RunOutput, TCell, Table,
+};
 use crate::engine::{Quantities, Scalar};
 use crate::models::cfe::{Condition, RollModel};
+use crate::models::phase_deg;
 use crate::models::responses::{Operator, Point};
 use crate::models::short_term::{in_g, PeakRule, PointStatistics, ShortTermCase, Spreading};
 use crate::models::waves::{PeakBasis, SeaState, SpectrumShape, BUCKLEY_STEEPNESS};
-use crate::models::phase_deg;
 use crate::workbook::write::{ChartKind, ChartOut};
 use crate::workbook::{Book, Problem};
 
@@ -20,39 +26,209 @@ const ANY: Ty = Ty::Number(Bound::Open, Bound::Open);
 
 const CASE_ROWS: &[Row] = &[
     Row::Section("Operating condition"),
-    p("speed_kn", "ship speed V", "kn", Ty::Number(Bound::Incl(0.0), Bound::Open), D::Required, X::Num(38.0), "service speed"),
-    p("heading_deg", "wave heading μ (0 following, 90 beam from starboard, 180 head)", "deg", ANY, D::Required, X::Num(150.0), "bow-quartering seas from starboard; reduced modulo 360°"),
+    p(
+        "speed_kn",
+        "ship speed V",
+        "kn",
+        Ty::Number(Bound::Incl(0.0), Bound::Open),
+        D::Required,
+        X::Num(38.0),
+        "service speed",
+    ),
+    p(
+        "heading_deg",
+        "wave heading μ (0 following, 90 beam from starboard, 180 head)",
+        "deg",
+        ANY,
+        D::Required,
+        X::Num(150.0),
+        "bow-quartering seas from starboard; reduced modulo 360°",
+    ),
     Row::Section("Sea state"),
-    p("hs_m", "significant wave height Hs", "m", POS, D::Required, X::Num(2.5), ""),
-    p("tz_s", "mean zero up-crossing period Tz", "s", POS, D::Required, X::Num(6.5), "Tp follows exactly from γ"),
-    p("gamma", "JONSWAP peak enhancement γ (1 = ITTC/PM)", "—", Ty::Number(Bound::Incl(1.0), Bound::Incl(10.0)), D::Num(1.0), X::Num(1.0), ""),
-    p("reference_period_s", "reference period for peaks (0 = RMS only)", "s", Ty::Number(Bound::Incl(0.0), Bound::Open), D::Num(300.0), X::Num(300.0), "most probable peak σ √(2 ln N), N = T_ref / Tz"),
-    p("peak_count_basis", "cycles counted with the wave or the response Tz", "wave|response", Ty::Word(&["wave", "response"]), D::Word("wave"), X::Text("wave"), "wave: the S@S rule"),
+    p(
+        "hs_m",
+        "significant wave height Hs",
+        "m",
+        POS,
+        D::Required,
+        X::Num(2.5),
+        "",
+    ),
+    p(
+        "tz_s",
+        "mean zero up-crossing period Tz",
+        "s",
+        POS,
+        D::Required,
+        X::Num(6.5),
+        "Tp follows exactly from γ",
+    ),
+    p(
+        "gamma",
+        "JONSWAP peak enhancement γ (1 = ITTC/PM)",
+        "—",
+        Ty::Number(Bound::Incl(1.0), Bound::Incl(10.0)),
+        D::Num(1.0),
+        X::Num(1.0),
+        "",
+    ),
+    p(
+        "reference_period_s",
+        "reference period for peaks (0 = RMS only)",
+        "s",
+        Ty::Number(Bound::Incl(0.0), Bound::Open),
+        D::Num(300.0),
+        X::Num(300.0),
+        "most probable peak σ √(2 ln N), N = T_ref / Tz",
+    ),
+    p(
+        "peak_count_basis",
+        "cycles counted with the wave or the response Tz",
+        "wave|response",
+        Ty::Word(&["wave", "response"]),
+        D::Word("wave"),
+        X::Text("wave"),
+        "wave: the S@S rule",
+    ),
     Row::Section("Selected point (x from AP, y to port, z from baseline)"),
-    p("point_x_m", "x of the point", "m", ANY, D::Required, X::Num(75.0), "forward passenger area, assumed"),
-    p("point_y_m", "y of the point (positive to port)", "m", ANY, D::Num(0.0), X::Num(3.0), "off the centreline, so roll enters"),
-    p("point_z_m", "z of the point", "m", ANY, D::Required, X::Num(7.5), "upper deck, assumed"),
-    p("local_draught_m", "local draught at the point's x (slamming, emergence)", "m", POS, D::Key("draught_m"), X::Num(2.0), "assumed"),
-    p("freeboard_m", "freeboard at the point's x (deck wetness)", "m", POS, D::Required, X::Num(4.8), "assumed"),
-    p("operator_half_stance_m", "operator half stance width l", "m", POS, D::Num(0.25), X::Num(0.25), "MII"),
-    p("operator_cg_height_m", "operator centre of gravity above the deck h", "m", POS, D::Num(1.0), X::Num(1.0), "MII"),
+    p(
+        "point_x_m",
+        "x of the point",
+        "m",
+        ANY,
+        D::Required,
+        X::Num(75.0),
+        "forward passenger area, assumed",
+    ),
+    p(
+        "point_y_m",
+        "y of the point (positive to port)",
+        "m",
+        ANY,
+        D::Num(0.0),
+        X::Num(3.0),
+        "off the centreline, so roll enters",
+    ),
+    p(
+        "point_z_m",
+        "z of the point",
+        "m",
+        ANY,
+        D::Required,
+        X::Num(7.5),
+        "upper deck, assumed",
+    ),
+    p(
+        "local_draught_m",
+        "local draught at the point's x (slamming, emergence)",
+        "m",
+        POS,
+        D::Key("draught_m"),
+        X::Num(2.0),
+        "assumed",
+    ),
+    p(
+        "freeboard_m",
+        "freeboard at the point's x (deck wetness)",
+        "m",
+        POS,
+        D::Required,
+        X::Num(4.8),
+        "assumed",
+    ),
+    p(
+        "operator_half_stance_m",
+        "operator half stance width l",
+        "m",
+        POS,
+        D::Num(0.25),
+        X::Num(0.25),
+        "MII",
+    ),
+    p(
+        "operator_cg_height_m",
+        "operator centre of gravity above the deck h",
+        "m",
+        POS,
+        D::Num(1.0),
+        X::Num(1.0),
+        "MII",
+    ),
 ];
 
 const LOCATIONS: List = List {
     columns: &[
-        Column { key: "name", ty: Ty::Name, required: true, unit: "" },
-        Column { key: "x_m", ty: ANY, required: true, unit: "m from AP" },
-        Column { key: "y_m", ty: ANY, required: true, unit: "m, positive to port" },
-        Column { key: "z_m", ty: ANY, required: true, unit: "m from baseline" },
-        Column { key: "local_draught_m", ty: POS, required: false, unit: "m; default draught_m" },
-        Column { key: "freeboard_m", ty: POS, required: false, unit: "m; blank = no deck wetness" },
+        Column {
+            key: "name",
+            ty: Ty::Name,
+            required: true,
+            unit: "",
+        },
+        Column {
+            key: "x_m",
+            ty: ANY,
+            required: true,
+            unit: "m from AP",
+        },
+        Column {
+            key: "y_m",
+            ty: ANY,
+            required: true,
+            unit: "m, positive to port",
+        },
+        Column {
+            key: "z_m",
+            ty: ANY,
+            required: true,
+            unit: "m from baseline",
+        },
+        Column {
+            key: "local_draught_m",
+            ty: POS,
+            required: false,
+            unit: "m; default draught_m",
+        },
+        Column {
+            key: "freeboard_m",
+            ty: POS,
+            required: false,
+            unit: "m; blank = no deck wetness",
+        },
     ],
     unique: &["name"],
     examples: &[
-        &[X::Text("bridge"), X::Num(70.0), X::Num(0.0), X::Num(11.0), X::Empty, X::Empty],
-        &[X::Text("saloon fwd port"), X::Num(60.0), X::Num(5.0), X::Num(7.5), X::Empty, X::Empty],
-        &[X::Text("saloon aft starboard"), X::Num(20.0), X::Num(-5.0), X::Num(7.5), X::Empty, X::Empty],
-        &[X::Text("bow keel"), X::Num(85.0), X::Num(0.0), X::Num(0.5), X::Num(1.2), X::Num(6.0)],
+        &[
+            X::Text("bridge"),
+            X::Num(70.0),
+            X::Num(0.0),
+            X::Num(11.0),
+            X::Empty,
+            X::Empty,
+        ],
+        &[
+            X::Text("saloon fwd port"),
+            X::Num(60.0),
+            X::Num(5.0),
+            X::Num(7.5),
+            X::Empty,
+            X::Empty,
+        ],
+        &[
+            X::Text("saloon aft starboard"),
+            X::Num(20.0),
+            X::Num(-5.0),
+            X::Num(7.5),
+            X::Empty,
+            X::Empty,
+        ],
+        &[
+            X::Text("bow keel"),
+            X::Num(85.0),
+            X::Num(0.0),
+            X::Num(0.5),
+            X::Num(1.2),
+            X::Num(6.0),
+        ],
     ],
 };
 
@@ -136,17 +312,49 @@ const RESULT_KEYS: &[ResultKey] = keys![
 ];
 
 const RAO_COLUMNS: &[&str] = &[
-    "omega_rad_s", "omega_e_rad_s", "heave_amp_m_m", "heave_phase_deg", "pitch_amp_deg_m", "pitch_over_k", "pitch_phase_deg",
-    "roll_amp_deg_m", "roll_phase_deg", "vertical_amp_m_m", "vertical_phase_deg", "vertical_acc_m_s2_m", "longitudinal_amp_m_m",
-    "longitudinal_acc_m_s2_m", "transverse_amp_m_m", "transverse_acc_m_s2_m", "relative_motion_m_m", "relative_velocity_m_s_m",
+    "omega_rad_s",
+    "omega_e_rad_s",
+    "heave_amp_m_m",
+    "heave_phase_deg",
+    "pitch_amp_deg_m",
+    "pitch_over_k",
+    "pitch_phase_deg",
+    "roll_amp_deg_m",
+    "roll_phase_deg",
+    "vertical_amp_m_m",
+    "vertical_phase_deg",
+    "vertical_acc_m_s2_m",
+    "longitudinal_amp_m_m",
+    "longitudinal_acc_m_s2_m",
+    "transverse_amp_m_m",
+    "transverse_acc_m_s2_m",
+    "relative_motion_m_m",
+    "relative_velocity_m_s_m",
     "vbm_mnm_m",
 ];
 
 const POINT_COLUMNS: &[&str] = &[
-    "name", "x_m", "y_m", "z_m", "vertical_motion_max_m", "acc_vertical_rms_g", "acc_vertical_max_g", "acc_longitudinal_max_g",
-    "acc_transverse_max_g", "acc_horizontal_max_g", "relative_motion_max_m", "relative_velocity_max_m_s", "slams_per_hour",
-    "slams_in_period", "deck_wetness_per_hour", "deck_wetness_in_period", "emergence_per_hour", "msi_pct", "lfe_rms_g",
-    "mii_per_hour", "mii_per_minute",
+    "name",
+    "x_m",
+    "y_m",
+    "z_m",
+    "vertical_motion_max_m",
+    "acc_vertical_rms_g",
+    "acc_vertical_max_g",
+    "acc_longitudinal_max_g",
+    "acc_transverse_max_g",
+    "acc_horizontal_max_g",
+    "relative_motion_max_m",
+    "relative_velocity_max_m_s",
+    "slams_per_hour",
+    "slams_in_period",
+    "deck_wetness_per_hour",
+    "deck_wetness_in_period",
+    "emergence_per_hour",
+    "msi_pct",
+    "lfe_rms_g",
+    "mii_per_hour",
+    "mii_per_minute",
 ];
 
 fn at(params: &Params, key: &str, msg: String) -> Problem {
@@ -182,8 +390,17 @@ impl Kind for ShortTerm {
     }
     fn models(&self) -> &'static [&'static str] {
         &[
-            "wave-spectrum", "encounter-frequency", "spectral-moments", "cfe-heave-pitch", "cfe-roll", "cfe-vbm", "point-responses",
-            "slamming-wetness", "msi", "lfe-mii", "short-term-peaks",
+            "wave-spectrum",
+            "encounter-frequency",
+            "spectral-moments",
+            "cfe-heave-pitch",
+            "cfe-roll",
+            "cfe-vbm",
+            "point-responses",
+            "slamming-wetness",
+            "msi",
+            "lfe-mii",
+            "short-term-peaks",
         ]
     }
 
@@ -211,24 +428,41 @@ impl Kind for ShortTerm {
         let num = |k: &str| params.num(k).unwrap_or(f64::NAN);
         let mut log = Vec::new();
 
-        let shape = SpectrumShape::new(num("gamma")).map_err(|e| vec![at(&params, "gamma", e.to_string())])?;
-        let sea = SeaState::from_tz(num("hs_m"), num("tz_s"), shape).map_err(|e| vec![at(&params, e.quantity, e.to_string())])?;
-        let condition = Condition::new(num("speed_kn"), num("heading_deg")).map_err(|e| vec![at(&params, e.quantity, e.to_string())])?;
+        let shape = SpectrumShape::new(num("gamma"))
+            .map_err(|e| vec![at(&params, "gamma", e.to_string())])?;
+        let sea = SeaState::from_tz(num("hs_m"), num("tz_s"), shape)
+            .map_err(|e| vec![at(&params, e.quantity, e.to_string())])?;
+        let condition = Condition::new(num("speed_kn"), num("heading_deg"))
+            .map_err(|e| vec![at(&params, e.quantity, e.to_string())])?;
         let operator = Operator::new(num("operator_half_stance_m"), num("operator_cg_height_m"))
             .map_err(|e| vec![at(&params, e.quantity, e.to_string())])?;
         let (l, kg) = (ship.particulars().lpp, ship.particulars().kg);
         let mut locs = vec![Location {
             name: "point".into(),
             xyz: (num("point_x_m"), num("point_y_m"), num("point_z_m")),
-            point: Point::new(num("point_x_m"), num("point_y_m"), num("point_z_m"), l, kg, num("local_draught_m"), num("freeboard_m"))
-                .map_err(|e| vec![at(&params, e.quantity, e.to_string())])?,
+            point: Point::new(
+                num("point_x_m"),
+                num("point_y_m"),
+                num("point_z_m"),
+                l,
+                kg,
+                num("local_draught_m"),
+                num("freeboard_m"),
+            )
+            .map_err(|e| vec![at(&params, e.quantity, e.to_string())])?,
             has_freeboard: true,
         }];
         let mut list_problems = Vec::new();
         for r in &records {
-            let (x, y, z) = (r.num("x_m").unwrap_or(f64::NAN), r.num("y_m").unwrap_or(f64::NAN), r.num("z_m").unwrap_or(f64::NAN));
+            let (x, y, z) = (
+                r.num("x_m").unwrap_or(f64::NAN),
+                r.num("y_m").unwrap_or(f64::NAN),
+                r.num("z_m").unwrap_or(f64::NAN),
+            );
             let fb = r.num("freeboard_m");
-            let draught = r.num("local_draught_m").unwrap_or(ship.particulars().draught);
+            let draught = r
+                .num("local_draught_m")
+                .unwrap_or(ship.particulars().draught);
             match Point::new(x, y, z, l, kg, draught, fb.unwrap_or(f64::INFINITY)) {
                 Ok(point) => locs.push(Location {
                     name: r.text("name").unwrap_or_default().to_string(),
@@ -243,7 +477,11 @@ impl Kind for ShortTerm {
             return Err(list_problems);
         }
 
-        let spreading = if params.word("spreading") == Some("cos2") { Spreading::Cos2 } else { Spreading::LongCrested };
+        let spreading = if params.word("spreading") == Some("cos2") {
+            Spreading::Cos2
+        } else {
+            Spreading::LongCrested
+        };
         let case = ShortTermCase {
             ship: ship.clone(),
             condition,
@@ -253,7 +491,9 @@ impl Kind for ShortTerm {
             operator,
             points: locs.iter().map(|l| l.point).collect(),
         };
-        let m = case.moments().map_err(|e| vec![Problem::general(format!("integration failed: {e}"))])?;
+        let m = case
+            .moments()
+            .map_err(|e| vec![Problem::general(format!("integration failed: {e}"))])?;
         log.push(format!(
             "integration: composite Simpson over ω ∈ [{:.4}, {:.4}] rad/s (0.2–6 ω_p) with {} points{}",
             case.sea.integration_range().0,
@@ -262,7 +502,10 @@ impl Kind for ShortTerm {
             if spreading == Spreading::Cos2 { ", 11 spreading directions (cos², 15° apart)" } else { "" }
         ));
         if !m.converged {
-            warnings.push("the integration did not converge to 0.1 % at 6401 points; results use 6401 points".into());
+            warnings.push(
+                "the integration did not converge to 0.1 % at 6401 points; results use 6401 points"
+                    .into(),
+            );
         }
         if let Some(w0) = condition.zero_encounter_omega() {
             let (lo, hi) = case.sea.integration_range();
@@ -294,7 +537,10 @@ impl Kind for ShortTerm {
             )),
         }
         if ship.roll_period_estimated() {
-            log.push(format!("roll period from the IMO estimate: T_N = {:.4} s", ship.roll_period()));
+            log.push(format!(
+                "roll period from the IMO estimate: T_N = {:.4} s",
+                ship.roll_period()
+            ));
         }
         log.push("slamming threshold velocity v_th = 0.093 √(g Lpp) (Ochi); dynamic swell-up is not modelled".into());
         log.push("MII: small-angle form without Graham's −(h/3)·φ̈ term; MSI from the mean absolute vertical acceleration and ω̄ in rad/s".into());
@@ -303,7 +549,11 @@ impl Kind for ShortTerm {
         let t_ref = num("reference_period_s");
         let rule = PeakRule {
             reference_period: t_ref,
-            basis: if params.word("peak_count_basis") == Some("response") { PeakBasis::Response } else { PeakBasis::Wave },
+            basis: if params.word("peak_count_basis") == Some("response") {
+                PeakBasis::Response
+            } else {
+                PeakBasis::Wave
+            },
         };
         let tz = sea.tz();
         let stats: Vec<PointStatistics> = locs
@@ -316,7 +566,14 @@ impl Kind for ShortTerm {
         let pitch = rule.peak(&m.pitch, tz);
         let roll = rule.peak(&m.roll, tz);
         let vbm = rule.peak(&m.vbm, tz);
-        if heave.iter().chain(&pitch).chain(&roll).chain(&vbm).any(|p| p.clamped) || stats.iter().any(|s| s.clamped) {
+        if heave
+            .iter()
+            .chain(&pitch)
+            .chain(&roll)
+            .chain(&vbm)
+            .any(|p| p.clamped)
+            || stats.iter().any(|s| s.clamped)
+        {
             warnings.push(format!(
                 "fewer than e^½ ≈ 1.65 cycles in the reference period of {t_ref} s: most probable peaks set to σ"
             ));
@@ -421,11 +678,11 @@ impl Kind for ShortTerm {
                         phase_deg(r.roll),
                         pr.vertical.norm(),
                         phase_deg(pr.vertical),
-                        pr.acc_vertical,
+                        pr.acc_vertical(),
                         pr.longitudinal.norm(),
-                        pr.acc_longitudinal,
+                        pr.acc_longitudinal(),
                         pr.transverse.norm(),
-                        pr.acc_transverse,
+                        pr.acc_transverse(),
                         pr.relative.norm(),
                         r.omega_e.abs() * pr.relative.norm(),
                         r.vbm / 1e6,
@@ -439,7 +696,12 @@ impl Kind for ShortTerm {
         let spectrum = Table {
             name: "spectrum",
             columns: vec!["omega_rad_s", "s_m2_s"],
-            rows: m.grid.omega.iter().map(|w| vec![TCell::from(*w), TCell::from(sea.density(*w))]).collect(),
+            rows: m
+                .grid
+                .omega
+                .iter()
+                .map(|w| vec![TCell::from(*w), TCell::from(sea.density(*w))])
+                .collect(),
         };
         let mut tables = vec![rao, spectrum];
         if !records.is_empty() {
@@ -448,7 +710,13 @@ impl Kind for ShortTerm {
                 .zip(&stats)
                 .skip(1)
                 .map(|(loc, s)| {
-                    let wet = |x: f64| if loc.has_freeboard { TCell::from(x) } else { TCell::Null };
+                    let wet = |x: f64| {
+                        if loc.has_freeboard {
+                            TCell::from(x)
+                        } else {
+                            TCell::Null
+                        }
+                    };
                     vec![
                         TCell::Text(loc.name.clone()),
                         TCell::from(loc.xyz.0),
@@ -474,15 +742,26 @@ impl Kind for ShortTerm {
                     ]
                 })
                 .collect();
-            tables.push(Table { name: "points", columns: POINT_COLUMNS.to_vec(), rows });
+            tables.push(Table {
+                name: "points",
+                columns: POINT_COLUMNS.to_vec(),
+                rows,
+            });
         }
 
         // Workbook: echoed inputs, Results, tables with charts, Log.
-        let input_name = book.path.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default();
+        let input_name = book
+            .path
+            .file_name()
+            .map(|f| f.to_string_lossy().to_string())
+            .unwrap_or_default();
         let mut workbook = Vec::new();
         for spec in SHEETS {
             if spec.required || book.sheet(spec.name).is_some() {
-                workbook.push(schema::render(spec, Fillin::Echo(&params, &records, &formula_rows)));
+                workbook.push(schema::render(
+                    spec,
+                    Fillin::Echo(&params, &records, &formula_rows),
+                ));
             }
         }
         workbook.push(results_sheet(self, &input_name, &results));
@@ -493,7 +772,10 @@ impl Kind for ShortTerm {
             x_title: "wave frequency ω (rad/s)".into(),
             y_title: y.into(),
             x_col: 0,
-            series: series.into_iter().map(|(n, c)| (n.to_string(), c)).collect(),
+            series: series
+                .into_iter()
+                .map(|(n, c)| (n.to_string(), c))
+                .collect(),
             rows: (1, n),
             log_y: false,
             anchor,
@@ -505,9 +787,18 @@ impl Kind for ShortTerm {
             chart("VBM RAO amidships", "MN·m/m", vec![("VBM", 18)], (49, 20)),
         ];
         for (i, t) in tables.iter().enumerate() {
-            workbook.push(table_sheet(t, if i == 0 { charts.clone() } else { Vec::new() }));
+            workbook.push(table_sheet(
+                t,
+                if i == 0 { charts.clone() } else { Vec::new() },
+            ));
         }
         workbook.push(log_sheet(&warnings, &log));
-        Ok(RunOutput { results, tables, warnings, log, workbook })
+        Ok(RunOutput {
+            results,
+            tables,
+            warnings,
+            log,
+            workbook,
+        })
     }
 }

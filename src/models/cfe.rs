@@ -5,6 +5,17 @@ use super::{heading_cos_sin, positive, sinc, ModelError, G, KNOT, RHO};
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
+/// e^x for arguments that may be very negative: 0 below −700 (e^−700 ≈ 1e−304), which keeps
+/// the libm exponential off its slow subnormal path without changing any result that matters.
+#[inline]
+fn exp_neg(x: f64) -> f64 {
+    if x < -700.0 {
+        0.0
+    } else {
+        x.exp()
+    }
+}
+
 /// Which wave number the Smith correction factor κ uses (spec/cfe.md §1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SmithFactor {
@@ -62,6 +73,8 @@ pub struct ShipParticulars {
 struct DampingFit {
     /// ρ A_s B_s² √(2g/B_s) · a
     pre: f64,
+    /// √pre
+    sqrt_pre: f64,
     b: f64,
     d: f64,
     /// Section ratio r = B_s/T_s after clamping.
@@ -79,8 +92,10 @@ impl DampingFit {
         } else {
             (-3.94 * r + 13.69, -2.12 * r - 1.89, 1.16 * r - 7.97)
         };
+        let pre = RHO * area * breadth * breadth * (2.0 * G / breadth).sqrt() * a;
         Self {
-            pre: RHO * area * breadth * breadth * (2.0 * G / breadth).sqrt() * a,
+            pre,
+            sqrt_pre: pre.sqrt(),
             b,
             d,
             ratio: r,
@@ -91,7 +106,13 @@ impl DampingFit {
     /// b44 at ln ω_f, given ω_f^(−1.3).
     #[inline]
     fn eval(&self, ln_wf: f64, wf_m13: f64) -> f64 {
-        self.pre * (self.b * wf_m13 + self.d * ln_wf).exp()
+        self.pre * exp_neg(self.b * wf_m13 + self.d * ln_wf)
+    }
+
+    /// √b44 at ln ω_f (one exponential; b44 is its square).
+    #[inline]
+    fn eval_sqrt(&self, ln_wf: f64, wf_m13: f64) -> f64 {
+        self.sqrt_pre * exp_neg(0.5 * (self.b * wf_m13 + self.d * ln_wf))
     }
 }
 
@@ -112,6 +133,7 @@ pub struct Ship {
     omega_0: f64,
     vbm_scale: f64,
     f_c_psi: f64,
+    sqrt_rho_g2: f64,
 }
 
 /// Speed and heading of one condition, with exact cos μ and sin μ at multiples of 90°.
@@ -125,6 +147,8 @@ pub struct Condition {
     pub cos_mu: f64,
     /// sin μ.
     pub sin_mu: f64,
+    /// |cos μ|^(1/3), the heading factor of the VBM.
+    cbrt_cos: f64,
 }
 
 impl Condition {
@@ -134,7 +158,10 @@ impl Condition {
     /// Negative or non-finite speed, non-finite heading.
     pub fn new(speed_kn: f64, heading_deg: f64) -> Result<Self, ModelError> {
         if !(speed_kn.is_finite() && speed_kn >= 0.0) {
-            return Err(ModelError::new("speed_kn", format!("must be ≥ 0, found {speed_kn}")));
+            return Err(ModelError::new(
+                "speed_kn",
+                format!("must be ≥ 0, found {speed_kn}"),
+            ));
         }
         if !heading_deg.is_finite() {
             return Err(ModelError::new("heading_deg", "must be a finite number"));
@@ -145,6 +172,7 @@ impl Condition {
             heading_deg: heading_deg.rem_euclid(360.0),
             cos_mu: c,
             sin_mu: s,
+            cbrt_cos: c.abs().cbrt(),
         })
     }
 
@@ -186,7 +214,10 @@ impl Ship {
         positive("kg_m", p.kg)?;
         let cb = p.block_coefficient;
         if !(cb.is_finite() && cb > 0.0 && cb <= 1.0) {
-            return Err(ModelError::new("block_coefficient", format!("must lie in (0, 1], found {cb}")));
+            return Err(ModelError::new(
+                "block_coefficient",
+                format!("must lie in (0, 1], found {cb}"),
+            ));
         }
         let cwp = p.waterplane_coefficient;
         if !(cwp.is_finite() && cwp >= cb && cwp <= 1.0) {
@@ -197,19 +228,31 @@ impl Ship {
         }
         let delta = p.roll_split;
         if !(delta.is_finite() && delta > 0.0 && delta < cwp) {
-            return Err(ModelError::new("roll_split", format!("must lie in (0, C_WP) = (0, {cwp}), found {delta}")));
+            return Err(ModelError::new(
+                "roll_split",
+                format!("must lie in (0, C_WP) = (0, {cwp}), found {delta}"),
+            ));
         }
         if !(p.roll_period.is_finite() && p.roll_period >= 0.0) {
-            return Err(ModelError::new("roll_period_s", "must be 0 (IMO estimate) or positive"));
+            return Err(ModelError::new(
+                "roll_period_s",
+                "must be 0 (IMO estimate) or positive",
+            ));
         }
         if !(p.roll_added_damping.is_finite() && p.roll_added_damping >= 0.01) {
             return Err(ModelError::new(
                 "roll_added_damping",
-                format!("must be at least 0.01 of critical, found {}", p.roll_added_damping),
+                format!(
+                    "must be at least 0.01 of critical, found {}",
+                    p.roll_added_damping
+                ),
             ));
         }
         if !(p.pitch_damping.is_finite() && (0.0..=1.0).contains(&p.pitch_damping)) {
-            return Err(ModelError::new("pitch_damping", format!("must lie in [0, 1], found {}", p.pitch_damping)));
+            return Err(ModelError::new(
+                "pitch_damping",
+                format!("must lie in [0, 1], found {}", p.pitch_damping),
+            ));
         }
         let (l, b0, t) = (p.lpp, p.breadth, p.draught);
         let r_e = p
@@ -249,6 +292,7 @@ impl Ship {
             omega_0: (0.5 * G / t).sqrt(),
             vbm_scale: RHO * G * b0 * l * l,
             f_c_psi: psi,
+            sqrt_rho_g2: (RHO * G * G).sqrt(),
             p,
         })
     }
@@ -285,7 +329,10 @@ impl Ship {
     /// Warnings about the validity of the model for this ship (spec/cfe.md §3).
     pub fn warnings(&self) -> Vec<String> {
         let mut w = Vec::new();
-        for (name, fit) in [("full-breadth (B0)", &self.fit0), ("narrow (B1)", &self.fit1)] {
+        for (name, fit) in [
+            ("full-breadth (B0)", &self.fit0),
+            ("narrow (B1)", &self.fit1),
+        ] {
             if fit.clamped {
                 w.push(format!(
                     "roll damping fit: the {name} section draught was clamped so that B/T = {:.3} lies in [1, 6]",
@@ -328,19 +375,20 @@ impl Ship {
         let a2 = alpha * alpha;
         let x = k * bb * a2 / 2.0;
         let sx = sinc(x);
-        let decay = (-2.0 * k * t * a2).exp();
+        let decay = exp_neg(-2.0 * k * t * a2);
         let damp_f = sx * sx * k * bb * alpha.abs() * decay; // A²/(kB|α|³)
         let damp_d = sx * sx * k * bb * a2 * decay; // A²/(kBα²)
         let f_c = Complex64::new(1.0 - k * t, damp_f) * kappa;
         let d = Complex64::new(1.0 - 2.0 * k * t * a2, alpha.signum() * damp_d);
         let q = f_c / d;
         let u = c * l / 2.0;
-        let heave = q * sinc(u);
-        let pitch_factor = if u.abs() < 1e-3 {
-            c * (1.0 - u * u / 10.0)
+        let (heave_factor, pitch_factor) = if u.abs() < 1e-3 {
+            (1.0 - u * u / 6.0, c * (1.0 - u * u / 10.0))
         } else {
-            6.0 / (u * u * l) * (u.sin() - u * u.cos())
+            let (su, cu) = u.sin_cos();
+            (su / u, 6.0 / (u * u * l) * (su - u * cu))
         };
+        let heave = q * heave_factor;
         let mut pitch = Complex64::new(0.0, -1.0) * q * pitch_factor;
         if p.pitch_damping > 0.0 {
             let r = omega_e.abs() / self.omega_0 - 1.0;
@@ -351,8 +399,9 @@ impl Ship {
         let wf = omega_e.abs().max(1e-3);
         let ln_wf = wf.ln();
         let wf_m13 = (-1.3 * ln_wf).exp();
-        let b0 = self.fit0.eval(ln_wf, wf_m13);
-        let b1 = self.fit1.eval(ln_wf, wf_m13);
+        let s0 = self.fit0.eval_sqrt(ln_wf, wf_m13);
+        let s1 = self.fit1.eval_sqrt(ln_wf, wf_m13);
+        let (b0, b1) = (s0 * s0, s1 * s1);
         let delta = p.roll_split;
         let b44_hyd = l * (delta * b0 + (1.0 - delta) * b1);
         let restoring = self.c44 * (1.0 - omega_e * omega_e / (self.omega_n * self.omega_n));
@@ -361,18 +410,35 @@ impl Ship {
         } else {
             match p.roll_model {
                 RollModel::Full => {
-                    let part = |len: f64, centre: f64| {
-                        Complex64::from_polar(len * sinc(c * len / 2.0), -c * centre)
+                    // ∫ e^{−i c x_m} dx_m over the aft part [−L/2, x1] and the forward part
+                    // [x1, L/2], x1 = −L/2 + δL.
+                    let x1 = -l / 2.0 + delta * l;
+                    let e = if (c * l).abs() < 1e-2 {
+                        // (e^{−ica} − e^{−icb})/(ic) cancels for small c: use ℓ e^{−icx̄} sinc(cℓ/2)
+                        let part = |len: f64, centre: f64| {
+                            Complex64::from_polar(len * sinc(c * len / 2.0), -c * centre)
+                        };
+                        part(delta * l, -l / 2.0 + delta * l / 2.0) * s0
+                            + part((1.0 - delta) * l, delta * l / 2.0) * s1
+                    } else {
+                        let (sa, ca) = (c * l / 2.0).sin_cos();
+                        let (s1x, c1x) = (c * x1).sin_cos();
+                        let e_aft = Complex64::new(ca, sa); // e^{−ic(−L/2)}
+                        let e_mid = Complex64::new(c1x, -s1x); // e^{−ic x1}
+                        let e_fwd = e_aft.conj(); // e^{−ic L/2}
+                        let inv_ic = Complex64::new(0.0, -1.0 / c);
+                        ((e_aft - e_mid) * s0 + (e_mid - e_fwd) * s1) * inv_ic
                     };
-                    let e = part(delta * l, -l / 2.0 + delta * l / 2.0) * b0.sqrt()
-                        + part((1.0 - delta) * l, delta * l / 2.0) * b1.sqrt();
-                    let m_c = Complex64::new(0.0, -cond.sin_mu * (RHO * G * G / wf).sqrt()) * e;
+                    let m_c = Complex64::new(0.0, -cond.sin_mu * self.sqrt_rho_g2 / wf.sqrt()) * e;
                     let b44 = b44_hyd + p.roll_added_damping * self.b44_crit;
                     m_c / Complex64::new(restoring, omega_e * b44)
                 }
                 RollModel::Slope => {
                     let zeta = p.roll_added_damping + b44_hyd / self.b44_crit;
-                    let m_c = Complex64::new(0.0, -cond.sin_mu * self.r_e * self.c44 * k * sinc(ke * l / 2.0));
+                    let m_c = Complex64::new(
+                        0.0,
+                        -cond.sin_mu * self.r_e * self.c44 * k * sinc(ke * l / 2.0),
+                    );
                     m_c / Complex64::new(restoring, 2.0 * zeta * omega_e / self.omega_n * self.c44)
                 }
             }
@@ -387,13 +453,14 @@ impl Ship {
                 let x2 = xl * xl;
                 x2 / 384.0 * (1.0 - x2 / 60.0 + x2 * x2 * 384.0 / (13440.0 * 256.0))
             } else {
-                (1.0 - (xl / 2.0).cos() - xl / 4.0 * (xl / 2.0).sin()) / (xl * xl)
+                let (sh, ch) = (xl / 2.0).sin_cos();
+                (1.0 - ch - xl / 4.0 * sh) / (xl * xl)
             };
             let fn2 = cond.speed * cond.speed / (G * l);
             let f_v = 1.0 + 3.0 * fn2;
             let psi = self.f_c_psi;
             let f_c = (1.0 - psi).powi(2) + 0.6 * alpha * (2.0 - psi);
-            let phi = kappa * (1.0 - k * t) * bracket_over_x2 * f_v * f_c * cond.cos_mu.abs().cbrt();
+            let phi = kappa * (1.0 - k * t) * bracket_over_x2 * f_v * f_c * cond.cbrt_cos;
             phi.abs() * self.vbm_scale
         };
 
@@ -426,9 +493,11 @@ impl Ship {
         let s1 = (delta * l * ke / 2.0).sin();
         let s2 = ((1.0 - delta) * l * ke / 2.0).sin();
         pre * 2.0 / ke
-            * (b0 * s1 * s1 + b1 * s2 * s2 + 2.0 * (b0 * b1).sqrt() * s1 * s2 * (ke * l / 2.0).cos())
-                .max(0.0)
-                .sqrt()
+            * (b0 * s1 * s1
+                + b1 * s2 * s2
+                + 2.0 * (b0 * b1).sqrt() * s1 * s2 * (ke * l / 2.0).cos())
+            .max(0.0)
+            .sqrt()
     }
 }
 
@@ -479,7 +548,9 @@ impl Ship {
         let a = 2.0 * (k * bb * alpha * alpha / 2.0).sin() * (-k * t * alpha * alpha).exp();
         let f = ((1.0 - k * t).powi(2) + (a * a / (k * bb * alpha.powi(3))).powi(2)).sqrt();
         let eta = 1.0
-            / ((1.0 - 2.0 * k * t * alpha * alpha).powi(2) + (a * a / (k * bb * alpha * alpha)).powi(2)).sqrt();
+            / ((1.0 - 2.0 * k * t * alpha * alpha).powi(2)
+                + (a * a / (k * bb * alpha * alpha)).powi(2))
+            .sqrt();
         let u = ke * l / 2.0;
         HeavePitchTerms {
             k,
@@ -502,7 +573,12 @@ pub fn imo_roll_period(lpp: f64, breadth: f64, draught: f64, gm: f64) -> f64 {
 }
 
 /// Block coefficient from displacement: C_B = Δ / (1.025 L B0 T) (Δ in t) (spec/sheets.md §0).
-pub fn block_coefficient_from_displacement(displacement_t: f64, lpp: f64, breadth: f64, draught: f64) -> f64 {
+pub fn block_coefficient_from_displacement(
+    displacement_t: f64,
+    lpp: f64,
+    breadth: f64,
+    draught: f64,
+) -> f64 {
     displacement_t / (RHO / 1000.0 * lpp * breadth * draught)
 }
 

@@ -52,8 +52,16 @@ fn s175_head_sea_check_values() {
         let r = ship.rao(&cond, omega);
         assert!(sig4(omega, w), "ω {omega} vs {w}");
         assert!(sig4(r.omega_e, we), "ω_e {} vs {we}", r.omega_e);
-        assert!(sig4(r.heave.norm(), heave), "heave {} vs {heave} at λ/L={ratio}", r.heave.norm());
-        assert!(sig4(r.pitch.norm() / r.k, pk), "pitch/k {} vs {pk}", r.pitch.norm() / r.k);
+        assert!(
+            sig4(r.heave.norm(), heave),
+            "heave {} vs {heave} at λ/L={ratio}",
+            r.heave.norm()
+        );
+        assert!(
+            sig4(r.pitch.norm() / r.k, pk),
+            "pitch/k {} vs {pk}",
+            r.pitch.norm() / r.k
+        );
         let phi_m = r.vbm / (RHO * G * 25.4 * 175.0 * 175.0);
         assert!(sig4(phi_m, phi), "Φ_M {phi_m} vs {phi}");
         assert!(sig4(r.vbm / 1e6, vbm), "VBM {} vs {vbm}", r.vbm / 1e6);
@@ -116,8 +124,14 @@ fn complex_form_matches_printed_magnitudes_everywhere() {
                 if t.alpha.abs() < 1e-6 {
                     continue;
                 }
-                assert!((r.heave.norm() - t.heave()).abs() < 1e-9 * (1.0 + t.heave()), "{kn} {mu} {omega}");
-                assert!((r.pitch.norm() - t.pitch()).abs() < 1e-9 * (1.0 + t.pitch()), "{kn} {mu} {omega}");
+                assert!(
+                    (r.heave.norm() - t.heave()).abs() < 1e-9 * (1.0 + t.heave()),
+                    "{kn} {mu} {omega}"
+                );
+                assert!(
+                    (r.pitch.norm() - t.pitch()).abs() < 1e-9 * (1.0 + t.pitch()),
+                    "{kn} {mu} {omega}"
+                );
             }
         }
     }
@@ -131,15 +145,27 @@ fn long_wave_limits() {
             let cond = Condition::new(kn, mu).unwrap();
             let omega = 0.01;
             let r = ship.rao(&cond, omega);
-            assert!((r.heave.norm() - 1.0).abs() < 1e-3, "heave {mu}: {}", r.heave.norm());
+            assert!(
+                (r.heave.norm() - 1.0).abs() < 1e-3,
+                "heave {mu}: {}",
+                r.heave.norm()
+            );
             let want = cond.cos_mu.abs();
-            assert!((r.pitch.norm() / r.k - want).abs() < 2e-3, "pitch/k {mu}: {}", r.pitch.norm() / r.k);
+            assert!(
+                (r.pitch.norm() / r.k - want).abs() < 2e-3,
+                "pitch/k {mu}: {}",
+                r.pitch.norm() / r.k
+            );
         }
     }
     // head seas: H_pitch → i k (bow follows the wave slope)
     let cond = Condition::new(0.0, 180.0).unwrap();
     let r = ship.rao(&cond, 0.005);
-    assert!((phase_deg(r.pitch) - 90.0).abs() < 0.1, "{}", phase_deg(r.pitch));
+    assert!(
+        (phase_deg(r.pitch) - 90.0).abs() < 0.1,
+        "{}",
+        phase_deg(r.pitch)
+    );
     assert!(phase_deg(r.heave).abs() < 0.1);
 }
 
@@ -153,14 +179,26 @@ fn roll_phase_limit_is_the_transverse_slope() {
         });
         // The full model's fitted damping underflows below about 0.01 rad/s, so its limit is
         // taken at 0.02 rad/s, where the oscillator damping still shifts the phase by < 1°.
-        let w = if model == RollModel::Full { 0.02 } else { 0.002 };
+        let w = if model == RollModel::Full {
+            0.02
+        } else {
+            0.002
+        };
         let cond = Condition::new(0.0, 90.0).unwrap();
         let r = ship.rao(&cond, w);
         assert!(r.roll.norm() > 0.0);
-        assert!((phase_deg(r.roll) + 90.0).abs() < 1.0, "{model:?}: {}", phase_deg(r.roll));
+        assert!(
+            (phase_deg(r.roll) + 90.0).abs() < 1.0,
+            "{model:?}: {}",
+            phase_deg(r.roll)
+        );
         let cond = Condition::new(0.0, 270.0).unwrap();
         let r = ship.rao(&cond, w);
-        assert!((phase_deg(r.roll) - 90.0).abs() < 1.0, "{model:?}: {}", phase_deg(r.roll));
+        assert!(
+            (phase_deg(r.roll) - 90.0).abs() < 1.0,
+            "{model:?}: {}",
+            phase_deg(r.roll)
+        );
     }
     // the slope model's amplitude tends to r_e times the wave slope
     let ship = with(|p| {
@@ -286,10 +324,16 @@ fn haskind_complex_moment_matches_published_magnitude() {
                 let m13 = (-1.3 * ln).exp();
                 let b44 = 175.0 * (0.4 * ship.fit0.eval(ln, m13) + 0.6 * ship.fit1.eval(ln, m13))
                     + 1.0 * ship.b44_crit;
-                let den = num_complex::Complex64::new(ship.c44 * (1.0 - we * we / ship.omega_n.powi(2)), we * b44);
+                let den = num_complex::Complex64::new(
+                    ship.c44 * (1.0 - we * we / ship.omega_n.powi(2)),
+                    we * b44,
+                );
                 let m_c = (r.roll * den).norm();
                 let want = ship.roll_exciting_moment_magnitude(&cond, omega);
-                assert!((m_c / want - 1.0).abs() < 1e-9, "{kn} {mu} {omega}: {m_c} vs {want}");
+                assert!(
+                    (m_c / want - 1.0).abs() < 1e-9,
+                    "{kn} {mu} {omega}: {m_c} vs {want}"
+                );
             }
         }
     }
@@ -354,8 +398,35 @@ fn validation_rejects_bad_particulars() {
 
 #[test]
 fn zero_encounter_point_only_in_following_seas_at_speed() {
-    assert!(Condition::new(0.0, 0.0).unwrap().zero_encounter_omega().is_none());
-    assert!(Condition::new(20.0, 180.0).unwrap().zero_encounter_omega().is_none());
-    let w = Condition::new(20.0, 0.0).unwrap().zero_encounter_omega().unwrap();
+    assert!(Condition::new(0.0, 0.0)
+        .unwrap()
+        .zero_encounter_omega()
+        .is_none());
+    assert!(Condition::new(20.0, 180.0)
+        .unwrap()
+        .zero_encounter_omega()
+        .is_none());
+    let w = Condition::new(20.0, 0.0)
+        .unwrap()
+        .zero_encounter_omega()
+        .unwrap();
     assert!((w - G / (20.0 * KNOT)).abs() < 1e-12);
+}
+
+#[test]
+fn roll_excitation_continuous_across_its_small_c_switch() {
+    // the Haskind integral switches to the sinc form below |c L| = 1e-2
+    let ship = s175();
+    let cond = Condition::new(0.0, 60.0).unwrap();
+    let c_switch = 1e-2 / 175.0;
+    let w = (c_switch / 0.5 * G).sqrt(); // k cos 60° = c
+    let a = ship.rao(&cond, w * (1.0 - 1e-9));
+    let b = ship.rao(&cond, w * (1.0 + 1e-9));
+    assert!(
+        (a.roll.norm() / b.roll.norm() - 1.0).abs() < 1e-6,
+        "{} {}",
+        a.roll.norm(),
+        b.roll.norm()
+    );
+    assert!((phase_deg(a.roll) - phase_deg(b.roll)).abs() < 1e-6);
 }

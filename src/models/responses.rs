@@ -43,8 +43,11 @@ impl Point {
         }
         positive("local_draught_m", local_draught)?;
         // An infinite freeboard stands for "no deck at risk" (no deck wetness).
-        if !(freeboard > 0.0) {
-            return Err(ModelError::new("freeboard_m", format!("must be a positive number, found {freeboard}")));
+        if freeboard.is_nan() || freeboard <= 0.0 {
+            return Err(ModelError::new(
+                "freeboard_m",
+                format!("must be a positive number, found {freeboard}"),
+            ));
         }
         Ok(Self {
             x_m: x - lpp / 2.0,
@@ -87,6 +90,8 @@ impl Operator {
 /// Transfer functions at a point for one frequency (spec/responses.md §1, §2, §4).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PointRao {
+    /// Encounter frequency ω_e, rad/s.
+    pub omega_e: f64,
     /// Vertical motion H_z = H_w + x_m H_θ + y H_φ, m/m.
     pub vertical: Complex64,
     /// Longitudinal motion H_x = −z' H_θ, m/m.
@@ -95,18 +100,32 @@ pub struct PointRao {
     pub transverse: Complex64,
     /// Relative motion H_r = H_z − H_ζ (ship minus wave), m/m.
     pub relative: Complex64,
-    /// |vertical acceleration|, m/s² per m.
-    pub acc_vertical: f64,
-    /// |longitudinal acceleration|, m/s² per m (kinematic, or with the tilt of gravity).
-    pub acc_longitudinal: f64,
-    /// |transverse acceleration|, m/s² per m.
-    pub acc_transverse: f64,
     /// Lateral force estimator −(g + ω_e² z') H_φ, m/s² per m.
     pub lfe: Complex64,
     /// Tipping force to one side X1 = LFE − (l/h) a_z.
     pub x1: Complex64,
     /// Tipping force to the other side X2 = −LFE − (l/h) a_z.
     pub x2: Complex64,
+    /// |horizontal acceleration| per unit rotation: ω_e² |z'| (kinematic) or |g + ω_e² z'|
+    /// (with the tilt of gravity), m/s² per rad.
+    horizontal_factor: f64,
+    pitch_norm_sqr: f64,
+    roll_norm_sqr: f64,
+}
+
+impl PointRao {
+    /// |vertical acceleration| ω_e² |H_z|, m/s² per m.
+    pub fn acc_vertical(&self) -> f64 {
+        self.omega_e * self.omega_e * self.vertical.norm()
+    }
+    /// |longitudinal acceleration|, m/s² per m.
+    pub fn acc_longitudinal(&self) -> f64 {
+        self.horizontal_factor * self.pitch_norm_sqr.sqrt()
+    }
+    /// |transverse acceleration|, m/s² per m.
+    pub fn acc_transverse(&self) -> f64 {
+        self.horizontal_factor * self.roll_norm_sqr.sqrt()
+    }
 }
 
 /// Evaluates the point transfer functions from the ship RAOs.
@@ -122,28 +141,29 @@ pub fn point_rao(
     let longitudinal = -rao.pitch * point.z_rel;
     let transverse = -rao.roll * point.z_rel;
     let phase = -rao.k * (point.x_m * cond.cos_mu + point.y * cond.sin_mu);
-    let wave = Complex64::from_polar(1.0, phase);
-    let relative = vertical - wave;
+    let (sp, cp) = phase.sin_cos();
+    let relative = vertical - Complex64::new(cp, sp);
     let tilt = G + we2 * point.z_rel;
-    let (acc_longitudinal, acc_transverse) = if include_gravity {
-        (tilt.abs() * rao.pitch.norm(), tilt.abs() * rao.roll.norm())
+    let horizontal_factor = if include_gravity {
+        tilt.abs()
     } else {
-        (we2 * longitudinal.norm(), we2 * transverse.norm())
+        we2 * point.z_rel.abs()
     };
     let lfe = -rao.roll * tilt;
     let a_z = -vertical * we2;
     let lh = operator.tipping();
     PointRao {
+        omega_e: rao.omega_e,
         vertical,
         longitudinal,
         transverse,
         relative,
-        acc_vertical: we2 * vertical.norm(),
-        acc_longitudinal,
-        acc_transverse,
         lfe,
         x1: lfe - a_z * lh,
         x2: -lfe - a_z * lh,
+        horizontal_factor,
+        pitch_norm_sqr: rao.pitch.norm_sqr(),
+        roll_norm_sqr: rao.roll.norm_sqr(),
     }
 }
 
@@ -171,16 +191,19 @@ pub struct PointMoments {
 }
 
 impl PointMoments {
-    /// Adds one integration point (`w` = weight × S(ω)).
+    /// Adds one integration point (`w` = weight × S(ω)); squared amplitudes only, no roots.
     #[inline]
     pub fn add(&mut self, w: f64, omega_e: f64, r: &PointRao) {
+        let we2 = omega_e * omega_e;
         let rel2 = r.relative.norm_sqr();
-        self.vertical.add(w, omega_e, r.vertical.norm_sqr());
-        self.acc_vertical.add(w, omega_e, r.acc_vertical * r.acc_vertical);
-        self.acc_longitudinal.add(w, omega_e, r.acc_longitudinal * r.acc_longitudinal);
-        self.acc_transverse.add(w, omega_e, r.acc_transverse * r.acc_transverse);
+        let vert2 = r.vertical.norm_sqr();
+        let h2 = r.horizontal_factor * r.horizontal_factor;
+        self.vertical.add(w, omega_e, vert2);
+        self.acc_vertical.add(w, omega_e, we2 * we2 * vert2);
+        self.acc_longitudinal.add(w, omega_e, h2 * r.pitch_norm_sqr);
+        self.acc_transverse.add(w, omega_e, h2 * r.roll_norm_sqr);
         self.relative.add(w, omega_e, rel2);
-        self.relative_velocity.add(w, omega_e, omega_e * omega_e * rel2);
+        self.relative_velocity.add(w, omega_e, we2 * rel2);
         self.lfe.add(w, omega_e, r.lfe.norm_sqr());
         self.x1.add(w, omega_e, r.x1.norm_sqr());
         self.x2.add(w, omega_e, r.x2.norm_sqr());

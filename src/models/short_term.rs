@@ -3,7 +3,9 @@
 //! spec/responses.md).
 
 use super::cfe::{Condition, Rao, Ship};
-use super::responses::{msi_pct, mii_per_hour, point_rao, EventRates, Operator, Point, PointMoments, PointRao};
+use super::responses::{
+    mii_per_hour, msi_pct, point_rao, EventRates, Operator, Point, PointMoments, PointRao,
+};
 use super::waves::{converge, peak, Grid, Moments, PeakBasis, SeaState};
 use super::{ModelError, G};
 
@@ -25,7 +27,11 @@ impl Spreading {
                 let raw: Vec<(f64, f64)> = (0..13)
                     .map(|j| {
                         let th = -90.0 + 15.0 * j as f64;
-                        let c = if th.abs() == 90.0 { 0.0 } else { th.to_radians().cos() };
+                        let c = if th.abs() == 90.0 {
+                            0.0
+                        } else {
+                            th.to_radians().cos()
+                        };
                         (th, c * c)
                     })
                     .collect();
@@ -123,13 +129,21 @@ impl ShortTermCase {
             .directions()
             .into_iter()
             .map(|(off, w)| {
-                Condition::new(self.condition.speed / super::KNOT, self.condition.heading_deg + off)
-                    .map(|c| (c, w))
+                Condition::new(
+                    self.condition.speed / super::KNOT,
+                    self.condition.heading_deg + off,
+                )
+                .map(|c| (c, w))
             })
             .collect::<Result<_, _>>()?;
         let (m, n, ok) = converge(lo, hi, |grid| {
             let m = self.integrate(grid, &directions);
-            let mut sig = vec![m.heave.sigma(), m.pitch.sigma(), m.roll.sigma(), m.vbm.sigma()];
+            let mut sig = vec![
+                m.heave.sigma(),
+                m.pitch.sigma(),
+                m.roll.sigma(),
+                m.vbm.sigma(),
+            ];
             for p in &m.points {
                 sig.extend(p.sigmas());
             }
@@ -176,7 +190,13 @@ impl ShortTermCase {
             .iter()
             .map(|w| {
                 let r = self.ship.rao(&self.condition, *w);
-                let p = point_rao(&r, &self.condition, point, self.include_gravity, &self.operator);
+                let p = point_rao(
+                    &r,
+                    &self.condition,
+                    point,
+                    self.include_gravity,
+                    &self.operator,
+                );
                 (r, p)
             })
             .collect()
@@ -227,7 +247,14 @@ pub struct PointStatistics {
 
 impl PointStatistics {
     /// Statistics from the moments at a point.
-    pub fn new(m: &PointMoments, point: &Point, rule: &PeakRule, wave_tz: f64, lpp: f64, operator: &Operator) -> Self {
+    pub fn new(
+        m: &PointMoments,
+        point: &Point,
+        rule: &PeakRule,
+        wave_tz: f64,
+        lpp: f64,
+        operator: &Operator,
+    ) -> Self {
         let hor = m.acc_horizontal();
         let peaks = [
             rule.peak(&m.vertical, wave_tz),
@@ -321,10 +348,19 @@ mod tests {
 
     #[test]
     fn sigma_scales_exactly_with_hs() {
-        let a = case(1.0, 7.0, 20.0, 150.0, Spreading::LongCrested).moments().unwrap();
-        let b = case(3.0, 7.0, 20.0, 150.0, Spreading::LongCrested).moments().unwrap();
+        let a = case(1.0, 7.0, 20.0, 150.0, Spreading::LongCrested)
+            .moments()
+            .unwrap();
+        let b = case(3.0, 7.0, 20.0, 150.0, Spreading::LongCrested)
+            .moments()
+            .unwrap();
         assert_eq!(a.grid_points, b.grid_points);
-        for (x, y) in [(a.heave, b.heave), (a.pitch, b.pitch), (a.roll, b.roll), (a.vbm, b.vbm)] {
+        for (x, y) in [
+            (a.heave, b.heave),
+            (a.pitch, b.pitch),
+            (a.roll, b.roll),
+            (a.vbm, b.vbm),
+        ] {
             assert!((y.sigma() / x.sigma() - 3.0).abs() < 1e-12);
             assert!((y.tz_response().unwrap() - x.tz_response().unwrap()).abs() < 1e-9);
         }
@@ -334,36 +370,60 @@ mod tests {
     #[test]
     fn long_waves_heave_follows_the_sea_and_relative_motion_vanishes() {
         // Tz = 40 s for an 88 m ship: the RAO is ≈ 1 where the energy is.
-        let m = case(2.0, 40.0, 0.0, 180.0, Spreading::LongCrested).moments().unwrap();
+        let m = case(2.0, 40.0, 0.0, 180.0, Spreading::LongCrested)
+            .moments()
+            .unwrap();
         let wave_sigma = (0.999_04_f64).sqrt() * 2.0 / 4.0;
-        assert!((m.heave.sigma() / wave_sigma - 1.0).abs() < 0.01, "{}", m.heave.sigma());
+        assert!(
+            (m.heave.sigma() / wave_sigma - 1.0).abs() < 0.01,
+            "{}",
+            m.heave.sigma()
+        );
         assert!(m.points[0].relative.sigma() < 0.05 * wave_sigma);
     }
 
     #[test]
     fn beam_seas_have_no_vbm_and_no_vbm_cycles() {
-        let m = case(2.0, 7.0, 10.0, 90.0, Spreading::LongCrested).moments().unwrap();
+        let m = case(2.0, 7.0, 10.0, 90.0, Spreading::LongCrested)
+            .moments()
+            .unwrap();
         assert_eq!(m.vbm.sigma(), 0.0);
         assert_eq!(m.vbm.tz_response(), None);
         assert_eq!(m.vbm.nu0(), 0.0);
-        let rule = PeakRule { reference_period: 300.0, basis: PeakBasis::Wave };
+        let rule = PeakRule {
+            reference_period: 300.0,
+            basis: PeakBasis::Wave,
+        };
         assert_eq!(rule.peak(&m.vbm, 7.0).unwrap().most_probable, 0.0);
         assert!(m.roll.sigma() > 0.0);
     }
 
     #[test]
     fn heading_mirror_gives_the_same_centreline_amplitudes() {
-        let a = case(2.0, 7.0, 25.0, 120.0, Spreading::LongCrested).moments().unwrap();
-        let b = case(2.0, 7.0, 25.0, 240.0, Spreading::LongCrested).moments().unwrap();
-        for (x, y) in [(a.heave, b.heave), (a.pitch, b.pitch), (a.roll, b.roll), (a.vbm, b.vbm)] {
+        let a = case(2.0, 7.0, 25.0, 120.0, Spreading::LongCrested)
+            .moments()
+            .unwrap();
+        let b = case(2.0, 7.0, 25.0, 240.0, Spreading::LongCrested)
+            .moments()
+            .unwrap();
+        for (x, y) in [
+            (a.heave, b.heave),
+            (a.pitch, b.pitch),
+            (a.roll, b.roll),
+            (a.vbm, b.vbm),
+        ] {
             assert!((x.sigma() - y.sigma()).abs() <= 1e-12 * x.sigma().max(1e-300));
         }
     }
 
     #[test]
     fn short_crested_seas_spread_roll_into_head_seas() {
-        let lc = case(2.0, 7.0, 10.0, 180.0, Spreading::LongCrested).moments().unwrap();
-        let sc = case(2.0, 7.0, 10.0, 180.0, Spreading::Cos2).moments().unwrap();
+        let lc = case(2.0, 7.0, 10.0, 180.0, Spreading::LongCrested)
+            .moments()
+            .unwrap();
+        let sc = case(2.0, 7.0, 10.0, 180.0, Spreading::Cos2)
+            .moments()
+            .unwrap();
         assert_eq!(lc.roll.sigma(), 0.0);
         assert!(sc.roll.sigma() > 0.0);
         assert!(sc.pitch.sigma() < lc.pitch.sigma());
@@ -376,23 +436,48 @@ mod tests {
         let m = c.moments().unwrap();
         assert!(m.converged);
         let (lo, hi) = c.sea.integration_range();
-        let fine = c.integrate(&Grid::simpson(lo, hi, 2 * m.grid_points - 1).unwrap(), &[(c.condition, 1.0)]);
-        for (a, b) in [(m.heave, fine.heave), (m.roll, fine.roll), (m.points[0].relative_velocity, fine.points[0].relative_velocity)] {
+        let fine = c.integrate(
+            &Grid::simpson(lo, hi, 2 * m.grid_points - 1).unwrap(),
+            &[(c.condition, 1.0)],
+        );
+        for (a, b) in [
+            (m.heave, fine.heave),
+            (m.roll, fine.roll),
+            (
+                m.points[0].relative_velocity,
+                fine.points[0].relative_velocity,
+            ),
+        ] {
             assert!((a.sigma() / b.sigma() - 1.0).abs() <= 1e-3);
         }
     }
 
     #[test]
     fn no_peaks_without_a_reference_period() {
-        let m = case(2.0, 7.0, 10.0, 150.0, Spreading::LongCrested).moments().unwrap();
-        let rule = PeakRule { reference_period: 0.0, basis: PeakBasis::Wave };
+        let m = case(2.0, 7.0, 10.0, 150.0, Spreading::LongCrested)
+            .moments()
+            .unwrap();
+        let rule = PeakRule {
+            reference_period: 0.0,
+            basis: PeakBasis::Wave,
+        };
         assert!(rule.peak(&m.heave, 7.0).is_none());
-        let s = PointStatistics::new(&m.points[0], &ship_point(), &rule, 7.0, 88.0, &Operator::new(0.25, 1.0).unwrap());
+        let s = PointStatistics::new(
+            &m.points[0],
+            &ship_point(),
+            &rule,
+            7.0,
+            88.0,
+            &Operator::new(0.25, 1.0).unwrap(),
+        );
         assert!(s.acc_vertical_max.is_none() && s.relative_motion_max.is_none());
         assert_eq!(s.slams_in_period, 0.0);
         assert!(s.slams_per_hour > 0.0);
         // response basis counts with the response's own period
-        let r = PeakRule { reference_period: 600.0, basis: PeakBasis::Response };
+        let r = PeakRule {
+            reference_period: 600.0,
+            basis: PeakBasis::Response,
+        };
         let p = r.peak(&m.heave, 7.0).unwrap();
         let n = 600.0 / m.heave.tz_response().unwrap();
         assert!((p.most_probable - m.heave.sigma() * (2.0 * n.ln()).sqrt()).abs() < 1e-12);

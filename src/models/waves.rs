@@ -52,7 +52,9 @@ impl SpectrumShape {
         }
         // Dimensionless PM moments m0, m1, m2 over [0, ∞) (Hs = 1, ω_p = 1).
         let pm = |n: f64| {
-            5.0 / 64.0 * 1.25_f64.powf((n - 4.0) / 4.0) * statrs::function::gamma::gamma(1.0 - n / 4.0)
+            5.0 / 64.0
+                * 1.25_f64.powf((n - 4.0) / 4.0)
+                * statrs::function::gamma::gamma(1.0 - n / 4.0)
         };
         let mut m = [pm(0.0), pm(1.0), pm(2.0)];
         if gamma != 1.0 {
@@ -85,7 +87,11 @@ impl SpectrumShape {
         }
         Ok(Self {
             gamma,
-            c_gamma: if gamma == 1.0 { 1.0 } else { (1.0 / 16.0) / m[0] },
+            c_gamma: if gamma == 1.0 {
+                1.0
+            } else {
+                (1.0 / 16.0) / m[0]
+            },
             tz_over_tp: (m[0] / m[2]).sqrt(),
             t1_over_tp: m[0] / m[1],
         })
@@ -221,7 +227,10 @@ impl Grid {
     /// An even or too small `n`, or an empty range.
     pub fn simpson(lo: f64, hi: f64, n: usize) -> Result<Self, ModelError> {
         if n < 3 || n % 2 == 0 {
-            return Err(ModelError::new("grid", format!("needs an odd count ≥ 3, found {n}")));
+            return Err(ModelError::new(
+                "grid",
+                format!("needs an odd count ≥ 3, found {n}"),
+            ));
         }
         if !(lo.is_finite() && hi.is_finite() && hi > lo) {
             return Err(ModelError::new("grid", format!("empty range [{lo}, {hi}]")));
@@ -349,7 +358,7 @@ pub struct Peak {
 /// the expected largest value σ (1 + 0.5772)), flagged `clamped` so the caller can warn.
 pub fn peak(sigma: f64, n_cycles: f64) -> Peak {
     let two_ln_n = 2.0 * n_cycles.ln();
-    if !(two_ln_n >= 1.0) {
+    if two_ln_n.is_nan() || two_ln_n < 1.0 {
         return Peak {
             most_probable: sigma,
             expected: sigma * (1.0 + EULER_GAMMA),
@@ -387,15 +396,31 @@ mod tests {
     fn pm_normalisation_and_period_ratios() {
         let s = SpectrumShape::new(1.0).unwrap();
         assert_eq!(s.c_gamma(), 1.0);
-        assert!((s.tz_over_tp() - 0.710_371).abs() < 5e-7, "{}", s.tz_over_tp());
-        assert!((s.t1_over_tp() - 0.771_771).abs() < 5e-7, "{}", s.t1_over_tp());
+        assert!(
+            (s.tz_over_tp() - 0.710_371).abs() < 5e-7,
+            "{}",
+            s.tz_over_tp()
+        );
+        assert!(
+            (s.t1_over_tp() - 0.771_771).abs() < 5e-7,
+            "{}",
+            s.t1_over_tp()
+        );
     }
 
     #[test]
     fn jonswap_33_ratios_and_exact_normalisation() {
         let s = SpectrumShape::new(3.3).unwrap();
-        assert!((s.tz_over_tp() - 0.777_399).abs() < 5e-7, "{}", s.tz_over_tp());
-        assert!((s.t1_over_tp() - 0.834_328).abs() < 5e-7, "{}", s.t1_over_tp());
+        assert!(
+            (s.tz_over_tp() - 0.777_399).abs() < 5e-7,
+            "{}",
+            s.tz_over_tp()
+        );
+        assert!(
+            (s.t1_over_tp() - 0.834_328).abs() < 5e-7,
+            "{}",
+            s.t1_over_tp()
+        );
         // data/cfe_validation.md: exact C(3.3) = 0.655 760, not 1 − 0.287 ln γ = 0.657 344.
         assert!((s.c_gamma() - 0.655_760).abs() < 5e-7, "{}", s.c_gamma());
     }
@@ -404,7 +429,12 @@ mod tests {
     fn m0_numeric(ss: &SeaState) -> f64 {
         let hi = 30.0 * ss.omega_p();
         let g = Grid::simpson(1e-6, hi, 200_001).unwrap();
-        let body: f64 = g.omega.iter().zip(&g.weight).map(|(w, c)| ss.density(*w) * c).sum();
+        let body: f64 = g
+            .omega
+            .iter()
+            .zip(&g.weight)
+            .map(|(w, c)| ss.density(*w) * c)
+            .sum();
         // tail: S ≈ C (5/16) Hs² ωp⁴ ω⁻⁵ → ∫ = C (5/64) Hs² ωp⁴ hi⁻⁴ (exp factor ≈ 1)
         let c = ss.shape().c_gamma();
         body + c * 5.0 / 64.0 * ss.hs().powi(2) * ss.omega_p().powi(4) / hi.powi(4)
@@ -457,14 +487,24 @@ mod tests {
         let ss = SeaState::from_tz(1.0, 6.0, SpectrumShape::new(1.0).unwrap()).unwrap();
         let (lo, hi) = ss.integration_range();
         let g = Grid::simpson(lo, hi, 6401).unwrap();
-        let m0: f64 = g.omega.iter().zip(&g.weight).map(|(w, c)| ss.density(*w) * c).sum();
+        let m0: f64 = g
+            .omega
+            .iter()
+            .zip(&g.weight)
+            .map(|(w, c)| ss.density(*w) * c)
+            .sum();
         assert!((m0 * 16.0 - 0.999_04).abs() < 1e-5, "{}", m0 * 16.0);
     }
 
     #[test]
     fn encounter_frequency_head_and_following() {
         // head seas at 10 m/s, ω = 0.5: ω_e = 0.5 (1 + 0.5·10/9.81)
-        assert!(rel(encounter_frequency(0.5, 10.0, -1.0), 0.5 * (1.0 + 5.0 / 9.81)) < 1e-15);
+        assert!(
+            rel(
+                encounter_frequency(0.5, 10.0, -1.0),
+                0.5 * (1.0 + 5.0 / 9.81)
+            ) < 1e-15
+        );
         // following seas: zero at ω = g/(V)
         assert!(encounter_frequency(9.81 / 10.0, 10.0, 1.0).abs() < 1e-15);
         assert_eq!(encounter_frequency(0.7, 0.0, 0.3), 0.7);
@@ -486,7 +526,12 @@ mod tests {
     #[test]
     fn simpson_is_exact_for_cubics() {
         let g = Grid::simpson(0.0, 2.0, 5).unwrap();
-        let v: f64 = g.omega.iter().zip(&g.weight).map(|(x, w)| x * x * x * w).sum();
+        let v: f64 = g
+            .omega
+            .iter()
+            .zip(&g.weight)
+            .map(|(x, w)| x * x * x * w)
+            .sum();
         assert!((v - 4.0).abs() < 1e-14);
         assert!(Grid::simpson(0.0, 1.0, 4).is_err());
     }

@@ -28,7 +28,13 @@ impl Value {
         match self {
             Value::Number(x) => format!("{x}"),
             Value::Text(s) => format!("\"{s}\""),
-            Value::Bool(b) => if *b { "TRUE".into() } else { "FALSE".into() },
+            Value::Bool(b) => {
+                if *b {
+                    "TRUE".into()
+                } else {
+                    "FALSE".into()
+                }
+            }
             Value::Date(x) => format!("a date ({x})"),
             Value::Error(e) => format!("the error value {e}"),
             Value::Uncached(f) => format!("the formula ={f} without a cached value"),
@@ -76,7 +82,9 @@ impl Sheet {
     }
     /// The trimmed, lower-cased text at (row, col), if it is a text cell.
     pub fn key_at(&self, row: u32, col: u32) -> Option<String> {
-        self.get(row, col).and_then(Value::text).map(str::to_lowercase)
+        self.get(row, col)
+            .and_then(Value::text)
+            .map(str::to_lowercase)
     }
     /// Last used row (zero-based), `None` for an empty sheet.
     pub fn last_row(&self) -> Option<u32> {
@@ -110,10 +118,16 @@ impl Book {
         let meta = std::fs::metadata(path)
             .map_err(|e| Problem::general(format!("cannot read {}: {e}", path.display())))?;
         if meta.len() == 0 {
-            return Err(Problem::general(format!("{} is an empty file, not a workbook", path.display())));
+            return Err(Problem::general(format!(
+                "{} is an empty file, not a workbook",
+                path.display()
+            )));
         }
         let mut wb = open_workbook_auto(path).map_err(|e| {
-            Problem::general(format!("{} is not a readable workbook (.xlsx, .xlsm, .xls, .ods): {e}", path.display()))
+            Problem::general(format!(
+                "{} is not a readable workbook (.xlsx, .xlsm, .xls, .ods): {e}",
+                path.display()
+            ))
         })?;
         let mut sheets = Vec::new();
         for name in wb.sheet_names() {
@@ -157,7 +171,9 @@ impl Book {
     /// The sheet whose name matches `name` trimmed and case-insensitively.
     pub fn sheet(&self, name: &str) -> Option<&Sheet> {
         let want = name.trim().to_lowercase();
-        self.sheets.iter().find(|s| s.name.trim().to_lowercase() == want)
+        self.sheets
+            .iter()
+            .find(|s| s.name.trim().to_lowercase() == want)
     }
     /// Sheet names in workbook order.
     pub fn sheet_names(&self) -> Vec<&str> {

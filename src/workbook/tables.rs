@@ -29,7 +29,11 @@ fn is_header(sheet: &Sheet, row: u32, header: &[&str]) -> bool {
 
 /// True when column A of `row` is a matrix corner (`Hs \ Tz` or `Hs \ Tp`).
 pub fn matrix_corner(sheet: &Sheet, row: u32) -> Option<PeriodKind> {
-    let t: String = sheet.key_at(row, 0)?.chars().filter(|c| !c.is_whitespace()).collect();
+    let t: String = sheet
+        .key_at(row, 0)?
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .collect();
     match t.as_str() {
         "hs\\tz" => Some(PeriodKind::Tz),
         "hs\\tp" => Some(PeriodKind::Tp),
@@ -43,7 +47,10 @@ pub fn matrix_corner(sheet: &Sheet, row: u32) -> Option<PeriodKind> {
 ///
 /// # Errors
 /// Keys that are not text.
-pub fn param_table(sheet: &Sheet, list_keys: &[&str]) -> Result<Option<(u32, Vec<ParamRow>)>, Vec<Problem>> {
+pub fn param_table(
+    sheet: &Sheet,
+    list_keys: &[&str],
+) -> Result<Option<(u32, Vec<ParamRow>)>, Vec<Problem>> {
     let Some(last) = sheet.last_row() else {
         return Ok(None);
     };
@@ -58,7 +65,12 @@ pub fn param_table(sheet: &Sheet, list_keys: &[&str]) -> Result<Option<(u32, Vec
             break;
         }
         let Some(key) = a.text().map(str::to_lowercase) else {
-            problems.push(Problem::cell(&sheet.name, row, 0, format!("a key must be text, found {}", a.describe())));
+            problems.push(Problem::cell(
+                &sheet.name,
+                row,
+                0,
+                format!("a key must be text, found {}", a.describe()),
+            ));
             continue;
         };
         if list_keys.contains(&key.as_str()) {
@@ -100,11 +112,20 @@ impl ListTable {
 /// is blank in every header column.
 pub fn list_table(sheet: &Sheet, keys: &[&str], from: u32) -> Option<ListTable> {
     let last = sheet.last_row()?;
-    let header_row = (from..=last).find(|r| sheet.key_at(*r, 0).is_some_and(|k| keys.contains(&k.as_str())))?;
+    let header_row = (from..=last).find(|r| {
+        sheet
+            .key_at(*r, 0)
+            .is_some_and(|k| keys.contains(&k.as_str()))
+    })?;
     let mut columns = Vec::new();
     let mut c = 0;
     while let Some(v) = sheet.get(header_row, c) {
-        columns.push((v.text().map(str::to_lowercase).unwrap_or_else(|| v.describe()), c));
+        columns.push((
+            v.text()
+                .map(str::to_lowercase)
+                .unwrap_or_else(|| v.describe()),
+            c,
+        ));
         c += 1;
     }
     let cols: Vec<u32> = columns.iter().map(|x| x.1).collect();
@@ -113,7 +134,10 @@ pub fn list_table(sheet: &Sheet, keys: &[&str], from: u32) -> Option<ListTable> 
         if sheet.row_blank(row, cols.iter().copied()) {
             break;
         }
-        records.push((row, cols.iter().map(|c| sheet.get(row, *c).cloned()).collect()));
+        records.push((
+            row,
+            cols.iter().map(|c| sheet.get(row, *c).cloned()).collect(),
+        ));
     }
     Some(ListTable {
         header_row,
@@ -151,34 +175,51 @@ pub struct Matrix {
 /// # Errors
 /// Every header or cell problem found.
 pub fn matrix(sheet: &Sheet) -> Result<Option<Matrix>, Vec<Problem>> {
-    let Some(last) = sheet.last_row() else { return Ok(None) };
-    let Some((corner_row, kind)) = (0..=last).find_map(|r| matrix_corner(sheet, r).map(|k| (r, k))) else {
+    let Some(last) = sheet.last_row() else {
+        return Ok(None);
+    };
+    let Some((corner_row, kind)) = (0..=last).find_map(|r| matrix_corner(sheet, r).map(|k| (r, k)))
+    else {
         return Ok(None);
     };
     let mut problems = Vec::new();
-    let header = |row: u32, col: u32, what: &str, prev: Option<f64>, problems: &mut Vec<Problem>| -> f64 {
-        match sheet.get(row, col).map(super::coerce::number) {
-            Some(Ok(x)) if x > 0.0 && prev.is_none_or(|p| x > p) => x,
-            Some(Ok(x)) => {
-                problems.push(Problem::cell(
-                    &sheet.name,
-                    row,
-                    col,
-                    format!("{what} headers must be positive and strictly increasing, found {x}"),
-                ));
-                x
+    let header =
+        |row: u32, col: u32, what: &str, prev: Option<f64>, problems: &mut Vec<Problem>| -> f64 {
+            match sheet.get(row, col).map(super::coerce::number) {
+                Some(Ok(x)) if x > 0.0 && prev.is_none_or(|p| x > p) => x,
+                Some(Ok(x)) => {
+                    problems.push(Problem::cell(
+                        &sheet.name,
+                        row,
+                        col,
+                        format!(
+                            "{what} headers must be positive and strictly increasing, found {x}"
+                        ),
+                    ));
+                    x
+                }
+                Some(Err(e)) => {
+                    problems.push(Problem::cell(
+                        &sheet.name,
+                        row,
+                        col,
+                        format!("{what} header must be a number, {e}"),
+                    ));
+                    f64::NAN
+                }
+                None => f64::NAN,
             }
-            Some(Err(e)) => {
-                problems.push(Problem::cell(&sheet.name, row, col, format!("{what} header must be a number, {e}")));
-                f64::NAN
-            }
-            None => f64::NAN,
-        }
-    };
+        };
     let mut periods = Vec::new();
     let mut col = 1;
     while sheet.get(corner_row, col).is_some() {
-        let p = header(corner_row, col, "period", periods.last().copied(), &mut problems);
+        let p = header(
+            corner_row,
+            col,
+            "period",
+            periods.last().copied(),
+            &mut problems,
+        );
         periods.push(p);
         col += 1;
     }
@@ -190,7 +231,12 @@ pub fn matrix(sheet: &Sheet) -> Result<Option<Matrix>, Vec<Problem>> {
         row += 1;
     }
     if periods.is_empty() || hs.is_empty() {
-        problems.push(Problem::cell(&sheet.name, corner_row, 0, "the matrix needs at least one period column and one Hs row"));
+        problems.push(Problem::cell(
+            &sheet.name,
+            corner_row,
+            0,
+            "the matrix needs at least one period column and one Hs row",
+        ));
     }
     let (n_p, n_h) = (periods.len() as u32, hs.len() as u32);
     let mut values = vec![vec![0.0; periods.len()]; hs.len()];
@@ -200,13 +246,28 @@ pub fn matrix(sheet: &Sheet) -> Result<Option<Matrix>, Vec<Problem>> {
         }
         let (i, j) = (r - corner_row - 1, c.wrapping_sub(1));
         if *c == 0 || i >= n_h || j >= n_p {
-            problems.push(Problem::cell(&sheet.name, *r, *c, format!("value outside the matrix ({})", v.describe())));
+            problems.push(Problem::cell(
+                &sheet.name,
+                *r,
+                *c,
+                format!("value outside the matrix ({})", v.describe()),
+            ));
             continue;
         }
         match super::coerce::number(v) {
             Ok(x) if x >= 0.0 => values[i as usize][j as usize] = x,
-            Ok(x) => problems.push(Problem::cell(&sheet.name, *r, *c, format!("a probability must be ≥ 0, found {x}"))),
-            Err(e) => problems.push(Problem::cell(&sheet.name, *r, *c, format!("a probability must be a number, {e}"))),
+            Ok(x) => problems.push(Problem::cell(
+                &sheet.name,
+                *r,
+                *c,
+                format!("a probability must be ≥ 0, found {x}"),
+            )),
+            Err(e) => problems.push(Problem::cell(
+                &sheet.name,
+                *r,
+                *c,
+                format!("a probability must be a number, {e}"),
+            )),
         }
     }
     if problems.is_empty() {
@@ -242,7 +303,9 @@ pub struct FormulaRow {
 /// # Errors
 /// A missing header, names or expressions that are not text.
 pub fn formula_table(sheet: &Sheet) -> Result<Vec<FormulaRow>, Vec<Problem>> {
-    let Some(last) = sheet.last_row() else { return Ok(Vec::new()) };
+    let Some(last) = sheet.last_row() else {
+        return Ok(Vec::new());
+    };
     let Some(header) = (0..=last).find(|r| is_header(sheet, *r, &FORMULA_HEADER)) else {
         return Err(vec![Problem::sheet(
             &sheet.name,
@@ -265,11 +328,21 @@ pub fn formula_table(sheet: &Sheet) -> Result<Vec<FormulaRow>, Vec<Problem>> {
         let name = match sheet.get(row, 0) {
             Some(Value::Text(s)) => s.trim().to_string(),
             Some(v) => {
-                problems.push(Problem::cell(&sheet.name, row, 0, format!("a formula name must be text, found {}", v.describe())));
+                problems.push(Problem::cell(
+                    &sheet.name,
+                    row,
+                    0,
+                    format!("a formula name must be text, found {}", v.describe()),
+                ));
                 continue;
             }
             None => {
-                problems.push(Problem::cell(&sheet.name, row, 0, "the formula has no name"));
+                problems.push(Problem::cell(
+                    &sheet.name,
+                    row,
+                    0,
+                    "the formula has no name",
+                ));
                 continue;
             }
         };
@@ -278,13 +351,26 @@ pub fn formula_table(sheet: &Sheet) -> Result<Vec<FormulaRow>, Vec<Problem>> {
             Some(Value::Number(x)) => format!("{x}"),
             Some(v) => {
                 problems.push(
-                    Problem::cell(&sheet.name, row, 1, format!("an expression must be text, found {}", v.describe()))
-                        .with_key(&name),
+                    Problem::cell(
+                        &sheet.name,
+                        row,
+                        1,
+                        format!("an expression must be text, found {}", v.describe()),
+                    )
+                    .with_key(&name),
                 );
                 continue;
             }
             None => {
-                problems.push(Problem::cell(&sheet.name, row, 1, format!("formula '{name}' has no expression")).with_key(&name));
+                problems.push(
+                    Problem::cell(
+                        &sheet.name,
+                        row,
+                        1,
+                        format!("formula '{name}' has no expression"),
+                    )
+                    .with_key(&name),
+                );
                 continue;
             }
         };
@@ -315,7 +401,10 @@ mod tests {
     fn param_and_list_tables() {
         let mut s = Sheet::new("Main");
         s.set(0, 0, t("guidance"));
-        for (c, h) in ["Key", "Parameter", " VALUE ", "Unit", "Note"].iter().enumerate() {
+        for (c, h) in ["Key", "Parameter", " VALUE ", "Unit", "Note"]
+            .iter()
+            .enumerate()
+        {
             s.set(1, c as u32, t(h));
         }
         s.set(2, 0, t("lpp_m"));
@@ -356,6 +445,8 @@ mod tests {
         s.set(2, 1, t("x"));
         let e = matrix(&s).unwrap_err();
         assert_eq!(e.len(), 2);
-        assert!(e.iter().any(|p| p.message.contains("outside the matrix") && p.cell.as_deref() == Some("D2")));
+        assert!(e
+            .iter()
+            .any(|p| p.message.contains("outside the matrix") && p.cell.as_deref() == Some("D2")));
     }
 }

@@ -3,7 +3,8 @@
 //! target folder and renamed, so a failed write never leaves a half file.
 
 use rust_xlsxwriter::{
-    Chart, ChartType, Color, DocProperties, ExcelDateTime, Format, FormatBorder, Note, Workbook, XlsxError,
+    Chart, ChartType, Color, DocProperties, ExcelDateTime, Format, FormatBorder, Note, Workbook,
+    XlsxError,
 };
 use std::collections::HashMap;
 use std::io::Write as _;
@@ -197,11 +198,19 @@ impl SheetOut {
     /// A table: a bold header row at `row` and then one row per record, all with `fill`.
     pub fn table(&mut self, row: u32, header: &[String], rows: &[Vec<Out>], fill: Fill) {
         for (c, h) in header.iter().enumerate() {
-            self.put(row, c as u16, CellOut::new(h.as_str(), Fill::Guidance).bold());
+            self.put(
+                row,
+                c as u16,
+                CellOut::new(h.as_str(), Fill::Guidance).bold(),
+            );
         }
         for (i, r) in rows.iter().enumerate() {
             for (c, v) in r.iter().enumerate() {
-                self.put(row + 1 + i as u32, c as u16, CellOut::new(v.clone(), fill).format("0.000000"));
+                self.put(
+                    row + 1 + i as u32,
+                    c as u16,
+                    CellOut::new(v.clone(), fill).format("0.000000"),
+                );
             }
         }
         self.freeze = Some((row + 1, 0));
@@ -253,7 +262,10 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
             let fmt = formats.entry(key).or_insert_with(|| {
                 let mut f = Format::new();
                 if let Some(c) = cell.fill.color() {
-                    f = f.set_background_color(Color::RGB(c)).set_border(FormatBorder::Thin).set_border_color(Color::RGB(0xA6A6A6));
+                    f = f
+                        .set_background_color(Color::RGB(c))
+                        .set_border(FormatBorder::Thin)
+                        .set_border_color(Color::RGB(0xA6A6A6));
                 }
                 if cell.bold {
                     f = f.set_bold();
@@ -273,7 +285,11 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
                 Out::Bool(b) => ws.write_boolean_with_format(*row, *col, *b, fmt)?,
             };
             if let Some(c) = &cell.comment {
-                ws.insert_note(*row, *col, &Note::new(c).set_author("seakeep").add_author_prefix(false))?;
+                ws.insert_note(
+                    *row,
+                    *col,
+                    &Note::new(c).set_author("seakeep").add_author_prefix(false),
+                )?;
             }
         }
         if let Some((r, c)) = s.freeze {
@@ -320,7 +336,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => std::path::PathBuf::from("."),
     };
-    let mut tmp = tempfile::Builder::new().prefix(".seakeep-").suffix(".tmp").tempfile_in(&dir).map_err(io)?;
+    let mut tmp = tempfile::Builder::new()
+        .prefix(".seakeep-")
+        .suffix(".tmp")
+        .tempfile_in(&dir)
+        .map_err(io)?;
     // A temporary file is private (0600); the result gets the target's permissions, or
     // ordinary ones for a new file.
     #[cfg(unix)]

@@ -20,7 +20,10 @@ pub fn root() -> PathBuf {
 
 /// Runs the binary; returns (exit code, stdout, stderr).
 pub fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(bin()).args(args).output().expect("binary runs");
+    let out = Command::new(bin())
+        .args(args)
+        .output()
+        .expect("binary runs");
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -92,7 +95,12 @@ pub fn save(sheets: &[SheetOut], path: &Path) {
 
 /// Saves sheets with plain values and one formula cell without a cached value at
 /// (sheet, row, col), as a workbook saved by a program that does not calculate.
-pub fn save_with_uncached_formula(sheets: &[SheetOut], path: &Path, at: (&str, u32, u16), formula: &str) {
+pub fn save_with_uncached_formula(
+    sheets: &[SheetOut],
+    path: &Path,
+    at: (&str, u32, u16),
+    formula: &str,
+) {
     let mut wb = Workbook::new();
     for s in sheets {
         let ws = wb.add_worksheet();
@@ -111,7 +119,8 @@ pub fn save_with_uncached_formula(sheets: &[SheetOut], path: &Path, at: (&str, u
             .expect("write");
         }
         if s.name == at.0 {
-            ws.write_formula(at.1, at.2, Formula::new(formula)).expect("formula");
+            ws.write_formula(at.1, at.2, Formula::new(formula))
+                .expect("formula");
         }
     }
     wb.save(path).expect("save");
