@@ -381,11 +381,13 @@ impl Ship {
         let f_c = Complex64::new(1.0 - k * t, damp_f) * kappa;
         let d = Complex64::new(1.0 - 2.0 * k * t * a2, alpha.signum() * damp_d);
         let q = f_c / d;
+        // u = c L / 2 serves heave, pitch, the roll excitation (sin, cos of c L/2) and the VBM
+        // (k_e L / 2 = |u|): one sin_cos for all four.
         let u = c * l / 2.0;
+        let (su, cu) = u.sin_cos();
         let (heave_factor, pitch_factor) = if u.abs() < 1e-3 {
             (1.0 - u * u / 6.0, c * (1.0 - u * u / 10.0))
         } else {
-            let (su, cu) = u.sin_cos();
             (su / u, 6.0 / (u * u * l) * (su - u * cu))
         };
         let heave = q * heave_factor;
@@ -421,7 +423,7 @@ impl Ship {
                         part(delta * l, -l / 2.0 + delta * l / 2.0) * s0
                             + part((1.0 - delta) * l, delta * l / 2.0) * s1
                     } else {
-                        let (sa, ca) = (c * l / 2.0).sin_cos();
+                        let (sa, ca) = (su, cu);
                         let (s1x, c1x) = (c * x1).sin_cos();
                         let e_aft = Complex64::new(ca, sa); // e^{−ic(−L/2)}
                         let e_mid = Complex64::new(c1x, -s1x); // e^{−ic x1}
@@ -453,7 +455,7 @@ impl Ship {
                 let x2 = xl * xl;
                 x2 / 384.0 * (1.0 - x2 / 60.0 + x2 * x2 * 384.0 / (13440.0 * 256.0))
             } else {
-                let (sh, ch) = (xl / 2.0).sin_cos();
+                let (sh, ch) = (su * u.signum(), cu); // sin and cos of k_e L/2 = |u|
                 (1.0 - ch - xl / 4.0 * sh) / (xl * xl)
             };
             let fn2 = cond.speed * cond.speed / (G * l);
@@ -583,5 +585,5 @@ pub fn block_coefficient_from_displacement(
 }
 
 #[cfg(test)]
-#[path = "cfe_tests.rs"]
+#[path = "tests/cfe.rs"]
 mod tests;

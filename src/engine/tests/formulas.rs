@@ -1,0 +1,150 @@
+use super::*;
+
+fn rows(list: &[(&str, &str)]) -> Vec<FormulaRow> {
+    list.iter()
+        .enumerate()
+        .map(|(i, (n, e))| FormulaRow {
+            row: i as u32 + 1,
+            name: n.to_string(),
+            expression: e.to_string(),
+            unit: String::new(),
+            description: String::new(),
+        })
+        .collect()
+}
+
+fn vars() -> (Vec<String>, Quantities) {
+    let mut q = Quantities::new();
+    q.number("roll_max_deg", Some(12.5));
+    q.number("msi_pct", Some(4.0));
+    q.number("acc_vertical_rms_g", Some(0.03));
+    q.set("active_stabilisation", Some(Scalar::Bool(false)));
+    q.number("heave_max_m", None);
+    let names = q.iter().map(|e| e.0.clone()).collect();
+    (names, q)
+}
+
+fn eval(list: &[(&str, &str)]) -> Result<Vec<(String, Scalar)>, Vec<Problem>> {
+    let (names, q) = vars();
+    FormulaSet::parse("Formulas", &rows(list), &names)?.evaluate(&q)
+}
+
+#[test]
+fn float_arithmetic() {
+    let r = eval(&[
+        ("half", "1/2"),
+        ("p", "-2^2"),
+        ("m", "7 % 4"),
+        ("f", "max(1, 3, 2) + min(4, 5)"),
+    ])
+    .unwrap();
+    assert_eq!(r[0], ("half".into(), Scalar::Number(0.5)));
+    assert_eq!(r[1].1, Scalar::Number(-4.0));
+    assert_eq!(r[2].1, Scalar::Number(3.0));
+    assert_eq!(r[3].1, Scalar::Number(7.0));
+}
+
+#[test]
+fn functions() {
+    let r = eval(&[
+        ("a", "sqrt(16) + ln(exp(2)) + log10(1000)"),
+        ("b", "deg(rad(30))"),
+        ("c", "norm_cdf(0)"),
+        ("d", "erf(0.5)"),
+        ("e", "atan2(1, 1) * 4 - pi()"),
+        ("f", "if(roll_max_deg > 10, 1, 0)"),
+    ])
+    .unwrap();
+    assert_eq!(r[0].1, Scalar::Number(9.0));
+    assert!((r[1].1.number().unwrap() - 30.0).abs() < 1e-12);
+    assert_eq!(r[2].1, Scalar::Number(0.5));
+    assert!(
+        (r[3].1.number().unwrap() - 0.520_499_877_813_046_5).abs() < 1e-9,
+        "{:?}",
+        r[3]
+    );
+    assert!(r[4].1.number().unwrap().abs() < 1e-15);
+    assert_eq!(r[5].1, Scalar::Number(1.0));
+}
+
+#[test]
+fn dependency_order_is_independent_of_row_order() {
+    let a = eval(&[("c", "b * 2"), ("b", "a + 1"), ("a", "roll_max_deg")]).unwrap();
+    let b = eval(&[("a", "roll_max_deg"), ("b", "a + 1"), ("c", "b * 2")]).unwrap();
+    let get = |r: &Vec<(String, Scalar)>, n: &str| r.iter().find(|x| x.0 == n).map(|x| x.1);
+    for n in ["a", "b", "c"] {
+        assert_eq!(get(&a, n), get(&b, n));
+    }
+    assert_eq!(get(&a, "c"), Some(Scalar::Number(27.0)));
+    assert_eq!(a[0].0, "a");
+}
+
+#[test]
+fn booleans() {
+    let r = eval(&[
+        ("comfort_ok", "msi_pct < 10 && acc_vertical_rms_g < 0.05"),
+        ("stab", "!active_stabilisation"),
+        ("margin_deg", "25.0 - roll_max_deg"),
+    ])
+    .unwrap();
+    assert_eq!(r[0].1, Scalar::Bool(true));
+    assert_eq!(r[1].1, Scalar::Bool(true));
+    assert_eq!(r[2].1, Scalar::Number(12.5));
+}
+
+#[test]
+fn cycle_is_named() {
+    let e = eval(&[
+        ("x", "roll_max_deg"),
+        ("a", "c + 1"),
+        ("b", "a + 1"),
+        ("c", "b + x"),
+    ])
+    .unwrap_err();
+    assert_eq!(e.len(), 1);
+    let m = &e[0].message;
+    assert!(
+        m.contains("cycle") && m.contains('a') && m.contains('b') && m.contains('c'),
+        "{m}"
+    );
+    assert!(!m.contains("x →"), "{m}");
+    assert!(eval(&[("a", "a + 1")]).unwrap_err()[0]
+        .message
+        .contains("a → a"));
+}
+
+#[test]
+fn unknown_names_suggest_close_ones() {
+    let e = eval(&[("m", "roll_mx_deg * 2")]).unwrap_err();
+    assert!(
+        e[0].message.contains("'roll_mx_deg'") && e[0].message.contains("roll_max_deg"),
+        "{}",
+        e[0].message
+    );
+    assert_eq!(e[0].cell.as_deref(), Some("B2"));
+    let e = eval(&[("m", "sqr(4)")]).unwrap_err();
+    assert!(e[0].message.contains("sqrt"), "{}", e[0].message);
+}
+
+#[test]
+fn rejected_forms() {
+    for (n, ex) in [
+        ("a", "b = 2"),
+        ("a", "1; 2"),
+        ("a", "\"text\""),
+        ("a", "1 +"),
+        ("roll_max_deg", "1"),
+        ("Bad", "1"),
+    ] {
+        assert!(eval(&[(n, ex)]).is_err(), "{ex}");
+    }
+    assert!(eval(&[("a", "1"), ("a", "2")]).unwrap_err()[0]
+        .message
+        .contains("twice"));
+    assert!(eval(&[("a", "1/0")]).unwrap_err()[0]
+        .message
+        .contains("non-finite"));
+    assert!(eval(&[("a", "heave_max_m * 2")]).unwrap_err()[0]
+        .message
+        .contains("not available"));
+}
