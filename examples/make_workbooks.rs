@@ -6,7 +6,7 @@
 //! ```
 
 use seakeep::kinds::by_name;
-use seakeep::workbook::write::{save, CellOut, Fill};
+use seakeep::workbook::write::{save, CellOut, Fill, Out};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let kind = by_name("short-term").ok_or("short-term kind missing")?;
@@ -67,5 +67,41 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &sheets,
     )?;
     eprintln!("wrote workbooks/short_term_fast_ferry.xlsx");
+
+    // Availability of the fast ferry over the IACS North Atlantic scatter, 8 headings, HSC
+    // safety level 1, with a length study, ±20 % GM and active stabilisation as variants.
+    let kind = by_name("availability").ok_or("availability kind missing")?;
+    let mut sheets = kind.template();
+    let variants = sheets
+        .iter_mut()
+        .find(|s| s.name == "Variants")
+        .ok_or("no Variants sheet")?;
+    let header = variants
+        .cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && cell.value == "variant".into())
+        .map(|(r, _, _)| *r)
+        .ok_or("no variants header")?;
+    let rows: [(&str, &str, Out); 4] = [
+        ("half length", "lpp_m", Out::Number(44.0)),
+        ("GM +20 %", "gm_m", Out::Number(2.4)),
+        ("GM -20 %", "gm_m", Out::Number(1.6)),
+        (
+            "stabilised",
+            "active_stabilisation",
+            Out::Text("yes".into()),
+        ),
+    ];
+    for (i, (v, k, x)) in rows.into_iter().enumerate() {
+        let r = header + 1 + i as u32;
+        variants.put(r, 0, CellOut::new(v, Fill::Input));
+        variants.put(r, 1, CellOut::new(k, Fill::Input));
+        variants.put(r, 2, CellOut::new(x, Fill::Input));
+    }
+    save(
+        std::path::Path::new("workbooks/availability_fast_ferry.xlsx"),
+        &sheets,
+    )?;
+    eprintln!("wrote workbooks/availability_fast_ferry.xlsx");
     Ok(())
 }

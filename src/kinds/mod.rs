@@ -2,9 +2,12 @@
 //! sheets. [`KINDS`] is the static registry; [`detect`] finds a workbook's kind from its
 //! signature sheet.
 
+pub mod availability;
+pub mod scatter;
 pub mod schema;
 pub mod ship;
 pub mod short_term;
+pub mod variants;
 
 use crate::engine::formulas::FormulaSet;
 use crate::engine::{Quantities, Scalar};
@@ -59,9 +62,9 @@ impl From<Option<f64>> for TCell {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
     /// Name.
-    pub name: &'static str,
+    pub name: String,
     /// Column names (suffix rule of SPEC.md §3).
-    pub columns: Vec<&'static str>,
+    pub columns: Vec<String>,
     /// Rows.
     pub rows: Vec<Vec<TCell>>,
 }
@@ -110,17 +113,36 @@ pub trait Kind: Sync {
     fn result_keys(&self) -> &'static [ResultKey];
     /// The model ids it calls (see the registry).
     fn models(&self) -> &'static [&'static str];
-    /// Runs the kind on a workbook.
+    /// Evaluates one case: the workbook with `overrides` of scalar input keys applied (none
+    /// for the base case).
     ///
     /// # Errors
     /// Every input problem found.
-    fn run(&self, book: &Book) -> Result<RunOutput, Vec<Problem>>;
-    /// The template workbook (example-filled, colour-coded).
+    fn evaluate(
+        &self,
+        book: &Book,
+        overrides: &[variants::Override],
+    ) -> Result<RunOutput, Vec<Problem>>;
+    /// Runs the base case and every variant of the optional `Variants` sheet.
+    ///
+    /// # Errors
+    /// Every input problem found (a variant's problems are prefixed with its name).
+    fn run(&self, book: &Book) -> Result<RunOutput, Vec<Problem>> {
+        variants::run_with_variants(self, book)
+    }
+    /// The template workbook (example-filled, colour-coded), with the empty `Formulas` and
+    /// `Variants` sheets every kind accepts.
     fn template(&self) -> Vec<SheetOut> {
-        self.sheets()
+        let mut out: Vec<SheetOut> = self
+            .sheets()
             .iter()
             .map(|s| schema::render(s, schema::Fillin::Template))
-            .collect()
+            .collect();
+        out.push(schema::render(
+            &variants::VARIANTS_SHEET,
+            schema::Fillin::Template,
+        ));
+        out
     }
 }
 
@@ -134,7 +156,7 @@ pub static KIND_NAMES: &[(&str, &str)] = &[
 ];
 
 /// The implemented kinds.
-pub static KINDS: &[&dyn Kind] = &[&short_term::ShortTerm];
+pub static KINDS: &[&dyn Kind] = &[&short_term::ShortTerm, &availability::Availability];
 
 /// The implemented kind of this name.
 pub fn by_name(name: &str) -> Option<&'static dyn Kind> {
@@ -292,7 +314,7 @@ pub fn results_sheet(kind: &dyn Kind, input: &str, results: &[ResultEntry]) -> S
 
 /// A sheet for a result table, with the JSON column names as header.
 pub fn table_sheet(t: &Table, charts: Vec<ChartOut>) -> SheetOut {
-    let mut s = SheetOut::new(t.name);
+    let mut s = SheetOut::new(t.name.as_str());
     let header: Vec<String> = t.columns.iter().map(|c| c.to_string()).collect();
     let rows: Vec<Vec<Out>> = t
         .rows

@@ -116,11 +116,24 @@ pub struct List {
     pub examples: &'static [&'static [Example]],
 }
 
+/// A matrix table (scatter diagram) and its template values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MatrixSpec {
+    /// The corner text the template writes (`Hs \ Tz` or `Hs \ Tp`).
+    pub corner: &'static str,
+    /// The period kinds the kind accepts.
+    pub accepts: &'static [tables::PeriodKind],
+    /// Template data as CSV: first row corner and periods, then one row per Hs.
+    pub template_csv: &'static str,
+}
+
 /// What a sheet holds.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Content {
     /// A parameter table (and optionally a list below).
     Params(&'static [Row], Option<List>),
+    /// A parameter table and a matrix table below it.
+    ParamsMatrix(&'static [Row], MatrixSpec),
     /// A list table only.
     List(List),
     /// The formula table.
@@ -219,6 +232,10 @@ impl Params {
     pub fn set(&mut self, key: &str, v: Val, origin: Origin) {
         self.values.insert(key.to_string(), (v, origin));
     }
+    /// Removes a key (a variant lets C_B follow a changed displacement or length).
+    pub fn remove(&mut self, key: &str) {
+        self.values.remove(key);
+    }
     /// The cell a key was read from, for messages.
     pub fn cell(&self, key: &str) -> Option<(String, u32)> {
         match self.origin(key) {
@@ -314,7 +331,7 @@ pub fn coerce_value(ty: &Ty, v: &Value) -> Result<Val, String> {
 
 fn params_of(spec: &SheetSpec) -> impl Iterator<Item = &'static Param> {
     let rows: &'static [Row] = match spec.content {
-        Content::Params(rows, _) => rows,
+        Content::Params(rows, _) | Content::ParamsMatrix(rows, _) => rows,
         _ => &[],
     };
     rows.iter().filter_map(|r| match r {
@@ -327,7 +344,61 @@ fn list_of(spec: &SheetSpec) -> Option<List> {
     match spec.content {
         Content::Params(_, l) => l,
         Content::List(l) => Some(l),
-        Content::Formulas => None,
+        Content::Formulas | Content::ParamsMatrix(..) => None,
+    }
+}
+
+/// Parses a template CSV matrix into (periods, hs, values).
+pub fn parse_csv_matrix(csv: &str) -> (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) {
+    let mut lines = csv.lines().filter(|l| !l.trim().is_empty());
+    let periods = lines
+        .next()
+        .map(|h| {
+            h.split(',')
+                .skip(1)
+                .filter_map(|x| x.trim().parse().ok())
+                .collect()
+        })
+        .unwrap_or_default();
+    let mut hs = Vec::new();
+    let mut values = Vec::new();
+    for l in lines {
+        let mut cells = l.split(',').map(|x| x.trim().parse::<f64>().unwrap_or(0.0));
+        hs.push(cells.next().unwrap_or(0.0));
+        values.push(cells.collect());
+    }
+    (periods, hs, values)
+}
+
+/// Reads the matrix of a sheet whose content is a parameter table and a matrix.
+///
+/// # Errors
+/// A missing matrix, a period kind the kind does not accept, or cell problems.
+pub fn read_matrix(book: &Book, spec: &SheetSpec) -> Result<Option<tables::Matrix>, Vec<Problem>> {
+    let Content::ParamsMatrix(_, m) = spec.content else {
+        return Ok(None);
+    };
+    let Some(sheet) = book.sheet(spec.name) else {
+        return Ok(None);
+    };
+    match tables::matrix(sheet)? {
+        None => Err(vec![Problem::sheet(
+            &sheet.name,
+            format!(
+                "no matrix table: expected a corner cell '{}' in column A",
+                m.corner
+            ),
+        )]),
+        Some(mx) if !m.accepts.contains(&mx.period_kind) => Err(vec![Problem::cell(
+            &sheet.name,
+            mx.corner_row,
+            0,
+            format!(
+                "this kind needs the corner '{}' (the period kind of the columns)",
+                m.corner
+            ),
+        )]),
+        Some(mx) => Ok(Some(mx)),
     }
 }
 
@@ -352,7 +423,11 @@ pub fn check_sheets(book: &Book, sheets: &[SheetSpec]) -> Vec<Problem> {
 /// # Errors
 /// Every problem found: unknown keys (with close matches, or the sheet they belong on),
 /// duplicates (naming both cells), bad values, missing required keys.
-pub fn read_params(book: &Book, sheets: &[SheetSpec]) -> Result<Params, Vec<Problem>> {
+pub fn read_params(
+    book: &Book,
+    sheets: &[SheetSpec],
+    overrides: &[super::variants::Override],
+) -> Result<Params, Vec<Problem>> {
     let mut problems = Vec::new();
     let mut out = Params::default();
     let mut seen: HashMap<String, (String, u32)> = HashMap::new();
@@ -460,6 +535,57 @@ pub fn read_params(book: &Book, sheets: &[SheetSpec]) -> Result<Params, Vec<Prob
                 );
             }
         }
+    }
+    // Variant overrides of scalar input keys (SPEC.md §6).
+    for o in overrides {
+        let Some(param) = sheets.iter().flat_map(params_of).find(|p| p.key == o.key) else {
+            let near = closest(&o.key, sheets.iter().flat_map(params_of).map(|p| p.key));
+            let hint = if near.is_empty() {
+                String::new()
+            } else {
+                format!("; did you mean {}?", near.join(", "))
+            };
+            problems.push(
+                Problem::cell(
+                    &o.sheet,
+                    o.row,
+                    1,
+                    format!(
+                        "variant '{}': unknown input key '{}'{hint}",
+                        o.variant, o.key
+                    ),
+                )
+                .with_key(&o.key),
+            );
+            continue;
+        };
+        match coerce_value(&param.ty, &o.value) {
+            Ok(v) => {
+                out.blank.retain(|b| b != &o.key);
+                out.set(&o.key, v, Origin::Cell(o.sheet.clone(), o.row));
+            }
+            Err(found) => problems.push(
+                Problem::cell(
+                    &o.sheet,
+                    o.row,
+                    2,
+                    format!(
+                        "variant '{}': '{}' must be {}, {found}",
+                        o.variant,
+                        o.key,
+                        expectation(&param.ty, param.unit)
+                    ),
+                )
+                .with_key(&o.key),
+            ),
+        }
+    }
+    // With displacement_t given, C_B follows a changed length, breadth or draught.
+    if !overrides.is_empty()
+        && out.get("displacement_t").is_some()
+        && !overrides.iter().any(|o| o.key == "block_coefficient")
+    {
+        out.remove("block_coefficient");
     }
     if problems.is_empty() {
         Ok(out)
@@ -678,8 +804,14 @@ fn example_out(e: &Example) -> Out {
 pub enum Fillin<'a> {
     /// The template (example values).
     Template,
-    /// The values actually used, for the echo in a result workbook.
-    Echo(&'a Params, &'a [Record], &'a [tables::FormulaRow]),
+    /// The values actually used, for the echo in a result workbook: parameters, the sheet's
+    /// list records, the formula rows and the sheet's matrix.
+    Echo(
+        &'a Params,
+        &'a [Record],
+        &'a [tables::FormulaRow],
+        Option<&'a tables::Matrix>,
+    ),
 }
 
 /// Renders one sheet of a kind in the colour code: guidance, parameter table, list table or
@@ -694,7 +826,7 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
     row += 1;
     s.widths = vec![(0, 28.0), (1, 50.0), (2, 14.0), (3, 16.0), (4, 60.0)];
     let mut list_header_row = row;
-    if let Content::Params(rows, _) = spec.content {
+    if let Content::Params(rows, _) | Content::ParamsMatrix(rows, _) = spec.content {
         for (c, h) in ["Key", "Parameter", "Value", "Unit", "Note"]
             .iter()
             .enumerate()
@@ -716,7 +848,7 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
                         Fillin::Template => {
                             (example_out(&p.example), Fill::Input, p.note.to_string())
                         }
-                        Fillin::Echo(params, _, _) => {
+                        Fillin::Echo(params, _, _, _) => {
                             match (params.get(p.key), params.origin(p.key)) {
                                 (Some(v), Some(Origin::Cell(..))) => {
                                     (v.out(), Fill::Input, p.note.to_string())
@@ -741,6 +873,50 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
         row += 1;
         list_header_row = row;
     }
+    if let Content::ParamsMatrix(_, m) = spec.content {
+        let (periods, hs, values, corner) = match fill {
+            Fillin::Echo(_, _, _, Some(mx)) => (
+                mx.periods.clone(),
+                mx.hs.clone(),
+                mx.values.clone(),
+                match mx.period_kind {
+                    tables::PeriodKind::Tz => "Hs \\ Tz",
+                    tables::PeriodKind::Tp => "Hs \\ Tp",
+                },
+            ),
+            _ => {
+                let (p, h, v) = parse_csv_matrix(m.template_csv);
+                (p, h, v, m.corner)
+            }
+        };
+        let r0 = list_header_row;
+        s.put(r0, 0, CellOut::new(corner, Fill::Guidance).bold().comment("Hs (m) down, period (s) across; blank = 0; probabilities or counts (normalised when the sum differs from 1)"));
+        for (j, p) in periods.iter().enumerate() {
+            s.put(r0, 1 + j as u16, CellOut::new(*p, Fill::Guidance).bold());
+        }
+        for (i, h) in hs.iter().enumerate() {
+            s.put(
+                r0 + 1 + i as u32,
+                0,
+                CellOut::new(*h, Fill::Guidance).bold(),
+            );
+            for (j, v) in values.get(i).into_iter().flatten().enumerate() {
+                if *v != 0.0 {
+                    s.put(
+                        r0 + 1 + i as u32,
+                        1 + j as u16,
+                        CellOut::new(*v, Fill::Input),
+                    );
+                } else {
+                    s.put(
+                        r0 + 1 + i as u32,
+                        1 + j as u16,
+                        CellOut::new(Out::Blank, Fill::Input),
+                    );
+                }
+            }
+        }
+    }
     if let Some(list) = list_of(spec) {
         let records: Vec<Vec<Out>> = match fill {
             Fillin::Template => list
@@ -748,7 +924,7 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
                 .iter()
                 .map(|r| r.iter().map(example_out).collect())
                 .collect(),
-            Fillin::Echo(_, recs, _) => recs
+            Fillin::Echo(_, recs, _, _) => recs
                 .iter()
                 .map(|r| {
                     list.columns
@@ -802,7 +978,7 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
         }
         s.widths = vec![(0, 28.0), (1, 60.0), (2, 10.0), (3, 60.0)];
         s.freeze = Some((row + 1, 0));
-        if let Fillin::Echo(_, _, formulas) = fill {
+        if let Fillin::Echo(_, _, formulas, _) = fill {
             for (i, f) in formulas.iter().enumerate() {
                 let r = row + 1 + i as u32;
                 s.put(r, 0, CellOut::new(f.name.as_str(), Fill::Input));

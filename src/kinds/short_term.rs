@@ -5,6 +5,7 @@ use super::schema::{
     Ty, Val,
 };
 use super::ship::{p, resolve, SHIP_ROWS};
+use super::variants::Override;
 use super::{
     append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultEntry,
     ResultKey, RunOutput, TCell, Table,
@@ -404,9 +405,9 @@ impl Kind for ShortTerm {
         ]
     }
 
-    fn run(&self, book: &Book) -> Result<RunOutput, Vec<Problem>> {
+    fn evaluate(&self, book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
         let mut problems = schema::check_sheets(book, SHEETS);
-        let params = schema::read_params(book, SHEETS);
+        let params = schema::read_params(book, SHEETS, overrides);
         let locations = schema::read_list(book, &SHEETS[1]);
         let variables: Vec<String> = schema::input_keys(SHEETS)
             .into_iter()
@@ -661,8 +662,8 @@ impl Kind for ShortTerm {
         // Tables.
         let rao_rows = case.rao_rows(&m.grid, &locs[0].point);
         let rao = Table {
-            name: "rao",
-            columns: RAO_COLUMNS.to_vec(),
+            name: "rao".into(),
+            columns: RAO_COLUMNS.iter().map(|c| c.to_string()).collect(),
             rows: rao_rows
                 .iter()
                 .map(|(r, pr)| {
@@ -694,8 +695,8 @@ impl Kind for ShortTerm {
                 .collect(),
         };
         let spectrum = Table {
-            name: "spectrum",
-            columns: vec!["omega_rad_s", "s_m2_s"],
+            name: "spectrum".into(),
+            columns: vec!["omega_rad_s".into(), "s_m2_s".into()],
             rows: m
                 .grid
                 .omega
@@ -743,8 +744,8 @@ impl Kind for ShortTerm {
                 })
                 .collect();
             tables.push(Table {
-                name: "points",
-                columns: POINT_COLUMNS.to_vec(),
+                name: "points".into(),
+                columns: POINT_COLUMNS.iter().map(|c| c.to_string()).collect(),
                 rows,
             });
         }
@@ -760,7 +761,7 @@ impl Kind for ShortTerm {
             if spec.required || book.sheet(spec.name).is_some() {
                 workbook.push(schema::render(
                     spec,
-                    Fillin::Echo(&params, &records, &formula_rows),
+                    Fillin::Echo(&params, &records, &formula_rows, None),
                 ));
             }
         }

@@ -355,8 +355,15 @@ impl Ship {
         w
     }
 
-    /// Complex RAOs at wave frequency ω (> 0) for one condition.
+    /// Complex RAOs at wave frequency ω (> 0) for one condition, with the ship's damping.
     pub fn rao(&self, cond: &Condition, omega: f64) -> Rao {
+        self.rao_parts(cond, omega)
+            .assemble(self, self.p.roll_added_damping, self.p.pitch_damping)
+    }
+
+    /// Everything of the RAOs at ω that does not depend on the stabilisation settings
+    /// (μ_r, c_p), so that both settings cost one evaluation ([`RaoParts::assemble`]).
+    pub fn rao_parts(&self, cond: &Condition, omega: f64) -> RaoParts {
         let p = &self.p;
         let (l, t) = (p.lpp, p.draught);
         let k = omega * omega / G;
@@ -391,13 +398,12 @@ impl Ship {
             (su / u, 6.0 / (u * u * l) * (su - u * cu))
         };
         let heave = q * heave_factor;
-        let mut pitch = Complex64::new(0.0, -1.0) * q * pitch_factor;
-        if p.pitch_damping > 0.0 {
-            let r = omega_e.abs() / self.omega_0 - 1.0;
-            pitch *= 1.0 - p.pitch_damping * (-4.0 * r * r).exp();
-        }
+        let pitch = Complex64::new(0.0, -1.0) * q * pitch_factor;
+        // Active pitch stabilisation bell exp(−4 (|ω_e|/ω_0 − 1)²) (spec/cfe.md §2.2).
+        let r = omega_e.abs() / self.omega_0 - 1.0;
+        let pitch_bell = (-4.0 * r * r).exp();
 
-        // Roll (spec/cfe.md §3).
+        // Roll (spec/cfe.md §3): the exciting moment and the parts of the oscillator.
         let wf = omega_e.abs().max(1e-3);
         let ln_wf = wf.ln();
         let wf_m13 = (-1.3 * ln_wf).exp();
@@ -405,9 +411,9 @@ impl Ship {
         let s1 = self.fit1.eval_sqrt(ln_wf, wf_m13);
         let (b0, b1) = (s0 * s0, s1 * s1);
         let delta = p.roll_split;
-        let b44_hyd = l * (delta * b0 + (1.0 - delta) * b1);
-        let restoring = self.c44 * (1.0 - omega_e * omega_e / (self.omega_n * self.omega_n));
-        let roll = if cond.sin_mu == 0.0 {
+        let roll_hydro_damping = l * (delta * b0 + (1.0 - delta) * b1);
+        let roll_restoring = self.c44 * (1.0 - omega_e * omega_e / (self.omega_n * self.omega_n));
+        let roll_moment = if cond.sin_mu == 0.0 {
             Complex64::new(0.0, 0.0)
         } else {
             match p.roll_model {
@@ -423,26 +429,19 @@ impl Ship {
                         part(delta * l, -l / 2.0 + delta * l / 2.0) * s0
                             + part((1.0 - delta) * l, delta * l / 2.0) * s1
                     } else {
-                        let (sa, ca) = (su, cu);
                         let (s1x, c1x) = (c * x1).sin_cos();
-                        let e_aft = Complex64::new(ca, sa); // e^{−ic(−L/2)}
+                        let e_aft = Complex64::new(cu, su); // e^{−ic(−L/2)}
                         let e_mid = Complex64::new(c1x, -s1x); // e^{−ic x1}
                         let e_fwd = e_aft.conj(); // e^{−ic L/2}
                         let inv_ic = Complex64::new(0.0, -1.0 / c);
                         ((e_aft - e_mid) * s0 + (e_mid - e_fwd) * s1) * inv_ic
                     };
-                    let m_c = Complex64::new(0.0, -cond.sin_mu * self.sqrt_rho_g2 / wf.sqrt()) * e;
-                    let b44 = b44_hyd + p.roll_added_damping * self.b44_crit;
-                    m_c / Complex64::new(restoring, omega_e * b44)
+                    Complex64::new(0.0, -cond.sin_mu * self.sqrt_rho_g2 / wf.sqrt()) * e
                 }
-                RollModel::Slope => {
-                    let zeta = p.roll_added_damping + b44_hyd / self.b44_crit;
-                    let m_c = Complex64::new(
-                        0.0,
-                        -cond.sin_mu * self.r_e * self.c44 * k * sinc(ke * l / 2.0),
-                    );
-                    m_c / Complex64::new(restoring, 2.0 * zeta * omega_e / self.omega_n * self.c44)
-                }
+                RollModel::Slope => Complex64::new(
+                    0.0,
+                    -cond.sin_mu * self.r_e * self.c44 * k * sinc(ke * l / 2.0),
+                ),
             }
         };
 
@@ -466,15 +465,33 @@ impl Ship {
             phi.abs() * self.vbm_scale
         };
 
-        Rao {
+        RaoParts {
             omega,
             omega_e,
             k,
             heave,
             pitch,
-            roll,
+            pitch_bell,
+            roll_moment,
+            roll_restoring,
+            roll_hydro_damping,
             vbm,
         }
+    }
+
+    /// The same ship with other stabilisation settings (μ_r, c_p).
+    ///
+    /// # Errors
+    /// μ_r below 0.01 or c_p outside [0, 1].
+    pub fn with_damping(
+        &self,
+        roll_added_damping: f64,
+        pitch_damping: f64,
+    ) -> Result<Ship, ModelError> {
+        let mut p = self.p.clone();
+        p.roll_added_damping = roll_added_damping;
+        p.pitch_damping = pitch_damping;
+        Ship::new(p)
     }
 
     /// The published magnitude of the full roll model's exciting moment (spec/cfe.md §3), for
@@ -500,6 +517,60 @@ impl Ship {
                 + 2.0 * (b0 * b1).sqrt() * s1 * s2 * (ke * l / 2.0).cos())
             .max(0.0)
             .sqrt()
+    }
+}
+
+/// The parts of the RAOs at one frequency that do not depend on μ_r and c_p.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RaoParts {
+    /// Wave frequency ω, rad/s.
+    pub omega: f64,
+    /// Encounter frequency ω_e (signed), rad/s.
+    pub omega_e: f64,
+    /// Wave number k, 1/m.
+    pub k: f64,
+    /// Heave, m/m.
+    pub heave: Complex64,
+    /// Pitch without active stabilisation, rad/m.
+    pub pitch: Complex64,
+    /// exp(−4 (|ω_e|/ω_0 − 1)²): the pitch moment is multiplied by 1 − c_p · this.
+    pub pitch_bell: f64,
+    /// Complex roll exciting moment M_c, N·m per m.
+    pub roll_moment: Complex64,
+    /// C44 (1 − ω_e²/ω_N²), N·m/rad.
+    pub roll_restoring: f64,
+    /// Hydrodynamic roll damping L (δ b0 + (1 − δ) b1), N·m·s/rad.
+    pub roll_hydro_damping: f64,
+    /// |VBM|, N·m/m.
+    pub vbm: f64,
+}
+
+impl RaoParts {
+    /// The RAOs with extra roll damping μ_r (fraction of critical) and pitch reduction c_p.
+    /// Both roll models share the oscillator C44 (1 − ω_e²/ω_N²) + i ω_e (B44_hyd + μ_r B44_crit)
+    /// (for the slope model this is 2 ζ_r ω_e/ω_N C44 with ζ_r = μ_r + B44_hyd/B44_crit).
+    #[inline]
+    pub fn assemble(&self, ship: &Ship, roll_added_damping: f64, pitch_damping: f64) -> Rao {
+        let pitch = if pitch_damping > 0.0 {
+            self.pitch * (1.0 - pitch_damping * self.pitch_bell)
+        } else {
+            self.pitch
+        };
+        let b44 = self.roll_hydro_damping + roll_added_damping * ship.b44_crit;
+        let roll = if self.roll_moment == Complex64::new(0.0, 0.0) {
+            self.roll_moment
+        } else {
+            self.roll_moment / Complex64::new(self.roll_restoring, self.omega_e * b44)
+        };
+        Rao {
+            omega: self.omega,
+            omega_e: self.omega_e,
+            k: self.k,
+            heave: self.heave,
+            pitch,
+            roll,
+            vbm: self.vbm,
+        }
     }
 }
 

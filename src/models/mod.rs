@@ -4,6 +4,7 @@
 //! statistics), [`cfe`] (closed-form RAOs), [`responses`] (point responses, slamming, MSI,
 //! MII, LFE). Inputs are validated when the typed structs are built; evaluation never panics.
 
+pub mod availability;
 pub mod cfe;
 pub mod responses;
 pub mod short_term;
@@ -56,17 +57,21 @@ pub fn sinc(u: f64) -> f64 {
     }
 }
 
-/// Cosine and sine of a heading in degrees, exact at multiples of 90° (spec/cfe.md §2.1).
+/// Cosine and sine of a heading in degrees, exact at multiples of 90° (spec/cfe.md §2.1) and
+/// exactly mirrored: for μ in (180°, 360°) the values of 360° − μ with the sine negated, so that
+/// μ and 360° − μ give bit-identical mirrored responses.
 pub fn heading_cos_sin(heading_deg: f64) -> (f64, f64) {
     let h = heading_deg.rem_euclid(360.0);
+    if h > 180.0 {
+        let (c, s) = heading_cos_sin(360.0 - h);
+        return (c, -s);
+    }
     if h == 0.0 {
         (1.0, 0.0)
     } else if h == 90.0 {
         (0.0, 1.0)
     } else if h == 180.0 {
         (-1.0, 0.0)
-    } else if h == 270.0 {
-        (0.0, -1.0)
     } else {
         let r = h.to_radians();
         (r.cos(), r.sin())

@@ -19,27 +19,29 @@ pub enum Spreading {
 }
 
 impl Spreading {
-    /// Heading offsets (deg) and weights (summing to 1); zero-weight ends are dropped.
+    /// Heading offsets (deg) and weights (summing to 1); zero-weight ends are dropped. The order
+    /// is 0°, then the pairs −θ, +θ, so that a caller can add each pair before accumulating and
+    /// keep μ and 360° − μ bit-identical.
     pub fn directions(&self) -> Vec<(f64, f64)> {
         match self {
             Spreading::LongCrested => vec![(0.0, 1.0)],
             Spreading::Cos2 => {
-                let raw: Vec<(f64, f64)> = (0..13)
-                    .map(|j| {
-                        let th = -90.0 + 15.0 * j as f64;
-                        let c = if th.abs() == 90.0 {
-                            0.0
-                        } else {
-                            th.to_radians().cos()
-                        };
-                        (th, c * c)
-                    })
-                    .collect();
-                let total: f64 = raw.iter().map(|r| r.1).sum();
-                raw.into_iter()
-                    .filter(|r| r.1 > 0.0)
-                    .map(|(t, w)| (t, w / total))
-                    .collect()
+                let w = |th: f64| {
+                    let c = if th.abs() == 90.0 {
+                        0.0
+                    } else {
+                        th.to_radians().cos()
+                    };
+                    c * c
+                };
+                let total: f64 = (0..13).map(|j| w(-90.0 + 15.0 * j as f64)).sum();
+                let mut out = vec![(0.0, w(0.0) / total)];
+                for j in 1..6 {
+                    let th = 15.0 * j as f64;
+                    out.push((-th, w(-th) / total));
+                    out.push((th, w(th) / total));
+                }
+                out
             }
         }
     }

@@ -1,0 +1,117 @@
+//! Scatter diagrams and probability lists shared by the kinds: normalisation with a warning,
+//! rejection of negative and all-zero tables, heading reduction and duplicates
+//! (SPEC.md §4, spec/sheets.md §3).
+
+use super::schema::Record;
+use crate::models::availability::Scatter;
+use crate::workbook::{tables::Matrix, Problem};
+
+/// Normalises a matrix read from `sheet`; returns the scatter and a warning when the sum
+/// differed from 1 by more than 1e-9.
+///
+/// # Errors
+/// An all-zero matrix (negative cells are refused by the reader).
+pub fn normalise_matrix(
+    m: &Matrix,
+    sheet: &str,
+) -> Result<(Scatter, Option<String>), Vec<Problem>> {
+    let total: f64 = m.values.iter().flatten().sum();
+    if total.is_nan() || total <= 0.0 || !total.is_finite() {
+        return Err(vec![Problem::cell(
+            sheet,
+            m.corner_row,
+            0,
+            "the scatter diagram is all zero",
+        )]);
+    }
+    let warning = ((total - 1.0).abs() > 1e-9).then(|| {
+        format!(
+            "{sheet}: probabilities summed to {}; normalised to 1",
+            fmt_sum(total)
+        )
+    });
+    Ok((
+        Scatter {
+            hs: m.hs.clone(),
+            tz: m.periods.clone(),
+            p: m.values
+                .iter()
+                .map(|r| r.iter().map(|x| x / total).collect())
+                .collect(),
+        },
+        warning,
+    ))
+}
+
+fn fmt_sum(x: f64) -> String {
+    let s = format!("{x:.10}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    s.to_string()
+}
+
+/// (value, probability) pairs summing to 1, and the warning when they were normalised.
+pub type Normalised = (Vec<(f64, f64)>, Option<String>);
+
+/// Normalises a list of (value, probability) records; `value_key` is the list's value column.
+/// Headings (`heading = true`) are reduced modulo 360° and must not coincide.
+///
+/// # Errors
+/// Negative probabilities, an all-zero list, coinciding values.
+pub fn normalise_list(
+    records: &[Record],
+    sheet: &str,
+    value_key: &str,
+    heading: bool,
+) -> Result<Normalised, Vec<Problem>> {
+    let mut problems = Vec::new();
+    let mut out: Vec<(f64, f64, u32)> = Vec::new();
+    for r in records {
+        let v = r.num(value_key).unwrap_or(f64::NAN);
+        let v = if heading { v.rem_euclid(360.0) } else { v };
+        let p = r.num("probability").unwrap_or(f64::NAN);
+        if p.is_nan() || p < 0.0 {
+            problems.push(Problem::cell(
+                sheet,
+                r.row,
+                1,
+                format!("a probability must be ≥ 0, found {p}"),
+            ));
+            continue;
+        }
+        if let Some((_, _, first)) = out.iter().find(|(x, _, _)| (*x - v).abs() < 1e-9) {
+            let what = if heading {
+                format!("heading {v}° (after reduction modulo 360°)")
+            } else {
+                format!("{value_key} {v}")
+            };
+            problems.push(Problem::cell(
+                sheet,
+                r.row,
+                0,
+                format!("{what} appears twice (also in row {})", first + 1),
+            ));
+            continue;
+        }
+        out.push((v, p, r.row));
+    }
+    if !problems.is_empty() {
+        return Err(problems);
+    }
+    let total: f64 = out.iter().map(|x| x.1).sum();
+    if total.is_nan() || total <= 0.0 {
+        return Err(vec![Problem::sheet(
+            sheet,
+            "the probabilities are all zero",
+        )]);
+    }
+    let warning = ((total - 1.0).abs() > 1e-9).then(|| {
+        format!(
+            "{sheet}: probabilities summed to {}; normalised to 1",
+            fmt_sum(total)
+        )
+    });
+    Ok((
+        out.into_iter().map(|(v, p, _)| (v, p / total)).collect(),
+        warning,
+    ))
+}

@@ -1,0 +1,379 @@
+//! Design variants (SPEC.md §6), generic for every kind: an optional `Variants` sheet, list
+//! `variant | key | value`, each variant overriding scalar input keys of the base case. The
+//! base case and every variant are evaluated (in parallel); the result workbook gets a
+//! `Variants results` sheet and the JSON a table `variants` with every result key side by
+//! side and the deltas to the base.
+
+use super::schema::{Column, Content, List, SheetSpec, Ty};
+use super::{Kind, RunOutput, TCell, Table};
+use crate::engine::formulas::closest;
+use crate::engine::Scalar;
+use crate::workbook::{tables, Book, Problem, Value};
+use rayon::prelude::*;
+
+/// One override of a scalar input key by a variant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Override {
+    /// Variant name.
+    pub variant: String,
+    /// Input key (lower-cased, trimmed).
+    pub key: String,
+    /// The value cell as read (coerced by the key's type).
+    pub value: Value,
+    /// Sheet the override stands on.
+    pub sheet: String,
+    /// Zero-based row.
+    pub row: u32,
+}
+
+const COLUMNS: &[Column] = &[
+    Column {
+        key: "variant",
+        ty: Ty::Name,
+        required: true,
+        unit: "name of the variant",
+    },
+    Column {
+        key: "key",
+        ty: Ty::Name,
+        required: true,
+        unit: "a scalar input key",
+    },
+    Column {
+        key: "value",
+        ty: Ty::Name,
+        required: true,
+        unit: "the value in the key's unit",
+    },
+];
+
+/// The `Variants` sheet (optional in every kind; templates carry it empty).
+pub const VARIANTS_SHEET: SheetSpec = SheetSpec {
+    name: "Variants",
+    required: false,
+    guidance: &["Optional design variants: each row overrides one scalar input key of the base case (value in the key's unit). With displacement_t given, C_B follows a changed length."],
+    content: Content::List(List { columns: COLUMNS, unique: &["variant", "key"], examples: &[] }),
+};
+
+/// Reads the `Variants` sheet: variants in order of first appearance with their overrides.
+///
+/// # Errors
+/// Unknown or missing columns, blank cells, duplicate (variant, key) pairs, a variant named
+/// "base".
+pub fn read(book: &Book) -> Result<Vec<(String, Vec<Override>)>, Vec<Problem>> {
+    let Some(sheet) = book.sheet(VARIANTS_SHEET.name) else {
+        return Ok(Vec::new());
+    };
+    let keys = ["variant", "key", "value"];
+    let Some(table) = tables::list_table(sheet, &keys, 0) else {
+        return Ok(Vec::new());
+    };
+    let mut problems = Vec::new();
+    for (k, c) in &table.columns {
+        if !keys.contains(&k.as_str()) {
+            let near = closest(k, keys.iter().copied());
+            let hint = if near.is_empty() {
+                "; the columns are variant, key, value".to_string()
+            } else {
+                format!("; did you mean {}?", near.join(", "))
+            };
+            problems.push(Problem::cell(
+                &sheet.name,
+                table.header_row,
+                *c,
+                format!("unknown column '{k}'{hint}"),
+            ));
+        }
+    }
+    let col = |k: &str| table.column(k);
+    let (Some(cv), Some(ck), Some(cx)) = (col("variant"), col("key"), col("value")) else {
+        problems.push(Problem::sheet(
+            &sheet.name,
+            "the variants table needs the columns variant, key, value",
+        ));
+        return Err(problems);
+    };
+    let mut out: Vec<(String, Vec<Override>)> = Vec::new();
+    for (row, cells) in &table.records {
+        let text = |i: usize, what: &str, problems: &mut Vec<Problem>| -> Option<String> {
+            match &cells[i] {
+                Some(v) => match crate::workbook::coerce::name(v) {
+                    Ok(t) => Some(t),
+                    Err(e) => {
+                        problems.push(Problem::cell(
+                            &sheet.name,
+                            *row,
+                            table.columns[i].1,
+                            format!("the {what} must be text, {e}"),
+                        ));
+                        None
+                    }
+                },
+                None => {
+                    problems.push(Problem::cell(
+                        &sheet.name,
+                        *row,
+                        table.columns[i].1,
+                        format!("the {what} is missing"),
+                    ));
+                    None
+                }
+            }
+        };
+        let name = text(cv, "variant name", &mut problems);
+        let key = text(ck, "key", &mut problems).map(|k| k.to_lowercase());
+        let value = match &cells[cx] {
+            Some(v) => Some(v.clone()),
+            None => {
+                problems.push(Problem::cell(
+                    &sheet.name,
+                    *row,
+                    table.columns[cx].1,
+                    "the value is missing",
+                ));
+                None
+            }
+        };
+        let (Some(name), Some(key), Some(value)) = (name, key, value) else {
+            continue;
+        };
+        if name.eq_ignore_ascii_case("base") {
+            problems.push(Problem::cell(
+                &sheet.name,
+                *row,
+                table.columns[cv].1,
+                "'base' is the name of the base case; name the variant otherwise",
+            ));
+            continue;
+        }
+        let entry = match out.iter_mut().find(|(n, _)| n.eq_ignore_ascii_case(&name)) {
+            Some(e) => e,
+            None => {
+                out.push((name.clone(), Vec::new()));
+                let last = out.len() - 1;
+                &mut out[last]
+            }
+        };
+        if let Some(first) = entry.1.iter().find(|o| o.key == key) {
+            problems.push(Problem::cell(
+                &sheet.name,
+                *row,
+                table.columns[ck].1,
+                format!(
+                    "variant '{name}' sets '{key}' twice (also in row {})",
+                    first.row + 1
+                ),
+            ));
+            continue;
+        }
+        entry.1.push(Override {
+            variant: name,
+            key,
+            value,
+            sheet: sheet.name.clone(),
+            row: *row,
+        });
+    }
+    for (i, (a, oa)) in out.iter().enumerate() {
+        for (b, ob) in &out[..i] {
+            if column_name(a) == column_name(b) {
+                problems.push(Problem::cell(
+                    &sheet.name,
+                    oa[0].row,
+                    table.columns[cv].1,
+                    format!("variants '{a}' and '{b}' (row {}) both give the column name '{}'; rename one", ob[0].row + 1, column_name(a)),
+                ));
+            }
+        }
+    }
+    if problems.is_empty() {
+        Ok(out)
+    } else {
+        Err(problems)
+    }
+}
+
+/// The JSON column name of a variant: lower case, `+` → plus, `%` → pct, every other run of
+/// non-alphanumerics → `_` (a leading `-` → minus).
+pub fn column_name(variant: &str) -> String {
+    let mut s = String::new();
+    let t = variant.trim().to_lowercase();
+    let mut prev_alnum = false;
+    for ch in t.chars() {
+        let word = match ch {
+            '+' => Some("plus"),
+            '%' => Some("pct"),
+            '-' if !prev_alnum => Some("minus"),
+            _ => None,
+        };
+        if let Some(w) = word {
+            if !s.is_empty() && !s.ends_with('_') {
+                s.push('_');
+            }
+            s.push_str(w);
+            s.push('_');
+            prev_alnum = false;
+        } else if ch.is_ascii_alphanumeric() {
+            s.push(ch);
+            prev_alnum = true;
+        } else {
+            if !s.ends_with('_') {
+                s.push('_');
+            }
+            prev_alnum = false;
+        }
+    }
+    let s = s.trim_matches('_').to_string();
+    if s.is_empty() {
+        "variant".into()
+    } else {
+        s
+    }
+}
+
+/// Runs the base case and every variant of a workbook.
+///
+/// # Errors
+/// Problems of the variants table, of the base case, or of any variant (prefixed with its
+/// name).
+pub fn run_with_variants<K: Kind + ?Sized>(
+    kind: &K,
+    book: &Book,
+) -> Result<RunOutput, Vec<Problem>> {
+    let variants = read(book);
+    let base = kind.evaluate(book, &[]);
+    let (variants, mut base) = match (variants, base) {
+        (Ok(v), Ok(b)) => (v, b),
+        (v, b) => {
+            let mut p = Vec::new();
+            for e in [v.err(), b.err()].into_iter().flatten() {
+                p.extend(e);
+            }
+            return Err(p);
+        }
+    };
+    if variants.is_empty() {
+        return Ok(base);
+    }
+    let runs: Vec<Result<RunOutput, Vec<Problem>>> = variants
+        .par_iter()
+        .map(|(_, o)| kind.evaluate(book, o))
+        .collect();
+    let mut problems = Vec::new();
+    let mut outs = Vec::new();
+    for ((name, _), r) in variants.iter().zip(runs) {
+        match r {
+            Ok(o) => outs.push(o),
+            Err(ps) => problems.extend(ps.into_iter().map(|mut p| {
+                if !p.message.starts_with("variant '") {
+                    p.message = format!("variant '{name}': {}", p.message);
+                }
+                p
+            })),
+        }
+    }
+    if !problems.is_empty() {
+        return Err(problems);
+    }
+    let mut columns = vec!["key".to_string(), "base".to_string()];
+    for (name, _) in &variants {
+        let c = column_name(name);
+        columns.push(c.clone());
+        columns.push(format!("{c}_delta"));
+    }
+    let cell = |v: Option<Scalar>| match v {
+        Some(Scalar::Number(x)) => TCell::from(x),
+        Some(Scalar::Bool(b)) => TCell::Bool(b),
+        None => TCell::Null,
+    };
+    let rows = base
+        .results
+        .iter()
+        .map(|r| {
+            let mut row = vec![TCell::Text(r.key.clone()), cell(r.value)];
+            for o in &outs {
+                let v = o
+                    .results
+                    .iter()
+                    .find(|x| x.key == r.key)
+                    .and_then(|x| x.value);
+                row.push(cell(v));
+                row.push(match (r.value, v) {
+                    (Some(Scalar::Number(a)), Some(Scalar::Number(b))) => TCell::from(b - a),
+                    _ => TCell::Null,
+                });
+            }
+            row
+        })
+        .collect();
+    let table = Table {
+        name: "variants".into(),
+        columns,
+        rows,
+    };
+    for ((name, _), o) in variants.iter().zip(&outs) {
+        for w in &o.warnings {
+            if !base.warnings.contains(w) {
+                base.warnings.push(format!("variant '{name}': {w}"));
+            }
+        }
+    }
+    base.log.push(format!(
+        "{} variant(s) evaluated: {}",
+        variants.len(),
+        variants
+            .iter()
+            .map(|(n, o)| format!(
+                "{n} ({})",
+                o.iter()
+                    .map(|x| x.key.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ))
+            .collect::<Vec<_>>()
+            .join("; ")
+    ));
+    // Workbook: echo the Variants sheet before Results, the comparison after it, and refresh
+    // the Log sheet.
+    let echo = echo_sheet(&variants);
+    let results_at = base
+        .workbook
+        .iter()
+        .position(|s| s.name == "Results")
+        .unwrap_or(base.workbook.len());
+    base.workbook.insert(results_at, echo);
+    let mut sheet = super::table_sheet(&table, Vec::new());
+    sheet.name = "Variants results".into();
+    base.workbook.insert(results_at + 2, sheet);
+    if let Some(log) = base.workbook.iter_mut().find(|s| s.name == "Log") {
+        *log = super::log_sheet(&base.warnings, &base.log);
+    }
+    base.tables.push(table);
+    Ok(base)
+}
+
+fn echo_sheet(variants: &[(String, Vec<Override>)]) -> crate::workbook::write::SheetOut {
+    use crate::workbook::write::{CellOut, Fill, Out};
+    let mut s = super::schema::render(&VARIANTS_SHEET, super::schema::Fillin::Template);
+    let header = s
+        .cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text("variant".into()))
+        .map_or(1, |(r, _, _)| *r);
+    let mut row = header + 1;
+    for (name, os) in variants {
+        for o in os {
+            let v = match &o.value {
+                Value::Number(x) => Out::Number(*x),
+                Value::Text(t) => Out::Text(t.clone()),
+                Value::Bool(b) => Out::Bool(*b),
+                other => Out::Text(other.describe()),
+            };
+            s.put(row, 0, CellOut::new(name.as_str(), Fill::Input));
+            s.put(row, 1, CellOut::new(o.key.as_str(), Fill::Input));
+            s.put(row, 2, CellOut::new(v, Fill::Input));
+            row += 1;
+        }
+    }
+    s
+}

@@ -1,0 +1,418 @@
+//! Availability of a fast craft against acceleration criteria over a scatter diagram and an
+//! incidence distribution, with and without active stabilisation (spec/sheets.md §3,
+//! spec/responses.md §1, spec/waves.md §6).
+//!
+//! Linearity is exploited throughout: for every (heading, Tz column) one RAO sweep gives the
+//! cross-spectral moments of heave, pitch and roll for Hs = 1 m; every location's variance is a
+//! quadratic form of them, and every Hs row scales the RMS by Hs.
+
+use super::cfe::{Condition, RaoParts, Ship};
+use super::short_term::Spreading;
+use super::waves::{peak, Grid, SeaState, SpectrumShape, GRID_MAX, GRID_START, GRID_TOLERANCE};
+use super::{ModelError, G};
+use nalgebra::{Matrix3, Vector3};
+
+/// Which acceleration a location is judged on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LocationKind {
+    /// Horizontal acceleration (σ_h² = σ_x² + σ_y²).
+    Horizontal,
+    /// Vertical acceleration.
+    Vertical,
+}
+
+/// A location in model coordinates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Location {
+    /// Horizontal or vertical.
+    pub kind: LocationKind,
+    /// x − Lpp/2, m.
+    pub x_m: f64,
+    /// y, m (to port).
+    pub y: f64,
+    /// z − KG, m.
+    pub z_rel: f64,
+}
+
+/// A class criterion: reference period (0 = RMS) and the limits in m/s².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Criterion {
+    /// Reference period for peaks, s; 0 compares RMS values.
+    pub reference_period: f64,
+    /// Largest horizontal acceleration, m/s².
+    pub max_horizontal: f64,
+    /// Largest vertical acceleration, m/s².
+    pub max_vertical: f64,
+}
+
+/// A scatter diagram normalised to 1.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scatter {
+    /// Hs bin centres, m (increasing).
+    pub hs: Vec<f64>,
+    /// Tz bin centres, s (increasing).
+    pub tz: Vec<f64>,
+    /// Probabilities p[hs][tz], summing to 1.
+    pub p: Vec<Vec<f64>>,
+}
+
+/// Stabilisation settings of one mode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Damping {
+    /// Extra roll damping μ_r.
+    pub roll_added: f64,
+    /// Pitch-moment reduction c_p.
+    pub pitch: f64,
+}
+
+/// Everything the availability model needs.
+#[derive(Debug, Clone)]
+pub struct AvailabilityCase {
+    /// The ship (its own damping settings are not used; see `modes`).
+    pub ship: Ship,
+    /// Speed, kn.
+    pub speed_kn: f64,
+    /// Spectrum shape (γ).
+    pub shape: SpectrumShape,
+    /// Spreading.
+    pub spreading: Spreading,
+    /// Horizontal accelerations include the tilt of gravity.
+    pub include_gravity: bool,
+    /// The scatter diagram.
+    pub scatter: Scatter,
+    /// Headings (deg, reduced to [0, 360)) and their probabilities (summing to 1).
+    pub incidence: Vec<(f64, f64)>,
+    /// Locations.
+    pub locations: Vec<Location>,
+    /// The criterion.
+    pub criterion: Criterion,
+    /// [without, with] active stabilisation.
+    pub modes: [Damping; 2],
+    /// Compute μ and 360° − μ once when the location set is mirror-symmetric.
+    pub fold_mirror: bool,
+}
+
+/// Unit-Hs moments of one (heading, Tz column, mode).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Unit {
+    /// ∫ ω_e⁴ Re(h_i h_j*) S dω for h = (heave, pitch, roll).
+    acc: Matrix3<f64>,
+    /// ∫ ω_e^{2n} |H_θ|² S dω, n = 0, 1, 2.
+    pitch: [f64; 3],
+    /// ∫ ω_e^{2n} |H_φ|² S dω, n = 0, 1, 2.
+    roll: [f64; 3],
+}
+
+impl Unit {
+    fn zero() -> Self {
+        Self {
+            acc: Matrix3::zeros(),
+            pitch: [0.0; 3],
+            roll: [0.0; 3],
+        }
+    }
+}
+
+/// Unit moments of both modes, the Simpson count used and whether it converged.
+type Swept = ([Unit; 2], usize, bool);
+
+/// The largest unit-Hs RMS accelerations over the vertical and horizontal locations, m/s².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Governing {
+    /// Largest vertical RMS per metre of Hs.
+    pub vertical: f64,
+    /// Largest horizontal RMS per metre of Hs.
+    pub horizontal: f64,
+}
+
+/// The result of the availability model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Availability {
+    /// [without, with] stabilisation: total availability.
+    pub total: [f64; 2],
+    /// [mode][heading]: availability given the heading.
+    pub by_heading: [Vec<f64>; 2],
+    /// [mode][tz]: availability given the Tz column (`None` for a zero-probability column).
+    pub by_tz: [Vec<Option<f64>>; 2],
+    /// [mode][heading][tz]: governing unit-Hs RMS accelerations.
+    pub governing: [Vec<Vec<Governing>>; 2],
+    /// Peak factor √(2 ln N) per Tz column (1 for RMS criteria), and whether it was clamped.
+    pub peak_factor: Vec<(f64, bool)>,
+    /// Largest Simpson point count used and whether every sweep converged.
+    pub grid: (usize, bool),
+    /// Number of RAO sweeps done (after mirror folding).
+    pub sweeps: usize,
+}
+
+impl AvailabilityCase {
+    /// The σ of every location for one unit moment set.
+    fn location_sigmas(&self, u: &Unit) -> Vec<f64> {
+        self.locations
+            .iter()
+            .map(|l| match l.kind {
+                LocationKind::Vertical => {
+                    let v = Vector3::new(1.0, l.x_m, l.y);
+                    (v.transpose() * u.acc * v)[(0, 0)].max(0.0).sqrt()
+                }
+                LocationKind::Horizontal => {
+                    let z = l.z_rel;
+                    let (p, r) = if self.include_gravity {
+                        (
+                            G * G * u.pitch[0] + 2.0 * G * z * u.pitch[1] + z * z * u.pitch[2],
+                            G * G * u.roll[0] + 2.0 * G * z * u.roll[1] + z * z * u.roll[2],
+                        )
+                    } else {
+                        (z * z * u.pitch[2], z * z * u.roll[2])
+                    };
+                    (p + r).max(0.0).sqrt()
+                }
+            })
+            .collect()
+    }
+
+    fn governing(&self, u: &Unit) -> Governing {
+        let s = self.location_sigmas(u);
+        let max = |k: LocationKind| {
+            self.locations
+                .iter()
+                .zip(&s)
+                .filter(|(l, _)| l.kind == k)
+                .map(|(_, s)| *s)
+                .fold(0.0, f64::max)
+        };
+        Governing {
+            vertical: max(LocationKind::Vertical),
+            horizontal: max(LocationKind::Horizontal),
+        }
+    }
+
+    /// Integrates the unit-Hs moments of both modes on a Simpson grid (`weights`) whose points
+    /// are `samples[0], samples[stride], …`. Per frequency, the spreading directions are added
+    /// as the centre and then the pairs (−θ, +θ), each pair summed first, so that μ and
+    /// 360° − μ stay bit-identical.
+    fn integrate(
+        &self,
+        samples: &[Vec<(RaoParts, f64)>],
+        stride: usize,
+        weights: &[f64],
+        sea: &SeaState,
+    ) -> [Unit; 2] {
+        let mut out = [Unit::zero(), Unit::zero()];
+        for (i, w) in weights.iter().enumerate() {
+            let dirs = &samples[i * stride];
+            for (m, unit) in out.iter_mut().enumerate() {
+                let term = |(parts, dw): &(RaoParts, f64)| -> [f64; 12] {
+                    let s = w * dw * sea.density(parts.omega);
+                    let we2 = parts.omega_e * parts.omega_e;
+                    let r =
+                        parts.assemble(&self.ship, self.modes[m].roll_added, self.modes[m].pitch);
+                    let s4 = s * we2 * we2;
+                    let (hv, pt, rl) = (r.heave, r.pitch, r.roll);
+                    let (p2, r2) = (pt.norm_sqr() * s, rl.norm_sqr() * s);
+                    [
+                        hv.norm_sqr() * s4,
+                        (hv * pt.conj()).re * s4,
+                        (hv * rl.conj()).re * s4,
+                        pt.norm_sqr() * s4,
+                        (pt * rl.conj()).re * s4,
+                        rl.norm_sqr() * s4,
+                        p2,
+                        p2 * we2,
+                        p2 * we2 * we2,
+                        r2,
+                        r2 * we2,
+                        r2 * we2 * we2,
+                    ]
+                };
+                let mut c = term(&dirs[0]);
+                for pair in dirs[1..].chunks(2) {
+                    let a = term(&pair[0]);
+                    let b = pair.get(1).map(term).unwrap_or([0.0; 12]);
+                    for q in 0..12 {
+                        c[q] += a[q] + b[q];
+                    }
+                }
+                let idx = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
+                for (q, (a, b)) in idx.iter().enumerate() {
+                    unit.acc[(*a, *b)] += c[q];
+                    if a != b {
+                        unit.acc[(*b, *a)] += c[q];
+                    }
+                }
+                for q in 0..3 {
+                    unit.pitch[q] += c[6 + q];
+                    unit.roll[q] += c[9 + q];
+                }
+            }
+        }
+        out
+    }
+
+    /// One converged sweep for a heading and Tz column: RAO parts are evaluated once on the
+    /// fine grid of each doubling step and serve both the coarse and the fine Simpson sums and
+    /// both stabilisation modes (spec/waves.md §3).
+    fn sweep(&self, heading: f64, tz: f64) -> Result<Swept, ModelError> {
+        let sea = SeaState::from_tz(1.0, tz, self.shape)?;
+        let (lo, hi) = sea.integration_range();
+        let directions: Vec<(Condition, f64)> = self
+            .spreading
+            .directions()
+            .into_iter()
+            .map(|(off, w)| Condition::new(self.speed_kn, heading + off).map(|c| (c, w)))
+            .collect::<Result<_, _>>()?;
+        let mut n = GRID_START;
+        loop {
+            let n2 = 2 * n - 1;
+            let fine = Grid::simpson(lo, hi, n2)?;
+            let coarse = Grid::simpson(lo, hi, n)?;
+            let samples: Vec<Vec<(RaoParts, f64)>> = fine
+                .omega
+                .iter()
+                .map(|w| {
+                    directions
+                        .iter()
+                        .map(|(c, dw)| (self.ship.rao_parts(c, *w), *dw))
+                        .collect()
+                })
+                .collect();
+            let uc = self.integrate(&samples, 2, &coarse.weight, &sea);
+            let uf = self.integrate(&samples, 1, &fine.weight, &sea);
+            let changed = (0..2).any(|m| {
+                self.location_sigmas(&uc[m])
+                    .iter()
+                    .zip(self.location_sigmas(&uf[m]))
+                    .any(|(a, b)| {
+                        let scale = a.abs().max(b.abs());
+                        scale > 0.0 && (a - b).abs() > GRID_TOLERANCE * scale
+                    })
+            });
+            if !changed {
+                return Ok((uc, n, true));
+            }
+            if n2 >= GRID_MAX {
+                return Ok((uf, n2, false));
+            }
+            n = n2;
+        }
+    }
+
+    /// True when every location has its mirror (x, −y, z) of the same kind in the list.
+    pub fn mirror_symmetric(&self) -> bool {
+        self.locations.iter().all(|l| {
+            self.locations
+                .iter()
+                .any(|m| m.kind == l.kind && m.x_m == l.x_m && m.y == -l.y && m.z_rel == l.z_rel)
+        })
+    }
+
+    /// Computes the availability.
+    ///
+    /// # Errors
+    /// A degenerate sea state or heading.
+    pub fn evaluate(&self) -> Result<Availability, ModelError> {
+        let fold = self.fold_mirror && self.mirror_symmetric();
+        let nh = self.incidence.len();
+        let nt = self.scatter.tz.len();
+        // The heading actually swept for each heading: μ or its mirror 360° − μ.
+        let swept: Vec<f64> = self
+            .incidence
+            .iter()
+            .map(|(h, _)| if fold && *h > 180.0 { 360.0 - h } else { *h })
+            .collect();
+        let mut unique: Vec<f64> = Vec::new();
+        for h in &swept {
+            if !unique.contains(h) {
+                unique.push(*h);
+            }
+        }
+        let tasks: Vec<(usize, usize)> = (0..unique.len())
+            .flat_map(|i| (0..nt).map(move |j| (i, j)))
+            .collect();
+        use rayon::prelude::*;
+        let results: Vec<Result<Swept, ModelError>> = tasks
+            .par_iter()
+            .map(|(i, j)| self.sweep(unique[*i], self.scatter.tz[*j]))
+            .collect();
+        let mut gov_unique = vec![
+            vec![
+                [Governing {
+                    vertical: 0.0,
+                    horizontal: 0.0
+                }; 2];
+                nt
+            ];
+            unique.len()
+        ];
+        let mut grid = (0usize, true);
+        for ((i, j), r) in tasks.iter().zip(results) {
+            let (units, n, ok) = r?;
+            grid = (grid.0.max(n), grid.1 && ok);
+            gov_unique[*i][*j] = [self.governing(&units[0]), self.governing(&units[1])];
+        }
+        let t_ref = self.criterion.reference_period;
+        let peak_factor: Vec<(f64, bool)> = self
+            .scatter
+            .tz
+            .iter()
+            .map(|tz| {
+                if t_ref > 0.0 {
+                    let p = peak(1.0, t_ref / tz);
+                    (p.most_probable, p.clamped)
+                } else {
+                    (1.0, false)
+                }
+            })
+            .collect();
+        let mut total = [0.0; 2];
+        let mut by_heading = [vec![0.0; nh], vec![0.0; nh]];
+        let mut by_tz_num = [vec![0.0; nt], vec![0.0; nt]];
+        let mut governing = [vec![vec![]; nh], vec![vec![]; nh]];
+        for (hi, h) in swept.iter().enumerate() {
+            let ui = unique.iter().position(|u| u == h).unwrap_or(0);
+            let ph = self.incidence[hi].1;
+            for m in 0..2 {
+                governing[m][hi] = (0..nt).map(|j| gov_unique[ui][j][m]).collect();
+                let mut a = 0.0;
+                for (k, hs) in self.scatter.hs.iter().enumerate() {
+                    for j in 0..nt {
+                        let p = self.scatter.p[k][j];
+                        if p == 0.0 {
+                            continue;
+                        }
+                        let g = gov_unique[ui][j][m];
+                        let f = hs * peak_factor[j].0;
+                        if f * g.vertical <= self.criterion.max_vertical
+                            && f * g.horizontal <= self.criterion.max_horizontal
+                        {
+                            a += p;
+                            by_tz_num[m][j] += ph * p;
+                        }
+                    }
+                }
+                by_heading[m][hi] = a;
+                total[m] += ph * a;
+            }
+        }
+        let col_p: Vec<f64> = (0..nt)
+            .map(|j| self.scatter.p.iter().map(|r| r[j]).sum())
+            .collect();
+        let by_tz = [0, 1].map(|m| {
+            (0..nt)
+                .map(|j| (col_p[j] > 0.0).then(|| by_tz_num[m][j] / col_p[j]))
+                .collect()
+        });
+        Ok(Availability {
+            total,
+            by_heading,
+            by_tz,
+            governing,
+            peak_factor,
+            grid,
+            sweeps: unique.len() * nt,
+        })
+    }
+}
+
+#[cfg(test)]
+#[path = "tests/availability.rs"]
+mod tests;

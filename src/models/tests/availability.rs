@@ -1,0 +1,250 @@
+use super::*;
+use crate::models::cfe::{RollModel, ShipParticulars, SmithFactor};
+use crate::models::responses::{Operator, Point};
+use crate::models::short_term::{PeakRule, PointStatistics, ShortTermCase};
+use crate::models::waves::PeakBasis;
+
+fn ship() -> Ship {
+    Ship::new(ShipParticulars {
+        lpp: 88.0,
+        breadth: 17.1,
+        draught: 2.7,
+        block_coefficient: 0.4,
+        waterplane_coefficient: 0.72,
+        gm: 2.0,
+        kg: 6.0,
+        roll_period: 0.0,
+        roll_split: 0.4,
+        roll_added_damping: 1.0,
+        pitch_damping: 0.0,
+        smith_factor: SmithFactor::Full,
+        roll_model: RollModel::Full,
+        effective_wave_slope: None,
+    })
+    .unwrap()
+}
+
+fn locations() -> Vec<Location> {
+    vec![
+        Location {
+            kind: LocationKind::Vertical,
+            x_m: 0.0,
+            y: 0.0,
+            z_rel: 0.0,
+        },
+        Location {
+            kind: LocationKind::Vertical,
+            x_m: 30.0,
+            y: 5.0,
+            z_rel: 1.5,
+        },
+        Location {
+            kind: LocationKind::Vertical,
+            x_m: 30.0,
+            y: -5.0,
+            z_rel: 1.5,
+        },
+        Location {
+            kind: LocationKind::Horizontal,
+            x_m: 44.0,
+            y: 0.0,
+            z_rel: 1.5,
+        },
+        Location {
+            kind: LocationKind::Horizontal,
+            x_m: 0.0,
+            y: 8.55,
+            z_rel: 1.5,
+        },
+        Location {
+            kind: LocationKind::Horizontal,
+            x_m: 0.0,
+            y: -8.55,
+            z_rel: 1.5,
+        },
+    ]
+}
+
+fn case(
+    scatter: Scatter,
+    incidence: Vec<(f64, f64)>,
+    criterion: Criterion,
+    spreading: Spreading,
+) -> AvailabilityCase {
+    AvailabilityCase {
+        ship: ship(),
+        speed_kn: 38.0,
+        shape: SpectrumShape::new(1.0).unwrap(),
+        spreading,
+        include_gravity: false,
+        scatter,
+        incidence,
+        locations: locations(),
+        criterion,
+        modes: [
+            Damping {
+                roll_added: 1.0,
+                pitch: 0.0,
+            },
+            Damping {
+                roll_added: 2.0,
+                pitch: 0.5,
+            },
+        ],
+        fold_mirror: true,
+    }
+}
+
+fn one_cell(hs: f64, tz: f64) -> Scatter {
+    Scatter {
+        hs: vec![hs],
+        tz: vec![tz],
+        p: vec![vec![1.0]],
+    }
+}
+
+fn hsc() -> Criterion {
+    Criterion {
+        reference_period: 300.0,
+        max_horizontal: 0.2 * G,
+        max_vertical: 1.0 * G,
+    }
+}
+
+#[test]
+fn one_cell_one_heading_reproduces_the_short_term_peaks() {
+    let c = case(
+        one_cell(2.5, 6.5),
+        vec![(150.0, 1.0)],
+        hsc(),
+        Spreading::LongCrested,
+    );
+    let a = c.evaluate().unwrap();
+    // short-term at every location, take the largest peak
+    let mut worst_v: f64 = 0.0;
+    let mut worst_h: f64 = 0.0;
+    let st = ShortTermCase {
+        ship: ship(),
+        condition: Condition::new(38.0, 150.0).unwrap(),
+        sea: SeaState::from_tz(2.5, 6.5, SpectrumShape::new(1.0).unwrap()).unwrap(),
+        spreading: Spreading::LongCrested,
+        include_gravity: false,
+        operator: Operator::new(0.25, 1.0).unwrap(),
+        points: c
+            .locations
+            .iter()
+            .map(|l| Point::new(l.x_m + 44.0, l.y, l.z_rel + 6.0, 88.0, 6.0, 2.7, 5.0).unwrap())
+            .collect(),
+    };
+    let m = st.moments().unwrap();
+    let rule = PeakRule {
+        reference_period: 300.0,
+        basis: PeakBasis::Wave,
+    };
+    let op = Operator::new(0.25, 1.0).unwrap();
+    for ((l, pm), p) in c.locations.iter().zip(&m.points).zip(&st.points) {
+        let s = PointStatistics::new(pm, p, &rule, 6.5, 88.0, &op);
+        match l.kind {
+            LocationKind::Vertical => worst_v = worst_v.max(s.acc_vertical_max.unwrap()),
+            LocationKind::Horizontal => worst_h = worst_h.max(s.acc_horizontal_max.unwrap()),
+        }
+    }
+    let g = a.governing[0][0][0];
+    let f = 2.5 * a.peak_factor[0].0;
+    assert!(
+        (f * g.vertical / worst_v - 1.0).abs() < 1e-9,
+        "{} vs {worst_v}",
+        f * g.vertical
+    );
+    assert!(
+        (f * g.horizontal / worst_h - 1.0).abs() < 1e-9,
+        "{} vs {worst_h}",
+        f * g.horizontal
+    );
+}
+
+#[test]
+fn criterion_above_every_peak_gives_1_below_gives_0() {
+    let scatter = Scatter {
+        hs: vec![1.0, 3.0],
+        tz: vec![5.0, 8.0],
+        p: vec![vec![0.3, 0.2], vec![0.1, 0.4]],
+    };
+    let inc = vec![(0.0, 0.25), (90.0, 0.25), (180.0, 0.25), (270.0, 0.25)];
+    let high = Criterion {
+        reference_period: 300.0,
+        max_horizontal: 100.0,
+        max_vertical: 100.0,
+    };
+    let low = Criterion {
+        reference_period: 300.0,
+        max_horizontal: 1e-6,
+        max_vertical: 1e-6,
+    };
+    let a = case(scatter.clone(), inc.clone(), high, Spreading::LongCrested)
+        .evaluate()
+        .unwrap();
+    assert_eq!(a.total, [1.0, 1.0]);
+    let b = case(scatter, inc, low, Spreading::LongCrested)
+        .evaluate()
+        .unwrap();
+    assert_eq!(b.total, [0.0, 0.0]);
+}
+
+#[test]
+fn mirror_folding_changes_nothing_to_the_last_bit() {
+    let scatter = Scatter {
+        hs: vec![0.5, 1.5, 2.5, 3.5],
+        tz: vec![4.5, 6.5, 8.5],
+        p: vec![
+            vec![0.1, 0.1, 0.05],
+            vec![0.1, 0.2, 0.1],
+            vec![0.05, 0.1, 0.1],
+            vec![0.0, 0.05, 0.05],
+        ],
+    };
+    let inc: Vec<(f64, f64)> = (0..8).map(|i| (45.0 * i as f64, 0.125)).collect();
+    for spreading in [Spreading::LongCrested, Spreading::Cos2] {
+        let mut c = case(scatter.clone(), inc.clone(), hsc(), spreading);
+        c.criterion.max_vertical = 0.35 * G;
+        c.criterion.max_horizontal = 0.05 * G;
+        assert!(c.mirror_symmetric());
+        let folded = c.evaluate().unwrap();
+        c.fold_mirror = false;
+        let full = c.evaluate().unwrap();
+        assert_eq!(folded.sweeps * 8, full.sweeps * 5);
+        assert_eq!(folded.total, full.total, "{spreading:?}");
+        assert_eq!(folded.governing, full.governing, "{spreading:?}");
+        assert_eq!(folded.by_heading, full.by_heading);
+        assert!(
+            folded.total[0] > 0.0 && folded.total[0] < 1.0,
+            "{:?}",
+            folded.total
+        );
+    }
+}
+
+#[test]
+fn stabilisation_helps_roll_driven_lateral_acceleration() {
+    let c = case(
+        one_cell(2.0, 8.0),
+        vec![(90.0, 1.0)],
+        hsc(),
+        Spreading::LongCrested,
+    );
+    let a = c.evaluate().unwrap();
+    assert!(a.governing[1][0][0].horizontal < a.governing[0][0][0].horizontal);
+}
+
+#[test]
+fn rms_criterion_uses_factor_one() {
+    let mut c = case(
+        one_cell(2.0, 8.0),
+        vec![(180.0, 1.0)],
+        hsc(),
+        Spreading::LongCrested,
+    );
+    c.criterion.reference_period = 0.0;
+    let a = c.evaluate().unwrap();
+    assert_eq!(a.peak_factor, vec![(1.0, false)]);
+}
