@@ -460,19 +460,6 @@ pub fn read_params(
         };
         for r in rows {
             let here = Problem::cell(&sheet.name, r.row, 0, String::new()).with_key(&r.key);
-            if let Some((s, row)) = seen.get(&r.key) {
-                problems.push(Problem {
-                    message: format!(
-                        "the key '{}' appears twice: here and at {}!{}",
-                        r.key,
-                        s,
-                        crate::workbook::address(*row, 0)
-                    ),
-                    ..here
-                });
-                continue;
-            }
-            seen.insert(r.key.clone(), (sheet.name.clone(), r.row));
             let Some(param) = params_of(spec).find(|p| p.key == r.key) else {
                 let elsewhere = sheets.iter().find(|s| params_of(s).any(|p| p.key == r.key));
                 let message = match elsewhere {
@@ -489,6 +476,20 @@ pub fn read_params(
                 problems.push(Problem { message, ..here });
                 continue;
             };
+            if let Some((s, row)) = seen.get(&r.key) {
+                problems.push(Problem {
+                    message: format!(
+                        "the key '{}' appears twice: here and at {}!{}",
+                        r.key,
+                        s,
+                        crate::workbook::address(*row, 0)
+                    ),
+                    ..here
+                });
+                continue;
+            }
+            seen.insert(r.key.clone(), (sheet.name.clone(), r.row));
+
             match &r.value {
                 None => out.blank.push(r.key.clone()),
                 Some(v) => match coerce_value(&param.ty, v) {

@@ -186,66 +186,69 @@ impl AvailabilityCase {
         }
     }
 
-    /// Integrates the unit-Hs moments of both modes on a Simpson grid (`weights`) whose points
-    /// are `samples[0], samples[stride], …`. Per frequency, the spreading directions are added
-    /// as the centre and then the pairs (−θ, +θ), each pair summed first, so that μ and
-    /// 360° − μ stay bit-identical.
-    fn integrate(
-        &self,
-        samples: &[Vec<(RaoParts, f64)>],
-        stride: usize,
-        weights: &[f64],
-        sea: &SeaState,
-    ) -> [Unit; 2] {
-        let mut out = [Unit::zero(), Unit::zero()];
-        for (i, w) in weights.iter().enumerate() {
-            let dirs = &samples[i * stride];
-            for (m, unit) in out.iter_mut().enumerate() {
-                let term = |(parts, dw): &(RaoParts, f64)| -> [f64; 12] {
-                    let s = w * dw * sea.density(parts.omega);
-                    let we2 = parts.omega_e * parts.omega_e;
-                    let r =
-                        parts.assemble(&self.ship, self.modes[m].roll_added, self.modes[m].pitch);
-                    let s4 = s * we2 * we2;
-                    let (hv, pt, rl) = (r.heave, r.pitch, r.roll);
-                    let (p2, r2) = (pt.norm_sqr() * s, rl.norm_sqr() * s);
-                    [
-                        hv.norm_sqr() * s4,
-                        (hv * pt.conj()).re * s4,
-                        (hv * rl.conj()).re * s4,
-                        pt.norm_sqr() * s4,
-                        (pt * rl.conj()).re * s4,
-                        rl.norm_sqr() * s4,
-                        p2,
-                        p2 * we2,
-                        p2 * we2 * we2,
-                        r2,
-                        r2 * we2,
-                        r2 * we2 * we2,
-                    ]
-                };
-                let mut c = term(&dirs[0]);
-                for pair in dirs[1..].chunks(2) {
-                    let a = term(&pair[0]);
-                    let b = pair.get(1).map(term).unwrap_or([0.0; 12]);
-                    for q in 0..12 {
-                        c[q] += a[q] + b[q];
-                    }
-                }
-                let idx = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
-                for (q, (a, b)) in idx.iter().enumerate() {
-                    unit.acc[(*a, *b)] += c[q];
-                    if a != b {
-                        unit.acc[(*b, *a)] += c[q];
-                    }
-                }
-                for q in 0..3 {
-                    unit.pitch[q] += c[6 + q];
-                    unit.roll[q] += c[9 + q];
+    /// The integrand of both modes at one frequency, all spreading directions combined, before
+    /// the Simpson weight: 6 cross-spectral terms ω_e⁴ Re(h_i h_j*) S and ω_e^{2n} |H|² S of
+    /// pitch and roll. The directions are added as the centre and then the pairs (−θ, +θ), each
+    /// pair summed first, so that μ and 360° − μ stay bit-identical.
+    fn integrand(&self, dirs: &[(RaoParts, f64)], sea: &SeaState) -> [[f64; 12]; 2] {
+        let mut out = [[0.0; 12]; 2];
+        for (m, c) in out.iter_mut().enumerate() {
+            let term = |(parts, dw): &(RaoParts, f64)| -> [f64; 12] {
+                let s = dw * sea.density(parts.omega);
+                let we2 = parts.omega_e * parts.omega_e;
+                let r = parts.assemble(&self.ship, self.modes[m].roll_added, self.modes[m].pitch);
+                let s4 = s * we2 * we2;
+                let (hv, pt, rl) = (r.heave, r.pitch, r.roll);
+                let (p2, r2) = (pt.norm_sqr() * s, rl.norm_sqr() * s);
+                [
+                    hv.norm_sqr() * s4,
+                    (hv * pt.conj()).re * s4,
+                    (hv * rl.conj()).re * s4,
+                    pt.norm_sqr() * s4,
+                    (pt * rl.conj()).re * s4,
+                    rl.norm_sqr() * s4,
+                    p2,
+                    p2 * we2,
+                    p2 * we2 * we2,
+                    r2,
+                    r2 * we2,
+                    r2 * we2 * we2,
+                ]
+            };
+            *c = term(&dirs[0]);
+            for pair in dirs[1..].chunks(2) {
+                let a = term(&pair[0]);
+                let b = pair.get(1).map(term).unwrap_or([0.0; 12]);
+                for q in 0..12 {
+                    c[q] += a[q] + b[q];
                 }
             }
         }
         out
+    }
+
+    /// Simpson sums of the integrands at `samples[0], samples[stride], …` with `weights`.
+    fn integrate(samples: &[[[f64; 12]; 2]], stride: usize, weights: &[f64]) -> [Unit; 2] {
+        let mut sums = [[0.0; 12]; 2];
+        for (i, w) in weights.iter().enumerate() {
+            let t = &samples[i * stride];
+            for m in 0..2 {
+                for q in 0..12 {
+                    sums[m][q] += w * t[m][q];
+                }
+            }
+        }
+        sums.map(|c| {
+            let mut unit = Unit::zero();
+            let idx = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
+            for (q, (a, b)) in idx.iter().enumerate() {
+                unit.acc[(*a, *b)] = c[q];
+                unit.acc[(*b, *a)] = c[q];
+            }
+            unit.pitch = [c[6], c[7], c[8]];
+            unit.roll = [c[9], c[10], c[11]];
+            unit
+        })
     }
 
     /// One converged sweep for a heading and Tz column: RAO parts are evaluated once on the
@@ -265,18 +268,22 @@ impl AvailabilityCase {
             let n2 = 2 * n - 1;
             let fine = Grid::simpson(lo, hi, n2)?;
             let coarse = Grid::simpson(lo, hi, n)?;
-            let samples: Vec<Vec<(RaoParts, f64)>> = fine
+            let mut dirs: Vec<(RaoParts, f64)> = Vec::with_capacity(directions.len());
+            let samples: Vec<[[f64; 12]; 2]> = fine
                 .omega
                 .iter()
                 .map(|w| {
-                    directions
-                        .iter()
-                        .map(|(c, dw)| (self.ship.rao_parts(c, *w), *dw))
-                        .collect()
+                    dirs.clear();
+                    dirs.extend(
+                        directions
+                            .iter()
+                            .map(|(c, dw)| (self.ship.rao_parts(c, *w), *dw)),
+                    );
+                    self.integrand(&dirs, &sea)
                 })
                 .collect();
-            let uc = self.integrate(&samples, 2, &coarse.weight, &sea);
-            let uf = self.integrate(&samples, 1, &fine.weight, &sea);
+            let uc = Self::integrate(&samples, 2, &coarse.weight);
+            let uf = Self::integrate(&samples, 1, &fine.weight);
             let changed = (0..2).any(|m| {
                 self.location_sigmas(&uc[m])
                     .iter()

@@ -125,3 +125,81 @@ pub fn save_with_uncached_formula(
     }
     wb.save(path).expect("save");
 }
+
+/// The zero-based row of the matrix corner (`Hs \ Tz` or `Hs \ Tp`) on a sheet.
+pub fn corner_row(sheets: &[SheetOut], sheet: &str) -> u32 {
+    let s = sheets.iter().find(|s| s.name == sheet).expect("sheet");
+    s.cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && matches!(&cell.value, Out::Text(t) if t.replace(' ', "").to_lowercase().starts_with("hs\\")))
+        .map(|(r, _, _)| *r)
+        .expect("corner")
+}
+
+/// The rows (zero-based, in order) of the records of the list table whose header has `key`
+/// in column A.
+pub fn list_rows(sheets: &[SheetOut], sheet: &str, key: &str) -> Vec<u32> {
+    let header = key_row(sheets, sheet, key);
+    let s = sheets.iter().find(|s| s.name == sheet).expect("sheet");
+    let mut rows: Vec<u32> = s
+        .cells
+        .iter()
+        .filter(|(r, c, cell)| *r > header && *c == 0 && cell.value != Out::Blank)
+        .map(|(r, _, _)| *r)
+        .collect();
+    rows.sort();
+    rows.dedup();
+    rows
+}
+
+/// Runs a workbook in-process through the library and returns the JSON document.
+pub fn run_json(sheets: &[SheetOut]) -> serde_json::Value {
+    let dir = tempfile::tempdir().expect("tmp");
+    let p = dir.path().join("case.xlsx");
+    save(sheets, &p);
+    let json = dir.path().join("case.json");
+    let out = format!("{}/", dir.path().display());
+    let (code, _, err) = run(&[
+        "run",
+        p.to_str().expect("utf8"),
+        "-o",
+        &out,
+        "--json",
+        json.to_str().expect("utf8"),
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    serde_json::from_str(&std::fs::read_to_string(json).expect("json")).expect("parse")
+}
+
+/// Runs a bad workbook: exit 2, the fragments in stderr, no output, input unchanged; returns
+/// the JSON document.
+pub fn run_bad(sheets: &[SheetOut], expect: &[&str]) -> serde_json::Value {
+    let dir = tempfile::tempdir().expect("tmp");
+    let p = dir.path().join("bad.xlsx");
+    save(sheets, &p);
+    let before = std::fs::read(&p).expect("read");
+    let json = dir.path().join("e.json");
+    let out = dir.path().join("out");
+    let o = format!("{}/", out.display());
+    let (code, stdout, err) = run(&[
+        "run",
+        p.to_str().expect("utf8"),
+        "-o",
+        &o,
+        "--json",
+        json.to_str().expect("utf8"),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(stdout.is_empty());
+    for e in expect {
+        assert!(err.contains(e), "stderr lacks {e:?}:\n{err}");
+    }
+    let written = std::fs::read_dir(&out).map(|d| d.count()).unwrap_or(0);
+    assert_eq!(written, 0, "no output may be written");
+    assert_eq!(std::fs::read(&p).expect("read"), before);
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(json).expect("json")).expect("parse");
+    assert_eq!(doc["ok"], false);
+    doc
+}

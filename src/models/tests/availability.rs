@@ -248,3 +248,78 @@ fn rms_criterion_uses_factor_one() {
     let a = c.evaluate().unwrap();
     assert_eq!(a.peak_factor, vec![(1.0, false)]);
 }
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn small_case(p: [f64; 4], lim_v: f64, lim_h: f64, t_ref: f64) -> AvailabilityCase {
+        let total: f64 = p.iter().sum();
+        let scatter = Scatter {
+            hs: vec![1.5, 4.5],
+            tz: vec![6.0, 9.0],
+            p: vec![
+                vec![p[0] / total, p[1] / total],
+                vec![p[2] / total, p[3] / total],
+            ],
+        };
+        let mut c = case(
+            scatter,
+            vec![(135.0, 0.5), (225.0, 0.5)],
+            Criterion {
+                reference_period: t_ref,
+                max_horizontal: lim_h,
+                max_vertical: lim_v,
+            },
+            Spreading::LongCrested,
+        );
+        c.speed_kn = 20.0;
+        c
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(24))]
+
+        #[test]
+        fn availability_is_a_probability_and_monotone_in_the_limits(
+            p in prop::array::uniform4(0.01f64..1.0),
+            lim_v in 0.5f64..15.0,
+            lim_h in 0.05f64..3.0,
+            rise in 1.0f64..3.0,
+            t_ref in prop::sample::select(vec![0.0, 300.0, 3600.0]),
+        ) {
+            let a = small_case(p, lim_v, lim_h, t_ref).evaluate().unwrap();
+            for m in 0..2 {
+                prop_assert!((0.0..=1.0 + 1e-12).contains(&a.total[m]));
+                for h in &a.by_heading[m] {
+                    prop_assert!((0.0..=1.0 + 1e-12).contains(h));
+                }
+            }
+            let b = small_case(p, lim_v * rise, lim_h, t_ref).evaluate().unwrap();
+            let c = small_case(p, lim_v, lim_h * rise, t_ref).evaluate().unwrap();
+            for m in 0..2 {
+                prop_assert!(b.total[m] >= a.total[m]);
+                prop_assert!(c.total[m] >= a.total[m]);
+            }
+        }
+
+        #[test]
+        fn scaling_all_probabilities_changes_nothing(p in prop::array::uniform4(0.01f64..1.0), scale in 0.001f64..1e5) {
+            let a = small_case(p, 3.0, 0.5, 300.0).evaluate().unwrap();
+            let b = small_case(p.map(|x| x * scale), 3.0, 0.5, 300.0).evaluate().unwrap();
+            for m in 0..2 {
+                prop_assert!((a.total[m] - b.total[m]).abs() < 1e-12);
+            }
+        }
+
+        #[test]
+        fn mirror_folding_never_changes_a_bit(p in prop::array::uniform4(0.01f64..1.0), lim_v in 0.5f64..10.0) {
+            let mut c = small_case(p, lim_v, 0.4, 300.0);
+            let a = c.evaluate().unwrap();
+            c.fold_mirror = false;
+            let b = c.evaluate().unwrap();
+            prop_assert_eq!(a.total, b.total);
+            prop_assert_eq!(a.governing, b.governing);
+        }
+    }
+}
