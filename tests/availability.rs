@@ -1,4 +1,5 @@
 //! The availability kind through the binary: counts versus probabilities, normalisation
+#![allow(clippy::needless_range_loop)]
 //! warnings, reordering of list tables, variants, and every rejection of spec/sheets.md §3.
 
 mod common;
