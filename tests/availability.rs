@@ -1,6 +1,6 @@
 //! The availability kind through the binary: counts versus probabilities, normalisation
-#![allow(clippy::needless_range_loop)]
 //! warnings, reordering of list tables, variants, and every rejection of spec/sheets.md §3.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 
