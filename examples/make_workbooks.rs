@@ -103,5 +103,64 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &sheets,
     )?;
     eprintln!("wrote workbooks/availability_fast_ferry.xlsx");
+
+    // Long-term VBM of the S175-like container ship: 20 years in the North Atlantic, the S@S
+    // profile layout, with the ratios to the IACS rule moments as plugin formulas.
+    let kind = by_name("long-term-vbm").ok_or("long-term-vbm kind missing")?;
+    let mut sheets = kind.template();
+    add_formulas(
+        &mut sheets,
+        &[
+            (
+                "mp_over_rule_hog",
+                "vbm_most_probable_max_mnm / rule_hog_mnm",
+                "—",
+                "most probable 20-year linear VBM ÷ IACS hogging moment",
+            ),
+            (
+                "mp_over_rule_sag",
+                "vbm_most_probable_max_mnm / rule_sag_mnm",
+                "—",
+                "most probable 20-year linear VBM ÷ IACS sagging moment",
+            ),
+            (
+                "e8_over_rule_mean",
+                "vbm_1e8_mnm / ((rule_hog_mnm + rule_sag_mnm) / 2)",
+                "—",
+                "1e-8 level ÷ mean rule moment",
+            ),
+        ],
+    )?;
+    save(
+        std::path::Path::new("workbooks/long_term_vbm_s175.xlsx"),
+        &sheets,
+    )?;
+    eprintln!("wrote workbooks/long_term_vbm_s175.xlsx");
+    Ok(())
+}
+
+/// Appends formula rows below the header of the `Formulas` sheet.
+fn add_formulas(
+    sheets: &mut [seakeep::workbook::write::SheetOut],
+    rows: &[(&str, &str, &str, &str)],
+) -> Result<(), Box<dyn std::error::Error>> {
+    let formulas = sheets
+        .iter_mut()
+        .find(|s| s.name == "Formulas")
+        .ok_or("no Formulas sheet")?;
+    let header = formulas
+        .cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && cell.value == "Name".into())
+        .map(|(r, _, _)| *r)
+        .ok_or("no formula header")?;
+    formulas.cells.retain(|(r, _, _)| *r <= header);
+    for (i, (n, e, u, d)) in rows.iter().enumerate() {
+        let r = header + 1 + i as u32;
+        formulas.put(r, 0, CellOut::new(*n, Fill::Input));
+        formulas.put(r, 1, CellOut::new(*e, Fill::Input).as_text());
+        formulas.put(r, 2, CellOut::new(*u, Fill::Input));
+        formulas.put(r, 3, CellOut::new(*d, Fill::Input));
+    }
     Ok(())
 }

@@ -3,6 +3,7 @@
 //! signature sheet.
 
 pub mod availability;
+pub mod long_term_vbm;
 pub mod scatter;
 pub mod schema;
 pub mod ship;
@@ -156,7 +157,11 @@ pub static KIND_NAMES: &[(&str, &str)] = &[
 ];
 
 /// The implemented kinds.
-pub static KINDS: &[&dyn Kind] = &[&short_term::ShortTerm, &availability::Availability];
+pub static KINDS: &[&dyn Kind] = &[
+    &short_term::ShortTerm,
+    &long_term_vbm::LongTermVbm,
+    &availability::Availability,
+];
 
 /// The implemented kind of this name.
 pub fn by_name(name: &str) -> Option<&'static dyn Kind> {

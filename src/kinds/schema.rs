@@ -134,6 +134,8 @@ pub enum Content {
     Params(&'static [Row], Option<List>),
     /// A parameter table and a matrix table below it.
     ParamsMatrix(&'static [Row], MatrixSpec),
+    /// A matrix table alone.
+    Matrix(MatrixSpec),
     /// A list table only.
     List(List),
     /// The formula table.
@@ -344,7 +346,7 @@ fn list_of(spec: &SheetSpec) -> Option<List> {
     match spec.content {
         Content::Params(_, l) => l,
         Content::List(l) => Some(l),
-        Content::Formulas | Content::ParamsMatrix(..) => None,
+        Content::Formulas | Content::ParamsMatrix(..) | Content::Matrix(_) => None,
     }
 }
 
@@ -375,8 +377,9 @@ pub fn parse_csv_matrix(csv: &str) -> (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) {
 /// # Errors
 /// A missing matrix, a period kind the kind does not accept, or cell problems.
 pub fn read_matrix(book: &Book, spec: &SheetSpec) -> Result<Option<tables::Matrix>, Vec<Problem>> {
-    let Content::ParamsMatrix(_, m) = spec.content else {
-        return Ok(None);
+    let m = match spec.content {
+        Content::ParamsMatrix(_, m) | Content::Matrix(m) => m,
+        _ => return Ok(None),
     };
     let Some(sheet) = book.sheet(spec.name) else {
         return Ok(None);
@@ -874,7 +877,7 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
         row += 1;
         list_header_row = row;
     }
-    if let Content::ParamsMatrix(_, m) = spec.content {
+    if let Content::ParamsMatrix(_, m) | Content::Matrix(m) = spec.content {
         let (periods, hs, values, corner) = match fill {
             Fillin::Echo(_, _, _, Some(mx)) => (
                 mx.periods.clone(),

@@ -231,46 +231,7 @@ pub fn resolve(params: &mut Params, sheet: &str) -> Result<(Ship, Vec<String>), 
         num(params, "breadth_m"),
         num(params, "draught_m"),
     );
-    let cb = match (
-        params.num("displacement_t"),
-        params.num("block_coefficient"),
-    ) {
-        (None, None) => {
-            return Err(vec![Problem::sheet(
-                sheet,
-                "give displacement_t or block_coefficient (exactly one is required)",
-            )
-            .with_key("block_coefficient")])
-        }
-        (Some(d), given) => {
-            let cb = block_coefficient_from_displacement(d, l, b, t);
-            if let Some(g) = given {
-                if (cb - g).abs() > 0.02 * g {
-                    let where_d = params
-                        .cell("displacement_t")
-                        .map(|(s, r)| format!(" at {s}!{}", crate::workbook::address(r, 2)))
-                        .unwrap_or_default();
-                    return Err(vec![at(
-                        params,
-                        "block_coefficient",
-                        format!(
-                            "block_coefficient {g} and displacement_t {d}{where_d} (C_B = {cb:.4}) differ by more than 2 %; give one of them"
-                        ),
-                    )]);
-                }
-            }
-            if !(cb > 0.0 && cb <= 1.0) {
-                return Err(vec![at(
-                    params,
-                    "displacement_t",
-                    format!("displacement_t {d} gives C_B = {cb:.4}, outside (0, 1]"),
-                )]);
-            }
-            params.set("block_coefficient", Val::Num(cb), Origin::Default);
-            cb
-        }
-        (None, Some(g)) => g,
-    };
+    let cb = block_coefficient(params, sheet)?;
     if params.num("waterplane_coefficient").is_none() {
         let cwp = (1.0 + 2.0 * cb) / 3.0;
         params.set("waterplane_coefficient", Val::Num(cwp), Origin::Default);
@@ -318,4 +279,64 @@ pub fn resolve(params: &mut Params, sheet: &str) -> Result<(Ship, Vec<String>), 
     })?;
     warnings.extend(ship.warnings());
     Ok((ship, warnings))
+}
+
+/// C_B from `block_coefficient` or `displacement_t` (exactly one required; both must agree
+/// within 2 %, then the displacement is used); the value used is stored as
+/// `block_coefficient`.
+///
+/// # Errors
+/// Neither given, both given and inconsistent, or a displacement giving C_B outside (0, 1].
+pub fn block_coefficient(params: &mut Params, sheet: &str) -> Result<f64, Vec<Problem>> {
+    let at = |params: &Params, key: &str, msg: String| match params.cell(key) {
+        Some((s, row)) => Problem::cell(&s, row, 2, msg).with_key(key),
+        None => Problem::sheet(sheet, msg).with_key(key),
+    };
+    let num = |params: &Params, k: &str| params.num(k).unwrap_or(f64::NAN);
+    let (l, b, t) = (
+        num(params, "lpp_m"),
+        num(params, "breadth_m"),
+        num(params, "draught_m"),
+    );
+    let cb = match (
+        params.num("displacement_t"),
+        params.num("block_coefficient"),
+    ) {
+        (None, None) => {
+            return Err(vec![Problem::sheet(
+                sheet,
+                "give displacement_t or block_coefficient (exactly one is required)",
+            )
+            .with_key("block_coefficient")])
+        }
+        (Some(d), given) => {
+            let cb = block_coefficient_from_displacement(d, l, b, t);
+            if let Some(g) = given {
+                if (cb - g).abs() > 0.02 * g {
+                    let where_d = params
+                        .cell("displacement_t")
+                        .map(|(s, r)| format!(" at {s}!{}", crate::workbook::address(r, 2)))
+                        .unwrap_or_default();
+                    return Err(vec![at(
+                        params,
+                        "block_coefficient",
+                        format!(
+                            "block_coefficient {g} and displacement_t {d}{where_d} (C_B = {cb:.4}) differ by more than 2 %; give one of them"
+                        ),
+                    )]);
+                }
+            }
+            if !(cb > 0.0 && cb <= 1.0) {
+                return Err(vec![at(
+                    params,
+                    "displacement_t",
+                    format!("displacement_t {d} gives C_B = {cb:.4}, outside (0, 1]"),
+                )]);
+            }
+            params.set("block_coefficient", Val::Num(cb), Origin::Default);
+            cb
+        }
+        (None, Some(g)) => g,
+    };
+    Ok(cb)
 }

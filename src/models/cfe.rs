@@ -445,25 +445,8 @@ impl Ship {
             }
         };
 
-        // Vertical bending moment amidships (spec/cfe.md §4).
-        let vbm = if cond.cos_mu == 0.0 {
-            0.0
-        } else {
-            let xl = ke * l;
-            let bracket_over_x2 = if xl < 0.2 {
-                let x2 = xl * xl;
-                x2 / 384.0 * (1.0 - x2 / 60.0 + x2 * x2 * 384.0 / (13440.0 * 256.0))
-            } else {
-                let (sh, ch) = (su * u.signum(), cu); // sin and cos of k_e L/2 = |u|
-                (1.0 - ch - xl / 4.0 * sh) / (xl * xl)
-            };
-            let fn2 = cond.speed * cond.speed / (G * l);
-            let f_v = 1.0 + 3.0 * fn2;
-            let psi = self.f_c_psi;
-            let f_c = (1.0 - psi).powi(2) + 0.6 * alpha * (2.0 - psi);
-            let phi = kappa * (1.0 - k * t) * bracket_over_x2 * f_v * f_c * cond.cbrt_cos;
-            phi.abs() * self.vbm_scale
-        };
+        // Vertical bending moment amidships (spec/cfe.md §4); sin and cos of k_e L/2 = |u|.
+        let vbm = self.vbm_amplitude(cond, k, alpha, kappa, su * u.signum(), cu);
 
         RaoParts {
             omega,
@@ -477,6 +460,54 @@ impl Ship {
             roll_hydro_damping,
             vbm,
         }
+    }
+
+    /// |VBM| amidships at ω [V] (spec/cfe.md §4), N·m per m, with ω_e: the VBM alone, for
+    /// the long-term statistics that need nothing else.
+    pub fn vbm(&self, cond: &Condition, omega: f64) -> (f64, f64) {
+        let (l, t) = (self.p.lpp, self.p.draught);
+        let k = omega * omega / G;
+        let alpha = 1.0 - omega * cond.speed * cond.cos_mu / G;
+        let ke = (k * cond.cos_mu).abs();
+        let kappa = match self.p.smith_factor {
+            SmithFactor::Full => (-k * t).exp(),
+            SmithFactor::Effective => (-ke * t).exp(),
+        };
+        let (sh, ch) = (ke * l / 2.0).sin_cos();
+        (
+            alpha * omega,
+            self.vbm_amplitude(cond, k, alpha, kappa, sh, ch),
+        )
+    }
+
+    /// Φ_M ρ g B0 L² from the wave number, α, κ and sin, cos of k_e L/2.
+    #[inline]
+    fn vbm_amplitude(
+        &self,
+        cond: &Condition,
+        k: f64,
+        alpha: f64,
+        kappa: f64,
+        sin_half: f64,
+        cos_half: f64,
+    ) -> f64 {
+        if cond.cos_mu == 0.0 {
+            return 0.0;
+        }
+        let (l, t) = (self.p.lpp, self.p.draught);
+        let xl = (k * cond.cos_mu).abs() * l;
+        let bracket_over_x2 = if xl < 0.2 {
+            let x2 = xl * xl;
+            x2 / 384.0 * (1.0 - x2 / 60.0 + x2 * x2 * 384.0 / (13440.0 * 256.0))
+        } else {
+            (1.0 - cos_half - xl / 4.0 * sin_half) / (xl * xl)
+        };
+        let fn2 = cond.speed * cond.speed / (G * l);
+        let f_v = 1.0 + 3.0 * fn2;
+        let psi = self.f_c_psi;
+        let f_c = (1.0 - psi).powi(2) + 0.6 * alpha * (2.0 - psi);
+        let phi = kappa * (1.0 - k * t) * bracket_over_x2 * f_v * f_c * cond.cbrt_cos;
+        phi.abs() * self.vbm_scale
     }
 
     /// The same ship with other stabilisation settings (μ_r, c_p).

@@ -6,6 +6,7 @@
 
 pub mod availability;
 pub mod cfe;
+pub mod long_term;
 pub mod responses;
 pub mod short_term;
 pub mod waves;

@@ -430,3 +430,20 @@ fn roll_excitation_continuous_across_its_small_c_switch() {
     );
     assert!((phase_deg(a.roll) - phase_deg(b.roll)).abs() < 1e-6);
 }
+
+#[test]
+fn vbm_alone_equals_the_vbm_of_the_full_rao() {
+    let ship = s175();
+    for kn in [0.0, 16.0] {
+        for mu in [0.0, 30.0, 90.0, 150.0, 180.0, 300.0] {
+            let cond = Condition::new(kn, mu).unwrap();
+            for i in 1..80 {
+                let w = 0.02 * i as f64;
+                let (we, v) = ship.vbm(&cond, w);
+                let r = ship.rao(&cond, w);
+                assert!((v - r.vbm).abs() <= 1e-9 * r.vbm.max(1.0), "{kn} {mu} {w}");
+                assert_eq!(we, r.omega_e);
+            }
+        }
+    }
+}

@@ -1,0 +1,437 @@
+//! Long-term statistics of the midship vertical wave bending moment over an operational
+//! profile and a scatter diagram (spec/risk.md §1): the cycle-weighted Rayleigh mixture Q(M),
+//! the peaks in the operational time, P_max, the most probable largest value, the 1e-8 level,
+//! the Weibull fit, the non-linear hog/sag [E] and whipping [E] substitutes and the IACS
+//! UR S11 rule moments [S].
+
+use super::cfe::{Condition, Ship};
+use super::short_term::Spreading;
+use super::waves::{Grid, Moments, SeaState, SpectrumShape, GRID_MAX, GRID_START, GRID_TOLERANCE};
+use super::ModelError;
+use rayon::prelude::*;
+
+/// e^x, 0 below −700 (e^−700 ≈ 1e−304): a term that small cannot change a sum of
+/// probabilities, and the libm exponential is slow on its underflow path.
+#[inline]
+fn exp_neg(x: f64) -> f64 {
+    if x < -700.0 {
+        0.0
+    } else {
+        x.exp()
+    }
+}
+
+/// Seconds in a year of 365.25 days.
+pub const YEAR_S: f64 = 365.25 * 86_400.0;
+
+/// One contribution to the mixture: probability, σ (N·m) and zero up-crossing rate (1/s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Component {
+    /// p(Hs, Tz) · p_band(V, μ).
+    pub p: f64,
+    /// σ of the VBM, N·m (weather routing applied).
+    pub sigma: f64,
+    /// Zero up-crossing rate ν, 1/s.
+    pub nu: f64,
+    /// Index of the scatter cell (hs row, tz column).
+    pub cell: (usize, usize),
+}
+
+/// The cycle-weighted Rayleigh mixture of the peaks (spec/risk.md §1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mixture {
+    /// Components with σ > 0 (responses with σ = 0 contribute no peaks).
+    pub components: Vec<Component>,
+    /// Σ p ν, peaks per second.
+    pub rate: f64,
+    /// Per component (p ν, ln(p ν), −1/(2σ²)): a term of Q is p ν exp(−M²/(2σ²)).
+    terms: Vec<(f64, f64, f64)>,
+}
+
+impl Mixture {
+    /// Builds the mixture; components with σ = 0 or p = 0 are dropped.
+    ///
+    /// # Errors
+    /// No component with peaks.
+    pub fn new(components: Vec<Component>) -> Result<Self, ModelError> {
+        let components: Vec<Component> = components
+            .into_iter()
+            .filter(|c| c.sigma > 0.0 && c.p > 0.0 && c.nu > 0.0)
+            .collect();
+        let rate: f64 = components.iter().map(|c| c.p * c.nu).sum();
+        if rate.is_nan() || rate <= 0.0 {
+            return Err(ModelError::new(
+                "profile",
+                "no condition of the profile has bending-moment cycles",
+            ));
+        }
+        let terms = components
+            .iter()
+            .map(|c| (c.p * c.nu, (c.p * c.nu).ln(), -0.5 / (c.sigma * c.sigma)))
+            .collect();
+        Ok(Self {
+            components,
+            rate,
+            terms,
+        })
+    }
+
+    /// Q(M): probability that an individual peak exceeds M (N·m), with every σ multiplied by
+    /// `sigma_factor` (1 for the linear moment).
+    ///
+    /// Terms more than e^40 (≈ 2.4e17) below the largest term are skipped: each is below
+    /// 4.3e-18 of it, so together they change Q by less than (terms) × 4.3e-18 relative
+    /// (1.3e-14 for 3 000 terms) — below the precision of any reported value — and Q costs
+    /// one exponential per term that matters.
+    pub fn q_scaled(&self, m: f64, sigma_factor: f64) -> f64 {
+        let m2 = m * m / (sigma_factor * sigma_factor);
+        let best = self
+            .terms
+            .iter()
+            .fold(f64::NEG_INFINITY, |b, (_, l, a)| b.max(l + a * m2));
+        let cut = best - 40.0;
+        self.terms.iter().fold(0.0, |acc, (pn, l, a)| {
+            if l + a * m2 >= cut {
+                acc + pn * exp_neg(a * m2)
+            } else {
+                acc
+            }
+        }) / self.rate
+    }
+
+    /// Q(M) of the linear moment.
+    pub fn q(&self, m: f64) -> f64 {
+        self.q_scaled(m, 1.0)
+    }
+
+    /// Number of peaks in `years`.
+    pub fn peaks(&self, years: f64) -> f64 {
+        years * YEAR_S * self.rate
+    }
+
+    /// The largest σ (a scale for brackets).
+    pub fn sigma_max(&self) -> f64 {
+        self.components.iter().map(|c| c.sigma).fold(0.0, f64::max)
+    }
+
+    /// Share of Q(M) from each scatter cell and the conditional exceedance given that cell:
+    /// (cell, share, Σ_cell pν e / Σ_cell pν).
+    pub fn by_cell(&self, m: f64) -> Vec<((usize, usize), f64, f64)> {
+        let mut cells: Vec<((usize, usize), f64, f64)> = Vec::new();
+        for c in &self.components {
+            let e = c.p * c.nu * exp_neg(-m * m / (2.0 * c.sigma * c.sigma));
+            match cells.iter_mut().find(|x| x.0 == c.cell) {
+                Some(x) => {
+                    x.1 += e;
+                    x.2 += c.p * c.nu;
+                }
+                None => cells.push((c.cell, e, c.p * c.nu)),
+            }
+        }
+        let total: f64 = cells.iter().map(|x| x.1).sum();
+        cells
+            .into_iter()
+            .map(|(cell, e, pn)| (cell, if total > 0.0 { e / total } else { 0.0 }, e / pn))
+            .collect()
+    }
+}
+
+/// Solves f(M) = 0 for a function decreasing in M ≥ 0 with f(0) > 0: the bracket [0, s] is
+/// doubled until f changes sign, then narrowed by the Illinois variant of regula falsi
+/// (bisection where f is not finite) until it is 1e-14 of the root wide. Bracketing keeps the
+/// root; the stopping rule is a width, not an iteration count.
+///
+/// # Errors
+/// No sign change up to 1e300, or f(0) not positive.
+pub fn solve_decreasing(f: impl Fn(f64) -> f64, scale: f64) -> Result<f64, ModelError> {
+    let f0 = f(0.0);
+    if f0.is_nan() || f0 <= 0.0 {
+        return Err(ModelError::new(
+            "root",
+            "no root: the function is not positive at 0",
+        ));
+    }
+    solve_from(f, 0.0, f0, scale.max(f64::MIN_POSITIVE))
+}
+
+/// The root of a decreasing f in [lo, …) given f(lo) = `f_lo` > 0 and a first guess `hi` > lo
+/// for the upper end (doubled until f(hi) ≤ 0).
+fn solve_from(f: impl Fn(f64) -> f64, lo: f64, f_lo: f64, hi: f64) -> Result<f64, ModelError> {
+    let (mut lo, mut f_lo, mut hi) = (lo, f_lo, hi);
+    let mut f_hi = f(hi);
+    while f_hi > 0.0 {
+        lo = hi;
+        f_lo = f_hi;
+        hi = if hi > 0.0 {
+            hi * 2.0
+        } else {
+            f64::MIN_POSITIVE
+        };
+        if hi > 1e300 {
+            return Err(ModelError::new("root", "no root below 1e300"));
+        }
+        f_hi = f(hi);
+    }
+    if f_hi.is_nan() {
+        return Err(ModelError::new(
+            "root",
+            "the function is NaN at the bracket end",
+        ));
+    }
+    let mut side = 0i8;
+    loop {
+        if f_hi == 0.0 {
+            return Ok(hi);
+        }
+        let mid = 0.5 * (lo + hi);
+        if hi - lo <= 1e-14 * hi || mid <= lo || mid >= hi {
+            return Ok(mid);
+        }
+        let secant = if f_lo.is_finite() && f_hi.is_finite() {
+            hi - f_hi * (hi - lo) / (f_hi - f_lo)
+        } else {
+            f64::NAN
+        };
+        let x = if secant > lo && secant < hi {
+            secant
+        } else {
+            mid
+        };
+        let fx = f(x);
+        if fx.is_nan() {
+            return Err(ModelError::new(
+                "root",
+                "the function is NaN inside the bracket",
+            ));
+        }
+        if fx == 0.0 {
+            return Ok(x);
+        }
+        if fx > 0.0 {
+            lo = x;
+            f_lo = fx;
+            if side == 1 {
+                f_hi *= 0.5;
+            }
+            side = 1;
+        } else {
+            hi = x;
+            f_hi = fx;
+            if side == -1 {
+                f_lo *= 0.5;
+            }
+            side = -1;
+        }
+    }
+}
+
+/// M with Q(M) = `level` for a decreasing exceedance function `q`, solved on ln Q.
+///
+/// # Errors
+/// See [`solve_decreasing`].
+pub fn level(q: impl Fn(f64) -> f64, target: f64, scale: f64) -> Result<f64, ModelError> {
+    let lt = target.ln();
+    solve_decreasing(|m| q(m).ln() - lt, scale)
+}
+
+/// A Weibull fit Q_W(M) = exp(−(M/M_c)^h) (spec/risk.md §1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Weibull {
+    /// Scale M_c, N·m.
+    pub scale: f64,
+    /// Shape h.
+    pub shape: f64,
+    /// RMS error of the fit in ln(−ln Q).
+    pub residual: f64,
+}
+
+impl Weibull {
+    /// Q_W(M).
+    pub fn q(&self, m: f64) -> f64 {
+        (-(m / self.scale).powf(self.shape)).exp()
+    }
+
+    /// Least squares of ln(−ln Q) against ln M at 141 levels of Q uniformly spaced in log10 Q
+    /// from −9 to −2, solving M for each level.
+    ///
+    /// # Errors
+    /// A level that cannot be solved.
+    pub fn fit(q: impl Fn(f64) -> f64 + Sync, scale: f64) -> Result<Self, ModelError> {
+        // Levels rise in Q, so each root lies below the previous one: within a chunk each
+        // level is bracketed from the previous root; chunks run in parallel.
+        let solve_chunk = |levels: &[usize]| -> Result<Vec<(f64, f64)>, ModelError> {
+            let mut out = Vec::with_capacity(levels.len());
+            let mut prev: Option<f64> = None;
+            for i in levels {
+                let lq = -9.0 + 7.0 * *i as f64 / 140.0;
+                let target = 10f64.powf(lq);
+                let lt = target.ln();
+                let g = |m: f64| q(m).ln() - lt;
+                let m = match prev {
+                    None => level(&q, target, scale)?,
+                    Some(p) => {
+                        let mut lo = 0.9 * p;
+                        let mut g_lo = g(lo);
+                        while g_lo <= 0.0 && lo > 0.0 {
+                            lo *= 0.5;
+                            g_lo = g(lo);
+                        }
+                        if g_lo <= 0.0 {
+                            level(&q, target, scale)?
+                        } else {
+                            solve_from(g, lo, g_lo, p)?
+                        }
+                    }
+                };
+                prev = Some(m);
+                out.push((m.ln(), (-lt).ln()));
+            }
+            Ok(out)
+        };
+        let idx: Vec<usize> = (0..141).collect();
+        let chunks: Vec<Result<Vec<(f64, f64)>, ModelError>> =
+            idx.par_chunks(18).map(solve_chunk).collect();
+        let mut pts = Vec::with_capacity(141);
+        for c in chunks {
+            pts.extend(c?);
+        }
+        let n = pts.len() as f64;
+        let (sx, sy) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
+        let (mx, my) = (sx / n, sy / n);
+        let (sxx, sxy) = pts.iter().fold((0.0, 0.0), |a, p| {
+            (a.0 + (p.0 - mx).powi(2), a.1 + (p.0 - mx) * (p.1 - my))
+        });
+        let h = sxy / sxx;
+        let c = my - h * mx;
+        let residual = (pts
+            .iter()
+            .map(|p| (p.1 - (h * p.0 + c)).powi(2))
+            .sum::<f64>()
+            / n)
+            .sqrt();
+        Ok(Self {
+            scale: (-c / h).exp(),
+            shape: h,
+            residual,
+        })
+    }
+}
+
+/// Non-linear sag/hog factor ε [E] (spec/risk.md §1; the original S@S formula was not
+/// available): the sag/hog ratio r of the IACS UR S11 rule wave moments, increased by a
+/// bow-flare coefficient, ε = (r − 1)/(r + 1), r = 0.11 (C_B' + 0.7)/(0.19 C_B') (1 + f),
+/// C_B' = max(C_B, 0.6). Peaks map to M_sag = M (1 + ε), M_hog = M (1 − ε).
+pub fn hog_sag_epsilon(block_coefficient: f64, bow_flare_coefficient: f64) -> f64 {
+    let cbp = block_coefficient.max(0.6);
+    let r = 0.11 * (cbp + 0.7) / (0.19 * cbp) * (1.0 + bow_flare_coefficient);
+    (r - 1.0) / (r + 1.0)
+}
+
+/// Whipping exceedance [E] (spec/risk.md §1): a fraction r_w of the peaks carries whipping
+/// with standard deviation s_w σ, so those peaks are Rayleigh with σ √(1 + s_w²):
+/// Q_whip(M) = (1 − r_w) Q(M) + r_w Q_σtot(M).
+pub fn q_whipping(mix: &Mixture, m: f64, fraction: f64, std_ratio: f64) -> f64 {
+    if fraction == 0.0 {
+        return mix.q(m);
+    }
+    (1.0 - fraction) * mix.q(m) + fraction * mix.q_scaled(m, (1.0 + std_ratio * std_ratio).sqrt())
+}
+
+/// IACS UR S11 wave bending moments amidships [S], kN·m: (hogging, sagging magnitude), `None`
+/// outside 90–500 m (spec/risk.md §1).
+pub fn iacs_rule_moments(lpp: f64, breadth: f64, block_coefficient: f64) -> Option<(f64, f64)> {
+    let l = lpp;
+    let cw = if (90.0..=300.0).contains(&l) {
+        10.75 - ((300.0 - l) / 100.0).powf(1.5)
+    } else if l > 300.0 && l <= 350.0 {
+        10.75
+    } else if l > 350.0 && l <= 500.0 {
+        10.75 - ((l - 350.0) / 150.0).powf(1.5)
+    } else {
+        return None;
+    };
+    let cbp = block_coefficient.max(0.6);
+    Some((
+        0.19 * cw * l * l * breadth * cbp,
+        0.11 * cw * l * l * breadth * (cbp + 0.7),
+    ))
+}
+
+/// Unit-Hs VBM moments of one (speed, heading, Tz) on a converged grid (spec/waves.md §3):
+/// the VBM at each point of the fine grid serves the coarse and the fine Simpson sums.
+///
+/// # Errors
+/// A bad sea state or condition.
+pub fn vbm_unit_moments(
+    ship: &Ship,
+    speed_kn: f64,
+    heading: f64,
+    tz: f64,
+    shape: SpectrumShape,
+    spreading: Spreading,
+) -> Result<(Moments, usize, bool), ModelError> {
+    let sea = SeaState::from_tz(1.0, tz, shape)?;
+    let (lo, hi) = sea.integration_range();
+    let dirs: Vec<(Condition, f64)> = spreading
+        .directions()
+        .into_iter()
+        .map(|(off, w)| Condition::new(speed_kn, heading + off).map(|c| (c, w)))
+        .collect::<Result<_, _>>()?;
+    let mut n = GRID_START;
+    loop {
+        let n2 = 2 * n - 1;
+        let fine = Grid::simpson(lo, hi, n2)?;
+        let coarse = Grid::simpson(lo, hi, n)?;
+        let samples: Vec<(f64, f64)> = fine
+            .omega
+            .iter()
+            .map(|w| {
+                let s = sea.density(*w);
+                dirs.iter().fold((0.0, 0.0), |acc, (c, dw)| {
+                    let (we, v) = ship.vbm(c, *w);
+                    let a = dw * s * v * v;
+                    (acc.0 + a, acc.1 + a * we * we)
+                })
+            })
+            .collect();
+        let sum = |stride: usize, weights: &[f64]| {
+            weights
+                .iter()
+                .enumerate()
+                .fold(Moments::default(), |m, (i, w)| Moments {
+                    m0: m.m0 + w * samples[i * stride].0,
+                    m2: m.m2 + w * samples[i * stride].1,
+                })
+        };
+        let (mc, mf) = (sum(2, &coarse.weight), sum(1, &fine.weight));
+        let (a, b) = (mc.sigma(), mf.sigma());
+        let scale = a.max(b);
+        if !(scale > 0.0 && (a - b).abs() > GRID_TOLERANCE * scale) {
+            return Ok((mc, n, true));
+        }
+        if n2 >= GRID_MAX {
+            return Ok((mf, n2, false));
+        }
+        n = n2;
+    }
+}
+
+/// The unit-Hs moments of many (speed, heading, Tz) triples, in parallel.
+///
+/// # Errors
+/// The first failing triple.
+pub fn vbm_unit_moments_many(
+    ship: &Ship,
+    triples: &[(f64, f64, f64)],
+    shape: SpectrumShape,
+    spreading: Spreading,
+) -> Result<Vec<(Moments, usize, bool)>, ModelError> {
+    triples
+        .par_iter()
+        .map(|(v, h, t)| vbm_unit_moments(ship, *v, *h, *t, shape, spreading))
+        .collect()
+}
+
+#[cfg(test)]
+#[path = "tests/long_term.rs"]
+mod tests;

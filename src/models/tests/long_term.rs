@@ -1,0 +1,149 @@
+use super::*;
+
+fn one(sigma: f64, nu: f64) -> Mixture {
+    Mixture::new(vec![Component {
+        p: 1.0,
+        sigma,
+        nu,
+        cell: (0, 0),
+    }])
+    .unwrap()
+}
+
+#[test]
+fn single_component_is_rayleigh_and_pmax_is_hand_computed() {
+    let m = one(100.0, 0.1);
+    assert_eq!(m.q(0.0), 1.0);
+    assert!((m.q(250.0) - (-250.0f64 * 250.0 / 20000.0).exp()).abs() < 1e-15);
+    let n = m.peaks(20.0);
+    assert!((n - 20.0 * YEAR_S * 0.1).abs() < 1e-6);
+    // most probable largest: N Q = 1 → σ √(2 ln N)
+    let mp = level(|x| m.q(x), 1.0 / n, 100.0).unwrap();
+    assert!((mp / (100.0 * (2.0 * n.ln()).sqrt()) - 1.0).abs() < 1e-12);
+    let p_max = 1.0 - (-n * m.q(mp)).exp();
+    assert!((p_max - (1.0 - (-1.0f64).exp())).abs() < 1e-12);
+}
+
+#[test]
+fn q_is_monotone_and_one_at_zero() {
+    let mix = Mixture::new(vec![
+        Component {
+            p: 0.3,
+            sigma: 50.0,
+            nu: 0.12,
+            cell: (0, 0),
+        },
+        Component {
+            p: 0.5,
+            sigma: 120.0,
+            nu: 0.09,
+            cell: (1, 0),
+        },
+        Component {
+            p: 0.2,
+            sigma: 300.0,
+            nu: 0.07,
+            cell: (1, 1),
+        },
+        Component {
+            p: 0.1,
+            sigma: 0.0,
+            nu: 0.0,
+            cell: (2, 1),
+        },
+    ])
+    .unwrap();
+    assert_eq!(mix.components.len(), 3, "σ = 0 contributes no peaks");
+    assert!((mix.q(0.0) - 1.0).abs() < 1e-15);
+    let mut prev = 1.0;
+    for i in 1..200 {
+        let q = mix.q(10.0 * i as f64);
+        assert!(q < prev && q > 0.0);
+        prev = q;
+    }
+    // shares sum to 1 and share × Q sums to Q
+    let cells = mix.by_cell(400.0);
+    let s: f64 = cells.iter().map(|c| c.1).sum();
+    assert!((s - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn doubling_the_years_moves_the_maximum_as_predicted() {
+    let mix = Mixture::new(vec![
+        Component {
+            p: 0.6,
+            sigma: 80.0,
+            nu: 0.1,
+            cell: (0, 0),
+        },
+        Component {
+            p: 0.4,
+            sigma: 200.0,
+            nu: 0.08,
+            cell: (0, 1),
+        },
+    ])
+    .unwrap();
+    let m20 = level(|x| mix.q(x), 1.0 / mix.peaks(20.0), 100.0).unwrap();
+    let m40 = level(|x| mix.q(x), 1.0 / mix.peaks(40.0), 100.0).unwrap();
+    assert!(m40 > m20);
+    // N Q(M_mp) = 1 at 40 years: Q(M_40) = Q(M_20) / 2
+    assert!((mix.q(m40) / mix.q(m20) - 0.5).abs() < 1e-9);
+    // for one component: M_40² − M_20² = 2 σ² ln 2
+    let one = one(150.0, 0.1);
+    let a = level(|x| one.q(x), 1.0 / one.peaks(20.0), 100.0).unwrap();
+    let b = level(|x| one.q(x), 1.0 / one.peaks(40.0), 100.0).unwrap();
+    assert!(((b * b - a * a) / (2.0 * 150.0f64.powi(2) * 2f64.ln()) - 1.0).abs() < 1e-9);
+}
+
+#[test]
+fn weibull_fit_recovers_exact_weibull_data() {
+    for (mc, h) in [(50.0, 1.0), (120.0, 0.8), (30.0, 1.4)] {
+        let w = Weibull::fit(|m: f64| (-(m / mc).powf(h)).exp(), 100.0).unwrap();
+        assert!((w.scale / mc - 1.0).abs() < 1e-9, "{w:?}");
+        assert!((w.shape / h - 1.0).abs() < 1e-9, "{w:?}");
+        assert!(w.residual < 1e-9);
+    }
+}
+
+#[test]
+fn whipping_with_zero_fraction_changes_nothing_and_raises_otherwise() {
+    let mix = one(100.0, 0.1);
+    for m in [0.0, 100.0, 400.0] {
+        assert_eq!(q_whipping(&mix, m, 0.0, 0.7), mix.q(m));
+        assert!(q_whipping(&mix, m, 0.3, 0.7) >= mix.q(m));
+    }
+    // all peaks whipping: σ √(1 + s²)
+    assert!(
+        (q_whipping(&mix, 300.0, 1.0, 0.5)
+            - (-300.0f64.powi(2) / (2.0 * 100.0f64.powi(2) * 1.25)).exp())
+        .abs()
+            < 1e-15
+    );
+}
+
+#[test]
+fn rule_moments_and_epsilon_by_hand() {
+    // S175-like: L 175, B 25.4, C_B 0.572 → C_B' 0.6, C_w = 10.75 − 1.25^1.5
+    let cw = 10.75 - 1.25f64.powf(1.5);
+    let (hog, sag) = iacs_rule_moments(175.0, 25.4, 0.572).unwrap();
+    assert!((hog - 0.19 * cw * 175.0 * 175.0 * 25.4 * 0.6).abs() < 1e-6);
+    assert!((sag - 0.11 * cw * 175.0 * 175.0 * 25.4 * 1.3).abs() < 1e-6);
+    assert!(iacs_rule_moments(80.0, 12.0, 0.5).is_none());
+    assert_eq!(
+        iacs_rule_moments(320.0, 40.0, 0.7).map(|x| x.0),
+        Some(0.19 * 10.75 * 320.0 * 320.0 * 40.0 * 0.7)
+    );
+    // ε: r = sag/hog of the rule; at C_B' = 0.6: r = 0.11·1.3/(0.19·0.6)
+    let r = 0.11 * 1.3 / (0.19 * 0.6);
+    assert!((hog_sag_epsilon(0.5, 0.0) - (r - 1.0) / (r + 1.0)).abs() < 1e-15);
+    assert!((sag / hog - r).abs() < 1e-12);
+    assert!(hog_sag_epsilon(0.6, 0.2) > hog_sag_epsilon(0.6, 0.0));
+}
+
+#[test]
+fn bisection_finds_roots_to_full_precision() {
+    let r = solve_decreasing(|x| 2.0 - x, 1.0).unwrap();
+    assert_eq!(r, 2.0);
+    assert!(solve_decreasing(|x| -1.0 - x, 1.0).is_err());
+}
