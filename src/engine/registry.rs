@@ -63,6 +63,10 @@ impl Model for Described {
 }
 
 const ST: &[&str] = &["short-term"];
+const ALL_CF: &[&str] = &["short-term", "long-term-vbm", "availability"];
+const MOTIONS: &[&str] = &["short-term", "availability"];
+const LT: &[&str] = &["long-term-vbm"];
+const AV: &[&str] = &["availability"];
 
 /// Every compiled-in model.
 pub static MODELS: &[Described] = &[
@@ -71,7 +75,7 @@ pub static MODELS: &[Described] = &[
         title: "ITTC/Bretschneider and JONSWAP spectra with exact normalisation C(γ) and Tz/T1/Tp ratios",
         spec: "spec/waves.md §2",
         tags: &[Tag::S],
-        used_by: ST,
+        used_by: ALL_CF,
         implementation: "models::waves::SpectrumShape, SeaState",
     },
     Described {
@@ -79,7 +83,7 @@ pub static MODELS: &[Described] = &[
         title: "encounter frequency ω_e = ω − k V cos μ",
         spec: "spec/waves.md §1",
         tags: &[Tag::V],
-        used_by: ST,
+        used_by: ALL_CF,
         implementation: "models::waves::encounter_frequency",
     },
     Described {
@@ -87,7 +91,7 @@ pub static MODELS: &[Described] = &[
         title: "spectral moments on a converged Simpson grid over [0.2, 6] ω_p, cos² spreading",
         spec: "spec/waves.md §3–5",
         tags: &[Tag::S],
-        used_by: ST,
+        used_by: ALL_CF,
         implementation: "models::waves::converge, models::short_term::ShortTermCase::moments",
     },
     Described {
@@ -95,7 +99,7 @@ pub static MODELS: &[Described] = &[
         title: "closed-form complex heave and pitch RAOs, Smith factor full|effective, active pitch stabilisation",
         spec: "spec/cfe.md §1–2",
         tags: &[Tag::V, Tag::R],
-        used_by: ST,
+        used_by: MOTIONS,
         implementation: "models::cfe::Ship::rao",
     },
     Described {
@@ -103,7 +107,7 @@ pub static MODELS: &[Described] = &[
         title: "closed-form roll: S@S two-part hull with fitted damping and Haskind excitation, or effective wave slope",
         spec: "spec/cfe.md §3",
         tags: &[Tag::V, Tag::R, Tag::S, Tag::E],
-        used_by: ST,
+        used_by: MOTIONS,
         implementation: "models::cfe::Ship::rao",
     },
     Described {
@@ -111,7 +115,7 @@ pub static MODELS: &[Described] = &[
         title: "closed-form vertical wave bending moment amidships",
         spec: "spec/cfe.md §4",
         tags: &[Tag::V],
-        used_by: ST,
+        used_by: &["short-term", "long-term-vbm"],
         implementation: "models::cfe::Ship::rao",
     },
     Described {
@@ -119,7 +123,7 @@ pub static MODELS: &[Described] = &[
         title: "motions, velocities and accelerations at points; relative motion and velocity",
         spec: "spec/responses.md §1–2",
         tags: &[Tag::V, Tag::R],
-        used_by: ST,
+        used_by: MOTIONS,
         implementation: "models::responses::point_rao",
     },
     Described {
@@ -151,12 +155,68 @@ pub static MODELS: &[Described] = &[
         title: "most probable peak σ√(2 ln N) and expected largest value in a reference period",
         spec: "spec/waves.md §6",
         tags: &[Tag::S],
-        used_by: ST,
+        used_by: ALL_CF,
         implementation: "models::waves::peak, models::short_term::PeakRule",
+    },
+    Described {
+        id: "availability",
+        title: "availability over scatter and incidence with and without active stabilisation; cross-spectral quadratic forms, mirror folding",
+        spec: "spec/sheets.md §3",
+        tags: &[Tag::S],
+        used_by: AV,
+        implementation: "models::availability::AvailabilityCase::evaluate",
+    },
+    Described {
+        id: "long-term-vbm",
+        title: "long-term VBM: cycle-weighted Rayleigh mixture, peaks in N years, P_max, 1e-8 level, Weibull fit",
+        spec: "spec/risk.md §1",
+        tags: &[Tag::S],
+        used_by: LT,
+        implementation: "models::long_term::Mixture, Weibull",
+    },
+    Described {
+        id: "hog-sag-e",
+        title: "non-linear hogging and sagging from the IACS sag/hog ratio and a bow-flare coefficient",
+        spec: "spec/risk.md §1",
+        tags: &[Tag::E],
+        used_by: LT,
+        implementation: "models::long_term::hog_sag_epsilon",
+    },
+    Described {
+        id: "whipping-e",
+        title: "whipping: a fraction of the peaks Rayleigh with σ √(1 + s_w²)",
+        spec: "spec/risk.md §1",
+        tags: &[Tag::E],
+        used_by: LT,
+        implementation: "models::long_term::q_whipping",
+    },
+    Described {
+        id: "iacs-s11",
+        title: "IACS UR S11 wave bending moments (hogging, sagging)",
+        spec: "spec/risk.md §1",
+        tags: &[Tag::S],
+        used_by: LT,
+        implementation: "models::long_term::iacs_rule_moments",
     },
 ];
 
 /// All models as trait objects.
 pub fn models() -> impl Iterator<Item = &'static dyn Model> {
     MODELS.iter().map(|m| m as &dyn Model)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_model_a_kind_names_is_registered() {
+        for k in crate::kinds::KINDS {
+            for m in k.models() {
+                assert!(MODELS.iter().any(|x| x.id() == *m), "{} names the unregistered model {m}", k.name());
+                let model = MODELS.iter().find(|x| x.id() == *m);
+                assert!(model.is_some_and(|x| x.used_by().contains(&k.name())), "{m} does not list {}", k.name());
+            }
+        }
+    }
 }
