@@ -136,6 +136,54 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &sheets,
     )?;
     eprintln!("wrote workbooks/long_term_vbm_s175.xlsx");
+
+    // Capsize risk of the frigate: 20 synthetic maxima per simulated condition from known
+    // Gumbel parameters (seakeep::kinds::capsize_risk::synthetic_gumbel), at the highest Hs
+    // of every Tp column, for 3 speeds × 13 headings; lower Hs are scaled as in the study.
+    let kind = by_name("capsize-risk").ok_or("capsize-risk kind missing")?;
+    let mut sheets = kind.template();
+    let samples = sheets
+        .iter_mut()
+        .find(|s| s.name == "Samples")
+        .ok_or("no Samples sheet")?;
+    let header = samples
+        .cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && cell.value == "speed_kn".into())
+        .map(|(r, _, _)| *r)
+        .ok_or("no samples header")?;
+    samples.cells.retain(|(r, _, _)| *r <= header);
+    seakeep::kinds::capsize_risk::fill_samples(
+        samples,
+        &seakeep::kinds::capsize_risk::synthetic_samples(20, 1996),
+    );
+    let variants = sheets
+        .iter_mut()
+        .find(|s| s.name == "Variants")
+        .ok_or("no Variants sheet")?;
+    let header = variants
+        .cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && cell.value == "variant".into())
+        .map(|(r, _, _)| *r)
+        .ok_or("no variants header")?;
+    for (i, (v, k, x)) in [
+        ("maximum likelihood", "gumbel_fit", "mle"),
+        ("no bias correction", "bias_correction", "no"),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let r = header + 1 + i as u32;
+        variants.put(r, 0, CellOut::new(*v, Fill::Input));
+        variants.put(r, 1, CellOut::new(*k, Fill::Input));
+        variants.put(r, 2, CellOut::new(*x, Fill::Input));
+    }
+    save(
+        std::path::Path::new("workbooks/capsize_risk_frigate.xlsx"),
+        &sheets,
+    )?;
+    eprintln!("wrote workbooks/capsize_risk_frigate.xlsx (exact hourly risk of the synthetic case: {:.4e})", seakeep::kinds::capsize_risk::synthetic_truth());
     Ok(())
 }
 

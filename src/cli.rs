@@ -173,7 +173,13 @@ fn run(
         } else {
             None
         };
-        let book = Book::open(input).map_err(|p| Failure::Input(None, vec![p]))?;
+        let mut book = Book::open(input).map_err(|p| Failure::Input(None, vec![p]))?;
+        if let Some(s) = samples {
+            book.side_files.insert("samples".into(), s.to_path_buf());
+        }
+        if let Some(r) = rao {
+            book.side_files.insert("rao".into(), r.to_path_buf());
+        }
         let kind = kinds::detect(&book).map_err(|p| Failure::Input(None, vec![p]))?;
         for (flag, given, owner) in [
             ("--rao", rao.is_some(), "operability"),

@@ -198,6 +198,14 @@ pub static MODELS: &[Described] = &[
         used_by: LT,
         implementation: "models::long_term::iacs_rule_moments",
     },
+    Described {
+        id: "capsize-risk",
+        title: "capsize risk from simulated maximum roll angles: Gumbel fits (lsq-study or mle), duration scaling, Hs scaling, aggregation, annual risk",
+        spec: "spec/risk.md §2",
+        tags: &[Tag::S],
+        used_by: &["capsize-risk"],
+        implementation: "models::capsize::fit, RiskCase::evaluate",
+    },
 ];
 
 /// All models as trait objects.
@@ -213,9 +221,17 @@ mod tests {
     fn every_model_a_kind_names_is_registered() {
         for k in crate::kinds::KINDS {
             for m in k.models() {
-                assert!(MODELS.iter().any(|x| x.id() == *m), "{} names the unregistered model {m}", k.name());
+                assert!(
+                    MODELS.iter().any(|x| x.id() == *m),
+                    "{} names the unregistered model {m}",
+                    k.name()
+                );
                 let model = MODELS.iter().find(|x| x.id() == *m);
-                assert!(model.is_some_and(|x| x.used_by().contains(&k.name())), "{m} does not list {}", k.name());
+                assert!(
+                    model.is_some_and(|x| x.used_by().contains(&k.name())),
+                    "{m} does not list {}",
+                    k.name()
+                );
             }
         }
     }

@@ -3,6 +3,7 @@
 //! signature sheet.
 
 pub mod availability;
+pub mod capsize_risk;
 pub mod long_term_vbm;
 pub mod scatter;
 pub mod schema;
@@ -161,6 +162,7 @@ pub static KINDS: &[&dyn Kind] = &[
     &short_term::ShortTerm,
     &long_term_vbm::LongTermVbm,
     &availability::Availability,
+    &capsize_risk::CapsizeRisk,
 ];
 
 /// The implemented kind of this name.

@@ -5,6 +5,7 @@
 //! MII, LFE). Inputs are validated when the typed structs are built; evaluation never panics.
 
 pub mod availability;
+pub mod capsize;
 pub mod cfe;
 pub mod long_term;
 pub mod responses;

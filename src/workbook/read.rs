@@ -107,6 +107,8 @@ pub struct Book {
     pub path: PathBuf,
     /// Sheets in workbook order.
     pub sheets: Vec<Sheet>,
+    /// Side files given with the workbook (e.g. `samples` → a CSV that replaces a sheet).
+    pub side_files: std::collections::BTreeMap<String, PathBuf>,
 }
 
 impl Book {
@@ -165,6 +167,7 @@ impl Book {
         Ok(Self {
             path: path.to_path_buf(),
             sheets,
+            side_files: std::collections::BTreeMap::new(),
         })
     }
 

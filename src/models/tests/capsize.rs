@@ -1,0 +1,190 @@
+use super::*;
+
+/// A small deterministic generator (splitmix64) for Monte-Carlo tests.
+struct Rng(u64);
+impl Rng {
+    fn uniform(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        ((z >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    fn gumbel(&mut self, b: f64, a: f64) -> f64 {
+        b - a * (-self.uniform().ln()).ln()
+    }
+}
+
+fn mean_scale_ratio(n: usize, sets: usize, settings: &FitSettings, seed: u64) -> f64 {
+    let mut rng = Rng(seed);
+    let (b, a) = (20.0, 4.0);
+    let mut sum = 0.0;
+    for _ in 0..sets {
+        let s: Vec<f64> = (0..n).map(|_| rng.gumbel(b, a)).collect();
+        sum += fit(&s, settings).unwrap().a / a;
+    }
+    sum / sets as f64
+}
+
+#[test]
+fn mle_recovers_the_scale_within_two_percent_at_n_100() {
+    let s = FitSettings {
+        method: FitMethod::Mle,
+        upper_range_deg: 0.0,
+        min_points: 5,
+    };
+    let r = mean_scale_ratio(100, 2000, &s, 7);
+    assert!((r - 1.0).abs() < 0.02, "{r}");
+}
+
+#[test]
+fn lsq_study_reproduces_the_small_sample_bias() {
+    // spec/risk.md §2: E[a]/a ≈ 1.19, 1.15, 1.09 at N = 10, 20, 50, fitting all samples.
+    let s = FitSettings {
+        method: FitMethod::LsqStudy {
+            bias_correction: true,
+        },
+        upper_range_deg: 0.0,
+        min_points: 5,
+    };
+    for (n, want) in [(10, 1.19), (20, 1.15), (50, 1.09)] {
+        let r = mean_scale_ratio(n, 20_000, &s, 11 + n as u64);
+        assert!((r - want).abs() < 0.02, "N = {n}: {r} vs {want}");
+    }
+}
+
+#[test]
+fn duration_scaling_matches_f_to_the_power_d_over_ds() {
+    let g = Gumbel { b: 22.0, a: 3.5 };
+    for ratio in [0.5, 2.0, 10.0] {
+        let gd = g.for_duration(ratio);
+        for x in [10.0, 25.0, 40.0, 70.0] {
+            assert!(
+                (gd.cdf(x) - g.cdf(x).powf(ratio)).abs() < 1e-14,
+                "{ratio} {x}"
+            );
+        }
+        assert_eq!(gd.a, g.a);
+    }
+    assert!((g.mean() - (22.0 + 0.5772 * 3.5)).abs() < 1e-15);
+    assert!((g.sd() - PI * 3.5 / 6f64.sqrt()).abs() < 1e-15);
+}
+
+#[test]
+fn capsize_probability_and_its_error() {
+    let g = Gumbel { b: 30.0, a: 5.0 };
+    let (p, sd) = capsize_probability(&g, 70.0, 2.0, 10);
+    let gd = g.for_duration(2.0);
+    assert!((p - (1.0 - gd.cdf(70.0))).abs() < 1e-15);
+    // finite-difference check of the propagation
+    let h = 1e-6;
+    let pb = |b: f64, a: f64| capsize_probability(&Gumbel { b, a }, 70.0, 2.0, 10).0;
+    let dpb = (pb(30.0 + h, 5.0) - pb(30.0 - h, 5.0)) / (2.0 * h);
+    let dpa = (pb(30.0, 5.0 + h) - pb(30.0, 5.0 - h)) / (2.0 * h);
+    let want = (dpb * dpb * 1.16 * 25.0 / 10.0 + dpa * dpa * 1.45 * 25.0 / 10.0).sqrt();
+    assert!((sd / want - 1.0).abs() < 1e-6, "{sd} vs {want}");
+}
+
+#[test]
+fn annual_conversion_reproduces_the_study() {
+    let a = annual(2e-7, 0.33, 1.0);
+    assert!((a - 6e-4).abs() < 0.3e-4, "{a}");
+    let b = annual(4e-8, 0.30, 1.0);
+    assert!((b - 1e-4).abs() < 0.1e-4, "{b}");
+    assert!((a / (1.0 - (1.0f64 - 2e-7).powf(8766.0 * 0.33)) - 1.0).abs() < 1e-8);
+}
+
+#[test]
+fn fit_range_and_errors() {
+    let s = FitSettings {
+        method: FitMethod::LsqStudy {
+            bias_correction: false,
+        },
+        upper_range_deg: 5.0,
+        min_points: 5,
+    };
+    assert!(fit(&[1.0, 2.0], &s).is_err());
+    assert!(fit(&[3.0, 3.0, 3.0, 3.0], &s).is_err());
+    // exact Gumbel quantiles at the plotting positions are fitted exactly
+    let (b, a) = (15.0, 2.0);
+    let n = 9;
+    let x: Vec<f64> = (1..=n)
+        .map(|i| b - a * (-(i as f64 / (n + 1) as f64).ln()).ln())
+        .collect();
+    let all = FitSettings {
+        upper_range_deg: 0.0,
+        ..s
+    };
+    let g = fit(&x, &all).unwrap();
+    assert!((g.a - a).abs() < 1e-12 && (g.b - b).abs() < 1e-12, "{g:?}");
+    let g = fit(&x, &s).unwrap();
+    assert!(
+        (g.a - a).abs() < 1e-12,
+        "the top-range fit of exact quantiles is exact too"
+    );
+}
+
+fn case_with(samples: std::collections::BTreeMap<Key, Vec<f64>>) -> RiskCase {
+    RiskCase {
+        speeds: vec![(10.0, 1.0)],
+        headings: vec![(90.0, 1.0)],
+        hs: vec![2.0, 4.0],
+        tp: vec![10.0],
+        p: vec![vec![0.0], vec![1.0]],
+        samples,
+        fit: FitSettings {
+            method: FitMethod::LsqStudy {
+                bias_correction: true,
+            },
+            upper_range_deg: 30.0,
+            min_points: 5,
+        },
+        capsize_angle: 70.0,
+        simulation_h: 0.5,
+        exposure_h: 1.0,
+        fraction_at_sea: 0.33,
+    }
+}
+
+#[test]
+fn one_condition_with_probability_one_gives_its_own_probability() {
+    let mut rng = Rng(3);
+    let s: Vec<f64> = (0..30).map(|_| rng.gumbel(30.0, 6.0)).collect();
+    let c = case_with([((0, 0, 1, 0), s.clone())].into_iter().collect());
+    let r = c.evaluate().unwrap();
+    let g = fit(&s, &c.fit).unwrap();
+    let (p, sd) = capsize_probability(&g, 70.0, 2.0, 30);
+    assert_eq!(r.exposure, p);
+    assert_eq!(r.exposure_sd, sd);
+    assert_eq!(r.annual, annual(p, 0.33, 1.0));
+    assert!((c.exceedance(&r, 70.0) - p).abs() < 1e-15);
+}
+
+#[test]
+fn lower_hs_is_scaled_from_the_simulated_one_and_errors_are_listed() {
+    let mut rng = Rng(5);
+    let s: Vec<f64> = (0..10).map(|_| rng.gumbel(30.0, 6.0)).collect();
+    let mut c = case_with([((0, 0, 1, 0), s)].into_iter().collect());
+    c.p = vec![vec![0.5], vec![0.5]];
+    let r = c.evaluate().unwrap();
+    let scaled = r.conditions.iter().find(|x| x.key.2 == 0).unwrap();
+    let src = r.conditions.iter().find(|x| x.key.2 == 1).unwrap();
+    assert_eq!(scaled.scaled_from, Some(1));
+    assert!(
+        (scaled.gumbel.a - src.gumbel.a * 0.5).abs() < 1e-15
+            && (scaled.gumbel.b - src.gumbel.b * 0.5).abs() < 1e-15
+    );
+    assert_eq!(scaled.n, 10);
+    // no higher simulated Hs: missing
+    let mut c2 = case_with(
+        [((0, 0, 0, 0), vec![1.0, 2.0, 3.0, 4.0])]
+            .into_iter()
+            .collect(),
+    );
+    c2.p = vec![vec![0.5], vec![0.5]];
+    let e = c2.evaluate().unwrap_err();
+    assert_eq!(e.missing, vec![(0, 0, 1, 0)]);
+    let c3 = case_with([((0, 0, 1, 0), vec![1.0, 2.0])].into_iter().collect());
+    assert_eq!(c3.evaluate().unwrap_err().too_few, vec![((0, 0, 1, 0), 2)]);
+}
