@@ -66,6 +66,56 @@ enum Command {
     },
 }
 
+/// A spinner on stderr for runs longer than about a second, on a terminal only (none when
+/// piped or with `--quiet`); it appears after one second and is cleared at the end.
+struct Progress {
+    bar: indicatif::ProgressBar,
+    stop: std::sync::Arc<std::sync::atomic::AtomicBool>,
+    thread: Option<std::thread::JoinHandle<()>>,
+}
+
+impl Progress {
+    fn start(quiet: bool, message: String) -> Option<Self> {
+        use std::io::IsTerminal;
+        if quiet || !std::io::stderr().is_terminal() {
+            return None;
+        }
+        let bar =
+            indicatif::ProgressBar::with_draw_target(None, indicatif::ProgressDrawTarget::hidden());
+        if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} {msg} ({elapsed})") {
+            bar.set_style(style);
+        }
+        bar.set_message(message);
+        let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let (b, s) = (bar.clone(), stop.clone());
+        let thread = std::thread::spawn(move || {
+            for _ in 0..20 {
+                std::thread::sleep(std::time::Duration::from_millis(50));
+                if s.load(std::sync::atomic::Ordering::Relaxed) {
+                    return;
+                }
+            }
+            b.set_draw_target(indicatif::ProgressDrawTarget::stderr());
+            b.enable_steady_tick(std::time::Duration::from_millis(120));
+        });
+        Some(Self {
+            bar,
+            stop,
+            thread: Some(thread),
+        })
+    }
+}
+
+impl Drop for Progress {
+    fn drop(&mut self) {
+        self.stop.store(true, std::sync::atomic::Ordering::Relaxed);
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+        self.bar.finish_and_clear();
+    }
+}
+
 /// An outcome that maps to an exit code.
 enum Failure {
     /// Exit 2: invalid input.
@@ -167,6 +217,7 @@ fn run(
     samples: Option<&Path>,
     write: bool,
 ) -> ExitCode {
+    let progress = Progress::start(quiet, format!("running {}", input.display()));
     let outcome = (|| -> Result<(&'static dyn Kind, RunOutput, Option<PathBuf>), Failure> {
         let out_path = if write {
             Some(output_path(input, output).map_err(|p| Failure::Input(None, vec![p]))?)
@@ -203,6 +254,7 @@ fn run(
         }
         Ok((kind, result, out_path))
     })();
+    drop(progress);
     match outcome {
         Ok((kind, result, path)) => {
             if !quiet {

@@ -128,8 +128,12 @@ fn counts_give_the_same_result_as_probabilities_with_a_warning() {
 fn reordering_list_rows_changes_nothing() {
     let base = run_json(&small());
     let mut s = small();
-    // reverse the incidence rows and the location rows
-    for (sheet, key) in [("Incidence distrib.", "heading_deg"), ("Locations", "name")] {
+    // reverse the incidence, location and criteria rows
+    for (sheet, key) in [
+        ("Incidence distrib.", "heading_deg"),
+        ("Locations", "name"),
+        ("Class criteria", "name"),
+    ] {
         let rows = list_rows(&s, sheet, key);
         let sh = s.iter_mut().find(|x| x.name == sheet).expect("sheet");
         let n = rows.len();

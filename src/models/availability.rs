@@ -190,11 +190,11 @@ impl AvailabilityCase {
     /// the Simpson weight: 6 cross-spectral terms ω_e⁴ Re(h_i h_j*) S and ω_e^{2n} |H|² S of
     /// pitch and roll. The directions are added as the centre and then the pairs (−θ, +θ), each
     /// pair summed first, so that μ and 360° − μ stay bit-identical.
-    fn integrand(&self, dirs: &[(RaoParts, f64)], sea: &SeaState) -> [[f64; 12]; 2] {
+    fn integrand(&self, dirs: &[(RaoParts, f64)], density: f64) -> [[f64; 12]; 2] {
         let mut out = [[0.0; 12]; 2];
         for (m, c) in out.iter_mut().enumerate() {
             let term = |(parts, dw): &(RaoParts, f64)| -> [f64; 12] {
-                let s = dw * sea.density(parts.omega);
+                let s = dw * density;
                 let we2 = parts.omega_e * parts.omega_e;
                 let r = parts.assemble(&self.ship, self.modes[m].roll_added, self.modes[m].pitch);
                 let s4 = s * we2 * we2;
@@ -279,7 +279,7 @@ impl AvailabilityCase {
                             .iter()
                             .map(|(c, dw)| (self.ship.rao_parts(c, *w), *dw)),
                     );
-                    self.integrand(&dirs, &sea)
+                    self.integrand(&dirs, sea.density(*w))
                 })
                 .collect();
             let uc = Self::integrate(&samples, 2, &coarse.weight);

@@ -480,6 +480,41 @@ impl Ship {
         )
     }
 
+    /// The speed-independent part of |VBM| at ω for a heading (the speed enters only through
+    /// F_V and F_C, see [`Ship::vbm_speed_factor`]): |κ (1 − kT) bracket/(k_e L)² |cos μ|^(1/3)|
+    /// ρ g B0 L².
+    pub fn vbm_base(&self, cond: &Condition, omega: f64) -> f64 {
+        if cond.cos_mu == 0.0 {
+            return 0.0;
+        }
+        let (l, t) = (self.p.lpp, self.p.draught);
+        let k = omega * omega / G;
+        let ke = (k * cond.cos_mu).abs();
+        let kappa = match self.p.smith_factor {
+            SmithFactor::Full => (-k * t).exp(),
+            SmithFactor::Effective => (-ke * t).exp(),
+        };
+        let xl = ke * l;
+        let bracket_over_x2 = if xl < 0.2 {
+            let x2 = xl * xl;
+            x2 / 384.0 * (1.0 - x2 / 60.0 + x2 * x2 * 384.0 / (13440.0 * 256.0))
+        } else {
+            let (sh, ch) = (xl / 2.0).sin_cos();
+            (1.0 - ch - xl / 4.0 * sh) / (xl * xl)
+        };
+        (kappa * (1.0 - k * t) * bracket_over_x2 * cond.cbrt_cos).abs() * self.vbm_scale
+    }
+
+    /// The speed factor F_V |F_C| of the VBM at ω and ω_e for a speed (m/s) and cos μ:
+    /// |VBM| = [`Ship::vbm_base`] × this.
+    pub fn vbm_speed_factor(&self, speed: f64, cos_mu: f64, omega: f64) -> (f64, f64) {
+        let alpha = 1.0 - omega * speed * cos_mu / G;
+        let fn2 = speed * speed / (G * self.p.lpp);
+        let psi = self.f_c_psi;
+        let f_c = (1.0 - psi).powi(2) + 0.6 * alpha * (2.0 - psi);
+        (alpha * omega, (1.0 + 3.0 * fn2) * f_c.abs())
+    }
+
     /// Φ_M ρ g B0 L² from the wave number, α, κ and sin, cos of k_e L/2.
     #[inline]
     fn vbm_amplitude(

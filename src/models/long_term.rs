@@ -416,20 +416,125 @@ pub fn vbm_unit_moments(
     }
 }
 
-/// The unit-Hs moments of many (speed, heading, Tz) triples, in parallel.
+/// Unit-Hs moments, the Simpson count used and whether the 0.1 % test passed.
+pub type Sweep = (Moments, usize, bool);
+
+/// Unit-Hs VBM moments of several speeds at one heading and Tz, on converged grids: the
+/// speed-independent part of the VBM is evaluated once per frequency and direction and serves
+/// every speed (only F_V and F_C depend on it); each speed stops doubling when its own σ has
+/// converged (spec/waves.md §3).
 ///
 /// # Errors
-/// The first failing triple.
+/// A bad sea state or condition.
+pub fn vbm_unit_moments_speeds(
+    ship: &Ship,
+    speeds_kn: &[f64],
+    heading: f64,
+    tz: f64,
+    shape: SpectrumShape,
+    spreading: Spreading,
+) -> Result<Vec<(Moments, usize, bool)>, ModelError> {
+    let sea = SeaState::from_tz(1.0, tz, shape)?;
+    let (lo, hi) = sea.integration_range();
+    let dirs: Vec<(Condition, f64)> = spreading
+        .directions()
+        .into_iter()
+        .map(|(off, w)| Condition::new(0.0, heading + off).map(|c| (c, w)))
+        .collect::<Result<_, _>>()?;
+    let speeds: Vec<f64> = speeds_kn.iter().map(|v| v * super::KNOT).collect();
+    let mut out: Vec<Option<(Moments, usize, bool)>> = vec![None; speeds.len()];
+    let mut n = GRID_START;
+    loop {
+        let n2 = 2 * n - 1;
+        let fine = Grid::simpson(lo, hi, n2)?;
+        let coarse = Grid::simpson(lo, hi, n)?;
+        // base[i][d] = S(ω_i) dw_d |VBM base|²
+        let base: Vec<Vec<f64>> = fine
+            .omega
+            .iter()
+            .map(|w| {
+                let s = sea.density(*w);
+                dirs.iter()
+                    .map(|(c, dw)| {
+                        let b = ship.vbm_base(c, *w);
+                        dw * s * b * b
+                    })
+                    .collect()
+            })
+            .collect();
+        for (iv, v) in speeds.iter().enumerate() {
+            if out[iv].is_some() {
+                continue;
+            }
+            let samples: Vec<(f64, f64)> = fine
+                .omega
+                .iter()
+                .zip(&base)
+                .map(|(w, bs)| {
+                    dirs.iter().zip(bs).fold((0.0, 0.0), |acc, ((c, _), b)| {
+                        let (we, f) = ship.vbm_speed_factor(*v, c.cos_mu, *w);
+                        let a = b * f * f;
+                        (acc.0 + a, acc.1 + a * we * we)
+                    })
+                })
+                .collect();
+            let sum = |stride: usize, weights: &[f64]| {
+                weights
+                    .iter()
+                    .enumerate()
+                    .fold(Moments::default(), |m, (i, w)| Moments {
+                        m0: m.m0 + w * samples[i * stride].0,
+                        m2: m.m2 + w * samples[i * stride].1,
+                    })
+            };
+            let (mc, mf) = (sum(2, &coarse.weight), sum(1, &fine.weight));
+            let (a, b) = (mc.sigma(), mf.sigma());
+            let scale = a.max(b);
+            if !(scale > 0.0 && (a - b).abs() > GRID_TOLERANCE * scale) {
+                out[iv] = Some((mc, n, true));
+            } else if n2 >= GRID_MAX {
+                out[iv] = Some((mf, n2, false));
+            }
+        }
+        if out.iter().all(Option::is_some) {
+            return Ok(out.into_iter().flatten().collect());
+        }
+        n = n2;
+    }
+}
+
+/// The unit-Hs moments of many (speed, heading, Tz) triples: grouped by (heading, Tz), the
+/// groups in parallel.
+///
+/// # Errors
+/// The first failing group.
 pub fn vbm_unit_moments_many(
     ship: &Ship,
     triples: &[(f64, f64, f64)],
     shape: SpectrumShape,
     spreading: Spreading,
 ) -> Result<Vec<(Moments, usize, bool)>, ModelError> {
-    triples
+    let mut groups: Vec<((f64, f64), Vec<usize>)> = Vec::new();
+    for (i, (_, h, t)) in triples.iter().enumerate() {
+        match groups.iter_mut().find(|g| g.0 == (*h, *t)) {
+            Some(g) => g.1.push(i),
+            None => groups.push(((*h, *t), vec![i])),
+        }
+    }
+    let done: Vec<Result<Vec<Sweep>, ModelError>> = groups
         .par_iter()
-        .map(|(v, h, t)| vbm_unit_moments(ship, *v, *h, *t, shape, spreading))
-        .collect()
+        .map(|((h, t), idx)| {
+            let speeds: Vec<f64> = idx.iter().map(|i| triples[*i].0).collect();
+            vbm_unit_moments_speeds(ship, &speeds, *h, *t, shape, spreading)
+        })
+        .collect();
+    let mut out = vec![(Moments::default(), 0, true); triples.len()];
+    for ((_, idx), r) in groups.iter().zip(done) {
+        for (i, m) in idx.iter().zip(r?) {
+            out[*i] = m;
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]

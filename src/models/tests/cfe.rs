@@ -447,3 +447,24 @@ fn vbm_alone_equals_the_vbm_of_the_full_rao() {
         }
     }
 }
+
+#[test]
+fn vbm_base_times_speed_factor_is_the_vbm() {
+    let ship = s175();
+    for kn in [0.0, 8.0, 20.0] {
+        for mu in [0.0, 45.0, 135.0, 180.0, 250.0] {
+            let cond = Condition::new(kn, mu).unwrap();
+            for i in 1..60 {
+                let w = 0.025 * i as f64;
+                let (we, v) = ship.vbm(&cond, w);
+                let (we2, f) = ship.vbm_speed_factor(cond.speed, cond.cos_mu, w);
+                assert_eq!(we, we2);
+                let b = ship.vbm_base(&cond, w) * f;
+                assert!(
+                    (b - v).abs() <= 1e-12 * v.max(1.0),
+                    "{kn} {mu} {w}: {b} {v}"
+                );
+            }
+        }
+    }
+}

@@ -147,3 +147,36 @@ fn bisection_finds_roots_to_full_precision() {
     assert_eq!(r, 2.0);
     assert!(solve_decreasing(|x| -1.0 - x, 1.0).is_err());
 }
+
+#[test]
+fn grouped_speed_sweeps_equal_single_sweeps() {
+    use crate::models::cfe::{RollModel, ShipParticulars, SmithFactor};
+    let ship = Ship::new(ShipParticulars {
+        lpp: 175.0,
+        breadth: 25.4,
+        draught: 9.5,
+        block_coefficient: 0.572,
+        waterplane_coefficient: 0.715,
+        gm: 1.0,
+        kg: 9.5,
+        roll_period: 10.0,
+        roll_split: 0.4,
+        roll_added_damping: 1.0,
+        pitch_damping: 0.0,
+        smith_factor: SmithFactor::Full,
+        roll_model: RollModel::Full,
+        effective_wave_slope: None,
+    })
+    .unwrap();
+    let shape = SpectrumShape::new(1.0).unwrap();
+    for spreading in [Spreading::LongCrested, Spreading::Cos2] {
+        let many = vbm_unit_moments_speeds(&ship, &[0.0, 5.0, 20.0], 150.0, 8.5, shape, spreading)
+            .unwrap();
+        for (v, m) in [0.0, 5.0, 20.0].iter().zip(&many) {
+            let one = vbm_unit_moments(&ship, *v, 150.0, 8.5, shape, spreading).unwrap();
+            assert_eq!(one.1, m.1);
+            assert!((one.0.sigma() / m.0.sigma() - 1.0).abs() < 1e-12, "{v}");
+            assert!((one.0.m2 / m.0.m2 - 1.0).abs() < 1e-12);
+        }
+    }
+}
