@@ -3,16 +3,15 @@
 
 use super::scatter::{normalise_list, normalise_matrix};
 use super::schema::{
-    self, Bound, Column, Content, Default as D, Example as X, Fillin, List, MatrixSpec, Row,
-    SheetSpec, Ty, Val,
+    self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
+    Val,
 };
 use super::ship::{p, resolve, SHIP_ROWS};
 use super::variants::Override;
 use super::{
-    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultEntry,
-    ResultKey, RunOutput, TCell, Table,
+    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultKey,
+    RunOutput, TCell, Table,
 };
-use crate::engine::{Quantities, Scalar};
 use crate::models::availability::{AvailabilityCase, Criterion, Damping, Location, LocationKind};
 use crate::models::short_term::Spreading;
 use crate::models::waves::SpectrumShape;
@@ -382,11 +381,7 @@ impl Kind for Availability {
         let matrix = schema::read_matrix(book, sheet(2));
         let incidence = schema::read_list(book, sheet(3));
         let criteria = schema::read_list(book, sheet(4));
-        let variables: Vec<String> = schema::input_keys(SHEETS)
-            .into_iter()
-            .chain(RESULT_KEYS.iter().map(|k| k.key))
-            .map(String::from)
-            .collect();
+        let variables = super::formula_variables(SHEETS, RESULT_KEYS);
         let formulas = read_formulas(book, &variables);
         let (mut params, locs, matrix, incidence, criteria, (formula_rows, formulas)) =
             match (params, locs, matrix, incidence, criteria, formulas) {
@@ -597,25 +592,8 @@ impl Kind for Availability {
             num("maintenance_eur_per_year"),
             through_life,
         ];
-        let mut results: Vec<ResultEntry> = RESULT_KEYS
-            .iter()
-            .zip(values)
-            .map(|(k, v)| ResultEntry {
-                key: k.key.into(),
-                quantity: k.quantity.into(),
-                unit: k.unit.into(),
-                value: Some(Scalar::Number(v)),
-                note: String::new(),
-            })
-            .collect();
-        let mut inputs = Quantities::new();
-        for key in schema::input_keys(SHEETS) {
-            match params.get(key) {
-                Some(Val::Num(x)) => inputs.number(key, Some(*x)),
-                Some(Val::Bool(b)) => inputs.set(key, Some(Scalar::Bool(*b))),
-                _ => inputs.set(key, None),
-            }
-        }
+        let mut results = super::result_entries(RESULT_KEYS, values.map(Some));
+        let inputs = super::input_quantities(&params, SHEETS);
         append_formulas(&mut results, &inputs, &formulas)?;
 
         // Tables.
@@ -683,28 +661,20 @@ impl Kind for Availability {
         let tables = vec![by_heading, by_tz, governing];
 
         // Workbook.
-        let input_name = book
-            .path
-            .file_name()
-            .map(|f| f.to_string_lossy().to_string())
-            .unwrap_or_default();
-        let mut workbook = Vec::new();
-        for spec in SHEETS {
-            if !(spec.required || book.sheet(spec.name).is_some()) {
-                continue;
-            }
-            let recs: &[schema::Record] = match spec.name {
-                "Locations" => &locs,
-                "Incidence distrib." => &incidence,
-                "Class criteria" => &criteria,
-                _ => &[],
-            };
-            let mx = (spec.name == "Scatter diag.").then_some(&matrix);
-            workbook.push(schema::render(
-                spec,
-                Fillin::Echo(&params, recs, &formula_rows, mx),
-            ));
-        }
+        let input_name = super::input_name(book);
+        let mut workbook = super::echo_inputs(
+            book,
+            SHEETS,
+            &params,
+            &formula_rows,
+            &[
+                ("Locations", &locs),
+                ("Incidence distrib.", &incidence),
+                ("Class criteria", &criteria),
+            ],
+            Some(("Scatter diag.", &matrix)),
+            &[],
+        );
         workbook.push(results_sheet(self, &input_name, &results));
         let n = tables[0].rows.len() as u32;
         let chart = ChartOut {

@@ -4,15 +4,14 @@
 use super::scatter::{normalise_list, normalise_matrix};
 use super::schema::{
     self, Bound, Column, Content, Default as D, Example as X, Fillin, List, MatrixSpec, Record,
-    Row, SheetSpec, Ty, Val,
+    Row, SheetSpec, Ty,
 };
 use super::ship::p;
 use super::variants::Override;
 use super::{
-    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultEntry,
-    ResultKey, RunOutput, TCell, Table,
+    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultKey,
+    RunOutput, TCell, Table,
 };
-use crate::engine::{Quantities, Scalar};
 use crate::models::capsize::{FitMethod, FitSettings, Key, RiskCase};
 use crate::models::G;
 use crate::workbook::tables::PeriodKind;
@@ -577,11 +576,7 @@ impl Kind for CapsizeRisk {
         let speeds = schema::read_list(book, &SHEETS[1]);
         let headings = schema::read_list(book, &SHEETS[2]);
         let matrix = schema::read_matrix(book, &SHEETS[3]);
-        let variables: Vec<String> = schema::input_keys(SHEETS)
-            .into_iter()
-            .chain(RESULT_KEYS.iter().map(|k| k.key))
-            .map(String::from)
-            .collect();
+        let variables = super::formula_variables(SHEETS, RESULT_KEYS);
         let formulas = read_formulas(book, &variables);
         let (mut params, speeds, headings, matrix, (formula_rows, formulas)) =
             match (params, speeds, headings, matrix, formulas) {
@@ -737,25 +732,8 @@ impl Kind for CapsizeRisk {
             Some(n_scaled as f64),
             coverage,
         ];
-        let mut results: Vec<ResultEntry> = RESULT_KEYS
-            .iter()
-            .zip(values)
-            .map(|(k, v)| ResultEntry {
-                key: k.key.into(),
-                quantity: k.quantity.into(),
-                unit: k.unit.into(),
-                value: v.filter(|x| x.is_finite()).map(Scalar::Number),
-                note: String::new(),
-            })
-            .collect();
-        let mut inputs = Quantities::new();
-        for key in schema::input_keys(SHEETS) {
-            match params.get(key) {
-                Some(Val::Num(x)) => inputs.number(key, Some(*x)),
-                Some(Val::Bool(b)) => inputs.set(key, Some(Scalar::Bool(*b))),
-                _ => inputs.set(key, None),
-            }
-        }
+        let mut results = super::result_entries(RESULT_KEYS, values);
+        let inputs = super::input_quantities(&params, SHEETS);
         append_formulas(&mut results, &inputs, &formulas)?;
 
         log.push(format!("{n_fitted} conditions fitted ({zero_p} of them, or of the scaled ones, with zero probability: fitted, contributing nothing), {n_scaled} scaled from a higher simulated Hs by Hs/Hs_sim"));
@@ -921,30 +899,21 @@ impl Kind for CapsizeRisk {
         ];
 
         // Workbook.
-        let input_name = book
-            .path
-            .file_name()
-            .map(|f| f.to_string_lossy().to_string())
-            .unwrap_or_default();
-        let mut workbook = Vec::new();
-        for spec in SHEETS {
-            if !(spec.required || book.sheet(spec.name).is_some())
-                || (spec.name == "Samples" && csv.is_some())
-            {
-                continue;
-            }
-            let recs: &[Record] = match spec.name {
-                "Speeds" => &speeds,
-                "Headings" => &headings,
-                "Samples" => &sample_records,
-                _ => &[],
-            };
-            let mx = (spec.name == "Scatter diag.").then_some(&matrix);
-            workbook.push(schema::render(
-                spec,
-                Fillin::Echo(&params, recs, &formula_rows, mx),
-            ));
-        }
+        let input_name = super::input_name(book);
+        let skip: &[&str] = if csv.is_some() { &["Samples"] } else { &[] };
+        let mut workbook = super::echo_inputs(
+            book,
+            SHEETS,
+            &params,
+            &formula_rows,
+            &[
+                ("Speeds", &speeds),
+                ("Headings", &headings),
+                ("Samples", &sample_records),
+            ],
+            Some(("Scatter diag.", &matrix)),
+            skip,
+        );
         workbook.push(results_sheet(self, &input_name, &results));
         let chart = ChartOut {
             kind: ChartKind::Lines,

@@ -3,16 +3,15 @@
 
 use super::scatter::normalise_matrix;
 use super::schema::{
-    self, Bound, Column, Content, Default as D, Example as X, Fillin, List, MatrixSpec, Record,
-    Row, SheetSpec, Ty, Val,
+    self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Record, Row,
+    SheetSpec, Ty,
 };
 use super::ship::{block_coefficient, p};
 use super::variants::Override;
 use super::{
-    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultEntry,
-    ResultKey, RunOutput, TCell, Table,
+    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultKey,
+    RunOutput, TCell, Table,
 };
-use crate::engine::{Quantities, Scalar};
 use crate::models::cfe::{RollModel, Ship, ShipParticulars, SmithFactor};
 use crate::models::long_term::{
     hog_sag_epsilon, iacs_rule_moments, level, q_whipping, vbm_unit_moments_many, Component,
@@ -521,11 +520,7 @@ impl Kind for LongTermVbm {
         let params = schema::read_params(book, SHEETS, overrides);
         let profile = schema::read_list(book, &SHEETS[1]);
         let matrix = schema::read_matrix(book, &SHEETS[2]);
-        let variables: Vec<String> = schema::input_keys(SHEETS)
-            .into_iter()
-            .chain(RESULT_KEYS.iter().map(|k| k.key))
-            .map(String::from)
-            .collect();
+        let variables = super::formula_variables(SHEETS, RESULT_KEYS);
         let formulas = read_formulas(book, &variables);
         let (mut params, profile, matrix, (formula_rows, formulas)) =
             match (params, profile, matrix, formulas) {
@@ -685,29 +680,11 @@ impl Kind for LongTermVbm {
             Some(check(0.0).sigma() / 1e6),
             Some(max3h(&check(180.0)) / 1e6),
         ];
-        let mut results: Vec<ResultEntry> = RESULT_KEYS
-            .iter()
-            .zip(values)
-            .map(|(k, v)| ResultEntry {
-                key: k.key.into(),
-                quantity: k.quantity.into(),
-                unit: k.unit.into(),
-                value: v.filter(|x| x.is_finite()).map(Scalar::Number),
-                note: if v.is_none() {
-                    "below 90 m the rule moments do not apply".into()
-                } else {
-                    String::new()
-                },
-            })
-            .collect();
-        let mut inputs = Quantities::new();
-        for key in schema::input_keys(SHEETS) {
-            match params.get(key) {
-                Some(Val::Num(x)) => inputs.number(key, Some(*x)),
-                Some(Val::Bool(b)) => inputs.set(key, Some(Scalar::Bool(*b))),
-                _ => inputs.set(key, None),
-            }
+        let mut results = super::result_entries(RESULT_KEYS, values);
+        for r in results.iter_mut().filter(|r| r.value.is_none()) {
+            r.note = "below 90 m the rule moments do not apply".into();
         }
+        let mut inputs = super::input_quantities(&params, SHEETS);
         inputs.number("block_coefficient", Some(cb));
         append_formulas(&mut results, &inputs, &formulas)?;
 
@@ -856,27 +833,16 @@ impl Kind for LongTermVbm {
             check_sea_state,
         ];
 
-        let input_name = book
-            .path
-            .file_name()
-            .map(|f| f.to_string_lossy().to_string())
-            .unwrap_or_default();
-        let mut workbook = Vec::new();
-        for spec in SHEETS {
-            if !(spec.required || book.sheet(spec.name).is_some()) {
-                continue;
-            }
-            let recs: &[Record] = if spec.name == "Operational profile" {
-                &profile
-            } else {
-                &[]
-            };
-            let mx = (spec.name == "Scatter diag.").then_some(&matrix);
-            workbook.push(schema::render(
-                spec,
-                Fillin::Echo(&params, recs, &formula_rows, mx),
-            ));
-        }
+        let input_name = super::input_name(book);
+        let mut workbook = super::echo_inputs(
+            book,
+            SHEETS,
+            &params,
+            &formula_rows,
+            &[("Operational profile", &profile)],
+            Some(("Scatter diag.", &matrix)),
+            &[],
+        );
         workbook.push(results_sheet(self, &input_name, &results));
         let chart = ChartOut {
             kind: ChartKind::Lines,

@@ -260,6 +260,83 @@ pub fn append_formulas(
     Ok(())
 }
 
+/// The variables a plugin formula may use: every scalar input key and every result key.
+pub fn formula_variables(sheets: &[SheetSpec], keys: &[ResultKey]) -> Vec<String> {
+    schema::input_keys(sheets)
+        .into_iter()
+        .chain(keys.iter().map(|k| k.key))
+        .map(String::from)
+        .collect()
+}
+
+/// The scalar inputs as formula variables: the values used (defaults applied), switches as
+/// booleans, words and names not available.
+pub fn input_quantities(params: &schema::Params, sheets: &[SheetSpec]) -> Quantities {
+    let mut q = Quantities::new();
+    for key in schema::input_keys(sheets) {
+        match params.get(key) {
+            Some(schema::Val::Num(x)) => q.number(key, Some(*x)),
+            Some(schema::Val::Bool(b)) => q.set(key, Some(Scalar::Bool(*b))),
+            _ => q.set(key, None),
+        }
+    }
+    q
+}
+
+/// Result entries for `keys` with their values (`None` or non-finite = not available) and
+/// empty notes.
+pub fn result_entries(
+    keys: &[ResultKey],
+    values: impl IntoIterator<Item = Option<f64>>,
+) -> Vec<ResultEntry> {
+    keys.iter()
+        .zip(values)
+        .map(|(k, v)| ResultEntry {
+            key: k.key.into(),
+            quantity: k.quantity.into(),
+            unit: k.unit.into(),
+            value: v.filter(|x| x.is_finite()).map(Scalar::Number),
+            note: String::new(),
+        })
+        .collect()
+}
+
+/// The input file name for the `Results` header.
+pub fn input_name(book: &Book) -> String {
+    book.path
+        .file_name()
+        .map(|f| f.to_string_lossy().to_string())
+        .unwrap_or_default()
+}
+
+/// Echoes every input sheet the kind reads (required ones, and optional ones present), with
+/// the values used: `records` gives each list sheet's records, `matrix` the scatter sheet's
+/// matrix; sheets named in `skip` are left out.
+pub fn echo_inputs(
+    book: &Book,
+    sheets: &[SheetSpec],
+    params: &schema::Params,
+    formula_rows: &[FormulaRow],
+    records: &[(&str, &[schema::Record])],
+    matrix: Option<(&str, &tables::Matrix)>,
+    skip: &[&str],
+) -> Vec<SheetOut> {
+    sheets
+        .iter()
+        .filter(|spec| {
+            (spec.required || book.sheet(spec.name).is_some()) && !skip.contains(&spec.name)
+        })
+        .map(|spec| {
+            let recs = records
+                .iter()
+                .find(|(n, _)| *n == spec.name)
+                .map_or(&[][..], |(_, r)| *r);
+            let mx = matrix.filter(|(n, _)| *n == spec.name).map(|(_, m)| m);
+            schema::render(spec, schema::Fillin::Echo(params, recs, formula_rows, mx))
+        })
+        .collect()
+}
+
 /// The `Results` sheet: a four-line header block, then `Key | Quantity | Value | Unit | Note`.
 pub fn results_sheet(kind: &dyn Kind, input: &str, results: &[ResultEntry]) -> SheetOut {
     let mut s = SheetOut::new("Results");

@@ -1,8 +1,7 @@
 //! Kind `short-term`: the S@S short-term analysis in one sea state (spec/sheets.md §1).
 
 use super::schema::{
-    self, Bound, Column, Content, Default as D, Example as X, Fillin, List, Params, Row, SheetSpec,
-    Ty, Val,
+    self, Bound, Column, Content, Default as D, Example as X, List, Params, Row, SheetSpec, Ty,
 };
 use super::ship::{p, resolve, SHIP_ROWS};
 use super::variants::Override;
@@ -10,7 +9,7 @@ use super::{
     append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultEntry,
     ResultKey, RunOutput, TCell, Table,
 };
-use crate::engine::{Quantities, Scalar};
+use crate::engine::Scalar;
 use crate::models::cfe::{Condition, RollModel};
 use crate::models::phase_deg;
 use crate::models::responses::{Operator, Point};
@@ -409,11 +408,7 @@ impl Kind for ShortTerm {
         let mut problems = schema::check_sheets(book, SHEETS);
         let params = schema::read_params(book, SHEETS, overrides);
         let locations = schema::read_list(book, &SHEETS[1]);
-        let variables: Vec<String> = schema::input_keys(SHEETS)
-            .into_iter()
-            .chain(RESULT_KEYS.iter().map(|k| k.key))
-            .map(String::from)
-            .collect();
+        let variables = super::formula_variables(SHEETS, RESULT_KEYS);
         let formulas = read_formulas(book, &variables);
         let (mut params, records, (formula_rows, formulas)) = match (params, locations, formulas) {
             (Ok(p), Ok(l), Ok(f)) if problems.is_empty() => (p, l, f),
@@ -648,14 +643,7 @@ impl Kind for ShortTerm {
             .collect();
 
         // Plugin formulas: every scalar input (values used) and result.
-        let mut inputs = Quantities::new();
-        for key in schema::input_keys(SHEETS) {
-            match params.get(key) {
-                Some(Val::Num(x)) => inputs.number(key, Some(*x)),
-                Some(Val::Bool(b)) => inputs.set(key, Some(Scalar::Bool(*b))),
-                _ => inputs.set(key, None),
-            }
-        }
+        let mut inputs = super::input_quantities(&params, SHEETS);
         inputs.number("heading_deg", Some(condition.heading_deg));
         append_formulas(&mut results, &inputs, &formulas)?;
 
@@ -751,20 +739,16 @@ impl Kind for ShortTerm {
         }
 
         // Workbook: echoed inputs, Results, tables with charts, Log.
-        let input_name = book
-            .path
-            .file_name()
-            .map(|f| f.to_string_lossy().to_string())
-            .unwrap_or_default();
-        let mut workbook = Vec::new();
-        for spec in SHEETS {
-            if spec.required || book.sheet(spec.name).is_some() {
-                workbook.push(schema::render(
-                    spec,
-                    Fillin::Echo(&params, &records, &formula_rows, None),
-                ));
-            }
-        }
+        let input_name = super::input_name(book);
+        let mut workbook = super::echo_inputs(
+            book,
+            SHEETS,
+            &params,
+            &formula_rows,
+            &[("Locations", &records)],
+            None,
+            &[],
+        );
         workbook.push(results_sheet(self, &input_name, &results));
         let n = tables[0].rows.len() as u32;
         let chart = |title: &str, y: &str, series: Vec<(&str, u16)>, anchor: (u32, u16)| ChartOut {
