@@ -14,7 +14,7 @@ use super::{
 };
 use crate::models::cfe::{RollModel, Ship, ShipParticulars, SmithFactor};
 use crate::models::long_term::{
-    hog_sag_epsilon, iacs_rule_moments, level, q_whipping, vbm_unit_moments_many, Component,
+    hog_sag_epsilon, iacs_rule_moments, level_with_slope, vbm_unit_moments_many, Component,
     Mixture, Weibull,
 };
 use crate::models::short_term::Spreading;
@@ -22,7 +22,6 @@ use crate::models::waves::{peak, Moments, SpectrumShape};
 use crate::workbook::tables::PeriodKind;
 use crate::workbook::write::{ChartKind, ChartOut};
 use crate::workbook::{Book, Problem};
-use rayon::prelude::*;
 
 /// The kind.
 pub struct LongTermVbm;
@@ -612,11 +611,15 @@ impl Kind for LongTermVbm {
         if unit.iter().any(|u| !u.2) {
             warnings.push("some VBM sweeps did not converge to 0.1 % at 6401 points".into());
         }
+        let index: std::collections::HashMap<(u64, u64, u64), usize> = triples
+            .iter()
+            .enumerate()
+            .map(|(i, (v, h, t))| ((v.to_bits(), h.to_bits(), t.to_bits()), i))
+            .collect();
         let find = |v: f64, h: f64, tz: f64| -> Moments {
-            triples
-                .iter()
-                .position(|x| *x == (v, h, tz))
-                .map_or(Moments::default(), |i| unit[i].0)
+            index
+                .get(&(v.to_bits(), h.to_bits(), tz.to_bits()))
+                .map_or(Moments::default(), |i| unit[*i].0)
         };
 
         let w = num("weather_routing_factor");
@@ -652,12 +655,20 @@ impl Kind for LongTermVbm {
         let scale = mix.sigma_max();
         let err =
             |e: crate::models::ModelError| vec![Problem::general(format!("long-term model: {e}"))];
-        let m_mp = level(|m| mix.q(m), 1.0 / n, scale).map_err(err)?;
-        let m_1e8 = level(|m| mix.q(m), 1e-8, scale).map_err(err)?;
-        let weib = Weibull::fit(|m| mix.q(m), scale).map_err(err)?;
+        let m_mp = level_with_slope(|m| mix.q_slope(m), 1.0 / n, scale).map_err(err)?;
+        let m_1e8 = level_with_slope(|m| mix.q_slope(m), 1e-8, scale).map_err(err)?;
+        let weib = Weibull::fit(|m| mix.q_slope(m), scale).map_err(err)?;
         let eps = hog_sag_epsilon(cb, num("bow_flare_coefficient"));
         let (rw, sw) = (num("whipping_peak_fraction"), num("whipping_std_ratio"));
-        let m_whip = level(|m| q_whipping(&mix, m, rw, sw), 1.0 / n, scale).map_err(err)?;
+        let whip = |m: f64| {
+            if rw == 0.0 {
+                return mix.q_slope(m);
+            }
+            let (q1, d1) = mix.q_slope(m);
+            let (q2, d2) = mix.q_slope_scaled(m, (1.0 + sw * sw).sqrt());
+            ((1.0 - rw) * q1 + rw * q2, (1.0 - rw) * d1 + rw * d2)
+        };
+        let m_whip = level_with_slope(whip, 1.0 / n, scale).map_err(err)?;
         let q_peak = mix.q(peak_vbm);
         let check = |h: f64| find(check_speed, h, check_tz).scaled(num("check_hs_m").powi(2));
         let max3h = |m: &Moments| peak(m.sigma(), 10_800.0 / check_tz).most_probable;
@@ -729,22 +740,31 @@ impl Kind for LongTermVbm {
             .iter()
             .map(|c| c.to_string())
             .collect(),
-            rows: (0..151)
-                .into_par_iter()
-                .map(|i| {
-                    let m = top * i as f64 / 150.0;
-                    let q = mix.q(m);
-                    vec![
-                        TCell::from(m / 1e6),
-                        TCell::from(q),
-                        TCell::from(weib.q(m)),
-                        TCell::from(mix.q(m / (1.0 + eps))),
-                        TCell::from(mix.q(m / (1.0 - eps))),
-                        TCell::from(q_whipping(&mix, m, rw, sw)),
-                        TCell::from(1.0 - (-n * q).exp()),
-                    ]
-                })
-                .collect(),
+            rows: {
+                let step = top / 150.0;
+                let tot = (1.0 + sw * sw).sqrt();
+                let t = mix.q_table(step, 151, &[1.0, 1.0 + eps, 1.0 - eps, tot]);
+                (0..151)
+                    .map(|i| {
+                        let m = step * i as f64;
+                        let q = t[0][i];
+                        let whip = if rw == 0.0 {
+                            q
+                        } else {
+                            (1.0 - rw) * q + rw * t[3][i]
+                        };
+                        vec![
+                            TCell::from(m / 1e6),
+                            TCell::from(q),
+                            TCell::from(weib.q(m)),
+                            TCell::from(t[1][i]),
+                            TCell::from(t[2][i]),
+                            TCell::from(whip),
+                            TCell::from(-(-n * q).exp_m1()),
+                        ]
+                    })
+                    .collect()
+            },
         };
         let cells = mix.by_cell(peak_vbm);
         let mut by_tz = Vec::new();

@@ -99,6 +99,61 @@ impl Mixture {
         }) / self.rate
     }
 
+    /// Q(M) and dQ/dM with every σ multiplied by `sigma_factor`, in one pass (the same
+    /// terms as [`Mixture::q_scaled`]).
+    pub fn q_slope_scaled(&self, m: f64, sigma_factor: f64) -> (f64, f64) {
+        let f2 = sigma_factor * sigma_factor;
+        let m2 = m * m / f2;
+        let best = self
+            .terms
+            .iter()
+            .fold(f64::NEG_INFINITY, |b, (_, l, a)| b.max(l + a * m2));
+        let cut = best - 40.0;
+        let (q, d) = self.terms.iter().fold((0.0, 0.0), |acc, (pn, l, a)| {
+            if l + a * m2 >= cut {
+                let e = pn * exp_neg(a * m2);
+                (acc.0 + e, acc.1 + e * a)
+            } else {
+                acc
+            }
+        });
+        (q / self.rate, 2.0 * m / f2 * d / self.rate)
+    }
+
+    /// Q(M) and dQ/dM of the linear moment.
+    pub fn q_slope(&self, m: f64) -> (f64, f64) {
+        self.q_slope_scaled(m, 1.0)
+    }
+
+    /// Q at the equally spaced levels M_i = i Δ, i = 0 … n − 1, for each σ factor f (Q with
+    /// every σ multiplied by f): out[f][i]. Each term's exp(−(iΔ)²/(2 f² σ²)) follows from the
+    /// previous level by the exact recurrence e_{i+1} = e_i r_i, r_{i+1} = r_i s
+    /// (r_0 = exp(−Δ²/(2f²σ²)), s = r_0²), so the table costs two multiplications per term and
+    /// level instead of an exponential (relative drift below n² · 1e-16).
+    pub fn q_table(&self, step: f64, n: usize, factors: &[f64]) -> Vec<Vec<f64>> {
+        factors
+            .par_iter()
+            .map(|f| {
+                let mut out = vec![0.0; n];
+                let d2 = step * step / (f * f);
+                for (pn, _, a) in &self.terms {
+                    let r0 = exp_neg(a * d2);
+                    let s = r0 * r0;
+                    let (mut e, mut r) = (*pn, r0);
+                    for o in out.iter_mut() {
+                        *o += e;
+                        e *= r;
+                        r *= s;
+                        if e == 0.0 {
+                            break;
+                        }
+                    }
+                }
+                out.into_iter().map(|x| x / self.rate).collect()
+            })
+            .collect()
+    }
+
     /// Q(M) of the linear moment.
     pub fn q(&self, m: f64) -> f64 {
         self.q_scaled(m, 1.0)
@@ -225,6 +280,84 @@ fn solve_from(f: impl Fn(f64) -> f64, lo: f64, f_lo: f64, hi: f64) -> Result<f64
     }
 }
 
+/// Root of g inside a bracket [lo, hi] with g(lo) > 0 ≥ g(hi), by Newton steps on g with
+/// its derivative (`gd` returns both), falling back to bisection whenever a step would leave
+/// the bracket or g is not finite; the bracket shrinks at every step, and the stopping rule is
+/// a relative step or bracket width of 1e-14 — a bracketing method without an iteration count.
+///
+/// # Errors
+/// g is NaN inside the bracket.
+pub fn solve_newton_bracketed(
+    gd: impl Fn(f64) -> (f64, f64),
+    mut lo: f64,
+    mut hi: f64,
+    x0: f64,
+) -> Result<f64, ModelError> {
+    let mut x = if x0 > lo && x0 < hi {
+        x0
+    } else {
+        0.5 * (lo + hi)
+    };
+    loop {
+        let (g, d) = gd(x);
+        if g.is_nan() {
+            return Err(ModelError::new(
+                "root",
+                "the function is NaN inside the bracket",
+            ));
+        }
+        if g == 0.0 {
+            return Ok(x);
+        }
+        if g > 0.0 {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let newton = if g.is_finite() && d.is_finite() && d < 0.0 {
+            x - g / d
+        } else {
+            f64::NAN
+        };
+        let next = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - x).abs() <= 1e-14 * x.abs() || hi - lo <= 1e-14 * hi {
+            return Ok(next);
+        }
+        x = next;
+    }
+}
+
+/// M with Q(M) = `target` for a decreasing exceedance function given with its derivative
+/// (`qd` returns Q and dQ/dM): the bracket [0, s] is doubled until ln Q crosses ln target,
+/// then [`solve_newton_bracketed`] on ln Q.
+///
+/// # Errors
+/// No crossing below 1e300.
+pub fn level_with_slope(
+    qd: impl Fn(f64) -> (f64, f64),
+    target: f64,
+    scale: f64,
+) -> Result<f64, ModelError> {
+    let lt = target.ln();
+    let g = |m: f64| {
+        let (q, d) = qd(m);
+        (q.ln() - lt, d / q)
+    };
+    let (mut lo, mut hi) = (0.0, scale.max(f64::MIN_POSITIVE));
+    while g(hi).0 > 0.0 {
+        lo = hi;
+        hi *= 2.0;
+        if hi > 1e300 {
+            return Err(ModelError::new("root", "no root below 1e300"));
+        }
+    }
+    solve_newton_bracketed(g, lo, hi, hi)
+}
+
 /// M with Q(M) = `level` for a decreasing exceedance function `q`, solved on ln Q.
 ///
 /// # Errors
@@ -256,34 +389,37 @@ impl Weibull {
     ///
     /// # Errors
     /// A level that cannot be solved.
-    pub fn fit(q: impl Fn(f64) -> f64 + Sync, scale: f64) -> Result<Self, ModelError> {
+    pub fn fit(qd: impl Fn(f64) -> (f64, f64) + Sync, scale: f64) -> Result<Self, ModelError> {
         // Levels rise in Q, so each root lies below the previous one: within a chunk each
-        // level is bracketed from the previous root; chunks run in parallel.
+        // level is bracketed by [0.9, 1] × the previous root (widened if needed) and started
+        // from the log-linear extrapolation of the two previous roots; chunks run in parallel.
         let solve_chunk = |levels: &[usize]| -> Result<Vec<(f64, f64)>, ModelError> {
-            let mut out = Vec::with_capacity(levels.len());
-            let mut prev: Option<f64> = None;
+            let mut out: Vec<(f64, f64)> = Vec::with_capacity(levels.len());
+            let mut prev: Vec<f64> = Vec::new();
             for i in levels {
                 let lq = -9.0 + 7.0 * *i as f64 / 140.0;
                 let target = 10f64.powf(lq);
                 let lt = target.ln();
-                let g = |m: f64| q(m).ln() - lt;
-                let m = match prev {
-                    None => level(&q, target, scale)?,
-                    Some(p) => {
+                let g = |m: f64| {
+                    let (q, d) = qd(m);
+                    (q.ln() - lt, d / q)
+                };
+                let m = match prev.as_slice() {
+                    [] => level_with_slope(&qd, target, scale)?,
+                    [.., p] => {
+                        let p = *p;
                         let mut lo = 0.9 * p;
-                        let mut g_lo = g(lo);
-                        while g_lo <= 0.0 && lo > 0.0 {
+                        while g(lo).0 <= 0.0 && lo > f64::MIN_POSITIVE {
                             lo *= 0.5;
-                            g_lo = g(lo);
                         }
-                        if g_lo <= 0.0 {
-                            level(&q, target, scale)?
-                        } else {
-                            solve_from(g, lo, g_lo, p)?
-                        }
+                        let guess = match prev.as_slice() {
+                            [.., a, b] => b * b / a,
+                            _ => p,
+                        };
+                        solve_newton_bracketed(g, lo, p, guess)?
                     }
                 };
-                prev = Some(m);
+                prev.push(m);
                 out.push((m.ln(), (-lt).ln()));
             }
             Ok(out)

@@ -99,7 +99,14 @@ fn doubling_the_years_moves_the_maximum_as_predicted() {
 #[test]
 fn weibull_fit_recovers_exact_weibull_data() {
     for (mc, h) in [(50.0, 1.0), (120.0, 0.8), (30.0, 1.4)] {
-        let w = Weibull::fit(|m: f64| (-(m / mc).powf(h)).exp(), 100.0).unwrap();
+        let w = Weibull::fit(
+            |m: f64| {
+                let q = (-(m / mc).powf(h)).exp();
+                (q, -q * h / mc * (m / mc).powf(h - 1.0))
+            },
+            100.0,
+        )
+        .unwrap();
         assert!((w.scale / mc - 1.0).abs() < 1e-9, "{w:?}");
         assert!((w.shape / h - 1.0).abs() < 1e-9, "{w:?}");
         assert!(w.residual < 1e-9);
@@ -177,6 +184,74 @@ fn grouped_speed_sweeps_equal_single_sweeps() {
             assert_eq!(one.1, m.1);
             assert!((one.0.sigma() / m.0.sigma() - 1.0).abs() < 1e-12, "{v}");
             assert!((one.0.m2 / m.0.m2 - 1.0).abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn slope_is_the_derivative_and_newton_levels_match_illinois() {
+    let mix = Mixture::new(vec![
+        Component {
+            p: 0.6,
+            sigma: 80.0,
+            nu: 0.1,
+            cell: (0, 0),
+        },
+        Component {
+            p: 0.4,
+            sigma: 200.0,
+            nu: 0.08,
+            cell: (0, 1),
+        },
+    ])
+    .unwrap();
+    for m in [10.0, 150.0, 600.0] {
+        let h = 1e-4 * m;
+        let fd = (mix.q(m + h) - mix.q(m - h)) / (2.0 * h);
+        let (q, d) = mix.q_slope(m);
+        assert_eq!(q, mix.q(m));
+        assert!((d / fd - 1.0).abs() < 1e-6, "{d} {fd}");
+    }
+    for t in [1e-2, 1e-6, 1e-9] {
+        let a = level(|m| mix.q(m), t, 100.0).unwrap();
+        let b = level_with_slope(|m| mix.q_slope(m), t, 100.0).unwrap();
+        assert!((a / b - 1.0).abs() < 1e-12, "{a} {b}");
+    }
+}
+
+#[test]
+#[allow(clippy::needless_range_loop)]
+fn q_table_recurrence_equals_direct_evaluation() {
+    let mix = Mixture::new(vec![
+        Component {
+            p: 0.6,
+            sigma: 80.0,
+            nu: 0.1,
+            cell: (0, 0),
+        },
+        Component {
+            p: 0.3,
+            sigma: 200.0,
+            nu: 0.08,
+            cell: (0, 1),
+        },
+        Component {
+            p: 0.1,
+            sigma: 500.0,
+            nu: 0.06,
+            cell: (1, 1),
+        },
+    ])
+    .unwrap();
+    let t = mix.q_table(10.0, 151, &[1.0, 1.2, 0.8]);
+    for (j, f) in [1.0, 1.2, 0.8].iter().enumerate() {
+        for i in 0..151 {
+            let direct = mix.q_scaled(10.0 * i as f64, *f);
+            assert!(
+                (t[j][i] - direct).abs() <= 1e-11 * direct.max(1e-300),
+                "{f} {i}: {} {direct}",
+                t[j][i]
+            );
         }
     }
 }
