@@ -50,22 +50,7 @@ const CONDITION_ROWS: &[Row] = &[
 ];
 
 const MAIN_ROWS: &[Row] =
-    &concat::<{ SHIP_ROWS.len() + CONDITION_ROWS.len() }>(SHIP_ROWS, CONDITION_ROWS);
-
-const fn concat<const N: usize>(a: &'static [Row], b: &'static [Row]) -> [Row; N] {
-    let mut out = [Row::Section(""); N];
-    let mut i = 0;
-    while i < a.len() {
-        out[i] = a[i];
-        i += 1;
-    }
-    let mut j = 0;
-    while j < b.len() {
-        out[i + j] = b[j];
-        j += 1;
-    }
-    out
-}
+    &schema::concat_rows::<{ SHIP_ROWS.len() + CONDITION_ROWS.len() }>(SHIP_ROWS, CONDITION_ROWS);
 
 const LOCATIONS: List = List {
     columns: &[
@@ -282,7 +267,7 @@ const SHEETS: &[SheetSpec] = &[
         guidance: &[
             "seakeep availability and active-stabilisation cost (S@S availability workbook)",
             GUIDE,
-            "Colours: light green = input, yellow = result, grey = intermediate/default applied, green = guidance. Comments give default, unit and range.",
+            schema::COLOUR_GUIDE,
         ],
         content: Content::Params(MAIN_ROWS, None),
     },
@@ -311,19 +296,10 @@ const SHEETS: &[SheetSpec] = &[
         content: Content::List(CRITERIA),
     },
     SheetSpec { name: "Cost Data", required: true, guidance: &["Active stabilisation costs."], content: Content::Params(COST_ROWS, None) },
-    SheetSpec {
-        name: "Formulas",
-        required: false,
-        guidance: &["Optional plugin formulas: evalexpr in floating point (1/2 = 0.5; -2^2 = -4, unlike Excel). Variables: every input and result key; formulas may use each other."],
-        content: Content::Formulas,
-    },
+    schema::FORMULAS_SHEET,
 ];
 
-macro_rules! keys {
-    ($( $k:literal, $q:literal, $u:literal; )*) => { &[ $( ResultKey { key: $k, quantity: $q, unit: $u } ),* ] };
-}
-
-const RESULT_KEYS: &[ResultKey] = keys![
+const RESULT_KEYS: &[ResultKey] = result_keys![
     "availability", "availability in the selected mode (active_stabilisation)", "—";
     "availability_without_stabilisation", "availability without active stabilisation", "—";
     "availability_with_stabilisation", "availability with active stabilisation", "—";

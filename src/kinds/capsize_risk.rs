@@ -213,7 +213,7 @@ const SHEETS: &[SheetSpec] = &[
         guidance: &[
             "seakeep capsize risk from simulated maximum roll angles (McTaggart & de Kat frigate study)",
             "Heading μ: 0° following seas, 90° beam seas (waves from starboard), 180° head seas.",
-            "Colours: light green = input, yellow = result, grey = intermediate/default applied, green = guidance. Comments give default, unit and range.",
+            schema::COLOUR_GUIDE,
         ],
         content: Content::Params(ROWS, None),
     },
@@ -236,19 +236,10 @@ const SHEETS: &[SheetSpec] = &[
         guidance: &["One row per simulation: its condition and its largest |roll| (deg). A capsized run reports at least the simulator's stop angle. --samples FILE.csv replaces this sheet."],
         content: Content::List(SAMPLES),
     },
-    SheetSpec {
-        name: "Formulas",
-        required: false,
-        guidance: &["Optional plugin formulas: evalexpr in floating point (1/2 = 0.5; -2^2 = -4, unlike Excel). Variables: every input and result key; formulas may use each other."],
-        content: Content::Formulas,
-    },
+    schema::FORMULAS_SHEET,
 ];
 
-macro_rules! keys {
-    ($( $k:literal, $q:literal, $u:literal; )*) => { &[ $( ResultKey { key: $k, quantity: $q, unit: $u } ),* ] };
-}
-
-const RESULT_KEYS: &[ResultKey] = keys![
+const RESULT_KEYS: &[ResultKey] = result_keys![
     "capsize_probability_exposure", "capsize probability in the exposure duration P(C_D)", "—";
     "capsize_probability_exposure_sd", "its sample-size standard deviation", "—";
     "capsize_probability_annual", "annual capsize probability", "—";

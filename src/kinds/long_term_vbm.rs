@@ -287,7 +287,7 @@ const SHEETS: &[SheetSpec] = &[
         guidance: &[
             "seakeep long-term vertical wave bending moment amidships (S@S long-term loading workbook)",
             "Heading μ: 0° following seas, 90° beam seas (waves from starboard), 180° head seas. VBM values are positive magnitudes in MN·m.",
-            "Colours: light green = input, yellow = result, grey = intermediate/default applied, green = guidance. Comments give default, unit and range.",
+            schema::COLOUR_GUIDE,
         ],
         content: Content::Params(ROWS, None),
     },
@@ -303,19 +303,10 @@ const SHEETS: &[SheetSpec] = &[
         guidance: &["Scatter diagram Hs (m) × Tz (s), probabilities or counts (normalised to 1 with a warning). Default: IACS Rec. 34 North Atlantic (per 100 000)."],
         content: Content::Matrix(MatrixSpec { corner: "Hs \\ Tz", accepts: &[PeriodKind::Tz], template_csv: include_str!("../../data/iacs_rec34_north_atlantic.csv") }),
     },
-    SheetSpec {
-        name: "Formulas",
-        required: false,
-        guidance: &["Optional plugin formulas: evalexpr in floating point (1/2 = 0.5; -2^2 = -4, unlike Excel). Variables: every input and result key; formulas may use each other."],
-        content: Content::Formulas,
-    },
+    schema::FORMULAS_SHEET,
 ];
 
-macro_rules! keys {
-    ($( $k:literal, $q:literal, $u:literal; )*) => { &[ $( ResultKey { key: $k, quantity: $q, unit: $u } ),* ] };
-}
-
-const RESULT_KEYS: &[ResultKey] = keys![
+const RESULT_KEYS: &[ResultKey] = result_keys![
     "n_peaks", "expected number of VBM peaks in the operational time", "—";
     "q_individual_at_peak", "probability that an individual peak exceeds Peak, Q(Peak)", "—";
     "q_weibull_at_peak", "Weibull fit at Peak", "—";

@@ -2,6 +2,11 @@
 //! sheets. [`KINDS`] is the static registry; [`detect`] finds a workbook's kind from its
 //! signature sheet.
 
+/// The result keys of a kind: `result_keys!["key", "quantity", "unit"; …]`.
+macro_rules! result_keys {
+    ($( $k:literal, $q:literal, $u:literal; )*) => { &[ $( $crate::kinds::ResultKey { key: $k, quantity: $q, unit: $u } ),* ] };
+}
+
 pub mod availability;
 pub mod capsize_risk;
 pub mod long_term_vbm;

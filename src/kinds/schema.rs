@@ -1006,6 +1006,38 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
     s
 }
 
+/// Concatenates two row lists at compile time (a kind's signature sheet is the shared ship
+/// rows followed by its own): `concat_rows::<{ A.len() + B.len() }>(A, B)`.
+pub const fn concat_rows<const N: usize>(a: &'static [Row], b: &'static [Row]) -> [Row; N] {
+    let mut out = [Row::Section(""); N];
+    let mut i = 0;
+    while i < a.len() {
+        out[i] = a[i];
+        i += 1;
+    }
+    let mut j = 0;
+    while j < b.len() {
+        out[i + j] = b[j];
+        j += 1;
+    }
+    out
+}
+
+/// The optional `Formulas` sheet every kind accepts (SPEC.md §6).
+pub const FORMULAS_SHEET: SheetSpec = SheetSpec {
+    name: "Formulas",
+    required: false,
+    guidance: &["Optional plugin formulas: evalexpr in floating point (1/2 = 0.5; -2^2 = -4, unlike Excel). Variables: every input and result key; formulas may use each other."],
+    content: Content::Formulas,
+};
+
+/// Guidance line on the heading convention (SPEC.md §1).
+pub const HEADING_GUIDE: &str =
+    "Heading μ: 0° following seas, 90° beam seas (waves from starboard), 180° head seas.";
+
+/// Guidance line on the colour code (SPEC.md §5).
+pub const COLOUR_GUIDE: &str = "Colours: light green = input, yellow = result, grey = intermediate/default applied, green = guidance. Comments give default, unit and range.";
+
 /// Every scalar input key of the kind (the variables formulas may use).
 pub fn input_keys(sheets: &[SheetSpec]) -> Vec<&'static str> {
     sheets.iter().flat_map(params_of).map(|p| p.key).collect()

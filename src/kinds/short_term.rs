@@ -235,26 +235,12 @@ const LOCATIONS: List = List {
 const GUIDANCE: &[&str] = &[
     "seakeep short-term analysis (S@S Short_term_stat): closed-form RAOs and responses in one sea state",
     "Heading μ: 0° following seas, 90° beam seas (waves from starboard), 180° head seas. Axes: x forward from AP, y to port, z up from the baseline.",
-    "Colours: light green = input, yellow = result, grey = intermediate/default applied, green = guidance. Comments give default, unit and range.",
+    schema::COLOUR_GUIDE,
 ];
 
 /// Rows of the signature sheet: ship, condition, sea state, point.
-pub const ROWS: &[Row] = &concat_rows();
-
-const fn concat_rows() -> [Row; SHIP_ROWS.len() + CASE_ROWS.len()] {
-    let mut out = [Row::Section(""); SHIP_ROWS.len() + CASE_ROWS.len()];
-    let mut i = 0;
-    while i < SHIP_ROWS.len() {
-        out[i] = SHIP_ROWS[i];
-        i += 1;
-    }
-    let mut j = 0;
-    while j < CASE_ROWS.len() {
-        out[i + j] = CASE_ROWS[j];
-        j += 1;
-    }
-    out
-}
+pub const ROWS: &[Row] =
+    &schema::concat_rows::<{ SHIP_ROWS.len() + CASE_ROWS.len() }>(SHIP_ROWS, CASE_ROWS);
 
 const SHEETS: &[SheetSpec] = &[
     SheetSpec { name: "Short_term_stat", required: true, guidance: GUIDANCE, content: Content::Params(ROWS, None) },
@@ -264,21 +250,10 @@ const SHEETS: &[SheetSpec] = &[
         guidance: &["Optional: more locations for the table 'points' (x from AP, y to port, z from the baseline)."],
         content: Content::List(LOCATIONS),
     },
-    SheetSpec {
-        name: "Formulas",
-        required: false,
-        guidance: &[
-            "Optional plugin formulas: evalexpr in floating point (1/2 = 0.5; -2^2 = -4, unlike Excel). Variables: every input and result key; formulas may use each other.",
-        ],
-        content: Content::Formulas,
-    },
+    schema::FORMULAS_SHEET,
 ];
 
-macro_rules! keys {
-    ($( $k:literal, $q:literal, $u:literal; )*) => { &[ $( ResultKey { key: $k, quantity: $q, unit: $u } ),* ] };
-}
-
-const RESULT_KEYS: &[ResultKey] = keys![
+const RESULT_KEYS: &[ResultKey] = result_keys![
     "block_coefficient", "block coefficient C_B used", "—";
     "roll_period_s", "natural roll period used", "s";
     "froude_number", "Froude number V/√(g Lpp)", "—";
