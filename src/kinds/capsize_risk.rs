@@ -312,15 +312,7 @@ pub fn synthetic_samples(per_condition: usize, seed: u64) -> Vec<[f64; 5]> {
 pub fn synthetic_samples_at(per_condition: usize, seed: u64, every_cell: bool) -> Vec<[f64; 5]> {
     let (periods, hs, values) =
         schema::parse_csv_matrix(include_str!("../../data/bales_north_atlantic_tp.csv"));
-    let mut state = seed;
-    let mut uniform = || {
-        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        ((z >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    };
+    let mut rng = crate::models::SplitMix64(seed);
     let mut out = Vec::new();
     for v in [10.0, 17.0, 24.0] {
         for i in 0..13 {
@@ -345,7 +337,7 @@ pub fn synthetic_samples_at(per_condition: usize, seed: u64, every_cell: bool) -
                 for k in rows {
                     let (b, a) = synthetic_gumbel(v, simulated, hs[k], *tp);
                     for _ in 0..per_condition {
-                        let x = b - a * (-uniform().ln()).ln();
+                        let x = rng.gumbel(b, a);
                         out.push([
                             v,
                             simulated,

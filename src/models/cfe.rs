@@ -1,20 +1,9 @@
 //! Closed-form RAOs of Jensen, Mansour & Olsen (2004): heave, pitch, roll and the vertical
 //! bending moment amidships (spec/cfe.md). All quantities SI, per metre of wave amplitude.
 
-use super::{heading_cos_sin, positive, sinc, ModelError, G, KNOT, RHO};
+use super::{exp_neg, heading_cos_sin, positive, sinc, ModelError, G, KNOT, RHO};
 use num_complex::Complex64;
 use std::f64::consts::PI;
-
-/// e^x for arguments that may be very negative: 0 below −700 (e^−700 ≈ 1e−304), which keeps
-/// the libm exponential off its slow subnormal path without changing any result that matters.
-#[inline]
-fn exp_neg(x: f64) -> f64 {
-    if x < -700.0 {
-        0.0
-    } else {
-        x.exp()
-    }
-}
 
 /// Which wave number the Smith correction factor κ uses (spec/cfe.md §1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -7,19 +7,8 @@
 use super::cfe::{Condition, Ship};
 use super::short_term::Spreading;
 use super::waves::{Grid, Moments, SeaState, SpectrumShape, GRID_MAX, GRID_START, GRID_TOLERANCE};
-use super::ModelError;
+use super::{exp_neg, ModelError};
 use rayon::prelude::*;
-
-/// e^x, 0 below −700 (e^−700 ≈ 1e−304): a term that small cannot change a sum of
-/// probabilities, and the libm exponential is slow on its underflow path.
-#[inline]
-fn exp_neg(x: f64) -> f64 {
-    if x < -700.0 {
-        0.0
-    } else {
-        x.exp()
-    }
-}
 
 /// Seconds in a year of 365.25 days.
 pub const YEAR_S: f64 = 365.25 * 86_400.0;
@@ -494,7 +483,7 @@ pub fn iacs_rule_moments(lpp: f64, breadth: f64, block_coefficient: f64) -> Opti
 }
 
 /// Unit-Hs VBM moments of one (speed, heading, Tz) on a converged grid (spec/waves.md §3):
-/// the VBM at each point of the fine grid serves the coarse and the fine Simpson sums.
+/// [`vbm_unit_moments_speeds`] with one speed.
 ///
 /// # Errors
 /// A bad sea state or condition.
@@ -505,51 +494,11 @@ pub fn vbm_unit_moments(
     tz: f64,
     shape: SpectrumShape,
     spreading: Spreading,
-) -> Result<(Moments, usize, bool), ModelError> {
-    let sea = SeaState::from_tz(1.0, tz, shape)?;
-    let (lo, hi) = sea.integration_range();
-    let dirs: Vec<(Condition, f64)> = spreading
-        .directions()
+) -> Result<Sweep, ModelError> {
+    vbm_unit_moments_speeds(ship, &[speed_kn], heading, tz, shape, spreading)?
         .into_iter()
-        .map(|(off, w)| Condition::new(speed_kn, heading + off).map(|c| (c, w)))
-        .collect::<Result<_, _>>()?;
-    let mut n = GRID_START;
-    loop {
-        let n2 = 2 * n - 1;
-        let fine = Grid::simpson(lo, hi, n2)?;
-        let coarse = Grid::simpson(lo, hi, n)?;
-        let samples: Vec<(f64, f64)> = fine
-            .omega
-            .iter()
-            .map(|w| {
-                let s = sea.density(*w);
-                dirs.iter().fold((0.0, 0.0), |acc, (c, dw)| {
-                    let (we, v) = ship.vbm(c, *w);
-                    let a = dw * s * v * v;
-                    (acc.0 + a, acc.1 + a * we * we)
-                })
-            })
-            .collect();
-        let sum = |stride: usize, weights: &[f64]| {
-            weights
-                .iter()
-                .enumerate()
-                .fold(Moments::default(), |m, (i, w)| Moments {
-                    m0: m.m0 + w * samples[i * stride].0,
-                    m2: m.m2 + w * samples[i * stride].1,
-                })
-        };
-        let (mc, mf) = (sum(2, &coarse.weight), sum(1, &fine.weight));
-        let (a, b) = (mc.sigma(), mf.sigma());
-        let scale = a.max(b);
-        if !(scale > 0.0 && (a - b).abs() > GRID_TOLERANCE * scale) {
-            return Ok((mc, n, true));
-        }
-        if n2 >= GRID_MAX {
-            return Ok((mf, n2, false));
-        }
-        n = n2;
-    }
+        .next()
+        .ok_or_else(|| ModelError::new("sweep", "no speed"))
 }
 
 /// Unit-Hs moments, the Simpson count used and whether the 0.1 % test passed.

@@ -50,6 +50,38 @@ pub(crate) fn positive(quantity: &'static str, value: f64) -> Result<f64, ModelE
     }
 }
 
+/// e^x for arguments that may be very negative: 0 below −700 (e^−700 ≈ 1e−304). A term that
+/// small changes no reported value, and the libm exponential is slow on its underflow path.
+#[inline]
+pub(crate) fn exp_neg(x: f64) -> f64 {
+    if x < -700.0 {
+        0.0
+    } else {
+        x.exp()
+    }
+}
+
+/// A small deterministic generator (splitmix64) for synthetic data and Monte-Carlo tests:
+/// uniform numbers in (0, 1).
+#[derive(Debug, Clone)]
+pub struct SplitMix64(pub u64);
+
+impl SplitMix64 {
+    /// The next uniform number in (0, 1).
+    pub fn uniform(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        ((z >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    /// A Gumbel variate with location b and scale a.
+    pub fn gumbel(&mut self, b: f64, a: f64) -> f64 {
+        b - a * (-self.uniform().ln()).ln()
+    }
+}
+
 /// `sin(u)/u`, with the series 1 − u²/6 for |u| < 1e-3 (spec/cfe.md §2).
 pub fn sinc(u: f64) -> f64 {
     if u.abs() < 1e-3 {

@@ -1,20 +1,6 @@
 use super::*;
 
-/// A small deterministic generator (splitmix64) for Monte-Carlo tests.
-struct Rng(u64);
-impl Rng {
-    fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        ((z >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-    fn gumbel(&mut self, b: f64, a: f64) -> f64 {
-        b - a * (-self.uniform().ln()).ln()
-    }
-}
+use crate::models::SplitMix64 as Rng;
 
 fn mean_scale_ratio(n: usize, sets: usize, settings: &FitSettings, seed: u64) -> f64 {
     let mut rng = Rng(seed);
