@@ -312,7 +312,9 @@ impl AvailabilityCase {
         })
     }
 
-    /// Computes the availability.
+    /// Computes the availability Σ_i Σ_(Hs,Tz) p(μ_i) p(Hs,Tz) Γ [S] (spec/sheets.md §3), with
+    /// peaks σ √(2 ln N) (spec/waves.md §6) and horizontal σ_h² = σ_x² + σ_y²
+    /// (spec/responses.md §1).
     ///
     /// # Errors
     /// A degenerate sea state or heading.

@@ -42,19 +42,20 @@ pub struct Gumbel {
 }
 
 impl Gumbel {
-    /// F(X) = exp(−exp(−(X − b)/a)).
+    /// F(X) = exp(−exp(−(X − b)/a)) [S] (spec/risk.md §2).
     pub fn cdf(&self, x: f64) -> f64 {
         (-(-(x - self.b) / self.a).exp()).exp()
     }
-    /// Mean b + 0.5772 a.
+    /// Mean b + 0.5772 a [S] (spec/risk.md §2).
     pub fn mean(&self) -> f64 {
         self.b + EULER * self.a
     }
-    /// Standard deviation π a / √6.
+    /// Standard deviation π a / √6 [S] (spec/risk.md §2).
     pub fn sd(&self) -> f64 {
         PI * self.a / 6f64.sqrt()
     }
-    /// The distribution of the maximum over `ratio` = D / D_s times the duration:
+    /// The distribution of the maximum over `ratio` = D / D_s times the duration [S]
+    /// (spec/risk.md §2):
     /// F_D = F^(D/D_s), i.e. b_D = b + a ln(D/D_s), same scale.
     pub fn for_duration(&self, ratio: f64) -> Gumbel {
         Gumbel {
@@ -62,7 +63,8 @@ impl Gumbel {
             a: self.a,
         }
     }
-    /// Scales both parameters (the study's linear-response assumption for lower Hs).
+    /// Scales both parameters: the study's linear-response assumption for unsimulated lower Hs
+    /// [S] (spec/risk.md §2).
     pub fn scaled(&self, f: f64) -> Gumbel {
         Gumbel {
             b: self.b * f,
@@ -71,7 +73,8 @@ impl Gumbel {
     }
 }
 
-/// Fits a Gumbel distribution to the maxima of one condition (≥ 3 samples).
+/// Fits a Gumbel distribution to the maxima of one condition (≥ 3 samples) [S]
+/// (spec/risk.md §2): the study's least squares on the Gumbel plot, or maximum likelihood.
 ///
 /// # Errors
 /// Fewer than 3 samples, or samples that are all equal.
@@ -187,7 +190,8 @@ pub fn capsize_probability(
     (p, var.sqrt())
 }
 
-/// Annual probability from the probability per exposure: 1 − (1 − P)^(8766 f_sea / D).
+/// Annual probability from the probability per exposure: 1 − (1 − P)^(8766 f_sea / D) [S]
+/// (spec/risk.md §2).
 pub fn annual(p_exposure: f64, fraction_at_sea: f64, exposure_h: f64) -> f64 {
     let n = 8766.0 * fraction_at_sea / exposure_h;
     -((-p_exposure).ln_1p() * n).exp_m1()
@@ -272,7 +276,8 @@ pub struct RiskProblems {
 }
 
 impl RiskCase {
-    /// Fits, scales and aggregates.
+    /// Fits, scales and aggregates [S] (spec/risk.md §2): P(C_D) = Σ p_V p_μ p(Hs,Tp) P(C_D|c),
+    /// var = Σ (p_V p_μ p)² var(P(C_D|c)), annual conversion.
     ///
     /// # Errors
     /// Every condition that cannot be evaluated.
@@ -349,7 +354,8 @@ impl RiskCase {
         })
     }
 
-    /// Exceedance probability of a roll angle in the exposure duration, Σ w_c (1 − F_D,c(φ)).
+    /// Exceedance probability of a roll angle in the exposure duration, Σ w_c (1 − F_D,c(φ)) [S]
+    /// (spec/risk.md §2).
     pub fn exceedance(&self, risk: &Risk, phi: f64) -> f64 {
         let ratio = self.exposure_h / self.simulation_h;
         risk.conditions

@@ -601,7 +601,8 @@ pub struct RaoParts {
 }
 
 impl RaoParts {
-    /// The RAOs with extra roll damping μ_r (fraction of critical) and pitch reduction c_p.
+    /// The RAOs with extra roll damping μ_r (fraction of critical) and pitch reduction c_p
+    /// (spec/cfe.md §2.2 [V], §3 [V], §3.1 [S]).
     /// Both roll models share the oscillator C44 (1 − ω_e²/ω_N²) + i ω_e (B44_hyd + μ_r B44_crit)
     /// (for the slope model this is 2 ζ_r ω_e/ω_N C44 with ζ_r = μ_r + B44_hyd/B44_crit).
     #[inline]

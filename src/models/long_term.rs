@@ -65,7 +65,8 @@ impl Mixture {
         })
     }
 
-    /// Q(M): probability that an individual peak exceeds M (N·m), with every σ multiplied by
+    /// Q(M) = Σ p ν exp(−M²/(2σ²)) / Σ p ν [S] (spec/risk.md §1): probability that an
+    /// individual peak exceeds M (N·m), with every σ multiplied by
     /// `sigma_factor` (1 for the linear moment).
     ///
     /// Terms more than e^40 (≈ 2.4e17) below the largest term are skipped: each is below
@@ -148,7 +149,7 @@ impl Mixture {
         self.q_scaled(m, 1.0)
     }
 
-    /// Number of peaks in `years`.
+    /// Number of peaks in `years`: N = years · 365.25 · 86400 · Σ p ν [S] (spec/risk.md §1).
     pub fn peaks(&self, years: f64) -> f64 {
         years * YEAR_S * self.rate
     }
@@ -158,7 +159,8 @@ impl Mixture {
         self.components.iter().map(|c| c.sigma).fold(0.0, f64::max)
     }
 
-    /// Share of Q(M) from each scatter cell and the conditional exceedance given that cell:
+    /// Share of Q(M) from each scatter cell and the conditional exceedance given that cell
+    /// (spec/risk.md §1, per-cell table):
     /// (cell, share, Σ_cell pν e / Σ_cell pν).
     pub fn by_cell(&self, m: f64) -> Vec<((usize, usize), f64, f64)> {
         let mut cells: Vec<((usize, usize), f64, f64)> = Vec::new();

@@ -268,7 +268,8 @@ fn continuity_across_series_switches() {
     let a = ship.rao(&cond, w_vbm * (1.0 + 1e-9));
     assert!((b.vbm / a.vbm - 1.0).abs() < 1e-7, "{} {}", b.vbm, a.vbm);
     // and the VBM behaves like (k_e L)⁴/384 · ... for small k_e L
-    assert!(crate::models::sinc(0.999e-3) - (0.999e-3f64).sin() / 0.999e-3 < 1e-15);
+    // (the series 1 − u²/6 is short of sin(u)/u by u⁴/120 ≈ 8.3e-15 at the switch)
+    assert!((crate::models::sinc(0.999e-3) - (0.999e-3f64).sin() / 0.999e-3).abs() < 1e-14);
 }
 
 #[test]
