@@ -8,7 +8,7 @@
 
 use super::cfe::{Condition, RaoParts, Ship};
 use super::short_term::Spreading;
-use super::waves::{peak, Grid, SeaState, SpectrumShape, GRID_MAX, GRID_START, GRID_TOLERANCE};
+use super::waves::{converge, peak, SeaState, SpectrumShape};
 use super::{ModelError, G};
 use nalgebra::{Matrix3, Vector3};
 
@@ -263,11 +263,7 @@ impl AvailabilityCase {
             .into_iter()
             .map(|(off, w)| Condition::new(self.speed_kn, heading + off).map(|c| (c, w)))
             .collect::<Result<_, _>>()?;
-        let mut n = GRID_START;
-        loop {
-            let n2 = 2 * n - 1;
-            let fine = Grid::simpson(lo, hi, n2)?;
-            let coarse = Grid::simpson(lo, hi, n)?;
+        converge(lo, hi, |fine, coarse| {
             let mut dirs: Vec<(RaoParts, f64)> = Vec::with_capacity(directions.len());
             let samples: Vec<[[f64; 12]; 2]> = fine
                 .omega
@@ -284,23 +280,12 @@ impl AvailabilityCase {
                 .collect();
             let uc = Self::integrate(&samples, 2, &coarse.weight);
             let uf = Self::integrate(&samples, 1, &fine.weight);
-            let changed = (0..2).any(|m| {
-                self.location_sigmas(&uc[m])
-                    .iter()
-                    .zip(self.location_sigmas(&uf[m]))
-                    .any(|(a, b)| {
-                        let scale = a.abs().max(b.abs());
-                        scale > 0.0 && (a - b).abs() > GRID_TOLERANCE * scale
-                    })
-            });
-            if !changed {
-                return Ok((uc, n, true));
-            }
-            if n2 >= GRID_MAX {
-                return Ok((uf, n2, false));
-            }
-            n = n2;
-        }
+            let sig = |u: &[Unit; 2]| -> Vec<f64> {
+                u.iter().flat_map(|m| self.location_sigmas(m)).collect()
+            };
+            let (sc, sf) = (sig(&uc), sig(&uf));
+            Ok(((uc, sc), (uf, sf)))
+        })
     }
 
     /// True when every location has its mirror (x, −y, z) of the same kind in the list.

@@ -6,7 +6,7 @@
 
 use super::cfe::{Condition, Ship};
 use super::short_term::Spreading;
-use super::waves::{Grid, Moments, SeaState, SpectrumShape, GRID_MAX, GRID_START, GRID_TOLERANCE};
+use super::waves::{sigmas_changed, Grid, Moments, SeaState, SpectrumShape, GRID_MAX, GRID_START};
 use super::{exp_neg, ModelError};
 use rayon::prelude::*;
 
@@ -575,9 +575,7 @@ pub fn vbm_unit_moments_speeds(
                     })
             };
             let (mc, mf) = (sum(2, &coarse.weight), sum(1, &fine.weight));
-            let (a, b) = (mc.sigma(), mf.sigma());
-            let scale = a.max(b);
-            if !(scale > 0.0 && (a - b).abs() > GRID_TOLERANCE * scale) {
+            if !sigmas_changed(&[mc.sigma()], &[mf.sigma()]) {
                 out[iv] = Some((mc, n, true));
             } else if n2 >= GRID_MAX {
                 out[iv] = Some((mf, n2, false));

@@ -138,8 +138,7 @@ impl ShortTermCase {
                 .map(|c| (c, w))
             })
             .collect::<Result<_, _>>()?;
-        let (m, n, ok) = converge(lo, hi, |grid| {
-            let m = self.integrate(grid, &directions);
+        let sigmas = |m: &ShortTermMoments| {
             let mut sig = vec![
                 m.heave.sigma(),
                 m.pitch.sigma(),
@@ -149,7 +148,12 @@ impl ShortTermCase {
             for p in &m.points {
                 sig.extend(p.sigmas());
             }
-            Ok((m, sig))
+            sig
+        };
+        let (m, n, ok) = converge(lo, hi, |fine, coarse| {
+            let (c, f) = self.integrate_pair(fine, coarse, &directions);
+            let (sc, sf) = (sigmas(&c), sigmas(&f));
+            Ok(((c, sc), (f, sf)))
         })?;
         Ok(ShortTermMoments {
             grid_points: n,
@@ -158,8 +162,8 @@ impl ShortTermCase {
         })
     }
 
-    fn integrate(&self, grid: &Grid, directions: &[(Condition, f64)]) -> ShortTermMoments {
-        let mut out = ShortTermMoments {
+    fn empty(&self, grid: &Grid) -> ShortTermMoments {
+        ShortTermMoments {
             heave: Moments::default(),
             pitch: Moments::default(),
             roll: Moments::default(),
@@ -168,19 +172,77 @@ impl ShortTermCase {
             grid_points: grid.len(),
             converged: true,
             grid: grid.clone(),
-        };
+        }
+    }
+
+    /// Adds the responses at one frequency with weight `w` (Simpson × spreading × S(ω)).
+    fn accumulate(outs: &mut [(&mut ShortTermMoments, f64)], r: &Rao, pts: &[(Point, PointRao)]) {
+        for (out, w) in outs.iter_mut() {
+            let w = *w;
+            out.heave.add(w, r.omega_e, r.heave.norm_sqr());
+            out.pitch.add(w, r.omega_e, r.pitch.norm_sqr());
+            out.roll.add(w, r.omega_e, r.roll.norm_sqr());
+            out.vbm.add(w, r.omega_e, r.vbm * r.vbm);
+            for ((_, pr), pm) in pts.iter().zip(out.points.iter_mut()) {
+                pm.add(w, r.omega_e, pr);
+            }
+        }
+    }
+
+    /// The moments on a fine grid and on its even points (the coarse grid), from one
+    /// evaluation of the RAOs per fine point.
+    fn integrate_pair(
+        &self,
+        fine: &Grid,
+        coarse: &Grid,
+        directions: &[(Condition, f64)],
+    ) -> (ShortTermMoments, ShortTermMoments) {
+        let (mut c, mut f) = (self.empty(coarse), self.empty(fine));
+        let mut pts: Vec<(Point, PointRao)> = Vec::with_capacity(self.points.len());
+        for (cond, dw) in directions {
+            for (i, (omega, wf)) in fine.omega.iter().zip(&fine.weight).enumerate() {
+                let s = dw * self.sea.density(*omega);
+                let r = self.ship.rao(cond, *omega);
+                pts.clear();
+                pts.extend(self.points.iter().map(|p| {
+                    (
+                        *p,
+                        point_rao(&r, cond, p, self.include_gravity, &self.operator),
+                    )
+                }));
+                if i % 2 == 0 {
+                    Self::accumulate(
+                        &mut [(&mut f, wf * s), (&mut c, coarse.weight[i / 2] * s)],
+                        &r,
+                        &pts,
+                    );
+                } else {
+                    Self::accumulate(&mut [(&mut f, wf * s)], &r, &pts);
+                }
+            }
+        }
+        (c, f)
+    }
+
+    #[cfg(test)]
+    fn integrate(&self, grid: &Grid, directions: &[(Condition, f64)]) -> ShortTermMoments {
+        let mut out = self.empty(grid);
+        let mut pts: Vec<(Point, PointRao)> = Vec::new();
         for (cond, dw) in directions {
             for (omega, sw) in grid.omega.iter().zip(&grid.weight) {
-                let w = sw * dw * self.sea.density(*omega);
                 let r = self.ship.rao(cond, *omega);
-                out.heave.add(w, r.omega_e, r.heave.norm_sqr());
-                out.pitch.add(w, r.omega_e, r.pitch.norm_sqr());
-                out.roll.add(w, r.omega_e, r.roll.norm_sqr());
-                out.vbm.add(w, r.omega_e, r.vbm * r.vbm);
-                for (p, pm) in self.points.iter().zip(out.points.iter_mut()) {
-                    let pr = point_rao(&r, cond, p, self.include_gravity, &self.operator);
-                    pm.add(w, r.omega_e, &pr);
-                }
+                pts.clear();
+                pts.extend(self.points.iter().map(|p| {
+                    (
+                        *p,
+                        point_rao(&r, cond, p, self.include_gravity, &self.operator),
+                    )
+                }));
+                Self::accumulate(
+                    &mut [(&mut out, sw * dw * self.sea.density(*omega))],
+                    &r,
+                    &pts,
+                );
             }
         }
         out

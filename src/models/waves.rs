@@ -262,34 +262,42 @@ impl Grid {
     }
 }
 
-/// Runs `eval` on Simpson grids of 401, 801, … points over [lo, hi] until doubling changes no
-/// σ it returns by more than 0.1 % (spec/waves.md §3). Returns the result on the last grid
-/// whose doubling passed, the point count used and whether the test passed before 6401 points.
+/// True when any σ of `b` differs from the σ of `a` at the same place by more than 0.1 %
+/// (spec/waves.md §3).
+pub fn sigmas_changed(a: &[f64], b: &[f64]) -> bool {
+    a.iter().zip(b).any(|(a, b)| {
+        let scale = a.abs().max(b.abs());
+        scale > 0.0 && (a - b).abs() > GRID_TOLERANCE * scale
+    })
+}
+
+/// The doubling test of spec/waves.md §3 with shared evaluations: for n = 401, 801, …,
+/// `eval(fine, coarse)` evaluates the integrands once on the fine grid of 2n − 1 points (whose
+/// even points are the coarse grid of n) and returns the coarse and the fine results with the σ
+/// of every response. Returns the coarse result of the first pair whose σ agree within 0.1 %,
+/// its point count and `true`; or the 6401-point result and `false`.
 ///
 /// # Errors
 /// Whatever `eval` returns.
+#[allow(clippy::type_complexity)]
 pub fn converge<T>(
     lo: f64,
     hi: f64,
-    mut eval: impl FnMut(&Grid) -> Result<(T, Vec<f64>), ModelError>,
+    mut eval: impl FnMut(&Grid, &Grid) -> Result<((T, Vec<f64>), (T, Vec<f64>)), ModelError>,
 ) -> Result<(T, usize, bool), ModelError> {
     let mut n = GRID_START;
-    let (mut current, mut sigmas) = eval(&Grid::simpson(lo, hi, n)?)?;
-    while n < GRID_MAX {
+    loop {
         let n2 = 2 * n - 1;
-        let (next, sigmas2) = eval(&Grid::simpson(lo, hi, n2)?)?;
-        let changed = sigmas.iter().zip(&sigmas2).any(|(a, b)| {
-            let scale = a.abs().max(b.abs());
-            scale > 0.0 && (a - b).abs() > GRID_TOLERANCE * scale
-        });
-        if !changed {
-            return Ok((current, n, true));
+        let ((coarse, sc), (fine, sf)) =
+            eval(&Grid::simpson(lo, hi, n2)?, &Grid::simpson(lo, hi, n)?)?;
+        if !sigmas_changed(&sc, &sf) {
+            return Ok((coarse, n, true));
         }
-        current = next;
-        sigmas = sigmas2;
+        if n2 >= GRID_MAX {
+            return Ok((fine, n2, false));
+        }
         n = n2;
     }
-    Ok((current, n, false))
 }
 
 /// Spectral moments m0 and m2 of one response (spec/waves.md §5).
