@@ -174,5 +174,211 @@ fn main() -> Res<()> {
         "exact hourly risk of the synthetic frigate: {:.4e}",
         synthetic_truth()
     );
+
+    // Operability of the frigate over the IACS scatter converted to Tp columns (exact ratio
+    // for γ = 1), with a lengthening study: 26 % longer at the same breadth and draught.
+    let mut sheets = by_name("operability").ok_or("operability")?.template();
+    scatter_to_tp(&mut sheets)?;
+    let closed_form = sheets.clone();
+    rows_below(
+        &mut sheets,
+        "Variants",
+        "variant",
+        &[variant(
+            "lengthened 26 %",
+            "lpp_m",
+            Out::Number(124.5 * 1.26),
+        )],
+    )?;
+    write("workbooks/operability_frigate.xlsx", &sheets)?;
+
+    // The same case with the closed-form RAOs as an external table: given at the aft
+    // perpendicular on the waterline with lag phases, as a strip-theory code might give them.
+    let mut sheets = closed_form;
+    let (x_ref, z_ref) = (0.0, 4.64);
+    set_value(
+        &mut sheets,
+        "Operability",
+        "rao_reference_x_m",
+        Out::Number(x_ref),
+    )?;
+    set_value(
+        &mut sheets,
+        "Operability",
+        "rao_reference_z_m",
+        Out::Number(z_ref),
+    )?;
+    set_value(
+        &mut sheets,
+        "Operability",
+        "rao_phase_convention",
+        Out::Text("lag".into()),
+    )?;
+    rows_below(&mut sheets, "RAO", "speed_kn", &frigate_rao_rows(x_ref)?)?;
+    write("workbooks/operability_frigate_external_rao.xlsx", &sheets)?;
     Ok(())
+}
+
+/// Sets the value (column C) of a key on a parameter sheet.
+fn set_value(sheets: &mut [SheetOut], sheet: &str, key: &str, v: Out) -> Res<()> {
+    let s = sheets
+        .iter_mut()
+        .find(|s| s.name == sheet)
+        .ok_or(format!("no sheet {sheet}"))?;
+    let row = s
+        .cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text(key.into()))
+        .map(|(r, _, _)| *r)
+        .ok_or(format!("no key {key}"))?;
+    let cell = s
+        .cells
+        .iter_mut()
+        .find(|(r, c, _)| *r == row && *c == 2)
+        .ok_or(format!("no value cell for {key}"))?;
+    cell.2.value = v;
+    Ok(())
+}
+
+/// Turns the `Hs \ Tz` scatter of the operability template into `Hs \ Tp` columns with
+/// Tp = Tz / (Tz/Tp of γ = 1), the same sea states.
+fn scatter_to_tp(sheets: &mut [SheetOut]) -> Res<()> {
+    let ratio = seakeep::models::waves::SpectrumShape::new(1.0)?.tz_over_tp();
+    let s = sheets
+        .iter_mut()
+        .find(|s| s.name == "Scatter diag.")
+        .ok_or("no scatter sheet")?;
+    let corner = s
+        .cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text("Hs \\ Tz".into()))
+        .map(|(r, _, _)| *r)
+        .ok_or("no corner")?;
+    for (r, c, cell) in s.cells.iter_mut() {
+        if *r == corner {
+            match (&cell.value, *c) {
+                (_, 0) => cell.value = Out::Text("Hs \\ Tp".into()),
+                (Out::Number(tz), _) => cell.value = Out::Number(tz / ratio),
+                _ => {}
+            }
+        }
+    }
+    s.put(
+        0,
+        3,
+        CellOut::new(
+            format!("Tp columns: the IACS Tz columns divided by Tz/Tp = {ratio:.6} (γ = 1)"),
+            Fill::Guidance,
+        ),
+    );
+    Ok(())
+}
+
+/// Frequencies on [0.04, 8.04] rad/s where linear interpolation of the complex RAOs `f` is
+/// within `tol` (× (ω/1.5)³ above 1.5 rad/s) of each component's largest modulus: intervals of a 0.05 rad/s start grid
+/// are halved until the midpoint and quarter points interpolate within the tolerance.
+fn adaptive_omegas(
+    f: &dyn Fn(f64) -> [num_complex::Complex64; 3],
+    tol: f64,
+) -> Vec<(f64, [num_complex::Complex64; 3])> {
+    let start: Vec<f64> = (0..=160).map(|i| 0.04 + 0.05 * i as f64).collect();
+    let vals: Vec<_> = start.iter().map(|w| (*w, f(*w))).collect();
+    let mut scale = [0.0f64; 3];
+    for (_, v) in &vals {
+        for j in 0..3 {
+            scale[j] = scale[j].max(v[j].norm());
+        }
+    }
+    let ok = |a: &(f64, [num_complex::Complex64; 3]), b: &(f64, [num_complex::Complex64; 3])| {
+        [0.25, 0.5, 0.75].iter().all(|t| {
+            let w = a.0 + t * (b.0 - a.0);
+            let v = f(w);
+            // Short waves carry little energy in every sea state that matters: the tolerance
+            // grows as (ω / 1.5 rad/s)³ above 1.5 rad/s.
+            let relax = (w / 1.5).powi(3).max(1.0);
+            (0..3).all(|j| {
+                (v[j] - (a.1[j] + (b.1[j] - a.1[j]) * *t)).norm() <= tol * relax * scale[j]
+            })
+        })
+    };
+    let mut out = vec![vals[0]];
+    for pair in vals.windows(2) {
+        let mut stack = vec![(pair[0], pair[1])];
+        let mut pieces = Vec::new();
+        while let Some((a, b)) = stack.pop() {
+            if b.0 - a.0 < 2e-3 || ok(&a, &b) {
+                pieces.push(b);
+            } else {
+                let m = 0.5 * (a.0 + b.0);
+                let mid = (m, f(m));
+                stack.push((mid, b));
+                stack.push((a, mid));
+            }
+        }
+        out.extend(pieces);
+    }
+    out
+}
+
+/// The closed-form RAOs of the template frigate at every speed and heading of the template,
+/// sampled adaptively ([`adaptive_omegas`], 1e-5 of the largest modulus), moved to (x_ref from
+/// AP, centreline) with phases on the local crest in the lag convention.
+fn frigate_rao_rows(x_ref: f64) -> Res<Vec<Vec<Out>>> {
+    use seakeep::models::cfe::{Condition, RollModel, Ship, ShipParticulars, SmithFactor};
+    use seakeep::models::external_rao::{from_midship, Reference};
+    let ship = Ship::new(ShipParticulars {
+        lpp: 124.5,
+        breadth: 14.7,
+        draught: 4.64,
+        block_coefficient: 0.4695,
+        waterplane_coefficient: 0.75,
+        gm: 1.224,
+        kg: 6.44,
+        roll_period: 11.7,
+        roll_split: 0.4,
+        roll_added_damping: 0.1,
+        pitch_damping: 0.0,
+        smith_factor: SmithFactor::Full,
+        roll_model: RollModel::Slope,
+        effective_wave_slope: None,
+    })?;
+    let reference = Reference {
+        x_m: x_ref - 124.5 / 2.0,
+        y: 0.0,
+    };
+    let mut rows = Vec::new();
+    for speed in [10.0, 17.0, 24.0] {
+        for h in 0..13 {
+            let heading = 15.0 * h as f64;
+            let cond = Condition::new(speed, heading)?;
+            let at = |w: f64| {
+                let r = ship.rao(&cond, w);
+                from_midship(
+                    [r.heave, r.pitch, r.roll],
+                    r.k,
+                    cond.cos_mu,
+                    cond.sin_mu,
+                    reference,
+                )
+            };
+            for (w, m) in adaptive_omegas(&at, 1e-4) {
+                // Printed to 8 significant digits, as a seakeeping code would print them.
+                let fix = |x: f64| Out::Number(format!("{x:.7e}").parse().unwrap_or(x));
+                let lag = |z: num_complex::Complex64| fix(-(z.arg().to_degrees()));
+                rows.push(vec![
+                    Out::Number(speed),
+                    Out::Number(heading),
+                    fix(w),
+                    fix(m[0].norm()),
+                    lag(m[0]),
+                    fix(m[2].norm().to_degrees()),
+                    lag(m[2]),
+                    fix(m[1].norm().to_degrees()),
+                    lag(m[1]),
+                ]);
+            }
+        }
+    }
+    eprintln!("{} RAO rows", rows.len());
+    Ok(rows)
 }

@@ -62,6 +62,54 @@ pub struct Formula {
     deps: Vec<String>,
 }
 
+impl Formula {
+    /// The names this formula uses (variables and other formulas).
+    pub fn deps(&self) -> &[String] {
+        &self.deps
+    }
+}
+
+/// The seakeep functions in a context built once and shared (also across threads) by
+/// repeated evaluations ([`FormulaSet::evaluate_target`]).
+pub struct Functions(HashMapContext);
+
+impl Functions {
+    /// The context with every function of [`FUNCTIONS`].
+    pub fn new() -> Self {
+        Self(context())
+    }
+}
+
+impl Default for Functions {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// A context of a few variables on top of the shared functions.
+struct Layered<'a> {
+    functions: &'a HashMapContext,
+    vars: &'a [(&'a str, Value)],
+}
+
+impl evalexpr::Context for Layered<'_> {
+    fn get_value(&self, identifier: &str) -> Option<&Value> {
+        self.vars
+            .iter()
+            .find(|(n, _)| *n == identifier)
+            .map(|(_, v)| v)
+    }
+    fn call_function(&self, identifier: &str, argument: &Value) -> evalexpr::EvalexprResult<Value> {
+        self.functions.call_function(identifier, argument)
+    }
+    fn are_builtin_functions_disabled(&self) -> bool {
+        self.functions.are_builtin_functions_disabled()
+    }
+    fn set_builtin_functions_disabled(&mut self, _: bool) -> evalexpr::EvalexprResult<()> {
+        Err(EvalexprError::ContextNotMutable)
+    }
+}
+
 /// A set of formulas in evaluation order.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct FormulaSet {
@@ -251,6 +299,94 @@ impl FormulaSet {
             return Err(problems);
         }
         order(parsed).map(|formulas| Self { formulas })
+    }
+
+    /// The formulas for which `keep` is true, in the same order (a formula kept must not use
+    /// one left out, or its evaluation reports the name as not available).
+    pub fn subset(&self, keep: impl Fn(&Formula) -> bool) -> Self {
+        Self {
+            formulas: self.formulas.iter().filter(|f| keep(f)).cloned().collect(),
+        }
+    }
+
+    /// The indices (evaluation order) of `target` and every formula it uses, directly or
+    /// through others; empty when `target` is not a formula.
+    pub fn closure(&self, target: &str) -> Vec<usize> {
+        let mut need: HashSet<&str> = HashSet::new();
+        let mut stack = vec![target];
+        while let Some(n) = stack.pop() {
+            if let Some(f) = self.formulas.iter().find(|f| f.name == n) {
+                if need.insert(f.name.as_str()) {
+                    stack.extend(f.deps.iter().map(String::as_str));
+                }
+            }
+        }
+        (0..self.formulas.len())
+            .filter(|i| need.contains(self.formulas[*i].name.as_str()))
+            .collect()
+    }
+
+    /// Evaluates the formulas `closure` (from [`FormulaSet::closure`]; the last is the
+    /// target) with the other names taken from `lookup`, and returns the target's value.
+    ///
+    /// # Errors
+    /// A name that `lookup` does not give, an evaluation error, or a non-finite or
+    /// non-scalar value, as a message naming the formula.
+    pub fn evaluate_target(
+        &self,
+        closure: &[usize],
+        functions: &Functions,
+        lookup: &dyn Fn(&str) -> Option<Scalar>,
+    ) -> Result<Scalar, String> {
+        let mut done: Vec<(&str, Scalar)> = Vec::with_capacity(closure.len());
+        let mut vars: Vec<(&str, Value)> = Vec::new();
+        for &i in closure {
+            let Some(f) = self.formulas.get(i) else {
+                return Err(format!("formula index {i} out of range"));
+            };
+            vars.clear();
+            for d in &f.deps {
+                let v = done
+                    .iter()
+                    .find(|(n, _)| *n == d.as_str())
+                    .map(|(_, v)| *v)
+                    .or_else(|| lookup(d))
+                    .ok_or_else(|| format!("formula '{}': '{d}' is not available here", f.name))?;
+                vars.push((
+                    d.as_str(),
+                    match v {
+                        Scalar::Number(x) => Value::Float(x),
+                        Scalar::Bool(b) => Value::Boolean(b),
+                    },
+                ));
+            }
+            let ctx = Layered {
+                functions: &functions.0,
+                vars: &vars,
+            };
+            let v = match f.tree.eval_with_context(&ctx) {
+                Ok(Value::Float(x)) if x.is_finite() => Scalar::Number(x),
+                Ok(Value::Int(i)) => Scalar::Number(i as f64),
+                Ok(Value::Boolean(b)) => Scalar::Bool(b),
+                Ok(Value::Float(x)) => {
+                    return Err(format!(
+                        "formula '{}' gives the non-finite value {x}",
+                        f.name
+                    ))
+                }
+                Ok(v) => {
+                    return Err(format!(
+                        "formula '{}' must give a number or a boolean, gives {v}",
+                        f.name
+                    ))
+                }
+                Err(e) => return Err(format!("formula '{}' cannot be evaluated: {e}", f.name)),
+            };
+            done.push((f.name.as_str(), v));
+        }
+        done.last()
+            .map(|(_, v)| *v)
+            .ok_or_else(|| "no formula to evaluate".to_string())
     }
 
     /// Formulas in evaluation order.

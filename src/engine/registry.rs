@@ -63,8 +63,9 @@ impl Model for Described {
 }
 
 const ST: &[&str] = &["short-term"];
-const ALL_CF: &[&str] = &["short-term", "long-term-vbm", "availability"];
-const MOTIONS: &[&str] = &["short-term", "availability"];
+const ALL_CF: &[&str] = &["short-term", "long-term-vbm", "availability", "operability"];
+const MOTIONS: &[&str] = &["short-term", "availability", "operability"];
+const OP: &[&str] = &["operability"];
 const LT: &[&str] = &["long-term-vbm"];
 const AV: &[&str] = &["availability"];
 
@@ -115,7 +116,7 @@ pub static MODELS: &[Described] = &[
         title: "closed-form vertical wave bending moment amidships",
         spec: "spec/cfe.md §4",
         tags: &[Tag::V],
-        used_by: &["short-term", "long-term-vbm"],
+        used_by: &["short-term", "long-term-vbm", "operability"],
         implementation: "models::cfe::Ship::rao",
     },
     Described {
@@ -165,6 +166,22 @@ pub static MODELS: &[Described] = &[
         tags: &[Tag::S],
         used_by: AV,
         implementation: "models::availability::AvailabilityCase::evaluate",
+    },
+    Described {
+        id: "external-rao",
+        title: "external RAO table (panel or strip theory): complex linear interpolation in ω, lead/lag phases, rigid-body transfer from a reference point to midship",
+        spec: "spec/sheets.md §4, spec/responses.md §1",
+        tags: &[Tag::R],
+        used_by: OP,
+        implementation: "models::external_rao::ExternalRaos, to_midship",
+    },
+    Described {
+        id: "operability",
+        title: "operability against mission criteria: limiting Hs by exact scaling, exact inversion or bisection; polar tables",
+        spec: "spec/sheets.md §4",
+        tags: &[Tag::S],
+        used_by: OP,
+        implementation: "models::operability::OperabilityCase::evaluate",
     },
     Described {
         id: "long-term-vbm",

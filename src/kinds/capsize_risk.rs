@@ -103,7 +103,7 @@ const ROWS: &[Row] = &[
     ),
 ];
 
-const SPEEDS: List = List {
+pub(crate) const SPEEDS: List = List {
     columns: &[
         Column {
             key: "speed_kn",
@@ -150,7 +150,7 @@ const HEADING_REFS: [&[X]; 13] = {
     out
 };
 
-const HEADINGS: List = List {
+pub(crate) const HEADINGS: List = List {
     columns: &[
         Column {
             key: "heading_deg",

@@ -10,6 +10,7 @@ macro_rules! result_keys {
 pub mod availability;
 pub mod capsize_risk;
 pub mod long_term_vbm;
+pub mod operability;
 pub mod scatter;
 pub mod schema;
 pub mod ship;
@@ -167,6 +168,7 @@ pub static KINDS: &[&dyn Kind] = &[
     &short_term::ShortTerm,
     &long_term_vbm::LongTermVbm,
     &availability::Availability,
+    &operability::Operability,
     &capsize_risk::CapsizeRisk,
 ];
 

@@ -340,3 +340,47 @@ pub fn block_coefficient(params: &mut Params, sheet: &str) -> Result<f64, Vec<Pr
     };
     Ok(cb)
 }
+
+const fn same(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// The ship rows with another example ship: the section title replaced and, for every
+/// `(key, example, note)` given, that key's template value and note (the keys, types,
+/// defaults and ranges stay those of [`SHIP_ROWS`]). `N` must be `SHIP_ROWS.len()`.
+pub const fn ship_rows_for<const N: usize>(
+    title: &'static str,
+    examples: &'static [(&'static str, X, &'static str)],
+) -> [Row; N] {
+    let mut out = [Row::Section(""); N];
+    let mut i = 0;
+    while i < N {
+        out[i] = match SHIP_ROWS[i] {
+            Row::Section(_) => Row::Section(title),
+            Row::Param(mut p) => {
+                let mut j = 0;
+                while j < examples.len() {
+                    if same(examples[j].0, p.key) {
+                        p.example = examples[j].1;
+                        p.note = examples[j].2;
+                    }
+                    j += 1;
+                }
+                Row::Param(p)
+            }
+        };
+        i += 1;
+    }
+    out
+}

@@ -7,7 +7,9 @@
 pub mod availability;
 pub mod capsize;
 pub mod cfe;
+pub mod external_rao;
 pub mod long_term;
+pub mod operability;
 pub mod responses;
 pub mod short_term;
 pub mod waves;

@@ -23,6 +23,8 @@ pub enum Fill {
     Guidance,
     /// Light red: a failed check in a result grid.
     Fail,
+    /// A five-step colour scale, 0 = red (worst) … 4 = green (best), for result grids.
+    Scale(u8),
     /// No fill.
     Plain,
 }
@@ -35,6 +37,13 @@ impl Fill {
             Fill::Intermediate => Some(0xD9D9D9),
             Fill::Guidance => Some(0x92D050),
             Fill::Fail => Some(0xFFC7CE),
+            Fill::Scale(step) => Some(match step {
+                0 => 0xF8696B,
+                1 => 0xFBAA77,
+                2 => 0xFFEB84,
+                3 => 0xB1D580,
+                _ => 0x63BE7B,
+            }),
             Fill::Plain => None,
         }
     }
@@ -304,6 +313,10 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
                 ChartKind::Columns => ChartType::Column,
                 ChartKind::Radar => ChartType::Radar,
             });
+            if ch.kind == ChartKind::Radar {
+                // Polar pictures need room: 640 × 520 px instead of the 480 × 288 default.
+                chart.set_width(640).set_height(520);
+            }
             chart.title().set_name(&ch.title);
             chart.x_axis().set_name(&ch.x_title);
             chart.y_axis().set_name(&ch.y_title);

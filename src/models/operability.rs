@@ -1,0 +1,1180 @@
+//! Operability against mission criteria over speeds, headings and a scatter diagram
+//! (spec/sheets.md §4), on the closed-form RAOs or an external RAO table.
+//!
+//! Linearity is exploited throughout: for every (speed, heading, period column) one converged
+//! sweep gives the unit-Hs (Hs = 1 m) cross-spectral moments of heave, pitch and roll; every
+//! location's responses are quadratic forms of them (only the relative motion needs the wave
+//! phase at the point). Linear statistics then scale with Hs, the event rates and the MSI are
+//! inverted exactly, and the MII and formula criteria are bisected.
+
+use super::cfe::{Condition, Ship};
+use super::external_rao::{Coverage, ExternalRaos};
+use super::responses::{mii_per_hour, msi_pct, EventRates, Operator, Point, PointMoments};
+use super::short_term::Spreading;
+use super::waves::{converge, peak, Moments, SeaState, SpectrumShape};
+use super::{ModelError, G};
+use num_complex::Complex64;
+
+/// Where the motions come from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MotionSource {
+    /// The closed-form RAOs of the ship (spec/cfe.md).
+    ClosedForm,
+    /// An external RAO table (the VBM stays closed-form).
+    External(ExternalRaos),
+}
+
+/// A response of sheets.md §4.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Response {
+    /// Heave at the CG, m.
+    Heave,
+    /// Pitch, rad.
+    Pitch,
+    /// Roll, rad.
+    Roll,
+    /// Vertical bending moment amidships, N·m (always the closed form).
+    Vbm,
+    /// Vertical motion at a location, m.
+    VerticalMotion,
+    /// Relative motion (ship minus wave) at a location, m.
+    RelativeMotion,
+    /// Vertical velocity at a location, m/s.
+    VerticalVelocity,
+    /// Vertical acceleration at a location, m/s².
+    VerticalAcc,
+    /// Longitudinal acceleration at a location, m/s².
+    LongitudinalAcc,
+    /// Transverse acceleration at a location, m/s².
+    TransverseAcc,
+    /// Horizontal acceleration (σ² = σ_x² + σ_y²) at a location, m/s².
+    HorizontalAcc,
+    /// Lateral force estimator at a location, m/s².
+    Lfe,
+    /// Slams per hour at a location.
+    Slamming,
+    /// Deck wetness events per hour at a location.
+    DeckWetness,
+    /// Emergences per hour at a location.
+    Emergence,
+    /// Motion sickness incidence at a location, % (2 hours).
+    Msi,
+    /// Motion-induced interruptions per hour at a location.
+    Mii,
+}
+
+impl Response {
+    /// Every response, in the order of sheets.md §4.
+    pub const ALL: [Response; 17] = [
+        Response::Heave,
+        Response::Pitch,
+        Response::Roll,
+        Response::VerticalMotion,
+        Response::RelativeMotion,
+        Response::VerticalVelocity,
+        Response::VerticalAcc,
+        Response::LongitudinalAcc,
+        Response::TransverseAcc,
+        Response::HorizontalAcc,
+        Response::Lfe,
+        Response::Slamming,
+        Response::DeckWetness,
+        Response::Emergence,
+        Response::Msi,
+        Response::Mii,
+        Response::Vbm,
+    ];
+
+    /// The workbook word.
+    pub fn word(self) -> &'static str {
+        match self {
+            Response::Heave => "heave",
+            Response::Pitch => "pitch",
+            Response::Roll => "roll",
+            Response::Vbm => "vbm",
+            Response::VerticalMotion => "vertical_motion",
+            Response::RelativeMotion => "relative_motion",
+            Response::VerticalVelocity => "vertical_velocity",
+            Response::VerticalAcc => "vertical_acc",
+            Response::LongitudinalAcc => "longitudinal_acc",
+            Response::TransverseAcc => "transverse_acc",
+            Response::HorizontalAcc => "horizontal_acc",
+            Response::Lfe => "lfe",
+            Response::Slamming => "slamming",
+            Response::DeckWetness => "deck_wetness",
+            Response::Emergence => "emergence",
+            Response::Msi => "msi",
+            Response::Mii => "mii",
+        }
+    }
+
+    /// True for responses at a location.
+    pub fn at_location(self) -> bool {
+        !matches!(
+            self,
+            Response::Heave | Response::Pitch | Response::Roll | Response::Vbm
+        )
+    }
+
+    /// The statistics valid for this response.
+    pub fn statistics(self) -> &'static [Statistic] {
+        match self {
+            Response::Slamming | Response::DeckWetness | Response::Emergence | Response::Mii => {
+                &[Statistic::PerHour]
+            }
+            Response::Msi => &[Statistic::Pct],
+            _ => &[Statistic::Rms, Statistic::Significant, Statistic::Peak],
+        }
+    }
+}
+
+/// A statistic of sheets.md §4.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Statistic {
+    /// σ.
+    Rms,
+    /// Significant amplitude 2σ (the mean of the highest third of the Rayleigh amplitudes).
+    Significant,
+    /// Most probable peak σ √(2 ln N) in the reference period, N = T_ref / Tz of the waves.
+    Peak,
+    /// Events per hour.
+    PerHour,
+    /// Percent (MSI).
+    Pct,
+}
+
+impl Statistic {
+    /// The workbook word.
+    pub fn word(self) -> &'static str {
+        match self {
+            Statistic::Rms => "rms",
+            Statistic::Significant => "significant",
+            Statistic::Peak => "peak",
+            Statistic::PerHour => "per_hour",
+            Statistic::Pct => "pct",
+        }
+    }
+}
+
+/// What a criterion measures.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Measure {
+    /// A response statistic (SI units) at an optional location index; `reference_period`
+    /// (s) is used by `Peak` only.
+    Response {
+        /// Response.
+        response: Response,
+        /// Statistic.
+        statistic: Statistic,
+        /// Location index (responses at a location).
+        location: Option<usize>,
+        /// T_ref for peaks, s.
+        reference_period: f64,
+    },
+    /// A boolean plugin formula, by index into the caller's formula criteria.
+    Formula(usize),
+}
+
+/// One criterion: a measure and its limit (SI units; unused for formulas).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Criterion {
+    /// What is measured.
+    pub measure: Measure,
+    /// The largest allowed value (≤ passes).
+    pub limit: f64,
+}
+
+/// A mission: a name and the indices of its criteria.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mission {
+    /// Name.
+    pub name: String,
+    /// Criteria indices.
+    pub criteria: Vec<usize>,
+}
+
+/// The unit-Hs (Hs = 1 m) moments of one (speed, heading, period column).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unit {
+    /// Heave, pitch, roll (rad) and VBM (N·m) moments.
+    pub ship: [Moments; 4],
+    /// Every location's moments.
+    pub points: Vec<PointMoments>,
+    /// Tz of the waves, s (cycle count of the peaks).
+    pub wave_tz: f64,
+}
+
+/// The state of one sea state: unit moments scaled to Hs.
+#[derive(Debug, Clone, Copy)]
+pub struct State<'a> {
+    /// The unit moments.
+    pub unit: &'a Unit,
+    /// Hs, m.
+    pub hs: f64,
+}
+
+/// The sea-state-independent inputs a statistic needs.
+#[derive(Debug, Clone, Copy)]
+pub struct Context<'a> {
+    /// Locations.
+    pub locations: &'a [Point],
+    /// Lpp (slamming threshold), m.
+    pub lpp: f64,
+    /// The operator (MII).
+    pub operator: &'a Operator,
+}
+
+impl State<'_> {
+    /// The value of a response statistic at this Hs, SI units (m, rad, m/s, m/s², N·m, per
+    /// hour, %); `None` for a location index out of range or a location response without one.
+    pub fn value(
+        &self,
+        ctx: &Context<'_>,
+        response: Response,
+        statistic: Statistic,
+        location: Option<usize>,
+        reference_period: f64,
+    ) -> Option<f64> {
+        let h2 = self.hs * self.hs;
+        let point = |i: Option<usize>| {
+            i.and_then(|i| Some((self.unit.points.get(i)?, ctx.locations.get(i)?)))
+        };
+        let linear = |m: Moments| -> f64 {
+            let s = m.sigma() * self.hs;
+            match statistic {
+                Statistic::Rms => s,
+                Statistic::Significant => 2.0 * s,
+                Statistic::Peak => {
+                    if reference_period > 0.0 {
+                        peak(s, reference_period / self.unit.wave_tz).most_probable
+                    } else {
+                        s
+                    }
+                }
+                Statistic::PerHour | Statistic::Pct => f64::NAN,
+            }
+        };
+        let ship = |i: usize| Some(linear(self.unit.ship[i]));
+        match response {
+            Response::Heave => ship(0),
+            Response::Pitch => ship(1),
+            Response::Roll => ship(2),
+            Response::Vbm => ship(3),
+            _ => {
+                let (m, p) = point(location)?;
+                let v = match response {
+                    Response::VerticalMotion => linear(m.vertical),
+                    Response::RelativeMotion => linear(m.relative),
+                    Response::VerticalVelocity => linear(velocity(m)),
+                    Response::VerticalAcc => linear(m.acc_vertical),
+                    Response::LongitudinalAcc => linear(m.acc_longitudinal),
+                    Response::TransverseAcc => linear(m.acc_transverse),
+                    Response::HorizontalAcc => linear(m.acc_horizontal()),
+                    Response::Lfe => linear(m.lfe),
+                    Response::Slamming | Response::DeckWetness | Response::Emergence => {
+                        let ev = EventRates::new(
+                            &m.relative.scaled(h2),
+                            &m.relative_velocity.scaled(h2),
+                            p,
+                            ctx.lpp,
+                        );
+                        let pr = match response {
+                            Response::Slamming => ev.p_slam,
+                            Response::DeckWetness => ev.p_wetness,
+                            _ => ev.p_emergence,
+                        };
+                        ev.events(pr, 3600.0)
+                    }
+                    Response::Msi => msi_pct(&m.acc_vertical.scaled(h2)),
+                    Response::Mii => mii_per_hour(&m.x1.scaled(h2), &m.x2.scaled(h2), ctx.operator),
+                    Response::Heave | Response::Pitch | Response::Roll | Response::Vbm => f64::NAN,
+                };
+                Some(v)
+            }
+        }
+    }
+}
+
+/// Vertical-velocity moments from the vertical motion and acceleration: m0 = m2(z),
+/// m2 = m4(z).
+fn velocity(m: &PointMoments) -> Moments {
+    Moments {
+        m0: m.vertical.m2,
+        m2: m.acc_vertical.m0,
+    }
+}
+
+/// Boolean plugin-formula criteria, evaluated per sea state by the caller.
+pub trait FormulaCriteria: Sync {
+    /// Whether formula criterion `index` holds at speed `speed_kn`, heading `heading_deg`,
+    /// period column `period` (s, of the scatter's kind) and the sea state `state`.
+    ///
+    /// # Errors
+    /// A formula that cannot be evaluated (message for the user).
+    fn holds(
+        &self,
+        index: usize,
+        speed_kn: f64,
+        heading_deg: f64,
+        period: f64,
+        state: &State<'_>,
+    ) -> Result<bool, String>;
+}
+
+/// No formula criteria.
+pub struct NoFormulas;
+
+impl FormulaCriteria for NoFormulas {
+    fn holds(&self, _: usize, _: f64, _: f64, _: f64, _: &State<'_>) -> Result<bool, String> {
+        Ok(true)
+    }
+}
+
+/// Everything the operability model needs.
+#[derive(Debug, Clone)]
+pub struct OperabilityCase {
+    /// The ship (closed-form motions and always the VBM).
+    pub ship: Ship,
+    /// Motion source.
+    pub motions: MotionSource,
+    /// Spectrum shape (γ).
+    pub shape: SpectrumShape,
+    /// True when the scatter's period columns are Tp (else Tz).
+    pub periods_are_tp: bool,
+    /// Spreading.
+    pub spreading: Spreading,
+    /// Horizontal accelerations include the tilt of gravity.
+    pub include_gravity: bool,
+    /// The operator for LFE and MII.
+    pub operator: Operator,
+    /// Speeds (kn) and probabilities (summing to 1).
+    pub speeds: Vec<(f64, f64)>,
+    /// Headings (deg) and probabilities (summing to 1).
+    pub headings: Vec<(f64, f64)>,
+    /// Hs bin centres (m), increasing.
+    pub hs: Vec<f64>,
+    /// Period bin centres (s), increasing.
+    pub periods: Vec<f64>,
+    /// p[hs][period], summing to 1.
+    pub p: Vec<Vec<f64>>,
+    /// Locations.
+    pub locations: Vec<Point>,
+    /// Criteria.
+    pub criteria: Vec<Criterion>,
+    /// Missions.
+    pub missions: Vec<Mission>,
+}
+
+/// Bisection tolerance on Hs, m (spec/sheets.md §4).
+pub const HS_TOLERANCE: f64 = 1e-6;
+
+/// The limiting Hs of one cell: `None` = unbounded (above 2 × the largest scatter Hs), and
+/// the governing criterion index (`None` when unbounded).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limit {
+    /// Limiting Hs, m.
+    pub hs: Option<f64>,
+    /// Governing criterion.
+    pub governing: Option<usize>,
+}
+
+/// The result of the model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Operability {
+    /// Per mission (then "all" last): total operability in [0, 1].
+    pub total: Vec<f64>,
+    /// [mission][speed][heading]: operability given speed and heading.
+    pub polar: Vec<Vec<Vec<f64>>>,
+    /// [mission][speed]: operability given the speed.
+    pub by_speed: Vec<Vec<f64>>,
+    /// [mission][speed][heading][period]: limiting Hs.
+    pub limits: Vec<Vec<Vec<Vec<Limit>>>>,
+    /// [criterion][speed][heading][period]: limiting Hs of each criterion alone.
+    pub criterion_limits: Vec<Vec<Vec<Vec<Option<f64>>>>>,
+    /// Largest Simpson point count and whether every sweep converged.
+    pub grid: (usize, bool),
+    /// RAO sweeps done (speed × heading × period columns with probability).
+    pub sweeps: usize,
+    /// Per period column: true when it holds probability and was swept (the limits of the
+    /// other columns are not computed and read `None`).
+    pub columns: Vec<bool>,
+    /// External table frequency coverage (any sweep).
+    pub coverage: Coverage,
+    /// Formula criteria false in calm water: (criterion, speed, heading, period) indices.
+    pub calm_failures: Vec<(usize, usize, usize, usize)>,
+}
+
+/// Halvings of the lattice step after the first doubling pair (h₀/2 … h₀/16 fine).
+const LATTICE_LEVELS: u32 = 3;
+/// Finest lattice nodes per coarse step h₀.
+const FINE_UNITS: i64 = 1 << (LATTICE_LEVELS + 1);
+/// The coarse lattice step in u = ln ω: ln 30 / 400 (401 points on [0.2, 6] ω_p).
+const LATTICE_H0: f64 = 0.008_502_993_454_155_389;
+/// The finest lattice step h₀ / 16.
+const LATTICE_HF: f64 = LATTICE_H0 / FINE_UNITS as f64;
+
+/// One period column on the lattice: its sea state (Hs = 1 m), coarse node span [s0, e0]
+/// (multiples of h₀) and ω S(ω) at the nodes of its first fine grid (step h₀/2).
+#[derive(Debug, Clone)]
+struct PeriodGrid {
+    sea: SeaState,
+    s0: i64,
+    e0: i64,
+    js: Vec<f64>,
+}
+
+/// The number of accumulators per frequency: 6 cross terms × 4 powers of ω_e², the wave
+/// terms 1, ω_e², ω_e⁴ and the VBM m0, m2.
+const NA: usize = 29;
+
+/// Accumulated unit-Hs sums of one grid.
+#[derive(Debug, Clone)]
+struct Sums {
+    a: [f64; NA],
+    /// Per location: Σ w S ω_e^{2n} Re(H_z ζ*), n = 0, 1, 2.
+    rel: Vec<[f64; 3]>,
+}
+
+impl Sums {
+    fn new(n: usize) -> Self {
+        Self {
+            a: [0.0; NA],
+            rel: vec![[0.0; 3]; n],
+        }
+    }
+    /// Adds a node's terms (cross terms, then 3 per location) with weight `w`.
+    #[inline]
+    fn add(&mut self, w: f64, node: &[f64]) {
+        for (q, t) in self.a.iter_mut().zip(node) {
+            *q += w * t;
+        }
+        for (q, t) in self.rel.iter_mut().zip(node[NA..].chunks_exact(3)) {
+            q[0] += w * t[0];
+            q[1] += w * t[1];
+            q[2] += w * t[2];
+        }
+    }
+}
+
+/// The cross-spectral matrix entry (i, j) of power n (0..=3 → ω_e^{0,2,4,6}).
+fn cross(a: &[f64; NA], n: usize, i: usize, j: usize) -> f64 {
+    const IDX: [[usize; 3]; 3] = [[0, 1, 2], [1, 3, 4], [2, 4, 5]];
+    a[6 * n + IDX[i][j]]
+}
+
+/// c^T A_n c for a real vector c over (heave, pitch, roll).
+fn form(a: &[f64; NA], n: usize, c: [f64; 3]) -> f64 {
+    bilinear(a, n, c, c)
+}
+
+/// x^T A_n y (bilinear form).
+fn bilinear(a: &[f64; NA], n: usize, x: [f64; 3], y: [f64; 3]) -> f64 {
+    x.iter()
+        .enumerate()
+        .map(|(i, xi)| {
+            y.iter()
+                .enumerate()
+                .map(|(j, yj)| xi * yj * cross(a, n, i, j))
+                .sum::<f64>()
+        })
+        .sum()
+}
+
+impl OperabilityCase {
+    /// The unit moments from accumulated sums (spec/responses.md §1, §2, §4).
+    fn unit(&self, s: &Sums, wave_tz: f64) -> Unit {
+        let a = &s.a;
+        let m = |i: usize| Moments {
+            m0: cross(a, 0, i, i),
+            m2: cross(a, 1, i, i),
+        };
+        let ship = [
+            m(0),
+            m(1),
+            m(2),
+            Moments {
+                m0: a[27],
+                m2: a[28],
+            },
+        ];
+        let lh = self.operator.tipping();
+        let points = self
+            .locations
+            .iter()
+            .zip(&s.rel)
+            .map(|(p, rel)| {
+                let c = [1.0, p.x_m, p.y];
+                let z = p.z_rel;
+                let vertical = Moments {
+                    m0: form(a, 0, c),
+                    m2: form(a, 1, c),
+                };
+                let acc_vertical = Moments {
+                    m0: form(a, 2, c),
+                    m2: form(a, 3, c),
+                };
+                // |f|² |H|² with f = g + ω_e² z' (tilt) or ω_e² z' (kinematic).
+                let tilt = |i: usize, n: usize, gravity: bool| {
+                    let (d0, d1, d2) = (
+                        cross(a, n, i, i),
+                        cross(a, n + 1, i, i),
+                        cross(a, n + 2, i, i),
+                    );
+                    if gravity {
+                        G * G * d0 + 2.0 * G * z * d1 + z * z * d2
+                    } else {
+                        z * z * d2
+                    }
+                };
+                let tilted = |i: usize, gravity: bool| Moments {
+                    m0: tilt(i, 0, gravity),
+                    m2: tilt(i, 1, gravity),
+                };
+                let relative = Moments {
+                    m0: vertical.m0 - 2.0 * rel[0] + a[24],
+                    m2: vertical.m2 - 2.0 * rel[1] + a[25],
+                };
+                let relative_velocity = Moments {
+                    m0: relative.m2,
+                    m2: acc_vertical.m0 - 2.0 * rel[2] + a[26],
+                };
+                // X1,2 = ∓ g H_φ + ω_e² (l/h H_z ∓ z' H_φ) (spec/responses.md §4).
+                let x = |sign: f64| {
+                    let u = [0.0, 0.0, -sign * G];
+                    let v = [lh, lh * p.x_m, lh * p.y - sign * z];
+                    Moments {
+                        m0: form(a, 0, u) + 2.0 * bilinear(a, 1, u, v) + form(a, 2, v),
+                        m2: form(a, 1, u) + 2.0 * bilinear(a, 2, u, v) + form(a, 3, v),
+                    }
+                };
+                PointMoments {
+                    vertical,
+                    acc_vertical,
+                    acc_longitudinal: tilted(1, self.include_gravity),
+                    acc_transverse: tilted(2, self.include_gravity),
+                    relative,
+                    relative_velocity,
+                    lfe: tilted(2, true),
+                    x1: x(1.0),
+                    x2: x(-1.0),
+                }
+            })
+            .collect();
+        Unit {
+            ship,
+            points,
+            wave_tz,
+        }
+    }
+
+    fn sigmas(u: &Unit) -> Vec<f64> {
+        let mut v: Vec<f64> = u.ship.iter().map(Moments::sigma).collect();
+        for p in &u.points {
+            v.extend(p.sigmas());
+        }
+        v
+    }
+
+    /// The sea state of a period column at Hs = 1 m.
+    fn sea(&self, period: f64) -> Result<SeaState, ModelError> {
+        if self.periods_are_tp {
+            SeaState::from_tp(1.0, period, self.shape)
+        } else {
+            SeaState::from_tz(1.0, period, self.shape)
+        }
+    }
+
+    /// The directions of the spreading at a heading, with the external table of each.
+    #[allow(clippy::type_complexity)]
+    fn directions(
+        &self,
+        speed_kn: f64,
+        heading_deg: f64,
+    ) -> Result<Vec<(Condition, f64, Option<&super::external_rao::RaoTable>)>, ModelError> {
+        let mut directions = Vec::new();
+        for (off, w) in self.spreading.directions() {
+            let cond = Condition::new(speed_kn, heading_deg + off)?;
+            let table = match &self.motions {
+                MotionSource::ClosedForm => None,
+                MotionSource::External(x) => {
+                    Some(x.table(speed_kn, heading_deg + off).ok_or_else(|| {
+                        ModelError::new(
+                            "rao",
+                            format!(
+                                "the RAO table has no rows for speed {speed_kn} kn and heading {}°",
+                                (heading_deg + off).rem_euclid(360.0)
+                            ),
+                        )
+                    })?)
+                }
+            };
+            directions.push((cond, w, table));
+        }
+        Ok(directions)
+    }
+
+    /// The integrand terms at ω summed over the spreading directions (weights included, S
+    /// not): `out` gets the [`NA`] cross terms and then 3 relative-motion terms per location.
+    fn node(
+        &self,
+        directions: &[(Condition, f64, Option<&super::external_rao::RaoTable>)],
+        omega: f64,
+        coverage: &mut Coverage,
+        rel: &mut Vec<[f64; 3]>,
+        out: &mut [f64],
+    ) {
+        out.iter_mut().for_each(|x| *x = 0.0);
+        for (cond, dw, table) in directions {
+            let (h, omega_e, k, vbm) = match (table, &self.motions) {
+                (Some(t), MotionSource::External(x)) => {
+                    let h = x.midship(t, omega, cond.cos_mu, cond.sin_mu, coverage);
+                    let (we, vbm) = self.ship.vbm(cond, omega);
+                    (h, we, omega * omega / G, vbm)
+                }
+                _ => {
+                    let r = self.ship.rao(cond, omega);
+                    ([r.heave, r.pitch, r.roll], r.omega_e, r.k, r.vbm)
+                }
+            };
+            let t = Self::terms(&self.locations, &h, omega_e, k, vbm, cond, rel);
+            for (o, x) in out.iter_mut().zip(t.iter().chain(rel.iter().flatten())) {
+                *o += dw * x;
+            }
+        }
+    }
+
+    /// Converged unit moments of every period column at one speed and heading
+    /// (spec/waves.md §3), sharing the RAO evaluations between the columns.
+    ///
+    /// The integrals ∫ f dω are taken as ∫ f(e^u) e^u du by composite Simpson in u = ln ω on
+    /// one lattice of nodes u = j·h shared by every column: each column's range
+    /// [0.2 ω_p, 6 ω_p] is widened to the nearest coarse nodes (less than one coarse step,
+    /// about 0.9 % in ω), the coarse step h₀ = ln 30 / 400 gives the 401 points of the
+    /// natural range, and the doubling test of spec/waves.md §3 halves the step down to
+    /// h₀/16 (about 6 400 points). RAOs depend on ω, not on the period, so each lattice node
+    /// is evaluated once for all columns; in u every spectrum has the same shape, shifted.
+    /// Returns, per column, the unit moments, the Simpson count used and whether it
+    /// converged, and the external table coverage.
+    ///
+    /// # Errors
+    /// A degenerate sea state or condition, or a heading missing from the external table.
+    #[allow(clippy::type_complexity)]
+    pub fn sweeps(
+        &self,
+        speed_kn: f64,
+        heading_deg: f64,
+        periods: &[f64],
+    ) -> Result<(Vec<(Unit, usize, bool)>, Coverage), ModelError> {
+        let grids = self.lattice(periods)?;
+        self.sweeps_on(speed_kn, heading_deg, &grids)
+    }
+
+    /// The lattice span of every period column and ω S(ω) on its first fine grid (these do
+    /// not depend on speed or heading, so they are computed once per run).
+    fn lattice(&self, periods: &[f64]) -> Result<Vec<PeriodGrid>, ModelError> {
+        periods
+            .iter()
+            .map(|t| {
+                let sea = self.sea(*t)?;
+                let (lo, hi) = sea.integration_range();
+                let s0 = (lo.ln() / LATTICE_H0).floor() as i64;
+                let mut e0 = (hi.ln() / LATTICE_H0).ceil() as i64;
+                if (e0 - s0) % 2 != 0 {
+                    e0 += 1;
+                }
+                let step = 1i64 << LATTICE_LEVELS;
+                let js = (0..=2 * (e0 - s0))
+                    .map(|j| {
+                        let omega = ((s0 * FINE_UNITS + j * step) as f64 * LATTICE_HF).exp();
+                        omega * sea.density(omega)
+                    })
+                    .collect();
+                Ok(PeriodGrid { sea, s0, e0, js })
+            })
+            .collect()
+    }
+
+    #[allow(clippy::type_complexity)]
+    fn sweeps_on(
+        &self,
+        speed_kn: f64,
+        heading_deg: f64,
+        grids: &[PeriodGrid],
+    ) -> Result<(Vec<(Unit, usize, bool)>, Coverage), ModelError> {
+        let directions = self.directions(speed_kn, heading_deg)?;
+        let kmin = grids.iter().map(|g| g.s0).min().unwrap_or(0) * FINE_UNITS;
+        let kmax = grids.iter().map(|g| g.e0).max().unwrap_or(0) * FINE_UNITS;
+        let nl = self.locations.len();
+        let stride = NA + 3 * nl;
+        let mut index = vec![u32::MAX; (kmax - kmin + 1).max(0) as usize];
+        let mut data: Vec<f64> = Vec::new();
+        let mut coverage = Coverage::default();
+        let mut rel: Vec<[f64; 3]> = Vec::with_capacity(nl);
+        let mut scratch = vec![0.0; stride];
+        let mut out = Vec::with_capacity(grids.len());
+        for g in grids {
+            let mut level = 0u32;
+            loop {
+                // Fine grid: step 2^(LEVELS − level) finest units over [s0, e0]·FINE_UNITS.
+                let step = 1i64 << (LATTICE_LEVELS - level);
+                let m = (g.e0 - g.s0) * FINE_UNITS / step; // fine intervals (even)
+                let hfine = LATTICE_HF * step as f64;
+                // Each node is added once, to one of four groups: the two ends, the odd
+                // nodes, and the interior even nodes with j ≡ 0 or 2 (mod 4). Then
+                // fine = h/3 (B + 4 S1 + 2 (S0 + S2)) and coarse = 2h/3 (B + 4 S2 + 2 S0).
+                let mut groups = vec![0.0; 4 * stride];
+                for j in 0..=m {
+                    let k = g.s0 * FINE_UNITS + j * step;
+                    let slot = (k - kmin) as usize;
+                    let omega = || (k as f64 * LATTICE_HF).exp();
+                    if index[slot] == u32::MAX {
+                        self.node(&directions, omega(), &mut coverage, &mut rel, &mut scratch);
+                        index[slot] = (data.len() / stride) as u32;
+                        data.extend_from_slice(&scratch);
+                    }
+                    let at = index[slot] as usize * stride;
+                    let node = &data[at..at + stride];
+                    let js = if level == 0 {
+                        g.js[j as usize]
+                    } else {
+                        let w = omega();
+                        w * g.sea.density(w)
+                    };
+                    let group = if j == 0 || j == m {
+                        0
+                    } else if j % 2 == 1 {
+                        1
+                    } else if j % 4 == 0 {
+                        2
+                    } else {
+                        3
+                    };
+                    for (q, t) in groups[group * stride..(group + 1) * stride]
+                        .iter_mut()
+                        .zip(node)
+                    {
+                        *q += js * t;
+                    }
+                }
+                let combine = |w: [f64; 4]| {
+                    let mut sums = Sums::new(nl);
+                    let flat: Vec<f64> = (0..stride)
+                        .map(|i| (0..4).map(|q| w[q] * groups[q * stride + i]).sum())
+                        .collect();
+                    sums.add(1.0, &flat);
+                    sums
+                };
+                let f = combine([
+                    hfine / 3.0,
+                    4.0 * hfine / 3.0,
+                    2.0 * hfine / 3.0,
+                    2.0 * hfine / 3.0,
+                ]);
+                let c = combine([2.0 * hfine / 3.0, 0.0, 4.0 * hfine / 3.0, 8.0 * hfine / 3.0]);
+                let (uc, uf) = (self.unit(&c, g.sea.tz()), self.unit(&f, g.sea.tz()));
+                let (sc, sf) = (Self::sigmas(&uc), Self::sigmas(&uf));
+                if !super::waves::sigmas_changed(&sc, &sf) {
+                    out.push((uc, (m / 2 + 1) as usize, true));
+                    break;
+                }
+                if level == LATTICE_LEVELS {
+                    out.push((uf, (m + 1) as usize, false));
+                    break;
+                }
+                level += 1;
+            }
+        }
+        Ok((out, coverage))
+    }
+
+    /// Unit moments of one period column by the doubling test on the natural Simpson grid in
+    /// ω (spec/waves.md §3), evaluating the RAOs for this column alone: the reference for
+    /// [`OperabilityCase::sweeps`] (tests and benchmarks).
+    ///
+    /// # Errors
+    /// A degenerate sea state or condition, or a heading missing from the external table.
+    pub fn sweep_uniform(
+        &self,
+        speed_kn: f64,
+        heading_deg: f64,
+        period: f64,
+    ) -> Result<(Unit, usize, bool), ModelError> {
+        let sea = self.sea(period)?;
+        let (lo, hi) = sea.integration_range();
+        let directions = self.directions(speed_kn, heading_deg)?;
+        let nl = self.locations.len();
+        let mut coverage = Coverage::default();
+        let mut rel = Vec::with_capacity(nl);
+        let mut node = vec![0.0; NA + 3 * nl];
+        converge(lo, hi, |fine, coarse| {
+            let (mut c, mut f) = (Sums::new(nl), Sums::new(nl));
+            for (i, (omega, wf)) in fine.omega.iter().zip(&fine.weight).enumerate() {
+                self.node(&directions, *omega, &mut coverage, &mut rel, &mut node);
+                let s = sea.density(*omega);
+                f.add(wf * s, &node);
+                if i % 2 == 0 {
+                    c.add(coarse.weight[i / 2] * s, &node);
+                }
+            }
+            let (uc, uf) = (self.unit(&c, sea.tz()), self.unit(&f, sea.tz()));
+            let (sc, sf) = (Self::sigmas(&uc), Self::sigmas(&uf));
+            Ok(((uc, sc), (uf, sf)))
+        })
+    }
+
+    /// The integrand terms at one frequency before the weight w·S: the cross terms
+    /// ω_e^{2n} Re(h_i h_j*), the wave terms ω_e^{2n}, |VBM|² (× ω_e²) and per location
+    /// ω_e^{2n} Re(H_z ζ*) with ζ = e^{−ik(x_m cos μ + y sin μ)}.
+    #[inline]
+    fn terms(
+        locations: &[Point],
+        h: &[Complex64; 3],
+        omega_e: f64,
+        k: f64,
+        vbm: f64,
+        cond: &Condition,
+        rel: &mut Vec<[f64; 3]>,
+    ) -> [f64; NA] {
+        let we2 = omega_e * omega_e;
+        let pw = [1.0, we2, we2 * we2, we2 * we2 * we2];
+        let c = [
+            h[0].norm_sqr(),
+            (h[0] * h[1].conj()).re,
+            (h[0] * h[2].conj()).re,
+            h[1].norm_sqr(),
+            (h[1] * h[2].conj()).re,
+            h[2].norm_sqr(),
+        ];
+        let mut t = [0.0; NA];
+        for n in 0..4 {
+            for q in 0..6 {
+                t[6 * n + q] = pw[n] * c[q];
+            }
+        }
+        t[24] = 1.0;
+        t[25] = we2;
+        t[26] = we2 * we2;
+        t[27] = vbm * vbm;
+        t[28] = vbm * vbm * we2;
+        rel.clear();
+        rel.extend(locations.iter().map(|p| {
+            let hz = h[0] + h[1] * p.x_m + h[2] * p.y;
+            let phase = -k * (p.x_m * cond.cos_mu + p.y * cond.sin_mu);
+            let (sp, cp) = phase.sin_cos();
+            let re = (hz * Complex64::new(cp, -sp)).re;
+            [re, re * we2, re * we2 * we2]
+        }));
+        t
+    }
+
+    /// The limiting Hs of one criterion in a cell, `None` = unbounded (spec/sheets.md §4):
+    /// exact for linear statistics, event rates and MSI; bisection to [`HS_TOLERANCE`] for
+    /// MII and formulas. `cap` = 2 × the largest Hs of the scatter.
+    ///
+    /// # Errors
+    /// A formula that cannot be evaluated.
+    #[allow(clippy::too_many_arguments)]
+    pub fn criterion_limit(
+        &self,
+        c: &Criterion,
+        unit: &Unit,
+        cap: f64,
+        formulas: &dyn FormulaCriteria,
+        cell: (f64, f64, f64),
+        calm_failure: &mut bool,
+    ) -> Result<Option<f64>, String> {
+        let ctx = Context {
+            locations: &self.locations,
+            lpp: self.ship.particulars().lpp,
+            operator: &self.operator,
+        };
+        let bounded = |h: f64| (h.is_finite() && h <= cap).then_some(h.max(0.0));
+        match c.measure {
+            Measure::Formula(i) => {
+                let f = |hs: f64| formulas.holds(i, cell.0, cell.1, cell.2, &State { unit, hs });
+                let r = bisect(f, cap)?;
+                if r == Some(0.0) {
+                    *calm_failure = true;
+                }
+                Ok(r)
+            }
+            Measure::Response {
+                response,
+                statistic,
+                location,
+                reference_period,
+            } => {
+                let state = State { unit, hs: 1.0 };
+                match response {
+                    Response::Mii => {
+                        let f = |hs: f64| -> Result<bool, String> {
+                            let v = State { unit, hs }
+                                .value(&ctx, response, statistic, location, reference_period)
+                                .unwrap_or(f64::NAN);
+                            Ok(v <= c.limit)
+                        };
+                        bisect(f, cap)
+                    }
+                    Response::Slamming | Response::DeckWetness | Response::Emergence => {
+                        Ok(location
+                            .and_then(|i| Some((unit.points.get(i)?, self.locations.get(i)?)))
+                            .and_then(|(m, p)| {
+                                event_limit(response, m, p, ctx.lpp, c.limit).and_then(bounded)
+                            }))
+                    }
+                    Response::Msi => Ok(location
+                        .and_then(|i| unit.points.get(i))
+                        .and_then(|m| msi_limit(&m.acc_vertical, c.limit).and_then(bounded))),
+                    _ => {
+                        let v = state
+                            .value(&ctx, response, statistic, location, reference_period)
+                            .unwrap_or(0.0);
+                        Ok(if v > 0.0 { bounded(c.limit / v) } else { None })
+                    }
+                }
+            }
+        }
+    }
+
+    /// Computes the operability of every mission and of all criteria together
+    /// Σ_V Σ_μ Σ_(Hs,T) p(V) p(μ) p(Hs,T) [Hs ≤ Hs_lim(V, μ, T)] [S] (spec/sheets.md §4).
+    ///
+    /// # Errors
+    /// A degenerate sea state or condition, a heading missing from the external table, or a
+    /// formula that cannot be evaluated.
+    pub fn evaluate(&self, formulas: &dyn FormulaCriteria) -> Result<Operability, ModelError> {
+        use rayon::prelude::*;
+        let (nv, nh, nt) = (self.speeds.len(), self.headings.len(), self.periods.len());
+        let cap = 2.0 * self.hs.iter().copied().fold(0.0, f64::max);
+        let pairs: Vec<(usize, usize)> =
+            (0..nv).flat_map(|v| (0..nh).map(move |h| (v, h))).collect();
+        type Cell = (Vec<Option<f64>>, usize, bool, Vec<usize>);
+        // Columns without probability cannot change the operability and are not swept (in
+        // the IACS table they hold only sea states steeper than breaking).
+        let columns: Vec<bool> = (0..nt)
+            .map(|t| self.p.iter().any(|row| row[t] > 0.0))
+            .collect();
+        let active: Vec<usize> = (0..nt).filter(|t| columns[*t]).collect();
+        let periods: Vec<f64> = active.iter().map(|t| self.periods[*t]).collect();
+        let grids = self.lattice(&periods)?;
+        let swept: Vec<Result<(Vec<Cell>, Coverage), ModelError>> = pairs
+            .par_iter()
+            .map(|&(v, h)| {
+                let (speed, heading) = (self.speeds[v].0, self.headings[h].0);
+                let (units, cov) = self.sweeps_on(speed, heading, &grids)?;
+                let mut cells = Vec::with_capacity(nt);
+                for ((unit, n, ok), period) in units.iter().zip(&periods) {
+                    let mut lims = Vec::with_capacity(self.criteria.len());
+                    let mut calm = Vec::new();
+                    for (ci, c) in self.criteria.iter().enumerate() {
+                        let mut failed = false;
+                        let l = self
+                            .criterion_limit(
+                                c,
+                                unit,
+                                cap,
+                                formulas,
+                                (speed, heading, *period),
+                                &mut failed,
+                            )
+                            .map_err(|m| ModelError::new("formula", m))?;
+                        if failed {
+                            calm.push(ci);
+                        }
+                        lims.push(l);
+                    }
+                    cells.push((lims, *n, *ok, calm));
+                }
+                Ok((cells, cov))
+            })
+            .collect();
+        let nc = self.criteria.len();
+        let mut criterion_limits = vec![vec![vec![vec![None; nt]; nh]; nv]; nc];
+        let mut grid = (0usize, true);
+        let mut coverage = Coverage::default();
+        let mut calm_failures = Vec::new();
+        for (&(v, h), r) in pairs.iter().zip(swept) {
+            let (cells, cov) = r?;
+            coverage.below |= cov.below;
+            coverage.above |= cov.above;
+            for (&t, (lims, n, ok, calm)) in active.iter().zip(cells) {
+                grid = (grid.0.max(n), grid.1 && ok);
+                for ci in calm {
+                    calm_failures.push((ci, v, h, t));
+                }
+                for (ci, l) in lims.into_iter().enumerate() {
+                    criterion_limits[ci][v][h][t] = l;
+                }
+            }
+        }
+        let mut groups: Vec<Vec<usize>> =
+            self.missions.iter().map(|m| m.criteria.clone()).collect();
+        groups.push((0..nc).collect());
+        let mut total = Vec::new();
+        let mut polar = Vec::new();
+        let mut by_speed = Vec::new();
+        let mut limits = Vec::new();
+        for g in &groups {
+            let mut lim = vec![
+                vec![
+                    vec![
+                        Limit {
+                            hs: None,
+                            governing: None
+                        };
+                        nt
+                    ];
+                    nh
+                ];
+                nv
+            ];
+            let mut pol = vec![vec![0.0; nh]; nv];
+            let mut bs = vec![0.0; nv];
+            // Each share is the operable probability over the probability summed in the same
+            // order, so that "always operable" is exactly 1 and "never" exactly 0.
+            let (mut tot, mut tot_p) = (0.0, 0.0);
+            for v in 0..nv {
+                let (mut s_v, mut p_v) = (0.0, 0.0);
+                for h in 0..nh {
+                    for t in 0..nt {
+                        let mut best = Limit {
+                            hs: None,
+                            governing: None,
+                        };
+                        for &ci in g {
+                            if let Some(x) = criterion_limits[ci][v][h][t] {
+                                if best.hs.is_none_or(|b| x < b) {
+                                    best = Limit {
+                                        hs: Some(x),
+                                        governing: Some(ci),
+                                    };
+                                }
+                            }
+                        }
+                        lim[v][h][t] = best;
+                    }
+                    let (mut a, mut all) = (0.0, 0.0);
+                    for (hs, row) in self.hs.iter().zip(&self.p) {
+                        for (p, l) in row.iter().zip(&lim[v][h]) {
+                            if *p > 0.0 {
+                                all += p;
+                                if l.hs.is_none_or(|l| *hs <= l) {
+                                    a += p;
+                                }
+                            }
+                        }
+                    }
+                    pol[v][h] = if all > 0.0 { a / all } else { 0.0 };
+                    s_v += self.headings[h].1 * pol[v][h];
+                    p_v += self.headings[h].1;
+                }
+                bs[v] = if p_v > 0.0 { s_v / p_v } else { 0.0 };
+                tot += self.speeds[v].1 * bs[v];
+                tot_p += self.speeds[v].1;
+            }
+            let tot = if tot_p > 0.0 { tot / tot_p } else { 0.0 };
+            total.push(tot);
+            polar.push(pol);
+            by_speed.push(bs);
+            limits.push(lim);
+        }
+        Ok(Operability {
+            total,
+            polar,
+            by_speed,
+            limits,
+            criterion_limits,
+            grid,
+            sweeps: pairs.len() * active.len(),
+            columns,
+            coverage,
+            calm_failures,
+        })
+    }
+}
+
+/// Bisection of a criterion that holds at small Hs on [0, cap] to [`HS_TOLERANCE`]: `None`
+/// when it holds at `cap`, `Some(0)` when it fails already at Hs = tolerance, else the largest
+/// Hs found to hold.
+///
+/// # Errors
+/// Whatever `holds` returns.
+pub fn bisect(
+    mut holds: impl FnMut(f64) -> Result<bool, String>,
+    cap: f64,
+) -> Result<Option<f64>, String> {
+    if holds(cap)? {
+        return Ok(None);
+    }
+    let (mut lo, mut hi) = (HS_TOLERANCE, cap);
+    if !holds(lo)? {
+        return Ok(Some(0.0));
+    }
+    while hi - lo > HS_TOLERANCE {
+        let mid = 0.5 * (lo + hi);
+        if holds(mid)? {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(Some(lo))
+}
+
+/// The Hs at which an event rate per hour reaches `limit` [S] (spec/responses.md §2): the
+/// rate 3600 ν_r exp(−a/Hs²) has ν_r independent of Hs, so Hs = √(a / ln(3600 ν_r/limit));
+/// `None` when the rate never reaches the limit.
+pub fn event_limit(
+    response: Response,
+    m: &PointMoments,
+    p: &Point,
+    lpp: f64,
+    limit: f64,
+) -> Option<f64> {
+    let (s_r, s_v) = (m.relative.sigma(), m.relative_velocity.sigma());
+    if s_r <= 0.0 {
+        return None;
+    }
+    let nu = s_v / (2.0 * std::f64::consts::PI * s_r);
+    let vth = super::responses::slam_threshold_velocity(lpp);
+    let a = match response {
+        Response::Slamming => {
+            if s_v <= 0.0 {
+                return None;
+            }
+            p.local_draught.powi(2) / (2.0 * s_r * s_r) + vth * vth / (2.0 * s_v * s_v)
+        }
+        Response::DeckWetness => p.freeboard.powi(2) / (2.0 * s_r * s_r),
+        _ => p.local_draught.powi(2) / (2.0 * s_r * s_r),
+    };
+    let top = 3600.0 * nu;
+    if !(a.is_finite()) || top <= limit {
+        return None;
+    }
+    if limit <= 0.0 {
+        return Some(0.0);
+    }
+    Some((a / (top / limit).ln()).sqrt())
+}
+
+/// The Hs at which the MSI reaches `limit` % [S] (spec/responses.md §3): ā scales with Hs and
+/// ω̄ does not, so log10 Hs = μ_MSI + 0.4 Φ⁻¹(limit/100) − log10 ā₁; `None` for limits of
+/// 100 % or more or a zero acceleration.
+pub fn msi_limit(acc_vertical: &Moments, limit_pct: f64) -> Option<f64> {
+    use statrs::distribution::{ContinuousCDF, Normal};
+    if acc_vertical.m0 <= 0.0 || acc_vertical.m2 <= 0.0 || limit_pct >= 100.0 {
+        return None;
+    }
+    if limit_pct <= 0.0 {
+        return Some(0.0);
+    }
+    let a1 = 0.798 * acc_vertical.m0.sqrt() / G;
+    let w_bar = (acc_vertical.m2 / acc_vertical.m0).sqrt();
+    let mu = -0.819 + 2.32 * w_bar.log10().powi(2);
+    let z = Normal::new(0.0, 1.0).ok()?.inverse_cdf(limit_pct / 100.0);
+    Some(10f64.powf(mu + 0.4 * z) / a1)
+}
+
+#[cfg(test)]
+#[path = "tests/operability.rs"]
+mod tests;
