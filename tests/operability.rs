@@ -446,3 +446,82 @@ fn a_tp_scatter_gives_the_operability_of_the_equivalent_tz_scatter() {
         );
     }
 }
+
+#[test]
+fn every_response_and_statistic_of_the_spec_runs_as_a_criterion() {
+    let rows = vec![
+        crit("a", "heave", b(), "significant", n(3.0), b()),
+        crit("a", "pitch", b(), "peak", n(4.0), n(1800.0)),
+        crit("a", "roll", b(), "rms", n(4.0), b()),
+        crit("a", "vbm", b(), "peak", n(400.0), n(3600.0)),
+        crit(
+            "b",
+            "vertical_motion",
+            t("forecastle"),
+            "significant",
+            n(6.0),
+            b(),
+        ),
+        crit(
+            "b",
+            "relative_motion",
+            t("forecastle"),
+            "peak",
+            n(8.0),
+            n(1800.0),
+        ),
+        crit(
+            "b",
+            "vertical_velocity",
+            t("flight deck"),
+            "rms",
+            n(1.0),
+            b(),
+        ),
+        crit("b", "vertical_acc", t("bridge"), "peak", n(0.6), n(1800.0)),
+        crit("c", "longitudinal_acc", t("bridge"), "rms", n(0.05), b()),
+        crit(
+            "c",
+            "transverse_acc",
+            t("bridge"),
+            "significant",
+            n(0.2),
+            b(),
+        ),
+        crit("c", "horizontal_acc", t("bridge"), "rms", n(0.1), b()),
+        crit("c", "lfe", t("flight deck"), "rms", n(0.1), b()),
+        crit("d", "slamming", t("bow keel"), "per_hour", n(20.0), b()),
+        crit(
+            "d",
+            "deck_wetness",
+            t("forecastle"),
+            "per_hour",
+            n(30.0),
+            b(),
+        ),
+        crit("d", "emergence", t("bow keel"), "per_hour", n(60.0), b()),
+        crit("d", "msi", t("bridge"), "pct", n(20.0), b()),
+        crit("d", "mii", t("flight deck"), "per_hour", n(60.0), b()),
+    ];
+    let doc = run_json(&small(&rows));
+    let mut all = 100.0f64;
+    for m in ["a", "b", "c", "d"] {
+        let x = pct(&doc, &format!("operability_{m}_pct"));
+        assert!((0.0..=100.0).contains(&x), "{m}: {x}");
+        all = all.min(x);
+    }
+    assert!(pct(&doc, "operability_all_pct") <= all + 1e-12);
+    // Every criterion is listed, and several of them govern some cell.
+    let listed = doc["tables"]["criteria_list"]["rows"]
+        .as_array()
+        .expect("rows")
+        .len();
+    assert_eq!(listed, rows.len());
+    let governing: std::collections::BTreeSet<String> = doc["tables"]["limiting_hs"]["rows"]
+        .as_array()
+        .expect("rows")
+        .iter()
+        .filter_map(|r| r[5].as_str().map(str::to_string))
+        .collect();
+    assert!(governing.len() >= 4, "{governing:?}");
+}

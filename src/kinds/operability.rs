@@ -1623,12 +1623,14 @@ fn chart_sheet(
             let title = format!("{name} {speed} kn");
             s.put(top, c, CellOut::new(title.as_str(), Fill::Guidance).bold());
             for (k, (_, i, m)) in headings.iter().enumerate() {
-                let fill = if *m { Fill::Intermediate } else { Fill::Result };
-                s.put(
-                    top + 1 + k as u32,
-                    c,
-                    CellOut::new(100.0 * polar[g][v][*i], fill).format("0.0"),
-                );
+                // Computed values on the red-to-green scale (0–100 %), mirrored ones grey.
+                let pct = 100.0 * polar[g][v][*i];
+                let fill = if *m {
+                    Fill::Intermediate
+                } else {
+                    Fill::Scale((pct / 25.0).round() as u8)
+                };
+                s.put(top + 1 + k as u32, c, CellOut::new(pct, fill).format("0.0"));
             }
             series.push((format!("{speed} kn"), c));
             c += 1;
