@@ -115,6 +115,10 @@ pub struct Ship {
     roll_period: f64,
     roll_period_estimated: bool,
     omega_n: f64,
+    /// 1/ω_N², s² (the roll restoring term at every frequency).
+    inv_omega_n2: f64,
+    /// 3/(g Lpp), s²/m² (F_V = 1 + 3 V²/(g L)).
+    three_over_gl: f64,
     b44_crit: f64,
     fit0: DampingFit,
     fit1: DampingFit,
@@ -274,6 +278,8 @@ impl Ship {
             roll_period,
             roll_period_estimated: estimated,
             omega_n: 2.0 * PI / roll_period,
+            inv_omega_n2: (roll_period / (2.0 * PI)).powi(2),
+            three_over_gl: 3.0 / (G * p.lpp),
             b44_crit: c44 * roll_period / PI,
             fit0: DampingFit::new(a0, b0, t),
             fit1: DampingFit::new(a1, b1, t),
@@ -346,13 +352,20 @@ impl Ship {
 
     /// Complex RAOs at wave frequency ω (> 0) for one condition, with the ship's damping.
     pub fn rao(&self, cond: &Condition, omega: f64) -> Rao {
-        self.rao_parts(cond, omega)
+        // The pitch-stabilisation bell is only needed when c_p > 0.
+        self.parts(cond, omega, self.p.pitch_damping > 0.0)
             .assemble(self, self.p.roll_added_damping, self.p.pitch_damping)
     }
 
     /// Everything of the RAOs at ω that does not depend on the stabilisation settings
     /// (μ_r, c_p), so that both settings cost one evaluation ([`RaoParts::assemble`]).
     pub fn rao_parts(&self, cond: &Condition, omega: f64) -> RaoParts {
+        self.parts(cond, omega, true)
+    }
+
+    /// [`Ship::rao_parts`], with the pitch bell left at 0 unless `bell`.
+    #[inline]
+    fn parts(&self, cond: &Condition, omega: f64, bell: bool) -> RaoParts {
         let p = &self.p;
         let (l, t) = (p.lpp, p.draught);
         let k = omega * omega / G;
@@ -369,11 +382,19 @@ impl Ship {
         // that α → 0 and k → 0 are regular.
         let bb = self.box_breadth;
         let a2 = alpha * alpha;
-        let x = k * bb * a2 / 2.0;
-        let sx = sinc(x);
-        let decay = exp_neg(-2.0 * k * t * a2);
-        let damp_f = sx * sx * k * bb * alpha.abs() * decay; // A²/(kB|α|³)
-        let damp_d = sx * sx * k * bb * a2 * decay; // A²/(kBα²)
+        let e2 = 2.0 * k * t * a2;
+        // Where e^{−2kTα²} < 1e-30 the radiation terms are below 1e-30 of the others (and of
+        // 1 in absolute terms): they are skipped, with their sine and exponential.
+        let (damp_f, damp_d) = if e2 > RADIATION_NEGLIGIBLE {
+            (0.0, 0.0)
+        } else {
+            let sx = sinc(k * bb * a2 / 2.0);
+            let decay = exp_neg(-e2);
+            (
+                sx * sx * k * bb * alpha.abs() * decay, // A²/(kB|α|³)
+                sx * sx * k * bb * a2 * decay,          // A²/(kBα²)
+            )
+        };
         let f_c = Complex64::new(1.0 - k * t, damp_f) * kappa;
         let d = Complex64::new(1.0 - 2.0 * k * t * a2, alpha.signum() * damp_d);
         let q = f_c / d;
@@ -390,7 +411,7 @@ impl Ship {
         let pitch = Complex64::new(0.0, -1.0) * q * pitch_factor;
         // Active pitch stabilisation bell exp(−4 (|ω_e|/ω_0 − 1)²) (spec/cfe.md §2.2).
         let r = omega_e.abs() / self.omega_0 - 1.0;
-        let pitch_bell = (-4.0 * r * r).exp();
+        let pitch_bell = if bell { (-4.0 * r * r).exp() } else { 0.0 };
 
         // Roll (spec/cfe.md §3): the exciting moment and the parts of the oscillator.
         let wf = omega_e.abs().max(1e-3);
@@ -401,7 +422,7 @@ impl Ship {
         let (b0, b1) = (s0 * s0, s1 * s1);
         let delta = p.roll_split;
         let roll_hydro_damping = l * (delta * b0 + (1.0 - delta) * b1);
-        let roll_restoring = self.c44 * (1.0 - omega_e * omega_e / (self.omega_n * self.omega_n));
+        let roll_restoring = self.c44 * (1.0 - omega_e * omega_e * self.inv_omega_n2);
         let roll_moment = if cond.sin_mu == 0.0 {
             Complex64::new(0.0, 0.0)
         } else {
@@ -526,8 +547,7 @@ impl Ship {
         } else {
             (1.0 - cos_half - xl / 4.0 * sin_half) / (xl * xl)
         };
-        let fn2 = cond.speed * cond.speed / (G * l);
-        let f_v = 1.0 + 3.0 * fn2;
+        let f_v = 1.0 + self.three_over_gl * cond.speed * cond.speed;
         let psi = self.f_c_psi;
         let f_c = (1.0 - psi).powi(2) + 0.6 * alpha * (2.0 - psi);
         let phi = kappa * (1.0 - k * t) * bracket_over_x2 * f_v * f_c * cond.cbrt_cos;
@@ -574,6 +594,10 @@ impl Ship {
             .sqrt()
     }
 }
+
+/// ln 1e30: where 2kTα² exceeds it, the radiation terms of the heave and pitch model are
+/// negligible (below 1e-30 relative).
+const RADIATION_NEGLIGIBLE: f64 = 69.077_552_789_821_37;
 
 /// The parts of the RAOs at one frequency that do not depend on μ_r and c_p.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -469,3 +469,35 @@ fn vbm_base_times_speed_factor_is_the_vbm() {
         }
     }
 }
+
+#[test]
+fn skipping_negligible_radiation_terms_is_continuous() {
+    // Where 2kTα² passes ln 1e30 the radiation terms are dropped; the RAOs on both sides of
+    // that frequency agree to the change expected from the step in ω alone.
+    let ship = s175();
+    for (speed, heading) in [(20.0, 180.0), (25.0, 150.0), (10.0, 120.0)] {
+        let cond = Condition::new(speed, heading).unwrap();
+        let t = ship.particulars().draught;
+        let e2 = |w: f64| {
+            let a = 1.0 - w * cond.speed * cond.cos_mu / G;
+            2.0 * (w * w / G) * t * a * a
+        };
+        let (mut lo, mut hi) = (0.05, 10.0);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if e2(mid) > RADIATION_NEGLIGIBLE {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        let (a, b) = (ship.rao(&cond, lo), ship.rao(&cond, hi));
+        assert!(e2(lo) <= RADIATION_NEGLIGIBLE && e2(hi) > RADIATION_NEGLIGIBLE);
+        for (x, y) in [(a.heave, b.heave), (a.pitch, b.pitch)] {
+            assert!(
+                (x - y).norm() <= 1e-9 * x.norm().max(1e-300),
+                "{x} vs {y} at ω = {lo}"
+            );
+        }
+    }
+}
