@@ -127,6 +127,9 @@ pub struct Ship {
     vbm_scale: f64,
     f_c_psi: f64,
     sqrt_rho_g2: f64,
+    /// m when 1/(1 − 2δ) is an integer 2…8 (δ = 0.4 gives 5): then c x1 = −u/m and the sine
+    /// and cosine of u = cL/2 follow from those of c x1 by De Moivre, one `sin_cos` less.
+    split_power: Option<u32>,
 }
 
 /// Speed and heading of one condition, with exact cos μ and sin μ at multiples of 90°.
@@ -288,6 +291,12 @@ impl Ship {
             vbm_scale: RHO * G * b0 * l * l,
             f_c_psi: psi,
             sqrt_rho_g2: (RHO * G * G).sqrt(),
+            split_power: {
+                let m = 1.0 / (1.0 - 2.0 * p.roll_split);
+                let r = m.round();
+                (m.is_finite() && (m - r).abs() < 1e-12 && (2.0..=8.0).contains(&r))
+                    .then_some(r as u32)
+            },
             p,
         })
     }
@@ -401,7 +410,31 @@ impl Ship {
         // u = c L / 2 serves heave, pitch, the roll excitation (sin, cos of c L/2) and the VBM
         // (k_e L / 2 = |u|): one sin_cos for all four.
         let u = c * l / 2.0;
-        let (su, cu) = u.sin_cos();
+        let x1 = -l / 2.0 + p.roll_split * l;
+        // The full roll model needs e^{−i c x1}; with c x1 = −u/m it gives e^{iu} as well.
+        let full_roll =
+            p.roll_model == RollModel::Full && cond.sin_mu != 0.0 && (c * l).abs() >= 1e-2;
+        let (sx1, cx1, su, cu) = match (full_roll, self.split_power) {
+            (true, Some(m)) => {
+                let (sa, ca) = (c * x1).sin_cos();
+                // e^{iu} = (e^{−i c x1})^m
+                let base = Complex64::new(ca, -sa);
+                let mut z = base;
+                for _ in 1..m {
+                    z *= base;
+                }
+                (sa, ca, z.im, z.re)
+            }
+            (true, None) => {
+                let (sa, ca) = (c * x1).sin_cos();
+                let (su, cu) = u.sin_cos();
+                (sa, ca, su, cu)
+            }
+            (false, _) => {
+                let (su, cu) = u.sin_cos();
+                (0.0, 1.0, su, cu)
+            }
+        };
         let (heave_factor, pitch_factor) = if u.abs() < 1e-3 {
             (1.0 - u * u / 6.0, c * (1.0 - u * u / 10.0))
         } else {
@@ -430,7 +463,6 @@ impl Ship {
                 RollModel::Full => {
                     // ∫ e^{−i c x_m} dx_m over the aft part [−L/2, x1] and the forward part
                     // [x1, L/2], x1 = −L/2 + δL.
-                    let x1 = -l / 2.0 + delta * l;
                     let e = if (c * l).abs() < 1e-2 {
                         // (e^{−ica} − e^{−icb})/(ic) cancels for small c: use ℓ e^{−icx̄} sinc(cℓ/2)
                         let part = |len: f64, centre: f64| {
@@ -439,9 +471,8 @@ impl Ship {
                         part(delta * l, -l / 2.0 + delta * l / 2.0) * s0
                             + part((1.0 - delta) * l, delta * l / 2.0) * s1
                     } else {
-                        let (s1x, c1x) = (c * x1).sin_cos();
                         let e_aft = Complex64::new(cu, su); // e^{−ic(−L/2)}
-                        let e_mid = Complex64::new(c1x, -s1x); // e^{−ic x1}
+                        let e_mid = Complex64::new(cx1, -sx1); // e^{−ic x1}
                         let e_fwd = e_aft.conj(); // e^{−ic L/2}
                         let inv_ic = Complex64::new(0.0, -1.0 / c);
                         ((e_aft - e_mid) * s0 + (e_mid - e_fwd) * s1) * inv_ic

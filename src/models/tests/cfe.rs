@@ -501,3 +501,34 @@ fn skipping_negligible_radiation_terms_is_continuous() {
         }
     }
 }
+
+#[test]
+fn the_de_moivre_shortcut_for_the_default_split_agrees_with_two_sines() {
+    // δ = 0.4 gives c x1 = −u/5, and sin, cos of u = cL/2 come from (e^{−i c x1})^5; a split
+    // 1e-11 away takes the general path with two sin_cos calls.
+    let a = s175();
+    let b = with(|p| p.roll_split = 0.4 + 1e-11);
+    assert_eq!(a.split_power, Some(5));
+    assert_eq!(b.split_power, None);
+    let mut checked = 0;
+    for speed in [0.0, 12.0, 25.0] {
+        for heading in [15.0, 60.0, 90.0, 135.0, 170.0] {
+            let cond = Condition::new(speed, heading).unwrap();
+            for i in 0..200 {
+                let w = 0.05 + 0.025 * i as f64;
+                let (x, y) = (a.rao(&cond, w), b.rao(&cond, w));
+                for (p, q) in [(x.heave, y.heave), (x.pitch, y.pitch), (x.roll, y.roll)] {
+                    // Relative 1e-8, or 1e-12 absolute near the zeros of sin(cL/2), where both
+                    // paths carry the rounding of the argument (|u| up to 80 rad here).
+                    assert!(
+                        (p - q).norm() <= 1e-8 * p.norm() + 1e-12,
+                        "{p} vs {q} at {speed} kn, {heading}°, ω {w}"
+                    );
+                }
+                assert!((x.vbm - y.vbm).abs() <= 1e-8 * x.vbm.max(1e-12));
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 3000);
+}
