@@ -5,7 +5,9 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use seakeep::kinds::by_name;
 use seakeep::models::cfe::{Condition, RollModel, Ship, ShipParticulars, SmithFactor};
-use seakeep::models::responses::{point_rao, Operator, Point};
+use seakeep::models::responses::{
+    point_rao, point_rao_with_wave, wave_at_point_sweep, Operator, Point,
+};
 use seakeep::models::short_term::{ShortTermCase, Spreading};
 use seakeep::models::waves::{SeaState, SpectrumShape};
 use seakeep::workbook::{write::to_bytes, Book};
@@ -38,7 +40,24 @@ fn benches(c: &mut Criterion) {
     let point = Point::new(75.0, 3.0, 7.5, 88.0, 6.0, 2.0, 4.8).expect("point");
     let op = Operator::new(0.25, 1.0).expect("operator");
     let omegas: Vec<f64> = (0..400).map(|i| 0.2 + 3.8 * i as f64 / 399.0).collect();
+    let h = 3.8 / 399.0;
     c.bench_function("rao_sweep_400_all_responses", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            let mut wave = wave_at_point_sweep(&cond, &point, 0.2, h);
+            for r in ship.rao_sweep(&cond, 0.2, h, 400) {
+                let p = point_rao_with_wave(&r, &point, false, &op, wave.next_value());
+                acc += r.heave.norm_sqr() + r.pitch.norm_sqr() + r.roll.norm_sqr() + r.vbm * r.vbm;
+                acc += p.vertical.norm_sqr()
+                    + p.relative.norm_sqr()
+                    + p.lfe.norm_sqr()
+                    + p.x1.norm_sqr()
+                    + p.x2.norm_sqr();
+            }
+            black_box(acc)
+        })
+    });
+    c.bench_function("rao_pointwise_400_all_responses", |b| {
         b.iter(|| {
             let mut acc = 0.0;
             for w in &omegas {

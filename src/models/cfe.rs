@@ -119,6 +119,8 @@ pub struct Ship {
     inv_omega_n2: f64,
     /// 3/(g Lpp), s²/m² (F_V = 1 + 3 V²/(g L)).
     three_over_gl: f64,
+    /// 1/Lpp, 1/m.
+    inv_lpp: f64,
     b44_crit: f64,
     fit0: DampingFit,
     fit1: DampingFit,
@@ -283,6 +285,7 @@ impl Ship {
             omega_n: 2.0 * PI / roll_period,
             inv_omega_n2: (roll_period / (2.0 * PI)).powi(2),
             three_over_gl: 3.0 / (G * p.lpp),
+            inv_lpp: 1.0 / p.lpp,
             b44_crit: c44 * roll_period / PI,
             fit0: DampingFit::new(a0, b0, t),
             fit1: DampingFit::new(a1, b1, t),
@@ -366,6 +369,31 @@ impl Ship {
             .assemble(self, self.p.roll_added_damping, self.p.pitch_damping)
     }
 
+    /// The RAOs at the frequencies ω_j = ω₀ + j h, j = 0 … n − 1 (a uniform grid, e.g. a
+    /// Simpson grid), with the ship's damping: the same values as [`Ship::rao`] at each ω
+    /// (to about 1e-12 relative), with the phases c L/2 and c x1 and the Smith factor by
+    /// quadratic recurrences in j instead of `sin_cos` and `exp` at every frequency
+    /// ([`QuadraticPhase`](super::QuadraticPhase)).
+    pub fn rao_sweep(&self, cond: &Condition, omega0: f64, h: f64, n: usize) -> RaoSweep<'_> {
+        let p = &self.p;
+        let x1 = -p.lpp / 2.0 + p.roll_split * p.lpp;
+        let smith = match p.smith_factor {
+            SmithFactor::Full => -p.draught / G,
+            SmithFactor::Effective => -cond.cos_mu.abs() * p.draught / G,
+        };
+        RaoSweep {
+            ship: self,
+            cond: *cond,
+            omega0,
+            h,
+            j: 0,
+            n,
+            u: super::QuadraticPhase::of_omega_squared(cond.cos_mu * p.lpp / (2.0 * G), omega0, h),
+            x1: super::QuadraticPhase::of_omega_squared(cond.cos_mu * x1 / G, omega0, h),
+            kappa: super::QuadraticExp::of_omega_squared(smith, omega0, h),
+        }
+    }
+
     /// Everything of the RAOs at ω that does not depend on the stabilisation settings
     /// (μ_r, c_p), so that both settings cost one evaluation ([`RaoParts::assemble`]).
     pub fn rao_parts(&self, cond: &Condition, omega: f64) -> RaoParts {
@@ -378,14 +406,73 @@ impl Ship {
         let p = &self.p;
         let (l, t) = (p.lpp, p.draught);
         let k = omega * omega / G;
+        let c = k * cond.cos_mu;
+        let kappa = match p.smith_factor {
+            SmithFactor::Full => (-k * t).exp(),
+            SmithFactor::Effective => (-c.abs() * t).exp(),
+        };
+        // u = c L / 2 serves heave, pitch, the roll excitation (sin, cos of c L/2) and the VBM
+        // (k_e L / 2 = |u|): one sin_cos for all four.
+        let u = c * l / 2.0;
+        let x1 = -l / 2.0 + p.roll_split * l;
+        // The full roll model needs e^{−i c x1}; with c x1 = −u/m it gives e^{iu} as well.
+        let (sx1, cx1, su, cu) = match (self.full_roll(cond, c), self.split_power) {
+            (true, Some(m)) => {
+                let (sa, ca) = (c * x1).sin_cos();
+                // e^{iu} = (e^{−i c x1})^m
+                let base = Complex64::new(ca, -sa);
+                let mut z = base;
+                for _ in 1..m {
+                    z *= base;
+                }
+                (sa, ca, z.im, z.re)
+            }
+            (true, None) => {
+                let (sa, ca) = (c * x1).sin_cos();
+                let (su, cu) = u.sin_cos();
+                (sa, ca, su, cu)
+            }
+            (false, _) => {
+                let (su, cu) = u.sin_cos();
+                (0.0, 1.0, su, cu)
+            }
+        };
+        self.parts_with(
+            cond,
+            omega,
+            bell,
+            Trig {
+                kappa,
+                su,
+                cu,
+                sx1,
+                cx1,
+            },
+        )
+    }
+
+    /// True when the full roll model's exciting moment needs e^{−i c x1}.
+    #[inline]
+    fn full_roll(&self, cond: &Condition, c: f64) -> bool {
+        self.p.roll_model == RollModel::Full && cond.sin_mu != 0.0 && (c * self.p.lpp).abs() >= 1e-2
+    }
+
+    /// The RAO parts given the Smith factor and the sines and cosines of c L/2 and c x1.
+    #[inline]
+    fn parts_with(&self, cond: &Condition, omega: f64, bell: bool, tr: Trig) -> RaoParts {
+        let p = &self.p;
+        let (l, t) = (p.lpp, p.draught);
+        let k = omega * omega / G;
         let alpha = 1.0 - omega * cond.speed * cond.cos_mu / G;
         let omega_e = alpha * omega;
         let c = k * cond.cos_mu;
-        let ke = c.abs();
-        let kappa = match p.smith_factor {
-            SmithFactor::Full => (-k * t).exp(),
-            SmithFactor::Effective => (-ke * t).exp(),
-        };
+        let Trig {
+            kappa,
+            su,
+            cu,
+            sx1,
+            cx1,
+        } = tr;
 
         // Heave and pitch (spec/cfe.md §2.1). A²/(kB|α|³) and A²/(kBα²) written with sinc so
         // that α → 0 and k → 0 are regular.
@@ -407,38 +494,13 @@ impl Ship {
         let f_c = Complex64::new(1.0 - k * t, damp_f) * kappa;
         let d = Complex64::new(1.0 - 2.0 * k * t * a2, alpha.signum() * damp_d);
         let q = f_c / d;
-        // u = c L / 2 serves heave, pitch, the roll excitation (sin, cos of c L/2) and the VBM
-        // (k_e L / 2 = |u|): one sin_cos for all four.
         let u = c * l / 2.0;
-        let x1 = -l / 2.0 + p.roll_split * l;
-        // The full roll model needs e^{−i c x1}; with c x1 = −u/m it gives e^{iu} as well.
-        let full_roll =
-            p.roll_model == RollModel::Full && cond.sin_mu != 0.0 && (c * l).abs() >= 1e-2;
-        let (sx1, cx1, su, cu) = match (full_roll, self.split_power) {
-            (true, Some(m)) => {
-                let (sa, ca) = (c * x1).sin_cos();
-                // e^{iu} = (e^{−i c x1})^m
-                let base = Complex64::new(ca, -sa);
-                let mut z = base;
-                for _ in 1..m {
-                    z *= base;
-                }
-                (sa, ca, z.im, z.re)
-            }
-            (true, None) => {
-                let (sa, ca) = (c * x1).sin_cos();
-                let (su, cu) = u.sin_cos();
-                (sa, ca, su, cu)
-            }
-            (false, _) => {
-                let (su, cu) = u.sin_cos();
-                (0.0, 1.0, su, cu)
-            }
-        };
+        // One division serves the heave, pitch and roll-excitation factors.
+        let iu = if u != 0.0 { 1.0 / u } else { 0.0 };
         let (heave_factor, pitch_factor) = if u.abs() < 1e-3 {
             (1.0 - u * u / 6.0, c * (1.0 - u * u / 10.0))
         } else {
-            (su / u, 6.0 / (u * u * l) * (su - u * cu))
+            (su * iu, 6.0 * iu * iu * self.inv_lpp * (su - u * cu))
         };
         let heave = q * heave_factor;
         let pitch = Complex64::new(0.0, -1.0) * q * pitch_factor;
@@ -474,14 +536,16 @@ impl Ship {
                         let e_aft = Complex64::new(cu, su); // e^{−ic(−L/2)}
                         let e_mid = Complex64::new(cx1, -sx1); // e^{−ic x1}
                         let e_fwd = e_aft.conj(); // e^{−ic L/2}
-                        let inv_ic = Complex64::new(0.0, -1.0 / c);
+                                                  // 1/(ic) = −i/c, 1/c = L/(2u)
+                        let inv_ic = Complex64::new(0.0, -0.5 * l * iu);
                         ((e_aft - e_mid) * s0 + (e_mid - e_fwd) * s1) * inv_ic
                     };
                     Complex64::new(0.0, -cond.sin_mu * self.sqrt_rho_g2 / wf.sqrt()) * e
                 }
                 RollModel::Slope => Complex64::new(
                     0.0,
-                    -cond.sin_mu * self.r_e * self.c44 * k * sinc(ke * l / 2.0),
+                    // sinc(k_e L/2) = sinc(u), the heave factor
+                    -cond.sin_mu * self.r_e * self.c44 * k * heave_factor,
                 ),
             }
         };
@@ -624,6 +688,63 @@ impl Ship {
             .max(0.0)
             .sqrt()
     }
+}
+
+/// The RAOs on a uniform frequency grid ([`Ship::rao_sweep`]).
+#[derive(Debug, Clone)]
+pub struct RaoSweep<'a> {
+    ship: &'a Ship,
+    cond: Condition,
+    omega0: f64,
+    h: f64,
+    j: usize,
+    n: usize,
+    u: super::QuadraticPhase,
+    x1: super::QuadraticPhase,
+    kappa: super::QuadraticExp,
+}
+
+impl Iterator for RaoSweep<'_> {
+    type Item = Rao;
+    fn next(&mut self) -> Option<Rao> {
+        if self.j >= self.n {
+            return None;
+        }
+        let omega = self.omega0 + self.h * self.j as f64;
+        self.j += 1;
+        let mut eu = self.u.next_value();
+        // Below k_e L = 1 the VBM bracket 1 − cos − (x/4) sin cancels (up to 1 000× at 0.2):
+        // there the sine and cosine are evaluated directly.
+        let u = self.cond.cos_mu * self.ship.p.lpp / (2.0 * G) * omega * omega;
+        if u.abs() < 0.5 {
+            let (s, c) = u.sin_cos();
+            eu = Complex64::new(c, s);
+        }
+        let ex1 = self.x1.next_value();
+        let kappa = self.kappa.next_value();
+        let s = self.ship;
+        let tr = Trig {
+            kappa,
+            su: eu.im,
+            cu: eu.re,
+            sx1: ex1.im,
+            cx1: ex1.re,
+        };
+        Some(
+            s.parts_with(&self.cond, omega, s.p.pitch_damping > 0.0, tr)
+                .assemble(s, s.p.roll_added_damping, s.p.pitch_damping),
+        )
+    }
+}
+
+/// The Smith factor κ and the sines and cosines of u = cL/2 and c x1 at one frequency.
+#[derive(Debug, Clone, Copy)]
+struct Trig {
+    kappa: f64,
+    su: f64,
+    cu: f64,
+    sx1: f64,
+    cx1: f64,
 }
 
 /// ln 1e30: where 2kTα² exceeds it, the radiation terms of the heave and pitch model are

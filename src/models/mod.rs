@@ -84,6 +84,100 @@ impl SplitMix64 {
     }
 }
 
+/// Steps between direct evaluations of the quadratic recurrences (their rounding grows with the
+/// square of the steps since the last seed: at most 64² ε ≈ 1e-12 relative).
+const RESEED: u64 = 64;
+
+/// e^{iθ_j} for θ_j = a j² + b j + c, j = 0, 1, 2, …: the phase of a wave quantity on a
+/// uniform frequency grid (θ ∝ ω², ω = ω₀ + j h), by z_{j+1} = z_j w_j, w_{j+1} = w_j e^{2ia},
+/// re-seeded from `sin_cos` every 64 steps.
+#[derive(Debug, Clone, Copy)]
+pub struct QuadraticPhase {
+    a: f64,
+    b: f64,
+    c: f64,
+    j: u64,
+    z: num_complex::Complex64,
+    w: num_complex::Complex64,
+    q: num_complex::Complex64,
+}
+
+impl QuadraticPhase {
+    /// The phase θ(ω) = f ω² on the grid ω_j = ω₀ + j h.
+    pub fn of_omega_squared(f: f64, omega0: f64, h: f64) -> Self {
+        let one = num_complex::Complex64::new(1.0, 0.0);
+        let (a, b, c) = (f * h * h, 2.0 * f * omega0 * h, f * omega0 * omega0);
+        Self {
+            a,
+            b,
+            c,
+            j: 0,
+            z: one,
+            w: one,
+            q: num_complex::Complex64::from_polar(1.0, 2.0 * a),
+        }
+    }
+    /// The next e^{iθ_j}.
+    #[inline]
+    pub fn next_value(&mut self) -> num_complex::Complex64 {
+        if self.j % RESEED == 0 {
+            let j = self.j as f64;
+            let (s, c) = (self.a * j * j + self.b * j + self.c).sin_cos();
+            self.z = num_complex::Complex64::new(c, s);
+            let (s, c) = (self.a * (2.0 * j + 1.0) + self.b).sin_cos();
+            self.w = num_complex::Complex64::new(c, s);
+        }
+        let out = self.z;
+        self.z *= self.w;
+        self.w *= self.q;
+        self.j += 1;
+        out
+    }
+}
+
+/// e^{θ_j} for θ_j = a j² + b j + c (a Gaussian in ω on a uniform grid, e.g. e^{−kT}), by the
+/// same recurrence as [`QuadraticPhase`], re-seeded from `exp` every 64 steps.
+#[derive(Debug, Clone, Copy)]
+pub struct QuadraticExp {
+    a: f64,
+    b: f64,
+    c: f64,
+    j: u64,
+    z: f64,
+    w: f64,
+    q: f64,
+}
+
+impl QuadraticExp {
+    /// e^{f ω²} on the grid ω_j = ω₀ + j h.
+    pub fn of_omega_squared(f: f64, omega0: f64, h: f64) -> Self {
+        let (a, b, c) = (f * h * h, 2.0 * f * omega0 * h, f * omega0 * omega0);
+        Self {
+            a,
+            b,
+            c,
+            j: 0,
+            z: 1.0,
+            w: 1.0,
+            q: (2.0 * a).exp(),
+        }
+    }
+    /// The next e^{θ_j}.
+    #[inline]
+    pub fn next_value(&mut self) -> f64 {
+        if self.j % RESEED == 0 {
+            let j = self.j as f64;
+            self.z = exp_neg(self.a * j * j + self.b * j + self.c);
+            self.w = exp_neg(self.a * (2.0 * j + 1.0) + self.b);
+        }
+        let out = self.z;
+        self.z *= self.w;
+        self.w *= self.q;
+        self.j += 1;
+        out
+    }
+}
+
 /// `sin(u)/u`, with the series 1 − u²/6 for |u| < 1e-3 (spec/cfe.md §2).
 pub fn sinc(u: f64) -> f64 {
     if u.abs() < 1e-3 {

@@ -136,13 +136,42 @@ pub fn point_rao(
     include_gravity: bool,
     operator: &Operator,
 ) -> PointRao {
+    let phase = -rao.k * (point.x_m * cond.cos_mu + point.y * cond.sin_mu);
+    let (sp, cp) = phase.sin_cos();
+    point_rao_with_wave(
+        rao,
+        point,
+        include_gravity,
+        operator,
+        Complex64::new(cp, sp),
+    )
+}
+
+/// The wave elevation H_ζ(P) = e^{−ik(x_m cos μ + y sin μ)} at a point on the uniform grid
+/// ω_j = ω₀ + j h, by recurrence (spec/responses.md §2), for [`point_rao_with_wave`].
+pub fn wave_at_point_sweep(
+    cond: &Condition,
+    point: &Point,
+    omega0: f64,
+    h: f64,
+) -> super::QuadraticPhase {
+    let f = -(point.x_m * cond.cos_mu + point.y * cond.sin_mu) / G;
+    super::QuadraticPhase::of_omega_squared(f, omega0, h)
+}
+
+/// [`point_rao`] with the wave elevation at the point given.
+pub fn point_rao_with_wave(
+    rao: &Rao,
+    point: &Point,
+    include_gravity: bool,
+    operator: &Operator,
+    wave: Complex64,
+) -> PointRao {
     let we2 = rao.omega_e * rao.omega_e;
     let vertical = rao.heave + rao.pitch * point.x_m + rao.roll * point.y;
     let longitudinal = -rao.pitch * point.z_rel;
     let transverse = -rao.roll * point.z_rel;
-    let phase = -rao.k * (point.x_m * cond.cos_mu + point.y * cond.sin_mu);
-    let (sp, cp) = phase.sin_cos();
-    let relative = vertical - Complex64::new(cp, sp);
+    let relative = vertical - wave;
     let tilt = G + we2 * point.z_rel;
     let horizontal_factor = if include_gravity {
         tilt.abs()

@@ -4,7 +4,8 @@
 
 use super::cfe::{Condition, Rao, Ship};
 use super::responses::{
-    mii_per_hour, msi_pct, point_rao, EventRates, Operator, Point, PointMoments, PointRao,
+    mii_per_hour, msi_pct, point_rao, point_rao_with_wave, wave_at_point_sweep, EventRates,
+    Operator, Point, PointMoments, PointRao,
 };
 use super::waves::{converge, peak, Grid, Moments, PeakBasis, SeaState};
 use super::{ModelError, G};
@@ -200,14 +201,26 @@ impl ShortTermCase {
         let (mut c, mut f) = (self.empty(coarse), self.empty(fine));
         let mut pts: Vec<(Point, PointRao)> = Vec::with_capacity(self.points.len());
         for (cond, dw) in directions {
-            for (i, (omega, wf)) in fine.omega.iter().zip(&fine.weight).enumerate() {
+            // The RAOs and the wave phases at the points by recurrence on the uniform grid.
+            let raos = self.ship.rao_sweep(cond, fine.lo, fine.h, fine.omega.len());
+            let mut waves: Vec<_> = self
+                .points
+                .iter()
+                .map(|p| wave_at_point_sweep(cond, p, fine.lo, fine.h))
+                .collect();
+            for (i, ((omega, wf), r)) in fine.omega.iter().zip(&fine.weight).zip(raos).enumerate() {
                 let s = dw * self.sea.density(*omega);
-                let r = self.ship.rao(cond, *omega);
                 pts.clear();
-                pts.extend(self.points.iter().map(|p| {
+                pts.extend(self.points.iter().zip(waves.iter_mut()).map(|(p, w)| {
                     (
                         *p,
-                        point_rao(&r, cond, p, self.include_gravity, &self.operator),
+                        point_rao_with_wave(
+                            &r,
+                            p,
+                            self.include_gravity,
+                            &self.operator,
+                            w.next_value(),
+                        ),
                     )
                 }));
                 if i % 2 == 0 {

@@ -214,6 +214,10 @@ impl SeaState {
 /// Equally spaced points with composite-Simpson weights.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grid {
+    /// First abscissa, rad/s.
+    pub lo: f64,
+    /// Spacing, rad/s (ω_i = lo + i h).
+    pub h: f64,
     /// Abscissae ω, rad/s.
     pub omega: Vec<f64>,
     /// Simpson weights (including h/3).
@@ -249,7 +253,12 @@ impl Grid {
                 c * h / 3.0
             })
             .collect();
-        Ok(Self { omega, weight })
+        Ok(Self {
+            lo,
+            h,
+            omega,
+            weight,
+        })
     }
 
     /// Number of points.

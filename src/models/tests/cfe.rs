@@ -532,3 +532,64 @@ fn the_de_moivre_shortcut_for_the_default_split_agrees_with_two_sines() {
     }
     assert_eq!(checked, 3000);
 }
+
+#[test]
+fn the_recurrence_sweep_equals_the_pointwise_raos() {
+    // Uniform grids as the Simpson grids use them, up to 6401 points (100 re-seeds), every
+    // roll model and Smith factor, speeds 0–40 kn and headings all round.
+    let ships = [
+        s175(),
+        with(|p| p.roll_model = RollModel::Slope),
+        with(|p| p.smith_factor = SmithFactor::Effective),
+        with(|p| p.roll_split = 0.3),
+    ];
+    let mut worst: f64 = 0.0;
+    for ship in &ships {
+        for speed in [0.0, 15.0, 40.0] {
+            for heading in [0.0, 30.0, 90.0, 150.0, 180.0, 250.0] {
+                let cond = Condition::new(speed, heading).unwrap();
+                for (lo, hi, n) in [(0.1, 3.0, 401), (0.05, 6.0, 6401)] {
+                    let h = (hi - lo) / (n - 1) as f64;
+                    for (j, r) in ship.rao_sweep(&cond, lo, h, n).enumerate() {
+                        let w = lo + h * j as f64;
+                        let d = ship.rao(&cond, w);
+                        assert_eq!(r.omega, w);
+                        for (a, b) in [(r.heave, d.heave), (r.pitch, d.pitch), (r.roll, d.roll)] {
+                            let e = (a - b).norm() / (b.norm() + 1e-6);
+                            worst = worst.max(e);
+                            assert!(e < 1e-10, "{a} vs {b}: {speed} kn {heading}° ω {w}");
+                        }
+                        // The VBM bracket 1 − cos − (x/4) sin cancels at small x: 1e-9.
+                        assert!(
+                            (r.vbm - d.vbm).abs() <= 1e-10 * d.vbm + 1e-3,
+                            "{} vs {} at {speed} kn {heading}° ω {w}",
+                            r.vbm,
+                            d.vbm
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        worst > 0.0,
+        "the recurrences differ from sin_cos in the last bits"
+    );
+}
+
+#[test]
+fn quadratic_recurrences_follow_the_direct_values() {
+    let mut p = crate::models::QuadraticPhase::of_omega_squared(3.7, 0.2, 0.001);
+    let mut e = crate::models::QuadraticExp::of_omega_squared(-0.9, 0.2, 0.001);
+    for j in 0..5000 {
+        let w: f64 = 0.2 + 0.001 * j as f64;
+        let (s, c) = (3.7 * w * w).sin_cos();
+        let z = p.next_value();
+        assert!((z.re - c).abs() < 1e-11 && (z.im - s).abs() < 1e-11, "{j}");
+        let x = e.next_value();
+        assert!(
+            (x - (-0.9 * w * w).exp()).abs() < 1e-12 * x.max(1e-300) + 1e-300,
+            "{j}"
+        );
+    }
+}

@@ -186,3 +186,30 @@ fn no_peaks_without_a_reference_period() {
 fn ship_point() -> Point {
     Point::new(75.0, 3.0, 7.5, 88.0, 6.0, 2.0, 4.8).unwrap()
 }
+
+#[test]
+fn the_recurrence_integration_equals_the_pointwise_one() {
+    let case = case(2.5, 6.5, 38.0, 150.0, Spreading::LongCrested);
+    let grid = Grid::simpson(0.3, 5.0, 801).unwrap();
+    let coarse = Grid::simpson(0.3, 5.0, 401).unwrap();
+    let dirs = vec![(case.condition, 1.0)];
+    let (_, fast) = case.integrate_pair(&grid, &coarse, &dirs);
+    let slow = case.integrate(&grid, &dirs);
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
+    for (a, b) in [
+        (fast.heave, slow.heave),
+        (fast.pitch, slow.pitch),
+        (fast.roll, slow.roll),
+        (fast.vbm, slow.vbm),
+    ] {
+        assert!(
+            rel(a.m0, b.m0) < 1e-10 && rel(a.m2, b.m2) < 1e-10,
+            "{a:?} {b:?}"
+        );
+    }
+    for (a, b) in fast.points.iter().zip(&slow.points) {
+        for (x, y) in a.sigmas().iter().zip(b.sigmas()) {
+            assert!(rel(*x, y) < 1e-10, "{x} {y}");
+        }
+    }
+}
