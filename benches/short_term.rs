@@ -4,9 +4,9 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use seakeep::kinds::by_name;
-use seakeep::models::cfe::{Condition, RollModel, Ship, ShipParticulars, SmithFactor};
+use seakeep::models::cfe::{Condition, Rao, RollModel, Ship, ShipParticulars, SmithFactor};
 use seakeep::models::responses::{
-    point_rao, point_rao_with_wave, wave_at_point_sweep, Operator, Point,
+    point_rao, point_rao_with_wave, wave_at_point_sweep, Operator, Point, PointRao,
 };
 use seakeep::models::short_term::{ShortTermCase, Spreading};
 use seakeep::models::waves::{SeaState, SpectrumShape};
@@ -41,18 +41,25 @@ fn benches(c: &mut Criterion) {
     let op = Operator::new(0.25, 1.0).expect("operator");
     let omegas: Vec<f64> = (0..400).map(|i| 0.2 + 3.8 * i as f64 / 399.0).collect();
     let h = 3.8 / 399.0;
+    // Every response of one frequency, summed so that nothing is optimised away.
+    let all = |r: &Rao, p: &PointRao| {
+        r.heave.norm_sqr()
+            + r.pitch.norm_sqr()
+            + r.roll.norm_sqr()
+            + r.vbm * r.vbm
+            + p.vertical.norm_sqr()
+            + p.relative.norm_sqr()
+            + p.lfe.norm_sqr()
+            + p.x1.norm_sqr()
+            + p.x2.norm_sqr()
+    };
     c.bench_function("rao_sweep_400_all_responses", |b| {
         b.iter(|| {
             let mut acc = 0.0;
             let mut wave = wave_at_point_sweep(&cond, &point, 0.2, h);
             for r in ship.rao_sweep(&cond, 0.2, h, 400) {
                 let p = point_rao_with_wave(&r, &point, false, &op, wave.next_value());
-                acc += r.heave.norm_sqr() + r.pitch.norm_sqr() + r.roll.norm_sqr() + r.vbm * r.vbm;
-                acc += p.vertical.norm_sqr()
-                    + p.relative.norm_sqr()
-                    + p.lfe.norm_sqr()
-                    + p.x1.norm_sqr()
-                    + p.x2.norm_sqr();
+                acc += all(&r, &p);
             }
             black_box(acc)
         })
@@ -63,12 +70,7 @@ fn benches(c: &mut Criterion) {
             for w in &omegas {
                 let r = ship.rao(&cond, *w);
                 let p = point_rao(&r, &cond, &point, false, &op);
-                acc += r.heave.norm_sqr() + r.pitch.norm_sqr() + r.roll.norm_sqr() + r.vbm * r.vbm;
-                acc += p.vertical.norm_sqr()
-                    + p.relative.norm_sqr()
-                    + p.lfe.norm_sqr()
-                    + p.x1.norm_sqr()
-                    + p.x2.norm_sqr();
+                acc += all(&r, &p);
             }
             black_box(acc)
         })

@@ -324,24 +324,11 @@ fn adaptive_omegas(
 /// sampled adaptively ([`adaptive_omegas`], 1e-5 of the largest modulus), moved to (x_ref from
 /// AP, centreline) with phases on the local crest in the lag convention.
 fn frigate_rao_rows(x_ref: f64) -> Res<Vec<Vec<Out>>> {
-    use seakeep::models::cfe::{Condition, RollModel, Ship, ShipParticulars, SmithFactor};
+    use seakeep::models::cfe::Condition;
     use seakeep::models::external_rao::{from_midship, Reference};
-    let ship = Ship::new(ShipParticulars {
-        lpp: 124.5,
-        breadth: 14.7,
-        draught: 4.64,
-        block_coefficient: 0.4695,
-        waterplane_coefficient: 0.75,
-        gm: 1.224,
-        kg: 6.44,
-        roll_period: 11.7,
-        roll_split: 0.4,
-        roll_added_damping: 0.1,
-        pitch_damping: 0.0,
-        smith_factor: SmithFactor::Full,
-        roll_model: RollModel::Slope,
-        effective_wave_slope: None,
-    })?;
+    // The ship exactly as the template defines it (its rows, with the reader's defaults).
+    let ship = seakeep::kinds::operability::template_ship()
+        .map_err(|p| format!("template ship: {p:?}"))?;
     let reference = Reference {
         x_m: x_ref - 124.5 / 2.0,
         y: 0.0,

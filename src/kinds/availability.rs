@@ -513,15 +513,7 @@ impl Kind for Availability {
                     .into(),
             );
         }
-        if params.origin("roll_split") == Some(&schema::Origin::Default) {
-            log.push("[E] roll_split δ = 0.4 (the default of the two-part roll hull) is an engineering substitute (spec/cfe.md §3)".into());
-        }
-        if ship.roll_period_estimated() {
-            log.push(format!(
-                "roll period from the IMO estimate: T_N = {:.4} s",
-                ship.roll_period()
-            ));
-        }
+        log.extend(super::ship::ship_log(&params, &ship));
         let steep: Vec<String> = scatter
             .hs
             .iter()

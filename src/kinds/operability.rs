@@ -44,7 +44,7 @@ const FRIGATE_ROWS: [Row; SHIP_ROWS.len()] = ship_rows_for::<{ SHIP_ROWS.len() }
         ("draught_m", X::Num(4.64), "published (midship, no trim)"),
         (
             "block_coefficient",
-            X::Num(0.4695),
+            X::Num(0.4684),
             "from the published Δ = 4077 t: 4077 / (1.025 · 124.5 · 14.7 · 4.64)",
         ),
         ("waterplane_coefficient", X::Num(0.75), "assumed"),
@@ -434,6 +434,34 @@ const RESULT_KEYS: &[ResultKey] = result_keys![
     "block_coefficient", "block coefficient C_B used", "—";
     "roll_period_s", "natural roll period used", "s";
 ];
+
+/// The template's frigate as a [`Ship`], from the template values of the `Operability` sheet
+/// (defaults applied as the reader would), e.g. to write an external RAO table of its
+/// closed-form RAOs that matches the template exactly.
+///
+/// # Errors
+/// A template value the ship model refuses (not the case for the committed template).
+pub fn template_ship() -> Result<crate::models::cfe::Ship, Vec<Problem>> {
+    let mut params = schema::Params::default();
+    for row in MAIN_ROWS {
+        if let Row::Param(p) = row {
+            let v = match p.example {
+                X::Num(x) => Some(Val::Num(x)),
+                X::Switch(b) => Some(Val::Bool(b)),
+                X::Text(t) => match p.ty {
+                    Ty::Word(words) => words.iter().find(|w| **w == t).map(|w| Val::Word(w)),
+                    _ => Some(Val::Text(t.to_string())),
+                },
+                X::Empty => None,
+            };
+            if let Some(v) = v {
+                params.set(p.key, v, schema::Origin::Default);
+            }
+        }
+    }
+    schema::apply_defaults(&mut params, SHEETS);
+    resolve(&mut params, "Operability").map(|(ship, _)| ship)
+}
 
 /// A mission name as it appears in a result key: lower-cased, every run of
 /// non-alphanumerics replaced by `_`, trimmed of `_`.
@@ -1418,15 +1446,7 @@ impl Kind for Operability {
                 r.calm_failures.len(), rows[ci].label, sp[v].0, hd[h].0, scatter.tz[t]
             ));
         }
-        if params.origin("roll_split") == Some(&schema::Origin::Default) {
-            log.push("[E] roll_split δ = 0.4 (the default of the two-part roll hull) is an engineering substitute (spec/cfe.md §3)".into());
-        }
-        if ship.roll_period_estimated() {
-            log.push(format!(
-                "roll period from the IMO estimate: T_N = {:.4} s",
-                ship.roll_period()
-            ));
-        }
+        log.extend(super::ship::ship_log(&params, &ship));
 
         // Results.
         let mut results: Vec<ResultEntry> = Vec::new();
@@ -1744,6 +1764,24 @@ fn grid_sheet(
 #[cfg(test)]
 mod tests {
     use super::key_name;
+
+    #[test]
+    fn the_template_ship_is_the_halifax_class_frigate() {
+        let ship = super::template_ship().unwrap();
+        let p = ship.particulars();
+        assert_eq!(
+            (p.lpp, p.breadth, p.draught, p.gm, p.kg),
+            (124.5, 14.7, 4.64, 1.224, 6.44)
+        );
+        assert_eq!(p.roll_model, crate::models::cfe::RollModel::Slope);
+        assert_eq!(
+            (p.roll_period, p.roll_added_damping, p.roll_split),
+            (11.7, 0.1, 0.4)
+        );
+        // C_B from the published displacement of 4077 t, to the 4 digits the template gives.
+        let cb = 4077.0 / (1.025 * 124.5 * 14.7 * 4.64);
+        assert!((p.block_coefficient - cb).abs() < 5e-5, "{cb}");
+    }
 
     #[test]
     fn mission_names_become_keys() {

@@ -341,6 +341,31 @@ pub fn block_coefficient(params: &mut Params, sheet: &str) -> Result<f64, Vec<Pr
     Ok(cb)
 }
 
+/// The `Log` lines every kind with a ship writes: the [E] default roll split, the validity of
+/// the roll model in use, and the IMO estimate of the roll period when it was used.
+pub fn ship_log(params: &Params, ship: &Ship) -> Vec<String> {
+    let mut log = Vec::new();
+    if params.origin("roll_split") == Some(&Origin::Default) {
+        log.push("[E] roll_split δ = 0.4 (the default of the two-part roll hull) is an engineering substitute (spec/cfe.md §3)".into());
+    }
+    match ship.particulars().roll_model {
+        RollModel::Full => log.push(
+            "roll model full (S@S closed form): against a 3-D panel method it over-predicts beam-sea RMS roll 4.1–4.9× for a frigate-like hull and 3.5–9× for a box barge; the S@S calibration μ_r = 1 (2 stabilised) compensates for a fast monohull — use roll_model = slope for other hulls".into(),
+        ),
+        RollModel::Slope => log.push(format!(
+            "roll model slope: effective wave slope r_e = {:.4}; within 5–13 % of a panel method for a frigate-like hull, 1.9–3.4× for a box barge",
+            ship.effective_wave_slope()
+        )),
+    }
+    if ship.roll_period_estimated() {
+        log.push(format!(
+            "roll period from the IMO estimate: T_N = {:.4} s",
+            ship.roll_period()
+        ));
+    }
+    log
+}
+
 const fn same(a: &str, b: &str) -> bool {
     let (a, b) = (a.as_bytes(), b.as_bytes());
     if a.len() != b.len() {

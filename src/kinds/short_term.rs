@@ -10,7 +10,7 @@ use super::{
     ResultKey, RunOutput, TCell, Table,
 };
 use crate::engine::Scalar;
-use crate::models::cfe::{Condition, RollModel};
+use crate::models::cfe::Condition;
 use crate::models::phase_deg;
 use crate::models::responses::{Operator, Point};
 use crate::models::short_term::{in_g, PeakRule, PointStatistics, ShortTermCase, Spreading};
@@ -495,24 +495,7 @@ impl Kind for ShortTerm {
                 sea.steepness()
             ));
         }
-        if params.origin("roll_split") == Some(&schema::Origin::Default) {
-            log.push("[E] roll_split δ = 0.4 (the default of the two-part roll hull) is an engineering substitute (spec/cfe.md §3)".into());
-        }
-        match ship.particulars().roll_model {
-            RollModel::Full => log.push(
-                "roll model full (S@S closed form): against a 3-D panel method it over-predicts beam-sea RMS roll 4.1–4.9× for a frigate-like hull and 3.5–9× for a box barge; the S@S calibration μ_r = 1 (2 stabilised) compensates for a fast monohull — use roll_model = slope for other hulls".into(),
-            ),
-            RollModel::Slope => log.push(format!(
-                "roll model slope: effective wave slope r_e = {:.4}; within 5–13 % of a panel method for a frigate-like hull, 1.9–3.4× for a box barge",
-                ship.effective_wave_slope()
-            )),
-        }
-        if ship.roll_period_estimated() {
-            log.push(format!(
-                "roll period from the IMO estimate: T_N = {:.4} s",
-                ship.roll_period()
-            ));
-        }
+        log.extend(super::ship::ship_log(&params, &ship));
         log.push("slamming threshold velocity v_th = 0.093 √(g Lpp) (Ochi); dynamic swell-up is not modelled".into());
         log.push("MII: small-angle form without Graham's −(h/3)·φ̈ term; MSI from the mean absolute vertical acceleration and ω̄ in rad/s".into());
 

@@ -10,7 +10,7 @@ fn frigate() -> Ship {
         lpp: 124.5,
         breadth: 14.7,
         draught: 4.64,
-        block_coefficient: 0.4695,
+        block_coefficient: 0.4684,
         waterplane_coefficient: 0.75,
         gm: 1.224,
         kg: 6.44,
