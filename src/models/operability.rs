@@ -481,7 +481,8 @@ fn bilinear(a: &[f64; NA], n: usize, x: [f64; 3], y: [f64; 3]) -> f64 {
 }
 
 impl OperabilityCase {
-    /// The unit moments from accumulated sums (spec/responses.md §1, §2, §4).
+    /// The unit moments from accumulated sums [V, R, S] (spec/responses.md §1 point motions, §2
+    /// relative motion, §4 LFE and MII), as quadratic forms of the cross spectra.
     fn unit(&self, s: &Sums, wave_tz: f64) -> Unit {
         let a = &s.a;
         let m = |i: usize| Moments {
@@ -867,7 +868,7 @@ impl OperabilityCase {
         t
     }
 
-    /// The limiting Hs of one criterion in a cell, `None` = unbounded (spec/sheets.md §4):
+    /// The limiting Hs of one criterion in a cell [S], `None` = unbounded (spec/sheets.md §4):
     /// exact for linear statistics, event rates and MSI; bisection to [`HS_TOLERANCE`] for
     /// MII and formulas. `cap` = 2 × the largest Hs of the scatter.
     ///
