@@ -1009,6 +1009,9 @@ impl Kind for Operability {
             ));
             MotionSource::External(x)
         };
+        if !overrides.is_empty() && matches!(motions, MotionSource::External(_)) {
+            warnings.push("this variant changes input keys, but the external RAO table is used as given: heave, pitch and roll do not follow a changed ship (the closed-form VBM does)".into());
+        }
         let phases = match &motions {
             MotionSource::External(x) => x.phases,
             MotionSource::ClosedForm => [true; 3],
