@@ -663,9 +663,9 @@ fn rao_records(book: &Book) -> Result<(Vec<Record>, String), Vec<Problem>> {
     Ok((recs, name))
 }
 
-/// Which columns a list sheet (or CSV) holds: a phase column counts as present when any
-/// record has a value in it.
-fn phase_present(recs: &[Record], key: &str) -> bool {
+/// True when the column `key` is given: some record has a value in it (a list reads a missing
+/// optional column and an empty one alike).
+fn column_given(recs: &[Record], key: &str) -> bool {
     recs.iter()
         .any(|r| matches!(r.values.get(key), Some(Some(_))))
 }
@@ -679,9 +679,9 @@ fn external_tables(
 ) -> Result<ExternalRaos, Vec<Problem>> {
     let mut problems = Vec::new();
     let phases = [
-        phase_present(recs, "heave_phase_deg"),
-        phase_present(recs, "pitch_phase_deg"),
-        phase_present(recs, "roll_phase_deg"),
+        column_given(recs, "heave_phase_deg"),
+        column_given(recs, "pitch_phase_deg"),
+        column_given(recs, "roll_phase_deg"),
     ];
     let mut groups: Vec<((f64, f64), Vec<&Record>)> = Vec::new();
     for r in recs {
@@ -939,10 +939,10 @@ impl Kind for Operability {
                 ("pitch_amp_deg_m", "pitch_phase_deg"),
                 ("roll_amp_deg_m", "roll_phase_deg"),
             ] {
-                if !phase_present(&rao_recs, amp) {
+                if !column_given(&rao_recs, amp) {
                     problems.push(Problem::sheet(
                         &rao_sheet,
-                        if phase_present(&rao_recs, ph) {
+                        if column_given(&rao_recs, ph) {
                             format!("'{ph}' is given without its amplitude '{amp}'")
                         } else {
                             format!("the RAO table has no column '{amp}'")
