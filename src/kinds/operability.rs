@@ -772,6 +772,262 @@ fn external_tables(
     }
 }
 
+/// Reads the `Criteria` rows into model criteria (SI limits), their labels, and for each
+/// formula criterion its closure and reference period; the missions receive their criteria.
+///
+/// # Errors
+/// Every invalid row, located at its cell.
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+fn read_criteria(
+    criteria: &[Record],
+    crit_sheet: &str,
+    missions: &mut [Mission],
+    set: &FormulaSet,
+    result_names: &[String],
+    loc_names: &[(String, String)],
+    points: &[Point],
+    phases: [bool; 3],
+) -> Result<(Vec<Criterion>, Vec<CriterionRow>, Vec<(Vec<usize>, f64)>), Vec<Problem>> {
+    let mut problems = Vec::new();
+    // Criteria.
+    let mut crits: Vec<Criterion> = Vec::new();
+    let mut rows: Vec<CriterionRow> = Vec::new();
+    let mut targets: Vec<(Vec<usize>, f64)> = Vec::new();
+    let loc_index = |name: &str| loc_names.iter().position(|(_, k)| *k == key_name(name));
+    let words: Vec<&str> = Response::ALL.iter().map(|r| r.word()).collect();
+    for r in criteria {
+        let at = |c: u32, m: String| Problem::cell(crit_sheet, r.row, c, m);
+        let mission = r.text("mission").unwrap_or_default().trim().to_string();
+        let Some(mi) = missions
+            .iter()
+            .position(|m| m.name.eq_ignore_ascii_case(&mission))
+        else {
+            continue;
+        };
+        let resp_text = r.text("response").unwrap_or_default().trim().to_lowercase();
+        let stat = match r.values.get("statistic") {
+            Some(Some(Val::Word(w))) => *w,
+            _ => "",
+        };
+        let location = r.text("location").map(str::to_string);
+        let limit = r.num("limit");
+        let t_ref = r.num("reference_period_s").unwrap_or(0.0);
+        if stat == "formula" {
+            let Some(f) = set.formulas().iter().find(|f| f.name == resp_text) else {
+                let names: Vec<&str> = set.formulas().iter().map(|f| f.name.as_str()).collect();
+                let near = closest(&resp_text, names.iter().copied());
+                problems.push(at(
+                    1,
+                    format!(
+                        "'{resp_text}' is not a formula of sheet Formulas{}",
+                        if near.is_empty() {
+                            String::new()
+                        } else {
+                            format!("; did you mean {}?", near.join(", "))
+                        }
+                    ),
+                ));
+                continue;
+            };
+            if limit.is_some() {
+                problems.push(at(
+                    4,
+                    "a formula criterion takes no limit (the formula is the test)".into(),
+                ));
+            }
+            if location.is_some() {
+                problems.push(at(2, "a formula criterion takes no location (use the location in the variable names)".into()));
+            }
+            let closure = set.closure(&f.name);
+            for i in &closure {
+                if let Some(g) = set.formulas().get(*i) {
+                    if let Some(d) = g.deps().iter().find(|d| result_names.contains(d)) {
+                        problems.push(at(1, format!("formula criterion '{}' uses the result '{d}' (through '{}'), which the criteria decide", f.name, g.name)));
+                    }
+                }
+            }
+            crits.push(Criterion {
+                measure: Measure::Formula(targets.len()),
+                limit: f64::NAN,
+            });
+            targets.push((closure, t_ref));
+            rows.push(CriterionRow {
+                mission: missions[mi].name.clone(),
+                label: format!("formula {}", f.name),
+            });
+            missions[mi].criteria.push(crits.len() - 1);
+            continue;
+        }
+        let Some(response) = Response::ALL
+            .iter()
+            .copied()
+            .find(|x| x.word() == resp_text)
+        else {
+            let mut cands: Vec<&str> = words.clone();
+            cands.extend(set.formulas().iter().map(|f| f.name.as_str()));
+            let near = closest(&resp_text, cands.iter().copied());
+            problems.push(at(
+                1,
+                format!(
+                    "unknown response '{resp_text}': one of {}{}",
+                    words.join(", "),
+                    if near.is_empty() {
+                        String::new()
+                    } else {
+                        format!("; did you mean {}?", near.join(", "))
+                    }
+                ),
+            ));
+            continue;
+        };
+        let Some(statistic) = response
+            .statistics()
+            .iter()
+            .copied()
+            .find(|s| s.word() == stat)
+        else {
+            let allowed: Vec<&str> = response.statistics().iter().map(|s| s.word()).collect();
+            problems.push(at(
+                3,
+                format!(
+                    "{} takes the statistic {}, found '{stat}'",
+                    response.word(),
+                    allowed.join(" or ")
+                ),
+            ));
+            continue;
+        };
+        let li = if response.at_location() {
+            match &location {
+                None => {
+                    problems.push(at(
+                        2,
+                        format!(
+                            "{} needs a location (a name on sheet Locations)",
+                            response.word()
+                        ),
+                    ));
+                    continue;
+                }
+                Some(l) => match loc_index(l) {
+                    Some(i) => Some(i),
+                    None => {
+                        let near = closest(&key_name(l), loc_names.iter().map(|(_, k)| k.as_str()));
+                        problems.push(at(
+                            2,
+                            format!(
+                                "unknown location '{l}'; the locations are {}{}",
+                                loc_names
+                                    .iter()
+                                    .map(|(n, _)| n.as_str())
+                                    .collect::<Vec<_>>()
+                                    .join(", "),
+                                if near.is_empty() {
+                                    String::new()
+                                } else {
+                                    format!("; did you mean {}?", near.join(", "))
+                                }
+                            ),
+                        ));
+                        continue;
+                    }
+                },
+            }
+        } else {
+            if location.is_some() {
+                problems.push(at(2, format!("{} takes no location", response.word())));
+                continue;
+            }
+            None
+        };
+        let Some(limit) = limit else {
+            problems.push(at(
+                4,
+                format!(
+                    "'limit' needs a value: {} in {}",
+                    response.word(),
+                    unit_of(response).0
+                ),
+            ));
+            continue;
+        };
+        if limit <= 0.0 {
+            problems.push(at(
+                4,
+                format!(
+                    "'limit' must be a positive number ({}), found {limit}",
+                    unit_of(response).0
+                ),
+            ));
+            continue;
+        }
+        if statistic == Statistic::Peak && t_ref <= 0.0 {
+            problems.push(at(
+                5,
+                "'reference_period_s' must be > 0 for a peak criterion".into(),
+            ));
+            continue;
+        }
+        if response == Response::DeckWetness
+            && li
+                .and_then(|i| points.get(i))
+                .is_some_and(|p| p.freeboard.is_infinite())
+        {
+            problems.push(at(
+                2,
+                format!(
+                    "deck_wetness at '{}' needs freeboard_m on sheet Locations",
+                    location.clone().unwrap_or_default()
+                ),
+            ));
+            continue;
+        }
+        let need = phases_needed(response, li.and_then(|i| points.get(i)));
+        if need.iter().zip(&phases).any(|(n, p)| *n && !p) {
+            problems.push(at(
+                1,
+                format!(
+                    "{} at this location needs the phases of the RAO table, which it does not give",
+                    response.word()
+                ),
+            ));
+            continue;
+        }
+        let (unit, factor) = unit_of(response);
+        crits.push(Criterion {
+            measure: Measure::Response {
+                response,
+                statistic,
+                location: li,
+                reference_period: t_ref,
+            },
+            limit: limit / factor,
+        });
+        let at_loc = location
+            .as_ref()
+            .map(|l| format!(" at {l}"))
+            .unwrap_or_default();
+        let peak = if statistic == Statistic::Peak {
+            format!(" in {t_ref} s")
+        } else {
+            String::new()
+        };
+        rows.push(CriterionRow {
+            mission: missions[mi].name.clone(),
+            label: format!(
+                "{} {}{at_loc}{peak} ≤ {limit} {unit}",
+                response.word(),
+                statistic.word()
+            ),
+        });
+        missions[mi].criteria.push(crits.len() - 1);
+    }
+    if !problems.is_empty() {
+        return Err(problems);
+    }
+    Ok((crits, rows, targets))
+}
+
 impl Kind for Operability {
     fn name(&self) -> &'static str {
         "operability"
@@ -1110,236 +1366,16 @@ impl Kind for Operability {
         }
 
         // Criteria.
-        let mut crits: Vec<Criterion> = Vec::new();
-        let mut rows: Vec<CriterionRow> = Vec::new();
-        let mut targets: Vec<(Vec<usize>, f64)> = Vec::new();
-        let loc_index = |name: &str| loc_names.iter().position(|(_, k)| *k == key_name(name));
-        let words: Vec<&str> = Response::ALL.iter().map(|r| r.word()).collect();
-        for r in &criteria {
-            let at = |c: u32, m: String| Problem::cell(&crit_sheet, r.row, c, m);
-            let mission = r.text("mission").unwrap_or_default().trim().to_string();
-            let Some(mi) = missions
-                .iter()
-                .position(|m| m.name.eq_ignore_ascii_case(&mission))
-            else {
-                continue;
-            };
-            let resp_text = r.text("response").unwrap_or_default().trim().to_lowercase();
-            let stat = match r.values.get("statistic") {
-                Some(Some(Val::Word(w))) => *w,
-                _ => "",
-            };
-            let location = r.text("location").map(str::to_string);
-            let limit = r.num("limit");
-            let t_ref = r.num("reference_period_s").unwrap_or(0.0);
-            if stat == "formula" {
-                let Some(f) = set.formulas().iter().find(|f| f.name == resp_text) else {
-                    let names: Vec<&str> = set.formulas().iter().map(|f| f.name.as_str()).collect();
-                    let near = closest(&resp_text, names.iter().copied());
-                    problems.push(at(
-                        1,
-                        format!(
-                            "'{resp_text}' is not a formula of sheet Formulas{}",
-                            if near.is_empty() {
-                                String::new()
-                            } else {
-                                format!("; did you mean {}?", near.join(", "))
-                            }
-                        ),
-                    ));
-                    continue;
-                };
-                if limit.is_some() {
-                    problems.push(at(
-                        4,
-                        "a formula criterion takes no limit (the formula is the test)".into(),
-                    ));
-                }
-                if location.is_some() {
-                    problems.push(at(2, "a formula criterion takes no location (use the location in the variable names)".into()));
-                }
-                let closure = set.closure(&f.name);
-                for i in &closure {
-                    if let Some(g) = set.formulas().get(*i) {
-                        if let Some(d) = g.deps().iter().find(|d| result_names.contains(d)) {
-                            problems.push(at(1, format!("formula criterion '{}' uses the result '{d}' (through '{}'), which the criteria decide", f.name, g.name)));
-                        }
-                    }
-                }
-                crits.push(Criterion {
-                    measure: Measure::Formula(targets.len()),
-                    limit: f64::NAN,
-                });
-                targets.push((closure, t_ref));
-                rows.push(CriterionRow {
-                    mission: missions[mi].name.clone(),
-                    label: format!("formula {}", f.name),
-                });
-                missions[mi].criteria.push(crits.len() - 1);
-                continue;
-            }
-            let Some(response) = Response::ALL
-                .iter()
-                .copied()
-                .find(|x| x.word() == resp_text)
-            else {
-                let mut cands: Vec<&str> = words.clone();
-                cands.extend(set.formulas().iter().map(|f| f.name.as_str()));
-                let near = closest(&resp_text, cands.iter().copied());
-                problems.push(at(
-                    1,
-                    format!(
-                        "unknown response '{resp_text}': one of {}{}",
-                        words.join(", "),
-                        if near.is_empty() {
-                            String::new()
-                        } else {
-                            format!("; did you mean {}?", near.join(", "))
-                        }
-                    ),
-                ));
-                continue;
-            };
-            let Some(statistic) = response
-                .statistics()
-                .iter()
-                .copied()
-                .find(|s| s.word() == stat)
-            else {
-                let allowed: Vec<&str> = response.statistics().iter().map(|s| s.word()).collect();
-                problems.push(at(
-                    3,
-                    format!(
-                        "{} takes the statistic {}, found '{stat}'",
-                        response.word(),
-                        allowed.join(" or ")
-                    ),
-                ));
-                continue;
-            };
-            let li = if response.at_location() {
-                match &location {
-                    None => {
-                        problems.push(at(
-                            2,
-                            format!(
-                                "{} needs a location (a name on sheet Locations)",
-                                response.word()
-                            ),
-                        ));
-                        continue;
-                    }
-                    Some(l) => match loc_index(l) {
-                        Some(i) => Some(i),
-                        None => {
-                            let near =
-                                closest(&key_name(l), loc_names.iter().map(|(_, k)| k.as_str()));
-                            problems.push(at(
-                                2,
-                                format!(
-                                    "unknown location '{l}'; the locations are {}{}",
-                                    loc_names
-                                        .iter()
-                                        .map(|(n, _)| n.as_str())
-                                        .collect::<Vec<_>>()
-                                        .join(", "),
-                                    if near.is_empty() {
-                                        String::new()
-                                    } else {
-                                        format!("; did you mean {}?", near.join(", "))
-                                    }
-                                ),
-                            ));
-                            continue;
-                        }
-                    },
-                }
-            } else {
-                if location.is_some() {
-                    problems.push(at(2, format!("{} takes no location", response.word())));
-                    continue;
-                }
-                None
-            };
-            let Some(limit) = limit else {
-                problems.push(at(
-                    4,
-                    format!(
-                        "'limit' needs a value: {} in {}",
-                        response.word(),
-                        unit_of(response).0
-                    ),
-                ));
-                continue;
-            };
-            if limit <= 0.0 {
-                problems.push(at(
-                    4,
-                    format!(
-                        "'limit' must be a positive number ({}), found {limit}",
-                        unit_of(response).0
-                    ),
-                ));
-                continue;
-            }
-            if statistic == Statistic::Peak && t_ref <= 0.0 {
-                problems.push(at(
-                    5,
-                    "'reference_period_s' must be > 0 for a peak criterion".into(),
-                ));
-                continue;
-            }
-            if response == Response::DeckWetness
-                && li
-                    .and_then(|i| points.get(i))
-                    .is_some_and(|p| p.freeboard.is_infinite())
-            {
-                problems.push(at(
-                    2,
-                    format!(
-                        "deck_wetness at '{}' needs freeboard_m on sheet Locations",
-                        location.clone().unwrap_or_default()
-                    ),
-                ));
-                continue;
-            }
-            let need = phases_needed(response, li.and_then(|i| points.get(i)));
-            if need.iter().zip(&phases).any(|(n, p)| *n && !p) {
-                problems.push(at(1, format!("{} at this location needs the phases of the RAO table, which it does not give", response.word())));
-                continue;
-            }
-            let (unit, factor) = unit_of(response);
-            crits.push(Criterion {
-                measure: Measure::Response {
-                    response,
-                    statistic,
-                    location: li,
-                    reference_period: t_ref,
-                },
-                limit: limit / factor,
-            });
-            let at_loc = location
-                .as_ref()
-                .map(|l| format!(" at {l}"))
-                .unwrap_or_default();
-            let peak = if statistic == Statistic::Peak {
-                format!(" in {t_ref} s")
-            } else {
-                String::new()
-            };
-            rows.push(CriterionRow {
-                mission: missions[mi].name.clone(),
-                label: format!(
-                    "{} {}{at_loc}{peak} ≤ {limit} {unit}",
-                    response.word(),
-                    statistic.word()
-                ),
-            });
-            missions[mi].criteria.push(crits.len() - 1);
-        }
-        if !problems.is_empty() {
-            return Err(problems);
-        }
+        let (crits, rows, targets) = read_criteria(
+            &criteria,
+            &crit_sheet,
+            &mut missions,
+            &set,
+            &result_names,
+            &loc_names,
+            &points,
+            phases,
+        )?;
         for f in set.formulas() {
             if per_state.contains(&f.name.as_str())
                 && !targets.iter().any(|(c, _)| {
