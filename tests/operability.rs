@@ -525,3 +525,57 @@ fn every_response_and_statistic_of_the_spec_runs_as_a_criterion() {
         .collect();
     assert!(governing.len() >= 4, "{governing:?}");
 }
+
+#[test]
+fn a_linear_limit_over_the_short_term_rms_at_one_metre_gives_the_limiting_hs() {
+    // The short-term kind (uniform grid in ω, pointwise RAOs) and the operability kind (shared
+    // log-frequency lattice, quadratic forms) are independent paths to the same σ.
+    let mut st = template("short-term");
+    for (k, v) in [
+        ("lpp_m", n(124.5)),
+        ("breadth_m", n(14.7)),
+        ("draught_m", n(4.64)),
+        ("block_coefficient", n(0.4684)),
+        ("waterplane_coefficient", n(0.75)),
+        ("gm_m", n(1.224)),
+        ("kg_m", n(6.44)),
+        ("roll_period_s", n(11.7)),
+        ("roll_model", t("slope")),
+        ("roll_added_damping_off", n(0.1)),
+        ("roll_added_damping_on", n(0.3)),
+        ("speed_kn", n(17.0)),
+        ("heading_deg", n(90.0)),
+        ("hs_m", n(1.0)),
+        ("tz_s", n(8.5)),
+        ("point_x_m", n(85.0)),
+        ("point_y_m", n(0.0)),
+        ("point_z_m", n(15.0)),
+    ] {
+        set_param(&mut st, "Short_term_stat", k, v);
+    }
+    let short = run_json(&st);
+    let roll_rms = short["results"]["roll_rms_deg"].as_f64().expect("roll");
+    let acc_rms = short["results"]["acc_vertical_rms_g"]
+        .as_f64()
+        .expect("acc");
+    let op = run_json(&small(&[
+        crit("roll", "roll", b(), "rms", n(4.0), b()),
+        crit("acc", "vertical_acc", t("bridge"), "rms", n(0.2), b()),
+    ]));
+    let rows = op["tables"]["limiting_hs"]["rows"]
+        .as_array()
+        .expect("rows");
+    let lim = |m: &str| {
+        rows.iter()
+            .find(|r| r[0] == m && r[1] == 17.0 && r[2] == 90.0 && r[3] == 8.5)
+            .and_then(|r| r[4].as_f64())
+            .unwrap_or_else(|| panic!("{m}"))
+    };
+    for (m, expect) in [("roll", 4.0 / roll_rms), ("acc", 0.2 / acc_rms)] {
+        let got = lim(m);
+        assert!(
+            (got - expect).abs() <= 2e-3 * expect,
+            "{m}: {got} vs {expect}"
+        );
+    }
+}
