@@ -369,6 +369,22 @@ impl Ship {
             .assemble(self, self.p.roll_added_damping, self.p.pitch_damping)
     }
 
+    /// The depth of the Smith factor κ = e^{−k d} [V] (spec/cfe.md §2): d = T (`full`) or
+    /// |cos μ| T (`effective`, i.e. e^{−k_e T}).
+    #[inline]
+    fn smith_depth(&self, cond: &Condition) -> f64 {
+        match self.p.smith_factor {
+            SmithFactor::Full => self.p.draught,
+            SmithFactor::Effective => cond.cos_mu.abs() * self.p.draught,
+        }
+    }
+
+    /// The Smith factor κ at wave number k (see [`Ship::smith_depth`]).
+    #[inline]
+    fn smith(&self, cond: &Condition, k: f64) -> f64 {
+        (-k * self.smith_depth(cond)).exp()
+    }
+
     /// The RAOs at the frequencies ω_j = ω₀ + j h, j = 0 … n − 1 (a uniform grid, e.g. a
     /// Simpson grid), with the ship's damping: the same values as [`Ship::rao`] at each ω
     /// (to about 1e-12 relative), with the phases c L/2 and c x1 and the Smith factor by
@@ -377,10 +393,7 @@ impl Ship {
     pub fn rao_sweep(&self, cond: &Condition, omega0: f64, h: f64, n: usize) -> RaoSweep<'_> {
         let p = &self.p;
         let x1 = -p.lpp / 2.0 + p.roll_split * p.lpp;
-        let smith = match p.smith_factor {
-            SmithFactor::Full => -p.draught / G,
-            SmithFactor::Effective => -cond.cos_mu.abs() * p.draught / G,
-        };
+        let smith = -self.smith_depth(cond) / G;
         RaoSweep {
             ship: self,
             cond: *cond,
@@ -404,13 +417,10 @@ impl Ship {
     #[inline]
     fn parts(&self, cond: &Condition, omega: f64, bell: bool) -> RaoParts {
         let p = &self.p;
-        let (l, t) = (p.lpp, p.draught);
+        let l = p.lpp;
         let k = omega * omega / G;
         let c = k * cond.cos_mu;
-        let kappa = match p.smith_factor {
-            SmithFactor::Full => (-k * t).exp(),
-            SmithFactor::Effective => (-c.abs() * t).exp(),
-        };
+        let kappa = self.smith(cond, k);
         // u = c L / 2 serves heave, pitch, the roll excitation (sin, cos of c L/2) and the VBM
         // (k_e L / 2 = |u|): one sin_cos for all four.
         let u = c * l / 2.0;
@@ -570,14 +580,11 @@ impl Ship {
     /// |VBM| amidships at ω [V] (spec/cfe.md §4), N·m per m, with ω_e: the VBM alone, for
     /// the long-term statistics that need nothing else.
     pub fn vbm(&self, cond: &Condition, omega: f64) -> (f64, f64) {
-        let (l, t) = (self.p.lpp, self.p.draught);
+        let l = self.p.lpp;
         let k = omega * omega / G;
         let alpha = 1.0 - omega * cond.speed * cond.cos_mu / G;
         let ke = (k * cond.cos_mu).abs();
-        let kappa = match self.p.smith_factor {
-            SmithFactor::Full => (-k * t).exp(),
-            SmithFactor::Effective => (-ke * t).exp(),
-        };
+        let kappa = self.smith(cond, k);
         let (sh, ch) = (ke * l / 2.0).sin_cos();
         (
             alpha * omega,
@@ -595,10 +602,7 @@ impl Ship {
         let (l, t) = (self.p.lpp, self.p.draught);
         let k = omega * omega / G;
         let ke = (k * cond.cos_mu).abs();
-        let kappa = match self.p.smith_factor {
-            SmithFactor::Full => (-k * t).exp(),
-            SmithFactor::Effective => (-ke * t).exp(),
-        };
+        let kappa = self.smith(cond, k);
         let xl = ke * l;
         let bracket_over_x2 = if xl < 0.2 {
             let x2 = xl * xl;
@@ -846,10 +850,7 @@ impl Ship {
         let k = omega * omega / G;
         let alpha = 1.0 - omega * cond.speed * cond.cos_mu / G;
         let ke = (k * cond.cos_mu).abs();
-        let kappa = match self.p.smith_factor {
-            SmithFactor::Full => (-k * t).exp(),
-            SmithFactor::Effective => (-ke * t).exp(),
-        };
+        let kappa = self.smith(cond, k);
         let a = 2.0 * (k * bb * alpha * alpha / 2.0).sin() * (-k * t * alpha * alpha).exp();
         let f = ((1.0 - k * t).powi(2) + (a * a / (k * bb * alpha.powi(3))).powi(2)).sqrt();
         let eta = 1.0
