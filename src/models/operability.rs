@@ -404,9 +404,9 @@ pub struct Operability {
     pub calm_failures: Vec<(usize, usize, usize, usize)>,
 }
 
-/// Halvings of the lattice step after the first doubling pair (h₀/2 … h₀/16 fine).
-const LATTICE_LEVELS: u32 = 3;
-/// Finest lattice nodes per coarse step h₀.
+/// The halvings of the lattice step are the doubling levels of spec/waves.md §3.
+const LATTICE_LEVELS: u32 = super::waves::GRID_LEVELS;
+/// Finest lattice nodes per coarse step h₀ (h₀/2 … h₀/16 fine).
 const FINE_UNITS: i64 = 1 << (LATTICE_LEVELS + 1);
 /// The coarse lattice step in u = ln ω: ln 30 / 400 (401 points on [0.2, 6] ω_p).
 const LATTICE_H0: f64 = 0.008_502_993_454_155_389;
@@ -714,8 +714,7 @@ impl OperabilityCase {
         let mut scratch = vec![0.0; stride];
         let mut out = Vec::with_capacity(grids.len());
         for g in grids {
-            let mut level = 0u32;
-            loop {
+            let result = super::waves::doubling(|level| {
                 // Fine grid: step 2^(LEVELS − level) finest units over [s0, e0]·FINE_UNITS.
                 let step = 1i64 << (LATTICE_LEVELS - level);
                 let m = (g.e0 - g.s0) * FINE_UNITS / step; // fine intervals (even)
@@ -774,16 +773,9 @@ impl OperabilityCase {
                 let c = combine([2.0 * hfine / 3.0, 0.0, 4.0 * hfine / 3.0, 8.0 * hfine / 3.0]);
                 let (uc, uf) = (self.unit(&c, g.sea.tz()), self.unit(&f, g.sea.tz()));
                 let (sc, sf) = (Self::sigmas(&uc), Self::sigmas(&uf));
-                if !super::waves::sigmas_changed(&sc, &sf) {
-                    out.push((uc, (m / 2 + 1) as usize, true));
-                    break;
-                }
-                if level == LATTICE_LEVELS {
-                    out.push((uf, (m + 1) as usize, false));
-                    break;
-                }
-                level += 1;
-            }
+                Ok(((uc, sc), (uf, sf), (m / 2 + 1) as usize))
+            })?;
+            out.push(result);
         }
         Ok((out, coverage))
     }

@@ -280,11 +280,38 @@ pub fn sigmas_changed(a: &[f64], b: &[f64]) -> bool {
     })
 }
 
-/// The doubling test of spec/waves.md §3 with shared evaluations: for n = 401, 801, …,
-/// `eval(fine, coarse)` evaluates the integrands once on the fine grid of 2n − 1 points (whose
-/// even points are the coarse grid of n) and returns the coarse and the fine results with the σ
-/// of every response. Returns the coarse result of the first pair whose σ agree within 0.1 %,
-/// its point count and `true`; or the 6401-point result and `false`.
+/// Doubling steps after the first pair: 401/801, 801/1601, 1601/3201, 3201/6401 points.
+pub const GRID_LEVELS: u32 = 3;
+
+/// The doubling policy of spec/waves.md §3 on any family of grids: `eval(level)` evaluates
+/// the integrands once on the fine grid of a level (step halved at each level) and returns
+/// the coarse and the fine results with the σ of every response and the coarse point count.
+/// Returns the coarse result of the first level whose σ agree within 0.1 %, its point count
+/// and `true`; or the fine result of the last level (`GRID_LEVELS`), its count and `false`.
+///
+/// # Errors
+/// Whatever `eval` returns.
+#[allow(clippy::type_complexity)]
+pub fn doubling<T>(
+    mut eval: impl FnMut(u32) -> Result<((T, Vec<f64>), (T, Vec<f64>), usize), ModelError>,
+) -> Result<(T, usize, bool), ModelError> {
+    let mut level = 0;
+    loop {
+        let ((coarse, sc), (fine, sf), n) = eval(level)?;
+        if !sigmas_changed(&sc, &sf) {
+            return Ok((coarse, n, true));
+        }
+        if level == GRID_LEVELS {
+            return Ok((fine, 2 * n - 1, false));
+        }
+        level += 1;
+    }
+}
+
+/// The doubling test of spec/waves.md §3 with shared evaluations on Simpson grids over
+/// [lo, hi]: for n = 401, 801, …, `eval(fine, coarse)` evaluates the integrands once on the
+/// fine grid of 2n − 1 points (whose even points are the coarse grid of n) and returns the
+/// coarse and the fine results with the σ of every response ([`doubling`]).
 ///
 /// # Errors
 /// Whatever `eval` returns.
@@ -294,19 +321,14 @@ pub fn converge<T>(
     hi: f64,
     mut eval: impl FnMut(&Grid, &Grid) -> Result<((T, Vec<f64>), (T, Vec<f64>)), ModelError>,
 ) -> Result<(T, usize, bool), ModelError> {
-    let mut n = GRID_START;
-    loop {
-        let n2 = 2 * n - 1;
-        let ((coarse, sc), (fine, sf)) =
-            eval(&Grid::simpson(lo, hi, n2)?, &Grid::simpson(lo, hi, n)?)?;
-        if !sigmas_changed(&sc, &sf) {
-            return Ok((coarse, n, true));
-        }
-        if n2 >= GRID_MAX {
-            return Ok((fine, n2, false));
-        }
-        n = n2;
-    }
+    doubling(|level| {
+        let n = (GRID_START - 1) * (1 << level) + 1;
+        let (c, f) = eval(
+            &Grid::simpson(lo, hi, 2 * n - 1)?,
+            &Grid::simpson(lo, hi, n)?,
+        )?;
+        Ok((c, f, n))
+    })
 }
 
 /// Spectral moments m0 and m2 of one response (spec/waves.md §5).

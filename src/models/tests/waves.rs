@@ -156,3 +156,9 @@ fn bad_shape_inputs() {
     assert!(SeaState::from_tz(-1.0, 5.0, s).is_err());
     assert!(SeaState::from_tz(1.0, 0.0, s).is_err());
 }
+
+#[test]
+fn the_doubling_levels_end_at_the_largest_grid() {
+    // 401/801, 801/1601, 1601/3201, 3201/6401: the last fine grid is GRID_MAX.
+    assert_eq!((GRID_START - 1) * (1 << (GRID_LEVELS + 1)) + 1, GRID_MAX);
+}
