@@ -9,8 +9,8 @@ use super::schema::{
 use super::ship::{p, resolve, SHIP_ROWS};
 use super::variants::Override;
 use super::{
-    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultKey,
-    RunOutput, TCell, Table,
+    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
+    ResultKey, RunOutput, TCell, Table,
 };
 use crate::models::availability::{AvailabilityCase, Criterion, Damping, Location, LocationKind};
 use crate::models::short_term::Spreading;
@@ -318,33 +318,29 @@ fn sheet(i: usize) -> &'static SheetSpec {
     &SHEETS[i]
 }
 
+/// The static facts of the kind.
+const INFO: KindInfo = KindInfo {
+    name: "availability",
+    signature: "Main",
+    description:
+        "availability and active-stabilisation cost over a scatter diagram (S@S availability)",
+    sheets: SHEETS,
+    result_keys: RESULT_KEYS,
+    models: &[
+        "wave-spectrum",
+        "encounter-frequency",
+        "spectral-moments",
+        "cfe-heave-pitch",
+        "cfe-roll",
+        "point-responses",
+        "short-term-peaks",
+        "availability",
+    ],
+};
+
 impl Kind for Availability {
-    fn name(&self) -> &'static str {
-        "availability"
-    }
-    fn signature(&self) -> &'static str {
-        "Main"
-    }
-    fn description(&self) -> &'static str {
-        "availability and active-stabilisation cost over a scatter diagram (S@S availability)"
-    }
-    fn sheets(&self) -> &'static [SheetSpec] {
-        SHEETS
-    }
-    fn result_keys(&self) -> &'static [ResultKey] {
-        RESULT_KEYS
-    }
-    fn models(&self) -> &'static [&'static str] {
-        &[
-            "wave-spectrum",
-            "encounter-frequency",
-            "spectral-moments",
-            "cfe-heave-pitch",
-            "cfe-roll",
-            "point-responses",
-            "short-term-peaks",
-            "availability",
-        ]
+    fn info(&self) -> &'static KindInfo {
+        &INFO
     }
 
     fn evaluate(&self, book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {

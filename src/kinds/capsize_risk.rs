@@ -9,8 +9,8 @@ use super::schema::{
 use super::ship::p;
 use super::variants::Override;
 use super::{
-    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultKey,
-    RunOutput, TCell, Table,
+    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
+    ResultKey, RunOutput, TCell, Table,
 };
 use crate::models::capsize::{FitMethod, FitSettings, Key, RiskCase};
 use crate::models::G;
@@ -509,24 +509,19 @@ fn read_csv(
     }
 }
 
+/// The static facts of the kind.
+const INFO: KindInfo = KindInfo {
+    name: "capsize-risk",
+    signature: "Capsize risk",
+    description: "capsize risk from simulated maximum roll angles (McTaggart & de Kat)",
+    sheets: SHEETS,
+    result_keys: RESULT_KEYS,
+    models: &["capsize-risk"],
+};
+
 impl Kind for CapsizeRisk {
-    fn name(&self) -> &'static str {
-        "capsize-risk"
-    }
-    fn signature(&self) -> &'static str {
-        "Capsize risk"
-    }
-    fn description(&self) -> &'static str {
-        "capsize risk from simulated maximum roll angles (McTaggart & de Kat)"
-    }
-    fn sheets(&self) -> &'static [SheetSpec] {
-        SHEETS
-    }
-    fn result_keys(&self) -> &'static [ResultKey] {
-        RESULT_KEYS
-    }
-    fn models(&self) -> &'static [&'static str] {
-        &["capsize-risk"]
+    fn info(&self) -> &'static KindInfo {
+        &INFO
     }
 
     fn template(&self) -> Vec<SheetOut> {

@@ -9,8 +9,8 @@ use super::schema::{
 use super::ship::{block_coefficient, p};
 use super::variants::Override;
 use super::{
-    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultKey,
-    RunOutput, TCell, Table,
+    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
+    ResultKey, RunOutput, TCell, Table,
 };
 use crate::models::cfe::{RollModel, Ship, ShipParticulars, SmithFactor};
 use crate::models::long_term::{
@@ -472,34 +472,29 @@ fn bands(
     Ok(bands)
 }
 
+/// The static facts of the kind.
+const INFO: KindInfo = KindInfo {
+    name: "long-term-vbm",
+    signature: "Long term VBM",
+    description: "long-term vertical wave bending moment amidships (S@S long-term loading)",
+    sheets: SHEETS,
+    result_keys: RESULT_KEYS,
+    models: &[
+        "wave-spectrum",
+        "encounter-frequency",
+        "spectral-moments",
+        "cfe-vbm",
+        "short-term-peaks",
+        "long-term-vbm",
+        "hog-sag-e",
+        "whipping-e",
+        "iacs-s11",
+    ],
+};
+
 impl Kind for LongTermVbm {
-    fn name(&self) -> &'static str {
-        "long-term-vbm"
-    }
-    fn signature(&self) -> &'static str {
-        "Long term VBM"
-    }
-    fn description(&self) -> &'static str {
-        "long-term vertical wave bending moment amidships (S@S long-term loading)"
-    }
-    fn sheets(&self) -> &'static [SheetSpec] {
-        SHEETS
-    }
-    fn result_keys(&self) -> &'static [ResultKey] {
-        RESULT_KEYS
-    }
-    fn models(&self) -> &'static [&'static str] {
-        &[
-            "wave-spectrum",
-            "encounter-frequency",
-            "spectral-moments",
-            "cfe-vbm",
-            "short-term-peaks",
-            "long-term-vbm",
-            "hog-sag-e",
-            "whipping-e",
-            "iacs-s11",
-        ]
+    fn info(&self) -> &'static KindInfo {
+        &INFO
     }
 
     fn evaluate(&self, book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {

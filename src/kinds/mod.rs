@@ -107,20 +107,51 @@ pub struct RunOutput {
     pub workbook: Vec<SheetOut>,
 }
 
+/// The static facts of a workbook kind.
+#[derive(Debug, Clone, Copy)]
+pub struct KindInfo {
+    /// CLI name, e.g. `short-term`.
+    pub name: &'static str,
+    /// Signature sheet name.
+    pub signature: &'static str,
+    /// One-line description.
+    pub description: &'static str,
+    /// The input sheets.
+    pub sheets: &'static [SheetSpec],
+    /// The scalar result keys in order.
+    pub result_keys: &'static [ResultKey],
+    /// The model ids it calls (see the registry).
+    pub models: &'static [&'static str],
+}
+
 /// A workbook kind.
 pub trait Kind: Sync {
+    /// The kind's static facts.
+    fn info(&self) -> &'static KindInfo;
     /// CLI name, e.g. `short-term`.
-    fn name(&self) -> &'static str;
+    fn name(&self) -> &'static str {
+        self.info().name
+    }
     /// Signature sheet name.
-    fn signature(&self) -> &'static str;
+    fn signature(&self) -> &'static str {
+        self.info().signature
+    }
     /// One-line description.
-    fn description(&self) -> &'static str;
+    fn description(&self) -> &'static str {
+        self.info().description
+    }
     /// The input sheets.
-    fn sheets(&self) -> &'static [SheetSpec];
+    fn sheets(&self) -> &'static [SheetSpec] {
+        self.info().sheets
+    }
     /// The scalar result keys in order.
-    fn result_keys(&self) -> &'static [ResultKey];
+    fn result_keys(&self) -> &'static [ResultKey] {
+        self.info().result_keys
+    }
     /// The model ids it calls (see the registry).
-    fn models(&self) -> &'static [&'static str];
+    fn models(&self) -> &'static [&'static str] {
+        self.info().models
+    }
     /// Evaluates one case: the workbook with `overrides` of scalar input keys applied (none
     /// for the base case).
     ///

@@ -10,7 +10,8 @@ use super::schema::{
 use super::ship::{p, resolve, ship_rows_for, SHIP_ROWS};
 use super::variants::Override;
 use super::{
-    log_sheet, results_sheet, table_sheet, Kind, ResultEntry, ResultKey, RunOutput, TCell, Table,
+    log_sheet, results_sheet, table_sheet, Kind, KindInfo, ResultEntry, ResultKey, RunOutput,
+    TCell, Table,
 };
 use crate::engine::formulas::{closest, FormulaSet, Functions};
 use crate::engine::{Quantities, Scalar};
@@ -1028,35 +1029,30 @@ fn read_criteria(
     Ok((crits, rows, targets))
 }
 
+/// The static facts of the kind.
+const INFO: KindInfo = KindInfo {
+    name: "operability",
+    signature: "Operability",
+    description: "operability against mission criteria over speeds, headings and a scatter diagram",
+    sheets: SHEETS,
+    result_keys: RESULT_KEYS,
+    models: &[
+        "wave-spectrum",
+        "encounter-frequency",
+        "spectral-moments",
+        "cfe-heave-pitch",
+        "cfe-roll",
+        "cfe-vbm",
+        "external-rao",
+        "point-responses",
+        "short-term-peaks",
+        "operability",
+    ],
+};
+
 impl Kind for Operability {
-    fn name(&self) -> &'static str {
-        "operability"
-    }
-    fn signature(&self) -> &'static str {
-        "Operability"
-    }
-    fn description(&self) -> &'static str {
-        "operability against mission criteria over speeds, headings and a scatter diagram"
-    }
-    fn sheets(&self) -> &'static [SheetSpec] {
-        SHEETS
-    }
-    fn result_keys(&self) -> &'static [ResultKey] {
-        RESULT_KEYS
-    }
-    fn models(&self) -> &'static [&'static str] {
-        &[
-            "wave-spectrum",
-            "encounter-frequency",
-            "spectral-moments",
-            "cfe-heave-pitch",
-            "cfe-roll",
-            "cfe-vbm",
-            "external-rao",
-            "point-responses",
-            "short-term-peaks",
-            "operability",
-        ]
+    fn info(&self) -> &'static KindInfo {
+        &INFO
     }
 
     fn evaluate(&self, book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {

@@ -6,8 +6,8 @@ use super::schema::{
 use super::ship::{p, resolve, SHIP_ROWS};
 use super::variants::Override;
 use super::{
-    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, ResultEntry,
-    ResultKey, RunOutput, TCell, Table,
+    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
+    ResultEntry, ResultKey, RunOutput, TCell, Table,
 };
 use crate::engine::Scalar;
 use crate::models::cfe::Condition;
@@ -347,36 +347,31 @@ struct Location {
     has_freeboard: bool,
 }
 
+/// The static facts of the kind.
+const INFO: KindInfo = KindInfo {
+    name: "short-term",
+    signature: "Short_term_stat",
+    description: "short-term analysis in one sea state (S@S Short_term_stat)",
+    sheets: SHEETS,
+    result_keys: RESULT_KEYS,
+    models: &[
+        "wave-spectrum",
+        "encounter-frequency",
+        "spectral-moments",
+        "cfe-heave-pitch",
+        "cfe-roll",
+        "cfe-vbm",
+        "point-responses",
+        "slamming-wetness",
+        "msi",
+        "lfe-mii",
+        "short-term-peaks",
+    ],
+};
+
 impl Kind for ShortTerm {
-    fn name(&self) -> &'static str {
-        "short-term"
-    }
-    fn signature(&self) -> &'static str {
-        "Short_term_stat"
-    }
-    fn description(&self) -> &'static str {
-        "short-term analysis in one sea state (S@S Short_term_stat)"
-    }
-    fn sheets(&self) -> &'static [SheetSpec] {
-        SHEETS
-    }
-    fn result_keys(&self) -> &'static [ResultKey] {
-        RESULT_KEYS
-    }
-    fn models(&self) -> &'static [&'static str] {
-        &[
-            "wave-spectrum",
-            "encounter-frequency",
-            "spectral-moments",
-            "cfe-heave-pitch",
-            "cfe-roll",
-            "cfe-vbm",
-            "point-responses",
-            "slamming-wetness",
-            "msi",
-            "lfe-mii",
-            "short-term-peaks",
-        ]
+    fn info(&self) -> &'static KindInfo {
+        &INFO
     }
 
     fn evaluate(&self, book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
