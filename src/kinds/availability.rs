@@ -7,6 +7,7 @@ use super::schema::{
     Val,
 };
 use super::ship::{p, resolve, SHIP_ROWS};
+use super::take;
 use super::variants::Override;
 use super::{
     append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
@@ -348,29 +349,25 @@ impl Kind for Availability {
         if !problems.is_empty() {
             return Err(problems);
         }
-        let params = schema::read_params(book, SHEETS, overrides);
-        let locs = schema::read_list(book, sheet(1));
-        let matrix = schema::read_matrix(book, sheet(2));
-        let incidence = schema::read_list(book, sheet(3));
-        let criteria = schema::read_list(book, sheet(4));
+        let p = &mut problems;
+        let params = take(schema::read_params(book, SHEETS, overrides), p);
+        let locs = take(schema::read_list(book, sheet(1)), p);
+        let matrix = take(schema::read_required_matrix(book, sheet(2)), p);
+        let incidence = take(schema::read_list(book, sheet(3)), p);
+        let criteria = take(schema::read_list(book, sheet(4)), p);
         let variables = super::formula_variables(SHEETS, RESULT_KEYS);
-        let formulas = read_formulas(book, &variables);
-        let (mut params, locs, matrix, incidence, criteria, (formula_rows, formulas)) =
-            match (params, locs, matrix, incidence, criteria, formulas) {
-                (Ok(a), Ok(b), Ok(Some(c)), Ok(d), Ok(e), Ok(f)) => (a, b, c, d, e, f),
-                (a, b, c, d, e, f) => {
-                    for x in [a.err(), b.err(), c.clone().err(), d.err(), e.err(), f.err()]
-                        .into_iter()
-                        .flatten()
-                    {
-                        problems.extend(x);
-                    }
-                    if let Ok(None) = c {
-                        problems.push(Problem::sheet("Scatter diag.", "no matrix table"));
-                    }
-                    return Err(problems);
-                }
-            };
+        let formulas = take(read_formulas(book, &variables), p);
+        let (
+            Some(mut params),
+            Some(locs),
+            Some(matrix),
+            Some(incidence),
+            Some(criteria),
+            Some((formula_rows, formulas)),
+        ) = (params, locs, matrix, incidence, criteria, formulas)
+        else {
+            return Err(problems);
+        };
         schema::apply_defaults(&mut params, SHEETS);
         let (ship, mut warnings) = resolve(&mut params, "Main")?;
         let num = |k: &str| params.num(k).unwrap_or(f64::NAN);

@@ -7,6 +7,7 @@ use super::schema::{
     Row, SheetSpec, Ty,
 };
 use super::ship::p;
+use super::take;
 use super::variants::Override;
 use super::{
     append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
@@ -550,29 +551,23 @@ impl Kind for CapsizeRisk {
                 "the required sheet 'Samples' is missing (or give --samples FILE.csv)",
             )]);
         }
-        let params = schema::read_params(book, SHEETS, overrides);
-        let speeds = schema::read_list(book, &SHEETS[1]);
-        let headings = schema::read_list(book, &SHEETS[2]);
-        let matrix = schema::read_matrix(book, &SHEETS[3]);
+        let p = &mut problems;
+        let params = take(schema::read_params(book, SHEETS, overrides), p);
+        let speeds = take(schema::read_list(book, &SHEETS[1]), p);
+        let headings = take(schema::read_list(book, &SHEETS[2]), p);
+        let matrix = take(schema::read_required_matrix(book, &SHEETS[3]), p);
         let variables = super::formula_variables(SHEETS, RESULT_KEYS);
-        let formulas = read_formulas(book, &variables);
-        let (mut params, speeds, headings, matrix, (formula_rows, formulas)) =
-            match (params, speeds, headings, matrix, formulas) {
-                (Ok(a), Ok(b), Ok(c), Ok(Some(d)), Ok(e)) => (a, b, c, d, e),
-                (a, b, c, d, e) => {
-                    let none = matches!(d, Ok(None));
-                    for x in [a.err(), b.err(), c.err(), d.err(), e.err()]
-                        .into_iter()
-                        .flatten()
-                    {
-                        problems.extend(x);
-                    }
-                    if none {
-                        problems.push(Problem::sheet("Scatter diag.", "no matrix table"));
-                    }
-                    return Err(problems);
-                }
-            };
+        let formulas = take(read_formulas(book, &variables), p);
+        let (
+            Some(mut params),
+            Some(speeds),
+            Some(headings),
+            Some(matrix),
+            Some((formula_rows, formulas)),
+        ) = (params, speeds, headings, matrix, formulas)
+        else {
+            return Err(problems);
+        };
         schema::apply_defaults(&mut params, SHEETS);
         let num = |k: &str| params.num(k).unwrap_or(f64::NAN);
         let min_points = num("fit_min_points");

@@ -7,6 +7,7 @@ use super::schema::{
     SheetSpec, Ty,
 };
 use super::ship::{block_coefficient, p};
+use super::take;
 use super::variants::Override;
 use super::{
     append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
@@ -502,25 +503,17 @@ impl Kind for LongTermVbm {
         if !problems.is_empty() {
             return Err(problems);
         }
-        let params = schema::read_params(book, SHEETS, overrides);
-        let profile = schema::read_list(book, &SHEETS[1]);
-        let matrix = schema::read_matrix(book, &SHEETS[2]);
+        let p = &mut problems;
+        let params = take(schema::read_params(book, SHEETS, overrides), p);
+        let profile = take(schema::read_list(book, &SHEETS[1]), p);
+        let matrix = take(schema::read_required_matrix(book, &SHEETS[2]), p);
         let variables = super::formula_variables(SHEETS, RESULT_KEYS);
-        let formulas = read_formulas(book, &variables);
-        let (mut params, profile, matrix, (formula_rows, formulas)) =
-            match (params, profile, matrix, formulas) {
-                (Ok(a), Ok(b), Ok(Some(c)), Ok(d)) => (a, b, c, d),
-                (a, b, c, d) => {
-                    let none = matches!(c, Ok(None));
-                    for x in [a.err(), b.err(), c.err(), d.err()].into_iter().flatten() {
-                        problems.extend(x);
-                    }
-                    if none {
-                        problems.push(Problem::sheet("Scatter diag.", "no matrix table"));
-                    }
-                    return Err(problems);
-                }
-            };
+        let formulas = take(read_formulas(book, &variables), p);
+        let (Some(mut params), Some(profile), Some(matrix), Some((formula_rows, formulas))) =
+            (params, profile, matrix, formulas)
+        else {
+            return Err(problems);
+        };
         schema::apply_defaults(&mut params, SHEETS);
         let cb = block_coefficient(&mut params, "Long term VBM")?;
         let num = |k: &str| params.num(k).unwrap_or(f64::NAN);

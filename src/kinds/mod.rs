@@ -247,6 +247,12 @@ pub fn detect(book: &Book) -> Result<&'static dyn Kind, Problem> {
     }
 }
 
+/// The value of one read, or `None` with its problems added to `problems`: a kind reads every
+/// table, then stops with all their problems at once.
+pub fn take<T>(read: Result<T, Vec<Problem>>, problems: &mut Vec<Problem>) -> Option<T> {
+    read.map_err(|p| problems.extend(p)).ok()
+}
+
 /// Reads the optional `Formulas` sheet and parses it against the kind's variables.
 ///
 /// # Errors

@@ -8,6 +8,7 @@ use super::schema::{
     SheetSpec, Ty, Val,
 };
 use super::ship::{p, resolve, ship_rows_for, SHIP_ROWS};
+use super::take;
 use super::variants::Override;
 use super::{
     log_sheet, results_sheet, table_sheet, Kind, KindInfo, ResultEntry, ResultKey, RunOutput,
@@ -1060,38 +1061,26 @@ impl Kind for Operability {
         if !problems.is_empty() {
             return Err(problems);
         }
-        let params = schema::read_params(book, SHEETS, overrides);
-        let speeds = schema::read_list(book, &SHEETS[1]);
-        let headings = schema::read_list(book, &SHEETS[2]);
-        let matrix = schema::read_matrix(book, &SHEETS[3]);
-        let locs = schema::read_list(book, &SHEETS[4]);
-        let criteria = schema::read_list(book, &SHEETS[5]);
-        let raos = rao_records(book);
-        let (mut params, speeds, headings, matrix, locs, criteria, (rao_recs, rao_sheet)) =
-            match (params, speeds, headings, matrix, locs, criteria, raos) {
-                (Ok(a), Ok(b), Ok(c), Ok(Some(d)), Ok(e), Ok(f), Ok(g)) => (a, b, c, d, e, f, g),
-                (a, b, c, d, e, f, g) => {
-                    let none = matches!(d, Ok(None));
-                    for x in [
-                        a.err(),
-                        b.err(),
-                        c.err(),
-                        d.err(),
-                        e.err(),
-                        f.err(),
-                        g.err(),
-                    ]
-                    .into_iter()
-                    .flatten()
-                    {
-                        problems.extend(x);
-                    }
-                    if none {
-                        problems.push(Problem::sheet("Scatter diag.", "no matrix table"));
-                    }
-                    return Err(problems);
-                }
-            };
+        let p = &mut problems;
+        let params = take(schema::read_params(book, SHEETS, overrides), p);
+        let speeds = take(schema::read_list(book, &SHEETS[1]), p);
+        let headings = take(schema::read_list(book, &SHEETS[2]), p);
+        let matrix = take(schema::read_required_matrix(book, &SHEETS[3]), p);
+        let locs = take(schema::read_list(book, &SHEETS[4]), p);
+        let criteria = take(schema::read_list(book, &SHEETS[5]), p);
+        let raos = take(rao_records(book), p);
+        let (
+            Some(mut params),
+            Some(speeds),
+            Some(headings),
+            Some(matrix),
+            Some(locs),
+            Some(criteria),
+            Some((rao_recs, rao_sheet)),
+        ) = (params, speeds, headings, matrix, locs, criteria, raos)
+        else {
+            return Err(problems);
+        };
         schema::apply_defaults(&mut params, SHEETS);
         let (ship, mut warnings) = resolve(&mut params, "Operability")?;
         let mut log = Vec::new();

@@ -405,6 +405,14 @@ pub fn read_matrix(book: &Book, spec: &SheetSpec) -> Result<Option<tables::Matri
     }
 }
 
+/// The matrix of a required matrix sheet (see [`read_matrix`]).
+///
+/// # Errors
+/// As [`read_matrix`], and a sheet without a matrix table.
+pub fn read_required_matrix(book: &Book, spec: &SheetSpec) -> Result<tables::Matrix, Vec<Problem>> {
+    read_matrix(book, spec)?.ok_or_else(|| vec![Problem::sheet(spec.name, "no matrix table")])
+}
+
 /// Checks that every required sheet is present.
 pub fn check_sheets(book: &Book, sheets: &[SheetSpec]) -> Vec<Problem> {
     sheets

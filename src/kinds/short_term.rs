@@ -4,6 +4,7 @@ use super::schema::{
     self, Bound, Column, Content, Default as D, Example as X, List, Params, Row, SheetSpec, Ty,
 };
 use super::ship::{p, resolve, SHIP_ROWS};
+use super::take;
 use super::variants::Override;
 use super::{
     append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
@@ -376,19 +377,19 @@ impl Kind for ShortTerm {
 
     fn evaluate(&self, book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
         let mut problems = schema::check_sheets(book, SHEETS);
-        let params = schema::read_params(book, SHEETS, overrides);
-        let locations = schema::read_list(book, &SHEETS[1]);
+        let p = &mut problems;
+        let params = take(schema::read_params(book, SHEETS, overrides), p);
+        let locations = take(schema::read_list(book, &SHEETS[1]), p);
         let variables = super::formula_variables(SHEETS, RESULT_KEYS);
-        let formulas = read_formulas(book, &variables);
-        let (mut params, records, (formula_rows, formulas)) = match (params, locations, formulas) {
-            (Ok(p), Ok(l), Ok(f)) if problems.is_empty() => (p, l, f),
-            (p, l, f) => {
-                for e in [p.err(), l.err(), f.err()].into_iter().flatten() {
-                    problems.extend(e);
-                }
-                return Err(problems);
-            }
+        let formulas = take(read_formulas(book, &variables), p);
+        let (Some(mut params), Some(records), Some((formula_rows, formulas))) =
+            (params, locations, formulas)
+        else {
+            return Err(problems);
         };
+        if !problems.is_empty() {
+            return Err(problems);
+        }
         schema::apply_defaults(&mut params, SHEETS);
         let (ship, mut warnings) = resolve(&mut params, "Short_term_stat")?;
         let num = |k: &str| params.num(k).unwrap_or(f64::NAN);
