@@ -4,7 +4,7 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use seakeep::kinds::by_name;
-use seakeep::models::cfe::{Condition, Rao, RollModel, Ship, ShipParticulars, SmithFactor};
+use seakeep::models::cfe::{Condition, Rao, Ship};
 use seakeep::models::responses::{
     point_rao, point_rao_with_wave, wave_at_point_sweep, Operator, Point, PointRao,
 };
@@ -15,23 +15,8 @@ use std::path::Path;
 use std::process::Command;
 
 fn ship() -> Ship {
-    Ship::new(ShipParticulars {
-        lpp: 88.0,
-        breadth: 17.1,
-        draught: 2.7,
-        block_coefficient: 0.4,
-        waterplane_coefficient: 0.72,
-        gm: 2.0,
-        kg: 6.0,
-        roll_period: 0.0,
-        roll_split: 0.4,
-        roll_added_damping: 1.0,
-        pitch_damping: 0.0,
-        smith_factor: SmithFactor::Full,
-        roll_model: RollModel::Full,
-        effective_wave_slope: None,
-    })
-    .expect("ship")
+    // The fast ferry of the short-term template.
+    seakeep::kinds::short_term::template_ship().expect("template ship")
 }
 
 fn benches(c: &mut Criterion) {

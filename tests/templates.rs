@@ -51,3 +51,21 @@ fn the_worked_example_is_the_template_plus_its_formulas() {
     let f = w.sheet("Formulas").expect("Formulas");
     assert!(f.cells().count() > t.sheet("Formulas").expect("Formulas").cells().count());
 }
+
+#[test]
+fn the_template_ships_resolve_to_their_example_particulars() {
+    let ferry = seakeep::kinds::short_term::template_ship().expect("ferry");
+    let p = ferry.particulars();
+    assert_eq!(
+        (p.lpp, p.breadth, p.draught, p.block_coefficient),
+        (88.0, 17.1, 2.7, 0.4)
+    );
+    assert_eq!(
+        (p.gm, p.kg, p.roll_added_damping, p.pitch_damping),
+        (2.0, 6.0, 1.0, 0.0)
+    );
+    // roll_period_s = 0 in the template: the IMO estimate is used.
+    assert!(ferry.roll_period_estimated());
+    let frigate = seakeep::kinds::operability::template_ship().expect("frigate");
+    assert_eq!(frigate.roll_period(), 11.7);
+}

@@ -444,25 +444,7 @@ const RESULT_KEYS: &[ResultKey] = result_keys![
 /// # Errors
 /// A template value the ship model refuses (not the case for the committed template).
 pub fn template_ship() -> Result<crate::models::cfe::Ship, Vec<Problem>> {
-    let mut params = schema::Params::default();
-    for row in MAIN_ROWS {
-        if let Row::Param(p) = row {
-            let v = match p.example {
-                X::Num(x) => Some(Val::Num(x)),
-                X::Switch(b) => Some(Val::Bool(b)),
-                X::Text(t) => match p.ty {
-                    Ty::Word(words) => words.iter().find(|w| **w == t).map(|w| Val::Word(w)),
-                    _ => Some(Val::Text(t.to_string())),
-                },
-                X::Empty => None,
-            };
-            if let Some(v) = v {
-                params.set(p.key, v, schema::Origin::Default);
-            }
-        }
-    }
-    schema::apply_defaults(&mut params, SHEETS);
-    resolve(&mut params, "Operability").map(|(ship, _)| ship)
+    super::ship::template_ship(MAIN_ROWS, SHEETS, "Operability")
 }
 
 /// A mission name as it appears in a result key: lower-cased, every run of

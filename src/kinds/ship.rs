@@ -341,6 +341,37 @@ pub fn block_coefficient(params: &mut Params, sheet: &str) -> Result<f64, Vec<Pr
     Ok(cb)
 }
 
+/// The ship a template describes: the template values of `rows` read as the reader would
+/// (with the literal defaults of `sheets` applied), resolved like a workbook's `sheet`.
+///
+/// # Errors
+/// A template value the ship model refuses (not the case for a committed template).
+pub fn template_ship(
+    rows: &[Row],
+    sheets: &[super::schema::SheetSpec],
+    sheet: &str,
+) -> Result<Ship, Vec<Problem>> {
+    let mut params = Params::default();
+    for row in rows {
+        if let Row::Param(p) = row {
+            let v = match p.example {
+                X::Num(x) => Some(Val::Num(x)),
+                X::Switch(b) => Some(Val::Bool(b)),
+                X::Text(t) => match p.ty {
+                    Ty::Word(words) => words.iter().find(|w| **w == t).map(|w| Val::Word(w)),
+                    _ => Some(Val::Text(t.to_string())),
+                },
+                X::Empty => None,
+            };
+            if let Some(v) = v {
+                params.set(p.key, v, Origin::Default);
+            }
+        }
+    }
+    super::schema::apply_defaults(&mut params, sheets);
+    resolve(&mut params, sheet).map(|(ship, _)| ship)
+}
+
 /// The `Log` lines every kind with a ship writes: the [E] default roll split, the validity of
 /// the roll model in use, and the IMO estimate of the roll period when it was used.
 pub fn ship_log(params: &Params, ship: &Ship) -> Vec<String> {

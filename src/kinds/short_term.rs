@@ -348,6 +348,15 @@ struct Location {
     has_freeboard: bool,
 }
 
+/// The template's fast ferry as a [`Ship`](crate::models::cfe::Ship) (for benchmarks and
+/// examples that need the template's ship without a workbook).
+///
+/// # Errors
+/// A template value the ship model refuses (not the case for the committed template).
+pub fn template_ship() -> Result<crate::models::cfe::Ship, Vec<Problem>> {
+    super::ship::template_ship(ROWS, SHEETS, "Short_term_stat")
+}
+
 /// The static facts of the kind.
 const INFO: KindInfo = KindInfo {
     name: "short-term",
