@@ -17,7 +17,8 @@ pub enum PhaseConvention {
 }
 
 impl PhaseConvention {
-    /// The complex RAO of an amplitude and a phase in degrees.
+    /// The complex RAO of an amplitude and a phase in degrees [S] (SPEC.md §3: seakeep's phases
+    /// lead; spec/sheets.md §4: a table declares lead or lag).
     pub fn complex(self, amplitude: f64, phase_deg: f64) -> Complex64 {
         let phi = phase_deg.to_radians();
         let phi = match self {
@@ -140,8 +141,9 @@ impl RaoTable {
         })
     }
 
-    /// The RAOs at ω by linear interpolation of the complex values; below the first row the
-    /// first row is held, above the last the RAOs are 0.
+    /// The RAOs at ω by linear interpolation of the complex values (real and imaginary parts);
+    /// below the first row the first row is held, above the last the RAOs are 0
+    /// (spec/sheets.md §4).
     pub fn at(&self, omega: f64, coverage: &mut Coverage) -> Motions {
         let n = self.omega.len();
         if omega <= self.omega[0] {

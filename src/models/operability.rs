@@ -225,8 +225,10 @@ pub struct Context<'a> {
 }
 
 impl State<'_> {
-    /// The value of a response statistic at this Hs, SI units (m, rad, m/s, m/s², N·m, per
-    /// hour, %); `None` for a location index out of range or a location response without one.
+    /// The value of a response statistic at this Hs [S], SI units (m, rad, m/s, m/s², N·m, per
+    /// hour, %): σ ∝ Hs, significant 2σ, peak σ √(2 ln N) (spec/waves.md §6), event rates
+    /// (spec/responses.md §2), MSI (§3), MII (§4). `None` for a location index out of range or
+    /// a location response without one.
     pub fn value(
         &self,
         ctx: &Context<'_>,
@@ -1086,7 +1088,8 @@ impl OperabilityCase {
     }
 }
 
-/// Bisection of a criterion that holds at small Hs on [0, cap] to [`HS_TOLERANCE`]: `None`
+/// Bisection of a criterion that holds at small Hs on [0, cap] to [`HS_TOLERANCE`]
+/// (spec/sheets.md §4): `None`
 /// when it holds at `cap`, `Some(0)` when it fails already at Hs = tolerance, else the largest
 /// Hs found to hold.
 ///
