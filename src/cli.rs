@@ -5,7 +5,8 @@ use crate::engine::formulas::FUNCTIONS;
 use crate::engine::registry::models;
 use crate::engine::Scalar;
 use crate::kinds::{self, Kind, RunOutput, TCell, KIND_NAMES, VERSION};
-use crate::workbook::write::{save, to_bytes, write_atomic};
+use crate::workbook::commit::{install_signal_cleanup, OutputSet};
+use crate::workbook::write::{to_bytes, write_atomic};
 use crate::workbook::{Book, Problem};
 use clap::{Parser, Subcommand};
 use serde_json::{json, Map, Value as J};
@@ -122,11 +123,16 @@ enum Failure {
     Input(Option<&'static str>, Vec<Problem>),
     /// Exit 1: internal error or output that cannot be written.
     Internal(String),
+    /// Exit 2: outputs that would overwrite an input or each other (nothing is read).
+    Refused(String),
 }
 
 /// Parses the arguments and runs the command.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Err(e) = install_signal_cleanup() {
+        eprintln!("warning: no Ctrl-C handler: {e}");
+    }
     match cli.command {
         Command::Run {
             input,
@@ -183,28 +189,55 @@ fn output_path(input: &Path, output: Option<&Path>) -> Result<PathBuf, Problem> 
             path.display()
         )));
     }
-    let canon = |p: &Path| -> Option<PathBuf> {
-        if let Ok(c) = p.canonicalize() {
-            return Some(c);
-        }
-        let parent = match p.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        parent
-            .canonicalize()
-            .ok()
-            .map(|d| d.join(p.file_name().unwrap_or_default()))
-    };
-    if let (Some(a), Some(b)) = (canon(input), canon(&path)) {
-        if a == b {
-            return Err(Problem::general(format!(
-                "the output {} is the input workbook; choose another output with -o",
-                path.display()
-            )));
-        }
-    }
     Ok(path)
+}
+
+/// Refuses outputs that are inputs or each other, before any work is done.
+fn check_outputs(
+    input: &Path,
+    side: &[Option<&Path>],
+    out_path: Option<&Path>,
+    json: Option<&str>,
+) -> Result<(), Failure> {
+    let inputs: Vec<&Path> = std::iter::once(input)
+        .chain(side.iter().flatten().copied())
+        .collect();
+    let json_path = json.filter(|j| *j != "-").map(Path::new);
+    let outputs: Vec<&Path> = out_path.into_iter().chain(json_path).collect();
+    OutputSet::check_paths(&inputs, &outputs).map_err(|e| Failure::Refused(e.to_string()))
+}
+
+/// The JSON document as bytes, for stdout (`-`) or a file.
+fn json_bytes(doc: &J) -> Result<Vec<u8>, Failure> {
+    serde_json::to_string_pretty(doc)
+        .map(|t| (t + "\n").into_bytes())
+        .map_err(|e| Failure::Internal(e.to_string()))
+}
+
+/// Commits the run's outputs together: the workbook (if any) and the JSON file (if any);
+/// JSON for `-` goes to stdout after the files are in place.
+fn commit_outputs(
+    inputs: &[&Path],
+    workbook: Option<(&Path, Vec<u8>)>,
+    json: Option<&str>,
+    doc: &J,
+) -> Result<(), Failure> {
+    let text = match json {
+        Some(_) => Some(json_bytes(doc)?),
+        None => None,
+    };
+    let mut set = OutputSet::new(inputs);
+    if let Some((p, bytes)) = workbook {
+        set.add(p.to_path_buf(), bytes);
+    }
+    if let (Some(j), Some(t)) = (json.filter(|j| *j != "-"), &text) {
+        set.add(PathBuf::from(j), t.clone());
+    }
+    set.commit().map_err(|e| Failure::Internal(e.to_string()))?;
+    if let (Some("-"), Some(t)) = (json, &text) {
+        print!("{}", String::from_utf8_lossy(t));
+    }
+    Ok(())
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -217,6 +250,10 @@ fn run(
     samples: Option<&Path>,
     write: bool,
 ) -> ExitCode {
+    let side = [rao, samples];
+    let inputs: Vec<&Path> = std::iter::once(input)
+        .chain(side.iter().flatten().copied())
+        .collect();
     let progress = Progress::start(quiet, format!("running {}", input.display()));
     let outcome = (|| -> Result<(&'static dyn Kind, RunOutput, Option<PathBuf>), Failure> {
         let out_path = if write {
@@ -224,6 +261,7 @@ fn run(
         } else {
             None
         };
+        check_outputs(input, &side, out_path.as_deref(), json)?;
         let mut book = Book::open(input).map_err(|p| Failure::Input(None, vec![p]))?;
         if let Some(s) = samples {
             book.side_files.insert("samples".into(), s.to_path_buf());
@@ -249,9 +287,6 @@ fn run(
         let result = kind
             .run(&book)
             .map_err(|p| Failure::Input(Some(kind.name()), p))?;
-        if let Some(path) = &out_path {
-            save(path, &result.workbook).map_err(|e| Failure::Internal(e.to_string()))?;
-        }
         Ok((kind, result, out_path))
     })();
     drop(progress);
@@ -262,26 +297,45 @@ fn run(
                     eprintln!("warning: {w}");
                 }
             }
-            if let Some(p) = &path {
-                if !quiet {
-                    eprintln!("wrote {}", p.display());
-                }
-            } else if !quiet {
-                eprintln!(
-                    "{}: {} is valid ({} results)",
-                    kind.name(),
-                    input.display(),
-                    result.results.len()
-                );
-            }
             let doc = success_json(kind, input, &result);
-            match emit_json(json, &doc) {
-                Ok(()) => ExitCode::SUCCESS,
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    ExitCode::from(1)
+            let workbook = match &path {
+                Some(p) => match to_bytes(&result.workbook) {
+                    Ok(b) => Some((p.as_path(), b)),
+                    Err(e) => {
+                        eprintln!("error: cannot build the workbook: {e}");
+                        return ExitCode::from(1);
+                    }
+                },
+                None => None,
+            };
+            if let Err(Failure::Internal(e) | Failure::Refused(e)) =
+                commit_outputs(&inputs, workbook, json, &doc)
+            {
+                eprintln!("error: {e}; nothing was written");
+                return ExitCode::from(1);
+            }
+            if !quiet {
+                match (&path, json.filter(|j| *j != "-")) {
+                    (Some(p), j) => {
+                        eprintln!("wrote {}", p.display());
+                        if let Some(j) = j {
+                            eprintln!("wrote {j}");
+                        }
+                    }
+                    (None, j) => {
+                        eprintln!(
+                            "{}: {} is valid ({} results)",
+                            kind.name(),
+                            input.display(),
+                            result.results.len()
+                        );
+                        if let Some(j) = j {
+                            eprintln!("wrote {j}");
+                        }
+                    }
                 }
             }
+            ExitCode::SUCCESS
         }
         Err(Failure::Input(kind, problems)) => {
             for p in &problems {
@@ -300,10 +354,17 @@ fn run(
                 "warnings": [],
                 "errors": problems,
             });
-            if let Err(e) = emit_json(json, &doc) {
+            if let Err(Failure::Internal(e) | Failure::Refused(e)) =
+                commit_outputs(&inputs, None, json, &doc)
+            {
                 eprintln!("error: {e}");
                 return ExitCode::from(1);
             }
+            ExitCode::from(2)
+        }
+        Err(Failure::Refused(msg)) => {
+            eprintln!("error: {msg}");
+            eprintln!("nothing was written");
             ExitCode::from(2)
         }
         Err(Failure::Internal(msg)) => {
@@ -364,17 +425,6 @@ pub fn success_json(kind: &dyn Kind, input: &Path, r: &RunOutput) -> J {
         "warnings": r.warnings,
         "errors": [],
     })
-}
-
-fn emit_json(target: Option<&str>, doc: &J) -> Result<(), String> {
-    let Some(t) = target else { return Ok(()) };
-    let text = serde_json::to_string_pretty(doc).map_err(|e| e.to_string())? + "\n";
-    if t == "-" {
-        print!("{text}");
-        Ok(())
-    } else {
-        write_atomic(Path::new(t), text.as_bytes()).map_err(|e| e.to_string())
-    }
 }
 
 fn template(kind: &str, output: Option<PathBuf>) -> ExitCode {

@@ -313,7 +313,7 @@ fn output_path_equal_to_input() {
         p.to_str().expect("utf8"),
     ]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("is the input workbook"), "{err}");
+    assert!(err.contains("is the same file as the input"), "{err}");
     assert_eq!(std::fs::read(&p).expect("read"), before);
     // also through another spelling of the same path
     let other = format!("{}/./same.xlsx", case.dir.path().display());

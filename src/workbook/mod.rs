@@ -2,6 +2,7 @@
 //! rust_xlsxwriter. Knows cells, sheets, tables and colours — nothing of ships.
 
 pub mod coerce;
+pub mod commit;
 pub mod read;
 pub mod tables;
 pub mod write;

@@ -7,7 +7,6 @@ use rust_xlsxwriter::{
     XlsxError,
 };
 use std::collections::HashMap;
-use std::io::Write as _;
 use std::path::Path;
 
 /// The colour code (SPEC.md §5).
@@ -235,14 +234,9 @@ pub enum WriteError {
     /// The xlsx writer refused the content.
     #[error("cannot build the workbook: {0}")]
     Xlsx(#[from] XlsxError),
-    /// The file system refused the write.
-    #[error("cannot write {path}: {source}")]
-    Io {
-        /// Target path.
-        path: String,
-        /// Cause.
-        source: std::io::Error,
-    },
+    /// The file could not be written.
+    #[error(transparent)]
+    Commit(#[from] super::commit::CommitError),
 }
 
 /// Builds the workbook bytes. Document properties are fixed so that regenerated files
@@ -336,39 +330,15 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
     wb.save_to_buffer()
 }
 
-/// Writes `bytes` to `path` through a temporary file in the same folder and a rename.
+/// Writes `bytes` to `path` through a temporary file in the same folder and a rename (one
+/// output of [`OutputSet`](super::commit::OutputSet)).
 ///
 /// # Errors
-/// The folder cannot be written or the rename fails.
+/// The folder cannot be written, the path is a directory, or the rename fails.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
-    let io = |source| WriteError::Io {
-        path: path.display().to_string(),
-        source,
-    };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => std::path::PathBuf::from("."),
-    };
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".seakeep-")
-        .suffix(".tmp")
-        .tempfile_in(&dir)
-        .map_err(io)?;
-    // A temporary file is private (0600); the result gets the target's permissions, or
-    // ordinary ones for a new file.
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let perms = match std::fs::metadata(path) {
-            Ok(m) => m.permissions(),
-            Err(_) => std::fs::Permissions::from_mode(0o644),
-        };
-        tmp.as_file().set_permissions(perms).map_err(io)?;
-    }
-    tmp.write_all(bytes).map_err(io)?;
-    tmp.as_file().sync_all().map_err(io)?;
-    tmp.persist(path).map_err(|e| io(e.error))?;
-    Ok(())
+    let mut set = super::commit::OutputSet::new(&[]);
+    set.add(path.to_path_buf(), bytes.to_vec());
+    set.commit().map_err(WriteError::from)
 }
 
 /// Builds and writes a workbook atomically.

@@ -1,0 +1,181 @@
+//! Outputs never touch inputs (reliability, data loss): `--json` or `-o` equal to an input
+//! (any spelling, hard links) or to each other is refused before anything is written; a
+//! failed JSON write leaves no result workbook; an interrupted run leaves no temporary file.
+
+mod common;
+
+use common::*;
+use std::path::{Path, PathBuf};
+
+fn files(dir: &Path) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .expect("dir")
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .collect();
+    v.sort();
+    v
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().expect("utf8")
+}
+
+/// A short-term template workbook in a fresh folder.
+fn setup() -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let p = dir.path().join("in.xlsx");
+    save(&template("short-term"), &p);
+    (dir, p)
+}
+
+/// Runs `args`; asserts exit 2, the message, the input byte-identical and no new file.
+fn refused(dir: &Path, input: &Path, args: &[&str], message: &str) {
+    let before = std::fs::read(input).expect("input");
+    let listing = files(dir);
+    let (code, out, err) = run(args);
+    assert_eq!(code, 2, "{args:?}: {err}");
+    assert!(err.contains(message), "{args:?}: {err}");
+    assert!(out.is_empty());
+    assert_eq!(
+        std::fs::read(input).expect("input"),
+        before,
+        "input changed"
+    );
+    assert_eq!(files(dir), listing, "{args:?} wrote a file");
+}
+
+#[test]
+fn json_equal_to_the_input_is_refused_for_run_and_check() {
+    let (dir, p) = setup();
+    let same = "is the same file as the input";
+    refused(dir.path(), &p, &["run", s(&p), "--json", s(&p)], same);
+    refused(dir.path(), &p, &["check", s(&p), "--json", s(&p)], same);
+    let dotted = format!("{}/./in.xlsx", dir.path().display());
+    refused(dir.path(), &p, &["run", s(&p), "--json", &dotted], same);
+    // a hard link to the input is the input
+    let link = dir.path().join("link.json");
+    std::fs::hard_link(&p, &link).expect("link");
+    refused(dir.path(), &p, &["run", s(&p), "--json", s(&link)], same);
+}
+
+#[test]
+fn json_equal_to_the_input_of_an_invalid_workbook_is_refused() {
+    let (dir, p) = setup();
+    let mut sheets = template("short-term");
+    set_param(
+        &mut sheets,
+        "Short_term_stat",
+        "lpp_m",
+        seakeep::workbook::write::Out::Text("abc".into()),
+    );
+    save(&sheets, &p);
+    refused(
+        dir.path(),
+        &p,
+        &["run", s(&p), "--json", s(&p)],
+        "is the same file as the input",
+    );
+}
+
+#[test]
+fn json_equal_to_the_result_workbook_is_refused() {
+    let (dir, p) = setup();
+    let out = dir.path().join("r.xlsx");
+    refused(
+        dir.path(),
+        &p,
+        &["run", s(&p), "-o", s(&out), "--json", s(&out)],
+        "are the same file",
+    );
+}
+
+#[test]
+fn side_files_are_inputs_too() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let p = dir.path().join("cr.xlsx");
+    save(&template("capsize-risk"), &p);
+    let samples = dir.path().join("samples.csv");
+    std::fs::write(&samples, "speed_kn,heading_deg,hs_m,tp_s,max_roll_deg\n").expect("csv");
+    refused(
+        dir.path(),
+        &samples,
+        &[
+            "run",
+            s(&p),
+            "--samples",
+            s(&samples),
+            "--json",
+            s(&samples),
+        ],
+        "is the same file as the input",
+    );
+}
+
+#[test]
+fn a_failed_json_write_leaves_no_result_workbook() {
+    let (dir, p) = setup();
+    let out = dir.path().join("r.xlsx");
+    // the JSON target is a folder that does not exist
+    let missing = dir.path().join("no").join("such").join("r.json");
+    let listing = files(dir.path());
+    let (code, _, err) = run(&["run", s(&p), "-o", s(&out), "--json", s(&missing)]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("nothing was written"), "{err}");
+    assert_eq!(files(dir.path()), listing, "an output was left behind");
+    // the JSON target is a directory
+    let (code, _, err) = run(&["run", s(&p), "-o", s(&out), "--json", s(dir.path())]);
+    assert_ne!(code, 0, "{err}");
+    assert!(err.contains("is a directory"), "{err}");
+    assert_eq!(files(dir.path()), listing);
+}
+
+#[test]
+fn both_outputs_are_written_on_success() {
+    let (dir, p) = setup();
+    let out = dir.path().join("r.xlsx");
+    let json = dir.path().join("r.json");
+    let (code, _, err) = run(&["run", s(&p), "-o", s(&out), "--json", s(&json)]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.is_file() && json.is_file());
+    assert!(err.contains("wrote") && err.contains("r.json"), "{err}");
+}
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_run_leaves_no_temporary_file() {
+    let (dir, p) = setup();
+    let out = dir.path().join("r.xlsx");
+    let json = dir.path().join("r.json");
+    let listing = files(dir.path());
+    for signal in ["INT", "TERM"] {
+        let child = std::process::Command::new(bin())
+            .args(["run", s(&p), "-o", s(&out), "--json", s(&json)])
+            .env("SEAKEEP_TEST_COMMIT_DELAY_MS", "20000")
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("spawn");
+        // wait until both temporary files exist, then interrupt
+        let start = std::time::Instant::now();
+        while files(dir.path())
+            .iter()
+            .filter(|f| s(f).ends_with(".tmp"))
+            .count()
+            < 2
+        {
+            assert!(
+                start.elapsed().as_secs() < 30,
+                "no temporary files appeared"
+            );
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        let status = std::process::Command::new("kill")
+            .args([&format!("-{signal}"), &child.id().to_string()])
+            .status()
+            .expect("kill");
+        assert!(status.success());
+        let output = child.wait_with_output().expect("wait");
+        assert_eq!(output.status.code(), Some(130), "SIG{signal}");
+        assert_eq!(files(dir.path()), listing, "SIG{signal} left files behind");
+    }
+}
