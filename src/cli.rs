@@ -4,11 +4,12 @@
 use crate::engine::formulas::FUNCTIONS;
 use crate::engine::registry::models;
 use crate::engine::Scalar;
-use crate::kinds::{self, Kind, RunOutput, TCell, KIND_NAMES, VERSION};
+use crate::kinds::driver::Fmt;
+use crate::kinds::{self, AnyKind, RunOutput, TCell, KINDS, VERSION};
 use crate::workbook::commit::{install_signal_cleanup, OutputSet};
 use crate::workbook::write::{to_bytes, write_atomic};
 use crate::workbook::{Book, Problem};
-use clap::{Parser, Subcommand};
+use clap::{Arg, CommandFactory, FromArgMatches, Parser, Subcommand};
 use serde_json::{json, Map, Value as J};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -36,12 +37,6 @@ enum Command {
         /// Hide console warnings (they stay in the Log sheet and the JSON).
         #[arg(long)]
         quiet: bool,
-        /// External RAO table as CSV (operability kind).
-        #[arg(long, value_name = "FILE.csv")]
-        rao: Option<PathBuf>,
-        /// Simulated maxima as CSV (capsize-risk kind).
-        #[arg(long, value_name = "FILE.csv")]
-        samples: Option<PathBuf>,
     },
     /// Validate a workbook and run every model; write no workbook.
     Check {
@@ -127,32 +122,71 @@ enum Failure {
     Refused(String),
 }
 
+/// The side-file flags of every kind (`--rao`, `--samples`, …), declared by the kinds.
+fn side_args() -> Vec<Arg> {
+    kinds::side_inputs()
+        .map(|(s, k)| {
+            Arg::new(s.name)
+                .long(s.name)
+                .value_name("FILE.csv")
+                .value_parser(clap::value_parser!(PathBuf))
+                .help(format!("{} ({} kind)", s.help, k.name()))
+        })
+        .collect()
+}
+
+/// What `run` and `check` are asked to do.
+struct RunArgs<'a> {
+    input: &'a Path,
+    output: Option<&'a Path>,
+    json: Option<&'a str>,
+    quiet: bool,
+    side: Vec<(&'static str, PathBuf)>,
+    write: bool,
+}
+
 /// Parses the arguments and runs the command.
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let matches = Cli::command()
+        .mut_subcommand("run", |c| c.args(side_args()))
+        .get_matches();
+    let cli = match Cli::from_arg_matches(&matches) {
+        Ok(c) => c,
+        Err(e) => e.exit(),
+    };
     if let Err(e) = install_signal_cleanup() {
         eprintln!("warning: no Ctrl-C handler: {e}");
     }
+    let side: Vec<(&'static str, PathBuf)> = matches
+        .subcommand_matches("run")
+        .map(|m| {
+            kinds::side_inputs()
+                .filter_map(|(s, _)| m.get_one::<PathBuf>(s.name).map(|p| (s.name, p.clone())))
+                .collect()
+        })
+        .unwrap_or_default();
     match cli.command {
         Command::Run {
             input,
             output,
             json,
             quiet,
-            rao,
-            samples,
-        } => run(
-            &input,
-            output.as_deref(),
-            json.as_deref(),
+        } => run(&RunArgs {
+            input: &input,
+            output: output.as_deref(),
+            json: json.as_deref(),
             quiet,
-            rao.as_deref(),
-            samples.as_deref(),
-            true,
-        ),
-        Command::Check { input, json } => {
-            run(&input, None, json.as_deref(), false, None, None, false)
-        }
+            side,
+            write: true,
+        }),
+        Command::Check { input, json } => run(&RunArgs {
+            input: &input,
+            output: None,
+            json: json.as_deref(),
+            quiet: false,
+            side: Vec::new(),
+            write: false,
+        }),
         Command::Template { kind, output } => template(&kind, output),
         Command::Models { json } => list_models(json),
     }
@@ -194,17 +228,13 @@ fn output_path(input: &Path, output: Option<&Path>) -> Result<PathBuf, Problem> 
 
 /// Refuses outputs that are inputs or each other, before any work is done.
 fn check_outputs(
-    input: &Path,
-    side: &[Option<&Path>],
+    inputs: &[&Path],
     out_path: Option<&Path>,
     json: Option<&str>,
 ) -> Result<(), Failure> {
-    let inputs: Vec<&Path> = std::iter::once(input)
-        .chain(side.iter().flatten().copied())
-        .collect();
     let json_path = json.filter(|j| *j != "-").map(Path::new);
     let outputs: Vec<&Path> = out_path.into_iter().chain(json_path).collect();
-    OutputSet::check_paths(&inputs, &outputs).map_err(|e| Failure::Refused(e.to_string()))
+    OutputSet::check_paths(inputs, &outputs).map_err(|e| Failure::Refused(e.to_string()))
 }
 
 /// The JSON document as bytes, for stdout (`-`) or a file.
@@ -221,9 +251,9 @@ fn commit_outputs(
     workbook: Option<(&Path, Vec<u8>)>,
     json: Option<&str>,
     doc: &J,
-) -> Result<(), Failure> {
+) -> Result<(), String> {
     let text = match json {
-        Some(_) => Some(json_bytes(doc)?),
+        Some(_) => Some(json_bytes(doc).map_err(|_| "cannot serialise the JSON".to_string())?),
         None => None,
     };
     let mut set = OutputSet::new(inputs);
@@ -233,110 +263,56 @@ fn commit_outputs(
     if let (Some(j), Some(t)) = (json.filter(|j| *j != "-"), &text) {
         set.add(PathBuf::from(j), t.clone());
     }
-    set.commit().map_err(|e| Failure::Internal(e.to_string()))?;
+    set.commit().map_err(|e| e.to_string())?;
     if let (Some("-"), Some(t)) = (json, &text) {
         print!("{}", String::from_utf8_lossy(t));
     }
     Ok(())
 }
 
-#[allow(clippy::too_many_arguments)]
-fn run(
-    input: &Path,
-    output: Option<&Path>,
-    json: Option<&str>,
-    quiet: bool,
-    rao: Option<&Path>,
-    samples: Option<&Path>,
-    write: bool,
-) -> ExitCode {
-    let side = [rao, samples];
-    let inputs: Vec<&Path> = std::iter::once(input)
-        .chain(side.iter().flatten().copied())
+/// Reads, checks the side files against the kind, and runs every case.
+fn execute(
+    a: &RunArgs<'_>,
+    inputs: &[&Path],
+) -> Result<(&'static dyn AnyKind, RunOutput, Option<PathBuf>), Failure> {
+    let out_path = if a.write {
+        Some(output_path(a.input, a.output).map_err(|p| Failure::Input(None, vec![p]))?)
+    } else {
+        None
+    };
+    check_outputs(inputs, out_path.as_deref(), a.json)?;
+    let mut book = Book::open(a.input).map_err(|p| Failure::Input(None, vec![p]))?;
+    let kind = kinds::detect(&book).map_err(|p| Failure::Input(None, vec![p]))?;
+    for (name, path) in &a.side {
+        if !kind.info().side_inputs.iter().any(|s| s.name == *name) {
+            let owner = kinds::side_inputs()
+                .find(|(s, _)| s.name == *name)
+                .map_or("another", |(_, k)| k.name());
+            return Err(Failure::Input(
+                Some(kind.name()),
+                vec![Problem::general(format!(
+                    "--{name} applies to the {owner} kind, not to {}",
+                    kind.name()
+                ))],
+            ));
+        }
+        book.side_files.insert((*name).into(), path.clone());
+    }
+    let result = kind
+        .run(&book)
+        .map_err(|p| Failure::Input(Some(kind.name()), p))?;
+    Ok((kind, result, out_path))
+}
+
+fn run(a: &RunArgs<'_>) -> ExitCode {
+    let inputs: Vec<&Path> = std::iter::once(a.input)
+        .chain(a.side.iter().map(|(_, p)| p.as_path()))
         .collect();
-    let progress = Progress::start(quiet, format!("running {}", input.display()));
-    let outcome = (|| -> Result<(&'static dyn Kind, RunOutput, Option<PathBuf>), Failure> {
-        let out_path = if write {
-            Some(output_path(input, output).map_err(|p| Failure::Input(None, vec![p]))?)
-        } else {
-            None
-        };
-        check_outputs(input, &side, out_path.as_deref(), json)?;
-        let mut book = Book::open(input).map_err(|p| Failure::Input(None, vec![p]))?;
-        if let Some(s) = samples {
-            book.side_files.insert("samples".into(), s.to_path_buf());
-        }
-        if let Some(r) = rao {
-            book.side_files.insert("rao".into(), r.to_path_buf());
-        }
-        let kind = kinds::detect(&book).map_err(|p| Failure::Input(None, vec![p]))?;
-        for (flag, given, owner) in [
-            ("--rao", rao.is_some(), "operability"),
-            ("--samples", samples.is_some(), "capsize-risk"),
-        ] {
-            if given && kind.name() != owner {
-                return Err(Failure::Input(
-                    Some(kind.name()),
-                    vec![Problem::general(format!(
-                        "{flag} applies to the {owner} kind, not to {}",
-                        kind.name()
-                    ))],
-                ));
-            }
-        }
-        let result = kind
-            .run(&book)
-            .map_err(|p| Failure::Input(Some(kind.name()), p))?;
-        Ok((kind, result, out_path))
-    })();
+    let progress = Progress::start(a.quiet, format!("running {}", a.input.display()));
+    let outcome = execute(a, &inputs);
     drop(progress);
     match outcome {
-        Ok((kind, result, path)) => {
-            if !quiet {
-                for w in &result.warnings {
-                    eprintln!("warning: {w}");
-                }
-            }
-            let doc = success_json(kind, input, &result);
-            let workbook = match &path {
-                Some(p) => match to_bytes(&result.workbook) {
-                    Ok(b) => Some((p.as_path(), b)),
-                    Err(e) => {
-                        eprintln!("error: cannot build the workbook: {e}");
-                        return ExitCode::from(1);
-                    }
-                },
-                None => None,
-            };
-            if let Err(Failure::Internal(e) | Failure::Refused(e)) =
-                commit_outputs(&inputs, workbook, json, &doc)
-            {
-                eprintln!("error: {e}; nothing was written");
-                return ExitCode::from(1);
-            }
-            if !quiet {
-                match (&path, json.filter(|j| *j != "-")) {
-                    (Some(p), j) => {
-                        eprintln!("wrote {}", p.display());
-                        if let Some(j) = j {
-                            eprintln!("wrote {j}");
-                        }
-                    }
-                    (None, j) => {
-                        eprintln!(
-                            "{}: {} is valid ({} results)",
-                            kind.name(),
-                            input.display(),
-                            result.results.len()
-                        );
-                        if let Some(j) = j {
-                            eprintln!("wrote {j}");
-                        }
-                    }
-                }
-            }
-            ExitCode::SUCCESS
-        }
+        Ok((kind, result, path)) => succeeded(a, &inputs, kind, &result, path.as_deref()),
         Err(Failure::Input(kind, problems)) => {
             for p in &problems {
                 eprintln!("error: {p}");
@@ -344,19 +320,17 @@ fn run(
             eprintln!(
                 "{} problem(s) found in {}; nothing was written",
                 problems.len(),
-                input.display()
+                a.input.display()
             );
             let doc = json!({
                 "seakeep": VERSION,
                 "kind": kind,
-                "input": input.display().to_string(),
+                "input": a.input.display().to_string(),
                 "ok": false,
                 "warnings": [],
                 "errors": problems,
             });
-            if let Err(Failure::Internal(e) | Failure::Refused(e)) =
-                commit_outputs(&inputs, None, json, &doc)
-            {
+            if let Err(e) = commit_outputs(&inputs, None, a.json, &doc) {
                 eprintln!("error: {e}");
                 return ExitCode::from(1);
             }
@@ -374,6 +348,51 @@ fn run(
     }
 }
 
+/// Writes the outputs of a successful run together and tells what was written.
+fn succeeded(
+    a: &RunArgs<'_>,
+    inputs: &[&Path],
+    kind: &dyn AnyKind,
+    result: &RunOutput,
+    path: Option<&Path>,
+) -> ExitCode {
+    if !a.quiet {
+        for w in &result.warnings {
+            eprintln!("warning: {w}");
+        }
+    }
+    let doc = success_json(kind, a.input, result);
+    let workbook = match path {
+        Some(p) => match to_bytes(&result.workbook) {
+            Ok(b) => Some((p, b)),
+            Err(e) => {
+                eprintln!("error: cannot build the workbook: {e}");
+                return ExitCode::from(1);
+            }
+        },
+        None => None,
+    };
+    if let Err(e) = commit_outputs(inputs, workbook, a.json, &doc) {
+        eprintln!("error: {e}; nothing was written");
+        return ExitCode::from(1);
+    }
+    if !a.quiet {
+        match path {
+            Some(p) => eprintln!("wrote {}", p.display()),
+            None => eprintln!(
+                "{}: {} is valid ({} results)",
+                kind.name(),
+                a.input.display(),
+                result.results.len()
+            ),
+        }
+        if let Some(j) = a.json.filter(|j| *j != "-") {
+            eprintln!("wrote {j}");
+        }
+    }
+    ExitCode::SUCCESS
+}
+
 fn scalar_json(v: Option<Scalar>) -> J {
     match v {
         Some(Scalar::Number(x)) if x.is_finite() => json!(x),
@@ -383,10 +402,10 @@ fn scalar_json(v: Option<Scalar>) -> J {
 }
 
 /// The JSON document of a successful run (SPEC.md §3).
-pub fn success_json(kind: &dyn Kind, input: &Path, r: &RunOutput) -> J {
+pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
     let mut results = Map::new();
     for e in &r.results {
-        let v = match (e.key.starts_with("n_") && e.key != "n_peaks", e.value) {
+        let v = match (e.format == Fmt::Count, e.value) {
             (true, Some(Scalar::Number(x))) if x.fract() == 0.0 => json!(x as i64),
             _ => scalar_json(e.value),
         };
@@ -429,17 +448,11 @@ pub fn success_json(kind: &dyn Kind, input: &Path, r: &RunOutput) -> J {
 
 fn template(kind: &str, output: Option<PathBuf>) -> ExitCode {
     let Some(k) = kinds::by_name(kind) else {
-        let known: Vec<&str> = KIND_NAMES.iter().map(|k| k.0).collect();
-        if known.contains(&kind) {
-            eprintln!(
-                "error: the {kind} kind is specified but not implemented in seakeep {VERSION} yet"
-            );
-        } else {
-            eprintln!(
-                "error: unknown kind '{kind}'; the kinds are {}",
-                known.join(", ")
-            );
-        }
+        let known: Vec<&str> = KINDS.iter().map(|k| k.name()).collect();
+        eprintln!(
+            "error: unknown kind '{kind}'; the kinds are {}",
+            known.join(", ")
+        );
         return ExitCode::from(2);
     };
     let path = output.unwrap_or_else(|| PathBuf::from(format!("{kind}.xlsx")));
@@ -458,31 +471,43 @@ fn template(kind: &str, output: Option<PathBuf>) -> ExitCode {
     }
 }
 
-fn list_models(as_json: bool) -> ExitCode {
-    let kinds_json: Vec<J> = KIND_NAMES
+/// The kinds that call a model (derived from the kinds' model lists).
+fn used_by(model: &str) -> Vec<&'static str> {
+    KINDS
         .iter()
-        .map(|(name, sig)| {
-            let k = kinds::by_name(name);
+        .filter(|k| k.models().contains(&model))
+        .map(|k| k.name())
+        .collect()
+}
+
+fn models_json() -> J {
+    let kinds_json: Vec<J> = KINDS
+        .iter()
+        .map(|k| {
             json!({
-                "kind": name,
-                "signature_sheet": sig,
-                "implemented": k.is_some(),
-                "models": k.map(|k| k.models().to_vec()).unwrap_or_default(),
-                "input_keys": k.map(|k| kinds::schema::input_keys(k.sheets())).unwrap_or_default(),
-                "result_keys": k.map(|k| k.result_keys().iter().map(|r| r.key).collect::<Vec<_>>()).unwrap_or_default(),
+                "kind": k.name(),
+                "signature_sheet": k.signature(),
+                "implemented": true,
+                "models": k.models(),
+                "input_keys": kinds::schema::input_keys(k.sheets()),
+                "result_keys": k.result_keys(),
+                "side_inputs": k.info().side_inputs.iter().map(|s| format!("--{}", s.name)).collect::<Vec<_>>(),
             })
         })
         .collect();
     let models_json: Vec<J> = models()
-        .map(|m| json!({"id": m.id(), "title": m.title(), "spec": m.spec(), "tags": m.tags(), "used_by": m.used_by(), "implementation": m.implementation()}))
+        .map(|m| json!({"id": m.id(), "title": m.title(), "spec": m.spec(), "tags": m.tags(), "used_by": used_by(m.id()), "implementation": m.implementation()}))
         .collect();
     let functions: Vec<J> = FUNCTIONS
         .iter()
         .map(|(f, d)| json!({"function": f, "description": d}))
         .collect();
+    json!({"seakeep": VERSION, "kinds": kinds_json, "models": models_json, "functions": functions})
+}
+
+fn list_models(as_json: bool) -> ExitCode {
     if as_json {
-        let doc = json!({"seakeep": VERSION, "kinds": kinds_json, "models": models_json, "functions": functions});
-        match serde_json::to_string_pretty(&doc) {
+        match serde_json::to_string_pretty(&models_json()) {
             Ok(s) => println!("{s}"),
             Err(e) => {
                 eprintln!("error: {e}");
@@ -492,13 +517,8 @@ fn list_models(as_json: bool) -> ExitCode {
         return ExitCode::SUCCESS;
     }
     println!("seakeep {VERSION}\n\nKinds:");
-    for (name, sig) in KIND_NAMES {
-        let state = if kinds::by_name(name).is_some() {
-            ""
-        } else {
-            "  (not implemented yet)"
-        };
-        println!("  {name:<15} signature sheet '{sig}'{state}");
+    for k in KINDS {
+        println!("  {:<15} signature sheet '{}'", k.name(), k.signature());
     }
     println!("\nModels:");
     for m in models() {
@@ -511,18 +531,11 @@ fn list_models(as_json: bool) -> ExitCode {
             m.spec()
         );
     }
-    for k in kinds::KINDS {
+    for k in KINDS {
         println!("\nKind {}: input keys", k.name());
         println!("  {}", kinds::schema::input_keys(k.sheets()).join(", "));
         println!("Kind {}: result keys", k.name());
-        println!(
-            "  {}",
-            k.result_keys()
-                .iter()
-                .map(|r| r.key)
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
+        println!("  {}", k.result_keys().join(", "));
     }
     println!("\nPlugin-formula functions (evalexpr, floating point):");
     for (f, d) in FUNCTIONS {

@@ -6,7 +6,6 @@
 //! functions of [`FUNCTIONS`]. Assignment and `;` are rejected.
 
 use super::{Quantities, Scalar};
-use crate::workbook::{tables::FormulaRow, Problem};
 use evalexpr::{
     build_operator_tree, ContextWithMutableFunctions, ContextWithMutableVariables, EvalexprError,
     Function, HashMapContext, Node, Operator, Value,
@@ -56,10 +55,58 @@ pub struct Formula {
     pub unit: String,
     /// Description.
     pub description: String,
-    /// Sheet and zero-based row it came from.
-    pub origin: (String, u32),
+    /// Its position in the list it was parsed from (for locating messages).
+    pub index: usize,
     tree: Node,
     deps: Vec<String>,
+}
+
+/// One formula as written: name, expression, unit and description (a row of a formula table,
+/// or an entry of a JSON document).
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Source {
+    /// Name (a new quantity).
+    pub name: String,
+    /// Expression.
+    pub expression: String,
+    /// Unit (for people).
+    pub unit: String,
+    /// Description.
+    pub description: String,
+}
+
+/// Which part of a formula a problem is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    /// The name.
+    Name,
+    /// The expression.
+    Expression,
+}
+
+/// A problem with one formula: which (its index in the source list), which part, and what.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{message}")]
+pub struct FormulaError {
+    /// Index of the formula in the list given to [`FormulaSet::parse`].
+    pub index: usize,
+    /// The formula's name.
+    pub name: String,
+    /// The part the problem is in.
+    pub part: Part,
+    /// What is wrong, in words.
+    pub message: String,
+}
+
+impl FormulaError {
+    fn new(index: usize, name: &str, part: Part, message: String) -> Self {
+        Self {
+            index,
+            name: name.to_string(),
+            part,
+            message,
+        }
+    }
 }
 
 impl Formula {
@@ -187,22 +234,29 @@ fn function_names() -> HashSet<&'static str> {
 }
 
 impl FormulaSet {
-    /// Parses formula rows read from `sheet`. `known` holds every variable the kind provides
-    /// (scalar input keys and result keys).
+    /// Parses formulas. `known` holds every variable the caller provides (for a workbook
+    /// kind: its scalar input keys and result keys).
     ///
     /// # Errors
-    /// Every problem found: bad or duplicate names, names equal to a key, syntax errors,
-    /// assignment, unknown variables or functions (with the closest known names), cycles.
-    pub fn parse(sheet: &str, rows: &[FormulaRow], known: &[String]) -> Result<Self, Vec<Problem>> {
+    /// Every problem found, each naming the formula's index: bad or duplicate names, names
+    /// equal to a key, syntax errors, assignment, unknown variables or functions (with the
+    /// closest known names), cycles.
+    pub fn parse(rows: &[Source], known: &[String]) -> Result<Self, Vec<FormulaError>> {
         let mut problems = Vec::new();
         let known_set: HashSet<&str> = known.iter().map(String::as_str).collect();
         let names: Vec<&str> = rows.iter().map(|r| r.name.as_str()).collect();
-        let mut seen: HashMap<&str, u32> = HashMap::new();
+        let mut seen: HashMap<&str, usize> = HashMap::new();
         let funcs = function_names();
         let mut parsed = Vec::new();
-        for r in rows {
-            let at =
-                |col: u32, msg: String| Problem::cell(sheet, r.row, col, msg).with_key(&r.name);
+        for (index, r) in rows.iter().enumerate() {
+            let at = |col: u32, msg: String| {
+                let part = if col == 0 {
+                    Part::Name
+                } else {
+                    Part::Expression
+                };
+                FormulaError::new(index, &r.name, part, msg)
+            };
             if !is_identifier(&r.name) {
                 problems.push(at(
                     0,
@@ -210,11 +264,11 @@ impl FormulaSet {
                 ));
                 continue;
             }
-            if let Some(first) = seen.insert(r.name.as_str(), r.row) {
+            if let Some(first) = seen.insert(r.name.as_str(), index) {
                 problems.push(at(
                     0,
                     format!(
-                        "formula '{}' is defined twice (also in row {})",
+                        "formula '{}' is defined twice (also as formula {})",
                         r.name,
                         first + 1
                     ),
@@ -290,7 +344,7 @@ impl FormulaSet {
                 expression: r.expression.clone(),
                 unit: r.unit.clone(),
                 description: r.description.clone(),
-                origin: (sheet.to_string(), r.row),
+                index,
                 tree,
                 deps,
             });
@@ -404,13 +458,13 @@ impl FormulaSet {
     /// # Errors
     /// A formula that uses a quantity not available in this case, fails to evaluate, or
     /// gives a non-finite or non-scalar value.
-    pub fn evaluate(&self, vars: &Quantities) -> Result<Vec<(String, Scalar)>, Vec<Problem>> {
+    pub fn evaluate(&self, vars: &Quantities) -> Result<Vec<(String, Scalar)>, Vec<FormulaError>> {
         let mut ctx = context();
         let mut out = Vec::new();
         let mut problems = Vec::new();
         let mut failed: HashSet<&str> = HashSet::new();
         for f in &self.formulas {
-            let at = |msg: String| Problem::cell(&f.origin.0, f.origin.1, 1, msg).with_key(&f.name);
+            let at = |msg: String| FormulaError::new(f.index, &f.name, Part::Expression, msg);
             let mut ok = true;
             for d in &f.deps {
                 if failed.contains(d.as_str()) {
@@ -478,7 +532,7 @@ fn set(ctx: &mut HashMapContext, name: &str, v: Value) {
 
 /// Orders formulas so that each comes after the formulas it uses (Kahn's algorithm); a
 /// cycle is an error naming the formulas on it.
-fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<Problem>> {
+fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<FormulaError>> {
     let names: Vec<String> = formulas.iter().map(|f| f.name.clone()).collect();
     let idx = |n: &str| names.iter().position(|m| m == n);
     let n = formulas.len();
@@ -537,9 +591,12 @@ fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<Problem>> {
             cycle.join(" → "),
             cycle[0]
         );
-        return Err(vec![
-            Problem::cell(&first.origin.0, first.origin.1, 1, msg).with_key(&first.name)
-        ]);
+        return Err(vec![FormulaError::new(
+            first.index,
+            &first.name,
+            Part::Expression,
+            msg,
+        )]);
     }
     let mut slots: Vec<Option<Formula>> = formulas.into_iter().map(Some).collect();
     Ok(done.into_iter().filter_map(|i| slots[i].take()).collect())

@@ -24,8 +24,6 @@ pub trait Model: Sync {
     fn spec(&self) -> &'static str;
     /// Reliability tags of its parts.
     fn tags(&self) -> &'static [Tag];
-    /// The workbook kinds that use it.
-    fn used_by(&self) -> &'static [&'static str];
     /// The rust function(s) that implement it.
     fn implementation(&self) -> &'static str;
 }
@@ -37,7 +35,6 @@ pub struct Described {
     title: &'static str,
     spec: &'static str,
     tags: &'static [Tag],
-    used_by: &'static [&'static str],
     implementation: &'static str,
 }
 
@@ -54,20 +51,10 @@ impl Model for Described {
     fn tags(&self) -> &'static [Tag] {
         self.tags
     }
-    fn used_by(&self) -> &'static [&'static str] {
-        self.used_by
-    }
     fn implementation(&self) -> &'static str {
         self.implementation
     }
 }
-
-const ST: &[&str] = &["short-term"];
-const ALL_CF: &[&str] = &["short-term", "long-term-vbm", "availability", "operability"];
-const MOTIONS: &[&str] = &["short-term", "availability", "operability"];
-const OP: &[&str] = &["operability"];
-const LT: &[&str] = &["long-term-vbm"];
-const AV: &[&str] = &["availability"];
 
 /// Every compiled-in model.
 pub static MODELS: &[Described] = &[
@@ -76,7 +63,6 @@ pub static MODELS: &[Described] = &[
         title: "ITTC/Bretschneider and JONSWAP spectra with exact normalisation C(γ) and Tz/T1/Tp ratios",
         spec: "spec/waves.md §2",
         tags: &[Tag::S],
-        used_by: ALL_CF,
         implementation: "models::waves::SpectrumShape, SeaState",
     },
     Described {
@@ -84,7 +70,6 @@ pub static MODELS: &[Described] = &[
         title: "encounter frequency ω_e = ω − k V cos μ",
         spec: "spec/waves.md §1",
         tags: &[Tag::V],
-        used_by: ALL_CF,
         implementation: "models::waves::encounter_frequency",
     },
     Described {
@@ -92,7 +77,6 @@ pub static MODELS: &[Described] = &[
         title: "spectral moments on a converged Simpson grid over [0.2, 6] ω_p, cos² spreading",
         spec: "spec/waves.md §3–5",
         tags: &[Tag::S],
-        used_by: ALL_CF,
         implementation: "models::waves::converge, models::short_term::ShortTermCase::moments",
     },
     Described {
@@ -100,7 +84,6 @@ pub static MODELS: &[Described] = &[
         title: "closed-form complex heave and pitch RAOs, Smith factor full|effective, active pitch stabilisation",
         spec: "spec/cfe.md §1–2",
         tags: &[Tag::V, Tag::R],
-        used_by: MOTIONS,
         implementation: "models::cfe::Ship::rao",
     },
     Described {
@@ -108,7 +91,6 @@ pub static MODELS: &[Described] = &[
         title: "closed-form roll: S@S two-part hull with fitted damping and Haskind excitation, or effective wave slope",
         spec: "spec/cfe.md §3",
         tags: &[Tag::V, Tag::R, Tag::S, Tag::E],
-        used_by: MOTIONS,
         implementation: "models::cfe::Ship::rao",
     },
     Described {
@@ -116,7 +98,6 @@ pub static MODELS: &[Described] = &[
         title: "closed-form vertical wave bending moment amidships",
         spec: "spec/cfe.md §4",
         tags: &[Tag::V],
-        used_by: &["short-term", "long-term-vbm", "operability"],
         implementation: "models::cfe::Ship::rao",
     },
     Described {
@@ -124,7 +105,6 @@ pub static MODELS: &[Described] = &[
         title: "motions, velocities and accelerations at points; relative motion and velocity",
         spec: "spec/responses.md §1–2",
         tags: &[Tag::V, Tag::R],
-        used_by: MOTIONS,
         implementation: "models::responses::point_rao",
     },
     Described {
@@ -132,7 +112,6 @@ pub static MODELS: &[Described] = &[
         title: "slamming (Ochi), deck wetness and emergence rates",
         spec: "spec/responses.md §2",
         tags: &[Tag::S, Tag::R],
-        used_by: ST,
         implementation: "models::responses::EventRates",
     },
     Described {
@@ -140,7 +119,6 @@ pub static MODELS: &[Described] = &[
         title: "motion sickness incidence (O'Hanlon & McCauley, Lloyd's form), 2 h",
         spec: "spec/responses.md §3",
         tags: &[Tag::S],
-        used_by: ST,
         implementation: "models::responses::msi_pct",
     },
     Described {
@@ -148,7 +126,6 @@ pub static MODELS: &[Described] = &[
         title: "lateral force estimator and motion induced interruptions (Graham)",
         spec: "spec/responses.md §4",
         tags: &[Tag::S, Tag::R],
-        used_by: ST,
         implementation: "models::responses::mii_per_hour",
     },
     Described {
@@ -156,7 +133,6 @@ pub static MODELS: &[Described] = &[
         title: "most probable peak σ√(2 ln N) and expected largest value in a reference period",
         spec: "spec/waves.md §6",
         tags: &[Tag::S],
-        used_by: ALL_CF,
         implementation: "models::waves::peak, models::short_term::PeakRule",
     },
     Described {
@@ -164,7 +140,6 @@ pub static MODELS: &[Described] = &[
         title: "availability over scatter and incidence with and without active stabilisation; cross-spectral quadratic forms, mirror folding",
         spec: "spec/sheets.md §3",
         tags: &[Tag::S],
-        used_by: AV,
         implementation: "models::availability::AvailabilityCase::evaluate",
     },
     Described {
@@ -172,7 +147,6 @@ pub static MODELS: &[Described] = &[
         title: "external RAO table (panel or strip theory): complex linear interpolation in ω, lead/lag phases, rigid-body transfer from a reference point to midship",
         spec: "spec/sheets.md §4, spec/responses.md §1",
         tags: &[Tag::R],
-        used_by: OP,
         implementation: "models::external_rao::ExternalRaos, to_midship",
     },
     Described {
@@ -180,7 +154,6 @@ pub static MODELS: &[Described] = &[
         title: "operability against mission criteria: limiting Hs by exact scaling, exact inversion or bisection; polar tables",
         spec: "spec/sheets.md §4",
         tags: &[Tag::S],
-        used_by: OP,
         implementation: "models::operability::OperabilityCase::evaluate",
     },
     Described {
@@ -188,7 +161,6 @@ pub static MODELS: &[Described] = &[
         title: "long-term VBM: cycle-weighted Rayleigh mixture, peaks in N years, P_max, 1e-8 level, Weibull fit",
         spec: "spec/risk.md §1",
         tags: &[Tag::S],
-        used_by: LT,
         implementation: "models::long_term::Mixture, Weibull",
     },
     Described {
@@ -196,7 +168,6 @@ pub static MODELS: &[Described] = &[
         title: "non-linear hogging and sagging from the IACS sag/hog ratio and a bow-flare coefficient",
         spec: "spec/risk.md §1",
         tags: &[Tag::E],
-        used_by: LT,
         implementation: "models::long_term::hog_sag_epsilon",
     },
     Described {
@@ -204,7 +175,6 @@ pub static MODELS: &[Described] = &[
         title: "whipping: a fraction of the peaks Rayleigh with σ √(1 + s_w²)",
         spec: "spec/risk.md §1",
         tags: &[Tag::E],
-        used_by: LT,
         implementation: "models::long_term::q_whipping",
     },
     Described {
@@ -212,7 +182,6 @@ pub static MODELS: &[Described] = &[
         title: "IACS UR S11 wave bending moments (hogging, sagging)",
         spec: "spec/risk.md §1",
         tags: &[Tag::S],
-        used_by: LT,
         implementation: "models::long_term::iacs_rule_moments",
     },
     Described {
@@ -220,7 +189,6 @@ pub static MODELS: &[Described] = &[
         title: "capsize risk from simulated maximum roll angles: Gumbel fits (lsq-study or mle), duration scaling, Hs scaling, aggregation, annual risk",
         spec: "spec/risk.md §2",
         tags: &[Tag::S],
-        used_by: &["capsize-risk"],
         implementation: "models::capsize::fit, RiskCase::evaluate",
     },
 ];
@@ -228,28 +196,4 @@ pub static MODELS: &[Described] = &[
 /// All models as trait objects.
 pub fn models() -> impl Iterator<Item = &'static dyn Model> {
     MODELS.iter().map(|m| m as &dyn Model)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_model_a_kind_names_is_registered() {
-        for k in crate::kinds::KINDS {
-            for m in k.models() {
-                assert!(
-                    MODELS.iter().any(|x| x.id() == *m),
-                    "{} names the unregistered model {m}",
-                    k.name()
-                );
-                let model = MODELS.iter().find(|x| x.id() == *m);
-                assert!(
-                    model.is_some_and(|x| x.used_by().contains(&k.name())),
-                    "{m} does not list {}",
-                    k.name()
-                );
-            }
-        }
-    }
 }

@@ -1,25 +1,26 @@
 //! Kind `availability`: availability and active-stabilisation cost of a fast craft at its
 //! service speed over a scatter diagram and an incidence distribution (spec/sheets.md §3).
 
+use super::driver::{
+    num, record_word, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow,
+};
 use super::scatter::{normalise_list, normalise_matrix};
 use super::schema::{
     self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
     Val,
 };
 use super::ship::{p, resolve, SHIP_ROWS};
-use super::take;
-use super::variants::Override;
-use super::{
-    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
-    ResultKey, RunOutput, TCell, Table,
+use super::types::{KindInfo, TCell};
+use super::words::Word;
+use crate::models::availability::{
+    Availability as Computed, AvailabilityCase, Criterion, Damping, Governing, Location,
+    LocationKind,
 };
-use crate::models::availability::{AvailabilityCase, Criterion, Damping, Location, LocationKind};
-use crate::models::short_term::Spreading;
-use crate::models::waves::SpectrumShape;
+use crate::models::waves::{SeaState, SpectrumShape, BUCKLEY_STEEPNESS};
 use crate::models::G;
 use crate::workbook::tables::PeriodKind;
-use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, Out, SheetOut};
-use crate::workbook::{Book, Problem};
+use crate::workbook::write::{CellOut, ChartKind, Fill, Out, SheetOut};
+use crate::workbook::Problem;
 
 /// The kind.
 pub struct Availability;
@@ -63,7 +64,7 @@ const LOCATIONS: List = List {
         },
         Column {
             key: "kind",
-            ty: Ty::Word(&["horizontal", "vertical"]),
+            ty: Ty::Word(LocationKind::WORDS),
             required: true,
             unit: "horizontal or vertical",
         },
@@ -300,349 +301,377 @@ const SHEETS: &[SheetSpec] = &[
     schema::FORMULAS_SHEET,
 ];
 
-const RESULT_KEYS: &[ResultKey] = result_keys![
-    "availability", "availability in the selected mode (active_stabilisation)", "—";
-    "availability_without_stabilisation", "availability without active stabilisation", "—";
-    "availability_with_stabilisation", "availability with active stabilisation", "—";
-    "block_coefficient", "block coefficient C_B used", "—";
-    "roll_period_s", "natural roll period used", "s";
-    "n_conditions", "conditions: Hs rows × Tz columns × headings", "—";
-    "equipment_cost_eur", "equipment cost", "EUR";
-    "labour_cost_eur", "labour cost", "EUR";
-    "overhead_cost_eur", "overhead cost", "EUR";
-    "build_cost_eur", "build cost", "EUR";
-    "maintenance_cost_eur_per_year", "maintenance cost", "EUR/year";
-    "through_life_cost_eur", "through-life cost", "EUR";
-];
-
-fn sheet(i: usize) -> &'static SheetSpec {
-    &SHEETS[i]
+/// The costs of the stabilisation (spec: labour, overhead, build, through life).
+#[derive(Debug, Clone, Copy)]
+struct Costs {
+    equipment: f64,
+    labour: f64,
+    overhead: f64,
+    build: f64,
+    maintenance: f64,
+    through_life: f64,
 }
 
-/// The static facts of the kind.
-const INFO: KindInfo = KindInfo {
-    name: "availability",
-    signature: "Main",
-    description:
-        "availability and active-stabilisation cost over a scatter diagram (S@S availability)",
-    sheets: SHEETS,
-    result_keys: RESULT_KEYS,
-    models: &[
-        "wave-spectrum",
-        "encounter-frequency",
-        "spectral-moments",
-        "cfe-heave-pitch",
-        "cfe-roll",
-        "point-responses",
-        "short-term-peaks",
+/// The typed input.
+pub struct Input {
+    case: AvailabilityCase,
+    stabilised: bool,
+    equipment_eur: f64,
+    labour_hours: f64,
+    labour_rate: f64,
+    overhead_pct: f64,
+    maintenance_eur: f64,
+    service_life_years: f64,
+}
+
+/// The models' output.
+pub struct Output {
+    a: Computed,
+    sel: usize,
+    block_coefficient: f64,
+    roll_period: f64,
+    n_conditions: f64,
+    costs: Costs,
+}
+
+type R = ResultRow<Output>;
+const RESULTS: &[R] = &[
+    R::new(
         "availability",
-    ],
-};
+        "availability in the selected mode (active_stabilisation)",
+        "—",
+        Fmt::Real,
+        |o| Some(o.a.total[o.sel]),
+    ),
+    R::new(
+        "availability_without_stabilisation",
+        "availability without active stabilisation",
+        "—",
+        Fmt::Real,
+        |o| Some(o.a.total[0]),
+    ),
+    R::new(
+        "availability_with_stabilisation",
+        "availability with active stabilisation",
+        "—",
+        Fmt::Real,
+        |o| Some(o.a.total[1]),
+    ),
+    R::new(
+        "block_coefficient",
+        "block coefficient C_B used",
+        "—",
+        Fmt::Real,
+        |o| Some(o.block_coefficient),
+    ),
+    R::new(
+        "roll_period_s",
+        "natural roll period used",
+        "s",
+        Fmt::Real,
+        |o| Some(o.roll_period),
+    ),
+    R::new(
+        "n_conditions",
+        "conditions: Hs rows × Tz columns × headings",
+        "—",
+        Fmt::Count,
+        |o| Some(o.n_conditions),
+    ),
+    R::new(
+        "equipment_cost_eur",
+        "equipment cost",
+        "EUR",
+        Fmt::Cost,
+        |o| Some(o.costs.equipment),
+    ),
+    R::new("labour_cost_eur", "labour cost", "EUR", Fmt::Cost, |o| {
+        Some(o.costs.labour)
+    }),
+    R::new(
+        "overhead_cost_eur",
+        "overhead cost",
+        "EUR",
+        Fmt::Cost,
+        |o| Some(o.costs.overhead),
+    ),
+    R::new("build_cost_eur", "build cost", "EUR", Fmt::Cost, |o| {
+        Some(o.costs.build)
+    }),
+    R::new(
+        "maintenance_cost_eur_per_year",
+        "maintenance cost",
+        "EUR/year",
+        Fmt::Cost,
+        |o| Some(o.costs.maintenance),
+    ),
+    R::new(
+        "through_life_cost_eur",
+        "through-life cost",
+        "EUR",
+        Fmt::Cost,
+        |o| Some(o.costs.through_life),
+    ),
+];
+
+/// One row of the `governing_acceleration` table.
+struct GovRow {
+    heading: f64,
+    hs: f64,
+    tz: f64,
+    vertical: f64,
+    horizontal: f64,
+    criterion: Criterion,
+}
+
+const GOV_COLUMNS: &[Col<GovRow>] = &[
+    Col::new("heading_deg", |r| num(r.heading)),
+    Col::new("hs_m", |r| num(r.hs)),
+    Col::new("tz_s", |r| num(r.tz)),
+    Col::new("vertical_acc_g", |r| num(r.vertical / G)),
+    Col::new("horizontal_acc_g", |r| num(r.horizontal / G)),
+    Col::new("ratio_to_limit", |r| {
+        num((r.vertical / r.criterion.max_vertical).max(r.horizontal / r.criterion.max_horizontal))
+    }),
+    Col::new("pass", |r| {
+        TCell::Bool(
+            r.vertical <= r.criterion.max_vertical && r.horizontal <= r.criterion.max_horizontal,
+        )
+    }),
+];
+
+const BY_HEADING_COLUMNS: &[Col<((f64, f64), f64)>] = &[
+    Col::new("heading_deg", |((h, _), _)| num(*h)),
+    Col::new("probability", |((_, p), _)| num(*p)),
+    Col::new("availability", |(_, a)| num(*a)),
+];
+
+const BY_TZ_COLUMNS: &[Col<(f64, Option<f64>)>] = &[
+    Col::new("tz_s", |(t, _)| num(*t)),
+    Col::new("availability", |(_, a)| num(*a)),
+];
+
+/// The class criterion named by `class_criteria` on sheet `Class criteria`.
+fn criterion(ctx: &ReadCtx<'_>) -> Result<Criterion, Vec<Problem>> {
+    let wanted = match ctx.params.get("class_criteria") {
+        Some(Val::Text(t)) => t.clone(),
+        _ => String::new(),
+    };
+    let criteria = ctx.list("Class criteria");
+    let Some(crit) = criteria.iter().find(|r| {
+        r.text("name")
+            .is_some_and(|n| n.eq_ignore_ascii_case(&wanted))
+    }) else {
+        let names: Vec<&str> = criteria.iter().filter_map(|r| r.text("name")).collect();
+        return Err(vec![ctx.at(
+            "class_criteria",
+            format!(
+                "class_criteria '{wanted}' is not a name on sheet 'Class criteria' (found: {})",
+                names.join(", ")
+            ),
+        )]);
+    };
+    let need = |k: &str| {
+        crit.num(k).ok_or_else(|| {
+            vec![Problem::cell(
+                "Class criteria",
+                crit.row,
+                0,
+                format!("'{k}' needs a value"),
+            )]
+        })
+    };
+    Ok(Criterion {
+        reference_period: crit.num("reference_period_s").unwrap_or(0.0),
+        max_horizontal: need("max_horizontal_acc_g")? * G,
+        max_vertical: need("max_vertical_acc_g")? * G,
+    })
+}
+
+/// The locations, x from midship and z from the centre of gravity.
+fn locations(ctx: &ReadCtx<'_>, lpp: f64, kg: f64) -> Result<Vec<Location>, Vec<Problem>> {
+    let recs = ctx.list("Locations");
+    if recs.is_empty() {
+        return Err(vec![Problem::sheet(
+            "Locations",
+            "at least one location is needed",
+        )]);
+    }
+    Ok(recs
+        .iter()
+        .map(|r| Location {
+            kind: record_word(r, "kind").unwrap_or(LocationKind::Horizontal),
+            x_m: r.num("x_m").unwrap_or(0.0) - lpp / 2.0,
+            y: r.num("y_m").unwrap_or(0.0),
+            z_rel: r.num("z_m").unwrap_or(0.0) - kg,
+        })
+        .collect())
+}
+
+/// The two damping modes, each checked against the ship model.
+fn modes(ctx: &ReadCtx<'_>, ship: &crate::models::cfe::Ship) -> Result<[Damping; 2], Vec<Problem>> {
+    let keys = [
+        ("roll_added_damping_off", "pitch_damping_off"),
+        ("roll_added_damping_on", "pitch_damping_on"),
+    ];
+    let mut modes = [Damping {
+        roll_added: 0.0,
+        pitch: 0.0,
+    }; 2];
+    for (m, (roll, pitch)) in modes.iter_mut().zip(keys) {
+        *m = Damping {
+            roll_added: ctx.num(roll)?,
+            pitch: ctx.num(pitch)?,
+        };
+        ship.with_damping(m.roll_added, m.pitch).map_err(|e| {
+            let k = if e.quantity == "pitch_damping" {
+                pitch
+            } else {
+                roll
+            };
+            vec![Problem::sheet("Main", format!("'{k}' {}", e.message)).with_key(k)]
+        })?;
+    }
+    Ok(modes)
+}
 
 impl Kind for Availability {
-    fn info(&self) -> &'static KindInfo {
-        &INFO
+    type Input = Input;
+    type Output = Output;
+    const INFO: KindInfo = KindInfo {
+        name: "availability",
+        signature: "Main",
+        description:
+            "availability and active-stabilisation cost over a scatter diagram (S@S availability)",
+        sheets: SHEETS,
+        models: &[
+            "wave-spectrum",
+            "encounter-frequency",
+            "spectral-moments",
+            "cfe-heave-pitch",
+            "cfe-roll",
+            "point-responses",
+            "short-term-peaks",
+            "availability",
+        ],
+        side_inputs: &[],
+        not_echoed: &[],
+    };
+    const RESULTS: &'static [ResultRow<Output>] = RESULTS;
+
+    fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
+        let (ship, warnings) = resolve(&mut ctx.params, "Main", ctx.overrides)?;
+        ctx.notes.warnings.extend(warnings);
+        let (scatter, w) = normalise_matrix(
+            ctx.matrix("Scatter diag.")?,
+            &ctx.sheet_name("Scatter diag."),
+        )?;
+        ctx.notes.warnings.extend(w);
+        let inc_sheet = ctx.sheet_name("Incidence distrib.");
+        let (incidence, w) = normalise_list(
+            ctx.list("Incidence distrib."),
+            &inc_sheet,
+            "heading_deg",
+            true,
+        )?;
+        ctx.notes.warnings.extend(w);
+        let sp = ship.particulars();
+        let locations = locations(ctx, sp.lpp, sp.kg)?;
+        let criterion = criterion(ctx)?;
+        let shape = SpectrumShape::new(ctx.num("gamma")?)
+            .map_err(|e| vec![Problem::sheet("Scatter diag.", e.to_string()).with_key("gamma")])?;
+        let modes = modes(ctx, &ship)?;
+        ctx.notes
+            .log
+            .extend(super::ship::ship_log(&ctx.params, &ship));
+        Ok(Input {
+            case: AvailabilityCase {
+                ship,
+                speed_kn: ctx.num("speed_kn")?,
+                shape,
+                spreading: ctx.word("spreading")?,
+                include_gravity: ctx.switch("include_gravity")?,
+                scatter,
+                incidence,
+                locations,
+                criterion,
+                modes,
+                fold_mirror: true,
+            },
+            stabilised: ctx.switch("active_stabilisation")?,
+            equipment_eur: ctx.num("equipment_cost_eur")?,
+            labour_hours: ctx.num("labour_hours")?,
+            labour_rate: ctx.num("labour_rate_eur_per_h")?,
+            overhead_pct: ctx.num("overhead_pct")?,
+            maintenance_eur: ctx.num("maintenance_eur_per_year")?,
+            service_life_years: ctx.num("service_life_years")?,
+        })
     }
 
-    fn evaluate(&self, book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
-        let mut problems = schema::check_sheets(book, SHEETS);
-        if !problems.is_empty() {
-            return Err(problems);
-        }
-        let p = &mut problems;
-        let params = take(schema::read_params(book, SHEETS, overrides), p);
-        let locs = take(schema::read_list(book, sheet(1)), p);
-        let matrix = take(schema::read_required_matrix(book, sheet(2)), p);
-        let incidence = take(schema::read_list(book, sheet(3)), p);
-        let criteria = take(schema::read_list(book, sheet(4)), p);
-        let variables = super::formula_variables(SHEETS, RESULT_KEYS);
-        let formulas = take(read_formulas(book, &variables), p);
-        let (
-            Some(mut params),
-            Some(locs),
-            Some(matrix),
-            Some(incidence),
-            Some(criteria),
-            Some((formula_rows, formulas)),
-        ) = (params, locs, matrix, incidence, criteria, formulas)
-        else {
-            return Err(problems);
-        };
-        schema::apply_defaults(&mut params, SHEETS);
-        let (ship, mut warnings) = resolve(&mut params, "Main")?;
-        let num = |k: &str| params.num(k).unwrap_or(f64::NAN);
-        let mut log = Vec::new();
-
-        let (scatter, w) = normalise_matrix(
-            &matrix,
-            &book
-                .sheet("Scatter diag.")
-                .map_or("Scatter diag.".to_string(), |s| s.name.clone()),
-        )?;
-        warnings.extend(w);
-        let inc_sheet = book
-            .sheet("Incidence distrib.")
-            .map_or("Incidence distrib.".to_string(), |s| s.name.clone());
-        let (inc, w) = normalise_list(&incidence, &inc_sheet, "heading_deg", true)?;
-        warnings.extend(w);
-        if locs.is_empty() {
-            return Err(vec![Problem::sheet(
-                "Locations",
-                "at least one location is needed",
-            )]);
-        }
-        let wanted = match params.get("class_criteria") {
-            Some(Val::Text(t)) => t.clone(),
-            _ => String::new(),
-        };
-        let Some(crit) = criteria.iter().find(|r| {
-            r.text("name")
-                .is_some_and(|n| n.eq_ignore_ascii_case(&wanted))
-        }) else {
-            let names: Vec<&str> = criteria.iter().filter_map(|r| r.text("name")).collect();
-            let (s, r) = params
-                .cell("class_criteria")
-                .unwrap_or_else(|| ("Main".into(), 0));
-            return Err(vec![Problem::cell(
-                &s,
-                r,
-                2,
-                format!(
-                    "class_criteria '{wanted}' is not a name on sheet 'Class criteria' (found: {})",
-                    names.join(", ")
-                ),
-            )
-            .with_key("class_criteria")]);
-        };
-        let criterion = Criterion {
-            reference_period: crit.num("reference_period_s").unwrap_or(0.0),
-            max_horizontal: crit.num("max_horizontal_acc_g").unwrap_or(f64::NAN) * G,
-            max_vertical: crit.num("max_vertical_acc_g").unwrap_or(f64::NAN) * G,
-        };
-        let (l, kg) = (ship.particulars().lpp, ship.particulars().kg);
-        let locations: Vec<Location> = locs
-            .iter()
-            .map(|r| Location {
-                kind: if matches!(r.values.get("kind"), Some(Some(Val::Word("vertical")))) {
-                    LocationKind::Vertical
-                } else {
-                    LocationKind::Horizontal
-                },
-                x_m: r.num("x_m").unwrap_or(0.0) - l / 2.0,
-                y: r.num("y_m").unwrap_or(0.0),
-                z_rel: r.num("z_m").unwrap_or(0.0) - kg,
-            })
-            .collect();
-        let shape = SpectrumShape::new(num("gamma"))
-            .map_err(|e| vec![Problem::sheet("Scatter diag.", e.to_string()).with_key("gamma")])?;
-        let modes = [
-            Damping {
-                roll_added: num("roll_added_damping_off"),
-                pitch: num("pitch_damping_off"),
-            },
-            Damping {
-                roll_added: num("roll_added_damping_on"),
-                pitch: num("pitch_damping_on"),
-            },
-        ];
-        for (m, keys) in modes.iter().zip([
-            ("roll_added_damping_off", "pitch_damping_off"),
-            ("roll_added_damping_on", "pitch_damping_on"),
-        ]) {
-            ship.with_damping(m.roll_added, m.pitch).map_err(|e| {
-                let k = if e.quantity == "pitch_damping" {
-                    keys.1
-                } else {
-                    keys.0
-                };
-                vec![Problem::sheet("Main", format!("'{k}' {}", e.message)).with_key(k)]
-            })?;
-        }
-        let case = AvailabilityCase {
-            ship: ship.clone(),
-            speed_kn: num("speed_kn"),
-            shape,
-            spreading: if params.word("spreading") == Some("cos2") {
-                Spreading::Cos2
-            } else {
-                Spreading::LongCrested
-            },
-            include_gravity: params.switch("include_gravity").unwrap_or(false),
-            scatter: scatter.clone(),
-            incidence: inc.clone(),
-            locations: locations.clone(),
-            criterion,
-            modes,
-            fold_mirror: true,
-        };
+    fn compute(input: &Input, notes: &mut Notes) -> Result<Output, Vec<Problem>> {
+        let case = &input.case;
         let a = case
             .evaluate()
             .map_err(|e| vec![Problem::general(format!("availability model: {e}"))])?;
-        let stab = params.switch("active_stabilisation").unwrap_or(false);
-        let sel = usize::from(stab);
-        log.push(format!(
-            "{} RAO sweeps ({} headings{} × {} Tz columns), largest Simpson grid {} points{}",
-            a.sweeps,
-            inc.len(),
-            if case.mirror_symmetric() {
-                ", μ and 360° − μ computed once (mirror-symmetric locations)"
-            } else {
-                ""
+        sweep_notes(case, &a, notes);
+        let labour = input.labour_hours * input.labour_rate;
+        let overhead = input.overhead_pct / 100.0 * labour;
+        let build = input.equipment_eur + labour + overhead;
+        let sc = &case.scatter;
+        Ok(Output {
+            sel: usize::from(input.stabilised),
+            block_coefficient: case.ship.particulars().block_coefficient,
+            roll_period: case.ship.roll_period(),
+            n_conditions: (sc.hs.len() * sc.tz.len() * case.incidence.len()) as f64,
+            costs: Costs {
+                equipment: input.equipment_eur,
+                labour,
+                overhead,
+                build,
+                maintenance: input.maintenance_eur,
+                through_life: build + input.maintenance_eur * input.service_life_years,
             },
-            scatter.tz.len(),
-            a.grid.0,
-            if a.grid.1 {
-                ""
-            } else {
-                " (some sweeps did not converge to 0.1 %)"
-            }
-        ));
-        if !a.grid.1 {
-            warnings.push("some sweeps did not converge to 0.1 % at 6401 points".into());
-        }
-        if a.peak_factor.iter().any(|p| p.1) {
-            warnings.push(
-                "fewer than e^½ waves in the reference period for some Tz columns: peaks set to σ"
-                    .into(),
-            );
-        }
-        log.extend(super::ship::ship_log(&params, &ship));
-        let steep: Vec<String> = scatter
-            .hs
-            .iter()
-            .enumerate()
-            .flat_map(|(k, hs)| {
-                scatter
-                    .tz
-                    .iter()
-                    .enumerate()
-                    .map(move |(j, tz)| (k, j, *hs, *tz))
-            })
-            .filter(|(k, j, hs, tz)| {
-                scatter.p[*k][*j] > 0.0
-                    && crate::models::waves::SeaState::from_tz(*hs, *tz, shape)
-                        .is_ok_and(|s| s.steepness() > crate::models::waves::BUCKLEY_STEEPNESS)
-            })
-            .map(|(_, _, hs, tz)| format!("(Hs {hs}, Tz {tz})"))
-            .collect();
-        if !steep.is_empty() {
-            warnings.push(format!(
-                "{} scatter cells with probability are steeper than the Buckley limit 0.049: {}",
-                steep.len(),
-                steep.join(", ")
-            ));
-        }
+            a,
+        })
+    }
 
-        // Costs (spec/sheets.md §3).
-        let labour = num("labour_hours") * num("labour_rate_eur_per_h");
-        let overhead = num("overhead_pct") / 100.0 * labour;
-        let build = num("equipment_cost_eur") + labour + overhead;
-        let through_life = build + num("maintenance_eur_per_year") * num("service_life_years");
-        let n_conditions = (scatter.hs.len() * scatter.tz.len() * inc.len()) as f64;
-        let values = [
-            a.total[sel],
-            a.total[0],
-            a.total[1],
-            ship.particulars().block_coefficient,
-            ship.roll_period(),
-            n_conditions,
-            num("equipment_cost_eur"),
-            labour,
-            overhead,
-            build,
-            num("maintenance_eur_per_year"),
-            through_life,
-        ];
-        let mut results = super::result_entries(RESULT_KEYS, values.map(Some));
-        let inputs = super::input_quantities(&params, SHEETS);
-        append_formulas(&mut results, &inputs, &formulas)?;
-
-        // Tables.
-        let by_heading = Table {
-            name: "availability_by_heading".into(),
-            columns: vec![
-                "heading_deg".into(),
-                "probability".into(),
-                "availability".into(),
-            ],
-            rows: inc
+    fn report(input: &Input, o: &Output) -> Report {
+        let case = &input.case;
+        let (sc, sel) = (&case.scatter, o.sel);
+        let by_heading = table(
+            "availability_by_heading",
+            BY_HEADING_COLUMNS,
+            case.incidence
                 .iter()
-                .zip(&a.by_heading[sel])
-                .map(|((h, p), av)| vec![TCell::from(*h), TCell::from(*p), TCell::from(*av)])
-                .collect(),
-        };
-        let by_tz = Table {
-            name: "availability_by_tz".into(),
-            columns: vec!["tz_s".into(), "availability".into()],
-            rows: scatter
-                .tz
-                .iter()
-                .zip(&a.by_tz[sel])
-                .map(|(t, av)| vec![TCell::from(*t), TCell::from(*av)])
-                .collect(),
-        };
-        let mut gov_rows = Vec::new();
-        for (hi, (h, _)) in inc.iter().enumerate() {
-            for (k, hs) in scatter.hs.iter().enumerate() {
-                for (j, tz) in scatter.tz.iter().enumerate() {
-                    let g = a.governing[sel][hi][j];
-                    let f = hs * a.peak_factor[j].0;
-                    let (v, hz) = (f * g.vertical, f * g.horizontal);
-                    let ratio = (v / criterion.max_vertical).max(hz / criterion.max_horizontal);
-                    let pass = v <= criterion.max_vertical && hz <= criterion.max_horizontal;
-                    let _ = k;
-                    gov_rows.push(vec![
-                        TCell::from(*h),
-                        TCell::from(*hs),
-                        TCell::from(*tz),
-                        TCell::from(v / G),
-                        TCell::from(hz / G),
-                        TCell::from(ratio),
-                        TCell::Bool(pass),
-                    ]);
-                }
-            }
-        }
-        let governing = Table {
-            name: "governing_acceleration".into(),
-            columns: [
-                "heading_deg",
-                "hs_m",
-                "tz_s",
-                "vertical_acc_g",
-                "horizontal_acc_g",
-                "ratio_to_limit",
-                "pass",
-            ]
-            .iter()
-            .map(|c| c.to_string())
-            .collect(),
-            rows: gov_rows,
-        };
-        let tables = vec![by_heading, by_tz, governing];
-
-        // Workbook.
-        let input_name = super::input_name(book);
-        let mut workbook = super::echo_inputs(
-            book,
-            SHEETS,
-            &params,
-            &formula_rows,
-            &[
-                ("Locations", &locs),
-                ("Incidence distrib.", &incidence),
-                ("Class criteria", &criteria),
-            ],
-            Some(("Scatter diag.", &matrix)),
-            &[],
+                .copied()
+                .zip(o.a.by_heading[sel].iter().copied()),
         );
-        workbook.push(results_sheet(self, &input_name, &results));
-        let n = tables[0].rows.len() as u32;
-        let chart = ChartOut {
+        let by_tz = table(
+            "availability_by_tz",
+            BY_TZ_COLUMNS,
+            sc.tz.iter().copied().zip(o.a.by_tz[sel].iter().copied()),
+        );
+        let gov = case.incidence.iter().enumerate().flat_map(|(hi, (h, _))| {
+            sc.hs.iter().flat_map(move |hs| {
+                sc.tz.iter().enumerate().map(move |(j, tz)| {
+                    let g = o.a.governing[sel][hi][j];
+                    let f = hs * o.a.peak_factor[j].0;
+                    GovRow {
+                        heading: *h,
+                        hs: *hs,
+                        tz: *tz,
+                        vertical: f * g.vertical,
+                        horizontal: f * g.horizontal,
+                        criterion: case.criterion,
+                    }
+                })
+            })
+        });
+        let chart = Chart {
             kind: ChartKind::Columns,
             title: format!(
                 "Availability by heading ({})",
-                if stab {
+                if input.stabilised {
                     "with active stabilisation"
                 } else {
                     "without active stabilisation"
@@ -650,32 +679,80 @@ impl Kind for Availability {
             ),
             x_title: "heading μ (deg; 0 following, 180 head)".into(),
             y_title: "availability".into(),
-            x_col: 0,
-            series: vec![("availability".into(), 2)],
-            rows: (1, n),
+            x: "heading_deg",
+            series: vec![("availability".into(), "availability")],
             log_y: false,
             anchor: (1, 5),
         };
-        workbook.push(table_sheet(&tables[0], vec![chart]));
-        workbook.push(table_sheet(&tables[1], Vec::new()));
-        workbook.push(table_sheet(&tables[2], Vec::new()));
-        workbook.push(grid_sheet(
-            &inc,
-            &scatter.hs,
-            &scatter.tz,
-            &scatter.p,
-            &a.governing[sel],
-            &a.peak_factor,
-            &criterion,
+        Report {
+            leading: Vec::new(),
+            parts: vec![
+                Part::Table(by_heading, vec![chart]),
+                Part::Table(by_tz, Vec::new()),
+                Part::Table(
+                    table("governing_acceleration", GOV_COLUMNS, gov),
+                    Vec::new(),
+                ),
+                Part::Sheet(grid_sheet(
+                    &case.incidence,
+                    sc,
+                    &o.a.governing[sel],
+                    &o.a.peak_factor,
+                    &case.criterion,
+                )),
+            ],
+        }
+    }
+}
+
+/// The Log lines and warnings of the sweeps and the scatter.
+fn sweep_notes(case: &AvailabilityCase, a: &Computed, notes: &mut Notes) {
+    let sc = &case.scatter;
+    notes.log.push(format!(
+        "{} RAO sweeps ({} headings{} × {} Tz columns), largest Simpson grid {} points{}",
+        a.sweeps,
+        case.incidence.len(),
+        if case.mirror_symmetric() {
+            ", μ and 360° − μ computed once (mirror-symmetric locations)"
+        } else {
+            ""
+        },
+        sc.tz.len(),
+        a.grid.0,
+        if a.grid.1 {
+            ""
+        } else {
+            " (some sweeps did not converge to 0.1 %)"
+        }
+    ));
+    if !a.grid.1 {
+        notes
+            .warnings
+            .push("some sweeps did not converge to 0.1 % at 6401 points".into());
+    }
+    if a.peak_factor.iter().any(|p| p.1) {
+        notes.warnings.push(
+            "fewer than e^½ waves in the reference period for some Tz columns: peaks set to σ"
+                .into(),
+        );
+    }
+    let mut steep = Vec::new();
+    for (k, hs) in sc.hs.iter().enumerate() {
+        for (j, tz) in sc.tz.iter().enumerate() {
+            if sc.p[k][j] > 0.0
+                && SeaState::from_tz(*hs, *tz, case.shape)
+                    .is_ok_and(|s| s.steepness() > BUCKLEY_STEEPNESS)
+            {
+                steep.push(format!("(Hs {hs}, Tz {tz})"));
+            }
+        }
+    }
+    if !steep.is_empty() {
+        notes.warnings.push(format!(
+            "{} scatter cells with probability are steeper than the Buckley limit 0.049: {}",
+            steep.len(),
+            steep.join(", ")
         ));
-        workbook.push(log_sheet(&warnings, &log));
-        Ok(RunOutput {
-            results,
-            tables,
-            warnings,
-            log,
-            workbook,
-        })
     }
 }
 
@@ -683,13 +760,12 @@ impl Kind for Availability {
 /// passes and red where it stops sailing.
 fn grid_sheet(
     inc: &[(f64, f64)],
-    hs: &[f64],
-    tz: &[f64],
-    p: &[Vec<f64>],
-    gov: &[Vec<crate::models::availability::Governing>],
+    scatter: &crate::models::availability::Scatter,
+    gov: &[Vec<Governing>],
     factor: &[(f64, bool)],
     c: &Criterion,
 ) -> SheetOut {
+    let (hs, tz, p) = (&scatter.hs, &scatter.tz, &scatter.p);
     let mut s = SheetOut::new("governing_grid");
     s.put(0, 0, CellOut::new("Governing acceleration ÷ limit for every heading: the larger of vertical and horizontal; light green = passes (≤ 1), red = fails. Blank = cell without probability.", Fill::Guidance));
     let mut row = 2;

@@ -1,25 +1,22 @@
 //! Kind `capsize-risk`: capsize risk from simulated maximum roll angles (spec/sheets.md §5,
 //! spec/risk.md §2).
 
+use super::driver::{
+    num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow, SideInput, SideMode,
+};
 use super::scatter::{normalise_list, normalise_matrix};
 use super::schema::{
-    self, Bound, Column, Content, Default as D, Example as X, Fillin, List, MatrixSpec, Record,
-    Row, SheetSpec, Ty,
+    self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
 };
 use super::ship::p;
-use super::take;
-use super::variants::Override;
-use super::{
-    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
-    ResultKey, RunOutput, TCell, Table,
-};
-use crate::models::capsize::{FitMethod, FitSettings, Key, RiskCase};
+use super::types::{KindInfo, TCell, Table};
+use super::words::Word;
+use crate::models::capsize::{ConditionRisk, FitMethod, FitSettings, Key, Risk, RiskCase};
 use crate::models::G;
 use crate::workbook::tables::PeriodKind;
-use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, Out, SheetOut};
-use crate::workbook::{Book, Problem};
+use crate::workbook::write::{CellOut, ChartKind, Fill, Out, SheetOut};
+use crate::workbook::Problem;
 use std::collections::BTreeMap;
-use std::io::BufRead;
 
 /// The kind.
 pub struct CapsizeRisk;
@@ -88,7 +85,7 @@ const ROWS: &[Row] = &[
         "gumbel_fit",
         "fit method",
         "lsq-study|mle",
-        Ty::Word(&["lsq-study", "mle"]),
+        Ty::Word(GumbelFit::WORDS),
         D::Word("lsq-study"),
         X::Text("lsq-study"),
         "lsq-study: the study's procedure; mle: maximum likelihood",
@@ -240,13 +237,60 @@ const SHEETS: &[SheetSpec] = &[
     schema::FORMULAS_SHEET,
 ];
 
-const RESULT_KEYS: &[ResultKey] = result_keys![
-    "capsize_probability_exposure", "capsize probability in the exposure duration P(C_D)", "—";
-    "capsize_probability_exposure_sd", "its sample-size standard deviation", "—";
-    "capsize_probability_annual", "annual capsize probability", "—";
-    "n_conditions_fitted", "conditions with a Gumbel fit", "—";
-    "n_conditions_scaled", "conditions scaled from a higher simulated Hs", "—";
-    "most_likely_coverage", "share of the risk in the most_likely table", "—";
+/// The fit method word of `gumbel_fit`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GumbelFit {
+    /// The study's least squares.
+    LsqStudy,
+    /// Maximum likelihood.
+    Mle,
+}
+words!(GumbelFit { "lsq-study" => GumbelFit::LsqStudy, "mle" => GumbelFit::Mle });
+
+type R = ResultRow<Output>;
+const RESULTS: &[R] = &[
+    R::new(
+        "capsize_probability_exposure",
+        "capsize probability in the exposure duration P(C_D)",
+        "—",
+        Fmt::Probability,
+        |o| Some(o.risk.exposure),
+    ),
+    R::new(
+        "capsize_probability_exposure_sd",
+        "its sample-size standard deviation",
+        "—",
+        Fmt::Probability,
+        |o| Some(o.risk.exposure_sd),
+    ),
+    R::new(
+        "capsize_probability_annual",
+        "annual capsize probability",
+        "—",
+        Fmt::Probability,
+        |o| Some(o.risk.annual),
+    ),
+    R::new(
+        "n_conditions_fitted",
+        "conditions with a Gumbel fit",
+        "—",
+        Fmt::Count,
+        |o| Some(o.n_fitted as f64),
+    ),
+    R::new(
+        "n_conditions_scaled",
+        "conditions scaled from a higher simulated Hs",
+        "—",
+        Fmt::Count,
+        |o| Some((o.risk.conditions.len() - o.n_fitted) as f64),
+    ),
+    R::new(
+        "most_likely_coverage",
+        "share of the risk in the most_likely table",
+        "—",
+        Fmt::Real,
+        |o| o.given(o.top.iter().map(|c| c.weight * c.p_capsize).sum()),
+    ),
 ];
 
 /// Nominal Gumbel parameters of the synthetic maxima: b = Hs β, a = 0.15 Hs β with
@@ -422,64 +466,48 @@ fn read_csv(
     assign: &Assign,
     samples: &mut BTreeMap<Key, Vec<f64>>,
 ) -> Result<usize, Vec<Problem>> {
-    let name = path.display().to_string();
-    let file = std::fs::File::open(path)
-        .map_err(|e| vec![Problem::general(format!("cannot read {name}: {e}"))])?;
-    let mut lines = std::io::BufReader::new(file).lines();
-    let header = match lines.next() {
-        Some(Ok(h)) => h,
-        _ => return Err(vec![Problem::general(format!("{name}: the file is empty; expected a header speed_kn,heading_deg,hs_m,tp_s,max_roll_deg"))]),
-    };
-    let cols: Vec<String> = header
-        .split(',')
-        .map(|c| c.trim().trim_matches('"').to_lowercase())
-        .collect();
+    let mut file = crate::workbook::csv::open(path).map_err(|p| vec![p])?;
+    let name = file.name().to_string();
     let want = ["speed_kn", "heading_deg", "hs_m", "tp_s", "max_roll_deg"];
-    let idx: Vec<Option<usize>> = want
+    let header = match file.next() {
+        Some(Ok(h)) => h,
+        Some(Err(p)) => return Err(vec![p]),
+        None => {
+            return Err(vec![Problem::general(format!(
+                "{name}: the file is empty; expected a header {}",
+                want.join(",")
+            ))])
+        }
+    };
+    let cols: Vec<String> = header.fields.iter().map(str::to_lowercase).collect();
+    let idx: Vec<usize> = want
         .iter()
-        .map(|w| cols.iter().position(|c| c == w))
+        .filter_map(|w| cols.iter().position(|c| c == w))
         .collect();
-    if idx.iter().any(Option::is_none) {
+    if idx.len() < want.len() {
         return Err(vec![Problem::general(format!(
-            "{name}:1: the header must name the columns {} (found {})",
+            "{name}:{}: the header must name the columns {} (found {})",
+            header.line,
             want.join(", "),
             cols.join(", ")
         ))]);
     }
-    let idx: Vec<usize> = idx.into_iter().flatten().collect();
     let mut problems = Vec::new();
-    let mut more = 0usize;
-    let mut n = 0usize;
-    for (i, line) in lines.enumerate() {
-        let lineno = i + 2;
-        let line = match line {
-            Ok(l) => l,
-            Err(e) => {
-                problems.push(Problem::general(format!(
-                    "{name}:{lineno}: cannot read the line: {e}"
-                )));
+    let (mut more, mut n) = (0usize, 0usize);
+    for record in file {
+        let record = match record {
+            Ok(r) => r,
+            Err(p) => {
+                problems.push(p);
                 break;
             }
         };
-        if line.trim().is_empty() {
-            continue;
-        }
-        let cells: Vec<&str> = line
-            .split(',')
-            .map(|c| c.trim().trim_matches('"'))
-            .collect();
         let mut vals = [0.0; 5];
         let mut bad = None;
         for (j, c) in idx.iter().enumerate() {
-            match cells.get(*c).map(|x| x.parse::<f64>()) {
-                Some(Ok(x)) if x.is_finite() => vals[j] = x,
-                Some(_) => {
-                    bad = Some(format!(
-                        "{} must be a number, found \"{}\"",
-                        want[j],
-                        cells.get(*c).copied().unwrap_or("")
-                    ))
-                }
+            match record.fields.get(*c).map(|x| (x, x.parse::<f64>())) {
+                Some((_, Ok(x))) if x.is_finite() => vals[j] = x,
+                Some((t, _)) => bad = Some(format!("{} must be a number, found \"{t}\"", want[j])),
                 None => bad = Some(format!("the line has no {} column", want[j])),
             }
         }
@@ -493,7 +521,7 @@ fn read_csv(
                 n += 1;
             }
             Err(m) if problems.len() < 50 => {
-                problems.push(Problem::general(format!("{name}:{lineno}: {m}")))
+                problems.push(Problem::general(format!("{name}:{}: {m}", record.line)))
             }
             Err(_) => more += 1,
         }
@@ -510,85 +538,156 @@ fn read_csv(
     }
 }
 
-/// The static facts of the kind.
-const INFO: KindInfo = KindInfo {
-    name: "capsize-risk",
-    signature: "Capsize risk",
-    description: "capsize risk from simulated maximum roll angles (McTaggart & de Kat)",
-    sheets: SHEETS,
-    result_keys: RESULT_KEYS,
-    models: &["capsize-risk"],
-};
+/// The typed input.
+pub struct Input {
+    case: RiskCase,
+}
+
+/// The models' output.
+pub struct Output {
+    risk: Risk,
+    n_fitted: usize,
+    top: Vec<ConditionRisk>,
+}
+
+impl Output {
+    /// A share of the total risk (P(· | C)), not available when the risk is 0.
+    fn given(&self, x: f64) -> Option<f64> {
+        (self.risk.exposure > 0.0).then(|| x / self.risk.exposure)
+    }
+}
+
+/// The samples of the sheet or of the `--samples` CSV, by condition.
+fn samples(
+    ctx: &mut ReadCtx<'_>,
+    assign: &Assign,
+) -> Result<BTreeMap<Key, Vec<f64>>, Vec<Problem>> {
+    let mut samples: BTreeMap<Key, Vec<f64>> = BTreeMap::new();
+    if let Some(path) = ctx.side_file("samples") {
+        let n = read_csv(path, assign, &mut samples)?;
+        ctx.notes.log.push(format!(
+            "{n} samples read from {} (the Samples sheet, if any, is not used and not copied)",
+            path.display()
+        ));
+        return Ok(samples);
+    }
+    let mut bad = Vec::new();
+    for r in ctx.list("Samples") {
+        let g = |k: &str| r.num(k).unwrap_or(f64::NAN);
+        match assign.key(
+            g("speed_kn"),
+            g("heading_deg"),
+            g("hs_m"),
+            g("tp_s"),
+            g("max_roll_deg"),
+        ) {
+            Ok(k) => samples.entry(k).or_default().push(g("max_roll_deg")),
+            Err(m) => bad.push(Problem::cell("Samples", r.row, 0, m)),
+        }
+    }
+    if bad.is_empty() {
+        Ok(samples)
+    } else {
+        Err(bad)
+    }
+}
+
+/// The problems of a failed risk evaluation, naming the conditions.
+fn risk_problems(case: &RiskCase, e: crate::models::capsize::RiskProblems) -> Vec<Problem> {
+    let name = |k: &Key| {
+        format!(
+            "(speed {} kn, heading {}°, Hs {} m, Tp {} s)",
+            case.speeds[k.0].0, case.headings[k.1].0, case.hs[k.2], case.tp[k.3]
+        )
+    };
+    let list = |v: Vec<String>| {
+        let n = v.len();
+        let mut s: Vec<String> = v.into_iter().take(30).collect();
+        if n > 30 {
+            s.push(format!("and {} more", n - 30));
+        }
+        s.join(", ")
+    };
+    let mut p = Vec::new();
+    if !e.too_few.is_empty() {
+        p.push(Problem::sheet(
+            "Samples",
+            format!(
+                "{} conditions have only 1 or 2 samples (at least 3 are needed): {}",
+                e.too_few.len(),
+                list(
+                    e.too_few
+                        .iter()
+                        .map(|(k, n)| format!("{} with {n}", name(k)))
+                        .collect()
+                )
+            ),
+        ));
+    }
+    if !e.missing.is_empty() {
+        p.push(Problem::sheet("Samples", format!("{} scatter cells with probability have neither samples nor a simulated higher Hs to scale from: {}", e.missing.len(), list(e.missing.iter().map(name).collect()))));
+    }
+    for (k, m) in e.failed {
+        p.push(Problem::sheet("Samples", format!("{}: {m}", name(&k))));
+    }
+    p
+}
+
+/// The fit settings, with `fit_min_points` an integer.
+fn fit_settings(ctx: &ReadCtx<'_>) -> Result<FitSettings, Vec<Problem>> {
+    let min_points = ctx.num("fit_min_points")?;
+    if min_points.fract() != 0.0 {
+        return Err(vec![ctx.at(
+            "fit_min_points",
+            format!("'fit_min_points' must be an integer ≥ 3, found {min_points}"),
+        )]);
+    }
+    Ok(FitSettings {
+        method: match ctx.word::<GumbelFit>("gumbel_fit")? {
+            GumbelFit::Mle => FitMethod::Mle,
+            GumbelFit::LsqStudy => FitMethod::LsqStudy {
+                bias_correction: ctx.switch("bias_correction")?,
+            },
+        },
+        upper_range_deg: ctx.num("fit_upper_range_deg")?,
+        min_points: min_points as usize,
+    })
+}
 
 impl Kind for CapsizeRisk {
-    fn info(&self) -> &'static KindInfo {
-        &INFO
-    }
+    type Input = Input;
+    type Output = Output;
+    const INFO: KindInfo = KindInfo {
+        name: "capsize-risk",
+        signature: "Capsize risk",
+        description: "capsize risk from simulated maximum roll angles (McTaggart & de Kat)",
+        sheets: SHEETS,
+        models: &["capsize-risk"],
+        side_inputs: &[SideInput {
+            name: "samples",
+            help: "Simulated maxima as CSV (the Samples columns), replacing the Samples sheet",
+            mode: SideMode::Streamed("Samples"),
+        }],
+        not_echoed: &[],
+    };
+    const RESULTS: &'static [ResultRow<Output>] = RESULTS;
 
-    fn template(&self) -> Vec<SheetOut> {
-        let mut out: Vec<SheetOut> = SHEETS
-            .iter()
-            .map(|s| schema::render(s, Fillin::Template))
-            .collect();
+    fn template() -> Vec<SheetOut> {
+        let mut out = super::driver::default_template(SHEETS);
         if let Some(sheet) = out.iter_mut().find(|s| s.name == "Samples") {
             fill_samples(sheet, &synthetic_samples(5, 2026));
         }
-        out.push(schema::render(
-            &super::variants::VARIANTS_SHEET,
-            Fillin::Template,
-        ));
         out
     }
 
-    fn evaluate(&self, book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
-        let mut problems = schema::check_sheets(book, &SHEETS[..4]);
-        if !problems.is_empty() {
-            return Err(problems);
-        }
-        let csv = book.side_files.get("samples").cloned();
-        if csv.is_none() && book.sheet("Samples").is_none() {
-            return Err(vec![Problem::general(
-                "the required sheet 'Samples' is missing (or give --samples FILE.csv)",
-            )]);
-        }
-        let p = &mut problems;
-        let params = take(schema::read_params(book, SHEETS, overrides), p);
-        let speeds = take(schema::read_list(book, &SHEETS[1]), p);
-        let headings = take(schema::read_list(book, &SHEETS[2]), p);
-        let matrix = take(schema::read_required_matrix(book, &SHEETS[3]), p);
-        let variables = super::formula_variables(SHEETS, RESULT_KEYS);
-        let formulas = take(read_formulas(book, &variables), p);
-        let (
-            Some(mut params),
-            Some(speeds),
-            Some(headings),
-            Some(matrix),
-            Some((formula_rows, formulas)),
-        ) = (params, speeds, headings, matrix, formulas)
-        else {
-            return Err(problems);
-        };
-        schema::apply_defaults(&mut params, SHEETS);
-        let num = |k: &str| params.num(k).unwrap_or(f64::NAN);
-        let min_points = num("fit_min_points");
-        if min_points.fract() != 0.0 {
-            let (s, r) = params.cell("fit_min_points").unwrap_or_default();
-            return Err(vec![Problem::cell(
-                &s,
-                r,
-                2,
-                format!("'fit_min_points' must be an integer ≥ 3, found {min_points}"),
-            )
-            .with_key("fit_min_points")]);
-        }
-        let mut warnings = Vec::new();
-        let mut log = Vec::new();
-        let (scatter, w) = normalise_matrix(&matrix, "Scatter diag.")?;
-        warnings.extend(w);
-        let (mut sp, w) = normalise_list(&speeds, "Speeds", "speed_kn", false)?;
-        warnings.extend(w);
-        let (mut hd, w) = normalise_list(&headings, "Headings", "heading_deg", true)?;
-        warnings.extend(w);
+    fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
+        let fit = fit_settings(ctx)?;
+        let (scatter, w) = normalise_matrix(ctx.matrix("Scatter diag.")?, "Scatter diag.")?;
+        ctx.notes.warnings.extend(w);
+        let (mut sp, w) = normalise_list(ctx.list("Speeds"), "Speeds", "speed_kn", false)?;
+        ctx.notes.warnings.extend(w);
+        let (mut hd, w) = normalise_list(ctx.list("Headings"), "Headings", "heading_deg", true)?;
+        ctx.notes.warnings.extend(w);
         sp.sort_by(|a, b| a.0.total_cmp(&b.0));
         hd.sort_by(|a, b| a.0.total_cmp(&b.0));
         let assign = Assign {
@@ -598,327 +697,235 @@ impl Kind for CapsizeRisk {
             hs: &scatter.hs,
             tp: &scatter.tz,
         };
-        let mut samples: BTreeMap<Key, Vec<f64>> = BTreeMap::new();
-        let mut sample_records: Vec<Record> = Vec::new();
-        match &csv {
-            Some(path) => {
-                let n = read_csv(path, &assign, &mut samples)?;
-                log.push(format!("{n} samples read from {} (the Samples sheet, if any, is not used and not copied)", path.display()));
-            }
-            None => {
-                let recs = schema::read_list(book, &SHEETS[4])?;
-                let mut bad = Vec::new();
-                for r in &recs {
-                    let g = |k: &str| r.num(k).unwrap_or(f64::NAN);
-                    match assign.key(
-                        g("speed_kn"),
-                        g("heading_deg"),
-                        g("hs_m"),
-                        g("tp_s"),
-                        g("max_roll_deg"),
-                    ) {
-                        Ok(k) => samples.entry(k).or_default().push(g("max_roll_deg")),
-                        Err(m) => bad.push(Problem::cell("Samples", r.row, 0, m)),
-                    }
-                }
-                if !bad.is_empty() {
-                    return Err(bad);
-                }
-                sample_records = recs;
-            }
-        }
-        let method = if params.word("gumbel_fit") == Some("mle") {
-            FitMethod::Mle
-        } else {
-            FitMethod::LsqStudy {
-                bias_correction: params.switch("bias_correction").unwrap_or(true),
-            }
-        };
-        let case = RiskCase {
-            speeds: sp.clone(),
-            headings: hd.clone(),
-            hs: scatter.hs.clone(),
-            tp: scatter.tz.clone(),
-            p: scatter.p.clone(),
-            samples,
-            fit: FitSettings {
-                method,
-                upper_range_deg: num("fit_upper_range_deg"),
-                min_points: min_points as usize,
+        let samples = samples(ctx, &assign)?;
+        Ok(Input {
+            case: RiskCase {
+                speeds: sp,
+                headings: hd,
+                hs: scatter.hs,
+                tp: scatter.tz,
+                p: scatter.p,
+                samples,
+                fit,
+                capsize_angle: ctx.num("capsize_angle_deg")?,
+                simulation_h: ctx.num("simulation_duration_h")?,
+                exposure_h: ctx.num("exposure_duration_h")?,
+                fraction_at_sea: ctx.num("fraction_at_sea")?,
             },
-            capsize_angle: num("capsize_angle_deg"),
-            simulation_h: num("simulation_duration_h"),
-            exposure_h: num("exposure_duration_h"),
-            fraction_at_sea: num("fraction_at_sea"),
-        };
-        let name = |k: &Key| {
-            format!(
-                "(speed {} kn, heading {}°, Hs {} m, Tp {} s)",
-                sp[k.0].0, hd[k.1].0, scatter.hs[k.2], scatter.tz[k.3]
-            )
-        };
-        let risk = case.evaluate().map_err(|e| {
-            let mut p = Vec::new();
-            let list = |v: Vec<String>| {
-                let n = v.len();
-                let mut s: Vec<String> = v.into_iter().take(30).collect();
-                if n > 30 {
-                    s.push(format!("and {} more", n - 30));
-                }
-                s.join(", ")
-            };
-            if !e.too_few.is_empty() {
-                p.push(Problem::sheet("Samples", format!("{} conditions have only 1 or 2 samples (at least 3 are needed): {}", e.too_few.len(), list(e.too_few.iter().map(|(k, n)| format!("{} with {n}", name(k))).collect()))));
-            }
-            if !e.missing.is_empty() {
-                p.push(Problem::sheet("Samples", format!("{} scatter cells with probability have neither samples nor a simulated higher Hs to scale from: {}", e.missing.len(), list(e.missing.iter().map(name).collect()))));
-            }
-            for (k, m) in e.failed {
-                p.push(Problem::sheet("Samples", format!("{}: {m}", name(&k))));
-            }
-            p
-        })?;
-        let total = risk.exposure;
+        })
+    }
+
+    fn compute(input: &Input, notes: &mut Notes) -> Result<Output, Vec<Problem>> {
+        let case = &input.case;
+        let risk = case.evaluate().map_err(|e| risk_problems(case, e))?;
         let n_fitted = risk
             .conditions
             .iter()
             .filter(|c| c.scaled_from.is_none())
             .count();
-        let n_scaled = risk.conditions.len() - n_fitted;
-        let zero_p = risk.conditions.iter().filter(|c| c.weight == 0.0).count();
-        if total <= 0.0 {
-            warnings.push("the capsize probability is 0 to double precision: the conditional probabilities given capsize are not available".into());
+        if risk.exposure <= 0.0 {
+            notes.warnings.push("the capsize probability is 0 to double precision: the conditional probabilities given capsize are not available".into());
         }
-        let given = |x: f64| if total > 0.0 { Some(x / total) } else { None };
-        // most likely conditions given capsize
-        let mut ranked: Vec<&crate::models::capsize::ConditionRisk> =
+        let mut ranked: Vec<&ConditionRisk> =
             risk.conditions.iter().filter(|c| c.weight > 0.0).collect();
         ranked.sort_by(|a, b| (b.weight * b.p_capsize).total_cmp(&(a.weight * a.p_capsize)));
-        let top: Vec<&crate::models::capsize::ConditionRisk> =
-            ranked.into_iter().take(10).collect();
-        let coverage = given(top.iter().map(|c| c.weight * c.p_capsize).sum());
-        let values = [
-            Some(total),
-            Some(risk.exposure_sd),
-            Some(risk.annual),
-            Some(n_fitted as f64),
-            Some(n_scaled as f64),
-            coverage,
-        ];
-        let mut results = super::result_entries(RESULT_KEYS, values);
-        let inputs = super::input_quantities(&params, SHEETS);
-        append_formulas(&mut results, &inputs, &formulas)?;
+        let top = ranked.into_iter().take(10).cloned().collect();
+        risk_notes(case, &risk, n_fitted, notes);
+        Ok(Output {
+            risk,
+            n_fitted,
+            top,
+        })
+    }
 
-        log.push(format!("{n_fitted} conditions fitted ({zero_p} of them, or of the scaled ones, with zero probability: fitted, contributing nothing), {n_scaled} scaled from a higher simulated Hs by Hs/Hs_sim"));
-        log.push(match method {
-            FitMethod::LsqStudy { bias_correction } => format!(
-                "Gumbel fit lsq-study: least squares of −ln(−ln(i/(N+1))) on the sorted maxima within {} deg of the largest (at least {} points){}; the study's correction leaves the scale biased high for small N (E[a]/a ≈ 1.19, 1.15, 1.09 at N = 10, 20, 50 fitting all samples), so extrapolated capsize probabilities are conservative",
-                num("fit_upper_range_deg"),
-                min_points,
-                if bias_correction { ", a = â (1 − 0.64/N)" } else { ", no bias correction" }
-            ),
-            FitMethod::Mle => "Gumbel fit mle: maximum likelihood on all samples of each condition".into(),
-        });
-        log.push("sample-size error: var(b) ≈ 1.16 a²/N, var(a) ≈ 1.45 a²/N (the seed's Monte-Carlo estimates; its garbled text leaves the pairing of the two constants uncertain), propagated linearly".into());
-
-        // Tables.
-        let cond_rows = risk
-            .conditions
-            .iter()
-            .map(|c| {
-                let k = c.key;
-                vec![
-                    TCell::from(sp[k.0].0),
-                    TCell::from(hd[k.1].0),
-                    TCell::from(scatter.hs[k.2]),
-                    TCell::from(scatter.tz[k.3]),
-                    TCell::from(c.n as f64),
-                    TCell::from(c.gumbel.a),
-                    TCell::from(c.gumbel.b),
-                    TCell::from(c.gumbel.mean()),
-                    TCell::from(c.gumbel.sd()),
-                    TCell::from(c.p_capsize),
-                    TCell::from(c.p_capsize_sd),
-                    TCell::Bool(c.scaled_from.is_some()),
-                ]
-            })
-            .collect();
-        let conditions = Table {
-            name: "conditions".into(),
-            columns: [
-                "speed_kn",
-                "heading_deg",
-                "hs_m",
-                "tp_s",
-                "n",
-                "a_deg",
-                "b_deg",
-                "mean_deg",
-                "sd_deg",
-                "p_capsize",
-                "p_capsize_sd",
-                "scaled",
-            ]
-            .iter()
-            .map(|c| c.to_string())
-            .collect(),
-            rows: cond_rows,
-        };
-        let exceedance = Table {
-            name: "exceedance".into(),
-            columns: vec!["roll_deg".into(), "q_exposure".into(), "q_annual".into()],
-            rows: (0..=90)
-                .map(|d| {
-                    let q = case.exceedance(&risk, d as f64);
-                    vec![
-                        TCell::from(d as f64),
-                        TCell::from(q),
-                        TCell::from(crate::models::capsize::annual(
-                            q.min(1.0),
-                            case.fraction_at_sea,
-                            case.exposure_h,
-                        )),
-                    ]
-                })
-                .collect(),
-        };
-        let steep = |k: usize, l: usize| {
-            ((2.0 * std::f64::consts::PI * scatter.hs[k] / (G * scatter.tz[l].powi(2))) * 1e6)
-                .round()
-                / 1e6
-        };
-        let cond_cols = |k: &Key| {
-            vec![
-                TCell::from(sp[k.0].0),
-                TCell::from(hd[k.1].0),
-                TCell::from(scatter.hs[k.2]),
-                TCell::from(scatter.tz[k.3]),
-            ]
-        };
-        let most_likely = Table {
-            name: "most_likely".into(),
-            columns: ["speed_kn", "heading_deg", "hs_m", "tp_s", "p_given_capsize"]
-                .iter()
-                .map(|c| c.to_string())
-                .collect(),
-            rows: top
-                .iter()
-                .map(|c| {
-                    let mut r = cond_cols(&c.key);
-                    r.push(TCell::from(given(c.weight * c.p_capsize)));
-                    r
-                })
-                .collect(),
-        };
-        // marginals: P(C | group) = Σ w P / Σ w, P(group | C) = Σ w P / P(C)
-        let marginal = |name: &str, cols: &[&str], group: &dyn Fn(&Key) -> Vec<f64>| -> Table {
-            let mut acc: Vec<(Vec<f64>, f64, f64)> = Vec::new();
-            for c in &risk.conditions {
-                let g = group(&c.key);
-                match acc.iter_mut().find(|x| x.0 == g) {
-                    Some(x) => {
-                        x.1 += c.weight * c.p_capsize;
-                        x.2 += c.weight;
-                    }
-                    None => acc.push((g, c.weight * c.p_capsize, c.weight)),
-                }
-            }
-            acc.sort_by(|a, b| {
-                a.0.iter()
-                    .zip(&b.0)
-                    .map(|(x, y)| x.total_cmp(y))
-                    .find(|o| o.is_ne())
-                    .unwrap_or(std::cmp::Ordering::Equal)
-            });
-            let mut columns: Vec<String> = cols.iter().map(|c| c.to_string()).collect();
-            columns.push("p_capsize".into());
-            columns.push("p_given_capsize".into());
-            Table {
-                name: name.into(),
-                columns,
-                rows: acc
-                    .into_iter()
-                    .map(|(g, wp, w)| {
-                        let mut r: Vec<TCell> = g.into_iter().map(TCell::from).collect();
-                        r.push(if w > 0.0 {
-                            TCell::from(wp / w)
-                        } else {
-                            TCell::Null
-                        });
-                        r.push(TCell::from(given(wp)));
-                        r
-                    })
-                    .collect(),
-            }
-        };
-        let by_speed = marginal("by_speed", &["speed_kn"], &|k| vec![sp[k.0].0]);
-        let by_heading = marginal("by_heading", &["heading_deg"], &|k| vec![hd[k.1].0]);
-        let by_speed_heading = marginal("by_speed_heading", &["speed_kn", "heading_deg"], &|k| {
-            vec![sp[k.0].0, hd[k.1].0]
-        });
-        let by_sea_state = marginal("by_sea_state", &["hs_m", "tp_s"], &|k| {
-            vec![scatter.hs[k.2], scatter.tz[k.3]]
-        });
-        let by_steepness = marginal("by_steepness", &["steepness"], &|k| vec![steep(k.2, k.3)]);
-        let tables = vec![
-            conditions,
-            exceedance,
-            most_likely,
-            by_speed,
-            by_heading,
-            by_speed_heading,
-            by_sea_state,
-            by_steepness,
-        ];
-
-        // Workbook.
-        let input_name = super::input_name(book);
-        let skip: &[&str] = if csv.is_some() { &["Samples"] } else { &[] };
-        let mut workbook = super::echo_inputs(
-            book,
-            SHEETS,
-            &params,
-            &formula_rows,
-            &[
-                ("Speeds", &speeds),
-                ("Headings", &headings),
-                ("Samples", &sample_records),
-            ],
-            Some(("Scatter diag.", &matrix)),
-            skip,
-        );
-        workbook.push(results_sheet(self, &input_name, &results));
-        let chart = ChartOut {
+    fn report(input: &Input, o: &Output) -> Report {
+        let case = &input.case;
+        let chart = Chart {
             kind: ChartKind::Lines,
             title: "Probability that the roll angle is exceeded".into(),
             x_title: "roll angle (deg)".into(),
             y_title: "probability of exceedance".into(),
-            x_col: 0,
-            series: vec![("per exposure".into(), 1), ("annual".into(), 2)],
-            rows: (1, 91),
+            x: "roll_deg",
+            series: vec![
+                ("per exposure".into(), "q_exposure"),
+                ("annual".into(), "q_annual"),
+            ],
             log_y: true,
             anchor: (1, 5),
         };
-        for (i, t) in tables.iter().enumerate() {
-            workbook.push(table_sheet(
-                t,
-                if i == 1 {
-                    vec![chart.clone()]
-                } else {
-                    Vec::new()
-                },
-            ));
+        let cond = |c| Cond { case, c };
+        let exceedance = (0..=90).map(|d| {
+            let q = case.exceedance(&o.risk, d as f64);
+            let annual =
+                crate::models::capsize::annual(q.min(1.0), case.fraction_at_sea, case.exposure_h);
+            (d as f64, q, annual)
+        });
+        let most_likely = o
+            .top
+            .iter()
+            .map(|c| (cond(c), o.given(c.weight * c.p_capsize)));
+        let marginals = marginals(case, o);
+        let mut parts = vec![
+            Part::Table(
+                table(
+                    "conditions",
+                    &condition_columns(),
+                    o.risk.conditions.iter().map(cond),
+                ),
+                Vec::new(),
+            ),
+            Part::Table(
+                table("exceedance", EXCEEDANCE_COLUMNS, exceedance),
+                vec![chart],
+            ),
+            Part::Table(
+                table("most_likely", &most_likely_columns(), most_likely),
+                Vec::new(),
+            ),
+        ];
+        let guidance = guidance_sheet(&case.speeds, &case.headings, &marginals[2]);
+        parts.extend(marginals.into_iter().map(|t| Part::Table(t, Vec::new())));
+        parts.push(Part::Sheet(guidance));
+        Report {
+            leading: Vec::new(),
+            parts,
         }
-        workbook.push(guidance_sheet(&sp, &hd, &tables[5]));
-        workbook.push(log_sheet(&warnings, &log));
-        Ok(RunOutput {
-            results,
-            tables,
-            warnings,
-            log,
-            workbook,
-        })
     }
+}
+
+/// A condition of the risk table with the case that names it.
+struct Cond<'a> {
+    case: &'a RiskCase,
+    c: &'a ConditionRisk,
+}
+
+impl Cond<'_> {
+    fn speed(&self) -> f64 {
+        self.case.speeds[self.c.key.0].0
+    }
+    fn heading(&self) -> f64 {
+        self.case.headings[self.c.key.1].0
+    }
+    fn hs(&self) -> f64 {
+        self.case.hs[self.c.key.2]
+    }
+    fn tp(&self) -> f64 {
+        self.case.tp[self.c.key.3]
+    }
+}
+
+fn condition_columns<'a>() -> [Col<Cond<'a>>; 12] {
+    [
+        Col::new("speed_kn", |r| num(r.speed())),
+        Col::new("heading_deg", |r| num(r.heading())),
+        Col::new("hs_m", |r| num(r.hs())),
+        Col::new("tp_s", |r| num(r.tp())),
+        Col::new("n", |r| num(r.c.n as f64)),
+        Col::new("a_deg", |r| num(r.c.gumbel.a)),
+        Col::new("b_deg", |r| num(r.c.gumbel.b)),
+        Col::new("mean_deg", |r| num(r.c.gumbel.mean())),
+        Col::new("sd_deg", |r| num(r.c.gumbel.sd())),
+        Col::new("p_capsize", |r| num(r.c.p_capsize)),
+        Col::new("p_capsize_sd", |r| num(r.c.p_capsize_sd)),
+        Col::new("scaled", |r| TCell::Bool(r.c.scaled_from.is_some())),
+    ]
+}
+
+const EXCEEDANCE_COLUMNS: &[Col<(f64, f64, f64)>] = &[
+    Col::new("roll_deg", |r| num(r.0)),
+    Col::new("q_exposure", |r| num(r.1)),
+    Col::new("q_annual", |r| num(r.2)),
+];
+
+fn most_likely_columns<'a>() -> [Col<(Cond<'a>, Option<f64>)>; 5] {
+    [
+        Col::new("speed_kn", |r| num(r.0.speed())),
+        Col::new("heading_deg", |r| num(r.0.heading())),
+        Col::new("hs_m", |r| num(r.0.hs())),
+        Col::new("tp_s", |r| num(r.0.tp())),
+        Col::new("p_given_capsize", |r| num(r.1)),
+    ]
+}
+
+/// The marginal tables: P(C | group) = Σ w P / Σ w and P(group | C) = Σ w P / P(C) by speed,
+/// heading, speed and heading, sea state and steepness.
+fn marginals(case: &RiskCase, o: &Output) -> Vec<Table> {
+    let steep = |k: usize, l: usize| {
+        ((2.0 * std::f64::consts::PI * case.hs[k] / (G * case.tp[l].powi(2))) * 1e6).round() / 1e6
+    };
+    let (sp, hd) = (&case.speeds, &case.headings);
+    vec![
+        marginal(o, "by_speed", &["speed_kn"], &|k| vec![sp[k.0].0]),
+        marginal(o, "by_heading", &["heading_deg"], &|k| vec![hd[k.1].0]),
+        marginal(o, "by_speed_heading", &["speed_kn", "heading_deg"], &|k| {
+            vec![sp[k.0].0, hd[k.1].0]
+        }),
+        marginal(o, "by_sea_state", &["hs_m", "tp_s"], &|k| {
+            vec![case.hs[k.2], case.tp[k.3]]
+        }),
+        marginal(o, "by_steepness", &["steepness"], &|k| {
+            vec![steep(k.2, k.3)]
+        }),
+    ]
+}
+
+/// One marginal table, grouped by `group` and sorted by it.
+fn marginal(o: &Output, name: &str, cols: &[&str], group: &dyn Fn(&Key) -> Vec<f64>) -> Table {
+    let mut acc: Vec<(Vec<f64>, f64, f64)> = Vec::new();
+    for c in &o.risk.conditions {
+        let g = group(&c.key);
+        match acc.iter_mut().find(|x| x.0 == g) {
+            Some(x) => {
+                x.1 += c.weight * c.p_capsize;
+                x.2 += c.weight;
+            }
+            None => acc.push((g, c.weight * c.p_capsize, c.weight)),
+        }
+    }
+    acc.sort_by(|a, b| {
+        a.0.iter()
+            .zip(&b.0)
+            .map(|(x, y)| x.total_cmp(y))
+            .find(|o| o.is_ne())
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    let mut columns: Vec<String> = cols.iter().map(|c| c.to_string()).collect();
+    columns.push("p_capsize".into());
+    columns.push("p_given_capsize".into());
+    Table {
+        name: name.into(),
+        columns,
+        rows: acc
+            .into_iter()
+            .map(|(g, wp, w)| {
+                let mut r: Vec<TCell> = g.into_iter().map(TCell::from).collect();
+                r.push(if w > 0.0 {
+                    TCell::from(wp / w)
+                } else {
+                    TCell::Null
+                });
+                r.push(TCell::from(o.given(wp)));
+                r
+            })
+            .collect(),
+    }
+}
+
+/// The Log lines of the fit and the aggregation.
+fn risk_notes(case: &RiskCase, risk: &Risk, n_fitted: usize, notes: &mut Notes) {
+    let n_scaled = risk.conditions.len() - n_fitted;
+    let zero_p = risk.conditions.iter().filter(|c| c.weight == 0.0).count();
+    notes.log.push(format!("{n_fitted} conditions fitted ({zero_p} of them, or of the scaled ones, with zero probability: fitted, contributing nothing), {n_scaled} scaled from a higher simulated Hs by Hs/Hs_sim"));
+    notes.log.push(match case.fit.method {
+        FitMethod::LsqStudy { bias_correction } => format!(
+            "Gumbel fit lsq-study: least squares of −ln(−ln(i/(N+1))) on the sorted maxima within {} deg of the largest (at least {} points){}; the study's correction leaves the scale biased high for small N (E[a]/a ≈ 1.19, 1.15, 1.09 at N = 10, 20, 50 fitting all samples), so extrapolated capsize probabilities are conservative",
+            case.fit.upper_range_deg,
+            case.fit.min_points,
+            if bias_correction { ", a = â (1 − 0.64/N)" } else { ", no bias correction" }
+        ),
+        FitMethod::Mle => "Gumbel fit mle: maximum likelihood on all samples of each condition".into(),
+    });
+    notes.log.push("sample-size error: var(b) ≈ 1.16 a²/N, var(a) ≈ 1.45 a²/N (the seed's Monte-Carlo estimates; its garbled text leaves the pairing of the two constants uncertain), propagated linearly".into());
 }
 
 /// Writes sample rows below the header of a `Samples` sheet.

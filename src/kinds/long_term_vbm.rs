@@ -1,18 +1,17 @@
 //! Kind `long-term-vbm`: long-term distribution of the midship vertical wave bending moment
 //! over an operational profile and a scatter diagram (spec/sheets.md §2, spec/risk.md §1).
 
+use super::driver::{num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow};
 use super::scatter::normalise_matrix;
 use super::schema::{
     self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Record, Row,
     SheetSpec, Ty,
 };
 use super::ship::{block_coefficient, p};
-use super::take;
-use super::variants::Override;
-use super::{
-    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
-    ResultKey, RunOutput, TCell, Table,
-};
+use super::types::KindInfo;
+use super::words::Word;
+use crate::engine::Quantities;
+use crate::models::availability::Scatter;
 use crate::models::cfe::{RollModel, Ship, ShipParticulars, SmithFactor};
 use crate::models::long_term::{
     hog_sag_epsilon, iacs_rule_moments, level_with_slope, vbm_unit_moments_many, Component,
@@ -21,8 +20,8 @@ use crate::models::long_term::{
 use crate::models::short_term::Spreading;
 use crate::models::waves::{peak, Moments, SpectrumShape};
 use crate::workbook::tables::PeriodKind;
-use crate::workbook::write::{ChartKind, ChartOut};
-use crate::workbook::{Book, Problem};
+use crate::workbook::write::ChartKind;
+use crate::workbook::Problem;
 
 /// The kind.
 pub struct LongTermVbm;
@@ -82,7 +81,7 @@ const ROWS: &[Row] = &[
         "smith_factor",
         "Smith correction factor κ",
         "full|effective",
-        Ty::Word(&["full", "effective"]),
+        Ty::Word(SmithFactor::WORDS),
         D::Word("full"),
         X::Text("full"),
         "",
@@ -91,7 +90,7 @@ const ROWS: &[Row] = &[
         "spreading",
         "wave spreading",
         "long-crested|cos2",
-        Ty::Word(&["long-crested", "cos2"]),
+        Ty::Word(Spreading::WORDS),
         D::Word("long-crested"),
         X::Text("long-crested"),
         "",
@@ -307,26 +306,6 @@ const SHEETS: &[SheetSpec] = &[
     schema::FORMULAS_SHEET,
 ];
 
-const RESULT_KEYS: &[ResultKey] = result_keys![
-    "n_peaks", "expected number of VBM peaks in the operational time", "—";
-    "q_individual_at_peak", "probability that an individual peak exceeds Peak, Q(Peak)", "—";
-    "q_weibull_at_peak", "Weibull fit at Peak", "—";
-    "p_max_at_peak", "probability that the largest peak exceeds Peak, P_max(Peak)", "—";
-    "vbm_most_probable_max_mnm", "most probable largest linear VBM in the operational time", "MN·m";
-    "vbm_1e8_mnm", "linear VBM at Q = 1e-8", "MN·m";
-    "weibull_scale_mnm", "Weibull scale M_c", "MN·m";
-    "weibull_shape", "Weibull shape h", "—";
-    "weibull_residual", "RMS error of the Weibull fit in ln(−ln Q)", "—";
-    "vbm_sag_mnm", "most probable largest sagging moment (non-linear [E])", "MN·m";
-    "vbm_hog_mnm", "most probable largest hogging moment (non-linear [E])", "MN·m";
-    "vbm_whipping_mnm", "most probable largest VBM with whipping [E]", "MN·m";
-    "rule_hog_mnm", "IACS UR S11 hogging wave moment", "MN·m";
-    "rule_sag_mnm", "IACS UR S11 sagging wave moment (magnitude)", "MN·m";
-    "check_sigma_head_mnm", "check sea state: RMS VBM in head seas", "MN·m";
-    "check_sigma_following_mnm", "check sea state: RMS VBM in following seas", "MN·m";
-    "check_max_3h_head_mnm", "check sea state: most probable 3-hour maximum in head seas", "MN·m";
-];
-
 /// A ship for the VBM alone: the closed-form VBM needs Lpp, B0, T, C_B and the Smith factor;
 /// the roll and stability particulars are placeholders that no VBM result uses.
 fn vbm_ship(
@@ -473,69 +452,273 @@ fn bands(
     Ok(bands)
 }
 
-/// The static facts of the kind.
-const INFO: KindInfo = KindInfo {
-    name: "long-term-vbm",
-    signature: "Long term VBM",
-    description: "long-term vertical wave bending moment amidships (S@S long-term loading)",
-    sheets: SHEETS,
-    result_keys: RESULT_KEYS,
-    models: &[
-        "wave-spectrum",
-        "encounter-frequency",
-        "spectral-moments",
-        "cfe-vbm",
-        "short-term-peaks",
-        "long-term-vbm",
-        "hog-sag-e",
-        "whipping-e",
-        "iacs-s11",
-    ],
-};
+/// The typed input.
+pub struct Input {
+    ship: Ship,
+    cb: f64,
+    shape: SpectrumShape,
+    spreading: Spreading,
+    scatter: Scatter,
+    bands: Vec<Band>,
+    rule: Option<(f64, f64)>,
+    peak_vbm: f64,
+    peak_given: bool,
+    check_speed: f64,
+    check_tz: f64,
+    check_hs: f64,
+    routing: f64,
+    years: f64,
+    bow_flare: f64,
+    whip_fraction: f64,
+    whip_ratio: f64,
+}
+
+/// The most probable largest moments and their levels, N·m.
+struct Levels {
+    n: f64,
+    most_probable: f64,
+    at_1e8: f64,
+    whipping: f64,
+    eps: f64,
+    q_peak: f64,
+}
+
+/// The models' output.
+pub struct Output {
+    weibull: Weibull,
+    levels: Levels,
+    check: Vec<(f64, Moments)>,
+    exceedance: Vec<ExceedanceRow>,
+    by_tz: Vec<(f64, f64, Option<f64>)>,
+    by_cell: Vec<(f64, f64, f64, f64)>,
+    rule: Option<(f64, f64)>,
+    peak_vbm: f64,
+    check_tz: f64,
+}
+
+impl Output {
+    fn check_at(&self, h: f64) -> Option<&Moments> {
+        self.check.iter().find(|(x, _)| *x == h).map(|(_, m)| m)
+    }
+    fn max_3h(&self, m: &Moments) -> f64 {
+        peak(m.sigma(), 10_800.0 / self.check_tz).most_probable
+    }
+}
+
+const RULE_NOTE: &str = "below 90 m the rule moments do not apply";
+
+type R = ResultRow<Output>;
+const RESULTS: &[R] = &[
+    R::new(
+        "n_peaks",
+        "expected number of VBM peaks in the operational time",
+        "—",
+        Fmt::Real,
+        |o| Some(o.levels.n),
+    ),
+    R::new(
+        "q_individual_at_peak",
+        "probability that an individual peak exceeds Peak, Q(Peak)",
+        "—",
+        Fmt::Probability,
+        |o| Some(o.levels.q_peak),
+    ),
+    R::new(
+        "q_weibull_at_peak",
+        "Weibull fit at Peak",
+        "—",
+        Fmt::Probability,
+        |o| Some(o.weibull.q(o.peak_vbm)),
+    ),
+    R::new(
+        "p_max_at_peak",
+        "probability that the largest peak exceeds Peak, P_max(Peak)",
+        "—",
+        Fmt::Probability,
+        |o| Some(1.0 - (-o.levels.n * o.levels.q_peak).exp()),
+    ),
+    R::new(
+        "vbm_most_probable_max_mnm",
+        "most probable largest linear VBM in the operational time",
+        "MN·m",
+        Fmt::Real,
+        |o| Some(o.levels.most_probable / 1e6),
+    ),
+    R::new(
+        "vbm_1e8_mnm",
+        "linear VBM at Q = 1e-8",
+        "MN·m",
+        Fmt::Real,
+        |o| Some(o.levels.at_1e8 / 1e6),
+    ),
+    R::new(
+        "weibull_scale_mnm",
+        "Weibull scale M_c",
+        "MN·m",
+        Fmt::Real,
+        |o| Some(o.weibull.scale / 1e6),
+    ),
+    R::new("weibull_shape", "Weibull shape h", "—", Fmt::Real, |o| {
+        Some(o.weibull.shape)
+    }),
+    R::new(
+        "weibull_residual",
+        "RMS error of the Weibull fit in ln(−ln Q)",
+        "—",
+        Fmt::Real,
+        |o| Some(o.weibull.residual),
+    ),
+    R::new(
+        "vbm_sag_mnm",
+        "most probable largest sagging moment (non-linear [E])",
+        "MN·m",
+        Fmt::Real,
+        |o| Some(o.levels.most_probable * (1.0 + o.levels.eps) / 1e6),
+    ),
+    R::new(
+        "vbm_hog_mnm",
+        "most probable largest hogging moment (non-linear [E])",
+        "MN·m",
+        Fmt::Real,
+        |o| Some(o.levels.most_probable * (1.0 - o.levels.eps) / 1e6),
+    ),
+    R::new(
+        "vbm_whipping_mnm",
+        "most probable largest VBM with whipping [E]",
+        "MN·m",
+        Fmt::Real,
+        |o| Some(o.levels.whipping / 1e6),
+    ),
+    R::new(
+        "rule_hog_mnm",
+        "IACS UR S11 hogging wave moment",
+        "MN·m",
+        Fmt::Real,
+        |o| o.rule.map(|r| r.0 / 1e3),
+    )
+    .if_missing(RULE_NOTE),
+    R::new(
+        "rule_sag_mnm",
+        "IACS UR S11 sagging wave moment (magnitude)",
+        "MN·m",
+        Fmt::Real,
+        |o| o.rule.map(|r| r.1 / 1e3),
+    )
+    .if_missing(RULE_NOTE),
+    R::new(
+        "check_sigma_head_mnm",
+        "check sea state: RMS VBM in head seas",
+        "MN·m",
+        Fmt::Real,
+        |o| o.check_at(180.0).map(|m| m.sigma() / 1e6),
+    ),
+    R::new(
+        "check_sigma_following_mnm",
+        "check sea state: RMS VBM in following seas",
+        "MN·m",
+        Fmt::Real,
+        |o| o.check_at(0.0).map(|m| m.sigma() / 1e6),
+    ),
+    R::new(
+        "check_max_3h_head_mnm",
+        "check sea state: most probable 3-hour maximum in head seas",
+        "MN·m",
+        Fmt::Real,
+        |o| o.check_at(180.0).map(|m| o.max_3h(m) / 1e6),
+    ),
+];
+
+/// One row of the `exceedance` table (moments in N·m).
+struct ExceedanceRow {
+    m: f64,
+    q: f64,
+    weibull: f64,
+    sag: f64,
+    hog: f64,
+    whipping: f64,
+    p_max: f64,
+}
+
+const EXCEEDANCE_COLUMNS: &[Col<ExceedanceRow>] = &[
+    Col::new("vbm_mnm", |r| num(r.m / 1e6)),
+    Col::new("q_linear", |r| num(r.q)),
+    Col::new("q_weibull", |r| num(r.weibull)),
+    Col::new("q_sag", |r| num(r.sag)),
+    Col::new("q_hog", |r| num(r.hog)),
+    Col::new("q_whipping", |r| num(r.whipping)),
+    Col::new("p_max", |r| num(r.p_max)),
+];
+
+const BY_TZ_COLUMNS: &[Col<(f64, f64, Option<f64>)>] = &[
+    Col::new("tz_s", |r| num(r.0)),
+    Col::new("share_of_q_at_peak", |r| num(r.1)),
+    Col::new("q_conditional_at_peak", |r| num(r.2)),
+];
+
+const BY_CELL_COLUMNS: &[Col<(f64, f64, f64, f64)>] = &[
+    Col::new("hs_m", |r| num(r.0)),
+    Col::new("tz_s", |r| num(r.1)),
+    Col::new("share_of_q_at_peak", |r| num(r.2)),
+    Col::new("q_conditional_at_peak", |r| num(r.3)),
+];
+
+/// (heading, moments in the check sea state, most probable 3-hour maximum).
+type CheckRow = (f64, Moments, f64);
+
+const CHECK_COLUMNS: &[Col<CheckRow>] = &[
+    Col::new("heading_deg", |r| num(r.0)),
+    Col::new("sigma_mnm", |r| num(r.1.sigma() / 1e6)),
+    Col::new("tz_response_s", |r| num(r.1.tz_response())),
+    Col::new("max_3h_mnm", |r| num(r.2 / 1e6)),
+];
+
+/// The reference moment Peak: the input, else the IACS hogging moment.
+fn peak_moment(ctx: &ReadCtx<'_>, rule: Option<(f64, f64)>, l: f64) -> Result<f64, Vec<Problem>> {
+    match (ctx.params.num("peak_vbm_mnm"), rule) {
+        (Some(p), _) => Ok(p * 1e6),
+        (None, Some((hog, _))) => Ok(hog * 1e3),
+        (None, None) => Err(vec![Problem::sheet("Long term VBM", format!("peak_vbm_mnm is required when the IACS rule moments do not apply (Lpp = {l} m is outside 90–500 m)")).with_key("peak_vbm_mnm")]),
+    }
+}
 
 impl Kind for LongTermVbm {
-    fn info(&self) -> &'static KindInfo {
-        &INFO
-    }
+    type Input = Input;
+    type Output = Output;
+    const INFO: KindInfo = KindInfo {
+        name: "long-term-vbm",
+        signature: "Long term VBM",
+        description: "long-term vertical wave bending moment amidships (S@S long-term loading)",
+        sheets: SHEETS,
+        models: &[
+            "wave-spectrum",
+            "encounter-frequency",
+            "spectral-moments",
+            "cfe-vbm",
+            "short-term-peaks",
+            "long-term-vbm",
+            "hog-sag-e",
+            "whipping-e",
+            "iacs-s11",
+        ],
+        side_inputs: &[],
+        not_echoed: &[],
+    };
+    const RESULTS: &'static [ResultRow<Output>] = RESULTS;
 
-    fn evaluate(&self, book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
-        let mut problems = schema::check_sheets(book, SHEETS);
-        if !problems.is_empty() {
-            return Err(problems);
-        }
-        let p = &mut problems;
-        let params = take(schema::read_params(book, SHEETS, overrides), p);
-        let profile = take(schema::read_list(book, &SHEETS[1]), p);
-        let matrix = take(schema::read_required_matrix(book, &SHEETS[2]), p);
-        let variables = super::formula_variables(SHEETS, RESULT_KEYS);
-        let formulas = take(read_formulas(book, &variables), p);
-        let (Some(mut params), Some(profile), Some(matrix), Some((formula_rows, formulas))) =
-            (params, profile, matrix, formulas)
-        else {
-            return Err(problems);
-        };
-        schema::apply_defaults(&mut params, SHEETS);
-        let cb = block_coefficient(&mut params, "Long term VBM")?;
-        let num = |k: &str| params.num(k).unwrap_or(f64::NAN);
-        let (l, b0, t) = (num("lpp_m"), num("breadth_m"), num("draught_m"));
-        let smith = if params.word("smith_factor") == Some("effective") {
-            SmithFactor::Effective
-        } else {
-            SmithFactor::Full
-        };
-        let ship = vbm_ship(l, b0, t, cb, smith)
+    fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
+        let cb = block_coefficient(&mut ctx.params, "Long term VBM", ctx.overrides)?;
+        let (l, b0, t) = (
+            ctx.num("lpp_m")?,
+            ctx.num("breadth_m")?,
+            ctx.num("draught_m")?,
+        );
+        let ship = vbm_ship(l, b0, t, cb, ctx.word("smith_factor")?)
             .map_err(|e| vec![Problem::sheet("Long term VBM", e.to_string())])?;
-        let spreading = if params.word("spreading") == Some("cos2") {
-            Spreading::Cos2
-        } else {
-            Spreading::LongCrested
-        };
-        let shape = SpectrumShape::new(num("gamma"))
+        let shape = SpectrumShape::new(ctx.num("gamma")?)
             .map_err(|e| vec![Problem::sheet("Long term VBM", e.to_string()).with_key("gamma")])?;
-        let mut warnings = Vec::new();
-        let mut log = Vec::new();
-        let (scatter, w) = normalise_matrix(&matrix, "Scatter diag.")?;
-        warnings.extend(w);
+        let (scatter, w) = normalise_matrix(ctx.matrix("Scatter diag.")?, "Scatter diag.")?;
+        ctx.notes.warnings.extend(w);
+        let profile = ctx.list("Operational profile");
         if profile.is_empty() {
             return Err(vec![Problem::sheet(
                 "Operational profile",
@@ -547,24 +730,136 @@ impl Kind for LongTermVbm {
             .iter()
             .map(|r| r.iter().any(|x| *x > 0.0))
             .collect();
-        let bands = bands(&profile, &scatter.hs, &row_has_p, &mut warnings)?;
+        let mut warnings = Vec::new();
+        let bands = bands(profile, &scatter.hs, &row_has_p, &mut warnings)?;
+        ctx.notes.warnings.extend(warnings);
         let rule = iacs_rule_moments(l, b0, cb);
-        let peak_vbm = match (params.num("peak_vbm_mnm"), rule) {
-            (Some(p), _) => p * 1e6,
-            (None, Some((hog, _))) => hog * 1e3,
-            (None, None) => {
-                return Err(vec![Problem::sheet("Long term VBM", format!("peak_vbm_mnm is required when the IACS rule moments do not apply (Lpp = {l} m is outside 90–500 m)")).with_key("peak_vbm_mnm")])
-            }
-        };
+        Ok(Input {
+            peak_vbm: peak_moment(ctx, rule, l)?,
+            peak_given: ctx.params.num("peak_vbm_mnm").is_some(),
+            ship,
+            cb,
+            shape,
+            spreading: ctx.word("spreading")?,
+            scatter,
+            bands,
+            rule,
+            check_speed: ctx.num("check_speed_kn")?,
+            check_tz: ctx.num("check_tz_s")?,
+            check_hs: ctx.num("check_hs_m")?,
+            routing: ctx.num("weather_routing_factor")?,
+            years: ctx.num("operational_years")?,
+            bow_flare: ctx.num("bow_flare_coefficient")?,
+            whip_fraction: ctx.num("whipping_peak_fraction")?,
+            whip_ratio: ctx.num("whipping_std_ratio")?,
+        })
+    }
 
-        // Unit-Hs sweeps: every (speed, heading) of the profile and the check speed at 0°,
-        // 180° and every profile heading, for every Tz column and the check Tz.
+    fn compute(input: &Input, notes: &mut Notes) -> Result<Output, Vec<Problem>> {
+        let sweeps = Sweeps::run(input, notes)?;
+        let mix = mixture(input, &sweeps)?;
+        let err =
+            |e: crate::models::ModelError| vec![Problem::general(format!("long-term model: {e}"))];
+        let scale = mix.sigma_max();
+        let n = mix.peaks(input.years);
+        let weibull = Weibull::fit(|m| mix.q_slope(m), scale).map_err(err)?;
+        let (rw, sw) = (input.whip_fraction, input.whip_ratio);
+        let whip = |m: f64| {
+            if rw == 0.0 {
+                return mix.q_slope(m);
+            }
+            let (q1, d1) = mix.q_slope(m);
+            let (q2, d2) = mix.q_slope_scaled(m, (1.0 + sw * sw).sqrt());
+            ((1.0 - rw) * q1 + rw * q2, (1.0 - rw) * d1 + rw * d2)
+        };
+        let levels = Levels {
+            n,
+            most_probable: level_with_slope(|m| mix.q_slope(m), 1.0 / n, scale).map_err(err)?,
+            at_1e8: level_with_slope(|m| mix.q_slope(m), 1e-8, scale).map_err(err)?,
+            whipping: level_with_slope(whip, 1.0 / n, scale).map_err(err)?,
+            eps: hog_sag_epsilon(input.cb, input.bow_flare),
+            q_peak: mix.q(input.peak_vbm),
+        };
+        long_term_notes(input, &sweeps, &levels, notes);
+        let check = sweeps
+            .check_headings
+            .iter()
+            .map(|h| (*h, sweeps.check(input, *h)))
+            .collect();
+        let exceedance = exceedance(input, &mix, &weibull, &levels);
+        let (by_tz, by_cell) = shares(input, &mix);
+        Ok(Output {
+            weibull,
+            levels,
+            check,
+            exceedance,
+            by_tz,
+            by_cell,
+            rule: input.rule,
+            peak_vbm: input.peak_vbm,
+            check_tz: input.check_tz,
+        })
+    }
+
+    fn report(_input: &Input, o: &Output) -> Report {
+        let chart = Chart {
+            kind: ChartKind::Lines,
+            title: "Long-term exceedance of the midship VBM".into(),
+            x_title: "VBM (MN·m)".into(),
+            y_title: "probability of exceedance".into(),
+            x: "vbm_mnm",
+            series: vec![
+                ("linear".into(), "q_linear"),
+                ("Weibull".into(), "q_weibull"),
+                ("sag [E]".into(), "q_sag"),
+                ("hog [E]".into(), "q_hog"),
+                ("whipping [E]".into(), "q_whipping"),
+            ],
+            log_y: true,
+            anchor: (1, 8),
+        };
+        let check = o.check.iter().map(|(h, m)| (*h, *m, o.max_3h(m)));
+        Report {
+            leading: Vec::new(),
+            parts: vec![
+                Part::Table(
+                    table("exceedance", EXCEEDANCE_COLUMNS, &o.exceedance),
+                    vec![chart],
+                ),
+                Part::Table(
+                    table("exceedance_by_tz", BY_TZ_COLUMNS, &o.by_tz),
+                    Vec::new(),
+                ),
+                Part::Table(
+                    table("exceedance_by_cell", BY_CELL_COLUMNS, &o.by_cell),
+                    Vec::new(),
+                ),
+                Part::Table(table("check_sea_state", CHECK_COLUMNS, check), Vec::new()),
+            ],
+        }
+    }
+
+    fn formula_inputs(input: &Input, q: &mut Quantities) {
+        q.number("block_coefficient", Some(input.cb));
+    }
+}
+
+/// The unit-Hs sweeps: every (speed, heading) of the profile and the check speed at 0°, 180°
+/// and every profile heading, for every Tz column and the check Tz.
+struct Sweeps {
+    pairs: Vec<(f64, f64)>,
+    check_headings: Vec<f64>,
+    triples: Vec<(f64, f64, f64)>,
+    unit: Vec<(Moments, usize, bool)>,
+    index: std::collections::HashMap<(u64, u64, u64), usize>,
+}
+
+impl Sweeps {
+    fn run(input: &Input, notes: &mut Notes) -> Result<Self, Vec<Problem>> {
         let mut pairs: Vec<(f64, f64)> = Vec::new();
-        for b in &bands {
-            for r in &b.rows {
-                if !pairs.contains(&(r.0, r.1)) {
-                    pairs.push((r.0, r.1));
-                }
+        for r in input.bands.iter().flat_map(|b| &b.rows) {
+            if !pairs.contains(&(r.0, r.1)) {
+                pairs.push((r.0, r.1));
             }
         }
         let mut check_headings: Vec<f64> = vec![0.0, 180.0];
@@ -575,179 +870,128 @@ impl Kind for LongTermVbm {
         }
         let mut triples: Vec<(f64, f64, f64)> = Vec::new();
         for (v, h) in &pairs {
-            for tz in &scatter.tz {
+            for tz in &input.scatter.tz {
                 triples.push((*v, *h, *tz));
             }
         }
-        let check_speed = num("check_speed_kn");
-        let check_tz = num("check_tz_s");
         for h in &check_headings {
-            triples.push((check_speed, *h, check_tz));
+            triples.push((input.check_speed, *h, input.check_tz));
         }
-        let unit = vbm_unit_moments_many(&ship, &triples, shape, spreading)
+        let unit = vbm_unit_moments_many(&input.ship, &triples, input.shape, input.spreading)
             .map_err(|e| vec![Problem::general(format!("long-term model: {e}"))])?;
-        let n_grid = unit.iter().map(|u| u.1).max().unwrap_or(0);
         if unit.iter().any(|u| !u.2) {
-            warnings.push("some VBM sweeps did not converge to 0.1 % at 6401 points".into());
+            notes
+                .warnings
+                .push("some VBM sweeps did not converge to 0.1 % at 6401 points".into());
         }
-        let index: std::collections::HashMap<(u64, u64, u64), usize> = triples
+        let index = triples
             .iter()
             .enumerate()
             .map(|(i, (v, h, t))| ((v.to_bits(), h.to_bits(), t.to_bits()), i))
             .collect();
-        let find = |v: f64, h: f64, tz: f64| -> Moments {
-            index
-                .get(&(v.to_bits(), h.to_bits(), tz.to_bits()))
-                .map_or(Moments::default(), |i| unit[*i].0)
-        };
+        Ok(Self {
+            pairs,
+            check_headings,
+            triples,
+            unit,
+            index,
+        })
+    }
 
-        let w = num("weather_routing_factor");
-        let last_to = bands.last().map_or(f64::NAN, |b| b.to);
-        let mut comps = Vec::new();
-        for (k, hs) in scatter.hs.iter().enumerate() {
-            let Some(band) = bands
-                .iter()
-                .find(|b| *hs >= b.from && (*hs < b.to || (b.to == last_to && *hs <= b.to)))
-            else {
+    fn find(&self, v: f64, h: f64, tz: f64) -> Moments {
+        self.index
+            .get(&(v.to_bits(), h.to_bits(), tz.to_bits()))
+            .map_or(Moments::default(), |i| self.unit[*i].0)
+    }
+
+    fn check(&self, input: &Input, h: f64) -> Moments {
+        self.find(input.check_speed, h, input.check_tz)
+            .scaled(input.check_hs.powi(2))
+    }
+}
+
+/// The mixture of Rayleigh peaks over the scatter cells and the profile bands.
+fn mixture(input: &Input, sweeps: &Sweeps) -> Result<Mixture, Vec<Problem>> {
+    let sc = &input.scatter;
+    let last_to = input.bands.last().map_or(f64::NAN, |b| b.to);
+    let mut comps = Vec::new();
+    for (k, hs) in sc.hs.iter().enumerate() {
+        let Some(band) = input
+            .bands
+            .iter()
+            .find(|b| *hs >= b.from && (*hs < b.to || (b.to == last_to && *hs <= b.to)))
+        else {
+            continue;
+        };
+        for (j, tz) in sc.tz.iter().enumerate() {
+            let pc = sc.p[k][j];
+            if pc == 0.0 {
                 continue;
-            };
-            for (j, tz) in scatter.tz.iter().enumerate() {
-                let pc = scatter.p[k][j];
-                if pc == 0.0 {
-                    continue;
-                }
-                for (v, h, pb) in &band.rows {
-                    let m = find(*v, *h, *tz);
-                    comps.push(Component {
-                        p: pc * pb,
-                        sigma: w * hs * m.sigma(),
-                        nu: m.nu0(),
-                        cell: (k, j),
-                    });
-                }
+            }
+            for (v, h, pb) in &band.rows {
+                let m = sweeps.find(*v, *h, *tz);
+                comps.push(Component {
+                    p: pc * pb,
+                    sigma: input.routing * hs * m.sigma(),
+                    nu: m.nu0(),
+                    cell: (k, j),
+                });
             }
         }
-        let mix = Mixture::new(comps)
-            .map_err(|e| vec![Problem::sheet("Operational profile", e.message)])?;
-        let years = num("operational_years");
-        let n = mix.peaks(years);
-        let scale = mix.sigma_max();
-        let err =
-            |e: crate::models::ModelError| vec![Problem::general(format!("long-term model: {e}"))];
-        let m_mp = level_with_slope(|m| mix.q_slope(m), 1.0 / n, scale).map_err(err)?;
-        let m_1e8 = level_with_slope(|m| mix.q_slope(m), 1e-8, scale).map_err(err)?;
-        let weib = Weibull::fit(|m| mix.q_slope(m), scale).map_err(err)?;
-        let eps = hog_sag_epsilon(cb, num("bow_flare_coefficient"));
-        let (rw, sw) = (num("whipping_peak_fraction"), num("whipping_std_ratio"));
-        let whip = |m: f64| {
-            if rw == 0.0 {
-                return mix.q_slope(m);
-            }
-            let (q1, d1) = mix.q_slope(m);
-            let (q2, d2) = mix.q_slope_scaled(m, (1.0 + sw * sw).sqrt());
-            ((1.0 - rw) * q1 + rw * q2, (1.0 - rw) * d1 + rw * d2)
-        };
-        let m_whip = level_with_slope(whip, 1.0 / n, scale).map_err(err)?;
-        let q_peak = mix.q(peak_vbm);
-        let check = |h: f64| find(check_speed, h, check_tz).scaled(num("check_hs_m").powi(2));
-        let max3h = |m: &Moments| peak(m.sigma(), 10_800.0 / check_tz).most_probable;
-        let values: Vec<Option<f64>> = vec![
-            Some(n),
-            Some(q_peak),
-            Some(weib.q(peak_vbm)),
-            Some(1.0 - (-n * q_peak).exp()),
-            Some(m_mp / 1e6),
-            Some(m_1e8 / 1e6),
-            Some(weib.scale / 1e6),
-            Some(weib.shape),
-            Some(weib.residual),
-            Some(m_mp * (1.0 + eps) / 1e6),
-            Some(m_mp * (1.0 - eps) / 1e6),
-            Some(m_whip / 1e6),
-            rule.map(|r| r.0 / 1e3),
-            rule.map(|r| r.1 / 1e3),
-            Some(check(180.0).sigma() / 1e6),
-            Some(check(0.0).sigma() / 1e6),
-            Some(max3h(&check(180.0)) / 1e6),
-        ];
-        let mut results = super::result_entries(RESULT_KEYS, values);
-        for r in results.iter_mut().filter(|r| r.value.is_none()) {
-            r.note = "below 90 m the rule moments do not apply".into();
-        }
-        let mut inputs = super::input_quantities(&params, SHEETS);
-        inputs.number("block_coefficient", Some(cb));
-        append_formulas(&mut results, &inputs, &formulas)?;
+    }
+    Mixture::new(comps).map_err(|e| vec![Problem::sheet("Operational profile", e.message)])
+}
 
-        log.push(format!("{} unit-Hs VBM sweeps ({} (speed, heading) pairs × {} Tz columns + {} check headings), largest Simpson grid {n_grid} points", triples.len(), pairs.len(), scatter.tz.len(), check_headings.len()));
-        log.push(format!("[E] non-linear hog/sag: ε = (r − 1)/(r + 1) with r the IACS sag/hog rule ratio × (1 + bow_flare_coefficient); ε = {eps:.6} (spec/risk.md §1)"));
-        log.push(format!("[E] whipping: a fraction r_w = {rw} of the peaks is Rayleigh with σ √(1 + s_w²), s_w = {sw} (spec/risk.md §1)"));
-        log.push(format!(
-            "reference moment Peak = {:.3} MN·m ({})",
-            peak_vbm / 1e6,
-            if params.num("peak_vbm_mnm").is_some() {
-                "input"
-            } else {
-                "IACS UR S11 hogging moment"
+/// The `exceedance` table: 151 moments up to 1.5 × the largest of the 1e-8 level and the rule
+/// moments.
+fn exceedance(input: &Input, mix: &Mixture, weib: &Weibull, lv: &Levels) -> Vec<ExceedanceRow> {
+    let rule = input.rule;
+    let top = 1.5
+        * [
+            lv.at_1e8,
+            rule.map_or(0.0, |r| r.0 * 1e3),
+            rule.map_or(0.0, |r| r.1 * 1e3),
+        ]
+        .iter()
+        .fold(0.0f64, |a, b| a.max(*b));
+    let (rw, sw, eps) = (input.whip_fraction, input.whip_ratio, lv.eps);
+    let step = top / 150.0;
+    let tot = (1.0 + sw * sw).sqrt();
+    let t = mix.q_table(step, 151, &[1.0, 1.0 + eps, 1.0 - eps, tot]);
+    (0..151)
+        .map(|i| {
+            let m = step * i as f64;
+            let q = t[0][i];
+            ExceedanceRow {
+                m,
+                q,
+                weibull: weib.q(m),
+                sag: t[1][i],
+                hog: t[2][i],
+                whipping: if rw == 0.0 {
+                    q
+                } else {
+                    (1.0 - rw) * q + rw * t[3][i]
+                },
+                p_max: -(-lv.n * q).exp_m1(),
             }
-        ));
-        if w < 1.0 {
-            log.push(format!(
-                "weather routing: every linear moment multiplied by w = {w}"
-            ));
-        }
+        })
+        .collect()
+}
 
-        // Tables.
-        let top = 1.5
-            * [
-                m_1e8,
-                rule.map_or(0.0, |r| r.0 * 1e3),
-                rule.map_or(0.0, |r| r.1 * 1e3),
-            ]
-            .iter()
-            .fold(0.0f64, |a, b| a.max(*b));
-        let exceedance = Table {
-            name: "exceedance".into(),
-            columns: [
-                "vbm_mnm",
-                "q_linear",
-                "q_weibull",
-                "q_sag",
-                "q_hog",
-                "q_whipping",
-                "p_max",
-            ]
-            .iter()
-            .map(|c| c.to_string())
-            .collect(),
-            rows: {
-                let step = top / 150.0;
-                let tot = (1.0 + sw * sw).sqrt();
-                let t = mix.q_table(step, 151, &[1.0, 1.0 + eps, 1.0 - eps, tot]);
-                (0..151)
-                    .map(|i| {
-                        let m = step * i as f64;
-                        let q = t[0][i];
-                        let whip = if rw == 0.0 {
-                            q
-                        } else {
-                            (1.0 - rw) * q + rw * t[3][i]
-                        };
-                        vec![
-                            TCell::from(m / 1e6),
-                            TCell::from(q),
-                            TCell::from(weib.q(m)),
-                            TCell::from(t[1][i]),
-                            TCell::from(t[2][i]),
-                            TCell::from(whip),
-                            TCell::from(-(-n * q).exp_m1()),
-                        ]
-                    })
-                    .collect()
-            },
-        };
-        let cells = mix.by_cell(peak_vbm);
-        let mut by_tz = Vec::new();
-        for (j, tz) in scatter.tz.iter().enumerate() {
+/// The shares of Q(Peak) by Tz column and by scatter cell, with the conditional exceedance.
+#[allow(clippy::type_complexity)]
+fn shares(
+    input: &Input,
+    mix: &Mixture,
+) -> (Vec<(f64, f64, Option<f64>)>, Vec<(f64, f64, f64, f64)>) {
+    let (sc, peak) = (&input.scatter, input.peak_vbm);
+    let cells = mix.by_cell(peak);
+    let by_tz = sc
+        .tz
+        .iter()
+        .enumerate()
+        .map(|(j, tz)| {
             let share: f64 = cells
                 .iter()
                 .filter(|c| c.0 .1 == j)
@@ -758,125 +1002,39 @@ impl Kind for LongTermVbm {
                     .filter(|c| c.cell.1 == j)
                     .fold((0.0, 0.0), |a, c| {
                         (
-                            a.0 + c.p
-                                * c.nu
-                                * (-peak_vbm * peak_vbm / (2.0 * c.sigma * c.sigma)).exp(),
+                            a.0 + c.p * c.nu * (-peak * peak / (2.0 * c.sigma * c.sigma)).exp(),
                             a.1 + c.p * c.nu,
                         )
                     });
-            by_tz.push(vec![
-                TCell::from(*tz),
-                TCell::from(share),
-                if den > 0.0 {
-                    TCell::from(num_e / den)
-                } else {
-                    TCell::Null
-                },
-            ]);
-        }
-        let exceedance_by_tz = Table {
-            name: "exceedance_by_tz".into(),
-            columns: vec![
-                "tz_s".into(),
-                "share_of_q_at_peak".into(),
-                "q_conditional_at_peak".into(),
-            ],
-            rows: by_tz,
-        };
-        let exceedance_by_cell = Table {
-            name: "exceedance_by_cell".into(),
-            columns: [
-                "hs_m",
-                "tz_s",
-                "share_of_q_at_peak",
-                "q_conditional_at_peak",
-            ]
-            .iter()
-            .map(|c| c.to_string())
-            .collect(),
-            rows: cells
-                .iter()
-                .map(|((k, j), share, cond)| {
-                    vec![
-                        TCell::from(scatter.hs[*k]),
-                        TCell::from(scatter.tz[*j]),
-                        TCell::from(*share),
-                        TCell::from(*cond),
-                    ]
-                })
-                .collect(),
-        };
-        let check_sea_state = Table {
-            name: "check_sea_state".into(),
-            columns: ["heading_deg", "sigma_mnm", "tz_response_s", "max_3h_mnm"]
-                .iter()
-                .map(|c| c.to_string())
-                .collect(),
-            rows: check_headings
-                .iter()
-                .map(|h| {
-                    let m = check(*h);
-                    vec![
-                        TCell::from(*h),
-                        TCell::from(m.sigma() / 1e6),
-                        TCell::from(m.tz_response()),
-                        TCell::from(max3h(&m) / 1e6),
-                    ]
-                })
-                .collect(),
-        };
-        let tables = vec![
-            exceedance,
-            exceedance_by_tz,
-            exceedance_by_cell,
-            check_sea_state,
-        ];
-
-        let input_name = super::input_name(book);
-        let mut workbook = super::echo_inputs(
-            book,
-            SHEETS,
-            &params,
-            &formula_rows,
-            &[("Operational profile", &profile)],
-            Some(("Scatter diag.", &matrix)),
-            &[],
-        );
-        workbook.push(results_sheet(self, &input_name, &results));
-        let chart = ChartOut {
-            kind: ChartKind::Lines,
-            title: "Long-term exceedance of the midship VBM".into(),
-            x_title: "VBM (MN·m)".into(),
-            y_title: "probability of exceedance".into(),
-            x_col: 0,
-            series: vec![
-                ("linear".into(), 1),
-                ("Weibull".into(), 2),
-                ("sag [E]".into(), 3),
-                ("hog [E]".into(), 4),
-                ("whipping [E]".into(), 5),
-            ],
-            rows: (1, 151),
-            log_y: true,
-            anchor: (1, 8),
-        };
-        for (i, t) in tables.iter().enumerate() {
-            workbook.push(table_sheet(
-                t,
-                if i == 0 {
-                    vec![chart.clone()]
-                } else {
-                    Vec::new()
-                },
-            ));
-        }
-        workbook.push(log_sheet(&warnings, &log));
-        Ok(RunOutput {
-            results,
-            tables,
-            warnings,
-            log,
-            workbook,
+            (*tz, share, (den > 0.0).then(|| num_e / den))
         })
+        .collect();
+    let by_cell = cells
+        .iter()
+        .map(|((k, j), share, cond)| (sc.hs[*k], sc.tz[*j], *share, *cond))
+        .collect();
+    (by_tz, by_cell)
+}
+
+/// The Log lines of the long-term analysis.
+fn long_term_notes(input: &Input, sw: &Sweeps, lv: &Levels, notes: &mut Notes) {
+    let n_grid = sw.unit.iter().map(|u| u.1).max().unwrap_or(0);
+    notes.log.push(format!("{} unit-Hs VBM sweeps ({} (speed, heading) pairs × {} Tz columns + {} check headings), largest Simpson grid {n_grid} points", sw.triples.len(), sw.pairs.len(), input.scatter.tz.len(), sw.check_headings.len()));
+    notes.log.push(format!("[E] non-linear hog/sag: ε = (r − 1)/(r + 1) with r the IACS sag/hog rule ratio × (1 + bow_flare_coefficient); ε = {:.6} (spec/risk.md §1)", lv.eps));
+    notes.log.push(format!("[E] whipping: a fraction r_w = {} of the peaks is Rayleigh with σ √(1 + s_w²), s_w = {} (spec/risk.md §1)", input.whip_fraction, input.whip_ratio));
+    notes.log.push(format!(
+        "reference moment Peak = {:.3} MN·m ({})",
+        input.peak_vbm / 1e6,
+        if input.peak_given {
+            "input"
+        } else {
+            "IACS UR S11 hogging moment"
+        }
+    ));
+    if input.routing < 1.0 {
+        notes.log.push(format!(
+            "weather routing: every linear moment multiplied by w = {}",
+            input.routing
+        ));
     }
 }

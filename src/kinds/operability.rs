@@ -2,24 +2,25 @@
 //! scatter diagram, on the closed-form RAOs or an external RAO table (spec/sheets.md §4).
 
 use super::capsize_risk::{HEADINGS, SPEEDS};
+use super::driver::{
+    entry, num, table, text, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow, SideInput,
+    SideMode,
+};
 use super::scatter::{normalise_list, normalise_matrix};
 use super::schema::{
     self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Record, Row,
     SheetSpec, Ty, Val,
 };
+use super::sheets::table_sheet;
 use super::ship::{p, resolve, ship_rows_for, SHIP_ROWS};
-use super::take;
-use super::variants::Override;
-use super::{
-    log_sheet, results_sheet, table_sheet, Kind, KindInfo, ResultEntry, ResultKey, RunOutput,
-    TCell, Table,
-};
+use super::types::{KindInfo, ResultEntry, TCell, Table};
+use super::words::Word;
 use crate::engine::formulas::{closest, FormulaSet, Functions};
 use crate::engine::{Quantities, Scalar};
 use crate::models::external_rao::{ExternalRaos, PhaseConvention, RaoTable, Reference};
 use crate::models::operability::{
-    Context, Criterion, FormulaCriteria, Measure, Mission, MotionSource, OperabilityCase, Response,
-    State, Statistic,
+    Context, Criterion, FormulaCriteria, Limit, Measure, Mission, MotionSource,
+    Operability as Computed, OperabilityCase, Response, State, Statistic,
 };
 use crate::models::responses::{Operator, Point};
 use crate::models::short_term::Spreading;
@@ -27,7 +28,7 @@ use crate::models::waves::SpectrumShape;
 use crate::models::G;
 use crate::workbook::tables::PeriodKind;
 use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, SheetOut};
-use crate::workbook::{Book, Problem, Sheet, Value};
+use crate::workbook::Problem;
 use std::collections::HashMap;
 
 /// The kind.
@@ -136,7 +137,7 @@ const CASE_ROWS: &[Row] = &[
         "rao_phase_convention",
         "phase convention of the table",
         "lead|lag",
-        Ty::Word(&["lead", "lag"]),
+        Ty::Word(PhaseConvention::WORDS),
         D::Word("lead"),
         X::Text("lead"),
         "relative to the wave crest at the reference point",
@@ -211,7 +212,16 @@ const LOCATIONS: List = List {
     ],
 };
 
-const STATISTICS: &[&str] = &["rms", "significant", "peak", "per_hour", "pct", "formula"];
+/// The `statistic` word of a criterion: a statistic of the response, or `formula` (`None`).
+pub type StatisticWord = Option<Statistic>;
+words!(StatisticWord {
+    "rms" => Some(Statistic::Rms),
+    "significant" => Some(Statistic::Significant),
+    "peak" => Some(Statistic::Peak),
+    "per_hour" => Some(Statistic::PerHour),
+    "pct" => Some(Statistic::Pct),
+    "formula" => None,
+});
 
 const TBV: X = X::Text("to be verified: commonly quoted, no primary source checked");
 
@@ -232,7 +242,7 @@ const CRITERIA: List = List {
         ),
         col(
             "statistic",
-            Ty::Word(STATISTICS),
+            Ty::Word(StatisticWord::WORDS),
             true,
             "rms, significant (2σ), peak, per_hour, pct or formula",
         ),
@@ -430,13 +440,6 @@ const SHEETS: &[SheetSpec] = &[
     schema::FORMULAS_SHEET,
 ];
 
-const RESULT_KEYS: &[ResultKey] = result_keys![
-    "operability_<mission>_pct", "operability of each mission (one key per mission name)", "%";
-    "operability_all_pct", "operability with every criterion of every mission", "%";
-    "block_coefficient", "block coefficient C_B used", "—";
-    "roll_period_s", "natural roll period used", "s";
-];
-
 /// The template's frigate as a [`Ship`], from the template values of the `Operability` sheet
 /// (defaults applied as the reader would), e.g. to write an external RAO table of its
 /// closed-form RAOs that matches the template exactly.
@@ -525,9 +528,9 @@ struct Formulas<'a> {
     set: &'a FormulaSet,
     functions: Functions,
     /// Per formula criterion: its closure and reference period.
-    targets: Vec<(Vec<usize>, f64)>,
+    targets: &'a [(Vec<usize>, f64)],
     inputs: &'a Quantities,
-    vars: HashMap<String, Var>,
+    vars: &'a HashMap<String, Var>,
     locations: &'a [Point],
     phases: [bool; 3],
     lpp: f64,
@@ -596,55 +599,6 @@ impl FormulaCriteria for Formulas<'_> {
 struct CriterionRow {
     mission: String,
     label: String,
-}
-
-/// Reads the RAO list from the sheet or from the `--rao` CSV (same columns).
-fn rao_records(book: &Book) -> Result<(Vec<Record>, String), Vec<Problem>> {
-    let spec = &SHEETS[6];
-    if let Some(path) = book.side_files.get("rao") {
-        let name = path.file_name().map_or_else(
-            || path.display().to_string(),
-            |f| f.to_string_lossy().to_string(),
-        );
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            vec![Problem::general(format!(
-                "cannot read the RAO file {}: {e}",
-                path.display()
-            ))]
-        })?;
-        let mut sheet = Sheet::new("RAO");
-        for (r, line) in text.lines().enumerate() {
-            for (c, cell) in line.split(',').enumerate() {
-                let t = cell.trim();
-                if t.is_empty() {
-                    continue;
-                }
-                let v = t
-                    .parse::<f64>()
-                    .map_or_else(|_| Value::Text(t.to_string()), Value::Number);
-                sheet.set(r as u32, c as u32, v);
-            }
-        }
-        let csv_book = Book {
-            path: path.clone(),
-            sheets: vec![sheet],
-            side_files: Default::default(),
-        };
-        let recs = schema::read_list(&csv_book, spec).map_err(|ps| {
-            ps.into_iter()
-                .map(|mut p| {
-                    p.sheet = Some(name.clone());
-                    p
-                })
-                .collect::<Vec<_>>()
-        })?;
-        return Ok((recs, name));
-    }
-    let recs = schema::read_list(book, spec)?;
-    let name = book
-        .sheet("RAO")
-        .map_or_else(|| "RAO".to_string(), |s| s.name.clone());
-    Ok((recs, name))
 }
 
 /// True when the column `key` is given: some record has a value in it (a list reads a missing
@@ -756,31 +710,52 @@ fn external_tables(
     }
 }
 
-/// Reads the `Criteria` rows into model criteria (SI limits), their labels, and for each
-/// formula criterion its closure and reference period; the missions receive their criteria.
+/// What the criteria refer to while they are read.
+struct Scope<'a> {
+    sheet: &'a str,
+    set: &'a FormulaSet,
+    result_names: &'a [String],
+    loc_names: &'a [(String, String)],
+    points: &'a [Point],
+    phases: [bool; 3],
+}
+
+/// A formula criterion's closure (formula indices) and reference period.
+type Target = (Vec<usize>, f64);
+
+/// Mission names and their result-key names.
+type MissionKeys = Vec<(String, String)>;
+
+/// The criteria as read: model criteria (SI limits), their labels, and per formula criterion
+/// its closure and reference period.
+#[derive(Default)]
+struct Criteria {
+    crits: Vec<Criterion>,
+    rows: Vec<CriterionRow>,
+    targets: Vec<(Vec<usize>, f64)>,
+}
+
+/// ", did you mean …?" for close names, or nothing.
+fn did_you_mean(near: &[String]) -> String {
+    if near.is_empty() {
+        String::new()
+    } else {
+        format!("; did you mean {}?", near.join(", "))
+    }
+}
+
+/// Reads the `Criteria` rows; the missions receive their criteria.
 ///
 /// # Errors
 /// Every invalid row, located at its cell.
-#[allow(clippy::too_many_arguments, clippy::type_complexity)]
 fn read_criteria(
-    criteria: &[Record],
-    crit_sheet: &str,
+    records: &[Record],
+    scope: &Scope<'_>,
     missions: &mut [Mission],
-    set: &FormulaSet,
-    result_names: &[String],
-    loc_names: &[(String, String)],
-    points: &[Point],
-    phases: [bool; 3],
-) -> Result<(Vec<Criterion>, Vec<CriterionRow>, Vec<(Vec<usize>, f64)>), Vec<Problem>> {
+) -> Result<Criteria, Vec<Problem>> {
     let mut problems = Vec::new();
-    // Criteria.
-    let mut crits: Vec<Criterion> = Vec::new();
-    let mut rows: Vec<CriterionRow> = Vec::new();
-    let mut targets: Vec<(Vec<usize>, f64)> = Vec::new();
-    let loc_index = |name: &str| loc_names.iter().position(|(_, k)| *k == key_name(name));
-    let words: Vec<&str> = Response::ALL.iter().map(|r| r.word()).collect();
-    for r in criteria {
-        let at = |c: u32, m: String| Problem::cell(crit_sheet, r.row, c, m);
+    let mut out = Criteria::default();
+    for r in records {
         let mission = r.text("mission").unwrap_or_default().trim().to_string();
         let Some(mi) = missions
             .iter()
@@ -789,196 +764,225 @@ fn read_criteria(
             continue;
         };
         let resp_text = r.text("response").unwrap_or_default().trim().to_lowercase();
-        let stat = match r.values.get("statistic") {
-            Some(Some(Val::Word(w))) => *w,
-            _ => "",
-        };
-        let location = r.text("location").map(str::to_string);
-        let limit = r.num("limit");
         let t_ref = r.num("reference_period_s").unwrap_or(0.0);
-        if stat == "formula" {
-            let Some(f) = set.formulas().iter().find(|f| f.name == resp_text) else {
-                let names: Vec<&str> = set.formulas().iter().map(|f| f.name.as_str()).collect();
-                let near = closest(&resp_text, names.iter().copied());
-                problems.push(at(
-                    1,
-                    format!(
-                        "'{resp_text}' is not a formula of sheet Formulas{}",
-                        if near.is_empty() {
-                            String::new()
-                        } else {
-                            format!("; did you mean {}?", near.join(", "))
-                        }
-                    ),
-                ));
-                continue;
-            };
-            if limit.is_some() {
-                problems.push(at(
-                    4,
-                    "a formula criterion takes no limit (the formula is the test)".into(),
-                ));
-            }
-            if location.is_some() {
-                problems.push(at(2, "a formula criterion takes no location (use the location in the variable names)".into()));
-            }
-            let closure = set.closure(&f.name);
-            for i in &closure {
-                if let Some(g) = set.formulas().get(*i) {
-                    if let Some(d) = g.deps().iter().find(|d| result_names.contains(d)) {
-                        problems.push(at(1, format!("formula criterion '{}' uses the result '{d}' (through '{}'), which the criteria decide", f.name, g.name)));
-                    }
-                }
-            }
-            crits.push(Criterion {
-                measure: Measure::Formula(targets.len()),
-                limit: f64::NAN,
-            });
-            targets.push((closure, t_ref));
-            rows.push(CriterionRow {
-                mission: missions[mi].name.clone(),
-                label: format!("formula {}", f.name),
-            });
-            missions[mi].criteria.push(crits.len() - 1);
-            continue;
-        }
-        let Some(response) = Response::ALL
-            .iter()
-            .copied()
-            .find(|x| x.word() == resp_text)
-        else {
-            let mut cands: Vec<&str> = words.clone();
-            cands.extend(set.formulas().iter().map(|f| f.name.as_str()));
-            let near = closest(&resp_text, cands.iter().copied());
-            problems.push(at(
-                1,
-                format!(
-                    "unknown response '{resp_text}': one of {}{}",
-                    words.join(", "),
-                    if near.is_empty() {
-                        String::new()
-                    } else {
-                        format!("; did you mean {}?", near.join(", "))
-                    }
-                ),
-            ));
-            continue;
+        let made = match super::driver::record_word::<StatisticWord>(r, "statistic") {
+            Some(None) => formula_criterion(r, scope, &resp_text, out.targets.len()).map(
+                |(c, label, target)| {
+                    out.targets.push(target);
+                    (c, label)
+                },
+            ),
+            stat => response_criterion(r, scope, &resp_text, stat.flatten(), t_ref),
         };
-        let Some(statistic) = response
-            .statistics()
-            .iter()
-            .copied()
-            .find(|s| s.word() == stat)
-        else {
+        match made {
+            Ok((crit, label)) => {
+                out.crits.push(crit);
+                out.rows.push(CriterionRow {
+                    mission: missions[mi].name.clone(),
+                    label,
+                });
+                missions[mi].criteria.push(out.crits.len() - 1);
+            }
+            Err(p) => problems.extend(p),
+        }
+    }
+    if problems.is_empty() {
+        Ok(out)
+    } else {
+        Err(problems)
+    }
+}
+
+/// A formula criterion: its criterion, label and (closure, reference period).
+fn formula_criterion(
+    r: &Record,
+    scope: &Scope<'_>,
+    name: &str,
+    target_index: usize,
+) -> Result<(Criterion, String, Target), Vec<Problem>> {
+    let at = |c: u32, m: String| Problem::cell(scope.sheet, r.row, c, m);
+    let set = scope.set;
+    let Some(f) = set.formulas().iter().find(|f| f.name == name) else {
+        let names: Vec<&str> = set.formulas().iter().map(|f| f.name.as_str()).collect();
+        let near = closest(name, names.iter().copied());
+        return Err(vec![at(
+            1,
+            format!(
+                "'{name}' is not a formula of sheet Formulas{}",
+                did_you_mean(&near)
+            ),
+        )]);
+    };
+    let mut problems = Vec::new();
+    if r.num("limit").is_some() {
+        problems.push(at(
+            4,
+            "a formula criterion takes no limit (the formula is the test)".into(),
+        ));
+    }
+    if r.text("location").is_some() {
+        problems.push(at(
+            2,
+            "a formula criterion takes no location (use the location in the variable names)".into(),
+        ));
+    }
+    let closure = set.closure(&f.name);
+    for g in closure.iter().filter_map(|i| set.formulas().get(*i)) {
+        if let Some(d) = g.deps().iter().find(|d| scope.result_names.contains(d)) {
+            problems.push(at(1, format!("formula criterion '{}' uses the result '{d}' (through '{}'), which the criteria decide", f.name, g.name)));
+        }
+    }
+    if !problems.is_empty() {
+        return Err(problems);
+    }
+    let t_ref = r.num("reference_period_s").unwrap_or(0.0);
+    Ok((
+        Criterion {
+            measure: Measure::Formula(target_index),
+            limit: f64::NAN,
+        },
+        format!("formula {}", f.name),
+        (closure, t_ref),
+    ))
+}
+
+/// The location of a response criterion (`None` for a ship response).
+fn criterion_location(
+    r: &Record,
+    scope: &Scope<'_>,
+    response: Response,
+) -> Result<Option<usize>, Vec<Problem>> {
+    let at = |m: String| vec![Problem::cell(scope.sheet, r.row, 2, m)];
+    let location = r.text("location");
+    if !response.at_location() {
+        return match location {
+            Some(_) => Err(at(format!("{} takes no location", response.word()))),
+            None => Ok(None),
+        };
+    }
+    let Some(l) = location else {
+        return Err(at(format!(
+            "{} needs a location (a name on sheet Locations)",
+            response.word()
+        )));
+    };
+    let names = scope.loc_names;
+    match names.iter().position(|(_, k)| *k == key_name(l)) {
+        Some(i) => Ok(Some(i)),
+        None => {
+            let near = closest(&key_name(l), names.iter().map(|(_, k)| k.as_str()));
+            Err(at(format!(
+                "unknown location '{l}'; the locations are {}{}",
+                names
+                    .iter()
+                    .map(|(n, _)| n.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                did_you_mean(&near)
+            )))
+        }
+    }
+}
+
+/// The response named by a criterion row.
+fn criterion_response(
+    r: &Record,
+    scope: &Scope<'_>,
+    name: &str,
+    stat: Option<Statistic>,
+) -> Result<(Response, Statistic), Vec<Problem>> {
+    let at = |c: u32, m: String| vec![Problem::cell(scope.sheet, r.row, c, m)];
+    let Some(response) = Response::ALL.iter().copied().find(|x| x.word() == name) else {
+        let words: Vec<&str> = Response::ALL.iter().map(|r| r.word()).collect();
+        let mut cands = words.clone();
+        cands.extend(scope.set.formulas().iter().map(|f| f.name.as_str()));
+        let near = closest(name, cands.iter().copied());
+        return Err(at(
+            1,
+            format!(
+                "unknown response '{name}': one of {}{}",
+                words.join(", "),
+                did_you_mean(&near)
+            ),
+        ));
+    };
+    match stat.filter(|s| response.statistics().contains(s)) {
+        Some(s) => Ok((response, s)),
+        None => {
             let allowed: Vec<&str> = response.statistics().iter().map(|s| s.word()).collect();
-            problems.push(at(
+            Err(at(
                 3,
                 format!(
-                    "{} takes the statistic {}, found '{stat}'",
+                    "{} takes the statistic {}, found '{}'",
                     response.word(),
-                    allowed.join(" or ")
+                    allowed.join(" or "),
+                    stat.map_or("", Statistic::word)
                 ),
-            ));
-            continue;
-        };
-        let li = if response.at_location() {
-            match &location {
-                None => {
-                    problems.push(at(
-                        2,
-                        format!(
-                            "{} needs a location (a name on sheet Locations)",
-                            response.word()
-                        ),
-                    ));
-                    continue;
-                }
-                Some(l) => match loc_index(l) {
-                    Some(i) => Some(i),
-                    None => {
-                        let near = closest(&key_name(l), loc_names.iter().map(|(_, k)| k.as_str()));
-                        problems.push(at(
-                            2,
-                            format!(
-                                "unknown location '{l}'; the locations are {}{}",
-                                loc_names
-                                    .iter()
-                                    .map(|(n, _)| n.as_str())
-                                    .collect::<Vec<_>>()
-                                    .join(", "),
-                                if near.is_empty() {
-                                    String::new()
-                                } else {
-                                    format!("; did you mean {}?", near.join(", "))
-                                }
-                            ),
-                        ));
-                        continue;
-                    }
-                },
-            }
-        } else {
-            if location.is_some() {
-                problems.push(at(2, format!("{} takes no location", response.word())));
-                continue;
-            }
-            None
-        };
-        let Some(limit) = limit else {
-            problems.push(at(
-                4,
-                format!(
-                    "'limit' needs a value: {} in {}",
-                    response.word(),
-                    unit_of(response).0
-                ),
-            ));
-            continue;
-        };
-        if limit <= 0.0 {
-            problems.push(at(
-                4,
-                format!(
-                    "'limit' must be a positive number ({}), found {limit}",
-                    unit_of(response).0
-                ),
-            ));
-            continue;
+            ))
         }
-        if statistic == Statistic::Peak && t_ref <= 0.0 {
-            problems.push(at(
-                5,
-                "'reference_period_s' must be > 0 for a peak criterion".into(),
-            ));
-            continue;
-        }
-        if response == Response::DeckWetness
-            && li
-                .and_then(|i| points.get(i))
-                .is_some_and(|p| p.freeboard.is_infinite())
-        {
-            problems.push(at(
-                2,
-                format!(
-                    "deck_wetness at '{}' needs freeboard_m on sheet Locations",
-                    location.clone().unwrap_or_default()
-                ),
-            ));
-            continue;
-        }
-        let need = phases_needed(response, li.and_then(|i| points.get(i)));
-        if need.iter().zip(&phases).any(|(n, p)| *n && !p) {
-            problems.push(at(
-                1,
-                format!(
-                    "{} at this location needs the phases of the RAO table, which it does not give",
-                    response.word()
-                ),
-            ));
-            continue;
-        }
-        let (unit, factor) = unit_of(response);
-        crits.push(Criterion {
+    }
+}
+
+/// A response criterion with its label.
+fn response_criterion(
+    r: &Record,
+    scope: &Scope<'_>,
+    name: &str,
+    stat: Option<Statistic>,
+    t_ref: f64,
+) -> Result<(Criterion, String), Vec<Problem>> {
+    let at = |c: u32, m: String| vec![Problem::cell(scope.sheet, r.row, c, m)];
+    let (response, statistic) = criterion_response(r, scope, name, stat)?;
+    let li = criterion_location(r, scope, response)?;
+    let (unit, factor) = unit_of(response);
+    let Some(limit) = r.num("limit") else {
+        return Err(at(
+            4,
+            format!("'limit' needs a value: {} in {unit}", response.word()),
+        ));
+    };
+    if limit <= 0.0 {
+        return Err(at(
+            4,
+            format!("'limit' must be a positive number ({unit}), found {limit}"),
+        ));
+    }
+    if statistic == Statistic::Peak && t_ref <= 0.0 {
+        return Err(at(
+            5,
+            "'reference_period_s' must be > 0 for a peak criterion".into(),
+        ));
+    }
+    let point = li.and_then(|i| scope.points.get(i));
+    let location = r.text("location").unwrap_or_default();
+    if response == Response::DeckWetness && point.is_some_and(|p| p.freeboard.is_infinite()) {
+        return Err(at(
+            2,
+            format!("deck_wetness at '{location}' needs freeboard_m on sheet Locations"),
+        ));
+    }
+    let need = phases_needed(response, point);
+    if need.iter().zip(&scope.phases).any(|(n, p)| *n && !p) {
+        return Err(at(
+            1,
+            format!(
+                "{} at this location needs the phases of the RAO table, which it does not give",
+                response.word()
+            ),
+        ));
+    }
+    let at_loc = if li.is_some() {
+        format!(" at {location}")
+    } else {
+        String::new()
+    };
+    let peak = if statistic == Statistic::Peak {
+        format!(" in {t_ref} s")
+    } else {
+        String::new()
+    };
+    Ok((
+        Criterion {
             measure: Measure::Response {
                 response,
                 statistic,
@@ -986,416 +990,508 @@ fn read_criteria(
                 reference_period: t_ref,
             },
             limit: limit / factor,
-        });
-        let at_loc = location
-            .as_ref()
-            .map(|l| format!(" at {l}"))
-            .unwrap_or_default();
-        let peak = if statistic == Statistic::Peak {
-            format!(" in {t_ref} s")
-        } else {
-            String::new()
+        },
+        format!(
+            "{} {}{at_loc}{peak} ≤ {limit} {unit}",
+            response.word(),
+            statistic.word()
+        ),
+    ))
+}
+
+/// The locations as points, with their names and variable-name keys.
+#[allow(clippy::type_complexity)]
+fn locations(
+    ctx: &ReadCtx<'_>,
+    lpp: f64,
+    kg: f64,
+    draught: f64,
+) -> Result<(Vec<Point>, Vec<(String, String)>), Vec<Problem>> {
+    let sheet = ctx.sheet_name("Locations");
+    let recs = ctx.list("Locations");
+    if recs.is_empty() {
+        return Err(vec![Problem::sheet(
+            &sheet,
+            "at least one location is needed",
+        )]);
+    }
+    let mut problems = Vec::new();
+    let mut points = Vec::new();
+    let mut names: Vec<(String, String)> = Vec::new();
+    for r in recs {
+        let name = r.text("name").unwrap_or_default().to_string();
+        let key = key_name(&name);
+        let at = |m: String| Problem::cell(&sheet, r.row, 0, m);
+        if key.is_empty() {
+            problems.push(at(format!(
+                "location name '{name}' has no letters or digits"
+            )));
+            continue;
+        }
+        if let Some((other, _)) = names.iter().find(|(_, k)| *k == key) {
+            problems.push(at(format!(
+                "location '{name}' gives the same variable name '{key}' as '{other}'"
+            )));
+            continue;
+        }
+        let (Some(x), Some(y), Some(z)) = (r.num("x_m"), r.num("y_m"), r.num("z_m")) else {
+            problems.push(at("x_m, y_m and z_m are needed".into()));
+            continue;
         };
-        rows.push(CriterionRow {
-            mission: missions[mi].name.clone(),
-            label: format!(
-                "{} {}{at_loc}{peak} ≤ {limit} {unit}",
-                response.word(),
-                statistic.word()
-            ),
-        });
-        missions[mi].criteria.push(crits.len() - 1);
+        let d = r.num("local_draught_m").unwrap_or(draught);
+        let fb = r.num("freeboard_m").unwrap_or(f64::INFINITY);
+        match Point::new(x, y, z, lpp, kg, d, fb) {
+            Ok(p) => points.push(p),
+            Err(e) => problems.push(at(e.to_string())),
+        }
+        names.push((name, key));
+    }
+    if problems.is_empty() {
+        Ok((points, names))
+    } else {
+        Err(problems)
+    }
+}
+
+/// Checks the amplitude and phase columns of an external RAO table.
+fn check_rao_columns(recs: &[Record], sheet: &str) -> Result<(), Vec<Problem>> {
+    let mut problems = Vec::new();
+    for (amp, ph) in [
+        ("heave_amp_m_m", "heave_phase_deg"),
+        ("pitch_amp_deg_m", "pitch_phase_deg"),
+        ("roll_amp_deg_m", "roll_phase_deg"),
+    ] {
+        if !column_given(recs, amp) {
+            problems.push(Problem::sheet(
+                sheet,
+                if column_given(recs, ph) {
+                    format!("'{ph}' is given without its amplitude '{amp}'")
+                } else {
+                    format!("the RAO table has no column '{amp}'")
+                },
+            ));
+            continue;
+        }
+        let c = RAO.columns.iter().position(|c| c.key == amp).unwrap_or(0) as u32;
+        for r in recs.iter().filter(|r| r.num(amp).is_none()) {
+            problems.push(Problem::cell(
+                sheet,
+                r.row,
+                c,
+                format!("'{amp}' needs a value (the column is given)"),
+            ));
+        }
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(problems)
+    }
+}
+
+/// The motions: the closed form, or the external RAO table of the sheet or `--rao` file,
+/// checked to cover every speed and heading (and spreading direction).
+fn motions(
+    ctx: &mut ReadCtx<'_>,
+    sp: &[(f64, f64)],
+    hd: &[(f64, f64)],
+    lpp: f64,
+) -> Result<MotionSource, Vec<Problem>> {
+    let recs = ctx.list("RAO");
+    if recs.is_empty() {
+        if ctx.book.sheet("RAO").is_some() && !ctx.from_side_file("rao") {
+            ctx.notes
+                .log
+                .push("sheet RAO is empty: the closed-form motions are used".into());
+        }
+        return Ok(MotionSource::ClosedForm);
+    }
+    let sheet = ctx.list_source("RAO");
+    check_rao_columns(recs, &sheet)?;
+    let x_ref = ctx.num("rao_reference_x_m")?;
+    let reference = Reference {
+        x_m: x_ref - lpp / 2.0,
+        y: ctx.num("rao_reference_y_m")?,
+    };
+    let convention: PhaseConvention = ctx.word("rao_phase_convention")?;
+    let x = external_tables(recs, &sheet, convention, reference)?;
+    let mut problems = Vec::new();
+    if x.phases.iter().any(|p| !p) && (reference.x_m != 0.0 || reference.y != 0.0) {
+        problems.push(Problem::sheet(&sheet, "without all three phase columns the reference point must be midship on the centreline (heave cannot be moved without phases)").with_key("rao_reference_x_m"));
+    }
+    let offsets: Vec<f64> = match ctx.word::<Spreading>("spreading")? {
+        Spreading::Cos2 => Spreading::Cos2.directions().iter().map(|d| d.0).collect(),
+        Spreading::LongCrested => vec![0.0],
+    };
+    for (v, _) in sp {
+        for (h, _) in hd {
+            for off in &offsets {
+                if x.table(*v, h + off).is_none() {
+                    problems.push(Problem::sheet(
+                        &sheet,
+                        format!(
+                            "the RAO table has no rows for speed {v} kn and heading {}°{}",
+                            (h + off).rem_euclid(360.0),
+                            if *off != 0.0 {
+                                " (needed by the cos2 spreading)"
+                            } else {
+                                ""
+                            }
+                        ),
+                    ));
+                }
+            }
+        }
     }
     if !problems.is_empty() {
         return Err(problems);
     }
-    Ok((crits, rows, targets))
+    ctx.notes.log.push(format!(
+        "external RAOs from {sheet}: {} (speed, heading) tables, {} rows, reference point x = {x_ref} m, y = {} m, {} phases{}; moved to midship on the centreline; VBM closed-form",
+        x.tables.len(),
+        recs.len(),
+        reference.y,
+        if convention == PhaseConvention::Lag { "lag" } else { "lead" },
+        if x.phases.iter().all(|p| *p) { String::new() } else { " (some phase columns missing: amplitudes only)".into() }
+    ));
+    ctx.notes.log.push(format!(
+        "the {sheet} table is not copied to the result workbook"
+    ));
+    if !ctx.overrides.is_empty() {
+        ctx.notes.warnings.push("this variant changes input keys, but the external RAO table is used as given: heave, pitch and roll do not follow a changed ship (the closed-form VBM does)".into());
+    }
+    Ok(MotionSource::External(x))
 }
 
-/// The static facts of the kind.
-const INFO: KindInfo = KindInfo {
-    name: "operability",
-    signature: "Operability",
-    description: "operability against mission criteria over speeds, headings and a scatter diagram",
-    sheets: SHEETS,
-    result_keys: RESULT_KEYS,
-    models: &[
-        "wave-spectrum",
-        "encounter-frequency",
-        "spectral-moments",
-        "cfe-heave-pitch",
-        "cfe-roll",
-        "cfe-vbm",
-        "external-rao",
-        "point-responses",
-        "short-term-peaks",
-        "operability",
-    ],
-};
+/// The per-sea-state formula variables: speed, heading, Hs, Tz, Tp and every response
+/// statistic (per location where it applies).
+fn state_variables(loc_names: &[(String, String)]) -> HashMap<String, Var> {
+    let mut vars: HashMap<String, Var> = HashMap::new();
+    vars.insert("speed_kn".into(), Var::Speed);
+    vars.insert("heading_deg".into(), Var::Heading);
+    vars.insert("hs_m".into(), Var::Hs);
+    vars.insert("tz_s".into(), Var::Tz);
+    vars.insert("tp_s".into(), Var::Tp);
+    for r in Response::ALL {
+        for s in r.statistics() {
+            if r.at_location() {
+                for (i, (_, k)) in loc_names.iter().enumerate() {
+                    vars.insert(
+                        format!("{}_{}_{k}", r.word(), s.word()),
+                        Var::Stat(r, *s, Some(i)),
+                    );
+                }
+            } else {
+                vars.insert(format!("{}_{}", r.word(), s.word()), Var::Stat(r, *s, None));
+            }
+        }
+    }
+    vars
+}
+
+/// The missions in order of first appearance, with their result-key names.
+fn missions(ctx: &ReadCtx<'_>) -> Result<(Vec<Mission>, MissionKeys), Vec<Problem>> {
+    let sheet = ctx.sheet_name("Criteria");
+    let records = ctx.list("Criteria");
+    let mut problems = Vec::new();
+    let mut missions: Vec<Mission> = Vec::new();
+    let mut keys: Vec<(String, String)> = Vec::new();
+    for r in records {
+        let name = r.text("mission").unwrap_or_default().trim().to_string();
+        if missions.iter().any(|m| m.name.eq_ignore_ascii_case(&name)) {
+            continue;
+        }
+        let key = key_name(&name);
+        let at = |m: String| Problem::cell(&sheet, r.row, 0, m);
+        if key.is_empty() {
+            problems.push(at(format!(
+                "mission name '{name}' has no letters or digits"
+            )));
+            continue;
+        }
+        if key == "all" {
+            problems.push(at(format!("mission '{name}' would give the key operability_all_pct, which is all criteria together; rename it")));
+            continue;
+        }
+        if let Some((other, _)) = keys.iter().find(|(_, k)| *k == key) {
+            problems.push(at(format!(
+                "missions '{other}' and '{name}' both give the key operability_{key}_pct"
+            )));
+            continue;
+        }
+        keys.push((name.clone(), key));
+        missions.push(Mission {
+            name,
+            criteria: Vec::new(),
+        });
+    }
+    if records.is_empty() {
+        problems.push(Problem::sheet(&sheet, "at least one criterion is needed"));
+    }
+    if problems.is_empty() {
+        Ok((missions, keys))
+    } else {
+        Err(problems)
+    }
+}
+
+/// The formulas that use a per-sea-state variable, directly or through another formula.
+fn per_state_formulas(set: &FormulaSet, vars: &HashMap<String, Var>) -> Vec<String> {
+    let mut per_state: Vec<String> = Vec::new();
+    for f in set.formulas() {
+        if f.deps()
+            .iter()
+            .any(|d| vars.contains_key(d) || per_state.contains(d))
+        {
+            per_state.push(f.name.clone());
+        }
+    }
+    per_state
+}
+
+/// The models the kind calls.
+const MODELS: &[&str] = &[
+    "wave-spectrum",
+    "encounter-frequency",
+    "spectral-moments",
+    "cfe-heave-pitch",
+    "cfe-roll",
+    "cfe-vbm",
+    "external-rao",
+    "point-responses",
+    "short-term-peaks",
+    "operability",
+];
+
+/// The typed input.
+pub struct Input {
+    case: OperabilityCase,
+    set: FormulaSet,
+    criteria: Criteria,
+    vars: HashMap<String, Var>,
+    inputs: Quantities,
+    mission_keys: Vec<(String, String)>,
+    phases: [bool; 3],
+}
+
+/// The models' output.
+pub struct Output {
+    r: Computed,
+    block_coefficient: f64,
+    roll_period: f64,
+}
+
+type R = ResultRow<Output>;
+const RESULTS: &[R] = &[
+    R::new(
+        "operability_all_pct",
+        "operability with every criterion of every mission",
+        "%",
+        Fmt::Real,
+        |o| o.r.total.last().map(|t| 100.0 * t),
+    ),
+    R::new(
+        "block_coefficient",
+        "block coefficient C_B used",
+        "—",
+        Fmt::Real,
+        |o| Some(o.block_coefficient),
+    ),
+    R::new(
+        "roll_period_s",
+        "natural roll period used",
+        "s",
+        Fmt::Real,
+        |o| Some(o.roll_period),
+    ),
+];
+
+/// One (mission, speed, heading, period) cell of the `limiting_hs` table.
+struct LimitRow<'a> {
+    mission: &'a str,
+    speed: f64,
+    heading: f64,
+    period: f64,
+    limit: Limit,
+    governing: Option<String>,
+}
+
+fn limit_columns<'a>() -> [Col<LimitRow<'a>>; 6] {
+    [
+        Col::new("mission", |r| text(r.mission)),
+        Col::new("speed_kn", |r| num(r.speed)),
+        Col::new("heading_deg", |r| num(r.heading)),
+        Col::new("period_s", |r| num(r.period)),
+        Col::new("hs_lim_m", |r| num(r.limit.hs)),
+        Col::new("governing_criterion", |r| {
+            r.governing.clone().map_or(TCell::Null, TCell::Text)
+        }),
+    ]
+}
+
+/// (mission, speed, heading or probability, operability 0–1).
+type GroupRow<'a> = (&'a str, f64, f64, f64);
+
+fn polar_columns<'a>() -> [Col<GroupRow<'a>>; 4] {
+    [
+        Col::new("mission", |r| text(r.0)),
+        Col::new("speed_kn", |r| num(r.1)),
+        Col::new("heading_deg", |r| num(r.2)),
+        Col::new("operability_pct", |r| num(100.0 * r.3)),
+    ]
+}
+
+fn by_speed_columns<'a>() -> [Col<GroupRow<'a>>; 4] {
+    [
+        Col::new("mission", |r| text(r.0)),
+        Col::new("speed_kn", |r| num(r.1)),
+        Col::new("probability", |r| num(r.2)),
+        Col::new("operability_pct", |r| num(100.0 * r.3)),
+    ]
+}
+
+fn criteria_columns<'a>() -> [Col<(usize, &'a CriterionRow)>; 3] {
+    [
+        Col::new("criterion", |(i, _)| num((i + 1) as f64)),
+        Col::new("mission", |(_, c)| text(c.mission.as_str())),
+        Col::new("description", |(_, c)| text(c.label.as_str())),
+    ]
+}
 
 impl Kind for Operability {
-    fn info(&self) -> &'static KindInfo {
-        &INFO
-    }
+    type Input = Input;
+    type Output = Output;
+    const INFO: KindInfo = KindInfo {
+        name: "operability",
+        signature: "Operability",
+        description:
+            "operability against mission criteria over speeds, headings and a scatter diagram",
+        sheets: SHEETS,
+        models: MODELS,
+        side_inputs: &[SideInput {
+            name: "rao",
+            help: "External RAO table as CSV (the RAO columns), replacing the RAO sheet",
+            mode: SideMode::ReplacesList("RAO"),
+        }],
+        not_echoed: &["RAO"],
+    };
+    const RESULTS: &'static [ResultRow<Output>] = RESULTS;
+    const OWN_FORMULAS: bool = true;
 
-    fn evaluate(&self, book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
-        let mut problems = schema::check_sheets(book, SHEETS);
-        if !problems.is_empty() {
-            return Err(problems);
-        }
-        let p = &mut problems;
-        let params = take(schema::read_params(book, SHEETS, overrides), p);
-        let speeds = take(schema::read_list(book, &SHEETS[1]), p);
-        let headings = take(schema::read_list(book, &SHEETS[2]), p);
-        let matrix = take(schema::read_required_matrix(book, &SHEETS[3]), p);
-        let locs = take(schema::read_list(book, &SHEETS[4]), p);
-        let criteria = take(schema::read_list(book, &SHEETS[5]), p);
-        let raos = take(rao_records(book), p);
-        let (
-            Some(mut params),
-            Some(speeds),
-            Some(headings),
-            Some(matrix),
-            Some(locs),
-            Some(criteria),
-            Some((rao_recs, rao_sheet)),
-        ) = (params, speeds, headings, matrix, locs, criteria, raos)
-        else {
-            return Err(problems);
+    fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
+        let (ship, warnings) = resolve(&mut ctx.params, "Operability", ctx.overrides)?;
+        ctx.notes.warnings.extend(warnings);
+        let (lpp, kg, draught) = {
+            let p = ship.particulars();
+            (p.lpp, p.kg, p.draught)
         };
-        schema::apply_defaults(&mut params, SHEETS);
-        let (ship, mut warnings) = resolve(&mut params, "Operability")?;
-        let mut log = Vec::new();
-        let num = |params: &schema::Params, k: &str| params.num(k).unwrap_or(f64::NAN);
-        let (lpp, kg, draught) = (
-            ship.particulars().lpp,
-            ship.particulars().kg,
-            ship.particulars().draught,
-        );
-        if params.num("rao_reference_x_m").is_none() {
-            params.set(
+        if ctx.params.num("rao_reference_x_m").is_none() {
+            ctx.params.set(
                 "rao_reference_x_m",
                 Val::Num(lpp / 2.0),
                 schema::Origin::Default,
             );
         }
-        let sheet_name = |n: &str| book.sheet(n).map_or(n.to_string(), |s| s.name.clone());
-
-        // Lists and scatter.
-        let (scatter, w) = normalise_matrix(&matrix, &sheet_name("Scatter diag."))?;
-        warnings.extend(w);
-        let (sp, w) = normalise_list(&speeds, &sheet_name("Speeds"), "speed_kn", false)?;
-        warnings.extend(w);
-        let (hd, w) = normalise_list(&headings, &sheet_name("Headings"), "heading_deg", true)?;
-        warnings.extend(w);
+        let matrix = ctx.matrix("Scatter diag.")?;
         let periods_are_tp = matrix.period_kind == PeriodKind::Tp;
-
-        // Locations.
-        let loc_sheet = sheet_name("Locations");
-        if locs.is_empty() {
-            return Err(vec![Problem::sheet(
-                &loc_sheet,
-                "at least one location is needed",
-            )]);
-        }
-        let mut points = Vec::new();
-        let mut loc_names: Vec<(String, String)> = Vec::new();
-        for r in &locs {
-            let name = r.text("name").unwrap_or_default().to_string();
-            let key = key_name(&name);
-            if key.is_empty() {
-                problems.push(Problem::cell(
-                    &loc_sheet,
-                    r.row,
-                    0,
-                    format!("location name '{name}' has no letters or digits"),
-                ));
-                continue;
-            }
-            if let Some((other, _)) = loc_names.iter().find(|(_, k)| *k == key) {
-                problems.push(Problem::cell(
-                    &loc_sheet,
-                    r.row,
-                    0,
-                    format!("location '{name}' gives the same variable name '{key}' as '{other}'"),
-                ));
-                continue;
-            }
-            let g = |k: &str| r.num(k);
-            match Point::new(
-                g("x_m").unwrap_or(f64::NAN),
-                g("y_m").unwrap_or(f64::NAN),
-                g("z_m").unwrap_or(f64::NAN),
-                lpp,
-                kg,
-                g("local_draught_m").unwrap_or(draught),
-                g("freeboard_m").unwrap_or(f64::INFINITY),
-            ) {
-                Ok(p) => points.push(p),
-                Err(e) => problems.push(Problem::cell(&loc_sheet, r.row, 0, e.to_string())),
-            }
-            loc_names.push((name, key));
-        }
-        if !problems.is_empty() {
-            return Err(problems);
-        }
-
-        // External RAOs.
-        let reference = Reference {
-            x_m: num(&params, "rao_reference_x_m") - lpp / 2.0,
-            y: num(&params, "rao_reference_y_m"),
-        };
-        let convention = if params.word("rao_phase_convention") == Some("lag") {
-            PhaseConvention::Lag
-        } else {
-            PhaseConvention::Lead
-        };
-        let motions = if rao_recs.is_empty() {
-            if book.sheet("RAO").is_some() && !book.side_files.contains_key("rao") {
-                log.push("sheet RAO is empty: the closed-form motions are used".into());
-            }
-            MotionSource::ClosedForm
-        } else {
-            // Amplitude columns are required; a phase column needs its amplitude column.
-            for (amp, ph) in [
-                ("heave_amp_m_m", "heave_phase_deg"),
-                ("pitch_amp_deg_m", "pitch_phase_deg"),
-                ("roll_amp_deg_m", "roll_phase_deg"),
-            ] {
-                if !column_given(&rao_recs, amp) {
-                    problems.push(Problem::sheet(
-                        &rao_sheet,
-                        if column_given(&rao_recs, ph) {
-                            format!("'{ph}' is given without its amplitude '{amp}'")
-                        } else {
-                            format!("the RAO table has no column '{amp}'")
-                        },
-                    ));
-                    continue;
-                }
-                let c = RAO.columns.iter().position(|c| c.key == amp).unwrap_or(0) as u32;
-                for r in rao_recs.iter().filter(|r| r.num(amp).is_none()) {
-                    problems.push(Problem::cell(
-                        &rao_sheet,
-                        r.row,
-                        c,
-                        format!("'{amp}' needs a value (the column is given)"),
-                    ));
-                }
-            }
-            if !problems.is_empty() {
-                return Err(problems);
-            }
-            let x = external_tables(&rao_recs, &rao_sheet, convention, reference)?;
-            if x.phases.iter().any(|p| !p) && (reference.x_m != 0.0 || reference.y != 0.0) {
-                problems.push(Problem::sheet(&rao_sheet, "without all three phase columns the reference point must be midship on the centreline (heave cannot be moved without phases)").with_key("rao_reference_x_m"));
-            }
-            let spreading_offsets: Vec<f64> = if params.word("spreading") == Some("cos2") {
-                Spreading::Cos2.directions().iter().map(|d| d.0).collect()
-            } else {
-                vec![0.0]
-            };
-            for (v, _) in &sp {
-                for (h, _) in &hd {
-                    for off in &spreading_offsets {
-                        if x.table(*v, h + off).is_none() {
-                            problems.push(Problem::sheet(
-                                &rao_sheet,
-                                format!(
-                                    "the RAO table has no rows for speed {v} kn and heading {}°{}",
-                                    (h + off).rem_euclid(360.0),
-                                    if *off != 0.0 {
-                                        " (needed by the cos2 spreading)"
-                                    } else {
-                                        ""
-                                    }
-                                ),
-                            ));
-                        }
-                    }
-                }
-            }
-            if !problems.is_empty() {
-                return Err(problems);
-            }
-            log.push(format!(
-                "external RAOs from {rao_sheet}: {} (speed, heading) tables, {} rows, reference point x = {} m, y = {} m, {} phases{}; moved to midship on the centreline; VBM closed-form",
-                x.tables.len(),
-                rao_recs.len(),
-                num(&params, "rao_reference_x_m"),
-                reference.y,
-                if convention == PhaseConvention::Lag { "lag" } else { "lead" },
-                if x.phases.iter().all(|p| *p) { String::new() } else { " (some phase columns missing: amplitudes only)".into() }
-            ));
-            log.push(format!(
-                "the {rao_sheet} table is not copied to the result workbook"
-            ));
-            MotionSource::External(x)
-        };
-        if !overrides.is_empty() && matches!(motions, MotionSource::External(_)) {
-            warnings.push("this variant changes input keys, but the external RAO table is used as given: heave, pitch and roll do not follow a changed ship (the closed-form VBM does)".into());
-        }
+        let (scatter, w) = normalise_matrix(matrix, &ctx.sheet_name("Scatter diag."))?;
+        ctx.notes.warnings.extend(w);
+        let (sp, w) = normalise_list(
+            ctx.list("Speeds"),
+            &ctx.sheet_name("Speeds"),
+            "speed_kn",
+            false,
+        )?;
+        ctx.notes.warnings.extend(w);
+        let (hd, w) = normalise_list(
+            ctx.list("Headings"),
+            &ctx.sheet_name("Headings"),
+            "heading_deg",
+            true,
+        )?;
+        ctx.notes.warnings.extend(w);
+        let (points, loc_names) = locations(ctx, lpp, kg, draught)?;
+        let motions = motions(ctx, &sp, &hd, lpp)?;
         let phases = match &motions {
             MotionSource::External(x) => x.phases,
             MotionSource::ClosedForm => [true; 3],
         };
-
-        // Formulas: every input and result key and the per-sea-state variables.
-        let mut vars: HashMap<String, Var> = HashMap::new();
-        vars.insert("speed_kn".into(), Var::Speed);
-        vars.insert("heading_deg".into(), Var::Heading);
-        vars.insert("hs_m".into(), Var::Hs);
-        vars.insert("tz_s".into(), Var::Tz);
-        vars.insert("tp_s".into(), Var::Tp);
-        for r in Response::ALL {
-            for s in r.statistics() {
-                if r.at_location() {
-                    for (i, (_, k)) in loc_names.iter().enumerate() {
-                        vars.insert(
-                            format!("{}_{}_{k}", r.word(), s.word()),
-                            Var::Stat(r, *s, Some(i)),
-                        );
-                    }
-                } else {
-                    vars.insert(format!("{}_{}", r.word(), s.word()), Var::Stat(r, *s, None));
-                }
-            }
-        }
-        // Missions in order of first appearance.
-        let crit_sheet = sheet_name("Criteria");
-        let mut missions: Vec<Mission> = Vec::new();
-        let mut mission_keys: Vec<(String, String, u32)> = Vec::new();
-        for r in &criteria {
-            let name = r.text("mission").unwrap_or_default().trim().to_string();
-            if missions.iter().any(|m| m.name.eq_ignore_ascii_case(&name)) {
-                continue;
-            }
-            let key = key_name(&name);
-            if key.is_empty() {
-                problems.push(Problem::cell(
-                    &crit_sheet,
-                    r.row,
-                    0,
-                    format!("mission name '{name}' has no letters or digits"),
-                ));
-                continue;
-            }
-            if key == "all" {
-                problems.push(Problem::cell(&crit_sheet, r.row, 0, format!("mission '{name}' would give the key operability_all_pct, which is all criteria together; rename it")));
-                continue;
-            }
-            if let Some((other, _, _)) = mission_keys.iter().find(|(_, k, _)| *k == key) {
-                problems.push(Problem::cell(
-                    &crit_sheet,
-                    r.row,
-                    0,
-                    format!(
-                        "missions '{other}' and '{name}' both give the key operability_{key}_pct"
-                    ),
-                ));
-                continue;
-            }
-            mission_keys.push((name.clone(), key, r.row));
-            missions.push(Mission {
-                name,
-                criteria: Vec::new(),
-            });
-        }
-        if criteria.is_empty() {
-            problems.push(Problem::sheet(
-                &crit_sheet,
-                "at least one criterion is needed",
-            ));
-        }
-        if !problems.is_empty() {
-            return Err(problems);
-        }
+        let vars = state_variables(&loc_names);
+        let (mut missions, mission_keys) = missions(ctx)?;
         let result_names: Vec<String> = mission_keys
             .iter()
-            .map(|(_, k, _)| format!("operability_{k}_pct"))
-            .chain(RESULT_KEYS[1..].iter().map(|k| k.key.to_string()))
+            .map(|(_, k)| format!("operability_{k}_pct"))
+            .chain(RESULTS.iter().map(|r| r.key.to_string()))
             .collect();
-        let mut known = super::formula_variables(SHEETS, &[]);
+        let mut known = super::sheets::formula_variables(SHEETS, &[]);
         known.extend(result_names.iter().cloned());
         known.extend(vars.keys().cloned());
         known.sort();
         known.dedup();
-        let (formula_rows, set) = super::read_formulas(book, &known)?;
-        // Per-sea-state formulas: those using a per-sea-state variable, directly or not.
-        let mut per_state: Vec<&str> = Vec::new();
-        for f in set.formulas() {
-            if f.deps()
-                .iter()
-                .any(|d| vars.contains_key(d) || per_state.contains(&d.as_str()))
-            {
-                per_state.push(f.name.as_str());
-            }
-        }
-
-        // Criteria.
-        let (crits, rows, targets) = read_criteria(
-            &criteria,
-            &crit_sheet,
-            &mut missions,
-            &set,
-            &result_names,
-            &loc_names,
-            &points,
+        let set = ctx.read_formulas(&known)?;
+        let per_state = per_state_formulas(&set, &vars);
+        let scope = Scope {
+            sheet: &ctx.sheet_name("Criteria"),
+            set: &set,
+            result_names: &result_names,
+            loc_names: &loc_names,
+            points: &points,
             phases,
-        )?;
-        for f in set.formulas() {
-            if per_state.contains(&f.name.as_str())
-                && !targets.iter().any(|(c, _)| {
-                    c.iter()
-                        .any(|i| set.formulas().get(*i).is_some_and(|g| g.name == f.name))
-                })
-            {
-                warnings.push(format!("formula '{}' uses per-sea-state variables and is not a criterion (nor used by one): it is not reported", f.name));
-            }
-        }
-
-        let shape = SpectrumShape::new(num(&params, "gamma"))
-            .map_err(|e| vec![Problem::sheet("Operability", e.to_string()).with_key("gamma")])?;
+        };
+        let criteria = read_criteria(ctx.list("Criteria"), &scope, &mut missions)?;
+        unreported_formulas(&set, &per_state, &criteria, &mut ctx.notes);
+        ctx.report_formulas(set.subset(|f| !per_state.contains(&f.name)));
         let operator = Operator::new(
-            num(&params, "operator_half_stance_m"),
-            num(&params, "operator_cg_height_m"),
+            ctx.num("operator_half_stance_m")?,
+            ctx.num("operator_cg_height_m")?,
         )
         .map_err(|e| vec![Problem::sheet("Operability", e.to_string())])?;
-        let spreading = if params.word("spreading") == Some("cos2") {
-            Spreading::Cos2
-        } else {
-            Spreading::LongCrested
-        };
-        let case = OperabilityCase {
-            ship: ship.clone(),
-            motions,
-            shape,
-            periods_are_tp,
-            spreading,
-            include_gravity: params.switch("include_gravity").unwrap_or(false),
-            operator,
-            speeds: sp.clone(),
-            headings: hd.clone(),
-            hs: scatter.hs.clone(),
-            periods: scatter.tz.clone(),
-            p: scatter.p.clone(),
-            locations: points.clone(),
-            criteria: crits.clone(),
-            missions: missions.clone(),
-        };
-        let inputs = super::input_quantities(&params, SHEETS);
-        let formulas = Formulas {
-            set: &set,
-            functions: Functions::new(),
-            targets,
-            inputs: &inputs,
+        let shape = SpectrumShape::new(ctx.num("gamma")?)
+            .map_err(|e| vec![Problem::sheet("Operability", e.to_string()).with_key("gamma")])?;
+        ctx.notes
+            .log
+            .extend(super::ship::ship_log(&ctx.params, &ship));
+        Ok(Input {
+            case: OperabilityCase {
+                ship,
+                motions,
+                shape,
+                periods_are_tp,
+                spreading: ctx.word("spreading")?,
+                include_gravity: ctx.switch("include_gravity")?,
+                operator,
+                speeds: sp,
+                headings: hd,
+                hs: scatter.hs,
+                periods: scatter.tz,
+                p: scatter.p,
+                locations: points,
+                criteria: criteria.crits.clone(),
+                missions,
+            },
+            set,
+            criteria,
             vars,
-            locations: &points,
+            inputs: super::sheets::input_quantities(&ctx.params, SHEETS),
+            mission_keys,
             phases,
-            lpp,
-            operator,
-            shape,
-            periods_are_tp,
+        })
+    }
+
+    fn compute(input: &Input, notes: &mut Notes) -> Result<Output, Vec<Problem>> {
+        let case = &input.case;
+        let formulas = Formulas {
+            set: &input.set,
+            functions: Functions::new(),
+            targets: &input.criteria.targets,
+            inputs: &input.inputs,
+            vars: &input.vars,
+            locations: &case.locations,
+            phases: input.phases,
+            lpp: case.ship.particulars().lpp,
+            operator: case.operator,
+            shape: case.shape,
+            periods_are_tp: case.periods_are_tp,
         };
         let r = case.evaluate(&formulas).map_err(|e| {
             if e.quantity == "formula" {
@@ -1404,207 +1500,193 @@ impl Kind for Operability {
                 vec![Problem::general(format!("operability model: {e}"))]
             }
         })?;
+        operability_notes(input, &r, notes);
+        Ok(Output {
+            block_coefficient: case.ship.particulars().block_coefficient,
+            roll_period: case.ship.roll_period(),
+            r,
+        })
+    }
 
-        // Log and warnings.
-        let pk = if periods_are_tp { "Tp" } else { "Tz" };
-        log.push(format!(
-            "{} RAO sweeps ({} speeds × {} headings × {} {pk} columns with probability), largest Simpson grid {} points{}; one shared log-frequency lattice per speed and heading",
-            r.sweeps, sp.len(), hd.len(), r.columns.iter().filter(|c| **c).count(), r.grid.0,
-            if r.grid.1 { "" } else { " (some sweeps did not converge to 0.1 %)" }
-        ));
-        let empty: Vec<String> = scatter
-            .tz
-            .iter()
-            .zip(&r.columns)
-            .filter(|(_, c)| !**c)
-            .map(|(t, _)| format!("{t}"))
-            .collect();
-        if !empty.is_empty() {
-            log.push(format!(
-                "{pk} columns without probability are not swept and have no limiting Hs: {} s",
-                empty.join(", ")
-            ));
-        }
-        if !r.grid.1 {
-            warnings.push("some sweeps did not converge to 0.1 % at 6401 points".into());
-        }
-        log.push(format!(
-            "limiting Hs: linear statistics by exact scaling, event rates and MSI by exact inversion, MII and formulas by bisection to 1e-6 m on [0, {}] m (2 × the largest Hs); above it unbounded",
-            2.0 * scatter.hs.iter().copied().fold(0.0, f64::max)
-        ));
-        if periods_are_tp {
-            log.push(format!(
-                "period columns are Tp; Tz = {:.6} Tp for γ = {} (exact ratio)",
-                shape.tz_over_tp(),
-                shape.gamma()
-            ));
-        }
-        if r.coverage.below {
-            warnings.push("some integration frequencies lie below the first row of the RAO table: the first row was held there".into());
-        }
-        if r.coverage.above {
-            warnings.push("some integration frequencies lie above the last row of the RAO table: the RAOs were set to 0 there".into());
-        }
-        if !r.calm_failures.is_empty() {
-            let (ci, v, h, t) = r.calm_failures[0];
-            warnings.push(format!(
-                "{} cells where a formula criterion is false already at Hs = 1e-6 m (limiting Hs 0), e.g. '{}' at {} kn, {}°, period {} s",
-                r.calm_failures.len(), rows[ci].label, sp[v].0, hd[h].0, scatter.tz[t]
-            ));
-        }
-        log.extend(super::ship::ship_log(&params, &ship));
-
-        // Results.
-        let mut results: Vec<ResultEntry> = Vec::new();
-        for (mi, (name, key, _)) in mission_keys.iter().enumerate() {
-            results.push(ResultEntry {
-                key: format!("operability_{key}_pct"),
-                quantity: format!("operability of mission '{name}'"),
-                unit: "%".into(),
-                value: Some(Scalar::Number(100.0 * r.total[mi])),
-                note: format!("{} criteria", missions[mi].criteria.len()),
-            });
-        }
-        let tail = super::result_entries(
-            &RESULT_KEYS[1..],
-            [
-                Some(100.0 * r.total[missions.len()]),
-                Some(ship.particulars().block_coefficient),
-                Some(ship.roll_period()),
-            ],
-        );
-        results.extend(tail);
-        let global = set.subset(|f| !per_state.contains(&f.name.as_str()));
-        super::append_formulas(&mut results, &inputs, &global)?;
-
-        // Tables.
-        let group_names: Vec<String> = missions
+    fn report(input: &Input, o: &Output) -> Report {
+        let case = &input.case;
+        let leading = mission_results(input, o);
+        let groups: Vec<String> = case
+            .missions
             .iter()
             .map(|m| m.name.clone())
             .chain(["all".to_string()])
             .collect();
-        let mut polar_rows = Vec::new();
-        let mut speed_rows = Vec::new();
-        let mut lim_rows = Vec::new();
-        for (g, gname) in group_names.iter().enumerate() {
-            for (v, (speed, pv)) in sp.iter().enumerate() {
-                speed_rows.push(vec![
-                    TCell::Text(gname.clone()),
-                    TCell::from(*speed),
-                    TCell::from(*pv),
-                    TCell::from(100.0 * r.by_speed[g][v]),
-                ]);
-                for (h, (heading, _)) in hd.iter().enumerate() {
-                    polar_rows.push(vec![
-                        TCell::Text(gname.clone()),
-                        TCell::from(*speed),
-                        TCell::from(*heading),
-                        TCell::from(100.0 * r.polar[g][v][h]),
-                    ]);
-                    for (t, period) in scatter.tz.iter().enumerate() {
-                        if !r.columns[t] {
-                            continue;
-                        }
-                        let l = r.limits[g][v][h][t];
-                        let gov = l.governing.map_or(TCell::Null, |ci| {
-                            TCell::Text(if g == missions.len() {
-                                format!("{}: {}", rows[ci].mission, rows[ci].label)
-                            } else {
-                                rows[ci].label.clone()
-                            })
-                        });
-                        lim_rows.push(vec![
-                            TCell::Text(gname.clone()),
-                            TCell::from(*speed),
-                            TCell::from(*heading),
-                            TCell::from(*period),
-                            TCell::from(l.hs),
-                            gov,
-                        ]);
-                    }
+        let limiting = table(
+            "limiting_hs",
+            &limit_columns(),
+            limit_rows(input, o, &groups),
+        );
+        let (mut polar, mut by_speed) = (Vec::new(), Vec::new());
+        for (g, name) in groups.iter().enumerate() {
+            for (v, (speed, pv)) in case.speeds.iter().enumerate() {
+                by_speed.push((name.as_str(), *speed, *pv, o.r.by_speed[g][v]));
+                for (h, (heading, _)) in case.headings.iter().enumerate() {
+                    polar.push((name.as_str(), *speed, *heading, o.r.polar[g][v][h]));
                 }
             }
         }
-        let cols = |c: &[&str]| c.iter().map(|s| s.to_string()).collect::<Vec<_>>();
-        let polar = Table {
-            name: "operability_polar".into(),
-            columns: cols(&["mission", "speed_kn", "heading_deg", "operability_pct"]),
-            rows: polar_rows,
-        };
-        let limiting = Table {
-            name: "limiting_hs".into(),
-            columns: cols(&[
-                "mission",
-                "speed_kn",
-                "heading_deg",
-                "period_s",
-                "hs_lim_m",
-                "governing_criterion",
-            ]),
-            rows: lim_rows,
-        };
-        let by_speed = Table {
-            name: "operability_by_speed".into(),
-            columns: cols(&["mission", "speed_kn", "probability", "operability_pct"]),
-            rows: speed_rows,
-        };
-        let criteria_table = Table {
-            name: "criteria_list".into(),
-            columns: cols(&["criterion", "mission", "description"]),
-            rows: rows
-                .iter()
-                .enumerate()
-                .map(|(i, c)| {
-                    vec![
-                        TCell::from((i + 1) as f64),
-                        TCell::Text(c.mission.clone()),
-                        TCell::Text(c.label.clone()),
-                    ]
-                })
-                .collect(),
-        };
-        let tables = vec![polar, limiting, by_speed, criteria_table];
-
-        // Workbook.
-        let mut workbook = super::echo_inputs(
-            book,
-            SHEETS,
-            &params,
-            &formula_rows,
-            &[
-                ("Speeds", &speeds),
-                ("Headings", &headings),
-                ("Locations", &locs),
-                ("Criteria", &criteria),
+        let mirrored = case.headings.iter().all(|(h, _)| *h <= 180.0)
+            && case.locations.iter().all(|p| p.y == 0.0);
+        let pk = if case.periods_are_tp { "Tp" } else { "Tz" };
+        let cap = 2.0 * case.hs.iter().copied().fold(0.0, f64::max);
+        let limits_sheet = limiting_sheet(&limiting);
+        let grid = grid_sheet(&groups, case, &o.r, pk, cap);
+        Report {
+            leading,
+            parts: vec![
+                Part::Sheet(chart_sheet(
+                    &groups,
+                    &case.speeds,
+                    &case.headings,
+                    &o.r.polar,
+                    mirrored,
+                )),
+                Part::Table(
+                    table("operability_polar", &polar_columns(), polar),
+                    Vec::new(),
+                ),
+                Part::Shown(limiting, limits_sheet),
+                Part::Sheet(grid),
+                Part::Table(
+                    table("operability_by_speed", &by_speed_columns(), by_speed),
+                    Vec::new(),
+                ),
+                Part::Table(
+                    table(
+                        "criteria_list",
+                        &criteria_columns(),
+                        input.criteria.rows.iter().enumerate(),
+                    ),
+                    Vec::new(),
+                ),
             ],
-            Some(("Scatter diag.", &matrix)),
-            &["RAO"],
-        );
-        workbook.push(results_sheet(self, &super::input_name(book), &results));
-        let mirrored = hd.iter().all(|(h, _)| *h <= 180.0) && points.iter().all(|p| p.y == 0.0);
-        workbook.push(chart_sheet(&group_names, &sp, &hd, &r.polar, mirrored));
-        workbook.push(table_sheet(&tables[0], Vec::new()));
-        workbook.push(limiting_sheet(&tables[1]));
-        workbook.push(grid_sheet(
-            &group_names,
-            &sp,
-            &hd,
-            &scatter.tz,
-            &r.columns,
-            pk,
-            &r.limits,
-            2.0 * scatter.hs.iter().copied().fold(0.0, f64::max),
-        ));
-        workbook.push(table_sheet(&tables[2], Vec::new()));
-        workbook.push(table_sheet(&tables[3], Vec::new()));
-        workbook.push(log_sheet(&warnings, &log));
-        Ok(RunOutput {
-            results,
-            tables,
-            warnings,
-            log,
-            workbook,
+        }
+    }
+}
+
+/// One result per mission: its operability in %.
+fn mission_results(input: &Input, o: &Output) -> Vec<ResultEntry> {
+    input
+        .mission_keys
+        .iter()
+        .enumerate()
+        .map(|(mi, (name, key))| {
+            entry(
+                format!("operability_{key}_pct"),
+                format!("operability of mission '{name}'"),
+                "%",
+                Fmt::Real,
+                Some(100.0 * o.r.total[mi]),
+                format!("{} criteria", input.case.missions[mi].criteria.len()),
+            )
         })
+        .collect()
+}
+
+/// The rows of the `limiting_hs` table: every group, speed, heading and swept period.
+fn limit_rows<'a>(input: &'a Input, o: &'a Output, groups: &'a [String]) -> Vec<LimitRow<'a>> {
+    let case = &input.case;
+    let rows = &input.criteria.rows;
+    let mut out = Vec::new();
+    for (g, gname) in groups.iter().enumerate() {
+        for (v, (speed, _)) in case.speeds.iter().enumerate() {
+            for (h, (heading, _)) in case.headings.iter().enumerate() {
+                for (t, period) in case.periods.iter().enumerate() {
+                    if !o.r.columns[t] {
+                        continue;
+                    }
+                    let limit = o.r.limits[g][v][h][t];
+                    let governing = limit.governing.map(|ci| {
+                        if g == case.missions.len() {
+                            format!("{}: {}", rows[ci].mission, rows[ci].label)
+                        } else {
+                            rows[ci].label.clone()
+                        }
+                    });
+                    out.push(LimitRow {
+                        mission: gname,
+                        speed: *speed,
+                        heading: *heading,
+                        period: *period,
+                        limit,
+                        governing,
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Warns about per-sea-state formulas that no criterion uses (they are not reported).
+fn unreported_formulas(set: &FormulaSet, per_state: &[String], c: &Criteria, notes: &mut Notes) {
+    for f in set.formulas() {
+        if per_state.contains(&f.name)
+            && !c.targets.iter().any(|(cl, _)| {
+                cl.iter()
+                    .any(|i| set.formulas().get(*i).is_some_and(|g| g.name == f.name))
+            })
+        {
+            notes.warnings.push(format!("formula '{}' uses per-sea-state variables and is not a criterion (nor used by one): it is not reported", f.name));
+        }
+    }
+}
+
+/// The Log lines and warnings of the sweeps, the limits and the RAO coverage.
+fn operability_notes(input: &Input, r: &Computed, notes: &mut Notes) {
+    let case = &input.case;
+    let pk = if case.periods_are_tp { "Tp" } else { "Tz" };
+    notes.log.push(format!(
+        "{} RAO sweeps ({} speeds × {} headings × {} {pk} columns with probability), largest Simpson grid {} points{}; one shared log-frequency lattice per speed and heading",
+        r.sweeps, case.speeds.len(), case.headings.len(), r.columns.iter().filter(|c| **c).count(), r.grid.0,
+        if r.grid.1 { "" } else { " (some sweeps did not converge to 0.1 %)" }
+    ));
+    let empty: Vec<String> = case
+        .periods
+        .iter()
+        .zip(&r.columns)
+        .filter(|(_, c)| !**c)
+        .map(|(t, _)| format!("{t}"))
+        .collect();
+    if !empty.is_empty() {
+        notes.log.push(format!(
+            "{pk} columns without probability are not swept and have no limiting Hs: {} s",
+            empty.join(", ")
+        ));
+    }
+    if !r.grid.1 {
+        notes
+            .warnings
+            .push("some sweeps did not converge to 0.1 % at 6401 points".into());
+    }
+    notes.log.push(format!(
+        "limiting Hs: linear statistics by exact scaling, event rates and MSI by exact inversion, MII and formulas by bisection to 1e-6 m on [0, {}] m (2 × the largest Hs); above it unbounded",
+        2.0 * case.hs.iter().copied().fold(0.0, f64::max)
+    ));
+    if case.periods_are_tp {
+        notes.log.push(format!(
+            "period columns are Tp; Tz = {:.6} Tp for γ = {} (exact ratio)",
+            case.shape.tz_over_tp(),
+            case.shape.gamma()
+        ));
+    }
+    if r.coverage.below {
+        notes.warnings.push("some integration frequencies lie below the first row of the RAO table: the first row was held there".into());
+    }
+    if r.coverage.above {
+        notes.warnings.push("some integration frequencies lie above the last row of the RAO table: the RAOs were set to 0 there".into());
+    }
+    if let Some((ci, v, h, t)) = r.calm_failures.first().copied() {
+        notes.warnings.push(format!(
+            "{} cells where a formula criterion is false already at Hs = 1e-6 m (limiting Hs 0), e.g. '{}' at {} kn, {}°, period {} s",
+            r.calm_failures.len(), input.criteria.rows[ci].label, case.speeds[v].0, case.headings[h].0, case.periods[t]
+        ));
     }
 }
 
@@ -1705,17 +1787,15 @@ fn limiting_sheet(t: &Table) -> SheetOut {
 
 /// Per mission and speed, a heading × period grid of the limiting Hs coloured by a scale
 /// (red = low, green = high or unbounded).
-#[allow(clippy::too_many_arguments)]
 fn grid_sheet(
     groups: &[String],
-    sp: &[(f64, f64)],
-    hd: &[(f64, f64)],
-    periods: &[f64],
-    columns: &[bool],
+    case: &OperabilityCase,
+    r: &Computed,
     pk: &str,
-    limits: &[Vec<Vec<Vec<crate::models::operability::Limit>>>],
     cap: f64,
 ) -> SheetOut {
+    let (sp, hd, periods) = (&case.speeds, &case.headings, &case.periods);
+    let (columns, limits) = (&r.columns, &r.limits);
     let mut s = SheetOut::new("limiting_hs_grid");
     s.put(0, 0, CellOut::new(format!("Limiting Hs (m) for every mission, speed, heading and {pk}; colour scale from red (0) to green (≥ the largest Hs of the scatter, {:.1} m); '> max' = unbounded; '—' = column without probability (not computed).", cap / 2.0), Fill::Guidance));
     let mut row = 2u32;

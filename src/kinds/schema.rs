@@ -155,6 +155,21 @@ pub struct SheetSpec {
     pub content: Content,
 }
 
+/// One override of a scalar input key by a variant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Override {
+    /// Variant name.
+    pub variant: String,
+    /// Input key (lower-cased, trimmed).
+    pub key: String,
+    /// The value cell as read (coerced by the key's type).
+    pub value: Value,
+    /// Sheet the override stands on.
+    pub sheet: String,
+    /// Zero-based row.
+    pub row: u32,
+}
+
 /// A value read from a parameter or list cell.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Val {
@@ -237,6 +252,25 @@ impl Params {
     /// Removes a key (a variant lets C_B follow a changed displacement or length).
     pub fn remove(&mut self, key: &str) {
         self.values.remove(key);
+    }
+    /// A number that must be there (given or defaulted).
+    ///
+    /// # Errors
+    /// The key has no number, located at its cell or on `sheet`.
+    pub fn need(&self, key: &str, sheet: &str) -> Result<f64, Problem> {
+        self.num(key)
+            .ok_or_else(|| self.located(key, sheet, format!("'{key}' needs a number")))
+    }
+    /// A problem located at the cell `key` was read from, or on `sheet` when it was not read.
+    pub fn located(&self, key: &str, sheet: &str, message: impl Into<String>) -> Problem {
+        match self.cell(key) {
+            Some((s, r)) => Problem::cell(&s, r, 2, message).with_key(key),
+            None => Problem::sheet(sheet, message).with_key(key),
+        }
+    }
+    /// The typed value of an enumeration key (given or defaulted).
+    pub fn typed<T: super::words::Word>(&self, key: &str) -> Option<T> {
+        self.word(key).and_then(T::from_word)
     }
     /// The cell a key was read from, for messages.
     pub fn cell(&self, key: &str) -> Option<(String, u32)> {
@@ -342,6 +376,16 @@ fn params_of(spec: &SheetSpec) -> impl Iterator<Item = &'static Param> {
     })
 }
 
+/// True when the sheet holds a list table.
+pub fn has_list(spec: &SheetSpec) -> bool {
+    list_of(spec).is_some()
+}
+
+/// True when the sheet holds a matrix table.
+pub fn has_matrix(spec: &SheetSpec) -> bool {
+    matches!(spec.content, Content::ParamsMatrix(..) | Content::Matrix(_))
+}
+
 fn list_of(spec: &SheetSpec) -> Option<List> {
     match spec.content {
         Content::Params(_, l) => l,
@@ -437,7 +481,7 @@ pub fn check_sheets(book: &Book, sheets: &[SheetSpec]) -> Vec<Problem> {
 pub fn read_params(
     book: &Book,
     sheets: &[SheetSpec],
-    overrides: &[super::variants::Override],
+    overrides: &[Override],
 ) -> Result<Params, Vec<Problem>> {
     let mut problems = Vec::new();
     let mut out = Params::default();
@@ -591,13 +635,6 @@ pub fn read_params(
                 .with_key(&o.key),
             ),
         }
-    }
-    // With displacement_t given, C_B follows a changed length, breadth or draught.
-    if !overrides.is_empty()
-        && out.get("displacement_t").is_some()
-        && !overrides.iter().any(|o| o.key == "block_coefficient")
-    {
-        out.remove("block_coefficient");
     }
     if problems.is_empty() {
         Ok(out)

@@ -1,10 +1,14 @@
 //! The ship parameters shared by the kinds (spec/sheets.md §0) and their resolution into a
 //! validated [`Ship`].
 
-use super::schema::{Bound, Default as D, Example as X, Origin, Param, Params, Row, Ty, Val};
+use super::schema::{
+    Bound, Default as D, Example as X, Origin, Override, Param, Params, Row, Ty, Val,
+};
+use super::words::Word;
 use crate::models::cfe::{
     block_coefficient_from_displacement, RollModel, Ship, ShipParticulars, SmithFactor,
 };
+use crate::models::short_term::Spreading;
 use crate::workbook::Problem;
 
 const POS: Ty = Ty::Number(Bound::Excl(0.0), Bound::Open);
@@ -172,7 +176,7 @@ pub const SHIP_ROWS: &[Row] = &[
         "smith_factor",
         "Smith correction factor κ",
         "full|effective",
-        Ty::Word(&["full", "effective"]),
+        Ty::Word(SmithFactor::WORDS),
         D::Word("full"),
         X::Text("full"),
         "full: exp(−kT); effective: exp(−k|cos μ|T)",
@@ -181,7 +185,7 @@ pub const SHIP_ROWS: &[Row] = &[
         "roll_model",
         "roll model",
         "full|slope",
-        Ty::Word(&["full", "slope"]),
+        Ty::Word(RollModel::WORDS),
         D::Word("full"),
         X::Text("full"),
         "full: S@S closed form; slope: effective wave slope (other hulls, μ_r ≈ 0.1)",
@@ -208,7 +212,7 @@ pub const SHIP_ROWS: &[Row] = &[
         "spreading",
         "wave spreading",
         "long-crested|cos2",
-        Ty::Word(&["long-crested", "cos2"]),
+        Ty::Word(Spreading::WORDS),
         D::Word("long-crested"),
         X::Text("long-crested"),
         "cos2: (2/π) cos² θ over ±90°",
@@ -219,19 +223,19 @@ pub const SHIP_ROWS: &[Row] = &[
 ///
 /// # Errors
 /// Inconsistent or out-of-range particulars, located at their cells.
-pub fn resolve(params: &mut Params, sheet: &str) -> Result<(Ship, Vec<String>), Vec<Problem>> {
+pub fn resolve(
+    params: &mut Params,
+    sheet: &str,
+    overrides: &[Override],
+) -> Result<(Ship, Vec<String>), Vec<Problem>> {
     let mut warnings = Vec::new();
-    let at = |params: &Params, key: &str, msg: String| match params.cell(key) {
-        Some((s, row)) => Problem::cell(&s, row, 2, msg).with_key(key),
-        None => Problem::sheet(sheet, msg).with_key(key),
-    };
-    let num = |params: &Params, k: &str| params.num(k).unwrap_or(f64::NAN);
+    let num = |params: &Params, k: &str| params.need(k, sheet).map_err(|p| vec![p]);
     let (l, b, t) = (
-        num(params, "lpp_m"),
-        num(params, "breadth_m"),
-        num(params, "draught_m"),
+        num(params, "lpp_m")?,
+        num(params, "breadth_m")?,
+        num(params, "draught_m")?,
     );
-    let cb = block_coefficient(params, sheet)?;
+    let cb = block_coefficient(params, sheet, overrides)?;
     if params.num("waterplane_coefficient").is_none() {
         let cwp = (1.0 + 2.0 * cb) / 3.0;
         params.set("waterplane_coefficient", Val::Num(cwp), Origin::Default);
@@ -250,23 +254,15 @@ pub fn resolve(params: &mut Params, sheet: &str) -> Result<(Ship, Vec<String>), 
         breadth: b,
         draught: t,
         block_coefficient: cb,
-        waterplane_coefficient: num(params, "waterplane_coefficient"),
-        gm: num(params, "gm_m"),
-        kg: num(params, "kg_m"),
+        waterplane_coefficient: num(params, "waterplane_coefficient")?,
+        gm: num(params, "gm_m")?,
+        kg: num(params, "kg_m")?,
         roll_period: params.num("roll_period_s").unwrap_or(0.0),
-        roll_split: params.num("roll_split").unwrap_or(0.4),
-        roll_added_damping: num(params, mu_key),
-        pitch_damping: num(params, cp_key),
-        smith_factor: if params.word("smith_factor") == Some("effective") {
-            SmithFactor::Effective
-        } else {
-            SmithFactor::Full
-        },
-        roll_model: if params.word("roll_model") == Some("slope") {
-            RollModel::Slope
-        } else {
-            RollModel::Full
-        },
+        roll_split: num(params, "roll_split")?,
+        roll_added_damping: num(params, mu_key)?,
+        pitch_damping: num(params, cp_key)?,
+        smith_factor: params.typed("smith_factor").unwrap_or(SmithFactor::Full),
+        roll_model: params.typed("roll_model").unwrap_or(RollModel::Full),
         effective_wave_slope: params.num("effective_wave_slope"),
     };
     let ship = Ship::new(particulars).map_err(|e| {
@@ -275,7 +271,7 @@ pub fn resolve(params: &mut Params, sheet: &str) -> Result<(Ship, Vec<String>), 
             "pitch_damping" => cp_key,
             q => q,
         };
-        vec![at(params, key, format!("'{key}' {}", e.message))]
+        vec![params.located(key, sheet, format!("'{key}' {}", e.message))]
     })?;
     warnings.extend(ship.warnings());
     Ok((ship, warnings))
@@ -287,16 +283,24 @@ pub fn resolve(params: &mut Params, sheet: &str) -> Result<(Ship, Vec<String>), 
 ///
 /// # Errors
 /// Neither given, both given and inconsistent, or a displacement giving C_B outside (0, 1].
-pub fn block_coefficient(params: &mut Params, sheet: &str) -> Result<f64, Vec<Problem>> {
-    let at = |params: &Params, key: &str, msg: String| match params.cell(key) {
-        Some((s, row)) => Problem::cell(&s, row, 2, msg).with_key(key),
-        None => Problem::sheet(sheet, msg).with_key(key),
-    };
-    let num = |params: &Params, k: &str| params.num(k).unwrap_or(f64::NAN);
+pub fn block_coefficient(
+    params: &mut Params,
+    sheet: &str,
+    overrides: &[Override],
+) -> Result<f64, Vec<Problem>> {
+    // With displacement_t given, C_B follows a variant's changed length, breadth or draught.
+    if !overrides.is_empty()
+        && params.get("displacement_t").is_some()
+        && !overrides.iter().any(|o| o.key == "block_coefficient")
+    {
+        params.remove("block_coefficient");
+    }
+    let at = |params: &Params, key: &str, msg: String| params.located(key, sheet, msg);
+    let num = |params: &Params, k: &str| params.need(k, sheet).map_err(|p| vec![p]);
     let (l, b, t) = (
-        num(params, "lpp_m"),
-        num(params, "breadth_m"),
-        num(params, "draught_m"),
+        num(params, "lpp_m")?,
+        num(params, "breadth_m")?,
+        num(params, "draught_m")?,
     );
     let cb = match (
         params.num("displacement_t"),
@@ -369,7 +373,7 @@ pub fn template_ship(
         }
     }
     super::schema::apply_defaults(&mut params, sheets);
-    resolve(&mut params, sheet).map(|(ship, _)| ship)
+    resolve(&mut params, sheet, &[]).map(|(ship, _)| ship)
 }
 
 /// The `Log` lines every kind with a ship writes: the [E] default roll split, the validity of

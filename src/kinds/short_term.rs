@@ -1,23 +1,24 @@
 //! Kind `short-term`: the S@S short-term analysis in one sea state (spec/sheets.md §1).
 
+use super::driver::{
+    num, table, text, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow,
+};
 use super::schema::{
-    self, Bound, Column, Content, Default as D, Example as X, List, Params, Row, SheetSpec, Ty,
+    self, Bound, Column, Content, Default as D, Example as X, List, Row, SheetSpec, Ty,
 };
 use super::ship::{p, resolve, SHIP_ROWS};
-use super::take;
-use super::variants::Override;
-use super::{
-    append_formulas, log_sheet, read_formulas, results_sheet, table_sheet, Kind, KindInfo,
-    ResultEntry, ResultKey, RunOutput, TCell, Table,
-};
-use crate::engine::Scalar;
-use crate::models::cfe::Condition;
+use super::types::{KindInfo, TCell};
+use super::words::Word;
+use crate::engine::Quantities;
+use crate::models::cfe::{Condition, Rao};
 use crate::models::phase_deg;
-use crate::models::responses::{Operator, Point};
-use crate::models::short_term::{in_g, PeakRule, PointStatistics, ShortTermCase, Spreading};
-use crate::models::waves::{PeakBasis, SeaState, SpectrumShape, BUCKLEY_STEEPNESS};
-use crate::workbook::write::{ChartKind, ChartOut};
-use crate::workbook::{Book, Problem};
+use crate::models::responses::{Operator, Point, PointRao};
+use crate::models::short_term::{
+    in_g, PeakRule, PointStatistics, ShortTermCase, ShortTermMoments, Spreading,
+};
+use crate::models::waves::{Peak, PeakBasis, SeaState, SpectrumShape, BUCKLEY_STEEPNESS};
+use crate::workbook::write::ChartKind;
+use crate::workbook::Problem;
 
 /// The kind.
 pub struct ShortTerm;
@@ -86,7 +87,7 @@ const CASE_ROWS: &[Row] = &[
         "peak_count_basis",
         "cycles counted with the wave or the response Tz",
         "wave|response",
-        Ty::Word(&["wave", "response"]),
+        Ty::Word(PeakBasis::WORDS),
         D::Word("wave"),
         X::Text("wave"),
         "wave: the S@S rule",
@@ -254,90 +255,336 @@ const SHEETS: &[SheetSpec] = &[
     schema::FORMULAS_SHEET,
 ];
 
-const RESULT_KEYS: &[ResultKey] = result_keys![
-    "block_coefficient", "block coefficient C_B used", "—";
-    "roll_period_s", "natural roll period used", "s";
-    "froude_number", "Froude number V/√(g Lpp)", "—";
-    "tp_s", "peak period Tp of the spectrum", "s";
-    "wave_cycles", "wave cycles N = T_ref/Tz in the reference period", "—";
-    "heave_rms_m", "RMS heave", "m";
-    "heave_max_m", "most probable peak heave", "m";
-    "pitch_rms_deg", "RMS pitch", "deg";
-    "pitch_max_deg", "most probable peak pitch", "deg";
-    "roll_rms_deg", "RMS roll", "deg";
-    "roll_max_deg", "most probable peak roll", "deg";
-    "vertical_motion_max_m", "most probable peak vertical motion at the point", "m";
-    "acc_vertical_rms_g", "RMS vertical acceleration at the point", "g";
-    "acc_vertical_max_g", "most probable peak vertical acceleration at the point", "g";
-    "acc_longitudinal_max_g", "most probable peak longitudinal acceleration at the point", "g";
-    "acc_transverse_max_g", "most probable peak transverse acceleration at the point", "g";
-    "acc_horizontal_max_g", "most probable peak horizontal acceleration at the point (σ_h² = σ_x² + σ_y²)", "g";
-    "relative_motion_max_m", "most probable peak relative vertical motion at the point", "m";
-    "relative_velocity_max_m_s", "most probable peak relative vertical velocity at the point", "m/s";
-    "vbm_rms_mnm", "RMS vertical wave bending moment amidships", "MN·m";
-    "vbm_max_mnm", "most probable peak vertical wave bending moment amidships", "MN·m";
-    "slams_per_hour", "slams per hour at the point (Ochi)", "1/h";
-    "slams_in_period", "slams in the reference period", "—";
-    "deck_wetness_per_hour", "deck wetness events per hour at the point", "1/h";
-    "deck_wetness_in_period", "deck wetness events in the reference period", "—";
-    "emergence_per_hour", "emergences per hour at the point", "1/h";
-    "msi_pct", "motion sickness incidence at the point, 2 h", "%";
-    "lfe_rms_g", "RMS lateral force estimator at the point", "g";
-    "mii_per_hour", "motion induced interruptions per hour at the point", "1/h";
-    "mii_per_minute", "motion induced interruptions per minute at the point", "1/min";
+/// The typed input: the case of the models, the named locations and the peak rule.
+pub struct Input {
+    case: ShortTermCase,
+    locations: Vec<Location>,
+    rule: PeakRule,
+    listed: bool,
+    speed_kn: f64,
+    tz_s: f64,
+}
+
+/// The models' output.
+pub struct Output {
+    block_coefficient: f64,
+    roll_period: f64,
+    froude: f64,
+    tp: f64,
+    wave_cycles: f64,
+    m: ShortTermMoments,
+    stats: Vec<PointStatistics>,
+    heave: Option<Peak>,
+    pitch: Option<Peak>,
+    roll: Option<Peak>,
+    vbm: Option<Peak>,
+    rao: Vec<(Rao, PointRao)>,
+    spectrum: Vec<(f64, f64)>,
+}
+
+const DEG: f64 = 180.0 / std::f64::consts::PI;
+
+fn most_probable(p: Option<Peak>, f: f64) -> Option<f64> {
+    p.map(|p| p.most_probable * f)
+}
+fn expected(p: Option<Peak>, f: f64) -> Option<f64> {
+    p.map(|p| p.expected * f)
+}
+fn point(o: &Output) -> &PointStatistics {
+    &o.stats[0]
+}
+
+type R = ResultRow<Output>;
+const REAL: Fmt = Fmt::Real;
+
+const RESULTS: &[R] = &[
+    R::new(
+        "block_coefficient",
+        "block coefficient C_B used",
+        "—",
+        REAL,
+        |o| Some(o.block_coefficient),
+    ),
+    R::new(
+        "roll_period_s",
+        "natural roll period used",
+        "s",
+        REAL,
+        |o| Some(o.roll_period),
+    ),
+    R::new(
+        "froude_number",
+        "Froude number V/√(g Lpp)",
+        "—",
+        REAL,
+        |o| Some(o.froude),
+    ),
+    R::new("tp_s", "peak period Tp of the spectrum", "s", REAL, |o| {
+        Some(o.tp)
+    }),
+    R::new(
+        "wave_cycles",
+        "wave cycles N = T_ref/Tz in the reference period",
+        "—",
+        REAL,
+        |o| Some(o.wave_cycles),
+    ),
+    R::new("heave_rms_m", "RMS heave", "m", REAL, |o| {
+        Some(o.m.heave.sigma())
+    }),
+    R::new("heave_max_m", "most probable peak heave", "m", REAL, |o| {
+        most_probable(o.heave, 1.0)
+    })
+    .with_expected(|o| expected(o.heave, 1.0)),
+    R::new("pitch_rms_deg", "RMS pitch", "deg", REAL, |o| {
+        Some(o.m.pitch.sigma() * DEG)
+    }),
+    R::new(
+        "pitch_max_deg",
+        "most probable peak pitch",
+        "deg",
+        REAL,
+        |o| most_probable(o.pitch, DEG),
+    )
+    .with_expected(|o| expected(o.pitch, DEG)),
+    R::new("roll_rms_deg", "RMS roll", "deg", REAL, |o| {
+        Some(o.m.roll.sigma() * DEG)
+    }),
+    R::new(
+        "roll_max_deg",
+        "most probable peak roll",
+        "deg",
+        REAL,
+        |o| most_probable(o.roll, DEG),
+    )
+    .with_expected(|o| expected(o.roll, DEG)),
+    R::new(
+        "vertical_motion_max_m",
+        "most probable peak vertical motion at the point",
+        "m",
+        REAL,
+        |o| point(o).vertical_motion_max,
+    )
+    .with_expected(|o| point(o).expected[0]),
+    R::new(
+        "acc_vertical_rms_g",
+        "RMS vertical acceleration at the point",
+        "g",
+        REAL,
+        |o| Some(in_g(point(o).acc_vertical_rms)),
+    ),
+    R::new(
+        "acc_vertical_max_g",
+        "most probable peak vertical acceleration at the point",
+        "g",
+        REAL,
+        |o| point(o).acc_vertical_max.map(in_g),
+    )
+    .with_expected(|o| point(o).expected[1].map(in_g)),
+    R::new(
+        "acc_longitudinal_max_g",
+        "most probable peak longitudinal acceleration at the point",
+        "g",
+        REAL,
+        |o| point(o).acc_longitudinal_max.map(in_g),
+    )
+    .with_expected(|o| point(o).expected[2].map(in_g)),
+    R::new(
+        "acc_transverse_max_g",
+        "most probable peak transverse acceleration at the point",
+        "g",
+        REAL,
+        |o| point(o).acc_transverse_max.map(in_g),
+    )
+    .with_expected(|o| point(o).expected[3].map(in_g)),
+    R::new(
+        "acc_horizontal_max_g",
+        "most probable peak horizontal acceleration at the point (σ_h² = σ_x² + σ_y²)",
+        "g",
+        REAL,
+        |o| point(o).acc_horizontal_max.map(in_g),
+    )
+    .with_expected(|o| point(o).expected[4].map(in_g)),
+    R::new(
+        "relative_motion_max_m",
+        "most probable peak relative vertical motion at the point",
+        "m",
+        REAL,
+        |o| point(o).relative_motion_max,
+    )
+    .with_expected(|o| point(o).expected[5]),
+    R::new(
+        "relative_velocity_max_m_s",
+        "most probable peak relative vertical velocity at the point",
+        "m/s",
+        REAL,
+        |o| point(o).relative_velocity_max,
+    )
+    .with_expected(|o| point(o).expected[6]),
+    R::new(
+        "vbm_rms_mnm",
+        "RMS vertical wave bending moment amidships",
+        "MN·m",
+        REAL,
+        |o| Some(o.m.vbm.sigma() / 1e6),
+    ),
+    R::new(
+        "vbm_max_mnm",
+        "most probable peak vertical wave bending moment amidships",
+        "MN·m",
+        REAL,
+        |o| most_probable(o.vbm, 1e-6),
+    )
+    .with_expected(|o| expected(o.vbm, 1e-6)),
+    R::new(
+        "slams_per_hour",
+        "slams per hour at the point (Ochi)",
+        "1/h",
+        REAL,
+        |o| Some(point(o).slams_per_hour),
+    ),
+    R::new(
+        "slams_in_period",
+        "slams in the reference period",
+        "—",
+        REAL,
+        |o| Some(point(o).slams_in_period),
+    ),
+    R::new(
+        "deck_wetness_per_hour",
+        "deck wetness events per hour at the point",
+        "1/h",
+        REAL,
+        |o| Some(point(o).deck_wetness_per_hour),
+    ),
+    R::new(
+        "deck_wetness_in_period",
+        "deck wetness events in the reference period",
+        "—",
+        REAL,
+        |o| Some(point(o).deck_wetness_in_period),
+    ),
+    R::new(
+        "emergence_per_hour",
+        "emergences per hour at the point",
+        "1/h",
+        REAL,
+        |o| Some(point(o).emergence_per_hour),
+    ),
+    R::new(
+        "msi_pct",
+        "motion sickness incidence at the point, 2 h",
+        "%",
+        REAL,
+        |o| Some(point(o).msi_pct),
+    ),
+    R::new(
+        "lfe_rms_g",
+        "RMS lateral force estimator at the point",
+        "g",
+        REAL,
+        |o| Some(in_g(point(o).lfe_rms)),
+    ),
+    R::new(
+        "mii_per_hour",
+        "motion induced interruptions per hour at the point",
+        "1/h",
+        REAL,
+        |o| Some(point(o).mii_per_hour),
+    ),
+    R::new(
+        "mii_per_minute",
+        "motion induced interruptions per minute at the point",
+        "1/min",
+        REAL,
+        |o| Some(point(o).mii_per_hour / 60.0),
+    ),
 ];
 
-const RAO_COLUMNS: &[&str] = &[
-    "omega_rad_s",
-    "omega_e_rad_s",
-    "heave_amp_m_m",
-    "heave_phase_deg",
-    "pitch_amp_deg_m",
-    "pitch_over_k",
-    "pitch_phase_deg",
-    "roll_amp_deg_m",
-    "roll_phase_deg",
-    "vertical_amp_m_m",
-    "vertical_phase_deg",
-    "vertical_acc_m_s2_m",
-    "longitudinal_amp_m_m",
-    "longitudinal_acc_m_s2_m",
-    "transverse_amp_m_m",
-    "transverse_acc_m_s2_m",
-    "relative_motion_m_m",
-    "relative_velocity_m_s_m",
-    "vbm_mnm_m",
+type RaoRow = (Rao, PointRao);
+
+const RAO_COLUMNS: &[Col<RaoRow>] = &[
+    Col::new("omega_rad_s", |(r, _)| num(r.omega)),
+    Col::new("omega_e_rad_s", |(r, _)| num(r.omega_e)),
+    Col::new("heave_amp_m_m", |(r, _)| num(r.heave.norm())),
+    Col::new("heave_phase_deg", |(r, _)| num(phase_deg(r.heave))),
+    Col::new("pitch_amp_deg_m", |(r, _)| num(r.pitch.norm() * DEG)),
+    Col::new("pitch_over_k", |(r, _)| num(r.pitch.norm() / r.k)),
+    Col::new("pitch_phase_deg", |(r, _)| num(phase_deg(r.pitch))),
+    Col::new("roll_amp_deg_m", |(r, _)| num(r.roll.norm() * DEG)),
+    Col::new("roll_phase_deg", |(r, _)| num(phase_deg(r.roll))),
+    Col::new("vertical_amp_m_m", |(_, p)| num(p.vertical.norm())),
+    Col::new("vertical_phase_deg", |(_, p)| num(phase_deg(p.vertical))),
+    Col::new("vertical_acc_m_s2_m", |(_, p)| num(p.acc_vertical())),
+    Col::new("longitudinal_amp_m_m", |(_, p)| num(p.longitudinal.norm())),
+    Col::new(
+        "longitudinal_acc_m_s2_m",
+        |(_, p)| num(p.acc_longitudinal()),
+    ),
+    Col::new("transverse_amp_m_m", |(_, p)| num(p.transverse.norm())),
+    Col::new("transverse_acc_m_s2_m", |(_, p)| num(p.acc_transverse())),
+    Col::new("relative_motion_m_m", |(_, p)| num(p.relative.norm())),
+    Col::new("relative_velocity_m_s_m", |(r, p)| {
+        num(r.omega_e.abs() * p.relative.norm())
+    }),
+    Col::new("vbm_mnm_m", |(r, _)| num(r.vbm / 1e6)),
 ];
 
-const POINT_COLUMNS: &[&str] = &[
-    "name",
-    "x_m",
-    "y_m",
-    "z_m",
-    "vertical_motion_max_m",
-    "acc_vertical_rms_g",
-    "acc_vertical_max_g",
-    "acc_longitudinal_max_g",
-    "acc_transverse_max_g",
-    "acc_horizontal_max_g",
-    "relative_motion_max_m",
-    "relative_velocity_max_m_s",
-    "slams_per_hour",
-    "slams_in_period",
-    "deck_wetness_per_hour",
-    "deck_wetness_in_period",
-    "emergence_per_hour",
-    "msi_pct",
-    "lfe_rms_g",
-    "mii_per_hour",
-    "mii_per_minute",
+const SPECTRUM_COLUMNS: &[Col<(f64, f64)>] = &[
+    Col::new("omega_rad_s", |(w, _)| num(*w)),
+    Col::new("s_m2_s", |(_, s)| num(*s)),
 ];
 
-fn at(params: &Params, key: &str, msg: String) -> Problem {
-    match params.cell(key) {
-        Some((s, r)) => Problem::cell(&s, r, 2, msg).with_key(key),
-        None => Problem::sheet("Short_term_stat", msg).with_key(key),
+type PointRow<'a> = (&'a Location, &'a PointStatistics);
+
+/// Deck wetness where the location has a freeboard, blank otherwise.
+fn wet(l: &Location, x: f64) -> TCell {
+    if l.has_freeboard {
+        num(x)
+    } else {
+        TCell::Null
     }
+}
+
+/// The columns of the `points` table.
+fn point_columns<'a>() -> Vec<Col<PointRow<'a>>> {
+    vec![
+        Col::new("name", |(l, _)| text(l.name.as_str())),
+        Col::new("x_m", |(l, _)| num(l.xyz.0)),
+        Col::new("y_m", |(l, _)| num(l.xyz.1)),
+        Col::new("z_m", |(l, _)| num(l.xyz.2)),
+        Col::new("vertical_motion_max_m", |(_, s)| num(s.vertical_motion_max)),
+        Col::new("acc_vertical_rms_g", |(_, s)| num(in_g(s.acc_vertical_rms))),
+        Col::new("acc_vertical_max_g", |(_, s)| {
+            num(s.acc_vertical_max.map(in_g))
+        }),
+        Col::new("acc_longitudinal_max_g", |(_, s)| {
+            num(s.acc_longitudinal_max.map(in_g))
+        }),
+        Col::new("acc_transverse_max_g", |(_, s)| {
+            num(s.acc_transverse_max.map(in_g))
+        }),
+        Col::new("acc_horizontal_max_g", |(_, s)| {
+            num(s.acc_horizontal_max.map(in_g))
+        }),
+        Col::new("relative_motion_max_m", |(_, s)| num(s.relative_motion_max)),
+        Col::new("relative_velocity_max_m_s", |(_, s)| {
+            num(s.relative_velocity_max)
+        }),
+        Col::new("slams_per_hour", |(_, s)| num(s.slams_per_hour)),
+        Col::new("slams_in_period", |(_, s)| num(s.slams_in_period)),
+        Col::new("deck_wetness_per_hour", |(l, s)| {
+            wet(l, s.deck_wetness_per_hour)
+        }),
+        Col::new("deck_wetness_in_period", |(l, s)| {
+            wet(l, s.deck_wetness_in_period)
+        }),
+        Col::new("emergence_per_hour", |(_, s)| num(s.emergence_per_hour)),
+        Col::new("msi_pct", |(_, s)| num(s.msi_pct)),
+        Col::new("lfe_rms_g", |(_, s)| num(in_g(s.lfe_rms))),
+        Col::new("mii_per_hour", |(_, s)| num(s.mii_per_hour)),
+        Col::new("mii_per_minute", |(_, s)| num(s.mii_per_hour / 60.0)),
+    ]
 }
 
 /// A named location (the selected point is "point").
@@ -357,396 +604,248 @@ pub fn template_ship() -> Result<crate::models::cfe::Ship, Vec<Problem>> {
     super::ship::template_ship(ROWS, SHEETS, "Short_term_stat")
 }
 
-/// The static facts of the kind.
-const INFO: KindInfo = KindInfo {
-    name: "short-term",
-    signature: "Short_term_stat",
-    description: "short-term analysis in one sea state (S@S Short_term_stat)",
-    sheets: SHEETS,
-    result_keys: RESULT_KEYS,
-    models: &[
-        "wave-spectrum",
-        "encounter-frequency",
-        "spectral-moments",
-        "cfe-heave-pitch",
-        "cfe-roll",
-        "cfe-vbm",
-        "point-responses",
-        "slamming-wetness",
-        "msi",
-        "lfe-mii",
-        "short-term-peaks",
-    ],
-};
+/// The selected point and the listed locations.
+fn locations(
+    ctx: &ReadCtx<'_>,
+    lpp: f64,
+    kg: f64,
+    draught: f64,
+) -> Result<Vec<Location>, Vec<Problem>> {
+    let n = |k: &str| ctx.num(k);
+    let (x, y, z) = (n("point_x_m")?, n("point_y_m")?, n("point_z_m")?);
+    let point = Point::new(x, y, z, lpp, kg, n("local_draught_m")?, n("freeboard_m")?)
+        .map_err(|e| vec![ctx.at(e.quantity, e.to_string())])?;
+    let mut locs = vec![Location {
+        name: "point".into(),
+        xyz: (x, y, z),
+        point,
+        has_freeboard: true,
+    }];
+    let mut problems = Vec::new();
+    for r in ctx.list("Locations") {
+        let (Some(x), Some(y), Some(z)) = (r.num("x_m"), r.num("y_m"), r.num("z_m")) else {
+            problems.push(Problem::cell(
+                "Locations",
+                r.row,
+                0,
+                "x_m, y_m and z_m are needed",
+            ));
+            continue;
+        };
+        let fb = r.num("freeboard_m");
+        let d = r.num("local_draught_m").unwrap_or(draught);
+        match Point::new(x, y, z, lpp, kg, d, fb.unwrap_or(f64::INFINITY)) {
+            Ok(point) => locs.push(Location {
+                name: r.text("name").unwrap_or_default().to_string(),
+                xyz: (x, y, z),
+                point,
+                has_freeboard: fb.is_some(),
+            }),
+            Err(e) => problems.push(Problem::cell("Locations", r.row, 0, e.to_string())),
+        }
+    }
+    if problems.is_empty() {
+        Ok(locs)
+    } else {
+        Err(problems)
+    }
+}
 
 impl Kind for ShortTerm {
-    fn info(&self) -> &'static KindInfo {
-        &INFO
+    type Input = Input;
+    type Output = Output;
+    const INFO: KindInfo = KindInfo {
+        name: "short-term",
+        signature: "Short_term_stat",
+        description: "short-term analysis in one sea state (S@S Short_term_stat)",
+        sheets: SHEETS,
+        models: &[
+            "wave-spectrum",
+            "encounter-frequency",
+            "spectral-moments",
+            "cfe-heave-pitch",
+            "cfe-roll",
+            "cfe-vbm",
+            "point-responses",
+            "slamming-wetness",
+            "msi",
+            "lfe-mii",
+            "short-term-peaks",
+        ],
+        side_inputs: &[],
+        not_echoed: &[],
+    };
+    const RESULTS: &'static [ResultRow<Output>] = RESULTS;
+
+    fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
+        let (ship, warnings) = resolve(&mut ctx.params, "Short_term_stat", ctx.overrides)?;
+        ctx.notes.warnings.extend(warnings);
+        let shape = SpectrumShape::new(ctx.num("gamma")?)
+            .map_err(|e| vec![ctx.at("gamma", e.to_string())])?;
+        let sea = SeaState::from_tz(ctx.num("hs_m")?, ctx.num("tz_s")?, shape)
+            .map_err(|e| vec![ctx.at(e.quantity, e.to_string())])?;
+        let condition = Condition::new(ctx.num("speed_kn")?, ctx.num("heading_deg")?)
+            .map_err(|e| vec![ctx.at(e.quantity, e.to_string())])?;
+        let operator = Operator::new(
+            ctx.num("operator_half_stance_m")?,
+            ctx.num("operator_cg_height_m")?,
+        )
+        .map_err(|e| vec![ctx.at(e.quantity, e.to_string())])?;
+        let sp = ship.particulars();
+        let locations = locations(ctx, sp.lpp, sp.kg, sp.draught)?;
+        ctx.notes
+            .log
+            .extend(super::ship::ship_log(&ctx.params, &ship));
+        let rule = PeakRule {
+            reference_period: ctx.num("reference_period_s")?,
+            basis: ctx.word("peak_count_basis")?,
+        };
+        Ok(Input {
+            case: ShortTermCase {
+                ship,
+                condition,
+                sea,
+                spreading: ctx.word("spreading")?,
+                include_gravity: ctx.switch("include_gravity")?,
+                operator,
+                points: locations.iter().map(|l| l.point).collect(),
+            },
+            locations,
+            rule,
+            listed: !ctx.list("Locations").is_empty(),
+            speed_kn: ctx.num("speed_kn")?,
+            tz_s: ctx.num("tz_s")?,
+        })
     }
 
-    fn evaluate(&self, book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
-        let mut problems = schema::check_sheets(book, SHEETS);
-        let p = &mut problems;
-        let params = take(schema::read_params(book, SHEETS, overrides), p);
-        let locations = take(schema::read_list(book, &SHEETS[1]), p);
-        let variables = super::formula_variables(SHEETS, RESULT_KEYS);
-        let formulas = take(read_formulas(book, &variables), p);
-        let (Some(mut params), Some(records), Some((formula_rows, formulas))) =
-            (params, locations, formulas)
-        else {
-            return Err(problems);
-        };
-        if !problems.is_empty() {
-            return Err(problems);
-        }
-        schema::apply_defaults(&mut params, SHEETS);
-        let (ship, mut warnings) = resolve(&mut params, "Short_term_stat")?;
-        let num = |k: &str| params.num(k).unwrap_or(f64::NAN);
-        let mut log = Vec::new();
-
-        let shape = SpectrumShape::new(num("gamma"))
-            .map_err(|e| vec![at(&params, "gamma", e.to_string())])?;
-        let sea = SeaState::from_tz(num("hs_m"), num("tz_s"), shape)
-            .map_err(|e| vec![at(&params, e.quantity, e.to_string())])?;
-        let condition = Condition::new(num("speed_kn"), num("heading_deg"))
-            .map_err(|e| vec![at(&params, e.quantity, e.to_string())])?;
-        let operator = Operator::new(num("operator_half_stance_m"), num("operator_cg_height_m"))
-            .map_err(|e| vec![at(&params, e.quantity, e.to_string())])?;
-        let (l, kg) = (ship.particulars().lpp, ship.particulars().kg);
-        let mut locs = vec![Location {
-            name: "point".into(),
-            xyz: (num("point_x_m"), num("point_y_m"), num("point_z_m")),
-            point: Point::new(
-                num("point_x_m"),
-                num("point_y_m"),
-                num("point_z_m"),
-                l,
-                kg,
-                num("local_draught_m"),
-                num("freeboard_m"),
-            )
-            .map_err(|e| vec![at(&params, e.quantity, e.to_string())])?,
-            has_freeboard: true,
-        }];
-        let mut list_problems = Vec::new();
-        for r in &records {
-            let (x, y, z) = (
-                r.num("x_m").unwrap_or(f64::NAN),
-                r.num("y_m").unwrap_or(f64::NAN),
-                r.num("z_m").unwrap_or(f64::NAN),
-            );
-            let fb = r.num("freeboard_m");
-            let draught = r
-                .num("local_draught_m")
-                .unwrap_or(ship.particulars().draught);
-            match Point::new(x, y, z, l, kg, draught, fb.unwrap_or(f64::INFINITY)) {
-                Ok(point) => locs.push(Location {
-                    name: r.text("name").unwrap_or_default().to_string(),
-                    xyz: (x, y, z),
-                    point,
-                    has_freeboard: fb.is_some(),
-                }),
-                Err(e) => list_problems.push(Problem::cell("Locations", r.row, 0, e.to_string())),
-            }
-        }
-        if !list_problems.is_empty() {
-            return Err(list_problems);
-        }
-
-        let spreading = if params.word("spreading") == Some("cos2") {
-            Spreading::Cos2
-        } else {
-            Spreading::LongCrested
-        };
-        let case = ShortTermCase {
-            ship: ship.clone(),
-            condition,
-            sea,
-            spreading,
-            include_gravity: params.switch("include_gravity").unwrap_or(false),
-            operator,
-            points: locs.iter().map(|l| l.point).collect(),
-        };
+    fn compute(input: &Input, notes: &mut Notes) -> Result<Output, Vec<Problem>> {
+        let case = &input.case;
         let m = case
             .moments()
             .map_err(|e| vec![Problem::general(format!("integration failed: {e}"))])?;
-        log.push(format!(
-            "integration: composite Simpson over ω ∈ [{:.4}, {:.4}] rad/s (0.2–6 ω_p) with {} points{}",
-            case.sea.integration_range().0,
-            case.sea.integration_range().1,
-            m.grid_points,
-            if spreading == Spreading::Cos2 { ", 11 spreading directions (cos², 15° apart)" } else { "" }
-        ));
-        if !m.converged {
-            warnings.push(
-                "the integration did not converge to 0.1 % at 6401 points; results use 6401 points"
-                    .into(),
-            );
-        }
-        if let Some(w0) = condition.zero_encounter_omega() {
-            let (lo, hi) = case.sea.integration_range();
-            if w0 >= lo && w0 <= hi {
-                log.push(format!(
-                    "ω_e = 0 at ω = {w0:.4} rad/s lies inside the integration range (speed {} kn, heading {}°, Tz {} s); treated as an ordinary point with the floor |ω_e| ≥ 1e-3 rad/s in the roll damping and excitation",
-                    num("speed_kn"), condition.heading_deg, num("tz_s")
-                ));
-            }
-        }
-        if sea.steepness() > BUCKLEY_STEEPNESS {
-            warnings.push(format!(
-                "the sea state Hs {} m, Tp {:.3} s has steepness H/λ = {:.4}, above the Buckley limit {BUCKLEY_STEEPNESS}",
-                sea.hs(),
-                sea.tp(),
-                sea.steepness()
-            ));
-        }
-        log.extend(super::ship::ship_log(&params, &ship));
-        log.push("slamming threshold velocity v_th = 0.093 √(g Lpp) (Ochi); dynamic swell-up is not modelled".into());
-        log.push("MII: small-angle form without Graham's −(h/3)·φ̈ term; MSI from the mean absolute vertical acceleration and ω̄ in rad/s".into());
-
-        // Statistics.
-        let t_ref = num("reference_period_s");
-        let rule = PeakRule {
-            reference_period: t_ref,
-            basis: if params.word("peak_count_basis") == Some("response") {
-                PeakBasis::Response
-            } else {
-                PeakBasis::Wave
-            },
-        };
-        let tz = sea.tz();
-        let stats: Vec<PointStatistics> = locs
+        integration_notes(input, &m, notes);
+        let (rule, tz) = (&input.rule, case.sea.tz());
+        let l = case.ship.particulars().lpp;
+        let stats: Vec<PointStatistics> = input
+            .locations
             .iter()
             .zip(&m.points)
-            .map(|(loc, pm)| PointStatistics::new(pm, &loc.point, &rule, tz, l, &operator))
+            .map(|(loc, pm)| PointStatistics::new(pm, &loc.point, rule, tz, l, &case.operator))
             .collect();
-        let deg = |x: f64| x.to_degrees();
-        let heave = rule.peak(&m.heave, tz);
-        let pitch = rule.peak(&m.pitch, tz);
-        let roll = rule.peak(&m.roll, tz);
-        let vbm = rule.peak(&m.vbm, tz);
-        if heave
+        let (heave, pitch, roll, vbm) = (
+            rule.peak(&m.heave, tz),
+            rule.peak(&m.pitch, tz),
+            rule.peak(&m.roll, tz),
+            rule.peak(&m.vbm, tz),
+        );
+        if [heave, pitch, roll, vbm]
             .iter()
-            .chain(&pitch)
-            .chain(&roll)
-            .chain(&vbm)
+            .flatten()
             .any(|p| p.clamped)
             || stats.iter().any(|s| s.clamped)
         {
-            warnings.push(format!(
-                "fewer than e^½ ≈ 1.65 cycles in the reference period of {t_ref} s: most probable peaks set to σ"
+            notes.warnings.push(format!(
+                "fewer than e^½ ≈ 1.65 cycles in the reference period of {} s: most probable peaks set to σ",
+                rule.reference_period
             ));
         }
-        let s = &stats[0];
-        let mp = |p: Option<crate::models::waves::Peak>, f: f64| p.map(|p| p.most_probable * f);
-        let values: Vec<Option<f64>> = vec![
-            Some(ship.particulars().block_coefficient),
-            Some(ship.roll_period()),
-            Some(ship.froude_number(condition.speed)),
-            Some(sea.tp()),
-            Some(if t_ref > 0.0 { t_ref / tz } else { 0.0 }),
-            Some(m.heave.sigma()),
-            mp(heave, 1.0),
-            Some(deg(m.pitch.sigma())),
-            mp(pitch, 180.0 / std::f64::consts::PI),
-            Some(deg(m.roll.sigma())),
-            mp(roll, 180.0 / std::f64::consts::PI),
-            s.vertical_motion_max,
-            Some(in_g(s.acc_vertical_rms)),
-            s.acc_vertical_max.map(in_g),
-            s.acc_longitudinal_max.map(in_g),
-            s.acc_transverse_max.map(in_g),
-            s.acc_horizontal_max.map(in_g),
-            s.relative_motion_max,
-            s.relative_velocity_max,
-            Some(m.vbm.sigma() / 1e6),
-            mp(vbm, 1e-6),
-            Some(s.slams_per_hour),
-            Some(s.slams_in_period),
-            Some(s.deck_wetness_per_hour),
-            Some(s.deck_wetness_in_period),
-            Some(s.emergence_per_hour),
-            Some(s.msi_pct),
-            Some(in_g(s.lfe_rms)),
-            Some(s.mii_per_hour),
-            Some(s.mii_per_hour / 60.0),
-        ];
-        let exp = |p: Option<crate::models::waves::Peak>, f: f64| p.map(|p| p.expected * f);
-        let expected: Vec<(&str, Option<f64>)> = vec![
-            ("heave_max_m", exp(heave, 1.0)),
-            ("pitch_max_deg", exp(pitch, 180.0 / std::f64::consts::PI)),
-            ("roll_max_deg", exp(roll, 180.0 / std::f64::consts::PI)),
-            ("vertical_motion_max_m", s.expected[0]),
-            ("acc_vertical_max_g", s.expected[1].map(in_g)),
-            ("acc_longitudinal_max_g", s.expected[2].map(in_g)),
-            ("acc_transverse_max_g", s.expected[3].map(in_g)),
-            ("acc_horizontal_max_g", s.expected[4].map(in_g)),
-            ("relative_motion_max_m", s.expected[5]),
-            ("relative_velocity_max_m_s", s.expected[6]),
-            ("vbm_max_mnm", exp(vbm, 1e-6)),
-        ];
-        let mut results: Vec<ResultEntry> = RESULT_KEYS
-            .iter()
-            .zip(values)
-            .map(|(k, v)| {
-                let note = expected
-                    .iter()
-                    .find(|(n, _)| *n == k.key)
-                    .and_then(|(_, e)| *e)
-                    .map(|e| format!("expected largest value {e:.6}"))
-                    .unwrap_or_default();
-                ResultEntry {
-                    key: k.key.into(),
-                    quantity: k.quantity.into(),
-                    unit: k.unit.into(),
-                    value: v.filter(|x| x.is_finite()).map(Scalar::Number),
-                    note,
-                }
-            })
-            .collect();
-
-        // Plugin formulas: every scalar input (values used) and result.
-        let mut inputs = super::input_quantities(&params, SHEETS);
-        inputs.number("heading_deg", Some(condition.heading_deg));
-        append_formulas(&mut results, &inputs, &formulas)?;
-
-        // Tables.
-        let rao_rows = case.rao_rows(&m.grid, &locs[0].point);
-        let rao = Table {
-            name: "rao".into(),
-            columns: RAO_COLUMNS.iter().map(|c| c.to_string()).collect(),
-            rows: rao_rows
-                .iter()
-                .map(|(r, pr)| {
-                    [
-                        r.omega,
-                        r.omega_e,
-                        r.heave.norm(),
-                        phase_deg(r.heave),
-                        deg(r.pitch.norm()),
-                        r.pitch.norm() / r.k,
-                        phase_deg(r.pitch),
-                        deg(r.roll.norm()),
-                        phase_deg(r.roll),
-                        pr.vertical.norm(),
-                        phase_deg(pr.vertical),
-                        pr.acc_vertical(),
-                        pr.longitudinal.norm(),
-                        pr.acc_longitudinal(),
-                        pr.transverse.norm(),
-                        pr.acc_transverse(),
-                        pr.relative.norm(),
-                        r.omega_e.abs() * pr.relative.norm(),
-                        r.vbm / 1e6,
-                    ]
-                    .into_iter()
-                    .map(TCell::from)
-                    .collect()
-                })
-                .collect(),
-        };
-        let spectrum = Table {
-            name: "spectrum".into(),
-            columns: vec!["omega_rad_s".into(), "s_m2_s".into()],
-            rows: m
+        let t_ref = rule.reference_period;
+        Ok(Output {
+            block_coefficient: case.ship.particulars().block_coefficient,
+            roll_period: case.ship.roll_period(),
+            froude: case.ship.froude_number(case.condition.speed),
+            tp: case.sea.tp(),
+            wave_cycles: if t_ref > 0.0 { t_ref / tz } else { 0.0 },
+            rao: case.rao_rows(&m.grid, &input.locations[0].point),
+            spectrum: m
                 .grid
                 .omega
                 .iter()
-                .map(|w| vec![TCell::from(*w), TCell::from(sea.density(*w))])
+                .map(|w| (*w, case.sea.density(*w)))
                 .collect(),
-        };
-        let mut tables = vec![rao, spectrum];
-        if !records.is_empty() {
-            let rows = locs
-                .iter()
-                .zip(&stats)
-                .skip(1)
-                .map(|(loc, s)| {
-                    let wet = |x: f64| {
-                        if loc.has_freeboard {
-                            TCell::from(x)
-                        } else {
-                            TCell::Null
-                        }
-                    };
-                    vec![
-                        TCell::Text(loc.name.clone()),
-                        TCell::from(loc.xyz.0),
-                        TCell::from(loc.xyz.1),
-                        TCell::from(loc.xyz.2),
-                        TCell::from(s.vertical_motion_max),
-                        TCell::from(in_g(s.acc_vertical_rms)),
-                        TCell::from(s.acc_vertical_max.map(in_g)),
-                        TCell::from(s.acc_longitudinal_max.map(in_g)),
-                        TCell::from(s.acc_transverse_max.map(in_g)),
-                        TCell::from(s.acc_horizontal_max.map(in_g)),
-                        TCell::from(s.relative_motion_max),
-                        TCell::from(s.relative_velocity_max),
-                        TCell::from(s.slams_per_hour),
-                        TCell::from(s.slams_in_period),
-                        wet(s.deck_wetness_per_hour),
-                        wet(s.deck_wetness_in_period),
-                        TCell::from(s.emergence_per_hour),
-                        TCell::from(s.msi_pct),
-                        TCell::from(in_g(s.lfe_rms)),
-                        TCell::from(s.mii_per_hour),
-                        TCell::from(s.mii_per_hour / 60.0),
-                    ]
-                })
-                .collect();
-            tables.push(Table {
-                name: "points".into(),
-                columns: POINT_COLUMNS.iter().map(|c| c.to_string()).collect(),
-                rows,
-            });
-        }
+            m,
+            stats,
+            heave,
+            pitch,
+            roll,
+            vbm,
+        })
+    }
 
-        // Workbook: echoed inputs, Results, tables with charts, Log.
-        let input_name = super::input_name(book);
-        let mut workbook = super::echo_inputs(
-            book,
-            SHEETS,
-            &params,
-            &formula_rows,
-            &[("Locations", &records)],
-            None,
-            &[],
-        );
-        workbook.push(results_sheet(self, &input_name, &results));
-        let n = tables[0].rows.len() as u32;
-        let chart = |title: &str, y: &str, series: Vec<(&str, u16)>, anchor: (u32, u16)| ChartOut {
+    fn report(input: &Input, o: &Output) -> Report {
+        let chart = |title: &str, y: &str, name: &str, col: &'static str, row: u32| Chart {
             kind: ChartKind::Lines,
             title: title.into(),
             x_title: "wave frequency ω (rad/s)".into(),
             y_title: y.into(),
-            x_col: 0,
-            series: series
-                .into_iter()
-                .map(|(n, c)| (n.to_string(), c))
-                .collect(),
-            rows: (1, n),
+            x: "omega_rad_s",
+            series: vec![(name.into(), col)],
             log_y: false,
-            anchor,
+            anchor: (row, 20),
         };
         let charts = vec![
-            chart("Heave RAO", "m/m", vec![("heave", 2)], (1, 20)),
-            chart("Pitch RAO", "deg/m", vec![("pitch", 4)], (17, 20)),
-            chart("Roll RAO", "deg/m", vec![("roll", 7)], (33, 20)),
-            chart("VBM RAO amidships", "MN·m/m", vec![("VBM", 18)], (49, 20)),
+            chart("Heave RAO", "m/m", "heave", "heave_amp_m_m", 1),
+            chart("Pitch RAO", "deg/m", "pitch", "pitch_amp_deg_m", 17),
+            chart("Roll RAO", "deg/m", "roll", "roll_amp_deg_m", 33),
+            chart("VBM RAO amidships", "MN·m/m", "VBM", "vbm_mnm_m", 49),
         ];
-        for (i, t) in tables.iter().enumerate() {
-            workbook.push(table_sheet(
-                t,
-                if i == 0 { charts.clone() } else { Vec::new() },
+        let mut parts = vec![
+            Part::Table(table("rao", RAO_COLUMNS, o.rao.iter().copied()), charts),
+            Part::Table(
+                table("spectrum", SPECTRUM_COLUMNS, o.spectrum.iter().copied()),
+                Vec::new(),
+            ),
+        ];
+        if input.listed {
+            let rows = input.locations.iter().zip(&o.stats).skip(1);
+            parts.push(Part::Table(
+                table("points", &point_columns(), rows),
+                Vec::new(),
             ));
         }
-        workbook.push(log_sheet(&warnings, &log));
-        Ok(RunOutput {
-            results,
-            tables,
-            warnings,
-            log,
-            workbook,
-        })
+        Report {
+            leading: Vec::new(),
+            parts,
+        }
     }
+
+    fn formula_inputs(input: &Input, q: &mut Quantities) {
+        q.number("heading_deg", Some(input.case.condition.heading_deg));
+    }
+}
+
+/// The Log lines and warnings of the integration.
+fn integration_notes(input: &Input, m: &ShortTermMoments, notes: &mut Notes) {
+    let case = &input.case;
+    let (lo, hi) = case.sea.integration_range();
+    notes.log.push(format!(
+        "integration: composite Simpson over ω ∈ [{lo:.4}, {hi:.4}] rad/s (0.2–6 ω_p) with {} points{}",
+        m.grid_points,
+        if case.spreading == Spreading::Cos2 { ", 11 spreading directions (cos², 15° apart)" } else { "" }
+    ));
+    if !m.converged {
+        notes.warnings.push(
+            "the integration did not converge to 0.1 % at 6401 points; results use 6401 points"
+                .into(),
+        );
+    }
+    if let Some(w0) = case.condition.zero_encounter_omega() {
+        if w0 >= lo && w0 <= hi {
+            notes.log.push(format!(
+                "ω_e = 0 at ω = {w0:.4} rad/s lies inside the integration range (speed {} kn, heading {}°, Tz {} s); treated as an ordinary point with the floor |ω_e| ≥ 1e-3 rad/s in the roll damping and excitation",
+                input.speed_kn, case.condition.heading_deg, input.tz_s
+            ));
+        }
+    }
+    let sea = &case.sea;
+    if sea.steepness() > BUCKLEY_STEEPNESS {
+        notes.warnings.push(format!(
+            "the sea state Hs {} m, Tp {:.3} s has steepness H/λ = {:.4}, above the Buckley limit {BUCKLEY_STEEPNESS}",
+            sea.hs(),
+            sea.tp(),
+            sea.steepness()
+        ));
+    }
+    notes.log.push("slamming threshold velocity v_th = 0.093 √(g Lpp) (Ochi); dynamic swell-up is not modelled".into());
+    notes.log.push("MII: small-angle form without Graham's −(h/3)·φ̈ term; MSI from the mean absolute vertical acceleration and ω̄ in rad/s".into());
 }

@@ -5,26 +5,13 @@
 //! side and the deltas to the base.
 
 use super::schema::{Column, Content, List, SheetSpec, Ty};
-use super::{Kind, RunOutput, TCell, Table};
+use super::types::{RunOutput, TCell, Table};
 use crate::engine::formulas::closest;
 use crate::engine::Scalar;
 use crate::workbook::{tables, Book, Problem, Value};
 use rayon::prelude::*;
 
-/// One override of a scalar input key by a variant.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Override {
-    /// Variant name.
-    pub variant: String,
-    /// Input key (lower-cased, trimmed).
-    pub key: String,
-    /// The value cell as read (coerced by the key's type).
-    pub value: Value,
-    /// Sheet the override stands on.
-    pub sheet: String,
-    /// Zero-based row.
-    pub row: u32,
-}
+pub use super::schema::Override;
 
 const COLUMNS: &[Column] = &[
     Column {
@@ -231,17 +218,17 @@ pub fn column_name(variant: &str) -> String {
     }
 }
 
+/// How one case of a workbook is evaluated: the workbook and a variant's overrides.
+pub type Evaluate<'a> = dyn Fn(&Book, &[Override]) -> Result<RunOutput, Vec<Problem>> + Sync + 'a;
+
 /// Runs the base case and every variant of a workbook.
 ///
 /// # Errors
 /// Problems of the variants table, of the base case, or of any variant (prefixed with its
 /// name).
-pub fn run_with_variants<K: Kind + ?Sized>(
-    kind: &K,
-    book: &Book,
-) -> Result<RunOutput, Vec<Problem>> {
+pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutput, Vec<Problem>> {
     let variants = read(book);
-    let base = kind.evaluate(book, &[]);
+    let base = evaluate(book, &[]);
     let (variants, mut base) = match (variants, base) {
         (Ok(v), Ok(b)) => (v, b),
         (v, b) => {
@@ -257,7 +244,7 @@ pub fn run_with_variants<K: Kind + ?Sized>(
     }
     let runs: Vec<Result<RunOutput, Vec<Problem>>> = variants
         .par_iter()
-        .map(|(_, o)| kind.evaluate(book, o))
+        .map(|(_, o)| evaluate(book, o))
         .collect();
     let mut problems = Vec::new();
     let mut outs = Vec::new();
@@ -342,11 +329,11 @@ pub fn run_with_variants<K: Kind + ?Sized>(
         .position(|s| s.name == "Results")
         .unwrap_or(base.workbook.len());
     base.workbook.insert(results_at, echo);
-    let mut sheet = super::table_sheet(&table, Vec::new());
+    let mut sheet = super::sheets::table_sheet(&table, Vec::new());
     sheet.name = "Variants results".into();
     base.workbook.insert(results_at + 2, sheet);
     if let Some(log) = base.workbook.iter_mut().find(|s| s.name == "Log") {
-        *log = super::log_sheet(&base.warnings, &base.log);
+        *log = super::sheets::log_sheet(&base.warnings, &base.log);
     }
     base.tables.push(table);
     Ok(base)

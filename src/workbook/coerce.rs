@@ -1,7 +1,7 @@
 //! Cell-value coercion in one place: numbers, counts, switches, enumerations and names
 //! (SPEC.md §4). Each function returns the value or the words "expected …, found …".
 
-use super::Value;
+use super::read::Value;
 
 /// A numeric cell. Text that looks like a number, booleans, dates, errors and formulas
 /// without a cached value are refused.

@@ -1,6 +1,6 @@
 //! Reading workbooks with calamine into a plain grid of typed cells.
 
-use super::Problem;
+use super::problem::Problem;
 use calamine::{open_workbook_auto, Data, Reader};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

@@ -1,7 +1,8 @@
 //! Finding tables on a sheet by their header text (SPEC.md §4): parameter tables, list
 //! tables, matrix tables and the formula table.
 
-use super::{read::Sheet, Problem, Value};
+use super::problem::Problem;
+use super::read::{Sheet, Value};
 
 /// Header of a parameter table, columns A–E.
 pub const PARAM_HEADER: [&str; 5] = ["key", "parameter", "value", "unit", "note"];

@@ -1,10 +1,8 @@
 use super::*;
 
-fn rows(list: &[(&str, &str)]) -> Vec<FormulaRow> {
+fn rows(list: &[(&str, &str)]) -> Vec<Source> {
     list.iter()
-        .enumerate()
-        .map(|(i, (n, e))| FormulaRow {
-            row: i as u32 + 1,
+        .map(|(n, e)| Source {
             name: n.to_string(),
             expression: e.to_string(),
             unit: String::new(),
@@ -24,9 +22,9 @@ fn vars() -> (Vec<String>, Quantities) {
     (names, q)
 }
 
-fn eval(list: &[(&str, &str)]) -> Result<Vec<(String, Scalar)>, Vec<Problem>> {
+fn eval(list: &[(&str, &str)]) -> Result<Vec<(String, Scalar)>, Vec<FormulaError>> {
     let (names, q) = vars();
-    FormulaSet::parse("Formulas", &rows(list), &names)?.evaluate(&q)
+    FormulaSet::parse(&rows(list), &names)?.evaluate(&q)
 }
 
 #[test]
@@ -121,7 +119,7 @@ fn unknown_names_suggest_close_ones() {
         "{}",
         e[0].message
     );
-    assert_eq!(e[0].cell.as_deref(), Some("B2"));
+    assert_eq!((e[0].index, e[0].part), (0, Part::Expression));
     let e = eval(&[("m", "sqr(4)")]).unwrap_err();
     assert!(e[0].message.contains("sqrt"), "{}", e[0].message);
 }

@@ -1,0 +1,614 @@
+//! The one driver every workbook kind plugs into.
+//!
+//! A kind supplies three things (see [`Kind`]):
+//! - [`Kind::read`]: the workbook, already read into typed parameters, lists and matrices
+//!   by the schema, into the kind's typed input struct;
+//! - [`Kind::compute`]: the typed input into the kind's typed output — the only place models
+//!   are called;
+//! - its result rows ([`Kind::RESULTS`]: key, quantity, unit, format and value together) and
+//!   [`Kind::report`]: its tables (declared column by column with [`Col`]), charts (by column
+//!   name) and any sheet of its own.
+//!
+//! Everything else is written once, here: the required sheets, the parameter tables with
+//! defaults, the list and matrix tables, side inputs that replace a sheet, the `Formulas`
+//! sheet, the input echo, the `Results` and `Log` sheets and the result document. Design
+//! variants ([`super::variants`]) call [`evaluate`] once per variant.
+
+use super::schema::{self, Override, Params, Record, SheetSpec, Val};
+use super::sheets;
+pub use super::types::{Fmt, Notes, SideInput, SideMode};
+use super::types::{KindInfo, ResultEntry, RunOutput, TCell, Table};
+use super::words::Word;
+use crate::engine::formulas::FormulaSet;
+use crate::engine::{Quantities, Scalar};
+use crate::workbook::tables::{FormulaRow, Matrix};
+use crate::workbook::write::{ChartKind, ChartOut, SheetOut};
+use crate::workbook::{Book, Problem};
+use std::path::Path;
+
+/// One scalar result of a kind: key, quantity, unit, format and how its value (and, for a
+/// peak, the expected largest value) follows from the kind's output.
+pub struct ResultRow<O> {
+    /// Key (the suffix fixes the unit).
+    pub key: &'static str,
+    /// Human-readable quantity.
+    pub quantity: &'static str,
+    /// Unit text.
+    pub unit: &'static str,
+    /// Presentation.
+    pub format: Fmt,
+    /// The value (`None` or non-finite = not available).
+    pub value: fn(&O) -> Option<f64>,
+    /// The expected largest value beside a most probable peak.
+    pub expected: Option<fn(&O) -> Option<f64>>,
+    /// The note when the value is not available (why).
+    pub missing: &'static str,
+}
+
+impl<O> ResultRow<O> {
+    /// A result row without an expected largest value.
+    pub const fn new(
+        key: &'static str,
+        quantity: &'static str,
+        unit: &'static str,
+        format: Fmt,
+        value: fn(&O) -> Option<f64>,
+    ) -> Self {
+        Self {
+            key,
+            quantity,
+            unit,
+            format,
+            value,
+            expected: None,
+            missing: "",
+        }
+    }
+
+    /// The same row with a note saying why the value can be missing.
+    pub const fn if_missing(mut self, note: &'static str) -> Self {
+        self.missing = note;
+        self
+    }
+
+    /// The same row with the expected largest value beside it.
+    pub const fn with_expected(mut self, expected: fn(&O) -> Option<f64>) -> Self {
+        self.expected = Some(expected);
+        self
+    }
+
+    /// The result entry of this row for `out`.
+    pub fn entry(&self, out: &O) -> ResultEntry {
+        let value = (self.value)(out).filter(|x| x.is_finite());
+        let note = match (value, self.expected.and_then(|e| e(out))) {
+            (None, _) => self.missing.to_string(),
+            (Some(_), Some(e)) => format!("expected largest value {e:.6}"),
+            (Some(_), None) => String::new(),
+        };
+        ResultEntry {
+            key: self.key.into(),
+            quantity: self.quantity.into(),
+            unit: self.unit.into(),
+            value: value.map(Scalar::Number),
+            note,
+            format: self.format,
+        }
+    }
+}
+
+/// One column of a result table: its JSON name (the suffix fixes the unit) and how a row
+/// item gives its cell.
+pub struct Col<R> {
+    /// Column name.
+    pub name: &'static str,
+    /// The cell of a row item.
+    pub value: fn(&R) -> TCell,
+}
+
+impl<R> Col<R> {
+    /// A column.
+    pub const fn new(name: &'static str, value: fn(&R) -> TCell) -> Self {
+        Self { name, value }
+    }
+}
+
+/// A result table built from its declared columns and one row item per row.
+pub fn table<R, I: std::borrow::Borrow<R>>(
+    name: &str,
+    columns: &[Col<R>],
+    items: impl IntoIterator<Item = I>,
+) -> Table {
+    Table {
+        name: name.into(),
+        columns: columns.iter().map(|c| c.name.to_string()).collect(),
+        rows: items
+            .into_iter()
+            .map(|item| columns.iter().map(|c| (c.value)(item.borrow())).collect())
+            .collect(),
+    }
+}
+
+/// A chart on a table sheet, its axes and series named by column.
+#[derive(Debug, Clone)]
+pub struct Chart {
+    /// Kind.
+    pub kind: ChartKind,
+    /// Title.
+    pub title: String,
+    /// X-axis title.
+    pub x_title: String,
+    /// Y-axis title.
+    pub y_title: String,
+    /// The column of the x values (categories).
+    pub x: &'static str,
+    /// (series name, column).
+    pub series: Vec<(String, &'static str)>,
+    /// Logarithmic y axis.
+    pub log_y: bool,
+    /// Top-left cell (row, column).
+    pub anchor: (u32, u16),
+}
+
+impl Chart {
+    /// The chart for the sheet of `t` (rows 1..n; columns resolved by name, unknown names
+    /// dropped).
+    fn on(&self, t: &Table) -> ChartOut {
+        let col = |name: &str| t.columns.iter().position(|c| c == name).map(|i| i as u16);
+        ChartOut {
+            kind: self.kind,
+            title: self.title.clone(),
+            x_title: self.x_title.clone(),
+            y_title: self.y_title.clone(),
+            x_col: col(self.x).unwrap_or(0),
+            series: self
+                .series
+                .iter()
+                .filter_map(|(n, c)| col(c).map(|i| (n.clone(), i)))
+                .collect(),
+            rows: (1, t.rows.len() as u32),
+            log_y: self.log_y,
+            anchor: self.anchor,
+        }
+    }
+}
+
+/// One sheet after `Results`: a result table (also in the JSON) or a sheet of the kind's own.
+pub enum Part {
+    /// A result table with its charts.
+    Table(Table, Vec<Chart>),
+    /// A sheet that is not a JSON table (grids, guidance, chart data).
+    Sheet(SheetOut),
+    /// A result table shown on a sheet of the kind's own.
+    Shown(Table, SheetOut),
+}
+
+/// What a kind reports beside its declared result rows.
+#[derive(Default)]
+pub struct Report {
+    /// Results placed before the declared rows (e.g. one per mission).
+    pub leading: Vec<ResultEntry>,
+    /// The sheets after `Results`, in order.
+    pub parts: Vec<Part>,
+}
+
+/// A workbook kind: read, compute, report. Registered in [`super::KINDS`].
+pub trait Kind: Sync + 'static {
+    /// The typed input.
+    type Input: Sync;
+    /// The typed output of the models.
+    type Output;
+    /// The static facts of the kind.
+    const INFO: KindInfo;
+    /// The declared scalar results, in order.
+    const RESULTS: &'static [ResultRow<Self::Output>];
+    /// True when the kind reads the `Formulas` sheet itself (with its own variables) through
+    /// [`ReadCtx::read_formulas`]; otherwise the driver reads it with every input and result
+    /// key as a variable.
+    const OWN_FORMULAS: bool = false;
+
+    /// The typed input from the workbook's typed tables.
+    ///
+    /// # Errors
+    /// Every input problem found, located.
+    fn read(ctx: &mut ReadCtx<'_>) -> Result<Self::Input, Vec<Problem>>;
+
+    /// The models: the only place they are called.
+    ///
+    /// # Errors
+    /// Problems the models find in the input.
+    fn compute(input: &Self::Input, notes: &mut Notes) -> Result<Self::Output, Vec<Problem>>;
+
+    /// The leading results, tables, charts and own sheets.
+    fn report(input: &Self::Input, out: &Self::Output) -> Report;
+
+    /// Adjusts the formula variables taken from the inputs (e.g. a value normalised by the
+    /// model); by default the values used as read.
+    fn formula_inputs(_input: &Self::Input, _q: &mut Quantities) {}
+
+    /// The template workbook.
+    fn template() -> Vec<SheetOut> {
+        default_template(Self::INFO.sheets)
+    }
+}
+
+/// The template sheets of a kind: every sheet in the colour code with its examples, and the
+/// empty `Variants` sheet every kind accepts.
+pub fn default_template(sheets: &[SheetSpec]) -> Vec<SheetOut> {
+    sheets
+        .iter()
+        .map(|s| schema::render(s, schema::Fillin::Template))
+        .chain([schema::render(
+            &super::variants::VARIANTS_SHEET,
+            schema::Fillin::Template,
+        )])
+        .collect()
+}
+
+/// What [`Kind::read`] reads from: the workbook's typed parameters (defaults applied), lists
+/// and matrices, its side files, and the notes so far.
+pub struct ReadCtx<'a> {
+    /// The workbook.
+    pub book: &'a Book,
+    /// The variant's overrides (empty for the base case).
+    pub overrides: &'a [Override],
+    /// The parameters, typed, range-checked, defaults applied.
+    pub params: Params,
+    /// Notes for the Log.
+    pub notes: Notes,
+    info: &'static KindInfo,
+    lists: Vec<(&'static str, Vec<Record>, String)>,
+    matrices: Vec<(&'static str, Matrix)>,
+    formula_rows: Vec<FormulaRow>,
+    formulas: Option<FormulaSet>,
+}
+
+impl<'a> ReadCtx<'a> {
+    /// Reads every table of the kind's sheets, collecting every problem.
+    fn new(
+        book: &'a Book,
+        overrides: &'a [Override],
+        info: &'static KindInfo,
+        formula_vars: Option<Vec<String>>,
+    ) -> Result<Self, Vec<Problem>> {
+        let replaced = |name: &str| {
+            info.side_inputs
+                .iter()
+                .any(|s| s.sheet() == name && book.side_files.contains_key(s.name))
+        };
+        let missing: Vec<Problem> = info
+            .sheets
+            .iter()
+            .filter(|s| s.required && book.sheet(s.name).is_none() && !replaced(s.name))
+            .map(|s| {
+                let side = info
+                    .side_inputs
+                    .iter()
+                    .find(|i| i.sheet() == s.name)
+                    .map(|i| format!(" (or give --{} FILE.csv)", i.name))
+                    .unwrap_or_default();
+                Problem::general(format!(
+                    "the required sheet '{}' is missing{side} (sheets found: {})",
+                    s.name,
+                    book.sheet_names().join(", ")
+                ))
+            })
+            .collect();
+        if !missing.is_empty() {
+            return Err(missing);
+        }
+        let mut problems = Vec::new();
+        let p = &mut problems;
+        let params = sheets::take(schema::read_params(book, info.sheets, overrides), p);
+        let mut lists = Vec::new();
+        let mut matrices = Vec::new();
+        for spec in info.sheets {
+            let side = info.side_inputs.iter().find(|s| s.sheet() == spec.name);
+            if let (Some(s), Some(path)) = (side, side.and_then(|s| book.side_files.get(s.name))) {
+                if let SideMode::ReplacesList(_) = s.mode {
+                    if let Some(r) = sheets::take(side_list(path, spec), p) {
+                        lists.push(r);
+                    }
+                }
+                continue;
+            }
+            if schema::has_list(spec) {
+                if let Some(r) = sheets::take(schema::read_list(book, spec), p) {
+                    lists.push((spec.name, r, sheet_name(book, spec.name)));
+                }
+            }
+            if schema::has_matrix(spec) {
+                match sheets::take(schema::read_matrix(book, spec), p) {
+                    Some(Some(m)) => matrices.push((spec.name, m)),
+                    Some(None) if spec.required => {
+                        p.push(Problem::sheet(spec.name, "no matrix table"));
+                    }
+                    _ => {}
+                }
+            }
+        }
+        let mut formula_rows = Vec::new();
+        let mut formulas = None;
+        if let Some(vars) = formula_vars {
+            if let Some((rows, set)) = sheets::take(sheets::read_formulas(book, &vars), p) {
+                formula_rows = rows;
+                formulas = Some(set);
+            }
+        }
+        match params {
+            Some(mut params) if problems.is_empty() => {
+                schema::apply_defaults(&mut params, info.sheets);
+                Ok(Self {
+                    book,
+                    overrides,
+                    params,
+                    notes: Notes::default(),
+                    info,
+                    lists,
+                    matrices,
+                    formula_rows,
+                    formulas,
+                })
+            }
+            _ => Err(problems),
+        }
+    }
+
+    /// The records of a list sheet (empty when the optional sheet is absent).
+    pub fn list(&self, sheet: &str) -> &[Record] {
+        self.lists
+            .iter()
+            .find(|(n, _, _)| *n == sheet)
+            .map_or(&[], |(_, r, _)| r.as_slice())
+    }
+
+    /// The name to cite for a list sheet's problems: the sheet's own spelling in the
+    /// workbook, or the side file that replaced it.
+    pub fn list_source(&self, sheet: &str) -> String {
+        self.lists
+            .iter()
+            .find(|(n, _, _)| *n == sheet)
+            .map_or_else(|| sheet_name(self.book, sheet), |(_, _, s)| s.clone())
+    }
+
+    /// True when a side file replaced the sheet's list.
+    pub fn from_side_file(&self, name: &str) -> bool {
+        self.book.side_files.contains_key(name)
+    }
+
+    /// The matrix of a matrix sheet.
+    ///
+    /// # Errors
+    /// The sheet has no matrix (only for an optional sheet; a required one is checked on
+    /// reading).
+    pub fn matrix(&self, sheet: &str) -> Result<&Matrix, Vec<Problem>> {
+        self.matrices
+            .iter()
+            .find(|(n, _)| *n == sheet)
+            .map(|(_, m)| m)
+            .ok_or_else(|| vec![Problem::sheet(sheet, "no matrix table")])
+    }
+
+    /// The workbook's own spelling of a sheet name.
+    pub fn sheet_name(&self, name: &str) -> String {
+        sheet_name(self.book, name)
+    }
+
+    /// A side file given on the command line.
+    pub fn side_file(&self, name: &str) -> Option<&Path> {
+        self.book.side_files.get(name).map(|p| p.as_path())
+    }
+
+    /// A number parameter (given or defaulted).
+    ///
+    /// # Errors
+    /// The key has no number (a schema without a default for an optional key).
+    pub fn num(&self, key: &str) -> Result<f64, Vec<Problem>> {
+        self.params
+            .num(key)
+            .ok_or_else(|| vec![self.at(key, format!("'{key}' needs a number"))])
+    }
+
+    /// A yes/no parameter (given or defaulted).
+    ///
+    /// # Errors
+    /// The key has no value.
+    pub fn switch(&self, key: &str) -> Result<bool, Vec<Problem>> {
+        self.params
+            .switch(key)
+            .ok_or_else(|| vec![self.at(key, format!("'{key}' needs yes or no"))])
+    }
+
+    /// An enumeration parameter as its typed value.
+    ///
+    /// # Errors
+    /// The key has no word or a word the type does not know (naming the allowed words).
+    pub fn word<T: Word>(&self, key: &str) -> Result<T, Vec<Problem>> {
+        let w = self.params.word(key).unwrap_or_default();
+        T::from_word(w).ok_or_else(|| {
+            vec![self.at(
+                key,
+                format!(
+                    "'{key}' must be one of {}, found \"{w}\"",
+                    T::WORDS.join(", ")
+                ),
+            )]
+        })
+    }
+
+    /// A problem located at the cell a key was read from (or its signature sheet).
+    pub fn at(&self, key: &str, message: impl Into<String>) -> Problem {
+        match self.params.cell(key) {
+            Some((s, r)) => Problem::cell(&s, r, 2, message).with_key(key),
+            None => Problem::sheet(self.info.signature, message).with_key(key),
+        }
+    }
+
+    /// Reads the `Formulas` sheet with `known` as the variables (kinds with
+    /// [`Kind::OWN_FORMULAS`]); the set becomes the one reported unless
+    /// [`ReadCtx::report_formulas`] replaces it.
+    ///
+    /// # Errors
+    /// Every problem of the formula table.
+    pub fn read_formulas(&mut self, known: &[String]) -> Result<FormulaSet, Vec<Problem>> {
+        let (rows, set) = sheets::read_formulas(self.book, known)?;
+        self.formula_rows = rows;
+        self.formulas = Some(set.clone());
+        Ok(set)
+    }
+
+    /// The formulas evaluated after the models and reported as results.
+    pub fn report_formulas(&mut self, set: FormulaSet) {
+        self.formulas = Some(set);
+    }
+}
+
+fn sheet_name(book: &Book, name: &str) -> String {
+    book.sheet(name)
+        .map_or_else(|| name.to_string(), |s| s.name.clone())
+}
+
+/// Reads a side CSV as the list table of `spec`, problems cited as `file.csv!C3`.
+fn side_list(
+    path: &Path,
+    spec: &SheetSpec,
+) -> Result<(&'static str, Vec<Record>, String), Vec<Problem>> {
+    let name = path.file_name().map_or_else(
+        || path.display().to_string(),
+        |f| f.to_string_lossy().to_string(),
+    );
+    let sheet = crate::workbook::csv::to_sheet(path, spec.name).map_err(|p| vec![p])?;
+    let book = Book {
+        path: path.to_path_buf(),
+        sheets: vec![sheet],
+        side_files: Default::default(),
+    };
+    let recs = schema::read_list(&book, spec).map_err(|ps| {
+        ps.into_iter()
+            .map(|mut p| {
+                p.sheet = Some(name.clone());
+                p
+            })
+            .collect::<Vec<_>>()
+    })?;
+    Ok((spec.name, recs, name))
+}
+
+/// Evaluates one case of kind `K`: the workbook with `overrides` applied.
+///
+/// # Errors
+/// Every input problem found.
+pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
+    let info = &K::INFO;
+    let keys: Vec<&'static str> = K::RESULTS.iter().map(|r| r.key).collect();
+    let vars = (!K::OWN_FORMULAS).then(|| sheets::formula_variables(info.sheets, &keys));
+    let mut ctx = ReadCtx::new(book, overrides, info, vars)?;
+    let input = K::read(&mut ctx)?;
+    let mut notes = std::mem::take(&mut ctx.notes);
+    let output = K::compute(&input, &mut notes)?;
+    let report = K::report(&input, &output);
+    let mut results = report.leading;
+    results.extend(K::RESULTS.iter().map(|r| r.entry(&output)));
+    if let Some(set) = &ctx.formulas {
+        let mut q = sheets::input_quantities(&ctx.params, info.sheets);
+        K::formula_inputs(&input, &mut q);
+        let sheet = ctx.sheet_name("Formulas");
+        sheets::append_formulas(&mut results, &q, set, (&ctx.formula_rows, &sheet))?;
+    }
+    let mut tables = Vec::new();
+    let mut after = Vec::new();
+    for part in report.parts {
+        match part {
+            Part::Table(t, charts) => {
+                let charts = charts.iter().map(|c| c.on(&t)).collect();
+                after.push(sheets::table_sheet(&t, charts));
+                tables.push(t);
+            }
+            Part::Sheet(s) => after.push(s),
+            Part::Shown(t, s) => {
+                after.push(s);
+                tables.push(t);
+            }
+        }
+    }
+    let mut workbook = echo(&ctx);
+    workbook.push(sheets::results_sheet(
+        info,
+        &sheets::input_name(book),
+        &results,
+    ));
+    workbook.extend(after);
+    workbook.push(sheets::log_sheet(&notes.warnings, &notes.log));
+    Ok(RunOutput {
+        results,
+        tables,
+        warnings: notes.warnings,
+        log: notes.log,
+        workbook,
+    })
+}
+
+/// The echo of every input sheet read, with the values used.
+fn echo(ctx: &ReadCtx<'_>) -> Vec<SheetOut> {
+    ctx.info
+        .sheets
+        .iter()
+        .filter(|spec| {
+            (spec.required || ctx.book.sheet(spec.name).is_some())
+                && !ctx.info.not_echoed.contains(&spec.name)
+                && !ctx
+                    .info
+                    .side_inputs
+                    .iter()
+                    .any(|s| s.sheet() == spec.name && ctx.from_side_file(s.name))
+        })
+        .map(|spec| {
+            let recs = ctx.list(spec.name);
+            let mx = ctx
+                .matrices
+                .iter()
+                .find(|(n, _)| *n == spec.name)
+                .map(|(_, m)| m);
+            schema::render(
+                spec,
+                schema::Fillin::Echo(&ctx.params, recs, &ctx.formula_rows, mx),
+            )
+        })
+        .collect()
+}
+
+/// A number cell of a table (`None`/non-finite = blank).
+pub fn num(x: impl Into<TCell>) -> TCell {
+    x.into()
+}
+
+/// A text cell.
+pub fn text(s: impl Into<String>) -> TCell {
+    TCell::Text(s.into())
+}
+
+/// The typed value of a list record's enumeration column.
+pub fn record_word<T: Word>(r: &Record, key: &str) -> Option<T> {
+    match r.values.get(key) {
+        Some(Some(Val::Word(w))) => T::from_word(w),
+        _ => None,
+    }
+}
+
+/// A result entry outside the declared rows (e.g. one per mission).
+pub fn entry(
+    key: String,
+    quantity: String,
+    unit: &str,
+    format: Fmt,
+    value: Option<f64>,
+    note: String,
+) -> ResultEntry {
+    ResultEntry {
+        key,
+        quantity,
+        unit: unit.into(),
+        value: value.filter(|x| x.is_finite()).map(Scalar::Number),
+        note,
+        format,
+    }
+}

@@ -1,0 +1,162 @@
+//! The types every kind and the driver share: the result document's parts (scalar results,
+//! tables, notes), the static facts of a kind and its side inputs.
+
+use super::schema::SheetSpec;
+use crate::engine::Scalar;
+use crate::workbook::write::SheetOut;
+
+/// The seakeep version written into results.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+/// A table cell.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TCell {
+    /// A number.
+    Num(f64),
+    /// Text.
+    Text(String),
+    /// A boolean.
+    Bool(bool),
+    /// Not available.
+    Null,
+}
+
+impl From<f64> for TCell {
+    fn from(x: f64) -> Self {
+        if x.is_finite() {
+            TCell::Num(x)
+        } else {
+            TCell::Null
+        }
+    }
+}
+impl From<Option<f64>> for TCell {
+    fn from(x: Option<f64>) -> Self {
+        x.map_or(TCell::Null, TCell::from)
+    }
+}
+
+/// A result table (JSON `tables` and a sheet of the same name).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    /// Name.
+    pub name: String,
+    /// Column names (suffix rule of SPEC.md §3).
+    pub columns: Vec<String>,
+    /// Rows.
+    pub rows: Vec<Vec<TCell>>,
+}
+
+/// One scalar result with its presentation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResultEntry {
+    /// Key.
+    pub key: String,
+    /// Quantity.
+    pub quantity: String,
+    /// Unit.
+    pub unit: String,
+    /// Value (`None` = not available).
+    pub value: Option<Scalar>,
+    /// Note (e.g. the expected largest value beside a peak).
+    pub note: String,
+    /// Presentation.
+    pub format: Fmt,
+}
+
+/// What a run produces.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunOutput {
+    /// Scalar results in spec order, then the plugin formulas.
+    pub results: Vec<ResultEntry>,
+    /// Tables.
+    pub tables: Vec<Table>,
+    /// Warnings (console, `Log`, JSON).
+    pub warnings: Vec<String>,
+    /// Further `Log` lines (substitute models, grid counts, conventions).
+    pub log: Vec<String>,
+    /// The complete result workbook.
+    pub workbook: Vec<SheetOut>,
+}
+
+/// The static facts of a workbook kind.
+#[derive(Debug, Clone, Copy)]
+pub struct KindInfo {
+    /// CLI name, e.g. `short-term`.
+    pub name: &'static str,
+    /// Signature sheet name.
+    pub signature: &'static str,
+    /// One-line description.
+    pub description: &'static str,
+    /// The input sheets.
+    pub sheets: &'static [SheetSpec],
+    /// The model ids it calls (see the registry).
+    pub models: &'static [&'static str],
+    /// Side files (`--rao`, `--samples`) the kind reads.
+    pub side_inputs: &'static [SideInput],
+    /// Input sheets read but not copied into the result workbook.
+    pub not_echoed: &'static [&'static str],
+}
+
+/// How a result value is shown (the workbook's number format; counts are JSON integers).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fmt {
+    /// A physical quantity: four decimals.
+    Real,
+    /// A count: an integer.
+    Count,
+    /// A probability or rate that can be small: scientific, three significant figures.
+    Probability,
+    /// A cost: thousands separators, no decimals.
+    Cost,
+}
+
+impl Fmt {
+    /// The Excel number format.
+    pub fn excel(self) -> &'static str {
+        match self {
+            Fmt::Real => "0.0000",
+            Fmt::Count => "0",
+            Fmt::Probability => "0.00E+00",
+            Fmt::Cost => "#,##0",
+        }
+    }
+}
+
+/// Warnings (console, `Log`, JSON) and further `Log` lines of a run.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Notes {
+    /// Warnings.
+    pub warnings: Vec<String>,
+    /// Information.
+    pub log: Vec<String>,
+}
+
+/// How a kind's side file (a CLI flag) enters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SideMode {
+    /// The CSV is read as the list table of this sheet (same columns), replacing the sheet.
+    ReplacesList(&'static str),
+    /// The kind streams the CSV itself; it replaces this sheet.
+    Streamed(&'static str),
+}
+
+/// A side input of a kind: `--NAME FILE.csv`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SideInput {
+    /// Flag name without dashes, e.g. `rao`.
+    pub name: &'static str,
+    /// Help text.
+    pub help: &'static str,
+    /// How it enters.
+    pub mode: SideMode,
+}
+
+impl SideInput {
+    /// The sheet the side file replaces.
+    pub fn sheet(&self) -> &'static str {
+        match self.mode {
+            SideMode::ReplacesList(s) | SideMode::Streamed(s) => s,
+        }
+    }
+}

@@ -1,0 +1,163 @@
+//! The one CSV reader behind every side file (`--rao`, `--samples`, …), through the `csv`
+//! crate: what Excel and LibreOffice write is accepted — a UTF-8 byte-order mark, quoted
+//! fields, CRLF line ends, blank lines, padding spaces. Records are streamed, so a file of
+//! millions of lines is never held in memory as text.
+
+use super::problem::Problem;
+use super::read::{Sheet, Value};
+use std::cell::RefCell;
+use std::collections::VecDeque;
+use std::io::Read;
+use std::path::Path;
+use std::rc::Rc;
+
+/// One record of a CSV file: its line number (1-based) and its fields, trimmed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Record {
+    /// Line number in the file (1-based), for messages.
+    pub line: u64,
+    /// The fields, trimmed.
+    pub fields: csv::StringRecord,
+}
+
+/// A reader that notes the byte offset of every line feed it passes on, so that a record's
+/// line number is exact even after blank lines (which the `csv` crate skips silently).
+struct Counting<R> {
+    inner: R,
+    offset: u64,
+    newlines: Rc<RefCell<VecDeque<u64>>>,
+}
+
+impl<R: Read> Read for Counting<R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        let mut q = self.newlines.borrow_mut();
+        for (i, b) in buf[..n].iter().enumerate() {
+            if *b == b'\n' {
+                q.push_back(self.offset + i as u64);
+            }
+        }
+        self.offset += n as u64;
+        Ok(n)
+    }
+}
+
+/// A CSV file opened for streaming.
+pub struct CsvFile {
+    name: String,
+    reader: csv::Reader<Counting<std::fs::File>>,
+    newlines: Rc<RefCell<VecDeque<u64>>>,
+}
+
+/// The name of a file for messages (its path as given).
+fn shown(path: &Path) -> String {
+    path.display().to_string()
+}
+
+/// Opens a CSV file.
+///
+/// # Errors
+/// The file cannot be opened or is a directory.
+pub fn open(path: &Path) -> Result<CsvFile, Problem> {
+    let name = shown(path);
+    if path.is_dir() {
+        return Err(Problem::general(format!(
+            "{name} is a directory, not a CSV file"
+        )));
+    }
+    let file = std::fs::File::open(path)
+        .map_err(|e| Problem::general(format!("cannot read {name}: {e}")))?;
+    let newlines = Rc::new(RefCell::new(VecDeque::new()));
+    let reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        // LF ends a record; a CR before it is trimmed as white space
+        .terminator(csv::Terminator::Any(b'\n'))
+        .from_reader(Counting {
+            inner: file,
+            offset: 0,
+            newlines: newlines.clone(),
+        });
+    Ok(CsvFile {
+        name,
+        reader,
+        newlines,
+    })
+}
+
+impl CsvFile {
+    /// The file's name for messages.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The line a record starts on: the reported position can stand on blank lines that the
+    /// reader skipped before the record; each line feed right there is one line more.
+    fn line_of(&self, pos: &csv::Position) -> u64 {
+        let mut q = self.newlines.borrow_mut();
+        while q.front().is_some_and(|o| *o < pos.byte()) {
+            q.pop_front();
+        }
+        let skipped = q
+            .iter()
+            .enumerate()
+            .take_while(|(k, o)| **o == pos.byte() + *k as u64)
+            .count();
+        pos.line() + skipped as u64
+    }
+}
+
+impl Iterator for CsvFile {
+    type Item = Result<Record, Problem>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        let mut fields = csv::StringRecord::new();
+        loop {
+            return match self.reader.read_record(&mut fields) {
+                Ok(false) => None,
+                Ok(true) => {
+                    let line = fields.position().map_or(0, |p| self.line_of(p));
+                    if fields.iter().all(str::is_empty) {
+                        continue;
+                    }
+                    Some(Ok(Record { line, fields }))
+                }
+                Err(e) => {
+                    let line = e.position().map_or(0, csv::Position::line);
+                    Some(Err(Problem::general(format!(
+                        "{}:{line}: cannot read the line: {e}",
+                        self.name
+                    ))))
+                }
+            };
+        }
+    }
+}
+
+/// Reads a whole CSV file into a sheet named `sheet` (row = line − 1, numbers as numbers,
+/// other text as text), for the list-table reader.
+///
+/// # Errors
+/// The file cannot be read or a line is not CSV.
+pub fn to_sheet(path: &Path, sheet: &str) -> Result<Sheet, Problem> {
+    let mut out = Sheet::new(sheet);
+    for record in open(path)? {
+        let record = record?;
+        let row = record.line.saturating_sub(1) as u32;
+        for (c, cell) in record.fields.iter().enumerate() {
+            if cell.is_empty() {
+                continue;
+            }
+            let v = cell
+                .parse::<f64>()
+                .map_or_else(|_| Value::Text(cell.to_string()), Value::Number);
+            out.set(row, c as u32, v);
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+#[path = "tests/csv.rs"]
+mod tests;

@@ -1,0 +1,49 @@
+use super::*;
+
+fn file(text: &[u8]) -> (tempfile::TempDir, std::path::PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("t.csv");
+    std::fs::write(&p, text).unwrap();
+    (dir, p)
+}
+
+#[test]
+fn what_excel_writes_is_read() {
+    // byte-order mark, quoted fields, CRLF, a blank line, padding
+    let (_d, p) = file(b"\xEF\xBB\xBFspeed_kn,\"name, quoted\"\r\n\r\n 1.5 ,\"a\"\r\n");
+    let recs: Vec<Record> = open(&p).unwrap().map(Result::unwrap).collect();
+    assert_eq!(recs.len(), 2);
+    assert_eq!(&recs[0].fields[0], "speed_kn");
+    assert_eq!(&recs[0].fields[1], "name, quoted");
+    assert_eq!(recs[1].line, 3);
+    assert_eq!(&recs[1].fields[0], "1.5");
+    let sheet = to_sheet(&p, "RAO").unwrap();
+    assert_eq!(sheet.get(0, 0), Some(&Value::Text("speed_kn".into())));
+    assert_eq!(sheet.get(2, 0), Some(&Value::Number(1.5)));
+}
+
+#[test]
+fn line_numbers_count_blank_lines_and_multi_line_fields() {
+    let (_d, p) = file(b"a,b\n\n\nc,d\r\n\r\ne\n\"multi\nline\",q\nlast");
+    let lines: Vec<(u64, String)> = open(&p)
+        .unwrap()
+        .map(Result::unwrap)
+        .map(|r| (r.line, r.fields[0].to_string()))
+        .collect();
+    let want = [
+        (1, "a"),
+        (4, "c"),
+        (6, "e"),
+        (7, "multi\nline"),
+        (9, "last"),
+    ];
+    let want: Vec<(u64, String)> = want.iter().map(|(l, s)| (*l, s.to_string())).collect();
+    assert_eq!(lines, want);
+}
+
+#[test]
+fn a_directory_is_named() {
+    let d = tempfile::tempdir().unwrap();
+    let e = open(d.path()).err().unwrap();
+    assert!(e.message.contains("is a directory"), "{e}");
+}

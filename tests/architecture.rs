@@ -1,0 +1,298 @@
+//! The layers of docs/ARCHITECTURE.md, checked on the source text: `models` and `workbook`
+//! stand alone, `engine` knows no workbook, kind or CLI, `kinds` knows no CLI, and no two
+//! files import each other. Every `use` path and every inline `crate::…` / `super::…` path of
+//! a library file (test modules excluded) is resolved to the file that defines it.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+/// The module path of a source file: `src/kinds/driver.rs` → `kinds::driver`.
+fn module_of(src: &Path, file: &Path) -> Vec<String> {
+    let rel = file.strip_prefix(src).expect("under src");
+    let mut parts: Vec<String> = rel
+        .iter()
+        .map(|p| p.to_string_lossy().trim_end_matches(".rs").to_string())
+        .collect();
+    if parts
+        .last()
+        .is_some_and(|l| l == "mod" || l == "lib" || l == "main")
+    {
+        parts.pop();
+    }
+    parts
+}
+
+fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for e in std::fs::read_dir(dir).expect("dir").flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            // test modules (`#[path = "tests/…"]`) are not library code
+            if p.file_name().is_some_and(|n| n != "tests") {
+                rust_files(&p, out);
+            }
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            out.push(p);
+        }
+    }
+}
+
+/// The text without comments, string literals and `#[cfg(test)]` items.
+fn code(text: &str) -> String {
+    let mut out = String::new();
+    let mut skip_depth: Option<i32> = None;
+    let mut depth = 0i32;
+    let mut pending_test = false;
+    for line in text.lines() {
+        let l = line.split("//").next().unwrap_or("");
+        let l: String = {
+            // drop string literals
+            let mut s = String::new();
+            let mut in_str = false;
+            let mut prev = ' ';
+            for c in l.chars() {
+                if c == '"' && prev != '\\' {
+                    in_str = !in_str;
+                } else if !in_str {
+                    s.push(c);
+                }
+                prev = c;
+            }
+            s
+        };
+        if l.trim_start().starts_with("#[cfg(test)]") {
+            pending_test = true;
+            continue;
+        }
+        let opens = l.matches('{').count() as i32;
+        let closes = l.matches('}').count() as i32;
+        if pending_test {
+            pending_test = false;
+            if opens > 0 {
+                skip_depth = Some(depth);
+            } else {
+                continue; // `mod tests;` declaration
+            }
+        }
+        depth += opens - closes;
+        if let Some(d) = skip_depth {
+            if depth <= d {
+                skip_depth = None;
+            }
+            continue;
+        }
+        out.push_str(&l);
+        out.push('\n');
+    }
+    out
+}
+
+/// Expands `a::{b, c::{d, e}}` into `a::b`, `a::c::d`, `a::c::e`.
+fn expand(prefix: &str, tree: &str, out: &mut Vec<String>) {
+    let tree = tree.trim();
+    if let Some(open) = tree.find('{') {
+        let head = tree[..open].trim().trim_end_matches("::");
+        let inner = &tree[open + 1..tree.rfind('}').unwrap_or(tree.len())];
+        let mut parts = Vec::new();
+        let (mut level, mut start) = (0, 0);
+        for (i, c) in inner.char_indices() {
+            match c {
+                '{' => level += 1,
+                '}' => level -= 1,
+                ',' if level == 0 => {
+                    parts.push(&inner[start..i]);
+                    start = i + 1;
+                }
+                _ => {}
+            }
+        }
+        parts.push(&inner[start..]);
+        let p = join(prefix, head);
+        for part in parts.into_iter().filter(|x| !x.trim().is_empty()) {
+            expand(&p, part, out);
+        }
+    } else {
+        let path = tree.split(" as ").next().unwrap_or(tree).trim();
+        out.push(join(prefix, path));
+    }
+}
+
+fn join(a: &str, b: &str) -> String {
+    match (a.is_empty(), b.is_empty()) {
+        (true, _) => b.to_string(),
+        (_, true) => a.to_string(),
+        _ => format!("{a}::{b}"),
+    }
+}
+
+/// Every path the code refers to through `crate`, `super` or `self`.
+fn paths(code: &str, children: &[String]) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest = code;
+    while let Some(i) = rest.find("use ") {
+        let before = rest[..i].chars().last();
+        let stmt_end = rest[i..].find(';').map_or(rest.len(), |e| i + e);
+        if before.is_none_or(|c| !c.is_alphanumeric() && c != '_') {
+            expand("", &rest[i + 4..stmt_end], &mut out);
+        }
+        rest = &rest[stmt_end.min(rest.len())..];
+        if rest.is_empty() {
+            break;
+        }
+        rest = &rest[1.min(rest.len())..];
+    }
+    let bytes: Vec<char> = code.chars().collect();
+    let text: String = bytes.iter().collect();
+    let mut starts: Vec<String> = vec!["crate::".into(), "super::".into()];
+    starts.extend(children.iter().map(|c| format!("{c}::")));
+    for start in &starts {
+        let start = start.as_str();
+        let mut from = 0;
+        while let Some(i) = text[from..].find(start) {
+            let at = from + i;
+            let prev = text[..at].chars().last();
+            let end = text[at..]
+                .find(|c: char| !(c.is_alphanumeric() || c == '_' || c == ':'))
+                .map_or(text.len(), |e| at + e);
+            if prev.is_none_or(|c| !c.is_alphanumeric() && c != '_' && c != ':') {
+                out.push(text[at..end].trim_end_matches(':').to_string());
+            }
+            from = end.max(at + 1);
+        }
+    }
+    out
+}
+
+/// The file (module path) a path from `module` resolves to.
+fn resolve(
+    module: &[String],
+    is_mod_file: bool,
+    path: &str,
+    files: &BTreeSet<Vec<String>>,
+) -> Option<Vec<String>> {
+    let mut segs: Vec<&str> = path.split("::").filter(|s| !s.is_empty()).collect();
+    // the module a `super` is relative to: a mod.rs file is its own directory's module
+    let mut base: Vec<String> = module.to_vec();
+    match segs.first().copied() {
+        Some("crate") => {
+            base.clear();
+            segs.remove(0);
+        }
+        Some("super") => {
+            while segs.first() == Some(&"super") {
+                base.pop();
+                segs.remove(0);
+            }
+        }
+        Some("self") => {
+            segs.remove(0);
+        }
+        Some(first) => {
+            // a child module of this one (`use driver::Fmt;` in a mod.rs)
+            let mut child = module.to_vec();
+            child.push(first.to_string());
+            if !files.contains(&child) {
+                return None; // an external crate or a local name
+            }
+        }
+        None => return None,
+    }
+    let _ = is_mod_file;
+    let mut target = base.clone();
+    let mut best = base;
+    for s in segs {
+        target.push(s.to_string());
+        if files.contains(&target) {
+            best = target.clone();
+        } else {
+            break;
+        }
+    }
+    Some(best)
+}
+
+fn graph() -> BTreeMap<Vec<String>, BTreeSet<Vec<String>>> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut list = Vec::new();
+    rust_files(&src, &mut list);
+    let files: BTreeSet<Vec<String>> = list.iter().map(|f| module_of(&src, f)).collect();
+    let mut g = BTreeMap::new();
+    for f in &list {
+        let module = module_of(&src, f);
+        let is_mod = f
+            .file_name()
+            .is_some_and(|n| n == "mod.rs" || n == "lib.rs");
+        let text = std::fs::read_to_string(f).expect("read");
+        let mut deps = BTreeSet::new();
+        let children: Vec<String> = files
+            .iter()
+            .filter(|m| m.len() == module.len() + 1 && m.starts_with(&module))
+            .filter_map(|m| m.last().cloned())
+            .collect();
+        for p in paths(&code(&text), &children) {
+            if let Some(t) = resolve(&module, is_mod, &p, &files) {
+                if t != module {
+                    deps.insert(t);
+                }
+            }
+        }
+        g.insert(module, deps);
+    }
+    g
+}
+
+fn name(m: &[String]) -> String {
+    if m.is_empty() {
+        "crate".into()
+    } else {
+        m.join("::")
+    }
+}
+
+#[test]
+fn layers_point_one_way() {
+    let g = graph();
+    // (layer, layers it must not use)
+    let rules: &[(&str, &[&str])] = &[
+        ("models", &["workbook", "engine", "kinds", "cli"]),
+        ("workbook", &["models", "engine", "kinds", "cli"]),
+        ("engine", &["workbook", "kinds", "cli", "models"]),
+        ("kinds", &["cli"]),
+    ];
+    let mut bad = Vec::new();
+    for (m, deps) in &g {
+        let Some(layer) = m.first() else { continue };
+        for (l, forbidden) in rules {
+            if layer != l {
+                continue;
+            }
+            for d in deps {
+                if d.first().is_some_and(|x| forbidden.contains(&x.as_str())) {
+                    bad.push(format!("{} uses {}", name(m), name(d)));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "layer violations:\n{}", bad.join("\n"));
+    // the checker sees imports at all
+    assert!(g[&vec!["kinds".to_string(), "driver".to_string()]]
+        .contains(&vec!["kinds".to_string(), "schema".to_string()]));
+}
+
+#[test]
+fn no_two_files_import_each_other() {
+    let g = graph();
+    let mut bad = Vec::new();
+    for (a, deps) in &g {
+        for b in deps {
+            if a < b && g.get(b).is_some_and(|d| d.contains(a)) {
+                bad.push(format!("{} ↔ {}", name(a), name(b)));
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "files that import each other:\n{}",
+        bad.join("\n")
+    );
+}
+
