@@ -20,41 +20,44 @@ fn results(doc: &serde_json::Value, k: &str) -> f64 {
     doc["results"][k].as_f64().unwrap_or_else(|| panic!("{k}"))
 }
 
+/// Runs a capsize workbook (with extra arguments) and returns its JSON document.
+fn run_path(wb: &std::path::Path, extra: &[&str]) -> serde_json::Value {
+    let o = format!("{}/", wb.parent().expect("dir").display());
+    let mut args = vec!["run", wb.to_str().expect("utf8"), "-o", &o, "--json", "-", "--quiet"];
+    args.extend_from_slice(extra);
+    let (code, out, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    serde_json::from_str(&out).expect("json")
+}
+
 #[test]
 fn csv_samples_give_the_same_answer_as_the_sheet() {
+    // Samples that differ from the template's: the CSV must replace the sheet's samples.
+    let other = synthetic_samples(7, 99);
     let dir = tempfile::tempdir().expect("tmp");
-    let wb = dir.path().join("cr.xlsx");
-    save(&template("capsize-risk"), &wb);
+    let template_wb = dir.path().join("cr.xlsx");
+    save(&template("capsize-risk"), &template_wb);
+    let mut sheets = template("capsize-risk");
+    let samples = sheets
+        .iter_mut()
+        .find(|s| s.name == "Samples")
+        .expect("Samples sheet");
+    samples.cells.retain(|(r, _, _)| *r <= 2);
+    seakeep::kinds::capsize_risk::fill_samples(samples, &other);
+    let sheet_wb = dir.path().join("other.xlsx");
+    save(&sheets, &sheet_wb);
     let csv = dir.path().join("s.csv");
-    write_csv(&csv, &synthetic_samples(5, 2026));
-    let o = format!("{}/", dir.path().display());
-    let (code, a, err) = run(&[
-        "run",
-        wb.to_str().expect("utf8"),
-        "-o",
-        &o,
-        "--json",
-        "-",
-        "--quiet",
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let (code, b, err) = run(&[
-        "run",
-        wb.to_str().expect("utf8"),
-        "-o",
-        &o,
-        "--json",
-        "-",
-        "--quiet",
-        "--samples",
-        csv.to_str().expect("utf8"),
-    ]);
-    assert_eq!(code, 0, "{err}");
-    let (a, b): (serde_json::Value, serde_json::Value) = (
-        serde_json::from_str(&a).expect("a"),
-        serde_json::from_str(&b).expect("b"),
+    write_csv(&csv, &other);
+    let from_sheet = run_path(&sheet_wb, &[]);
+    let from_csv = run_path(&template_wb, &["--samples", csv.to_str().expect("utf8")]);
+    let template_only = run_path(&template_wb, &[]);
+    assert_eq!(from_sheet["results"], from_csv["results"]);
+    assert_eq!(from_sheet["tables"]["conditions"], from_csv["tables"]["conditions"]);
+    assert_ne!(
+        from_csv["results"]["capsize_probability_exposure"],
+        template_only["results"]["capsize_probability_exposure"],
+        "the CSV samples were not used"
     );
-    assert_eq!(a["results"], b["results"]);
 }
 
 #[test]

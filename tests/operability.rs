@@ -130,32 +130,40 @@ fn the_external_table_of_closed_form_raos_gives_the_closed_form_operability() {
     assert!(!warnings.contains("above the last row"), "{warnings}");
 }
 
-#[test]
-fn the_rao_table_from_csv_gives_the_same_results_as_the_sheet() {
+/// Writes the RAO sheet of the external-RAO example as CSV, amplitudes multiplied by `scale`.
+fn rao_csv(path: &std::path::Path, scale: f64) {
     let book =
         Book::open(&root().join("workbooks/operability_frigate_external_rao.xlsx")).expect("book");
     let sheet = book.sheet("RAO").expect("RAO sheet");
-    let dir = tempfile::tempdir().expect("tmp");
-    let csv = dir.path().join("frigate_rao.csv");
-    let mut f = std::io::BufWriter::new(std::fs::File::create(&csv).expect("csv"));
-    let mut header_seen = false;
+    let mut f = std::io::BufWriter::new(std::fs::File::create(path).expect("csv"));
+    let mut header: Option<Vec<String>> = None;
     let last = sheet.last_row().expect("rows");
     for r in 0..=last {
         let cells: Vec<String> = (0..9)
-            .map(|c| match sheet.get(r, c) {
-                Some(seakeep::workbook::Value::Number(x)) => format!("{x}"),
-                Some(seakeep::workbook::Value::Text(s)) => s.clone(),
-                _ => String::new(),
+            .map(|c| {
+                let amp = header.as_ref().is_some_and(|h| h[c as usize].contains("_amp_"));
+                match sheet.get(r, c) {
+                    Some(seakeep::workbook::Value::Number(x)) if amp => format!("{}", x * scale),
+                    Some(seakeep::workbook::Value::Number(x)) => format!("{x}"),
+                    Some(seakeep::workbook::Value::Text(s)) => s.clone(),
+                    _ => String::new(),
+                }
             })
             .collect();
         if cells[0] == "speed_kn" {
-            header_seen = true;
+            header = Some(cells.clone());
         }
-        if header_seen {
+        if header.is_some() {
             writeln!(f, "{}", cells.join(",")).expect("write");
         }
     }
-    drop(f);
+}
+
+#[test]
+fn the_rao_table_from_csv_gives_the_same_results_as_the_sheet() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let csv = dir.path().join("frigate_rao.csv");
+    rao_csv(&csv, 1.0);
     let a = run_example("operability_frigate_external_rao.xlsx", &[]);
     let b = run_example(
         "operability_frigate_external_rao.xlsx",
@@ -163,6 +171,17 @@ fn the_rao_table_from_csv_gives_the_same_results_as_the_sheet() {
     );
     assert_eq!(a["results"], b["results"]);
     assert_eq!(a["tables"]["limiting_hs"], b["tables"]["limiting_hs"]);
+    // The CSV replaces the sheet: doubled motions lower every mission's operability.
+    let doubled = dir.path().join("doubled.csv");
+    rao_csv(&doubled, 2.0);
+    let c = run_example(
+        "operability_frigate_external_rao.xlsx",
+        &["--rao", doubled.to_str().expect("utf8")],
+    );
+    let pct = |d: &J, k: &str| d["results"][k].as_f64().expect(k);
+    for k in ["operability_transit_pct", "operability_all_pct"] {
+        assert!(pct(&c, k) < pct(&a, k) - 1.0, "{k}: {} vs {}", pct(&c, k), pct(&a, k));
+    }
 }
 
 #[test]
