@@ -295,4 +295,3 @@ fn no_two_files_import_each_other() {
         bad.join("\n")
     );
 }
-

@@ -23,7 +23,15 @@ fn results(doc: &serde_json::Value, k: &str) -> f64 {
 /// Runs a capsize workbook (with extra arguments) and returns its JSON document.
 fn run_path(wb: &std::path::Path, extra: &[&str]) -> serde_json::Value {
     let o = format!("{}/", wb.parent().expect("dir").display());
-    let mut args = vec!["run", wb.to_str().expect("utf8"), "-o", &o, "--json", "-", "--quiet"];
+    let mut args = vec![
+        "run",
+        wb.to_str().expect("utf8"),
+        "-o",
+        &o,
+        "--json",
+        "-",
+        "--quiet",
+    ];
     args.extend_from_slice(extra);
     let (code, out, err) = run(&args);
     assert_eq!(code, 0, "{err}");
@@ -52,7 +60,10 @@ fn csv_samples_give_the_same_answer_as_the_sheet() {
     let from_csv = run_path(&template_wb, &["--samples", csv.to_str().expect("utf8")]);
     let template_only = run_path(&template_wb, &[]);
     assert_eq!(from_sheet["results"], from_csv["results"]);
-    assert_eq!(from_sheet["tables"]["conditions"], from_csv["tables"]["conditions"]);
+    assert_eq!(
+        from_sheet["tables"]["conditions"],
+        from_csv["tables"]["conditions"]
+    );
     assert_ne!(
         from_csv["results"]["capsize_probability_exposure"],
         template_only["results"]["capsize_probability_exposure"],

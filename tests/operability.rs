@@ -141,7 +141,9 @@ fn rao_csv(path: &std::path::Path, scale: f64) {
     for r in 0..=last {
         let cells: Vec<String> = (0..9)
             .map(|c| {
-                let amp = header.as_ref().is_some_and(|h| h[c as usize].contains("_amp_"));
+                let amp = header
+                    .as_ref()
+                    .is_some_and(|h| h[c as usize].contains("_amp_"));
                 match sheet.get(r, c) {
                     Some(seakeep::workbook::Value::Number(x)) if amp => format!("{}", x * scale),
                     Some(seakeep::workbook::Value::Number(x)) => format!("{x}"),
@@ -180,7 +182,12 @@ fn the_rao_table_from_csv_gives_the_same_results_as_the_sheet() {
     );
     let pct = |d: &J, k: &str| d["results"][k].as_f64().expect(k);
     for k in ["operability_transit_pct", "operability_all_pct"] {
-        assert!(pct(&c, k) < pct(&a, k) - 1.0, "{k}: {} vs {}", pct(&c, k), pct(&a, k));
+        assert!(
+            pct(&c, k) < pct(&a, k) - 1.0,
+            "{k}: {} vs {}",
+            pct(&c, k),
+            pct(&a, k)
+        );
     }
 }
 

@@ -524,7 +524,7 @@ fn modes(ctx: &ReadCtx<'_>, ship: &crate::models::cfe::Ship) -> Result<[Damping;
             pitch: ctx.num(pitch)?,
         };
         ship.with_damping(m.roll_added, m.pitch).map_err(|e| {
-            let k = if e.quantity == "pitch_damping" {
+            let k = if e.quantity == crate::models::Quantity::PitchDamping {
                 pitch
             } else {
                 roll

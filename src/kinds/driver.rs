@@ -443,6 +443,11 @@ impl<'a> ReadCtx<'a> {
         }
     }
 
+    /// A model's validation error located at the cell of the key it is about.
+    pub fn model(&self, e: &crate::models::ModelError) -> Problem {
+        self.at(super::keys::key_of(e.quantity), super::keys::message(e))
+    }
+
     /// Reads the `Formulas` sheet with `known` as the variables (kinds with
     /// [`Kind::OWN_FORMULAS`]); the set becomes the one reported unless
     /// [`ReadCtx::report_formulas`] replaces it.

@@ -1042,7 +1042,7 @@ fn locations(
         let fb = r.num("freeboard_m").unwrap_or(f64::INFINITY);
         match Point::new(x, y, z, lpp, kg, d, fb) {
             Ok(p) => points.push(p),
-            Err(e) => problems.push(at(e.to_string())),
+            Err(e) => problems.push(at(super::keys::message(&e))),
         }
         names.push((name, key));
     }
@@ -1494,7 +1494,7 @@ impl Kind for Operability {
             periods_are_tp: case.periods_are_tp,
         };
         let r = case.evaluate(&formulas).map_err(|e| {
-            if e.quantity == "formula" {
+            if e.quantity == crate::models::Quantity::Formula {
                 vec![Problem::sheet("Formulas", e.message.clone())]
             } else {
                 vec![Problem::general(format!("operability model: {e}"))]

@@ -9,6 +9,7 @@ use crate::models::cfe::{
     block_coefficient_from_displacement, RollModel, Ship, ShipParticulars, SmithFactor,
 };
 use crate::models::short_term::Spreading;
+use crate::models::Quantity;
 use crate::workbook::Problem;
 
 const POS: Ty = Ty::Number(Bound::Excl(0.0), Bound::Open);
@@ -267,9 +268,9 @@ pub fn resolve(
     };
     let ship = Ship::new(particulars).map_err(|e| {
         let key = match e.quantity {
-            "roll_added_damping" => mu_key,
-            "pitch_damping" => cp_key,
-            q => q,
+            Quantity::RollAddedDamping => mu_key,
+            Quantity::PitchDamping => cp_key,
+            q => super::keys::key_of(q),
         };
         vec![params.located(key, sheet, format!("'{key}' {}", e.message))]
     })?;

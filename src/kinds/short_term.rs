@@ -614,7 +614,7 @@ fn locations(
     let n = |k: &str| ctx.num(k);
     let (x, y, z) = (n("point_x_m")?, n("point_y_m")?, n("point_z_m")?);
     let point = Point::new(x, y, z, lpp, kg, n("local_draught_m")?, n("freeboard_m")?)
-        .map_err(|e| vec![ctx.at(e.quantity, e.to_string())])?;
+        .map_err(|e| vec![ctx.model(&e)])?;
     let mut locs = vec![Location {
         name: "point".into(),
         xyz: (x, y, z),
@@ -641,7 +641,12 @@ fn locations(
                 point,
                 has_freeboard: fb.is_some(),
             }),
-            Err(e) => problems.push(Problem::cell("Locations", r.row, 0, e.to_string())),
+            Err(e) => problems.push(Problem::cell(
+                "Locations",
+                r.row,
+                0,
+                super::keys::message(&e),
+            )),
         }
     }
     if problems.is_empty() {
@@ -680,17 +685,16 @@ impl Kind for ShortTerm {
     fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
         let (ship, warnings) = resolve(&mut ctx.params, "Short_term_stat", ctx.overrides)?;
         ctx.notes.warnings.extend(warnings);
-        let shape = SpectrumShape::new(ctx.num("gamma")?)
-            .map_err(|e| vec![ctx.at("gamma", e.to_string())])?;
+        let shape = SpectrumShape::new(ctx.num("gamma")?).map_err(|e| vec![ctx.model(&e)])?;
         let sea = SeaState::from_tz(ctx.num("hs_m")?, ctx.num("tz_s")?, shape)
-            .map_err(|e| vec![ctx.at(e.quantity, e.to_string())])?;
+            .map_err(|e| vec![ctx.model(&e)])?;
         let condition = Condition::new(ctx.num("speed_kn")?, ctx.num("heading_deg")?)
-            .map_err(|e| vec![ctx.at(e.quantity, e.to_string())])?;
+            .map_err(|e| vec![ctx.model(&e)])?;
         let operator = Operator::new(
             ctx.num("operator_half_stance_m")?,
             ctx.num("operator_cg_height_m")?,
         )
-        .map_err(|e| vec![ctx.at(e.quantity, e.to_string())])?;
+        .map_err(|e| vec![ctx.model(&e)])?;
         let sp = ship.particulars();
         let locations = locations(ctx, sp.lpp, sp.kg, sp.draught)?;
         ctx.notes

@@ -3,7 +3,7 @@
 //! error, scaling of unsimulated lower wave heights, aggregation and annual conversion.
 
 use super::long_term::solve_decreasing;
-use super::ModelError;
+use super::{ModelError, Quantity};
 use std::f64::consts::PI;
 
 /// Euler–Mascheroni constant as the study used it.
@@ -82,7 +82,7 @@ pub fn fit(samples: &[f64], s: &FitSettings) -> Result<Gumbel, ModelError> {
     let n = samples.len();
     if n < 3 {
         return Err(ModelError::new(
-            "samples",
+            Quantity::Samples,
             format!("a condition needs at least 3 samples, found {n}"),
         ));
     }
@@ -90,7 +90,7 @@ pub fn fit(samples: &[f64], s: &FitSettings) -> Result<Gumbel, ModelError> {
     x.sort_by(f64::total_cmp);
     if x[n - 1] == x[0] {
         return Err(ModelError::new(
-            "samples",
+            Quantity::Samples,
             "all samples of the condition are equal; no scale can be fitted",
         ));
     }
@@ -124,7 +124,7 @@ pub fn fit(samples: &[f64], s: &FitSettings) -> Result<Gumbel, ModelError> {
             });
             if sxx <= 0.0 || sxy <= 0.0 {
                 return Err(ModelError::new(
-                    "samples",
+                    Quantity::Samples,
                     "the samples in the fit range are all equal; widen fit_upper_range_deg",
                 ));
             }

@@ -1,7 +1,7 @@
 //! Closed-form RAOs of Jensen, Mansour & Olsen (2004): heave, pitch, roll and the vertical
 //! bending moment amidships (spec/cfe.md). All quantities SI, per metre of wave amplitude.
 
-use super::{exp_neg, heading_cos_sin, positive, sinc, ModelError, G, KNOT, RHO};
+use super::{exp_neg, heading_cos_sin, positive, sinc, ModelError, Quantity, G, KNOT, RHO};
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -157,12 +157,15 @@ impl Condition {
     pub fn new(speed_kn: f64, heading_deg: f64) -> Result<Self, ModelError> {
         if !(speed_kn.is_finite() && speed_kn >= 0.0) {
             return Err(ModelError::new(
-                "speed_kn",
+                Quantity::Speed,
                 format!("must be ≥ 0, found {speed_kn}"),
             ));
         }
         if !heading_deg.is_finite() {
-            return Err(ModelError::new("heading_deg", "must be a finite number"));
+            return Err(ModelError::new(
+                Quantity::Heading,
+                "must be a finite number",
+            ));
         }
         let (c, s) = heading_cos_sin(heading_deg);
         Ok(Self {
@@ -205,41 +208,41 @@ impl Ship {
     /// # Errors
     /// The first particular outside its range (spec/sheets.md §0).
     pub fn new(p: ShipParticulars) -> Result<Self, ModelError> {
-        positive("lpp_m", p.lpp)?;
-        positive("breadth_m", p.breadth)?;
-        positive("draught_m", p.draught)?;
-        positive("gm_m", p.gm)?;
-        positive("kg_m", p.kg)?;
+        positive(Quantity::Lpp, p.lpp)?;
+        positive(Quantity::Breadth, p.breadth)?;
+        positive(Quantity::Draught, p.draught)?;
+        positive(Quantity::Gm, p.gm)?;
+        positive(Quantity::Kg, p.kg)?;
         let cb = p.block_coefficient;
         if !(cb.is_finite() && cb > 0.0 && cb <= 1.0) {
             return Err(ModelError::new(
-                "block_coefficient",
+                Quantity::BlockCoefficient,
                 format!("must lie in (0, 1], found {cb}"),
             ));
         }
         let cwp = p.waterplane_coefficient;
         if !(cwp.is_finite() && cwp >= cb && cwp <= 1.0) {
             return Err(ModelError::new(
-                "waterplane_coefficient",
+                Quantity::WaterplaneCoefficient,
                 format!("must lie in [C_B, 1] = [{cb}, 1], found {cwp}"),
             ));
         }
         let delta = p.roll_split;
         if !(delta.is_finite() && delta > 0.0 && delta < cwp) {
             return Err(ModelError::new(
-                "roll_split",
+                Quantity::RollSplit,
                 format!("must lie in (0, C_WP) = (0, {cwp}), found {delta}"),
             ));
         }
         if !(p.roll_period.is_finite() && p.roll_period >= 0.0) {
             return Err(ModelError::new(
-                "roll_period_s",
+                Quantity::RollPeriod,
                 "must be 0 (IMO estimate) or positive",
             ));
         }
         if !(p.roll_added_damping.is_finite() && p.roll_added_damping >= 0.01) {
             return Err(ModelError::new(
-                "roll_added_damping",
+                Quantity::RollAddedDamping,
                 format!(
                     "must be at least 0.01 of critical, found {}",
                     p.roll_added_damping
@@ -248,7 +251,7 @@ impl Ship {
         }
         if !(p.pitch_damping.is_finite() && (0.0..=1.0).contains(&p.pitch_damping)) {
             return Err(ModelError::new(
-                "pitch_damping",
+                Quantity::PitchDamping,
                 format!("must lie in [0, 1], found {}", p.pitch_damping),
             ));
         }
@@ -258,7 +261,7 @@ impl Ship {
             .unwrap_or(0.73 + 0.6 * (p.kg - t) / t);
         if p.roll_model == RollModel::Slope && !(r_e > 0.0 && r_e <= 1.5) {
             return Err(ModelError::new(
-                "effective_wave_slope",
+                Quantity::EffectiveWaveSlope,
                 format!("must lie in (0, 1.5], found {r_e}; enter a value"),
             ));
         }

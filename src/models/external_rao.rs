@@ -4,7 +4,7 @@
 //! rigid-body kinematics (spec/responses.md §1) and interpolated linearly in ω as complex
 //! numbers (real and imaginary parts, never amplitude and wrapped phase).
 
-use super::{ModelError, G};
+use super::{ModelError, Quantity, G};
 use num_complex::Complex64;
 
 /// How the table's phases are counted.
@@ -97,13 +97,13 @@ impl RaoTable {
     ) -> Result<Self, ModelError> {
         if omega.len() != motions.len() {
             return Err(ModelError::new(
-                "omega_rad_s",
+                Quantity::Omega,
                 "the frequency and RAO columns differ in length",
             ));
         }
         if omega.len() < 2 {
             return Err(ModelError::new(
-                "omega_rad_s",
+                Quantity::Omega,
                 format!(
                     "speed {speed_kn} kn, heading {heading_deg}°: at least two frequencies are needed"
                 ),
@@ -112,13 +112,13 @@ impl RaoTable {
         for (i, w) in omega.iter().enumerate() {
             if !(w.is_finite() && *w > 0.0) {
                 return Err(ModelError::new(
-                    "omega_rad_s",
+                    Quantity::Omega,
                     format!("row {i}: frequency must be positive, found {w}"),
                 ));
             }
             if i > 0 && *w <= omega[i - 1] {
                 return Err(ModelError::new(
-                    "omega_rad_s",
+                    Quantity::Omega,
                     format!(
                         "row {i}: frequencies must increase strictly ({} then {w})",
                         omega[i - 1]
@@ -131,7 +131,7 @@ impl RaoTable {
             .flatten()
             .any(|z| !(z.re.is_finite() && z.im.is_finite()))
         {
-            return Err(ModelError::new("rao", "non-finite RAO value"));
+            return Err(ModelError::new(Quantity::Rao, "non-finite RAO value"));
         }
         Ok(Self {
             speed_kn,

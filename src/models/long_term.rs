@@ -7,7 +7,7 @@
 use super::cfe::{Condition, Ship};
 use super::short_term::Spreading;
 use super::waves::{sigmas_changed, Grid, Moments, SeaState, SpectrumShape, GRID_MAX, GRID_START};
-use super::{exp_neg, ModelError};
+use super::{exp_neg, ModelError, Quantity};
 use rayon::prelude::*;
 
 /// Seconds in a year of 365.25 days.
@@ -50,7 +50,7 @@ impl Mixture {
         let rate: f64 = components.iter().map(|c| c.p * c.nu).sum();
         if rate.is_nan() || rate <= 0.0 {
             return Err(ModelError::new(
-                "profile",
+                Quantity::Profile,
                 "no condition of the profile has bending-moment cycles",
             ));
         }
@@ -193,7 +193,7 @@ pub fn solve_decreasing(f: impl Fn(f64) -> f64, scale: f64) -> Result<f64, Model
     let f0 = f(0.0);
     if f0.is_nan() || f0 <= 0.0 {
         return Err(ModelError::new(
-            "root",
+            Quantity::Root,
             "no root: the function is not positive at 0",
         ));
     }
@@ -214,13 +214,13 @@ fn solve_from(f: impl Fn(f64) -> f64, lo: f64, f_lo: f64, hi: f64) -> Result<f64
             f64::MIN_POSITIVE
         };
         if hi > 1e300 {
-            return Err(ModelError::new("root", "no root below 1e300"));
+            return Err(ModelError::new(Quantity::Root, "no root below 1e300"));
         }
         f_hi = f(hi);
     }
     if f_hi.is_nan() {
         return Err(ModelError::new(
-            "root",
+            Quantity::Root,
             "the function is NaN at the bracket end",
         ));
     }
@@ -246,7 +246,7 @@ fn solve_from(f: impl Fn(f64) -> f64, lo: f64, f_lo: f64, hi: f64) -> Result<f64
         let fx = f(x);
         if fx.is_nan() {
             return Err(ModelError::new(
-                "root",
+                Quantity::Root,
                 "the function is NaN inside the bracket",
             ));
         }
@@ -293,7 +293,7 @@ pub fn solve_newton_bracketed(
         let (g, d) = gd(x);
         if g.is_nan() {
             return Err(ModelError::new(
-                "root",
+                Quantity::Root,
                 "the function is NaN inside the bracket",
             ));
         }
@@ -343,7 +343,7 @@ pub fn level_with_slope(
         lo = hi;
         hi *= 2.0;
         if hi > 1e300 {
-            return Err(ModelError::new("root", "no root below 1e300"));
+            return Err(ModelError::new(Quantity::Root, "no root below 1e300"));
         }
     }
     solve_newton_bracketed(g, lo, hi, hi)
@@ -500,7 +500,7 @@ pub fn vbm_unit_moments(
     vbm_unit_moments_speeds(ship, &[speed_kn], heading, tz, shape, spreading)?
         .into_iter()
         .next()
-        .ok_or_else(|| ModelError::new("sweep", "no speed"))
+        .ok_or_else(|| ModelError::new(Quantity::Sweep, "no speed"))
 }
 
 /// Unit-Hs moments, the Simpson count used and whether the 0.1 % test passed.

@@ -21,18 +21,131 @@ pub const RHO: f64 = 1025.0;
 /// One knot in m/s.
 pub const KNOT: f64 = 1852.0 / 3600.0;
 
+/// The model input (or model step) a [`ModelError`] is about. The workbook kinds map each
+/// to the key a user entered; the models know no workbook keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Quantity {
+    /// Length between perpendiculars.
+    Lpp,
+    /// Breadth.
+    Breadth,
+    /// Draught.
+    Draught,
+    /// Block coefficient.
+    BlockCoefficient,
+    /// Waterplane coefficient.
+    WaterplaneCoefficient,
+    /// Metacentric height.
+    Gm,
+    /// Centre of gravity above the baseline.
+    Kg,
+    /// Natural roll period.
+    RollPeriod,
+    /// Split of the two-part roll hull.
+    RollSplit,
+    /// Added roll damping.
+    RollAddedDamping,
+    /// Pitch damping.
+    PitchDamping,
+    /// Effective wave slope of the slope roll model.
+    EffectiveWaveSlope,
+    /// Ship speed.
+    Speed,
+    /// Wave heading.
+    Heading,
+    /// Significant wave height.
+    Hs,
+    /// Mean zero up-crossing period.
+    Tz,
+    /// Peak period.
+    Tp,
+    /// JONSWAP peak enhancement.
+    Gamma,
+    /// A point's x.
+    PointX,
+    /// A point's y.
+    PointY,
+    /// A point's z.
+    PointZ,
+    /// Local draught at a point.
+    LocalDraught,
+    /// Freeboard at a point.
+    Freeboard,
+    /// Operator half stance width.
+    OperatorHalfStance,
+    /// Operator centre of gravity above the deck.
+    OperatorCgHeight,
+    /// A wave frequency.
+    Omega,
+    /// An RAO value.
+    Rao,
+    /// An operational profile.
+    Profile,
+    /// Simulated samples.
+    Samples,
+    /// An integration grid.
+    Grid,
+    /// A root search.
+    Root,
+    /// A set of sweeps.
+    Sweep,
+    /// A plugin formula.
+    Formula,
+}
+
+impl Quantity {
+    /// The quantity in words, for messages.
+    pub fn words(self) -> &'static str {
+        match self {
+            Quantity::Lpp => "length between perpendiculars",
+            Quantity::Breadth => "breadth",
+            Quantity::Draught => "draught",
+            Quantity::BlockCoefficient => "block coefficient",
+            Quantity::WaterplaneCoefficient => "waterplane coefficient",
+            Quantity::Gm => "metacentric height GM",
+            Quantity::Kg => "centre of gravity KG",
+            Quantity::RollPeriod => "natural roll period",
+            Quantity::RollSplit => "roll split",
+            Quantity::RollAddedDamping => "added roll damping",
+            Quantity::PitchDamping => "pitch damping",
+            Quantity::EffectiveWaveSlope => "effective wave slope",
+            Quantity::Speed => "speed",
+            Quantity::Heading => "heading",
+            Quantity::Hs => "significant wave height",
+            Quantity::Tz => "zero up-crossing period",
+            Quantity::Tp => "peak period",
+            Quantity::Gamma => "peak enhancement γ",
+            Quantity::PointX => "x of the point",
+            Quantity::PointY => "y of the point",
+            Quantity::PointZ => "z of the point",
+            Quantity::LocalDraught => "local draught",
+            Quantity::Freeboard => "freeboard",
+            Quantity::OperatorHalfStance => "operator half stance",
+            Quantity::OperatorCgHeight => "operator centre of gravity height",
+            Quantity::Omega => "wave frequency",
+            Quantity::Rao => "RAO",
+            Quantity::Profile => "operational profile",
+            Quantity::Samples => "samples",
+            Quantity::Grid => "integration grid",
+            Quantity::Root => "root search",
+            Quantity::Sweep => "sweeps",
+            Quantity::Formula => "formula",
+        }
+    }
+}
+
 /// A model input that failed validation: which quantity, and why.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{quantity}: {message}")]
+#[error("{}: {message}", quantity.words())]
 pub struct ModelError {
-    /// The input key or quantity the problem refers to (e.g. `lpp_m`).
-    pub quantity: &'static str,
+    /// The input or step the problem refers to.
+    pub quantity: Quantity,
     /// What is wrong, in words an engineer understands.
     pub message: String,
 }
 
 impl ModelError {
-    pub(crate) fn new(quantity: &'static str, message: impl Into<String>) -> Self {
+    pub(crate) fn new(quantity: Quantity, message: impl Into<String>) -> Self {
         Self {
             quantity,
             message: message.into(),
@@ -41,7 +154,7 @@ impl ModelError {
 }
 
 /// Checks that `value` is finite and strictly positive.
-pub(crate) fn positive(quantity: &'static str, value: f64) -> Result<f64, ModelError> {
+pub(crate) fn positive(quantity: Quantity, value: f64) -> Result<f64, ModelError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {

@@ -12,7 +12,7 @@ use super::external_rao::{Coverage, ExternalRaos};
 use super::responses::{mii_per_hour, msi_pct, EventRates, Operator, Point, PointMoments};
 use super::short_term::Spreading;
 use super::waves::{converge, peak, Moments, SeaState, SpectrumShape};
-use super::{ModelError, G};
+use super::{ModelError, Quantity, G};
 use num_complex::Complex64;
 
 /// Where the motions come from.
@@ -602,7 +602,7 @@ impl OperabilityCase {
                 MotionSource::External(x) => {
                     Some(x.table(speed_kn, heading_deg + off).ok_or_else(|| {
                         ModelError::new(
-                            "rao",
+                            Quantity::Rao,
                             format!(
                                 "the RAO table has no rows for speed {speed_kn} kn and heading {}°",
                                 (heading_deg + off).rem_euclid(360.0)
@@ -972,7 +972,7 @@ impl OperabilityCase {
                                 (speed, heading, *period),
                                 &mut failed,
                             )
-                            .map_err(|m| ModelError::new("formula", m))?;
+                            .map_err(|m| ModelError::new(Quantity::Formula, m))?;
                         if failed {
                             calm.push(ci);
                         }

@@ -3,7 +3,7 @@
 
 use super::cfe::{Condition, Rao};
 use super::waves::Moments;
-use super::{positive, ModelError, G};
+use super::{positive, ModelError, Quantity, G};
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -36,16 +36,20 @@ impl Point {
         local_draught: f64,
         freeboard: f64,
     ) -> Result<Self, ModelError> {
-        for (q, v) in [("x_m", x), ("y_m", y), ("z_m", z)] {
+        for (q, v) in [
+            (Quantity::PointX, x),
+            (Quantity::PointY, y),
+            (Quantity::PointZ, z),
+        ] {
             if !v.is_finite() {
                 return Err(ModelError::new(q, "must be a finite number"));
             }
         }
-        positive("local_draught_m", local_draught)?;
+        positive(Quantity::LocalDraught, local_draught)?;
         // An infinite freeboard stands for "no deck at risk" (no deck wetness).
         if freeboard.is_nan() || freeboard <= 0.0 {
             return Err(ModelError::new(
-                "freeboard_m",
+                Quantity::Freeboard,
                 format!("must be a positive number, found {freeboard}"),
             ));
         }
@@ -74,8 +78,8 @@ impl Operator {
     /// # Errors
     /// l or h not positive.
     pub fn new(half_stance: f64, cg_height: f64) -> Result<Self, ModelError> {
-        positive("operator_half_stance_m", half_stance)?;
-        positive("operator_cg_height_m", cg_height)?;
+        positive(Quantity::OperatorHalfStance, half_stance)?;
+        positive(Quantity::OperatorCgHeight, cg_height)?;
         Ok(Self {
             half_stance,
             cg_height,

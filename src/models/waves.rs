@@ -1,7 +1,7 @@
 //! Wave spectra, encounter frequency, integration grids, spectral moments and short-term
 //! statistics (spec/waves.md).
 
-use super::{positive, ModelError, G};
+use super::{positive, ModelError, Quantity, G};
 use std::f64::consts::PI;
 
 /// Lower end of the integration range as a multiple of ω_p (spec/waves.md §3).
@@ -46,7 +46,7 @@ impl SpectrumShape {
     pub fn new(gamma: f64) -> Result<Self, ModelError> {
         if !(gamma.is_finite() && (1.0..=10.0).contains(&gamma)) {
             return Err(ModelError::new(
-                "gamma",
+                Quantity::Gamma,
                 format!("must lie in [1, 10], found {gamma}"),
             ));
         }
@@ -154,8 +154,8 @@ impl SeaState {
     /// # Errors
     /// Hs or Tz not positive.
     pub fn from_tz(hs: f64, tz: f64, shape: SpectrumShape) -> Result<Self, ModelError> {
-        positive("hs_m", hs)?;
-        positive("tz_s", tz)?;
+        positive(Quantity::Hs, hs)?;
+        positive(Quantity::Tz, tz)?;
         Ok(Self {
             hs,
             tp: tz / shape.tz_over_tp,
@@ -168,8 +168,8 @@ impl SeaState {
     /// # Errors
     /// Hs or Tp not positive.
     pub fn from_tp(hs: f64, tp: f64, shape: SpectrumShape) -> Result<Self, ModelError> {
-        positive("hs_m", hs)?;
-        positive("tp_s", tp)?;
+        positive(Quantity::Hs, hs)?;
+        positive(Quantity::Tp, tp)?;
         Ok(Self { hs, tp, shape })
     }
 
@@ -232,12 +232,15 @@ impl Grid {
     pub fn simpson(lo: f64, hi: f64, n: usize) -> Result<Self, ModelError> {
         if n < 3 || n % 2 == 0 {
             return Err(ModelError::new(
-                "grid",
+                Quantity::Grid,
                 format!("needs an odd count ≥ 3, found {n}"),
             ));
         }
         if !(lo.is_finite() && hi.is_finite() && hi > lo) {
-            return Err(ModelError::new("grid", format!("empty range [{lo}, {hi}]")));
+            return Err(ModelError::new(
+                Quantity::Grid,
+                format!("empty range [{lo}, {hi}]"),
+            ));
         }
         let h = (hi - lo) / (n - 1) as f64;
         let omega = (0..n).map(|i| lo + h * i as f64).collect();
