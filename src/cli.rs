@@ -1,4 +1,4 @@
-//! The command line (SPEC.md §2): `run`, `check`, `template`, `models`; exit codes 0
+//! The command line (docs/CONTRACT.md §2): `run`, `check`, `template`, `models`; exit codes 0
 //! (success), 2 (invalid input, every problem listed), 1 (internal or output error).
 
 use crate::engine::formulas::FUNCTIONS;
@@ -401,7 +401,7 @@ fn scalar_json(v: Option<Scalar>) -> J {
     }
 }
 
-/// The JSON document of a successful run (SPEC.md §3).
+/// The JSON document of a successful run (docs/CONTRACT.md §3).
 pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
     let mut results = Map::new();
     for e in &r.results {

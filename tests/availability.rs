@@ -1,5 +1,5 @@
 //! The availability kind through the binary: counts versus probabilities, normalisation
-//! warnings, reordering of list tables, variants, and every rejection of spec/sheets.md §3.
+//! warnings, reordering of list tables, variants, and every rejection of docs/WORKBOOKS.md §3.
 #![allow(clippy::needless_range_loop)]
 
 mod common;

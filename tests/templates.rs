@@ -1,5 +1,5 @@
 //! The committed templates are what `seakeep template KIND` writes: same sheets, same
-//! cells, same values (SPEC.md §5).
+//! cells, same values (docs/CONTRACT.md §5).
 
 mod common;
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Independent cross-check of the short-term golden values (plain Python, no packages).
 
-Re-implements, from spec/cfe.md §2 and §4 as printed (magnitude forms, not the complex
-form the Rust code uses), the heave, pitch and VBM RAOs, the PM spectrum of spec/waves.md §2
+Re-implements, from docs/models/cfe.md §2 and §4 as printed (magnitude forms, not the complex
+form the Rust code uses), the heave, pitch and VBM RAOs, the PM spectrum of docs/models/waves.md §2
 and a trapezoidal integral on a much finer grid, for the worked example
 workbooks/short_term_fast_ferry.xlsx, and compares the RMS values with the golden JSON.
 Expected agreement: about 0.1 % (the spec allows 0.5 % for an independent check).
@@ -17,7 +17,7 @@ G, RHO, KN = 9.81, 1025.0, 1852.0 / 3600.0
 L, B0, T, CB = 88.0, 17.1, 2.7, 0.40
 V, MU = 38.0 * KN, math.radians(150.0)
 HS, TZ = 2.5, 6.5
-TP = TZ / 0.710371  # γ = 1 (spec/waves.md §2)
+TP = TZ / 0.710371  # γ = 1 (docs/models/waves.md §2)
 
 
 def spectrum(w):

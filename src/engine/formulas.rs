@@ -1,4 +1,4 @@
-//! Plugin formulas (SPEC.md §6): named evalexpr expressions in floating point, evaluated in
+//! Plugin formulas (docs/CONTRACT.md §6): named evalexpr expressions in floating point, evaluated in
 //! dependency order like spreadsheet cells.
 //!
 //! Dialect: evalexpr 11 with every integer literal read as a float (`1/2` = 0.5), `^` for

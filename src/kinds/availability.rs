@@ -1,5 +1,5 @@
 //! Kind `availability`: availability and active-stabilisation cost of a fast craft at its
-//! service speed over a scatter diagram and an incidence distribution (spec/sheets.md §3).
+//! service speed over a scatter diagram and an incidence distribution (docs/WORKBOOKS.md §3).
 
 use super::driver::{
     num, record_word, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow,

@@ -1,5 +1,5 @@
-//! Kind `capsize-risk`: capsize risk from simulated maximum roll angles (spec/sheets.md §5,
-//! spec/risk.md §2).
+//! Kind `capsize-risk`: capsize risk from simulated maximum roll angles (docs/WORKBOOKS.md §5,
+//! docs/models/capsize.md).
 
 use super::driver::{
     num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow, SideInput, SideMode,

@@ -1,5 +1,5 @@
 //! Kind `long-term-vbm`: long-term distribution of the midship vertical wave bending moment
-//! over an operational profile and a scatter diagram (spec/sheets.md §2, spec/risk.md §1).
+//! over an operational profile and a scatter diagram (docs/WORKBOOKS.md §2, docs/models/long_term.md).
 
 use super::driver::{num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow};
 use super::scatter::normalise_matrix;
@@ -1020,8 +1020,8 @@ fn shares(
 fn long_term_notes(input: &Input, sw: &Sweeps, lv: &Levels, notes: &mut Notes) {
     let n_grid = sw.unit.iter().map(|u| u.1).max().unwrap_or(0);
     notes.log.push(format!("{} unit-Hs VBM sweeps ({} (speed, heading) pairs × {} Tz columns + {} check headings), largest Simpson grid {n_grid} points", sw.triples.len(), sw.pairs.len(), input.scatter.tz.len(), sw.check_headings.len()));
-    notes.log.push(format!("[E] non-linear hog/sag: ε = (r − 1)/(r + 1) with r the IACS sag/hog rule ratio × (1 + bow_flare_coefficient); ε = {:.6} (spec/risk.md §1)", lv.eps));
-    notes.log.push(format!("[E] whipping: a fraction r_w = {} of the peaks is Rayleigh with σ √(1 + s_w²), s_w = {} (spec/risk.md §1)", input.whip_fraction, input.whip_ratio));
+    notes.log.push(format!("[E] non-linear hog/sag: ε = (r − 1)/(r + 1) with r the IACS sag/hog rule ratio × (1 + bow_flare_coefficient); ε = {:.6} (docs/models/long_term.md)", lv.eps));
+    notes.log.push(format!("[E] whipping: a fraction r_w = {} of the peaks is Rayleigh with σ √(1 + s_w²), s_w = {} (docs/models/long_term.md)", input.whip_fraction, input.whip_ratio));
     notes.log.push(format!(
         "reference moment Peak = {:.3} MN·m ({})",
         input.peak_vbm / 1e6,

@@ -147,3 +147,7 @@ pub fn detect(book: &Book) -> Result<&'static dyn AnyKind, Problem> {
         ))),
     }
 }
+
+#[cfg(test)]
+#[path = "tests/registry.rs"]
+mod tests;

@@ -1,5 +1,5 @@
 //! Kind `operability`: operability against mission criteria over speeds, headings and a
-//! scatter diagram, on the closed-form RAOs or an external RAO table (spec/sheets.md §4).
+//! scatter diagram, on the closed-form RAOs or an external RAO table (docs/WORKBOOKS.md §4).
 
 use super::capsize_risk::{HEADINGS, SPEEDS};
 use super::driver::{
@@ -66,7 +66,7 @@ const FRIGATE_ROWS: [Row; SHIP_ROWS.len()] = ship_rows_for::<{ SHIP_ROWS.len() }
         (
             "roll_added_damping_off",
             X::Num(0.1),
-            "slope model value (spec/cfe.md §3)",
+            "slope model value (docs/models/cfe.md §3)",
         ),
         (
             "roll_added_damping_on",

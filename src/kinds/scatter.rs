@@ -1,6 +1,6 @@
 //! Scatter diagrams and probability lists shared by the kinds: normalisation with a warning,
 //! rejection of negative and all-zero tables, heading reduction and duplicates
-//! (SPEC.md §4, spec/sheets.md §3).
+//! (docs/CONTRACT.md §4, docs/WORKBOOKS.md §3).
 
 use super::schema::Record;
 use crate::models::availability::Scatter;

@@ -1,6 +1,6 @@
 //! Workbook schemas: sheets, keys, units, defaults and ranges of a kind. The template writer,
 //! the reader and the echo of the inputs in the result workbook all use the same schema, so
-//! they cannot drift (SPEC.md §4).
+//! they cannot drift (docs/CONTRACT.md §4).
 
 use crate::engine::formulas::closest;
 use crate::workbook::tables::{self, FORMULA_HEADER, PARAM_HEADER};
@@ -592,7 +592,7 @@ pub fn read_params(
             }
         }
     }
-    // Variant overrides of scalar input keys (SPEC.md §6).
+    // Variant overrides of scalar input keys (docs/CONTRACT.md §6).
     for o in overrides {
         let Some(param) = sheets.iter().flat_map(params_of).find(|p| p.key == o.key) else {
             let near = closest(&o.key, sheets.iter().flat_map(params_of).map(|p| p.key));
@@ -1068,7 +1068,7 @@ pub const fn concat_rows<const N: usize>(a: &'static [Row], b: &'static [Row]) -
     out
 }
 
-/// The optional `Formulas` sheet every kind accepts (SPEC.md §6).
+/// The optional `Formulas` sheet every kind accepts (docs/CONTRACT.md §6).
 pub const FORMULAS_SHEET: SheetSpec = SheetSpec {
     name: "Formulas",
     required: false,
@@ -1076,11 +1076,11 @@ pub const FORMULAS_SHEET: SheetSpec = SheetSpec {
     content: Content::Formulas,
 };
 
-/// Guidance line on the heading convention (SPEC.md §1).
+/// Guidance line on the heading convention (docs/CONTRACT.md §1).
 pub const HEADING_GUIDE: &str =
     "Heading μ: 0° following seas, 90° beam seas (waves from starboard), 180° head seas.";
 
-/// Guidance line on the colour code (SPEC.md §5).
+/// Guidance line on the colour code (docs/CONTRACT.md §5).
 pub const COLOUR_GUIDE: &str = "Colours: light green = input, yellow = result, grey = intermediate/default applied, green = guidance. Comments give default, unit and range.";
 
 /// Every scalar input key of the kind (the variables formulas may use).

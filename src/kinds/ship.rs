@@ -1,4 +1,4 @@
-//! The ship parameters shared by the kinds (spec/sheets.md §0) and their resolution into a
+//! The ship parameters shared by the kinds (docs/WORKBOOKS.md §0) and their resolution into a
 //! validated [`Ship`].
 
 use super::schema::{
@@ -382,7 +382,7 @@ pub fn template_ship(
 pub fn ship_log(params: &Params, ship: &Ship) -> Vec<String> {
     let mut log = Vec::new();
     if params.origin("roll_split") == Some(&Origin::Default) {
-        log.push("[E] roll_split δ = 0.4 (the default of the two-part roll hull) is an engineering substitute (spec/cfe.md §3)".into());
+        log.push("[E] roll_split δ = 0.4 (the default of the two-part roll hull) is an engineering substitute (docs/models/cfe.md §3)".into());
     }
     match ship.particulars().roll_model {
         RollModel::Full => log.push(

@@ -1,4 +1,4 @@
-//! Kind `short-term`: the S@S short-term analysis in one sea state (spec/sheets.md §1).
+//! Kind `short-term`: the S@S short-term analysis in one sea state (docs/WORKBOOKS.md §1).
 
 use super::driver::{
     num, table, text, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow,

@@ -41,7 +41,7 @@ impl From<Option<f64>> for TCell {
 pub struct Table {
     /// Name.
     pub name: String,
-    /// Column names (suffix rule of SPEC.md §3).
+    /// Column names (suffix rule of docs/CONTRACT.md §3).
     pub columns: Vec<String>,
     /// Rows.
     pub rows: Vec<Vec<TCell>>,

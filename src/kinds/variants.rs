@@ -1,4 +1,4 @@
-//! Design variants (SPEC.md §6), generic for every kind: an optional `Variants` sheet, list
+//! Design variants (docs/CONTRACT.md §6), generic for every kind: an optional `Variants` sheet, list
 //! `variant | key | value`, each variant overriding scalar input keys of the base case. The
 //! base case and every variant are evaluated (in parallel); the result workbook gets a
 //! `Variants results` sheet and the JSON a table `variants` with every result key side by

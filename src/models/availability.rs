@@ -1,6 +1,6 @@
 //! Availability of a fast craft against acceleration criteria over a scatter diagram and an
-//! incidence distribution, with and without active stabilisation (spec/sheets.md §3,
-//! spec/responses.md §1, spec/waves.md §6).
+//! incidence distribution, with and without active stabilisation (docs/WORKBOOKS.md §3,
+//! docs/models/responses.md §1, docs/models/waves.md §6).
 //!
 //! Linearity is exploited throughout: for every (heading, Tz column) one RAO sweep gives the
 //! cross-spectral moments of heave, pitch and roll for Hs = 1 m; every location's variance is a
@@ -253,7 +253,7 @@ impl AvailabilityCase {
 
     /// One converged sweep for a heading and Tz column: RAO parts are evaluated once on the
     /// fine grid of each doubling step and serve both the coarse and the fine Simpson sums and
-    /// both stabilisation modes (spec/waves.md §3).
+    /// both stabilisation modes (docs/models/waves.md §3).
     fn sweep(&self, heading: f64, tz: f64) -> Result<Swept, ModelError> {
         let sea = SeaState::from_tz(1.0, tz, self.shape)?;
         let (lo, hi) = sea.integration_range();
@@ -297,9 +297,9 @@ impl AvailabilityCase {
         })
     }
 
-    /// Computes the availability Σ_i Σ_(Hs,Tz) p(μ_i) p(Hs,Tz) Γ [S] (spec/sheets.md §3), with
-    /// peaks σ √(2 ln N) (spec/waves.md §6) and horizontal σ_h² = σ_x² + σ_y²
-    /// (spec/responses.md §1).
+    /// Computes the availability Σ_i Σ_(Hs,Tz) p(μ_i) p(Hs,Tz) Γ [S] (docs/WORKBOOKS.md §3), with
+    /// peaks σ √(2 ln N) (docs/models/waves.md §6) and horizontal σ_h² = σ_x² + σ_y²
+    /// (docs/models/responses.md §1).
     ///
     /// # Errors
     /// A degenerate sea state or heading.

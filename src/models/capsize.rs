@@ -1,4 +1,4 @@
-//! Capsize risk from simulated maximum roll angles (McTaggart & de Kat; spec/risk.md §2):
+//! Capsize risk from simulated maximum roll angles (McTaggart & de Kat; docs/models/capsize.md):
 //! Gumbel fits per condition, duration scaling, conditional capsize probability, sample-size
 //! error, scaling of unsimulated lower wave heights, aggregation and annual conversion.
 
@@ -42,20 +42,20 @@ pub struct Gumbel {
 }
 
 impl Gumbel {
-    /// F(X) = exp(−exp(−(X − b)/a)) [S] (spec/risk.md §2).
+    /// F(X) = exp(−exp(−(X − b)/a)) [S] (docs/models/capsize.md).
     pub fn cdf(&self, x: f64) -> f64 {
         (-(-(x - self.b) / self.a).exp()).exp()
     }
-    /// Mean b + 0.5772 a [S] (spec/risk.md §2).
+    /// Mean b + 0.5772 a [S] (docs/models/capsize.md).
     pub fn mean(&self) -> f64 {
         self.b + EULER * self.a
     }
-    /// Standard deviation π a / √6 [S] (spec/risk.md §2).
+    /// Standard deviation π a / √6 [S] (docs/models/capsize.md).
     pub fn sd(&self) -> f64 {
         PI * self.a / 6f64.sqrt()
     }
     /// The distribution of the maximum over `ratio` = D / D_s times the duration [S]
-    /// (spec/risk.md §2):
+    /// (docs/models/capsize.md):
     /// F_D = F^(D/D_s), i.e. b_D = b + a ln(D/D_s), same scale.
     pub fn for_duration(&self, ratio: f64) -> Gumbel {
         Gumbel {
@@ -64,7 +64,7 @@ impl Gumbel {
         }
     }
     /// Scales both parameters: the study's linear-response assumption for unsimulated lower Hs
-    /// [S] (spec/risk.md §2).
+    /// [S] (docs/models/capsize.md).
     pub fn scaled(&self, f: f64) -> Gumbel {
         Gumbel {
             b: self.b * f,
@@ -74,7 +74,7 @@ impl Gumbel {
 }
 
 /// Fits a Gumbel distribution to the maxima of one condition (≥ 3 samples) [S]
-/// (spec/risk.md §2): the study's least squares on the Gumbel plot, or maximum likelihood.
+/// (docs/models/capsize.md): the study's least squares on the Gumbel plot, or maximum likelihood.
 ///
 /// # Errors
 /// Fewer than 3 samples, or samples that are all equal.
@@ -170,7 +170,7 @@ pub fn fit(samples: &[f64], s: &FitSettings) -> Result<Gumbel, ModelError> {
 }
 
 /// Capsize probability of one condition in the exposure duration and its sample-size
-/// standard deviation (spec/risk.md §2): P = 1 − exp(−exp(−(φ_c − b_D)/a)), var(b) ≈ 1.16
+/// standard deviation (docs/models/capsize.md): P = 1 − exp(−exp(−(φ_c − b_D)/a)), var(b) ≈ 1.16
 /// a²/N, var(a) ≈ 1.45 a²/N (the seed's Monte-Carlo estimates), propagated linearly.
 pub fn capsize_probability(
     g: &Gumbel,
@@ -191,7 +191,7 @@ pub fn capsize_probability(
 }
 
 /// Annual probability from the probability per exposure: 1 − (1 − P)^(8766 f_sea / D) [S]
-/// (spec/risk.md §2).
+/// (docs/models/capsize.md).
 pub fn annual(p_exposure: f64, fraction_at_sea: f64, exposure_h: f64) -> f64 {
     let n = 8766.0 * fraction_at_sea / exposure_h;
     -((-p_exposure).ln_1p() * n).exp_m1()
@@ -276,7 +276,7 @@ pub struct RiskProblems {
 }
 
 impl RiskCase {
-    /// Fits, scales and aggregates [S] (spec/risk.md §2): P(C_D) = Σ p_V p_μ p(Hs,Tp) P(C_D|c),
+    /// Fits, scales and aggregates [S] (docs/models/capsize.md): P(C_D) = Σ p_V p_μ p(Hs,Tp) P(C_D|c),
     /// var = Σ (p_V p_μ p)² var(P(C_D|c)), annual conversion.
     ///
     /// # Errors
@@ -355,7 +355,7 @@ impl RiskCase {
     }
 
     /// Exceedance probability of a roll angle in the exposure duration, Σ w_c (1 − F_D,c(φ)) [S]
-    /// (spec/risk.md §2).
+    /// (docs/models/capsize.md).
     pub fn exceedance(&self, risk: &Risk, phi: f64) -> f64 {
         let ratio = self.exposure_h / self.simulation_h;
         risk.conditions

@@ -1,11 +1,11 @@
 //! Closed-form RAOs of Jensen, Mansour & Olsen (2004): heave, pitch, roll and the vertical
-//! bending moment amidships (spec/cfe.md). All quantities SI, per metre of wave amplitude.
+//! bending moment amidships (docs/models/cfe.md). All quantities SI, per metre of wave amplitude.
 
 use super::{exp_neg, heading_cos_sin, positive, sinc, ModelError, Quantity, G, KNOT, RHO};
 use num_complex::Complex64;
 use std::f64::consts::PI;
 
-/// Which wave number the Smith correction factor κ uses (spec/cfe.md §1).
+/// Which wave number the Smith correction factor κ uses (docs/models/cfe.md §1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SmithFactor {
     /// κ = exp(−k T) (default; the authors' own department).
@@ -14,7 +14,7 @@ pub enum SmithFactor {
     Effective,
 }
 
-/// Which roll model is used (spec/cfe.md §3, §3.1).
+/// Which roll model is used (docs/models/cfe.md §3, §3.1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RollModel {
     /// S@S closed form: fitted sectional damping and Haskind excitation.
@@ -57,7 +57,7 @@ pub struct ShipParticulars {
     pub effective_wave_slope: Option<f64>,
 }
 
-/// One sectional roll-damping fit (spec/cfe.md §3), pre-multiplied.
+/// One sectional roll-damping fit (docs/models/cfe.md §3), pre-multiplied.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct DampingFit {
     /// ρ A_s B_s² √(2g/B_s) · a
@@ -183,7 +183,7 @@ impl Condition {
     }
 }
 
-/// Complex RAOs at one wave frequency (spec/cfe.md §2.1, §3, §4).
+/// Complex RAOs at one wave frequency (docs/models/cfe.md §2.1, §3, §4).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rao {
     /// Wave frequency ω, rad/s.
@@ -206,7 +206,7 @@ impl Ship {
     /// Validates the particulars and derives the model constants.
     ///
     /// # Errors
-    /// The first particular outside its range (spec/sheets.md §0).
+    /// The first particular outside its range (docs/WORKBOOKS.md §0).
     pub fn new(p: ShipParticulars) -> Result<Self, ModelError> {
         positive(Quantity::Lpp, p.lpp)?;
         positive(Quantity::Breadth, p.breadth)?;
@@ -265,7 +265,7 @@ impl Ship {
                 format!("must lie in (0, 1.5], found {r_e}; enter a value"),
             ));
         }
-        // Two-part roll hull (spec/cfe.md §3).
+        // Two-part roll hull (docs/models/cfe.md §3).
         let gamma_r = ((cwp - delta) / (1.0 - delta)).max(1.0 / 6.0);
         let b1 = gamma_r * b0;
         let a0 = cb * b0 * t / (delta + gamma_r * (1.0 - delta));
@@ -336,7 +336,7 @@ impl Ship {
         (G / (2.0 * self.p.draught)).sqrt()
     }
 
-    /// Warnings about the validity of the model for this ship (spec/cfe.md §3).
+    /// Warnings about the validity of the model for this ship (docs/models/cfe.md §3).
     pub fn warnings(&self) -> Vec<String> {
         let mut w = Vec::new();
         for (name, fit) in [
@@ -372,7 +372,7 @@ impl Ship {
             .assemble(self, self.p.roll_added_damping, self.p.pitch_damping)
     }
 
-    /// The depth of the Smith factor κ = e^{−k d} [V] (spec/cfe.md §2): d = T (`full`) or
+    /// The depth of the Smith factor κ = e^{−k d} [V] (docs/models/cfe.md §2): d = T (`full`) or
     /// |cos μ| T (`effective`, i.e. e^{−k_e T}).
     #[inline]
     fn smith_depth(&self, cond: &Condition) -> f64 {
@@ -487,7 +487,7 @@ impl Ship {
             cx1,
         } = tr;
 
-        // Heave and pitch (spec/cfe.md §2.1). A²/(kB|α|³) and A²/(kBα²) written with sinc so
+        // Heave and pitch (docs/models/cfe.md §2.1). A²/(kB|α|³) and A²/(kBα²) written with sinc so
         // that α → 0 and k → 0 are regular.
         let bb = self.box_breadth;
         let a2 = alpha * alpha;
@@ -517,11 +517,11 @@ impl Ship {
         };
         let heave = q * heave_factor;
         let pitch = Complex64::new(0.0, -1.0) * q * pitch_factor;
-        // Active pitch stabilisation bell exp(−4 (|ω_e|/ω_0 − 1)²) (spec/cfe.md §2.2).
+        // Active pitch stabilisation bell exp(−4 (|ω_e|/ω_0 − 1)²) (docs/models/cfe.md §2.2).
         let r = omega_e.abs() / self.omega_0 - 1.0;
         let pitch_bell = if bell { (-4.0 * r * r).exp() } else { 0.0 };
 
-        // Roll (spec/cfe.md §3): the exciting moment and the parts of the oscillator.
+        // Roll (docs/models/cfe.md §3): the exciting moment and the parts of the oscillator.
         let wf = omega_e.abs().max(1e-3);
         let ln_wf = wf.ln();
         let wf_m13 = (-1.3 * ln_wf).exp();
@@ -563,7 +563,7 @@ impl Ship {
             }
         };
 
-        // Vertical bending moment amidships (spec/cfe.md §4); sin and cos of k_e L/2 = |u|.
+        // Vertical bending moment amidships (docs/models/cfe.md §4); sin and cos of k_e L/2 = |u|.
         let vbm = self.vbm_amplitude(cond, k, alpha, kappa, su * u.signum(), cu);
 
         RaoParts {
@@ -580,7 +580,7 @@ impl Ship {
         }
     }
 
-    /// |VBM| amidships at ω [V] (spec/cfe.md §4), N·m per m, with ω_e: the VBM alone, for
+    /// |VBM| amidships at ω [V] (docs/models/cfe.md §4), N·m per m, with ω_e: the VBM alone, for
     /// the long-term statistics that need nothing else.
     pub fn vbm(&self, cond: &Condition, omega: f64) -> (f64, f64) {
         let l = self.p.lpp;
@@ -671,7 +671,7 @@ impl Ship {
         Ship::new(p)
     }
 
-    /// The published magnitude of the full roll model's exciting moment (spec/cfe.md §3), for
+    /// The published magnitude of the full roll model's exciting moment (docs/models/cfe.md §3), for
     /// testing against the complex Haskind form.
     pub fn roll_exciting_moment_magnitude(&self, cond: &Condition, omega: f64) -> f64 {
         let k = omega * omega / G;
@@ -785,7 +785,7 @@ pub struct RaoParts {
 
 impl RaoParts {
     /// The RAOs with extra roll damping μ_r (fraction of critical) and pitch reduction c_p
-    /// (spec/cfe.md §2.2 [V], §3 [V], §3.1 [S]).
+    /// (docs/models/cfe.md §2.2 [V], §3 [V], §3.1 [S]).
     /// Both roll models share the oscillator C44 (1 − ω_e²/ω_N²) + i ω_e (B44_hyd + μ_r B44_crit)
     /// (for the slope model this is 2 ζ_r ω_e/ω_N C44 with ζ_r = μ_r + B44_hyd/B44_crit).
     #[inline]
@@ -813,7 +813,7 @@ impl RaoParts {
     }
 }
 
-/// The magnitude form of the heave and pitch model as printed (spec/cfe.md §2), with its
+/// The magnitude form of the heave and pitch model as printed (docs/models/cfe.md §2), with its
 /// intermediate terms; used to check the complex form of §2.1 and the published check values.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HeavePitchTerms {
@@ -847,7 +847,7 @@ impl HeavePitchTerms {
 }
 
 impl Ship {
-    /// Evaluates the printed magnitude formulas of spec/cfe.md §2 (k_e L > 0 required).
+    /// Evaluates the printed magnitude formulas of docs/models/cfe.md §2 (k_e L > 0 required).
     pub fn heave_pitch_terms(&self, cond: &Condition, omega: f64) -> HeavePitchTerms {
         let (l, t, bb) = (self.p.lpp, self.p.draught, self.box_breadth);
         let k = omega * omega / G;
@@ -875,13 +875,13 @@ impl Ship {
 }
 
 /// IMO estimate of the natural roll period T_N = 2 C B / √GM,
-/// C = 0.373 + 0.023 B/T − 0.043 L/100 [S] (spec/cfe.md §3).
+/// C = 0.373 + 0.023 B/T − 0.043 L/100 [S] (docs/models/cfe.md §3).
 pub fn imo_roll_period(lpp: f64, breadth: f64, draught: f64, gm: f64) -> f64 {
     let c = 0.373 + 0.023 * breadth / draught - 0.043 * lpp / 100.0;
     2.0 * c * breadth / gm.sqrt()
 }
 
-/// Block coefficient from displacement: C_B = Δ / (1.025 L B0 T) (Δ in t) (spec/sheets.md §0).
+/// Block coefficient from displacement: C_B = Δ / (1.025 L B0 T) (Δ in t) (docs/WORKBOOKS.md §0).
 pub fn block_coefficient_from_displacement(
     displacement_t: f64,
     lpp: f64,

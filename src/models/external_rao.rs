@@ -1,7 +1,7 @@
 //! External RAO tables from a panel or strip-theory code, in place of the closed-form motions
-//! (spec/sheets.md §4): heave, pitch and roll per metre of wave amplitude at a reference point,
+//! (docs/WORKBOOKS.md §4): heave, pitch and roll per metre of wave amplitude at a reference point,
 //! with phases relative to the wave crest at that point, moved to midship on the centreline by
-//! rigid-body kinematics (spec/responses.md §1) and interpolated linearly in ω as complex
+//! rigid-body kinematics (docs/models/responses.md §1) and interpolated linearly in ω as complex
 //! numbers (real and imaginary parts, never amplitude and wrapped phase).
 
 use super::{ModelError, Quantity, G};
@@ -17,8 +17,8 @@ pub enum PhaseConvention {
 }
 
 impl PhaseConvention {
-    /// The complex RAO of an amplitude and a phase in degrees [S] (SPEC.md §3: seakeep's phases
-    /// lead; spec/sheets.md §4: a table declares lead or lag).
+    /// The complex RAO of an amplitude and a phase in degrees [S] (docs/CONTRACT.md §3: seakeep's phases
+    /// lead; docs/WORKBOOKS.md §4: a table declares lead or lag).
     pub fn complex(self, amplitude: f64, phase_deg: f64) -> Complex64 {
         let phi = phase_deg.to_radians();
         let phi = match self {
@@ -42,7 +42,7 @@ pub struct Reference {
 pub type Motions = [Complex64; 3];
 
 /// Moves RAOs given at `r` with phases relative to the crest at `r` to midship on the
-/// centreline with phases relative to the crest at midship [R] (spec/responses.md §1, §2):
+/// centreline with phases relative to the crest at midship [R] (docs/models/responses.md §1, §2):
 /// the phases are shifted by the wave phase at `r`, e^{−ik(x_r cos μ + y_r sin μ)}, and the
 /// vertical motion of `r`, H_w + x_r H_θ + y_r H_φ, gives the heave at midship.
 pub fn to_midship(h: Motions, k: f64, cos_mu: f64, sin_mu: f64, r: Reference) -> Motions {
@@ -143,7 +143,7 @@ impl RaoTable {
 
     /// The RAOs at ω by linear interpolation of the complex values (real and imaginary parts);
     /// below the first row the first row is held, above the last the RAOs are 0
-    /// (spec/sheets.md §4).
+    /// (docs/WORKBOOKS.md §4).
     pub fn at(&self, omega: f64, coverage: &mut Coverage) -> Motions {
         let n = self.omega.len();
         if omega <= self.omega[0] {

@@ -1,5 +1,5 @@
 //! Long-term statistics of the midship vertical wave bending moment over an operational
-//! profile and a scatter diagram (spec/risk.md §1): the cycle-weighted Rayleigh mixture Q(M),
+//! profile and a scatter diagram (docs/models/long_term.md): the cycle-weighted Rayleigh mixture Q(M),
 //! the peaks in the operational time, P_max, the most probable largest value, the 1e-8 level,
 //! the Weibull fit, the non-linear hog/sag [E] and whipping [E] substitutes and the IACS
 //! UR S11 rule moments [S].
@@ -26,7 +26,7 @@ pub struct Component {
     pub cell: (usize, usize),
 }
 
-/// The cycle-weighted Rayleigh mixture of the peaks (spec/risk.md §1).
+/// The cycle-weighted Rayleigh mixture of the peaks (docs/models/long_term.md).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mixture {
     /// Components with σ > 0 (responses with σ = 0 contribute no peaks).
@@ -65,7 +65,7 @@ impl Mixture {
         })
     }
 
-    /// Q(M) = Σ p ν exp(−M²/(2σ²)) / Σ p ν [S] (spec/risk.md §1): probability that an
+    /// Q(M) = Σ p ν exp(−M²/(2σ²)) / Σ p ν [S] (docs/models/long_term.md): probability that an
     /// individual peak exceeds M (N·m), with every σ multiplied by
     /// `sigma_factor` (1 for the linear moment).
     ///
@@ -149,7 +149,7 @@ impl Mixture {
         self.q_scaled(m, 1.0)
     }
 
-    /// Number of peaks in `years`: N = years · 365.25 · 86400 · Σ p ν [S] (spec/risk.md §1).
+    /// Number of peaks in `years`: N = years · 365.25 · 86400 · Σ p ν [S] (docs/models/long_term.md).
     pub fn peaks(&self, years: f64) -> f64 {
         years * YEAR_S * self.rate
     }
@@ -160,7 +160,7 @@ impl Mixture {
     }
 
     /// Share of Q(M) from each scatter cell and the conditional exceedance given that cell
-    /// (spec/risk.md §1, per-cell table):
+    /// (docs/models/long_term.md, per-cell table):
     /// (cell, share, Σ_cell pν e / Σ_cell pν).
     pub fn by_cell(&self, m: f64) -> Vec<((usize, usize), f64, f64)> {
         let mut cells: Vec<((usize, usize), f64, f64)> = Vec::new();
@@ -358,7 +358,7 @@ pub fn level(q: impl Fn(f64) -> f64, target: f64, scale: f64) -> Result<f64, Mod
     solve_decreasing(|m| q(m).ln() - lt, scale)
 }
 
-/// A Weibull fit Q_W(M) = exp(−(M/M_c)^h) (spec/risk.md §1).
+/// A Weibull fit Q_W(M) = exp(−(M/M_c)^h) (docs/models/long_term.md).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Weibull {
     /// Scale M_c, N·m.
@@ -444,7 +444,7 @@ impl Weibull {
     }
 }
 
-/// Non-linear sag/hog factor ε [E] (spec/risk.md §1; the original S@S formula was not
+/// Non-linear sag/hog factor ε [E] (docs/models/long_term.md; the original S@S formula was not
 /// available): the sag/hog ratio r of the IACS UR S11 rule wave moments, increased by a
 /// bow-flare coefficient, ε = (r − 1)/(r + 1), r = 0.11 (C_B' + 0.7)/(0.19 C_B') (1 + f),
 /// C_B' = max(C_B, 0.6). Peaks map to M_sag = M (1 + ε), M_hog = M (1 − ε).
@@ -454,7 +454,7 @@ pub fn hog_sag_epsilon(block_coefficient: f64, bow_flare_coefficient: f64) -> f6
     (r - 1.0) / (r + 1.0)
 }
 
-/// Whipping exceedance [E] (spec/risk.md §1): a fraction r_w of the peaks carries whipping
+/// Whipping exceedance [E] (docs/models/long_term.md): a fraction r_w of the peaks carries whipping
 /// with standard deviation s_w σ, so those peaks are Rayleigh with σ √(1 + s_w²):
 /// Q_whip(M) = (1 − r_w) Q(M) + r_w Q_σtot(M).
 pub fn q_whipping(mix: &Mixture, m: f64, fraction: f64, std_ratio: f64) -> f64 {
@@ -465,7 +465,7 @@ pub fn q_whipping(mix: &Mixture, m: f64, fraction: f64, std_ratio: f64) -> f64 {
 }
 
 /// IACS UR S11 wave bending moments amidships [S], kN·m: (hogging, sagging magnitude), `None`
-/// outside 90–500 m (spec/risk.md §1).
+/// outside 90–500 m (docs/models/long_term.md).
 pub fn iacs_rule_moments(lpp: f64, breadth: f64, block_coefficient: f64) -> Option<(f64, f64)> {
     let l = lpp;
     let cw = if (90.0..=300.0).contains(&l) {
@@ -484,7 +484,7 @@ pub fn iacs_rule_moments(lpp: f64, breadth: f64, block_coefficient: f64) -> Opti
     ))
 }
 
-/// Unit-Hs VBM moments of one (speed, heading, Tz) on a converged grid (spec/waves.md §3):
+/// Unit-Hs VBM moments of one (speed, heading, Tz) on a converged grid (docs/models/waves.md §3):
 /// [`vbm_unit_moments_speeds`] with one speed.
 ///
 /// # Errors
@@ -509,7 +509,7 @@ pub type Sweep = (Moments, usize, bool);
 /// Unit-Hs VBM moments of several speeds at one heading and Tz, on converged grids: the
 /// speed-independent part of the VBM is evaluated once per frequency and direction and serves
 /// every speed (only F_V and F_C depend on it); each speed stops doubling when its own σ has
-/// converged (spec/waves.md §3).
+/// converged (docs/models/waves.md §3).
 ///
 /// # Errors
 /// A bad sea state or condition.

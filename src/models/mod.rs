@@ -14,9 +14,9 @@ pub mod responses;
 pub mod short_term;
 pub mod waves;
 
-/// Gravitational acceleration, m/s² (SPEC.md §1).
+/// Gravitational acceleration, m/s² (docs/CONTRACT.md §1).
 pub const G: f64 = 9.81;
-/// Sea-water density, kg/m³ (SPEC.md §1).
+/// Sea-water density, kg/m³ (docs/CONTRACT.md §1).
 pub const RHO: f64 = 1025.0;
 /// One knot in m/s.
 pub const KNOT: f64 = 1852.0 / 3600.0;
@@ -291,7 +291,7 @@ impl QuadraticExp {
     }
 }
 
-/// `sin(u)/u`, with the series 1 − u²/6 for |u| < 1e-3 (spec/cfe.md §2).
+/// `sin(u)/u`, with the series 1 − u²/6 for |u| < 1e-3 (docs/models/cfe.md §2).
 pub fn sinc(u: f64) -> f64 {
     if u.abs() < 1e-3 {
         1.0 - u * u / 6.0
@@ -300,7 +300,7 @@ pub fn sinc(u: f64) -> f64 {
     }
 }
 
-/// Cosine and sine of a heading in degrees, exact at multiples of 90° (spec/cfe.md §2.1) and
+/// Cosine and sine of a heading in degrees, exact at multiples of 90° (docs/models/cfe.md §2.1) and
 /// exactly mirrored: for μ in (180°, 360°) the values of 360° − μ with the sine negated, so that
 /// μ and 360° − μ give bit-identical mirrored responses.
 pub fn heading_cos_sin(heading_deg: f64) -> (f64, f64) {
@@ -321,7 +321,7 @@ pub fn heading_cos_sin(heading_deg: f64) -> (f64, f64) {
     }
 }
 
-/// Phase of a complex number in degrees, in (−180°, 180°] (SPEC.md §3).
+/// Phase of a complex number in degrees, in (−180°, 180°] (docs/CONTRACT.md §3).
 pub fn phase_deg(z: num_complex::Complex64) -> f64 {
     let p = z.im.atan2(z.re).to_degrees();
     if p <= -180.0 {

@@ -1,5 +1,5 @@
 //! Operability against mission criteria over speeds, headings and a scatter diagram
-//! (spec/sheets.md §4), on the closed-form RAOs or an external RAO table.
+//! (docs/WORKBOOKS.md §4), on the closed-form RAOs or an external RAO table.
 //!
 //! Linearity is exploited throughout: for every (speed, heading, period column) one converged
 //! sweep gives the unit-Hs (Hs = 1 m) cross-spectral moments of heave, pitch and roll; every
@@ -18,7 +18,7 @@ use num_complex::Complex64;
 /// Where the motions come from.
 #[derive(Debug, Clone, PartialEq)]
 pub enum MotionSource {
-    /// The closed-form RAOs of the ship (spec/cfe.md).
+    /// The closed-form RAOs of the ship (docs/models/cfe.md).
     ClosedForm,
     /// An external RAO table (the VBM stays closed-form).
     External(ExternalRaos),
@@ -226,8 +226,8 @@ pub struct Context<'a> {
 
 impl State<'_> {
     /// The value of a response statistic at this Hs [S], SI units (m, rad, m/s, m/s², N·m, per
-    /// hour, %): σ ∝ Hs, significant 2σ, peak σ √(2 ln N) (spec/waves.md §6), event rates
-    /// (spec/responses.md §2), MSI (§3), MII (§4). `None` for a location index out of range or
+    /// hour, %): σ ∝ Hs, significant 2σ, peak σ √(2 ln N) (docs/models/waves.md §6), event rates
+    /// (docs/models/responses.md §2), MSI (§3), MII (§4). `None` for a location index out of range or
     /// a location response without one.
     pub fn value(
         &self,
@@ -367,7 +367,7 @@ pub struct OperabilityCase {
     pub missions: Vec<Mission>,
 }
 
-/// Bisection tolerance on Hs, m (spec/sheets.md §4).
+/// Bisection tolerance on Hs, m (docs/WORKBOOKS.md §4).
 pub const HS_TOLERANCE: f64 = 1e-6;
 
 /// The limiting Hs of one cell: `None` = unbounded (above 2 × the largest scatter Hs), and
@@ -406,7 +406,7 @@ pub struct Operability {
     pub calm_failures: Vec<(usize, usize, usize, usize)>,
 }
 
-/// The halvings of the lattice step are the doubling levels of spec/waves.md §3.
+/// The halvings of the lattice step are the doubling levels of docs/models/waves.md §3.
 const LATTICE_LEVELS: u32 = super::waves::GRID_LEVELS;
 /// Finest lattice nodes per coarse step h₀ (h₀/2 … h₀/16 fine).
 const FINE_UNITS: i64 = 1 << (LATTICE_LEVELS + 1);
@@ -483,7 +483,7 @@ fn bilinear(a: &[f64; NA], n: usize, x: [f64; 3], y: [f64; 3]) -> f64 {
 }
 
 impl OperabilityCase {
-    /// The unit moments from accumulated sums [V, R, S] (spec/responses.md §1 point motions, §2
+    /// The unit moments from accumulated sums [V, R, S] (docs/models/responses.md §1 point motions, §2
     /// relative motion, §4 LFE and MII), as quadratic forms of the cross spectra.
     fn unit(&self, s: &Sums, wave_tz: f64) -> Unit {
         let a = &s.a;
@@ -541,7 +541,7 @@ impl OperabilityCase {
                     m0: relative.m2,
                     m2: acc_vertical.m0 - 2.0 * rel[2] + a[26],
                 };
-                // X1,2 = ∓ g H_φ + ω_e² (l/h H_z ∓ z' H_φ) (spec/responses.md §4).
+                // X1,2 = ∓ g H_φ + ω_e² (l/h H_z ∓ z' H_φ) (docs/models/responses.md §4).
                 let x = |sign: f64| {
                     let u = [0.0, 0.0, -sign * G];
                     let v = [lh, lh * p.x_m, lh * p.y - sign * z];
@@ -647,13 +647,13 @@ impl OperabilityCase {
     }
 
     /// Converged unit moments of every period column at one speed and heading
-    /// (spec/waves.md §3), sharing the RAO evaluations between the columns.
+    /// (docs/models/waves.md §3), sharing the RAO evaluations between the columns.
     ///
     /// The integrals ∫ f dω are taken as ∫ f(e^u) e^u du by composite Simpson in u = ln ω on
     /// one lattice of nodes u = j·h shared by every column: each column's range
     /// [0.2 ω_p, 6 ω_p] is widened to the nearest coarse nodes (less than one coarse step,
     /// about 0.9 % in ω), the coarse step h₀ = ln 30 / 400 gives the 401 points of the
-    /// natural range, and the doubling test of spec/waves.md §3 halves the step down to
+    /// natural range, and the doubling test of docs/models/waves.md §3 halves the step down to
     /// h₀/16 (about 6 400 points). RAOs depend on ω, not on the period, so each lattice node
     /// is evaluated once for all columns; in u every spectrum has the same shape, shifted.
     /// Returns, per column, the unit moments, the Simpson count used and whether it
@@ -783,7 +783,7 @@ impl OperabilityCase {
     }
 
     /// Unit moments of one period column by the doubling test on the natural Simpson grid in
-    /// ω (spec/waves.md §3), evaluating the RAOs for this column alone: the reference for
+    /// ω (docs/models/waves.md §3), evaluating the RAOs for this column alone: the reference for
     /// [`OperabilityCase::sweeps`] (tests and benchmarks).
     ///
     /// # Errors
@@ -862,7 +862,7 @@ impl OperabilityCase {
         t
     }
 
-    /// The limiting Hs of one criterion in a cell [S], `None` = unbounded (spec/sheets.md §4):
+    /// The limiting Hs of one criterion in a cell [S], `None` = unbounded (docs/WORKBOOKS.md §4):
     /// exact for linear statistics, event rates and MSI; bisection to [`HS_TOLERANCE`] for
     /// MII and formulas. `cap` = 2 × the largest Hs of the scatter.
     ///
@@ -932,7 +932,7 @@ impl OperabilityCase {
     }
 
     /// Computes the operability of every mission and of all criteria together
-    /// Σ_V Σ_μ Σ_(Hs,T) p(V) p(μ) p(Hs,T) [Hs ≤ Hs_lim(V, μ, T)] [S] (spec/sheets.md §4).
+    /// Σ_V Σ_μ Σ_(Hs,T) p(V) p(μ) p(Hs,T) [Hs ≤ Hs_lim(V, μ, T)] [S] (docs/WORKBOOKS.md §4).
     ///
     /// # Errors
     /// A degenerate sea state or condition, a heading missing from the external table, or a
@@ -1089,7 +1089,7 @@ impl OperabilityCase {
 }
 
 /// Bisection of a criterion that holds at small Hs on [0, cap] to [`HS_TOLERANCE`]
-/// (spec/sheets.md §4): `None`
+/// (docs/WORKBOOKS.md §4): `None`
 /// when it holds at `cap`, `Some(0)` when it fails already at Hs = tolerance, else the largest
 /// Hs found to hold.
 ///
@@ -1117,7 +1117,7 @@ pub fn bisect(
     Ok(Some(lo))
 }
 
-/// The Hs at which an event rate per hour reaches `limit` [S] (spec/responses.md §2): the
+/// The Hs at which an event rate per hour reaches `limit` [S] (docs/models/responses.md §2): the
 /// rate 3600 ν_r exp(−a/Hs²) has ν_r independent of Hs, so Hs = √(a / ln(3600 ν_r/limit));
 /// `None` when the rate never reaches the limit.
 pub fn event_limit(
@@ -1153,7 +1153,7 @@ pub fn event_limit(
     Some((a / (top / limit).ln()).sqrt())
 }
 
-/// The Hs at which the MSI reaches `limit` % [S] (spec/responses.md §3): ā scales with Hs and
+/// The Hs at which the MSI reaches `limit` % [S] (docs/models/responses.md §3): ā scales with Hs and
 /// ω̄ does not, so log10 Hs = μ_MSI + 0.4 Φ⁻¹(limit/100) − log10 ā₁; `None` for limits of
 /// 100 % or more or a zero acceleration.
 pub fn msi_limit(acc_vertical: &Moments, limit_pct: f64) -> Option<f64> {

@@ -1,5 +1,5 @@
 //! Motions and accelerations at points, relative motion, slamming, deck wetness, emergence,
-//! MSI, LFE and MII (spec/responses.md).
+//! MSI, LFE and MII (docs/models/responses.md).
 
 use super::cfe::{Condition, Rao};
 use super::waves::Moments;
@@ -63,7 +63,7 @@ impl Point {
     }
 }
 
-/// An operator standing at a point (spec/responses.md §4).
+/// An operator standing at a point (docs/models/responses.md §4).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Operator {
     /// Half stance width l, m.
@@ -91,7 +91,7 @@ impl Operator {
     }
 }
 
-/// Transfer functions at a point for one frequency (spec/responses.md §1, §2, §4).
+/// Transfer functions at a point for one frequency (docs/models/responses.md §1, §2, §4).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PointRao {
     /// Encounter frequency ω_e, rad/s.
@@ -152,7 +152,7 @@ pub fn point_rao(
 }
 
 /// The wave elevation H_ζ(P) = e^{−ik(x_m cos μ + y sin μ)} at a point on the uniform grid
-/// ω_j = ω₀ + j h, by recurrence (spec/responses.md §2), for [`point_rao_with_wave`].
+/// ω_j = ω₀ + j h, by recurrence (docs/models/responses.md §2), for [`point_rao_with_wave`].
 pub fn wave_at_point_sweep(
     cond: &Condition,
     point: &Point,
@@ -243,7 +243,7 @@ impl PointMoments {
     }
 
     /// Horizontal acceleration moments: the sum of the longitudinal and transverse variances
-    /// (spec/responses.md §1).
+    /// (docs/models/responses.md §1).
     pub fn acc_horizontal(&self) -> Moments {
         Moments {
             m0: self.acc_longitudinal.m0 + self.acc_transverse.m0,
@@ -268,12 +268,12 @@ impl PointMoments {
 }
 
 /// Ochi's threshold velocity for slamming, v_th = 0.093 √(g Lpp) m/s [S]
-/// (spec/responses.md §2).
+/// (docs/models/responses.md §2).
 pub fn slam_threshold_velocity(lpp: f64) -> f64 {
     0.093 * (G * lpp).sqrt()
 }
 
-/// Rates of relative-motion events at a point (spec/responses.md §2), per second.
+/// Rates of relative-motion events at a point (docs/models/responses.md §2), per second.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EventRates {
     /// Mean up-crossing rate of the relative motion ν_r = σ_v / (2π σ_r), 1/s.
@@ -319,7 +319,7 @@ impl EventRates {
 }
 
 /// Motion sickness incidence (O'Hanlon & McCauley, Lloyd's form) in %, 2-hour exposure [S]
-/// (spec/responses.md §3), from the vertical-acceleration moments (m/s²). Zero acceleration
+/// (docs/models/responses.md §3), from the vertical-acceleration moments (m/s²). Zero acceleration
 /// gives 0 %.
 pub fn msi_pct(acc_vertical: &Moments) -> f64 {
     if acc_vertical.m0 <= 0.0 || acc_vertical.m2 <= 0.0 {
@@ -331,7 +331,7 @@ pub fn msi_pct(acc_vertical: &Moments) -> f64 {
 }
 
 /// MSI % from the mean absolute vertical acceleration ā (g) and the characteristic
-/// frequency ω̄ (rad/s) [S] (spec/responses.md §3).
+/// frequency ω̄ (rad/s) [S] (docs/models/responses.md §3).
 pub fn msi_from(a_bar_g: f64, omega_bar: f64) -> f64 {
     use statrs::distribution::{ContinuousCDF, Normal};
     let mu = -0.819 + 2.32 * omega_bar.log10().powi(2);
@@ -343,7 +343,7 @@ pub fn msi_from(a_bar_g: f64, omega_bar: f64) -> f64 {
 }
 
 /// Motion-induced interruptions per hour (Graham, small-angle form) [S, R]
-/// (spec/responses.md §4) from the moments of X1 and X2 (m/s²).
+/// (docs/models/responses.md §4) from the moments of X1 and X2 (m/s²).
 pub fn mii_per_hour(x1: &Moments, x2: &Moments, operator: &Operator) -> f64 {
     let threshold = G * operator.tipping();
     [x1, x2]

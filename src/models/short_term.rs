@@ -1,6 +1,6 @@
 //! Short-term response statistics in one sea state: spectral moments of every response on a
-//! converged grid and the most probable peaks in a reference period (spec/waves.md §3–6,
-//! spec/responses.md).
+//! converged grid and the most probable peaks in a reference period (docs/models/waves.md §3–6,
+//! docs/models/responses.md).
 
 use super::cfe::{Condition, Rao, Ship};
 use super::responses::{
@@ -10,7 +10,7 @@ use super::responses::{
 use super::waves::{converge, peak, Grid, Moments, PeakBasis, SeaState};
 use super::{ModelError, G};
 
-/// Wave spreading (spec/waves.md §4).
+/// Wave spreading (docs/models/waves.md §4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Spreading {
     /// All energy at the mean heading (default).
@@ -121,7 +121,7 @@ pub struct ShortTermMoments {
 }
 
 impl ShortTermCase {
-    /// Integrates every response over the sea state on a converged grid (spec/waves.md §3).
+    /// Integrates every response over the sea state on a converged grid (docs/models/waves.md §3).
     ///
     /// # Errors
     /// A degenerate integration range.
@@ -280,7 +280,7 @@ impl ShortTermCase {
     }
 }
 
-/// The statistics reported at one point (spec/sheets.md §1). `None` = not available
+/// The statistics reported at one point (docs/WORKBOOKS.md §1). `None` = not available
 /// (a `_max_` key with T_ref = 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PointStatistics {

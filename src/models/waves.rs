@@ -1,30 +1,30 @@
 //! Wave spectra, encounter frequency, integration grids, spectral moments and short-term
-//! statistics (spec/waves.md).
+//! statistics (docs/models/waves.md).
 
 use super::{positive, ModelError, Quantity, G};
 use std::f64::consts::PI;
 
-/// Lower end of the integration range as a multiple of ω_p (spec/waves.md §3).
+/// Lower end of the integration range as a multiple of ω_p (docs/models/waves.md §3).
 pub const GRID_LOW: f64 = 0.2;
-/// Upper end of the integration range as a multiple of ω_p (spec/waves.md §3).
+/// Upper end of the integration range as a multiple of ω_p (docs/models/waves.md §3).
 pub const GRID_HIGH: f64 = 6.0;
-/// First Simpson point count (spec/waves.md §3).
+/// First Simpson point count (docs/models/waves.md §3).
 pub const GRID_START: usize = 401;
-/// Largest Simpson point count (spec/waves.md §3).
+/// Largest Simpson point count (docs/models/waves.md §3).
 pub const GRID_MAX: usize = 6401;
-/// Relative change of any σ that forces another doubling (spec/waves.md §3).
+/// Relative change of any σ that forces another doubling (docs/models/waves.md §3).
 pub const GRID_TOLERANCE: f64 = 1e-3;
-/// Buckley steepness limit H/λ [S] (spec/waves.md §7).
+/// Buckley steepness limit H/λ [S] (docs/models/waves.md §7).
 pub const BUCKLEY_STEEPNESS: f64 = 0.049;
 
-/// Encounter frequency ω_e = ω − k V cos μ with k = ω²/g [V] (spec/waves.md §1).
+/// Encounter frequency ω_e = ω − k V cos μ with k = ω²/g [V] (docs/models/waves.md §1).
 ///
 /// `cos_mu` is the cosine of the heading (0° following, 180° head seas); ω_e is signed.
 pub fn encounter_frequency(omega: f64, speed_m_s: f64, cos_mu: f64) -> f64 {
     omega * (1.0 - omega * speed_m_s * cos_mu / G)
 }
 
-/// The normalised JONSWAP shape for one peak enhancement γ [S] (spec/waves.md §2).
+/// The normalised JONSWAP shape for one peak enhancement γ [S] (docs/models/waves.md §2).
 ///
 /// Holds the exact normalisation C(γ) and the period ratios Tz/Tp and T1/Tp, all computed over
 /// [0, ∞) once per γ: the Pierson–Moskowitz moments are closed-form
@@ -140,7 +140,7 @@ fn pm_shape(x: f64) -> f64 {
     5.0 / 16.0 / (x4 * x) * (-1.25 / x4).exp()
 }
 
-/// One sea state: Hs and the peak period, with the shape of its γ (spec/waves.md §2).
+/// One sea state: Hs and the peak period, with the shape of its γ (docs/models/waves.md §2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeaState {
     hs: f64,
@@ -201,11 +201,11 @@ impl SeaState {
     pub fn density(&self, omega: f64) -> f64 {
         self.shape.density(self.hs, self.omega_p(), omega)
     }
-    /// Nominal steepness H/λ = 2π Hs / (g Tp²) (spec/waves.md §7).
+    /// Nominal steepness H/λ = 2π Hs / (g Tp²) (docs/models/waves.md §7).
     pub fn steepness(&self) -> f64 {
         2.0 * PI * self.hs / (G * self.tp * self.tp)
     }
-    /// The integration range [0.2 ω_p, 6 ω_p] (spec/waves.md §3).
+    /// The integration range [0.2 ω_p, 6 ω_p] (docs/models/waves.md §3).
     pub fn integration_range(&self) -> (f64, f64) {
         (GRID_LOW * self.omega_p(), GRID_HIGH * self.omega_p())
     }
@@ -275,7 +275,7 @@ impl Grid {
 }
 
 /// True when any σ of `b` differs from the σ of `a` at the same place by more than 0.1 %
-/// (spec/waves.md §3).
+/// (docs/models/waves.md §3).
 pub fn sigmas_changed(a: &[f64], b: &[f64]) -> bool {
     a.iter().zip(b).any(|(a, b)| {
         let scale = a.abs().max(b.abs());
@@ -286,7 +286,7 @@ pub fn sigmas_changed(a: &[f64], b: &[f64]) -> bool {
 /// Doubling steps after the first pair: 401/801, 801/1601, 1601/3201, 3201/6401 points.
 pub const GRID_LEVELS: u32 = 3;
 
-/// The doubling policy of spec/waves.md §3 on any family of grids: `eval(level)` evaluates
+/// The doubling policy of docs/models/waves.md §3 on any family of grids: `eval(level)` evaluates
 /// the integrands once on the fine grid of a level (step halved at each level) and returns
 /// the coarse and the fine results with the σ of every response and the coarse point count.
 /// Returns the coarse result of the first level whose σ agree within 0.1 %, its point count
@@ -311,7 +311,7 @@ pub fn doubling<T>(
     }
 }
 
-/// The doubling test of spec/waves.md §3 with shared evaluations on Simpson grids over
+/// The doubling test of docs/models/waves.md §3 with shared evaluations on Simpson grids over
 /// [lo, hi]: for n = 401, 801, …, `eval(fine, coarse)` evaluates the integrands once on the
 /// fine grid of 2n − 1 points (whose even points are the coarse grid of n) and returns the
 /// coarse and the fine results with the σ of every response ([`doubling`]).
@@ -334,7 +334,7 @@ pub fn converge<T>(
     })
 }
 
-/// Spectral moments m0 and m2 of one response (spec/waves.md §5).
+/// Spectral moments m0 and m2 of one response (docs/models/waves.md §5).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Moments {
     /// ∫ |H|² S dω.
@@ -376,7 +376,7 @@ impl Moments {
     }
 }
 
-/// How the number of cycles in the reference period is counted (spec/waves.md §6).
+/// How the number of cycles in the reference period is counted (docs/models/waves.md §6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PeakBasis {
     /// N = T_ref / Tz of the waves (S@S rule, default).
@@ -396,7 +396,7 @@ pub struct Peak {
     pub clamped: bool,
 }
 
-/// Most probable peak in N cycles [S] (spec/waves.md §6). For N < e^½ the peak is σ (and
+/// Most probable peak in N cycles [S] (docs/models/waves.md §6). For N < e^½ the peak is σ (and
 /// the expected largest value σ (1 + 0.5772)), flagged `clamped` so the caller can warn.
 pub fn peak(sigma: f64, n_cycles: f64) -> Peak {
     let two_ln_n = 2.0 * n_cycles.ln();
@@ -418,7 +418,7 @@ pub fn peak(sigma: f64, n_cycles: f64) -> Peak {
 /// The Euler–Mascheroni constant as the S@S sheets used it (0.5772).
 pub const EULER_GAMMA: f64 = 0.5772;
 
-/// Rayleigh probability that an amplitude exceeds `x` (spec/waves.md §6).
+/// Rayleigh probability that an amplitude exceeds `x` (docs/models/waves.md §6).
 pub fn rayleigh_exceedance(x: f64, m0: f64) -> f64 {
     if m0 <= 0.0 {
         return if x > 0.0 { 0.0 } else { 1.0 };

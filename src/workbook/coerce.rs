@@ -1,5 +1,5 @@
 //! Cell-value coercion in one place: numbers, counts, switches, enumerations and names
-//! (SPEC.md §4). Each function returns the value or the words "expected …, found …".
+//! (docs/CONTRACT.md §4). Each function returns the value or the words "expected …, found …".
 
 use super::read::Value;
 

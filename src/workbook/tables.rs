@@ -1,4 +1,4 @@
-//! Finding tables on a sheet by their header text (SPEC.md §4): parameter tables, list
+//! Finding tables on a sheet by their header text (docs/CONTRACT.md §4): parameter tables, list
 //! tables, matrix tables and the formula table.
 
 use super::problem::Problem;
@@ -171,7 +171,7 @@ pub struct Matrix {
     pub values: Vec<Vec<f64>>,
 }
 
-/// Reads the matrix table of a sheet, if it has a corner cell (SPEC.md §4.3).
+/// Reads the matrix table of a sheet, if it has a corner cell (docs/CONTRACT.md §4).
 ///
 /// # Errors
 /// Every header or cell problem found.

@@ -1,4 +1,4 @@
-//! Writing colour-coded workbooks with rust_xlsxwriter (SPEC.md §5). A workbook is described
+//! Writing colour-coded workbooks with rust_xlsxwriter (docs/CONTRACT.md §5). A workbook is described
 //! as [`SheetOut`]s of cells with a [`Fill`] role; it is written to a temporary file in the
 //! target folder and renamed, so a failed write never leaves a half file.
 
@@ -9,7 +9,7 @@ use rust_xlsxwriter::{
 use std::collections::HashMap;
 use std::path::Path;
 
-/// The colour code (SPEC.md §5).
+/// The colour code (docs/CONTRACT.md §5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Fill {
     /// Light green `#CCFFCC`: input entered by the user.

@@ -26,7 +26,7 @@ fn mle_recovers_the_scale_within_two_percent_at_n_100() {
 
 #[test]
 fn lsq_study_reproduces_the_small_sample_bias() {
-    // spec/risk.md §2: E[a]/a ≈ 1.19, 1.15, 1.09 at N = 10, 20, 50, fitting all samples.
+    // docs/models/capsize.md: E[a]/a ≈ 1.19, 1.15, 1.09 at N = 10, 20, 50, fitting all samples.
     let s = FitSettings {
         method: FitMethod::LsqStudy {
             bias_correction: true,

@@ -38,7 +38,7 @@ fn sig4(a: f64, b: f64) -> bool {
 
 #[test]
 fn s175_head_sea_check_values() {
-    // spec/cfe.md §5: λ/L, ω, ω_e, |H_heave|, |H_pitch|/k, Φ_M, VBM MN·m/m
+    // docs/models/cfe.md §5: λ/L, ω, ω_e, |H_heave|, |H_pitch|/k, Φ_M, VBM MN·m/m
     let table = [
         (1.00, 0.5935, 0.8910, 0.0000, 0.2506, 0.02394, 187.3),
         (1.50, 0.4846, 0.6829, 0.9172, 1.3858, 0.01970, 154.1),
@@ -350,7 +350,7 @@ fn smith_switch_leaves_head_seas_unchanged_and_changes_beam_heave() {
         let w = 0.1 * i as f64;
         assert_eq!(full.rao(&head, w).heave, eff.rao(&head, w).heave);
     }
-    // beam-sea heave in short waves: → 0 with full, → ½ with effective (spec/cfe.md §1)
+    // beam-sea heave in short waves: → 0 with full, → ½ with effective (docs/models/cfe.md §1)
     let hf = full.rao(&beam, 4.0).heave.norm();
     let he = eff.rao(&beam, 4.0).heave.norm();
     assert!(hf < 1e-3, "{hf}");

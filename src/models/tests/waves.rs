@@ -33,7 +33,7 @@ fn jonswap_33_ratios_and_exact_normalisation() {
         "{}",
         s.t1_over_tp()
     );
-    // data/cfe_validation.md: exact C(3.3) = 0.655 760, not 1 − 0.287 ln γ = 0.657 344.
+    // docs/models/cfe.md §6: exact C(3.3) = 0.655 760, not 1 − 0.287 ln γ = 0.657 344.
     assert!((s.c_gamma() - 0.655_760).abs() < 5e-7, "{}", s.c_gamma());
 }
 
@@ -82,7 +82,7 @@ fn tz_of_the_spectrum_used_equals_the_tz_entered() {
 
 #[test]
 fn spectrum_regression_values() {
-    // data/cfe_validation.md, Hs = 3 m, Tp = 10 s.
+    // docs/models/cfe.md §6, Hs = 3 m, Tp = 10 s.
     let pm = SeaState::from_tp(3.0, 10.0, SpectrumShape::new(1.0).unwrap()).unwrap();
     let js = SeaState::from_tp(3.0, 10.0, SpectrumShape::new(3.3).unwrap()).unwrap();
     let w = [0.4, 0.6, 0.8, 1.2];
