@@ -9,17 +9,16 @@ fn root() -> PathBuf {
 }
 
 fn files(dir: &Path, exts: &[&str], out: &mut Vec<PathBuf>) {
-    let Ok(rd) = std::fs::read_dir(dir) else { return };
+    let Ok(rd) = std::fs::read_dir(dir) else {
+        return;
+    };
     for e in rd.flatten() {
         let p = e.path();
         if p.is_dir() {
             if p.file_name().is_some_and(|n| n != "target" && n != ".git") {
                 files(&p, exts, out);
             }
-        } else if p
-            .extension()
-            .is_some_and(|x| exts.iter().any(|e| x == *e))
-        {
+        } else if p.extension().is_some_and(|x| exts.iter().any(|e| x == *e)) {
             out.push(p);
         }
     }
@@ -29,7 +28,9 @@ fn files(dir: &Path, exts: &[&str], out: &mut Vec<PathBuf>) {
 fn sources() -> Vec<PathBuf> {
     let r = root();
     let mut out = Vec::new();
-    for d in ["src", "docs", "tests", "benches", "examples", "tools", "data"] {
+    for d in [
+        "src", "docs", "tests", "benches", "examples", "tools", "data",
+    ] {
         files(&r.join(d), &["rs", "md", "py", "sh"], &mut out);
     }
     out.push(r.join("README.md"));
@@ -109,7 +110,10 @@ fn every_docs_reference_resolves() {
 #[test]
 fn markdown_links_resolve() {
     let mut bad = Vec::new();
-    for f in sources().into_iter().filter(|p| p.extension().is_some_and(|x| x == "md")) {
+    for f in sources()
+        .into_iter()
+        .filter(|p| p.extension().is_some_and(|x| x == "md"))
+    {
         let text = std::fs::read_to_string(&f).unwrap_or_default();
         for (i, _) in text.match_indices("](") {
             let link: String = text[i + 2..].chars().take_while(|c| *c != ')').collect();
@@ -145,7 +149,10 @@ fn nothing_cites_a_specification_outside_the_repository() {
 #[test]
 fn every_model_module_has_its_page() {
     let mut missing = Vec::new();
-    for e in std::fs::read_dir(root().join("src/models")).expect("models").flatten() {
+    for e in std::fs::read_dir(root().join("src/models"))
+        .expect("models")
+        .flatten()
+    {
         let p = e.path();
         let Some(stem) = p.file_stem().map(|s| s.to_string_lossy().to_string()) else {
             continue;
@@ -153,7 +160,11 @@ fn every_model_module_has_its_page() {
         if p.is_dir() || stem == "mod" {
             continue;
         }
-        if !root().join("docs/models").join(format!("{stem}.md")).exists() {
+        if !root()
+            .join("docs/models")
+            .join(format!("{stem}.md"))
+            .exists()
+        {
             missing.push(stem);
         }
     }

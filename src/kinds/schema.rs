@@ -483,9 +483,12 @@ pub fn read_params(
     sheets: &[SheetSpec],
     overrides: &[Override],
 ) -> Result<Params, Vec<Problem>> {
-    let mut problems = Vec::new();
-    let mut out = Params::default();
-    let mut seen: HashMap<String, (String, u32)> = HashMap::new();
+    let mut r = ParamReader {
+        sheets,
+        out: Params::default(),
+        seen: HashMap::new(),
+        problems: Vec::new(),
+    };
     for spec in sheets {
         let Content::Params(_, list) = spec.content else {
             continue;
@@ -496,87 +499,120 @@ pub fn read_params(
         let list_keys: Vec<&str> = list
             .map(|l| l.columns.iter().map(|c| c.key).collect())
             .unwrap_or_default();
-        let rows = match tables::param_table(sheet, &list_keys) {
-            Ok(Some((_, rows))) => rows,
-            Ok(None) => {
-                problems.push(Problem::sheet(
-                    &sheet.name,
-                    format!(
-                        "no parameter table: expected the header '{}' in columns A–E",
-                        PARAM_HEADER.join(" | ")
-                    ),
-                ));
-                continue;
+        match tables::param_table(sheet, &list_keys) {
+            Ok(Some((_, rows))) => {
+                for row in &rows {
+                    r.row(spec, &sheet.name, row);
+                }
+                r.required(spec, &sheet.name);
             }
-            Err(p) => {
-                problems.extend(p);
-                continue;
-            }
-        };
-        for r in rows {
-            let here = Problem::cell(&sheet.name, r.row, 0, String::new()).with_key(&r.key);
-            let Some(param) = params_of(spec).find(|p| p.key == r.key) else {
-                let elsewhere = sheets.iter().find(|s| params_of(s).any(|p| p.key == r.key));
-                let message = match elsewhere {
-                    Some(s) => format!("the key '{}' belongs on sheet '{}'", r.key, s.name),
-                    None => {
-                        let near = closest(&r.key, params_of(spec).map(|p| p.key));
-                        if near.is_empty() {
-                            format!("unknown key '{}'", r.key)
-                        } else {
-                            format!("unknown key '{}'; did you mean {}?", r.key, near.join(", "))
-                        }
-                    }
-                };
-                problems.push(Problem { message, ..here });
-                continue;
-            };
-            if let Some((s, row)) = seen.get(&r.key) {
-                problems.push(Problem {
-                    message: format!(
-                        "the key '{}' appears twice: here and at {}!{}",
-                        r.key,
-                        s,
-                        crate::workbook::address(*row, 0)
-                    ),
-                    ..here
-                });
-                continue;
-            }
-            seen.insert(r.key.clone(), (sheet.name.clone(), r.row));
-
-            match &r.value {
-                None => out.blank.push(r.key.clone()),
-                Some(v) => match coerce_value(&param.ty, v) {
-                    Ok(val) => out.set(&r.key, val, Origin::Cell(sheet.name.clone(), r.row)),
-                    Err(found) => problems.push(
-                        Problem::cell(
-                            &sheet.name,
-                            r.row,
-                            2,
-                            format!(
-                                "'{}' must be {}, {found}",
-                                r.key,
-                                expectation(&param.ty, param.unit)
-                            ),
-                        )
-                        .with_key(&r.key),
-                    ),
-                },
-            }
+            Ok(None) => r.problems.push(Problem::sheet(
+                &sheet.name,
+                format!(
+                    "no parameter table: expected the header '{}' in columns A–E",
+                    PARAM_HEADER.join(" | ")
+                ),
+            )),
+            Err(p) => r.problems.extend(p),
         }
-        for p in params_of(spec) {
-            if p.default == Default::Required && !seen.contains_key(p.key) {
-                problems.push(
+    }
+    // Variant overrides of scalar input keys (docs/CONTRACT.md §6).
+    for o in overrides {
+        r.apply(o);
+    }
+    if r.problems.is_empty() {
+        Ok(r.out)
+    } else {
+        Err(r.problems)
+    }
+}
+
+/// The state of [`read_params`]: the values read, where each key was seen, the problems.
+struct ParamReader<'a> {
+    sheets: &'a [SheetSpec],
+    out: Params,
+    seen: HashMap<String, (String, u32)>,
+    problems: Vec<Problem>,
+}
+
+/// ", did you mean …?" for close names, or nothing.
+fn did_you_mean(near: &[String]) -> String {
+    if near.is_empty() {
+        String::new()
+    } else {
+        format!("; did you mean {}?", near.join(", "))
+    }
+}
+
+impl ParamReader<'_> {
+    /// One row of a parameter table of `spec` on `sheet`.
+    fn row(&mut self, spec: &SheetSpec, sheet: &str, r: &tables::ParamRow) {
+        let here = Problem::cell(sheet, r.row, 0, String::new()).with_key(&r.key);
+        let Some(param) = params_of(spec).find(|p| p.key == r.key) else {
+            let elsewhere = self
+                .sheets
+                .iter()
+                .find(|s| params_of(s).any(|p| p.key == r.key));
+            let message = match elsewhere {
+                Some(s) => format!("the key '{}' belongs on sheet '{}'", r.key, s.name),
+                None => {
+                    let near = closest(&r.key, params_of(spec).map(|p| p.key));
+                    format!("unknown key '{}'{}", r.key, did_you_mean(&near))
+                }
+            };
+            self.problems.push(Problem { message, ..here });
+            return;
+        };
+        if let Some((s, row)) = self.seen.get(&r.key) {
+            self.problems.push(Problem {
+                message: format!(
+                    "the key '{}' appears twice: here and at {}!{}",
+                    r.key,
+                    s,
+                    crate::workbook::address(*row, 0)
+                ),
+                ..here
+            });
+            return;
+        }
+        self.seen.insert(r.key.clone(), (sheet.to_string(), r.row));
+        match &r.value {
+            None => self.out.blank.push(r.key.clone()),
+            Some(v) => match coerce_value(&param.ty, v) {
+                Ok(val) => self
+                    .out
+                    .set(&r.key, val, Origin::Cell(sheet.to_string(), r.row)),
+                Err(found) => self.problems.push(
+                    Problem::cell(
+                        sheet,
+                        r.row,
+                        2,
+                        format!(
+                            "'{}' must be {}, {found}",
+                            r.key,
+                            expectation(&param.ty, param.unit)
+                        ),
+                    )
+                    .with_key(&r.key),
+                ),
+            },
+        }
+    }
+
+    /// Every required key of `spec` is there and has a value.
+    fn required(&mut self, spec: &SheetSpec, sheet: &str) {
+        for p in params_of(spec).filter(|p| p.default == Default::Required) {
+            if !self.seen.contains_key(p.key) {
+                self.problems.push(
                     Problem::sheet(
-                        &sheet.name,
+                        sheet,
                         format!("the required key '{}' ({}) is missing", p.key, p.label),
                     )
                     .with_key(p.key),
                 );
-            } else if p.default == Default::Required && out.blank.iter().any(|b| b == p.key) {
-                let (s, row) = seen.get(p.key).cloned().unwrap_or_default();
-                problems.push(
+            } else if self.out.blank.iter().any(|b| b == p.key) {
+                let (s, row) = self.seen.get(p.key).cloned().unwrap_or_default();
+                self.problems.push(
                     Problem::cell(
                         &s,
                         row,
@@ -592,35 +628,35 @@ pub fn read_params(
             }
         }
     }
-    // Variant overrides of scalar input keys (docs/CONTRACT.md §6).
-    for o in overrides {
-        let Some(param) = sheets.iter().flat_map(params_of).find(|p| p.key == o.key) else {
-            let near = closest(&o.key, sheets.iter().flat_map(params_of).map(|p| p.key));
-            let hint = if near.is_empty() {
-                String::new()
-            } else {
-                format!("; did you mean {}?", near.join(", "))
-            };
-            problems.push(
+
+    /// A variant's override of a scalar input key.
+    fn apply(&mut self, o: &Override) {
+        let all = || self.sheets.iter().flat_map(params_of);
+        let Some(param) = all().find(|p| p.key == o.key) else {
+            let near = closest(&o.key, all().map(|p| p.key));
+            self.problems.push(
                 Problem::cell(
                     &o.sheet,
                     o.row,
                     1,
                     format!(
-                        "variant '{}': unknown input key '{}'{hint}",
-                        o.variant, o.key
+                        "variant '{}': unknown input key '{}'{}",
+                        o.variant,
+                        o.key,
+                        did_you_mean(&near)
                     ),
                 )
                 .with_key(&o.key),
             );
-            continue;
+            return;
         };
         match coerce_value(&param.ty, &o.value) {
             Ok(v) => {
-                out.blank.retain(|b| b != &o.key);
-                out.set(&o.key, v, Origin::Cell(o.sheet.clone(), o.row));
+                self.out.blank.retain(|b| b != &o.key);
+                self.out
+                    .set(&o.key, v, Origin::Cell(o.sheet.clone(), o.row));
             }
-            Err(found) => problems.push(
+            Err(found) => self.problems.push(
                 Problem::cell(
                     &o.sheet,
                     o.row,
@@ -635,11 +671,6 @@ pub fn read_params(
                 .with_key(&o.key),
             ),
         }
-    }
-    if problems.is_empty() {
-        Ok(out)
-    } else {
-        Err(problems)
     }
 }
 
@@ -725,84 +756,21 @@ pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Probl
         };
     };
     let mut problems = Vec::new();
-    let mut cols: Vec<Option<&Column>> = Vec::new();
-    for (k, c) in &table.columns {
-        match list.columns.iter().find(|x| x.key == k) {
-            Some(col) => cols.push(Some(col)),
-            None => {
-                let near = closest(k, keys.iter().copied());
-                let hint = if near.is_empty() {
-                    format!("; the columns are {}", keys.join(", "))
-                } else {
-                    format!("; did you mean {}?", near.join(", "))
-                };
-                problems.push(Problem::cell(
-                    &sheet.name,
-                    table.header_row,
-                    *c,
-                    format!("unknown column '{k}'{hint}"),
-                ));
-                cols.push(None);
-            }
-        }
-    }
-    for c in list.columns.iter().filter(|c| c.required) {
-        if table.column(c.key).is_none() {
-            problems.push(Problem::sheet(
-                &sheet.name,
-                format!("the list table has no column '{}'", c.key),
-            ));
-        }
-    }
+    let cols = list_columns(&sheet.name, &list, &table, &mut problems);
     let mut records = Vec::new();
     let mut seen: HashMap<String, u32> = HashMap::new();
     for (row, cells) in &table.records {
         let mut values = HashMap::new();
         for ((col, cell), (_, c)) in cols.iter().zip(cells).zip(&table.columns) {
             let Some(col) = col else { continue };
-            match cell {
-                None if col.required => problems.push(Problem::cell(
-                    &sheet.name,
-                    *row,
-                    *c,
-                    format!(
-                        "'{}' needs a value: {}",
-                        col.key,
-                        expectation(&col.ty, col.unit)
-                    ),
-                )),
-                None => {
-                    values.insert(col.key, None);
+            match list_cell(col, cell.as_ref()) {
+                Ok(v) => {
+                    values.insert(col.key, v);
                 }
-                Some(v) => match coerce_value(&col.ty, v) {
-                    Ok(val) => {
-                        values.insert(col.key, Some(val));
-                    }
-                    Err(found) => problems.push(Problem::cell(
-                        &sheet.name,
-                        *row,
-                        *c,
-                        format!(
-                            "'{}' must be {}, {found}",
-                            col.key,
-                            expectation(&col.ty, col.unit)
-                        ),
-                    )),
-                },
+                Err(m) => problems.push(Problem::cell(&sheet.name, *row, *c, m)),
             }
         }
-        if !list.unique.is_empty() {
-            let id: Vec<String> = list
-                .unique
-                .iter()
-                .map(|k| match values.get(k) {
-                    Some(Some(Val::Num(x))) => format!("{x}"),
-                    Some(Some(Val::Text(t))) => t.to_lowercase(),
-                    Some(Some(v)) => format!("{v:?}"),
-                    _ => String::new(),
-                })
-                .collect();
-            let id = id.join(" | ");
+        if let Some(id) = record_id(&list, &values) {
             if let Some(first) = seen.insert(id.clone(), *row) {
                 problems.push(Problem::cell(
                     &sheet.name,
@@ -819,6 +787,83 @@ pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Probl
     } else {
         Err(problems)
     }
+}
+
+/// The schema column of every header cell (`None` for an unknown one, reported), and a
+/// problem for every required column that is missing.
+fn list_columns<'l>(
+    sheet: &str,
+    list: &'l List,
+    table: &tables::ListTable,
+    problems: &mut Vec<Problem>,
+) -> Vec<Option<&'l Column>> {
+    let keys: Vec<&str> = list.columns.iter().map(|c| c.key).collect();
+    let mut cols = Vec::new();
+    for (k, c) in &table.columns {
+        let col = list.columns.iter().find(|x| x.key == k);
+        if col.is_none() {
+            let near = closest(k, keys.iter().copied());
+            let hint = if near.is_empty() {
+                format!("; the columns are {}", keys.join(", "))
+            } else {
+                format!("; did you mean {}?", near.join(", "))
+            };
+            problems.push(Problem::cell(
+                sheet,
+                table.header_row,
+                *c,
+                format!("unknown column '{k}'{hint}"),
+            ));
+        }
+        cols.push(col);
+    }
+    for c in list.columns.iter().filter(|c| c.required) {
+        if table.column(c.key).is_none() {
+            problems.push(Problem::sheet(
+                sheet,
+                format!("the list table has no column '{}'", c.key),
+            ));
+        }
+    }
+    cols
+}
+
+/// One cell of a list record: its typed value (`None` for a blank optional cell), or what is
+/// wrong.
+fn list_cell(col: &Column, cell: Option<&Value>) -> Result<Option<Val>, String> {
+    match cell {
+        None if col.required => Err(format!(
+            "'{}' needs a value: {}",
+            col.key,
+            expectation(&col.ty, col.unit)
+        )),
+        None => Ok(None),
+        Some(v) => coerce_value(&col.ty, v).map(Some).map_err(|found| {
+            format!(
+                "'{}' must be {}, {found}",
+                col.key,
+                expectation(&col.ty, col.unit)
+            )
+        }),
+    }
+}
+
+/// The identity of a record in the list's unique columns (none when it has none).
+fn record_id(list: &List, values: &HashMap<&'static str, Option<Val>>) -> Option<String> {
+    if list.unique.is_empty() {
+        return None;
+    }
+    let id: Vec<String> = list
+        .unique
+        .iter()
+        .map(|k| match values.get(k) {
+            Some(Some(Val::Num(x))) => format!("{x}"),
+            Some(Some(Val::Text(t))) => t.to_lowercase(),
+            Some(Some(v)) => format!("{v:?}"),
+            _ => String::new(),
+        })
+        .collect();
+    Some(id.join(" | "))
 }
 
 /// The comment on an input cell: default, unit and range.
@@ -876,179 +921,194 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
     s.widths = vec![(0, 28.0), (1, 50.0), (2, 14.0), (3, 16.0), (4, 60.0)];
     let mut list_header_row = row;
     if let Content::Params(rows, _) | Content::ParamsMatrix(rows, _) = spec.content {
-        for (c, h) in ["Key", "Parameter", "Value", "Unit", "Note"]
-            .iter()
-            .enumerate()
-        {
-            s.put(row, c as u16, CellOut::new(*h, Fill::Guidance).bold());
-        }
-        s.freeze = Some((row + 1, 0));
-        row += 1;
-        for r in rows {
-            match r {
-                Row::Section(t) => {
-                    s.put(row, 1, CellOut::new(*t, Fill::Plain).bold());
-                }
-                Row::Param(p) => {
-                    s.put(row, 0, CellOut::new(p.key, Fill::Plain));
-                    s.put(row, 1, CellOut::new(p.label, Fill::Plain));
-                    s.put(row, 3, CellOut::new(p.unit, Fill::Plain));
-                    let (value, cell_fill, note) = match fill {
-                        Fillin::Template => {
-                            (example_out(&p.example), Fill::Input, p.note.to_string())
-                        }
-                        Fillin::Echo(params, _, _, _) => {
-                            match (params.get(p.key), params.origin(p.key)) {
-                                (Some(v), Some(Origin::Cell(..))) => {
-                                    (v.out(), Fill::Input, p.note.to_string())
-                                }
-                                (Some(v), _) => {
-                                    (v.out(), Fill::Intermediate, "default applied".to_string())
-                                }
-                                (None, _) => {
-                                    (Out::Blank, Fill::Intermediate, "not used".to_string())
-                                }
-                            }
-                        }
-                    };
-                    s.put(row, 2, CellOut::new(value, cell_fill).comment(comment(p)));
-                    if !note.is_empty() {
-                        s.put(row, 4, CellOut::new(note, Fill::Plain));
-                    }
-                }
-            }
-            row += 1;
-        }
-        row += 1;
+        row = render_params(&mut s, row, rows, fill);
         list_header_row = row;
     }
     if let Content::ParamsMatrix(_, m) | Content::Matrix(m) = spec.content {
-        let (periods, hs, values, corner) = match fill {
-            Fillin::Echo(_, _, _, Some(mx)) => (
-                mx.periods.clone(),
-                mx.hs.clone(),
-                mx.values.clone(),
-                match mx.period_kind {
-                    tables::PeriodKind::Tz => "Hs \\ Tz",
-                    tables::PeriodKind::Tp => "Hs \\ Tp",
-                },
-            ),
-            _ => {
-                let (p, h, v) = parse_csv_matrix(m.template_csv);
-                (p, h, v, m.corner)
-            }
-        };
-        let r0 = list_header_row;
-        s.put(r0, 0, CellOut::new(corner, Fill::Guidance).bold().comment("Hs (m) down, period (s) across; blank = 0; probabilities or counts (normalised when the sum differs from 1)"));
-        for (j, p) in periods.iter().enumerate() {
-            s.put(r0, 1 + j as u16, CellOut::new(*p, Fill::Guidance).bold());
-        }
-        for (i, h) in hs.iter().enumerate() {
-            s.put(
-                r0 + 1 + i as u32,
-                0,
-                CellOut::new(*h, Fill::Guidance).bold(),
-            );
-            for (j, v) in values.get(i).into_iter().flatten().enumerate() {
-                if *v != 0.0 {
-                    s.put(
-                        r0 + 1 + i as u32,
-                        1 + j as u16,
-                        CellOut::new(*v, Fill::Input),
-                    );
-                } else {
-                    s.put(
-                        r0 + 1 + i as u32,
-                        1 + j as u16,
-                        CellOut::new(Out::Blank, Fill::Input),
-                    );
-                }
-            }
-        }
+        render_matrix(&mut s, list_header_row, m, fill);
     }
     if let Some(list) = list_of(spec) {
-        let records: Vec<Vec<Out>> = match fill {
-            Fillin::Template => list
-                .examples
-                .iter()
-                .map(|r| r.iter().map(example_out).collect())
-                .collect(),
-            Fillin::Echo(_, recs, _, _) => recs
-                .iter()
-                .map(|r| {
-                    list.columns
-                        .iter()
-                        .map(|c| {
-                            r.values
-                                .get(c.key)
-                                .and_then(|v| v.as_ref())
-                                .map_or(Out::Blank, Val::out)
-                        })
-                        .collect()
-                })
-                .collect(),
-        };
-        for (c, col) in list.columns.iter().enumerate() {
-            let note = format!(
-                "{}: {}{}. Valid: {}.",
-                col.key,
-                if col.required { "required" } else { "optional" },
-                if col.unit.is_empty() {
-                    String::new()
-                } else {
-                    format!(", {}", col.unit)
-                },
-                expectation(&col.ty, "")
-            );
-            s.put(
-                list_header_row,
-                c as u16,
-                CellOut::new(col.key, Fill::Guidance).bold().comment(note),
-            );
-        }
-        for (i, r) in records.iter().enumerate() {
-            for (c, v) in r.iter().enumerate() {
-                s.put(
-                    list_header_row + 1 + i as u32,
-                    c as u16,
-                    CellOut::new(v.clone(), Fill::Input),
-                );
-            }
-        }
+        render_list(&mut s, list_header_row, list, fill);
         if matches!(spec.content, Content::List(_)) {
             s.freeze = Some((list_header_row + 1, 0));
         }
     }
     if let Content::Formulas = spec.content {
-        for (c, h) in FORMULA_HEADER.iter().enumerate() {
-            let title = ["Name", "Expression", "Unit", "Description"][c];
-            let _ = h;
-            s.put(row, c as u16, CellOut::new(title, Fill::Guidance).bold());
-        }
-        s.widths = vec![(0, 28.0), (1, 60.0), (2, 10.0), (3, 60.0)];
-        s.freeze = Some((row + 1, 0));
-        if let Fillin::Echo(_, _, formulas, _) = fill {
-            for (i, f) in formulas.iter().enumerate() {
-                let r = row + 1 + i as u32;
-                s.put(r, 0, CellOut::new(f.name.as_str(), Fill::Input));
-                s.put(
-                    r,
-                    1,
-                    CellOut::new(f.expression.as_str(), Fill::Input).as_text(),
-                );
-                s.put(r, 2, CellOut::new(f.unit.as_str(), Fill::Input));
-                s.put(r, 3, CellOut::new(f.description.as_str(), Fill::Input));
+        render_formulas(&mut s, row, fill);
+    }
+    s
+}
+
+/// The value, fill and note of a parameter cell: the template's example, or the value used
+/// (input green when read, grey when a default was applied).
+fn param_cell(p: &Param, fill: Fillin<'_>) -> (Out, Fill, String) {
+    match fill {
+        Fillin::Template => (example_out(&p.example), Fill::Input, p.note.to_string()),
+        Fillin::Echo(params, _, _, _) => match (params.get(p.key), params.origin(p.key)) {
+            (Some(v), Some(Origin::Cell(..))) => (v.out(), Fill::Input, p.note.to_string()),
+            (Some(v), _) => (v.out(), Fill::Intermediate, "default applied".to_string()),
+            (None, _) => (Out::Blank, Fill::Intermediate, "not used".to_string()),
+        },
+    }
+}
+
+/// The parameter table from `row`; returns the row after it and its blank spacer.
+fn render_params(s: &mut SheetOut, mut row: u32, rows: &[Row], fill: Fillin<'_>) -> u32 {
+    for (c, h) in ["Key", "Parameter", "Value", "Unit", "Note"]
+        .iter()
+        .enumerate()
+    {
+        s.put(row, c as u16, CellOut::new(*h, Fill::Guidance).bold());
+    }
+    s.freeze = Some((row + 1, 0));
+    row += 1;
+    for r in rows {
+        match r {
+            Row::Section(t) => {
+                s.put(row, 1, CellOut::new(*t, Fill::Plain).bold());
+            }
+            Row::Param(p) => {
+                s.put(row, 0, CellOut::new(p.key, Fill::Plain));
+                s.put(row, 1, CellOut::new(p.label, Fill::Plain));
+                s.put(row, 3, CellOut::new(p.unit, Fill::Plain));
+                let (value, cell_fill, note) = param_cell(p, fill);
+                s.put(row, 2, CellOut::new(value, cell_fill).comment(comment(p)));
+                if !note.is_empty() {
+                    s.put(row, 4, CellOut::new(note, Fill::Plain));
+                }
             }
         }
-        // keep the Expression column text-formatted for new rows too
-        for i in 0..50u32 {
-            let r = row + 1 + i;
-            if !s.cells.iter().any(|(rr, c, _)| *rr == r && *c == 1) {
-                s.put(r, 1, CellOut::new(Out::Blank, Fill::Plain).as_text());
+        row += 1;
+    }
+    row + 1
+}
+
+/// The matrix table with its corner at `r0`: the echoed matrix, or the template's CSV.
+fn render_matrix(s: &mut SheetOut, r0: u32, m: MatrixSpec, fill: Fillin<'_>) {
+    let (periods, hs, values, corner) = match fill {
+        Fillin::Echo(_, _, _, Some(mx)) => (
+            mx.periods.clone(),
+            mx.hs.clone(),
+            mx.values.clone(),
+            match mx.period_kind {
+                tables::PeriodKind::Tz => "Hs \\ Tz",
+                tables::PeriodKind::Tp => "Hs \\ Tp",
+            },
+        ),
+        _ => {
+            let (p, h, v) = parse_csv_matrix(m.template_csv);
+            (p, h, v, m.corner)
+        }
+    };
+    s.put(r0, 0, CellOut::new(corner, Fill::Guidance).bold().comment("Hs (m) down, period (s) across; blank = 0; probabilities or counts (normalised when the sum differs from 1)"));
+    for (j, p) in periods.iter().enumerate() {
+        s.put(r0, 1 + j as u16, CellOut::new(*p, Fill::Guidance).bold());
+    }
+    for (i, h) in hs.iter().enumerate() {
+        s.put(
+            r0 + 1 + i as u32,
+            0,
+            CellOut::new(*h, Fill::Guidance).bold(),
+        );
+        for (j, v) in values.get(i).into_iter().flatten().enumerate() {
+            if *v != 0.0 {
+                s.put(
+                    r0 + 1 + i as u32,
+                    1 + j as u16,
+                    CellOut::new(*v, Fill::Input),
+                );
+            } else {
+                s.put(
+                    r0 + 1 + i as u32,
+                    1 + j as u16,
+                    CellOut::new(Out::Blank, Fill::Input),
+                );
             }
         }
     }
-    s
+}
+
+/// The list table with its header at `header`: the template's examples or the records read.
+fn render_list(s: &mut SheetOut, header: u32, list: List, fill: Fillin<'_>) {
+    let records: Vec<Vec<Out>> = match fill {
+        Fillin::Template => list
+            .examples
+            .iter()
+            .map(|r| r.iter().map(example_out).collect())
+            .collect(),
+        Fillin::Echo(_, recs, _, _) => recs
+            .iter()
+            .map(|r| {
+                list.columns
+                    .iter()
+                    .map(|c| {
+                        r.values
+                            .get(c.key)
+                            .and_then(|v| v.as_ref())
+                            .map_or(Out::Blank, Val::out)
+                    })
+                    .collect()
+            })
+            .collect(),
+    };
+    for (c, col) in list.columns.iter().enumerate() {
+        let note = format!(
+            "{}: {}{}. Valid: {}.",
+            col.key,
+            if col.required { "required" } else { "optional" },
+            if col.unit.is_empty() {
+                String::new()
+            } else {
+                format!(", {}", col.unit)
+            },
+            expectation(&col.ty, "")
+        );
+        s.put(
+            header,
+            c as u16,
+            CellOut::new(col.key, Fill::Guidance).bold().comment(note),
+        );
+    }
+    for (i, r) in records.iter().enumerate() {
+        for (c, v) in r.iter().enumerate() {
+            s.put(
+                header + 1 + i as u32,
+                c as u16,
+                CellOut::new(v.clone(), Fill::Input),
+            );
+        }
+    }
+}
+
+/// The formula table from `row`, its Expression column text-formatted for new rows too.
+fn render_formulas(s: &mut SheetOut, row: u32, fill: Fillin<'_>) {
+    for (c, h) in FORMULA_HEADER.iter().enumerate() {
+        let title = ["Name", "Expression", "Unit", "Description"][c];
+        let _ = h;
+        s.put(row, c as u16, CellOut::new(title, Fill::Guidance).bold());
+    }
+    s.widths = vec![(0, 28.0), (1, 60.0), (2, 10.0), (3, 60.0)];
+    s.freeze = Some((row + 1, 0));
+    if let Fillin::Echo(_, _, formulas, _) = fill {
+        for (i, f) in formulas.iter().enumerate() {
+            let r = row + 1 + i as u32;
+            s.put(r, 0, CellOut::new(f.name.as_str(), Fill::Input));
+            s.put(
+                r,
+                1,
+                CellOut::new(f.expression.as_str(), Fill::Input).as_text(),
+            );
+            s.put(r, 2, CellOut::new(f.unit.as_str(), Fill::Input));
+            s.put(r, 3, CellOut::new(f.description.as_str(), Fill::Input));
+        }
+    }
+    // keep the Expression column text-formatted for new rows too
+    for i in 0..50u32 {
+        let r = row + 1 + i;
+        if !s.cells.iter().any(|(rr, c, _)| *rr == r && *c == 1) {
+            s.put(r, 1, CellOut::new(Out::Blank, Fill::Plain).as_text());
+        }
+    }
 }
 
 /// Concatenates two row lists at compile time (a kind's signature sheet is the shared ship

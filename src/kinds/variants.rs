@@ -55,23 +55,7 @@ pub fn read(book: &Book) -> Result<Vec<(String, Vec<Override>)>, Vec<Problem>> {
     let Some(table) = tables::list_table(sheet, &keys, 0) else {
         return Ok(Vec::new());
     };
-    let mut problems = Vec::new();
-    for (k, c) in &table.columns {
-        if !keys.contains(&k.as_str()) {
-            let near = closest(k, keys.iter().copied());
-            let hint = if near.is_empty() {
-                "; the columns are variant, key, value".to_string()
-            } else {
-                format!("; did you mean {}?", near.join(", "))
-            };
-            problems.push(Problem::cell(
-                &sheet.name,
-                table.header_row,
-                *c,
-                format!("unknown column '{k}'{hint}"),
-            ));
-        }
-    }
+    let mut problems = unknown_columns(&sheet.name, &table, &keys);
     let col = |k: &str| table.column(k);
     let (Some(cv), Some(ck), Some(cx)) = (col("variant"), col("key"), col("value")) else {
         problems.push(Problem::sheet(
@@ -80,61 +64,38 @@ pub fn read(book: &Book) -> Result<Vec<(String, Vec<Override>)>, Vec<Problem>> {
         ));
         return Err(problems);
     };
+    let at = |row: u32, i: usize, m: String| Problem::cell(&sheet.name, row, table.columns[i].1, m);
     let mut out: Vec<(String, Vec<Override>)> = Vec::new();
     for (row, cells) in &table.records {
-        let text = |i: usize, what: &str, problems: &mut Vec<Problem>| -> Option<String> {
+        let text = |i: usize, what: &str| -> Result<String, Problem> {
             match &cells[i] {
-                Some(v) => match crate::workbook::coerce::name(v) {
-                    Ok(t) => Some(t),
-                    Err(e) => {
-                        problems.push(Problem::cell(
-                            &sheet.name,
-                            *row,
-                            table.columns[i].1,
-                            format!("the {what} must be text, {e}"),
-                        ));
-                        None
-                    }
-                },
-                None => {
-                    problems.push(Problem::cell(
-                        &sheet.name,
-                        *row,
-                        table.columns[i].1,
-                        format!("the {what} is missing"),
-                    ));
-                    None
-                }
+                Some(v) => crate::workbook::coerce::name(v)
+                    .map_err(|e| at(*row, i, format!("the {what} must be text, {e}"))),
+                None => Err(at(*row, i, format!("the {what} is missing"))),
             }
         };
-        let name = text(cv, "variant name", &mut problems);
-        let key = text(ck, "key", &mut problems).map(|k| k.to_lowercase());
-        let value = match &cells[cx] {
-            Some(v) => Some(v.clone()),
-            None => {
-                problems.push(Problem::cell(
-                    &sheet.name,
-                    *row,
-                    table.columns[cx].1,
-                    "the value is missing",
-                ));
-                None
+        let name = text(cv, "variant name");
+        let key = text(ck, "key").map(|k| k.to_lowercase());
+        let value = cells[cx]
+            .clone()
+            .ok_or_else(|| at(*row, cx, "the value is missing".into()));
+        let (name, key, value) = match (name, key, value) {
+            (Ok(n), Ok(k), Ok(v)) => (n, k, v),
+            (n, k, v) => {
+                problems.extend([n.err(), k.err(), v.err()].into_iter().flatten());
+                continue;
             }
-        };
-        let (Some(name), Some(key), Some(value)) = (name, key, value) else {
-            continue;
         };
         if name.eq_ignore_ascii_case("base") {
-            problems.push(Problem::cell(
-                &sheet.name,
+            problems.push(at(
                 *row,
-                table.columns[cv].1,
-                "'base' is the name of the base case; name the variant otherwise",
+                cv,
+                "'base' is the name of the base case; name the variant otherwise".into(),
             ));
             continue;
         }
-        let entry = match out.iter_mut().find(|(n, _)| n.eq_ignore_ascii_case(&name)) {
-            Some(e) => e,
+        let entry = match out.iter().position(|(n, _)| n.eq_ignore_ascii_case(&name)) {
+            Some(i) => &mut out[i],
             None => {
                 out.push((name.clone(), Vec::new()));
                 let last = out.len() - 1;
@@ -142,15 +103,11 @@ pub fn read(book: &Book) -> Result<Vec<(String, Vec<Override>)>, Vec<Problem>> {
             }
         };
         if let Some(first) = entry.1.iter().find(|o| o.key == key) {
-            problems.push(Problem::cell(
-                &sheet.name,
-                *row,
-                table.columns[ck].1,
-                format!(
-                    "variant '{name}' sets '{key}' twice (also in row {})",
-                    first.row + 1
-                ),
-            ));
+            let m = format!(
+                "variant '{name}' sets '{key}' twice (also in row {})",
+                first.row + 1
+            );
+            problems.push(at(*row, ck, m));
             continue;
         }
         entry.1.push(Override {
@@ -161,23 +118,57 @@ pub fn read(book: &Book) -> Result<Vec<(String, Vec<Override>)>, Vec<Problem>> {
             row: *row,
         });
     }
-    for (i, (a, oa)) in out.iter().enumerate() {
-        for (b, ob) in &out[..i] {
-            if column_name(a) == column_name(b) {
-                problems.push(Problem::cell(
-                    &sheet.name,
-                    oa[0].row,
-                    table.columns[cv].1,
-                    format!("variants '{a}' and '{b}' (row {}) both give the column name '{}'; rename one", ob[0].row + 1, column_name(a)),
-                ));
-            }
-        }
-    }
+    problems.extend(column_collisions(&out, |row, m| at(row, cv, m)));
     if problems.is_empty() {
         Ok(out)
     } else {
         Err(problems)
     }
+}
+
+/// A problem for every header cell of the variants table that is not one of `keys`.
+fn unknown_columns(sheet: &str, table: &tables::ListTable, keys: &[&str]) -> Vec<Problem> {
+    let mut problems = Vec::new();
+    for (k, c) in &table.columns {
+        if !keys.contains(&k.as_str()) {
+            let near = closest(k, keys.iter().copied());
+            let hint = if near.is_empty() {
+                "; the columns are variant, key, value".to_string()
+            } else {
+                format!("; did you mean {}?", near.join(", "))
+            };
+            problems.push(Problem::cell(
+                sheet,
+                table.header_row,
+                *c,
+                format!("unknown column '{k}'{hint}"),
+            ));
+        }
+    }
+    problems
+}
+
+/// Two variants whose JSON column names collide, located at the later one's first row.
+fn column_collisions(
+    variants: &[(String, Vec<Override>)],
+    at: impl Fn(u32, String) -> Problem,
+) -> Vec<Problem> {
+    let mut problems = Vec::new();
+    for (i, (a, oa)) in variants.iter().enumerate() {
+        for (b, ob) in &variants[..i] {
+            if column_name(a) == column_name(b) {
+                problems.push(at(
+                    oa[0].row,
+                    format!(
+                        "variants '{a}' and '{b}' (row {}) both give the column name '{}'; rename one",
+                        ob[0].row + 1,
+                        column_name(a)
+                    ),
+                ));
+            }
+        }
+    }
+    problems
 }
 
 /// The JSON column name of a variant: lower case, `+` → plus, `%` → pct, every other run of
@@ -242,62 +233,8 @@ pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutp
     if variants.is_empty() {
         return Ok(base);
     }
-    let runs: Vec<Result<RunOutput, Vec<Problem>>> = variants
-        .par_iter()
-        .map(|(_, o)| evaluate(book, o))
-        .collect();
-    let mut problems = Vec::new();
-    let mut outs = Vec::new();
-    for ((name, _), r) in variants.iter().zip(runs) {
-        match r {
-            Ok(o) => outs.push(o),
-            Err(ps) => problems.extend(ps.into_iter().map(|mut p| {
-                if !p.message.starts_with("variant '") {
-                    p.message = format!("variant '{name}': {}", p.message);
-                }
-                p
-            })),
-        }
-    }
-    if !problems.is_empty() {
-        return Err(problems);
-    }
-    let mut columns = vec!["key".to_string(), "base".to_string()];
-    for (name, _) in &variants {
-        let c = column_name(name);
-        columns.push(c.clone());
-        columns.push(format!("{c}_delta"));
-    }
-    let cell = |v: Option<Scalar>| match v {
-        Some(Scalar::Number(x)) => TCell::from(x),
-        Some(Scalar::Bool(b)) => TCell::Bool(b),
-        None => TCell::Null,
-    };
-    let rows = base
-        .results
-        .iter()
-        .map(|r| {
-            let mut row = vec![TCell::Text(r.key.clone()), cell(r.value)];
-            for o in &outs {
-                let v = o
-                    .results
-                    .iter()
-                    .find(|x| x.key == r.key)
-                    .and_then(|x| x.value);
-                row.push(cell(v));
-                row.push(match (r.value, v) {
-                    (Some(Scalar::Number(a)), Some(Scalar::Number(b))) => TCell::from(b - a),
-                    _ => TCell::Null,
-                });
-            }
-            row
-        })
-        .collect();
-    let table = Table {
-        name: "variants".into(),
-        columns,
-        rows,
-    };
+    let outs = run_variants(book, evaluate, &variants)?;
+    let table = comparison(&variants, &base, &outs);
     for ((name, _), o) in variants.iter().zip(&outs) {
         for w in &o.warnings {
             if !base.warnings.contains(w) {
@@ -337,6 +274,76 @@ pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutp
     }
     base.tables.push(table);
     Ok(base)
+}
+
+/// Every variant, in parallel; a variant's problems are prefixed with its name.
+fn run_variants(
+    book: &Book,
+    evaluate: &Evaluate<'_>,
+    variants: &[(String, Vec<Override>)],
+) -> Result<Vec<RunOutput>, Vec<Problem>> {
+    let runs: Vec<Result<RunOutput, Vec<Problem>>> = variants
+        .par_iter()
+        .map(|(_, o)| evaluate(book, o))
+        .collect();
+    let mut problems = Vec::new();
+    let mut outs = Vec::new();
+    for ((name, _), r) in variants.iter().zip(runs) {
+        match r {
+            Ok(o) => outs.push(o),
+            Err(ps) => problems.extend(ps.into_iter().map(|mut p| {
+                if !p.message.starts_with("variant '") {
+                    p.message = format!("variant '{name}': {}", p.message);
+                }
+                p
+            })),
+        }
+    }
+    if problems.is_empty() {
+        Ok(outs)
+    } else {
+        Err(problems)
+    }
+}
+
+/// The `variants` table: every result of the base case and of each variant, with the deltas.
+fn comparison(variants: &[(String, Vec<Override>)], base: &RunOutput, outs: &[RunOutput]) -> Table {
+    let mut columns = vec!["key".to_string(), "base".to_string()];
+    for (name, _) in variants {
+        let c = column_name(name);
+        columns.push(c.clone());
+        columns.push(format!("{c}_delta"));
+    }
+    let cell = |v: Option<Scalar>| match v {
+        Some(Scalar::Number(x)) => TCell::from(x),
+        Some(Scalar::Bool(b)) => TCell::Bool(b),
+        None => TCell::Null,
+    };
+    let rows = base
+        .results
+        .iter()
+        .map(|r| {
+            let mut row = vec![TCell::Text(r.key.clone()), cell(r.value)];
+            for o in outs {
+                let v = o
+                    .results
+                    .iter()
+                    .find(|x| x.key == r.key)
+                    .and_then(|x| x.value);
+                row.push(cell(v));
+                row.push(match (r.value, v) {
+                    (Some(Scalar::Number(a)), Some(Scalar::Number(b))) => TCell::from(b - a),
+                    _ => TCell::Null,
+                });
+            }
+            row
+        })
+        .collect();
+    Table {
+        name: "variants".into(),
+        columns,
+        rows,
+    }
 }
 
 fn echo_sheet(variants: &[(String, Vec<Override>)]) -> crate::workbook::write::SheetOut {

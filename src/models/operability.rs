@@ -943,7 +943,6 @@ impl OperabilityCase {
         let cap = 2.0 * self.hs.iter().copied().fold(0.0, f64::max);
         let pairs: Vec<(usize, usize)> =
             (0..nv).flat_map(|v| (0..nh).map(move |h| (v, h))).collect();
-        type Cell = (Vec<Option<f64>>, usize, bool, Vec<usize>);
         // Columns without probability cannot change the operability and are not swept (in
         // the IACS table they hold only sea states steeper than breaking).
         let columns: Vec<bool> = (0..nt)
@@ -952,36 +951,9 @@ impl OperabilityCase {
         let active: Vec<usize> = (0..nt).filter(|t| columns[*t]).collect();
         let periods: Vec<f64> = active.iter().map(|t| self.periods[*t]).collect();
         let grids = self.lattice(&periods)?;
-        let swept: Vec<Result<(Vec<Cell>, Coverage), ModelError>> = pairs
+        let swept: Vec<Result<(Vec<PeriodLimits>, Coverage), ModelError>> = pairs
             .par_iter()
-            .map(|&(v, h)| {
-                let (speed, heading) = (self.speeds[v].0, self.headings[h].0);
-                let (units, cov) = self.sweeps_on(speed, heading, &grids)?;
-                let mut cells = Vec::with_capacity(nt);
-                for ((unit, n, ok), period) in units.iter().zip(&periods) {
-                    let mut lims = Vec::with_capacity(self.criteria.len());
-                    let mut calm = Vec::new();
-                    for (ci, c) in self.criteria.iter().enumerate() {
-                        let mut failed = false;
-                        let l = self
-                            .criterion_limit(
-                                c,
-                                unit,
-                                cap,
-                                formulas,
-                                (speed, heading, *period),
-                                &mut failed,
-                            )
-                            .map_err(|m| ModelError::new(Quantity::Formula, m))?;
-                        if failed {
-                            calm.push(ci);
-                        }
-                        lims.push(l);
-                    }
-                    cells.push((lims, *n, *ok, calm));
-                }
-                Ok((cells, cov))
-            })
+            .map(|&(v, h)| self.pair_limits(v, h, &grids, &periods, cap, formulas))
             .collect();
         let nc = self.criteria.len();
         let mut criterion_limits = vec![vec![vec![vec![None; nt]; nh]; nv]; nc];
@@ -1005,88 +977,140 @@ impl OperabilityCase {
         let mut groups: Vec<Vec<usize>> =
             self.missions.iter().map(|m| m.criteria.clone()).collect();
         groups.push((0..nc).collect());
-        let mut total = Vec::new();
-        let mut polar = Vec::new();
-        let mut by_speed = Vec::new();
-        let mut limits = Vec::new();
-        for g in &groups {
-            let mut lim = vec![
-                vec![
-                    vec![
-                        Limit {
-                            hs: None,
-                            governing: None
-                        };
-                        nt
-                    ];
-                    nh
-                ];
-                nv
-            ];
-            let mut pol = vec![vec![0.0; nh]; nv];
-            let mut bs = vec![0.0; nv];
-            // Each share is the operable probability over the probability summed in the same
-            // order, so that "always operable" is exactly 1 and "never" exactly 0.
-            let (mut tot, mut tot_p) = (0.0, 0.0);
-            for v in 0..nv {
-                let (mut s_v, mut p_v) = (0.0, 0.0);
-                for h in 0..nh {
-                    for t in 0..nt {
-                        let mut best = Limit {
-                            hs: None,
-                            governing: None,
-                        };
-                        for &ci in g {
-                            if let Some(x) = criterion_limits[ci][v][h][t] {
-                                if best.hs.is_none_or(|b| x < b) {
-                                    best = Limit {
-                                        hs: Some(x),
-                                        governing: Some(ci),
-                                    };
-                                }
-                            }
-                        }
-                        lim[v][h][t] = best;
-                    }
-                    let (mut a, mut all) = (0.0, 0.0);
-                    for (hs, row) in self.hs.iter().zip(&self.p) {
-                        for (p, l) in row.iter().zip(&lim[v][h]) {
-                            if *p > 0.0 {
-                                all += p;
-                                if l.hs.is_none_or(|l| *hs <= l) {
-                                    a += p;
-                                }
-                            }
-                        }
-                    }
-                    pol[v][h] = if all > 0.0 { a / all } else { 0.0 };
-                    s_v += self.headings[h].1 * pol[v][h];
-                    p_v += self.headings[h].1;
-                }
-                bs[v] = if p_v > 0.0 { s_v / p_v } else { 0.0 };
-                tot += self.speeds[v].1 * bs[v];
-                tot_p += self.speeds[v].1;
-            }
-            let tot = if tot_p > 0.0 { tot / tot_p } else { 0.0 };
-            total.push(tot);
-            polar.push(pol);
-            by_speed.push(bs);
-            limits.push(lim);
-        }
-        Ok(Operability {
-            total,
-            polar,
-            by_speed,
-            limits,
-            criterion_limits,
+        let mut out = Operability {
+            total: Vec::new(),
+            polar: Vec::new(),
+            by_speed: Vec::new(),
+            limits: Vec::new(),
+            criterion_limits: Vec::new(),
             grid,
             sweeps: pairs.len() * active.len(),
             columns,
             coverage,
             calm_failures,
-        })
+        };
+        for g in &groups {
+            let (tot, pol, bs, lim) = self.group(g, &criterion_limits);
+            out.total.push(tot);
+            out.polar.push(pol);
+            out.by_speed.push(bs);
+            out.limits.push(lim);
+        }
+        out.criterion_limits = criterion_limits;
+        Ok(out)
+    }
+
+    /// The limiting Hs of every criterion at one (speed, heading) for every swept period,
+    /// with the grid used and the criteria false already in calm water.
+    fn pair_limits(
+        &self,
+        v: usize,
+        h: usize,
+        grids: &[PeriodGrid],
+        periods: &[f64],
+        cap: f64,
+        formulas: &dyn FormulaCriteria,
+    ) -> Result<(Vec<PeriodLimits>, Coverage), ModelError> {
+        let (speed, heading) = (self.speeds[v].0, self.headings[h].0);
+        let (units, cov) = self.sweeps_on(speed, heading, grids)?;
+        let mut cells = Vec::with_capacity(periods.len());
+        for ((unit, n, ok), period) in units.iter().zip(periods) {
+            let mut lims = Vec::with_capacity(self.criteria.len());
+            let mut calm = Vec::new();
+            for (ci, c) in self.criteria.iter().enumerate() {
+                let mut failed = false;
+                let l = self
+                    .criterion_limit(
+                        c,
+                        unit,
+                        cap,
+                        formulas,
+                        (speed, heading, *period),
+                        &mut failed,
+                    )
+                    .map_err(|m| ModelError::new(Quantity::Formula, m))?;
+                if failed {
+                    calm.push(ci);
+                }
+                lims.push(l);
+            }
+            cells.push((lims, *n, *ok, calm));
+        }
+        Ok((cells, cov))
+    }
+
+    /// The operability of one group of criteria (a mission, or all): total, by speed and
+    /// heading, by speed, and the limiting Hs with its governing criterion.
+    #[allow(clippy::type_complexity)]
+    fn group(
+        &self,
+        g: &[usize],
+        criterion_limits: &[Vec<Vec<Vec<Option<f64>>>>],
+    ) -> (f64, Vec<Vec<f64>>, Vec<f64>, Vec<Vec<Vec<Limit>>>) {
+        let (nv, nh, nt) = (self.speeds.len(), self.headings.len(), self.periods.len());
+        let none = Limit {
+            hs: None,
+            governing: None,
+        };
+        let mut lim = vec![vec![vec![none; nt]; nh]; nv];
+        let mut pol = vec![vec![0.0; nh]; nv];
+        let mut bs = vec![0.0; nv];
+        // Each share is the operable probability over the probability summed in the same
+        // order, so that "always operable" is exactly 1 and "never" exactly 0.
+        let (mut tot, mut tot_p) = (0.0, 0.0);
+        for v in 0..nv {
+            let (mut s_v, mut p_v) = (0.0, 0.0);
+            for h in 0..nh {
+                for t in 0..nt {
+                    let mut best = none;
+                    for &ci in g {
+                        if let Some(x) = criterion_limits[ci][v][h][t] {
+                            if best.hs.is_none_or(|b| x < b) {
+                                best = Limit {
+                                    hs: Some(x),
+                                    governing: Some(ci),
+                                };
+                            }
+                        }
+                    }
+                    lim[v][h][t] = best;
+                }
+                pol[v][h] = self.operable_share(&lim[v][h]);
+                s_v += self.headings[h].1 * pol[v][h];
+                p_v += self.headings[h].1;
+            }
+            bs[v] = if p_v > 0.0 { s_v / p_v } else { 0.0 };
+            tot += self.speeds[v].1 * bs[v];
+            tot_p += self.speeds[v].1;
+        }
+        let tot = if tot_p > 0.0 { tot / tot_p } else { 0.0 };
+        (tot, pol, bs, lim)
+    }
+
+    /// The share of the scatter's probability at or below the limiting Hs of each period.
+    fn operable_share(&self, lim: &[Limit]) -> f64 {
+        let (mut a, mut all) = (0.0, 0.0);
+        for (hs, row) in self.hs.iter().zip(&self.p) {
+            for (p, l) in row.iter().zip(lim) {
+                if *p > 0.0 {
+                    all += p;
+                    if l.hs.is_none_or(|l| *hs <= l) {
+                        a += p;
+                    }
+                }
+            }
+        }
+        if all > 0.0 {
+            a / all
+        } else {
+            0.0
+        }
     }
 }
+
+/// Per swept period: the limiting Hs of every criterion, the grid point count, whether it
+/// converged, and the criteria false already in calm water.
+type PeriodLimits = (Vec<Option<f64>>, usize, bool, Vec<usize>);
 
 /// Bisection of a criterion that holds at small Hs on [0, cap] to [`HS_TOLERANCE`]
 /// (docs/WORKBOOKS.md §4): `None`

@@ -17,7 +17,12 @@ fn every_model_a_kind_names_is_registered_and_every_registered_model_is_used() {
             "no kind uses the model {}",
             m.id()
         );
-        assert!(m.spec().starts_with("docs/models/"), "{}: {}", m.id(), m.spec());
+        assert!(
+            m.spec().starts_with("docs/models/"),
+            "{}: {}",
+            m.id(),
+            m.spec()
+        );
     }
 }
 
