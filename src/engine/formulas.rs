@@ -233,6 +233,74 @@ fn function_names() -> HashSet<&'static str> {
     .collect()
 }
 
+/// What a formula may refer to while the set is parsed.
+struct Scope<'a> {
+    known: &'a [String],
+    known_set: HashSet<&'a str>,
+    names: Vec<&'a str>,
+    functions: HashSet<&'static str>,
+}
+
+/// "; did you mean …?" for close names, or nothing.
+fn hint(near: &[String]) -> String {
+    if near.is_empty() {
+        String::new()
+    } else {
+        format!("; did you mean {}?", near.join(", "))
+    }
+}
+
+impl Scope<'_> {
+    /// Parses one formula's expression and checks its names and functions.
+    fn expression(&self, index: usize, r: &Source) -> Result<Formula, Vec<FormulaError>> {
+        let at = |msg: String| FormulaError::new(index, &r.name, Part::Expression, msg);
+        let mut tree = build_operator_tree(&r.expression).map_err(|e| {
+            vec![at(format!(
+                "formula '{}': cannot parse '{}': {e}",
+                r.name, r.expression
+            ))]
+        })?;
+        normalise(&mut tree).map_err(|e| vec![at(format!("formula '{}': {e}", r.name))])?;
+        let mut problems = Vec::new();
+        let mut deps: Vec<String> = Vec::new();
+        for v in tree.iter_variable_identifiers() {
+            if !self.known_set.contains(v) && !self.names.contains(&v) {
+                let all = self.known.iter().map(String::as_str);
+                let near = closest(v, all.chain(self.names.iter().copied()));
+                problems.push(at(format!(
+                    "formula '{}' uses the unknown name '{v}'{}",
+                    r.name,
+                    hint(&near)
+                )));
+            } else if !deps.iter().any(|d| d == v) {
+                deps.push(v.to_string());
+            }
+        }
+        for f in tree.iter_function_identifiers() {
+            if !self.functions.contains(f) {
+                let near = closest(f, self.functions.iter().copied());
+                problems.push(at(format!(
+                    "formula '{}' calls the unknown function '{f}'{}",
+                    r.name,
+                    hint(&near)
+                )));
+            }
+        }
+        if !problems.is_empty() {
+            return Err(problems);
+        }
+        Ok(Formula {
+            name: r.name.clone(),
+            expression: r.expression.clone(),
+            unit: r.unit.clone(),
+            description: r.description.clone(),
+            index,
+            tree,
+            deps,
+        })
+    }
+}
+
 impl FormulaSet {
     /// Parses formulas. `known` holds every variable the caller provides (for a workbook
     /// kind: its scalar input keys and result keys).
@@ -243,111 +311,42 @@ impl FormulaSet {
     /// closest known names), cycles.
     pub fn parse(rows: &[Source], known: &[String]) -> Result<Self, Vec<FormulaError>> {
         let mut problems = Vec::new();
-        let known_set: HashSet<&str> = known.iter().map(String::as_str).collect();
-        let names: Vec<&str> = rows.iter().map(|r| r.name.as_str()).collect();
+        let scope = Scope {
+            known,
+            known_set: known.iter().map(String::as_str).collect(),
+            names: rows.iter().map(|r| r.name.as_str()).collect(),
+            functions: function_names(),
+        };
         let mut seen: HashMap<&str, usize> = HashMap::new();
-        let funcs = function_names();
         let mut parsed = Vec::new();
         for (index, r) in rows.iter().enumerate() {
-            let at = |col: u32, msg: String| {
-                let part = if col == 0 {
-                    Part::Name
-                } else {
-                    Part::Expression
-                };
-                FormulaError::new(index, &r.name, part, msg)
-            };
+            let name_problem = |msg: String| FormulaError::new(index, &r.name, Part::Name, msg);
             if !is_identifier(&r.name) {
-                problems.push(at(
-                    0,
-                    format!("formula name '{}' must be snake_case (a–z, 0–9, _)", r.name),
-                ));
+                problems.push(name_problem(format!(
+                    "formula name '{}' must be snake_case (a–z, 0–9, _)",
+                    r.name
+                )));
                 continue;
             }
             if let Some(first) = seen.insert(r.name.as_str(), index) {
-                problems.push(at(
-                    0,
-                    format!(
-                        "formula '{}' is defined twice (also as formula {})",
-                        r.name,
-                        first + 1
-                    ),
-                ));
+                problems.push(name_problem(format!(
+                    "formula '{}' is defined twice (also as formula {})",
+                    r.name,
+                    first + 1
+                )));
                 continue;
             }
-            if known_set.contains(r.name.as_str()) {
-                problems.push(at(
-                    0,
-                    format!(
-                        "formula name '{}' is already an input or result key",
-                        r.name
-                    ),
-                ));
+            if scope.known_set.contains(r.name.as_str()) {
+                problems.push(name_problem(format!(
+                    "formula name '{}' is already an input or result key",
+                    r.name
+                )));
                 continue;
             }
-            let mut tree = match build_operator_tree(&r.expression) {
-                Ok(t) => t,
-                Err(e) => {
-                    problems.push(at(
-                        1,
-                        format!("formula '{}': cannot parse '{}': {e}", r.name, r.expression),
-                    ));
-                    continue;
-                }
-            };
-            if let Err(e) = normalise(&mut tree) {
-                problems.push(at(1, format!("formula '{}': {e}", r.name)));
-                continue;
+            match scope.expression(index, r) {
+                Ok(f) => parsed.push(f),
+                Err(e) => problems.extend(e),
             }
-            let mut deps: Vec<String> = Vec::new();
-            for v in tree.iter_variable_identifiers() {
-                if !known_set.contains(v) && !names.contains(&v) {
-                    let near = closest(
-                        v,
-                        known
-                            .iter()
-                            .map(String::as_str)
-                            .chain(names.iter().copied()),
-                    );
-                    let hint = if near.is_empty() {
-                        String::new()
-                    } else {
-                        format!("; did you mean {}?", near.join(", "))
-                    };
-                    problems.push(at(
-                        1,
-                        format!("formula '{}' uses the unknown name '{v}'{hint}", r.name),
-                    ));
-                } else if !deps.iter().any(|d| d == v) {
-                    deps.push(v.to_string());
-                }
-            }
-            for f in tree.iter_function_identifiers() {
-                if !funcs.contains(f) {
-                    let near = closest(f, funcs.iter().copied());
-                    let hint = if near.is_empty() {
-                        String::new()
-                    } else {
-                        format!("; did you mean {}?", near.join(", "))
-                    };
-                    problems.push(at(
-                        1,
-                        format!(
-                            "formula '{}' calls the unknown function '{f}'{hint}",
-                            r.name
-                        ),
-                    ));
-                }
-            }
-            parsed.push(Formula {
-                name: r.name.clone(),
-                expression: r.expression.clone(),
-                unit: r.unit.clone(),
-                description: r.description.clone(),
-                index,
-                tree,
-                deps,
-            });
         }
         if !problems.is_empty() {
             return Err(problems);

@@ -270,32 +270,7 @@ impl<'a> ReadCtx<'a> {
         info: &'static KindInfo,
         formula_vars: Option<Vec<String>>,
     ) -> Result<Self, Vec<Problem>> {
-        let replaced = |name: &str| {
-            info.side_inputs
-                .iter()
-                .any(|s| s.sheet() == name && book.side_files.contains_key(s.name))
-        };
-        let missing: Vec<Problem> = info
-            .sheets
-            .iter()
-            .filter(|s| s.required && book.sheet(s.name).is_none() && !replaced(s.name))
-            .map(|s| {
-                let side = info
-                    .side_inputs
-                    .iter()
-                    .find(|i| i.sheet() == s.name)
-                    .map(|i| format!(" (or give --{} FILE.csv)", i.name))
-                    .unwrap_or_default();
-                Problem::general(format!(
-                    "the required sheet '{}' is missing{side} (sheets found: {})",
-                    s.name,
-                    book.sheet_names().join(", ")
-                ))
-            })
-            .collect();
-        if !missing.is_empty() {
-            return Err(missing);
-        }
+        missing_sheets(book, info)?;
         let mut problems = Vec::new();
         let p = &mut problems;
         let params = sheets::take(schema::read_params(book, info.sheets, overrides), p);
@@ -464,6 +439,38 @@ impl<'a> ReadCtx<'a> {
     /// The formulas evaluated after the models and reported as results.
     pub fn report_formulas(&mut self, set: FormulaSet) {
         self.formulas = Some(set);
+    }
+}
+
+/// Every required sheet is there (or replaced by its side file).
+fn missing_sheets(book: &Book, info: &KindInfo) -> Result<(), Vec<Problem>> {
+    let replaced = |name: &str| {
+        info.side_inputs
+            .iter()
+            .any(|s| s.sheet() == name && book.side_files.contains_key(s.name))
+    };
+    let missing: Vec<Problem> = info
+        .sheets
+        .iter()
+        .filter(|s| s.required && book.sheet(s.name).is_none() && !replaced(s.name))
+        .map(|s| {
+            let side = info
+                .side_inputs
+                .iter()
+                .find(|i| i.sheet() == s.name)
+                .map(|i| format!(" (or give --{} FILE.csv)", i.name))
+                .unwrap_or_default();
+            Problem::general(format!(
+                "the required sheet '{}' is missing{side} (sheets found: {})",
+                s.name,
+                book.sheet_names().join(", ")
+            ))
+        })
+        .collect();
+    if missing.is_empty() {
+        Ok(())
+    } else {
+        Err(missing)
     }
 }
 

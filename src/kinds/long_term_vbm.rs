@@ -339,6 +339,8 @@ struct Band {
     rows: Vec<(f64, f64, f64)>,
 }
 
+const PROFILE_SHEET: &str = "Operational profile";
+
 /// Groups the profile into bands, checks overlaps and coverage, normalises each band.
 fn bands(
     records: &[Record],
@@ -346,31 +348,68 @@ fn bands(
     row_has_p: &[bool],
     warnings: &mut Vec<String>,
 ) -> Result<Vec<Band>, Vec<Problem>> {
-    let sheet = "Operational profile";
+    let out = group_bands(records)?;
+    let last_to = out.last().map_or(f64::NAN, |b| b.0.to);
+    let uncovered: Vec<String> = hs
+        .iter()
+        .zip(row_has_p)
+        .filter(|(h, p)| {
+            **p && !out
+                .iter()
+                .any(|(b, _)| **h >= b.from && (**h < b.to || (b.to == last_to && **h <= b.to)))
+        })
+        .map(|(h, _)| format!("{h}"))
+        .collect();
+    if !uncovered.is_empty() {
+        return Err(vec![Problem::sheet(PROFILE_SHEET, format!("no band covers the scatter rows Hs = {} m (bands must cover every Hs row with probability)", uncovered.join(", ")))]);
+    }
+    let mut bands = Vec::new();
+    for (mut b, row) in out {
+        let total: f64 = b.rows.iter().map(|r| r.2).sum();
+        if total.is_nan() || total <= 0.0 {
+            return Err(vec![Problem::cell(
+                PROFILE_SHEET,
+                row,
+                4,
+                format!("the band {}–{} m has only zero probabilities", b.from, b.to),
+            )]);
+        }
+        if (total - 1.0).abs() > 1e-9 {
+            warnings.push(format!(
+                "{PROFILE_SHEET}: the band {}–{} m summed to {}; normalised to 1",
+                b.from,
+                b.to,
+                (total * 1e10).round() / 1e10
+            ));
+            for r in &mut b.rows {
+                r.2 /= total;
+            }
+        }
+        bands.push(b);
+    }
+    Ok(bands)
+}
+
+/// The profile rows grouped by band (with the first row of each), sorted, without overlaps.
+fn group_bands(records: &[Record]) -> Result<Vec<(Band, u32)>, Vec<Problem>> {
     let mut problems = Vec::new();
     let mut out: Vec<(Band, u32)> = Vec::new();
     for r in records {
+        let at = |c: u32, m: String| Problem::cell(PROFILE_SHEET, r.row, c, m);
         let (from, to) = (
             r.num("hs_from_m").unwrap_or(f64::NAN),
             r.num("hs_to_m").unwrap_or(f64::NAN),
         );
         let pr = r.num("probability").unwrap_or(f64::NAN);
         if to.is_nan() || from.is_nan() || to <= from {
-            problems.push(Problem::cell(
-                sheet,
-                r.row,
+            problems.push(at(
                 1,
                 format!("hs_to_m {to} must be above hs_from_m {from}"),
             ));
             continue;
         }
         if pr.is_nan() || pr < 0.0 {
-            problems.push(Problem::cell(
-                sheet,
-                r.row,
-                4,
-                format!("a probability must be ≥ 0, found {pr}"),
-            ));
+            problems.push(at(4, format!("a probability must be ≥ 0, found {pr}")));
             continue;
         }
         let entry = (
@@ -394,7 +433,7 @@ fn bands(
     for w in out.windows(2) {
         if w[1].0.from < w[0].0.to {
             problems.push(Problem::cell(
-                sheet,
+                PROFILE_SHEET,
                 w[1].1,
                 0,
                 format!(
@@ -408,48 +447,11 @@ fn bands(
             ));
         }
     }
-    if !problems.is_empty() {
-        return Err(problems);
+    if problems.is_empty() {
+        Ok(out)
+    } else {
+        Err(problems)
     }
-    let last_to = out.last().map_or(f64::NAN, |b| b.0.to);
-    let uncovered: Vec<String> = hs
-        .iter()
-        .zip(row_has_p)
-        .filter(|(h, p)| {
-            **p && !out
-                .iter()
-                .any(|(b, _)| **h >= b.from && (**h < b.to || (b.to == last_to && **h <= b.to)))
-        })
-        .map(|(h, _)| format!("{h}"))
-        .collect();
-    if !uncovered.is_empty() {
-        return Err(vec![Problem::sheet(sheet, format!("no band covers the scatter rows Hs = {} m (bands must cover every Hs row with probability)", uncovered.join(", ")))]);
-    }
-    let mut bands = Vec::new();
-    for (mut b, row) in out {
-        let total: f64 = b.rows.iter().map(|r| r.2).sum();
-        if total.is_nan() || total <= 0.0 {
-            return Err(vec![Problem::cell(
-                sheet,
-                row,
-                4,
-                format!("the band {}–{} m has only zero probabilities", b.from, b.to),
-            )]);
-        }
-        if (total - 1.0).abs() > 1e-9 {
-            warnings.push(format!(
-                "{sheet}: the band {}–{} m summed to {}; normalised to 1",
-                b.from,
-                b.to,
-                (total * 1e10).round() / 1e10
-            ));
-            for r in &mut b.rows {
-                r.2 /= total;
-            }
-        }
-        bands.push(b);
-    }
-    Ok(bands)
 }
 
 /// The typed input.

@@ -17,6 +17,7 @@ use super::types::{KindInfo, ResultEntry, TCell, Table};
 use super::words::Word;
 use crate::engine::formulas::{closest, FormulaSet, Functions};
 use crate::engine::{Quantities, Scalar};
+use crate::models::availability::Scatter;
 use crate::models::external_rao::{ExternalRaos, PhaseConvention, RaoTable, Reference};
 use crate::models::operability::{
     Context, Criterion, FormulaCriteria, Limit, Measure, Mission, MotionSource,
@@ -637,57 +638,20 @@ fn external_tables(
     }
     let mut tables = Vec::new();
     for ((speed, heading), rows) in groups {
-        let mut omega = Vec::new();
+        let mut omega: Vec<f64> = Vec::new();
         let mut motions = Vec::new();
-        for (i, r) in rows.iter().enumerate() {
+        for r in &rows {
             let w = r.num("omega_rad_s").unwrap_or(f64::NAN);
-            if i > 0 && w <= omega[i - 1] {
+            if let Some(prev) = omega.last().filter(|p| w <= **p) {
                 problems.push(Problem::cell(
                     sheet,
                     r.row,
                     2,
-                    format!("omega_rad_s must increase within speed {speed} kn, heading {heading}° ({} then {w})", omega[i - 1]),
+                    format!("omega_rad_s must increase within speed {speed} kn, heading {heading}° ({prev} then {w})"),
                 ));
             }
             omega.push(w);
-            let mut m = [num_complex::Complex64::new(0.0, 0.0); 3];
-            for (j, (amp, ph, scale)) in [
-                ("heave_amp_m_m", "heave_phase_deg", 1.0),
-                (
-                    "pitch_amp_deg_m",
-                    "pitch_phase_deg",
-                    std::f64::consts::PI / 180.0,
-                ),
-                (
-                    "roll_amp_deg_m",
-                    "roll_phase_deg",
-                    std::f64::consts::PI / 180.0,
-                ),
-            ]
-            .iter()
-            .enumerate()
-            {
-                let a = r.num(amp).unwrap_or(f64::NAN) * scale;
-                let phase = if phases[j] {
-                    match r.num(ph) {
-                        Some(x) => x,
-                        None => {
-                            let c = RAO.columns.iter().position(|c| c.key == *ph).unwrap_or(0);
-                            problems.push(Problem::cell(
-                                sheet,
-                                r.row,
-                                c as u32,
-                                format!("'{ph}' needs a value: the column is given for other rows"),
-                            ));
-                            0.0
-                        }
-                    }
-                } else {
-                    0.0
-                };
-                m[j] = convention.complex(a, phase);
-            }
-            motions.push(m);
+            motions.push(rao_row(r, sheet, convention, phases, &mut problems));
         }
         if problems.is_empty() {
             match RaoTable::new(speed, heading, omega, motions) {
@@ -708,6 +672,43 @@ fn external_tables(
     } else {
         Err(problems)
     }
+}
+
+/// Heave (m/m), pitch and roll (rad/m) of one row of an external table as complex numbers
+/// in the table's convention; a blank cell in a given phase column is a problem.
+fn rao_row(
+    r: &Record,
+    sheet: &str,
+    convention: PhaseConvention,
+    phases: [bool; 3],
+    problems: &mut Vec<Problem>,
+) -> [num_complex::Complex64; 3] {
+    let rad = std::f64::consts::PI / 180.0;
+    let columns = [
+        ("heave_amp_m_m", "heave_phase_deg", 1.0),
+        ("pitch_amp_deg_m", "pitch_phase_deg", rad),
+        ("roll_amp_deg_m", "roll_phase_deg", rad),
+    ];
+    let mut m = [num_complex::Complex64::new(0.0, 0.0); 3];
+    for (j, (amp, ph, scale)) in columns.iter().enumerate() {
+        let a = r.num(amp).unwrap_or(f64::NAN) * scale;
+        let phase = match (phases[j], r.num(ph)) {
+            (false, _) => 0.0,
+            (true, Some(x)) => x,
+            (true, None) => {
+                let c = RAO.columns.iter().position(|c| c.key == *ph).unwrap_or(0);
+                problems.push(Problem::cell(
+                    sheet,
+                    r.row,
+                    c as u32,
+                    format!("'{ph}' needs a value: the column is given for other rows"),
+                ));
+                0.0
+            }
+        };
+        m[j] = convention.complex(a, phase);
+    }
+    m
 }
 
 /// What the criteria refer to while they are read.
@@ -1392,24 +1393,7 @@ impl Kind for Operability {
                 schema::Origin::Default,
             );
         }
-        let matrix = ctx.matrix("Scatter diag.")?;
-        let periods_are_tp = matrix.period_kind == PeriodKind::Tp;
-        let (scatter, w) = normalise_matrix(matrix, &ctx.sheet_name("Scatter diag."))?;
-        ctx.notes.warnings.extend(w);
-        let (sp, w) = normalise_list(
-            ctx.list("Speeds"),
-            &ctx.sheet_name("Speeds"),
-            "speed_kn",
-            false,
-        )?;
-        ctx.notes.warnings.extend(w);
-        let (hd, w) = normalise_list(
-            ctx.list("Headings"),
-            &ctx.sheet_name("Headings"),
-            "heading_deg",
-            true,
-        )?;
-        ctx.notes.warnings.extend(w);
+        let (scatter, periods_are_tp, sp, hd) = distributions(ctx)?;
         let (points, loc_names) = locations(ctx, lpp, kg, draught)?;
         let motions = motions(ctx, &sp, &hd, lpp)?;
         let phases = match &motions {
@@ -1418,16 +1402,7 @@ impl Kind for Operability {
         };
         let vars = state_variables(&loc_names);
         let (mut missions, mission_keys) = missions(ctx)?;
-        let result_names: Vec<String> = mission_keys
-            .iter()
-            .map(|(_, k)| format!("operability_{k}_pct"))
-            .chain(RESULTS.iter().map(|r| r.key.to_string()))
-            .collect();
-        let mut known = super::sheets::formula_variables(SHEETS, &[]);
-        known.extend(result_names.iter().cloned());
-        known.extend(vars.keys().cloned());
-        known.sort();
-        known.dedup();
+        let (result_names, known) = formula_names(&mission_keys, &vars);
         let set = ctx.read_formulas(&known)?;
         let per_state = per_state_formulas(&set, &vars);
         let scope = Scope {
@@ -1568,6 +1543,45 @@ impl Kind for Operability {
             ],
         }
     }
+}
+
+/// The scatter diagram (and whether its columns are Tp), the speeds and the headings,
+/// normalised.
+#[allow(clippy::type_complexity)]
+fn distributions(
+    ctx: &mut ReadCtx<'_>,
+) -> Result<(Scatter, bool, Vec<(f64, f64)>, Vec<(f64, f64)>), Vec<Problem>> {
+    let matrix = ctx.matrix("Scatter diag.")?;
+    let periods_are_tp = matrix.period_kind == PeriodKind::Tp;
+    let (scatter, w) = normalise_matrix(matrix, &ctx.sheet_name("Scatter diag."))?;
+    ctx.notes.warnings.extend(w);
+    let list = |name: &str, key: &str, heading: bool| {
+        normalise_list(ctx.list(name), &ctx.sheet_name(name), key, heading)
+    };
+    let (sp, w_sp) = list("Speeds", "speed_kn", false)?;
+    let (hd, w_hd) = list("Headings", "heading_deg", true)?;
+    ctx.notes.warnings.extend(w_sp);
+    ctx.notes.warnings.extend(w_hd);
+    Ok((scatter, periods_are_tp, sp, hd))
+}
+
+/// The result keys the criteria decide, and every name a formula may use: the input keys,
+/// those results and the per-sea-state variables.
+fn formula_names(
+    mission_keys: &MissionKeys,
+    vars: &HashMap<String, Var>,
+) -> (Vec<String>, Vec<String>) {
+    let result_names: Vec<String> = mission_keys
+        .iter()
+        .map(|(_, k)| format!("operability_{k}_pct"))
+        .chain(RESULTS.iter().map(|r| r.key.to_string()))
+        .collect();
+    let mut known = super::sheets::formula_variables(SHEETS, &[]);
+    known.extend(result_names.iter().cloned());
+    known.extend(vars.keys().cloned());
+    known.sort();
+    known.dedup();
+    (result_names, known)
 }
 
 /// One result per mission: its operability in %.

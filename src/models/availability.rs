@@ -297,6 +297,55 @@ impl AvailabilityCase {
         })
     }
 
+    /// The governing unit-Hs accelerations of both modes for every swept heading and Tz
+    /// column (one sweep each, in parallel), with the largest grid used and whether every
+    /// sweep converged.
+    #[allow(clippy::type_complexity)]
+    fn governing_on(
+        &self,
+        headings: &[f64],
+    ) -> Result<(Vec<Vec<[Governing; 2]>>, (usize, bool)), ModelError> {
+        use rayon::prelude::*;
+        let nt = self.scatter.tz.len();
+        let tasks: Vec<(usize, usize)> = (0..headings.len())
+            .flat_map(|i| (0..nt).map(move |j| (i, j)))
+            .collect();
+        let results: Vec<Result<Swept, ModelError>> = tasks
+            .par_iter()
+            .map(|(i, j)| self.sweep(headings[*i], self.scatter.tz[*j]))
+            .collect();
+        let zero = Governing {
+            vertical: 0.0,
+            horizontal: 0.0,
+        };
+        let mut gov = vec![vec![[zero; 2]; nt]; headings.len()];
+        let mut grid = (0usize, true);
+        for ((i, j), r) in tasks.iter().zip(results) {
+            let (units, n, ok) = r?;
+            grid = (grid.0.max(n), grid.1 && ok);
+            gov[*i][*j] = [self.governing(&units[0]), self.governing(&units[1])];
+        }
+        Ok((gov, grid))
+    }
+
+    /// Per Tz column, the factor from σ to the criterion's statistic (the most probable peak
+    /// in the reference period, or 1 for RMS) and whether the peak was clamped to σ.
+    fn peak_factors(&self) -> Vec<(f64, bool)> {
+        let t_ref = self.criterion.reference_period;
+        self.scatter
+            .tz
+            .iter()
+            .map(|tz| {
+                if t_ref > 0.0 {
+                    let p = peak(1.0, t_ref / tz);
+                    (p.most_probable, p.clamped)
+                } else {
+                    (1.0, false)
+                }
+            })
+            .collect()
+    }
+
     /// Computes the availability Σ_i Σ_(Hs,Tz) p(μ_i) p(Hs,Tz) Γ [S] (docs/WORKBOOKS.md §3), with
     /// peaks σ √(2 ln N) (docs/models/waves.md §6) and horizontal σ_h² = σ_x² + σ_y²
     /// (docs/models/responses.md §1).
@@ -319,44 +368,8 @@ impl AvailabilityCase {
                 unique.push(*h);
             }
         }
-        let tasks: Vec<(usize, usize)> = (0..unique.len())
-            .flat_map(|i| (0..nt).map(move |j| (i, j)))
-            .collect();
-        use rayon::prelude::*;
-        let results: Vec<Result<Swept, ModelError>> = tasks
-            .par_iter()
-            .map(|(i, j)| self.sweep(unique[*i], self.scatter.tz[*j]))
-            .collect();
-        let mut gov_unique = vec![
-            vec![
-                [Governing {
-                    vertical: 0.0,
-                    horizontal: 0.0
-                }; 2];
-                nt
-            ];
-            unique.len()
-        ];
-        let mut grid = (0usize, true);
-        for ((i, j), r) in tasks.iter().zip(results) {
-            let (units, n, ok) = r?;
-            grid = (grid.0.max(n), grid.1 && ok);
-            gov_unique[*i][*j] = [self.governing(&units[0]), self.governing(&units[1])];
-        }
-        let t_ref = self.criterion.reference_period;
-        let peak_factor: Vec<(f64, bool)> = self
-            .scatter
-            .tz
-            .iter()
-            .map(|tz| {
-                if t_ref > 0.0 {
-                    let p = peak(1.0, t_ref / tz);
-                    (p.most_probable, p.clamped)
-                } else {
-                    (1.0, false)
-                }
-            })
-            .collect();
+        let (gov_unique, grid) = self.governing_on(&unique)?;
+        let peak_factor = self.peak_factors();
         let mut total = [0.0; 2];
         let mut by_heading = [vec![0.0; nh], vec![0.0; nh]];
         let mut by_tz_num = [vec![0.0; nt], vec![0.0; nt]];

@@ -184,51 +184,24 @@ pub fn matrix(sheet: &Sheet) -> Result<Option<Matrix>, Vec<Problem>> {
         return Ok(None);
     };
     let mut problems = Vec::new();
-    let header =
-        |row: u32, col: u32, what: &str, prev: Option<f64>, problems: &mut Vec<Problem>| -> f64 {
-            match sheet.get(row, col).map(super::coerce::number) {
-                Some(Ok(x)) if x > 0.0 && prev.is_none_or(|p| x > p) => x,
-                Some(Ok(x)) => {
-                    problems.push(Problem::cell(
-                        &sheet.name,
-                        row,
-                        col,
-                        format!(
-                            "{what} headers must be positive and strictly increasing, found {x}"
-                        ),
-                    ));
-                    x
-                }
-                Some(Err(e)) => {
-                    problems.push(Problem::cell(
-                        &sheet.name,
-                        row,
-                        col,
-                        format!("{what} header must be a number, {e}"),
-                    ));
-                    f64::NAN
-                }
-                None => f64::NAN,
-            }
-        };
     let mut periods = Vec::new();
     let mut col = 1;
     while sheet.get(corner_row, col).is_some() {
-        let p = header(
-            corner_row,
-            col,
+        let prev = periods.last().copied();
+        periods.push(matrix_header(
+            sheet,
+            (corner_row, col),
             "period",
-            periods.last().copied(),
+            prev,
             &mut problems,
-        );
-        periods.push(p);
+        ));
         col += 1;
     }
     let mut hs = Vec::new();
     let mut row = corner_row + 1;
     while sheet.get(row, 0).is_some() {
-        let h = header(row, 0, "Hs", hs.last().copied(), &mut problems);
-        hs.push(h);
+        let prev = hs.last().copied();
+        hs.push(matrix_header(sheet, (row, 0), "Hs", prev, &mut problems));
         row += 1;
     }
     if periods.is_empty() || hs.is_empty() {
@@ -239,38 +212,7 @@ pub fn matrix(sheet: &Sheet) -> Result<Option<Matrix>, Vec<Problem>> {
             "the matrix needs at least one period column and one Hs row",
         ));
     }
-    let (n_p, n_h) = (periods.len() as u32, hs.len() as u32);
-    let mut values = vec![vec![0.0; periods.len()]; hs.len()];
-    for ((r, c), v) in sheet.cells() {
-        if *r <= corner_row || (*c == 0 && *r <= corner_row + n_h) {
-            continue;
-        }
-        let (i, j) = (r - corner_row - 1, c.wrapping_sub(1));
-        if *c == 0 || i >= n_h || j >= n_p {
-            problems.push(Problem::cell(
-                &sheet.name,
-                *r,
-                *c,
-                format!("value outside the matrix ({})", v.describe()),
-            ));
-            continue;
-        }
-        match super::coerce::number(v) {
-            Ok(x) if x >= 0.0 => values[i as usize][j as usize] = x,
-            Ok(x) => problems.push(Problem::cell(
-                &sheet.name,
-                *r,
-                *c,
-                format!("a probability must be ≥ 0, found {x}"),
-            )),
-            Err(e) => problems.push(Problem::cell(
-                &sheet.name,
-                *r,
-                *c,
-                format!("a probability must be a number, {e}"),
-            )),
-        }
-    }
+    let values = matrix_values(sheet, corner_row, (hs.len(), periods.len()), &mut problems);
     if problems.is_empty() {
         Ok(Some(Matrix {
             corner_row,
@@ -282,6 +224,59 @@ pub fn matrix(sheet: &Sheet) -> Result<Option<Matrix>, Vec<Problem>> {
     } else {
         Err(problems)
     }
+}
+
+/// A period or Hs header of a matrix: a positive number above the previous one.
+fn matrix_header(
+    sheet: &Sheet,
+    (row, col): (u32, u32),
+    what: &str,
+    prev: Option<f64>,
+    problems: &mut Vec<Problem>,
+) -> f64 {
+    let at = |m: String| Problem::cell(&sheet.name, row, col, m);
+    match sheet.get(row, col).map(super::coerce::number) {
+        Some(Ok(x)) if x > 0.0 && prev.is_none_or(|p| x > p) => x,
+        Some(Ok(x)) => {
+            problems.push(at(format!(
+                "{what} headers must be positive and strictly increasing, found {x}"
+            )));
+            x
+        }
+        Some(Err(e)) => {
+            problems.push(at(format!("{what} header must be a number, {e}")));
+            f64::NAN
+        }
+        None => f64::NAN,
+    }
+}
+
+/// The grid of a matrix below its corner (blank = 0), every cell outside it a problem.
+fn matrix_values(
+    sheet: &Sheet,
+    corner_row: u32,
+    (n_h, n_p): (usize, usize),
+    problems: &mut Vec<Problem>,
+) -> Vec<Vec<f64>> {
+    let mut values = vec![vec![0.0; n_p]; n_h];
+    let (n_p, n_h) = (n_p as u32, n_h as u32);
+    for ((r, c), v) in sheet.cells() {
+        if *r <= corner_row || (*c == 0 && *r <= corner_row + n_h) {
+            continue;
+        }
+        let at = |m: String| Problem::cell(&sheet.name, *r, *c, m);
+        let (i, j) = (r - corner_row - 1, c.wrapping_sub(1));
+        if *c == 0 || i >= n_h || j >= n_p {
+            problems.push(at(format!("value outside the matrix ({})", v.describe())));
+            continue;
+        }
+        match super::coerce::number(v) {
+            Ok(x) if x >= 0.0 => values[i as usize][j as usize] = x,
+            Ok(x) => problems.push(at(format!("a probability must be ≥ 0, found {x}"))),
+            Err(e) => problems.push(at(format!("a probability must be a number, {e}"))),
+        }
+    }
+    values
 }
 
 /// One row of the formula table.
@@ -315,79 +310,61 @@ pub fn formula_table(sheet: &Sheet) -> Result<Vec<FormulaRow>, Vec<Problem>> {
     };
     let mut out = Vec::new();
     let mut problems = Vec::new();
-    let text = |row: u32, col: u32| -> Option<String> {
-        sheet.get(row, col).map(|v| match v {
-            Value::Text(s) => s.trim().to_string(),
-            Value::Number(x) => format!("{x}"),
-            other => other.describe(),
-        })
-    };
     for row in header + 1..=last {
         if sheet.row_blank(row, 0..4) {
             break;
         }
-        let name = match sheet.get(row, 0) {
-            Some(Value::Text(s)) => s.trim().to_string(),
-            Some(v) => {
-                problems.push(Problem::cell(
-                    &sheet.name,
-                    row,
-                    0,
-                    format!("a formula name must be text, found {}", v.describe()),
-                ));
-                continue;
-            }
-            None => {
-                problems.push(Problem::cell(
-                    &sheet.name,
-                    row,
-                    0,
-                    "the formula has no name",
-                ));
-                continue;
-            }
-        };
-        let expression = match sheet.get(row, 1) {
-            Some(Value::Text(s)) => s.trim().to_string(),
-            Some(Value::Number(x)) => format!("{x}"),
-            Some(v) => {
-                problems.push(
-                    Problem::cell(
-                        &sheet.name,
-                        row,
-                        1,
-                        format!("an expression must be text, found {}", v.describe()),
-                    )
-                    .with_key(&name),
-                );
-                continue;
-            }
-            None => {
-                problems.push(
-                    Problem::cell(
-                        &sheet.name,
-                        row,
-                        1,
-                        format!("formula '{name}' has no expression"),
-                    )
-                    .with_key(&name),
-                );
-                continue;
-            }
-        };
-        out.push(FormulaRow {
-            row,
-            name,
-            expression,
-            unit: text(row, 2).unwrap_or_default(),
-            description: text(row, 3).unwrap_or_default(),
-        });
+        match formula_row(sheet, row) {
+            Ok(f) => out.push(f),
+            Err(p) => problems.push(p),
+        }
     }
     if problems.is_empty() {
         Ok(out)
     } else {
         Err(problems)
     }
+}
+
+/// One row of the formula table: a text name and an expression (text or a number).
+fn formula_row(sheet: &Sheet, row: u32) -> Result<FormulaRow, Problem> {
+    let at = |col: u32, m: String| Problem::cell(&sheet.name, row, col, m);
+    let text = |col: u32| -> Option<String> {
+        sheet.get(row, col).map(|v| match v {
+            Value::Text(s) => s.trim().to_string(),
+            Value::Number(x) => format!("{x}"),
+            other => other.describe(),
+        })
+    };
+    let name = match sheet.get(row, 0) {
+        Some(Value::Text(s)) => s.trim().to_string(),
+        Some(v) => {
+            return Err(at(
+                0,
+                format!("a formula name must be text, found {}", v.describe()),
+            ))
+        }
+        None => return Err(at(0, "the formula has no name".into())),
+    };
+    let expression = match sheet.get(row, 1) {
+        Some(Value::Text(s)) => s.trim().to_string(),
+        Some(Value::Number(x)) => format!("{x}"),
+        Some(v) => {
+            return Err(at(
+                1,
+                format!("an expression must be text, found {}", v.describe()),
+            )
+            .with_key(&name))
+        }
+        None => return Err(at(1, format!("formula '{name}' has no expression")).with_key(&name)),
+    };
+    Ok(FormulaRow {
+        row,
+        name,
+        expression,
+        unit: text(2).unwrap_or_default(),
+        description: text(3).unwrap_or_default(),
+    })
 }
 
 #[cfg(test)]

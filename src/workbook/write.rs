@@ -239,6 +239,79 @@ pub enum WriteError {
     Commit(#[from] super::commit::CommitError),
 }
 
+/// The cell formats of a workbook, one per (fill, bold, number format, text) in use.
+type Formats = HashMap<(Fill, bool, Option<&'static str>, bool), Format>;
+
+/// Writes one cell with its format (created on first use) and its note.
+fn write_cell(
+    ws: &mut rust_xlsxwriter::Worksheet,
+    (row, col): (u32, u16),
+    cell: &CellOut,
+    formats: &mut Formats,
+) -> Result<(), XlsxError> {
+    let key = (cell.fill, cell.bold, cell.num_format, cell.text_format);
+    let fmt = formats.entry(key).or_insert_with(|| {
+        let mut f = Format::new();
+        if let Some(c) = cell.fill.color() {
+            f = f
+                .set_background_color(Color::RGB(c))
+                .set_border(FormatBorder::Thin)
+                .set_border_color(Color::RGB(0xA6A6A6));
+        }
+        if cell.bold {
+            f = f.set_bold();
+        }
+        if let Some(n) = cell.num_format {
+            f = f.set_num_format(n);
+        }
+        if cell.text_format {
+            f = f.set_num_format("@");
+        }
+        f
+    });
+    match &cell.value {
+        Out::Blank => ws.write_blank(row, col, fmt)?,
+        Out::Number(x) => ws.write_number_with_format(row, col, *x, fmt)?,
+        Out::Text(t) => ws.write_string_with_format(row, col, t, fmt)?,
+        Out::Bool(b) => ws.write_boolean_with_format(row, col, *b, fmt)?,
+    };
+    if let Some(c) = &cell.comment {
+        ws.insert_note(
+            row,
+            col,
+            &Note::new(c).set_author("seakeep").add_author_prefix(false),
+        )?;
+    }
+    Ok(())
+}
+
+/// A chart of sheet `sheet`.
+fn chart(sheet: &str, ch: &ChartOut) -> Chart {
+    let mut chart = Chart::new(match ch.kind {
+        ChartKind::Lines => ChartType::ScatterStraight,
+        ChartKind::Columns => ChartType::Column,
+        ChartKind::Radar => ChartType::Radar,
+    });
+    if ch.kind == ChartKind::Radar {
+        // Polar pictures need room: 640 × 520 px instead of the 480 × 288 default.
+        chart.set_width(640).set_height(520);
+    }
+    chart.title().set_name(&ch.title);
+    chart.x_axis().set_name(&ch.x_title);
+    chart.y_axis().set_name(&ch.y_title);
+    if ch.log_y {
+        chart.y_axis().set_log_base(10);
+    }
+    for (name, col) in &ch.series {
+        chart
+            .add_series()
+            .set_name(name.as_str())
+            .set_categories((sheet, ch.rows.0, ch.x_col, ch.rows.1, ch.x_col))
+            .set_values((sheet, ch.rows.0, *col, ch.rows.1, *col));
+    }
+    chart
+}
+
 /// Builds the workbook bytes. Document properties are fixed so that regenerated files
 /// compare equal.
 ///
@@ -253,7 +326,7 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
             .set_author("seakeep")
             .set_creation_datetime(&created),
     );
-    let mut formats: HashMap<(Fill, bool, Option<&'static str>, bool), Format> = HashMap::new();
+    let mut formats: Formats = HashMap::new();
     for s in sheets {
         let ws = wb.add_worksheet();
         ws.set_name(&s.name)?;
@@ -261,39 +334,7 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
             ws.set_column_width(*c, *w)?;
         }
         for (row, col, cell) in &s.cells {
-            let key = (cell.fill, cell.bold, cell.num_format, cell.text_format);
-            let fmt = formats.entry(key).or_insert_with(|| {
-                let mut f = Format::new();
-                if let Some(c) = cell.fill.color() {
-                    f = f
-                        .set_background_color(Color::RGB(c))
-                        .set_border(FormatBorder::Thin)
-                        .set_border_color(Color::RGB(0xA6A6A6));
-                }
-                if cell.bold {
-                    f = f.set_bold();
-                }
-                if let Some(n) = cell.num_format {
-                    f = f.set_num_format(n);
-                }
-                if cell.text_format {
-                    f = f.set_num_format("@");
-                }
-                f
-            });
-            match &cell.value {
-                Out::Blank => ws.write_blank(*row, *col, fmt)?,
-                Out::Number(x) => ws.write_number_with_format(*row, *col, *x, fmt)?,
-                Out::Text(t) => ws.write_string_with_format(*row, *col, t, fmt)?,
-                Out::Bool(b) => ws.write_boolean_with_format(*row, *col, *b, fmt)?,
-            };
-            if let Some(c) = &cell.comment {
-                ws.insert_note(
-                    *row,
-                    *col,
-                    &Note::new(c).set_author("seakeep").add_author_prefix(false),
-                )?;
-            }
+            write_cell(ws, (*row, *col), cell, &mut formats)?;
         }
         if let Some((r, c)) = s.freeze {
             ws.set_freeze_panes(r, c)?;
@@ -302,29 +343,7 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
         ws.set_landscape();
         ws.set_print_fit_to_pages(1, 0);
         for ch in &s.charts {
-            let mut chart = Chart::new(match ch.kind {
-                ChartKind::Lines => ChartType::ScatterStraight,
-                ChartKind::Columns => ChartType::Column,
-                ChartKind::Radar => ChartType::Radar,
-            });
-            if ch.kind == ChartKind::Radar {
-                // Polar pictures need room: 640 × 520 px instead of the 480 × 288 default.
-                chart.set_width(640).set_height(520);
-            }
-            chart.title().set_name(&ch.title);
-            chart.x_axis().set_name(&ch.x_title);
-            chart.y_axis().set_name(&ch.y_title);
-            if ch.log_y {
-                chart.y_axis().set_log_base(10);
-            }
-            for (name, col) in &ch.series {
-                chart
-                    .add_series()
-                    .set_name(name.as_str())
-                    .set_categories((s.name.as_str(), ch.rows.0, ch.x_col, ch.rows.1, ch.x_col))
-                    .set_values((s.name.as_str(), ch.rows.0, *col, ch.rows.1, *col));
-            }
-            ws.insert_chart(ch.anchor.0, ch.anchor.1, &chart)?;
+            ws.insert_chart(ch.anchor.0, ch.anchor.1, &chart(&s.name, ch))?;
         }
     }
     wb.save_to_buffer()
