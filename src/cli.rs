@@ -420,10 +420,10 @@ pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
                 J::Array(
                     row.iter()
                         .map(|c| match c {
-                            TCell::Num(x) => json!(x),
+                            TCell::Number(x) => json!(x),
                             TCell::Text(s) => json!(s),
                             TCell::Bool(b) => json!(b),
-                            TCell::Null => J::Null,
+                            TCell::Blank => J::Null,
                         })
                         .collect(),
                 )

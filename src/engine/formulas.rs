@@ -242,7 +242,7 @@ struct Scope<'a> {
 }
 
 /// "; did you mean …?" for close names, or nothing.
-fn hint(near: &[String]) -> String {
+pub fn did_you_mean(near: &[String]) -> String {
     if near.is_empty() {
         String::new()
     } else {
@@ -270,7 +270,7 @@ impl Scope<'_> {
                 problems.push(at(format!(
                     "formula '{}' uses the unknown name '{v}'{}",
                     r.name,
-                    hint(&near)
+                    did_you_mean(&near)
                 )));
             } else if !deps.iter().any(|d| d == v) {
                 deps.push(v.to_string());
@@ -282,7 +282,7 @@ impl Scope<'_> {
                 problems.push(at(format!(
                     "formula '{}' calls the unknown function '{f}'{}",
                     r.name,
-                    hint(&near)
+                    did_you_mean(&near)
                 )));
             }
         }

@@ -2,14 +2,15 @@
 //! service speed over a scatter diagram and an incidence distribution (docs/WORKBOOKS.md §3).
 
 use super::driver::{
-    num, record_word, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow,
+    num, record_word, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported,
+    ResultRow,
 };
 use super::scatter::{normalise_list, normalise_matrix};
 use super::schema::{
-    self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
-    Val,
+    self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
+    Val, ANY, NONNEG, POS,
 };
-use super::ship::{p, resolve, SHIP_ROWS};
+use super::ship::{p, read_ship, SHIP_ROWS};
 use super::types::{KindInfo, TCell};
 use super::words::Word;
 use crate::models::availability::{
@@ -22,104 +23,51 @@ use crate::workbook::tables::PeriodKind;
 use crate::workbook::write::{CellOut, ChartKind, Fill, Out, SheetOut};
 use crate::workbook::Problem;
 
+/// The models the kind calls.
+#[rustfmt::skip]
+const MODELS: &[&str] = &["wave-spectrum", "encounter-frequency", "spectral-moments", "cfe-heave-pitch", "cfe-roll", "point-responses", "short-term-peaks", "availability"];
+
+/// The static facts of the kind.
+const INFO: KindInfo = KindInfo::new(
+    "availability",
+    "Main",
+    "availability and active-stabilisation cost over a scatter diagram (S@S availability)",
+    SHEETS,
+    MODELS,
+);
+
 /// The kind.
 pub struct Availability;
 
-const POS: Ty = Ty::Number(Bound::Excl(0.0), Bound::Open);
-const NONNEG: Ty = Ty::Number(Bound::Incl(0.0), Bound::Open);
-const ANY: Ty = Ty::Number(Bound::Open, Bound::Open);
-
+#[rustfmt::skip]
 const CONDITION_ROWS: &[Row] = &[
     Row::Section("Operating condition"),
-    p(
-        "speed_kn",
-        "service speed V",
-        "kn",
-        NONNEG,
-        D::Required,
-        X::Num(38.0),
-        "SuperSeaCat Three service speed",
-    ),
-    p(
-        "class_criteria",
-        "criteria set (a name on sheet 'Class criteria')",
-        "name",
-        Ty::Name,
-        D::Required,
-        X::Text("HSC safety level 1"),
-        "",
-    ),
+    p("speed_kn", "service speed V", "kn", NONNEG, D::Required, X::Num(38.0), "SuperSeaCat Three service speed"),
+    p("class_criteria", "criteria set (a name on sheet 'Class criteria')", "name", Ty::Name, D::Required, X::Text("HSC safety level 1"), ""),
 ];
 
 const MAIN_ROWS: &[Row] =
     &schema::concat_rows::<{ SHIP_ROWS.len() + CONDITION_ROWS.len() }>(SHIP_ROWS, CONDITION_ROWS);
 
+#[rustfmt::skip]
 const LOCATIONS: List = List {
     columns: &[
-        Column {
-            key: "name",
-            ty: Ty::Name,
-            required: true,
-            unit: "",
-        },
-        Column {
-            key: "kind",
-            ty: Ty::Word(LocationKind::WORDS),
-            required: true,
-            unit: "horizontal or vertical",
-        },
-        Column {
-            key: "x_m",
-            ty: ANY,
-            required: true,
-            unit: "m from AP",
-        },
-        Column {
-            key: "y_m",
-            ty: ANY,
-            required: true,
-            unit: "m, positive to port",
-        },
-        Column {
-            key: "z_m",
-            ty: ANY,
-            required: true,
-            unit: "m from baseline",
-        },
+        col("name", Ty::Name, true, ""),
+        col("kind", Ty::Word(LocationKind::WORDS), true, "horizontal or vertical"),
+        col("x_m", ANY, true, "m from AP"),
+        col("y_m", ANY, true, "m, positive to port"),
+        col("z_m", ANY, true, "m from baseline"),
     ],
     unique: &["name"],
     examples: &[
-        &[
-            X::Text("upper deck at FP"),
-            X::Text("horizontal"),
-            X::Num(88.0),
-            X::Num(0.0),
-            X::Num(7.5),
-        ],
-        &[
-            X::Text("upper deck port"),
-            X::Text("horizontal"),
-            X::Num(44.0),
-            X::Num(8.55),
-            X::Num(7.5),
-        ],
-        &[
-            X::Text("upper deck starboard"),
-            X::Text("horizontal"),
-            X::Num(44.0),
-            X::Num(-8.55),
-            X::Num(7.5),
-        ],
-        &[
-            X::Text("centre of gravity"),
-            X::Text("vertical"),
-            X::Num(44.0),
-            X::Num(0.0),
-            X::Num(6.0),
-        ],
+        &[X::Text("upper deck at FP"), X::Text("horizontal"), X::Num(88.0), X::Num(0.0), X::Num(7.5)],
+        &[X::Text("upper deck port"), X::Text("horizontal"), X::Num(44.0), X::Num(8.55), X::Num(7.5)],
+        &[X::Text("upper deck starboard"), X::Text("horizontal"), X::Num(44.0), X::Num(-8.55), X::Num(7.5)],
+        &[X::Text("centre of gravity"), X::Text("vertical"), X::Num(44.0), X::Num(0.0), X::Num(6.0)],
     ],
 };
 
+#[rustfmt::skip]
 const SCATTER_ROWS: &[Row] = &[p(
     "gamma",
     "JONSWAP peak enhancement γ (1 = ITTC/PM)",
@@ -130,20 +78,11 @@ const SCATTER_ROWS: &[Row] = &[p(
     "",
 )];
 
+#[rustfmt::skip]
 const INCIDENCE: List = List {
     columns: &[
-        Column {
-            key: "heading_deg",
-            ty: ANY,
-            required: true,
-            unit: "deg: 0 following, 90 beam from starboard, 180 head",
-        },
-        Column {
-            key: "probability",
-            ty: ANY,
-            required: true,
-            unit: "probability or count",
-        },
+        col("heading_deg", ANY, true, "deg: 0 following, 90 beam from starboard, 180 head"),
+        col("probability", ANY, true, "probability or count"),
     ],
     unique: &[],
     examples: &[
@@ -158,41 +97,17 @@ const INCIDENCE: List = List {
     ],
 };
 
+#[rustfmt::skip]
 const CRITERIA: List = List {
     columns: &[
-        Column {
-            key: "name",
-            ty: Ty::Name,
-            required: true,
-            unit: "",
-        },
-        Column {
-            key: "reference_period_s",
-            ty: NONNEG,
-            required: true,
-            unit: "s; 0 compares RMS values",
-        },
-        Column {
-            key: "max_horizontal_acc_g",
-            ty: POS,
-            required: true,
-            unit: "g",
-        },
-        Column {
-            key: "max_vertical_acc_g",
-            ty: POS,
-            required: true,
-            unit: "g",
-        },
+        col("name", Ty::Name, true, ""),
+        col("reference_period_s", NONNEG, true, "s; 0 compares RMS values"),
+        col("max_horizontal_acc_g", POS, true, "g"),
+        col("max_vertical_acc_g", POS, true, "g"),
     ],
     unique: &["name"],
     examples: &[
-        &[
-            X::Text("HSC safety level 1"),
-            X::Num(300.0),
-            X::Num(0.20),
-            X::Num(1.00),
-        ],
+        &[X::Text("HSC safety level 1"), X::Num(300.0), X::Num(0.20), X::Num(1.00)],
         &[
             X::Text("comfort (to be verified)"),
             X::Num(0.0),
@@ -202,62 +117,15 @@ const CRITERIA: List = List {
     ],
 };
 
+#[rustfmt::skip]
 const COST_ROWS: &[Row] = &[
     Row::Section("Active stabilisation cost"),
-    p(
-        "equipment_cost_eur",
-        "equipment cost",
-        "EUR",
-        NONNEG,
-        D::Required,
-        X::Num(1_200_000.0),
-        "assumed",
-    ),
-    p(
-        "labour_hours",
-        "installation labour",
-        "h",
-        NONNEG,
-        D::Num(2600.0),
-        X::Num(2600.0),
-        "S@S default",
-    ),
-    p(
-        "labour_rate_eur_per_h",
-        "labour rate",
-        "EUR/h",
-        NONNEG,
-        D::Num(45.0),
-        X::Num(45.0),
-        "S@S default",
-    ),
-    p(
-        "overhead_pct",
-        "overheads on labour",
-        "%",
-        Ty::Number(Bound::Incl(0.0), Bound::Incl(500.0)),
-        D::Required,
-        X::Num(100.0),
-        "assumed",
-    ),
-    p(
-        "maintenance_eur_per_year",
-        "maintenance",
-        "EUR/year",
-        NONNEG,
-        D::Required,
-        X::Num(25_000.0),
-        "assumed",
-    ),
-    p(
-        "service_life_years",
-        "service life",
-        "years",
-        POS,
-        D::Num(20.0),
-        X::Num(20.0),
-        "",
-    ),
+    p("equipment_cost_eur", "equipment cost", "EUR", NONNEG, D::Required, X::Num(1_200_000.0), "assumed"),
+    p("labour_hours", "installation labour", "h", NONNEG, D::Num(2600.0), X::Num(2600.0), "S@S default"),
+    p("labour_rate_eur_per_h", "labour rate", "EUR/h", NONNEG, D::Num(45.0), X::Num(45.0), "S@S default"),
+    p("overhead_pct", "overheads on labour", "%", Ty::Number(Bound::Incl(0.0), Bound::Incl(500.0)), D::Required, X::Num(100.0), "assumed"),
+    p("maintenance_eur_per_year", "maintenance", "EUR/year", NONNEG, D::Required, X::Num(25_000.0), "assumed"),
+    p("service_life_years", "service life", "years", POS, D::Num(20.0), X::Num(20.0), ""),
 ];
 
 const GUIDE: &str = "Heading μ: 0° following seas, 90° beam seas (waves from starboard), 180° head seas. Axes: x forward from AP, y to port, z up from the baseline.";
@@ -335,84 +203,25 @@ pub struct Output {
 }
 
 type R = ResultRow<Output>;
+#[rustfmt::skip]
 const RESULTS: &[R] = &[
-    R::new(
-        "availability",
-        "availability in the selected mode (active_stabilisation)",
-        "—",
-        Fmt::Real,
-        |o| Some(o.a.total[o.sel]),
-    ),
-    R::new(
-        "availability_without_stabilisation",
-        "availability without active stabilisation",
-        "—",
-        Fmt::Real,
-        |o| Some(o.a.total[0]),
-    ),
-    R::new(
-        "availability_with_stabilisation",
-        "availability with active stabilisation",
-        "—",
-        Fmt::Real,
-        |o| Some(o.a.total[1]),
-    ),
-    R::new(
-        "block_coefficient",
-        "block coefficient C_B used",
-        "—",
-        Fmt::Real,
-        |o| Some(o.block_coefficient),
-    ),
-    R::new(
-        "roll_period_s",
-        "natural roll period used",
-        "s",
-        Fmt::Real,
-        |o| Some(o.roll_period),
-    ),
-    R::new(
-        "n_conditions",
-        "conditions: Hs rows × Tz columns × headings",
-        "—",
-        Fmt::Count,
-        |o| Some(o.n_conditions),
-    ),
-    R::new(
-        "equipment_cost_eur",
-        "equipment cost",
-        "EUR",
-        Fmt::Cost,
-        |o| Some(o.costs.equipment),
-    ),
-    R::new("labour_cost_eur", "labour cost", "EUR", Fmt::Cost, |o| {
-        Some(o.costs.labour)
-    }),
-    R::new(
-        "overhead_cost_eur",
-        "overhead cost",
-        "EUR",
-        Fmt::Cost,
-        |o| Some(o.costs.overhead),
-    ),
-    R::new("build_cost_eur", "build cost", "EUR", Fmt::Cost, |o| {
-        Some(o.costs.build)
-    }),
-    R::new(
-        "maintenance_cost_eur_per_year",
-        "maintenance cost",
-        "EUR/year",
-        Fmt::Cost,
-        |o| Some(o.costs.maintenance),
-    ),
-    R::new(
-        "through_life_cost_eur",
-        "through-life cost",
-        "EUR",
-        Fmt::Cost,
-        |o| Some(o.costs.through_life),
-    ),
+    R::new("availability", "availability in the selected mode (active_stabilisation)", "—", Fmt::Real, |o| Some(o.a.total[o.sel])),
+    R::new("availability_without_stabilisation", "availability without active stabilisation", "—", Fmt::Real, |o| Some(o.a.total[0])),
+    R::new("availability_with_stabilisation", "availability with active stabilisation", "—", Fmt::Real, |o| Some(o.a.total[1])),
+    R::new("block_coefficient", "block coefficient C_B used", "—", Fmt::Real, |o| Some(o.block_coefficient)),
+    R::new("roll_period_s", "natural roll period used", "s", Fmt::Real, |o| Some(o.roll_period)),
+    R::new("n_conditions", "conditions: Hs rows × Tz columns × headings", "—", Fmt::Count, |o| Some(o.n_conditions)),
+    R::new("equipment_cost_eur", "equipment cost", "EUR", Fmt::Cost, |o| Some(o.costs.equipment)),
+    R::new("labour_cost_eur", "labour cost", "EUR", Fmt::Cost, |o| Some(o.costs.labour)),
+    R::new("overhead_cost_eur", "overhead cost", "EUR", Fmt::Cost, |o| Some(o.costs.overhead)),
+    R::new("build_cost_eur", "build cost", "EUR", Fmt::Cost, |o| Some(o.costs.build)),
+    R::new("maintenance_cost_eur_per_year", "maintenance cost", "EUR/year", Fmt::Cost, |o| Some(o.costs.maintenance)),
+    R::new("through_life_cost_eur", "through-life cost", "EUR", Fmt::Cost, |o| Some(o.costs.through_life)),
 ];
+
+impl Reported for Output {
+    const RESULTS: &'static [ResultRow<Self>] = RESULTS;
+}
 
 /// One row of the `governing_acceleration` table.
 struct GovRow {
@@ -538,30 +347,10 @@ fn modes(ctx: &ReadCtx<'_>, ship: &crate::models::cfe::Ship) -> Result<[Damping;
 impl Kind for Availability {
     type Input = Input;
     type Output = Output;
-    const INFO: KindInfo = KindInfo {
-        name: "availability",
-        signature: "Main",
-        description:
-            "availability and active-stabilisation cost over a scatter diagram (S@S availability)",
-        sheets: SHEETS,
-        models: &[
-            "wave-spectrum",
-            "encounter-frequency",
-            "spectral-moments",
-            "cfe-heave-pitch",
-            "cfe-roll",
-            "point-responses",
-            "short-term-peaks",
-            "availability",
-        ],
-        side_inputs: &[],
-        not_echoed: &[],
-    };
-    const RESULTS: &'static [ResultRow<Output>] = RESULTS;
+    const INFO: KindInfo = INFO;
 
     fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
-        let (ship, warnings) = resolve(&mut ctx.params, "Main", ctx.overrides)?;
-        ctx.notes.warnings.extend(warnings);
+        let ship = read_ship(ctx, "Main")?;
         let (scatter, w) = normalise_matrix(
             ctx.matrix("Scatter diag.")?,
             &ctx.sheet_name("Scatter diag."),
@@ -581,9 +370,6 @@ impl Kind for Availability {
         let shape = SpectrumShape::new(ctx.num("gamma")?)
             .map_err(|e| vec![Problem::sheet("Scatter diag.", e.to_string()).with_key("gamma")])?;
         let modes = modes(ctx, &ship)?;
-        ctx.notes
-            .log
-            .extend(super::ship::ship_log(&ctx.params, &ship));
         Ok(Input {
             case: AvailabilityCase {
                 ship,

@@ -2,119 +2,72 @@
 //! docs/models/capsize.md).
 
 use super::driver::{
-    num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow, SideInput, SideMode,
+    num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
+    SideInput, SideMode,
 };
 use super::scatter::{normalise_list, normalise_matrix};
 use super::schema::{
-    self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
+    self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
+    ANY, POS,
 };
 use super::ship::p;
 use super::types::{KindInfo, TCell, Table};
 use super::words::Word;
 use crate::models::capsize::{ConditionRisk, FitMethod, FitSettings, Key, Risk, RiskCase};
 use crate::models::G;
+use crate::workbook::problem::ok_unless;
 use crate::workbook::tables::PeriodKind;
 use crate::workbook::write::{CellOut, ChartKind, Fill, Out, SheetOut};
 use crate::workbook::Problem;
 use std::collections::BTreeMap;
 
+/// The models the kind calls.
+#[rustfmt::skip]
+const MODELS: &[&str] = &["capsize-risk"];
+
+/// The static facts of the kind.
+const INFO: KindInfo = KindInfo::new(
+    "capsize-risk",
+    "Capsize risk",
+    "capsize risk from simulated maximum roll angles (McTaggart & de Kat)",
+    SHEETS,
+    MODELS,
+)
+.with_side_inputs(
+    &[SideInput {
+        name: "samples",
+        help: "Simulated maxima as CSV (the Samples columns), replacing the Samples sheet",
+        mode: SideMode::Streamed("Samples"),
+    }],
+    &[],
+);
+
 /// The kind.
 pub struct CapsizeRisk;
 
-const POS: Ty = Ty::Number(Bound::Excl(0.0), Bound::Open);
-const ANY: Ty = Ty::Number(Bound::Open, Bound::Open);
-
+#[rustfmt::skip]
 const ROWS: &[Row] = &[
     Row::Section("Capsize criterion and durations"),
-    p(
-        "capsize_angle_deg",
-        "capsize angle φ_c",
-        "deg",
-        Ty::Number(Bound::Excl(0.0), Bound::Excl(180.0)),
-        D::Num(70.0),
-        X::Num(70.0),
-        "the study assumed capsize at 70°",
-    ),
-    p(
-        "simulation_duration_h",
-        "duration of each simulation D_s",
-        "h",
-        POS,
-        D::Num(0.5),
-        X::Num(0.5),
-        "30-minute simulations",
-    ),
-    p(
-        "exposure_duration_h",
-        "exposure duration D",
-        "h",
-        POS,
-        D::Num(1.0),
-        X::Num(1.0),
-        "hourly risk",
-    ),
-    p(
-        "fraction_at_sea",
-        "fraction of the year at sea",
-        "—",
-        Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)),
-        D::Num(0.33),
-        X::Num(0.33),
-        "",
-    ),
+    p("capsize_angle_deg", "capsize angle φ_c", "deg", Ty::Number(Bound::Excl(0.0), Bound::Excl(180.0)), D::Num(70.0), X::Num(70.0), "the study assumed capsize at 70°"),
+    p("simulation_duration_h", "duration of each simulation D_s", "h", POS, D::Num(0.5), X::Num(0.5), "30-minute simulations"),
+    p("exposure_duration_h", "exposure duration D", "h", POS, D::Num(1.0), X::Num(1.0), "hourly risk"),
+    p("fraction_at_sea", "fraction of the year at sea", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Num(0.33), X::Num(0.33), ""),
     Row::Section("Gumbel fit"),
-    p(
-        "fit_upper_range_deg",
-        "fit the samples within this range of the largest (0 = all)",
-        "deg",
-        Ty::Number(Bound::Incl(0.0), Bound::Open),
-        D::Num(30.0),
-        X::Num(30.0),
-        "lsq-study",
-    ),
-    p(
-        "fit_min_points",
-        "fit at least this many samples",
-        "—",
-        Ty::Number(Bound::Incl(3.0), Bound::Open),
-        D::Num(5.0),
-        X::Num(5.0),
-        "an integer ≥ 3",
-    ),
-    p(
-        "gumbel_fit",
-        "fit method",
-        "lsq-study|mle",
-        Ty::Word(GumbelFit::WORDS),
-        D::Word("lsq-study"),
-        X::Text("lsq-study"),
-        "lsq-study: the study's procedure; mle: maximum likelihood",
-    ),
-    p(
-        "bias_correction",
-        "apply a = â (1 − 0.64/N) (lsq-study only)",
-        "yes/no",
-        Ty::Switch,
-        D::Switch(true),
-        X::Switch(true),
-        "",
-    ),
+    p("fit_upper_range_deg", "fit the samples within this range of the largest (0 = all)", "deg", Ty::Number(Bound::Incl(0.0), Bound::Open), D::Num(30.0), X::Num(30.0), "lsq-study"),
+    p("fit_min_points", "fit at least this many samples", "—", Ty::Number(Bound::Incl(3.0), Bound::Open), D::Num(5.0), X::Num(5.0), "an integer ≥ 3"),
+    p("gumbel_fit", "fit method", "lsq-study|mle", Ty::Word(GumbelFit::WORDS), D::Word("lsq-study"), X::Text("lsq-study"), "lsq-study: the study's procedure; mle: maximum likelihood"),
+    p("bias_correction", "apply a = â (1 − 0.64/N) (lsq-study only)", "yes/no", Ty::Switch, D::Switch(true), X::Switch(true), ""),
 ];
 
 pub(crate) const SPEEDS: List = List {
     columns: &[
-        Column {
-            key: "speed_kn",
-            ty: Ty::Number(Bound::Incl(0.0), Bound::Open),
-            required: true,
-            unit: "kn",
-        },
-        Column {
-            key: "probability",
-            ty: ANY,
-            required: true,
-            unit: "probability or count",
-        },
+        col(
+            "speed_kn",
+            Ty::Number(Bound::Incl(0.0), Bound::Open),
+            true,
+            "kn",
+        ),
+        col("probability", ANY, true, "probability or count"),
     ],
     unique: &[],
     examples: &[
@@ -138,67 +91,30 @@ const HEADING_EXAMPLES: [[X; 2]; 13] = {
     }
     out
 };
-const HEADING_REFS: [&[X]; 13] = {
-    let mut out: [&[X]; 13] = [&[]; 13];
-    let mut i = 0;
-    while i < 13 {
-        out[i] = &HEADING_EXAMPLES[i];
-        i += 1;
-    }
-    out
-};
+const HEADING_REFS: [&[X]; 13] = schema::example_refs(&HEADING_EXAMPLES);
 
 pub(crate) const HEADINGS: List = List {
     columns: &[
-        Column {
-            key: "heading_deg",
-            ty: ANY,
-            required: true,
-            unit: "deg: 0 following, 90 beam from starboard, 180 head",
-        },
-        Column {
-            key: "probability",
-            ty: ANY,
-            required: true,
-            unit: "probability or count",
-        },
+        col(
+            "heading_deg",
+            ANY,
+            true,
+            "deg: 0 following, 90 beam from starboard, 180 head",
+        ),
+        col("probability", ANY, true, "probability or count"),
     ],
     unique: &[],
     examples: &HEADING_REFS,
 };
 
+#[rustfmt::skip]
 const SAMPLES: List = List {
     columns: &[
-        Column {
-            key: "speed_kn",
-            ty: ANY,
-            required: true,
-            unit: "kn (a value of Speeds)",
-        },
-        Column {
-            key: "heading_deg",
-            ty: ANY,
-            required: true,
-            unit: "deg (nearest heading bin within half its width)",
-        },
-        Column {
-            key: "hs_m",
-            ty: ANY,
-            required: true,
-            unit: "m (an Hs row of the scatter)",
-        },
-        Column {
-            key: "tp_s",
-            ty: ANY,
-            required: true,
-            unit: "s (a Tp column of the scatter)",
-        },
-        Column {
-            key: "max_roll_deg",
-            ty: ANY,
-            required: true,
-            unit: "deg, largest |roll| of the simulation, in [0, 180]",
-        },
+        col("speed_kn", ANY, true, "kn (a value of Speeds)"),
+        col("heading_deg", ANY, true, "deg (nearest heading bin within half its width)"),
+        col("hs_m", ANY, true, "m (an Hs row of the scatter)"),
+        col("tp_s", ANY, true, "s (a Tp column of the scatter)"),
+        col("max_roll_deg", ANY, true, "deg, largest |roll| of the simulation, in [0, 180]"),
     ],
     unique: &[],
     examples: &[],
@@ -248,50 +164,19 @@ pub enum GumbelFit {
 words!(GumbelFit { "lsq-study" => GumbelFit::LsqStudy, "mle" => GumbelFit::Mle });
 
 type R = ResultRow<Output>;
+#[rustfmt::skip]
 const RESULTS: &[R] = &[
-    R::new(
-        "capsize_probability_exposure",
-        "capsize probability in the exposure duration P(C_D)",
-        "—",
-        Fmt::Probability,
-        |o| Some(o.risk.exposure),
-    ),
-    R::new(
-        "capsize_probability_exposure_sd",
-        "its sample-size standard deviation",
-        "—",
-        Fmt::Probability,
-        |o| Some(o.risk.exposure_sd),
-    ),
-    R::new(
-        "capsize_probability_annual",
-        "annual capsize probability",
-        "—",
-        Fmt::Probability,
-        |o| Some(o.risk.annual),
-    ),
-    R::new(
-        "n_conditions_fitted",
-        "conditions with a Gumbel fit",
-        "—",
-        Fmt::Count,
-        |o| Some(o.n_fitted as f64),
-    ),
-    R::new(
-        "n_conditions_scaled",
-        "conditions scaled from a higher simulated Hs",
-        "—",
-        Fmt::Count,
-        |o| Some((o.risk.conditions.len() - o.n_fitted) as f64),
-    ),
-    R::new(
-        "most_likely_coverage",
-        "share of the risk in the most_likely table",
-        "—",
-        Fmt::Real,
-        |o| o.given(o.top.iter().map(|c| c.weight * c.p_capsize).sum()),
-    ),
+    R::new("capsize_probability_exposure", "capsize probability in the exposure duration P(C_D)", "—", Fmt::Probability, |o| Some(o.risk.exposure)),
+    R::new("capsize_probability_exposure_sd", "its sample-size standard deviation", "—", Fmt::Probability, |o| Some(o.risk.exposure_sd)),
+    R::new("capsize_probability_annual", "annual capsize probability", "—", Fmt::Probability, |o| Some(o.risk.annual)),
+    R::new("n_conditions_fitted", "conditions with a Gumbel fit", "—", Fmt::Count, |o| Some(o.n_fitted as f64)),
+    R::new("n_conditions_scaled", "conditions scaled from a higher simulated Hs", "—", Fmt::Count, |o| Some((o.risk.conditions.len() - o.n_fitted) as f64)),
+    R::new("most_likely_coverage", "share of the risk in the most_likely table", "—", Fmt::Real, |o| o.given(o.top.iter().map(|c| c.weight * c.p_capsize).sum())),
 ];
+
+impl Reported for Output {
+    const RESULTS: &'static [ResultRow<Self>] = RESULTS;
+}
 
 /// Nominal Gumbel parameters of the synthetic maxima: b = Hs β, a = 0.15 Hs β with
 /// β = 0.8 R(Tp) (0.25 + |sin μ|) (1 + 0.01 V), R a roll resonance at 11.7 s with 15 %
@@ -531,11 +416,7 @@ fn read_csv(
             "{name}: {more} more lines with problems"
         )));
     }
-    if problems.is_empty() {
-        Ok(n)
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, n)
 }
 
 /// The typed input.
@@ -585,11 +466,7 @@ fn samples(
             Err(m) => bad.push(Problem::cell("Samples", r.row, 0, m)),
         }
     }
-    if bad.is_empty() {
-        Ok(samples)
-    } else {
-        Err(bad)
-    }
+    ok_unless(bad, samples)
 }
 
 /// The problems of a failed risk evaluation, naming the conditions.
@@ -657,20 +534,7 @@ fn fit_settings(ctx: &ReadCtx<'_>) -> Result<FitSettings, Vec<Problem>> {
 impl Kind for CapsizeRisk {
     type Input = Input;
     type Output = Output;
-    const INFO: KindInfo = KindInfo {
-        name: "capsize-risk",
-        signature: "Capsize risk",
-        description: "capsize risk from simulated maximum roll angles (McTaggart & de Kat)",
-        sheets: SHEETS,
-        models: &["capsize-risk"],
-        side_inputs: &[SideInput {
-            name: "samples",
-            help: "Simulated maxima as CSV (the Samples columns), replacing the Samples sheet",
-            mode: SideMode::Streamed("Samples"),
-        }],
-        not_echoed: &[],
-    };
-    const RESULTS: &'static [ResultRow<Output>] = RESULTS;
+    const INFO: KindInfo = INFO;
 
     fn template() -> Vec<SheetOut> {
         let mut out = super::driver::default_template(SHEETS);
@@ -902,7 +766,7 @@ fn marginal(o: &Output, name: &str, cols: &[&str], group: &dyn Fn(&Key) -> Vec<f
                 r.push(if w > 0.0 {
                     TCell::from(wp / w)
                 } else {
-                    TCell::Null
+                    TCell::Blank
                 });
                 r.push(TCell::from(o.given(wp)));
                 r
@@ -965,9 +829,9 @@ fn guidance_sheet(sp: &[(f64, f64)], hd: &[(f64, f64)], by_sh: &Table) -> SheetO
             let p = by_sh
                 .rows
                 .iter()
-                .find(|r| r[0] == TCell::Num(*v) && r[1] == TCell::Num(*h))
+                .find(|r| r[0] == TCell::Number(*v) && r[1] == TCell::Number(*h))
                 .and_then(|r| match r[2] {
-                    TCell::Num(x) => Some(x),
+                    TCell::Number(x) => Some(x),
                     _ => None,
                 });
             let (val, fill) = match p {

@@ -21,6 +21,7 @@ use super::types::{KindInfo, ResultEntry, RunOutput, TCell, Table};
 use super::words::Word;
 use crate::engine::formulas::FormulaSet;
 use crate::engine::{Quantities, Scalar};
+use crate::workbook::problem::ok_unless;
 use crate::workbook::tables::{FormulaRow, Matrix};
 use crate::workbook::write::{ChartKind, ChartOut, SheetOut};
 use crate::workbook::{Book, Problem};
@@ -191,16 +192,20 @@ pub struct Report {
     pub parts: Vec<Part>,
 }
 
+/// A kind's output with its declared scalar results, in order.
+pub trait Reported: Sized + 'static {
+    /// The result rows.
+    const RESULTS: &'static [ResultRow<Self>];
+}
+
 /// A workbook kind: read, compute, report. Registered in [`super::KINDS`].
 pub trait Kind: Sync + 'static {
     /// The typed input.
     type Input: Sync;
-    /// The typed output of the models.
-    type Output;
+    /// The typed output of the models, with its result rows.
+    type Output: Reported;
     /// The static facts of the kind.
     const INFO: KindInfo;
-    /// The declared scalar results, in order.
-    const RESULTS: &'static [ResultRow<Self::Output>];
     /// True when the kind reads the `Formulas` sheet itself (with its own variables) through
     /// [`ReadCtx::read_formulas`]; otherwise the driver reads it with every input and result
     /// key as a variable.
@@ -467,11 +472,7 @@ fn missing_sheets(book: &Book, info: &KindInfo) -> Result<(), Vec<Problem>> {
             ))
         })
         .collect();
-    if missing.is_empty() {
-        Ok(())
-    } else {
-        Err(missing)
-    }
+    ok_unless(missing, ())
 }
 
 fn sheet_name(book: &Book, name: &str) -> String {
@@ -511,7 +512,10 @@ fn side_list(
 /// Every input problem found.
 pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
     let info = &K::INFO;
-    let keys: Vec<&'static str> = K::RESULTS.iter().map(|r| r.key).collect();
+    let keys: Vec<&'static str> = <K::Output as Reported>::RESULTS
+        .iter()
+        .map(|r| r.key)
+        .collect();
     let vars = (!K::OWN_FORMULAS).then(|| sheets::formula_variables(info.sheets, &keys));
     let mut ctx = ReadCtx::new(book, overrides, info, vars)?;
     let input = K::read(&mut ctx)?;
@@ -519,7 +523,11 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
     let output = K::compute(&input, &mut notes)?;
     let report = K::report(&input, &output);
     let mut results = report.leading;
-    results.extend(K::RESULTS.iter().map(|r| r.entry(&output)));
+    results.extend(
+        <K::Output as Reported>::RESULTS
+            .iter()
+            .map(|r| r.entry(&output)),
+    );
     if let Some(set) = &ctx.formulas {
         let mut q = sheets::input_quantities(&ctx.params, info.sheets);
         K::formula_inputs(&input, &mut q);

@@ -1,11 +1,13 @@
 //! Kind `long-term-vbm`: long-term distribution of the midship vertical wave bending moment
 //! over an operational profile and a scatter diagram (docs/WORKBOOKS.md §2, docs/models/long_term.md).
 
-use super::driver::{num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow};
+use super::driver::{
+    num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
+};
 use super::scatter::normalise_matrix;
 use super::schema::{
-    self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Record, Row,
-    SheetSpec, Ty,
+    self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Record, Row,
+    SheetSpec, Ty, ANY, NONNEG, POS,
 };
 use super::ship::{block_coefficient, p};
 use super::types::KindInfo;
@@ -19,209 +21,60 @@ use crate::models::long_term::{
 };
 use crate::models::short_term::Spreading;
 use crate::models::waves::{peak, Moments, SpectrumShape};
+use crate::workbook::problem::ok_unless;
 use crate::workbook::tables::PeriodKind;
 use crate::workbook::write::ChartKind;
 use crate::workbook::Problem;
 
+/// The models the kind calls.
+#[rustfmt::skip]
+const MODELS: &[&str] = &["wave-spectrum", "encounter-frequency", "spectral-moments", "cfe-vbm", "short-term-peaks", "long-term-vbm", "hog-sag-e", "whipping-e", "iacs-s11"];
+
+/// The static facts of the kind.
+const INFO: KindInfo = KindInfo::new(
+    "long-term-vbm",
+    "Long term VBM",
+    "long-term vertical wave bending moment amidships (S@S long-term loading)",
+    SHEETS,
+    MODELS,
+);
+
 /// The kind.
 pub struct LongTermVbm;
 
-const POS: Ty = Ty::Number(Bound::Excl(0.0), Bound::Open);
-const NONNEG: Ty = Ty::Number(Bound::Incl(0.0), Bound::Open);
-const ANY: Ty = Ty::Number(Bound::Open, Bound::Open);
-
+#[rustfmt::skip]
 const ROWS: &[Row] = &[
     Row::Section("Ship (S175-like container ship)"),
-    p(
-        "lpp_m",
-        "length between perpendiculars Lpp",
-        "m",
-        POS,
-        D::Required,
-        X::Num(175.0),
-        "S175",
-    ),
-    p(
-        "breadth_m",
-        "moulded waterline breadth B0",
-        "m",
-        POS,
-        D::Required,
-        X::Num(25.4),
-        "S175",
-    ),
-    p(
-        "draught_m",
-        "draught T",
-        "m",
-        POS,
-        D::Required,
-        X::Num(9.5),
-        "S175",
-    ),
-    p(
-        "displacement_t",
-        "displacement Δ (C_B = Δ / (1.025 Lpp B0 T))",
-        "t",
-        POS,
-        D::Computed("from block_coefficient"),
-        X::Empty,
-        "give this or block_coefficient",
-    ),
-    p(
-        "block_coefficient",
-        "block coefficient C_B",
-        "—",
-        Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)),
-        D::Computed("from displacement_t"),
-        X::Num(0.572),
-        "S175",
-    ),
-    p(
-        "smith_factor",
-        "Smith correction factor κ",
-        "full|effective",
-        Ty::Word(SmithFactor::WORDS),
-        D::Word("full"),
-        X::Text("full"),
-        "",
-    ),
-    p(
-        "spreading",
-        "wave spreading",
-        "long-crested|cos2",
-        Ty::Word(Spreading::WORDS),
-        D::Word("long-crested"),
-        X::Text("long-crested"),
-        "",
-    ),
-    p(
-        "gamma",
-        "JONSWAP peak enhancement γ (1 = ITTC/PM)",
-        "—",
-        Ty::Number(Bound::Incl(1.0), Bound::Incl(10.0)),
-        D::Num(1.0),
-        X::Num(1.0),
-        "",
-    ),
+    p("lpp_m", "length between perpendiculars Lpp", "m", POS, D::Required, X::Num(175.0), "S175"),
+    p("breadth_m", "moulded waterline breadth B0", "m", POS, D::Required, X::Num(25.4), "S175"),
+    p("draught_m", "draught T", "m", POS, D::Required, X::Num(9.5), "S175"),
+    p("displacement_t", "displacement Δ (C_B = Δ / (1.025 Lpp B0 T))", "t", POS, D::Computed("from block_coefficient"), X::Empty, "give this or block_coefficient"),
+    p("block_coefficient", "block coefficient C_B", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("from displacement_t"), X::Num(0.572), "S175"),
+    p("smith_factor", "Smith correction factor κ", "full|effective", Ty::Word(SmithFactor::WORDS), D::Word("full"), X::Text("full"), ""),
+    p("spreading", "wave spreading", "long-crested|cos2", Ty::Word(Spreading::WORDS), D::Word("long-crested"), X::Text("long-crested"), ""),
+    p("gamma", "JONSWAP peak enhancement γ (1 = ITTC/PM)", "—", Ty::Number(Bound::Incl(1.0), Bound::Incl(10.0)), D::Num(1.0), X::Num(1.0), ""),
     Row::Section("Operation"),
-    p(
-        "operational_years",
-        "operational time",
-        "years",
-        POS,
-        D::Num(20.0),
-        X::Num(20.0),
-        "",
-    ),
-    p(
-        "weather_routing_factor",
-        "weather-routing factor w on every linear moment (1 = none)",
-        "—",
-        Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)),
-        D::Num(1.0),
-        X::Num(1.0),
-        "",
-    ),
+    p("operational_years", "operational time", "years", POS, D::Num(20.0), X::Num(20.0), ""),
+    p("weather_routing_factor", "weather-routing factor w on every linear moment (1 = none)", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Num(1.0), X::Num(1.0), ""),
     Row::Section("Non-linear and whipping effects [E]"),
-    p(
-        "bow_flare_coefficient",
-        "bow-flare increase of the sag/hog ratio",
-        "—",
-        NONNEG,
-        D::Num(0.0),
-        X::Num(0.0),
-        "[E] 0 = IACS rule ratio",
-    ),
-    p(
-        "whipping_peak_fraction",
-        "fraction of peaks with whipping r_w",
-        "—",
-        Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)),
-        D::Num(0.0),
-        X::Num(0.1),
-        "[E] assumed",
-    ),
-    p(
-        "whipping_std_ratio",
-        "whipping σ ÷ wave σ of the same condition s_w",
-        "—",
-        NONNEG,
-        D::Num(0.0),
-        X::Num(0.5),
-        "[E] assumed",
-    ),
+    p("bow_flare_coefficient", "bow-flare increase of the sag/hog ratio", "—", NONNEG, D::Num(0.0), X::Num(0.0), "[E] 0 = IACS rule ratio"),
+    p("whipping_peak_fraction", "fraction of peaks with whipping r_w", "—", Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)), D::Num(0.0), X::Num(0.1), "[E] assumed"),
+    p("whipping_std_ratio", "whipping σ ÷ wave σ of the same condition s_w", "—", NONNEG, D::Num(0.0), X::Num(0.5), "[E] assumed"),
     Row::Section("Check sea state and reference moment"),
-    p(
-        "check_hs_m",
-        "check sea state Hs",
-        "m",
-        POS,
-        D::Required,
-        X::Num(8.5),
-        "",
-    ),
-    p(
-        "check_tz_s",
-        "check sea state Tz",
-        "s",
-        POS,
-        D::Required,
-        X::Num(9.5),
-        "",
-    ),
-    p(
-        "check_speed_kn",
-        "check speed",
-        "kn",
-        NONNEG,
-        D::Required,
-        X::Num(10.0),
-        "",
-    ),
-    p(
-        "peak_vbm_mnm",
-        "reference moment 'Peak' for Q and P_max",
-        "MN·m",
-        POS,
-        D::Computed("the IACS hogging moment; required when Lpp < 90 m"),
-        X::Empty,
-        "",
-    ),
+    p("check_hs_m", "check sea state Hs", "m", POS, D::Required, X::Num(8.5), ""),
+    p("check_tz_s", "check sea state Tz", "s", POS, D::Required, X::Num(9.5), ""),
+    p("check_speed_kn", "check speed", "kn", NONNEG, D::Required, X::Num(10.0), ""),
+    p("peak_vbm_mnm", "reference moment 'Peak' for Q and P_max", "MN·m", POS, D::Computed("the IACS hogging moment; required when Lpp < 90 m"), X::Empty, ""),
 ];
 
+#[rustfmt::skip]
 const PROFILE: List = List {
     columns: &[
-        Column {
-            key: "hs_from_m",
-            ty: NONNEG,
-            required: true,
-            unit: "m, band lower limit (included)",
-        },
-        Column {
-            key: "hs_to_m",
-            ty: POS,
-            required: true,
-            unit: "m, band upper limit (excluded; the last band includes it)",
-        },
-        Column {
-            key: "speed_kn",
-            ty: NONNEG,
-            required: true,
-            unit: "kn",
-        },
-        Column {
-            key: "heading_deg",
-            ty: ANY,
-            required: true,
-            unit: "deg (0 following, 180 head; the VBM is symmetric)",
-        },
-        Column {
-            key: "probability",
-            ty: ANY,
-            required: true,
-            unit: "probability in the band",
-        },
+        col("hs_from_m", NONNEG, true, "m, band lower limit (included)"),
+        col("hs_to_m", POS, true, "m, band upper limit (excluded; the last band includes it)"),
+        col("speed_kn", NONNEG, true, "kn"),
+        col("heading_deg", ANY, true, "deg (0 following, 180 head; the VBM is symmetric)"),
+        col("probability", ANY, true, "probability in the band"),
     ],
     unique: &["hs_from_m", "hs_to_m", "speed_kn", "heading_deg"],
     examples: &PROFILE_EXAMPLES,
@@ -270,15 +123,7 @@ const PROFILE_ROWS: [[X; 5]; 60] = {
     out
 };
 
-const PROFILE_EXAMPLES: [&[X]; 60] = {
-    let mut out: [&[X]; 60] = [&[]; 60];
-    let mut i = 0;
-    while i < 60 {
-        out[i] = &PROFILE_ROWS[i];
-        i += 1;
-    }
-    out
-};
+const PROFILE_EXAMPLES: [&[X]; 60] = schema::example_refs(&PROFILE_ROWS);
 
 const SHEETS: &[SheetSpec] = &[
     SheetSpec {
@@ -447,11 +292,7 @@ fn group_bands(records: &[Record]) -> Result<Vec<(Band, u32)>, Vec<Problem>> {
             ));
         }
     }
-    if problems.is_empty() {
-        Ok(out)
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, out)
 }
 
 /// The typed input.
@@ -510,125 +351,30 @@ impl Output {
 const RULE_NOTE: &str = "below 90 m the rule moments do not apply";
 
 type R = ResultRow<Output>;
+#[rustfmt::skip]
 const RESULTS: &[R] = &[
-    R::new(
-        "n_peaks",
-        "expected number of VBM peaks in the operational time",
-        "—",
-        Fmt::Real,
-        |o| Some(o.levels.n),
-    ),
-    R::new(
-        "q_individual_at_peak",
-        "probability that an individual peak exceeds Peak, Q(Peak)",
-        "—",
-        Fmt::Probability,
-        |o| Some(o.levels.q_peak),
-    ),
-    R::new(
-        "q_weibull_at_peak",
-        "Weibull fit at Peak",
-        "—",
-        Fmt::Probability,
-        |o| Some(o.weibull.q(o.peak_vbm)),
-    ),
-    R::new(
-        "p_max_at_peak",
-        "probability that the largest peak exceeds Peak, P_max(Peak)",
-        "—",
-        Fmt::Probability,
-        |o| Some(1.0 - (-o.levels.n * o.levels.q_peak).exp()),
-    ),
-    R::new(
-        "vbm_most_probable_max_mnm",
-        "most probable largest linear VBM in the operational time",
-        "MN·m",
-        Fmt::Real,
-        |o| Some(o.levels.most_probable / 1e6),
-    ),
-    R::new(
-        "vbm_1e8_mnm",
-        "linear VBM at Q = 1e-8",
-        "MN·m",
-        Fmt::Real,
-        |o| Some(o.levels.at_1e8 / 1e6),
-    ),
-    R::new(
-        "weibull_scale_mnm",
-        "Weibull scale M_c",
-        "MN·m",
-        Fmt::Real,
-        |o| Some(o.weibull.scale / 1e6),
-    ),
-    R::new("weibull_shape", "Weibull shape h", "—", Fmt::Real, |o| {
-        Some(o.weibull.shape)
-    }),
-    R::new(
-        "weibull_residual",
-        "RMS error of the Weibull fit in ln(−ln Q)",
-        "—",
-        Fmt::Real,
-        |o| Some(o.weibull.residual),
-    ),
-    R::new(
-        "vbm_sag_mnm",
-        "most probable largest sagging moment (non-linear [E])",
-        "MN·m",
-        Fmt::Real,
-        |o| Some(o.levels.most_probable * (1.0 + o.levels.eps) / 1e6),
-    ),
-    R::new(
-        "vbm_hog_mnm",
-        "most probable largest hogging moment (non-linear [E])",
-        "MN·m",
-        Fmt::Real,
-        |o| Some(o.levels.most_probable * (1.0 - o.levels.eps) / 1e6),
-    ),
-    R::new(
-        "vbm_whipping_mnm",
-        "most probable largest VBM with whipping [E]",
-        "MN·m",
-        Fmt::Real,
-        |o| Some(o.levels.whipping / 1e6),
-    ),
-    R::new(
-        "rule_hog_mnm",
-        "IACS UR S11 hogging wave moment",
-        "MN·m",
-        Fmt::Real,
-        |o| o.rule.map(|r| r.0 / 1e3),
-    )
-    .if_missing(RULE_NOTE),
-    R::new(
-        "rule_sag_mnm",
-        "IACS UR S11 sagging wave moment (magnitude)",
-        "MN·m",
-        Fmt::Real,
-        |o| o.rule.map(|r| r.1 / 1e3),
-    )
-    .if_missing(RULE_NOTE),
-    R::new(
-        "check_sigma_head_mnm",
-        "check sea state: RMS VBM in head seas",
-        "MN·m",
-        Fmt::Real,
-        |o| o.check_at(180.0).map(|m| m.sigma() / 1e6),
-    ),
-    R::new(
-        "check_sigma_following_mnm",
-        "check sea state: RMS VBM in following seas",
-        "MN·m",
-        Fmt::Real,
-        |o| o.check_at(0.0).map(|m| m.sigma() / 1e6),
-    ),
-    R::new(
-        "check_max_3h_head_mnm",
-        "check sea state: most probable 3-hour maximum in head seas",
-        "MN·m",
-        Fmt::Real,
-        |o| o.check_at(180.0).map(|m| o.max_3h(m) / 1e6),
-    ),
+    R::new("n_peaks", "expected number of VBM peaks in the operational time", "—", Fmt::Real, |o| Some(o.levels.n)),
+    R::new("q_individual_at_peak", "probability that an individual peak exceeds Peak, Q(Peak)", "—", Fmt::Probability, |o| Some(o.levels.q_peak)),
+    R::new("q_weibull_at_peak", "Weibull fit at Peak", "—", Fmt::Probability, |o| Some(o.weibull.q(o.peak_vbm))),
+    R::new("p_max_at_peak", "probability that the largest peak exceeds Peak, P_max(Peak)", "—", Fmt::Probability, |o| Some(1.0 - (-o.levels.n * o.levels.q_peak).exp())),
+    R::new("vbm_most_probable_max_mnm", "most probable largest linear VBM in the operational time", "MN·m", Fmt::Real, |o| Some(o.levels.most_probable / 1e6)),
+    R::new("vbm_1e8_mnm", "linear VBM at Q = 1e-8", "MN·m", Fmt::Real, |o| Some(o.levels.at_1e8 / 1e6)),
+    R::new("weibull_scale_mnm", "Weibull scale M_c", "MN·m", Fmt::Real, |o| Some(o.weibull.scale / 1e6)),
+    R::new("weibull_shape", "Weibull shape h", "—", Fmt::Real, |o| Some(o.weibull.shape)),
+    R::new("weibull_residual", "RMS error of the Weibull fit in ln(−ln Q)", "—", Fmt::Real, |o| Some(o.weibull.residual)),
+    R::new("vbm_sag_mnm", "most probable largest sagging moment (non-linear [E])", "MN·m", Fmt::Real, |o| Some(o.levels.most_probable * (1.0 + o.levels.eps) / 1e6)),
+    R::new("vbm_hog_mnm", "most probable largest hogging moment (non-linear [E])", "MN·m", Fmt::Real, |o| Some(o.levels.most_probable * (1.0 - o.levels.eps) / 1e6)),
+    R::new("vbm_whipping_mnm", "most probable largest VBM with whipping [E]", "MN·m", Fmt::Real, |o| Some(o.levels.whipping / 1e6)),
+    R::new("rule_hog_mnm", "IACS UR S11 hogging wave moment", "MN·m", Fmt::Real, |o| o.rule.map(|r| r.0 / 1e3)).if_missing(RULE_NOTE),
+    R::new("rule_sag_mnm", "IACS UR S11 sagging wave moment (magnitude)", "MN·m", Fmt::Real, |o| o.rule.map(|r| r.1 / 1e3)).if_missing(RULE_NOTE),
+    R::new("check_sigma_head_mnm", "check sea state: RMS VBM in head seas", "MN·m", Fmt::Real, |o| o.check_at(180.0).map(|m| m.sigma() / 1e6)),
+    R::new("check_sigma_following_mnm", "check sea state: RMS VBM in following seas", "MN·m", Fmt::Real, |o| o.check_at(0.0).map(|m| m.sigma() / 1e6)),
+    R::new("check_max_3h_head_mnm", "check sea state: most probable 3-hour maximum in head seas", "MN·m", Fmt::Real, |o| o.check_at(180.0).map(|m| o.max_3h(m) / 1e6)),
 ];
+
+impl Reported for Output {
+    const RESULTS: &'static [ResultRow<Self>] = RESULTS;
+}
 
 /// One row of the `exceedance` table (moments in N·m).
 struct ExceedanceRow {
@@ -686,26 +432,7 @@ fn peak_moment(ctx: &ReadCtx<'_>, rule: Option<(f64, f64)>, l: f64) -> Result<f6
 impl Kind for LongTermVbm {
     type Input = Input;
     type Output = Output;
-    const INFO: KindInfo = KindInfo {
-        name: "long-term-vbm",
-        signature: "Long term VBM",
-        description: "long-term vertical wave bending moment amidships (S@S long-term loading)",
-        sheets: SHEETS,
-        models: &[
-            "wave-spectrum",
-            "encounter-frequency",
-            "spectral-moments",
-            "cfe-vbm",
-            "short-term-peaks",
-            "long-term-vbm",
-            "hog-sag-e",
-            "whipping-e",
-            "iacs-s11",
-        ],
-        side_inputs: &[],
-        not_echoed: &[],
-    };
-    const RESULTS: &'static [ResultRow<Output>] = RESULTS;
+    const INFO: KindInfo = INFO;
 
     fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
         let cb = block_coefficient(&mut ctx.params, "Long term VBM", ctx.overrides)?;

@@ -78,7 +78,10 @@ impl<K: Kind> AnyKind for K {
         &K::INFO
     }
     fn result_keys(&self) -> Vec<&'static str> {
-        K::RESULTS.iter().map(|r| r.key).collect()
+        <K::Output as driver::Reported>::RESULTS
+            .iter()
+            .map(|r| r.key)
+            .collect()
     }
     fn evaluate(
         &self,

@@ -3,19 +3,19 @@
 
 use super::capsize_risk::{HEADINGS, SPEEDS};
 use super::driver::{
-    entry, num, table, text, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow, SideInput,
-    SideMode,
+    entry, num, table, text, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
+    SideInput, SideMode,
 };
 use super::scatter::{normalise_list, normalise_matrix};
 use super::schema::{
-    self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Record, Row,
-    SheetSpec, Ty, Val,
+    self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Record, Row,
+    SheetSpec, Ty, Val, ANY, NONNEG, POS,
 };
 use super::sheets::table_sheet;
-use super::ship::{p, resolve, ship_rows_for, SHIP_ROWS};
+use super::ship::{p, read_ship, ship_rows_for, SHIP_ROWS};
 use super::types::{KindInfo, ResultEntry, TCell, Table};
 use super::words::Word;
-use crate::engine::formulas::{closest, FormulaSet, Functions};
+use crate::engine::formulas::{closest, did_you_mean, FormulaSet, Functions};
 use crate::engine::{Quantities, Scalar};
 use crate::models::availability::Scatter;
 use crate::models::external_rao::{ExternalRaos, PhaseConvention, RaoTable, Reference};
@@ -27,189 +27,76 @@ use crate::models::responses::{Operator, Point};
 use crate::models::short_term::Spreading;
 use crate::models::waves::SpectrumShape;
 use crate::models::G;
+use crate::workbook::problem::ok_unless;
 use crate::workbook::tables::PeriodKind;
 use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, SheetOut};
 use crate::workbook::Problem;
 use std::collections::HashMap;
 
+/// The static facts of the kind.
+const INFO: KindInfo = KindInfo::new(
+    "operability",
+    "Operability",
+    "operability against mission criteria over speeds, headings and a scatter diagram",
+    SHEETS,
+    MODELS,
+)
+.with_side_inputs(
+    &[SideInput {
+        name: "rao",
+        help: "External RAO table as CSV (the RAO columns), replacing the RAO sheet",
+        mode: SideMode::ReplacesList("RAO"),
+    }],
+    &["RAO"],
+);
+
 /// The kind.
 pub struct Operability;
 
-const POS: Ty = Ty::Number(Bound::Excl(0.0), Bound::Open);
-const NONNEG: Ty = Ty::Number(Bound::Incl(0.0), Bound::Open);
-const ANY: Ty = Ty::Number(Bound::Open, Bound::Open);
-
 /// The ship rows with the Halifax-class frigate of data/README.md.
+#[rustfmt::skip]
 const FRIGATE_ROWS: [Row; SHIP_ROWS.len()] = ship_rows_for::<{ SHIP_ROWS.len() }>(
     "Ship (Halifax-class frigate, capsize-risk study particulars)",
     &[
         ("lpp_m", X::Num(124.5), "published (Halifax class)"),
         ("breadth_m", X::Num(14.7), "published"),
         ("draught_m", X::Num(4.64), "published (midship, no trim)"),
-        (
-            "block_coefficient",
-            X::Num(0.4684),
-            "from the published Δ = 4077 t: 4077 / (1.025 · 124.5 · 14.7 · 4.64)",
-        ),
+        ("block_coefficient", X::Num(0.4684), "from the published Δ = 4077 t: 4077 / (1.025 · 124.5 · 14.7 · 4.64)"),
         ("waterplane_coefficient", X::Num(0.75), "assumed"),
         ("gm_m", X::Num(1.224), "published (free-surface corrected)"),
         ("kg_m", X::Num(6.44), "published"),
-        (
-            "roll_period_s",
-            X::Num(11.7),
-            "published (the IMO estimate gives 10.43 s)",
-        ),
-        (
-            "roll_model",
-            X::Text("slope"),
-            "slope: effective wave slope, recommended for other hulls than the S@S ferries",
-        ),
-        (
-            "roll_added_damping_off",
-            X::Num(0.1),
-            "slope model value (docs/models/cfe.md §3)",
-        ),
-        (
-            "roll_added_damping_on",
-            X::Num(0.3),
-            "assumed (fin stabilisers)",
-        ),
+        ("roll_period_s", X::Num(11.7), "published (the IMO estimate gives 10.43 s)"),
+        ("roll_model", X::Text("slope"), "slope: effective wave slope, recommended for other hulls than the S@S ferries"),
+        ("roll_added_damping_off", X::Num(0.1), "slope model value (docs/models/cfe.md §3)"),
+        ("roll_added_damping_on", X::Num(0.3), "assumed (fin stabilisers)"),
     ],
 );
 
+#[rustfmt::skip]
 const CASE_ROWS: &[Row] = &[
     Row::Section("Waves and operator"),
-    p(
-        "gamma",
-        "JONSWAP peak enhancement γ (1 = ITTC/PM)",
-        "—",
-        Ty::Number(Bound::Incl(1.0), Bound::Incl(10.0)),
-        D::Num(1.0),
-        X::Num(1.0),
-        "the period conversions Tz ↔ Tp use the exact ratio of this γ",
-    ),
-    p(
-        "operator_half_stance_m",
-        "operator half stance width l (MII, LFE)",
-        "m",
-        POS,
-        D::Num(0.25),
-        X::Num(0.25),
-        "Graham's default",
-    ),
-    p(
-        "operator_cg_height_m",
-        "operator centre of gravity above the deck h (MII, LFE)",
-        "m",
-        POS,
-        D::Num(1.0),
-        X::Num(1.0),
-        "Graham's default",
-    ),
+    p("gamma", "JONSWAP peak enhancement γ (1 = ITTC/PM)", "—", Ty::Number(Bound::Incl(1.0), Bound::Incl(10.0)), D::Num(1.0), X::Num(1.0), "the period conversions Tz ↔ Tp use the exact ratio of this γ"),
+    p("operator_half_stance_m", "operator half stance width l (MII, LFE)", "m", POS, D::Num(0.25), X::Num(0.25), "Graham's default"),
+    p("operator_cg_height_m", "operator centre of gravity above the deck h (MII, LFE)", "m", POS, D::Num(1.0), X::Num(1.0), "Graham's default"),
     Row::Section("External RAO table (sheet RAO or --rao FILE.csv; not used when absent or empty)"),
-    p(
-        "rao_reference_x_m",
-        "x of the table's reference point (rotations, phases)",
-        "m",
-        ANY,
-        D::Computed("lpp_m / 2"),
-        X::Empty,
-        "from AP; default midship",
-    ),
-    p(
-        "rao_reference_y_m",
-        "y of the table's reference point",
-        "m",
-        ANY,
-        D::Num(0.0),
-        X::Num(0.0),
-        "to port",
-    ),
-    p(
-        "rao_reference_z_m",
-        "z of the table's reference point",
-        "m",
-        ANY,
-        D::Key("kg_m"),
-        X::Empty,
-        "from the baseline; with heave, pitch and roll only it does not change the motions (no surge or sway)",
-    ),
-    p(
-        "rao_phase_convention",
-        "phase convention of the table",
-        "lead|lag",
-        Ty::Word(PhaseConvention::WORDS),
-        D::Word("lead"),
-        X::Text("lead"),
-        "relative to the wave crest at the reference point",
-    ),
+    p("rao_reference_x_m", "x of the table's reference point (rotations, phases)", "m", ANY, D::Computed("lpp_m / 2"), X::Empty, "from AP; default midship"),
+    p("rao_reference_y_m", "y of the table's reference point", "m", ANY, D::Num(0.0), X::Num(0.0), "to port"),
+    p("rao_reference_z_m", "z of the table's reference point", "m", ANY, D::Key("kg_m"), X::Empty, "from the baseline; with heave, pitch and roll only it does not change the motions (no surge or sway)"),
+    p("rao_phase_convention", "phase convention of the table", "lead|lag", Ty::Word(PhaseConvention::WORDS), D::Word("lead"), X::Text("lead"), "relative to the wave crest at the reference point"),
 ];
 
 const MAIN_ROWS: &[Row] =
     &schema::concat_rows::<{ SHIP_ROWS.len() + CASE_ROWS.len() }>(&FRIGATE_ROWS, CASE_ROWS);
 
-const fn col(key: &'static str, ty: Ty, required: bool, unit: &'static str) -> Column {
-    Column {
-        key,
-        ty,
-        required,
-        unit,
-    }
-}
-
+#[rustfmt::skip]
 const LOCATIONS: List = List {
-    columns: &[
-        col("name", Ty::Name, true, ""),
-        col("x_m", ANY, true, "m from AP"),
-        col("y_m", ANY, true, "m, positive to port"),
-        col("z_m", ANY, true, "m from baseline"),
-        col(
-            "local_draught_m",
-            POS,
-            false,
-            "m at the point's x (slamming, emergence); default draught_m",
-        ),
-        col(
-            "freeboard_m",
-            POS,
-            false,
-            "m at the point's x (deck wetness); blank = no deck wetness",
-        ),
-    ],
+    columns: super::ship::POINT_COLUMNS,
     unique: &["name"],
     examples: &[
-        &[
-            X::Text("bridge"),
-            X::Num(85.0),
-            X::Num(0.0),
-            X::Num(15.0),
-            X::Empty,
-            X::Empty,
-        ],
-        &[
-            X::Text("flight deck"),
-            X::Num(12.0),
-            X::Num(0.0),
-            X::Num(9.0),
-            X::Empty,
-            X::Empty,
-        ],
-        &[
-            X::Text("forecastle"),
-            X::Num(121.0),
-            X::Num(0.0),
-            X::Num(11.0),
-            X::Empty,
-            X::Num(6.4),
-        ],
-        &[
-            X::Text("bow keel"),
-            X::Num(106.0),
-            X::Num(0.0),
-            X::Num(0.0),
-            X::Num(4.0),
-            X::Empty,
-        ],
+        &[X::Text("bridge"), X::Num(85.0), X::Num(0.0), X::Num(15.0), X::Empty, X::Empty],
+        &[X::Text("flight deck"), X::Num(12.0), X::Num(0.0), X::Num(9.0), X::Empty, X::Empty],
+        &[X::Text("forecastle"), X::Num(121.0), X::Num(0.0), X::Num(11.0), X::Empty, X::Num(6.4)],
+        &[X::Text("bow keel"), X::Num(106.0), X::Num(0.0), X::Num(0.0), X::Num(4.0), X::Empty],
     ],
 };
 
@@ -226,6 +113,7 @@ words!(StatisticWord {
 
 const TBV: X = X::Text("to be verified: commonly quoted, no primary source checked");
 
+#[rustfmt::skip]
 const CRITERIA: List = List {
     columns: &[
         col("mission", Ty::Name, true, "mission name"),
@@ -263,99 +151,20 @@ const CRITERIA: List = List {
     ],
     unique: &[],
     examples: &[
-        &[
-            X::Text("transit"),
-            X::Text("roll"),
-            X::Empty,
-            X::Text("rms"),
-            X::Num(4.0),
-            X::Empty,
-            TBV,
-        ],
-        &[
-            X::Text("transit"),
-            X::Text("pitch"),
-            X::Empty,
-            X::Text("rms"),
-            X::Num(1.5),
-            X::Empty,
-            TBV,
-        ],
-        &[
-            X::Text("transit"),
-            X::Text("vertical_acc"),
-            X::Text("bridge"),
-            X::Text("rms"),
-            X::Num(0.2),
-            X::Empty,
-            TBV,
-        ],
-        &[
-            X::Text("transit"),
-            X::Text("transverse_acc"),
-            X::Text("bridge"),
-            X::Text("rms"),
-            X::Num(0.1),
-            X::Empty,
-            TBV,
-        ],
-        &[
-            X::Text("transit"),
-            X::Text("slamming"),
-            X::Text("bow keel"),
-            X::Text("per_hour"),
-            X::Num(20.0),
-            X::Empty,
-            TBV,
-        ],
-        &[
-            X::Text("transit"),
-            X::Text("msi"),
-            X::Text("bridge"),
-            X::Text("pct"),
-            X::Num(20.0),
-            X::Empty,
-            TBV,
-        ],
-        &[
-            X::Text("helicopter operations"),
-            X::Text("roll"),
-            X::Empty,
-            X::Text("rms"),
-            X::Num(2.5),
-            X::Empty,
-            TBV,
-        ],
-        &[
-            X::Text("helicopter operations"),
-            X::Text("pitch"),
-            X::Empty,
-            X::Text("rms"),
-            X::Num(1.0),
-            X::Empty,
-            TBV,
-        ],
-        &[
-            X::Text("helicopter operations"),
-            X::Text("vertical_velocity"),
-            X::Text("flight deck"),
-            X::Text("rms"),
-            X::Num(1.0),
-            X::Empty,
-            TBV,
-        ],
-        &[
-            X::Text("helicopter operations"),
-            X::Text("mii"),
-            X::Text("flight deck"),
-            X::Text("per_hour"),
-            X::Num(60.0),
-            X::Empty,
-            TBV,
-        ],
+        &[X::Text("transit"), X::Text("roll"), X::Empty, X::Text("rms"), X::Num(4.0), X::Empty, TBV],
+        &[X::Text("transit"), X::Text("pitch"), X::Empty, X::Text("rms"), X::Num(1.5), X::Empty, TBV],
+        &[X::Text("transit"), X::Text("vertical_acc"), X::Text("bridge"), X::Text("rms"), X::Num(0.2), X::Empty, TBV],
+        &[X::Text("transit"), X::Text("transverse_acc"), X::Text("bridge"), X::Text("rms"), X::Num(0.1), X::Empty, TBV],
+        &[X::Text("transit"), X::Text("slamming"), X::Text("bow keel"), X::Text("per_hour"), X::Num(20.0), X::Empty, TBV],
+        &[X::Text("transit"), X::Text("msi"), X::Text("bridge"), X::Text("pct"), X::Num(20.0), X::Empty, TBV],
+        &[X::Text("helicopter operations"), X::Text("roll"), X::Empty, X::Text("rms"), X::Num(2.5), X::Empty, TBV],
+        &[X::Text("helicopter operations"), X::Text("pitch"), X::Empty, X::Text("rms"), X::Num(1.0), X::Empty, TBV],
+        &[X::Text("helicopter operations"), X::Text("vertical_velocity"), X::Text("flight deck"), X::Text("rms"), X::Num(1.0), X::Empty, TBV],
+        &[X::Text("helicopter operations"), X::Text("mii"), X::Text("flight deck"), X::Text("per_hour"), X::Num(60.0), X::Empty, TBV],
     ],
 };
 
+#[rustfmt::skip]
 const RAO: List = List {
     columns: &[
         col("speed_kn", NONNEG, true, "kn (every value of Speeds)"),
@@ -468,6 +277,16 @@ pub fn key_name(name: &str) -> String {
         }
     }
     out
+}
+
+/// The variable-name key of a location or mission name ([`key_name`]), or why it has none.
+fn name_key(name: &str, what: &str) -> Result<String, String> {
+    let key = key_name(name);
+    if key.is_empty() {
+        Err(format!("{what} name '{name}' has no letters or digits"))
+    } else {
+        Ok(key)
+    }
 }
 
 /// Units of a response in the workbook, with the factor from SI.
@@ -736,15 +555,6 @@ struct Criteria {
     targets: Vec<(Vec<usize>, f64)>,
 }
 
-/// ", did you mean …?" for close names, or nothing.
-fn did_you_mean(near: &[String]) -> String {
-    if near.is_empty() {
-        String::new()
-    } else {
-        format!("; did you mean {}?", near.join(", "))
-    }
-}
-
 /// Reads the `Criteria` rows; the missions receive their criteria.
 ///
 /// # Errors
@@ -787,11 +597,7 @@ fn read_criteria(
             Err(p) => problems.extend(p),
         }
     }
-    if problems.is_empty() {
-        Ok(out)
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, out)
 }
 
 /// A formula criterion: its criterion, label and (closure, reference period).
@@ -1021,14 +827,14 @@ fn locations(
     let mut names: Vec<(String, String)> = Vec::new();
     for r in recs {
         let name = r.text("name").unwrap_or_default().to_string();
-        let key = key_name(&name);
         let at = |m: String| Problem::cell(&sheet, r.row, 0, m);
-        if key.is_empty() {
-            problems.push(at(format!(
-                "location name '{name}' has no letters or digits"
-            )));
-            continue;
-        }
+        let key = match name_key(&name, "location") {
+            Ok(k) => k,
+            Err(m) => {
+                problems.push(at(m));
+                continue;
+            }
+        };
         if let Some((other, _)) = names.iter().find(|(_, k)| *k == key) {
             problems.push(at(format!(
                 "location '{name}' gives the same variable name '{key}' as '{other}'"
@@ -1047,11 +853,7 @@ fn locations(
         }
         names.push((name, key));
     }
-    if problems.is_empty() {
-        Ok((points, names))
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, (points, names))
 }
 
 /// Checks the amplitude and phase columns of an external RAO table.
@@ -1083,11 +885,7 @@ fn check_rao_columns(recs: &[Record], sheet: &str) -> Result<(), Vec<Problem>> {
             ));
         }
     }
-    if problems.is_empty() {
-        Ok(())
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, ())
 }
 
 /// The motions: the closed form, or the external RAO table of the sheet or `--rao` file,
@@ -1202,14 +1000,14 @@ fn missions(ctx: &ReadCtx<'_>) -> Result<(Vec<Mission>, MissionKeys), Vec<Proble
         if missions.iter().any(|m| m.name.eq_ignore_ascii_case(&name)) {
             continue;
         }
-        let key = key_name(&name);
         let at = |m: String| Problem::cell(&sheet, r.row, 0, m);
-        if key.is_empty() {
-            problems.push(at(format!(
-                "mission name '{name}' has no letters or digits"
-            )));
-            continue;
-        }
+        let key = match name_key(&name, "mission") {
+            Ok(k) => k,
+            Err(m) => {
+                problems.push(at(m));
+                continue;
+            }
+        };
         if key == "all" {
             problems.push(at(format!("mission '{name}' would give the key operability_all_pct, which is all criteria together; rename it")));
             continue;
@@ -1229,11 +1027,7 @@ fn missions(ctx: &ReadCtx<'_>) -> Result<(Vec<Mission>, MissionKeys), Vec<Proble
     if records.is_empty() {
         problems.push(Problem::sheet(&sheet, "at least one criterion is needed"));
     }
-    if problems.is_empty() {
-        Ok((missions, keys))
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, (missions, keys))
 }
 
 /// The formulas that use a per-sea-state variable, directly or through another formula.
@@ -1283,29 +1077,16 @@ pub struct Output {
 }
 
 type R = ResultRow<Output>;
+#[rustfmt::skip]
 const RESULTS: &[R] = &[
-    R::new(
-        "operability_all_pct",
-        "operability with every criterion of every mission",
-        "%",
-        Fmt::Real,
-        |o| o.r.total.last().map(|t| 100.0 * t),
-    ),
-    R::new(
-        "block_coefficient",
-        "block coefficient C_B used",
-        "—",
-        Fmt::Real,
-        |o| Some(o.block_coefficient),
-    ),
-    R::new(
-        "roll_period_s",
-        "natural roll period used",
-        "s",
-        Fmt::Real,
-        |o| Some(o.roll_period),
-    ),
+    R::new("operability_all_pct", "operability with every criterion of every mission", "%", Fmt::Real, |o| o.r.total.last().map(|t| 100.0 * t)),
+    R::new("block_coefficient", "block coefficient C_B used", "—", Fmt::Real, |o| Some(o.block_coefficient)),
+    R::new("roll_period_s", "natural roll period used", "s", Fmt::Real, |o| Some(o.roll_period)),
 ];
+
+impl Reported for Output {
+    const RESULTS: &'static [ResultRow<Self>] = RESULTS;
+}
 
 /// One (mission, speed, heading, period) cell of the `limiting_hs` table.
 struct LimitRow<'a> {
@@ -1325,7 +1106,7 @@ fn limit_columns<'a>() -> [Col<LimitRow<'a>>; 6] {
         Col::new("period_s", |r| num(r.period)),
         Col::new("hs_lim_m", |r| num(r.limit.hs)),
         Col::new("governing_criterion", |r| {
-            r.governing.clone().map_or(TCell::Null, TCell::Text)
+            r.governing.clone().map_or(TCell::Blank, TCell::Text)
         }),
     ]
 }
@@ -1362,26 +1143,11 @@ fn criteria_columns<'a>() -> [Col<(usize, &'a CriterionRow)>; 3] {
 impl Kind for Operability {
     type Input = Input;
     type Output = Output;
-    const INFO: KindInfo = KindInfo {
-        name: "operability",
-        signature: "Operability",
-        description:
-            "operability against mission criteria over speeds, headings and a scatter diagram",
-        sheets: SHEETS,
-        models: MODELS,
-        side_inputs: &[SideInput {
-            name: "rao",
-            help: "External RAO table as CSV (the RAO columns), replacing the RAO sheet",
-            mode: SideMode::ReplacesList("RAO"),
-        }],
-        not_echoed: &["RAO"],
-    };
-    const RESULTS: &'static [ResultRow<Output>] = RESULTS;
+    const INFO: KindInfo = INFO;
     const OWN_FORMULAS: bool = true;
 
     fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
-        let (ship, warnings) = resolve(&mut ctx.params, "Operability", ctx.overrides)?;
-        ctx.notes.warnings.extend(warnings);
+        let ship = read_ship(ctx, "Operability")?;
         let (lpp, kg, draught) = {
             let p = ship.particulars();
             (p.lpp, p.kg, p.draught)
@@ -1423,9 +1189,6 @@ impl Kind for Operability {
         .map_err(|e| vec![Problem::sheet("Operability", e.to_string())])?;
         let shape = SpectrumShape::new(ctx.num("gamma")?)
             .map_err(|e| vec![Problem::sheet("Operability", e.to_string()).with_key("gamma")])?;
-        ctx.notes
-            .log
-            .extend(super::ship::ship_log(&ctx.params, &ship));
         Ok(Input {
             case: OperabilityCase {
                 ship,
@@ -1787,7 +1550,7 @@ fn chart_sheet(
 fn limiting_sheet(t: &Table) -> SheetOut {
     let mut s = table_sheet(t, Vec::new());
     for (i, row) in t.rows.iter().enumerate() {
-        if matches!(row.get(4), Some(TCell::Null)) {
+        if matches!(row.get(4), Some(TCell::Blank)) {
             s.put(1 + i as u32, 4, CellOut::new("> max", Fill::Result));
             s.put(
                 1 + i as u32,

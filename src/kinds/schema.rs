@@ -2,7 +2,8 @@
 //! the reader and the echo of the inputs in the result workbook all use the same schema, so
 //! they cannot drift (docs/CONTRACT.md §4).
 
-use crate::engine::formulas::closest;
+use crate::engine::formulas::{closest, did_you_mean};
+use crate::workbook::problem::ok_unless;
 use crate::workbook::tables::{self, FORMULA_HEADER, PARAM_HEADER};
 use crate::workbook::write::{CellOut, Fill, Out, SheetOut};
 use crate::workbook::{coerce, Book, Problem, Value};
@@ -103,6 +104,37 @@ pub struct Column {
     pub required: bool,
     /// Unit or meaning, for the comment.
     pub unit: &'static str,
+}
+
+/// A list column (const constructor for the schemas).
+pub const fn col(key: &'static str, ty: Ty, required: bool, unit: &'static str) -> Column {
+    Column {
+        key,
+        ty,
+        required,
+        unit,
+    }
+}
+
+/// A number in a range (const shorthands for the schemas).
+pub const POS: Ty = Ty::Number(Bound::Excl(0.0), Bound::Open);
+/// A number ≥ 0.
+pub const NONNEG: Ty = Ty::Number(Bound::Incl(0.0), Bound::Open);
+/// Any number.
+pub const ANY: Ty = Ty::Number(Bound::Open, Bound::Open);
+
+/// The rows of a const table of template records as slices, for [`List::examples`]:
+/// `const REFS: [&[Example]; N] = example_refs(&ROWS);`.
+pub const fn example_refs<const N: usize, const M: usize>(
+    rows: &'static [[Example; M]; N],
+) -> [&'static [Example]; N] {
+    let mut out: [&'static [Example]; N] = [&[]; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = &rows[i];
+        i += 1;
+    }
+    out
 }
 
 /// A list table and its template records.
@@ -535,15 +567,6 @@ struct ParamReader<'a> {
     problems: Vec<Problem>,
 }
 
-/// ", did you mean …?" for close names, or nothing.
-fn did_you_mean(near: &[String]) -> String {
-    if near.is_empty() {
-        String::new()
-    } else {
-        format!("; did you mean {}?", near.join(", "))
-    }
-}
-
 impl ParamReader<'_> {
     /// One row of a parameter table of `spec` on `sheet`.
     fn row(&mut self, spec: &SheetSpec, sheet: &str, r: &tables::ParamRow) {
@@ -782,11 +805,7 @@ pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Probl
         }
         records.push(Record { row: *row, values });
     }
-    if problems.is_empty() {
-        Ok(records)
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, records)
 }
 
 /// The schema column of every header cell (`None` for an unknown one, reported), and a
@@ -802,18 +821,7 @@ fn list_columns<'l>(
     for (k, c) in &table.columns {
         let col = list.columns.iter().find(|x| x.key == k);
         if col.is_none() {
-            let near = closest(k, keys.iter().copied());
-            let hint = if near.is_empty() {
-                format!("; the columns are {}", keys.join(", "))
-            } else {
-                format!("; did you mean {}?", near.join(", "))
-            };
-            problems.push(Problem::cell(
-                sheet,
-                table.header_row,
-                *c,
-                format!("unknown column '{k}'{hint}"),
-            ));
+            problems.push(unknown_column(sheet, (table.header_row, *c), k, &keys));
         }
         cols.push(col);
     }
@@ -826,6 +834,17 @@ fn list_columns<'l>(
         }
     }
     cols
+}
+
+/// An unknown header cell of a list table, with the close column names or all of them.
+pub fn unknown_column(sheet: &str, (row, col): (u32, u32), name: &str, keys: &[&str]) -> Problem {
+    let near = closest(name, keys.iter().copied());
+    let hint = if near.is_empty() {
+        format!("; the columns are {}", keys.join(", "))
+    } else {
+        format!("; did you mean {}?", near.join(", "))
+    };
+    Problem::cell(sheet, row, col, format!("unknown column '{name}'{hint}"))
 }
 
 /// One cell of a list record: its typed value (`None` for a blank optional cell), or what is

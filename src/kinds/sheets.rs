@@ -3,7 +3,7 @@
 //! workbook.
 
 use super::schema::{self, SheetSpec};
-use super::types::{Fmt, KindInfo, ResultEntry, TCell, Table, VERSION};
+use super::types::{Fmt, KindInfo, ResultEntry, Table, VERSION};
 use crate::engine::formulas::{self, FormulaSet};
 use crate::engine::{Quantities, Scalar};
 use crate::workbook::tables::{self, FormulaRow};
@@ -177,21 +177,7 @@ pub fn results_sheet(kind: &KindInfo, input: &str, results: &[ResultEntry]) -> S
 pub fn table_sheet(t: &Table, charts: Vec<ChartOut>) -> SheetOut {
     let mut s = SheetOut::new(t.name.as_str());
     let header: Vec<String> = t.columns.iter().map(|c| c.to_string()).collect();
-    let rows: Vec<Vec<Out>> = t
-        .rows
-        .iter()
-        .map(|r| {
-            r.iter()
-                .map(|c| match c {
-                    TCell::Num(x) => Out::Number(*x),
-                    TCell::Text(t) => Out::Text(t.clone()),
-                    TCell::Bool(b) => Out::Bool(*b),
-                    TCell::Null => Out::Blank,
-                })
-                .collect()
-        })
-        .collect();
-    s.table(0, &header, &rows, Fill::Result);
+    s.table(0, &header, &t.rows, Fill::Result);
     s.charts = charts;
     s
 }

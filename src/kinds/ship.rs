@@ -2,7 +2,8 @@
 //! validated [`Ship`].
 
 use super::schema::{
-    Bound, Default as D, Example as X, Origin, Override, Param, Params, Row, Ty, Val,
+    col, Bound, Column, Default as D, Example as X, Origin, Override, Param, Params, Row, Ty, Val,
+    ANY, POS,
 };
 use super::words::Word;
 use crate::models::cfe::{
@@ -11,8 +12,6 @@ use crate::models::cfe::{
 use crate::models::short_term::Spreading;
 use crate::models::Quantity;
 use crate::workbook::Problem;
-
-const POS: Ty = Ty::Number(Bound::Excl(0.0), Bound::Open);
 
 /// Builds a parameter row.
 pub const fn p(
@@ -36,188 +35,29 @@ pub const fn p(
 }
 
 /// The ship rows, with example values of the SuperSeaCat-3-like fast ferry.
+#[rustfmt::skip]
 pub const SHIP_ROWS: &[Row] = &[
     Row::Section("Ship (fast monohull ferry, SuperSeaCat Three-like)"),
-    p(
-        "lpp_m",
-        "length between perpendiculars Lpp",
-        "m",
-        POS,
-        D::Required,
-        X::Num(88.0),
-        "assumed (length overall about 100 m)",
-    ),
-    p(
-        "breadth_m",
-        "moulded waterline breadth B0",
-        "m",
-        POS,
-        D::Required,
-        X::Num(17.1),
-        "published",
-    ),
-    p(
-        "draught_m",
-        "draught T",
-        "m",
-        POS,
-        D::Required,
-        X::Num(2.7),
-        "published (about)",
-    ),
-    p(
-        "displacement_t",
-        "displacement Δ (C_B = Δ / (1.025 Lpp B0 T))",
-        "t",
-        POS,
-        D::Computed("from block_coefficient"),
-        X::Empty,
-        "give this or block_coefficient",
-    ),
-    p(
-        "block_coefficient",
-        "block coefficient C_B",
-        "—",
-        Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)),
-        D::Computed("from displacement_t"),
-        X::Num(0.40),
-        "assumed",
-    ),
-    p(
-        "waterplane_coefficient",
-        "water-plane coefficient C_WP",
-        "—",
-        Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)),
-        D::Computed("(1 + 2 C_B)/3"),
-        X::Num(0.72),
-        "assumed; in [C_B, 1]",
-    ),
-    p(
-        "gm_m",
-        "transverse metacentric height GM (free-surface corrected)",
-        "m",
-        POS,
-        D::Required,
-        X::Num(2.0),
-        "assumed",
-    ),
-    p(
-        "kg_m",
-        "centre of gravity above the baseline KG",
-        "m",
-        POS,
-        D::Required,
-        X::Num(6.0),
-        "assumed; the closed form puts the CG at x = Lpp/2",
-    ),
-    p(
-        "roll_period_s",
-        "natural roll period T_N (0 = IMO estimate)",
-        "s",
-        Ty::ZeroOrPositive,
-        D::Num(0.0),
-        X::Num(0.0),
-        "IMO: T_N = 2 C B0/√GM",
-    ),
-    p(
-        "roll_split",
-        "δ of the two-part roll hull",
-        "—",
-        Ty::Number(Bound::Excl(0.0), Bound::Excl(1.0)),
-        D::Num(0.4),
-        X::Num(0.4),
-        "[E] default 0.4; must be < C_WP",
-    ),
-    p(
-        "active_stabilisation",
-        "active stabilisation fitted and working",
-        "yes/no",
-        Ty::Switch,
-        D::Switch(false),
-        X::Switch(false),
-        "selects the _on or _off values below",
-    ),
-    p(
-        "roll_added_damping_off",
-        "extra roll damping μ_r without stabilisation (fraction of critical)",
-        "—",
-        Ty::Number(Bound::Incl(0.01), Bound::Open),
-        D::Num(1.0),
-        X::Num(1.0),
-        "S@S calibration for a fast monohull (full roll model)",
-    ),
-    p(
-        "roll_added_damping_on",
-        "extra roll damping μ_r with stabilisation",
-        "—",
-        Ty::Number(Bound::Incl(0.01), Bound::Open),
-        D::Num(2.0),
-        X::Num(2.0),
-        "S@S calibration",
-    ),
-    p(
-        "pitch_damping_off",
-        "pitch-moment reduction c_p without stabilisation",
-        "—",
-        Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)),
-        D::Num(0.0),
-        X::Num(0.0),
-        "S@S value",
-    ),
-    p(
-        "pitch_damping_on",
-        "pitch-moment reduction c_p with stabilisation",
-        "—",
-        Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)),
-        D::Num(0.5),
-        X::Num(0.5),
-        "S@S value",
-    ),
-    p(
-        "smith_factor",
-        "Smith correction factor κ",
-        "full|effective",
-        Ty::Word(SmithFactor::WORDS),
-        D::Word("full"),
-        X::Text("full"),
-        "full: exp(−kT); effective: exp(−k|cos μ|T)",
-    ),
-    p(
-        "roll_model",
-        "roll model",
-        "full|slope",
-        Ty::Word(RollModel::WORDS),
-        D::Word("full"),
-        X::Text("full"),
-        "full: S@S closed form; slope: effective wave slope (other hulls, μ_r ≈ 0.1)",
-    ),
-    p(
-        "effective_wave_slope",
-        "effective wave slope coefficient r_e (slope model)",
-        "—",
-        Ty::Number(Bound::Excl(0.0), Bound::Incl(1.5)),
-        D::Computed("0.73 + 0.6 (KG − T)/T"),
-        X::Empty,
-        "IMO weather-criterion coefficient",
-    ),
-    p(
-        "include_gravity",
-        "horizontal accelerations include the tilt of gravity",
-        "yes/no",
-        Ty::Switch,
-        D::Switch(false),
-        X::Switch(false),
-        "no matches the replaced workbooks; MII and LFE always include it",
-    ),
-    p(
-        "spreading",
-        "wave spreading",
-        "long-crested|cos2",
-        Ty::Word(Spreading::WORDS),
-        D::Word("long-crested"),
-        X::Text("long-crested"),
-        "cos2: (2/π) cos² θ over ±90°",
-    ),
+    p("lpp_m", "length between perpendiculars Lpp", "m", POS, D::Required, X::Num(88.0), "assumed (length overall about 100 m)"),
+    p("breadth_m", "moulded waterline breadth B0", "m", POS, D::Required, X::Num(17.1), "published"),
+    p("draught_m", "draught T", "m", POS, D::Required, X::Num(2.7), "published (about)"),
+    p("displacement_t", "displacement Δ (C_B = Δ / (1.025 Lpp B0 T))", "t", POS, D::Computed("from block_coefficient"), X::Empty, "give this or block_coefficient"),
+    p("block_coefficient", "block coefficient C_B", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("from displacement_t"), X::Num(0.40), "assumed"),
+    p("waterplane_coefficient", "water-plane coefficient C_WP", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("(1 + 2 C_B)/3"), X::Num(0.72), "assumed; in [C_B, 1]"),
+    p("gm_m", "transverse metacentric height GM (free-surface corrected)", "m", POS, D::Required, X::Num(2.0), "assumed"),
+    p("kg_m", "centre of gravity above the baseline KG", "m", POS, D::Required, X::Num(6.0), "assumed; the closed form puts the CG at x = Lpp/2"),
+    p("roll_period_s", "natural roll period T_N (0 = IMO estimate)", "s", Ty::ZeroOrPositive, D::Num(0.0), X::Num(0.0), "IMO: T_N = 2 C B0/√GM"),
+    p("roll_split", "δ of the two-part roll hull", "—", Ty::Number(Bound::Excl(0.0), Bound::Excl(1.0)), D::Num(0.4), X::Num(0.4), "[E] default 0.4; must be < C_WP"),
+    p("active_stabilisation", "active stabilisation fitted and working", "yes/no", Ty::Switch, D::Switch(false), X::Switch(false), "selects the _on or _off values below"),
+    p("roll_added_damping_off", "extra roll damping μ_r without stabilisation (fraction of critical)", "—", Ty::Number(Bound::Incl(0.01), Bound::Open), D::Num(1.0), X::Num(1.0), "S@S calibration for a fast monohull (full roll model)"),
+    p("roll_added_damping_on", "extra roll damping μ_r with stabilisation", "—", Ty::Number(Bound::Incl(0.01), Bound::Open), D::Num(2.0), X::Num(2.0), "S@S calibration"),
+    p("pitch_damping_off", "pitch-moment reduction c_p without stabilisation", "—", Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)), D::Num(0.0), X::Num(0.0), "S@S value"),
+    p("pitch_damping_on", "pitch-moment reduction c_p with stabilisation", "—", Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)), D::Num(0.5), X::Num(0.5), "S@S value"),
+    p("smith_factor", "Smith correction factor κ", "full|effective", Ty::Word(SmithFactor::WORDS), D::Word("full"), X::Text("full"), "full: exp(−kT); effective: exp(−k|cos μ|T)"),
+    p("roll_model", "roll model", "full|slope", Ty::Word(RollModel::WORDS), D::Word("full"), X::Text("full"), "full: S@S closed form; slope: effective wave slope (other hulls, μ_r ≈ 0.1)"),
+    p("effective_wave_slope", "effective wave slope coefficient r_e (slope model)", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.5)), D::Computed("0.73 + 0.6 (KG − T)/T"), X::Empty, "IMO weather-criterion coefficient"),
+    p("include_gravity", "horizontal accelerations include the tilt of gravity", "yes/no", Ty::Switch, D::Switch(false), X::Switch(false), "no matches the replaced workbooks; MII and LFE always include it"),
+    p("spreading", "wave spreading", "long-crested|cos2", Ty::Word(Spreading::WORDS), D::Word("long-crested"), X::Text("long-crested"), "cos2: (2/π) cos² θ over ±90°"),
 ];
 
 /// Resolves C_B, C_WP and the stabilisation switch into a validated ship; returns warnings.
@@ -375,6 +215,30 @@ pub fn template_ship(
     }
     super::schema::apply_defaults(&mut params, sheets);
     resolve(&mut params, sheet, &[]).map(|(ship, _)| ship)
+}
+
+/// The columns of a `Locations` list of points (x from AP, y to port, z from the baseline),
+/// with the local draught and freeboard used by slamming, emergence and deck wetness.
+#[rustfmt::skip]
+pub const POINT_COLUMNS: &[Column] = &[
+    col("name", Ty::Name, true, ""),
+    col("x_m", ANY, true, "m from AP"),
+    col("y_m", ANY, true, "m, positive to port"),
+    col("z_m", ANY, true, "m from baseline"),
+    col("local_draught_m", POS, false, "m at the point's x (slamming, emergence); default draught_m"),
+    col("freeboard_m", POS, false, "m at the point's x (deck wetness); blank = no deck wetness"),
+];
+
+/// The ship of a kind's signature sheet `sheet`: resolved (C_B, C_WP, the stabilisation
+/// switch, a variant's overrides) and validated; its warnings and `Log` lines go to the notes.
+///
+/// # Errors
+/// Inconsistent or out-of-range particulars, located at their cells.
+pub fn read_ship(ctx: &mut super::driver::ReadCtx<'_>, sheet: &str) -> Result<Ship, Vec<Problem>> {
+    let (ship, warnings) = resolve(&mut ctx.params, sheet, ctx.overrides)?;
+    ctx.notes.warnings.extend(warnings);
+    ctx.notes.log.extend(ship_log(&ctx.params, &ship));
+    Ok(ship)
 }
 
 /// The `Log` lines every kind with a ship writes: the [E] default roll split, the validity of

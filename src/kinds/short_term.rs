@@ -1,12 +1,12 @@
 //! Kind `short-term`: the S@S short-term analysis in one sea state (docs/WORKBOOKS.md §1).
 
 use super::driver::{
-    num, table, text, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, ResultRow,
+    num, table, text, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
 };
 use super::schema::{
-    self, Bound, Column, Content, Default as D, Example as X, List, Row, SheetSpec, Ty,
+    self, Bound, Content, Default as D, Example as X, List, Row, SheetSpec, Ty, ANY, POS,
 };
-use super::ship::{p, resolve, SHIP_ROWS};
+use super::ship::{p, read_ship, SHIP_ROWS};
 use super::types::{KindInfo, TCell};
 use super::words::Word;
 use crate::engine::Quantities;
@@ -17,220 +17,56 @@ use crate::models::short_term::{
     in_g, PeakRule, PointStatistics, ShortTermCase, ShortTermMoments, Spreading,
 };
 use crate::models::waves::{Peak, PeakBasis, SeaState, SpectrumShape, BUCKLEY_STEEPNESS};
+use crate::workbook::problem::ok_unless;
 use crate::workbook::write::ChartKind;
 use crate::workbook::Problem;
+
+/// The models the kind calls.
+#[rustfmt::skip]
+const MODELS: &[&str] = &["wave-spectrum", "encounter-frequency", "spectral-moments", "cfe-heave-pitch", "cfe-roll", "cfe-vbm", "point-responses", "slamming-wetness", "msi", "lfe-mii", "short-term-peaks"];
+
+/// The static facts of the kind.
+const INFO: KindInfo = KindInfo::new(
+    "short-term",
+    "Short_term_stat",
+    "short-term analysis in one sea state (S@S Short_term_stat)",
+    SHEETS,
+    MODELS,
+);
 
 /// The kind.
 pub struct ShortTerm;
 
-const POS: Ty = Ty::Number(Bound::Excl(0.0), Bound::Open);
-const ANY: Ty = Ty::Number(Bound::Open, Bound::Open);
-
+#[rustfmt::skip]
 const CASE_ROWS: &[Row] = &[
     Row::Section("Operating condition"),
-    p(
-        "speed_kn",
-        "ship speed V",
-        "kn",
-        Ty::Number(Bound::Incl(0.0), Bound::Open),
-        D::Required,
-        X::Num(38.0),
-        "service speed",
-    ),
-    p(
-        "heading_deg",
-        "wave heading μ (0 following, 90 beam from starboard, 180 head)",
-        "deg",
-        ANY,
-        D::Required,
-        X::Num(150.0),
-        "bow-quartering seas from starboard; reduced modulo 360°",
-    ),
+    p("speed_kn", "ship speed V", "kn", Ty::Number(Bound::Incl(0.0), Bound::Open), D::Required, X::Num(38.0), "service speed"),
+    p("heading_deg", "wave heading μ (0 following, 90 beam from starboard, 180 head)", "deg", ANY, D::Required, X::Num(150.0), "bow-quartering seas from starboard; reduced modulo 360°"),
     Row::Section("Sea state"),
-    p(
-        "hs_m",
-        "significant wave height Hs",
-        "m",
-        POS,
-        D::Required,
-        X::Num(2.5),
-        "",
-    ),
-    p(
-        "tz_s",
-        "mean zero up-crossing period Tz",
-        "s",
-        POS,
-        D::Required,
-        X::Num(6.5),
-        "Tp follows exactly from γ",
-    ),
-    p(
-        "gamma",
-        "JONSWAP peak enhancement γ (1 = ITTC/PM)",
-        "—",
-        Ty::Number(Bound::Incl(1.0), Bound::Incl(10.0)),
-        D::Num(1.0),
-        X::Num(1.0),
-        "",
-    ),
-    p(
-        "reference_period_s",
-        "reference period for peaks (0 = RMS only)",
-        "s",
-        Ty::Number(Bound::Incl(0.0), Bound::Open),
-        D::Num(300.0),
-        X::Num(300.0),
-        "most probable peak σ √(2 ln N), N = T_ref / Tz",
-    ),
-    p(
-        "peak_count_basis",
-        "cycles counted with the wave or the response Tz",
-        "wave|response",
-        Ty::Word(PeakBasis::WORDS),
-        D::Word("wave"),
-        X::Text("wave"),
-        "wave: the S@S rule",
-    ),
+    p("hs_m", "significant wave height Hs", "m", POS, D::Required, X::Num(2.5), ""),
+    p("tz_s", "mean zero up-crossing period Tz", "s", POS, D::Required, X::Num(6.5), "Tp follows exactly from γ"),
+    p("gamma", "JONSWAP peak enhancement γ (1 = ITTC/PM)", "—", Ty::Number(Bound::Incl(1.0), Bound::Incl(10.0)), D::Num(1.0), X::Num(1.0), ""),
+    p("reference_period_s", "reference period for peaks (0 = RMS only)", "s", Ty::Number(Bound::Incl(0.0), Bound::Open), D::Num(300.0), X::Num(300.0), "most probable peak σ √(2 ln N), N = T_ref / Tz"),
+    p("peak_count_basis", "cycles counted with the wave or the response Tz", "wave|response", Ty::Word(PeakBasis::WORDS), D::Word("wave"), X::Text("wave"), "wave: the S@S rule"),
     Row::Section("Selected point (x from AP, y to port, z from baseline)"),
-    p(
-        "point_x_m",
-        "x of the point",
-        "m",
-        ANY,
-        D::Required,
-        X::Num(75.0),
-        "forward passenger area, assumed",
-    ),
-    p(
-        "point_y_m",
-        "y of the point (positive to port)",
-        "m",
-        ANY,
-        D::Num(0.0),
-        X::Num(3.0),
-        "off the centreline, so roll enters",
-    ),
-    p(
-        "point_z_m",
-        "z of the point",
-        "m",
-        ANY,
-        D::Required,
-        X::Num(7.5),
-        "upper deck, assumed",
-    ),
-    p(
-        "local_draught_m",
-        "local draught at the point's x (slamming, emergence)",
-        "m",
-        POS,
-        D::Key("draught_m"),
-        X::Num(2.0),
-        "assumed",
-    ),
-    p(
-        "freeboard_m",
-        "freeboard at the point's x (deck wetness)",
-        "m",
-        POS,
-        D::Required,
-        X::Num(4.8),
-        "assumed",
-    ),
-    p(
-        "operator_half_stance_m",
-        "operator half stance width l",
-        "m",
-        POS,
-        D::Num(0.25),
-        X::Num(0.25),
-        "MII",
-    ),
-    p(
-        "operator_cg_height_m",
-        "operator centre of gravity above the deck h",
-        "m",
-        POS,
-        D::Num(1.0),
-        X::Num(1.0),
-        "MII",
-    ),
+    p("point_x_m", "x of the point", "m", ANY, D::Required, X::Num(75.0), "forward passenger area, assumed"),
+    p("point_y_m", "y of the point (positive to port)", "m", ANY, D::Num(0.0), X::Num(3.0), "off the centreline, so roll enters"),
+    p("point_z_m", "z of the point", "m", ANY, D::Required, X::Num(7.5), "upper deck, assumed"),
+    p("local_draught_m", "local draught at the point's x (slamming, emergence)", "m", POS, D::Key("draught_m"), X::Num(2.0), "assumed"),
+    p("freeboard_m", "freeboard at the point's x (deck wetness)", "m", POS, D::Required, X::Num(4.8), "assumed"),
+    p("operator_half_stance_m", "operator half stance width l", "m", POS, D::Num(0.25), X::Num(0.25), "MII"),
+    p("operator_cg_height_m", "operator centre of gravity above the deck h", "m", POS, D::Num(1.0), X::Num(1.0), "MII"),
 ];
 
+#[rustfmt::skip]
 const LOCATIONS: List = List {
-    columns: &[
-        Column {
-            key: "name",
-            ty: Ty::Name,
-            required: true,
-            unit: "",
-        },
-        Column {
-            key: "x_m",
-            ty: ANY,
-            required: true,
-            unit: "m from AP",
-        },
-        Column {
-            key: "y_m",
-            ty: ANY,
-            required: true,
-            unit: "m, positive to port",
-        },
-        Column {
-            key: "z_m",
-            ty: ANY,
-            required: true,
-            unit: "m from baseline",
-        },
-        Column {
-            key: "local_draught_m",
-            ty: POS,
-            required: false,
-            unit: "m; default draught_m",
-        },
-        Column {
-            key: "freeboard_m",
-            ty: POS,
-            required: false,
-            unit: "m; blank = no deck wetness",
-        },
-    ],
+    columns: super::ship::POINT_COLUMNS,
     unique: &["name"],
     examples: &[
-        &[
-            X::Text("bridge"),
-            X::Num(70.0),
-            X::Num(0.0),
-            X::Num(11.0),
-            X::Empty,
-            X::Empty,
-        ],
-        &[
-            X::Text("saloon fwd port"),
-            X::Num(60.0),
-            X::Num(5.0),
-            X::Num(7.5),
-            X::Empty,
-            X::Empty,
-        ],
-        &[
-            X::Text("saloon aft starboard"),
-            X::Num(20.0),
-            X::Num(-5.0),
-            X::Num(7.5),
-            X::Empty,
-            X::Empty,
-        ],
-        &[
-            X::Text("bow keel"),
-            X::Num(85.0),
-            X::Num(0.0),
-            X::Num(0.5),
-            X::Num(1.2),
-            X::Num(6.0),
-        ],
+        &[X::Text("bridge"), X::Num(70.0), X::Num(0.0), X::Num(11.0), X::Empty, X::Empty],
+        &[X::Text("saloon fwd port"), X::Num(60.0), X::Num(5.0), X::Num(7.5), X::Empty, X::Empty],
+        &[X::Text("saloon aft starboard"), X::Num(20.0), X::Num(-5.0), X::Num(7.5), X::Empty, X::Empty],
+        &[X::Text("bow keel"), X::Num(85.0), X::Num(0.0), X::Num(0.5), X::Num(1.2), X::Num(6.0)],
     ],
 };
 
@@ -297,209 +133,44 @@ fn point(o: &Output) -> &PointStatistics {
 type R = ResultRow<Output>;
 const REAL: Fmt = Fmt::Real;
 
+#[rustfmt::skip]
 const RESULTS: &[R] = &[
-    R::new(
-        "block_coefficient",
-        "block coefficient C_B used",
-        "—",
-        REAL,
-        |o| Some(o.block_coefficient),
-    ),
-    R::new(
-        "roll_period_s",
-        "natural roll period used",
-        "s",
-        REAL,
-        |o| Some(o.roll_period),
-    ),
-    R::new(
-        "froude_number",
-        "Froude number V/√(g Lpp)",
-        "—",
-        REAL,
-        |o| Some(o.froude),
-    ),
-    R::new("tp_s", "peak period Tp of the spectrum", "s", REAL, |o| {
-        Some(o.tp)
-    }),
-    R::new(
-        "wave_cycles",
-        "wave cycles N = T_ref/Tz in the reference period",
-        "—",
-        REAL,
-        |o| Some(o.wave_cycles),
-    ),
-    R::new("heave_rms_m", "RMS heave", "m", REAL, |o| {
-        Some(o.m.heave.sigma())
-    }),
-    R::new("heave_max_m", "most probable peak heave", "m", REAL, |o| {
-        most_probable(o.heave, 1.0)
-    })
+    R::new("block_coefficient", "block coefficient C_B used", "—", REAL, |o| Some(o.block_coefficient)),
+    R::new("roll_period_s", "natural roll period used", "s", REAL, |o| Some(o.roll_period)),
+    R::new("froude_number", "Froude number V/√(g Lpp)", "—", REAL, |o| Some(o.froude)),
+    R::new("tp_s", "peak period Tp of the spectrum", "s", REAL, |o| Some(o.tp)),
+    R::new("wave_cycles", "wave cycles N = T_ref/Tz in the reference period", "—", REAL, |o| Some(o.wave_cycles)),
+    R::new("heave_rms_m", "RMS heave", "m", REAL, |o| Some(o.m.heave.sigma())),
+    R::new("heave_max_m", "most probable peak heave", "m", REAL, |o| most_probable(o.heave, 1.0))
     .with_expected(|o| expected(o.heave, 1.0)),
-    R::new("pitch_rms_deg", "RMS pitch", "deg", REAL, |o| {
-        Some(o.m.pitch.sigma() * DEG)
-    }),
-    R::new(
-        "pitch_max_deg",
-        "most probable peak pitch",
-        "deg",
-        REAL,
-        |o| most_probable(o.pitch, DEG),
-    )
-    .with_expected(|o| expected(o.pitch, DEG)),
-    R::new("roll_rms_deg", "RMS roll", "deg", REAL, |o| {
-        Some(o.m.roll.sigma() * DEG)
-    }),
-    R::new(
-        "roll_max_deg",
-        "most probable peak roll",
-        "deg",
-        REAL,
-        |o| most_probable(o.roll, DEG),
-    )
-    .with_expected(|o| expected(o.roll, DEG)),
-    R::new(
-        "vertical_motion_max_m",
-        "most probable peak vertical motion at the point",
-        "m",
-        REAL,
-        |o| point(o).vertical_motion_max,
-    )
-    .with_expected(|o| point(o).expected[0]),
-    R::new(
-        "acc_vertical_rms_g",
-        "RMS vertical acceleration at the point",
-        "g",
-        REAL,
-        |o| Some(in_g(point(o).acc_vertical_rms)),
-    ),
-    R::new(
-        "acc_vertical_max_g",
-        "most probable peak vertical acceleration at the point",
-        "g",
-        REAL,
-        |o| point(o).acc_vertical_max.map(in_g),
-    )
-    .with_expected(|o| point(o).expected[1].map(in_g)),
-    R::new(
-        "acc_longitudinal_max_g",
-        "most probable peak longitudinal acceleration at the point",
-        "g",
-        REAL,
-        |o| point(o).acc_longitudinal_max.map(in_g),
-    )
-    .with_expected(|o| point(o).expected[2].map(in_g)),
-    R::new(
-        "acc_transverse_max_g",
-        "most probable peak transverse acceleration at the point",
-        "g",
-        REAL,
-        |o| point(o).acc_transverse_max.map(in_g),
-    )
-    .with_expected(|o| point(o).expected[3].map(in_g)),
-    R::new(
-        "acc_horizontal_max_g",
-        "most probable peak horizontal acceleration at the point (σ_h² = σ_x² + σ_y²)",
-        "g",
-        REAL,
-        |o| point(o).acc_horizontal_max.map(in_g),
-    )
-    .with_expected(|o| point(o).expected[4].map(in_g)),
-    R::new(
-        "relative_motion_max_m",
-        "most probable peak relative vertical motion at the point",
-        "m",
-        REAL,
-        |o| point(o).relative_motion_max,
-    )
-    .with_expected(|o| point(o).expected[5]),
-    R::new(
-        "relative_velocity_max_m_s",
-        "most probable peak relative vertical velocity at the point",
-        "m/s",
-        REAL,
-        |o| point(o).relative_velocity_max,
-    )
-    .with_expected(|o| point(o).expected[6]),
-    R::new(
-        "vbm_rms_mnm",
-        "RMS vertical wave bending moment amidships",
-        "MN·m",
-        REAL,
-        |o| Some(o.m.vbm.sigma() / 1e6),
-    ),
-    R::new(
-        "vbm_max_mnm",
-        "most probable peak vertical wave bending moment amidships",
-        "MN·m",
-        REAL,
-        |o| most_probable(o.vbm, 1e-6),
-    )
-    .with_expected(|o| expected(o.vbm, 1e-6)),
-    R::new(
-        "slams_per_hour",
-        "slams per hour at the point (Ochi)",
-        "1/h",
-        REAL,
-        |o| Some(point(o).slams_per_hour),
-    ),
-    R::new(
-        "slams_in_period",
-        "slams in the reference period",
-        "—",
-        REAL,
-        |o| Some(point(o).slams_in_period),
-    ),
-    R::new(
-        "deck_wetness_per_hour",
-        "deck wetness events per hour at the point",
-        "1/h",
-        REAL,
-        |o| Some(point(o).deck_wetness_per_hour),
-    ),
-    R::new(
-        "deck_wetness_in_period",
-        "deck wetness events in the reference period",
-        "—",
-        REAL,
-        |o| Some(point(o).deck_wetness_in_period),
-    ),
-    R::new(
-        "emergence_per_hour",
-        "emergences per hour at the point",
-        "1/h",
-        REAL,
-        |o| Some(point(o).emergence_per_hour),
-    ),
-    R::new(
-        "msi_pct",
-        "motion sickness incidence at the point, 2 h",
-        "%",
-        REAL,
-        |o| Some(point(o).msi_pct),
-    ),
-    R::new(
-        "lfe_rms_g",
-        "RMS lateral force estimator at the point",
-        "g",
-        REAL,
-        |o| Some(in_g(point(o).lfe_rms)),
-    ),
-    R::new(
-        "mii_per_hour",
-        "motion induced interruptions per hour at the point",
-        "1/h",
-        REAL,
-        |o| Some(point(o).mii_per_hour),
-    ),
-    R::new(
-        "mii_per_minute",
-        "motion induced interruptions per minute at the point",
-        "1/min",
-        REAL,
-        |o| Some(point(o).mii_per_hour / 60.0),
-    ),
+    R::new("pitch_rms_deg", "RMS pitch", "deg", REAL, |o| Some(o.m.pitch.sigma() * DEG)),
+    R::new("pitch_max_deg", "most probable peak pitch", "deg", REAL, |o| most_probable(o.pitch, DEG)).with_expected(|o| expected(o.pitch, DEG)),
+    R::new("roll_rms_deg", "RMS roll", "deg", REAL, |o| Some(o.m.roll.sigma() * DEG)),
+    R::new("roll_max_deg", "most probable peak roll", "deg", REAL, |o| most_probable(o.roll, DEG)).with_expected(|o| expected(o.roll, DEG)),
+    R::new("vertical_motion_max_m", "most probable peak vertical motion at the point", "m", REAL, |o| point(o).vertical_motion_max).with_expected(|o| point(o).expected[0]),
+    R::new("acc_vertical_rms_g", "RMS vertical acceleration at the point", "g", REAL, |o| Some(in_g(point(o).acc_vertical_rms))),
+    R::new("acc_vertical_max_g", "most probable peak vertical acceleration at the point", "g", REAL, |o| point(o).acc_vertical_max.map(in_g)).with_expected(|o| point(o).expected[1].map(in_g)),
+    R::new("acc_longitudinal_max_g", "most probable peak longitudinal acceleration at the point", "g", REAL, |o| point(o).acc_longitudinal_max.map(in_g)).with_expected(|o| point(o).expected[2].map(in_g)),
+    R::new("acc_transverse_max_g", "most probable peak transverse acceleration at the point", "g", REAL, |o| point(o).acc_transverse_max.map(in_g)).with_expected(|o| point(o).expected[3].map(in_g)),
+    R::new("acc_horizontal_max_g", "most probable peak horizontal acceleration at the point (σ_h² = σ_x² + σ_y²)", "g", REAL, |o| point(o).acc_horizontal_max.map(in_g)).with_expected(|o| point(o).expected[4].map(in_g)),
+    R::new("relative_motion_max_m", "most probable peak relative vertical motion at the point", "m", REAL, |o| point(o).relative_motion_max).with_expected(|o| point(o).expected[5]),
+    R::new("relative_velocity_max_m_s", "most probable peak relative vertical velocity at the point", "m/s", REAL, |o| point(o).relative_velocity_max).with_expected(|o| point(o).expected[6]),
+    R::new("vbm_rms_mnm", "RMS vertical wave bending moment amidships", "MN·m", REAL, |o| Some(o.m.vbm.sigma() / 1e6)),
+    R::new("vbm_max_mnm", "most probable peak vertical wave bending moment amidships", "MN·m", REAL, |o| most_probable(o.vbm, 1e-6)).with_expected(|o| expected(o.vbm, 1e-6)),
+    R::new("slams_per_hour", "slams per hour at the point (Ochi)", "1/h", REAL, |o| Some(point(o).slams_per_hour)),
+    R::new("slams_in_period", "slams in the reference period", "—", REAL, |o| Some(point(o).slams_in_period)),
+    R::new("deck_wetness_per_hour", "deck wetness events per hour at the point", "1/h", REAL, |o| Some(point(o).deck_wetness_per_hour)),
+    R::new("deck_wetness_in_period", "deck wetness events in the reference period", "—", REAL, |o| Some(point(o).deck_wetness_in_period)),
+    R::new("emergence_per_hour", "emergences per hour at the point", "1/h", REAL, |o| Some(point(o).emergence_per_hour)),
+    R::new("msi_pct", "motion sickness incidence at the point, 2 h", "%", REAL, |o| Some(point(o).msi_pct)),
+    R::new("lfe_rms_g", "RMS lateral force estimator at the point", "g", REAL, |o| Some(in_g(point(o).lfe_rms))),
+    R::new("mii_per_hour", "motion induced interruptions per hour at the point", "1/h", REAL, |o| Some(point(o).mii_per_hour)),
+    R::new("mii_per_minute", "motion induced interruptions per minute at the point", "1/min", REAL, |o| Some(point(o).mii_per_hour / 60.0)),
 ];
+
+impl Reported for Output {
+    const RESULTS: &'static [ResultRow<Self>] = RESULTS;
+}
 
 type RaoRow = (Rao, PointRao);
 
@@ -542,7 +213,7 @@ fn wet(l: &Location, x: f64) -> TCell {
     if l.has_freeboard {
         num(x)
     } else {
-        TCell::Null
+        TCell::Blank
     }
 }
 
@@ -649,42 +320,16 @@ fn locations(
             )),
         }
     }
-    if problems.is_empty() {
-        Ok(locs)
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, locs)
 }
 
 impl Kind for ShortTerm {
     type Input = Input;
     type Output = Output;
-    const INFO: KindInfo = KindInfo {
-        name: "short-term",
-        signature: "Short_term_stat",
-        description: "short-term analysis in one sea state (S@S Short_term_stat)",
-        sheets: SHEETS,
-        models: &[
-            "wave-spectrum",
-            "encounter-frequency",
-            "spectral-moments",
-            "cfe-heave-pitch",
-            "cfe-roll",
-            "cfe-vbm",
-            "point-responses",
-            "slamming-wetness",
-            "msi",
-            "lfe-mii",
-            "short-term-peaks",
-        ],
-        side_inputs: &[],
-        not_echoed: &[],
-    };
-    const RESULTS: &'static [ResultRow<Output>] = RESULTS;
+    const INFO: KindInfo = INFO;
 
     fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
-        let (ship, warnings) = resolve(&mut ctx.params, "Short_term_stat", ctx.overrides)?;
-        ctx.notes.warnings.extend(warnings);
+        let ship = read_ship(ctx, "Short_term_stat")?;
         let shape = SpectrumShape::new(ctx.num("gamma")?).map_err(|e| vec![ctx.model(&e)])?;
         let sea = SeaState::from_tz(ctx.num("hs_m")?, ctx.num("tz_s")?, shape)
             .map_err(|e| vec![ctx.model(&e)])?;
@@ -697,9 +342,6 @@ impl Kind for ShortTerm {
         .map_err(|e| vec![ctx.model(&e)])?;
         let sp = ship.particulars();
         let locations = locations(ctx, sp.lpp, sp.kg, sp.draught)?;
-        ctx.notes
-            .log
-            .extend(super::ship::ship_log(&ctx.params, &ship));
         let rule = PeakRule {
             reference_period: ctx.num("reference_period_s")?,
             basis: ctx.word("peak_count_basis")?,

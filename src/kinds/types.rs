@@ -8,33 +8,9 @@ use crate::workbook::write::SheetOut;
 /// The seakeep version written into results.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 
-/// A table cell.
-#[derive(Debug, Clone, PartialEq)]
-pub enum TCell {
-    /// A number.
-    Num(f64),
-    /// Text.
-    Text(String),
-    /// A boolean.
-    Bool(bool),
-    /// Not available.
-    Null,
-}
-
-impl From<f64> for TCell {
-    fn from(x: f64) -> Self {
-        if x.is_finite() {
-            TCell::Num(x)
-        } else {
-            TCell::Null
-        }
-    }
-}
-impl From<Option<f64>> for TCell {
-    fn from(x: Option<f64>) -> Self {
-        x.map_or(TCell::Null, TCell::from)
-    }
-}
+/// A table cell: a number, text, a boolean, or blank (not available); the same value the
+/// sheet writer writes (non-finite numbers become blank).
+pub use crate::workbook::write::Out as TCell;
 
 /// A result table (JSON `tables` and a sheet of the same name).
 #[derive(Debug, Clone, PartialEq)]
@@ -96,6 +72,38 @@ pub struct KindInfo {
     pub side_inputs: &'static [SideInput],
     /// Input sheets read but not copied into the result workbook.
     pub not_echoed: &'static [&'static str],
+}
+
+impl KindInfo {
+    /// A kind without side inputs whose input sheets are all echoed.
+    pub const fn new(
+        name: &'static str,
+        signature: &'static str,
+        description: &'static str,
+        sheets: &'static [SheetSpec],
+        models: &'static [&'static str],
+    ) -> Self {
+        Self {
+            name,
+            signature,
+            description,
+            sheets,
+            models,
+            side_inputs: &[],
+            not_echoed: &[],
+        }
+    }
+
+    /// The same kind reading `side_inputs`, and not echoing the sheets `not_echoed`.
+    pub const fn with_side_inputs(
+        mut self,
+        side_inputs: &'static [SideInput],
+        not_echoed: &'static [&'static str],
+    ) -> Self {
+        self.side_inputs = side_inputs;
+        self.not_echoed = not_echoed;
+        self
+    }
 }
 
 /// How a result value is shown (the workbook's number format; counts are JSON integers).

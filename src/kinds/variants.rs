@@ -4,34 +4,20 @@
 //! `Variants results` sheet and the JSON a table `variants` with every result key side by
 //! side and the deltas to the base.
 
-use super::schema::{Column, Content, List, SheetSpec, Ty};
+use super::schema::{col, Column, Content, List, SheetSpec, Ty};
 use super::types::{RunOutput, TCell, Table};
-use crate::engine::formulas::closest;
 use crate::engine::Scalar;
+use crate::workbook::problem::ok_unless;
 use crate::workbook::{tables, Book, Problem, Value};
 use rayon::prelude::*;
 
 pub use super::schema::Override;
 
+#[rustfmt::skip]
 const COLUMNS: &[Column] = &[
-    Column {
-        key: "variant",
-        ty: Ty::Name,
-        required: true,
-        unit: "name of the variant",
-    },
-    Column {
-        key: "key",
-        ty: Ty::Name,
-        required: true,
-        unit: "a scalar input key",
-    },
-    Column {
-        key: "value",
-        ty: Ty::Name,
-        required: true,
-        unit: "the value in the key's unit",
-    },
+    col("variant", Ty::Name, true, "name of the variant"),
+    col("key", Ty::Name, true, "a scalar input key"),
+    col("value", Ty::Name, true, "the value in the key's unit"),
 ];
 
 /// The `Variants` sheet (optional in every kind; templates carry it empty).
@@ -119,33 +105,17 @@ pub fn read(book: &Book) -> Result<Vec<(String, Vec<Override>)>, Vec<Problem>> {
         });
     }
     problems.extend(column_collisions(&out, |row, m| at(row, cv, m)));
-    if problems.is_empty() {
-        Ok(out)
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, out)
 }
 
 /// A problem for every header cell of the variants table that is not one of `keys`.
 fn unknown_columns(sheet: &str, table: &tables::ListTable, keys: &[&str]) -> Vec<Problem> {
-    let mut problems = Vec::new();
-    for (k, c) in &table.columns {
-        if !keys.contains(&k.as_str()) {
-            let near = closest(k, keys.iter().copied());
-            let hint = if near.is_empty() {
-                "; the columns are variant, key, value".to_string()
-            } else {
-                format!("; did you mean {}?", near.join(", "))
-            };
-            problems.push(Problem::cell(
-                sheet,
-                table.header_row,
-                *c,
-                format!("unknown column '{k}'{hint}"),
-            ));
-        }
-    }
-    problems
+    table
+        .columns
+        .iter()
+        .filter(|(k, _)| !keys.contains(&k.as_str()))
+        .map(|(k, c)| super::schema::unknown_column(sheet, (table.header_row, *c), k, keys))
+        .collect()
 }
 
 /// Two variants whose JSON column names collide, located at the later one's first row.
@@ -299,11 +269,7 @@ fn run_variants(
             })),
         }
     }
-    if problems.is_empty() {
-        Ok(outs)
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, outs)
 }
 
 /// The `variants` table: every result of the base case and of each variant, with the deltas.
@@ -317,7 +283,7 @@ fn comparison(variants: &[(String, Vec<Override>)], base: &RunOutput, outs: &[Ru
     let cell = |v: Option<Scalar>| match v {
         Some(Scalar::Number(x)) => TCell::from(x),
         Some(Scalar::Bool(b)) => TCell::Bool(b),
-        None => TCell::Null,
+        None => TCell::Blank,
     };
     let rows = base
         .results
@@ -333,7 +299,7 @@ fn comparison(variants: &[(String, Vec<Override>)], base: &RunOutput, outs: &[Ru
                 row.push(cell(v));
                 row.push(match (r.value, v) {
                     (Some(Scalar::Number(a)), Some(Scalar::Number(b))) => TCell::from(b - a),
-                    _ => TCell::Null,
+                    _ => TCell::Blank,
                 });
             }
             row

@@ -244,13 +244,7 @@ fn solve_from(f: impl Fn(f64) -> f64, lo: f64, f_lo: f64, hi: f64) -> Result<f64
             mid
         };
         let fx = f(x);
-        if fx.is_nan() {
-            return Err(ModelError::new(
-                Quantity::Root,
-                "the function is NaN inside the bracket",
-            ));
-        }
-        if fx == 0.0 {
+        if exact_root(fx)? {
             return Ok(x);
         }
         if fx > 0.0 {
@@ -269,6 +263,20 @@ fn solve_from(f: impl Fn(f64) -> f64, lo: f64, f_lo: f64, hi: f64) -> Result<f64
             side = -1;
         }
     }
+}
+
+/// True when a bracketing step landed on an exact root.
+///
+/// # Errors
+/// The function value is NaN (inside the bracket).
+fn exact_root(value: f64) -> Result<bool, ModelError> {
+    if value.is_nan() {
+        return Err(ModelError::new(
+            Quantity::Root,
+            "the function is NaN inside the bracket",
+        ));
+    }
+    Ok(value == 0.0)
 }
 
 /// Root of g inside a bracket [lo, hi] with g(lo) > 0 ≥ g(hi), by Newton steps on g with
@@ -291,13 +299,7 @@ pub fn solve_newton_bracketed(
     };
     loop {
         let (g, d) = gd(x);
-        if g.is_nan() {
-            return Err(ModelError::new(
-                Quantity::Root,
-                "the function is NaN inside the bracket",
-            ));
-        }
-        if g == 0.0 {
+        if exact_root(g)? {
             return Ok(x);
         }
         if g > 0.0 {

@@ -330,3 +330,7 @@ pub fn phase_deg(z: num_complex::Complex64) -> f64 {
         p
     }
 }
+
+#[cfg(test)]
+#[path = "tests/ships.rs"]
+pub(crate) mod test_ships;

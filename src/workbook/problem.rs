@@ -59,6 +59,16 @@ impl std::fmt::Display for Problem {
     }
 }
 
+/// `value` when no problem was found, else every problem: the end of a reader that
+/// collects all problems before it stops.
+pub fn ok_unless<T, E>(problems: Vec<E>, value: T) -> Result<T, Vec<E>> {
+    if problems.is_empty() {
+        Ok(value)
+    } else {
+        Err(problems)
+    }
+}
+
 /// A1-style address of a zero-based (row, column).
 pub fn address(row: u32, col: u32) -> String {
     let mut c = col + 1;

@@ -1,7 +1,7 @@
 //! Finding tables on a sheet by their header text (docs/CONTRACT.md §4): parameter tables, list
 //! tables, matrix tables and the formula table.
 
-use super::problem::Problem;
+use super::problem::{ok_unless, Problem};
 use super::read::{Sheet, Value};
 
 /// Header of a parameter table, columns A–E.
@@ -83,11 +83,7 @@ pub fn param_table(
             value: sheet.get(row, 2).cloned(),
         });
     }
-    if problems.is_empty() {
-        Ok(Some((header, rows)))
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, Some((header, rows)))
 }
 
 /// A list table: header keys with their columns, and the records below.
@@ -319,11 +315,7 @@ pub fn formula_table(sheet: &Sheet) -> Result<Vec<FormulaRow>, Vec<Problem>> {
             Err(p) => problems.push(p),
         }
     }
-    if problems.is_empty() {
-        Ok(out)
-    } else {
-        Err(problems)
-    }
+    ok_unless(problems, out)
 }
 
 /// One row of the formula table: a text name and an expression (text or a number).

@@ -44,15 +44,15 @@ fn float_arithmetic() {
 
 #[test]
 fn functions() {
-    let r = eval(&[
+    let list = [
         ("a", "sqrt(16) + ln(exp(2)) + log10(1000)"),
         ("b", "deg(rad(30))"),
         ("c", "norm_cdf(0)"),
         ("d", "erf(0.5)"),
         ("e", "atan2(1, 1) * 4 - pi()"),
         ("f", "if(roll_max_deg > 10, 1, 0)"),
-    ])
-    .unwrap();
+    ];
+    let r = eval(&list).unwrap();
     assert_eq!(r[0].1, Scalar::Number(9.0));
     assert!((r[1].1.number().unwrap() - 30.0).abs() < 1e-12);
     assert_eq!(r[2].1, Scalar::Number(0.5));
@@ -79,12 +79,12 @@ fn dependency_order_is_independent_of_row_order() {
 
 #[test]
 fn booleans() {
-    let r = eval(&[
+    let list = [
         ("comfort_ok", "msi_pct < 10 && acc_vertical_rms_g < 0.05"),
         ("stab", "!active_stabilisation"),
         ("margin_deg", "25.0 - roll_max_deg"),
-    ])
-    .unwrap();
+    ];
+    let r = eval(&list).unwrap();
     assert_eq!(r[0].1, Scalar::Bool(true));
     assert_eq!(r[1].1, Scalar::Bool(true));
     assert_eq!(r[2].1, Scalar::Number(12.5));

@@ -1,27 +1,11 @@
 use super::*;
-use crate::models::cfe::{RollModel, ShipParticulars, SmithFactor};
 use crate::models::responses::{Operator, Point};
 use crate::models::short_term::{PeakRule, PointStatistics, ShortTermCase};
+use crate::models::test_ships as ships;
 use crate::models::waves::PeakBasis;
 
 fn ship() -> Ship {
-    Ship::new(ShipParticulars {
-        lpp: 88.0,
-        breadth: 17.1,
-        draught: 2.7,
-        block_coefficient: 0.4,
-        waterplane_coefficient: 0.72,
-        gm: 2.0,
-        kg: 6.0,
-        roll_period: 0.0,
-        roll_split: 0.4,
-        roll_added_damping: 1.0,
-        pitch_damping: 0.0,
-        smith_factor: SmithFactor::Full,
-        roll_model: RollModel::Full,
-        effective_wave_slope: None,
-    })
-    .unwrap()
+    ships::ship([88.0, 17.1, 2.7, 0.4, 0.72, 2.0, 6.0], |_| {})
 }
 
 fn locations() -> Vec<Location> {
@@ -111,14 +95,19 @@ fn hsc() -> Criterion {
     }
 }
 
-#[test]
-fn one_cell_one_heading_reproduces_the_short_term_peaks() {
-    let c = case(
-        one_cell(2.5, 6.5),
-        vec![(150.0, 1.0)],
+/// One scatter cell (Hs, Tz), one heading (μ, p), the HSC criterion, long-crested.
+fn one_heading(cell: (f64, f64), heading: (f64, f64)) -> AvailabilityCase {
+    case(
+        one_cell(cell.0, cell.1),
+        vec![heading],
         hsc(),
         Spreading::LongCrested,
-    );
+    )
+}
+
+#[test]
+fn one_cell_one_heading_reproduces_the_short_term_peaks() {
+    let c = one_heading((2.5, 6.5), (150.0, 1.0));
     let a = c.evaluate().unwrap();
     // short-term at every location, take the largest peak
     let mut worst_v: f64 = 0.0;
@@ -226,24 +215,14 @@ fn mirror_folding_changes_nothing_to_the_last_bit() {
 
 #[test]
 fn stabilisation_helps_roll_driven_lateral_acceleration() {
-    let c = case(
-        one_cell(2.0, 8.0),
-        vec![(90.0, 1.0)],
-        hsc(),
-        Spreading::LongCrested,
-    );
+    let c = one_heading((2.0, 8.0), (90.0, 1.0));
     let a = c.evaluate().unwrap();
     assert!(a.governing[1][0][0].horizontal < a.governing[0][0][0].horizontal);
 }
 
 #[test]
 fn rms_criterion_uses_factor_one() {
-    let mut c = case(
-        one_cell(2.0, 8.0),
-        vec![(180.0, 1.0)],
-        hsc(),
-        Spreading::LongCrested,
-    );
+    let mut c = one_heading((2.0, 8.0), (180.0, 1.0));
     c.criterion.reference_period = 0.0;
     let a = c.evaluate().unwrap();
     assert_eq!(a.peak_factor, vec![(1.0, false)]);

@@ -1,24 +1,9 @@
 use super::*;
 use crate::models::phase_deg;
+use crate::models::test_ships as ships;
 
 fn s175() -> Ship {
-    Ship::new(ShipParticulars {
-        lpp: 175.0,
-        breadth: 25.4,
-        draught: 9.5,
-        block_coefficient: 0.572,
-        waterplane_coefficient: 0.676,
-        gm: 1.0,
-        kg: 9.5,
-        roll_period: 0.0,
-        roll_split: 0.4,
-        roll_added_damping: 1.0,
-        pitch_damping: 0.0,
-        smith_factor: SmithFactor::Full,
-        roll_model: RollModel::Full,
-        effective_wave_slope: None,
-    })
-    .unwrap()
+    ships::ship([175.0, 25.4, 9.5, 0.572, 0.676, 1.0, 9.5], |_| {})
 }
 
 fn with(f: impl FnOnce(&mut ShipParticulars)) -> Ship {
@@ -70,23 +55,7 @@ fn s175_head_sea_check_values() {
 
 #[test]
 fn intermediate_check_values_oblique_seas() {
-    let ship = Ship::new(ShipParticulars {
-        lpp: 82.8,
-        breadth: 19.2,
-        draught: 6.0,
-        block_coefficient: 0.65,
-        waterplane_coefficient: 0.8,
-        gm: 1.5,
-        kg: 6.0,
-        roll_period: 0.0,
-        roll_split: 0.4,
-        roll_added_damping: 1.0,
-        pitch_damping: 0.0,
-        smith_factor: SmithFactor::Full,
-        roll_model: RollModel::Full,
-        effective_wave_slope: None,
-    })
-    .unwrap();
+    let ship = ships::ship([82.8, 19.2, 6.0, 0.65, 0.8, 1.5, 6.0], |_| {});
     let cond = Condition::new(5.0 / KNOT, 75.0).unwrap();
     let omega = 2.0 * PI / 10.0;
     let t = ship.heave_pitch_terms(&cond, omega);

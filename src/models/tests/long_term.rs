@@ -1,5 +1,19 @@
 use super::*;
 
+/// Two Rayleigh components of one Tz column.
+fn two_components() -> Mixture {
+    Mixture::new(vec![
+        comp(0.6, 80.0, 0.1, (0, 0)),
+        comp(0.4, 200.0, 0.08, (0, 1)),
+    ])
+    .unwrap()
+}
+
+fn comp(p: f64, sigma: f64, nu: f64, cell: (usize, usize)) -> Component {
+    Component { p, sigma, nu, cell }
+}
+use crate::models::test_ships as ships;
+
 fn one(sigma: f64, nu: f64) -> Mixture {
     Mixture::new(vec![Component {
         p: 1.0,
@@ -27,30 +41,10 @@ fn single_component_is_rayleigh_and_pmax_is_hand_computed() {
 #[test]
 fn q_is_monotone_and_one_at_zero() {
     let mix = Mixture::new(vec![
-        Component {
-            p: 0.3,
-            sigma: 50.0,
-            nu: 0.12,
-            cell: (0, 0),
-        },
-        Component {
-            p: 0.5,
-            sigma: 120.0,
-            nu: 0.09,
-            cell: (1, 0),
-        },
-        Component {
-            p: 0.2,
-            sigma: 300.0,
-            nu: 0.07,
-            cell: (1, 1),
-        },
-        Component {
-            p: 0.1,
-            sigma: 0.0,
-            nu: 0.0,
-            cell: (2, 1),
-        },
+        comp(0.3, 50.0, 0.12, (0, 0)),
+        comp(0.5, 120.0, 0.09, (1, 0)),
+        comp(0.2, 300.0, 0.07, (1, 1)),
+        comp(0.1, 0.0, 0.0, (2, 1)),
     ])
     .unwrap();
     assert_eq!(mix.components.len(), 3, "σ = 0 contributes no peaks");
@@ -69,21 +63,7 @@ fn q_is_monotone_and_one_at_zero() {
 
 #[test]
 fn doubling_the_years_moves_the_maximum_as_predicted() {
-    let mix = Mixture::new(vec![
-        Component {
-            p: 0.6,
-            sigma: 80.0,
-            nu: 0.1,
-            cell: (0, 0),
-        },
-        Component {
-            p: 0.4,
-            sigma: 200.0,
-            nu: 0.08,
-            cell: (0, 1),
-        },
-    ])
-    .unwrap();
+    let mix = two_components();
     let m20 = level(|x| mix.q(x), 1.0 / mix.peaks(20.0), 100.0).unwrap();
     let m40 = level(|x| mix.q(x), 1.0 / mix.peaks(40.0), 100.0).unwrap();
     assert!(m40 > m20);
@@ -157,24 +137,9 @@ fn bisection_finds_roots_to_full_precision() {
 
 #[test]
 fn grouped_speed_sweeps_equal_single_sweeps() {
-    use crate::models::cfe::{RollModel, ShipParticulars, SmithFactor};
-    let ship = Ship::new(ShipParticulars {
-        lpp: 175.0,
-        breadth: 25.4,
-        draught: 9.5,
-        block_coefficient: 0.572,
-        waterplane_coefficient: 0.715,
-        gm: 1.0,
-        kg: 9.5,
-        roll_period: 10.0,
-        roll_split: 0.4,
-        roll_added_damping: 1.0,
-        pitch_damping: 0.0,
-        smith_factor: SmithFactor::Full,
-        roll_model: RollModel::Full,
-        effective_wave_slope: None,
-    })
-    .unwrap();
+    let ship = ships::ship([175.0, 25.4, 9.5, 0.572, 0.715, 1.0, 9.5], |p| {
+        p.roll_period = 10.0;
+    });
     let shape = SpectrumShape::new(1.0).unwrap();
     for spreading in [Spreading::LongCrested, Spreading::Cos2] {
         let many = vbm_unit_moments_speeds(&ship, &[0.0, 5.0, 20.0], 150.0, 8.5, shape, spreading)
@@ -190,21 +155,7 @@ fn grouped_speed_sweeps_equal_single_sweeps() {
 
 #[test]
 fn slope_is_the_derivative_and_newton_levels_match_illinois() {
-    let mix = Mixture::new(vec![
-        Component {
-            p: 0.6,
-            sigma: 80.0,
-            nu: 0.1,
-            cell: (0, 0),
-        },
-        Component {
-            p: 0.4,
-            sigma: 200.0,
-            nu: 0.08,
-            cell: (0, 1),
-        },
-    ])
-    .unwrap();
+    let mix = two_components();
     for m in [10.0, 150.0, 600.0] {
         let h = 1e-4 * m;
         let fd = (mix.q(m + h) - mix.q(m - h)) / (2.0 * h);
@@ -223,24 +174,9 @@ fn slope_is_the_derivative_and_newton_levels_match_illinois() {
 #[allow(clippy::needless_range_loop)]
 fn q_table_recurrence_equals_direct_evaluation() {
     let mix = Mixture::new(vec![
-        Component {
-            p: 0.6,
-            sigma: 80.0,
-            nu: 0.1,
-            cell: (0, 0),
-        },
-        Component {
-            p: 0.3,
-            sigma: 200.0,
-            nu: 0.08,
-            cell: (0, 1),
-        },
-        Component {
-            p: 0.1,
-            sigma: 500.0,
-            nu: 0.06,
-            cell: (1, 1),
-        },
+        comp(0.6, 80.0, 0.1, (0, 0)),
+        comp(0.3, 200.0, 0.08, (0, 1)),
+        comp(0.1, 500.0, 0.06, (1, 1)),
     ])
     .unwrap();
     let t = mix.q_table(10.0, 151, &[1.0, 1.2, 0.8]);

@@ -1,28 +1,17 @@
 use super::*;
-use crate::models::cfe::{RollModel, ShipParticulars, SmithFactor};
+use crate::models::cfe::RollModel;
 use crate::models::external_rao::{from_midship, RaoTable, Reference};
 use crate::models::short_term::ShortTermCase;
+use crate::models::test_ships as ships;
 use proptest::prelude::*;
 
 /// The Halifax-class frigate of the operability template (slope roll model, μ_r = 0.1).
 fn frigate() -> Ship {
-    Ship::new(ShipParticulars {
-        lpp: 124.5,
-        breadth: 14.7,
-        draught: 4.64,
-        block_coefficient: 0.4684,
-        waterplane_coefficient: 0.75,
-        gm: 1.224,
-        kg: 6.44,
-        roll_period: 11.7,
-        roll_split: 0.4,
-        roll_added_damping: 0.1,
-        pitch_damping: 0.0,
-        smith_factor: SmithFactor::Full,
-        roll_model: RollModel::Slope,
-        effective_wave_slope: None,
+    ships::ship([124.5, 14.7, 4.64, 0.4684, 0.75, 1.224, 6.44], |p| {
+        p.roll_period = 11.7;
+        p.roll_added_damping = 0.1;
+        p.roll_model = RollModel::Slope;
     })
-    .unwrap()
 }
 
 fn locations(ship: &Ship) -> Vec<Point> {

@@ -1,25 +1,16 @@
 use super::*;
-use crate::models::cfe::{RollModel, ShipParticulars, SmithFactor};
+use crate::models::test_ships as ships;
 use crate::models::waves::SpectrumShape;
 
 fn ship() -> Ship {
-    Ship::new(ShipParticulars {
-        lpp: 88.0,
-        breadth: 17.1,
-        draught: 2.7,
-        block_coefficient: 0.4,
-        waterplane_coefficient: 0.72,
-        gm: 2.0,
-        kg: 6.0,
-        roll_period: 0.0,
-        roll_split: 0.4,
-        roll_added_damping: 1.0,
-        pitch_damping: 0.0,
-        smith_factor: SmithFactor::Full,
-        roll_model: RollModel::Full,
-        effective_wave_slope: None,
-    })
-    .unwrap()
+    ships::ship([88.0, 17.1, 2.7, 0.4, 0.72, 2.0, 6.0], |_| {})
+}
+
+/// The moments of the long-crested case.
+fn long_crested(hs: f64, tz: f64, kn: f64, mu: f64) -> ShortTermMoments {
+    case(hs, tz, kn, mu, Spreading::LongCrested)
+        .moments()
+        .unwrap()
 }
 
 fn case(hs: f64, tz: f64, kn: f64, mu: f64, spreading: Spreading) -> ShortTermCase {
@@ -48,12 +39,8 @@ fn spreading_weights() {
 
 #[test]
 fn sigma_scales_exactly_with_hs() {
-    let a = case(1.0, 7.0, 20.0, 150.0, Spreading::LongCrested)
-        .moments()
-        .unwrap();
-    let b = case(3.0, 7.0, 20.0, 150.0, Spreading::LongCrested)
-        .moments()
-        .unwrap();
+    let a = long_crested(1.0, 7.0, 20.0, 150.0);
+    let b = long_crested(3.0, 7.0, 20.0, 150.0);
     assert_eq!(a.grid_points, b.grid_points);
     for (x, y) in [
         (a.heave, b.heave),
@@ -70,9 +57,7 @@ fn sigma_scales_exactly_with_hs() {
 #[test]
 fn long_waves_heave_follows_the_sea_and_relative_motion_vanishes() {
     // Tz = 40 s for an 88 m ship: the RAO is ≈ 1 where the energy is.
-    let m = case(2.0, 40.0, 0.0, 180.0, Spreading::LongCrested)
-        .moments()
-        .unwrap();
+    let m = long_crested(2.0, 40.0, 0.0, 180.0);
     let wave_sigma = (0.999_04_f64).sqrt() * 2.0 / 4.0;
     assert!(
         (m.heave.sigma() / wave_sigma - 1.0).abs() < 0.01,
@@ -84,9 +69,7 @@ fn long_waves_heave_follows_the_sea_and_relative_motion_vanishes() {
 
 #[test]
 fn beam_seas_have_no_vbm_and_no_vbm_cycles() {
-    let m = case(2.0, 7.0, 10.0, 90.0, Spreading::LongCrested)
-        .moments()
-        .unwrap();
+    let m = long_crested(2.0, 7.0, 10.0, 90.0);
     assert_eq!(m.vbm.sigma(), 0.0);
     assert_eq!(m.vbm.tz_response(), None);
     assert_eq!(m.vbm.nu0(), 0.0);
@@ -100,12 +83,8 @@ fn beam_seas_have_no_vbm_and_no_vbm_cycles() {
 
 #[test]
 fn heading_mirror_gives_the_same_centreline_amplitudes() {
-    let a = case(2.0, 7.0, 25.0, 120.0, Spreading::LongCrested)
-        .moments()
-        .unwrap();
-    let b = case(2.0, 7.0, 25.0, 240.0, Spreading::LongCrested)
-        .moments()
-        .unwrap();
+    let a = long_crested(2.0, 7.0, 25.0, 120.0);
+    let b = long_crested(2.0, 7.0, 25.0, 240.0);
     for (x, y) in [
         (a.heave, b.heave),
         (a.pitch, b.pitch),
@@ -118,9 +97,7 @@ fn heading_mirror_gives_the_same_centreline_amplitudes() {
 
 #[test]
 fn short_crested_seas_spread_roll_into_head_seas() {
-    let lc = case(2.0, 7.0, 10.0, 180.0, Spreading::LongCrested)
-        .moments()
-        .unwrap();
+    let lc = long_crested(2.0, 7.0, 10.0, 180.0);
     let sc = case(2.0, 7.0, 10.0, 180.0, Spreading::Cos2)
         .moments()
         .unwrap();
@@ -154,9 +131,7 @@ fn grid_is_converged() {
 
 #[test]
 fn no_peaks_without_a_reference_period() {
-    let m = case(2.0, 7.0, 10.0, 150.0, Spreading::LongCrested)
-        .moments()
-        .unwrap();
+    let m = long_crested(2.0, 7.0, 10.0, 150.0);
     let rule = PeakRule {
         reference_period: 0.0,
         basis: PeakBasis::Wave,

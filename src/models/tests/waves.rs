@@ -4,49 +4,42 @@ fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
 
+/// The shape of γ with its Tz/Tp and T1/Tp checked to 5e-7.
+fn shape_with_ratios(gamma: f64, tz_tp: f64, t1_tp: f64) -> SpectrumShape {
+    let s = SpectrumShape::new(gamma).unwrap();
+    for (got, want) in [(s.tz_over_tp(), tz_tp), (s.t1_over_tp(), t1_tp)] {
+        assert!((got - want).abs() < 5e-7, "γ {gamma}: {got} vs {want}");
+    }
+    s
+}
+
 #[test]
 fn pm_normalisation_and_period_ratios() {
-    let s = SpectrumShape::new(1.0).unwrap();
+    let s = shape_with_ratios(1.0, 0.710_371, 0.771_771);
     assert_eq!(s.c_gamma(), 1.0);
-    assert!(
-        (s.tz_over_tp() - 0.710_371).abs() < 5e-7,
-        "{}",
-        s.tz_over_tp()
-    );
-    assert!(
-        (s.t1_over_tp() - 0.771_771).abs() < 5e-7,
-        "{}",
-        s.t1_over_tp()
-    );
 }
 
 #[test]
 fn jonswap_33_ratios_and_exact_normalisation() {
-    let s = SpectrumShape::new(3.3).unwrap();
-    assert!(
-        (s.tz_over_tp() - 0.777_399).abs() < 5e-7,
-        "{}",
-        s.tz_over_tp()
-    );
-    assert!(
-        (s.t1_over_tp() - 0.834_328).abs() < 5e-7,
-        "{}",
-        s.t1_over_tp()
-    );
+    let s = shape_with_ratios(3.3, 0.777_399, 0.834_328);
     // docs/models/cfe.md §6: exact C(3.3) = 0.655 760, not 1 − 0.287 ln γ = 0.657 344.
     assert!((s.c_gamma() - 0.655_760).abs() < 5e-7, "{}", s.c_gamma());
 }
 
 /// Integrates S over [0, ∞) numerically on a fine grid with the analytic ω⁻⁵ tail.
-fn m0_numeric(ss: &SeaState) -> f64 {
-    let hi = 30.0 * ss.omega_p();
-    let g = Grid::simpson(1e-6, hi, 200_001).unwrap();
-    let body: f64 = g
-        .omega
+/// Σ S(ω_i) w_i on a grid.
+fn spectral_sum(ss: &SeaState, g: &Grid) -> f64 {
+    g.omega
         .iter()
         .zip(&g.weight)
         .map(|(w, c)| ss.density(*w) * c)
-        .sum();
+        .sum()
+}
+
+fn m0_numeric(ss: &SeaState) -> f64 {
+    let hi = 30.0 * ss.omega_p();
+    let g = Grid::simpson(1e-6, hi, 200_001).unwrap();
+    let body = spectral_sum(ss, &g);
     // tail: S ≈ C (5/16) Hs² ωp⁴ ω⁻⁵ → ∫ = C (5/64) Hs² ωp⁴ hi⁻⁴ (exp factor ≈ 1)
     let c = ss.shape().c_gamma();
     body + c * 5.0 / 64.0 * ss.hs().powi(2) * ss.omega_p().powi(4) / hi.powi(4)
@@ -99,12 +92,7 @@ fn truncated_range_holds_0_99904_of_pm() {
     let ss = SeaState::from_tz(1.0, 6.0, SpectrumShape::new(1.0).unwrap()).unwrap();
     let (lo, hi) = ss.integration_range();
     let g = Grid::simpson(lo, hi, 6401).unwrap();
-    let m0: f64 = g
-        .omega
-        .iter()
-        .zip(&g.weight)
-        .map(|(w, c)| ss.density(*w) * c)
-        .sum();
+    let m0 = spectral_sum(&ss, &g);
     assert!((m0 * 16.0 - 0.999_04).abs() < 1e-5, "{}", m0 * 16.0);
 }
 
