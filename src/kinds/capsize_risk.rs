@@ -454,15 +454,20 @@ fn samples(
     }
     let mut bad = Vec::new();
     for r in ctx.list("Samples") {
-        let g = |k: &str| r.num(k).unwrap_or(f64::NAN);
-        match assign.key(
-            g("speed_kn"),
-            g("heading_deg"),
-            g("hs_m"),
-            g("tp_s"),
-            g("max_roll_deg"),
-        ) {
-            Ok(k) => samples.entry(k).or_default().push(g("max_roll_deg")),
+        let values: Result<Vec<f64>, Problem> =
+            ["speed_kn", "heading_deg", "hs_m", "tp_s", "max_roll_deg"]
+                .iter()
+                .map(|k| r.need(k, "Samples"))
+                .collect();
+        let v = match values {
+            Ok(v) => v,
+            Err(p) => {
+                bad.push(p);
+                continue;
+            }
+        };
+        match assign.key(v[0], v[1], v[2], v[3], v[4]) {
+            Ok(k) => samples.entry(k).or_default().push(v[4]),
             Err(m) => bad.push(Problem::cell("Samples", r.row, 0, m)),
         }
     }

@@ -241,19 +241,22 @@ fn group_bands(records: &[Record]) -> Result<Vec<(Band, u32)>, Vec<Problem>> {
     let mut out: Vec<(Band, u32)> = Vec::new();
     for r in records {
         let at = |c: u32, m: String| Problem::cell(PROFILE_SHEET, r.row, c, m);
-        let (from, to) = (
-            r.num("hs_from_m").unwrap_or(f64::NAN),
-            r.num("hs_to_m").unwrap_or(f64::NAN),
-        );
-        let pr = r.num("probability").unwrap_or(f64::NAN);
-        if to.is_nan() || from.is_nan() || to <= from {
+        let need = |k: &str| r.need(k, PROFILE_SHEET);
+        let (from, to, pr) = match (need("hs_from_m"), need("hs_to_m"), need("probability")) {
+            (Ok(f), Ok(t), Ok(p)) => (f, t, p),
+            (f, t, p) => {
+                problems.extend([f.err(), t.err(), p.err()].into_iter().flatten());
+                continue;
+            }
+        };
+        if to <= from {
             problems.push(at(
                 1,
                 format!("hs_to_m {to} must be above hs_from_m {from}"),
             ));
             continue;
         }
-        if pr.is_nan() || pr < 0.0 {
+        if pr < 0.0 {
             problems.push(at(4, format!("a probability must be ≥ 0, found {pr}")));
             continue;
         }

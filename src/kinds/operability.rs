@@ -443,10 +443,14 @@ fn external_tables(
     ];
     let mut groups: Vec<((f64, f64), Vec<&Record>)> = Vec::new();
     for r in recs {
-        let key = (
-            r.num("speed_kn").unwrap_or(f64::NAN),
-            r.num("heading_deg").unwrap_or(f64::NAN).rem_euclid(360.0),
-        );
+        let (speed, heading) = match (r.need("speed_kn", sheet), r.need("heading_deg", sheet)) {
+            (Ok(v), Ok(h)) => (v, h),
+            (v, h) => {
+                problems.extend([v.err(), h.err()].into_iter().flatten());
+                continue;
+            }
+        };
+        let key = (speed, heading.rem_euclid(360.0));
         match groups
             .iter_mut()
             .find(|(k, _)| (k.0 - key.0).abs() <= 1e-9 && (k.1 - key.1).abs() <= 1e-9)
@@ -460,7 +464,13 @@ fn external_tables(
         let mut omega: Vec<f64> = Vec::new();
         let mut motions = Vec::new();
         for r in &rows {
-            let w = r.num("omega_rad_s").unwrap_or(f64::NAN);
+            let w = match r.need("omega_rad_s", sheet) {
+                Ok(w) => w,
+                Err(p) => {
+                    problems.push(p);
+                    continue;
+                }
+            };
             if let Some(prev) = omega.last().filter(|p| w <= **p) {
                 problems.push(Problem::cell(
                     sheet,

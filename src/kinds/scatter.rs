@@ -66,10 +66,15 @@ pub fn normalise_list(
     let mut problems = Vec::new();
     let mut out: Vec<(f64, f64, u32)> = Vec::new();
     for r in records {
-        let v = r.num(value_key).unwrap_or(f64::NAN);
+        let (v, p) = match (r.need(value_key, sheet), r.need("probability", sheet)) {
+            (Ok(v), Ok(p)) => (v, p),
+            (v, p) => {
+                problems.extend([v.err(), p.err()].into_iter().flatten());
+                continue;
+            }
+        };
         let v = if heading { v.rem_euclid(360.0) } else { v };
-        let p = r.num("probability").unwrap_or(f64::NAN);
-        if p.is_nan() || p < 0.0 {
+        if p < 0.0 {
             problems.push(Problem::cell(
                 sheet,
                 r.row,

@@ -737,6 +737,14 @@ impl Record {
             .and_then(|v| v.as_ref())
             .and_then(Val::num)
     }
+    /// A number the record must have (a required column), or a problem at its row.
+    ///
+    /// # Errors
+    /// The cell is blank or not a number.
+    pub fn need(&self, key: &str, sheet: &str) -> Result<f64, Problem> {
+        self.num(key)
+            .ok_or_else(|| Problem::cell(sheet, self.row, 0, format!("'{key}' needs a number")))
+    }
     /// A name of the record.
     pub fn text(&self, key: &str) -> Option<&str> {
         match self.values.get(key) {

@@ -350,6 +350,12 @@ impl AvailabilityCase {
     /// peaks σ √(2 ln N) (docs/models/waves.md §6) and horizontal σ_h² = σ_x² + σ_y²
     /// (docs/models/responses.md §1).
     ///
+    /// # Formula
+    /// ```text
+    /// availability = Σ_i Σ_(Hs,Tz) p(μ_i) p(Hs,Tz) Γ,
+    /// Γ = [max_v peak(σ_z̈) ≤ a_v,lim] · [max_h peak(√(σ_ẍ² + σ_ÿ²)) ≤ a_h,lim]
+    /// ```
+    ///
     /// # Errors
     /// A degenerate sea state or heading.
     pub fn evaluate(&self) -> Result<Availability, ModelError> {

@@ -43,20 +43,40 @@ pub struct Gumbel {
 
 impl Gumbel {
     /// F(X) = exp(−exp(−(X − b)/a)) [S] (docs/models/capsize.md).
+    ///
+    /// # Formula
+    /// ```text
+    /// F(X) = exp(−exp(−(X − b)/a))
+    /// ```
     pub fn cdf(&self, x: f64) -> f64 {
         (-(-(x - self.b) / self.a).exp()).exp()
     }
     /// Mean b + 0.5772 a [S] (docs/models/capsize.md).
+    ///
+    /// # Formula
+    /// ```text
+    /// mean = b + 0.5772 a
+    /// ```
     pub fn mean(&self) -> f64 {
         self.b + EULER * self.a
     }
     /// Standard deviation π a / √6 [S] (docs/models/capsize.md).
+    ///
+    /// # Formula
+    /// ```text
+    /// sd = π a / √6
+    /// ```
     pub fn sd(&self) -> f64 {
         PI * self.a / 6f64.sqrt()
     }
     /// The distribution of the maximum over `ratio` = D / D_s times the duration [S]
     /// (docs/models/capsize.md):
     /// F_D = F^(D/D_s), i.e. b_D = b + a ln(D/D_s), same scale.
+    ///
+    /// # Formula
+    /// ```text
+    /// b_D = b + a ln(D/D_s),  a unchanged   (F_D = F^(D/D_s))
+    /// ```
     pub fn for_duration(&self, ratio: f64) -> Gumbel {
         Gumbel {
             b: self.b + self.a * ratio.ln(),
@@ -65,6 +85,11 @@ impl Gumbel {
     }
     /// Scales both parameters: the study's linear-response assumption for unsimulated lower Hs
     /// [S] (docs/models/capsize.md).
+    ///
+    /// # Formula
+    /// ```text
+    /// a' = a Hs/Hs_sim,  b' = b Hs/Hs_sim
+    /// ```
     pub fn scaled(&self, f: f64) -> Gumbel {
         Gumbel {
             b: self.b * f,
@@ -75,6 +100,12 @@ impl Gumbel {
 
 /// Fits a Gumbel distribution to the maxima of one condition (≥ 3 samples) [S]
 /// (docs/models/capsize.md): the study's least squares on the Gumbel plot, or maximum likelihood.
+///
+/// # Formula
+/// ```text
+/// lsq-study: y_i = −ln(−ln(i/(N+1))) regressed on X_i over the fit range, y = (X − b)/â,
+/// a = â (1 − 0.64/N);   mle: a = X̄ − Σ X e^(−X/a)/Σ e^(−X/a),  b = −a ln(mean e^(−X/a))
+/// ```
 ///
 /// # Errors
 /// Fewer than 3 samples, or samples that are all equal.
@@ -172,6 +203,12 @@ pub fn fit(samples: &[f64], s: &FitSettings) -> Result<Gumbel, ModelError> {
 /// Capsize probability of one condition in the exposure duration and its sample-size
 /// standard deviation (docs/models/capsize.md): P = 1 − exp(−exp(−(φ_c − b_D)/a)), var(b) ≈ 1.16
 /// a²/N, var(a) ≈ 1.45 a²/N (the seed's Monte-Carlo estimates), propagated linearly.
+///
+/// # Formula
+/// ```text
+/// P = 1 − exp(−exp(−(φ_c − b_D)/a)),  b_D = b + a ln(D/D_s),
+/// var(P) = (∂P/∂b)² 1.16 a²/N + (∂P/∂a)² 1.45 a²/N
+/// ```
 pub fn capsize_probability(
     g: &Gumbel,
     capsize_angle: f64,
@@ -192,6 +229,19 @@ pub fn capsize_probability(
 
 /// Annual probability from the probability per exposure: 1 − (1 − P)^(8766 f_sea / D) [S]
 /// (docs/models/capsize.md).
+///
+/// # Formula
+/// ```text
+/// P_year = 1 − (1 − P)^(8766 f_sea / D)
+/// ```
+///
+/// # Examples
+/// ```
+/// use seakeep::models::capsize::annual;
+/// // the study: 2e-7 per hour at 33 % time at sea is about 6e-4 per year
+/// let p = annual(2e-7, 0.33, 1.0);
+/// assert!((p - 5.8e-4).abs() < 1e-5);
+/// ```
 pub fn annual(p_exposure: f64, fraction_at_sea: f64, exposure_h: f64) -> f64 {
     let n = 8766.0 * fraction_at_sea / exposure_h;
     -((-p_exposure).ln_1p() * n).exp_m1()

@@ -328,10 +328,20 @@ impl Ship {
         self.r_e
     }
     /// Froude number V / √(g L).
+    ///
+    /// # Formula
+    /// ```text
+    /// Fn = V / √(g Lpp)
+    /// ```
     pub fn froude_number(&self, speed_m_s: f64) -> f64 {
         speed_m_s / (G * self.p.lpp).sqrt()
     }
     /// Heave and pitch natural frequency √(g / (2T)), rad/s.
+    ///
+    /// # Formula
+    /// ```text
+    /// ω_n = √(g / (2T))
+    /// ```
     pub fn heave_natural_frequency(&self) -> f64 {
         (G / (2.0 * self.p.draught)).sqrt()
     }
@@ -366,6 +376,13 @@ impl Ship {
     }
 
     /// Complex RAOs at wave frequency ω (> 0) for one condition, with the ship's damping.
+    ///
+    /// # Formula
+    /// ```text
+    /// H_heave = q sin(u_s)/u_s,   H_pitch = −i q 24/(c² L³) (sin u_s − u_s cos u_s),   q = f_c/D
+    /// H_roll = M_c / [C44 (1 − ω_e²/ω_N²) + i ω_e B44]
+    /// |H_VBM| = |Φ_M| ρ g B0 L²      (docs/models/cfe.md §2–4)
+    /// ```
     pub fn rao(&self, cond: &Condition, omega: f64) -> Rao {
         // The pitch-stabilisation bell is only needed when c_p > 0.
         self.parts(cond, omega, self.p.pitch_damping > 0.0)
@@ -582,6 +599,11 @@ impl Ship {
 
     /// |VBM| amidships at ω [V] (docs/models/cfe.md §4), N·m per m, with ω_e: the VBM alone, for
     /// the long-term statistics that need nothing else.
+    ///
+    /// # Formula
+    /// ```text
+    /// |H_VBM| = κ (1 − kT)/(k_e L)² [1 − cos(k_e L/2) − (k_e L/4) sin(k_e L/2)] F_V F_C |cos μ|^(1/3) ρ g B0 L²
+    /// ```
     pub fn vbm(&self, cond: &Condition, omega: f64) -> (f64, f64) {
         let l = self.p.lpp;
         let k = omega * omega / G;
@@ -619,6 +641,11 @@ impl Ship {
 
     /// The speed factor F_V |F_C| of the VBM at ω and ω_e for a speed (m/s) and cos μ:
     /// |VBM| = [`Ship::vbm_base`] × this.
+    ///
+    /// # Formula
+    /// ```text
+    /// F_V F_C = (1 + 3 Fn²) · ((1 − ψ)² + 0.6 α (2 − ψ)),   ψ = 2.5 (1 − max(C_B, 0.6))
+    /// ```
     pub fn vbm_speed_factor(&self, speed: f64, cos_mu: f64, omega: f64) -> (f64, f64) {
         let alpha = 1.0 - omega * speed * cos_mu / G;
         let fn2 = speed * speed / (G * self.p.lpp);
@@ -673,6 +700,12 @@ impl Ship {
 
     /// The published magnitude of the full roll model's exciting moment (docs/models/cfe.md §3), for
     /// testing against the complex Haskind form.
+    ///
+    /// # Formula
+    /// ```text
+    /// |M_c| = |sin μ| √(ρ g²/ω_f) (2/k_e) √(b0 s1² + b1 s2² + 2 √(b0 b1) s1 s2 cos(k_e L/2)),
+    /// s1 = sin(δ L k_e/2),  s2 = sin((1 − δ) L k_e/2)
+    /// ```
     pub fn roll_exciting_moment_magnitude(&self, cond: &Condition, omega: f64) -> f64 {
         let k = omega * omega / G;
         let omega_e = omega * (1.0 - omega * cond.speed * cond.cos_mu / G);
@@ -848,6 +881,12 @@ impl HeavePitchTerms {
 
 impl Ship {
     /// Evaluates the printed magnitude formulas of docs/models/cfe.md §2 (k_e L > 0 required).
+    ///
+    /// # Formula
+    /// ```text
+    /// A = 2 sin(k B α²/2) e^(−kTα²),  f = √((1 − kT)² + (A²/(kBα³))²),
+    /// η = 1/√((1 − 2kTα²)² + (A²/(kBα²))²),  F = κ f sin(u)/u,  G = κ f 24 (sin u − u cos u)/((k_e L)² L)
+    /// ```
     pub fn heave_pitch_terms(&self, cond: &Condition, omega: f64) -> HeavePitchTerms {
         let (l, t, bb) = (self.p.lpp, self.p.draught, self.box_breadth);
         let k = omega * omega / G;
@@ -876,12 +915,37 @@ impl Ship {
 
 /// IMO estimate of the natural roll period T_N = 2 C B / √GM,
 /// C = 0.373 + 0.023 B/T − 0.043 L/100 [S] (docs/models/cfe.md §3).
+///
+/// # Formula
+/// ```text
+/// T_N = 2 C B0 / √GM,   C = 0.373 + 0.023 B0/T − 0.043 L/100
+/// ```
+///
+/// # Examples
+/// ```
+/// use seakeep::models::cfe::imo_roll_period;
+/// // the Halifax-class frigate: L 124.5 m, B0 14.7 m, T 4.64 m, GM 1.224 m
+/// let t = imo_roll_period(124.5, 14.7, 4.64, 1.224);
+/// assert!((t - 10.43).abs() < 0.005);
+/// ```
 pub fn imo_roll_period(lpp: f64, breadth: f64, draught: f64, gm: f64) -> f64 {
     let c = 0.373 + 0.023 * breadth / draught - 0.043 * lpp / 100.0;
     2.0 * c * breadth / gm.sqrt()
 }
 
 /// Block coefficient from displacement: C_B = Δ / (1.025 L B0 T) (Δ in t) (docs/WORKBOOKS.md §0).
+///
+/// # Formula
+/// ```text
+/// C_B = Δ / (1.025 L B0 T)   (Δ in t, lengths in m)
+/// ```
+///
+/// # Examples
+/// ```
+/// use seakeep::models::cfe::block_coefficient_from_displacement;
+/// let cb = block_coefficient_from_displacement(4077.0, 124.5, 14.7, 4.64);
+/// assert!((cb - 0.4684).abs() < 5e-5);
+/// ```
 pub fn block_coefficient_from_displacement(
     displacement_t: f64,
     lpp: f64,

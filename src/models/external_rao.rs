@@ -19,6 +19,11 @@ pub enum PhaseConvention {
 impl PhaseConvention {
     /// The complex RAO of an amplitude and a phase in degrees [S] (docs/CONTRACT.md §3: seakeep's phases
     /// lead; docs/WORKBOOKS.md §4: a table declares lead or lag).
+    ///
+    /// # Formula
+    /// ```text
+    /// lead: H = A e^(iφ);   lag: H = A e^(−iφ)
+    /// ```
     pub fn complex(self, amplitude: f64, phase_deg: f64) -> Complex64 {
         let phi = phase_deg.to_radians();
         let phi = match self {
@@ -45,6 +50,12 @@ pub type Motions = [Complex64; 3];
 /// centreline with phases relative to the crest at midship [R] (docs/models/responses.md §1, §2):
 /// the phases are shifted by the wave phase at `r`, e^{−ik(x_r cos μ + y_r sin μ)}, and the
 /// vertical motion of `r`, H_w + x_r H_θ + y_r H_φ, gives the heave at midship.
+///
+/// # Formula
+/// ```text
+/// H_θ, H_φ ← H_θ(r), H_φ(r) · e^(−ik(x_r cos μ + y_r sin μ)),
+/// H_w ← H_w(r) e^(−ik(x_r cos μ + y_r sin μ)) − x_r H_θ − y_r H_φ
+/// ```
 pub fn to_midship(h: Motions, k: f64, cos_mu: f64, sin_mu: f64, r: Reference) -> Motions {
     let shift = Complex64::from_polar(1.0, -k * (r.x_m * cos_mu + r.y * sin_mu));
     let [w, p, q] = h.map(|z| z * shift);

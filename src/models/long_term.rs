@@ -145,11 +145,21 @@ impl Mixture {
     }
 
     /// Q(M) of the linear moment.
+    ///
+    /// # Formula
+    /// ```text
+    /// Q(M) = Σ p ν exp(−M²/(2σ²)) / Σ p ν
+    /// ```
     pub fn q(&self, m: f64) -> f64 {
         self.q_scaled(m, 1.0)
     }
 
     /// Number of peaks in `years`: N = years · 365.25 · 86400 · Σ p ν [S] (docs/models/long_term.md).
+    ///
+    /// # Formula
+    /// ```text
+    /// N = years · 365.25 · 86 400 · Σ p ν
+    /// ```
     pub fn peaks(&self, years: f64) -> f64 {
         years * YEAR_S * self.rate
     }
@@ -450,6 +460,11 @@ impl Weibull {
 /// available): the sag/hog ratio r of the IACS UR S11 rule wave moments, increased by a
 /// bow-flare coefficient, ε = (r − 1)/(r + 1), r = 0.11 (C_B' + 0.7)/(0.19 C_B') (1 + f),
 /// C_B' = max(C_B, 0.6). Peaks map to M_sag = M (1 + ε), M_hog = M (1 − ε).
+///
+/// # Formula
+/// ```text
+/// ε = (r − 1)/(r + 1),   r = 0.11 (C_B' + 0.7)/(0.19 C_B') (1 + f),   C_B' = max(C_B, 0.6)
+/// ```
 pub fn hog_sag_epsilon(block_coefficient: f64, bow_flare_coefficient: f64) -> f64 {
     let cbp = block_coefficient.max(0.6);
     let r = 0.11 * (cbp + 0.7) / (0.19 * cbp) * (1.0 + bow_flare_coefficient);
@@ -459,6 +474,11 @@ pub fn hog_sag_epsilon(block_coefficient: f64, bow_flare_coefficient: f64) -> f6
 /// Whipping exceedance [E] (docs/models/long_term.md): a fraction r_w of the peaks carries whipping
 /// with standard deviation s_w σ, so those peaks are Rayleigh with σ √(1 + s_w²):
 /// Q_whip(M) = (1 − r_w) Q(M) + r_w Q_σtot(M).
+///
+/// # Formula
+/// ```text
+/// Q_whip(M) = (1 − r_w) Q(M) + r_w Q_{σ√(1 + s_w²)}(M)
+/// ```
 pub fn q_whipping(mix: &Mixture, m: f64, fraction: f64, std_ratio: f64) -> f64 {
     if fraction == 0.0 {
         return mix.q(m);
@@ -468,6 +488,20 @@ pub fn q_whipping(mix: &Mixture, m: f64, fraction: f64, std_ratio: f64) -> f64 {
 
 /// IACS UR S11 wave bending moments amidships [S], kN·m: (hogging, sagging magnitude), `None`
 /// outside 90–500 m (docs/models/long_term.md).
+///
+/// # Formula
+/// ```text
+/// C_w = 10.75 − ((300 − L)/100)^1.5 (90–300 m), 10.75 (300–350 m), 10.75 − ((L − 350)/150)^1.5 (350–500 m)
+/// M_hog = 0.19 C_w L² B0 C_B',   M_sag = 0.11 C_w L² B0 (C_B' + 0.7)   kN·m
+/// ```
+///
+/// # Examples
+/// ```
+/// use seakeep::models::long_term::iacs_rule_moments;
+/// let (hog, sag) = iacs_rule_moments(175.0, 25.4, 0.572).unwrap();
+/// assert!(sag > hog && hog > 0.0);
+/// assert!(iacs_rule_moments(80.0, 12.0, 0.5).is_none()); // below 90 m
+/// ```
 pub fn iacs_rule_moments(lpp: f64, breadth: f64, block_coefficient: f64) -> Option<(f64, f64)> {
     let l = lpp;
     let cw = if (90.0..=300.0).contains(&l) {

@@ -292,6 +292,11 @@ impl QuadraticExp {
 }
 
 /// `sin(u)/u`, with the series 1 − u²/6 for |u| < 1e-3 (docs/models/cfe.md §2).
+///
+/// # Formula
+/// ```text
+/// sinc u = sin(u)/u,  → 1 − u²/6 + u⁴/120 for |u| < 1e-3
+/// ```
 pub fn sinc(u: f64) -> f64 {
     if u.abs() < 1e-3 {
         1.0 - u * u / 6.0
@@ -303,6 +308,11 @@ pub fn sinc(u: f64) -> f64 {
 /// Cosine and sine of a heading in degrees, exact at multiples of 90° (docs/models/cfe.md §2.1) and
 /// exactly mirrored: for μ in (180°, 360°) the values of 360° − μ with the sine negated, so that
 /// μ and 360° − μ give bit-identical mirrored responses.
+///
+/// # Formula
+/// ```text
+/// (cos μ, sin μ), exact 0 and ±1 at multiples of 90°; μ in (180°, 360°) as (cos(360° − μ), −sin(360° − μ))
+/// ```
 pub fn heading_cos_sin(heading_deg: f64) -> (f64, f64) {
     let h = heading_deg.rem_euclid(360.0);
     if h > 180.0 {
@@ -322,6 +332,11 @@ pub fn heading_cos_sin(heading_deg: f64) -> (f64, f64) {
 }
 
 /// Phase of a complex number in degrees, in (−180°, 180°] (docs/CONTRACT.md §3).
+///
+/// # Formula
+/// ```text
+/// phase = arg H · 180/π  ∈ (−180°, 180°]
+/// ```
 pub fn phase_deg(z: num_complex::Complex64) -> f64 {
     let p = z.im.atan2(z.re).to_degrees();
     if p <= -180.0 {

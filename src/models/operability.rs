@@ -934,6 +934,11 @@ impl OperabilityCase {
     /// Computes the operability of every mission and of all criteria together
     /// Σ_V Σ_μ Σ_(Hs,T) p(V) p(μ) p(Hs,T) [Hs ≤ Hs_lim(V, μ, T)] [S] (docs/WORKBOOKS.md §4).
     ///
+    /// # Formula
+    /// ```text
+    /// operability = Σ_V Σ_μ Σ_(Hs,T) p(V) p(μ) p(Hs,T) [Hs ≤ Hs_lim(V, μ, T)]
+    /// ```
+    ///
     /// # Errors
     /// A degenerate sea state or condition, a heading missing from the external table, or a
     /// formula that cannot be evaluated.
@@ -1144,6 +1149,11 @@ pub fn bisect(
 /// The Hs at which an event rate per hour reaches `limit` [S] (docs/models/responses.md §2): the
 /// rate 3600 ν_r exp(−a/Hs²) has ν_r independent of Hs, so Hs = √(a / ln(3600 ν_r/limit));
 /// `None` when the rate never reaches the limit.
+///
+/// # Formula
+/// ```text
+/// rate(Hs) = 3600 ν_r exp(−a/Hs²)  ⇒  Hs_lim = √(a / ln(3600 ν_r / limit))
+/// ```
 pub fn event_limit(
     response: Response,
     m: &PointMoments,
@@ -1180,6 +1190,11 @@ pub fn event_limit(
 /// The Hs at which the MSI reaches `limit` % [S] (docs/models/responses.md §3): ā scales with Hs and
 /// ω̄ does not, so log10 Hs = μ_MSI + 0.4 Φ⁻¹(limit/100) − log10 ā₁; `None` for limits of
 /// 100 % or more or a zero acceleration.
+///
+/// # Formula
+/// ```text
+/// log10 Hs_lim = μ_MSI + 0.4 Φ⁻¹(limit/100) − log10 ā₁
+/// ```
 pub fn msi_limit(acc_vertical: &Moments, limit_pct: f64) -> Option<f64> {
     use statrs::distribution::{ContinuousCDF, Normal};
     if acc_vertical.m0 <= 0.0 || acc_vertical.m2 <= 0.0 || limit_pct >= 100.0 {

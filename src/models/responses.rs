@@ -133,6 +133,11 @@ impl PointRao {
 }
 
 /// Evaluates the point transfer functions from the ship RAOs.
+///
+/// # Formula
+/// ```text
+/// H_z = H_w + x_m H_θ + y H_φ,   H_x = −z' H_θ,   H_y = −z' H_φ
+/// ```
 pub fn point_rao(
     rao: &Rao,
     cond: &Condition,
@@ -269,6 +274,19 @@ impl PointMoments {
 
 /// Ochi's threshold velocity for slamming, v_th = 0.093 √(g Lpp) m/s [S]
 /// (docs/models/responses.md §2).
+///
+/// # Formula
+/// ```text
+/// v_th = 0.093 √(g Lpp)
+/// ```
+///
+/// # Examples
+/// ```
+/// use seakeep::models::responses::slam_threshold_velocity;
+/// // Ochi: 12 ft/s for a 520 ft ship
+/// let v = slam_threshold_velocity(520.0 * 0.3048);
+/// assert!((v / 0.3048 - 12.0).abs() < 0.05);
+/// ```
 pub fn slam_threshold_velocity(lpp: f64) -> f64 {
     0.093 * (G * lpp).sqrt()
 }
@@ -313,6 +331,11 @@ impl EventRates {
         }
     }
     /// Expected number of events with probability `p` per cycle in `duration` seconds.
+    ///
+    /// # Formula
+    /// ```text
+    /// n = T ν_r P
+    /// ```
     pub fn events(&self, p: f64, duration: f64) -> f64 {
         duration * self.nu_r * p
     }
@@ -321,6 +344,12 @@ impl EventRates {
 /// Motion sickness incidence (O'Hanlon & McCauley, Lloyd's form) in %, 2-hour exposure [S]
 /// (docs/models/responses.md §3), from the vertical-acceleration moments (m/s²). Zero acceleration
 /// gives 0 %.
+///
+/// # Formula
+/// ```text
+/// ā = 0.798 √m0/g,  ω̄ = √(m2/m0),  μ = −0.819 + 2.32 (log10 ω̄)²,
+/// MSI = 100 Φ((log10 ā − μ)/0.4)
+/// ```
 pub fn msi_pct(acc_vertical: &Moments) -> f64 {
     if acc_vertical.m0 <= 0.0 || acc_vertical.m2 <= 0.0 {
         return 0.0;
@@ -344,6 +373,11 @@ pub fn msi_from(a_bar_g: f64, omega_bar: f64) -> f64 {
 
 /// Motion-induced interruptions per hour (Graham, small-angle form) [S, R]
 /// (docs/models/responses.md §4) from the moments of X1 and X2 (m/s²).
+///
+/// # Formula
+/// ```text
+/// MII = 3600 Σ_j ν_j exp(−(g l/h)²/(2σ_j²)),   σ_j² = m0(X_j),  ν_j = √(m2/m0)(X_j)/(2π)
+/// ```
 pub fn mii_per_hour(x1: &Moments, x2: &Moments, operator: &Operator) -> f64 {
     let threshold = G * operator.tipping();
     [x1, x2]

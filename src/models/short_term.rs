@@ -369,6 +369,11 @@ impl PointStatistics {
 }
 
 /// Converts m/s² to g.
+///
+/// # Formula
+/// ```text
+/// a_g = a / g
+/// ```
 pub fn in_g(a: f64) -> f64 {
     a / G
 }

@@ -20,6 +20,19 @@ pub const BUCKLEY_STEEPNESS: f64 = 0.049;
 /// Encounter frequency ω_e = ω − k V cos μ with k = ω²/g [V] (docs/models/waves.md §1).
 ///
 /// `cos_mu` is the cosine of the heading (0° following, 180° head seas); ω_e is signed.
+///
+/// # Formula
+/// ```text
+/// ω_e = ω − k V cos μ,   k = ω²/g
+/// ```
+///
+/// # Examples
+/// ```
+/// use seakeep::models::waves::encounter_frequency;
+/// // head seas (cos μ = −1) at 10 m/s: ω_e = 0.6 + 0.6²/9.81 · 10
+/// let we = encounter_frequency(0.6, 10.0, -1.0);
+/// assert!((we - (0.6 + 0.36 / 9.81 * 10.0)).abs() < 1e-12);
+/// ```
 pub fn encounter_frequency(omega: f64, speed_m_s: f64, cos_mu: f64) -> f64 {
     omega * (1.0 - omega * speed_m_s * cos_mu / G)
 }
@@ -115,6 +128,12 @@ impl SpectrumShape {
     }
 
     /// Spectral density S(ω) in m²·s for Hs and ω_p.
+    ///
+    /// # Formula
+    /// ```text
+    /// S(ω) = C(γ) (5/16) Hs² ω_p⁴ ω⁻⁵ exp(−(5/4)(ω/ω_p)⁻⁴) γ^r,
+    /// r = exp(−(ω − ω_p)²/(2σ²ω_p²)), σ = 0.07 (ω ≤ ω_p) or 0.09
+    /// ```
     pub fn density(&self, hs: f64, omega_p: f64, omega: f64) -> f64 {
         if omega <= 0.0 {
             return 0.0;
@@ -202,10 +221,20 @@ impl SeaState {
         self.shape.density(self.hs, self.omega_p(), omega)
     }
     /// Nominal steepness H/λ = 2π Hs / (g Tp²) (docs/models/waves.md §7).
+    ///
+    /// # Formula
+    /// ```text
+    /// H/λ = 2π Hs / (g Tp²)
+    /// ```
     pub fn steepness(&self) -> f64 {
         2.0 * PI * self.hs / (G * self.tp * self.tp)
     }
     /// The integration range [0.2 ω_p, 6 ω_p] (docs/models/waves.md §3).
+    ///
+    /// # Formula
+    /// ```text
+    /// [ω_lo, ω_hi] = [0.2 ω_p, 6 ω_p],   ω_p = 2π/Tp
+    /// ```
     pub fn integration_range(&self) -> (f64, f64) {
         (GRID_LOW * self.omega_p(), GRID_HIGH * self.omega_p())
     }
@@ -226,6 +255,11 @@ pub struct Grid {
 
 impl Grid {
     /// Composite Simpson grid of `n` points (odd, ≥ 3) on [lo, hi].
+    ///
+    /// # Formula
+    /// ```text
+    /// ∫ f dω ≈ Σ w_i f(ω_i),  w = h/3 · (1, 4, 2, 4, …, 2, 4, 1),  h = (hi − lo)/(n − 1)
+    /// ```
     ///
     /// # Errors
     /// An even or too small `n`, or an empty range.
@@ -352,10 +386,20 @@ impl Moments {
         self.m2 += a * omega_e * omega_e;
     }
     /// RMS value σ = √m0.
+    ///
+    /// # Formula
+    /// ```text
+    /// σ = √m0
+    /// ```
     pub fn sigma(&self) -> f64 {
         self.m0.max(0.0).sqrt()
     }
     /// Mean zero up-crossing period T_zr = 2π √(m0/m2); `None` for a zero response.
+    ///
+    /// # Formula
+    /// ```text
+    /// T_zr = 2π √(m0/m2)   (None when m2 = 0)
+    /// ```
     pub fn tz_response(&self) -> Option<f64> {
         if self.m0 > 0.0 && self.m2 > 0.0 {
             Some(2.0 * PI * (self.m0 / self.m2).sqrt())
@@ -398,6 +442,19 @@ pub struct Peak {
 
 /// Most probable peak in N cycles [S] (docs/models/waves.md §6). For N < e^½ the peak is σ (and
 /// the expected largest value σ (1 + 0.5772)), flagged `clamped` so the caller can warn.
+///
+/// # Formula
+/// ```text
+/// peak = σ √(2 ln N),   expected = σ (√(2 ln N) + 0.5772/√(2 ln N));   N < e^½ → σ, σ (1 + 0.5772)
+/// ```
+///
+/// # Examples
+/// ```
+/// use seakeep::models::waves::peak;
+/// let p = peak(1.0, 1000.0);
+/// assert!((p.most_probable - (2.0 * 1000f64.ln()).sqrt()).abs() < 1e-12);
+/// assert!(!p.clamped && p.expected > p.most_probable);
+/// ```
 pub fn peak(sigma: f64, n_cycles: f64) -> Peak {
     let two_ln_n = 2.0 * n_cycles.ln();
     if two_ln_n.is_nan() || two_ln_n < 1.0 {
