@@ -56,7 +56,7 @@ const ROWS: &[Row] = &[
     p("fit_upper_range_deg", "fit the samples within this range of the largest (0 = all)", "deg", Ty::Number(Bound::Incl(0.0), Bound::Open), D::Num(30.0), X::Num(30.0), "lsq-study"),
     p("fit_min_points", "fit at least this many samples", "—", Ty::Number(Bound::Incl(3.0), Bound::Open), D::Num(5.0), X::Num(5.0), "an integer ≥ 3"),
     p("gumbel_fit", "fit method", "lsq-study|mle", Ty::Word(GumbelFit::WORDS), D::Word("lsq-study"), X::Text("lsq-study"), "lsq-study: the study's procedure; mle: maximum likelihood"),
-    p("bias_correction", "apply a = â (1 − 0.64/N) (lsq-study only)", "yes/no", Ty::Switch, D::Switch(true), X::Switch(true), ""),
+    p("bias_correction", "apply a = â (1 − 0.64/√N) (lsq-study only)", "yes/no", Ty::Switch, D::Switch(true), X::Switch(true), ""),
 ];
 
 pub(crate) const SPEEDS: List = List {
@@ -787,10 +787,10 @@ fn risk_notes(case: &RiskCase, risk: &Risk, n_fitted: usize, notes: &mut Notes) 
     notes.log.push(format!("{n_fitted} conditions fitted ({zero_p} of them, or of the scaled ones, with zero probability: fitted, contributing nothing), {n_scaled} scaled from a higher simulated Hs by Hs/Hs_sim"));
     notes.log.push(match case.fit.method {
         FitMethod::LsqStudy { bias_correction } => format!(
-            "Gumbel fit lsq-study: least squares of −ln(−ln(i/(N+1))) on the sorted maxima within {} deg of the largest (at least {} points){}; the study's correction leaves the scale biased high for small N (E[a]/a ≈ 1.19, 1.15, 1.09 at N = 10, 20, 50 fitting all samples), so extrapolated capsize probabilities are conservative",
+            "Gumbel fit lsq-study: least squares of −ln(−ln(i/(N+1))) on the sorted maxima within {} deg of the largest (at least {} points){}; with its correction the scale is unbiased when every sample is fitted, but a window of the largest samples still biases it high (+3 % to +38 % with 30°, docs/models/capsize.md §2), so extrapolated capsize probabilities are conservative",
             case.fit.upper_range_deg,
             case.fit.min_points,
-            if bias_correction { ", a = â (1 − 0.64/N)" } else { ", no bias correction" }
+            if bias_correction { ", a = â (1 − 0.64/√N)" } else { ", no bias correction" }
         ),
         FitMethod::Mle => "Gumbel fit mle: maximum likelihood on all samples of each condition".into(),
     });

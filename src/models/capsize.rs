@@ -14,7 +14,7 @@ const EULER: f64 = 0.5772;
 pub enum FitMethod {
     /// The study's least squares on the Gumbel plot over the fit range (default).
     LsqStudy {
-        /// Apply the study's small-sample correction a = â (1 − 0.64/N).
+        /// Apply the study's small-sample correction a = â (1 − 0.64/√N).
         bias_correction: bool,
     },
     /// Maximum likelihood on all samples.
@@ -104,7 +104,7 @@ impl Gumbel {
 /// # Formula
 /// ```text
 /// lsq-study: y_i = −ln(−ln(i/(N+1))) regressed on X_i over the fit range, y = (X − b)/â,
-/// a = â (1 − 0.64/N);   mle: a = X̄ − Σ X e^(−X/a)/Σ e^(−X/a),  b = −a ln(mean e^(−X/a))
+/// a = â (1 − 0.64/√N);   mle: a = X̄ − Σ X e^(−X/a)/Σ e^(−X/a),  b = −a ln(mean e^(−X/a))
 /// ```
 ///
 /// # Errors
@@ -164,7 +164,7 @@ pub fn fit(samples: &[f64], s: &FitSettings) -> Result<Gumbel, ModelError> {
             let a_hat = 1.0 / slope;
             let b = -intercept * a_hat;
             let a = if bias_correction {
-                a_hat * (1.0 - 0.64 / n as f64)
+                a_hat * (1.0 - 0.64 / (n as f64).sqrt())
             } else {
                 a_hat
             };

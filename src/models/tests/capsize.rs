@@ -3,8 +3,13 @@ use super::*;
 use crate::models::SplitMix64 as Rng;
 
 fn mean_scale_ratio(n: usize, sets: usize, settings: &FitSettings, seed: u64) -> f64 {
+    mean_scale_ratio_of(n, sets, settings, seed, 4.0)
+}
+
+/// E[â]/a over `sets` Monte-Carlo sets of `n` Gumbel maxima with location 20° and scale `a`.
+fn mean_scale_ratio_of(n: usize, sets: usize, settings: &FitSettings, seed: u64, a: f64) -> f64 {
     let mut rng = Rng(seed);
-    let (b, a) = (20.0, 4.0);
+    let b = 20.0;
     let mut sum = 0.0;
     for _ in 0..sets {
         let s: Vec<f64> = (0..n).map(|_| rng.gumbel(b, a)).collect();
@@ -24,19 +29,31 @@ fn mle_recovers_the_scale_within_two_percent_at_n_100() {
     assert!((r - 1.0).abs() < 0.02, "{r}");
 }
 
-#[test]
-fn lsq_study_reproduces_the_small_sample_bias() {
-    // docs/models/capsize.md: E[a]/a ≈ 1.19, 1.15, 1.09 at N = 10, 20, 50, fitting all samples.
-    let s = FitSettings {
-        method: FitMethod::LsqStudy {
-            bias_correction: true,
-        },
-        upper_range_deg: 0.0,
+fn lsq(bias_correction: bool, upper_range_deg: f64) -> FitSettings {
+    FitSettings {
+        method: FitMethod::LsqStudy { bias_correction },
+        upper_range_deg,
         min_points: 5,
-    };
-    for (n, want) in [(10, 1.19), (20, 1.15), (50, 1.09)] {
-        let r = mean_scale_ratio(n, 20_000, &s, 11 + n as u64);
-        assert!((r - want).abs() < 0.02, "N = {n}: {r} vs {want}");
+    }
+}
+
+#[test]
+fn the_study_correction_removes_the_small_sample_bias_when_all_samples_are_fitted() {
+    // docs/models/capsize.md §2: a = â (1 − 0.64/√N) leaves E[a]/a within ±3 % at
+    // N = 10, 20, 50 when every sample is fitted (20 000 Monte-Carlo sets each).
+    for n in [10, 20, 50] {
+        let r = mean_scale_ratio(n, 20_000, &lsq(true, 0.0), 11 + n as u64);
+        assert!((r - 1.0).abs() < 0.03, "N = {n}: E[a]/a = {r}");
+    }
+}
+
+#[test]
+fn without_the_correction_the_least_squares_scale_is_biased_high() {
+    // The uncorrected regression of y on X over-estimates a by about 1/(1 − 0.64/√N).
+    for n in [10, 20, 50] {
+        let r = mean_scale_ratio(n, 20_000, &lsq(false, 0.0), 11 + n as u64);
+        let want = 1.0 / (1.0 - 0.64 / (n as f64).sqrt());
+        assert!((r / want - 1.0).abs() < 0.03, "N = {n}: {r} vs {want}");
     }
 }
 
@@ -173,4 +190,19 @@ fn lower_hs_is_scaled_from_the_simulated_one_and_errors_are_listed() {
     assert_eq!(e.missing, vec![(0, 0, 1, 0)]);
     let c3 = case_with([((0, 0, 1, 0), vec![1.0, 2.0])].into_iter().collect());
     assert_eq!(c3.evaluate().unwrap_err().too_few, vec![((0, 0, 1, 0), 2)]);
+}
+
+#[test]
+#[ignore = "prints the residual bias table of docs/models/capsize.md; run with --ignored"]
+fn residual_bias_table() {
+    for (upper, a) in [(0.0, 4.0), (30.0, 4.0), (30.0, 8.0), (30.0, 12.0)] {
+        let row: Vec<String> = [10, 20, 50, 100]
+            .iter()
+            .map(|n| {
+                let r = mean_scale_ratio_of(*n, 20_000, &lsq(true, upper), 11 + *n as u64, a);
+                format!("{r:.3}")
+            })
+            .collect();
+        println!("fit_upper_range_deg {upper}, a = {a}°: {}", row.join(" / "));
+    }
 }
