@@ -105,6 +105,7 @@ fn main() -> Res<()> {
         "variant",
         &[
             variant("half length", "lpp_m", Out::Number(44.0)),
+            variant("half length", "locations_scale", Out::Text("yes".into())),
             variant("GM +20 %", "gm_m", Out::Number(2.4)),
             variant("GM -20 %", "gm_m", Out::Number(1.6)),
             variant(

@@ -330,3 +330,97 @@ fn a_key_on_the_wrong_sheet_says_where_it_belongs() {
         )],
     );
 }
+
+/// Adds variant rows (variant, key, value) below the header of the `Variants` sheet.
+fn with_variants(s: &mut [seakeep::workbook::write::SheetOut], rows: &[(&str, &str, Out)]) {
+    let header = key_row(s, "Variants", "variant");
+    for (i, (v, k, x)) in rows.iter().enumerate() {
+        let r = header + 1 + i as u32;
+        put(s, "Variants", r, 0, Out::Text((*v).into()));
+        put(s, "Variants", r, 1, Out::Text((*k).into()));
+        put(s, "Variants", r, 2, x.clone());
+    }
+}
+
+#[test]
+fn a_location_outside_the_hull_is_a_warning_naming_it_and_the_variant() {
+    let mut s = small();
+    with_variants(&mut s, &[("half", "lpp_m", Out::Number(44.0))]);
+    let doc = run_json(&s);
+    let warnings: Vec<&str> = doc["warnings"]
+        .as_array()
+        .expect("warnings")
+        .iter()
+        .filter_map(|w| w.as_str())
+        .collect();
+    let outside: Vec<&&str> = warnings
+        .iter()
+        .filter(|w| w.contains("outside the hull"))
+        .collect();
+    assert_eq!(outside.len(), 1, "{warnings:?}");
+    assert!(
+        outside[0].starts_with("variant 'half': location 'upper deck at FP' (x 88 m"),
+        "{}",
+        outside[0]
+    );
+    // the base case has every location inside the ship
+    let base = run_json(&small());
+    assert!(!base["warnings"].to_string().contains("outside the hull"));
+}
+
+#[test]
+fn locations_scale_moves_the_locations_with_the_ship() {
+    // Half the length with the locations moved equals a base case whose locations are
+    // moved by hand (x halved; y and z unchanged since B and T are).
+    let mut s = small();
+    with_variants(
+        &mut s,
+        &[
+            ("half", "lpp_m", Out::Number(44.0)),
+            ("half", "locations_scale", Out::Text("yes".into())),
+        ],
+    );
+    let doc = run_json(&s);
+    assert!(!doc["warnings"].to_string().contains("outside the hull"));
+    let half = doc["tables"]["variants"]["rows"][0][2]
+        .as_f64()
+        .expect("half");
+    let mut by_hand = small();
+    set_param(&mut by_hand, "Main", "lpp_m", Out::Number(44.0));
+    for r in list_rows(&by_hand, "Locations", "name") {
+        let sheet = by_hand.iter().find(|x| x.name == "Locations").expect("loc");
+        let x = sheet
+            .cells
+            .iter()
+            .find(|(rr, c, _)| *rr == r && *c == 2)
+            .and_then(|(_, _, cell)| match cell.value {
+                Out::Number(x) => Some(x),
+                _ => None,
+            })
+            .expect("x_m");
+        put(&mut by_hand, "Locations", r, 2, Out::Number(x / 2.0));
+    }
+    let moved = availability(&run_json(&by_hand));
+    assert_eq!(half, moved);
+    // and differs from the variant that leaves the locations where they were
+    let mut kept = small();
+    with_variants(&mut kept, &[("half", "lpp_m", Out::Number(44.0))]);
+    let kept = run_json(&kept)["tables"]["variants"]["rows"][0][2]
+        .as_f64()
+        .expect("kept");
+    assert_ne!(half, kept);
+}
+
+#[test]
+fn locations_scale_takes_yes_or_no() {
+    let mut s = small();
+    with_variants(&mut s, &[("half", "locations_scale", Out::Number(2.0))]);
+    let header = key_row(&s, "Variants", "variant");
+    run_bad(
+        &s,
+        &[&format!(
+            "Variants!C{}: variant 'half': 'locations_scale' must be yes or no",
+            header + 2
+        )],
+    );
+}

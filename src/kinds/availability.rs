@@ -10,13 +10,14 @@ use super::schema::{
     self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
     Val, ANY, NONNEG, POS,
 };
-use super::ship::{p, read_ship, SHIP_ROWS};
+use super::ship::{location_scale, outside_hull, p, read_ship, SHIP_ROWS};
 use super::types::{KindInfo, TCell};
 use super::words::Word;
 use crate::models::availability::{
     Availability as Computed, AvailabilityCase, Criterion, Damping, Governing, Location,
     LocationKind,
 };
+use crate::models::cfe::Ship;
 use crate::models::waves::{SeaState, SpectrumShape, BUCKLEY_STEEPNESS};
 use crate::models::G;
 use crate::workbook::tables::PeriodKind;
@@ -298,7 +299,9 @@ fn criterion(ctx: &ReadCtx<'_>) -> Result<Criterion, Vec<Problem>> {
 }
 
 /// The locations, x from midship and z from the centre of gravity.
-fn locations(ctx: &ReadCtx<'_>, lpp: f64, kg: f64) -> Result<Vec<Location>, Vec<Problem>> {
+fn locations(ctx: &mut ReadCtx<'_>, ship: &Ship) -> Result<Vec<Location>, Vec<Problem>> {
+    let (lpp, kg) = (ship.particulars().lpp, ship.particulars().kg);
+    let [sx, sy, sz] = location_scale(ctx);
     let recs = ctx.list("Locations");
     if recs.is_empty() {
         return Err(vec![Problem::sheet(
@@ -306,15 +309,25 @@ fn locations(ctx: &ReadCtx<'_>, lpp: f64, kg: f64) -> Result<Vec<Location>, Vec<
             "at least one location is needed",
         )]);
     }
-    Ok(recs
-        .iter()
-        .map(|r| Location {
+    let mut warnings = Vec::new();
+    let mut out = Vec::new();
+    for r in recs {
+        let need = |k: &str| r.need(k, "Locations");
+        let (x, y, z) = match (need("x_m"), need("y_m"), need("z_m")) {
+            (Ok(x), Ok(y), Ok(z)) => (x * sx, y * sy, z * sz),
+            (x, y, z) => return Err([x.err(), y.err(), z.err()].into_iter().flatten().collect()),
+        };
+        let name = r.text("name").unwrap_or_default();
+        warnings.extend(outside_hull(name, (x, y, z), ship));
+        out.push(Location {
             kind: record_word(r, "kind").unwrap_or(LocationKind::Horizontal),
-            x_m: r.num("x_m").unwrap_or(0.0) - lpp / 2.0,
-            y: r.num("y_m").unwrap_or(0.0),
-            z_rel: r.num("z_m").unwrap_or(0.0) - kg,
-        })
-        .collect())
+            x_m: x - lpp / 2.0,
+            y,
+            z_rel: z - kg,
+        });
+    }
+    ctx.notes.warnings.extend(warnings);
+    Ok(out)
 }
 
 /// The two damping modes, each checked against the ship model.
@@ -364,8 +377,7 @@ impl Kind for Availability {
             true,
         )?;
         ctx.notes.warnings.extend(w);
-        let sp = ship.particulars();
-        let locations = locations(ctx, sp.lpp, sp.kg)?;
+        let locations = locations(ctx, &ship)?;
         let criterion = criterion(ctx)?;
         let shape = SpectrumShape::new(ctx.num("gamma")?)
             .map_err(|e| vec![Problem::sheet("Scatter diag.", e.to_string()).with_key("gamma")])?;

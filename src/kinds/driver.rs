@@ -368,6 +368,27 @@ impl<'a> ReadCtx<'a> {
             .ok_or_else(|| vec![Problem::sheet(sheet, "no matrix table")])
     }
 
+    /// A variant-only switch ([`schema::VARIANT_ONLY_KEYS`]) of this variant: false when not
+    /// set (and in the base case).
+    pub fn variant_switch(&self, key: &str) -> bool {
+        self.overrides
+            .iter()
+            .find(|o| o.key == key)
+            .is_some_and(|o| crate::workbook::coerce::switch(&o.value).unwrap_or(false))
+    }
+
+    /// A number of the base case (the workbook without this variant's overrides).
+    pub fn base_num(&self, key: &str) -> Option<f64> {
+        match self.overrides.iter().find(|o| o.key == key) {
+            None => self.params.num(key),
+            Some(_) => {
+                let mut base = schema::read_params(self.book, self.info.sheets, &[]).ok()?;
+                schema::apply_defaults(&mut base, self.info.sheets);
+                base.num(key)
+            }
+        }
+    }
+
     /// The workbook's own spelling of a sheet name.
     pub fn sheet_name(&self, name: &str) -> String {
         sheet_name(self.book, name)

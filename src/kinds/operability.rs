@@ -12,12 +12,13 @@ use super::schema::{
     SheetSpec, Ty, Val, ANY, NONNEG, POS,
 };
 use super::sheets::table_sheet;
-use super::ship::{p, read_ship, ship_rows_for, SHIP_ROWS};
+use super::ship::{location_scale, outside_hull, p, read_ship, ship_rows_for, SHIP_ROWS};
 use super::types::{KindInfo, ResultEntry, TCell, Table};
 use super::words::Word;
 use crate::engine::formulas::{closest, did_you_mean, FormulaSet, Functions};
 use crate::engine::{Quantities, Scalar};
 use crate::models::availability::Scatter;
+use crate::models::cfe::Ship;
 use crate::models::external_rao::{ExternalRaos, PhaseConvention, RaoTable, Reference};
 use crate::models::operability::{
     Context, Criterion, FormulaCriteria, Limit, Measure, Mission, MotionSource,
@@ -819,11 +820,13 @@ fn response_criterion(
 /// The locations as points, with their names and variable-name keys.
 #[allow(clippy::type_complexity)]
 fn locations(
-    ctx: &ReadCtx<'_>,
-    lpp: f64,
-    kg: f64,
-    draught: f64,
+    ctx: &mut ReadCtx<'_>,
+    ship: &Ship,
 ) -> Result<(Vec<Point>, Vec<(String, String)>), Vec<Problem>> {
+    let sp = ship.particulars();
+    let (lpp, kg, draught) = (sp.lpp, sp.kg, sp.draught);
+    let [sx, sy, sz] = location_scale(ctx);
+    let mut warnings = Vec::new();
     let sheet = ctx.sheet_name("Locations");
     let recs = ctx.list("Locations");
     if recs.is_empty() {
@@ -855,6 +858,8 @@ fn locations(
             problems.push(at("x_m, y_m and z_m are needed".into()));
             continue;
         };
+        let (x, y, z) = (x * sx, y * sy, z * sz);
+        warnings.extend(outside_hull(&name, (x, y, z), ship));
         let d = r.num("local_draught_m").unwrap_or(draught);
         let fb = r.num("freeboard_m").unwrap_or(f64::INFINITY);
         match Point::new(x, y, z, lpp, kg, d, fb) {
@@ -863,6 +868,7 @@ fn locations(
         }
         names.push((name, key));
     }
+    ctx.notes.warnings.extend(warnings);
     ok_unless(problems, (points, names))
 }
 
@@ -1158,10 +1164,7 @@ impl Kind for Operability {
 
     fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
         let ship = read_ship(ctx, "Operability")?;
-        let (lpp, kg, draught) = {
-            let p = ship.particulars();
-            (p.lpp, p.kg, p.draught)
-        };
+        let lpp = ship.particulars().lpp;
         if ctx.params.num("rao_reference_x_m").is_none() {
             ctx.params.set(
                 "rao_reference_x_m",
@@ -1170,7 +1173,7 @@ impl Kind for Operability {
             );
         }
         let (scatter, periods_are_tp, sp, hd) = distributions(ctx)?;
-        let (points, loc_names) = locations(ctx, lpp, kg, draught)?;
+        let (points, loc_names) = locations(ctx, &ship)?;
         let motions = motions(ctx, &sp, &hd, lpp)?;
         let phases = match &motions {
             MotionSource::External(x) => x.phases,

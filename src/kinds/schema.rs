@@ -202,6 +202,14 @@ pub struct Override {
     pub row: u32,
 }
 
+/// Keys that only a `Variants` row can set (they say how a variant applies, and are not
+/// inputs of the base case): key, type, meaning.
+pub const VARIANT_ONLY_KEYS: &[(&str, Ty, &str)] = &[(
+    "locations_scale",
+    Ty::Switch,
+    "yes: the locations move with the ship (x scales with Lpp, y with the breadth, z with the draught)",
+)];
+
 /// A value read from a parameter or list cell.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Val {
@@ -654,6 +662,25 @@ impl ParamReader<'_> {
 
     /// A variant's override of a scalar input key.
     fn apply(&mut self, o: &Override) {
+        if let Some((_, ty, _)) = VARIANT_ONLY_KEYS.iter().find(|(k, _, _)| *k == o.key) {
+            if let Err(found) = coerce_value(ty, &o.value) {
+                self.problems.push(
+                    Problem::cell(
+                        &o.sheet,
+                        o.row,
+                        2,
+                        format!(
+                            "variant '{}': '{}' must be {}, {found}",
+                            o.variant,
+                            o.key,
+                            expectation(ty, "")
+                        ),
+                    )
+                    .with_key(&o.key),
+                );
+            }
+            return;
+        }
         let all = || self.sheets.iter().flat_map(params_of);
         let Some(param) = all().find(|p| p.key == o.key) else {
             let near = closest(&o.key, all().map(|p| p.key));

@@ -229,6 +229,34 @@ pub const POINT_COLUMNS: &[Column] = &[
     col("freeboard_m", POS, false, "m at the point's x (deck wetness); blank = no deck wetness"),
 ];
 
+/// The factors (x, y, z) by which a variant with `locations_scale = yes` moves the locations
+/// with the ship: its Lpp, breadth and draught over those of the base case; (1, 1, 1)
+/// otherwise (x from the AP, y from the centreline, z from the baseline scale as the ship).
+pub fn location_scale(ctx: &super::driver::ReadCtx<'_>) -> [f64; 3] {
+    if !ctx.variant_switch("locations_scale") {
+        return [1.0; 3];
+    }
+    let ratio = |k: &str| match (ctx.params.num(k), ctx.base_num(k)) {
+        (Some(v), Some(b)) if b > 0.0 => v / b,
+        _ => 1.0,
+    };
+    [ratio("lpp_m"), ratio("breadth_m"), ratio("draught_m")]
+}
+
+/// A warning when a location lies outside the hull envelope: x outside [0, Lpp], |y| above
+/// B/2, or z below the keel.
+pub fn outside_hull(name: &str, (x, y, z): (f64, f64, f64), ship: &Ship) -> Option<String> {
+    let p = ship.particulars();
+    let outside = !(0.0..=p.lpp).contains(&x) || y.abs() > p.breadth / 2.0 || z < 0.0;
+    outside.then(|| {
+        format!(
+            "location '{name}' (x {x} m, y {y} m, z {z} m) lies outside the hull (x in [0, {}] m, |y| ≤ {} m, z ≥ 0); check its coordinates, or let a variant move it with locations_scale = yes",
+            p.lpp,
+            p.breadth / 2.0
+        )
+    })
+}
+
 /// The ship of a kind's signature sheet `sheet`: resolved (C_B, C_WP, the stabilisation
 /// switch, a variant's overrides) and validated; its warnings and `Log` lines go to the notes.
 ///

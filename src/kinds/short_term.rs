@@ -6,11 +6,11 @@ use super::driver::{
 use super::schema::{
     self, Bound, Content, Default as D, Example as X, List, Row, SheetSpec, Ty, ANY, POS,
 };
-use super::ship::{p, read_ship, SHIP_ROWS};
+use super::ship::{location_scale, outside_hull, p, read_ship, SHIP_ROWS};
 use super::types::{KindInfo, TCell};
 use super::words::Word;
 use crate::engine::Quantities;
-use crate::models::cfe::{Condition, Rao};
+use crate::models::cfe::{Condition, Rao, Ship};
 use crate::models::phase_deg;
 use crate::models::responses::{Operator, Point, PointRao};
 use crate::models::short_term::{
@@ -276,14 +276,16 @@ pub fn template_ship() -> Result<crate::models::cfe::Ship, Vec<Problem>> {
 }
 
 /// The selected point and the listed locations.
-fn locations(
-    ctx: &ReadCtx<'_>,
-    lpp: f64,
-    kg: f64,
-    draught: f64,
-) -> Result<Vec<Location>, Vec<Problem>> {
+fn locations(ctx: &mut ReadCtx<'_>, ship: &Ship) -> Result<Vec<Location>, Vec<Problem>> {
+    let sp = ship.particulars();
+    let (lpp, kg, draught) = (sp.lpp, sp.kg, sp.draught);
+    let [sx, sy, sz] = location_scale(ctx);
     let n = |k: &str| ctx.num(k);
-    let (x, y, z) = (n("point_x_m")?, n("point_y_m")?, n("point_z_m")?);
+    let (x, y, z) = (
+        n("point_x_m")? * sx,
+        n("point_y_m")? * sy,
+        n("point_z_m")? * sz,
+    );
     let point = Point::new(x, y, z, lpp, kg, n("local_draught_m")?, n("freeboard_m")?)
         .map_err(|e| vec![ctx.model(&e)])?;
     let mut locs = vec![Location {
@@ -303,6 +305,7 @@ fn locations(
             ));
             continue;
         };
+        let (x, y, z) = (x * sx, y * sy, z * sz);
         let fb = r.num("freeboard_m");
         let d = r.num("local_draught_m").unwrap_or(draught);
         match Point::new(x, y, z, lpp, kg, d, fb.unwrap_or(f64::INFINITY)) {
@@ -318,6 +321,11 @@ fn locations(
                 0,
                 super::keys::message(&e),
             )),
+        }
+    }
+    for l in &locs {
+        if let Some(w) = outside_hull(&l.name, l.xyz, ship) {
+            ctx.notes.warnings.push(w);
         }
     }
     ok_unless(problems, locs)
@@ -340,8 +348,7 @@ impl Kind for ShortTerm {
             ctx.num("operator_cg_height_m")?,
         )
         .map_err(|e| vec![ctx.model(&e)])?;
-        let sp = ship.particulars();
-        let locations = locations(ctx, sp.lpp, sp.kg, sp.draught)?;
+        let locations = locations(ctx, &ship)?;
         let rule = PeakRule {
             reference_period: ctx.num("reference_period_s")?,
             basis: ctx.word("peak_count_basis")?,

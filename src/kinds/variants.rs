@@ -24,7 +24,10 @@ const COLUMNS: &[Column] = &[
 pub const VARIANTS_SHEET: SheetSpec = SheetSpec {
     name: "Variants",
     required: false,
-    guidance: &["Optional design variants: each row overrides one scalar input key of the base case (value in the key's unit). With displacement_t given, C_B follows a changed length."],
+    guidance: &[
+        "Optional design variants: each row overrides one scalar input key of the base case (value in the key's unit). With displacement_t given, C_B follows a changed length.",
+        "A row 'locations_scale | yes' makes the variant's locations move with the ship: x (from the AP) scales with Lpp, y with the breadth, z with the draught. Without it the locations keep their coordinates, and any that fall outside the variant's hull are warned about.",
+    ],
     content: Content::List(List { columns: COLUMNS, unique: &["variant", "key"], examples: &[] }),
 };
 
