@@ -529,3 +529,40 @@ fn models_listing() {
     assert_eq!(code, 0);
     assert!(out.contains("short-term") && out.contains("norm_cdf"));
 }
+
+#[test]
+fn validity_warnings_reach_the_console_the_log_and_the_json() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    // an 88 m ship at 50 kn: Fn = 25.72 / √(9.81 · 88) = 0.875
+    set_param(&mut s, "Short_term_stat", "speed_kn", Out::Number(50.0));
+    let p = case.path("fast.xlsx");
+    save(&s, &p);
+    let json = case.path("fast.json");
+    let out = case.path("fast.results.xlsx");
+    let (code, _, err) = run(&[
+        "run",
+        p.to_str().expect("utf8"),
+        "-o",
+        out.to_str().expect("utf8"),
+        "--json",
+        json.to_str().expect("utf8"),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let needle = "Froude number Fn 0.875 at 50 kn lies outside [0, 0.4]";
+    assert!(err.contains(needle), "{err}");
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+    let n = doc["warnings"]
+        .as_array()
+        .expect("warnings")
+        .iter()
+        .filter(|w| w.as_str().is_some_and(|w| w.contains(needle)))
+        .count();
+    assert_eq!(n, 1, "once per run");
+    let book = Book::open(&out).expect("result");
+    let log = book.sheet("Log").expect("Log");
+    assert!(log
+        .cells()
+        .any(|(_, v)| matches!(v, Value::Text(t) if t.contains(needle))));
+}

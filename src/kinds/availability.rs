@@ -10,7 +10,7 @@ use super::schema::{
     self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
     Val, ANY, NONNEG, POS,
 };
-use super::ship::{location_scale, outside_hull, p, read_ship, SHIP_ROWS};
+use super::ship::{location_scale, outside_hull, p, read_ship, validity_warnings, SHIP_ROWS};
 use super::types::{KindInfo, TCell};
 use super::words::Word;
 use crate::models::availability::{
@@ -382,6 +382,8 @@ impl Kind for Availability {
         let shape = SpectrumShape::new(ctx.num("gamma")?)
             .map_err(|e| vec![Problem::sheet("Scatter diag.", e.to_string()).with_key("gamma")])?;
         let modes = modes(ctx, &ship)?;
+        let validity = validity_warnings(&ship, &[ctx.num("speed_kn")?], false);
+        ctx.notes.warnings.extend(validity);
         Ok(Input {
             case: AvailabilityCase {
                 ship,

@@ -466,6 +466,13 @@ impl Kind for LongTermVbm {
         let bands = bands(profile, &scatter.hs, &row_has_p, &mut warnings)?;
         ctx.notes.warnings.extend(warnings);
         let rule = iacs_rule_moments(l, b0, cb);
+        let speeds: Vec<f64> = bands
+            .iter()
+            .flat_map(|b| b.rows.iter().map(|r| r.0))
+            .collect();
+        ctx.notes
+            .warnings
+            .extend(super::ship::validity_warnings(&ship, &speeds, true));
         Ok(Input {
             peak_vbm: peak_moment(ctx, rule, l)?,
             peak_given: ctx.params.num("peak_vbm_mnm").is_some(),

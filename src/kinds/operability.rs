@@ -12,7 +12,9 @@ use super::schema::{
     SheetSpec, Ty, Val, ANY, NONNEG, POS,
 };
 use super::sheets::table_sheet;
-use super::ship::{location_scale, outside_hull, p, read_ship, ship_rows_for, SHIP_ROWS};
+use super::ship::{
+    location_scale, outside_hull, p, read_ship, ship_rows_for, validity_warnings, SHIP_ROWS,
+};
 use super::types::{KindInfo, ResultEntry, TCell, Table};
 use super::words::Word;
 use crate::engine::formulas::{closest, did_you_mean, FormulaSet, Functions};
@@ -1175,6 +1177,14 @@ impl Kind for Operability {
         let (scatter, periods_are_tp, sp, hd) = distributions(ctx)?;
         let (points, loc_names) = locations(ctx, &ship)?;
         let motions = motions(ctx, &sp, &hd, lpp)?;
+        let speeds: Vec<f64> = sp.iter().map(|(v, _)| *v).collect();
+        let with_vbm = ctx.list("Criteria").iter().any(|r| {
+            r.text("response")
+                .is_some_and(|t| t.trim().eq_ignore_ascii_case("vbm"))
+        });
+        ctx.notes
+            .warnings
+            .extend(validity_warnings(&ship, &speeds, with_vbm));
         let phases = match &motions {
             MotionSource::External(x) => x.phases,
             MotionSource::ClosedForm => [true; 3],

@@ -257,6 +257,23 @@ pub fn outside_hull(name: &str, (x, y, z): (f64, f64, f64), ship: &Ship) -> Opti
     })
 }
 
+/// The validity warnings of the closed-form models for `ship` at the largest of `speeds_kn`
+/// (docs/models/validity.md): hull proportions, Froude number, and the VBM's C_B when
+/// `with_vbm`.
+pub fn validity_warnings(ship: &Ship, speeds_kn: &[f64], with_vbm: bool) -> Vec<String> {
+    use crate::models::validity;
+    let p = ship.particulars();
+    let mut out =
+        validity::hull_warnings(p.lpp, p.breadth, p.draught, p.block_coefficient, with_vbm);
+    if let Some(v) = speeds_kn.iter().copied().reduce(f64::max) {
+        out.extend(validity::speed_warning(
+            ship.froude_number(v * crate::models::KNOT),
+            v,
+        ));
+    }
+    out
+}
+
 /// The ship of a kind's signature sheet `sheet`: resolved (C_B, C_WP, the stabilisation
 /// switch, a variant's overrides) and validated; its warnings and `Log` lines go to the notes.
 ///

@@ -6,7 +6,7 @@ use super::driver::{
 use super::schema::{
     self, Bound, Content, Default as D, Example as X, List, Row, SheetSpec, Ty, ANY, POS,
 };
-use super::ship::{location_scale, outside_hull, p, read_ship, SHIP_ROWS};
+use super::ship::{location_scale, outside_hull, p, read_ship, validity_warnings, SHIP_ROWS};
 use super::types::{KindInfo, TCell};
 use super::words::Word;
 use crate::engine::Quantities;
@@ -343,6 +343,13 @@ impl Kind for ShortTerm {
             .map_err(|e| vec![ctx.model(&e)])?;
         let condition = Condition::new(ctx.num("speed_kn")?, ctx.num("heading_deg")?)
             .map_err(|e| vec![ctx.model(&e)])?;
+        let lambda_p = crate::models::G * sea.tp().powi(2) / (2.0 * std::f64::consts::PI);
+        let mut validity = validity_warnings(&ship, &[ctx.num("speed_kn")?], true);
+        validity.extend(crate::models::validity::WAVELENGTH.check(
+            lambda_p / ship.particulars().lpp,
+            &format!(" (Tp {:.2} s)", sea.tp()),
+        ));
+        ctx.notes.warnings.extend(validity);
         let operator = Operator::new(
             ctx.num("operator_half_stance_m")?,
             ctx.num("operator_cg_height_m")?,

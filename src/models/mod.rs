@@ -12,6 +12,7 @@ pub mod long_term;
 pub mod operability;
 pub mod responses;
 pub mod short_term;
+pub mod validity;
 pub mod waves;
 
 /// Gravitational acceleration, m/s² (docs/CONTRACT.md §1).
