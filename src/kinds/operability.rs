@@ -843,12 +843,8 @@ fn locations(
     for r in recs {
         let name = r.text("name").unwrap_or_default().to_string();
         let at = |m: String| Problem::cell(&sheet, r.row, 0, m);
-        let key = match name_key(&name, "location") {
-            Ok(k) => k,
-            Err(m) => {
-                problems.push(at(m));
-                continue;
-            }
+        let Ok(key) = name_key(&name, "location").map_err(|m| problems.push(at(m))) else {
+            continue;
         };
         if let Some((other, _)) = names.iter().find(|(_, k)| *k == key) {
             problems.push(at(format!(
@@ -1019,12 +1015,8 @@ fn missions(ctx: &ReadCtx<'_>) -> Result<(Vec<Mission>, MissionKeys), Vec<Proble
             continue;
         }
         let at = |m: String| Problem::cell(&sheet, r.row, 0, m);
-        let key = match name_key(&name, "mission") {
-            Ok(k) => k,
-            Err(m) => {
-                problems.push(at(m));
-                continue;
-            }
+        let Ok(key) = name_key(&name, "mission").map_err(|m| problems.push(at(m))) else {
+            continue;
         };
         if key == "all" {
             problems.push(at(format!("mission '{name}' would give the key operability_all_pct, which is all criteria together; rename it")));

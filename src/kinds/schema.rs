@@ -664,40 +664,21 @@ impl ParamReader<'_> {
     fn apply(&mut self, o: &Override) {
         if let Some((_, ty, _)) = VARIANT_ONLY_KEYS.iter().find(|(k, _, _)| *k == o.key) {
             if let Err(found) = coerce_value(ty, &o.value) {
-                self.problems.push(
-                    Problem::cell(
-                        &o.sheet,
-                        o.row,
-                        2,
-                        format!(
-                            "variant '{}': '{}' must be {}, {found}",
-                            o.variant,
-                            o.key,
-                            expectation(ty, "")
-                        ),
-                    )
-                    .with_key(&o.key),
-                );
+                self.problems.push(bad_override(o, ty, "", &found));
             }
             return;
         }
         let all = || self.sheets.iter().flat_map(params_of);
         let Some(param) = all().find(|p| p.key == o.key) else {
             let near = closest(&o.key, all().map(|p| p.key));
-            self.problems.push(
-                Problem::cell(
-                    &o.sheet,
-                    o.row,
-                    1,
-                    format!(
-                        "variant '{}': unknown input key '{}'{}",
-                        o.variant,
-                        o.key,
-                        did_you_mean(&near)
-                    ),
-                )
-                .with_key(&o.key),
+            let message = format!(
+                "variant '{}': unknown input key '{}'{}",
+                o.variant,
+                o.key,
+                did_you_mean(&near)
             );
+            self.problems
+                .push(Problem::cell(&o.sheet, o.row, 1, message).with_key(&o.key));
             return;
         };
         match coerce_value(&param.ty, &o.value) {
@@ -706,22 +687,22 @@ impl ParamReader<'_> {
                 self.out
                     .set(&o.key, v, Origin::Cell(o.sheet.clone(), o.row));
             }
-            Err(found) => self.problems.push(
-                Problem::cell(
-                    &o.sheet,
-                    o.row,
-                    2,
-                    format!(
-                        "variant '{}': '{}' must be {}, {found}",
-                        o.variant,
-                        o.key,
-                        expectation(&param.ty, param.unit)
-                    ),
-                )
-                .with_key(&o.key),
-            ),
+            Err(found) => self
+                .problems
+                .push(bad_override(o, &param.ty, param.unit, &found)),
         }
     }
+}
+
+/// A variant's value that its key's type refuses, located at the value cell.
+fn bad_override(o: &Override, ty: &Ty, unit: &str, found: &str) -> Problem {
+    let message = format!(
+        "variant '{}': '{}' must be {}, {found}",
+        o.variant,
+        o.key,
+        expectation(ty, unit)
+    );
+    Problem::cell(&o.sheet, o.row, 2, message).with_key(&o.key)
 }
 
 /// Applies the literal defaults (numbers, words, switches) of every key that was missing or

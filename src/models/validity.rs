@@ -6,10 +6,8 @@
 pub struct Range {
     /// The quantity, in words (with its symbol).
     pub quantity: &'static str,
-    /// Lower end (inclusive).
-    pub lo: f64,
-    /// Upper end (inclusive; infinity for none).
-    pub hi: f64,
+    /// Lower and upper end (inclusive; infinity for none).
+    pub bounds: (f64, f64),
     /// The model the range belongs to.
     pub model: &'static str,
     /// Where the range comes from.
@@ -17,49 +15,29 @@ pub struct Range {
 }
 
 /// Froude number V/√(g Lpp) of the closed-form RAOs.
-pub const FROUDE: Range = Range {
-    quantity: "Froude number Fn",
-    lo: 0.0,
-    hi: 0.4,
-    model: "closed-form RAOs",
-    source: "linear strip theory, which the closed form condenses, is reliable up to Fn ≈ 0.4 (Salvesen, Tuck & Faltinsen 1970; Journée 1992)",
-};
+#[rustfmt::skip]
+pub const FROUDE: Range = Range::new("Froude number Fn", (0.0, 0.4), "closed-form RAOs",
+    "linear strip theory, which the closed form condenses, is reliable up to Fn ≈ 0.4 (Salvesen, Tuck & Faltinsen 1970; Journée 1992)");
 
 /// Length-to-breadth ratio Lpp/B0 of the closed-form RAOs.
-pub const LENGTH_BREADTH: Range = Range {
-    quantity: "length-to-breadth ratio L/B",
-    lo: 3.0,
-    hi: f64::INFINITY,
-    model: "closed-form RAOs",
-    source: "the slender-body assumption of strip theory (Salvesen, Tuck & Faltinsen 1970)",
-};
+#[rustfmt::skip]
+pub const LENGTH_BREADTH: Range = Range::new("length-to-breadth ratio L/B", (3.0, f64::INFINITY), "closed-form RAOs",
+    "the slender-body assumption of strip theory (Salvesen, Tuck & Faltinsen 1970)");
 
 /// Breadth-to-draught ratio B0/T of the closed-form RAOs.
-pub const BREADTH_DRAUGHT: Range = Range {
-    quantity: "breadth-to-draught ratio B/T",
-    lo: 1.0,
-    hi: 6.0,
-    model: "closed-form RAOs",
-    source: "the section-ratio range of the fitted roll damping (Jensen, Mansour & Olsen 2004)",
-};
+#[rustfmt::skip]
+pub const BREADTH_DRAUGHT: Range = Range::new("breadth-to-draught ratio B/T", (1.0, 6.0), "closed-form RAOs",
+    "the section-ratio range of the fitted roll damping (Jensen, Mansour & Olsen 2004)");
 
 /// Block coefficient of the closed-form midship VBM.
-pub const VBM_BLOCK: Range = Range {
-    quantity: "block coefficient C_B",
-    lo: 0.6,
-    hi: 1.0,
-    model: "closed-form midship VBM",
-    source: "the VBM's correction factor uses C_B' = max(C_B, 0.6), so finer hulls are treated as C_B = 0.6 (Jensen & Mansour 2002)",
-};
+#[rustfmt::skip]
+pub const VBM_BLOCK: Range = Range::new("block coefficient C_B", (0.6, 1.0), "closed-form midship VBM",
+    "the VBM's correction factor uses C_B' = max(C_B, 0.6), so finer hulls are treated as C_B = 0.6 (Jensen & Mansour 2002)");
 
 /// Peak wavelength over length λ_p/L of one sea state [E].
-pub const WAVELENGTH: Range = Range {
-    quantity: "peak wavelength over length λ_p/L",
-    lo: 0.3,
-    hi: f64::INFINITY,
-    model: "closed-form RAOs",
-    source: "[E] in shorter waves the responses are small and set by the box model's short-wave zeros; the panel-method comparison of docs/models/cfe.md §6 covers λ_p/L ≈ 0.9–3",
-};
+#[rustfmt::skip]
+pub const WAVELENGTH: Range = Range::new("peak wavelength over length λ_p/L", (0.3, f64::INFINITY), "closed-form RAOs",
+    "[E] in shorter waves the responses are small and set by the box model's short-wave zeros; the panel-method comparison of docs/models/cfe.md §6 covers λ_p/L ≈ 0.9–3");
 
 /// Every range, for the docs and the tests.
 pub const RANGES: &[Range] = &[
@@ -71,9 +49,24 @@ pub const RANGES: &[Range] = &[
 ];
 
 impl Range {
+    /// A range.
+    pub const fn new(
+        quantity: &'static str,
+        bounds: (f64, f64),
+        model: &'static str,
+        source: &'static str,
+    ) -> Self {
+        Self {
+            quantity,
+            bounds,
+            model,
+            source,
+        }
+    }
+
     /// True when `value` lies in the range.
     pub fn contains(&self, value: f64) -> bool {
-        value >= self.lo && value <= self.hi
+        value >= self.bounds.0 && value <= self.bounds.1
     }
 
     /// The warning for `value` outside the range (`what` says where it was found), or none.
@@ -89,14 +82,15 @@ impl Range {
         if self.contains(value) {
             return None;
         }
-        let hi = if self.hi.is_finite() {
-            format!("{}]", self.hi)
+        let (lo, hi) = self.bounds;
+        let hi = if hi.is_finite() {
+            format!("{hi}]")
         } else {
             "∞)".into()
         };
         Some(format!(
             "{} {value:.3}{what} lies outside [{}, {hi}, the validity range of the {} ({})",
-            self.quantity, self.lo, self.model, self.source
+            self.quantity, lo, self.model, self.source
         ))
     }
 }
