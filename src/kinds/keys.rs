@@ -14,6 +14,7 @@ pub fn key_of(q: Quantity) -> &'static str {
         Quantity::WaterplaneCoefficient => "waterplane_coefficient",
         Quantity::Gm => "gm_m",
         Quantity::Kg => "kg_m",
+        Quantity::Lcg => "lcg_m",
         Quantity::RollPeriod => "roll_period_s",
         Quantity::RollSplit => "roll_split",
         Quantity::RollAddedDamping => "roll_added_damping",

@@ -175,6 +175,7 @@ fn vbm_ship(
         smith_factor: smith,
         roll_model: RollModel::Full,
         effective_wave_slope: None,
+        lcg: None,
     })
 }
 

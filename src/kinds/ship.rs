@@ -45,8 +45,10 @@ pub const SHIP_ROWS: &[Row] = &[
     p("block_coefficient", "block coefficient C_B", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("from displacement_t"), X::Num(0.40), "assumed"),
     p("waterplane_coefficient", "water-plane coefficient C_WP", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("(1 + 2 C_B)/3"), X::Num(0.72), "assumed; in [C_B, 1]"),
     p("gm_m", "transverse metacentric height GM (free-surface corrected)", "m", POS, D::Required, X::Num(2.0), "assumed"),
-    p("kg_m", "centre of gravity above the baseline KG", "m", POS, D::Required, X::Num(6.0), "assumed; the closed form puts the CG at x = Lpp/2"),
+    p("kg_m", "centre of gravity above the baseline KG", "m", POS, D::Required, X::Num(6.0), "assumed"),
+    p("lcg_m", "longitudinal centre of gravity LCG from the AP", "m", Ty::Number(Bound::Incl(0.0), Bound::Open), D::Computed("Lpp/2 (midship)"), X::Empty, "heave is reported at the CG; point motions do not depend on it"),
     p("roll_period_s", "natural roll period T_N (0 = IMO estimate)", "s", Ty::ZeroOrPositive, D::Num(0.0), X::Num(0.0), "IMO: T_N = 2 C B0/√GM"),
+    p("roll_gyradius_m", "roll radius of gyration k_xx, added inertia included", "m", POS, D::Computed("none (roll_period_s or the IMO estimate)"), X::Empty, "instead of roll_period_s: T_N = 2π k_xx/√(g GM)"),
     p("roll_split", "δ of the two-part roll hull", "—", Ty::Number(Bound::Excl(0.0), Bound::Excl(1.0)), D::Num(0.4), X::Num(0.4), "[E] default 0.4; must be < C_WP"),
     p("active_stabilisation", "active stabilisation fitted and working", "yes/no", Ty::Switch, D::Switch(false), X::Switch(false), "selects the _on or _off values below"),
     p("roll_added_damping_off", "extra roll damping μ_r without stabilisation (fraction of critical)", "—", Ty::Number(Bound::Incl(0.01), Bound::Open), D::Num(1.0), X::Num(1.0), "S@S calibration for a fast monohull (full roll model)"),
@@ -98,13 +100,14 @@ pub fn resolve(
         waterplane_coefficient: num(params, "waterplane_coefficient")?,
         gm: num(params, "gm_m")?,
         kg: num(params, "kg_m")?,
-        roll_period: params.num("roll_period_s").unwrap_or(0.0),
+        roll_period: roll_period(params, &mut warnings)?,
         roll_split: num(params, "roll_split")?,
         roll_added_damping: num(params, mu_key)?,
         pitch_damping: num(params, cp_key)?,
         smith_factor: params.typed("smith_factor").unwrap_or(SmithFactor::Full),
         roll_model: params.typed("roll_model").unwrap_or(RollModel::Full),
         effective_wave_slope: params.num("effective_wave_slope"),
+        lcg: params.num("lcg_m"),
     };
     let ship = Ship::new(particulars).map_err(|e| {
         let key = match e.quantity {
@@ -116,6 +119,24 @@ pub fn resolve(
     })?;
     warnings.extend(ship.warnings());
     Ok((ship, warnings))
+}
+
+/// The natural roll period: `roll_period_s` when given (> 0), else from the roll radius of
+/// gyration when given, T_N = 2π k_xx/√(g GM) [S], else 0 (the IMO estimate).
+fn roll_period(params: &Params, warnings: &mut Vec<String>) -> Result<f64, Vec<Problem>> {
+    let given = params.num("roll_period_s").filter(|t| *t > 0.0);
+    match (given, params.num("roll_gyradius_m")) {
+        (Some(t), Some(k)) => {
+            warnings.push(format!("both roll_period_s ({t} s) and roll_gyradius_m ({k} m) are given: roll_period_s is used"));
+            Ok(t)
+        }
+        (Some(t), None) => Ok(t),
+        (None, Some(k)) => {
+            let gm = params.need("gm_m", "").map_err(|p| vec![p])?;
+            Ok(crate::models::cfe::roll_period_from_gyradius(k, gm))
+        }
+        (None, None) => Ok(0.0),
+    }
 }
 
 /// C_B from `block_coefficient` or `displacement_t` (exactly one required; both must agree

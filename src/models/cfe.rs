@@ -55,6 +55,9 @@ pub struct ShipParticulars {
     pub roll_model: RollModel,
     /// Effective wave slope coefficient r_e; `None` = 0.73 + 0.6 (KG − T)/T.
     pub effective_wave_slope: Option<f64>,
+    /// Longitudinal centre of gravity from the aft perpendicular, m; `None` = midship. The
+    /// closed-form heave is the motion of midship; heave is reported at the CG.
+    pub lcg: Option<f64>,
 }
 
 /// One sectional roll-damping fit (docs/models/cfe.md §3), pre-multiplied.
@@ -255,6 +258,14 @@ impl Ship {
                 format!("must lie in [0, 1], found {}", p.pitch_damping),
             ));
         }
+        if let Some(x) = p.lcg {
+            if !(x.is_finite() && (0.0..=p.lpp).contains(&x)) {
+                return Err(ModelError::new(
+                    Quantity::Lcg,
+                    format!("must lie in [0, Lpp] = [0, {}], found {x}", p.lpp),
+                ));
+            }
+        }
         let (l, b0, t) = (p.lpp, p.breadth, p.draught);
         let r_e = p
             .effective_wave_slope
@@ -310,6 +321,25 @@ impl Ship {
     /// The particulars as validated.
     pub fn particulars(&self) -> &ShipParticulars {
         &self.p
+    }
+    /// The CG's distance forward of midship, m (0 when the CG is at midship).
+    pub fn cg_from_midship(&self) -> f64 {
+        self.p.lcg.map_or(0.0, |x| x - self.p.lpp / 2.0)
+    }
+    /// Heave at the CG from the RAOs (heave of midship, pitch) [R]
+    /// (docs/models/responses.md §1): the vertical motion of the CG on the centreline.
+    ///
+    /// # Formula
+    /// ```text
+    /// H_heave(G) = H_w + (x_G − Lpp/2) H_θ     (exactly H_w when the CG is at midship)
+    /// ```
+    pub fn heave_at_cg(&self, heave: Complex64, pitch: Complex64) -> Complex64 {
+        let d = self.cg_from_midship();
+        if d == 0.0 {
+            heave
+        } else {
+            heave + d * pitch
+        }
     }
     /// Natural roll period used, s (input, or the IMO estimate when the input was 0).
     pub fn roll_period(&self) -> f64 {
@@ -931,6 +961,17 @@ impl Ship {
 pub fn imo_roll_period(lpp: f64, breadth: f64, draught: f64, gm: f64) -> f64 {
     let c = 0.373 + 0.023 * breadth / draught - 0.043 * lpp / 100.0;
     2.0 * c * breadth / gm.sqrt()
+}
+
+/// The natural roll period from the roll radius of gyration (added inertia included) [S]
+/// (docs/models/cfe.md §3).
+///
+/// # Formula
+/// ```text
+/// T_N = 2π k_xx / √(g GM)
+/// ```
+pub fn roll_period_from_gyradius(k_xx: f64, gm: f64) -> f64 {
+    2.0 * std::f64::consts::PI * k_xx / (G * gm).sqrt()
 }
 
 /// Block coefficient from displacement: C_B = Δ / (1.025 L B0 T) (Δ in t) (docs/WORKBOOKS.md §0).

@@ -40,6 +40,8 @@ pub enum Quantity {
     Gm,
     /// Centre of gravity above the baseline.
     Kg,
+    /// Longitudinal centre of gravity.
+    Lcg,
     /// Natural roll period.
     RollPeriod,
     /// Split of the two-part roll hull.
@@ -105,6 +107,7 @@ impl Quantity {
             Quantity::WaterplaneCoefficient => "waterplane coefficient",
             Quantity::Gm => "metacentric height GM",
             Quantity::Kg => "centre of gravity KG",
+            Quantity::Lcg => "longitudinal centre of gravity LCG",
             Quantity::RollPeriod => "natural roll period",
             Quantity::RollSplit => "roll split",
             Quantity::RollAddedDamping => "added roll damping",

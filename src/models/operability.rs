@@ -491,8 +491,18 @@ impl OperabilityCase {
             m0: cross(a, 0, i, i),
             m2: cross(a, 1, i, i),
         };
+        // heave at the CG: the vertical motion of the CG on the centreline
+        let d = self.ship.cg_from_midship();
+        let heave = if d == 0.0 {
+            m(0)
+        } else {
+            Moments {
+                m0: form(a, 0, [1.0, d, 0.0]),
+                m2: form(a, 1, [1.0, d, 0.0]),
+            }
+        };
         let ship = [
-            m(0),
+            heave,
             m(1),
             m(2),
             Moments {

@@ -177,10 +177,17 @@ impl ShortTermCase {
     }
 
     /// Adds the responses at one frequency with weight `w` (Simpson × spreading × S(ω)).
-    fn accumulate(outs: &mut [(&mut ShortTermMoments, f64)], r: &Rao, pts: &[(Point, PointRao)]) {
+    /// Heave is that of the CG (docs/models/responses.md §1; midship unless `lcg` is given).
+    fn accumulate(
+        &self,
+        outs: &mut [(&mut ShortTermMoments, f64)],
+        r: &Rao,
+        pts: &[(Point, PointRao)],
+    ) {
+        let heave = self.ship.heave_at_cg(r.heave, r.pitch).norm_sqr();
         for (out, w) in outs.iter_mut() {
             let w = *w;
-            out.heave.add(w, r.omega_e, r.heave.norm_sqr());
+            out.heave.add(w, r.omega_e, heave);
             out.pitch.add(w, r.omega_e, r.pitch.norm_sqr());
             out.roll.add(w, r.omega_e, r.roll.norm_sqr());
             out.vbm.add(w, r.omega_e, r.vbm * r.vbm);
@@ -224,13 +231,13 @@ impl ShortTermCase {
                     )
                 }));
                 if i % 2 == 0 {
-                    Self::accumulate(
+                    self.accumulate(
                         &mut [(&mut f, wf * s), (&mut c, coarse.weight[i / 2] * s)],
                         &r,
                         &pts,
                     );
                 } else {
-                    Self::accumulate(&mut [(&mut f, wf * s)], &r, &pts);
+                    self.accumulate(&mut [(&mut f, wf * s)], &r, &pts);
                 }
             }
         }
@@ -251,7 +258,7 @@ impl ShortTermCase {
                         point_rao(&r, cond, p, self.include_gravity, &self.operator),
                     )
                 }));
-                Self::accumulate(
+                self.accumulate(
                     &mut [(&mut out, sw * dw * self.sea.density(*omega))],
                     &r,
                     &pts,
@@ -266,7 +273,7 @@ impl ShortTermCase {
         grid.omega
             .iter()
             .map(|w| {
-                let r = self.ship.rao(&self.condition, *w);
+                let mut r = self.ship.rao(&self.condition, *w);
                 let p = point_rao(
                     &r,
                     &self.condition,
@@ -274,6 +281,7 @@ impl ShortTermCase {
                     self.include_gravity,
                     &self.operator,
                 );
+                r.heave = self.ship.heave_at_cg(r.heave, r.pitch);
                 (r, p)
             })
             .collect()

@@ -529,3 +529,52 @@ fn the_lattice_step_gives_401_points_on_the_natural_range() {
     assert!((LATTICE_H0 - h0).abs() < 1e-17, "{LATTICE_H0} vs {h0}");
     assert_eq!(LATTICE_HF * 16.0, LATTICE_H0);
 }
+
+#[test]
+fn heave_is_the_vertical_motion_of_the_cg() {
+    // With the CG at x = 40 m, the heave criterion's limits equal those of a vertical-motion
+    // criterion at a centreline location at the CG; every other limit is unchanged.
+    let mut c = case();
+    let mut p = c.ship.particulars().clone();
+    p.lcg = Some(40.0);
+    let ship_cg = Ship::new(p).unwrap();
+    let (l, kg) = (c.ship.particulars().lpp, c.ship.particulars().kg);
+    c.locations
+        .push(Point::new(40.0, 0.0, 9.0, l, kg, 4.64, f64::INFINITY).unwrap());
+    let cg = c.locations.len() - 1;
+    c.criteria = vec![
+        resp(Response::Heave, Statistic::Rms, None, 1.0),
+        resp(Response::VerticalMotion, Statistic::Rms, Some(cg), 1.0),
+        resp(Response::Roll, Statistic::Rms, None, 4f64.to_radians()),
+    ];
+    c.missions = vec![Mission {
+        name: "all".into(),
+        criteria: vec![0, 1, 2],
+    }];
+    let at_midship = c.evaluate(&NoFormulas).unwrap();
+    c.ship = ship_cg;
+    let at_cg = c.evaluate(&NoFormulas).unwrap();
+    let lim = |r: &Operability, ci: usize| r.criterion_limits[ci].clone();
+    for (a, b) in lim(&at_cg, 0)
+        .iter()
+        .flatten()
+        .flatten()
+        .zip(lim(&at_cg, 1).iter().flatten().flatten())
+    {
+        match (a, b) {
+            (Some(a), Some(b)) => assert!(close(*a, *b, 1e-9), "{a} vs {b}"),
+            (a, b) => assert_eq!(a, b),
+        }
+    }
+    assert_ne!(
+        lim(&at_cg, 0),
+        lim(&at_midship, 0),
+        "the heave moved with the CG"
+    );
+    assert_eq!(
+        lim(&at_cg, 1),
+        lim(&at_midship, 1),
+        "point motions do not depend on the CG"
+    );
+    assert_eq!(lim(&at_cg, 2), lim(&at_midship, 2));
+}

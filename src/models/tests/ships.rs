@@ -22,6 +22,7 @@ pub fn particulars(dims: [f64; 7], edit: impl FnOnce(&mut ShipParticulars)) -> S
         smith_factor: SmithFactor::Full,
         roll_model: RollModel::Full,
         effective_wave_slope: None,
+        lcg: None,
     };
     edit(&mut p);
     p
