@@ -205,9 +205,7 @@ fn output_path(input: &Path, output: Option<&Path>) -> Result<PathBuf, Problem> 
             if o.is_dir() {
                 o.join(name)
             } else if s.ends_with('/') || s.ends_with(std::path::MAIN_SEPARATOR) {
-                std::fs::create_dir_all(o).map_err(|e| {
-                    Problem::general(format!("cannot create the folder {}: {e}", o.display()))
-                })?;
+                // created when the outputs are committed, so a failed run leaves no folder
                 o.join(name)
             } else {
                 o.to_path_buf()
@@ -372,7 +370,34 @@ fn succeeded(
         },
         None => None,
     };
+    // A new output folder (`-o new/dir/`) is made only now, and removed again if the outputs
+    // cannot be written.
+    let new_dir = a
+        .output
+        .filter(|o| {
+            let s = o.to_string_lossy();
+            (s.ends_with('/') || s.ends_with(std::path::MAIN_SEPARATOR)) && !o.exists()
+        })
+        .map(Path::to_path_buf);
+    let created: Vec<PathBuf> = new_dir.as_deref().map_or_else(Vec::new, |d| {
+        d.ancestors()
+            .take_while(|p| !p.as_os_str().is_empty() && !p.exists())
+            .map(Path::to_path_buf)
+            .collect()
+    });
+    if let Some(d) = &new_dir {
+        if let Err(e) = std::fs::create_dir_all(d) {
+            eprintln!(
+                "error: cannot create the folder {}: {e}; nothing was written",
+                d.display()
+            );
+            return ExitCode::from(1);
+        }
+    }
     if let Err(e) = commit_outputs(inputs, workbook, a.json, &doc) {
+        for d in &created {
+            let _ = std::fs::remove_dir(d);
+        }
         eprintln!("error: {e}; nothing was written");
         return ExitCode::from(1);
     }

@@ -284,3 +284,40 @@ fn every_cell_simulated_needs_no_scaling() {
     let doc = run_json(&samples_sheet(&rows));
     assert_eq!(doc["results"]["n_conditions_scaled"], 0);
 }
+
+#[cfg(unix)]
+#[test]
+fn an_endless_samples_file_is_refused_at_once() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let wb = dir.path().join("cr.xlsx");
+    save(&template("capsize-risk"), &wb);
+    let o = format!("{}/", dir.path().join("out").display());
+    let (code, _, err) = run(&[
+        "run",
+        wb.to_str().expect("utf8"),
+        "--samples",
+        "/dev/zero",
+        "-o",
+        &o,
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("/dev/zero:1: cannot read the line: a line is longer than"),
+        "{err}"
+    );
+    assert!(!dir.path().join("out").exists());
+}
+
+#[test]
+fn a_folder_given_as_samples_is_named() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let wb = dir.path().join("cr.xlsx");
+    save(&template("capsize-risk"), &wb);
+    let (code, _, err) = run(&["check", wb.to_str().expect("utf8")]);
+    assert_eq!(code, 0, "{err}");
+    let o = format!("{}/", dir.path().join("out").display());
+    let d = dir.path().to_str().expect("utf8");
+    let (code, _, err) = run(&["run", wb.to_str().expect("utf8"), "--samples", d, "-o", &o]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("is a directory, not a CSV file"), "{err}");
+}

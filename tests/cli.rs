@@ -566,3 +566,26 @@ fn validity_warnings_reach_the_console_the_log_and_the_json() {
         .cells()
         .any(|(_, v)| matches!(v, Value::Text(t) if t.contains(needle))));
 }
+
+#[test]
+fn a_deeply_nested_formula_is_an_input_error_not_a_crash() {
+    let mut s = template("short-term");
+    let deep = format!("{}1{}", "(".repeat(10_000), ")".repeat(10_000));
+    let minus = format!("{}roll_max_deg", "-".repeat(10_000));
+    add_formulas(
+        &mut s,
+        &[("deep", deep.as_str()), ("minus", minus.as_str())],
+    );
+    let case = Case::new();
+    let p = case.path("deep.xlsx");
+    save(&s, &p);
+    assert_bad(
+        &case,
+        &p,
+        &[],
+        &[
+            "formula 'deep': parentheses are nested 10000 deep; at most 100 levels are accepted",
+            "formula 'minus': 10000 prefix operators in a row",
+        ],
+    );
+}

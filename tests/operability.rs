@@ -353,6 +353,27 @@ fn external_rao_tables_are_checked() {
         .map(|d| d.count())
         .unwrap_or(0);
     assert_eq!(written, 0, "no output may be written");
+    // A CSV with its header only is an error, not a silent fall-back to the closed form.
+    std::fs::write(
+        &csv,
+        "speed_kn,heading_deg,omega_rad_s,heave_amp_m_m,roll_amp_deg_m,pitch_amp_deg_m\n",
+    )
+    .expect("csv");
+    let (code, _, err) = run(&["check", wb.to_str().expect("utf8")]);
+    assert_eq!(code, 0, "{err}");
+    let (code, _, err) = run(&[
+        "run",
+        wb.to_str().expect("utf8"),
+        "-o",
+        &o,
+        "--rao",
+        csv.to_str().expect("utf8"),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("bad_rao.csv: the RAO file has no rows"),
+        "{err}"
+    );
 }
 
 #[test]

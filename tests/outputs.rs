@@ -179,3 +179,23 @@ fn an_interrupted_run_leaves_no_temporary_file() {
         assert_eq!(files(dir.path()), listing, "SIG{signal} left files behind");
     }
 }
+
+#[test]
+fn a_new_output_folder_is_not_left_behind_by_a_failed_run() {
+    let (dir, p) = setup();
+    let listing = files(dir.path());
+    let out = format!("{}/new/deeper/", dir.path().display());
+    // the JSON cannot be written (its folder is missing): nothing may remain, not the folders
+    let json = dir.path().join("missing").join("r.json");
+    let (code, _, err) = run(&["run", s(&p), "-o", &out, "--json", s(&json)]);
+    assert_eq!(code, 1, "{err}");
+    assert_eq!(
+        files(dir.path()),
+        listing,
+        "folders or files were left behind"
+    );
+    // and with good outputs the folder is created
+    let (code, _, err) = run(&["run", s(&p), "-o", &out]);
+    assert_eq!(code, 0, "{err}");
+    assert!(dir.path().join("new/deeper/in.results.xlsx").is_file());
+}

@@ -250,10 +250,68 @@ pub fn did_you_mean(near: &[String]) -> String {
     }
 }
 
+/// The longest expression accepted: Excel's limit for the text of a cell.
+pub const MAX_EXPRESSION_CHARS: usize = 32_767;
+/// The deepest nesting of parentheses accepted (the parser recurses once per level).
+pub const MAX_NESTING: usize = 100;
+/// The longest run of prefix operators (`- - - x`, `!!x`) accepted.
+pub const MAX_PREFIX_RUN: usize = 16;
+
+/// Checks an expression against the limits before it is parsed, so that no input can make
+/// the recursive parser overflow its stack or take super-linear time.
+///
+/// # Errors
+/// The limit exceeded, in words.
+pub fn check_limits(expression: &str) -> Result<(), String> {
+    let n = expression.chars().count();
+    if n > MAX_EXPRESSION_CHARS {
+        return Err(format!(
+            "the expression has {n} characters; at most {MAX_EXPRESSION_CHARS} are accepted (Excel's limit for a cell)"
+        ));
+    }
+    let (mut depth, mut deepest, mut run, mut longest) = (0usize, 0usize, 0usize, 0usize);
+    let mut prev_operand = false;
+    for c in expression.chars() {
+        match c {
+            '(' => {
+                depth += 1;
+                deepest = deepest.max(depth);
+                prev_operand = false;
+                run = 0;
+            }
+            ')' => {
+                depth = depth.saturating_sub(1);
+                prev_operand = true;
+            }
+            '-' | '+' | '!' if !prev_operand => {
+                run += 1;
+                longest = longest.max(run);
+            }
+            c if c.is_whitespace() => {}
+            c => {
+                prev_operand = c.is_alphanumeric() || c == '_' || c == '.';
+                run = 0;
+            }
+        }
+    }
+    if deepest > MAX_NESTING {
+        return Err(format!(
+            "parentheses are nested {deepest} deep; at most {MAX_NESTING} levels are accepted"
+        ));
+    }
+    if longest > MAX_PREFIX_RUN {
+        return Err(format!(
+            "{longest} prefix operators in a row; at most {MAX_PREFIX_RUN} are accepted"
+        ));
+    }
+    Ok(())
+}
+
 impl Scope<'_> {
     /// Parses one formula's expression and checks its names and functions.
     fn expression(&self, index: usize, r: &Source) -> Result<Formula, Vec<FormulaError>> {
         let at = |msg: String| FormulaError::new(index, &r.name, Part::Expression, msg);
+        check_limits(&r.expression).map_err(|m| vec![at(format!("formula '{}': {m}", r.name))])?;
         let mut tree = build_operator_tree(&r.expression).map_err(|e| {
             vec![at(format!(
                 "formula '{}': cannot parse '{}': {e}",

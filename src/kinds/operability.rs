@@ -911,6 +911,12 @@ fn motions(
     lpp: f64,
 ) -> Result<MotionSource, Vec<Problem>> {
     let recs = ctx.list("RAO");
+    if recs.is_empty() && ctx.from_side_file("rao") {
+        return Err(vec![Problem::sheet(
+            &ctx.list_source("RAO"),
+            "the RAO file has no rows below its header (give the table, or leave out --rao to use the closed form)",
+        )]);
+    }
     if recs.is_empty() {
         if ctx.book.sheet("RAO").is_some() && !ctx.from_side_file("rao") {
             ctx.notes

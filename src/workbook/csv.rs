@@ -20,11 +20,19 @@ pub struct Record {
     pub fields: csv::StringRecord,
 }
 
+/// The longest line accepted, bytes: a longer one is not a table row (a binary file, or a
+/// file without line ends), and is refused before it fills the memory.
+pub const MAX_LINE_BYTES: u64 = 1 << 20;
+/// The most rows [`to_sheet`] reads into a sheet (the list tables of side files).
+pub const MAX_SHEET_ROWS: u32 = 500_000;
+
 /// A reader that notes the byte offset of every line feed it passes on, so that a record's
-/// line number is exact even after blank lines (which the `csv` crate skips silently).
+/// line number is exact even after blank lines (which the `csv` crate skips silently), and
+/// refuses a line longer than [`MAX_LINE_BYTES`].
 struct Counting<R> {
     inner: R,
     offset: u64,
+    last_newline: u64,
     newlines: Rc<RefCell<VecDeque<u64>>>,
 }
 
@@ -35,9 +43,18 @@ impl<R: Read> Read for Counting<R> {
         for (i, b) in buf[..n].iter().enumerate() {
             if *b == b'\n' {
                 q.push_back(self.offset + i as u64);
+                self.last_newline = self.offset + i as u64;
             }
         }
         self.offset += n as u64;
+        if self.offset - self.last_newline > MAX_LINE_BYTES {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::InvalidData,
+                format!(
+                    "a line is longer than {MAX_LINE_BYTES} bytes: this is not a table of values"
+                ),
+            ));
+        }
         Ok(n)
     }
 }
@@ -77,6 +94,7 @@ pub fn open(path: &Path) -> Result<CsvFile, Problem> {
         .from_reader(Counting {
             inner: file,
             offset: 0,
+            last_newline: 0,
             newlines: newlines.clone(),
         });
     Ok(CsvFile {
@@ -124,7 +142,7 @@ impl Iterator for CsvFile {
                     Some(Ok(Record { line, fields }))
                 }
                 Err(e) => {
-                    let line = e.position().map_or(0, csv::Position::line);
+                    let line = e.position().map_or(1, csv::Position::line).max(1);
                     Some(Err(Problem::general(format!(
                         "{}:{line}: cannot read the line: {e}",
                         self.name
@@ -142,8 +160,16 @@ impl Iterator for CsvFile {
 /// The file cannot be read or a line is not CSV.
 pub fn to_sheet(path: &Path, sheet: &str) -> Result<Sheet, Problem> {
     let mut out = Sheet::new(sheet);
+    let mut rows = 0u32;
     for record in open(path)? {
         let record = record?;
+        rows += 1;
+        if rows > MAX_SHEET_ROWS {
+            return Err(Problem::general(format!(
+                "{}: more than {MAX_SHEET_ROWS} rows; at most {MAX_SHEET_ROWS} are read into a table (thin the table, or split it)",
+                path.display()
+            )));
+        }
         let row = record.line.saturating_sub(1) as u32;
         for (c, cell) in record.fields.iter().enumerate() {
             if cell.is_empty() {

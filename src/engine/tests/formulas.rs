@@ -146,3 +146,27 @@ fn rejected_forms() {
         .message
         .contains("not available"));
 }
+
+#[test]
+fn hostile_expressions_are_refused_before_parsing_never_crash() {
+    let deep = format!("{}1{}", "(".repeat(10_000), ")".repeat(10_000));
+    let minus = format!("{}1", "-".repeat(20_000));
+    let spaced = format!("{}1", "- ".repeat(6_000));
+    let long = format!("1{}", " + 1".repeat(10_000));
+    let bang = format!("{}true", "!".repeat(100));
+    for (e, want) in [
+        (&deep, "nested 10000 deep"),
+        (&minus, "20000 prefix operators"),
+        (&spaced, "6000 prefix operators"),
+        (&long, "at most 32767"),
+        (&bang, "100 prefix operators"),
+    ] {
+        let err = eval(&[("x", e.as_str())]).unwrap_err();
+        assert!(err[0].message.contains(want), "{}", err[0].message);
+    }
+    // at the limits they still parse
+    let ok = format!("{}1{}", "(".repeat(MAX_NESTING), ")".repeat(MAX_NESTING));
+    assert!(eval(&[("x", ok.as_str())]).is_ok());
+    assert_eq!(eval(&[("x", "-(-(2))")]).unwrap()[0].1, Scalar::Number(2.0));
+    assert_eq!(eval(&[("x", "2 - -3")]).unwrap()[0].1, Scalar::Number(5.0));
+}

@@ -47,3 +47,22 @@ fn a_directory_is_named() {
     let e = open(d.path()).err().unwrap();
     assert!(e.message.contains("is a directory"), "{e}");
 }
+
+#[test]
+fn a_file_without_line_ends_is_refused_without_filling_the_memory() {
+    let (_d, p) = file(&vec![b'0'; (MAX_LINE_BYTES + 10) as usize]);
+    let e = open(&p).unwrap().next().unwrap().unwrap_err();
+    assert!(e.message.contains("longer than"), "{e}");
+    assert!(to_sheet(&p, "RAO")
+        .unwrap_err()
+        .message
+        .contains("longer than"));
+}
+
+#[test]
+fn a_table_of_too_many_rows_is_refused() {
+    let text = "1,2\n".repeat(MAX_SHEET_ROWS as usize + 1);
+    let (_d, p) = file(text.as_bytes());
+    let e = to_sheet(&p, "RAO").unwrap_err();
+    assert!(e.message.contains("more than 500000 rows"), "{e}");
+}
