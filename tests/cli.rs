@@ -589,3 +589,53 @@ fn a_deeply_nested_formula_is_an_input_error_not_a_crash() {
         ],
     );
 }
+
+#[test]
+fn absurd_physical_inputs_are_refused_with_their_range() {
+    let cases: [(&str, f64, &str); 4] = [
+        (
+            "speed_kn",
+            1e308,
+            "'speed_kn' = 1e308 kn lies outside the plausible range [0, 80] kn",
+        ),
+        (
+            "hs_m",
+            1e200,
+            "'hs_m' = 1e200 m lies outside the plausible range [0, 30] m",
+        ),
+        (
+            "tz_s",
+            1e-300,
+            "'tz_s' = 1e-300 s lies outside the plausible range [1, 30] s",
+        ),
+        (
+            "lpp_m",
+            1e308,
+            "'lpp_m' = 1e308 m lies outside the plausible range [0, 500] m",
+        ),
+    ];
+    for (key, value, want) in cases {
+        bad_param(key, Out::Number(value), &[want]);
+    }
+}
+
+#[test]
+fn a_misspelt_optional_sheet_is_warned_about() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    add_formulas(&mut s, &[("margin_deg", "25 - roll_max_deg")]);
+    for sheet in s.iter_mut().filter(|x| x.name == "Formulas") {
+        sheet.name = "Formulás".into();
+    }
+    let p = case.path("typo.xlsx");
+    save(&s, &p);
+    let (code, out, err) = run(&["check", p.to_str().expect("utf8"), "--json", "-"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("the sheet 'Formulás' is not read: did you mean 'Formulas'?"),
+        "{err}"
+    );
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("json");
+    assert!(doc["results"].get("margin_deg").is_none());
+    assert!(doc["warnings"].to_string().contains("Formulás"));
+}

@@ -8,7 +8,7 @@ use super::driver::{
 use super::scatter::{normalise_list, normalise_matrix};
 use super::schema::{
     self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
-    ANY, POS,
+    ANY, NONNEG, POS,
 };
 use super::ship::p;
 use super::types::{KindInfo, TCell, Table};
@@ -61,12 +61,7 @@ const ROWS: &[Row] = &[
 
 pub(crate) const SPEEDS: List = List {
     columns: &[
-        col(
-            "speed_kn",
-            Ty::Number(Bound::Incl(0.0), Bound::Open),
-            true,
-            "kn",
-        ),
+        col("speed_kn", NONNEG, true, "kn"),
         col("probability", ANY, true, "probability or count"),
     ],
     unique: &[],

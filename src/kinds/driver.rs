@@ -468,6 +468,35 @@ impl<'a> ReadCtx<'a> {
     }
 }
 
+/// A warning for every sheet of the workbook whose name is close to a sheet the kind reads
+/// but is missing (e.g. `Formulás` for `Formulas`): such a sheet is not read.
+fn misspelt_sheets(book: &Book, info: &KindInfo) -> Vec<String> {
+    let names = book.sheet_names();
+    let known: Vec<&str> = info
+        .sheets
+        .iter()
+        .map(|s| s.name)
+        .chain([super::variants::VARIANTS_SHEET.name])
+        .collect();
+    let missing: Vec<&str> = known
+        .iter()
+        .copied()
+        .filter(|k| book.sheet(k).is_none())
+        .collect();
+    names
+        .iter()
+        .filter(|n| !known.iter().any(|k| k.eq_ignore_ascii_case(n.trim())))
+        .filter_map(|n| {
+            let near = missing.iter().find(|k| {
+                strsim::levenshtein(&n.trim().to_lowercase(), &k.to_lowercase()) <= 2
+            })?;
+            Some(format!(
+                "the sheet '{n}' is not read: did you mean '{near}'? (a sheet is read by its exact name)"
+            ))
+        })
+        .collect()
+}
+
 /// Every required sheet is there (or replaced by its side file).
 fn missing_sheets(book: &Book, info: &KindInfo) -> Result<(), Vec<Problem>> {
     let replaced = |name: &str| {
@@ -539,6 +568,7 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
         .collect();
     let vars = (!K::OWN_FORMULAS).then(|| sheets::formula_variables(info.sheets, &keys));
     let mut ctx = ReadCtx::new(book, overrides, info, vars)?;
+    ctx.notes.warnings.extend(misspelt_sheets(book, info));
     let input = K::read(&mut ctx)?;
     let mut notes = std::mem::take(&mut ctx.notes);
     let output = K::compute(&input, &mut notes)?;

@@ -137,6 +137,33 @@ pub const fn example_refs<const N: usize, const M: usize>(
     out
 }
 
+/// The plausible range of physical inputs, by key (a list column or a parameter): a value
+/// outside is refused with the range, whatever its type allows. (key, lower, upper, unit).
+pub const PLAUSIBLE: &[(&str, f64, f64, &str)] = &[
+    ("speed_kn", 0.0, 80.0, "kn"),
+    ("check_speed_kn", 0.0, 80.0, "kn"),
+    ("lpp_m", 0.0, 500.0, "m"),
+    ("breadth_m", 0.0, 100.0, "m"),
+    ("draught_m", 0.0, 50.0, "m"),
+    ("hs_m", 0.0, 30.0, "m"),
+    ("check_hs_m", 0.0, 30.0, "m"),
+    ("tz_s", 1.0, 30.0, "s"),
+    ("check_tz_s", 1.0, 30.0, "s"),
+    ("simulation_duration_h", 0.0, 8766.0, "h"),
+    ("exposure_duration_h", 0.0, 8766.0, "h"),
+];
+
+/// The plausibility problem of a number of `key` (see [`PLAUSIBLE`]), in words.
+pub fn implausible(key: &str, x: f64) -> Option<String> {
+    let (_, lo, hi, unit) = PLAUSIBLE.iter().find(|(k, _, _, _)| *k == key)?;
+    (x < *lo || x > *hi).then(|| {
+        format!(
+            "'{key}' = {} {unit} lies outside the plausible range [{lo}, {hi}] {unit}",
+            shown(x)
+        )
+    })
+}
+
 /// A list table and its template records.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct List {
@@ -367,6 +394,15 @@ pub fn expectation(ty: &Ty, unit: &str) -> String {
     }
 }
 
+/// A number as a message shows it: plain, or in exponent form when very large or small.
+fn shown(x: f64) -> String {
+    if x != 0.0 && (x.abs() >= 1e15 || x.abs() < 1e-6) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// Coerces and range-checks one cell value.
 ///
 /// # Errors
@@ -388,7 +424,7 @@ pub fn coerce_value(ty: &Ty, v: &Value) -> Result<Val, String> {
             if ok_lo && ok_hi {
                 Ok(Val::Num(x))
             } else {
-                Err(format!("found {x}"))
+                Err(format!("found {}", shown(x)))
             }
         }
         Ty::ZeroOrPositive => {
@@ -396,7 +432,7 @@ pub fn coerce_value(ty: &Ty, v: &Value) -> Result<Val, String> {
             if x >= 0.0 {
                 Ok(Val::Num(x))
             } else {
-                Err(format!("found {x}"))
+                Err(format!("found {}", shown(x)))
             }
         }
         Ty::Switch => coerce::switch(v).map(Val::Bool),
@@ -610,6 +646,11 @@ impl ParamReader<'_> {
         match &r.value {
             None => self.out.blank.push(r.key.clone()),
             Some(v) => match coerce_value(&param.ty, v) {
+                Ok(Val::Num(x)) if implausible(&r.key, x).is_some() => {
+                    let m = implausible(&r.key, x).unwrap_or_default();
+                    self.problems
+                        .push(Problem::cell(sheet, r.row, 2, m).with_key(&r.key));
+                }
                 Ok(val) => self
                     .out
                     .set(&r.key, val, Origin::Cell(sheet.to_string(), r.row)),
@@ -873,7 +914,14 @@ fn list_cell(col: &Column, cell: Option<&Value>) -> Result<Option<Val>, String> 
             expectation(&col.ty, col.unit)
         )),
         None => Ok(None),
-        Some(v) => coerce_value(&col.ty, v).map(Some).map_err(|found| {
+        Some(v) => match coerce_value(&col.ty, v) {
+            Ok(Val::Num(x)) => match implausible(col.key, x) {
+                Some(m) => Err(m),
+                None => Ok(Some(Val::Num(x))),
+            },
+            other => other.map(Some),
+        }
+        .map_err(|found| {
             format!(
                 "'{}' must be {}, {found}",
                 col.key,

@@ -4,7 +4,7 @@ use super::driver::{
     num, table, text, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
 };
 use super::schema::{
-    self, Bound, Content, Default as D, Example as X, List, Row, SheetSpec, Ty, ANY, POS,
+    self, Bound, Content, Default as D, Example as X, List, Row, SheetSpec, Ty, ANY, NONNEG, POS,
 };
 use super::ship::{location_scale, outside_hull, p, read_ship, validity_warnings, SHIP_ROWS};
 use super::types::{KindInfo, TCell};
@@ -40,7 +40,7 @@ pub struct ShortTerm;
 #[rustfmt::skip]
 const CASE_ROWS: &[Row] = &[
     Row::Section("Operating condition"),
-    p("speed_kn", "ship speed V", "kn", Ty::Number(Bound::Incl(0.0), Bound::Open), D::Required, X::Num(38.0), "service speed"),
+    p("speed_kn", "ship speed V", "kn", NONNEG, D::Required, X::Num(38.0), "service speed"),
     p("heading_deg", "wave heading μ (0 following, 90 beam from starboard, 180 head)", "deg", ANY, D::Required, X::Num(150.0), "bow-quartering seas from starboard; reduced modulo 360°"),
     Row::Section("Sea state"),
     p("hs_m", "significant wave height Hs", "m", POS, D::Required, X::Num(2.5), ""),
