@@ -53,6 +53,9 @@ enum Command {
         /// Output file (default ./KIND.xlsx).
         #[arg(short, long)]
         output: Option<PathBuf>,
+        /// Replace an existing file.
+        #[arg(long)]
+        force: bool,
     },
     /// List kinds, models, keys and plugin-formula functions.
     Models {
@@ -187,7 +190,11 @@ pub fn main() -> ExitCode {
             side: Vec::new(),
             write: false,
         }),
-        Command::Template { kind, output } => template(&kind, output),
+        Command::Template {
+            kind,
+            output,
+            force,
+        } => template(&kind, output, force),
         Command::Models { json } => list_models(json),
     }
 }
@@ -471,7 +478,7 @@ pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
     })
 }
 
-fn template(kind: &str, output: Option<PathBuf>) -> ExitCode {
+fn template(kind: &str, output: Option<PathBuf>, force: bool) -> ExitCode {
     let Some(k) = kinds::by_name(kind) else {
         let known: Vec<&str> = KINDS.iter().map(|k| k.name()).collect();
         eprintln!(
@@ -481,6 +488,23 @@ fn template(kind: &str, output: Option<PathBuf>) -> ExitCode {
         return ExitCode::from(2);
     };
     let path = output.unwrap_or_else(|| PathBuf::from(format!("{kind}.xlsx")));
+    if !path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("xlsx"))
+    {
+        eprintln!(
+            "error: a template is an .xlsx workbook; {} does not end in .xlsx",
+            path.display()
+        );
+        return ExitCode::from(2);
+    }
+    if path.exists() && !force {
+        eprintln!(
+            "error: {} exists; give --force to replace it",
+            path.display()
+        );
+        return ExitCode::from(2);
+    }
     match to_bytes(&k.template())
         .map_err(|e| e.to_string())
         .and_then(|b| write_atomic(&path, &b).map_err(|e| e.to_string()))

@@ -424,3 +424,24 @@ fn locations_scale_takes_yes_or_no() {
         )],
     );
 }
+
+#[test]
+fn too_many_variants_and_a_huge_scatter_are_refused() {
+    let mut s = small();
+    let rows: Vec<(String, &str, Out)> = (0..201)
+        .map(|i| (format!("v{i}"), "gm_m", Out::Number(2.0)))
+        .collect();
+    let rows: Vec<(&str, &str, Out)> = rows
+        .iter()
+        .map(|(v, k, x)| (v.as_str(), *k, x.clone()))
+        .collect();
+    with_variants(&mut s, &rows);
+    run_bad(&s, &["Variants: 201 variants; at most 200 are run"]);
+    // 101 period columns
+    let mut s = small();
+    let corner = corner_row(&s, SC);
+    for j in 0..101u16 {
+        put(&mut s, SC, corner, 1 + j, Out::Number(1.0 + j as f64));
+    }
+    run_bad(&s, &["1 period columns; at most 100"]);
+}

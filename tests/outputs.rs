@@ -199,3 +199,40 @@ fn a_new_output_folder_is_not_left_behind_by_a_failed_run() {
     assert_eq!(code, 0, "{err}");
     assert!(dir.path().join("new/deeper/in.results.xlsx").is_file());
 }
+
+#[test]
+fn template_writes_xlsx_only_and_replaces_only_with_force() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let t = dir.path().join("t.xlsx");
+    let (code, _, err) = run(&["template", "short-term", "-o", s(&t)]);
+    assert_eq!(code, 0, "{err}");
+    let before = std::fs::read(&t).expect("t");
+    std::fs::write(&t, b"my own notes").expect("write");
+    let (code, _, err) = run(&["template", "short-term", "-o", s(&t)]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("exists; give --force"), "{err}");
+    assert_eq!(std::fs::read(&t).expect("t"), b"my own notes");
+    let (code, _, err) = run(&["template", "short-term", "-o", s(&t), "--force"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(std::fs::read(&t).expect("t").len(), before.len());
+    let (code, _, err) = run(&[
+        "template",
+        "short-term",
+        "-o",
+        s(&dir.path().join("t.json")),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("does not end in .xlsx"), "{err}");
+}
+
+#[test]
+fn an_existing_file_given_as_output_folder_is_an_output_error() {
+    let (dir, p) = setup();
+    let f = dir.path().join("afile");
+    std::fs::write(&f, b"x").expect("write");
+    let listing = files(dir.path());
+    let (code, _, err) = run(&["run", s(&p), "-o", &format!("{}/", f.display())]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("cannot create the folder"), "{err}");
+    assert_eq!(files(dir.path()), listing);
+}

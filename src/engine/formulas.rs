@@ -250,6 +250,54 @@ pub fn did_you_mean(near: &[String]) -> String {
     }
 }
 
+/// The number of arguments of a function call from its argument node: `f()` 0, `f(a)` 1,
+/// `f(a, b)` 2 (parentheses around an argument do not count).
+fn argument_count(node: &Node) -> usize {
+    match (node.operator(), node.children()) {
+        (Operator::RootNode, []) => 0,
+        (Operator::RootNode, [c]) => argument_count(c),
+        (Operator::Tuple, c) => c.len(),
+        _ => 1,
+    }
+}
+
+/// (least, most) arguments of the functions that check their count.
+fn arity(name: &str) -> Option<(usize, usize)> {
+    match name {
+        "pi" => Some((0, 0)),
+        "atan2" | "pow" => Some((2, 2)),
+        "if" => Some((3, 3)),
+        "min" | "max" => Some((1, usize::MAX)),
+        "sqrt" | "exp" | "ln" | "log10" | "sin" | "cos" | "tan" | "asin" | "acos" | "atan"
+        | "abs" | "floor" | "ceil" | "round" | "deg" | "rad" | "erf" | "norm_cdf" => Some((1, 1)),
+        _ => None,
+    }
+}
+
+/// A problem, in plain words, for every call with the wrong number of arguments.
+fn arity_problems(tree: &Node) -> Vec<String> {
+    let words = |n: usize| if n == 1 { "argument" } else { "arguments" };
+    tree.iter()
+        .filter_map(|node| {
+            let Operator::FunctionIdentifier { identifier } = node.operator() else {
+                return None;
+            };
+            let (lo, hi) = arity(identifier)?;
+            let n = node.children().first().map_or(0, argument_count);
+            if (lo..=hi).contains(&n) {
+                return None;
+            }
+            Some(match (lo, hi) {
+                (0, 0) => format!("{identifier} takes no argument, found {n}"),
+                (lo, usize::MAX) => {
+                    format!("{identifier} takes at least {lo} {}, found {n}", words(lo))
+                }
+                (lo, _) => format!("{identifier} takes {lo} {}, found {n}", words(lo)),
+            })
+        })
+        .collect()
+}
+
 /// The longest expression accepted: Excel's limit for the text of a cell.
 pub const MAX_EXPRESSION_CHARS: usize = 32_767;
 /// The deepest nesting of parentheses accepted (the parser recurses once per level).
@@ -334,6 +382,11 @@ impl Scope<'_> {
                 deps.push(v.to_string());
             }
         }
+        problems.extend(
+            arity_problems(&tree)
+                .into_iter()
+                .map(|m| at(format!("formula '{}': {m}", r.name))),
+        );
         for f in tree.iter_function_identifiers() {
             if !self.functions.contains(f) {
                 let near = closest(f, self.functions.iter().copied());

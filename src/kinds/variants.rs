@@ -20,6 +20,9 @@ const COLUMNS: &[Column] = &[
     col("value", Ty::Name, true, "the value in the key's unit"),
 ];
 
+/// The most variants of one workbook.
+pub const MAX_VARIANTS: usize = 200;
+
 /// The `Variants` sheet (optional in every kind; templates carry it empty).
 pub const VARIANTS_SHEET: SheetSpec = SheetSpec {
     name: "Variants",
@@ -106,6 +109,16 @@ pub fn read(book: &Book) -> Result<Vec<(String, Vec<Override>)>, Vec<Problem>> {
             sheet: sheet.name.clone(),
             row: *row,
         });
+    }
+    if out.len() > MAX_VARIANTS {
+        problems.push(Problem::sheet(
+            &sheet.name,
+            format!(
+                "{} variants; at most {MAX_VARIANTS} are run (split the study into several workbooks)",
+                out.len()
+            ),
+        ));
+        return Err(problems);
     }
     problems.extend(column_collisions(&out, |row, m| at(row, cv, m)));
     ok_unless(problems, out)

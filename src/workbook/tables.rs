@@ -167,6 +167,9 @@ pub struct Matrix {
     pub values: Vec<Vec<f64>>,
 }
 
+/// The most Hs rows, and the most period columns, of a matrix table.
+pub const MAX_MATRIX: usize = 100;
+
 /// Reads the matrix table of a sheet, if it has a corner cell (docs/CONTRACT.md §4).
 ///
 /// # Errors
@@ -207,6 +210,19 @@ pub fn matrix(sheet: &Sheet) -> Result<Option<Matrix>, Vec<Problem>> {
             0,
             "the matrix needs at least one period column and one Hs row",
         ));
+    }
+    if periods.len() > MAX_MATRIX || hs.len() > MAX_MATRIX {
+        problems.push(Problem::cell(
+            &sheet.name,
+            corner_row,
+            0,
+            format!(
+                "the matrix has {} Hs rows and {} period columns; at most {MAX_MATRIX} of each are read",
+                hs.len(),
+                periods.len()
+            ),
+        ));
+        return Err(problems);
     }
     let values = matrix_values(sheet, corner_row, (hs.len(), periods.len()), &mut problems);
     if problems.is_empty() {

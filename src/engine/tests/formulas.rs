@@ -170,3 +170,26 @@ fn hostile_expressions_are_refused_before_parsing_never_crash() {
     assert_eq!(eval(&[("x", "-(-(2))")]).unwrap()[0].1, Scalar::Number(2.0));
     assert_eq!(eval(&[("x", "2 - -3")]).unwrap()[0].1, Scalar::Number(5.0));
 }
+
+#[test]
+fn functions_check_their_argument_count_in_plain_words() {
+    for (e, want) in [
+        ("pi(1, 2, 3)", "pi takes no argument, found 3"),
+        ("sqrt(1, 2)", "sqrt takes 1 argument, found 2"),
+        ("atan2(1)", "atan2 takes 2 arguments, found 1"),
+        ("if(true, 1)", "if takes 3 arguments, found 2"),
+        ("max()", "max takes at least 1 argument, found 0"),
+    ] {
+        let err = eval(&[("x", e)]).unwrap_err();
+        assert!(err[0].message.contains(want), "{e}: {}", err[0].message);
+    }
+    for e in [
+        "pi()",
+        "sqrt((4))",
+        "atan2((1), 2)",
+        "max(1, 2, 3)",
+        "if(true, 1, 2)",
+    ] {
+        assert!(eval(&[("x", e)]).is_ok(), "{e}");
+    }
+}
