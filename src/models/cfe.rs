@@ -60,6 +60,69 @@ pub struct ShipParticulars {
     pub lcg: Option<f64>,
 }
 
+/// Checks every particular against its range (docs/WORKBOOKS.md §0).
+///
+/// # Errors
+/// The first particular outside its range.
+fn validate(p: &ShipParticulars) -> Result<(), ModelError> {
+    positive(Quantity::Lpp, p.lpp)?;
+    positive(Quantity::Breadth, p.breadth)?;
+    positive(Quantity::Draught, p.draught)?;
+    positive(Quantity::Gm, p.gm)?;
+    positive(Quantity::Kg, p.kg)?;
+    let cb = p.block_coefficient;
+    if !(cb.is_finite() && cb > 0.0 && cb <= 1.0) {
+        return Err(ModelError::new(
+            Quantity::BlockCoefficient,
+            format!("must lie in (0, 1], found {cb}"),
+        ));
+    }
+    let cwp = p.waterplane_coefficient;
+    if !(cwp.is_finite() && cwp >= cb && cwp <= 1.0) {
+        return Err(ModelError::new(
+            Quantity::WaterplaneCoefficient,
+            format!("must lie in [C_B, 1] = [{cb}, 1], found {cwp}"),
+        ));
+    }
+    let delta = p.roll_split;
+    if !(delta.is_finite() && delta > 0.0 && delta < cwp) {
+        return Err(ModelError::new(
+            Quantity::RollSplit,
+            format!("must lie in (0, C_WP) = (0, {cwp}), found {delta}"),
+        ));
+    }
+    if !(p.roll_period.is_finite() && p.roll_period >= 0.0) {
+        return Err(ModelError::new(
+            Quantity::RollPeriod,
+            "must be 0 (IMO estimate) or positive",
+        ));
+    }
+    if !(p.roll_added_damping.is_finite() && p.roll_added_damping >= 0.01) {
+        return Err(ModelError::new(
+            Quantity::RollAddedDamping,
+            format!(
+                "must be at least 0.01 of critical, found {}",
+                p.roll_added_damping
+            ),
+        ));
+    }
+    if !(p.pitch_damping.is_finite() && (0.0..=1.0).contains(&p.pitch_damping)) {
+        return Err(ModelError::new(
+            Quantity::PitchDamping,
+            format!("must lie in [0, 1], found {}", p.pitch_damping),
+        ));
+    }
+    if let Some(x) = p.lcg {
+        if !(x.is_finite() && (0.0..=p.lpp).contains(&x)) {
+            return Err(ModelError::new(
+                Quantity::Lcg,
+                format!("must lie in [0, Lpp] = [0, {}], found {x}", p.lpp),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// One sectional roll-damping fit (docs/models/cfe.md §3), pre-multiplied.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct DampingFit {
@@ -211,61 +274,9 @@ impl Ship {
     /// # Errors
     /// The first particular outside its range (docs/WORKBOOKS.md §0).
     pub fn new(p: ShipParticulars) -> Result<Self, ModelError> {
-        positive(Quantity::Lpp, p.lpp)?;
-        positive(Quantity::Breadth, p.breadth)?;
-        positive(Quantity::Draught, p.draught)?;
-        positive(Quantity::Gm, p.gm)?;
-        positive(Quantity::Kg, p.kg)?;
-        let cb = p.block_coefficient;
-        if !(cb.is_finite() && cb > 0.0 && cb <= 1.0) {
-            return Err(ModelError::new(
-                Quantity::BlockCoefficient,
-                format!("must lie in (0, 1], found {cb}"),
-            ));
-        }
-        let cwp = p.waterplane_coefficient;
-        if !(cwp.is_finite() && cwp >= cb && cwp <= 1.0) {
-            return Err(ModelError::new(
-                Quantity::WaterplaneCoefficient,
-                format!("must lie in [C_B, 1] = [{cb}, 1], found {cwp}"),
-            ));
-        }
+        validate(&p)?;
+        let (cb, cwp) = (p.block_coefficient, p.waterplane_coefficient);
         let delta = p.roll_split;
-        if !(delta.is_finite() && delta > 0.0 && delta < cwp) {
-            return Err(ModelError::new(
-                Quantity::RollSplit,
-                format!("must lie in (0, C_WP) = (0, {cwp}), found {delta}"),
-            ));
-        }
-        if !(p.roll_period.is_finite() && p.roll_period >= 0.0) {
-            return Err(ModelError::new(
-                Quantity::RollPeriod,
-                "must be 0 (IMO estimate) or positive",
-            ));
-        }
-        if !(p.roll_added_damping.is_finite() && p.roll_added_damping >= 0.01) {
-            return Err(ModelError::new(
-                Quantity::RollAddedDamping,
-                format!(
-                    "must be at least 0.01 of critical, found {}",
-                    p.roll_added_damping
-                ),
-            ));
-        }
-        if !(p.pitch_damping.is_finite() && (0.0..=1.0).contains(&p.pitch_damping)) {
-            return Err(ModelError::new(
-                Quantity::PitchDamping,
-                format!("must lie in [0, 1], found {}", p.pitch_damping),
-            ));
-        }
-        if let Some(x) = p.lcg {
-            if !(x.is_finite() && (0.0..=p.lpp).contains(&x)) {
-                return Err(ModelError::new(
-                    Quantity::Lcg,
-                    format!("must lie in [0, Lpp] = [0, {}], found {x}", p.lpp),
-                ));
-            }
-        }
         let (l, b0, t) = (p.lpp, p.breadth, p.draught);
         let r_e = p
             .effective_wave_slope
