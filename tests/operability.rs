@@ -339,14 +339,18 @@ fn external_rao_tables_are_checked() {
     let wb = dir.path().join("op.xlsx");
     save(&small(&[]), &wb);
     let o = format!("{}/out/", dir.path().display());
-    let (code, _, err) = run(&[
-        "run",
-        wb.to_str().expect("utf8"),
-        "-o",
-        &o,
-        "--rao",
-        csv.to_str().expect("utf8"),
-    ]);
+    let with_rao = || {
+        let args = [
+            "run",
+            wb.to_str().expect("utf8"),
+            "-o",
+            &o,
+            "--rao",
+            csv.to_str().expect("utf8"),
+        ];
+        run(&args)
+    };
+    let (code, _, err) = with_rao();
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("bad_rao.csv!C3"), "{err}");
     let written = std::fs::read_dir(dir.path().join("out"))
@@ -361,14 +365,7 @@ fn external_rao_tables_are_checked() {
     .expect("csv");
     let (code, _, err) = run(&["check", wb.to_str().expect("utf8")]);
     assert_eq!(code, 0, "{err}");
-    let (code, _, err) = run(&[
-        "run",
-        wb.to_str().expect("utf8"),
-        "-o",
-        &o,
-        "--rao",
-        csv.to_str().expect("utf8"),
-    ]);
+    let (code, _, err) = with_rao();
     assert_eq!(code, 2, "{err}");
     assert!(
         err.contains("bad_rao.csv: the RAO file has no rows"),
