@@ -306,6 +306,12 @@ fn execute(
     let result = kind
         .run(&book)
         .map_err(|p| Failure::Input(Some(kind.name()), p))?;
+    if !result.faults.is_empty() {
+        return Err(Failure::Internal(format!(
+            "internal error, please report it with the input: {}; nothing was written",
+            result.faults.join("; ")
+        )));
+    }
     Ok((kind, result, out_path))
 }
 

@@ -80,7 +80,9 @@ impl<O> ResultRow<O> {
 
     /// The result entry of this row for `out`.
     pub fn entry(&self, out: &O) -> ResultEntry {
-        let value = (self.value)(out).filter(|x| x.is_finite());
+        // Non-finite values are kept here so that the final check (`result_faults`) sees
+        // them; it reports them and blanks them before anything is written.
+        let value = (self.value)(out);
         let note = match (value, self.expected.and_then(|e| e(out))) {
             (None, _) => self.missing.to_string(),
             (Some(_), Some(e)) => format!("expected largest value {e:.6}"),
@@ -579,6 +581,9 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
             .iter()
             .map(|r| r.entry(&output)),
     );
+    // Before the plugin formulas: a user's formula may well be NaN (`sqrt(-1)`), the
+    // models' results may not.
+    let faults = result_faults(&mut results);
     if let Some(set) = &ctx.formulas {
         let mut q = sheets::input_quantities(&ctx.params, info.sheets);
         K::formula_inputs(&input, &mut q);
@@ -610,6 +615,7 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
     workbook.extend(after);
     workbook.push(sheets::log_sheet(&notes.warnings, &notes.log));
     Ok(RunOutput {
+        faults,
         results,
         tables,
         warnings: notes.warnings,
@@ -678,8 +684,58 @@ pub fn entry(
         key,
         quantity,
         unit: unit.into(),
-        value: value.filter(|x| x.is_finite()).map(Scalar::Number),
+        value: value.map(Scalar::Number),
         note,
         format,
     }
 }
+
+/// The final check of every computed scalar result: a NaN or an infinity, or a probability
+/// outside [0, 1], is a fault of the engine (the input was validated), never something to
+/// write. Each fault is described and the offending value blanked.
+///
+/// # Examples
+///
+/// ```
+/// use seakeep::engine::Scalar;
+/// use seakeep::kinds::driver::{entry, result_faults};
+/// use seakeep::kinds::types::Fmt;
+///
+/// let mut rows = vec![
+///     entry("p".into(), "a probability".into(), "—", Fmt::Probability, Some(1.5), String::new()),
+///     entry("x".into(), "a length".into(), "m", Fmt::Real, Some(f64::NAN), String::new()),
+///     entry("y".into(), "a length".into(), "m", Fmt::Real, Some(2.0), String::new()),
+/// ];
+/// let faults = result_faults(&mut rows);
+/// assert_eq!(faults.len(), 2);
+/// assert!(rows[1].value.is_none());
+/// assert_eq!(rows[2].value, Some(Scalar::Number(2.0)));
+/// ```
+pub fn result_faults(results: &mut [ResultEntry]) -> Vec<String> {
+    /// Rounding allowance on a probability computed as 1 − exp(−x) or a sum of terms.
+    const SLACK: f64 = 1e-9;
+    let mut faults = Vec::new();
+    for r in results.iter_mut() {
+        let Some(Scalar::Number(x)) = r.value else {
+            continue;
+        };
+        if !x.is_finite() {
+            faults.push(format!(
+                "result '{}' ({}) is {x}, not a number",
+                r.key, r.quantity
+            ));
+            r.value = None;
+        } else if r.format == Fmt::Probability && !(-SLACK..=1.0 + SLACK).contains(&x) {
+            faults.push(format!(
+                "result '{}' ({}) is {x:e}, outside [0, 1] for a probability",
+                r.key, r.quantity
+            ));
+            r.value = None;
+        }
+    }
+    faults
+}
+
+#[cfg(test)]
+#[path = "tests/faults.rs"]
+mod tests;

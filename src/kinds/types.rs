@@ -43,6 +43,10 @@ pub struct ResultEntry {
 /// What a run produces.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunOutput {
+    /// Faults found by the final check of the computed results (a NaN, an infinity, a
+    /// probability outside [0, 1]): a run with faults is an internal error, and the CLI
+    /// writes nothing and exits 1.
+    pub faults: Vec<String>,
     /// Scalar results in spec order, then the plugin formulas.
     pub results: Vec<ResultEntry>,
     /// Tables.
@@ -113,7 +117,8 @@ pub enum Fmt {
     Real,
     /// A count: an integer.
     Count,
-    /// A probability or rate that can be small: scientific, three significant figures.
+    /// A probability (checked to lie in [0, 1]) that can be small: scientific, three
+    /// significant figures.
     Probability,
     /// A cost: thousands separators, no decimals.
     Cost,

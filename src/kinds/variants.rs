@@ -222,6 +222,8 @@ pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutp
     let outs = run_variants(book, evaluate, &variants)?;
     let table = comparison(&variants, &base, &outs);
     for ((name, _), o) in variants.iter().zip(&outs) {
+        base.faults
+            .extend(o.faults.iter().map(|f| format!("variant '{name}': {f}")));
         for w in &o.warnings {
             if !base.warnings.contains(w) {
                 base.warnings.push(format!("variant '{name}': {w}"));
