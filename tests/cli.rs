@@ -639,3 +639,24 @@ fn a_misspelt_optional_sheet_is_warned_about() {
     assert!(doc["results"].get("margin_deg").is_none());
     assert!(doc["warnings"].to_string().contains("Formulás"));
 }
+
+#[test]
+fn a_stray_cell_at_the_corner_of_the_grid_costs_nothing() {
+    // XFD1048576, the last cell of an Excel sheet: reading the sheet's used range as a grid
+    // would need 17 billion cells. Streamed, it is one more note and the run succeeds.
+    let case = Case::new();
+    let mut s = template("short-term");
+    put(
+        &mut s,
+        "Short_term_stat",
+        1_048_575,
+        16_383,
+        Out::Text("stray note".into()),
+    );
+    let p = case.path("stray.xlsx");
+    save(&s, &p);
+    let (code, out, err) = run(&["check", p.to_str().expect("utf8"), "--json", "-"]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("json");
+    assert_eq!(doc["ok"], true);
+}

@@ -1,7 +1,7 @@
 //! Reading workbooks with calamine into a plain grid of typed cells.
 
 use super::problem::Problem;
-use calamine::{open_workbook_auto, Data, Reader};
+use calamine::{open_workbook_auto, Data, DataRef, Reader, Sheets, Xlsx};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -100,6 +100,120 @@ impl Sheet {
     }
 }
 
+/// The most non-empty cells a workbook may hold (all sheets together): about 100 MB of
+/// cells in memory. The largest input table (a 100 × 100 scatter, 500 000 CSV rows are read
+/// elsewhere) needs far fewer.
+pub const MAX_CELLS: usize = 2_000_000;
+
+/// The cells a workbook may still hold.
+struct CellBudget {
+    limit: usize,
+    used: usize,
+}
+
+impl CellBudget {
+    /// One more cell on sheet `name`, or the error once the limit is passed.
+    fn take(&mut self, name: &str) -> Result<(), Problem> {
+        self.used += 1;
+        if self.used > self.limit {
+            return Err(Problem::sheet(
+                name,
+                format!(
+                    "the workbook holds more than {} non-empty cells; seakeep reads at most \
+                     that many (clear the unused cells or move large tables to a CSV side file)",
+                    self.limit
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn value_of(d: &Data) -> Option<Value> {
+    Some(match d {
+        Data::Int(i) => Value::Number(*i as f64),
+        Data::Float(x) => Value::Number(*x),
+        Data::String(s) => Value::Text(s.clone()),
+        Data::Bool(b) => Value::Bool(*b),
+        Data::DateTime(t) => Value::Date(t.as_f64()),
+        Data::DateTimeIso(s) | Data::DurationIso(s) => Value::Text(s.clone()),
+        Data::Error(e) => Value::Error(format!("{e}")),
+        Data::Empty => return None,
+    })
+}
+
+fn value_of_ref(d: &DataRef<'_>) -> Option<Value> {
+    Some(match d {
+        DataRef::SharedString(s) => Value::Text((*s).to_string()),
+        DataRef::Int(i) => Value::Number(*i as f64),
+        DataRef::Float(x) => Value::Number(*x),
+        DataRef::String(s) => Value::Text(s.clone()),
+        DataRef::Bool(b) => Value::Bool(*b),
+        DataRef::DateTime(t) => Value::Date(t.as_f64()),
+        DataRef::DateTimeIso(s) | DataRef::DurationIso(s) => Value::Text(s.clone()),
+        DataRef::Error(e) => Value::Error(format!("{e}")),
+        DataRef::Empty => return None,
+    })
+}
+
+/// One sheet of an .xlsx, cell by cell (values, and formulas without a cached value).
+fn stream_xlsx_sheet<R: std::io::Read + std::io::Seek>(
+    x: &mut Xlsx<R>,
+    name: &str,
+    budget: &mut CellBudget,
+) -> Result<Sheet, Problem> {
+    let unreadable =
+        |e: calamine::XlsxError| Problem::sheet(name, format!("cannot read the sheet: {e}"));
+    let mut reader = x.worksheet_cells_reader(name).map_err(unreadable)?;
+    let mut sheet = Sheet::new(name);
+    while let Some(cell) = reader.next_cell_with_formula().map_err(unreadable)? {
+        let (row, col) = cell.pos;
+        let cached = value_of_ref(&cell.value)
+            .filter(|v| !matches!(v, Value::Text(t) if t.trim().is_empty()));
+        let v = match (cached, cell.formula) {
+            (Some(v), _) => v,
+            // A formula without a cached value reads as blank: keep it to say so.
+            (None, Some(f)) if !f.trim().is_empty() => Value::Uncached(f),
+            (None, _) => continue,
+        };
+        budget.take(name)?;
+        sheet.set(row, col, v);
+    }
+    Ok(sheet)
+}
+
+/// Every sheet of an .xls or .ods (calamine builds each sheet's used range).
+fn ranged_sheets<R: std::io::Read + std::io::Seek>(
+    wb: &mut Sheets<R>,
+    budget: &mut CellBudget,
+) -> Result<Vec<Sheet>, Problem> {
+    let mut sheets = Vec::new();
+    for name in wb.sheet_names() {
+        let range = wb
+            .worksheet_range(&name)
+            .map_err(|e| Problem::sheet(&name, format!("cannot read the sheet: {e}")))?;
+        let mut sheet = Sheet::new(name.clone());
+        let (r0, c0) = range.start().unwrap_or((0, 0));
+        for (r, c, d) in range.used_cells() {
+            let Some(v) = value_of(d) else { continue };
+            budget.take(&name)?;
+            sheet.set(r0 + r as u32, c0 + c as u32, v);
+        }
+        // Formula cells without a cached value read as blank: find them.
+        if let Ok(formulas) = wb.worksheet_formula(&name) {
+            let (r0, c0) = formulas.start().unwrap_or((0, 0));
+            for (r, c, f) in formulas.used_cells() {
+                let (row, col) = (r0 + r as u32, c0 + c as u32);
+                if !f.trim().is_empty() && sheet.get(row, col).is_none() {
+                    sheet.set(row, col, Value::Uncached(f.clone()));
+                }
+            }
+        }
+        sheets.push(sheet);
+    }
+    Ok(sheets)
+}
+
 /// A whole workbook read into memory.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Book {
@@ -117,6 +231,11 @@ impl Book {
     /// # Errors
     /// A missing, empty, unreadable or corrupt file, as one general [`Problem`].
     pub fn open(path: &Path) -> Result<Self, Problem> {
+        Self::open_within(path, MAX_CELLS)
+    }
+
+    /// [`Book::open`] with at most `limit` non-empty cells.
+    fn open_within(path: &Path, limit: usize) -> Result<Self, Problem> {
         let meta = std::fs::metadata(path)
             .map_err(|e| Problem::general(format!("cannot read {}: {e}", path.display())))?;
         if meta.len() == 0 {
@@ -125,45 +244,25 @@ impl Book {
                 path.display()
             )));
         }
-        let mut wb = open_workbook_auto(path).map_err(|e| {
+        let wb = open_workbook_auto(path).map_err(|e| {
             Problem::general(format!(
                 "{} is not a readable workbook (.xlsx, .xlsm, .xls, .ods): {e}",
                 path.display()
             ))
         })?;
-        let mut sheets = Vec::new();
-        for name in wb.sheet_names() {
-            let range = wb
-                .worksheet_range(&name)
-                .map_err(|e| Problem::sheet(&name, format!("cannot read the sheet: {e}")))?;
-            let mut sheet = Sheet::new(name.clone());
-            for (r, c, d) in range.used_cells() {
-                let (r0, c0) = range.start().unwrap_or((0, 0));
-                let (row, col) = (r0 + r as u32, c0 + c as u32);
-                let v = match d {
-                    Data::Int(i) => Value::Number(*i as f64),
-                    Data::Float(x) => Value::Number(*x),
-                    Data::String(s) => Value::Text(s.clone()),
-                    Data::Bool(b) => Value::Bool(*b),
-                    Data::DateTime(t) => Value::Date(t.as_f64()),
-                    Data::DateTimeIso(s) | Data::DurationIso(s) => Value::Text(s.clone()),
-                    Data::Error(e) => Value::Error(format!("{e}")),
-                    Data::Empty => continue,
-                };
-                sheet.set(row, col, v);
-            }
-            // Formula cells without a cached value read as blank: find them.
-            if let Ok(formulas) = wb.worksheet_formula(&name) {
-                let (r0, c0) = formulas.start().unwrap_or((0, 0));
-                for (r, c, f) in formulas.used_cells() {
-                    let (row, col) = (r0 + r as u32, c0 + c as u32);
-                    if !f.trim().is_empty() && sheet.get(row, col).is_none() {
-                        sheet.set(row, col, Value::Uncached(f.clone()));
-                    }
+        let mut budget = CellBudget { limit, used: 0 };
+        let sheets = match wb {
+            // .xlsx and .xlsm are streamed cell by cell: a stray cell far outside the
+            // tables (ZZ140000) costs one map entry, not a grid of its used range.
+            Sheets::Xlsx(mut x) => {
+                let mut sheets = Vec::new();
+                for name in x.sheet_names() {
+                    sheets.push(stream_xlsx_sheet(&mut x, &name, &mut budget)?);
                 }
+                sheets
             }
-            sheets.push(sheet);
-        }
+            mut other => ranged_sheets(&mut other, &mut budget)?,
+        };
         Ok(Self {
             path: path.to_path_buf(),
             sheets,
@@ -183,3 +282,7 @@ impl Book {
         self.sheets.iter().map(|s| s.name.as_str()).collect()
     }
 }
+
+#[cfg(test)]
+#[path = "tests/read.rs"]
+mod tests;
