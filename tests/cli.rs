@@ -660,3 +660,44 @@ fn a_stray_cell_at_the_corner_of_the_grid_costs_nothing() {
     let doc: serde_json::Value = serde_json::from_str(&out).expect("json");
     assert_eq!(doc["ok"], true);
 }
+
+#[test]
+fn a_steep_45_by_45_scatter_runs_and_its_warning_stays_one_line() {
+    // Hs 0.5–22.5 m against Tz 1–14.2 s: 1107 of the 2025 cells are steeper than waves can
+    // be. The runs still work (or name what is missing); the warning names a few cells.
+    use seakeep::workbook::write::{CellOut, Fill};
+    for (kind, code_expected, expect) in [
+        ("availability", 0, "1107 scatter cells with probability are steeper than the Buckley limit 0.049: (Hs 0.5, Tz 1), (Hs 0.5, Tz 1.3), (Hs 0.5, Tz 1.6), (Hs 1, Tz 1),"),
+        ("long-term-vbm", 2, "Operational profile: no band covers the scatter rows Hs = 17.5, 18,"),
+        ("operability", 0, "is valid (5 results)"),
+    ] {
+        let mut s = template(kind);
+        let corner = corner_row(&s, "Scatter diag.");
+        let sheet = s
+            .iter_mut()
+            .find(|x| x.name == "Scatter diag.")
+            .expect("scatter");
+        sheet.cells.retain(|(r, _, _)| *r < corner);
+        sheet.put(corner, 0, CellOut::new("Hs \\ Tz", Fill::Guidance));
+        let g = |v: f64| CellOut::new(v, Fill::Input);
+        for j in 0..45u16 {
+            sheet.put(corner, 1 + j, g(1.0 + 0.3 * f64::from(j)));
+        }
+        for i in 0..45u32 {
+            sheet.put(corner + 1 + i, 0, g(0.5 * f64::from(i + 1)));
+            for j in 0..45u16 {
+                sheet.put(corner + 1 + i, 1 + j, g(1.0 / 2025.0));
+            }
+        }
+        let case = Case::new();
+        let p = case.path("steep.xlsx");
+        save(&s, &p);
+        let (code, _, err) = run(&["check", p.to_str().expect("utf8")]);
+        assert_eq!(code, code_expected, "{kind}: {err}");
+        assert!(err.contains(expect), "{kind}: {err}");
+        if kind == "availability" {
+            assert!(err.contains(" and 1087 more"), "{err}");
+        }
+        assert!(err.lines().all(|l| l.len() < 600), "{kind}: a very long line\n{err}");
+    }
+}

@@ -543,17 +543,31 @@ fn sweep_notes(case: &AvailabilityCase, a: &Computed, notes: &mut Notes) {
                 && SeaState::from_tz(*hs, *tz, case.shape)
                     .is_ok_and(|s| s.steepness() > BUCKLEY_STEEPNESS)
             {
-                steep.push(format!("(Hs {hs}, Tz {tz})"));
+                steep.push(format!("(Hs {}, Tz {})", short(*hs), short(*tz)));
             }
         }
     }
     if !steep.is_empty() {
+        // The first few cells name the region; a warning is a line to read, not a table.
+        const SHOWN: usize = 20;
+        let more = match steep.len().saturating_sub(SHOWN) {
+            0 => String::new(),
+            n => format!(" and {n} more"),
+        };
         notes.warnings.push(format!(
-            "{} scatter cells with probability are steeper than the Buckley limit 0.049: {}",
+            "{} scatter cells with probability are steeper than the Buckley limit {BUCKLEY_STEEPNESS}: {}{more}",
             steep.len(),
-            steep.join(", ")
+            steep[..steep.len().min(SHOWN)].join(", ")
         ));
     }
+}
+
+/// A grid value as typed: at most six decimals, no float noise (3.6999999999999997
+/// → 3.7).
+fn short(x: f64) -> String {
+    let s = format!("{x:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    s.to_string()
 }
 
 /// Per heading, an Hs × Tz grid of the governing ratio to the limit, green where the ship
