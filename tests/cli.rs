@@ -6,6 +6,7 @@ mod common;
 use common::*;
 use seakeep::workbook::write::Out;
 use seakeep::workbook::{Book, Value};
+use serde_json::json;
 use std::path::Path;
 
 struct Case {
@@ -699,5 +700,32 @@ fn a_steep_45_by_45_scatter_runs_and_its_warning_stays_one_line() {
             assert!(err.contains(" and 1087 more"), "{err}");
         }
         assert!(err.lines().all(|l| l.len() < 600), "{kind}: a very long line\n{err}");
+    }
+}
+
+#[test]
+fn long_operator_chains_evaluate_without_deep_recursion() {
+    // Up to 10 000 operands in one expression (at most 30 000 characters, under Excel's 32 767):
+    // the parser and the evaluator must neither overflow the stack nor go quadratic.
+    let n = 10_000;
+    let cases = [
+        ("sum_ones", vec!["1"; n].join("+"), json!(10_000.0)),
+        ("power_tower", vec!["1"; n].join("^"), json!(1.0)),
+        ("negated_powers", vec!["1"; n].join("^-"), json!(1.0)),
+        // 9 999 sign changes
+        ("negated_products", vec!["1"; n].join("*-"), json!(-1.0)),
+        ("all_true", vec!["true"; n / 2].join("&&"), json!(true)),
+    ];
+    let case = Case::new();
+    let mut s = template("short-term");
+    let rows: Vec<(&str, &str)> = cases.iter().map(|(k, e, _)| (*k, e.as_str())).collect();
+    add_formulas(&mut s, &rows);
+    let p = case.path("chains.xlsx");
+    save(&s, &p);
+    let (code, out, err) = run(&["check", p.to_str().expect("utf8"), "--json", "-"]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("json");
+    for (k, _, want) in &cases {
+        assert_eq!(&doc["results"][*k], want, "{k}");
     }
 }
