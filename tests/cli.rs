@@ -246,6 +246,21 @@ fn corrupt_xlsx() {
 }
 
 #[test]
+fn a_directory_as_the_workbook() {
+    let case = Case::new();
+    let p = case.path("folder.xlsx");
+    std::fs::create_dir(&p).expect("mkdir");
+    let out = format!("{}/", case.out_dir().display());
+    let (code, _, err) = run(&["run", p.to_str().expect("utf8"), "-o", &out]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("folder.xlsx is a directory, not a workbook"),
+        "{err}"
+    );
+    assert!(!case.out_dir().exists());
+}
+
+#[test]
 fn empty_file() {
     let case = Case::new();
     let p = case.path("empty.xlsx");

@@ -238,6 +238,12 @@ impl Book {
     fn open_within(path: &Path, limit: usize) -> Result<Self, Problem> {
         let meta = std::fs::metadata(path)
             .map_err(|e| Problem::general(format!("cannot read {}: {e}", path.display())))?;
+        if meta.is_dir() {
+            return Err(Problem::general(format!(
+                "{} is a directory, not a workbook",
+                path.display()
+            )));
+        }
         if meta.len() == 0 {
             return Err(Problem::general(format!(
                 "{} is an empty file, not a workbook",
