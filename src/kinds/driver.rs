@@ -581,8 +581,8 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
             .iter()
             .map(|r| r.entry(&output)),
     );
-    // Before the plugin formulas: a user's formula may well be NaN (`sqrt(-1)`), the
-    // models' results may not.
+    // Before the plugin formulas: a non-finite formula value is the user's input error,
+    // reported by the formula evaluation with its cell; a model's is the engine's fault.
     let faults = result_faults(&mut results);
     if let Some(set) = &ctx.formulas {
         let mut q = sheets::input_quantities(&ctx.params, info.sheets);
