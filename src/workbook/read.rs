@@ -1,7 +1,7 @@
 //! Reading workbooks with calamine into a plain grid of typed cells.
 
 use super::problem::Problem;
-use calamine::{open_workbook_auto, Data, DataRef, Reader, Sheets, Xlsx};
+use calamine::{open_workbook_auto, Data, Reader, Sheets, Xlsx};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -142,20 +142,6 @@ fn value_of(d: &Data) -> Option<Value> {
     })
 }
 
-fn value_of_ref(d: &DataRef<'_>) -> Option<Value> {
-    Some(match d {
-        DataRef::SharedString(s) => Value::Text((*s).to_string()),
-        DataRef::Int(i) => Value::Number(*i as f64),
-        DataRef::Float(x) => Value::Number(*x),
-        DataRef::String(s) => Value::Text(s.clone()),
-        DataRef::Bool(b) => Value::Bool(*b),
-        DataRef::DateTime(t) => Value::Date(t.as_f64()),
-        DataRef::DateTimeIso(s) | DataRef::DurationIso(s) => Value::Text(s.clone()),
-        DataRef::Error(e) => Value::Error(format!("{e}")),
-        DataRef::Empty => return None,
-    })
-}
-
 /// One sheet of an .xlsx, cell by cell (values, and formulas without a cached value).
 fn stream_xlsx_sheet<R: std::io::Read + std::io::Seek>(
     x: &mut Xlsx<R>,
@@ -168,7 +154,7 @@ fn stream_xlsx_sheet<R: std::io::Read + std::io::Seek>(
     let mut sheet = Sheet::new(name);
     while let Some(cell) = reader.next_cell_with_formula().map_err(unreadable)? {
         let (row, col) = cell.pos;
-        let cached = value_of_ref(&cell.value)
+        let cached = value_of(&Data::from(cell.value))
             .filter(|v| !matches!(v, Value::Text(t) if t.trim().is_empty()));
         let v = match (cached, cell.formula) {
             (Some(v), _) => v,
