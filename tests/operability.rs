@@ -173,6 +173,15 @@ fn the_rao_table_from_csv_gives_the_same_results_as_the_sheet() {
     );
     assert_eq!(a["results"], b["results"]);
     assert_eq!(a["tables"]["limiting_hs"], b["tables"]["limiting_hs"]);
+    // The same table as a decimal-comma locale exports it: `;` separators, `0,25`.
+    let text = std::fs::read_to_string(&csv).expect("csv");
+    let semi = dir.path().join("frigate_rao_semicolon.csv");
+    std::fs::write(&semi, text.replace(',', ";").replace('.', ",")).expect("write");
+    let d = run_example(
+        "operability_frigate_external_rao.xlsx",
+        &["--rao", semi.to_str().expect("utf8")],
+    );
+    assert_eq!(a["results"], d["results"]);
     // The CSV replaces the sheet: doubled motions lower every mission's operability.
     let doubled = dir.path().join("doubled.csv");
     rao_csv(&doubled, 2.0);

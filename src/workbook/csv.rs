@@ -1,6 +1,8 @@
 //! The one CSV reader behind every side file (`--rao`, `--samples`, …), through the `csv`
 //! crate: what Excel and LibreOffice write is accepted — a UTF-8 byte-order mark, quoted
-//! fields, CRLF line ends, blank lines, padding spaces. Records are streamed, so a file of
+//! fields, CRLF line ends, blank lines, padding spaces, and the `;`-separated files with
+//! decimal commas that a decimal-comma locale writes (detected from the first line: more `;`
+//! than `,`; then a field like `1,25` is the number 1.25). Records are streamed, so a file of
 //! millions of lines is never held in memory as text.
 
 use super::problem::Problem;
@@ -62,8 +64,35 @@ impl<R: Read> Read for Counting<R> {
 /// A CSV file opened for streaming.
 pub struct CsvFile {
     name: String,
+    /// `;`-separated with decimal commas.
+    decimal_comma: bool,
     reader: csv::Reader<Counting<std::fs::File>>,
     newlines: Rc<RefCell<VecDeque<u64>>>,
+}
+
+/// Whether the first non-blank line (within the first 64 KiB) has more `;` than `,`: the
+/// export of a decimal-comma locale. The file is left at its start.
+fn semicolon_separated(file: &mut std::fs::File) -> std::io::Result<bool> {
+    use std::io::{Seek, SeekFrom};
+    let mut head = Vec::new();
+    file.by_ref().take(64 * 1024).read_to_end(&mut head)?;
+    file.seek(SeekFrom::Start(0))?;
+    let first = head
+        .split(|b| *b == b'\n')
+        .find(|l| l.iter().any(|b| !b.is_ascii_whitespace()))
+        .unwrap_or_default();
+    let count = |c: u8| first.iter().filter(|b| **b == c).count();
+    Ok(count(b';') > count(b','))
+}
+
+/// A decimal-comma number (`-1,25`, `3,0E-2`) with a point instead; other fields unchanged.
+fn point_decimal(field: &str) -> std::borrow::Cow<'_, str> {
+    let swapped = field.replacen(',', ".", 1);
+    if field.matches(',').count() == 1 && !field.contains('.') && swapped.parse::<f64>().is_ok() {
+        swapped.into()
+    } else {
+        field.into()
+    }
 }
 
 /// The name of a file for messages (its path as given).
@@ -82,13 +111,15 @@ pub fn open(path: &Path) -> Result<CsvFile, Problem> {
             "{name} is a directory, not a CSV file"
         )));
     }
-    let file = std::fs::File::open(path)
-        .map_err(|e| Problem::general(format!("cannot read {name}: {e}")))?;
+    let cannot = |e: std::io::Error| Problem::general(format!("cannot read {name}: {e}"));
+    let mut file = std::fs::File::open(path).map_err(cannot)?;
+    let decimal_comma = semicolon_separated(&mut file).map_err(cannot)?;
     let newlines = Rc::new(RefCell::new(VecDeque::new()));
     let reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
         .trim(csv::Trim::All)
+        .delimiter(if decimal_comma { b';' } else { b',' })
         // LF ends a record; a CR before it is trimmed as white space
         .terminator(csv::Terminator::Any(b'\n'))
         .from_reader(Counting {
@@ -99,6 +130,7 @@ pub fn open(path: &Path) -> Result<CsvFile, Problem> {
         });
     Ok(CsvFile {
         name,
+        decimal_comma,
         reader,
         newlines,
     })
@@ -138,6 +170,9 @@ impl Iterator for CsvFile {
                     let line = fields.position().map_or(0, |p| self.line_of(p));
                     if fields.iter().all(str::is_empty) {
                         continue;
+                    }
+                    if self.decimal_comma {
+                        fields = fields.iter().map(point_decimal).collect();
                     }
                     Some(Ok(Record { line, fields }))
                 }

@@ -66,3 +66,29 @@ fn a_table_of_too_many_rows_is_refused() {
     let e = to_sheet(&p, "RAO").unwrap_err();
     assert!(e.message.contains("more than 500000 rows"), "{e}");
 }
+
+#[test]
+fn a_decimal_comma_export_with_semicolons_is_read_as_numbers() {
+    // What Excel writes as "CSV" in a German or French locale.
+    let (_d, p) = file(
+        b"\xEF\xBB\xBFomega_rad_s;heave_m_per_m;name\r\n0,25;1,02;\"a; b\"\r\n\r\n-1,5E-2;3;1.234,5\r\n",
+    );
+    let sheet = to_sheet(&p, "RAO").unwrap();
+    assert_eq!(sheet.get(0, 1), Some(&Value::Text("heave_m_per_m".into())));
+    assert_eq!(sheet.get(1, 0), Some(&Value::Number(0.25)));
+    assert_eq!(sheet.get(1, 1), Some(&Value::Number(1.02)));
+    assert_eq!(sheet.get(1, 2), Some(&Value::Text("a; b".into())));
+    assert_eq!(sheet.get(3, 0), Some(&Value::Number(-0.015)));
+    assert_eq!(sheet.get(3, 1), Some(&Value::Number(3.0)));
+    // thousands separators are ambiguous: left as text, so the table reader names the cell
+    assert_eq!(sheet.get(3, 2), Some(&Value::Text("1.234,5".into())));
+}
+
+#[test]
+fn a_comma_separated_file_keeps_its_commas_as_separators() {
+    // one `;` inside a quoted header field does not make it a semicolon file
+    let (_d, p) = file(b"omega_rad_s,\"note; free text\",x\n0.25,1,2\n");
+    let sheet = to_sheet(&p, "RAO").unwrap();
+    assert_eq!(sheet.get(1, 0), Some(&Value::Number(0.25)));
+    assert_eq!(sheet.get(1, 2), Some(&Value::Number(2.0)));
+}
