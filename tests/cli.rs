@@ -744,3 +744,41 @@ fn long_operator_chains_evaluate_without_deep_recursion() {
         assert_eq!(&doc["results"][*k], want, "{k}");
     }
 }
+
+#[test]
+fn formula_argument_errors_are_in_plain_words() {
+    for (e, want) in [
+        ("pi(1, 2, 3)", "pi takes no argument, found 3"),
+        ("sqrt(1, 2)", "sqrt takes 1 argument, found 2"),
+        ("max()", "max takes at least 1 argument, found 0"),
+        ("if(true, 1)", "if takes 3 arguments, found 2"),
+        (
+            "sqrt(true)",
+            "a number was expected, found the boolean true",
+        ),
+        (
+            "max(1, true)",
+            "a number was expected, found the boolean true",
+        ),
+        (
+            "if(2, 1, 0)",
+            "a boolean (true or false) was expected, found the number 2",
+        ),
+    ] {
+        let case = Case::new();
+        let mut s = template("short-term");
+        add_formulas(&mut s, &[("f", e)]);
+        let p = case.path("f.xlsx");
+        save(&s, &p);
+        let (code, _, err) = run(&["check", p.to_str().expect("utf8")]);
+        assert_eq!(code, 2, "{e}: {err}");
+        assert!(
+            err.contains("formula 'f'") && err.contains(want),
+            "{e}: {err}"
+        );
+        assert!(
+            !err.contains("Value::"),
+            "{e}: evalexpr's words leak: {err}"
+        );
+    }
+}

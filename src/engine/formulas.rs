@@ -298,6 +298,50 @@ fn arity_problems(tree: &Node) -> Vec<String> {
         .collect()
 }
 
+/// A value as the user wrote it: `true`, `2.5`, `"text"`.
+fn shown(v: &Value) -> String {
+    match v {
+        Value::Boolean(b) => format!("the boolean {b}"),
+        Value::Float(x) => format!("the number {x}"),
+        Value::Int(i) => format!("the number {i}"),
+        Value::String(t) => format!("the text \"{t}\""),
+        Value::Tuple(_) => "a list of values".into(),
+        Value::Empty => "nothing".into(),
+    }
+}
+
+/// An evaluation error in the words of a formula's author, not of evalexpr's types.
+///
+/// # Examples
+///
+/// ```
+/// use seakeep::engine::formulas::plain;
+///
+/// let e = evalexpr::EvalexprError::ExpectedNumber { actual: evalexpr::Value::Boolean(true) };
+/// assert_eq!(plain(&e), "a number was expected, found the boolean true");
+/// ```
+pub fn plain(e: &EvalexprError) -> String {
+    match e {
+        EvalexprError::ExpectedNumber { actual }
+        | EvalexprError::ExpectedFloat { actual }
+        | EvalexprError::ExpectedInt { actual }
+        | EvalexprError::ExpectedNumberOrString { actual } => {
+            format!("a number was expected, found {}", shown(actual))
+        }
+        EvalexprError::ExpectedBoolean { actual } => {
+            format!(
+                "a boolean (true or false) was expected, found {}",
+                shown(actual)
+            )
+        }
+        EvalexprError::TypeError { actual, .. } => {
+            format!("{} cannot be used here", shown(actual))
+        }
+        EvalexprError::DivisionError { .. } => "a division by zero".into(),
+        other => other.to_string(),
+    }
+}
+
 /// The longest expression accepted: Excel's limit for the text of a cell.
 pub const MAX_EXPRESSION_CHARS: usize = 32_767;
 /// The deepest nesting of parentheses accepted (the parser recurses once per level).
@@ -544,7 +588,13 @@ impl FormulaSet {
                         f.name
                     ))
                 }
-                Err(e) => return Err(format!("formula '{}' cannot be evaluated: {e}", f.name)),
+                Err(e) => {
+                    return Err(format!(
+                        "formula '{}' cannot be evaluated: {}",
+                        f.name,
+                        plain(&e)
+                    ))
+                }
             };
             done.push((f.name.as_str(), v));
         }
@@ -621,7 +671,11 @@ impl FormulaSet {
                     failed.insert(&f.name);
                 }
                 Err(e) => {
-                    problems.push(at(format!("formula '{}' cannot be evaluated: {e}", f.name)));
+                    problems.push(at(format!(
+                        "formula '{}' cannot be evaluated: {}",
+                        f.name,
+                        plain(&e)
+                    )));
                     failed.insert(&f.name);
                 }
             }

@@ -67,11 +67,21 @@ fn all_outputs_or_none() {
 }
 
 #[test]
-fn the_signal_cleanup_removes_registered_temporary_files() {
+fn a_staged_file_is_registered_for_the_signal_cleanup() {
+    // The cleanup itself (`remove_temporary_files`, run by the SIGINT/SIGTERM handler) removes
+    // every registered file of the process, so calling it here would race with the other
+    // tests' outputs; `tests/outputs.rs` interrupts a real run and checks that nothing is
+    // left. Here: staging registers the temporary file, committing unregisters it.
     let dir = tempfile::tempdir().unwrap();
     let tmp = stage(&dir.path().join("x.xlsx"), b"abc").unwrap();
-    let (_, path) = tmp.keep().unwrap();
-    assert!(path.exists());
-    remove_temporary_files();
-    assert!(!path.exists());
+    let registered = |p: &Path| TEMP_FILES.lock().unwrap().iter().any(|q| q == p);
+    assert!(registered(tmp.path()));
+    let mut set = OutputSet::new(&[]);
+    set.add(dir.path().join("y.xlsx"), b"abc".to_vec());
+    set.commit().unwrap();
+    assert!(!TEMP_FILES
+        .lock()
+        .unwrap()
+        .iter()
+        .any(|q| q.starts_with(dir.path()) && !q.ends_with(tmp.path().file_name().unwrap())));
 }
