@@ -5,7 +5,7 @@ use super::driver::{
     num, record_word, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported,
     ResultRow,
 };
-use super::scatter::{normalise_list, normalise_matrix};
+use super::scatter::{normalise_list, normalise_matrix, trimmed};
 use super::schema::{
     self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
     Val, ANY, NONNEG, POS,
@@ -543,7 +543,7 @@ fn sweep_notes(case: &AvailabilityCase, a: &Computed, notes: &mut Notes) {
                 && SeaState::from_tz(*hs, *tz, case.shape)
                     .is_ok_and(|s| s.steepness() > BUCKLEY_STEEPNESS)
             {
-                steep.push(format!("(Hs {}, Tz {})", short(*hs), short(*tz)));
+                steep.push(format!("(Hs {}, Tz {})", trimmed(*hs, 6), trimmed(*tz, 6)));
             }
         }
     }
@@ -560,14 +560,6 @@ fn sweep_notes(case: &AvailabilityCase, a: &Computed, notes: &mut Notes) {
             steep[..steep.len().min(SHOWN)].join(", ")
         ));
     }
-}
-
-/// A grid value as typed: at most six decimals, no float noise (3.6999999999999997
-/// → 3.7).
-fn short(x: f64) -> String {
-    let s = format!("{x:.6}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    s.to_string()
 }
 
 /// Per heading, an Hs × Tz grid of the governing ratio to the limit, green where the ship

@@ -27,7 +27,7 @@ pub fn normalise_matrix(
     let warning = ((total - 1.0).abs() > 1e-9).then(|| {
         format!(
             "{sheet}: probabilities summed to {}; normalised to 1",
-            fmt_sum(total)
+            trimmed(total, 10)
         )
     });
     Ok((
@@ -43,8 +43,17 @@ pub fn normalise_matrix(
     ))
 }
 
-fn fmt_sum(x: f64) -> String {
-    let s = format!("{x:.10}");
+/// `x` rounded to `decimals` places without trailing zeros: a value as the user typed it,
+/// without float noise (3.6999999999999997 → 3.7).
+///
+/// ```
+/// use seakeep::kinds::scatter::trimmed;
+/// assert_eq!(trimmed(1.0 + 0.3 * 9.0, 6), "3.7");
+/// assert_eq!(trimmed(99999.8, 10), "99999.8");
+/// assert_eq!(trimmed(2.0, 6), "2");
+/// ```
+pub fn trimmed(x: f64, decimals: usize) -> String {
+    let s = format!("{x:.decimals$}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     s.to_string()
 }
@@ -112,7 +121,7 @@ pub fn normalise_list(
     let warning = ((total - 1.0).abs() > 1e-9).then(|| {
         format!(
             "{sheet}: probabilities summed to {}; normalised to 1",
-            fmt_sum(total)
+            trimmed(total, 10)
         )
     });
     Ok((
