@@ -342,6 +342,24 @@ pub fn plain(e: &EvalexprError) -> String {
     }
 }
 
+/// The value of formula `name` as a scalar: a finite number or a boolean, else the problem
+/// in words.
+fn scalar_of(name: &str, result: Result<Value, EvalexprError>) -> Result<Scalar, String> {
+    match result {
+        Ok(Value::Float(x)) if x.is_finite() => Ok(Scalar::Number(x)),
+        Ok(Value::Int(i)) => Ok(Scalar::Number(i as f64)),
+        Ok(Value::Boolean(b)) => Ok(Scalar::Bool(b)),
+        Ok(Value::Float(x)) => Err(format!("formula '{name}' gives the non-finite value {x}")),
+        Ok(v) => Err(format!(
+            "formula '{name}' must give a number or a boolean, gives {v}"
+        )),
+        Err(e) => Err(format!(
+            "formula '{name}' cannot be evaluated: {}",
+            plain(&e)
+        )),
+    }
+}
+
 /// The longest expression accepted: Excel's limit for the text of a cell.
 pub const MAX_EXPRESSION_CHARS: usize = 32_767;
 /// The deepest nesting of parentheses accepted (the parser recurses once per level).
@@ -572,30 +590,7 @@ impl FormulaSet {
                 functions: &functions.0,
                 vars: &vars,
             };
-            let v = match f.tree.eval_with_context(&ctx) {
-                Ok(Value::Float(x)) if x.is_finite() => Scalar::Number(x),
-                Ok(Value::Int(i)) => Scalar::Number(i as f64),
-                Ok(Value::Boolean(b)) => Scalar::Bool(b),
-                Ok(Value::Float(x)) => {
-                    return Err(format!(
-                        "formula '{}' gives the non-finite value {x}",
-                        f.name
-                    ))
-                }
-                Ok(v) => {
-                    return Err(format!(
-                        "formula '{}' must give a number or a boolean, gives {v}",
-                        f.name
-                    ))
-                }
-                Err(e) => {
-                    return Err(format!(
-                        "formula '{}' cannot be evaluated: {}",
-                        f.name,
-                        plain(&e)
-                    ))
-                }
-            };
+            let v = scalar_of(&f.name, f.tree.eval_with_context(&ctx))?;
             done.push((f.name.as_str(), v));
         }
         done.last()
@@ -650,32 +645,10 @@ impl FormulaSet {
                 failed.insert(&f.name);
                 continue;
             }
-            match f.tree.eval_with_context(&ctx) {
-                Ok(Value::Float(x)) if x.is_finite() => {
-                    out.push((f.name.clone(), Scalar::Number(x)))
-                }
-                Ok(Value::Int(i)) => out.push((f.name.clone(), Scalar::Number(i as f64))),
-                Ok(Value::Boolean(b)) => out.push((f.name.clone(), Scalar::Bool(b))),
-                Ok(Value::Float(x)) => {
-                    problems.push(at(format!(
-                        "formula '{}' gives the non-finite value {x}",
-                        f.name
-                    )));
-                    failed.insert(&f.name);
-                }
-                Ok(v) => {
-                    problems.push(at(format!(
-                        "formula '{}' must give a number or a boolean, gives {v}",
-                        f.name
-                    )));
-                    failed.insert(&f.name);
-                }
-                Err(e) => {
-                    problems.push(at(format!(
-                        "formula '{}' cannot be evaluated: {}",
-                        f.name,
-                        plain(&e)
-                    )));
+            match scalar_of(&f.name, f.tree.eval_with_context(&ctx)) {
+                Ok(v) => out.push((f.name.clone(), v)),
+                Err(message) => {
+                    problems.push(at(message));
                     failed.insert(&f.name);
                 }
             }
