@@ -142,14 +142,22 @@ fn value_of(d: &Data) -> Option<Value> {
     })
 }
 
+/// A sheet that cannot be read: the file is damaged.
+fn damaged(file: &Path, sheet: &str, e: &dyn std::fmt::Display) -> Problem {
+    Problem::general(format!(
+        "{}: the sheet '{sheet}' cannot be read, the file is damaged ({e}); open it in Excel or LibreOffice and save it again",
+        file.display()
+    ))
+}
+
 /// One sheet of an .xlsx, cell by cell (values, and formulas without a cached value).
 fn stream_xlsx_sheet<R: std::io::Read + std::io::Seek>(
+    file: &Path,
     x: &mut Xlsx<R>,
     name: &str,
     budget: &mut CellBudget,
 ) -> Result<Sheet, Problem> {
-    let unreadable =
-        |e: calamine::XlsxError| Problem::sheet(name, format!("cannot read the sheet: {e}"));
+    let unreadable = |e: calamine::XlsxError| damaged(file, name, &e);
     let mut reader = x.worksheet_cells_reader(name).map_err(unreadable)?;
     let mut sheet = Sheet::new(name);
     while let Some(cell) = reader.next_cell_with_formula().map_err(unreadable)? {
@@ -170,6 +178,7 @@ fn stream_xlsx_sheet<R: std::io::Read + std::io::Seek>(
 
 /// Every sheet of an .xls or .ods (calamine builds each sheet's used range).
 fn ranged_sheets<R: std::io::Read + std::io::Seek>(
+    file: &Path,
     wb: &mut Sheets<R>,
     budget: &mut CellBudget,
 ) -> Result<Vec<Sheet>, Problem> {
@@ -177,7 +186,7 @@ fn ranged_sheets<R: std::io::Read + std::io::Seek>(
     for name in wb.sheet_names() {
         let range = wb
             .worksheet_range(&name)
-            .map_err(|e| Problem::sheet(&name, format!("cannot read the sheet: {e}")))?;
+            .map_err(|e| damaged(file, &name, &e))?;
         let mut sheet = Sheet::new(name.clone());
         let (r0, c0) = range.start().unwrap_or((0, 0));
         for (r, c, d) in range.used_cells() {
@@ -249,11 +258,11 @@ impl Book {
             Sheets::Xlsx(mut x) => {
                 let mut sheets = Vec::new();
                 for name in x.sheet_names() {
-                    sheets.push(stream_xlsx_sheet(&mut x, &name, &mut budget)?);
+                    sheets.push(stream_xlsx_sheet(path, &mut x, &name, &mut budget)?);
                 }
                 sheets
             }
-            mut other => ranged_sheets(&mut other, &mut budget)?,
+            mut other => ranged_sheets(path, &mut other, &mut budget)?,
         };
         Ok(Self {
             path: path.to_path_buf(),
