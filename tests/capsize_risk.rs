@@ -249,12 +249,12 @@ fn csv_errors_are_line_numbered() {
     ]);
     assert_eq!(code, 2);
     assert!(
-        err.contains("s.csv:4: max_roll_deg must lie in [0, 180], found 200"),
+        err.contains("s.csv!E4: max_roll_deg must lie in [0, 180], found 200"),
         "{err}"
     );
     assert!(
         err.contains(&format!(
-            "s.csv:{}: max_roll_deg must be a number, found \"abc\"",
+            "s.csv!E{}: max_roll_deg must be a number, found \"abc\"",
             rows.len() + 2
         )),
         "{err}"

@@ -278,6 +278,9 @@ pub fn synthetic_samples_at(per_condition: usize, seed: u64, every_cell: bool) -
     out
 }
 
+/// The columns of a sample, in the order of [`Assign::key`]'s arguments.
+const SAMPLE_COLUMNS: [&str; 5] = ["speed_kn", "heading_deg", "hs_m", "tp_s", "max_roll_deg"];
+
 /// Assigns samples to conditions.
 struct Assign<'a> {
     speeds: &'a [(f64, f64)],
@@ -288,22 +291,28 @@ struct Assign<'a> {
 }
 
 impl Assign<'_> {
-    fn key(&self, v: f64, h: f64, hs: f64, tp: f64, roll: f64) -> Result<Key, String> {
+    /// The condition of a sample, or the index in [`SAMPLE_COLUMNS`] of the faulty value
+    /// with the message.
+    fn key(&self, v: f64, h: f64, hs: f64, tp: f64, roll: f64) -> Result<Key, (usize, String)> {
         if !(0.0..=180.0).contains(&roll) {
-            return Err(format!("max_roll_deg must lie in [0, 180], found {roll}"));
+            return Err((
+                4,
+                format!("max_roll_deg must lie in [0, 180], found {roll}"),
+            ));
         }
-        let near = |list: &[f64], x: f64, what: &str| {
+        let near = |list: &[f64], x: f64, at: usize| {
             list.iter()
                 .position(|y| (y - x).abs() <= 1e-6)
-                .ok_or_else(|| format!("{what} {x} is not a value of the table"))
+                .ok_or_else(|| {
+                    (
+                        at,
+                        format!("{} {x} is not a value of the table", SAMPLE_COLUMNS[at]),
+                    )
+                })
         };
-        let iv = near(
-            &self.speeds.iter().map(|s| s.0).collect::<Vec<_>>(),
-            v,
-            "speed_kn",
-        )?;
-        let k = near(self.hs, hs, "hs_m")?;
-        let l = near(self.tp, tp, "tp_s")?;
+        let iv = near(&self.speeds.iter().map(|s| s.0).collect::<Vec<_>>(), v, 0)?;
+        let k = near(self.hs, hs, 2)?;
+        let l = near(self.tp, tp, 3)?;
         let h = h.rem_euclid(360.0);
         let dist = |a: f64| {
             let d = (a - h).abs() % 360.0;
@@ -315,10 +324,11 @@ impl Assign<'_> {
             .enumerate()
             .map(|(i, x)| (i, dist(x.0)))
             .min_by(|a, b| a.1.total_cmp(&b.1))
-            .ok_or("no headings")?;
+            .ok_or((1, "no headings".to_string()))?;
         if d > self.widths[ih] / 2.0 + 1e-9 {
-            return Err(format!(
-                "heading_deg {h} is not within half the bin width of any heading"
+            return Err((
+                1,
+                format!("heading_deg {h} is not within half the bin width of any heading"),
             ));
         }
         Ok((iv, ih, k, l))
@@ -348,7 +358,7 @@ fn read_csv(
 ) -> Result<usize, Vec<Problem>> {
     let mut file = crate::workbook::csv::open(path).map_err(|p| vec![p])?;
     let name = file.name().to_string();
-    let want = ["speed_kn", "heading_deg", "hs_m", "tp_s", "max_roll_deg"];
+    let want = SAMPLE_COLUMNS;
     let header = match file.next() {
         Some(Ok(h)) => h,
         Some(Err(p)) => return Err(vec![p]),
@@ -387,8 +397,10 @@ fn read_csv(
         for (j, c) in idx.iter().enumerate() {
             match record.fields.get(*c).map(|x| (x, x.parse::<f64>())) {
                 Some((_, Ok(x))) if x.is_finite() => vals[j] = x,
-                Some((t, _)) => bad = Some(format!("{} must be a number, found \"{t}\"", want[j])),
-                None => bad = Some(format!("the line has no {} column", want[j])),
+                Some((t, _)) => {
+                    bad = Some((j, format!("{} must be a number, found \"{t}\"", want[j])))
+                }
+                None => bad = Some((j, format!("the line has no {} column", want[j]))),
             }
         }
         let r = match bad {
@@ -400,8 +412,11 @@ fn read_csv(
                 samples.entry(k).or_default().push(vals[4]);
                 n += 1;
             }
-            Err(m) if problems.len() < 50 => {
-                problems.push(Problem::general(format!("{name}:{}: {m}", record.line)))
+            Err((j, m)) if problems.len() < 50 => {
+                // the CSV's line as the row and its field as the column, as for a sheet
+                let row = u32::try_from(record.line.saturating_sub(1)).unwrap_or(u32::MAX);
+                let col = u32::try_from(idx[j]).unwrap_or(u32::MAX);
+                problems.push(Problem::cell(&name, row, col, m));
             }
             Err(_) => more += 1,
         }
@@ -449,11 +464,10 @@ fn samples(
     }
     let mut bad = Vec::new();
     for r in ctx.list("Samples") {
-        let values: Result<Vec<f64>, Problem> =
-            ["speed_kn", "heading_deg", "hs_m", "tp_s", "max_roll_deg"]
-                .iter()
-                .map(|k| r.need(k, "Samples"))
-                .collect();
+        let values: Result<Vec<f64>, Problem> = SAMPLE_COLUMNS
+            .iter()
+            .map(|k| r.need(k, "Samples"))
+            .collect();
         let v = match values {
             Ok(v) => v,
             Err(p) => {
@@ -463,7 +477,7 @@ fn samples(
         };
         match assign.key(v[0], v[1], v[2], v[3], v[4]) {
             Ok(k) => samples.entry(k).or_default().push(v[4]),
-            Err(m) => bad.push(Problem::cell("Samples", r.row, 0, m)),
+            Err((j, m)) => bad.push(r.at(SAMPLE_COLUMNS[j], "Samples", m)),
         }
     }
     ok_unless(bad, samples)

@@ -889,12 +889,10 @@ fn check_rao_columns(recs: &[Record], sheet: &str) -> Result<(), Vec<Problem>> {
             ));
             continue;
         }
-        let c = RAO.columns.iter().position(|c| c.key == amp).unwrap_or(0) as u32;
         for r in recs.iter().filter(|r| r.num(amp).is_none()) {
-            problems.push(Problem::cell(
+            problems.push(r.at(
+                amp,
                 sheet,
-                r.row,
-                c,
                 format!("'{amp}' needs a value (the column is given)"),
             ));
         }

@@ -776,6 +776,8 @@ pub struct Record {
     pub row: u32,
     /// Values by column key (`None` = blank optional cell).
     pub values: HashMap<&'static str, Option<Val>>,
+    /// Zero-based column of each key, as found in the header.
+    pub columns: HashMap<&'static str, u32>,
 }
 
 impl Record {
@@ -792,7 +794,12 @@ impl Record {
     /// The cell is blank or not a number.
     pub fn need(&self, key: &str, sheet: &str) -> Result<f64, Problem> {
         self.num(key)
-            .ok_or_else(|| Problem::cell(sheet, self.row, 0, format!("'{key}' needs a number")))
+            .ok_or_else(|| self.at(key, sheet, format!("'{key}' needs a number")))
+    }
+    /// A problem at the cell of `key` in this record (column A when the column is absent).
+    pub fn at(&self, key: &str, sheet: &str, message: impl Into<String>) -> Problem {
+        let col = self.columns.get(key).copied().unwrap_or(0);
+        Problem::cell(sheet, self.row, col, message)
     }
     /// A name of the record.
     pub fn text(&self, key: &str) -> Option<&str> {
@@ -841,8 +848,10 @@ pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Probl
     let mut seen: HashMap<String, u32> = HashMap::new();
     for (row, cells) in &table.records {
         let mut values = HashMap::new();
+        let mut columns = HashMap::new();
         for ((col, cell), (_, c)) in cols.iter().zip(cells).zip(&table.columns) {
             let Some(col) = col else { continue };
+            columns.insert(col.key, *c);
             match list_cell(col, cell.as_ref()) {
                 Ok(v) => {
                     values.insert(col.key, v);
@@ -860,7 +869,11 @@ pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Probl
                 ));
             }
         }
-        records.push(Record { row: *row, values });
+        records.push(Record {
+            row: *row,
+            values,
+            columns,
+        });
     }
     ok_unless(problems, records)
 }
