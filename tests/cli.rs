@@ -782,3 +782,34 @@ fn formula_argument_errors_are_in_plain_words() {
         );
     }
 }
+
+#[test]
+fn a_formula_at_excels_length_limit_runs_and_its_echo_is_shortened_with_a_warning() {
+    let case = Case::new();
+    let mut s = template("short-term");
+    let e = vec!["1"; 16_384].join("+");
+    assert_eq!(e.len(), 32_767);
+    add_formulas(&mut s, &[("many_ones", &e)]);
+    let p = case.path("long.xlsx");
+    save(&s, &p);
+    let out = case.path("long.results.xlsx");
+    let (code, json, err) = run(&[
+        "run",
+        p.to_str().expect("utf8"),
+        "-o",
+        out.to_str().expect("utf8"),
+        "--json",
+        "-",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("was shortened to Excel's cell limit"), "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&json).expect("json");
+    assert_eq!(doc["results"]["many_ones"], 16_384.0);
+    assert!(doc["warnings"].to_string().contains("shortened"));
+    let book = Book::open(&out).expect("result workbook");
+    let log = book.sheet("Log").expect("Log");
+    let logged = log
+        .cells()
+        .any(|(_, v)| matches!(v, Value::Text(t) if t.contains("was shortened")));
+    assert!(logged, "the Log names the shortened cell");
+}

@@ -624,6 +624,34 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
     })
 }
 
+/// Makes the result workbook fit Excel's limits (long texts cut, cells beyond the grid left
+/// out) rather than fail after all the work; every change is a warning, in the Log too.
+pub fn fit_workbook(out: &mut RunOutput) {
+    // Only user text (echoed expressions, notes) grows that long: the input keeps it; Log
+    // lines are in the JSON in full.
+    let full = "the input workbook keeps the full text";
+    let (log, rest): (Vec<&mut SheetOut>, Vec<&mut SheetOut>) =
+        out.workbook.iter_mut().partition(|s| s.name == "Log");
+    let mut changes = Vec::new();
+    for s in rest {
+        changes.extend(crate::workbook::write::fit_excel_limits(
+            std::slice::from_mut(s),
+            full,
+        ));
+    }
+    if changes.is_empty() {
+        return;
+    }
+    out.warnings.extend(changes);
+    for s in log {
+        *s = sheets::log_sheet(&out.warnings, &out.log);
+        crate::workbook::write::fit_excel_limits(
+            std::slice::from_mut(s),
+            "the JSON document (--json) keeps the full text",
+        );
+    }
+}
+
 /// The echo of every input sheet read, with the values used.
 fn echo(ctx: &ReadCtx<'_>) -> Vec<SheetOut> {
     ctx.info

@@ -67,7 +67,9 @@ pub trait AnyKind: Sync {
     /// # Errors
     /// Every input problem found (a variant's problems are prefixed with its name).
     fn run(&self, book: &Book) -> Result<RunOutput, Vec<Problem>> {
-        variants::run_with_variants(book, &|b, o| self.evaluate(b, o))
+        let mut out = variants::run_with_variants(book, &|b, o| self.evaluate(b, o))?;
+        driver::fit_workbook(&mut out);
+        Ok(out)
     }
     /// The template workbook (example-filled, colour-coded).
     fn template(&self) -> Vec<SheetOut>;

@@ -368,3 +368,89 @@ pub fn save(path: &Path, sheets: &[SheetOut]) -> Result<(), WriteError> {
     let bytes = to_bytes(sheets)?;
     write_atomic(path, &bytes)
 }
+
+/// Excel's limit on the text of a cell, in UTF-16 code units.
+pub const MAX_CELL_TEXT: usize = 32_767;
+/// Excel's limit on the text of a cell note (what rust_xlsxwriter accepts).
+pub const MAX_NOTE_TEXT: usize = 32_767 - 54;
+/// Excel's grid: rows and columns of a sheet.
+pub const GRID: (u32, u16) = (1_048_576, 16_384);
+
+/// `text` cut so that it and `marker` fit `limit` UTF-16 units, with `marker` appended.
+fn shortened(text: &str, limit: usize, marker: &str) -> String {
+    let room = limit.saturating_sub(marker.encode_utf16().count());
+    let mut used = 0;
+    let mut out = String::new();
+    for ch in text.chars() {
+        used += ch.len_utf16();
+        if used > room {
+            break;
+        }
+        out.push(ch);
+    }
+    out.push_str(marker);
+    out
+}
+
+/// Makes sheets fit Excel's limits instead of failing to write them: a text longer than a
+/// cell holds is cut and marked, a note likewise, and cells beyond the grid are left out.
+/// Returns one line per change (for the Log), each saying where the full content is
+/// (`full`, e.g. "the JSON document has it in full").
+///
+/// ```
+/// use seakeep::workbook::write::{fit_excel_limits, CellOut, Fill, SheetOut, MAX_CELL_TEXT};
+/// let mut s = SheetOut::new("Formulas");
+/// s.put(3, 1, CellOut::new("1+".repeat(20_000) + "1", Fill::Input));
+/// let notes = fit_excel_limits(std::slice::from_mut(&mut s), "the input has it in full");
+/// assert_eq!(notes.len(), 1);
+/// assert!(notes[0].starts_with("Formulas!B4: a text of 40001 characters"));
+/// # use seakeep::workbook::write::Out;
+/// let Out::Text(t) = &s.cells[0].2.value else { unreachable!() };
+/// assert!(t.encode_utf16().count() <= MAX_CELL_TEXT && t.ends_with(']'));
+/// ```
+pub fn fit_excel_limits(sheets: &mut [SheetOut], full: &str) -> Vec<String> {
+    let mut notes = Vec::new();
+    for s in sheets.iter_mut() {
+        let before = s.cells.len();
+        s.cells.retain(|(r, c, _)| *r < GRID.0 && *c < GRID.1);
+        let dropped = before - s.cells.len();
+        if dropped > 0 {
+            notes.push(format!(
+                "{}: {dropped} cells beyond Excel's grid ({} rows × {} columns) were left out; {full}",
+                s.name, GRID.0, GRID.1
+            ));
+        }
+        let name = &s.name;
+        for (r, c, cell) in s.cells.iter_mut() {
+            let at = || {
+                format!(
+                    "{name}!{}",
+                    crate::workbook::problem::address(*r, u32::from(*c))
+                )
+            };
+            if let Out::Text(t) = &mut cell.value {
+                let n = t.encode_utf16().count();
+                if n > MAX_CELL_TEXT {
+                    let marker =
+                        format!(" … [shortened from {n} characters to fit Excel's cell; {full}]");
+                    *t = shortened(t, MAX_CELL_TEXT, &marker);
+                    notes.push(format!(
+                        "{}: a text of {n} characters was shortened to Excel's cell limit of {MAX_CELL_TEXT}; {full}",
+                        at()
+                    ));
+                }
+            }
+            if let Some(note) = &mut cell.comment {
+                let n = note.encode_utf16().count();
+                if n > MAX_NOTE_TEXT {
+                    *note = shortened(note, MAX_NOTE_TEXT, " … [shortened]");
+                    notes.push(format!(
+                        "{}: a cell note of {n} characters was shortened to fit Excel",
+                        at()
+                    ));
+                }
+            }
+        }
+    }
+    notes
+}
