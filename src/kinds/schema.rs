@@ -776,8 +776,9 @@ pub struct Record {
     pub row: u32,
     /// Values by column key (`None` = blank optional cell).
     pub values: HashMap<&'static str, Option<Val>>,
-    /// Zero-based column of each key, as found in the header.
-    pub columns: HashMap<&'static str, u32>,
+    /// Zero-based column of each key, as found in the header (one map shared by the records
+    /// of a table).
+    pub columns: std::sync::Arc<HashMap<&'static str, u32>>,
 }
 
 impl Record {
@@ -846,12 +847,16 @@ pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Probl
     let cols = list_columns(&sheet.name, &list, &table, &mut problems);
     let mut records = Vec::new();
     let mut seen: HashMap<String, u32> = HashMap::new();
+    let columns: std::sync::Arc<HashMap<&'static str, u32>> = std::sync::Arc::new(
+        cols.iter()
+            .zip(&table.columns)
+            .filter_map(|(col, (_, c))| col.map(|col| (col.key, *c)))
+            .collect(),
+    );
     for (row, cells) in &table.records {
         let mut values = HashMap::new();
-        let mut columns = HashMap::new();
         for ((col, cell), (_, c)) in cols.iter().zip(cells).zip(&table.columns) {
             let Some(col) = col else { continue };
-            columns.insert(col.key, *c);
             match list_cell(col, cell.as_ref()) {
                 Ok(v) => {
                     values.insert(col.key, v);
@@ -872,7 +877,7 @@ pub fn read_list(book: &Book, spec: &SheetSpec) -> Result<Vec<Record>, Vec<Probl
         records.push(Record {
             row: *row,
             values,
-            columns,
+            columns: columns.clone(),
         });
     }
     ok_unless(problems, records)

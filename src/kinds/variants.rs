@@ -272,7 +272,16 @@ fn run_variants(
 ) -> Result<Vec<RunOutput>, Vec<Problem>> {
     let runs: Vec<Result<RunOutput, Vec<Problem>>> = variants
         .par_iter()
-        .map(|(_, o)| evaluate(book, o))
+        // Only a variant's results, faults and warnings are compared: its workbook and tables
+        // are dropped at once, so 200 variants of a 100 × 100 scatter stay within the
+        // memory budget (docs/RELIABILITY.md §4).
+        .map(|(_, o)| {
+            evaluate(book, o).map(|mut r| {
+                r.workbook = Vec::new();
+                r.tables = Vec::new();
+                r
+            })
+        })
         .collect();
     let mut problems = Vec::new();
     let mut outs = Vec::new();
