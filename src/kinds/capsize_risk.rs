@@ -350,11 +350,17 @@ fn bin_widths(h: &[(f64, f64)]) -> Vec<f64> {
         .collect()
 }
 
-/// Reads samples from a CSV with the `Samples` columns (any order), streaming.
+/// The most rows a `--samples` CSV may have: 10 million maxima (80 MB in memory), a thousand
+/// times the study's 8 400 simulations.
+pub const MAX_SAMPLE_ROWS: usize = 10_000_000;
+
+/// Reads samples from a CSV with the `Samples` columns (any order), streaming, at most
+/// `max_rows` data rows.
 fn read_csv(
     path: &std::path::Path,
     assign: &Assign,
     samples: &mut BTreeMap<Key, Vec<f64>>,
+    max_rows: usize,
 ) -> Result<usize, Vec<Problem>> {
     let mut file = crate::workbook::csv::open(path).map_err(|p| vec![p])?;
     let name = file.name().to_string();
@@ -384,7 +390,7 @@ fn read_csv(
     }
     let mut problems = Vec::new();
     let (mut more, mut n) = (0usize, 0usize);
-    for record in file {
+    for (i, record) in file.enumerate() {
         let record = match record {
             Ok(r) => r,
             Err(p) => {
@@ -392,6 +398,12 @@ fn read_csv(
                 break;
             }
         };
+        if i >= max_rows {
+            return Err(vec![Problem::general(format!(
+                "{name}:{}: more than {max_rows} samples; seakeep reads at most that many",
+                record.line
+            ))]);
+        }
         let mut vals = [0.0; 5];
         let mut bad = None;
         for (j, c) in idx.iter().enumerate() {
@@ -455,7 +467,7 @@ fn samples(
 ) -> Result<BTreeMap<Key, Vec<f64>>, Vec<Problem>> {
     let mut samples: BTreeMap<Key, Vec<f64>> = BTreeMap::new();
     if let Some(path) = ctx.side_file("samples") {
-        let n = read_csv(path, assign, &mut samples)?;
+        let n = read_csv(path, assign, &mut samples, MAX_SAMPLE_ROWS)?;
         ctx.notes.log.push(format!(
             "{n} samples read from {} (the Samples sheet, if any, is not used and not copied)",
             path.display()
@@ -863,4 +875,37 @@ fn guidance_sheet(sp: &[(f64, f64)], hd: &[(f64, f64)], by_sh: &Table) -> SheetO
     }
     s.widths = vec![(0, 22.0), (1, 12.0), (2, 12.0), (3, 12.0), (4, 12.0)];
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_samples_csv_beyond_the_row_limit_is_refused_at_its_line() {
+        let dir = tempfile::tempdir().expect("tmp");
+        let path = dir.path().join("s.csv");
+        let mut text = String::from("speed_kn,heading_deg,hs_m,tp_s,max_roll_deg\n");
+        for _ in 0..4 {
+            text.push_str("10,90,4.5,8.5,3\n");
+        }
+        std::fs::write(&path, text).expect("write");
+        let speeds = [(10.0, 1.0)];
+        let headings = [(90.0, 1.0)];
+        let assign = Assign {
+            speeds: &speeds,
+            headings: &headings,
+            widths: bin_widths(&headings),
+            hs: &[4.5],
+            tp: &[8.5],
+        };
+        let mut samples = BTreeMap::new();
+        assert_eq!(read_csv(&path, &assign, &mut samples, 4), Ok(4));
+        let e = read_csv(&path, &assign, &mut BTreeMap::new(), 3).expect_err("over 3");
+        assert!(
+            e[0].to_string().contains("s.csv:5: more than 3 samples"),
+            "{}",
+            e[0]
+        );
+    }
 }

@@ -105,15 +105,35 @@ impl Sheet {
 /// elsewhere) needs far fewer.
 pub const MAX_CELLS: usize = 2_000_000;
 
-/// The cells a workbook may still hold.
+/// The most text a workbook's cells may hold together, bytes. A cell refers to a shared
+/// string, so a small file can repeat one 32 767-character string in every cell; each is a
+/// copy in memory, and this bounds them (256 MiB) far above any real input.
+pub const MAX_TEXT_BYTES: usize = 256 << 20;
+
+/// The cells and text a workbook may still hold.
 struct CellBudget {
     limit: usize,
     used: usize,
+    text_limit: usize,
+    text_used: usize,
 }
 
 impl CellBudget {
-    /// One more cell on sheet `name`, or the error once the limit is passed.
-    fn take(&mut self, name: &str) -> Result<(), Problem> {
+    /// One more cell on sheet `name`, or the error once a limit is passed.
+    fn take(&mut self, name: &str, value: &Value) -> Result<(), Problem> {
+        if let Value::Text(t) | Value::Uncached(t) | Value::Error(t) = value {
+            self.text_used += t.len();
+            if self.text_used > self.text_limit {
+                return Err(Problem::sheet(
+                    name,
+                    format!(
+                        "the workbook's cells hold more than {} MiB of text; seakeep reads at most \
+                         that much (clear the unused cells or shorten the long texts)",
+                        self.text_limit >> 20
+                    ),
+                ));
+            }
+        }
         self.used += 1;
         if self.used > self.limit {
             return Err(Problem::sheet(
@@ -170,7 +190,7 @@ fn stream_xlsx_sheet<R: std::io::Read + std::io::Seek>(
             (None, Some(f)) if !f.trim().is_empty() => Value::Uncached(f),
             (None, _) => continue,
         };
-        budget.take(name)?;
+        budget.take(name, &v)?;
         sheet.set(row, col, v);
     }
     Ok(sheet)
@@ -191,7 +211,7 @@ fn ranged_sheets<R: std::io::Read + std::io::Seek>(
         let (r0, c0) = range.start().unwrap_or((0, 0));
         for (r, c, d) in range.used_cells() {
             let Some(v) = value_of(d) else { continue };
-            budget.take(&name)?;
+            budget.take(&name, &v)?;
             sheet.set(r0 + r as u32, c0 + c as u32, v);
         }
         // Formula cells without a cached value read as blank: find them.
@@ -226,11 +246,12 @@ impl Book {
     /// # Errors
     /// A missing, empty, unreadable or corrupt file, as one general [`Problem`].
     pub fn open(path: &Path) -> Result<Self, Problem> {
-        Self::open_within(path, MAX_CELLS)
+        Self::open_within(path, MAX_CELLS, MAX_TEXT_BYTES)
     }
 
-    /// [`Book::open`] with at most `limit` non-empty cells.
-    fn open_within(path: &Path, limit: usize) -> Result<Self, Problem> {
+    /// [`Book::open`] with at most `limit` non-empty cells holding at most `text_limit` bytes
+    /// of text.
+    fn open_within(path: &Path, limit: usize, text_limit: usize) -> Result<Self, Problem> {
         let meta = std::fs::metadata(path)
             .map_err(|e| Problem::general(format!("cannot read {}: {e}", path.display())))?;
         if meta.is_dir() {
@@ -251,7 +272,12 @@ impl Book {
                 path.display()
             ))
         })?;
-        let mut budget = CellBudget { limit, used: 0 };
+        let mut budget = CellBudget {
+            limit,
+            used: 0,
+            text_limit,
+            text_used: 0,
+        };
         let sheets = match wb {
             // .xlsx and .xlsm are streamed cell by cell: a stray cell far outside the
             // tables (ZZ140000) costs one map entry, not a grid of its used range.
