@@ -6,7 +6,7 @@ use crate::engine::registry::models;
 use crate::engine::Scalar;
 use crate::kinds::driver::Fmt;
 use crate::kinds::{self, AnyKind, RunOutput, TCell, KINDS, VERSION};
-use crate::workbook::commit::{install_signal_cleanup, OutputSet};
+use crate::workbook::commit::{install_signal_cleanup, CommitError, OutputSet};
 use crate::workbook::write::{to_bytes, write_atomic};
 use crate::workbook::{Book, Problem};
 use clap::{Arg, CommandFactory, FromArgMatches, Parser, Subcommand};
@@ -238,8 +238,19 @@ fn check_outputs(
     json: Option<&str>,
 ) -> Result<(), Failure> {
     let json_path = json.filter(|j| *j != "-").map(Path::new);
+    let refused = |option: &str, e: CommitError| match e {
+        // a directory where a file must go cannot be written: an output error
+        CommitError::IsDirectory(_) => Failure::Internal(format!("{option}: {e}")),
+        _ => Failure::Refused(format!("{option}: {e}")),
+    };
+    if let Some(out) = out_path {
+        OutputSet::check_paths(inputs, &[out]).map_err(|e| refused("-o", e))?;
+    }
+    if let Some(j) = json_path {
+        OutputSet::check_paths(inputs, &[j]).map_err(|e| refused("--json", e))?;
+    }
     let outputs: Vec<&Path> = out_path.into_iter().chain(json_path).collect();
-    OutputSet::check_paths(inputs, &outputs).map_err(|e| Failure::Refused(e.to_string()))
+    OutputSet::check_paths(&[], &outputs).map_err(|e| refused("--json", e))
 }
 
 /// The JSON document as bytes, for stdout (`-`) or a file.

@@ -1,0 +1,1098 @@
+//! The hostile-input corpus: one runner over every case.
+//!
+//! Each case builds its inputs in a fresh folder (large ones are generated here, so the
+//! corpus needs no committed binaries), runs the binary and then checks, whatever the case:
+//!
+//! - the exit code (0 accepted, 1 output or internal error, 2 invalid input);
+//! - that stderr names the place (`Sheet!Cell`, the CSV and its cell, the formula row, the
+//!   path) — the case's `location`;
+//! - that every file that was in the folder before the run is byte-identical afterwards;
+//! - that no temporary file (`.seakeep-*`) is left anywhere in the folder;
+//! - on a non-zero exit: that nothing but the requested error JSON was written, and that the
+//!   JSON, when it was written, is an error document (`ok: false`, located errors);
+//! - on exit 0: that the result workbook exists.
+//!
+//! The runner reports every failing case at once. Other test files keep the detailed
+//! assertions of single behaviours; this one is the breadth (see docs/RELIABILITY.md §6).
+
+mod common;
+
+use common::*;
+use seakeep::workbook::write::{Out, SheetOut};
+use std::collections::BTreeMap;
+use std::hash::{Hash, Hasher};
+use std::path::{Path, PathBuf};
+
+/// What a case's builder returns: the command line and the place its message must name.
+struct Setup {
+    args: Vec<String>,
+    location: String,
+}
+
+/// One hostile input.
+struct Hostile {
+    name: &'static str,
+    /// Expected exit code.
+    exit: i32,
+    build: fn(&Path) -> Setup,
+}
+
+// ---------------------------------------------------------------------------------------
+// Builders' helpers
+
+fn p(path: &Path) -> String {
+    path.to_str().expect("utf8 path").to_string()
+}
+
+/// The standard command line: `run INPUT -o DIR/out/ --json DIR/errors.json EXTRA…`.
+fn std_args(dir: &Path, input: &Path, extra: &[String]) -> Vec<String> {
+    let mut a = vec![
+        "run".to_string(),
+        p(input),
+        "-o".into(),
+        format!("{}/", dir.join("out").display()),
+        "--json".into(),
+        p(&dir.join("errors.json")),
+    ];
+    a.extend_from_slice(extra);
+    a
+}
+
+/// Saves sheets as `input.xlsx` and returns the standard setup.
+fn book(dir: &Path, sheets: &[SheetOut], location: String) -> Setup {
+    let input = dir.join("input.xlsx");
+    save(sheets, &input);
+    Setup {
+        args: std_args(dir, &input, &[]),
+        location,
+    }
+}
+
+/// A template with one parameter set; the location is that parameter's value cell.
+fn param(dir: &Path, kind: &str, sheet: &str, key: &str, value: Out) -> Setup {
+    let mut s = template(kind);
+    set_param(&mut s, sheet, key, value);
+    let row = key_row(&s, sheet, key) + 1;
+    book(dir, &s, format!("{sheet}!C{row}"))
+}
+
+fn st(dir: &Path, key: &str, value: Out) -> Setup {
+    param(dir, "short-term", "Short_term_stat", key, value)
+}
+
+fn text(s: &str) -> Out {
+    Out::Text(s.into())
+}
+
+/// A template with one cell of a list table's `record`-th record (0-based) at column `col`
+/// replaced; the location is that cell.
+fn list_cell(
+    dir: &Path,
+    kind: &str,
+    sheet: &str,
+    header_key: &str,
+    record: usize,
+    col: u16,
+    value: Out,
+) -> Setup {
+    let mut s = template(kind);
+    let row = list_rows(&s, sheet, header_key)[record];
+    put(&mut s, sheet, row, col, value);
+    book(dir, &s, format!("{sheet}!{}{}", column(col), row + 1))
+}
+
+fn column(col: u16) -> char {
+    char::from(b'A' + col as u8)
+}
+
+/// A template with one plugin formula; the location is its row on `Formulas`.
+fn formula(dir: &Path, name: &str, expression: &str) -> Setup {
+    let mut s = template("short-term");
+    add_formulas(&mut s, &[(name, expression)]);
+    let row = key_row(&s, "Formulas", "Name") + 2;
+    book(dir, &s, format!("Formulas!B{row}"))
+}
+
+/// A template with variant rows; the location is the first variant row on `Variants`.
+fn variants(dir: &Path, kind: &str, rows: &[(&str, &str, Out)], location_col: char) -> Setup {
+    let mut s = template(kind);
+    let header = key_row(&s, "Variants", "variant");
+    for (i, (v, k, x)) in rows.iter().enumerate() {
+        let r = header + 1 + i as u32;
+        put(&mut s, "Variants", r, 0, text(v));
+        put(&mut s, "Variants", r, 1, text(k));
+        put(&mut s, "Variants", r, 2, x.clone());
+    }
+    book(dir, &s, format!("Variants!{location_col}{}", header + 2))
+}
+
+/// A template with one cell of its scatter diagram replaced, `r` rows and `c` columns from
+/// the corner.
+fn scatter_cell(dir: &Path, kind: &str, r: u32, c: u16, value: Out) -> Setup {
+    let mut s = template(kind);
+    let corner = corner_row(&s, "Scatter diag.");
+    put(&mut s, "Scatter diag.", corner + r, c, value);
+    book(
+        dir,
+        &s,
+        format!("Scatter diag.!{}{}", column(c), corner + r + 1),
+    )
+}
+
+/// A template with its scatter diagram replaced by an `n` × `n` one.
+fn big_scatter(dir: &Path, kind: &str, n: u32) -> Setup {
+    let mut s = template(kind);
+    let corner = corner_row(&s, "Scatter diag.");
+    let sheet = s
+        .iter_mut()
+        .find(|x| x.name == "Scatter diag.")
+        .expect("scatter");
+    sheet.cells.retain(|(r, _, _)| *r < corner);
+    for i in 0..=n {
+        for j in 0..=n {
+            let v = match (i, j) {
+                (0, 0) => text("Hs \\ Tz"),
+                (0, j) => Out::Number(2.0 + 0.25 * f64::from(j)),
+                (i, 0) => Out::Number(0.05 * f64::from(i)),
+                _ => Out::Number(1.0),
+            };
+            put(&mut s, "Scatter diag.", corner + i, j as u16, v);
+        }
+    }
+    book(dir, &s, "Scatter diag.".into())
+}
+
+/// Writes a side file and returns its path.
+fn side(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
+    let f = dir.join(name);
+    std::fs::write(&f, bytes).expect("write side file");
+    f
+}
+
+/// The operability template run with `--rao FILE`.
+fn with_rao(dir: &Path, rao: &Path, location: &str) -> Setup {
+    let input = dir.join("input.xlsx");
+    save(&template("operability"), &input);
+    Setup {
+        args: std_args(dir, &input, &["--rao".into(), p(rao)]),
+        location: location.into(),
+    }
+}
+
+/// The capsize-risk template run with `--samples FILE`.
+fn with_samples(dir: &Path, samples: &Path, location: &str) -> Setup {
+    let input = dir.join("input.xlsx");
+    save(&template("capsize-risk"), &input);
+    Setup {
+        args: std_args(dir, &input, &["--samples".into(), p(samples)]),
+        location: location.into(),
+    }
+}
+
+const RAO_HEADER: &str = "speed_kn,heading_deg,omega_rad_s,heave_amp_m_m,heave_phase_deg,roll_amp_deg_m,roll_phase_deg,pitch_amp_deg_m,pitch_phase_deg";
+
+/// A small, valid external RAO table (one speed, one heading, a few frequencies).
+fn rao_rows() -> Vec<String> {
+    let mut rows = Vec::new();
+    for speed in [10, 17, 24] {
+        for heading in (0..=180).step_by(15) {
+            for i in 1..=12 {
+                let w = 0.2 * f64::from(i);
+                rows.push(format!(
+                    "{speed},{heading},{w},{},0,{},90,{},-90",
+                    1.0 / (1.0 + w * w),
+                    2.0 / (1.0 + w),
+                    0.5 / (1.0 + w * w)
+                ));
+            }
+        }
+    }
+    rows
+}
+
+fn rao_csv(line_end: &str) -> String {
+    let mut s = String::from(RAO_HEADER);
+    s.push_str(line_end);
+    for r in rao_rows() {
+        s.push_str(&r);
+        s.push_str(line_end);
+    }
+    s
+}
+
+/// The standard command line of the short-term template with extra arguments.
+fn st_template(dir: &Path) -> PathBuf {
+    let input = dir.join("input.xlsx");
+    save(&template("short-term"), &input);
+    input
+}
+
+// ---------------------------------------------------------------------------------------
+// The corpus
+
+fn corpus() -> Vec<Hostile> {
+    macro_rules! case {
+        ($name:literal, $exit:expr, $build:expr) => {
+            Hostile {
+                name: $name,
+                exit: $exit,
+                build: $build,
+            }
+        };
+    }
+    vec![
+        // --- parameter values (short-term) ---
+        case!("text in a number cell", 2, |d| st(d, "lpp_m", text("abc"))),
+        case!("number as text with a unit", 2, |d| st(
+            d,
+            "lpp_m",
+            text("88 m")
+        )),
+        case!("boolean in a number cell", 2, |d| st(
+            d,
+            "lpp_m",
+            Out::Bool(true)
+        )),
+        case!("zero length", 2, |d| st(d, "lpp_m", Out::Number(0.0))),
+        case!("negative Hs", 2, |d| st(d, "hs_m", Out::Number(-1.0))),
+        case!("NaN typed as text", 2, |d| st(d, "speed_kn", text("NaN"))),
+        case!("inf typed as text", 2, |d| st(d, "hs_m", text("inf"))),
+        case!("speed 1e308 kn", 2, |d| st(
+            d,
+            "speed_kn",
+            Out::Number(1e308)
+        )),
+        case!("speed 1e6 kn", 2, |d| st(d, "speed_kn", Out::Number(1e6))),
+        case!("Hs 1e200 m", 2, |d| st(d, "hs_m", Out::Number(1e200))),
+        case!("Tz 1e-300 s", 2, |d| st(d, "tz_s", Out::Number(1e-300))),
+        case!("Lpp 1e308 m", 2, |d| st(d, "lpp_m", Out::Number(1e308))),
+        case!("heading as a word", 2, |d| st(
+            d,
+            "heading_deg",
+            text("head")
+        )),
+        case!("enumeration word misspelt", 2, |d| st(
+            d,
+            "smith_factor",
+            text("fuller")
+        )),
+        case!("yes/no word unknown", 2, |d| st(
+            d,
+            "active_stabilisation",
+            text("maybe")
+        )),
+        case!("roll split above the water-plane coefficient", 2, |d| st(
+            d,
+            "roll_split",
+            Out::Number(0.9)
+        )),
+        case!("point 1000 km aft", 0, |d| {
+            let mut s = st(d, "point_x_m", Out::Number(-1e6));
+            s.location =
+                "location 'point' (x -1000000 m, y 3 m, z 7.5 m) lies outside the hull".into();
+            s
+        }),
+        case!("gamma of zero", 2, |d| st(d, "gamma", Out::Number(0.0))),
+        case!("missing required key", 2, |d| {
+            let mut s = template("short-term");
+            remove_param(&mut s, "Short_term_stat", "lpp_m");
+            book(d, &s, "lpp_m".into())
+        }),
+        case!("duplicate key", 2, |d| {
+            let mut s = template("short-term");
+            let first = key_row(&s, "Short_term_stat", "tz_s") + 1;
+            let row = key_row(&s, "Short_term_stat", "operator_cg_height_m") + 1;
+            put(&mut s, "Short_term_stat", row, 0, text("tz_s"));
+            put(&mut s, "Short_term_stat", row, 2, Out::Number(7.0));
+            book(d, &s, format!("Short_term_stat!A{first}"))
+        }),
+        case!("unknown key", 2, |d| {
+            let mut s = template("short-term");
+            let row = key_row(&s, "Short_term_stat", "operator_cg_height_m") + 1;
+            put(&mut s, "Short_term_stat", row, 0, text("hs_mm"));
+            put(&mut s, "Short_term_stat", row, 2, Out::Number(1.0));
+            book(d, &s, format!("Short_term_stat!A{}", row + 1))
+        }),
+        case!("displacement contradicts the block coefficient", 2, |d| {
+            let mut s = template("short-term");
+            set_param(
+                &mut s,
+                "Short_term_stat",
+                "displacement_t",
+                Out::Number(9000.0),
+            );
+            let row = key_row(&s, "Short_term_stat", "displacement_t") + 1;
+            book(d, &s, format!("Short_term_stat!C{row}"))
+        }),
+        case!("formula cell without a cached value", 2, |d| {
+            let s = template("short-term");
+            let row = key_row(&s, "Short_term_stat", "lpp_m");
+            let input = d.join("input.xlsx");
+            save_with_uncached_formula(&s, &input, ("Short_term_stat", row, 2), "40+48");
+            Setup {
+                args: std_args(d, &input, &[]),
+                location: format!("Short_term_stat!C{}", row + 1),
+            }
+        }),
+        case!("location with text coordinates", 2, |d| list_cell(
+            d,
+            "short-term",
+            "Locations",
+            "name",
+            0,
+            1,
+            text("forward")
+        )),
+        case!("location 1000 km aft", 0, |d| {
+            let mut s = list_cell(
+                d,
+                "short-term",
+                "Locations",
+                "name",
+                1,
+                1,
+                Out::Number(-1e6),
+            );
+            s.location = "location 'saloon fwd port' (x -1000000 m".into();
+            s
+        }),
+        // --- plugin formulas ---
+        case!("formula cycle", 2, |d| {
+            let mut s = template("short-term");
+            add_formulas(&mut s, &[("a_x", "b_x + 1"), ("b_x", "a_x * 2")]);
+            book(d, &s, "Formulas!".into())
+        }),
+        case!("formula with an unknown variable", 2, |d| formula(
+            d,
+            "f_x",
+            "lpp_m + no_such_key"
+        )),
+        case!("formula of 32 767 characters (Excel's limit)", 0, |d| {
+            let e = vec!["1"; 16_384].join("+");
+            assert_eq!(e.len(), 32_767);
+            let mut s = formula(d, "long_x", &e);
+            s.location = String::new();
+            s
+        }),
+        case!("formula nested 101 deep", 2, |d| {
+            let e = format!("{}1{}", "(".repeat(101), ")".repeat(101));
+            formula(d, "deep_x", &e)
+        }),
+        case!("formula with 30 000 open parentheses", 2, |d| {
+            formula(d, "deep_y", &"(".repeat(30_000))
+        }),
+        case!("formula with 17 prefix minus signs", 2, |d| {
+            formula(d, "neg_x", &format!("{}1", "-".repeat(17)))
+        }),
+        case!("formula function with too many arguments", 2, |d| formula(
+            d,
+            "pi_x",
+            "pi(1, 2, 3)"
+        )),
+        case!("formula of sqrt(-1)", 2, |d| formula(
+            d, "nan_x", "sqrt(-1)"
+        )),
+        case!("formula dividing by zero", 2, |d| formula(
+            d, "inf_x", "1 / 0"
+        )),
+        case!("formula with an unknown function", 2, |d| formula(
+            d,
+            "fn_x",
+            "frobnicate(1)"
+        )),
+        case!("formula mixing a boolean and a number", 2, |d| formula(
+            d, "type_x", "true + 1"
+        )),
+        case!("formula syntax error", 2, |d| formula(d, "syn_x", "1 +* 2")),
+        case!("formula with an unbalanced parenthesis", 2, |d| formula(
+            d,
+            "par_x",
+            "(lpp_m + 1"
+        )),
+        case!("formula named like an input key", 2, |d| {
+            let mut s = formula(d, "lpp_m", "1 + 1");
+            s.location = s.location.replace("Formulas!B", "Formulas!A");
+            s
+        }),
+        case!("formula as a criterion", 2, |d| {
+            let mut s = template("operability");
+            let e = format!("{}1{}", "(".repeat(200), ")".repeat(200));
+            add_formulas(&mut s, &[("deep_c", &e)]);
+            let row = key_row(&s, "Formulas", "Name") + 2;
+            book(d, &s, format!("Formulas!B{row}"))
+        }),
+        // --- variants ---
+        case!("variant of an unknown key", 2, |d| variants(
+            d,
+            "short-term",
+            &[("v1", "lpp_mm", Out::Number(90.0))],
+            'B'
+        )),
+        case!("variant value as text", 2, |d| variants(
+            d,
+            "short-term",
+            &[("v1", "lpp_m", text("long"))],
+            'C'
+        )),
+        case!("variant with a negative length", 2, |d| variants(
+            d,
+            "short-term",
+            &[("v1", "lpp_m", Out::Number(-5.0))],
+            'C'
+        )),
+        case!("variant with a deeply nested formula", 2, |d| {
+            let mut s = template("short-term");
+            let e = format!("{}1{}", "(".repeat(500), ")".repeat(500));
+            add_formulas(&mut s, &[("deep_v", &e)]);
+            let header = key_row(&s, "Variants", "variant");
+            put(&mut s, "Variants", header + 1, 0, text("v1"));
+            put(&mut s, "Variants", header + 1, 1, text("lpp_m"));
+            put(&mut s, "Variants", header + 1, 2, Out::Number(90.0));
+            book(d, &s, "Formulas!B".into())
+        }),
+        case!("201 variants", 2, |d| {
+            let mut s = template("short-term");
+            let header = key_row(&s, "Variants", "variant");
+            for i in 0..201u32 {
+                put(
+                    &mut s,
+                    "Variants",
+                    header + 1 + i,
+                    0,
+                    text(&format!("v{i}")),
+                );
+                put(&mut s, "Variants", header + 1 + i, 1, text("lpp_m"));
+                put(
+                    &mut s,
+                    "Variants",
+                    header + 1 + i,
+                    2,
+                    Out::Number(80.0 + f64::from(i) * 0.01),
+                );
+            }
+            book(d, &s, "Variants".into())
+        }),
+        // --- files ---
+        case!("empty file", 2, |d| {
+            let f = side(d, "input.xlsx", b"");
+            Setup {
+                args: std_args(d, &f, &[]),
+                location: "input.xlsx".into(),
+            }
+        }),
+        case!("random bytes named .xlsx", 2, |d| {
+            let bytes: Vec<u8> = (0..4096u32)
+                .map(|i| (i.wrapping_mul(2_654_435_761) >> 13) as u8)
+                .collect();
+            let f = side(d, "input.xlsx", &bytes);
+            Setup {
+                args: std_args(d, &f, &[]),
+                location: "input.xlsx".into(),
+            }
+        }),
+        case!("truncated workbook", 2, |d| {
+            let full = d.join("full.tmpbook");
+            save(&template("short-term"), &full);
+            let bytes = std::fs::read(&full).expect("read");
+            std::fs::remove_file(&full).expect("remove");
+            let f = side(d, "input.xlsx", &bytes[..bytes.len() / 2]);
+            Setup {
+                args: std_args(d, &f, &[]),
+                location: "input.xlsx".into(),
+            }
+        }),
+        case!("random bytes named .ods", 2, |d| {
+            let f = side(d, "input.ods", b"PK\x03\x04 not really a zip");
+            Setup {
+                args: std_args(d, &f, &[]),
+                location: "input.ods".into(),
+            }
+        }),
+        case!("random bytes named .xls", 2, |d| {
+            let f = side(d, "input.xls", &[0xD0, 0xCF, 0x11, 0xE0, 1, 2, 3]);
+            Setup {
+                args: std_args(d, &f, &[]),
+                location: "input.xls".into(),
+            }
+        }),
+        case!("a CSV given as the workbook", 2, |d| {
+            let f = side(d, "input.csv", b"lpp_m,88\n");
+            Setup {
+                args: std_args(d, &f, &[]),
+                location: "input.csv".into(),
+            }
+        }),
+        case!("a directory as the workbook", 2, |d| {
+            let f = d.join("folder.xlsx");
+            std::fs::create_dir(&f).expect("mkdir");
+            Setup {
+                args: std_args(d, &f, &[]),
+                location: "folder.xlsx".into(),
+            }
+        }),
+        case!("a missing workbook", 2, |d| Setup {
+            args: std_args(d, &d.join("nowhere.xlsx"), &[]),
+            location: "nowhere.xlsx".into(),
+        }),
+        case!("no signature sheet", 2, |d| {
+            let mut s = SheetOut::new("Notes");
+            s.put(
+                0,
+                0,
+                seakeep::workbook::write::CellOut::new(
+                    "hello",
+                    seakeep::workbook::write::Fill::Input,
+                ),
+            );
+            book(d, &[s], "Short_term_stat".into())
+        }),
+        case!("a stray cell at the corner of the grid", 0, |d| {
+            let mut s = template("short-term");
+            put(&mut s, "Short_term_stat", 1_048_575, 16_383, text("note"));
+            book(d, &s, String::new())
+        }),
+        case!("a misspelt optional sheet", 0, |d| {
+            let mut s = template("short-term");
+            add_formulas(&mut s, &[("margin_deg", "25 - roll_max_deg")]);
+            for sheet in s.iter_mut().filter(|x| x.name == "Formulas") {
+                sheet.name = "Formulás".into();
+            }
+            book(d, &s, "'Formulás'".into())
+        }),
+        case!("a workbook holding the sheets of two kinds", 2, |d| {
+            let mut s = template("short-term");
+            s.extend(
+                template("capsize-risk")
+                    .into_iter()
+                    .filter(|x| x.name == "Capsize risk"),
+            );
+            book(d, &s, "Capsize risk".into())
+        }),
+        // --- scatter diagrams and lists (availability, long-term, capsize) ---
+        case!("negative scatter probability", 2, |d| scatter_cell(
+            d,
+            "availability",
+            1,
+            4,
+            Out::Number(-3.0)
+        )),
+        case!("text in the scatter diagram", 2, |d| scatter_cell(
+            d,
+            "long-term-vbm",
+            2,
+            5,
+            text("lots")
+        )),
+        case!("scatter periods not increasing", 2, |d| scatter_cell(
+            d,
+            "availability",
+            0,
+            3,
+            Out::Number(1.0)
+        )),
+        case!("a 101 by 101 scatter", 2, |d| big_scatter(
+            d,
+            "availability",
+            101
+        )),
+        case!("a 101 by 101 scatter (long-term)", 2, |d| big_scatter(
+            d,
+            "long-term-vbm",
+            101
+        )),
+        case!("an unknown criteria set", 2, |d| param(
+            d,
+            "availability",
+            "Main",
+            "class_criteria",
+            text("no such set")
+        )),
+        case!("an unknown location kind", 2, |d| list_cell(
+            d,
+            "availability",
+            "Locations",
+            "name",
+            0,
+            1,
+            text("diagonal")
+        )),
+        case!("negative incidence probability", 2, |d| list_cell(
+            d,
+            "availability",
+            "Incidence distrib.",
+            "heading_deg",
+            2,
+            1,
+            Out::Number(-0.1)
+        )),
+        case!("cost as text", 2, |d| param(
+            d,
+            "availability",
+            "Cost Data",
+            "equipment_cost_eur",
+            text("a lot")
+        )),
+        case!("negative profile probability", 2, |d| list_cell(
+            d,
+            "long-term-vbm",
+            "Operational profile",
+            "hs_from_m",
+            3,
+            4,
+            Out::Number(-0.5)
+        )),
+        case!("zero operational years", 2, |d| param(
+            d,
+            "long-term-vbm",
+            "Long term VBM",
+            "operational_years",
+            Out::Number(0.0)
+        )),
+        case!("an unknown response in a criterion", 2, |d| list_cell(
+            d,
+            "operability",
+            "Criteria",
+            "mission",
+            0,
+            1,
+            text("yaw_rate")
+        )),
+        case!("an unknown location in a criterion", 2, |d| list_cell(
+            d,
+            "operability",
+            "Criteria",
+            "mission",
+            2,
+            2,
+            text("crow's nest")
+        )),
+        case!("a negative criterion limit", 2, |d| list_cell(
+            d,
+            "operability",
+            "Criteria",
+            "mission",
+            1,
+            4,
+            Out::Number(-1.0)
+        )),
+        case!("a negative speed", 2, |d| list_cell(
+            d,
+            "operability",
+            "Speeds",
+            "speed_kn",
+            0,
+            0,
+            Out::Number(-10.0)
+        )),
+        case!("exposure of 1e308 h", 2, |d| param(
+            d,
+            "capsize-risk",
+            "Capsize risk",
+            "exposure_duration_h",
+            Out::Number(1e308)
+        )),
+        case!("fit_min_points not an integer", 2, |d| param(
+            d,
+            "capsize-risk",
+            "Capsize risk",
+            "fit_min_points",
+            Out::Number(2.5)
+        )),
+        case!("a negative maximum roll sample", 2, |d| list_cell(
+            d,
+            "capsize-risk",
+            "Samples",
+            "speed_kn",
+            4,
+            4,
+            Out::Number(-2.0)
+        )),
+        // --- side CSV files ---
+        case!("RAO CSV with a header only", 2, |d| {
+            let f = side(d, "rao.csv", format!("{RAO_HEADER}\n").as_bytes());
+            with_rao(d, &f, "rao.csv")
+        }),
+        case!("RAO CSV with text in a number column", 2, |d| {
+            let f = side(
+                d,
+                "rao.csv",
+                format!("{RAO_HEADER}\n10,0,abc,1,0,1,0,1,0\n").as_bytes(),
+            );
+            with_rao(d, &f, "rao.csv!C2")
+        }),
+        case!("RAO CSV without the frequency column", 2, |d| {
+            let f = side(
+                d,
+                "rao.csv",
+                b"speed_kn,heading_deg,heave_amp_m_m\n10,0,1\n",
+            );
+            with_rao(d, &f, "rao.csv")
+        }),
+        case!("RAO CSV with frequencies not increasing", 2, |d| {
+            let f = side(
+                d,
+                "rao.csv",
+                format!("{RAO_HEADER}\n10,0,0.8,1,0,1,0,1,0\n10,0,0.4,1,0,1,0,1,0\n").as_bytes(),
+            );
+            with_rao(d, &f, "rao.csv!C3")
+        }),
+        case!("RAO CSV with a NaN amplitude", 2, |d| {
+            let f = side(
+                d,
+                "rao.csv",
+                format!("{RAO_HEADER}\n10,0,0.4,NaN,0,1,0,1,0\n").as_bytes(),
+            );
+            with_rao(d, &f, "rao.csv!D2")
+        }),
+        case!("RAO CSV that is a directory", 2, |d| {
+            let f = d.join("rao.csv");
+            std::fs::create_dir(&f).expect("mkdir");
+            with_rao(d, &f, "rao.csv")
+        }),
+        case!("RAO CSV that is missing", 2, |d| with_rao(
+            d,
+            &d.join("missing.csv"),
+            "missing.csv"
+        )),
+        case!("RAO CSV of endless zeros", 2, |d| with_rao(
+            d,
+            Path::new("/dev/zero"),
+            "zero"
+        )),
+        case!("RAO CSV with a line over 1 MiB", 2, |d| {
+            let mut s = format!("{RAO_HEADER}\n10,0,0.4,1,0,1,0,1,0,");
+            s.push_str(&"9".repeat(1 << 21));
+            s.push('\n');
+            let f = side(d, "rao.csv", s.as_bytes());
+            with_rao(d, &f, "rao.csv")
+        }),
+        case!("RAO CSV of 500 001 rows", 2, |d| {
+            let mut s = format!("{RAO_HEADER}\n");
+            for i in 0..500_001u32 {
+                s.push_str(&format!("10,0,{},1,0,1,0,1,0\n", 0.1 + f64::from(i) * 1e-5));
+            }
+            let f = side(d, "rao.csv", s.as_bytes());
+            with_rao(d, &f, "rao.csv")
+        }),
+        case!("RAO CSV from Excel: BOM, quotes, CRLF", 0, |d| {
+            let quoted: String = rao_csv("\r\n")
+                .lines()
+                .map(|l| {
+                    l.split(',')
+                        .map(|x| format!("\"{x}\""))
+                        .collect::<Vec<_>>()
+                        .join(",")
+                })
+                .collect::<Vec<_>>()
+                .join("\r\n");
+            let mut bytes = b"\xEF\xBB\xBF".to_vec();
+            bytes.extend_from_slice(quoted.as_bytes());
+            let f = side(d, "rao.csv", &bytes);
+            with_rao(d, &f, "")
+        }),
+        case!("RAO CSV with ';' and decimal commas", 0, |d| {
+            let s = rao_csv("\n")
+                .lines()
+                .map(|l| l.replace(',', ";").replace('.', ","))
+                .collect::<Vec<_>>()
+                .join("\n");
+            let f = side(d, "rao.csv", s.as_bytes());
+            with_rao(d, &f, "")
+        }),
+        case!("RAO CSV on a kind that takes none", 2, |d| {
+            let input = st_template(d);
+            let f = side(d, "rao.csv", rao_csv("\n").as_bytes());
+            Setup {
+                args: std_args(d, &input, &["--rao".into(), p(&f)]),
+                location: "--rao".into(),
+            }
+        }),
+        case!("samples CSV with a negative maximum", 2, |d| {
+            let f = side(
+                d,
+                "s.csv",
+                b"speed_kn,heading_deg,hs_m,tp_s,max_roll_deg\n10,90,4.5,8.5,-1\n",
+            );
+            with_samples(d, &f, "s.csv!E2:")
+        }),
+        case!("samples CSV with a NaN maximum", 2, |d| {
+            let f = side(
+                d,
+                "s.csv",
+                b"speed_kn,heading_deg,hs_m,tp_s,max_roll_deg\n10,90,4.5,8.5,NaN\n",
+            );
+            with_samples(d, &f, "s.csv!E2:")
+        }),
+        case!("samples CSV of endless zeros", 2, |d| with_samples(
+            d,
+            Path::new("/dev/zero"),
+            "zero"
+        )),
+        case!("samples CSV that is a directory", 2, |d| {
+            let f = d.join("s.csv");
+            std::fs::create_dir(&f).expect("mkdir");
+            with_samples(d, &f, "directory")
+        }),
+        // --- output paths ---
+        case!("-o equal to the input", 2, |d| {
+            let input = st_template(d);
+            Setup {
+                args: vec!["run".into(), p(&input), "-o".into(), p(&input)],
+                location: "the same file as the input".into(),
+            }
+        }),
+        case!("-o another spelling of the input", 2, |d| {
+            let input = st_template(d);
+            Setup {
+                args: vec![
+                    "run".into(),
+                    p(&input),
+                    "-o".into(),
+                    format!("{}/./input.xlsx", d.display()),
+                ],
+                location: "the same file as the input".into(),
+            }
+        }),
+        case!("-o a hard link to the input", 2, |d| {
+            let input = st_template(d);
+            let link = d.join("link.xlsx");
+            std::fs::hard_link(&input, &link).expect("link");
+            Setup {
+                args: vec!["run".into(), p(&input), "-o".into(), p(&link)],
+                location: "link.xlsx".into(),
+            }
+        }),
+        case!("--json equal to the input", 2, |d| {
+            let input = st_template(d);
+            Setup {
+                args: vec![
+                    "run".into(),
+                    p(&input),
+                    "-o".into(),
+                    format!("{}/", d.join("out").display()),
+                    "--json".into(),
+                    p(&input),
+                ],
+                location: "--json: the output".into(),
+            }
+        }),
+        case!("--json equal to the input of check", 2, |d| {
+            let input = st_template(d);
+            Setup {
+                args: vec!["check".into(), p(&input), "--json".into(), p(&input)],
+                location: "--json: the output".into(),
+            }
+        }),
+        case!("--json equal to -o", 2, |d| {
+            let input = st_template(d);
+            let out = d.join("r.xlsx");
+            Setup {
+                args: vec![
+                    "run".into(),
+                    p(&input),
+                    "-o".into(),
+                    p(&out),
+                    "--json".into(),
+                    p(&out),
+                ],
+                location: "--json: the output".into(),
+            }
+        }),
+        case!("--json equal to the RAO CSV", 2, |d| {
+            let input = d.join("input.xlsx");
+            save(&template("operability"), &input);
+            let rao = side(d, "rao.csv", rao_csv("\n").as_bytes());
+            Setup {
+                args: vec![
+                    "run".into(),
+                    p(&input),
+                    "-o".into(),
+                    format!("{}/", d.join("out").display()),
+                    "--rao".into(),
+                    p(&rao),
+                    "--json".into(),
+                    p(&rao),
+                ],
+                location: "--json: the output".into(),
+            }
+        }),
+        case!("-o an existing file with a slash", 1, |d| {
+            let input = st_template(d);
+            let f = side(d, "plain", b"x");
+            Setup {
+                args: vec!["run".into(), p(&input), "-o".into(), format!("{}/", p(&f))],
+                location: "plain".into(),
+            }
+        }),
+        case!("-o a folder under a file", 1, |d| {
+            let input = st_template(d);
+            let f = side(d, "plain", b"x");
+            Setup {
+                args: vec![
+                    "run".into(),
+                    p(&input),
+                    "-o".into(),
+                    format!("{}/sub/r.xlsx", p(&f)),
+                ],
+                location: "plain".into(),
+            }
+        }),
+        case!("--json a directory", 1, |d| {
+            let input = st_template(d);
+            let j = d.join("j");
+            std::fs::create_dir(&j).expect("mkdir");
+            Setup {
+                args: vec![
+                    "run".into(),
+                    p(&input),
+                    "-o".into(),
+                    format!("{}/", d.join("out").display()),
+                    "--json".into(),
+                    p(&j),
+                ],
+                location: "j".into(),
+            }
+        }),
+        case!("template over an existing file", 2, |d| {
+            let f = side(d, "mine.xlsx", b"my own work");
+            Setup {
+                args: vec!["template".into(), "short-term".into(), "-o".into(), p(&f)],
+                location: "mine.xlsx".into(),
+            }
+        }),
+        case!("template with a wrong extension", 2, |d| Setup {
+            args: vec![
+                "template".into(),
+                "short-term".into(),
+                "-o".into(),
+                p(&d.join("t.csv")),
+            ],
+            location: "t.csv".into(),
+        }),
+    ]
+}
+
+// ---------------------------------------------------------------------------------------
+// The runner
+
+/// Every file under `dir` (recursively) with a hash of its bytes.
+fn snapshot(dir: &Path) -> BTreeMap<PathBuf, u64> {
+    let mut out = BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        for e in entries.filter_map(Result::ok) {
+            let path = e.path();
+            if path.is_dir() {
+                stack.push(path);
+            } else {
+                let mut h = std::collections::hash_map::DefaultHasher::new();
+                std::fs::read(&path).unwrap_or_default().hash(&mut h);
+                out.insert(path, h.finish());
+            }
+        }
+    }
+    out
+}
+
+/// Runs one case; returns what went wrong, if anything.
+fn check(case: &Hostile) -> Result<(), String> {
+    let dir = tempfile::tempdir().map_err(|e| e.to_string())?;
+    let setup = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| (case.build)(dir.path())))
+        .map_err(|_| format!("{}: the builder panicked", case.name))?;
+    let before = snapshot(dir.path());
+    let args: Vec<&str> = setup.args.iter().map(String::as_str).collect();
+    let (code, _stdout, stderr) = run(&args);
+    let after = snapshot(dir.path());
+    let mut faults = Vec::new();
+    if code != case.exit {
+        faults.push(format!("exit {code}, expected {}", case.exit));
+    }
+    if !stderr.contains(&setup.location) {
+        faults.push(format!("stderr does not name {:?}", setup.location));
+    }
+    for (path, hash) in &before {
+        if after.get(path) != Some(hash) {
+            faults.push(format!("input {} changed or vanished", path.display()));
+        }
+    }
+    let new: Vec<&PathBuf> = after.keys().filter(|k| !before.contains_key(*k)).collect();
+    for path in &new {
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if name.starts_with(".seakeep-") {
+            faults.push(format!("temporary file left: {}", path.display()));
+        }
+    }
+    let error_json = dir.path().join("errors.json");
+    if case.exit == 0 {
+        if !new
+            .iter()
+            .any(|p| p.extension().is_some_and(|e| e == "xlsx"))
+        {
+            faults.push("no result workbook written".into());
+        }
+    } else {
+        for path in new.iter().filter(|p| **p != &error_json) {
+            faults.push(format!("output written on failure: {}", path.display()));
+        }
+        if let Ok(text) = std::fs::read_to_string(&error_json) {
+            match serde_json::from_str::<serde_json::Value>(&text) {
+                Ok(doc) => {
+                    if doc["ok"] != false {
+                        faults.push("the JSON is not an error document".into());
+                    }
+                    if doc["errors"].as_array().is_none_or(Vec::is_empty) {
+                        faults.push("the JSON lists no error".into());
+                    }
+                }
+                Err(e) => faults.push(format!("the error JSON does not parse: {e}")),
+            }
+        }
+    }
+    if faults.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{}: {}\n    stderr: {}",
+            case.name,
+            faults.join("; "),
+            stderr.trim().replace('\n', "\n            ")
+        ))
+    }
+}
+
+#[test]
+fn the_hostile_corpus() {
+    let cases = corpus();
+    assert!(cases.len() >= 60, "the corpus has {} cases", cases.len());
+    let mut names: Vec<&str> = cases.iter().map(|c| c.name).collect();
+    names.sort_unstable();
+    names.dedup();
+    assert_eq!(names.len(), cases.len(), "case names must be unique");
+    let failures: Vec<String> = std::thread::scope(|scope| {
+        let chunks: Vec<_> = cases
+            .chunks(cases.len().div_ceil(2))
+            .map(|chunk| {
+                scope.spawn(move || {
+                    chunk
+                        .iter()
+                        .filter_map(|c| check(c).err())
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        chunks
+            .into_iter()
+            .flat_map(|h| h.join().expect("runner thread"))
+            .collect()
+    });
+    assert!(
+        failures.is_empty(),
+        "{} of {} hostile cases failed:\n{}",
+        failures.len(),
+        cases.len(),
+        failures.join("\n")
+    );
+}
