@@ -34,17 +34,20 @@ enum Command {
         /// Write the JSON document to FILE, or to stdout with '-'.
         #[arg(long, value_name = "FILE|-")]
         json: Option<String>,
-        /// Hide console warnings (they stay in the Log sheet and the JSON).
+        /// Print only errors: no warnings, no "wrote" lines (warnings stay in the Log sheet and the JSON).
         #[arg(long)]
         quiet: bool,
     },
     /// Validate a workbook and run every model; write no workbook.
     Check {
-        /// Input workbook.
+        /// Input workbook (.xlsx, .xlsm, .xls, .ods).
         input: PathBuf,
         /// Write the JSON document to FILE, or to stdout with '-'.
         #[arg(long, value_name = "FILE|-")]
         json: Option<String>,
+        /// Print only errors: no warnings, no "is valid" line (warnings stay in the JSON).
+        #[arg(long)]
+        quiet: bool,
     },
     /// Write the example-filled, colour-coded input workbook of a kind.
     Template {
@@ -152,6 +155,7 @@ struct RunArgs<'a> {
 pub fn main() -> ExitCode {
     let matches = Cli::command()
         .mut_subcommand("run", |c| c.args(side_args()))
+        .mut_subcommand("check", |c| c.args(side_args()))
         .get_matches();
     let cli = match Cli::from_arg_matches(&matches) {
         Ok(c) => c,
@@ -162,6 +166,7 @@ pub fn main() -> ExitCode {
     }
     let side: Vec<(&'static str, PathBuf)> = matches
         .subcommand_matches("run")
+        .or_else(|| matches.subcommand_matches("check"))
         .map(|m| {
             kinds::side_inputs()
                 .filter_map(|(s, _)| m.get_one::<PathBuf>(s.name).map(|p| (s.name, p.clone())))
@@ -182,12 +187,12 @@ pub fn main() -> ExitCode {
             side,
             write: true,
         }),
-        Command::Check { input, json } => run(&RunArgs {
+        Command::Check { input, json, quiet } => run(&RunArgs {
             input: &input,
             output: None,
             json: json.as_deref(),
-            quiet: false,
-            side: Vec::new(),
+            quiet,
+            side,
             write: false,
         }),
         Command::Template {

@@ -813,3 +813,36 @@ fn a_formula_at_excels_length_limit_runs_and_its_echo_is_shortened_with_a_warnin
         .any(|(_, v)| matches!(v, Value::Text(t) if t.contains("was shortened")));
     assert!(logged, "the Log names the shortened cell");
 }
+
+#[test]
+fn check_takes_the_side_files_and_quiet() {
+    let case = Case::new();
+    let p = case.path("op.xlsx");
+    save(&template("operability"), &p);
+    let rao = case.path("rao.csv");
+    std::fs::write(
+        &rao,
+        "speed_kn,heading_deg,omega_rad_s,heave_amp_m_m\n10,0,abc,1\n",
+    )
+    .expect("write");
+    // the side file is read by check as by run: its error is located in it
+    let (code, _, err) = run(&[
+        "check",
+        p.to_str().expect("utf8"),
+        "--rao",
+        rao.to_str().expect("utf8"),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("rao.csv!C2"), "{err}");
+    // a valid workbook with warnings: --quiet prints nothing, the JSON keeps the warnings
+    let (code, out, err) = run(&["check", p.to_str().expect("utf8"), "--quiet", "--json", "-"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.is_empty(), "--quiet prints nothing on success: {err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("json");
+    assert!(!doc["warnings"].as_array().expect("warnings").is_empty());
+    let (_, _, loud) = run(&["check", p.to_str().expect("utf8")]);
+    assert!(
+        loud.contains("warning:") && loud.contains("is valid"),
+        "{loud}"
+    );
+}
