@@ -220,6 +220,43 @@ fn rao_csv(line_end: &str) -> String {
     s
 }
 
+/// The short-term template with one plugin formula whose expression is `expression`, written
+/// as a hand-made .xlsx: beyond Excel's 32 767 characters, which no Excel-compatible writer
+/// produces but a file can hold. The expression goes in as a shared string.
+fn oversized_formula(dir: &Path, expression: &str) -> Setup {
+    use std::io::{Read, Write};
+    let mut s = template("short-term");
+    add_formulas(&mut s, &[("big_x", "PLACEHOLDER_EXPRESSION")]);
+    let row = key_row(&s, "Formulas", "Name") + 2;
+    let bytes = seakeep::workbook::write::to_bytes(&s).expect("bytes");
+    let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes)).expect("zip");
+    let mut out = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    let stored =
+        zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
+    for i in 0..archive.len() {
+        let mut entry = archive.by_index(i).expect("entry");
+        let name = entry.name().expect("entry name").to_string();
+        let mut content = Vec::new();
+        entry.read_to_end(&mut content).expect("read entry");
+        if name == "xl/sharedStrings.xml" {
+            let text = String::from_utf8(content).expect("utf8");
+            assert!(text.contains("PLACEHOLDER_EXPRESSION"));
+            content = text
+                .replace("PLACEHOLDER_EXPRESSION", expression)
+                .into_bytes();
+        }
+        out.start_file(name, stored).expect("start");
+        out.write_all(&content).expect("write entry");
+    }
+    let bytes = out.finish().expect("finish").into_inner();
+    let input = dir.join("input.xlsx");
+    std::fs::write(&input, bytes).expect("write");
+    Setup {
+        args: std_args(dir, &input, &[]),
+        location: format!("Formulas!B{row}"),
+    }
+}
+
 /// The standard command line of the short-term template with extra arguments.
 fn st_template(dir: &Path) -> PathBuf {
     let input = dir.join("input.xlsx");
@@ -381,6 +418,14 @@ fn corpus() -> Vec<Hostile> {
         case!("formula with 30 000 open parentheses", 2, |d| {
             formula(d, "deep_y", &"(".repeat(30_000))
         }),
+        case!("formula of 100 kB (a hand-made file)", 2, |d| {
+            oversized_formula(d, &vec!["1"; 50_000].join("+"))
+        }),
+        case!(
+            "formula with 100 000 open parentheses (a hand-made file)",
+            2,
+            |d| { oversized_formula(d, &"(".repeat(100_000)) }
+        ),
         case!("formula with 17 prefix minus signs", 2, |d| {
             formula(d, "neg_x", &format!("{}1", "-".repeat(17)))
         }),
@@ -914,6 +959,30 @@ fn corpus() -> Vec<Hostile> {
                     p(&rao),
                 ],
                 location: "--json: the output".into(),
+            }
+        }),
+        case!("--json equal to an invalid input", 2, |d| {
+            let mut s = template("short-term");
+            set_param(&mut s, "Short_term_stat", "lpp_m", text("abc"));
+            let input = d.join("input.xlsx");
+            save(&s, &input);
+            Setup {
+                args: vec!["run".into(), p(&input), "--json".into(), p(&input)],
+                location: "--json: the output".into(),
+            }
+        }),
+        case!("--json into a missing folder", 1, |d| {
+            let input = st_template(d);
+            Setup {
+                args: vec![
+                    "run".into(),
+                    p(&input),
+                    "-o".into(),
+                    format!("{}/", d.join("out").display()),
+                    "--json".into(),
+                    p(&d.join("missing").join("x.json")),
+                ],
+                location: "x.json".into(),
             }
         }),
         case!("-o an existing file with a slash", 1, |d| {
