@@ -488,16 +488,73 @@ pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
             json!({ "columns": t.columns, "rows": rows }),
         );
     }
+    let mut result_info = Map::new();
+    let mut expected = Map::new();
+    for e in &r.results {
+        result_info.insert(
+            e.key.clone(),
+            json!({ "unit": e.unit, "description": e.quantity, "format": e.format.name() }),
+        );
+        if let Some(x) = e.expected {
+            expected.insert(e.key.clone(), json!(x));
+        }
+    }
+    let log: Vec<J> = r
+        .warnings
+        .iter()
+        .map(|w| json!({ "level": "warning", "message": w }))
+        .chain(
+            r.log
+                .iter()
+                .map(|l| json!({ "level": "info", "message": l })),
+        )
+        .collect();
     json!({
         "seakeep": VERSION,
+        "schema_version": 2,
         "kind": kind.name(),
         "input": input.display().to_string(),
+        "input_sha256": input_sha256(input),
+        "generated_at": generated_at(),
         "ok": true,
         "results": results,
+        "result_info": result_info,
+        "expected_largest": expected,
         "tables": tables,
         "warnings": r.warnings,
+        "log": log,
         "errors": [],
     })
+}
+
+/// The SHA-256 of the input file, hex (`null` when it cannot be read again).
+fn input_sha256(input: &Path) -> J {
+    use sha2::Digest;
+    match std::fs::read(input) {
+        Ok(bytes) => {
+            let digest = sha2::Sha256::digest(&bytes);
+            json!(digest
+                .iter()
+                .map(|b| format!("{b:02x}"))
+                .collect::<String>())
+        }
+        Err(_) => J::Null,
+    }
+}
+
+/// The current UTC time as ISO 8601 (`2026-12-16T05:22:17Z`).
+fn generated_at() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs() as i64);
+    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
+    let (y, m, d) = crate::kinds::sheets::civil_from_days(days);
+    format!(
+        "{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z",
+        rem / 3600,
+        rem % 3600 / 60,
+        rem % 60
+    )
 }
 
 fn template(kind: &str, output: Option<PathBuf>, force: bool) -> ExitCode {

@@ -501,6 +501,15 @@ impl Kind for Availability {
                     &case.criterion,
                 )),
             ],
+            condition_keys: &["speed_kn", "class_criteria", "active_stabilisation"],
+            condition_tables: &["Scatter diag.", "Incidence distrib."],
+            headline: &[
+                "availability",
+                "availability_without_stabilisation",
+                "availability_with_stabilisation",
+                "through_life_cost_eur",
+            ],
+            ..Report::default()
         }
     }
 }
@@ -573,7 +582,7 @@ fn grid_sheet(
 ) -> SheetOut {
     let (hs, tz, p) = (&scatter.hs, &scatter.tz, &scatter.p);
     let mut s = SheetOut::new("governing_grid");
-    s.put(0, 0, CellOut::new("Governing acceleration ÷ limit for every heading: the larger of vertical and horizontal; light green = passes (≤ 1), red = fails. Blank = cell without probability.", Fill::Guidance));
+    s.put(0, 0, CellOut::new("Governing acceleration ÷ limit for every heading: the larger of vertical and horizontal; light blue = passes (≤ 1), red = fails. Blank = cell without probability.", Fill::Guidance));
     let mut row = 2;
     for (hi, (h, ph)) in inc.iter().enumerate() {
         s.put(
@@ -598,11 +607,7 @@ fn grid_sheet(
                 let f = hh * factor[j].0;
                 let ratio =
                     (f * g.vertical / c.max_vertical).max(f * g.horizontal / c.max_horizontal);
-                let fill = if ratio <= 1.0 {
-                    Fill::Input
-                } else {
-                    Fill::Fail
-                };
+                let fill = if ratio <= 1.0 { Fill::Pass } else { Fill::Fail };
                 let v = if p[k][j] > 0.0 {
                     Out::Number(ratio)
                 } else {
@@ -611,7 +616,8 @@ fn grid_sheet(
                 s.put(
                     row,
                     1 + j as u16,
-                    CellOut::new(v, if p[k][j] > 0.0 { fill } else { Fill::Plain }).format("0.00"),
+                    CellOut::new(v, if p[k][j] > 0.0 { fill } else { Fill::Plain })
+                        .format(crate::workbook::format::fixed(ratio, 3)),
                 );
             }
             row += 1;
@@ -619,7 +625,7 @@ fn grid_sheet(
         row += 1;
     }
     s.widths = (0..=tz.len() as u16)
-        .map(|c| (c, if c == 0 { 12.0 } else { 7.0 }))
+        .map(|c| (c, if c == 0 { 12.0 } else { 9.0 }))
         .collect();
     s
 }

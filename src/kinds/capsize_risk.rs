@@ -679,6 +679,20 @@ impl Kind for CapsizeRisk {
         Report {
             leading: Vec::new(),
             parts,
+            condition_keys: &[
+                "capsize_angle_deg",
+                "simulation_duration_h",
+                "exposure_duration_h",
+                "fraction_at_sea",
+                "gumbel_fit",
+            ],
+            condition_tables: &["Speeds", "Headings", "Scatter diag."],
+            headline: &[
+                "capsize_probability_exposure",
+                "capsize_probability_exposure_sd",
+                "capsize_probability_annual",
+            ],
+            ..Report::default()
         }
     }
 }
@@ -837,10 +851,10 @@ pub fn fill_samples(sheet: &mut SheetOut, samples: &[[f64; 5]]) {
 }
 
 /// The operator-guidance picture: P(C | speed, heading) with headings down and speeds across,
-/// coloured by decade: light green below 1e-8, yellow below 1e-6, red above.
+/// coloured by decade: light blue below 1e-8, yellow below 1e-6, red above.
 fn guidance_sheet(sp: &[(f64, f64)], hd: &[(f64, f64)], by_sh: &Table) -> SheetOut {
     let mut s = SheetOut::new("capsize_guidance");
-    s.put(0, 0, CellOut::new("Capsize probability per exposure given speed and heading: light green < 1e-8, yellow 1e-8 – 1e-6, red ≥ 1e-6. Heading 0° following, 90° beam from starboard, 180° head seas.", Fill::Guidance));
+    s.put(0, 0, CellOut::new("Capsize probability per exposure given speed and heading: light blue < 1e-8, yellow 1e-8 – 1e-6, red ≥ 1e-6. Heading 0° following, 90° beam from starboard, 180° head seas.", Fill::Guidance));
     s.put(
         2,
         0,
@@ -863,7 +877,7 @@ fn guidance_sheet(sp: &[(f64, f64)], hd: &[(f64, f64)], by_sh: &Table) -> SheetO
             let (val, fill) = match p {
                 Some(x) if x >= 1e-6 => (Out::Number(x), Fill::Fail),
                 Some(x) if x >= 1e-8 => (Out::Number(x), Fill::Result),
-                Some(x) => (Out::Number(x), Fill::Input),
+                Some(x) => (Out::Number(x), Fill::Pass),
                 None => (Out::Blank, Fill::Plain),
             };
             s.put(

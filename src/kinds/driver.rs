@@ -83,10 +83,10 @@ impl<O> ResultRow<O> {
         // Non-finite values are kept here so that the final check (`result_faults`) sees
         // them; it reports them and blanks them before anything is written.
         let value = (self.value)(out);
-        let note = match (value, self.expected.and_then(|e| e(out))) {
-            (None, _) => self.missing.to_string(),
-            (Some(_), Some(e)) => format!("expected largest value {e:.6}"),
-            (Some(_), None) => String::new(),
+        let expected = value.and(self.expected.and_then(|e| e(out)));
+        let note = match value {
+            None => self.missing.to_string(),
+            Some(_) => String::new(),
         };
         ResultEntry {
             key: self.key.into(),
@@ -95,6 +95,7 @@ impl<O> ResultRow<O> {
             value: value.map(Scalar::Number),
             note,
             format: self.format,
+            expected,
         }
     }
 }
@@ -192,6 +193,18 @@ pub struct Report {
     pub leading: Vec<ResultEntry>,
     /// The sheets after `Results`, in order.
     pub parts: Vec<Part>,
+    /// The input keys that state the condition run (shown with their labels, values and
+    /// units on the `Summary` and in the `Results` title).
+    pub condition_keys: &'static [&'static str],
+    /// The input tables that make up the condition (a scatter diagram, the speeds): their
+    /// size, and for a short list its values.
+    pub condition_tables: &'static [&'static str],
+    /// Further condition lines of the kind's own, as label and text.
+    pub condition: Vec<(String, String)>,
+    /// The result keys shown on the `Summary` (the leading results are always shown).
+    pub headline: &'static [&'static str],
+    /// Criteria judged, for the `Summary`: what, the value, the limit, pass.
+    pub checks: Vec<super::types::Check>,
 }
 
 /// A kind's output with its declared scalar results, in order.
@@ -574,8 +587,9 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
     let input = K::read(&mut ctx)?;
     let mut notes = std::mem::take(&mut ctx.notes);
     let output = K::compute(&input, &mut notes)?;
-    let report = K::report(&input, &output);
-    let mut results = report.leading;
+    let mut report = K::report(&input, &output);
+    let mut results = std::mem::take(&mut report.leading);
+    let n_leading = results.len();
     results.extend(
         <K::Output as Reported>::RESULTS
             .iter()
@@ -592,7 +606,7 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
     }
     let mut tables = Vec::new();
     let mut after = Vec::new();
-    for part in report.parts {
+    for part in std::mem::take(&mut report.parts) {
         match part {
             Part::Table(t, charts) => {
                 let charts = charts.iter().map(|c| c.on(&t)).collect();
@@ -606,13 +620,46 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
             }
         }
     }
-    let mut workbook = echo(&ctx);
+    // Summary first (the sheet the workbook opens on), the results and their tables, then
+    // the input as used (long echoes after the results), then the Log.
+    let mut echoes = echo(&ctx);
+    for s in after.iter_mut().chain(echoes.iter_mut()) {
+        mark_data_sheet(s);
+    }
+    let input_name = sheets::input_name(book);
+    let mut condition = sheets::condition_lines(&ctx.params, info.sheets, report.condition_keys);
+    for t in report.condition_tables {
+        if let Some((_, m)) = ctx.matrices.iter().find(|(n, _)| n == t) {
+            let p = match m.period_kind {
+                crate::workbook::tables::PeriodKind::Tz => "Tz",
+                crate::workbook::tables::PeriodKind::Tp => "Tp",
+            };
+            condition.push((
+                format!("sea states ('{t}')"),
+                format!("{} Hs × {} {p} cells", m.hs.len(), m.periods.len()),
+            ));
+        } else {
+            condition.push((format!("'{t}'"), sheets::list_summary(ctx.list(t))));
+        }
+    }
+    condition.append(&mut report.condition);
+    let summary = sheets::SummaryParts {
+        kind: info,
+        input: &input_name,
+        ship: sheets::ship_lines(&ctx.params, info.sheets, &results),
+        condition: &condition,
+        headline: sheets::headline(&results, n_leading, report.headline),
+        checks: &report.checks,
+    };
+    let mut workbook = vec![sheets::summary_sheet(&summary)];
     workbook.push(sheets::results_sheet(
         info,
-        &sheets::input_name(book),
+        &input_name,
+        &condition,
         &results,
     ));
     workbook.extend(after);
+    workbook.extend(echoes);
     workbook.push(sheets::log_sheet(&notes.warnings, &notes.log));
     Ok(RunOutput {
         faults,
@@ -622,6 +669,33 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
         log: notes.log,
         workbook,
     })
+}
+
+/// Rows printed of a data sheet (a long table few people print: samples, per-cell detail).
+pub const DATA_SHEET_PRINT_ROWS: u32 = 60;
+
+/// A sheet longer than 250 rows is a data sheet: its print area is its first
+/// [`DATA_SHEET_PRINT_ROWS`] rows (the whole table stays in the workbook and the JSON), so a
+/// result prints in tens of pages, not hundreds.
+fn mark_data_sheet(s: &mut SheetOut) {
+    let rows = s.cells.iter().map(|(r, _, _)| *r).max().unwrap_or(0);
+    if rows > 250 {
+        s.print_rows = Some(DATA_SHEET_PRINT_ROWS);
+    }
+}
+
+/// The last steps on a whole result (variants included): the Excel limits, then the
+/// Summary's guide to the sheets as they finally are.
+pub fn finish(out: &mut RunOutput, info: &KindInfo) {
+    fit_workbook(out);
+    let warnings = out.warnings.len();
+    let inputs: Vec<&str> = info
+        .sheets
+        .iter()
+        .map(|s| s.name)
+        .chain([super::variants::VARIANTS_SHEET.name])
+        .collect();
+    sheets::append_guide(&mut out.workbook, &inputs, warnings);
 }
 
 /// Makes the result workbook fit Excel's limits (long texts cut, cells beyond the grid left
@@ -715,6 +789,7 @@ pub fn entry(
         value: value.map(Scalar::Number),
         note,
         format,
+        expected: None,
     }
 }
 

@@ -576,6 +576,19 @@ impl Kind for LongTermVbm {
                 ),
                 Part::Table(table("check_sea_state", CHECK_COLUMNS, check), Vec::new()),
             ],
+            condition_keys: &["operational_years", "weather_routing_factor", "gamma"],
+            condition_tables: &["Scatter diag.", "Operational profile"],
+            headline: &[
+                "vbm_most_probable_max_mnm",
+                "vbm_1e8_mnm",
+                "vbm_hog_mnm",
+                "vbm_sag_mnm",
+                "rule_hog_mnm",
+                "rule_sag_mnm",
+                "mp_over_rule_hog",
+                "mp_over_rule_sag",
+            ],
+            ..Report::default()
         }
     }
 

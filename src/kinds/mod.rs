@@ -68,7 +68,7 @@ pub trait AnyKind: Sync {
     /// Every input problem found (a variant's problems are prefixed with its name).
     fn run(&self, book: &Book) -> Result<RunOutput, Vec<Problem>> {
         let mut out = variants::run_with_variants(book, &|b, o| self.evaluate(b, o))?;
-        driver::fit_workbook(&mut out);
+        driver::finish(&mut out, self.info());
         Ok(out)
     }
     /// The template workbook (example-filled, colour-coded).

@@ -1323,6 +1323,9 @@ impl Kind for Operability {
                     Vec::new(),
                 ),
             ],
+            condition_keys: &["gamma"],
+            condition_tables: &["Speeds", "Headings", "Scatter diag."],
+            ..Report::default()
         }
     }
 }
@@ -1534,7 +1537,11 @@ fn chart_sheet(
                 } else {
                     Fill::Scale((pct / 25.0).round() as u8)
                 };
-                s.put(top + 1 + k as u32, c, CellOut::new(pct, fill).format("0.0"));
+                s.put(
+                    top + 1 + k as u32,
+                    c,
+                    CellOut::new(pct, fill).format(crate::workbook::format::fixed(pct, 1)),
+                );
             }
             series.push((format!("{speed} kn"), c));
             c += 1;
@@ -1627,7 +1634,8 @@ fn grid_sheet(
                     let frac = l.map_or(1.0, |x| (x / (cap / 2.0)).min(1.0));
                     let step = (frac * 4.0).round() as u8;
                     let cell = match l {
-                        Some(x) => CellOut::new(x, Fill::Scale(step)).format("0.00"),
+                        Some(x) => CellOut::new(x, Fill::Scale(step))
+                            .format(crate::workbook::format::fixed(x, 2)),
                         None => CellOut::new("> max", Fill::Scale(4)),
                     };
                     s.put(row, 1 + t as u16, cell);

@@ -98,6 +98,7 @@ pub fn append_formulas(
             value: v,
             note: format!("plugin formula: {}", f.expression),
             format: Fmt::Real,
+            expected: None,
         });
     }
     Ok(())
@@ -134,27 +135,37 @@ pub fn input_name(book: &Book) -> String {
         .unwrap_or_default()
 }
 
-/// The `Results` sheet: a four-line header block, then `Key | Quantity | Value | Unit | Note`.
-pub fn results_sheet(kind: &KindInfo, input: &str, results: &[ResultEntry]) -> SheetOut {
+/// The `Results` sheet: a header block (model, version, input, date, the condition run), then
+/// `Key | Quantity | Value | Unit | Note`.
+pub fn results_sheet(
+    kind: &KindInfo,
+    input: &str,
+    condition: &[(String, String)],
+    results: &[ResultEntry],
+) -> SheetOut {
     let mut s = SheetOut::new("Results");
-    let header = [
+    let mut header = vec![
         (
-            "Model",
+            "Model".to_string(),
             format!("seakeep {} — {}", kind.name, kind.description),
         ),
-        ("seakeep version", VERSION.to_string()),
-        ("Input file", input.to_string()),
-        ("Date", today()),
+        ("seakeep version".into(), VERSION.to_string()),
+        ("Input file".into(), input.to_string()),
+        ("Date".into(), today()),
     ];
+    header.extend(condition.iter().cloned());
     for (i, (k, v)) in header.iter().enumerate() {
-        s.put(i as u32, 0, CellOut::new(*k, Fill::Guidance).bold());
+        s.put(i as u32, 0, CellOut::new(k.as_str(), Fill::Guidance).bold());
         s.put(i as u32, 1, CellOut::new(v.as_str(), Fill::Guidance));
     }
-    let top = 5;
-    for (c, h) in ["Key", "Quantity", "Value", "Unit", "Note"]
-        .iter()
-        .enumerate()
-    {
+    let top = header.len() as u32 + 1;
+    let any_expected = results.iter().any(|r| r.expected.is_some());
+    let mut header = vec!["Key", "Quantity", "Value", "Unit"];
+    if any_expected {
+        header.push("Expected largest");
+    }
+    header.push("Note");
+    for (c, h) in header.iter().enumerate() {
         s.put(top, c as u16, CellOut::new(*h, Fill::Guidance).bold());
     }
     for (i, r) in results.iter().enumerate() {
@@ -164,12 +175,362 @@ pub fn results_sheet(kind: &KindInfo, input: &str, results: &[ResultEntry]) -> S
         let (cell, note) = result_cell(r);
         s.put(row, 2, cell);
         s.put(row, 3, CellOut::new(r.unit.as_str(), Fill::Plain));
+        let mut c = 4;
+        if any_expected {
+            if let Some(e) = r.expected {
+                let f = crate::workbook::format::significant(e);
+                s.put(row, 4, CellOut::new(e, Fill::Result).format(f));
+            }
+            c = 5;
+        }
         if !note.is_empty() {
-            s.put(row, 4, CellOut::new(note, Fill::Plain));
+            s.put(row, c, CellOut::new(note, Fill::Plain));
         }
     }
     s.freeze = Some((top + 1, 0));
-    s.widths = vec![(0, 30.0), (1, 52.0), (2, 16.0), (3, 10.0), (4, 60.0)];
+    s.print_header = Some(top);
+    s.widths = vec![(0, 30.0), (1, 52.0), (2, 14.0), (3, 10.0)];
+    if any_expected {
+        s.widths.push((4, 16.0));
+    }
+    s.widths.push((header.len() as u16 - 1, 60.0));
+    s
+}
+
+/// What the `Summary` sheet shows.
+pub struct SummaryParts<'a> {
+    /// The kind.
+    pub kind: &'a KindInfo,
+    /// The input file's name.
+    pub input: &'a str,
+    /// Ship particulars: label, value, unit.
+    pub ship: Vec<(String, Out, String)>,
+    /// The condition(s) run.
+    pub condition: &'a [(String, String)],
+    /// The headline results.
+    pub headline: Vec<&'a ResultEntry>,
+    /// Criteria judged.
+    pub checks: &'a [super::types::Check],
+}
+
+/// The ship particulars present among the inputs, with their labels and units, as used.
+pub fn ship_lines(
+    params: &schema::Params,
+    sheets: &[SheetSpec],
+    results: &[ResultEntry],
+) -> Vec<(String, Out, String)> {
+    const SHIP: [&str; 8] = [
+        "lpp_m",
+        "breadth_m",
+        "draught_m",
+        "displacement_t",
+        "block_coefficient",
+        "gm_m",
+        "kg_m",
+        "roll_period_s",
+    ];
+    SHIP.iter()
+        .filter_map(|k| {
+            let p = param_spec(sheets, k)?;
+            let given = params.num(k);
+            // a result of the same key is the value the models used (T_N from the IMO
+            // estimate when 0 was entered, C_B from the displacement)
+            let used = results
+                .iter()
+                .find(|r| r.key == *k)
+                .and_then(|r| match r.value {
+                    Some(Scalar::Number(x)) => Some(x),
+                    _ => None,
+                });
+            let defaulted = matches!(params.origin(k), Some(schema::Origin::Default));
+            let (v, label) = match (given, used) {
+                (Some(g), Some(u)) if g != u => (u, format!("{} (as used)", p.label)),
+                (None, Some(u)) => (u, format!("{} (as used)", p.label)),
+                (Some(g), _) if defaulted => (g, format!("{} (default)", p.label)),
+                (Some(g), _) => (g, p.label.to_string()),
+                (None, None) => return None,
+            };
+            Some((label, Out::Number(v), p.unit.to_string()))
+        })
+        .collect()
+}
+
+/// The declaration of an input key.
+fn param_spec<'a>(sheets: &'a [SheetSpec], key: &str) -> Option<&'a schema::Param> {
+    sheets.iter().find_map(|s| {
+        let rows = match &s.content {
+            schema::Content::Params(rows, _) | schema::Content::ParamsMatrix(rows, _) => rows,
+            _ => return None,
+        };
+        rows.iter().find_map(|r| match r {
+            schema::Row::Param(p) if p.key == key => Some(p),
+            _ => None,
+        })
+    })
+}
+
+/// The condition lines of `keys`: label and "value unit", as used (defaults marked).
+pub fn condition_lines(
+    params: &schema::Params,
+    sheets: &[SheetSpec],
+    keys: &[&str],
+) -> Vec<(String, String)> {
+    keys.iter()
+        .filter_map(|k| {
+            let p = param_spec(sheets, k)?;
+            let v = match params.get(k)? {
+                schema::Val::Num(x) => crate::kinds::scatter::trimmed(*x, 4),
+                schema::Val::Bool(b) => if *b { "yes" } else { "no" }.to_string(),
+                schema::Val::Word(w) => (*w).to_string(),
+                schema::Val::Text(t) => t.clone(),
+            };
+            let unit = match p.unit {
+                "—" | "" | "name" | "yes/no" => String::new(),
+                u if u.contains('|') => String::new(),
+                u => format!(" {u}"),
+            };
+            let dflt = if matches!(params.origin(k), Some(schema::Origin::Default)) {
+                " (default)"
+            } else {
+                ""
+            };
+            Some((p.label.to_string(), format!("{v}{unit}{dflt}")))
+        })
+        .collect()
+}
+
+/// A list table in a few words: its size, and its first column's values when short.
+pub fn list_summary(records: &[schema::Record]) -> String {
+    let first = |r: &schema::Record| {
+        let mut vals: Vec<(&&str, &Option<schema::Val>)> = r.values.iter().collect();
+        vals.sort_by_key(|(k, _)| r.columns.get(**k).copied().unwrap_or(u32::MAX));
+        vals.first().and_then(|(_, v)| match v {
+            Some(schema::Val::Num(x)) => Some(crate::kinds::scatter::trimmed(*x, 4)),
+            Some(schema::Val::Text(t)) => Some(t.clone()),
+            Some(schema::Val::Word(w)) => Some((*w).to_string()),
+            _ => None,
+        })
+    };
+    let n = records.len();
+    if n <= 12 {
+        let vals: Vec<String> = records.iter().filter_map(first).collect();
+        format!("{n} rows: {}", vals.join(", "))
+    } else {
+        format!("{n} rows")
+    }
+}
+
+/// The headline results: the first `leading` results (e.g. one per mission), then those
+/// whose key is in `keys`, in the kind's order.
+pub fn headline<'a>(
+    results: &'a [ResultEntry],
+    leading: usize,
+    keys: &[&str],
+) -> Vec<&'a ResultEntry> {
+    results
+        .iter()
+        .enumerate()
+        .filter(|(i, r)| *i < leading || keys.contains(&r.key.as_str()))
+        .map(|(_, r)| r)
+        .collect()
+}
+
+/// Appends to the `Summary` the warnings of the whole run (variants included) and a guide
+/// to every other sheet of the workbook as it finally is: the results, the result tables,
+/// the input as used, the Log.
+///
+/// `inputs` are the names of the kind's input sheets.
+pub fn append_guide(workbook: &mut [SheetOut], inputs: &[&str], warnings: usize) {
+    let guide: Vec<(String, String)> = workbook
+        .iter()
+        .skip(1)
+        .map(|s| {
+            let data = if s.print_rows.is_some() {
+                "; a data sheet: prints its first rows only"
+            } else {
+                ""
+            };
+            let what = match s.name.as_str() {
+                "Results" => "every scalar result with its unit".to_string(),
+                "Log" => "warnings and information of the run".to_string(),
+                n if inputs.iter().any(|i| i.eq_ignore_ascii_case(n)) => {
+                    format!("the input as used (defaults shown in grey){data}")
+                }
+                _ => describe_sheet(s),
+            };
+            (s.name.clone(), what)
+        })
+        .collect();
+    let Some(summary) = workbook.iter_mut().find(|s| s.name == "Summary") else {
+        return;
+    };
+    let mut row = summary.cells.iter().map(|(r, _, _)| *r).max().unwrap_or(0) + 2;
+    let section = |s: &mut SheetOut, row: &mut u32, title: &str| {
+        for c in 0..3 {
+            let text = if c == 0 { title } else { "" };
+            s.put(*row, c, CellOut::new(text, Fill::Guidance).bold());
+        }
+        *row += 1;
+    };
+    section(summary, &mut row, "Warnings");
+    let (w, fill) = match warnings {
+        0 => ("none".to_string(), Fill::Plain),
+        1 => ("1 warning: see the Log sheet".to_string(), Fill::Fail),
+        n => (format!("{n} warnings: see the Log sheet"), Fill::Fail),
+    };
+    summary.put(row, 0, CellOut::new("Warnings", Fill::Plain).bold());
+    summary.put(row, 1, CellOut::new(w, fill));
+    row += 2;
+    section(summary, &mut row, "Where to look next");
+    for (name, what) in guide {
+        summary.put(row, 0, CellOut::new(name, Fill::Plain).bold());
+        summary.put(row, 1, CellOut::new(what, Fill::Plain));
+        row += 1;
+    }
+}
+
+/// One line on what a result sheet holds.
+pub fn describe_sheet(s: &SheetOut) -> String {
+    let rows = s.cells.iter().map(|(r, _, _)| *r).max().unwrap_or(0);
+    let cols = s
+        .cells
+        .iter()
+        .map(|(_, c, _)| *c)
+        .max()
+        .map_or(0, |c| c + 1);
+    let charts = match s.charts.len() {
+        0 => String::new(),
+        1 => ", with a chart".into(),
+        n => format!(", with {n} charts"),
+    };
+    let data = if s.print_rows.is_some() {
+        "; a data sheet: prints its first rows only"
+    } else {
+        ""
+    };
+    format!("table of {rows} rows × {cols} columns{charts}{data}")
+}
+
+/// The `Summary` sheet: what was run, on which ship and condition, the headline results,
+/// the criteria, the warnings and where to look next.
+pub fn summary_sheet(p: &SummaryParts<'_>) -> SheetOut {
+    let mut s = SheetOut::new("Summary");
+    let mut row = 0u32;
+    let title = format!("seakeep {} — {}", p.kind.name, p.kind.description);
+    s.put(row, 0, CellOut::new(title, Fill::Guidance).bold());
+    row += 2;
+    let line = |s: &mut SheetOut, row: &mut u32, k: &str, v: Out, unit: &str, fill: Fill| {
+        s.put(*row, 0, CellOut::new(k, Fill::Plain).bold());
+        let cell = match &v {
+            Out::Number(x) => {
+                CellOut::new(v.clone(), fill).format(crate::workbook::format::significant(*x))
+            }
+            _ => CellOut::new(v.clone(), fill),
+        };
+        s.put(*row, 1, cell);
+        if !unit.is_empty() {
+            s.put(*row, 2, CellOut::new(unit, Fill::Plain));
+        }
+        *row += 1;
+    };
+    line(
+        &mut s,
+        &mut row,
+        "Input file",
+        Out::Text(p.input.into()),
+        "",
+        Fill::Plain,
+    );
+    line(
+        &mut s,
+        &mut row,
+        "Run on",
+        Out::Text(format!("{} with seakeep {VERSION}", today())),
+        "",
+        Fill::Plain,
+    );
+    let section = |s: &mut SheetOut, row: &mut u32, title: &str| {
+        *row += 1;
+        s.put(*row, 0, CellOut::new(title, Fill::Guidance).bold());
+        s.put(*row, 1, CellOut::new("", Fill::Guidance));
+        s.put(*row, 2, CellOut::new("", Fill::Guidance));
+        *row += 1;
+    };
+    if !p.ship.is_empty() {
+        section(&mut s, &mut row, "Ship");
+        for (k, v, u) in &p.ship {
+            line(&mut s, &mut row, k, v.clone(), u, Fill::Plain);
+        }
+    }
+    if !p.condition.is_empty() {
+        section(&mut s, &mut row, "Condition");
+        for (k, v) in p.condition {
+            line(&mut s, &mut row, k, Out::Text(v.clone()), "", Fill::Plain);
+        }
+    }
+    section(&mut s, &mut row, "Headline results");
+    if p.headline.iter().any(|r| r.expected.is_some()) {
+        s.put(
+            row - 1,
+            3,
+            CellOut::new("expected largest", Fill::Guidance).bold(),
+        );
+    }
+    for r in &p.headline {
+        let (cell, note) = result_cell(r);
+        s.put(
+            row,
+            0,
+            CellOut::new(r.quantity.as_str(), Fill::Plain).bold(),
+        );
+        s.put(row, 1, cell);
+        s.put(row, 2, CellOut::new(r.unit.as_str(), Fill::Plain));
+        if let Some(e) = r.expected {
+            let f = crate::workbook::format::significant(e);
+            s.put(row, 3, CellOut::new(e, Fill::Result).format(f));
+        }
+        if !note.is_empty() {
+            s.put(row, 4, CellOut::new(note, Fill::Plain));
+        }
+        row += 1;
+    }
+    if !p.checks.is_empty() {
+        section(&mut s, &mut row, "Criteria");
+        for (c, h) in ["criterion", "value", "unit", "limit", "verdict"]
+            .iter()
+            .enumerate()
+        {
+            s.put(row, c as u16, CellOut::new(*h, Fill::Plain).bold());
+        }
+        row += 1;
+        for c in p.checks {
+            let what = if c.governing {
+                format!("{} (governing)", c.what)
+            } else {
+                c.what.clone()
+            };
+            s.put(row, 0, CellOut::new(what, Fill::Plain));
+            let v = c.value.map_or(Out::Blank, Out::Number);
+            let fmt = crate::workbook::format::significant(c.value.unwrap_or(0.0));
+            s.put(row, 1, CellOut::new(v, Fill::Result).format(fmt));
+            s.put(row, 2, CellOut::new(c.unit.as_str(), Fill::Plain));
+            s.put(
+                row,
+                3,
+                CellOut::new(c.limit, Fill::Plain)
+                    .format(crate::workbook::format::significant(c.limit)),
+            );
+            let (word, fill) = if c.pass {
+                ("pass", Fill::Pass)
+            } else {
+                ("fail", Fill::Fail)
+            };
+            s.put(row, 4, CellOut::new(word, fill));
+            row += 1;
+        }
+    }
+    s.active = true;
+    s.widths = vec![(0, 60.0), (1, 34.0), (2, 12.0), (3, 16.0), (4, 10.0)];
     s
 }
 
@@ -208,8 +569,12 @@ fn today() -> String {
     let secs = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_secs() as i64);
-    let days = secs.div_euclid(86_400);
-    // civil-from-days (Howard Hinnant)
+    let (y, m, d) = civil_from_days(secs.div_euclid(86_400));
+    format!("{y:04}-{m:02}-{d:02}")
+}
+
+/// The (year, month, day) of a day count since 1970-01-01 (Howard Hinnant's civil-from-days).
+pub fn civil_from_days(days: i64) -> (i64, i64, i64) {
     let z = days + 719_468;
     let era = z.div_euclid(146_097);
     let doe = z - era * 146_097;
@@ -219,7 +584,7 @@ fn today() -> String {
     let mp = (5 * doy + 2) / 153;
     let d = doy - (153 * mp + 2) / 5 + 1;
     let m = if mp < 10 { mp + 3 } else { mp - 9 };
-    format!("{:04}-{:02}-{:02}", if m <= 2 { y + 1 } else { y }, m, d)
+    (if m <= 2 { y + 1 } else { y }, m, d)
 }
 
 /// The fill and format of a Results value cell.
@@ -236,14 +601,9 @@ pub fn result_cell(r: &ResultEntry) -> (CellOut, String) {
             },
         ),
     };
-    let numeric = matches!(v, Out::Number(_));
-    let cell = CellOut::new(v, Fill::Result);
-    (
-        if numeric {
-            cell.format(r.format.excel())
-        } else {
-            cell
-        },
-        note,
-    )
+    let cell = match v {
+        Out::Number(x) => CellOut::new(v, Fill::Result).format(r.format.excel(x)),
+        _ => CellOut::new(v, Fill::Result),
+    };
+    (cell, note)
 }

@@ -466,6 +466,30 @@ impl Kind for ShortTerm {
         Report {
             leading: Vec::new(),
             parts,
+            condition_keys: &[
+                "speed_kn",
+                "heading_deg",
+                "hs_m",
+                "tz_s",
+                "gamma",
+                "spreading",
+                "reference_period_s",
+            ],
+            headline: &[
+                "heave_rms_m",
+                "pitch_rms_deg",
+                "roll_rms_deg",
+                "roll_max_deg",
+                "acc_vertical_rms_g",
+                "acc_vertical_max_g",
+                "acc_horizontal_max_g",
+                "slams_per_hour",
+                "deck_wetness_per_hour",
+                "msi_pct",
+                "mii_per_hour",
+                "vbm_max_mnm",
+            ],
+            ..Report::default()
         }
     }
 

@@ -34,8 +34,10 @@ pub struct ResultEntry {
     pub unit: String,
     /// Value (`None` = not available).
     pub value: Option<Scalar>,
-    /// Note (e.g. the expected largest value beside a peak).
+    /// Note (e.g. why a value is not available).
     pub note: String,
+    /// The expected largest value beside a most probable peak.
+    pub expected: Option<f64>,
     /// Presentation.
     pub format: Fmt,
 }
@@ -113,7 +115,7 @@ impl KindInfo {
 /// How a result value is shown (the workbook's number format; counts are JSON integers).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Fmt {
-    /// A physical quantity: four decimals.
+    /// A physical quantity: three to four significant figures.
     Real,
     /// A count: an integer.
     Count,
@@ -125,13 +127,26 @@ pub enum Fmt {
 }
 
 impl Fmt {
-    /// The Excel number format.
-    pub fn excel(self) -> &'static str {
+    /// The format's name in the JSON document (`result_info`).
+    pub fn name(self) -> &'static str {
         match self {
-            Fmt::Real => "0.0000",
+            Fmt::Real => "real",
+            Fmt::Count => "count",
+            Fmt::Probability => "probability",
+            Fmt::Cost => "cost",
+        }
+    }
+
+    /// The Excel number format of value `x`: three to four significant figures for a
+    /// physical quantity (scientific where decimals would hide it), an integer for a count,
+    /// scientific for a probability, thousands for a cost.
+    pub fn excel(self, x: f64) -> &'static str {
+        match self {
+            Fmt::Real => crate::workbook::format::significant(x),
             Fmt::Count => "0",
-            Fmt::Probability => "0.00E+00",
-            Fmt::Cost => "#,##0",
+            Fmt::Probability if x == 0.0 || x >= 0.01 => "0.0000",
+            Fmt::Probability => crate::workbook::format::SCIENTIFIC,
+            Fmt::Cost => crate::workbook::format::THOUSANDS,
         }
     }
 }
@@ -172,4 +187,21 @@ impl SideInput {
             SideMode::ReplacesList(s) | SideMode::Streamed(s) => s,
         }
     }
+}
+
+/// One criterion judged by a kind.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Check {
+    /// The criterion, e.g. "roll RMS, transit".
+    pub what: String,
+    /// The value reached (`None` = not available).
+    pub value: Option<f64>,
+    /// The limit.
+    pub limit: f64,
+    /// Unit of value and limit.
+    pub unit: String,
+    /// True when the criterion holds.
+    pub pass: bool,
+    /// True for the criterion that governs (the worst ratio of value to limit).
+    pub governing: bool,
 }

@@ -245,18 +245,22 @@ pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutp
             .collect::<Vec<_>>()
             .join("; ")
     ));
-    // Workbook: echo the Variants sheet before Results, the comparison after it, and refresh
-    // the Log sheet.
-    let echo = echo_sheet(&variants);
+    // Workbook: the comparison right after Results, the Variants echo with the other input
+    // echoes before the Log, and the Log refreshed.
     let results_at = base
         .workbook
         .iter()
         .position(|s| s.name == "Results")
-        .unwrap_or(base.workbook.len());
-    base.workbook.insert(results_at, echo);
+        .unwrap_or(0);
     let mut sheet = super::sheets::table_sheet(&table, Vec::new());
     sheet.name = "Variants results".into();
-    base.workbook.insert(results_at + 2, sheet);
+    base.workbook.insert(results_at + 1, sheet);
+    let log_at = base
+        .workbook
+        .iter()
+        .position(|s| s.name == "Log")
+        .unwrap_or(base.workbook.len());
+    base.workbook.insert(log_at, echo_sheet(&variants));
     if let Some(log) = base.workbook.iter_mut().find(|s| s.name == "Log") {
         *log = super::sheets::log_sheet(&base.warnings, &base.log);
     }

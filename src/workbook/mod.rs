@@ -4,6 +4,7 @@
 pub mod coerce;
 pub mod commit;
 pub mod csv;
+pub mod format;
 pub mod problem;
 pub mod read;
 pub mod tables;

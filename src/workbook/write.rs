@@ -22,6 +22,8 @@ pub enum Fill {
     Guidance,
     /// Light red: a failed check in a result grid.
     Fail,
+    /// Light blue: a passed check in a result grid (never the input green).
+    Pass,
     /// A five-step colour scale, 0 = red (worst) … 4 = green (best), for result grids.
     Scale(u8),
     /// No fill.
@@ -36,6 +38,7 @@ impl Fill {
             Fill::Intermediate => Some(0xD9D9D9),
             Fill::Guidance => Some(0x92D050),
             Fill::Fail => Some(0xFFC7CE),
+            Fill::Pass => Some(0xBDD7EE),
             Fill::Scale(step) => Some(match step {
                 0 => 0xF8696B,
                 1 => 0xFBAA77,
@@ -189,6 +192,14 @@ pub struct SheetOut {
     pub freeze: Option<(u32, u16)>,
     /// Charts.
     pub charts: Vec<ChartOut>,
+    /// The sheet the workbook opens on (the first such sheet).
+    pub active: bool,
+    /// Rows 0..=r repeated at the top of every printed page (a table's header).
+    pub print_header: Option<u32>,
+    /// A data sheet that few people print: only its first rows are in the print area.
+    pub print_rows: Option<u32>,
+    /// Drop-down lists: (row, column, allowed words).
+    pub validations: Vec<(u32, u16, Vec<String>)>,
 }
 
 impl SheetOut {
@@ -212,19 +223,67 @@ impl SheetOut {
                 CellOut::new(h.as_str(), Fill::Guidance).bold(),
             );
         }
+        let width = rows
+            .iter()
+            .map(Vec::len)
+            .max()
+            .unwrap_or(0)
+            .max(header.len());
+        let mut formats: Vec<Vec<&'static str>> = Vec::with_capacity(width);
+        for c in 0..width {
+            let values: Vec<f64> = rows
+                .iter()
+                .map(|r| match r.get(c) {
+                    Some(Out::Number(x)) => *x,
+                    _ => f64::NAN,
+                })
+                .collect();
+            formats.push(super::format::column(&values));
+        }
         for (i, r) in rows.iter().enumerate() {
             for (c, v) in r.iter().enumerate() {
-                self.put(
-                    row + 1 + i as u32,
-                    c as u16,
-                    CellOut::new(v.clone(), fill).format("0.000000"),
-                );
+                let cell = CellOut::new(v.clone(), fill);
+                let cell = match v {
+                    Out::Number(_) => cell.format(formats[c][i]),
+                    _ => cell,
+                };
+                self.put(row + 1 + i as u32, c as u16, cell);
             }
         }
         self.freeze = Some((row + 1, 0));
-        for c in 0..header.len() {
-            self.widths.push((c as u16, 16.0));
+        self.print_header = Some(row);
+        self.fit_widths();
+    }
+
+    /// Sets every column's width from what it shows: the longest text of at most 60
+    /// characters (longer guidance lines overflow into empty neighbours), numbers as their
+    /// format shows them, headers included; 6 to 60 characters.
+    pub fn fit_widths(&mut self) {
+        let mut widths: HashMap<u16, usize> = HashMap::new();
+        for (_, c, cell) in &self.cells {
+            let w = match &cell.value {
+                Out::Text(t) => {
+                    let n = t.chars().count();
+                    if n > 60 {
+                        continue;
+                    }
+                    n + usize::from(cell.bold)
+                }
+                Out::Number(x) => {
+                    super::format::shown_width(*x, cell.num_format.unwrap_or("0.000000"))
+                }
+                Out::Bool(_) => 5,
+                Out::Blank => 0,
+            };
+            let e = widths.entry(*c).or_insert(0);
+            *e = (*e).max(w);
         }
+        let mut cols: Vec<(u16, f64)> = widths
+            .into_iter()
+            .map(|(c, w)| (c, (w + 2).clamp(6, 60) as f64))
+            .collect();
+        cols.sort_by_key(|(c, _)| *c);
+        self.widths = cols;
     }
 }
 
@@ -261,7 +320,7 @@ fn write_cell(
         if cell.bold {
             f = f.set_bold();
         }
-        if let Some(n) = cell.num_format {
+        if let (Some(n), Out::Number(_)) = (cell.num_format, &cell.value) {
             f = f.set_num_format(n);
         }
         if cell.text_format {
@@ -312,6 +371,32 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
     chart
 }
 
+/// Page setup: landscape; one page wide when the sheet is at most 16 columns wide (wider
+/// grids print across pages with their first column repeated, never at an unreadable
+/// size); the header rows repeated; file, sheet and page in the header and footer; a data
+/// sheet's print area limited to its first rows.
+fn print_setup(ws: &mut rust_xlsxwriter::Worksheet, s: &SheetOut) -> Result<(), XlsxError> {
+    ws.set_landscape();
+    ws.set_header("&L&F&R&A");
+    ws.set_footer("&CPage &P of &N");
+    let last_col = s.cells.iter().map(|(_, c, _)| *c).max().unwrap_or(0);
+    if last_col < 16 {
+        ws.set_print_fit_to_pages(1, 0);
+    } else {
+        ws.set_repeat_columns(0, 0)?;
+    }
+    if let Some(r) = s.print_header {
+        ws.set_repeat_rows(0, r)?;
+    }
+    if let Some(n) = s.print_rows {
+        ws.set_print_area(0, 0, n.saturating_sub(1), last_col)?;
+    }
+    if s.active {
+        ws.set_active(true);
+    }
+    Ok(())
+}
+
 /// Builds the workbook bytes. Document properties are fixed so that regenerated files
 /// compare equal.
 ///
@@ -339,9 +424,12 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
         if let Some((r, c)) = s.freeze {
             ws.set_freeze_panes(r, c)?;
         }
-        // Print (and PDF export) one page wide, landscape, so a sheet reads as one picture.
-        ws.set_landscape();
-        ws.set_print_fit_to_pages(1, 0);
+        for (r, c, words) in &s.validations {
+            let v = rust_xlsxwriter::DataValidation::new()
+                .allow_list_strings(&words.iter().map(String::as_str).collect::<Vec<_>>())?;
+            ws.add_data_validation(*r, *c, *r, *c, &v)?;
+        }
+        print_setup(ws, s)?;
         for ch in &s.charts {
             ws.insert_chart(ch.anchor.0, ch.anchor.1, &chart(&s.name, ch))?;
         }

@@ -34,10 +34,7 @@ impl<const BAD: bool> Kind for Faulty<BAD> {
         Ok(Hs(*hs))
     }
     fn report(_input: &f64, _out: &Hs<BAD>) -> Report {
-        Report {
-            leading: Vec::new(),
-            parts: Vec::new(),
-        }
+        Report::default()
     }
 }
 

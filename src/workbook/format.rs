@@ -1,0 +1,159 @@
+//! Number formats chosen for the value: three to four significant figures for physical
+//! quantities, scientific notation where fixed decimals would hide the value, integers as
+//! integers. A probability of 1e-7 never shows as `0.0000`.
+//!
+//! # Formula
+//!
+//! For a value (or a table column) of largest magnitude `m`, the number of decimals is
+//! `d = clamp(3 − floor(log10 m), 0, 6)`: 0.5 → `0.5000`, 12.3 → `12.30`, 1500 → `1500`. A
+//! non-zero value that would show fewer than two significant figures with `d` decimals
+//! (`|x| < 10^(1−d)`) is shown in scientific notation, `0.00E+00`.
+
+/// Fixed-decimal formats, by number of decimals.
+const DECIMALS: [&str; 7] = ["0", "0.0", "0.00", "0.000", "0.0000", "0.00000", "0.000000"];
+
+/// Scientific notation with three significant figures.
+pub const SCIENTIFIC: &str = "0.00E+00";
+/// Thousands separators, no decimals (large values, costs).
+pub const THOUSANDS: &str = "#,##0";
+
+/// The decimals for a largest magnitude `m` (> 0), or `None` when even six decimals would
+/// not show it (scientific).
+fn decimals_for(m: f64) -> Option<usize> {
+    if !(m.is_finite() && m > 0.0) {
+        return Some(0);
+    }
+    let d = 3 - m.log10().floor() as i64;
+    match d {
+        d if d > 6 => None,
+        d if d < 0 => Some(0),
+        d => Some(d as usize),
+    }
+}
+
+/// The format of `x` with `d` decimals, or scientific when that would hide it.
+fn with_decimals(x: f64, d: Option<usize>) -> &'static str {
+    let Some(d) = d else { return SCIENTIFIC };
+    if x != 0.0 && x.abs() < 10f64.powi(1 - d as i32) {
+        return SCIENTIFIC;
+    }
+    if d == 0 && x.abs() >= 1e4 {
+        return THOUSANDS;
+    }
+    DECIMALS[d]
+}
+
+/// The format of one physical value: three to four significant figures.
+///
+/// ```
+/// use seakeep::workbook::format::significant;
+/// assert_eq!(significant(0.5), "0.0000");
+/// assert_eq!(significant(12.3), "0.00");
+/// assert_eq!(significant(1.07e-5), "0.00E+00");
+/// assert_eq!(significant(1_934_000.0), "#,##0");
+/// assert_eq!(significant(0.0), "0");
+/// ```
+pub fn significant(x: f64) -> &'static str {
+    if x == 0.0 || !x.is_finite() {
+        return DECIMALS[0];
+    }
+    with_decimals(x, decimals_for(x.abs()))
+}
+
+/// The formats of a table column's numbers, one per value: integers as integers, otherwise
+/// one number of decimals for the column (from its largest value), each value that would
+/// show fewer than two significant figures in scientific notation.
+///
+/// ```
+/// use seakeep::workbook::format::column;
+/// assert_eq!(column(&[0.0, 45.0, 90.0]), vec!["0", "0", "0"]);
+/// assert_eq!(column(&[0.25, 0.5, 1e-7]), vec!["0.0000", "0.0000", "0.00E+00"]);
+/// assert_eq!(column(&[2.5, 17.25]), vec!["0.00", "0.00"]);
+/// ```
+pub fn column(values: &[f64]) -> Vec<&'static str> {
+    let finite = values.iter().filter(|x| x.is_finite());
+    let integers = finite.clone().all(|x| x.fract() == 0.0 && x.abs() < 1e15);
+    let m = finite.fold(0.0f64, |m, x| m.max(x.abs()));
+    if integers {
+        let f = if m >= 1e4 { THOUSANDS } else { DECIMALS[0] };
+        return vec![f; values.len()];
+    }
+    let d = decimals_for(m);
+    values.iter().map(|x| with_decimals(*x, d)).collect()
+}
+
+/// `d` fixed decimals (at most 6), as a grid of ratios or percentages reads best, unless that
+/// would show fewer than two significant figures of `x`: then scientific, which keeps the
+/// grid's columns narrow.
+///
+/// ```
+/// use seakeep::workbook::format::fixed;
+/// assert_eq!(fixed(0.87, 2), "0.00");
+/// assert_eq!(fixed(0.0043, 2), "0.00E+00");
+/// ```
+pub fn fixed(x: f64, d: usize) -> &'static str {
+    let d = d.min(6);
+    if x != 0.0 && x.abs() < 10f64.powi(1 - d as i32) {
+        SCIENTIFIC
+    } else {
+        DECIMALS[d]
+    }
+}
+
+/// The number of characters a value takes in format `f` (for column widths).
+pub fn shown_width(x: f64, f: &str) -> usize {
+    if f == SCIENTIFIC {
+        return if x < 0.0 { 9 } else { 8 };
+    }
+    let decimals = f.split('.').nth(1).map_or(0, str::len);
+    let digits = if x.abs() < 1.0 {
+        1
+    } else {
+        x.abs().log10().floor() as usize + 1
+    };
+    let separators = if f == THOUSANDS {
+        digits.saturating_sub(1) / 3
+    } else {
+        0
+    };
+    digits + separators + decimals + usize::from(decimals > 0) + usize::from(x < 0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The digits a format shows of `x`, as Excel would round them.
+    fn shown(x: f64, f: &str) -> f64 {
+        if f == SCIENTIFIC {
+            let e = x.abs().log10().floor();
+            return (x / 10f64.powf(e) * 100.0).round() / 100.0 * 10f64.powf(e);
+        }
+        let d = f.split('.').nth(1).map_or(0, str::len) as i32;
+        (x * 10f64.powi(d)).round() / 10f64.powi(d)
+    }
+
+    #[test]
+    fn every_non_zero_value_shows_at_least_two_significant_figures() {
+        let mut x = 1e-12;
+        while x < 1e12 {
+            for v in [x, -x, x * 1.234_567, x * 9.87] {
+                let f = significant(v);
+                let rel = ((shown(v, f) - v) / v).abs();
+                assert!(rel < 0.05, "{v} in {f} shows {} ({rel})", shown(v, f));
+                let col = column(&[v, 1000.0 * v.abs()]);
+                let rel = ((shown(v, col[0]) - v) / v).abs();
+                assert!(rel < 0.05, "{v} in column format {} ({rel})", col[0]);
+            }
+            x *= 3.7;
+        }
+    }
+
+    #[test]
+    fn widths_follow_the_format() {
+        assert_eq!(shown_width(12.5, "0.00"), 5);
+        assert_eq!(shown_width(-0.5, "0.0000"), 7);
+        assert_eq!(shown_width(1_934_000.0, THOUSANDS), 9);
+        assert_eq!(shown_width(1e-7, SCIENTIFIC), 8);
+    }
+}

@@ -1,0 +1,244 @@
+//! The result workbook as an engineer opens it: the Summary first and active, every number
+//! formatted for what it is, the print setup, and the JSON's units and expected values. Run
+//! over every worked example.
+
+mod common;
+
+use seakeep::kinds;
+use seakeep::workbook::write::{Out, SheetOut};
+use seakeep::workbook::Book;
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+/// Every worked example (not the results).
+fn examples() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(common::root().join("workbooks"))
+        .expect("workbooks/")
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| {
+            let n = p.to_string_lossy();
+            n.ends_with(".xlsx") && !n.ends_with(".results.xlsx")
+        })
+        .collect();
+    v.sort();
+    assert!(v.len() >= 6, "the worked examples");
+    v
+}
+
+/// The result sheets of a worked example, in process.
+fn result_sheets(path: &Path) -> Vec<SheetOut> {
+    let book = Book::open(path).expect("opens");
+    let kind = kinds::detect(&book).expect("kind");
+    kind.run(&book).expect("runs").workbook
+}
+
+/// The value as a number format shows it (Excel's rounding), for the formats seakeep uses.
+fn shown(x: f64, f: &str) -> f64 {
+    if let Some(mantissa) = f.split('E').next().filter(|_| f.contains('E')) {
+        let d = mantissa.split('.').nth(1).map_or(0, str::len) as i32;
+        let e = x.abs().log10().floor();
+        let scale = 10f64.powi(d);
+        return (x / 10f64.powf(e) * scale).round() / scale * 10f64.powf(e);
+    }
+    let d = f
+        .split('.')
+        .nth(1)
+        .map_or(0, |t| t.chars().filter(|c| *c == '0').count()) as i32;
+    (x * 10f64.powi(d)).round() / 10f64.powi(d)
+}
+
+#[test]
+fn no_number_of_any_worked_example_is_hidden_by_its_format() {
+    let mut checked = 0;
+    let mut bad = Vec::new();
+    for path in examples() {
+        for s in result_sheets(&path) {
+            for (r, c, cell) in &s.cells {
+                let (Out::Number(x), Some(f)) = (&cell.value, cell.num_format) else {
+                    continue;
+                };
+                if *x == 0.0 {
+                    continue;
+                }
+                checked += 1;
+                // at least two significant figures: within 5 % of the value
+                let rel = ((shown(*x, f) - x) / x).abs();
+                if rel > 0.05 && bad.len() < 20 {
+                    bad.push(format!(
+                        "{}: {}!R{}C{}: {x} shows as {} in {f}",
+                        path.display(),
+                        s.name,
+                        r + 1,
+                        c + 1,
+                        shown(*x, f)
+                    ));
+                }
+            }
+        }
+    }
+    assert!(checked > 10_000, "only {checked} numeric cells checked");
+    assert!(bad.is_empty(), "{}", bad.join("\n"));
+}
+
+#[test]
+fn the_summary_is_first_and_states_the_condition_and_the_headline_results() {
+    for path in examples() {
+        let sheets = result_sheets(&path);
+        let names: Vec<&str> = sheets.iter().map(|s| s.name.as_str()).collect();
+        assert_eq!(names[0], "Summary", "{}: {names:?}", path.display());
+        assert_eq!(names[1], "Results", "{}: {names:?}", path.display());
+        assert_eq!(names.last(), Some(&"Log"));
+        assert!(sheets[0].active && sheets.iter().skip(1).all(|s| !s.active));
+        let texts: Vec<&str> = sheets[0]
+            .cells
+            .iter()
+            .filter_map(|(_, _, c)| match &c.value {
+                Out::Text(t) => Some(t.as_str()),
+                _ => None,
+            })
+            .collect();
+        for want in [
+            "Condition",
+            "Headline results",
+            "Warnings",
+            "Where to look next",
+        ] {
+            assert!(texts.contains(&want), "{}: no '{want}'", path.display());
+        }
+        // every sheet of the workbook is named in the guide
+        for n in names.iter().skip(1) {
+            assert!(texts.contains(n), "{}: the guide lacks {n}", path.display());
+        }
+        // the input echoes come after the result tables
+        let results_at = names.iter().position(|n| *n == "Results").unwrap_or(0);
+        let signature = sheets
+            .iter()
+            .position(|s| kinds::KINDS.iter().any(|k| k.info().signature == s.name))
+            .expect("the signature sheet is echoed");
+        assert!(signature > results_at + 1, "{}: {names:?}", path.display());
+    }
+}
+
+/// The format of the Results value of `key`.
+fn result_format(sheets: &[SheetOut], key: &str) -> Option<&'static str> {
+    let s = sheets.iter().find(|s| s.name == "Results")?;
+    let row = s
+        .cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text(key.into()))
+        .map(|(r, _, _)| *r)?;
+    s.cells
+        .iter()
+        .find(|(r, c, _)| *r == row && *c == 2)
+        .and_then(|(_, _, cell)| cell.num_format)
+}
+
+#[test]
+fn results_are_formatted_per_quantity() {
+    let root = common::root().join("workbooks");
+    let capsize = result_sheets(&root.join("capsize_risk_frigate.xlsx"));
+    assert_eq!(
+        result_format(&capsize, "capsize_probability_exposure"),
+        Some("0.00E+00")
+    );
+    assert_eq!(result_format(&capsize, "n_conditions_fitted"), Some("0"));
+    let availability = result_sheets(&root.join("availability_fast_ferry.xlsx"));
+    assert_eq!(
+        result_format(&availability, "through_life_cost_eur"),
+        Some("#,##0")
+    );
+    assert_eq!(result_format(&availability, "n_conditions"), Some("0"));
+    let short = result_sheets(&root.join("short_term_fast_ferry.xlsx"));
+    // a physical quantity: three to four significant figures
+    assert_eq!(result_format(&short, "roll_max_deg"), Some("0.000"));
+    assert_eq!(result_format(&short, "vbm_max_mnm"), Some("0.0"));
+    // the expected largest value is a number beside the most probable peak
+    let results = short.iter().find(|s| s.name == "Results").expect("Results");
+    assert!(results
+        .cells
+        .iter()
+        .any(|(_, _, c)| c.value == Out::Text("Expected largest".into())));
+}
+
+/// The text of one part of a result workbook.
+fn part(bytes: &[u8], name: &str) -> String {
+    let mut z = zip::ZipArchive::new(std::io::Cursor::new(bytes)).expect("zip");
+    let mut f = z.by_name(name).expect("part");
+    let mut s = String::new();
+    f.read_to_string(&mut s).expect("read");
+    s
+}
+
+#[test]
+fn the_written_workbook_opens_on_the_summary_and_prints_with_titles() {
+    let path = common::root().join("workbooks/capsize_risk_frigate.xlsx");
+    let sheets = result_sheets(&path);
+    let bytes = seakeep::workbook::write::to_bytes(&sheets).expect("bytes");
+    let book = part(&bytes, "xl/workbook.xml");
+    // the first sheet is the active one (activeTab 0 is Excel's default)
+    assert!(
+        !book.contains("activeTab=") || book.contains("activeTab=\"0\""),
+        "{book}"
+    );
+    assert!(part(&bytes, "xl/worksheets/sheet1.xml").contains("tabSelected=\"1\""));
+    // table headers repeat on every page
+    assert!(book.contains("_xlnm.Print_Titles"), "{book}");
+    // a narrow table prints one page wide, with file, sheet and page in header and footer
+    let i = sheets
+        .iter()
+        .position(|s| s.name == "by_speed")
+        .expect("by_speed")
+        + 1;
+    let sheet = part(&bytes, &format!("xl/worksheets/sheet{i}.xml"));
+    assert!(sheet.contains("fitToPage=\"1\""), "fit to page");
+    assert!(sheet.contains("fitToHeight=\"0\""), "one page wide");
+    assert!(sheet.contains("&amp;P of &amp;N"), "page numbers");
+    // a data sheet's print area is limited
+    assert!(
+        book.contains("_xlnm.Print_Area"),
+        "data sheets have a print area"
+    );
+}
+
+#[test]
+fn the_json_states_units_descriptions_and_expected_values() {
+    let root = common::root().join("workbooks");
+    let dir = tempfile::tempdir().expect("tmp");
+    let json = dir.path().join("r.json");
+    let (code, _, err) = common::run(&[
+        "check",
+        root.join("short_term_fast_ferry.xlsx")
+            .to_str()
+            .expect("utf8"),
+        "--json",
+        json.to_str().expect("utf8"),
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(json).expect("json")).expect("parse");
+    assert_eq!(doc["schema_version"], 2);
+    assert_eq!(doc["result_info"]["roll_max_deg"]["unit"], "deg");
+    assert_eq!(doc["result_info"]["roll_max_deg"]["format"], "real");
+    assert!(doc["result_info"]["roll_max_deg"]["description"]
+        .as_str()
+        .is_some_and(|d| d.contains("roll")));
+    let e = doc["expected_largest"]["roll_max_deg"]
+        .as_f64()
+        .expect("expected");
+    let mp = doc["results"]["roll_max_deg"].as_f64().expect("peak");
+    assert!(
+        e > mp,
+        "the expected largest value exceeds the most probable peak"
+    );
+    assert_eq!(
+        doc["input_sha256"].as_str().map(str::len),
+        Some(64),
+        "{}",
+        doc["input_sha256"]
+    );
+    let log = doc["log"].as_array().expect("log");
+    assert!(log.iter().any(|l| l["level"] == "info"));
+    assert!(log.iter().any(|l| l["level"] == "warning"));
+}
