@@ -44,7 +44,7 @@ fn shown(x: f64, f: &str) -> f64 {
     let d = f
         .split('.')
         .nth(1)
-        .map_or(0, |t| t.chars().filter(|c| *c == '0').count()) as i32;
+        .map_or(0, |t| t.chars().filter(|c| matches!(c, '0' | '#')).count()) as i32;
     (x * 10f64.powi(d)).round() / 10f64.powi(d)
 }
 
@@ -241,4 +241,85 @@ fn the_json_states_units_descriptions_and_expected_values() {
     let log = doc["log"].as_array().expect("log");
     assert!(log.iter().any(|l| l["level"] == "info"));
     assert!(log.iter().any(|l| l["level"] == "warning"));
+}
+
+#[test]
+fn the_users_notes_side_cells_and_extra_sheets_survive_a_run() {
+    use common::{key_row, put, save, set_cell, template};
+    let mut s = template("short-term");
+    let row = key_row(&s, "Short_term_stat", "lpp_m");
+    set_cell(
+        &mut s,
+        "Short_term_stat",
+        "lpp_m",
+        1,
+        Out::Text("Lpp from the GA".into()),
+    );
+    set_cell(
+        &mut s,
+        "Short_term_stat",
+        "lpp_m",
+        4,
+        Out::Text("our own note".into()),
+    );
+    // the template's note of breadth_m is deleted by the user
+    let b = key_row(&s, "Short_term_stat", "breadth_m");
+    for sh in s.iter_mut().filter(|x| x.name == "Short_term_stat") {
+        sh.cells.retain(|(r, c, _)| !(*r == b && *c == 4));
+    }
+    put(
+        &mut s,
+        "Short_term_stat",
+        3,
+        8,
+        Out::Text("side calculation".into()),
+    );
+    put(&mut s, "Short_term_stat", 4, 8, Out::Number(42.5));
+    let mut notes = SheetOut::new("Notes");
+    notes.put(
+        0,
+        0,
+        seakeep::workbook::write::CellOut::new(
+            "design review 3",
+            seakeep::workbook::write::Fill::Plain,
+        ),
+    );
+    let mut clash = SheetOut::new("Summary");
+    clash.put(
+        1,
+        1,
+        seakeep::workbook::write::CellOut::new(7.0, seakeep::workbook::write::Fill::Plain),
+    );
+    s.push(notes);
+    s.push(clash);
+    let dir = tempfile::tempdir().expect("tmp");
+    let p = dir.path().join("mine.xlsx");
+    save(&s, &p);
+    let out = result_sheets(&p);
+    let echo = out
+        .iter()
+        .find(|x| x.name == "Short_term_stat")
+        .expect("echo");
+    let at = |r: u32, c: u16| {
+        echo.cells
+            .iter()
+            .find(|(rr, cc, _)| *rr == r && *cc == c)
+            .map(|(_, _, cell)| cell.value.clone())
+    };
+    assert_eq!(at(row, 1), Some(Out::Text("Lpp from the GA".into())));
+    assert_eq!(at(row, 4), Some(Out::Text("our own note".into())));
+    assert_eq!(
+        at(b, 4),
+        None,
+        "a deleted note is not replaced by the template's"
+    );
+    assert_eq!(at(3, 8), Some(Out::Text("side calculation".into())));
+    assert_eq!(at(4, 8), Some(Out::Number(42.5)));
+    let names: Vec<&str> = out.iter().map(|x| x.name.as_str()).collect();
+    assert!(names.contains(&"Notes"), "{names:?}");
+    assert!(names.contains(&"Summary (input)"), "{names:?}");
+    assert_eq!(names.last(), Some(&"Log"));
+    let log = out.iter().find(|x| x.name == "Log").expect("Log");
+    assert!(log.cells.iter().any(|(_, _, c)| matches!(&c.value,
+        Out::Text(t) if t.contains("sheet 'Notes' is not read") && t.contains("values only"))));
 }

@@ -32,6 +32,15 @@ fn committed_templates_match_the_generator() {
                 sa.name
             );
         }
+        // formats, drop-downs, comments and print setup too: the files are byte-identical
+        // (the generator is deterministic)
+        assert!(
+            std::fs::read(&fresh).expect("fresh") == std::fs::read(&committed).expect("committed"),
+            "{}: templates/{}.xlsx differs from the generator in more than its values; \
+             regenerate with `seakeep template KIND -o templates/KIND.xlsx --force`",
+            kind.name(),
+            kind.name()
+        );
         // and it runs as generated
         let (code, _, err) = common::run(&["check", fresh.to_str().expect("utf8")]);
         assert_eq!(code, 0, "{}: {err}", kind.name());
@@ -68,4 +77,46 @@ fn the_template_ships_resolve_to_their_example_particulars() {
     assert!(ferry.roll_period_estimated());
     let frigate = seakeep::kinds::operability::template_ship().expect("frigate");
     assert_eq!(frigate.roll_period(), 11.7);
+}
+
+/// Every key whose value is a word of a list or yes/no, on every sheet of every template,
+/// has a drop-down on its value cell listing exactly its words.
+#[test]
+fn every_enumeration_and_switch_key_of_every_template_has_a_drop_down() {
+    use seakeep::kinds::schema::{Content, Row, Ty};
+    use seakeep::workbook::write::Out;
+    let mut checked = 0;
+    for kind in seakeep::kinds::KINDS {
+        let sheets = kind.template();
+        for spec in kind.info().sheets {
+            let rows = match &spec.content {
+                Content::Params(rows, _) | Content::ParamsMatrix(rows, _) => *rows,
+                _ => continue,
+            };
+            let sheet = sheets.iter().find(|s| s.name == spec.name).expect("sheet");
+            for r in rows {
+                let Row::Param(p) = r else { continue };
+                let words: Vec<String> = match p.ty {
+                    Ty::Switch => vec!["yes".into(), "no".into()],
+                    Ty::Word(w) => w.iter().map(|x| x.to_string()).collect(),
+                    _ => continue,
+                };
+                let row = sheet
+                    .cells
+                    .iter()
+                    .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text(p.key.into()))
+                    .map(|(r, _, _)| *r)
+                    .expect("key row");
+                assert!(
+                    sheet.validations.contains(&(row, 2, words.clone())),
+                    "{}: {}!{} has no drop-down {words:?}",
+                    kind.name(),
+                    spec.name,
+                    p.key
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 20, "only {checked} keys");
 }

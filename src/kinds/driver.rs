@@ -23,7 +23,7 @@ use crate::engine::formulas::FormulaSet;
 use crate::engine::{Quantities, Scalar};
 use crate::workbook::problem::ok_unless;
 use crate::workbook::tables::{FormulaRow, Matrix};
-use crate::workbook::write::{ChartKind, ChartOut, SheetOut};
+use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, Out, SheetOut};
 use crate::workbook::{Book, Problem};
 use std::path::Path;
 
@@ -660,6 +660,13 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
     ));
     workbook.extend(after);
     workbook.extend(echoes);
+    let taken: Vec<String> = workbook.iter().map(|s| s.name.clone()).collect();
+    let taken: Vec<&str> = taken
+        .iter()
+        .map(String::as_str)
+        .chain(["Log", "Variants results"])
+        .collect();
+    workbook.extend(extra_sheets(book, info, &taken, &mut notes.log));
     workbook.push(sheets::log_sheet(&notes.warnings, &notes.log));
     Ok(RunOutput {
         faults,
@@ -747,12 +754,117 @@ fn echo(ctx: &ReadCtx<'_>) -> Vec<SheetOut> {
                 .iter()
                 .find(|(n, _)| *n == spec.name)
                 .map(|(_, m)| m);
-            schema::render(
+            let mut s = schema::render(
                 spec,
                 schema::Fillin::Echo(&ctx.params, recs, &ctx.formula_rows, mx),
-            )
+            );
+            if let Some(user) = ctx.book.sheet(spec.name) {
+                keep_user_text(&mut s, user, spec, &ctx.params);
+            }
+            s
         })
         .collect()
+}
+
+/// A cell as read, written back as a plain value.
+fn plain(v: &crate::workbook::Value) -> CellOut {
+    use crate::workbook::Value as V;
+    let out = match v {
+        V::Number(x) | V::Date(x) => Out::Number(*x),
+        V::Text(t) => Out::Text(t.clone()),
+        V::Bool(b) => Out::Bool(*b),
+        V::Error(e) => Out::Text(e.clone()),
+        V::Uncached(f) => Out::Text(format!("={f}")),
+    };
+    CellOut::new(out, Fill::Plain)
+}
+
+/// Keeps what the user wrote in the echo of one of their input sheets: the Parameter and
+/// Note text of every key read from a cell (never the template's in its place), and every
+/// cell to the right of the echoed tables (side calculations, own notes) as a value.
+fn keep_user_text(
+    echo: &mut SheetOut,
+    user: &crate::workbook::Sheet,
+    spec: &schema::SheetSpec,
+    params: &schema::Params,
+) {
+    let rows = match &spec.content {
+        schema::Content::Params(rows, _) | schema::Content::ParamsMatrix(rows, _) => *rows,
+        _ => &[],
+    };
+    for r in rows {
+        let schema::Row::Param(p) = r else { continue };
+        let Some(schema::Origin::Cell(sheet, at)) = params.origin(p.key) else {
+            continue;
+        };
+        if !sheet.eq_ignore_ascii_case(&user.name) {
+            continue;
+        }
+        let Some(echo_row) = echo
+            .cells
+            .iter()
+            .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text(p.key.into()))
+            .map(|(row, _, _)| *row)
+        else {
+            continue;
+        };
+        for col in [1u16, 4] {
+            let theirs = user.get(*at, u32::from(col));
+            if theirs.is_none() && col == 1 {
+                continue; // no label of their own: the schema's stays
+            }
+            echo.cells
+                .retain(|(rr, cc, _)| !(*rr == echo_row && *cc == col));
+            if let Some(v) = theirs {
+                echo.put(echo_row, col, plain(v));
+            }
+        }
+    }
+    let right = echo.cells.iter().map(|(_, c, _)| *c).max().unwrap_or(0);
+    for ((r, c), v) in user.cells() {
+        if let Ok(c) = u16::try_from(*c) {
+            if c > right {
+                echo.put(*r, c, plain(v));
+            }
+        }
+    }
+}
+
+/// The user's sheets that the kind does not read, copied as values (after the echoes),
+/// each with a Log line; a name that a result sheet already has gets " (input)".
+fn extra_sheets(
+    book: &Book,
+    info: &KindInfo,
+    taken: &[&str],
+    log: &mut Vec<String>,
+) -> Vec<SheetOut> {
+    let known = |n: &str| {
+        info.sheets
+            .iter()
+            .map(|s| s.name)
+            .chain([super::variants::VARIANTS_SHEET.name])
+            .any(|k| k.eq_ignore_ascii_case(n.trim()))
+    };
+    let mut out = Vec::new();
+    for sheet in book.sheets.iter().filter(|s| !known(&s.name)) {
+        let mut name = sheet.name.clone();
+        if taken.iter().any(|t| t.eq_ignore_ascii_case(&name)) {
+            name = format!("{} (input)", name.chars().take(22).collect::<String>());
+        }
+        let mut s = SheetOut::new(name.as_str());
+        for ((r, c), v) in sheet.cells() {
+            if let Ok(c) = u16::try_from(*c) {
+                s.put(*r, c, plain(v));
+            }
+        }
+        s.fit_widths();
+        log.push(format!(
+            "sheet '{}' is not read by the {} kind; copied into the result workbook as '{name}' (values only)",
+            sheet.name, info.name
+        ));
+        out.push(s);
+    }
+    out
 }
 
 /// A number cell of a table (`None`/non-finite = blank).

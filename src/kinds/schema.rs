@@ -1037,6 +1037,7 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
     if let Content::Formulas = spec.content {
         render_formulas(&mut s, row, fill);
     }
+    show_as_typed(&mut s);
     s
 }
 
@@ -1074,6 +1075,9 @@ fn render_params(s: &mut SheetOut, mut row: u32, rows: &[Row], fill: Fillin<'_>)
                 s.put(row, 3, CellOut::new(p.unit, Fill::Plain));
                 let (value, cell_fill, note) = param_cell(p, fill);
                 s.put(row, 2, CellOut::new(value, cell_fill).comment(comment(p)));
+                if let Some(words) = choices(&p.ty) {
+                    s.validations.push((row, 2, words));
+                }
                 if !note.is_empty() {
                     s.put(row, 4, CellOut::new(note, Fill::Plain));
                 }
@@ -1102,6 +1106,8 @@ fn render_matrix(s: &mut SheetOut, r0: u32, m: MatrixSpec, fill: Fillin<'_>) {
         }
     };
     s.put(r0, 0, CellOut::new(corner, Fill::Guidance).bold().comment("Hs (m) down, period (s) across; blank = 0; probabilities or counts (normalised when the sum differs from 1)"));
+    s.freeze = Some((r0 + 1, 1));
+    s.print_header = Some(r0);
     for (j, p) in periods.iter().enumerate() {
         s.put(r0, 1 + j as u16, CellOut::new(*p, Fill::Guidance).bold());
     }
@@ -1179,6 +1185,60 @@ fn render_list(s: &mut SheetOut, header: u32, list: List, fill: Fillin<'_>) {
             );
         }
     }
+    // An empty list in the template (Variants): green rows to type into.
+    let rows = if records.is_empty() && matches!(fill, Fillin::Template) {
+        for i in 0..TYPING_ROWS {
+            for c in 0..list.columns.len() {
+                s.put(
+                    header + 1 + i,
+                    c as u16,
+                    CellOut::new(Out::Blank, Fill::Input),
+                );
+            }
+        }
+        TYPING_ROWS
+    } else {
+        records.len() as u32 + TYPING_ROWS
+    };
+    for (c, col) in list.columns.iter().enumerate() {
+        if let Some(words) = choices(&col.ty) {
+            for i in 0..rows {
+                s.validations
+                    .push((header + 1 + i, c as u16, words.clone()));
+            }
+        }
+    }
+    s.print_header = Some(header);
+}
+
+/// Empty input rows offered below a template's list and formula tables.
+const TYPING_ROWS: u32 = 20;
+
+/// The words a drop-down offers for a key of type `ty` (none for numbers and names).
+fn choices(ty: &Ty) -> Option<Vec<String>> {
+    match ty {
+        Ty::Switch => Some(vec!["yes".into(), "no".into()]),
+        Ty::Word(words) => Some(words.iter().map(|w| (*w).to_string()).collect()),
+        _ => None,
+    }
+}
+
+/// Input numbers shown as typed: a fraction such as 1/3 as `0.3333`, not 0.333333333333333
+/// (the stored value stays exact); integers in the General format.
+fn show_as_typed(s: &mut SheetOut) {
+    for (_, _, cell) in s.cells.iter_mut() {
+        if let (Out::Number(x), None, Fill::Input | Fill::Intermediate) =
+            (&cell.value, cell.num_format, cell.fill)
+        {
+            if x.fract() != 0.0 && x.is_finite() {
+                cell.num_format = Some(if x.abs() >= 1e-3 {
+                    "0.####"
+                } else {
+                    crate::workbook::format::SCIENTIFIC
+                });
+            }
+        }
+    }
 }
 
 /// The formula table from `row`, its Expression column text-formatted for new rows too.
@@ -1203,13 +1263,25 @@ fn render_formulas(s: &mut SheetOut, row: u32, fill: Fillin<'_>) {
             s.put(r, 3, CellOut::new(f.description.as_str(), Fill::Input));
         }
     }
-    // keep the Expression column text-formatted for new rows too
+    // keep the Expression column text-formatted for new rows too; the template's first
+    // rows are green to type into
     for i in 0..50u32 {
         let r = row + 1 + i;
-        if !s.cells.iter().any(|(rr, c, _)| *rr == r && *c == 1) {
-            s.put(r, 1, CellOut::new(Out::Blank, Fill::Plain).as_text());
+        let fill = if matches!(fill, Fillin::Template) && i < TYPING_ROWS {
+            Fill::Input
+        } else {
+            Fill::Plain
+        };
+        for c in 0..4u16 {
+            if !s.cells.iter().any(|(rr, cc, _)| *rr == r && *cc == c)
+                && (c == 1 || fill == Fill::Input)
+            {
+                let cell = CellOut::new(Out::Blank, fill);
+                s.put(r, c, if c == 1 { cell.as_text() } else { cell });
+            }
         }
     }
+    s.print_header = Some(row);
 }
 
 /// Concatenates two row lists at compile time (a kind's signature sheet is the shared ship
