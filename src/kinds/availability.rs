@@ -501,6 +501,12 @@ impl Kind for Availability {
                     &case.criterion,
                 )),
             ],
+            chart_note: format!(
+                "{} kn, {} Hs × {} Tz sea states",
+                crate::kinds::scatter::trimmed(case.speed_kn, 2),
+                sc.hs.len(),
+                sc.tz.len()
+            ),
             condition_keys: &["speed_kn", "class_criteria", "active_stabilisation"],
             condition_tables: &["Scatter diag.", "Incidence distrib."],
             headline: &[

@@ -679,6 +679,14 @@ impl Kind for CapsizeRisk {
         Report {
             leading: Vec::new(),
             parts,
+            chart_note: format!(
+                "capsize at {}°, {} speeds × {} headings × {} Hs × {} Tp",
+                crate::kinds::scatter::trimmed(case.capsize_angle, 1),
+                case.speeds.len(),
+                case.headings.len(),
+                case.hs.len(),
+                case.tp.len()
+            ),
             condition_keys: &[
                 "capsize_angle_deg",
                 "simulation_duration_h",

@@ -171,9 +171,47 @@ impl Chart {
                 .collect(),
             rows: (1, t.rows.len() as u32),
             log_y: self.log_y,
-            anchor: self.anchor,
+            // beside the table, one column right of its last
+            anchor: (self.anchor.0, t.columns.len() as u16 + 1),
+            data_sheet: None,
         }
     }
+}
+
+/// Tables wider than this get their charts on a sheet of their own, placed before the table,
+/// so that the charts are in view when the sheet opens.
+const CHARTS_BESIDE_AT_MOST: usize = 8;
+
+/// The sheets of a result table with charts: the table, its charts beside it, or for a wide
+/// table a `… charts` sheet before it with the charts in two columns.
+fn table_with_charts(t: &Table, charts: &[Chart], note: &str) -> Vec<SheetOut> {
+    let mut outs: Vec<ChartOut> = charts.iter().map(|c| c.on(t)).collect();
+    for c in &mut outs {
+        if !note.is_empty() {
+            c.title = format!("{} — {note}", c.title);
+        }
+        if c.kind == ChartKind::Columns {
+            c.y_title = format!("{} (axis from 0)", c.y_title);
+        }
+    }
+    if outs.is_empty() || t.columns.len() <= CHARTS_BESIDE_AT_MOST {
+        return vec![sheets::table_sheet(t, outs)];
+    }
+    let mut chart_sheet = SheetOut::new(format!("{} charts", t.name));
+    chart_sheet.put(
+        0,
+        0,
+        CellOut::new(
+            format!("Charts of the table '{}' (the next sheet); {note}", t.name),
+            Fill::Guidance,
+        ),
+    );
+    for (i, c) in outs.iter_mut().enumerate() {
+        c.anchor = (2 + 16 * (i / 2) as u32, 9 * (i % 2) as u16);
+        c.data_sheet = Some(t.name.clone());
+    }
+    chart_sheet.charts = outs;
+    vec![chart_sheet, sheets::table_sheet(t, Vec::new())]
 }
 
 /// One sheet after `Results`: a result table (also in the JSON) or a sheet of the kind's own.
@@ -203,6 +241,9 @@ pub struct Report {
     pub condition: Vec<(String, String)>,
     /// The result keys shown on the `Summary` (the leading results are always shown).
     pub headline: &'static [&'static str],
+    /// The condition in a few words, appended to every chart title
+    /// (e.g. "38 kn, μ 150°, Hs 2.5 m, Tz 6.5 s").
+    pub chart_note: String,
     /// Criteria judged, for the `Summary`: what, the value, the limit, pass.
     pub checks: Vec<super::types::Check>,
 }
@@ -609,8 +650,7 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
     for part in std::mem::take(&mut report.parts) {
         match part {
             Part::Table(t, charts) => {
-                let charts = charts.iter().map(|c| c.on(&t)).collect();
-                after.push(sheets::table_sheet(&t, charts));
+                after.extend(table_with_charts(&t, &charts, &report.chart_note));
                 tables.push(t);
             }
             Part::Sheet(s) => after.push(s),

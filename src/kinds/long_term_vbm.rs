@@ -541,7 +541,7 @@ impl Kind for LongTermVbm {
         })
     }
 
-    fn report(_input: &Input, o: &Output) -> Report {
+    fn report(input: &Input, o: &Output) -> Report {
         let chart = Chart {
             kind: ChartKind::Lines,
             title: "Long-term exceedance of the midship VBM".into(),
@@ -576,6 +576,7 @@ impl Kind for LongTermVbm {
                 ),
                 Part::Table(table("check_sea_state", CHECK_COLUMNS, check), Vec::new()),
             ],
+            chart_note: format!("{} operational profile bands", input.bands.len()),
             condition_keys: &["operational_years", "weather_routing_factor", "gamma"],
             condition_tables: &["Scatter diag.", "Operational profile"],
             headline: &[

@@ -1556,6 +1556,7 @@ fn chart_sheet(
             rows: (top + 1, top + n),
             log_y: false,
             anchor: (top + 2 + n + 28 * g as u32, 0),
+            data_sheet: None,
         });
     }
     for (k, (h, _, _)) in headings.iter().enumerate() {

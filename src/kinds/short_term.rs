@@ -443,17 +443,45 @@ impl Kind for ShortTerm {
             log_y: false,
             anchor: (row, 20),
         };
-        let charts = vec![
+        let mut charts = vec![
             chart("Heave RAO", "m/m", "heave", "heave_amp_m_m", 1),
             chart("Pitch RAO", "deg/m", "pitch", "pitch_amp_deg_m", 17),
             chart("Roll RAO", "deg/m", "roll", "roll_amp_deg_m", 33),
             chart("VBM RAO amidships", "MN·m/m", "VBM", "vbm_mnm_m", 49),
+            chart(
+                "Heave RAO phase",
+                "deg (lead +)",
+                "heave",
+                "heave_phase_deg",
+                65,
+            ),
+            chart(
+                "Roll RAO phase",
+                "deg (lead +)",
+                "roll",
+                "roll_phase_deg",
+                81,
+            ),
         ];
+        charts.push(Chart {
+            title: "Roll RAO against the encounter frequency".into(),
+            x_title: "encounter frequency ω_e (rad/s)".into(),
+            x: "omega_e_rad_s",
+            ..chart("", "deg/m", "roll", "roll_amp_deg_m", 97)
+        });
+        let spectrum = Chart {
+            title: "Wave spectrum".into(),
+            x_title: "wave frequency ω (rad/s)".into(),
+            y_title: "S(ω) (m²·s)".into(),
+            x: "omega_rad_s",
+            series: vec![("wave".into(), "s_m2_s")],
+            ..chart("", "", "", "s_m2_s", 1)
+        };
         let mut parts = vec![
             Part::Table(table("rao", RAO_COLUMNS, o.rao.iter().copied()), charts),
             Part::Table(
                 table("spectrum", SPECTRUM_COLUMNS, o.spectrum.iter().copied()),
-                Vec::new(),
+                vec![spectrum],
             ),
         ];
         if input.listed {
@@ -466,6 +494,13 @@ impl Kind for ShortTerm {
         Report {
             leading: Vec::new(),
             parts,
+            chart_note: format!(
+                "{} kn, μ {}°, Hs {} m, Tz {} s",
+                crate::kinds::scatter::trimmed(input.speed_kn, 2),
+                crate::kinds::scatter::trimmed(input.case.condition.heading_deg, 2),
+                crate::kinds::scatter::trimmed(input.case.sea.hs(), 3),
+                crate::kinds::scatter::trimmed(input.tz_s, 3)
+            ),
             condition_keys: &[
                 "speed_kn",
                 "heading_deg",

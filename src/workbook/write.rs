@@ -166,6 +166,8 @@ pub struct ChartOut {
     pub log_y: bool,
     /// Zero-based anchor cell (row, column).
     pub anchor: (u32, u16),
+    /// The sheet the series are read from (`None`: the chart's own sheet).
+    pub data_sheet: Option<String>,
 }
 
 /// Chart kinds in use.
@@ -361,6 +363,11 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
     if ch.log_y {
         chart.y_axis().set_log_base(10);
     }
+    if ch.kind == ChartKind::Columns {
+        // bars start at zero: a zoomed axis makes 0.9997 look like half of 1.0000
+        chart.y_axis().set_min(0.0);
+    }
+    let sheet = ch.data_sheet.as_deref().unwrap_or(sheet);
     for (name, col) in &ch.series {
         chart
             .add_series()
