@@ -443,6 +443,11 @@ fn succeeded(
         if let Some(j) = a.json.filter(|j| *j != "-") {
             eprintln!("wrote {j}");
         }
+        for key in &result.headline {
+            if let Some(e) = result.results.iter().find(|r| &r.key == key) {
+                eprintln!("  {}: {}", e.quantity, console_value(e));
+            }
+        }
     }
     ExitCode::SUCCESS
 }
@@ -525,6 +530,42 @@ pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
         "log": log,
         "errors": [],
     })
+}
+
+/// A result as the console shows it: as its workbook format shows it, with its unit.
+fn console_value(e: &crate::kinds::ResultEntry) -> String {
+    let v = match e.value {
+        Some(Scalar::Number(x)) => {
+            let f = e.format.excel(x);
+            let text = if f.contains('E') {
+                format!("{x:.2e}")
+            } else if f.contains(',') {
+                let digits = format!("{:.0}", x.abs());
+                let mut grouped = String::new();
+                for (i, ch) in digits.chars().enumerate() {
+                    if i > 0 && (digits.len() - i) % 3 == 0 {
+                        grouped.push(',');
+                    }
+                    grouped.push(ch);
+                }
+                if x < 0.0 {
+                    format!("-{grouped}")
+                } else {
+                    grouped
+                }
+            } else {
+                let d = f.split('.').nth(1).map_or(0, str::len);
+                format!("{x:.d$}")
+            };
+            text
+        }
+        Some(Scalar::Bool(b)) => if b { "yes" } else { "no" }.to_string(),
+        None => "not available".to_string(),
+    };
+    match e.unit.as_str() {
+        "" | "—" => v,
+        u => format!("{v} {u}"),
+    }
 }
 
 /// The SHA-256 of the input file, hex (`null` when it cannot be read again).

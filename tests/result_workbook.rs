@@ -323,3 +323,30 @@ fn the_users_notes_side_cells_and_extra_sheets_survive_a_run() {
     assert!(log.cells.iter().any(|(_, _, c)| matches!(&c.value,
         Out::Text(t) if t.contains("sheet 'Notes' is not read") && t.contains("values only"))));
 }
+
+#[test]
+fn the_console_names_the_files_written_and_the_headline_results() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let input = common::root().join("workbooks/availability_fast_ferry.xlsx");
+    let json = dir.path().join("a.json");
+    let out = format!("{}/", dir.path().display());
+    let (code, _, err) = common::run(&[
+        "run",
+        input.to_str().expect("utf8"),
+        "-o",
+        &out,
+        "--json",
+        json.to_str().expect("utf8"),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        err.contains("wrote ") && err.contains("availability_fast_ferry.results.xlsx"),
+        "{err}"
+    );
+    assert!(err.contains(&format!("wrote {}", json.display())), "{err}");
+    assert!(err.contains("  through-life cost: 1,934,000 EUR"), "{err}");
+    assert!(
+        err.contains("  availability without active stabilisation: 0."),
+        "{err}"
+    );
+}

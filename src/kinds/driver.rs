@@ -691,6 +691,7 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
         headline: sheets::headline(&results, n_leading, report.headline),
         checks: &report.checks,
     };
+    let headline: Vec<String> = summary.headline.iter().map(|r| r.key.clone()).collect();
     let mut workbook = vec![sheets::summary_sheet(&summary)];
     workbook.push(sheets::results_sheet(
         info,
@@ -715,6 +716,7 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
         warnings: notes.warnings,
         log: notes.log,
         workbook,
+        headline,
     })
 }
 

@@ -59,6 +59,8 @@ pub struct RunOutput {
     pub log: Vec<String>,
     /// The complete result workbook.
     pub workbook: Vec<SheetOut>,
+    /// The keys of the headline results (the Summary's), for the console.
+    pub headline: Vec<String>,
 }
 
 /// The static facts of a workbook kind.
