@@ -528,8 +528,28 @@ pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
         "tables": tables,
         "warnings": r.warnings,
         "log": log,
+        "defaults_applied": out_map(&r.defaults),
+        "variants": r.variants.iter().map(|(name, o)| json!({
+            "name": name,
+            "overrides": out_map(o),
+        })).collect::<Vec<_>>(),
         "errors": [],
     })
+}
+
+/// Keys and written values as a JSON object.
+fn out_map(pairs: &[(String, TCell)]) -> J {
+    let mut m = Map::new();
+    for (k, v) in pairs {
+        let v = match v {
+            TCell::Number(x) => json!(x),
+            TCell::Text(s) => json!(s),
+            TCell::Bool(b) => json!(b),
+            TCell::Blank => J::Null,
+        };
+        m.insert(k.clone(), v);
+    }
+    J::Object(m)
 }
 
 /// A result as the console shows it: as its workbook format shows it, with its unit.

@@ -350,3 +350,34 @@ fn the_console_names_the_files_written_and_the_headline_results() {
         "{err}"
     );
 }
+
+#[test]
+fn the_json_lists_the_defaults_applied_and_the_variants_with_their_overrides() {
+    let input = common::root().join("workbooks/availability_fast_ferry.xlsx");
+    let (code, out, err) = common::run(&[
+        "check",
+        input.to_str().expect("utf8"),
+        "--json",
+        "-",
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("json");
+    // gamma is blank in the worked example: the default 1 was applied
+    assert_eq!(doc["defaults_applied"]["gamma"], 1.0);
+    assert!(
+        doc["defaults_applied"].get("lpp_m").is_none(),
+        "a given key is not a default"
+    );
+    let variants = doc["variants"].as_array().expect("variants");
+    let half = variants
+        .iter()
+        .find(|v| v["name"] == "half length")
+        .expect("the variant by name");
+    assert_eq!(half["overrides"]["lpp_m"], 44.0);
+    assert_eq!(half["overrides"]["locations_scale"], "yes");
+    let mut names: Vec<&str> = variants.iter().filter_map(|v| v["name"].as_str()).collect();
+    let n = names.len();
+    names.dedup();
+    assert!(n >= 2 && names.len() == n, "{names:?}");
+}

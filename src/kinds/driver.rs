@@ -717,7 +717,18 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
         log: notes.log,
         workbook,
         headline,
+        defaults: defaults_applied(&ctx.params, info),
+        variants: Vec::new(),
     })
+}
+
+/// The input keys that took their default, with the value taken, in the kind's order.
+fn defaults_applied(params: &schema::Params, info: &KindInfo) -> Vec<(String, Out)> {
+    schema::input_keys(info.sheets)
+        .into_iter()
+        .filter(|k| matches!(params.origin(k), Some(schema::Origin::Default)))
+        .filter_map(|k| params.get(k).map(|v| (k.to_string(), v.out())))
+        .collect()
 }
 
 /// Rows printed of a data sheet (a long table few people print: samples, per-cell detail).

@@ -258,7 +258,8 @@ impl Val {
             _ => None,
         }
     }
-    fn out(&self) -> Out {
+    /// The value as written into a cell.
+    pub fn out(&self) -> Out {
         match self {
             Val::Num(x) => Out::Number(*x),
             Val::Bool(b) => Out::Text(if *b { "yes".into() } else { "no".into() }),

@@ -61,6 +61,10 @@ pub struct RunOutput {
     pub workbook: Vec<SheetOut>,
     /// The keys of the headline results (the Summary's), for the console.
     pub headline: Vec<String>,
+    /// Every input key that took its default in this case, with the value it took.
+    pub defaults: Vec<(String, TCell)>,
+    /// The design variants run: name and overrides (key, value as read).
+    pub variants: Vec<(String, Vec<(String, TCell)>)>,
 }
 
 /// The static facts of a workbook kind.

@@ -220,6 +220,16 @@ pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutp
         return Ok(base);
     }
     let outs = run_variants(book, evaluate, &variants)?;
+    base.variants = variants
+        .iter()
+        .map(|(name, o)| {
+            let overrides = o
+                .iter()
+                .map(|x| (x.key.clone(), cell_out(&x.value)))
+                .collect();
+            (name.clone(), overrides)
+        })
+        .collect();
     let table = comparison(&variants, &base, &outs);
     for ((name, _), o) in variants.iter().zip(&outs) {
         base.faults
@@ -367,4 +377,15 @@ fn echo_sheet(variants: &[(String, Vec<Override>)]) -> crate::workbook::write::S
         }
     }
     s
+}
+
+/// A cell value as read, for the JSON.
+fn cell_out(v: &crate::workbook::Value) -> crate::workbook::write::Out {
+    use crate::workbook::write::Out;
+    use crate::workbook::Value as V;
+    match v {
+        V::Number(x) | V::Date(x) => Out::Number(*x),
+        V::Text(t) | V::Error(t) | V::Uncached(t) => Out::Text(t.clone()),
+        V::Bool(b) => Out::Bool(*b),
+    }
 }
