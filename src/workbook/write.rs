@@ -261,7 +261,7 @@ impl SheetOut {
     /// characters (longer guidance lines overflow into empty neighbours), numbers as their
     /// format shows them, headers included; 6 to 60 characters.
     pub fn fit_widths(&mut self) {
-        let mut widths: HashMap<u16, usize> = HashMap::new();
+        let mut widths: Vec<usize> = Vec::new();
         for (_, c, cell) in &self.cells {
             let w = match &cell.value {
                 Out::Text(t) => {
@@ -277,15 +277,18 @@ impl SheetOut {
                 Out::Bool(_) => 5,
                 Out::Blank => 0,
             };
-            let e = widths.entry(*c).or_insert(0);
-            *e = (*e).max(w);
+            let c = usize::from(*c);
+            if widths.len() <= c {
+                widths.resize(c + 1, 0);
+            }
+            widths[c] = widths[c].max(w);
         }
-        let mut cols: Vec<(u16, f64)> = widths
+        self.widths = widths
             .into_iter()
-            .map(|(c, w)| (c, (w + 2).clamp(6, 60) as f64))
+            .enumerate()
+            .filter(|(_, w)| *w > 0)
+            .map(|(c, w)| (c as u16, (w + 2).clamp(6, 60) as f64))
             .collect();
-        cols.sort_by_key(|(c, _)| *c);
-        self.widths = cols;
     }
 }
 
@@ -418,6 +421,9 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
             .set_author("seakeep")
             .set_creation_datetime(&created),
     );
+    // Deflate level 2, chosen by measurement (docs/PERFORMANCE.md): 16 % fewer instructions
+    // than the default 6 for the short-term example, for files 8–15 % larger.
+    wb.set_zip_compression_level(2);
     let mut formats: Formats = HashMap::new();
     for s in sheets {
         let ws = wb.add_worksheet();
