@@ -115,6 +115,54 @@ fn main() -> Res<()> {
             ),
         ],
     )?;
+    // The worked example judges lateral comfort (an illustrative criteria set beside the
+    // template's two): a horizontal RMS acceleration of at most 0.02 g at the bridge wing and
+    // the upper deck, the vertical limit set out of reach. Under HSC safety level 1 neither
+    // limit binds for this ferry in the North Atlantic (availability 0.99994 whatever the GM
+    // or the stabilisation), so the variants could not show what GM and active stabilisation
+    // do; here they do.
+    {
+        let c = "comfort, lateral (illustrative)".to_string();
+        set_value(&mut sheets, "Main", "class_criteria", Out::Text(c))?;
+        let loc = |n: &str, k: &str, x: f64, y: f64, z: f64| {
+            vec![
+                Out::Text(n.into()),
+                Out::Text(k.into()),
+                Out::Number(x),
+                Out::Number(y),
+                Out::Number(z),
+            ]
+        };
+        rows_below(
+            &mut sheets,
+            "Locations",
+            "name",
+            &[
+                loc("bridge wing port", "horizontal", 66.0, 8.0, 11.0),
+                loc("upper deck port", "horizontal", 44.0, 8.55, 7.5),
+                loc("forward saloon", "vertical", 70.0, 0.0, 7.5),
+                loc("aft saloon", "vertical", 15.0, 0.0, 7.5),
+            ],
+        )?;
+        let set = |n: &str, t: f64, h: f64, v: f64| {
+            vec![
+                Out::Text(n.into()),
+                Out::Number(t),
+                Out::Number(h),
+                Out::Number(v),
+            ]
+        };
+        rows_below(
+            &mut sheets,
+            "Class criteria",
+            "name",
+            &[
+                set("HSC safety level 1", 300.0, 0.2, 1.0),
+                set("comfort (to be verified)", 0.0, 0.04, 0.05),
+                set("comfort, lateral (illustrative)", 0.0, 0.02, 1.0),
+            ],
+        )?;
+    }
     write("workbooks/availability_fast_ferry.xlsx", &sheets)?;
 
     // Long-term VBM of the S175-like container ship, with the ratios to the rule moments.
