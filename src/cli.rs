@@ -60,6 +60,8 @@ enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// Print the JSON Schema (draft 2020-12) of the result document.
+    Schema,
     /// List kinds, models, keys and plugin-formula functions.
     Models {
         /// As JSON on stdout.
@@ -200,6 +202,19 @@ pub fn main() -> ExitCode {
             output,
             force,
         } => template(&kind, output, force),
+        Command::Schema => {
+            let names: Vec<&str> = KINDS.iter().map(|k| k.name()).collect();
+            match serde_json::to_string_pretty(&crate::schema::result_schema(&names)) {
+                Ok(s) => {
+                    println!("{s}");
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::from(1)
+                }
+            }
+        }
         Command::Models { json } => list_models(json),
     }
 }
@@ -351,6 +366,7 @@ fn run(a: &RunArgs<'_>) -> ExitCode {
             );
             let doc = json!({
                 "seakeep": VERSION,
+                "schema_version": 2,
                 "kind": kind,
                 "input": a.input.display().to_string(),
                 "ok": false,

@@ -10,4 +10,5 @@ pub mod cli;
 pub mod engine;
 pub mod kinds;
 pub mod models;
+pub mod schema;
 pub mod workbook;

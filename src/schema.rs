@@ -1,0 +1,135 @@
+//! The JSON Schema (draft 2020-12) of the result document that `run --json` and
+//! `check --json` write (docs/CONTRACT.md §3), printed by `seakeep schema` and committed as
+//! `docs/schema/result.schema.json`.
+
+use serde_json::{json, Value};
+
+/// A cell or value: a number, a string, a boolean, or `null`.
+fn scalar(null_means: &str) -> Value {
+    json!({ "type": ["number", "string", "boolean", "null"], "description": null_means })
+}
+
+/// The schema of the result document, version 2, for the kinds named in `kinds`.
+///
+/// ```
+/// let s = seakeep::schema::result_schema(&["short-term"]);
+/// assert_eq!(s["$schema"], "https://json-schema.org/draft/2020-12/schema");
+/// assert_eq!(s["properties"]["schema_version"]["const"], 2);
+/// ```
+pub fn result_schema(kinds: &[&str]) -> Value {
+    let mut kind_enum: Vec<Value> = kinds.iter().map(|k| json!(k)).collect();
+    kind_enum.push(Value::Null);
+    json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "$id": "urn:seakeep:result-document:2",
+        "title": "seakeep result document, version 2",
+        "description": "Written by `seakeep run --json` and `seakeep check --json` on exit 0 (ok: true) and exit 2 (ok: false). Units follow the key's suffix (docs/CONTRACT.md §3) and are stated per result in result_info.",
+        "type": "object",
+        "required": ["seakeep", "kind", "input", "ok", "warnings", "errors"],
+        "additionalProperties": false,
+        "properties": {
+            "seakeep": { "type": "string", "description": "the engine's version" },
+            "schema_version": { "const": 2 },
+            "kind": { "enum": kind_enum, "description": "null when the kind could not be detected (an error document)" },
+            "input": { "type": "string", "description": "the input file as given" },
+            "input_sha256": {
+                "type": ["string", "null"],
+                "pattern": "^[0-9a-f]{64}$",
+                "description": "SHA-256 of the input file; null when it could not be read again"
+            },
+            "generated_at": { "type": "string", "pattern": "^[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}Z$" },
+            "ok": { "type": "boolean" },
+            "results": {
+                "type": "object",
+                "description": "every scalar result in the kind's order, then the plugin formulas",
+                "additionalProperties": {
+                    "type": ["number", "boolean", "null"],
+                    "description": "null = not available in this case (the Note column of the Results sheet says why); never NaN or infinity"
+                }
+            },
+            "result_info": {
+                "type": "object",
+                "additionalProperties": {
+                    "type": "object",
+                    "required": ["unit", "description", "format"],
+                    "additionalProperties": false,
+                    "properties": {
+                        "unit": { "type": "string", "description": "'—' or '' for dimensionless" },
+                        "description": { "type": "string" },
+                        "format": { "enum": ["real", "count", "probability", "cost"] }
+                    }
+                }
+            },
+            "expected_largest": {
+                "type": "object",
+                "description": "per most probable peak (key of results), the expected largest value in the same reference period",
+                "additionalProperties": { "type": "number" }
+            },
+            "tables": {
+                "type": "object",
+                "additionalProperties": {
+                    "type": "object",
+                    "required": ["columns", "rows"],
+                    "additionalProperties": false,
+                    "properties": {
+                        "columns": { "type": "array", "items": { "type": "string" } },
+                        "rows": {
+                            "type": "array",
+                            "items": {
+                                "type": "array",
+                                "items": scalar("null = no value in this row: not available, or not applicable to the row; in limiting_hs.hs_lim_m (and governing_criterion) null means unbounded: no criterion limits Hs within the scatter diagram")
+                            }
+                        }
+                    }
+                }
+            },
+            "warnings": { "type": "array", "items": { "type": "string" } },
+            "log": {
+                "type": "array",
+                "items": {
+                    "type": "object",
+                    "required": ["level", "message"],
+                    "additionalProperties": false,
+                    "properties": {
+                        "level": { "enum": ["warning", "info"] },
+                        "message": { "type": "string" }
+                    }
+                }
+            },
+            "defaults_applied": {
+                "type": "object",
+                "description": "every input key that took its default in the base case, with the value taken",
+                "additionalProperties": scalar("null never appears")
+            },
+            "variants": {
+                "type": "array",
+                "items": {
+                    "type": "object",
+                    "required": ["name", "overrides"],
+                    "additionalProperties": false,
+                    "properties": {
+                        "name": { "type": "string" },
+                        "overrides": { "type": "object", "additionalProperties": scalar("the value as read") }
+                    }
+                }
+            },
+            "errors": {
+                "type": "array",
+                "items": {
+                    "type": "object",
+                    "required": ["sheet", "cell", "key", "message"],
+                    "additionalProperties": false,
+                    "properties": {
+                        "sheet": { "type": ["string", "null"], "description": "sheet or CSV file; null for a problem of the whole file" },
+                        "cell": { "type": ["string", "null"], "description": "A1 address (for a CSV: column letter and line)" },
+                        "key": { "type": ["string", "null"] },
+                        "message": { "type": "string" }
+                    }
+                }
+            }
+        },
+        "if": { "properties": { "ok": { "const": true } } },
+        "then": { "required": ["schema_version", "results", "result_info", "expected_largest", "tables", "log", "defaults_applied", "variants"] },
+        "else": { "not": { "anyOf": [{ "required": ["results"] }, { "required": ["tables"] }] } }
+    })
+}
