@@ -381,3 +381,56 @@ fn the_json_lists_the_defaults_applied_and_the_variants_with_their_overrides() {
     names.dedup();
     assert!(n >= 2 && names.len() == n, "{names:?}");
 }
+
+#[test]
+fn no_numeric_column_of_a_result_table_or_grid_holds_text() {
+    let mut checked = 0;
+    for path in examples() {
+        let book = Book::open(&path).expect("opens");
+        let out = kinds::detect(&book)
+            .expect("kind")
+            .run(&book)
+            .expect("runs");
+        let tables: Vec<&str> = out.tables.iter().map(|t| t.name.as_str()).collect();
+        for s in out
+            .workbook
+            .iter()
+            .filter(|s| tables.contains(&s.name.as_str()))
+        {
+            let cols: std::collections::BTreeSet<u16> =
+                s.cells.iter().map(|(_, c, _)| *c).collect();
+            for c in cols {
+                let body: Vec<&Out> = s
+                    .cells
+                    .iter()
+                    .filter(|(r, cc, _)| *r > 0 && *cc == c)
+                    .map(|(_, _, cell)| &cell.value)
+                    .collect();
+                let numbers = body.iter().any(|v| matches!(v, Out::Number(_)));
+                let texts: Vec<&&Out> = body.iter().filter(|v| matches!(v, Out::Text(_))).collect();
+                if numbers {
+                    checked += 1;
+                    assert!(
+                        texts.is_empty(),
+                        "{}: {} column {c} mixes numbers and text: {:?}",
+                        path.display(),
+                        s.name,
+                        texts.first()
+                    );
+                }
+            }
+        }
+        // the limiting-Hs grid marks unbounded cells by colour and note, not with text
+        if let Some(g) = out.workbook.iter().find(|s| s.name == "limiting_hs_grid") {
+            assert!(!g
+                .cells
+                .iter()
+                .any(|(_, _, c)| c.value == Out::Text("> max".into())));
+            assert!(g.cells.iter().any(|(_, _, c)| c.value == Out::Blank
+                && c.comment
+                    .as_deref()
+                    .is_some_and(|n| n.contains("unbounded"))));
+        }
+    }
+    assert!(checked > 50, "{checked} numeric columns");
+}

@@ -1573,17 +1573,22 @@ fn chart_sheet(
     s
 }
 
-/// The limiting-Hs table with unbounded cells written `> max`.
+/// The limiting-Hs table; an unbounded cell stays a blank number cell (no text in a numeric
+/// column) with a note saying so, and its governing criterion reads "none within 2 × max Hs".
 fn limiting_sheet(t: &Table) -> SheetOut {
     let mut s = table_sheet(t, Vec::new());
     for (i, row) in t.rows.iter().enumerate() {
         if matches!(row.get(4), Some(TCell::Blank)) {
-            s.put(1 + i as u32, 4, CellOut::new("> max", Fill::Result));
+            let r = 1 + i as u32;
+            s.cells
+                .retain(|(rr, c, _)| !(*rr == r && (*c == 4 || *c == 5)));
             s.put(
-                1 + i as u32,
-                5,
-                CellOut::new("none within 2 × max Hs", Fill::Result),
+                r,
+                4,
+                CellOut::new(TCell::Blank, Fill::Result)
+                    .comment("unbounded (> max): no criterion limits Hs within 2 × the largest Hs of the scatter"),
             );
+            s.put(r, 5, CellOut::new("none within 2 × max Hs", Fill::Result));
         }
     }
     s
@@ -1601,7 +1606,7 @@ fn grid_sheet(
     let (sp, hd, periods) = (&case.speeds, &case.headings, &case.periods);
     let (columns, limits) = (&r.columns, &r.limits);
     let mut s = SheetOut::new("limiting_hs_grid");
-    s.put(0, 0, CellOut::new(format!("Limiting Hs (m) for every mission, speed, heading and {pk}; colour scale from red (0) to green (≥ the largest Hs of the scatter, {:.1} m); '> max' = unbounded; '—' = column without probability (not computed).", cap / 2.0), Fill::Guidance));
+    s.put(0, 0, CellOut::new(format!("Limiting Hs (m) for every mission, speed, heading and {pk}; colour scale from red (0) to green (≥ the largest Hs of the scatter, {:.1} m); a dark green cell without a number = unbounded (> max, see its note); no fill = column without probability (not computed).", cap / 2.0), Fill::Guidance));
     let mut row = 2u32;
     for (g, name) in groups.iter().enumerate() {
         for (v, (speed, _)) in sp.iter().enumerate() {
@@ -1628,8 +1633,7 @@ fn grid_sheet(
                 s.put(row, 0, CellOut::new(*heading, Fill::Guidance).bold());
                 for t in 0..periods.len() {
                     if !columns[t] {
-                        s.put(row, 1 + t as u16, CellOut::new("—", Fill::Plain));
-                        continue;
+                        continue; // no probability in this column: not computed, left blank
                     }
                     let l = limits[g][v][h][t].hs;
                     let frac = l.map_or(1.0, |x| (x / (cap / 2.0)).min(1.0));
@@ -1637,7 +1641,8 @@ fn grid_sheet(
                     let cell = match l {
                         Some(x) => CellOut::new(x, Fill::Scale(step))
                             .format(crate::workbook::format::fixed(x, 2)),
-                        None => CellOut::new("> max", Fill::Scale(4)),
+                        None => CellOut::new(TCell::Blank, Fill::Scale(4))
+                            .comment("unbounded (> max): no criterion limits Hs"),
                     };
                     s.put(row, 1 + t as u16, cell);
                 }
