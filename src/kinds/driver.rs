@@ -819,19 +819,6 @@ fn echo(ctx: &ReadCtx<'_>) -> Vec<SheetOut> {
         .collect()
 }
 
-/// A cell as read, written back as a plain value.
-fn plain(v: &crate::workbook::Value) -> CellOut {
-    use crate::workbook::Value as V;
-    let out = match v {
-        V::Number(x) | V::Date(x) => Out::Number(*x),
-        V::Text(t) => Out::Text(t.clone()),
-        V::Bool(b) => Out::Bool(*b),
-        V::Error(e) => Out::Text(e.clone()),
-        V::Uncached(f) => Out::Text(format!("={f}")),
-    };
-    CellOut::new(out, Fill::Plain)
-}
-
 /// Keeps what the user wrote in the echo of one of their input sheets: the Parameter and
 /// Note text of every key read from a cell (never the template's in its place), and every
 /// cell to the right of the echoed tables (side calculations, own notes) as a value.
@@ -869,7 +856,7 @@ fn keep_user_text(
             echo.cells
                 .retain(|(rr, cc, _)| !(*rr == echo_row && *cc == col));
             if let Some(v) = theirs {
-                echo.put(echo_row, col, plain(v));
+                echo.put(echo_row, col, CellOut::new(v.to_out(), Fill::Plain));
             }
         }
     }
@@ -877,7 +864,7 @@ fn keep_user_text(
     for ((r, c), v) in user.cells() {
         if let Ok(c) = u16::try_from(*c) {
             if c > right {
-                echo.put(*r, c, plain(v));
+                echo.put(*r, c, CellOut::new(v.to_out(), Fill::Plain));
             }
         }
     }
@@ -907,7 +894,7 @@ fn extra_sheets(
         let mut s = SheetOut::new(name.as_str());
         for ((r, c), v) in sheet.cells() {
             if let Ok(c) = u16::try_from(*c) {
-                s.put(*r, c, plain(v));
+                s.put(*r, c, CellOut::new(v.to_out(), Fill::Plain));
             }
         }
         s.fit_widths();

@@ -225,7 +225,7 @@ pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutp
         .map(|(name, o)| {
             let overrides = o
                 .iter()
-                .map(|x| (x.key.clone(), cell_out(&x.value)))
+                .map(|x| (x.key.clone(), x.value.to_out()))
                 .collect();
             (name.clone(), overrides)
         })
@@ -377,15 +377,4 @@ fn echo_sheet(variants: &[(String, Vec<Override>)]) -> crate::workbook::write::S
         }
     }
     s
-}
-
-/// A cell value as read, for the JSON.
-fn cell_out(v: &crate::workbook::Value) -> crate::workbook::write::Out {
-    use crate::workbook::write::Out;
-    use crate::workbook::Value as V;
-    match v {
-        V::Number(x) | V::Date(x) => Out::Number(*x),
-        V::Text(t) | V::Error(t) | V::Uncached(t) => Out::Text(t.clone()),
-        V::Bool(b) => Out::Bool(*b),
-    }
 }

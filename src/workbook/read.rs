@@ -40,6 +40,17 @@ impl Value {
             Value::Uncached(f) => format!("the formula ={f} without a cached value"),
         }
     }
+    /// The value as it is written back into a cell (a copy of the user's sheet, the JSON):
+    /// a date as its serial number, an error value and an uncached formula (`=…`) as text.
+    pub fn to_out(&self) -> super::write::Out {
+        use super::write::Out;
+        match self {
+            Value::Number(x) | Value::Date(x) => Out::Number(*x),
+            Value::Text(t) | Value::Error(t) => Out::Text(t.clone()),
+            Value::Bool(b) => Out::Bool(*b),
+            Value::Uncached(f) => Out::Text(format!("={f}")),
+        }
+    }
     /// The text of a text cell, trimmed.
     pub fn text(&self) -> Option<&str> {
         match self {

@@ -506,8 +506,8 @@ fn shortened(text: &str, limit: usize, marker: &str) -> String {
 /// assert_eq!(notes.len(), 1);
 /// assert!(notes[0].starts_with("Formulas!B4: a text of 40001 characters"));
 /// # use seakeep::workbook::write::Out;
-/// let Out::Text(t) = &s.cells[0].2.value else { unreachable!() };
-/// assert!(t.encode_utf16().count() <= MAX_CELL_TEXT && t.ends_with(']'));
+/// assert!(matches!(&s.cells[0].2.value,
+///     Out::Text(t) if t.encode_utf16().count() <= MAX_CELL_TEXT && t.ends_with(']')));
 /// ```
 pub fn fit_excel_limits(sheets: &mut [SheetOut], full: &str) -> Vec<String> {
     let mut notes = Vec::new();
