@@ -199,6 +199,20 @@ fn the_written_workbook_opens_on_the_summary_and_prints_with_titles() {
         book.contains("_xlnm.Print_Area"),
         "data sheets have a print area"
     );
+    // the log axis of the exceedance chart labels its decades in scientific notation
+    let mut z = zip::ZipArchive::new(std::io::Cursor::new(bytes.as_slice())).expect("zip");
+    let charts: Vec<String> = z
+        .file_names()
+        .filter_map(Result::ok)
+        .filter(|n| n.starts_with("xl/charts/chart"))
+        .map(|n| n.to_string())
+        .collect();
+    assert!(charts.iter().any(|c| {
+        let mut t = String::new();
+        z.by_name(c).map(|mut f| f.read_to_string(&mut t)).is_ok()
+            && t.contains("logBase")
+            && t.contains("formatCode=\"0E+00\"")
+    }));
 }
 
 #[test]

@@ -364,7 +364,8 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
     chart.x_axis().set_name(&ch.x_title);
     chart.y_axis().set_name(&ch.y_title);
     if ch.log_y {
-        chart.y_axis().set_log_base(10);
+        // decades as 1E-08, not 0.00000001
+        chart.y_axis().set_log_base(10).set_num_format("0E+00");
     }
     if ch.kind == ChartKind::Columns {
         // bars start at zero: a zoomed axis makes 0.9997 look like half of 1.0000
