@@ -448,3 +448,49 @@ fn no_numeric_column_of_a_result_table_or_grid_holds_text() {
     }
     assert!(checked > 50, "{checked} numeric columns");
 }
+
+#[test]
+fn every_numeric_column_of_a_result_table_states_its_unit_in_the_header() {
+    let mut checked = 0;
+    for path in examples() {
+        let book = Book::open(&path).expect("opens");
+        let out = kinds::detect(&book)
+            .expect("kind")
+            .run(&book)
+            .expect("runs");
+        for t in &out.tables {
+            let Some(s) = out.workbook.iter().find(|s| s.name == t.name) else {
+                continue;
+            };
+            for (i, name) in t.columns.iter().enumerate() {
+                let numeric = t
+                    .rows
+                    .iter()
+                    .any(|r| matches!(r.get(i), Some(Out::Number(_))));
+                if !numeric {
+                    continue;
+                }
+                let header = s
+                    .cells
+                    .iter()
+                    .find(|(r, c, _)| *r == 0 && usize::from(*c) == i)
+                    .map(|(_, _, cell)| cell.value.clone());
+                let want = format!("{name} [{}]", kinds::units::of_name(name));
+                assert_eq!(
+                    header,
+                    Some(Out::Text(want)),
+                    "{}: {} column {name}",
+                    path.display(),
+                    t.name
+                );
+                checked += 1;
+            }
+        }
+    }
+    // the suffix rule itself, on names from the tables
+    assert_eq!(kinds::units::of_name("heading_deg"), "deg");
+    assert_eq!(kinds::units::of_name("vertical_acc_m_s2_m"), "m/s² per m");
+    assert_eq!(kinds::units::of_name("s_m2_s"), "m²·s");
+    assert_eq!(kinds::units::of_name("operability_pct"), "%");
+    assert!(checked > 100, "{checked} numeric columns");
+}

@@ -16,6 +16,7 @@ pub mod sheets;
 pub mod ship;
 pub mod short_term;
 pub mod types;
+pub mod units;
 pub mod variants;
 
 pub use types::{KindInfo, ResultEntry, RunOutput, TCell, Table, VERSION};

@@ -534,11 +534,28 @@ pub fn summary_sheet(p: &SummaryParts<'_>) -> SheetOut {
     s
 }
 
-/// A sheet for a result table, with the JSON column names as header.
+/// A sheet for a result table, with the JSON column names as header and, on every numeric
+/// column, the unit its suffix states (`heading_deg [deg]`).
 pub fn table_sheet(t: &Table, charts: Vec<ChartOut>) -> SheetOut {
+    let header: Vec<String> = t
+        .columns
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let numeric = t
+                .rows
+                .iter()
+                .any(|r| matches!(r.get(i), Some(Out::Number(_))));
+            super::units::header(c, numeric)
+        })
+        .collect();
+    table_sheet_headed(t, &header, charts)
+}
+
+/// A sheet for a result table under the given header.
+pub fn table_sheet_headed(t: &Table, header: &[String], charts: Vec<ChartOut>) -> SheetOut {
     let mut s = SheetOut::new(t.name.as_str());
-    let header: Vec<String> = t.columns.iter().map(|c| c.to_string()).collect();
-    s.table(0, &header, &t.rows, Fill::Result);
+    s.table(0, header, &t.rows, Fill::Result);
     s.charts = charts;
     s
 }

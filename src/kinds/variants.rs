@@ -262,7 +262,14 @@ pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutp
         .iter()
         .position(|s| s.name == "Results")
         .unwrap_or(0);
-    let mut sheet = super::sheets::table_sheet(&table, Vec::new());
+    // the columns are variant names, not quantities: the sheet shows each row's unit beside
+    // its key (the JSON table keeps its columns)
+    let mut shown = table.clone();
+    shown.columns.insert(1, "unit".into());
+    for (row, r) in shown.rows.iter_mut().zip(&base.results) {
+        row.insert(1, TCell::Text(r.unit.clone()));
+    }
+    let mut sheet = super::sheets::table_sheet_headed(&shown, &shown.columns, Vec::new());
     sheet.name = "Variants results".into();
     base.workbook.insert(results_at + 1, sheet);
     let log_at = base
