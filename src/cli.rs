@@ -545,6 +545,13 @@ pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
         "warnings": r.warnings,
         "log": log,
         "defaults_applied": out_map(&r.defaults),
+        "criteria": r.checks.iter().map(|c| json!({
+            "criterion": c.what,
+            "limit": c.limit,
+            "share": c.share,
+            "pass": c.pass,
+            "governing": c.governing,
+        })).collect::<Vec<_>>(),
         "variants": r.variants.iter().map(|(name, o)| json!({
             "name": name,
             "overrides": out_map(o),

@@ -101,6 +101,22 @@ pub fn result_schema(kinds: &[&str]) -> Value {
                 "description": "every input key that took its default in the base case, with the value taken",
                 "additionalProperties": scalar("null never appears")
             },
+            "criteria": {
+                "type": "array",
+                "description": "the criteria judged in the base case (availability: the acceleration limits; operability: every criterion of every mission); empty for kinds without criteria",
+                "items": {
+                    "type": "object",
+                    "required": ["criterion", "limit", "share", "pass", "governing"],
+                    "additionalProperties": false,
+                    "properties": {
+                        "criterion": { "type": "string" },
+                        "limit": { "type": "string", "description": "the limit in words with its unit" },
+                        "share": { "type": ["number", "null"], "minimum": 0, "maximum": 1, "description": "the share of the operating time the criterion alone holds; null = not available" },
+                        "pass": { "type": "boolean", "description": "true when it holds in every operating condition (share 1)" },
+                        "governing": { "type": "boolean", "description": "the criterion that holds least in its group (mission); at most one per group" }
+                    }
+                }
+            },
             "variants": {
                 "type": "array",
                 "items": {
@@ -129,7 +145,7 @@ pub fn result_schema(kinds: &[&str]) -> Value {
             }
         },
         "if": { "properties": { "ok": { "const": true } } },
-        "then": { "required": ["schema_version", "results", "result_info", "expected_largest", "tables", "log", "defaults_applied", "variants"] },
+        "then": { "required": ["schema_version", "results", "result_info", "expected_largest", "tables", "log", "defaults_applied", "criteria", "variants"] },
         "else": { "not": { "anyOf": [{ "required": ["results"] }, { "required": ["tables"] }] } }
     })
 }

@@ -35,6 +35,9 @@ fn result_sheets(path: &Path) -> Vec<SheetOut> {
 
 /// The value as a number format shows it (Excel's rounding), for the formats seakeep uses.
 fn shown(x: f64, f: &str) -> f64 {
+    if let Some(f) = f.strip_suffix('%') {
+        return shown(100.0 * x, f) / 100.0;
+    }
     if let Some(mantissa) = f.split('E').next().filter(|_| f.contains('E')) {
         let d = mantissa.split('.').nth(1).map_or(0, str::len) as i32;
         let e = x.abs().log10().floor();
@@ -493,4 +496,86 @@ fn every_numeric_column_of_a_result_table_states_its_unit_in_the_header() {
     assert_eq!(kinds::units::of_name("s_m2_s"), "m²·s");
     assert_eq!(kinds::units::of_name("operability_pct"), "%");
     assert!(checked > 100, "{checked} numeric columns");
+}
+
+#[test]
+fn the_summary_judges_every_criterion_and_marks_the_governing_one() {
+    for (stem, groups) in [
+        ("availability_fast_ferry", 1usize),
+        ("operability_frigate", 2),
+    ] {
+        let path = common::root().join(format!("workbooks/{stem}.xlsx"));
+        let book = Book::open(&path).expect("opens");
+        let out = kinds::detect(&book)
+            .expect("kind")
+            .run(&book)
+            .expect("runs");
+        assert!(!out.checks.is_empty(), "{stem}: criteria judged");
+        let governing = out.checks.iter().filter(|c| c.governing).count();
+        assert_eq!(
+            governing, groups,
+            "{stem}: one governing criterion per group"
+        );
+        for c in &out.checks {
+            let share = c.share.expect("share");
+            assert!((0.0..=1.0).contains(&share));
+            assert_eq!(c.pass, share == 1.0, "{stem}: {c:?}");
+        }
+        // the governing criterion holds least in its group
+        let worst = out
+            .checks
+            .iter()
+            .filter_map(|c| c.share)
+            .fold(1.0, f64::min);
+        assert!(out
+            .checks
+            .iter()
+            .any(|c| c.governing && c.share == Some(worst)));
+        let summary = &out.workbook[0];
+        let texts: Vec<String> = summary
+            .cells
+            .iter()
+            .filter_map(|(_, _, c)| match &c.value {
+                Out::Text(t) => Some(t.clone()),
+                _ => None,
+            })
+            .collect();
+        assert!(texts.iter().any(|t| t == "Criteria"), "{stem}");
+        for c in &out.checks {
+            assert!(
+                texts.iter().any(|t| t.starts_with(&c.what)),
+                "{stem}: {} on the Summary",
+                c.what
+            );
+        }
+        let verdicts = texts
+            .iter()
+            .filter(|t| *t == "pass" || *t == "fail")
+            .count();
+        assert_eq!(
+            verdicts,
+            out.checks.len(),
+            "{stem}: a verdict per criterion"
+        );
+        assert!(texts.iter().any(|t| t.ends_with("(governing)")));
+    }
+    // the availability example's horizontal comfort limit binds, the vertical one does not
+    let path = common::root().join("workbooks/availability_fast_ferry.xlsx");
+    let book = Book::open(&path).expect("opens");
+    let out = kinds::detect(&book)
+        .expect("kind")
+        .run(&book)
+        .expect("runs");
+    assert!(out.checks[0].pass && !out.checks[1].pass && out.checks[1].governing);
+    // its share equals the availability when the other limit never binds
+    let a = out
+        .results
+        .iter()
+        .find(|r| r.key == "availability")
+        .and_then(|r| match r.value {
+            Some(seakeep::engine::Scalar::Number(x)) => Some(x),
+            _ => None,
+        })
+        .expect("availability");
+    assert!((out.checks[1].share.expect("share") - a).abs() < 1e-12);
 }

@@ -11,7 +11,7 @@ use super::schema::{
     Val, ANY, NONNEG, POS,
 };
 use super::ship::{location_scale, outside_hull, p, read_ship, validity_warnings, SHIP_ROWS};
-use super::types::{KindInfo, TCell};
+use super::types::{Check, KindInfo, TCell};
 use super::words::Word;
 use crate::models::availability::{
     Availability as Computed, AvailabilityCase, Criterion, Damping, Governing, Location,
@@ -507,6 +507,7 @@ impl Kind for Availability {
                 sc.hs.len(),
                 sc.tz.len()
             ),
+            checks: checks(&case.criterion, o.a.by_criterion[sel]),
             condition_keys: &["speed_kn", "class_criteria", "active_stabilisation"],
             condition_tables: &["Scatter diag.", "Incidence distrib."],
             headline: &[
@@ -518,6 +519,29 @@ impl Kind for Availability {
             ..Report::default()
         }
     }
+}
+
+/// The two acceleration limits of the criteria set, each with the share of the time it alone
+/// holds (`by_criterion`: vertical, horizontal).
+fn checks(c: &Criterion, by_criterion: [f64; 2]) -> Vec<Check> {
+    let statistic = if c.reference_period > 0.0 {
+        format!("most probable peak in {} s", trimmed(c.reference_period, 4))
+    } else {
+        "RMS".to_string()
+    };
+    let limit = |x: f64| format!("≤ {} g, {statistic}", trimmed(x / G, 4));
+    Check::group(vec![
+        (
+            "vertical acceleration at the vertical locations".into(),
+            limit(c.max_vertical),
+            by_criterion[0],
+        ),
+        (
+            "horizontal acceleration at the horizontal locations".into(),
+            limit(c.max_horizontal),
+            by_criterion[1],
+        ),
+    ])
 }
 
 /// The Log lines and warnings of the sweeps and the scatter.

@@ -691,6 +691,7 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
         headline: sheets::headline(&results, n_leading, report.headline),
         checks: &report.checks,
     };
+    let checks = report.checks.clone();
     let headline: Vec<String> = summary.headline.iter().map(|r| r.key.clone()).collect();
     let mut workbook = vec![sheets::summary_sheet(&summary)];
     workbook.push(sheets::results_sheet(
@@ -719,6 +720,7 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
         headline,
         defaults: defaults_applied(&ctx.params, info),
         variants: Vec::new(),
+        checks,
     })
 }
 

@@ -15,7 +15,7 @@ use super::sheets::table_sheet;
 use super::ship::{
     location_scale, outside_hull, p, read_ship, ship_rows_for, validity_warnings, SHIP_ROWS,
 };
-use super::types::{KindInfo, ResultEntry, TCell, Table};
+use super::types::{Check, KindInfo, ResultEntry, TCell, Table};
 use super::words::Word;
 use crate::engine::formulas::{closest, did_you_mean, FormulaSet, Functions};
 use crate::engine::{Quantities, Scalar};
@@ -1325,9 +1325,36 @@ impl Kind for Operability {
             ],
             condition_keys: &["gamma"],
             condition_tables: &["Speeds", "Headings", "Scatter diag."],
+            checks: checks(input, o),
             ..Report::default()
         }
     }
+}
+
+/// Every criterion of every mission with the share of the operating time it alone holds,
+/// the governing one marked per mission.
+fn checks(input: &Input, o: &Output) -> Vec<Check> {
+    input
+        .case
+        .missions
+        .iter()
+        .flat_map(|m| {
+            Check::group(
+                m.criteria
+                    .iter()
+                    .filter_map(|&ci| {
+                        let row = input.criteria.rows.get(ci)?;
+                        let (what, limit) = match row.label.split_once(" ≤ ") {
+                            Some((w, l)) => (w.to_string(), format!("≤ {l}")),
+                            None => (row.label.clone(), "formula true".to_string()),
+                        };
+                        let share = o.r.by_criterion.get(ci).copied().unwrap_or(f64::NAN);
+                        Some((format!("{}: {what}", m.name), limit, share))
+                    })
+                    .collect(),
+            )
+        })
+        .collect()
 }
 
 /// The scatter diagram (and whether its columns are Tp), the speeds and the headings,

@@ -496,7 +496,16 @@ pub fn summary_sheet(p: &SummaryParts<'_>) -> SheetOut {
     }
     if !p.checks.is_empty() {
         section(&mut s, &mut row, "Criteria");
-        for (c, h) in ["criterion", "value", "unit", "limit", "verdict"]
+        s.put(
+            row,
+            0,
+            CellOut::new(
+                "pass = the criterion holds in every operating condition (every speed, heading and sea state with probability); the share is the time it alone holds; governing = the one that holds least",
+                Fill::Guidance,
+            ),
+        );
+        row += 1;
+        for (c, h) in ["criterion", "limit", "time it holds", "verdict"]
             .iter()
             .enumerate()
         {
@@ -510,22 +519,20 @@ pub fn summary_sheet(p: &SummaryParts<'_>) -> SheetOut {
                 c.what.clone()
             };
             s.put(row, 0, CellOut::new(what, Fill::Plain));
-            let v = c.value.map_or(Out::Blank, Out::Number);
-            let fmt = crate::workbook::format::significant(c.value.unwrap_or(0.0));
-            s.put(row, 1, CellOut::new(v, Fill::Result).format(fmt));
-            s.put(row, 2, CellOut::new(c.unit.as_str(), Fill::Plain));
+            s.put(row, 1, CellOut::new(c.limit.as_str(), Fill::Plain));
+            let v = c.share.map_or(Out::Blank, Out::Number);
             s.put(
                 row,
-                3,
-                CellOut::new(c.limit, Fill::Plain)
-                    .format(crate::workbook::format::significant(c.limit)),
+                2,
+                CellOut::new(v, Fill::Result)
+                    .format(crate::workbook::format::percent(c.share.unwrap_or(0.0))),
             );
             let (word, fill) = if c.pass {
                 ("pass", Fill::Pass)
             } else {
                 ("fail", Fill::Fail)
             };
-            s.put(row, 4, CellOut::new(word, fill));
+            s.put(row, 3, CellOut::new(word, fill));
             row += 1;
         }
     }

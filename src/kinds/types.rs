@@ -65,6 +65,8 @@ pub struct RunOutput {
     pub defaults: Vec<(String, TCell)>,
     /// The design variants run: name and overrides (key, value as read).
     pub variants: Vec<(String, Vec<(String, TCell)>)>,
+    /// The criteria judged in the base case (the Summary's), JSON `criteria`.
+    pub checks: Vec<Check>,
 }
 
 /// The static facts of a workbook kind.
@@ -195,19 +197,59 @@ impl SideInput {
     }
 }
 
-/// One criterion judged by a kind.
+/// One criterion judged by a kind over its operating conditions (speeds, headings, sea
+/// states with probability).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Check {
-    /// The criterion, e.g. "roll RMS, transit".
+    /// The criterion, e.g. "transit: roll RMS".
     pub what: String,
-    /// The value reached (`None` = not available).
-    pub value: Option<f64>,
-    /// The limit.
-    pub limit: f64,
-    /// Unit of value and limit.
-    pub unit: String,
-    /// True when the criterion holds.
+    /// The limit in words with its unit, e.g. "≤ 4 deg".
+    pub limit: String,
+    /// The share of the operating time the criterion alone holds, in [0, 1] (`None` = not
+    /// available).
+    pub share: Option<f64>,
+    /// True when it holds in every operating condition (share 1).
     pub pass: bool,
-    /// True for the criterion that governs (the worst ratio of value to limit).
+    /// True for the criterion that governs its group (the smallest share; one per group).
     pub governing: bool,
+}
+
+impl Check {
+    /// A share this close to 1 is 1: the probabilities are normalised in floating point, so
+    /// a criterion that holds everywhere sums to 1 within a few ulps (a real shortfall is at
+    /// least the smallest cell's probability, far above this).
+    pub const SHARE_TOLERANCE: f64 = 1e-9;
+
+    /// The checks of one group of criteria (what, limit, share), the one with the smallest
+    /// share below 1 marked governing.
+    pub fn group(items: Vec<(String, String, f64)>) -> Vec<Check> {
+        let items: Vec<(String, String, f64)> = items
+            .into_iter()
+            .map(|(w, l, s)| {
+                let s = if s >= 1.0 - Self::SHARE_TOLERANCE {
+                    1.0
+                } else {
+                    s
+                };
+                (w, l, s)
+            })
+            .collect();
+        let worst = items
+            .iter()
+            .enumerate()
+            .filter(|(_, (_, _, s))| *s < 1.0)
+            .min_by(|a, b| a.1 .2.total_cmp(&b.1 .2))
+            .map(|(i, _)| i);
+        items
+            .into_iter()
+            .enumerate()
+            .map(|(i, (what, limit, share))| Check {
+                what,
+                limit,
+                share: share.is_finite().then_some(share),
+                pass: share >= 1.0,
+                governing: worst == Some(i),
+            })
+            .collect()
+    }
 }

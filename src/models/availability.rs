@@ -134,6 +134,9 @@ pub struct Availability {
     pub by_heading: [Vec<f64>; 2],
     /// [mode][tz]: availability given the Tz column (`None` for a zero-probability column).
     pub by_tz: [Vec<Option<f64>>; 2],
+    /// [mode][criterion]: the total availability the vertical (0) or the horizontal (1)
+    /// acceleration limit alone would allow.
+    pub by_criterion: [[f64; 2]; 2],
     /// [mode][heading][tz]: governing unit-Hs RMS accelerations.
     pub governing: [Vec<Vec<Governing>>; 2],
     /// Peak factor √(2 ln N) per Tz column (1 for RMS criteria), and whether it was clamped.
@@ -377,6 +380,7 @@ impl AvailabilityCase {
         let (gov_unique, grid) = self.governing_on(&unique)?;
         let peak_factor = self.peak_factors();
         let mut total = [0.0; 2];
+        let mut by_criterion = [[0.0; 2]; 2];
         let mut by_heading = [vec![0.0; nh], vec![0.0; nh]];
         let mut by_tz_num = [vec![0.0; nt], vec![0.0; nt]];
         let mut governing = [vec![vec![]; nh], vec![vec![]; nh]];
@@ -385,7 +389,9 @@ impl AvailabilityCase {
             let ph = self.incidence[hi].1;
             for m in 0..2 {
                 governing[m][hi] = (0..nt).map(|j| gov_unique[ui][j][m]).collect();
-                let mut a = 0.0;
+                // summed as the availability is, so that a limit that always holds
+                // gives exactly the same number
+                let (mut a, mut alone) = (0.0, [0.0; 2]);
                 for (k, hs) in self.scatter.hs.iter().enumerate() {
                     for j in 0..nt {
                         let p = self.scatter.p[k][j];
@@ -394,9 +400,15 @@ impl AvailabilityCase {
                         }
                         let g = gov_unique[ui][j][m];
                         let f = hs * peak_factor[j].0;
-                        if f * g.vertical <= self.criterion.max_vertical
-                            && f * g.horizontal <= self.criterion.max_horizontal
-                        {
+                        let ok_v = f * g.vertical <= self.criterion.max_vertical;
+                        let ok_h = f * g.horizontal <= self.criterion.max_horizontal;
+                        if ok_v {
+                            alone[0] += p;
+                        }
+                        if ok_h {
+                            alone[1] += p;
+                        }
+                        if ok_v && ok_h {
                             a += p;
                             by_tz_num[m][j] += ph * p;
                         }
@@ -404,6 +416,9 @@ impl AvailabilityCase {
                 }
                 by_heading[m][hi] = a;
                 total[m] += ph * a;
+                for (b, x) in by_criterion[m].iter_mut().zip(alone) {
+                    *b += ph * x;
+                }
             }
         }
         let col_p: Vec<f64> = (0..nt)
@@ -416,6 +431,7 @@ impl AvailabilityCase {
         });
         Ok(Availability {
             total,
+            by_criterion,
             by_heading,
             by_tz,
             governing,

@@ -391,6 +391,9 @@ pub struct Operability {
     pub by_speed: Vec<Vec<f64>>,
     /// [mission][speed][heading][period]: limiting Hs.
     pub limits: Vec<Vec<Vec<Vec<Limit>>>>,
+    /// Per criterion: the total operability it alone would allow, in [0, 1] (at least the
+    /// operability of every mission it belongs to).
+    pub by_criterion: Vec<f64>,
     /// [criterion][speed][heading][period]: limiting Hs of each criterion alone.
     pub criterion_limits: Vec<Vec<Vec<Vec<Option<f64>>>>>,
     /// Largest Simpson point count and whether every sweep converged.
@@ -998,6 +1001,7 @@ impl OperabilityCase {
             by_speed: Vec::new(),
             limits: Vec::new(),
             criterion_limits: Vec::new(),
+            by_criterion: Vec::new(),
             grid,
             sweeps: pairs.len() * active.len(),
             columns,
@@ -1011,6 +1015,9 @@ impl OperabilityCase {
             out.by_speed.push(bs);
             out.limits.push(lim);
         }
+        out.by_criterion = (0..self.criteria.len())
+            .map(|ci| self.group(&[ci], &criterion_limits).0)
+            .collect();
         out.criterion_limits = criterion_limits;
         Ok(out)
     }

@@ -122,3 +122,42 @@ pub fn shown_width(x: f64, f: &str) -> usize {
 #[cfg(test)]
 #[path = "tests/format.rs"]
 mod tests;
+
+/// Percent formats, by number of decimals.
+const PERCENTS: [&str; 7] = [
+    "0%",
+    "0.0%",
+    "0.00%",
+    "0.000%",
+    "0.0000%",
+    "0.00000%",
+    "0.000000%",
+];
+
+/// The percent format of a share `x` in [0, 1]: at least one decimal, and as many more (up to
+/// six) as it takes for a share below 1 not to show as 100 % and a small share to keep two
+/// significant figures; scientific below that.
+///
+/// ```
+/// use seakeep::workbook::format::percent;
+/// assert_eq!(percent(0.75), "0.0%");
+/// assert_eq!(percent(0.99996), "0.000%");
+/// assert_eq!(percent(1.0), "0.0%");
+/// assert_eq!(percent(0.0004), "0.00%");
+/// ```
+pub fn percent(x: f64) -> &'static str {
+    if !x.is_finite() || x == 0.0 || x == 1.0 {
+        return PERCENTS[1];
+    }
+    let pct = 100.0 * x;
+    for (d, f) in PERCENTS.iter().enumerate().skip(1) {
+        let scale = 10f64.powi(d as i32);
+        let shown = (pct * scale).round() / scale;
+        let hides_shortfall = x < 1.0 && shown >= 100.0;
+        let hides_value = ((shown - pct) / pct).abs() > 0.05;
+        if !hides_shortfall && !hides_value {
+            return f;
+        }
+    }
+    SCIENTIFIC
+}

@@ -302,3 +302,46 @@ mod properties {
         }
     }
 }
+
+#[test]
+fn each_limit_alone_bounds_the_availability_and_a_slack_one_changes_nothing() {
+    let scatter = Scatter {
+        hs: vec![1.0, 2.0, 3.0, 4.0],
+        tz: vec![5.0, 7.0, 9.0],
+        p: vec![
+            vec![0.1, 0.1, 0.05],
+            vec![0.1, 0.15, 0.1],
+            vec![0.05, 0.1, 0.1],
+            vec![0.0, 0.1, 0.05],
+        ],
+    };
+    let inc = vec![(0.0, 0.25), (90.0, 0.25), (180.0, 0.25), (270.0, 0.25)];
+    let tight = Criterion {
+        reference_period: 300.0,
+        max_horizontal: 0.08 * G,
+        max_vertical: 0.15 * G,
+    };
+    let a = case(scatter.clone(), inc.clone(), tight, Spreading::LongCrested)
+        .evaluate()
+        .unwrap();
+    for m in 0..2 {
+        let [v, h] = a.by_criterion[m];
+        assert!(a.total[m] <= v && a.total[m] <= h, "{a:?}");
+        // both hold at least where the two hold together, at most everywhere (Fréchet)
+        assert!(a.total[m] >= v + h - 1.0 - 1e-12);
+    }
+    assert!(a.by_criterion[0].iter().any(|x| *x < 1.0), "a limit binds");
+    // with the horizontal limit out of reach the availability is the vertical limit's alone
+    let slack = Criterion {
+        max_horizontal: 1e9,
+        ..tight
+    };
+    let b = case(scatter, inc, slack, Spreading::LongCrested)
+        .evaluate()
+        .unwrap();
+    for m in 0..2 {
+        assert_eq!(b.by_criterion[m][1], 1.0);
+        assert!((b.total[m] - b.by_criterion[m][0]).abs() < 1e-15);
+        assert_eq!(b.by_criterion[m][0], a.by_criterion[m][0]);
+    }
+}

@@ -578,3 +578,48 @@ fn heave_is_the_vertical_motion_of_the_cg() {
     );
     assert_eq!(lim(&at_cg, 2), lim(&at_midship, 2));
 }
+
+#[test]
+fn the_operability_of_each_criterion_alone_bounds_its_missions_and_sums_its_cells() {
+    let c = case();
+    let r = c.evaluate(&NoFormulas).unwrap();
+    assert_eq!(r.by_criterion.len(), c.criteria.len());
+    for (m, mission) in c.missions.iter().enumerate() {
+        for &ci in &mission.criteria {
+            assert!(r.total[m] <= r.by_criterion[ci] + 1e-15);
+        }
+    }
+    // by hand from the limiting Hs of the criterion alone: every cell with Hs at or below it
+    let total_p: f64 = c.p.iter().flatten().sum();
+    for (ci, lims) in r.criterion_limits.iter().enumerate() {
+        let mut s = 0.0;
+        for (v, (_, pv)) in c.speeds.iter().enumerate() {
+            for (h, (_, ph)) in c.headings.iter().enumerate() {
+                for (k, hs) in c.hs.iter().enumerate() {
+                    for (t, p) in c.p[k].iter().enumerate() {
+                        if lims[v][h][t].is_none_or(|l| *hs <= l) {
+                            s += pv * ph * p / total_p;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            close(s, r.by_criterion[ci], 1e-12),
+            "criterion {ci}: {s} vs {}",
+            r.by_criterion[ci]
+        );
+    }
+    // a mission of one criterion has exactly its operability
+    let mut one = case();
+    one.missions = vec![Mission {
+        name: "roll only".into(),
+        criteria: vec![0],
+    }];
+    let r1 = one.evaluate(&NoFormulas).unwrap();
+    assert_eq!(r1.total[0], r.by_criterion[0]);
+    assert!(
+        r.by_criterion.iter().any(|x| *x < 1.0),
+        "some criterion binds"
+    );
+}
