@@ -579,3 +579,91 @@ fn the_summary_judges_every_criterion_and_marks_the_governing_one() {
         .expect("availability");
     assert!((out.checks[1].share.expect("share") - a).abs() < 1e-12);
 }
+
+#[test]
+fn the_charts_a_seakeeping_engineer_expects_are_in_the_result_workbooks() {
+    let sheets_of =
+        |stem: &str| result_sheets(&common::root().join(format!("workbooks/{stem}.xlsx")));
+    let charts = |sheets: &[SheetOut], name: &str| -> Vec<String> {
+        sheets
+            .iter()
+            .find(|s| s.name == name)
+            .map(|s| s.charts.iter().map(|c| c.title.clone()).collect())
+            .unwrap_or_default()
+    };
+    let av = sheets_of("availability_fast_ferry");
+    assert!(charts(&av, "availability_by_tz")
+        .iter()
+        .any(|t| t.starts_with("Availability against the zero-crossing period")));
+    let rao = charts(&av, "rao_used_chart");
+    assert_eq!(rao.len(), 4, "{rao:?}");
+    assert!(rao.iter().all(|t| t.contains("38 kn")), "{rao:?}");
+    for stem in ["operability_frigate", "operability_frigate_external_rao"] {
+        let op = sheets_of(stem);
+        let lim = charts(&op, "limiting_hs_chart");
+        // one per mission and "all" per speed: 3 groups × 3 speeds
+        assert_eq!(lim.len(), 9, "{stem}: {lim:?}");
+        assert!(lim.iter().all(|t| t.starts_with("Limiting Hs against")));
+        let rao = charts(&op, "rao_used_chart");
+        assert_eq!(rao.len(), 9, "{stem}: heave, pitch, roll per speed");
+        // every chart series has data cells on its sheet
+        let s = op
+            .iter()
+            .find(|s| s.name == "rao_used_chart")
+            .expect("sheet");
+        for c in &s.charts {
+            for (_, col) in &c.series {
+                let n = s
+                    .cells
+                    .iter()
+                    .filter(|(r, cc, cell)| {
+                        cc == col
+                            && *r >= c.rows.0
+                            && *r <= c.rows.1
+                            && matches!(cell.value, Out::Number(_))
+                    })
+                    .count();
+                assert_eq!(n as u32, c.rows.1 - c.rows.0 + 1, "{stem}: {}", c.title);
+            }
+        }
+    }
+    // the scatter diagram as used is a heat map over its cells
+    for stem in [
+        "availability_fast_ferry",
+        "operability_frigate",
+        "long_term_vbm_s175",
+        "capsize_risk_frigate",
+    ] {
+        let sheets = sheets_of(stem);
+        let scatter = sheets
+            .iter()
+            .find(|s| !s.heat_maps.is_empty())
+            .unwrap_or_else(|| panic!("{stem}: a heat map"));
+        let (r0, c0, r1, c1) = scatter.heat_maps[0];
+        assert!(
+            r1 > r0 + 3 && c1 > c0 + 3,
+            "{stem}: {:?}",
+            scatter.heat_maps
+        );
+        let inside = |r: u32, c: u16| (r0..=r1).contains(&r) && (c0..=c1).contains(&c);
+        assert!(scatter
+            .cells
+            .iter()
+            .all(|(r, c, cell)| !inside(*r, *c) || !matches!(cell.value, Out::Text(_))));
+        assert!(scatter
+            .cells
+            .iter()
+            .any(|(r, c, cell)| inside(*r, *c) && matches!(cell.value, Out::Number(_))));
+    }
+    // and the written file carries it as a colour scale
+    let bytes = seakeep::workbook::write::to_bytes(&av).expect("writes");
+    let at = av
+        .iter()
+        .position(|s| !s.heat_maps.is_empty())
+        .expect("heat map");
+    let xml = part(&bytes, &format!("xl/worksheets/sheet{}.xml", at + 1));
+    assert!(
+        xml.contains("colorScale"),
+        "conditional colour scale written"
+    );
+}

@@ -10,14 +10,18 @@ use super::schema::{
     self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
     Val, ANY, NONNEG, POS,
 };
-use super::ship::{location_scale, outside_hull, p, read_ship, validity_warnings, SHIP_ROWS};
-use super::types::{Check, KindInfo, TCell};
+use super::sheets::{chart_grid_sheet, GridChart};
+use super::ship::{
+    location_scale, outside_hull, p, rao_grid, rao_headings, read_ship, validity_warnings,
+    SHIP_ROWS,
+};
+use super::types::{Check, KindInfo, TCell, Table};
 use super::words::Word;
 use crate::models::availability::{
     Availability as Computed, AvailabilityCase, Criterion, Damping, Governing, Location,
     LocationKind,
 };
-use crate::models::cfe::Ship;
+use crate::models::cfe::{Rao, Ship};
 use crate::models::waves::{SeaState, SpectrumShape, BUCKLEY_STEEPNESS};
 use crate::models::G;
 use crate::workbook::tables::PeriodKind;
@@ -201,6 +205,9 @@ pub struct Output {
     roll_period: f64,
     n_conditions: f64,
     costs: Costs,
+    /// The RAOs used: per heading (μ ≤ 180° when mirror-symmetric), per ω of
+    /// [`rao_grid`], both modes.
+    raos: Vec<(f64, Vec<[Rao; 2]>)>,
 }
 
 type R = ResultRow<Output>;
@@ -418,7 +425,14 @@ impl Kind for Availability {
         let overhead = input.overhead_pct / 100.0 * labour;
         let build = input.equipment_eur + labour + overhead;
         let sc = &case.scatter;
+        let grid = rao_grid();
+        let raos = rao_headings(&case.incidence)
+            .into_iter()
+            .map(|h| case.raos_used(h, &grid).map(|r| (h, r)))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| vec![Problem::general(format!("availability model: {e}"))])?;
         Ok(Output {
+            raos,
             sel: usize::from(input.stabilised),
             block_coefficient: case.ship.particulars().block_coefficient,
             roll_period: case.ship.roll_period(),
@@ -467,16 +481,14 @@ impl Kind for Availability {
                 })
             })
         });
+        let mode = if input.stabilised {
+            "with active stabilisation"
+        } else {
+            "without active stabilisation"
+        };
         let chart = Chart {
             kind: ChartKind::Columns,
-            title: format!(
-                "Availability by heading ({})",
-                if input.stabilised {
-                    "with active stabilisation"
-                } else {
-                    "without active stabilisation"
-                }
-            ),
+            title: format!("Availability by heading ({mode})"),
             x_title: "heading μ (deg; 0 following, 180 head)".into(),
             y_title: "availability".into(),
             x: "heading_deg",
@@ -488,11 +500,25 @@ impl Kind for Availability {
             leading: Vec::new(),
             parts: vec![
                 Part::Table(by_heading, vec![chart]),
-                Part::Table(by_tz, Vec::new()),
+                Part::Table(
+                    by_tz,
+                    vec![Chart {
+                        kind: ChartKind::Lines,
+                        title: format!("Availability against the zero-crossing period ({mode})"),
+                        x_title: "Tz (s)".into(),
+                        y_title: "availability given Tz (—)".into(),
+                        x: "tz_s",
+                        series: vec![("availability".into(), "availability")],
+                        log_y: false,
+                        anchor: (1, 3),
+                    }],
+                ),
                 Part::Table(
                     table("governing_acceleration", GOV_COLUMNS, gov),
                     Vec::new(),
                 ),
+                Part::Table(rao_table(o), Vec::new()),
+                Part::Sheet(rao_chart_sheet(case.speed_kn, o)),
                 Part::Sheet(grid_sheet(
                     &case.incidence,
                     sc,
@@ -519,6 +545,82 @@ impl Kind for Availability {
             ..Report::default()
         }
     }
+}
+
+/// The `rao_used` table: per heading and ω the RAOs of both modes.
+fn rao_table(o: &Output) -> Table {
+    let grid = rao_grid();
+    let rows = o
+        .raos
+        .iter()
+        .flat_map(|(h, r)| grid.iter().zip(r).map(move |(w, [a, b])| (*h, *w, *a, *b)));
+    table("rao_used", RAO_COLUMNS, rows)
+}
+
+type RaoRow = (f64, f64, Rao, Rao);
+const RAO_COLUMNS: &[Col<RaoRow>] = &[
+    Col::new("heading_deg", |r| num(r.0)),
+    Col::new("omega_rad_s", |r| num(r.1)),
+    Col::new("omega_e_rad_s", |r| num(r.2.omega_e)),
+    Col::new("heave_amp_m_m", |r| num(r.2.heave.norm())),
+    Col::new("pitch_amp_deg_m", |r| num(r.2.pitch.norm().to_degrees())),
+    Col::new("roll_amp_deg_m", |r| num(r.2.roll.norm().to_degrees())),
+    Col::new("pitch_stabilised_amp_deg_m", |r| {
+        num(r.3.pitch.norm().to_degrees())
+    }),
+    Col::new("roll_stabilised_amp_deg_m", |r| {
+        num(r.3.roll.norm().to_degrees())
+    }),
+];
+
+/// Charts of the RAOs used against ω: heave, pitch and roll, both modes, a line per heading.
+fn rao_chart_sheet(speed_kn: f64, o: &Output) -> SheetOut {
+    let v = trimmed(speed_kn, 3);
+    let chart = |title: &str, y: &str, col: &str, f: fn(&[Rao; 2]) -> f64| GridChart {
+        title: format!("{title} RAO at {v} kn"),
+        y_title: y.into(),
+        column: format!("{col} [{}]", crate::kinds::units::of_name(col)),
+        series: o
+            .raos
+            .iter()
+            .map(|(h, r)| {
+                (
+                    format!("μ {}°", trimmed(*h, 4)),
+                    r.iter().map(|x| Some(f(x))).collect(),
+                )
+            })
+            .collect(),
+    };
+    let charts = vec![
+        chart("Heave", "heave amplitude (m per m)", "heave_amp_m_m", |r| {
+            r[0].heave.norm()
+        }),
+        chart(
+            "Pitch",
+            "pitch amplitude (deg per m)",
+            "pitch_amp_deg_m",
+            |r| r[0].pitch.norm().to_degrees(),
+        ),
+        chart(
+            "Roll (without active stabilisation)",
+            "roll amplitude (deg per m)",
+            "roll_amp_deg_m",
+            |r| r[0].roll.norm().to_degrees(),
+        ),
+        chart(
+            "Roll (with active stabilisation)",
+            "roll amplitude (deg per m)",
+            "roll_stabilised_amp_deg_m",
+            |r| r[1].roll.norm().to_degrees(),
+        ),
+    ];
+    chart_grid_sheet(
+        "rao_used_chart",
+        "The closed-form RAOs the availability used (long-crested centre direction, amplitude per metre of wave amplitude, at midship) against the wave frequency ω; a line per heading μ (0° following, 90° beam, 180° head seas). The table rao_used gives ω_e beside every ω.",
+        ("omega_rad_s [rad/s]", &rao_grid()),
+        "wave frequency ω (rad/s)",
+        charts,
+    )
 }
 
 /// The two acceleration limits of the criteria set, each with the share of the time it alone

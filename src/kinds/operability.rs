@@ -11,9 +11,10 @@ use super::schema::{
     self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Record, Row,
     SheetSpec, Ty, Val, ANY, NONNEG, POS,
 };
-use super::sheets::table_sheet;
+use super::sheets::{chart_grid_sheet, table_sheet, GridChart};
 use super::ship::{
-    location_scale, outside_hull, p, read_ship, ship_rows_for, validity_warnings, SHIP_ROWS,
+    location_scale, outside_hull, p, rao_grid, rao_headings, read_ship, ship_rows_for,
+    validity_warnings, SHIP_ROWS,
 };
 use super::types::{Check, KindInfo, ResultEntry, TCell, Table};
 use super::words::Word;
@@ -21,7 +22,7 @@ use crate::engine::formulas::{closest, did_you_mean, FormulaSet, Functions};
 use crate::engine::{Quantities, Scalar};
 use crate::models::availability::Scatter;
 use crate::models::cfe::Ship;
-use crate::models::external_rao::{ExternalRaos, PhaseConvention, RaoTable, Reference};
+use crate::models::external_rao::{ExternalRaos, Motions, PhaseConvention, RaoTable, Reference};
 use crate::models::operability::{
     Context, Criterion, FormulaCriteria, Limit, Measure, Mission, MotionSource,
     Operability as Computed, OperabilityCase, Response, State, Statistic,
@@ -1088,7 +1089,12 @@ pub struct Output {
     r: Computed,
     block_coefficient: f64,
     roll_period: f64,
+    /// The RAOs used: per speed and heading, per ω of [`rao_grid`], ω_e and the motions.
+    raos: Vec<RaosAt>,
 }
+
+/// The RAOs used at one (speed, heading): per ω, ω_e and the motions.
+type RaosAt = (f64, f64, Vec<(f64, Motions)>);
 
 type R = ResultRow<Output>;
 #[rustfmt::skip]
@@ -1258,7 +1264,23 @@ impl Kind for Operability {
             }
         })?;
         operability_notes(input, &r, notes);
+        let grid = rao_grid();
+        let headings = match case.motions {
+            MotionSource::ClosedForm => rao_headings(&case.headings),
+            // a table is given per heading: its own, as given
+            MotionSource::External(_) => case.headings.iter().map(|(h, _)| *h).collect(),
+        };
+        let mut raos = Vec::new();
+        for (v, _) in &case.speeds {
+            for h in &headings {
+                let r = case
+                    .raos_used(*v, *h, &grid)
+                    .map_err(|e| vec![Problem::general(format!("operability model: {e}"))])?;
+                raos.push((*v, *h, r));
+            }
+        }
         Ok(Output {
+            raos,
             block_coefficient: case.ship.particulars().block_coefficient,
             roll_period: case.ship.roll_period(),
             r,
@@ -1309,6 +1331,9 @@ impl Kind for Operability {
                     Vec::new(),
                 ),
                 Part::Shown(limiting, limits_sheet),
+                Part::Sheet(limiting_chart_sheet(&groups, case, &o.r, pk)),
+                Part::Table(rao_table(o), Vec::new()),
+                Part::Sheet(rao_chart_sheet(case, o)),
                 Part::Sheet(grid),
                 Part::Table(
                     table("operability_by_speed", &by_speed_columns(), by_speed),
@@ -1598,6 +1623,125 @@ fn chart_sheet(
         .map(|i| (i, if i == 0 { 12.0 } else { 16.0 }))
         .collect();
     s
+}
+
+/// The `rao_used` table: per speed, heading and ω the motion RAOs at midship.
+fn rao_table(o: &Output) -> Table {
+    let grid = rao_grid();
+    let rows = o.raos.iter().flat_map(|(v, h, r)| {
+        grid.iter()
+            .zip(r)
+            .map(move |(w, (we, m))| (*v, *h, *w, *we, *m))
+    });
+    table("rao_used", RAO_USED_COLUMNS, rows)
+}
+
+type RaoUsedRow = (f64, f64, f64, f64, Motions);
+const RAO_USED_COLUMNS: &[Col<RaoUsedRow>] = &[
+    Col::new("speed_kn", |r| num(r.0)),
+    Col::new("heading_deg", |r| num(r.1)),
+    Col::new("omega_rad_s", |r| num(r.2)),
+    Col::new("omega_e_rad_s", |r| num(r.3)),
+    Col::new("heave_amp_m_m", |r| num(r.4[0].norm())),
+    Col::new("pitch_amp_deg_m", |r| num(r.4[1].norm().to_degrees())),
+    Col::new("roll_amp_deg_m", |r| num(r.4[2].norm().to_degrees())),
+];
+
+/// Charts of the RAOs used against ω, per speed: heave, pitch and roll, a line per heading.
+fn rao_chart_sheet(case: &OperabilityCase, o: &Output) -> SheetOut {
+    let source = match case.motions {
+        MotionSource::ClosedForm => "closed-form RAOs",
+        MotionSource::External(_) => "RAOs of the external table (interpolated, moved to midship)",
+    };
+    let mut charts = Vec::new();
+    for (speed, _) in &case.speeds {
+        let v = crate::kinds::scatter::trimmed(*speed, 3);
+        let mut chart = |title: &str, y: &str, col: &str, f: fn(&Motions) -> f64| {
+            charts.push(GridChart {
+                title: format!("{title} RAO at {v} kn"),
+                y_title: y.into(),
+                column: format!("{col} [{}]", crate::kinds::units::of_name(col)),
+                series: o
+                    .raos
+                    .iter()
+                    .filter(|(s, _, _)| s == speed)
+                    .map(|(_, h, r)| {
+                        let label = format!("μ {}°", crate::kinds::scatter::trimmed(*h, 4));
+                        (label, r.iter().map(|(_, m)| Some(f(m))).collect())
+                    })
+                    .collect(),
+            });
+        };
+        chart("Heave", "heave amplitude (m per m)", "heave_amp_m_m", |m| {
+            m[0].norm()
+        });
+        chart(
+            "Pitch",
+            "pitch amplitude (deg per m)",
+            "pitch_amp_deg_m",
+            |m| m[1].norm().to_degrees(),
+        );
+        chart(
+            "Roll",
+            "roll amplitude (deg per m)",
+            "roll_amp_deg_m",
+            |m| m[2].norm().to_degrees(),
+        );
+    }
+    let note = format!("The {source} the operability used (centre direction of the spreading, amplitude per metre of wave amplitude, at midship on the centreline) against the wave frequency ω; a line per heading μ (0° following, 90° beam, 180° head seas). The table rao_used gives ω_e beside every ω.");
+    chart_grid_sheet(
+        "rao_used_chart",
+        &note,
+        ("omega_rad_s [rad/s]", &rao_grid()),
+        "wave frequency ω (rad/s)",
+        charts,
+    )
+}
+
+/// Limiting Hs against the period, one chart per mission (and "all") and speed with a line
+/// per heading, each beside its data; an unbounded limit is a gap in its line.
+fn limiting_chart_sheet(
+    groups: &[String],
+    case: &OperabilityCase,
+    r: &Computed,
+    pk: &str,
+) -> SheetOut {
+    let swept: Vec<usize> = (0..case.periods.len())
+        .filter(|t| r.columns.get(*t).copied().unwrap_or(false))
+        .collect();
+    let periods: Vec<f64> = swept.iter().map(|t| case.periods[*t]).collect();
+    let mut charts = Vec::new();
+    for (g, name) in groups.iter().enumerate() {
+        for (v, (speed, _)) in case.speeds.iter().enumerate() {
+            let speed = crate::kinds::scatter::trimmed(*speed, 3);
+            charts.push(GridChart {
+                title: format!("Limiting Hs against {pk}: {name}, {speed} kn"),
+                y_title: "limiting Hs (m)".into(),
+                column: "hs_lim_m [m]".into(),
+                series: case
+                    .headings
+                    .iter()
+                    .enumerate()
+                    .map(|(h, (heading, _))| {
+                        let label = format!("μ {}°", crate::kinds::scatter::trimmed(*heading, 4));
+                        (
+                            label,
+                            swept.iter().map(|t| r.limits[g][v][h][*t].hs).collect(),
+                        )
+                    })
+                    .collect(),
+            });
+        }
+    }
+    let note = format!("Limiting significant wave height against {pk} for every mission and speed, one line per heading μ (0° following, 90° beam, 180° head seas). A gap is an unbounded limit (no criterion limits Hs within 2 × the largest Hs of the scatter); only periods with probability are computed.");
+    let x = format!("{} [s]", pk.to_lowercase());
+    chart_grid_sheet(
+        "limiting_hs_chart",
+        &note,
+        (&x, &periods),
+        &format!("{pk} (s)"),
+        charts,
+    )
 }
 
 /// The limiting-Hs table; an unbounded cell stays a blank number cell (no text in a numeric

@@ -1107,6 +1107,11 @@ fn render_matrix(s: &mut SheetOut, r0: u32, m: MatrixSpec, fill: Fillin<'_>) {
         }
     };
     s.put(r0, 0, CellOut::new(corner, Fill::Guidance).bold().comment("Hs (m) down, period (s) across; blank = 0; probabilities or counts (normalised when the sum differs from 1)"));
+    if matches!(fill, Fillin::Echo(..)) && !hs.is_empty() && !periods.is_empty() {
+        // the sea states as used, as a heat map: white = rare, orange = most frequent
+        s.heat_maps
+            .push((r0 + 1, 1, r0 + hs.len() as u32, periods.len() as u16));
+    }
     s.freeze = Some((r0 + 1, 1));
     s.print_header = Some(r0);
     for (j, p) in periods.iter().enumerate() {

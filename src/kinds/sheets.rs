@@ -631,3 +631,94 @@ pub fn result_cell(r: &ResultEntry) -> (CellOut, String) {
     };
     (cell, note)
 }
+
+/// One chart of a [`chart_grid_sheet`]: lines of y against the sheet's shared x values.
+pub struct GridChart {
+    /// Chart title (with the condition).
+    pub title: String,
+    /// Y-axis title with its unit.
+    pub y_title: String,
+    /// The header of the data columns, e.g. `hs_lim_m [m]`.
+    pub column: String,
+    /// One line per series: its name and a value per x (`None` = a gap).
+    pub series: Vec<(String, Vec<Option<f64>>)>,
+}
+
+/// A sheet of line charts two abreast at the top (in view when it opens), each with its
+/// data block below: the x column, then one column per series.
+///
+/// `x` is the shared x column's header and values, `x_title` the axes' x title.
+pub fn chart_grid_sheet(
+    name: &str,
+    note: &str,
+    x: (&str, &[f64]),
+    x_title: &str,
+    charts: Vec<GridChart>,
+) -> SheetOut {
+    use crate::workbook::format::significant;
+    let mut s = SheetOut::new(name);
+    s.put(0, 0, CellOut::new(note, Fill::Guidance));
+    let n = x.1.len() as u32;
+    let mut top = 2 + 16 * (charts.len() as u32).div_ceil(2);
+    let mut outs = Vec::new();
+    for (i, ch) in charts.into_iter().enumerate() {
+        s.put(
+            top,
+            0,
+            CellOut::new(ch.title.as_str(), Fill::Guidance).bold(),
+        );
+        s.put(top + 1, 0, CellOut::new(x.0, Fill::Guidance).bold());
+        for (k, v) in x.1.iter().enumerate() {
+            let cell = CellOut::new(*v, Fill::Guidance)
+                .bold()
+                .format(significant(*v));
+            s.put(top + 2 + k as u32, 0, cell);
+        }
+        let mut series = Vec::new();
+        for (j, (label, ys)) in ch.series.iter().enumerate() {
+            let c = 1 + j as u16;
+            let head = format!("{} {label}", ch.column);
+            s.put(top + 1, c, CellOut::new(head, Fill::Guidance).bold());
+            for (k, y) in ys.iter().enumerate() {
+                let cell = match y.filter(|y| y.is_finite()) {
+                    Some(y) => CellOut::new(y, Fill::Result).format(significant(y)),
+                    None => CellOut::new(Out::Blank, Fill::Result),
+                };
+                s.put(top + 2 + k as u32, c, cell);
+            }
+            series.push((label.clone(), c));
+        }
+        outs.push(ChartOut {
+            kind: crate::workbook::write::ChartKind::Lines,
+            title: ch.title,
+            x_title: x_title.to_string(),
+            y_title: ch.y_title,
+            x_col: 0,
+            series,
+            rows: (top + 2, top + 1 + n),
+            log_y: false,
+            anchor: (2 + 16 * (i as u32 / 2), (i % 2) as u16),
+            data_sheet: None,
+        });
+        top += n + 3;
+    }
+    s.fit_widths();
+    // the right-hand chart starts at the first column past the left one's 480 px (about 70
+    // characters of the fitted widths)
+    let width = |c: u16| {
+        s.widths
+            .iter()
+            .find(|(w, _)| *w == c)
+            .map_or(8.43, |(_, w)| *w)
+    };
+    let (mut right, mut w) = (0u16, 0.0);
+    while w < 72.0 && right < 200 {
+        w += width(right);
+        right += 1;
+    }
+    for ch in &mut outs {
+        ch.anchor.1 *= right;
+    }
+    s.charts = outs;
+    s
+}

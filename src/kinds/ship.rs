@@ -375,3 +375,24 @@ pub const fn ship_rows_for<const N: usize>(
     }
     out
 }
+
+/// The wave frequencies of the `rao_used` tables: 0.1 to 2.5 rad/s in steps of 0.05 (49
+/// points), the range of ship motions in the sea states of a scatter diagram.
+pub fn rao_grid() -> Vec<f64> {
+    (0..49).map(|i| 0.1 + 0.05 * f64::from(i)).collect()
+}
+
+/// The headings of a closed-form `rao_used` table: each heading of the distribution once, in
+/// order, a heading above 180° as its mirror image 360° − μ (a symmetric hull has the same
+/// RAO amplitudes at midship there; only the sign of roll changes).
+pub fn rao_headings(headings: &[(f64, f64)]) -> Vec<f64> {
+    let mut out: Vec<f64> = Vec::new();
+    for (h, _) in headings {
+        let h = if *h > 180.0 { 360.0 - h } else { *h };
+        if !out.contains(&h) {
+            out.push(h);
+        }
+    }
+    out.sort_by(f64::total_cmp);
+    out
+}

@@ -6,7 +6,7 @@
 //! cross-spectral moments of heave, pitch and roll for Hs = 1 m; every location's variance is a
 //! quadratic form of them, and every Hs row scales the RMS by Hs.
 
-use super::cfe::{Condition, RaoParts, Ship};
+use super::cfe::{Condition, Rao, RaoParts, Ship};
 use super::short_term::Spreading;
 use super::waves::{converge, peak, SeaState, SpectrumShape};
 use super::{ModelError, G};
@@ -148,6 +148,25 @@ pub struct Availability {
 }
 
 impl AvailabilityCase {
+    /// The motion RAOs the model uses at one heading (the centre direction, before
+    /// spreading) at the service speed: per wave frequency ω the RAOs of both modes
+    /// ([without, with] active stabilisation), at midship on the centreline.
+    ///
+    /// # Errors
+    /// A degenerate heading.
+    pub fn raos_used(&self, heading_deg: f64, omegas: &[f64]) -> Result<Vec<[Rao; 2]>, ModelError> {
+        let cond = Condition::new(self.speed_kn, heading_deg)?;
+        Ok(omegas
+            .iter()
+            .map(|&w| {
+                let parts = self.ship.rao_parts(&cond, w);
+                [0, 1].map(|m| {
+                    parts.assemble(&self.ship, self.modes[m].roll_added, self.modes[m].pitch)
+                })
+            })
+            .collect())
+    }
+
     /// The σ of every location for one unit moment set.
     fn location_sigmas(&self, u: &Unit) -> Vec<f64> {
         self.locations

@@ -8,7 +8,7 @@
 //! inverted exactly, and the MII and formula criteria are bisected.
 
 use super::cfe::{Condition, Ship};
-use super::external_rao::{Coverage, ExternalRaos};
+use super::external_rao::{Coverage, ExternalRaos, Motions};
 use super::responses::{mii_per_hour, msi_pct, EventRates, Operator, Point, PointMoments};
 use super::short_term::Spreading;
 use super::waves::{converge, peak, Moments, SeaState, SpectrumShape};
@@ -627,6 +627,45 @@ impl OperabilityCase {
             directions.push((cond, w, table));
         }
         Ok(directions)
+    }
+
+    /// The motion RAOs the model uses at one speed and heading (the centre direction, before
+    /// spreading): per wave frequency ω its encounter frequency ω_e and heave (m/m), pitch
+    /// and roll (rad/m) at midship on the centreline, closed-form or from the external table
+    /// as interpolated and moved to midship.
+    ///
+    /// # Errors
+    /// A degenerate condition, or a heading missing from the external table.
+    pub fn raos_used(
+        &self,
+        speed_kn: f64,
+        heading_deg: f64,
+        omegas: &[f64],
+    ) -> Result<Vec<(f64, Motions)>, ModelError> {
+        let cond = Condition::new(speed_kn, heading_deg)?;
+        let table = match &self.motions {
+            MotionSource::ClosedForm => None,
+            MotionSource::External(x) => Some((x, x.table(speed_kn, heading_deg).ok_or_else(|| {
+                ModelError::new(
+                    Quantity::Rao,
+                    format!("the RAO table has no rows for speed {speed_kn} kn and heading {heading_deg}°"),
+                )
+            })?)),
+        };
+        let mut coverage = Coverage::default();
+        Ok(omegas
+            .iter()
+            .map(|&w| {
+                let r = self.ship.rao(&cond, w);
+                match table {
+                    Some((x, t)) => (
+                        r.omega_e,
+                        x.midship(t, w, cond.cos_mu, cond.sin_mu, &mut coverage),
+                    ),
+                    None => (r.omega_e, [r.heave, r.pitch, r.roll]),
+                }
+            })
+            .collect())
     }
 
     /// The integrand terms at ω summed over the spreading directions (weights included, S

@@ -202,6 +202,9 @@ pub struct SheetOut {
     pub print_rows: Option<u32>,
     /// Drop-down lists: (row, column, allowed words).
     pub validations: Vec<(u32, u16, Vec<String>)>,
+    /// Heat maps: cell ranges (first row, first column, last row, last column) coloured
+    /// from white (smallest) to orange (largest) by a colour-scale conditional format.
+    pub heat_maps: Vec<(u32, u16, u32, u16)>,
 }
 
 impl SheetOut {
@@ -442,6 +445,12 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
             let v = rust_xlsxwriter::DataValidation::new()
                 .allow_list_strings(&words.iter().map(String::as_str).collect::<Vec<_>>())?;
             ws.add_data_validation(*r, *c, *r, *c, &v)?;
+        }
+        for &(r0, c0, r1, c1) in &s.heat_maps {
+            let scale = rust_xlsxwriter::ConditionalFormat2ColorScale::new()
+                .set_minimum_color(Color::RGB(0xFFFFFF))
+                .set_maximum_color(Color::RGB(0xF4A300));
+            ws.add_conditional_format(r0, c0, r1, c1, &scale)?;
         }
         print_setup(ws, s)?;
         for ch in &s.charts {

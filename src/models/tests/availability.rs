@@ -345,3 +345,23 @@ fn each_limit_alone_bounds_the_availability_and_a_slack_one_changes_nothing() {
         assert_eq!(b.by_criterion[m][0], a.by_criterion[m][0]);
     }
 }
+
+#[test]
+fn the_raos_used_are_the_closed_form_of_each_mode() {
+    let c = one_heading((2.0, 7.0), (90.0, 1.0));
+    let omegas: Vec<f64> = (1..60).map(|i| 0.05 * f64::from(i)).collect();
+    let used = c.raos_used(90.0, &omegas).unwrap();
+    let cond = crate::models::cfe::Condition::new(c.speed_kn, 90.0).unwrap();
+    for (w, [a, b]) in omegas.iter().zip(&used) {
+        // without stabilisation (roll_added 1, no pitch reduction) = the plain closed form
+        let r = c.ship.rao(&cond, *w);
+        assert!((a.roll - r.roll).norm() <= 1e-12 * (1.0 + r.roll.norm()));
+        assert!((a.heave - r.heave).norm() <= 1e-12 * (1.0 + r.heave.norm()));
+        // the stabilisation changes roll and pitch, not heave
+        assert_eq!(a.heave, b.heave);
+    }
+    // doubled roll damping halves the beam-sea roll peak, near enough (damping-controlled)
+    let peak = |m: usize| used.iter().map(|r| r[m].roll.norm()).fold(0.0, f64::max);
+    let ratio = peak(1) / peak(0);
+    assert!(ratio > 0.4 && ratio < 0.75, "roll peak ratio {ratio}");
+}

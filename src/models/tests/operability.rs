@@ -623,3 +623,33 @@ fn the_operability_of_each_criterion_alone_bounds_its_missions_and_sums_its_cell
         "some criterion binds"
     );
 }
+
+#[test]
+fn the_raos_used_are_the_closed_form_or_the_table_moved_to_midship() {
+    let c = case();
+    let omegas = [0.3, 0.55, 0.8, 1.2];
+    let (speed, heading) = (c.speeds[1].0, c.headings[2].0);
+    let cond = Condition::new(speed, heading).unwrap();
+    let used = c.raos_used(speed, heading, &omegas).unwrap();
+    for (w, (we, m)) in omegas.iter().zip(&used) {
+        let r = c.ship.rao(&cond, *w);
+        assert_eq!(*we, r.omega_e);
+        assert_eq!(*m, [r.heave, r.pitch, r.roll]);
+    }
+    // a table made from the closed form at another reference point gives the closed form
+    // back at its nodes (moved to midship)
+    let reference = Reference { x_m: -40.0, y: 3.0 };
+    let mut x = c.clone();
+    x.motions = MotionSource::External(table_from_closed_form(&c, reference, &omegas));
+    let back = x.raos_used(speed, heading, &omegas).unwrap();
+    for ((_, a), (_, b)) in used.iter().zip(&back) {
+        for j in 0..3 {
+            assert!(
+                (a[j] - b[j]).norm() < 1e-12 * (1.0 + a[j].norm()),
+                "{a:?} vs {b:?}"
+            );
+        }
+    }
+    // a heading the table does not hold is an error, not a silent closed form
+    assert!(x.raos_used(speed, 7.0, &omegas).is_err());
+}
