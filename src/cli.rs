@@ -545,6 +545,7 @@ pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
         "warnings": r.warnings,
         "log": log,
         "defaults_applied": out_map(&r.defaults),
+        "inputs": crate::input_json::to_json(&r.inputs),
         "criteria": r.checks.iter().map(|c| json!({
             "criterion": c.what,
             "limit": c.limit,

@@ -8,6 +8,7 @@
 
 pub mod cli;
 pub mod engine;
+pub mod input_json;
 pub mod kinds;
 pub mod models;
 pub mod schema;

@@ -9,6 +9,58 @@ fn scalar(null_means: &str) -> Value {
     json!({ "type": ["number", "string", "boolean", "null"], "description": null_means })
 }
 
+/// The schema of the input document (a result document's `inputs`): the kind, its sheets
+/// with the parameters entered, list rows, matrix and formulas, and streamed side files.
+///
+/// ```
+/// let s = seakeep::schema::input_schema();
+/// assert_eq!(s["required"][0], "kind");
+/// ```
+pub fn input_schema() -> Value {
+    json!({
+        "type": "object",
+        "description": "what the user entered, as entered (parameters read from a cell, list rows, the scatter matrix, formulas, variants; side files replacing a list as that sheet's rows, streamed side files by path): itself a valid input document that reproduces the results",
+        "required": ["kind", "sheets", "side_files"],
+        "additionalProperties": false,
+        "properties": {
+            "kind": { "type": "string" },
+            "sheets": {
+                "type": "object",
+                "additionalProperties": {
+                    "type": "object",
+                    "description": "a sheet: its parameters by key, rows (list), matrix (scatter diagram) or formulas",
+                    "properties": {
+                        "rows": { "type": "array", "items": { "type": "object", "additionalProperties": scalar("a blank cell is left out") } },
+                        "matrix": {
+                            "type": "object",
+                            "required": ["hs_m", "p"],
+                            "properties": {
+                                "hs_m": { "type": "array", "items": { "type": "number" } },
+                                "tz_s": { "type": "array", "items": { "type": "number" } },
+                                "tp_s": { "type": "array", "items": { "type": "number" } },
+                                "p": { "type": "array", "items": { "type": "array", "items": { "type": "number" } } }
+                            }
+                        },
+                        "formulas": {
+                            "type": "array",
+                            "items": {
+                                "type": "object",
+                                "required": ["name", "expression", "unit", "description"],
+                                "properties": {
+                                    "name": { "type": "string" }, "expression": { "type": "string" },
+                                    "unit": { "type": "string" }, "description": { "type": "string" }
+                                }
+                            }
+                        }
+                    },
+                    "additionalProperties": scalar("a parameter as entered")
+                }
+            },
+            "side_files": { "type": "object", "additionalProperties": { "type": "string" } }
+        }
+    })
+}
+
 /// The schema of the result document, version 2, for the kinds named in `kinds`.
 ///
 /// ```
@@ -101,6 +153,7 @@ pub fn result_schema(kinds: &[&str]) -> Value {
                 "description": "every input key that took its default in the base case, with the value taken",
                 "additionalProperties": scalar("null never appears")
             },
+            "inputs": input_schema(),
             "criteria": {
                 "type": "array",
                 "description": "the criteria judged in the base case (availability: the acceleration limits; operability: every criterion of every mission); empty for kinds without criteria",
@@ -145,7 +198,7 @@ pub fn result_schema(kinds: &[&str]) -> Value {
             }
         },
         "if": { "properties": { "ok": { "const": true } } },
-        "then": { "required": ["schema_version", "results", "result_info", "expected_largest", "tables", "log", "defaults_applied", "criteria", "variants"] },
+        "then": { "required": ["schema_version", "results", "result_info", "expected_largest", "tables", "log", "defaults_applied", "inputs", "criteria", "variants"] },
         "else": { "not": { "anyOf": [{ "required": ["results"] }, { "required": ["tables"] }] } }
     })
 }

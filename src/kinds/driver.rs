@@ -389,6 +389,19 @@ impl<'a> ReadCtx<'a> {
         }
     }
 
+    /// The matrix of a sheet, if it has one.
+    pub fn matrix_of(&self, sheet: &str) -> Option<&Matrix> {
+        self.matrices
+            .iter()
+            .find(|(n, _)| *n == sheet)
+            .map(|(_, m)| m)
+    }
+
+    /// The formula rows read.
+    pub fn formula_rows(&self) -> &[FormulaRow] {
+        &self.formula_rows
+    }
+
     /// The records of a list sheet (empty when the optional sheet is absent).
     pub fn list(&self, sheet: &str) -> &[Record] {
         self.lists
@@ -626,6 +639,7 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
     let mut ctx = ReadCtx::new(book, overrides, info, vars)?;
     ctx.notes.warnings.extend(misspelt_sheets(book, info));
     let input = K::read(&mut ctx)?;
+    let inputs = super::inputs::from_ctx(&ctx, info);
     let mut notes = std::mem::take(&mut ctx.notes);
     let output = K::compute(&input, &mut notes)?;
     let mut report = K::report(&input, &output);
@@ -721,6 +735,7 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
         defaults: defaults_applied(&ctx.params, info),
         variants: Vec::new(),
         checks,
+        inputs,
     })
 }
 

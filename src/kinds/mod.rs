@@ -7,6 +7,7 @@ pub mod words;
 pub mod availability;
 pub mod capsize_risk;
 pub mod driver;
+pub mod inputs;
 pub mod keys;
 pub mod long_term_vbm;
 pub mod operability;

@@ -463,7 +463,8 @@ pub fn has_matrix(spec: &SheetSpec) -> bool {
     matches!(spec.content, Content::ParamsMatrix(..) | Content::Matrix(_))
 }
 
-fn list_of(spec: &SheetSpec) -> Option<List> {
+/// The list table of a sheet, if it has one.
+pub fn list_of(spec: &SheetSpec) -> Option<List> {
     match spec.content {
         Content::Params(_, l) => l,
         Content::List(l) => Some(l),

@@ -67,6 +67,8 @@ pub struct RunOutput {
     pub variants: Vec<(String, Vec<(String, TCell)>)>,
     /// The criteria judged in the base case (the Summary's), JSON `criteria`.
     pub checks: Vec<Check>,
+    /// What the user entered (JSON `inputs`), variants included.
+    pub inputs: super::inputs::InputDoc,
 }
 
 /// The static facts of a workbook kind.

@@ -230,6 +230,9 @@ pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutp
             (name.clone(), overrides)
         })
         .collect();
+    base.inputs
+        .sheets
+        .push(super::inputs::variants_sheet(&base.variants));
     let table = comparison(&variants, &base, &outs);
     for ((name, _), o) in variants.iter().zip(&outs) {
         base.faults

@@ -1,0 +1,296 @@
+//! The input document as JSON: the `inputs` of a result document, and a document that stands
+//! for a workbook.
+//!
+//! ```json
+//! { "kind": "availability",
+//!   "sheets": {
+//!     "Main":          { "lpp_m": 88.0, "speed_kn": 38.0, "class_criteria": "HSC safety level 1" },
+//!     "Locations":     { "rows": [ { "name": "bow", "kind": "vertical", "x_m": 80.0, "y_m": 0.0, "z_m": 7.5 } ] },
+//!     "Scatter diag.": { "gamma": 1.0, "matrix": { "hs_m": [1.0], "tz_s": [6.5], "p": [[1.0]] } },
+//!     "Formulas":      { "formulas": [ { "name": "a", "expression": "2 * lpp_m", "unit": "m", "description": "" } ] },
+//!     "Variants":      { "rows": [ { "variant": "long", "key": "lpp_m", "value": 100.0 } ] } },
+//!   "side_files": { "samples": "maxima.csv" } }
+//! ```
+//!
+//! A sheet's object holds its parameters by key (only those the user entered; the others
+//! take their defaults), `rows` for its list, `matrix` for its scatter diagram (`tp_s`
+//! instead of `tz_s` for peak periods) and `formulas` for the `Formulas` sheet.
+
+use crate::kinds::inputs::{InputDoc, MatrixDoc, SheetDoc};
+use crate::kinds::TCell;
+use crate::workbook::Problem;
+use serde_json::{json, Map, Value as J};
+
+/// A cell value as JSON.
+fn cell(v: &TCell) -> J {
+    match v {
+        TCell::Number(x) => json!(x),
+        TCell::Text(t) => json!(t),
+        TCell::Bool(b) => json!(b),
+        TCell::Blank => J::Null,
+    }
+}
+
+/// The document as JSON.
+pub fn to_json(doc: &InputDoc) -> J {
+    let mut sheets = Map::new();
+    for s in &doc.sheets {
+        let mut o = Map::new();
+        for (k, v) in &s.params {
+            o.insert(k.clone(), cell(v));
+        }
+        if let Some(rows) = &s.rows {
+            let rows: Vec<J> = rows
+                .iter()
+                .map(|r| J::Object(r.iter().map(|(k, v)| (k.clone(), cell(v))).collect()))
+                .collect();
+            o.insert("rows".into(), J::Array(rows));
+        }
+        if let Some(m) = &s.matrix {
+            let period = if m.periods_are_tp { "tp_s" } else { "tz_s" };
+            o.insert(
+                "matrix".into(),
+                json!({ "hs_m": m.hs, period: m.periods, "p": m.values }),
+            );
+        }
+        if let Some(fs) = &s.formulas {
+            let fs: Vec<J> = fs
+                .iter()
+                .map(|[n, e, u, d]| json!({ "name": n, "expression": e, "unit": u, "description": d }))
+                .collect();
+            o.insert("formulas".into(), J::Array(fs));
+        }
+        sheets.insert(s.name.clone(), J::Object(o));
+    }
+    let side: Map<String, J> = doc
+        .side_files
+        .iter()
+        .map(|(k, p)| (k.clone(), json!(p.display().to_string())))
+        .collect();
+    json!({ "kind": doc.kind, "sheets": sheets, "side_files": side })
+}
+
+/// Escapes a key for a JSON pointer (RFC 6901).
+fn esc(k: &str) -> String {
+    k.replace('~', "~0").replace('/', "~1")
+}
+
+/// A problem at a JSON pointer.
+fn at(pointer: &str, message: impl std::fmt::Display) -> Problem {
+    Problem::general(format!("{pointer}: {message}"))
+}
+
+/// A scalar cell from JSON.
+fn scalar(v: &J, pointer: &str, problems: &mut Vec<Problem>) -> TCell {
+    match v {
+        J::Number(n) => match n.as_f64() {
+            Some(x) => TCell::Number(x),
+            None => {
+                problems.push(at(pointer, "a number out of range"));
+                TCell::Blank
+            }
+        },
+        J::String(s) => TCell::Text(s.clone()),
+        J::Bool(b) => TCell::Bool(*b),
+        J::Null => TCell::Blank,
+        _ => {
+            problems.push(at(pointer, "must be a number, text, true/false or null"));
+            TCell::Blank
+        }
+    }
+}
+
+/// A list of numbers from JSON.
+fn numbers(v: Option<&J>, pointer: &str, problems: &mut Vec<Problem>) -> Vec<f64> {
+    let Some(J::Array(a)) = v else {
+        problems.push(at(pointer, "must be an array of numbers"));
+        return Vec::new();
+    };
+    a.iter()
+        .enumerate()
+        .filter_map(|(i, x)| {
+            let x = x.as_f64();
+            if x.is_none() {
+                problems.push(at(&format!("{pointer}/{i}"), "must be a number"));
+            }
+            x
+        })
+        .collect()
+}
+
+/// The matrix of a sheet from JSON.
+fn matrix(m: &J, pointer: &str, problems: &mut Vec<Problem>) -> Option<MatrixDoc> {
+    let J::Object(m) = m else {
+        problems.push(at(
+            pointer,
+            "must be an object with hs_m, tz_s (or tp_s) and p",
+        ));
+        return None;
+    };
+    let periods_are_tp = m.contains_key("tp_s");
+    let pk = if periods_are_tp { "tp_s" } else { "tz_s" };
+    let hs = numbers(m.get("hs_m"), &format!("{pointer}/hs_m"), problems);
+    let periods = numbers(m.get(pk), &format!("{pointer}/{pk}"), problems);
+    let values = match m.get("p") {
+        Some(J::Array(rows)) => rows
+            .iter()
+            .enumerate()
+            .map(|(i, r)| numbers(Some(r), &format!("{pointer}/p/{i}"), problems))
+            .collect(),
+        _ => {
+            problems.push(at(
+                &format!("{pointer}/p"),
+                "must be an array of rows of numbers",
+            ));
+            Vec::new()
+        }
+    };
+    Some(MatrixDoc {
+        periods_are_tp,
+        hs,
+        periods,
+        values,
+    })
+}
+
+/// The rows of a list from JSON.
+fn rows(v: &J, pointer: &str, problems: &mut Vec<Problem>) -> Vec<Vec<(String, TCell)>> {
+    let J::Array(a) = v else {
+        problems.push(at(pointer, "must be an array of row objects"));
+        return Vec::new();
+    };
+    a.iter()
+        .enumerate()
+        .map(|(i, r)| match r {
+            J::Object(o) => o
+                .iter()
+                .map(|(k, v)| {
+                    let p = format!("{pointer}/{i}/{}", esc(k));
+                    (k.to_lowercase(), scalar(v, &p, problems))
+                })
+                .collect(),
+            _ => {
+                problems.push(at(
+                    &format!("{pointer}/{i}"),
+                    "must be an object (column → value)",
+                ));
+                Vec::new()
+            }
+        })
+        .collect()
+}
+
+/// The formulas of a sheet from JSON.
+fn formulas(v: &J, pointer: &str, problems: &mut Vec<Problem>) -> Vec<[String; 4]> {
+    let J::Array(a) = v else {
+        problems.push(at(
+            pointer,
+            "must be an array of {name, expression, unit, description}",
+        ));
+        return Vec::new();
+    };
+    a.iter()
+        .enumerate()
+        .map(|(i, f)| {
+            let field = |k: &str| match f.get(k) {
+                Some(J::String(s)) => s.clone(),
+                Some(J::Number(n)) => n.to_string(),
+                _ => String::new(),
+            };
+            if !f.is_object() {
+                problems.push(at(&format!("{pointer}/{i}"), "must be an object"));
+            }
+            [
+                field("name"),
+                field("expression"),
+                field("unit"),
+                field("description"),
+            ]
+        })
+        .collect()
+}
+
+/// Reads an input document from JSON. Problems name their JSON pointer.
+///
+/// # Errors
+/// A document that is not an object with `kind` and `sheets`, or members of the wrong type.
+pub fn from_json(v: &J) -> Result<InputDoc, Vec<Problem>> {
+    let mut problems = Vec::new();
+    let kind = match v.get("kind") {
+        Some(J::String(k)) => k.clone(),
+        _ => {
+            problems.push(at("/kind", "must be the kind's name, e.g. \"short-term\""));
+            String::new()
+        }
+    };
+    let mut doc = InputDoc {
+        kind,
+        ..InputDoc::default()
+    };
+    match v.get("sheets") {
+        Some(J::Object(sheets)) => {
+            for (name, s) in sheets {
+                let base = format!("/sheets/{}", esc(name));
+                let J::Object(o) = s else {
+                    problems.push(at(&base, "must be an object"));
+                    continue;
+                };
+                let mut sheet = SheetDoc {
+                    name: name.clone(),
+                    ..SheetDoc::default()
+                };
+                for (k, v) in o {
+                    let p = format!("{base}/{}", esc(k));
+                    match k.as_str() {
+                        "rows" => sheet.rows = Some(rows(v, &p, &mut problems)),
+                        "matrix" => sheet.matrix = matrix(v, &p, &mut problems),
+                        "formulas" => sheet.formulas = Some(formulas(v, &p, &mut problems)),
+                        _ => {
+                            let c = scalar(v, &p, &mut problems);
+                            sheet.params.push((k.to_lowercase(), c));
+                        }
+                    }
+                }
+                doc.sheets.push(sheet);
+            }
+        }
+        _ => problems.push(at(
+            "/sheets",
+            "must be an object: sheet name → its keys, rows, matrix or formulas",
+        )),
+    }
+    if let Some(J::Object(side)) = v.get("side_files") {
+        for (k, p) in side {
+            match p {
+                J::String(s) => doc.side_files.push((k.clone(), s.into())),
+                _ => problems.push(at(&format!("/side_files/{}", esc(k)), "must be a path")),
+            }
+        }
+    }
+    if problems.is_empty() {
+        Ok(doc)
+    } else {
+        Err(problems)
+    }
+}
+
+/// The workbook a JSON input document stands for (read by the same reader as a file);
+/// `path` names it in messages.
+///
+/// # Errors
+/// See [`from_json`]; an unknown kind.
+pub fn book(v: &J, path: std::path::PathBuf) -> Result<crate::workbook::Book, Vec<Problem>> {
+    let doc = from_json(v)?;
+    let Some(kind) = crate::kinds::by_name(&doc.kind) else {
+        let names: Vec<&str> = crate::kinds::KINDS.iter().map(|k| k.name()).collect();
+        return Err(vec![at(
+            "/kind",
+            format!(
+                "'{}' is not a kind (one of: {})",
+                doc.kind,
+                names.join(", ")
+            ),
+        )]);
+    };
+    Ok(crate::kinds::inputs::to_book(&doc, kind.info(), path))
+}

@@ -1,0 +1,289 @@
+//! The input document: what the user entered, sheet by sheet (parameters read from a cell,
+//! list rows, the scatter matrix, formulas, variants), not the defaults. The JSON result's
+//! `inputs` is this document; [`to_book`] lays it out as a workbook in the reader's layout,
+//! so that the same reader, defaults and checks apply to it as to a workbook.
+
+use super::driver::ReadCtx;
+use super::schema::{self, Content, Origin, Row, SheetSpec, Val};
+use super::types::{KindInfo, TCell};
+use crate::workbook::tables::PeriodKind;
+use crate::workbook::{Book, Sheet, Value};
+use std::path::PathBuf;
+
+/// A scatter diagram as entered.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MatrixDoc {
+    /// True when the columns are peak periods Tp, false for Tz.
+    pub periods_are_tp: bool,
+    /// Significant wave heights, m (the rows).
+    pub hs: Vec<f64>,
+    /// Periods, s (the columns).
+    pub periods: Vec<f64>,
+    /// Probabilities or counts, `values[hs][period]`.
+    pub values: Vec<Vec<f64>>,
+}
+
+/// One formula row: name, expression, unit, description.
+pub type FormulaDoc = [String; 4];
+
+/// One sheet as entered.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SheetDoc {
+    /// The sheet's name (the kind's spelling).
+    pub name: String,
+    /// Parameters read from a cell: key and value.
+    pub params: Vec<(String, TCell)>,
+    /// The list rows (`None` for a sheet without a list): per row its non-blank cells.
+    pub rows: Option<Vec<Vec<(String, TCell)>>>,
+    /// The matrix, for a sheet with one.
+    pub matrix: Option<MatrixDoc>,
+    /// The formula rows, for the `Formulas` sheet.
+    pub formulas: Option<Vec<FormulaDoc>>,
+}
+
+/// What the user entered for one run.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct InputDoc {
+    /// The kind's CLI name.
+    pub kind: String,
+    /// The sheets, in the kind's order, then `Variants`.
+    pub sheets: Vec<SheetDoc>,
+    /// Side files streamed by the kind (`samples` → path), not copied into the document.
+    pub side_files: Vec<(String, PathBuf)>,
+}
+
+/// A value as entered: switches as booleans, words in their canonical spelling.
+fn entered(v: &Val) -> TCell {
+    match v {
+        Val::Num(x) => TCell::Number(*x),
+        Val::Bool(b) => TCell::Bool(*b),
+        Val::Word(w) => TCell::Text((*w).to_string()),
+        Val::Text(t) => TCell::Text(t.clone()),
+    }
+}
+
+/// The parameter rows of a sheet's spec.
+fn param_rows(spec: &SheetSpec) -> &'static [Row] {
+    match spec.content {
+        Content::Params(rows, _) | Content::ParamsMatrix(rows, _) => rows,
+        _ => &[],
+    }
+}
+
+/// The document of the base case as read by `ctx`.
+pub(super) fn from_ctx(ctx: &ReadCtx<'_>, info: &KindInfo) -> InputDoc {
+    let mut doc = InputDoc {
+        kind: info.name.to_string(),
+        ..InputDoc::default()
+    };
+    for spec in info.sheets {
+        let side = info.side_inputs.iter().find(|s| s.sheet() == spec.name);
+        let side_path = side.and_then(|s| ctx.side_file(s.name).map(|p| (s, p)));
+        if let Some((s, p)) = side_path {
+            if matches!(s.mode, super::types::SideMode::Streamed(_)) {
+                doc.side_files.push((s.name.to_string(), p.to_path_buf()));
+                continue;
+            }
+        }
+        if ctx.book.sheet(spec.name).is_none() && side_path.is_none() {
+            continue;
+        }
+        let mut sheet = SheetDoc {
+            name: spec.name.to_string(),
+            ..SheetDoc::default()
+        };
+        for r in param_rows(spec) {
+            if let Row::Param(p) = r {
+                if let (Some(v), Some(Origin::Cell(..))) =
+                    (ctx.params.get(p.key), ctx.params.origin(p.key))
+                {
+                    sheet.params.push((p.key.to_string(), entered(v)));
+                }
+            }
+        }
+        if let Some(list) = schema::list_of(spec) {
+            let rows = ctx
+                .list(spec.name)
+                .iter()
+                .map(|rec| {
+                    list.columns
+                        .iter()
+                        .filter_map(|c| match rec.values.get(c.key) {
+                            Some(Some(v)) => Some((c.key.to_string(), entered(v))),
+                            _ => None,
+                        })
+                        .collect()
+                })
+                .collect();
+            sheet.rows = Some(rows);
+        }
+        if let Some(m) = ctx.matrix_of(spec.name) {
+            sheet.matrix = Some(MatrixDoc {
+                periods_are_tp: m.period_kind == PeriodKind::Tp,
+                hs: m.hs.clone(),
+                periods: m.periods.clone(),
+                values: m.values.clone(),
+            });
+        }
+        if let Content::Formulas = spec.content {
+            sheet.formulas = Some(
+                ctx.formula_rows()
+                    .iter()
+                    .map(|f| {
+                        [
+                            f.name.clone(),
+                            f.expression.clone(),
+                            f.unit.clone(),
+                            f.description.clone(),
+                        ]
+                    })
+                    .collect(),
+            );
+        }
+        doc.sheets.push(sheet);
+    }
+    doc
+}
+
+/// The `Variants` sheet of the document: one row per override.
+pub(super) fn variants_sheet(variants: &[(String, Vec<(String, TCell)>)]) -> SheetDoc {
+    SheetDoc {
+        name: super::variants::VARIANTS_SHEET.name.to_string(),
+        rows: Some(
+            variants
+                .iter()
+                .flat_map(|(name, overrides)| {
+                    overrides.iter().map(move |(k, v)| {
+                        vec![
+                            ("variant".to_string(), TCell::Text(name.clone())),
+                            ("key".to_string(), TCell::Text(k.clone())),
+                            ("value".to_string(), v.clone()),
+                        ]
+                    })
+                })
+                .collect(),
+        ),
+        ..SheetDoc::default()
+    }
+}
+
+/// A cell value of the laid-out workbook.
+fn value(v: &TCell) -> Option<Value> {
+    match v {
+        TCell::Number(x) => Some(Value::Number(*x)),
+        TCell::Text(t) => Some(Value::Text(t.clone())),
+        TCell::Bool(b) => Some(Value::Bool(*b)),
+        TCell::Blank => None,
+    }
+}
+
+/// Puts a row of texts from column A.
+fn header(s: &mut Sheet, row: u32, texts: &[&str]) {
+    for (c, t) in texts.iter().enumerate() {
+        s.set(row, c as u32, Value::Text((*t).to_string()));
+    }
+}
+
+/// Lays one sheet out as the reader expects it: the parameter table (`Key | Parameter |
+/// Value`), a blank row, then the list (header = the spec's column keys), the matrix (corner
+/// `Hs \ Tz` or `Hs \ Tp`) or the formula table. `spec` is `None` for a sheet the kind does
+/// not know (it is laid out as a list or formulas as given).
+fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>) -> Sheet {
+    let mut s = Sheet::new(doc.name.as_str());
+    let mut row = 0u32;
+    let has_params = spec.is_some_and(|sp| !param_rows(sp).is_empty()) || !doc.params.is_empty();
+    if has_params {
+        header(&mut s, row, &["Key", "Parameter", "Value", "Unit", "Note"]);
+        row += 1;
+        for (k, v) in &doc.params {
+            s.set(row, 0, Value::Text(k.clone()));
+            if let Some(v) = value(v) {
+                s.set(row, 2, v);
+            }
+            row += 1;
+        }
+        row += 1;
+    }
+    if let Some(rows) = &doc.rows {
+        let keys: Vec<String> = match spec.and_then(schema::list_of) {
+            Some(list) => list.columns.iter().map(|c| c.key.to_string()).collect(),
+            None => {
+                let mut keys: Vec<String> = Vec::new();
+                for (k, _) in rows.iter().flatten() {
+                    if !keys.contains(k) {
+                        keys.push(k.clone());
+                    }
+                }
+                keys
+            }
+        };
+        let keys_ref: Vec<&str> = keys.iter().map(String::as_str).collect();
+        header(&mut s, row, &keys_ref);
+        for r in rows {
+            row += 1;
+            for (k, v) in r {
+                let col = keys.iter().position(|x| x == k);
+                if let (Some(c), Some(v)) = (col, value(v)) {
+                    s.set(row, c as u32, v);
+                }
+            }
+        }
+    }
+    if let Some(m) = &doc.matrix {
+        let corner = if m.periods_are_tp {
+            "Hs \\ Tp"
+        } else {
+            "Hs \\ Tz"
+        };
+        s.set(row, 0, Value::Text(corner.into()));
+        for (j, p) in m.periods.iter().enumerate() {
+            s.set(row, 1 + j as u32, Value::Number(*p));
+        }
+        for (i, h) in m.hs.iter().enumerate() {
+            let r = row + 1 + i as u32;
+            s.set(r, 0, Value::Number(*h));
+            for (j, v) in m.values.get(i).into_iter().flatten().enumerate() {
+                if *v != 0.0 {
+                    s.set(r, 1 + j as u32, Value::Number(*v));
+                }
+            }
+        }
+    }
+    if let Some(fs) = &doc.formulas {
+        header(&mut s, row, &["Name", "Expression", "Unit", "Description"]);
+        for f in fs {
+            row += 1;
+            for (c, t) in f.iter().enumerate() {
+                if !t.is_empty() {
+                    s.set(row, c as u32, Value::Text(t.clone()));
+                }
+            }
+        }
+    }
+    s
+}
+
+/// The workbook an input document stands for, read by the same reader as a file.
+pub fn to_book(doc: &InputDoc, info: &KindInfo, path: PathBuf) -> Book {
+    let sheets = doc
+        .sheets
+        .iter()
+        .map(|d| {
+            let spec = info
+                .sheets
+                .iter()
+                .chain([&super::variants::VARIANTS_SHEET])
+                .find(|s| s.name.eq_ignore_ascii_case(&d.name));
+            lay_out(d, spec)
+        })
+        .collect();
+    Book {
+        path,
+        sheets,
+        side_files: doc
+            .side_files
+            .iter()
+            .map(|(k, p)| (k.clone(), p.clone()))
+            .collect(),
+    }
+}
