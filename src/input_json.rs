@@ -292,5 +292,10 @@ pub fn book(v: &J, path: std::path::PathBuf) -> Result<crate::workbook::Book, Ve
             ),
         )]);
     };
-    Ok(crate::kinds::inputs::to_book(&doc, kind.info(), path))
+    let specs: Vec<&crate::kinds::schema::SheetSpec> = kind
+        .sheets()
+        .iter()
+        .chain([&crate::kinds::variants::VARIANTS_SHEET])
+        .collect();
+    Ok(crate::kinds::inputs::to_book(&doc, &specs, path))
 }

@@ -606,24 +606,65 @@ fn the_charts_a_seakeeping_engineer_expects_are_in_the_result_workbooks() {
         assert!(lim.iter().all(|t| t.starts_with("Limiting Hs against")));
         let rao = charts(&op, "rao_used_chart");
         assert_eq!(rao.len(), 9, "{stem}: heave, pitch, roll per speed");
-        // every chart series has data cells on its sheet
+        // every series of the RAO charts is one heading's block of the rao_used table: ω
+        // ascending over its rows, the same heading on every row, numbers throughout
         let s = op
             .iter()
             .find(|s| s.name == "rao_used_chart")
             .expect("sheet");
+        let data = op.iter().find(|s| s.name == "rao_used").expect("table");
+        let at = |r: u32, c: u16| {
+            data.cells
+                .iter()
+                .find(|(rr, cc, _)| *rr == r && *cc == c)
+                .and_then(|(_, _, cell)| match cell.value {
+                    Out::Number(x) => Some(x),
+                    _ => None,
+                })
+        };
         for c in &s.charts {
-            for (_, col) in &c.series {
-                let n = s
-                    .cells
-                    .iter()
-                    .filter(|(r, cc, cell)| {
-                        cc == col
-                            && *r >= c.rows.0
-                            && *r <= c.rows.1
-                            && matches!(cell.value, Out::Number(_))
-                    })
-                    .count();
-                assert_eq!(n as u32, c.rows.1 - c.rows.0 + 1, "{stem}: {}", c.title);
+            assert_eq!(c.data_sheet.as_deref(), Some("rao_used"));
+            assert_eq!(c.series_rows.len(), c.series.len());
+            for ((label, col), (r0, r1)) in c.series.iter().zip(&c.series_rows) {
+                let heading = at(*r0, 1).expect("heading");
+                assert!(
+                    label.contains(&format!("μ {heading}°")),
+                    "{stem}: {label} vs {heading}"
+                );
+                for r in *r0..=*r1 {
+                    assert_eq!(at(r, 1), Some(heading), "{stem}: {} row {r}", c.title);
+                    assert!(at(r, *col).is_some(), "{stem}: {} row {r}", c.title);
+                }
+                assert!(at(*r1, c.x_col) > at(*r0, c.x_col), "ω ascending");
+                assert!(
+                    at(r1 + 1, 1) != Some(heading) || at(r1 + 1, c.x_col) < at(*r1, c.x_col),
+                    "the block ends at its last ω"
+                );
+            }
+        }
+        // the limiting-Hs charts read the limiting_hs sheet: each series one heading's periods
+        let s = op
+            .iter()
+            .find(|s| s.name == "limiting_hs_chart")
+            .expect("sheet");
+        let data = op.iter().find(|s| s.name == "limiting_hs").expect("table");
+        let text = |r: u32, c: u16| {
+            data.cells
+                .iter()
+                .find(|(rr, cc, _)| *rr == r && *cc == c)
+                .map(|(_, _, cell)| cell.value.clone())
+        };
+        for c in &s.charts {
+            for ((label, _), (r0, r1)) in c.series.iter().zip(&c.series_rows) {
+                let Some(Out::Number(h)) = text(*r0, 2) else {
+                    panic!("heading")
+                };
+                assert!(label.contains(&format!("μ {h}°")));
+                assert_eq!(text(*r1, 2), Some(Out::Number(h)));
+                let Some(Out::Text(mission)) = text(*r0, 0) else {
+                    panic!("mission")
+                };
+                assert!(c.title.contains(&mission), "{}: {mission}", c.title);
             }
         }
     }

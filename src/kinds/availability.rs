@@ -10,7 +10,7 @@ use super::schema::{
     self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
     Val, ANY, NONNEG, POS,
 };
-use super::sheets::{chart_grid_sheet, GridChart};
+use super::sheets::{block_chart_sheet, BlockChart};
 use super::ship::{
     location_scale, outside_hull, p, rao_grid, rao_headings, read_ship, validity_warnings,
     SHIP_ROWS,
@@ -517,8 +517,8 @@ impl Kind for Availability {
                     table("governing_acceleration", GOV_COLUMNS, gov),
                     Vec::new(),
                 ),
-                Part::Table(rao_table(o), Vec::new()),
                 Part::Sheet(rao_chart_sheet(case.speed_kn, o)),
+                Part::Table(rao_table(o), Vec::new()),
                 Part::Sheet(grid_sheet(
                     &case.incidence,
                     sc,
@@ -573,51 +573,48 @@ const RAO_COLUMNS: &[Col<RaoRow>] = &[
     }),
 ];
 
-/// Charts of the RAOs used against ω: heave, pitch and roll, both modes, a line per heading.
+/// Charts of the RAOs used against ω: heave, pitch and roll, both modes, a line per heading,
+/// drawn from the `rao_used` table (a block of rows per heading).
 fn rao_chart_sheet(speed_kn: f64, o: &Output) -> SheetOut {
     let v = trimmed(speed_kn, 3);
-    let chart = |title: &str, y: &str, col: &str, f: fn(&[Rao; 2]) -> f64| GridChart {
+    let n = rao_grid().len() as u32;
+    let col = |name: &str| RAO_COLUMNS.iter().position(|c| c.name == name).unwrap_or(0) as u16;
+    let chart = |title: &str, y: &str, column: &str| BlockChart {
         title: format!("{title} RAO at {v} kn"),
         y_title: y.into(),
-        column: format!("{col} [{}]", crate::kinds::units::of_name(col)),
+        x_col: col("omega_rad_s"),
         series: o
             .raos
             .iter()
-            .map(|(h, r)| {
+            .enumerate()
+            .map(|(k, (h, _))| {
+                let first = 1 + k as u32 * n;
                 (
                     format!("μ {}°", trimmed(*h, 4)),
-                    r.iter().map(|x| Some(f(x))).collect(),
+                    col(column),
+                    (first, first + n - 1),
                 )
             })
             .collect(),
     };
     let charts = vec![
-        chart("Heave", "heave amplitude (m per m)", "heave_amp_m_m", |r| {
-            r[0].heave.norm()
-        }),
-        chart(
-            "Pitch",
-            "pitch amplitude (deg per m)",
-            "pitch_amp_deg_m",
-            |r| r[0].pitch.norm().to_degrees(),
-        ),
+        chart("Heave", "heave amplitude (m per m)", "heave_amp_m_m"),
+        chart("Pitch", "pitch amplitude (deg per m)", "pitch_amp_deg_m"),
         chart(
             "Roll (without active stabilisation)",
             "roll amplitude (deg per m)",
             "roll_amp_deg_m",
-            |r| r[0].roll.norm().to_degrees(),
         ),
         chart(
             "Roll (with active stabilisation)",
             "roll amplitude (deg per m)",
             "roll_stabilised_amp_deg_m",
-            |r| r[1].roll.norm().to_degrees(),
         ),
     ];
-    chart_grid_sheet(
+    block_chart_sheet(
         "rao_used_chart",
-        "The closed-form RAOs the availability used (long-crested centre direction, amplitude per metre of wave amplitude, at midship) against the wave frequency ω; a line per heading μ (0° following, 90° beam, 180° head seas). The table rao_used gives ω_e beside every ω.",
-        ("omega_rad_s [rad/s]", &rao_grid()),
+        "The closed-form RAOs the availability used (long-crested centre direction, amplitude per metre of wave amplitude, at midship) against the wave frequency ω, from the table rao_used (the next sheet, with ω_e beside every ω); a line per heading μ (0° following, 90° beam, 180° head seas).",
+        "rao_used",
         "wave frequency ω (rad/s)",
         charts,
     )

@@ -14,9 +14,10 @@
 //! sheet, the input echo, the `Results` and `Log` sheets and the result document. Design
 //! variants ([`super::variants`]) call [`evaluate`] once per variant.
 
+use super::inputs::{self, InputDoc, MatrixDoc, SheetDoc};
 use super::schema::{self, Override, Params, Record, SheetSpec, Val};
 use super::sheets;
-pub use super::types::{Fmt, Notes, SideInput, SideMode};
+pub use super::types::{Detail, Fmt, Notes, SideInput, SideMode};
 use super::types::{KindInfo, ResultEntry, RunOutput, TCell, Table};
 use super::words::Word;
 use crate::engine::formulas::FormulaSet;
@@ -173,6 +174,7 @@ impl Chart {
             log_y: self.log_y,
             // beside the table, one column right of its last
             anchor: (self.anchor.0, t.columns.len() as u16 + 1),
+            series_rows: Vec::new(),
             data_sheet: None,
         }
     }
@@ -630,6 +632,18 @@ fn side_list(
 /// # Errors
 /// Every input problem found.
 pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
+    evaluate_with::<K>(book, overrides, Detail::Full)
+}
+
+/// [`evaluate`] with the detail wanted.
+///
+/// # Errors
+/// Every input problem found.
+pub fn evaluate_with<K: Kind>(
+    book: &Book,
+    overrides: &[Override],
+    detail: Detail,
+) -> Result<RunOutput, Vec<Problem>> {
     let info = &K::INFO;
     let keys: Vec<&'static str> = <K::Output as Reported>::RESULTS
         .iter()
@@ -639,7 +653,6 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
     let mut ctx = ReadCtx::new(book, overrides, info, vars)?;
     ctx.notes.warnings.extend(misspelt_sheets(book, info));
     let input = K::read(&mut ctx)?;
-    let inputs = super::inputs::from_ctx(&ctx, info);
     let mut notes = std::mem::take(&mut ctx.notes);
     let output = K::compute(&input, &mut notes)?;
     let mut report = K::report(&input, &output);
@@ -658,6 +671,21 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
         K::formula_inputs(&input, &mut q);
         let sheet = ctx.sheet_name("Formulas");
         sheets::append_formulas(&mut results, &q, set, (&ctx.formula_rows, &sheet))?;
+    }
+    if detail == Detail::Results {
+        return Ok(RunOutput {
+            faults,
+            results,
+            tables: Vec::new(),
+            warnings: notes.warnings,
+            log: notes.log,
+            workbook: Vec::new(),
+            headline: Vec::new(),
+            defaults: defaults_applied(&ctx.params, info),
+            variants: Vec::new(),
+            checks: report.checks,
+            inputs: InputDoc::default(),
+        });
     }
     let mut tables = Vec::new();
     let mut after = Vec::new();
@@ -735,8 +763,83 @@ pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutpu
         defaults: defaults_applied(&ctx.params, info),
         variants: Vec::new(),
         checks,
-        inputs,
+        inputs: input_doc(&ctx, info),
     })
+}
+
+/// The document of the base case as read by `ctx`.
+fn input_doc(ctx: &ReadCtx<'_>, info: &KindInfo) -> InputDoc {
+    let mut doc = InputDoc {
+        kind: info.name.to_string(),
+        ..InputDoc::default()
+    };
+    for spec in info.sheets {
+        let side = info.side_inputs.iter().find(|s| s.sheet() == spec.name);
+        let side_path = side.and_then(|s| ctx.side_file(s.name).map(|p| (s, p)));
+        if let Some((s, p)) = side_path {
+            if matches!(s.mode, SideMode::Streamed(_)) {
+                doc.side_files.push((s.name.to_string(), p.to_path_buf()));
+                continue;
+            }
+        }
+        if ctx.book.sheet(spec.name).is_none() && side_path.is_none() {
+            continue;
+        }
+        let mut sheet = SheetDoc {
+            name: spec.name.to_string(),
+            ..SheetDoc::default()
+        };
+        for r in inputs::param_rows(spec) {
+            if let schema::Row::Param(p) = r {
+                if let (Some(v), Some(schema::Origin::Cell(..))) =
+                    (ctx.params.get(p.key), ctx.params.origin(p.key))
+                {
+                    sheet.params.push((p.key.to_string(), inputs::entered(v)));
+                }
+            }
+        }
+        if let Some(list) = schema::list_of(spec) {
+            let rows = ctx
+                .list(spec.name)
+                .iter()
+                .map(|rec| {
+                    list.columns
+                        .iter()
+                        .filter_map(|c| match rec.values.get(c.key) {
+                            Some(Some(v)) => Some((c.key.to_string(), inputs::entered(v))),
+                            _ => None,
+                        })
+                        .collect()
+                })
+                .collect();
+            sheet.rows = Some(rows);
+        }
+        if let Some(m) = ctx.matrix_of(spec.name) {
+            sheet.matrix = Some(MatrixDoc {
+                periods_are_tp: m.period_kind == crate::workbook::tables::PeriodKind::Tp,
+                hs: m.hs.clone(),
+                periods: m.periods.clone(),
+                values: m.values.clone(),
+            });
+        }
+        if let schema::Content::Formulas = spec.content {
+            sheet.formulas = Some(
+                ctx.formula_rows()
+                    .iter()
+                    .map(|f| {
+                        [
+                            f.name.clone(),
+                            f.expression.clone(),
+                            f.unit.clone(),
+                            f.description.clone(),
+                        ]
+                    })
+                    .collect(),
+            );
+        }
+        doc.sheets.push(sheet);
+    }
+    doc
 }
 
 /// The input keys that took their default, with the value taken, in the kind's order.
@@ -756,7 +859,7 @@ pub const DATA_SHEET_PRINT_ROWS: u32 = 60;
 /// result prints in tens of pages, not hundreds.
 fn mark_data_sheet(s: &mut SheetOut) {
     let rows = s.cells.iter().map(|(r, _, _)| *r).max().unwrap_or(0);
-    if rows > 250 {
+    if rows > 250 && s.print_rows.is_none() {
         s.print_rows = Some(DATA_SHEET_PRINT_ROWS);
     }
 }

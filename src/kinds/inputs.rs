@@ -3,10 +3,8 @@
 //! `inputs` is this document; [`to_book`] lays it out as a workbook in the reader's layout,
 //! so that the same reader, defaults and checks apply to it as to a workbook.
 
-use super::driver::ReadCtx;
-use super::schema::{self, Content, Origin, Row, SheetSpec, Val};
-use super::types::{KindInfo, TCell};
-use crate::workbook::tables::PeriodKind;
+use super::schema::{self, Content, Row, SheetSpec, Val};
+use crate::workbook::write::Out as TCell;
 use crate::workbook::{Book, Sheet, Value};
 use std::path::PathBuf;
 
@@ -53,7 +51,7 @@ pub struct InputDoc {
 }
 
 /// A value as entered: switches as booleans, words in their canonical spelling.
-fn entered(v: &Val) -> TCell {
+pub(super) fn entered(v: &Val) -> TCell {
     match v {
         Val::Num(x) => TCell::Number(*x),
         Val::Bool(b) => TCell::Bool(*b),
@@ -63,92 +61,17 @@ fn entered(v: &Val) -> TCell {
 }
 
 /// The parameter rows of a sheet's spec.
-fn param_rows(spec: &SheetSpec) -> &'static [Row] {
+pub(super) fn param_rows(spec: &SheetSpec) -> &'static [Row] {
     match spec.content {
         Content::Params(rows, _) | Content::ParamsMatrix(rows, _) => rows,
         _ => &[],
     }
 }
 
-/// The document of the base case as read by `ctx`.
-pub(super) fn from_ctx(ctx: &ReadCtx<'_>, info: &KindInfo) -> InputDoc {
-    let mut doc = InputDoc {
-        kind: info.name.to_string(),
-        ..InputDoc::default()
-    };
-    for spec in info.sheets {
-        let side = info.side_inputs.iter().find(|s| s.sheet() == spec.name);
-        let side_path = side.and_then(|s| ctx.side_file(s.name).map(|p| (s, p)));
-        if let Some((s, p)) = side_path {
-            if matches!(s.mode, super::types::SideMode::Streamed(_)) {
-                doc.side_files.push((s.name.to_string(), p.to_path_buf()));
-                continue;
-            }
-        }
-        if ctx.book.sheet(spec.name).is_none() && side_path.is_none() {
-            continue;
-        }
-        let mut sheet = SheetDoc {
-            name: spec.name.to_string(),
-            ..SheetDoc::default()
-        };
-        for r in param_rows(spec) {
-            if let Row::Param(p) = r {
-                if let (Some(v), Some(Origin::Cell(..))) =
-                    (ctx.params.get(p.key), ctx.params.origin(p.key))
-                {
-                    sheet.params.push((p.key.to_string(), entered(v)));
-                }
-            }
-        }
-        if let Some(list) = schema::list_of(spec) {
-            let rows = ctx
-                .list(spec.name)
-                .iter()
-                .map(|rec| {
-                    list.columns
-                        .iter()
-                        .filter_map(|c| match rec.values.get(c.key) {
-                            Some(Some(v)) => Some((c.key.to_string(), entered(v))),
-                            _ => None,
-                        })
-                        .collect()
-                })
-                .collect();
-            sheet.rows = Some(rows);
-        }
-        if let Some(m) = ctx.matrix_of(spec.name) {
-            sheet.matrix = Some(MatrixDoc {
-                periods_are_tp: m.period_kind == PeriodKind::Tp,
-                hs: m.hs.clone(),
-                periods: m.periods.clone(),
-                values: m.values.clone(),
-            });
-        }
-        if let Content::Formulas = spec.content {
-            sheet.formulas = Some(
-                ctx.formula_rows()
-                    .iter()
-                    .map(|f| {
-                        [
-                            f.name.clone(),
-                            f.expression.clone(),
-                            f.unit.clone(),
-                            f.description.clone(),
-                        ]
-                    })
-                    .collect(),
-            );
-        }
-        doc.sheets.push(sheet);
-    }
-    doc
-}
-
-/// The `Variants` sheet of the document: one row per override.
-pub(super) fn variants_sheet(variants: &[(String, Vec<(String, TCell)>)]) -> SheetDoc {
+/// The `Variants` sheet (named `name`) of the document: one row per override.
+pub(super) fn variants_sheet(name: &str, variants: &[(String, Vec<(String, TCell)>)]) -> SheetDoc {
     SheetDoc {
-        name: super::variants::VARIANTS_SHEET.name.to_string(),
+        name: name.to_string(),
         rows: Some(
             variants
                 .iter()
@@ -263,16 +186,16 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>) -> Sheet {
     s
 }
 
-/// The workbook an input document stands for, read by the same reader as a file.
-pub fn to_book(doc: &InputDoc, info: &KindInfo, path: PathBuf) -> Book {
+/// The workbook an input document stands for, read by the same reader as a file; `specs`
+/// are the sheets the kind reads (the `Variants` sheet included).
+pub fn to_book(doc: &InputDoc, specs: &[&SheetSpec], path: PathBuf) -> Book {
     let sheets = doc
         .sheets
         .iter()
         .map(|d| {
-            let spec = info
-                .sheets
+            let spec = specs
                 .iter()
-                .chain([&super::variants::VARIANTS_SHEET])
+                .copied()
                 .find(|s| s.name.eq_ignore_ascii_case(&d.name));
             lay_out(d, spec)
         })

@@ -63,13 +63,26 @@ pub trait AnyKind: Sync {
         &self,
         book: &Book,
         overrides: &[variants::Override],
+    ) -> Result<RunOutput, Vec<Problem>> {
+        self.evaluate_with(book, overrides, types::Detail::Full)
+    }
+    /// [`AnyKind::evaluate`] with the detail wanted: a design variant needs its results,
+    /// not its workbook.
+    ///
+    /// # Errors
+    /// Every input problem found.
+    fn evaluate_with(
+        &self,
+        book: &Book,
+        overrides: &[variants::Override],
+        detail: types::Detail,
     ) -> Result<RunOutput, Vec<Problem>>;
     /// Runs the base case and every variant of the optional `Variants` sheet.
     ///
     /// # Errors
     /// Every input problem found (a variant's problems are prefixed with its name).
     fn run(&self, book: &Book) -> Result<RunOutput, Vec<Problem>> {
-        let mut out = variants::run_with_variants(book, &|b, o| self.evaluate(b, o))?;
+        let mut out = variants::run_with_variants(book, &|b, o, d| self.evaluate_with(b, o, d))?;
         driver::finish(&mut out, self.info());
         Ok(out)
     }
@@ -87,12 +100,13 @@ impl<K: Kind> AnyKind for K {
             .map(|r| r.key)
             .collect()
     }
-    fn evaluate(
+    fn evaluate_with(
         &self,
         book: &Book,
         overrides: &[variants::Override],
+        detail: types::Detail,
     ) -> Result<RunOutput, Vec<Problem>> {
-        driver::evaluate::<K>(book, overrides)
+        driver::evaluate_with::<K>(book, overrides, detail)
     }
     fn template(&self) -> Vec<SheetOut> {
         K::template()

@@ -11,7 +11,7 @@ use super::schema::{
     self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Record, Row,
     SheetSpec, Ty, Val, ANY, NONNEG, POS,
 };
-use super::sheets::{chart_grid_sheet, table_sheet, GridChart};
+use super::sheets::{block_chart_sheet, table_sheet, BlockChart};
 use super::ship::{
     location_scale, outside_hull, p, rao_grid, rao_headings, read_ship, ship_rows_for,
     validity_warnings, SHIP_ROWS,
@@ -1332,8 +1332,8 @@ impl Kind for Operability {
                 ),
                 Part::Shown(limiting, limits_sheet),
                 Part::Sheet(limiting_chart_sheet(&groups, case, &o.r, pk)),
-                Part::Table(rao_table(o), Vec::new()),
                 Part::Sheet(rao_chart_sheet(case, o)),
+                Part::Table(rao_table(o), Vec::new()),
                 Part::Sheet(grid),
                 Part::Table(
                     table("operability_by_speed", &by_speed_columns(), by_speed),
@@ -1608,6 +1608,7 @@ fn chart_sheet(
             rows: (top + 1, top + n),
             log_y: false,
             anchor: (top + 2 + n + 28 * g as u32, 0),
+            series_rows: Vec::new(),
             data_sheet: None,
         });
     }
@@ -1647,98 +1648,101 @@ const RAO_USED_COLUMNS: &[Col<RaoUsedRow>] = &[
     Col::new("roll_amp_deg_m", |r| num(r.4[2].norm().to_degrees())),
 ];
 
-/// Charts of the RAOs used against ω, per speed: heave, pitch and roll, a line per heading.
+/// Charts of the RAOs used against ω, per speed: heave, pitch and roll, a line per heading,
+/// drawn from the `rao_used` table (a block of rows per speed and heading, in that order).
 fn rao_chart_sheet(case: &OperabilityCase, o: &Output) -> SheetOut {
     let source = match case.motions {
         MotionSource::ClosedForm => "closed-form RAOs",
         MotionSource::External(_) => "RAOs of the external table (interpolated, moved to midship)",
     };
+    let n = rao_grid().len() as u32;
+    let col = |name: &str| {
+        RAO_USED_COLUMNS
+            .iter()
+            .position(|c| c.name == name)
+            .unwrap_or(0) as u16
+    };
     let mut charts = Vec::new();
     for (speed, _) in &case.speeds {
         let v = crate::kinds::scatter::trimmed(*speed, 3);
-        let mut chart = |title: &str, y: &str, col: &str, f: fn(&Motions) -> f64| {
-            charts.push(GridChart {
+        for (title, y, column) in [
+            ("Heave", "heave amplitude (m per m)", "heave_amp_m_m"),
+            ("Pitch", "pitch amplitude (deg per m)", "pitch_amp_deg_m"),
+            ("Roll", "roll amplitude (deg per m)", "roll_amp_deg_m"),
+        ] {
+            let series = o
+                .raos
+                .iter()
+                .enumerate()
+                .filter(|(_, (s, _, _))| s == speed)
+                .map(|(b, (_, h, _))| {
+                    let first = 1 + b as u32 * n;
+                    let label = format!("μ {}°", crate::kinds::scatter::trimmed(*h, 4));
+                    (label, col(column), (first, first + n - 1))
+                })
+                .collect();
+            charts.push(BlockChart {
                 title: format!("{title} RAO at {v} kn"),
                 y_title: y.into(),
-                column: format!("{col} [{}]", crate::kinds::units::of_name(col)),
-                series: o
-                    .raos
-                    .iter()
-                    .filter(|(s, _, _)| s == speed)
-                    .map(|(_, h, r)| {
-                        let label = format!("μ {}°", crate::kinds::scatter::trimmed(*h, 4));
-                        (label, r.iter().map(|(_, m)| Some(f(m))).collect())
-                    })
-                    .collect(),
+                x_col: col("omega_rad_s"),
+                series,
             });
-        };
-        chart("Heave", "heave amplitude (m per m)", "heave_amp_m_m", |m| {
-            m[0].norm()
-        });
-        chart(
-            "Pitch",
-            "pitch amplitude (deg per m)",
-            "pitch_amp_deg_m",
-            |m| m[1].norm().to_degrees(),
-        );
-        chart(
-            "Roll",
-            "roll amplitude (deg per m)",
-            "roll_amp_deg_m",
-            |m| m[2].norm().to_degrees(),
-        );
+        }
     }
-    let note = format!("The {source} the operability used (centre direction of the spreading, amplitude per metre of wave amplitude, at midship on the centreline) against the wave frequency ω; a line per heading μ (0° following, 90° beam, 180° head seas). The table rao_used gives ω_e beside every ω.");
-    chart_grid_sheet(
+    let note = format!("The {source} the operability used (centre direction of the spreading, amplitude per metre of wave amplitude, at midship on the centreline) against the wave frequency ω, from the table rao_used (the next sheet, with ω_e beside every ω); a line per heading μ (0° following, 90° beam, 180° head seas).");
+    block_chart_sheet(
         "rao_used_chart",
         &note,
-        ("omega_rad_s [rad/s]", &rao_grid()),
+        "rao_used",
         "wave frequency ω (rad/s)",
         charts,
     )
 }
 
 /// Limiting Hs against the period, one chart per mission (and "all") and speed with a line
-/// per heading, each beside its data; an unbounded limit is a gap in its line.
+/// per heading, drawn from the `limiting_hs` sheet (rows by mission, speed, heading and
+/// swept period); an unbounded limit is a blank cell there, a gap in its line.
 fn limiting_chart_sheet(
     groups: &[String],
     case: &OperabilityCase,
     r: &Computed,
     pk: &str,
 ) -> SheetOut {
-    let swept: Vec<usize> = (0..case.periods.len())
-        .filter(|t| r.columns.get(*t).copied().unwrap_or(false))
-        .collect();
-    let periods: Vec<f64> = swept.iter().map(|t| case.periods[*t]).collect();
+    let nt = r.columns.iter().filter(|c| **c).count() as u32;
+    let (nv, nh) = (case.speeds.len(), case.headings.len());
+    let col = |name: &str| {
+        limit_columns()
+            .iter()
+            .position(|c| c.name == name)
+            .unwrap_or(0) as u16
+    };
     let mut charts = Vec::new();
     for (g, name) in groups.iter().enumerate() {
         for (v, (speed, _)) in case.speeds.iter().enumerate() {
             let speed = crate::kinds::scatter::trimmed(*speed, 3);
-            charts.push(GridChart {
+            let series = case
+                .headings
+                .iter()
+                .enumerate()
+                .map(|(h, (heading, _))| {
+                    let first = 1 + ((g * nv + v) * nh + h) as u32 * nt;
+                    let label = format!("μ {}°", crate::kinds::scatter::trimmed(*heading, 4));
+                    (label, col("hs_lim_m"), (first, first + nt - 1))
+                })
+                .collect();
+            charts.push(BlockChart {
                 title: format!("Limiting Hs against {pk}: {name}, {speed} kn"),
                 y_title: "limiting Hs (m)".into(),
-                column: "hs_lim_m [m]".into(),
-                series: case
-                    .headings
-                    .iter()
-                    .enumerate()
-                    .map(|(h, (heading, _))| {
-                        let label = format!("μ {}°", crate::kinds::scatter::trimmed(*heading, 4));
-                        (
-                            label,
-                            swept.iter().map(|t| r.limits[g][v][h][*t].hs).collect(),
-                        )
-                    })
-                    .collect(),
+                x_col: col("period_s"),
+                series,
             });
         }
     }
-    let note = format!("Limiting significant wave height against {pk} for every mission and speed, one line per heading μ (0° following, 90° beam, 180° head seas). A gap is an unbounded limit (no criterion limits Hs within 2 × the largest Hs of the scatter); only periods with probability are computed.");
-    let x = format!("{} [s]", pk.to_lowercase());
-    chart_grid_sheet(
+    let note = format!("Limiting significant wave height against {pk} for every mission and speed, one line per heading μ (0° following, 90° beam, 180° head seas), from the table limiting_hs (the previous sheet). A gap is an unbounded limit (no criterion limits Hs within 2 × the largest Hs of the scatter); only periods with probability are computed.");
+    block_chart_sheet(
         "limiting_hs_chart",
         &note,
-        (&x, &periods),
+        "limiting_hs",
         &format!("{pk} (s)"),
         charts,
     )

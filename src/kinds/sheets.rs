@@ -403,10 +403,10 @@ pub fn describe_sheet(s: &SheetOut) -> String {
         1 => ", with a chart".into(),
         n => format!(", with {n} charts"),
     };
-    let data = if s.print_rows.is_some() {
-        "; a data sheet: prints its first rows only"
-    } else {
-        ""
+    let data = match (s.print_rows.is_some(), s.charts.is_empty()) {
+        (true, false) => "; prints its charts, the data below them stays on screen",
+        (true, true) => "; a data sheet: prints its first rows only",
+        _ => "",
     };
     format!("table of {rows} rows × {cols} columns{charts}{data}")
 }
@@ -632,93 +632,53 @@ pub fn result_cell(r: &ResultEntry) -> (CellOut, String) {
     (cell, note)
 }
 
-/// One chart of a [`chart_grid_sheet`]: lines of y against the sheet's shared x values.
-pub struct GridChart {
+/// One line chart of a [`block_chart_sheet`]: series that are blocks of rows of a long table.
+pub struct BlockChart {
     /// Chart title (with the condition).
     pub title: String,
     /// Y-axis title with its unit.
     pub y_title: String,
-    /// The header of the data columns, e.g. `hs_lim_m [m]`.
-    pub column: String,
-    /// One line per series: its name and a value per x (`None` = a gap).
-    pub series: Vec<(String, Vec<Option<f64>>)>,
+    /// The table column of the x values.
+    pub x_col: u16,
+    /// One line per series: its name, the table column of its values and its rows (first,
+    /// last) on the table's sheet.
+    pub series: Vec<(String, u16, (u32, u32))>,
 }
 
-/// A sheet of line charts two abreast at the top (in view when it opens), each with its
-/// data block below: the x column, then one column per series.
-///
-/// `x` is the shared x column's header and values, `x_title` the axes' x title.
-pub fn chart_grid_sheet(
+/// A sheet of line charts two abreast (in view when it opens), drawn from the rows of the
+/// table on sheet `data` (each series a block of its rows), so that no number is written
+/// twice. It prints its charts.
+pub fn block_chart_sheet(
     name: &str,
     note: &str,
-    x: (&str, &[f64]),
+    data: &str,
     x_title: &str,
-    charts: Vec<GridChart>,
+    charts: Vec<BlockChart>,
 ) -> SheetOut {
-    use crate::workbook::format::significant;
     let mut s = SheetOut::new(name);
     s.put(0, 0, CellOut::new(note, Fill::Guidance));
-    let n = x.1.len() as u32;
-    let mut top = 2 + 16 * (charts.len() as u32).div_ceil(2);
-    let mut outs = Vec::new();
-    for (i, ch) in charts.into_iter().enumerate() {
-        s.put(
-            top,
-            0,
-            CellOut::new(ch.title.as_str(), Fill::Guidance).bold(),
-        );
-        s.put(top + 1, 0, CellOut::new(x.0, Fill::Guidance).bold());
-        for (k, v) in x.1.iter().enumerate() {
-            let cell = CellOut::new(*v, Fill::Guidance)
-                .bold()
-                .format(significant(*v));
-            s.put(top + 2 + k as u32, 0, cell);
-        }
-        let mut series = Vec::new();
-        for (j, (label, ys)) in ch.series.iter().enumerate() {
-            let c = 1 + j as u16;
-            let head = format!("{} {label}", ch.column);
-            s.put(top + 1, c, CellOut::new(head, Fill::Guidance).bold());
-            for (k, y) in ys.iter().enumerate() {
-                let cell = match y.filter(|y| y.is_finite()) {
-                    Some(y) => CellOut::new(y, Fill::Result).format(significant(y)),
-                    None => CellOut::new(Out::Blank, Fill::Result),
-                };
-                s.put(top + 2 + k as u32, c, cell);
+    let n = charts.len() as u32;
+    s.charts = charts
+        .into_iter()
+        .enumerate()
+        .map(|(i, ch)| {
+            let rows = ch.series.first().map_or((1, 1), |(_, _, r)| *r);
+            ChartOut {
+                kind: crate::workbook::write::ChartKind::Lines,
+                title: ch.title,
+                x_title: x_title.to_string(),
+                y_title: ch.y_title,
+                x_col: ch.x_col,
+                series: ch.series.iter().map(|(l, c, _)| (l.clone(), *c)).collect(),
+                rows,
+                log_y: false,
+                // 480 × 288 px: 8 default columns, 15 rows
+                anchor: (2 + 16 * (i as u32 / 2), 8 * (i % 2) as u16),
+                series_rows: ch.series.iter().map(|(_, _, r)| *r).collect(),
+                data_sheet: Some(data.to_string()),
             }
-            series.push((label.clone(), c));
-        }
-        outs.push(ChartOut {
-            kind: crate::workbook::write::ChartKind::Lines,
-            title: ch.title,
-            x_title: x_title.to_string(),
-            y_title: ch.y_title,
-            x_col: 0,
-            series,
-            rows: (top + 2, top + 1 + n),
-            log_y: false,
-            anchor: (2 + 16 * (i as u32 / 2), (i % 2) as u16),
-            data_sheet: None,
-        });
-        top += n + 3;
-    }
-    s.fit_widths();
-    // the right-hand chart starts at the first column past the left one's 480 px (about 70
-    // characters of the fitted widths)
-    let width = |c: u16| {
-        s.widths
-            .iter()
-            .find(|(w, _)| *w == c)
-            .map_or(8.43, |(_, w)| *w)
-    };
-    let (mut right, mut w) = (0u16, 0.0);
-    while w < 72.0 && right < 200 {
-        w += width(right);
-        right += 1;
-    }
-    for ch in &mut outs {
-        ch.anchor.1 *= right;
-    }
-    s.charts = outs;
+        })
+        .collect();
+    s.print_rows = Some(2 + 16 * n.div_ceil(2));
     s
 }

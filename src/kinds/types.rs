@@ -42,6 +42,16 @@ pub struct ResultEntry {
     pub format: Fmt,
 }
 
+/// How much of a run's output to build.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Detail {
+    /// Everything: results, tables, the result workbook, the input echo.
+    Full,
+    /// The results, warnings and faults only (a design variant): no tables, no workbook, no
+    /// input echo.
+    Results,
+}
+
 /// What a run produces.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunOutput {

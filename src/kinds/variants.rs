@@ -196,7 +196,8 @@ pub fn column_name(variant: &str) -> String {
 }
 
 /// How one case of a workbook is evaluated: the workbook and a variant's overrides.
-pub type Evaluate<'a> = dyn Fn(&Book, &[Override]) -> Result<RunOutput, Vec<Problem>> + Sync + 'a;
+pub type Evaluate<'a> =
+    dyn Fn(&Book, &[Override], super::types::Detail) -> Result<RunOutput, Vec<Problem>> + Sync + 'a;
 
 /// Runs the base case and every variant of a workbook.
 ///
@@ -205,7 +206,7 @@ pub type Evaluate<'a> = dyn Fn(&Book, &[Override]) -> Result<RunOutput, Vec<Prob
 /// name).
 pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutput, Vec<Problem>> {
     let variants = read(book);
-    let base = evaluate(book, &[]);
+    let base = evaluate(book, &[], super::types::Detail::Full);
     let (variants, mut base) = match (variants, base) {
         (Ok(v), Ok(b)) => (v, b),
         (v, b) => {
@@ -230,9 +231,10 @@ pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutp
             (name.clone(), overrides)
         })
         .collect();
-    base.inputs
-        .sheets
-        .push(super::inputs::variants_sheet(&base.variants));
+    base.inputs.sheets.push(super::inputs::variants_sheet(
+        VARIANTS_SHEET.name,
+        &base.variants,
+    ));
     let table = comparison(&variants, &base, &outs);
     for ((name, _), o) in variants.iter().zip(&outs) {
         base.faults
@@ -296,16 +298,10 @@ fn run_variants(
 ) -> Result<Vec<RunOutput>, Vec<Problem>> {
     let runs: Vec<Result<RunOutput, Vec<Problem>>> = variants
         .par_iter()
-        // Only a variant's results, faults and warnings are compared: its workbook and tables
-        // are dropped at once, so 200 variants of a 100 × 100 scatter stay within the
-        // memory budget (docs/RELIABILITY.md §4).
-        .map(|(_, o)| {
-            evaluate(book, o).map(|mut r| {
-                r.workbook = Vec::new();
-                r.tables = Vec::new();
-                r
-            })
-        })
+        // Only a variant's results, faults and warnings are compared: its workbook, tables and
+        // input echo are never built, so 200 variants of a 100 × 100 scatter stay within the
+        // memory budget (docs/RELIABILITY.md §4) and cost their models only.
+        .map(|(_, o)| evaluate(book, o, super::types::Detail::Results))
         .collect();
     let mut problems = Vec::new();
     let mut outs = Vec::new();

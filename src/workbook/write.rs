@@ -166,6 +166,9 @@ pub struct ChartOut {
     pub log_y: bool,
     /// Zero-based anchor cell (row, column).
     pub anchor: (u32, u16),
+    /// Per series its own rows (first, last), for a long table where each series is a block
+    /// of rows; empty: every series spans `rows`.
+    pub series_rows: Vec<(u32, u32)>,
     /// The sheet the series are read from (`None`: the chart's own sheet).
     pub data_sheet: Option<String>,
 }
@@ -375,12 +378,13 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
         chart.y_axis().set_min(0.0);
     }
     let sheet = ch.data_sheet.as_deref().unwrap_or(sheet);
-    for (name, col) in &ch.series {
+    for (i, (name, col)) in ch.series.iter().enumerate() {
+        let (r0, r1) = ch.series_rows.get(i).copied().unwrap_or(ch.rows);
         chart
             .add_series()
             .set_name(name.as_str())
-            .set_categories((sheet, ch.rows.0, ch.x_col, ch.rows.1, ch.x_col))
-            .set_values((sheet, ch.rows.0, *col, ch.rows.1, *col));
+            .set_categories((sheet, r0, ch.x_col, r1, ch.x_col))
+            .set_values((sheet, r0, *col, r1, *col));
     }
     chart
 }
@@ -393,7 +397,21 @@ fn print_setup(ws: &mut rust_xlsxwriter::Worksheet, s: &SheetOut) -> Result<(), 
     ws.set_landscape();
     ws.set_header("&L&F&R&A");
     ws.set_footer("&CPage &P of &N");
-    let last_col = s.cells.iter().map(|(_, c, _)| *c).max().unwrap_or(0);
+    // the charts are part of the page: a 480 px chart reaches 7.5 default columns (64 px)
+    // right of its anchor, a 640 px radar chart 10
+    let last_chart_col = s
+        .charts
+        .iter()
+        .map(|c| c.anchor.1 + if c.kind == ChartKind::Radar { 9 } else { 7 })
+        .max()
+        .unwrap_or(0);
+    let last_col = s
+        .cells
+        .iter()
+        .map(|(_, c, _)| *c)
+        .max()
+        .unwrap_or(0)
+        .max(last_chart_col);
     if last_col < 16 {
         ws.set_print_fit_to_pages(1, 0);
     } else {
