@@ -286,11 +286,13 @@ fn commit_outputs(
     inputs: &[&Path],
     workbook: Option<(&Path, Vec<u8>)>,
     json: Option<&str>,
-    doc: &J,
+    doc: Option<&J>,
 ) -> Result<(), String> {
-    let text = match json {
-        Some(_) => Some(json_bytes(doc).map_err(|_| "cannot serialise the JSON".to_string())?),
-        None => None,
+    let text = match (json, doc) {
+        (Some(_), Some(doc)) => {
+            Some(json_bytes(doc).map_err(|_| "cannot serialise the JSON".to_string())?)
+        }
+        _ => None,
     };
     let mut set = OutputSet::new(inputs);
     if let Some((p, bytes)) = workbook {
@@ -334,8 +336,13 @@ fn execute(
         }
         book.side_files.insert((*name).into(), path.clone());
     }
+    // the input echo only for a JSON document
+    let detail = match a.json {
+        Some(_) => kinds::types::Detail::Full,
+        None => kinds::types::Detail::Workbook,
+    };
     let result = kind
-        .run(&book)
+        .run_with(&book, detail)
         .map_err(|p| Failure::Input(Some(kind.name()), p))?;
     if !result.faults.is_empty() {
         return Err(Failure::Internal(format!(
@@ -373,7 +380,7 @@ fn run(a: &RunArgs<'_>) -> ExitCode {
                 "warnings": [],
                 "errors": problems,
             });
-            if let Err(e) = commit_outputs(&inputs, None, a.json, &doc) {
+            if let Err(e) = commit_outputs(&inputs, None, a.json, Some(&doc)) {
                 eprintln!("error: {e}");
                 return ExitCode::from(1);
             }
@@ -404,7 +411,8 @@ fn succeeded(
             eprintln!("warning: {w}");
         }
     }
-    let doc = success_json(kind, a.input, result);
+    // the JSON document only when asked for
+    let doc = a.json.map(|_| success_json(kind, a.input, result));
     let workbook = match path {
         Some(p) => match to_bytes(&result.workbook) {
             Ok(b) => Some((p, b)),
@@ -439,7 +447,7 @@ fn succeeded(
             return ExitCode::from(1);
         }
     }
-    if let Err(e) = commit_outputs(inputs, workbook, a.json, &doc) {
+    if let Err(e) = commit_outputs(inputs, workbook, a.json, doc.as_ref()) {
         for d in &created {
             let _ = std::fs::remove_dir(d);
         }

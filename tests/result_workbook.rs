@@ -708,3 +708,29 @@ fn the_charts_a_seakeeping_engineer_expects_are_in_the_result_workbooks() {
         "conditional colour scale written"
     );
 }
+
+#[test]
+fn a_chart_with_a_line_per_heading_draws_at_most_about_seven() {
+    use seakeep::kinds::sheets::chart_headings;
+    let every_15: Vec<f64> = (0..13).map(|i| 15.0 * f64::from(i)).collect();
+    let drawn: Vec<f64> = chart_headings(&every_15)
+        .iter()
+        .map(|i| every_15[*i])
+        .collect();
+    assert_eq!(drawn, vec![0.0, 45.0, 90.0, 135.0, 180.0]);
+    let few = [0.0, 30.0, 60.0];
+    assert_eq!(chart_headings(&few), vec![0, 1, 2]);
+    let every_10: Vec<f64> = (0..36).map(|i| 10.0 * f64::from(i)).collect();
+    let d = chart_headings(&every_10);
+    assert!(d.len() <= 9 && d.len() >= 3, "{d:?}");
+    let odd: Vec<f64> = (0..20).map(|i| 7.0 + 17.0 * f64::from(i)).collect();
+    let d = chart_headings(&odd);
+    assert!(d.len() <= 7 && d.len() >= 3, "{d:?}");
+    // the operability example's charts follow it; its tables keep every heading
+    let op = result_sheets(&common::root().join("workbooks/operability_frigate.xlsx"));
+    let rao = op
+        .iter()
+        .find(|s| s.name == "rao_used_chart")
+        .expect("sheet");
+    assert!(rao.charts.iter().all(|c| c.series.len() == 5));
+}

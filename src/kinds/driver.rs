@@ -284,6 +284,12 @@ pub trait Kind: Sync + 'static {
     /// The leading results, tables, charts and own sheets.
     fn report(input: &Self::Input, out: &Self::Output) -> Report;
 
+    /// What a design variant needs of [`Kind::report`]: its leading results and checks (by
+    /// default the whole report; a kind with large tables builds only these).
+    fn report_results(input: &Self::Input, out: &Self::Output) -> Report {
+        Self::report(input, out)
+    }
+
     /// Adjusts the formula variables taken from the inputs (e.g. a value normalised by the
     /// model); by default the values used as read.
     fn formula_inputs(_input: &Self::Input, _q: &mut Quantities) {}
@@ -655,7 +661,10 @@ pub fn evaluate_with<K: Kind>(
     let input = K::read(&mut ctx)?;
     let mut notes = std::mem::take(&mut ctx.notes);
     let output = K::compute(&input, &mut notes)?;
-    let mut report = K::report(&input, &output);
+    let mut report = match detail {
+        Detail::Results => K::report_results(&input, &output),
+        Detail::Full | Detail::Workbook => K::report(&input, &output),
+    };
     let mut results = std::mem::take(&mut report.leading);
     let n_leading = results.len();
     results.extend(
@@ -763,7 +772,10 @@ pub fn evaluate_with<K: Kind>(
         defaults: defaults_applied(&ctx.params, info),
         variants: Vec::new(),
         checks,
-        inputs: input_doc(&ctx, info),
+        inputs: match detail {
+            Detail::Full => input_doc(&ctx, info),
+            Detail::Workbook | Detail::Results => InputDoc::default(),
+        },
     })
 }
 

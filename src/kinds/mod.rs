@@ -82,7 +82,16 @@ pub trait AnyKind: Sync {
     /// # Errors
     /// Every input problem found (a variant's problems are prefixed with its name).
     fn run(&self, book: &Book) -> Result<RunOutput, Vec<Problem>> {
-        let mut out = variants::run_with_variants(book, &|b, o, d| self.evaluate_with(b, o, d))?;
+        self.run_with(book, types::Detail::Full)
+    }
+    /// [`AnyKind::run`] with the detail wanted of the base case (`Full` or `Workbook`; the
+    /// variants always build their results only).
+    ///
+    /// # Errors
+    /// Every input problem found.
+    fn run_with(&self, book: &Book, detail: types::Detail) -> Result<RunOutput, Vec<Problem>> {
+        let mut out =
+            variants::run_with_variants(book, detail, &|b, o, d| self.evaluate_with(b, o, d))?;
         driver::finish(&mut out, self.info());
         Ok(out)
     }

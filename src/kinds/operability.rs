@@ -1287,6 +1287,14 @@ impl Kind for Operability {
         })
     }
 
+    fn report_results(input: &Input, o: &Output) -> Report {
+        Report {
+            leading: mission_results(input, o),
+            checks: checks(input, o),
+            ..Report::default()
+        }
+    }
+
     fn report(input: &Input, o: &Output) -> Report {
         let case = &input.case;
         let leading = mission_results(input, o);
@@ -1662,6 +1670,16 @@ fn rao_chart_sheet(case: &OperabilityCase, o: &Output) -> SheetOut {
             .position(|c| c.name == name)
             .unwrap_or(0) as u16
     };
+    let per_speed: Vec<f64> = o
+        .raos
+        .iter()
+        .filter(|(s, _, _)| *s == case.speeds[0].0)
+        .map(|(_, h, _)| *h)
+        .collect();
+    let drawn: Vec<f64> = super::sheets::chart_headings(&per_speed)
+        .into_iter()
+        .map(|i| per_speed[i])
+        .collect();
     let mut charts = Vec::new();
     for (speed, _) in &case.speeds {
         let v = crate::kinds::scatter::trimmed(*speed, 3);
@@ -1674,7 +1692,7 @@ fn rao_chart_sheet(case: &OperabilityCase, o: &Output) -> SheetOut {
                 .raos
                 .iter()
                 .enumerate()
-                .filter(|(_, (s, _, _))| s == speed)
+                .filter(|(_, (s, h, _))| s == speed && drawn.contains(h))
                 .map(|(b, (_, h, _))| {
                     let first = 1 + b as u32 * n;
                     let label = format!("μ {}°", crate::kinds::scatter::trimmed(*h, 4));
@@ -1689,7 +1707,7 @@ fn rao_chart_sheet(case: &OperabilityCase, o: &Output) -> SheetOut {
             });
         }
     }
-    let note = format!("The {source} the operability used (centre direction of the spreading, amplitude per metre of wave amplitude, at midship on the centreline) against the wave frequency ω, from the table rao_used (the next sheet, with ω_e beside every ω); a line per heading μ (0° following, 90° beam, 180° head seas).");
+    let note = format!("The {source} the operability used (centre direction of the spreading, amplitude per metre of wave amplitude, at midship on the centreline) against the wave frequency ω, from the table rao_used (the next sheet, with ω_e beside every ω); a line per heading μ (0° following, 90° beam, 180° head seas; beyond seven headings those on a 45° step, the table holds every one).");
     block_chart_sheet(
         "rao_used_chart",
         &note,
@@ -1716,6 +1734,8 @@ fn limiting_chart_sheet(
             .position(|c| c.name == name)
             .unwrap_or(0) as u16
     };
+    let headings: Vec<f64> = case.headings.iter().map(|(h, _)| *h).collect();
+    let drawn = super::sheets::chart_headings(&headings);
     let mut charts = Vec::new();
     for (g, name) in groups.iter().enumerate() {
         for (v, (speed, _)) in case.speeds.iter().enumerate() {
@@ -1724,6 +1744,7 @@ fn limiting_chart_sheet(
                 .headings
                 .iter()
                 .enumerate()
+                .filter(|(h, _)| drawn.contains(h))
                 .map(|(h, (heading, _))| {
                     let first = 1 + ((g * nv + v) * nh + h) as u32 * nt;
                     let label = format!("μ {}°", crate::kinds::scatter::trimmed(*heading, 4));
@@ -1738,7 +1759,7 @@ fn limiting_chart_sheet(
             });
         }
     }
-    let note = format!("Limiting significant wave height against {pk} for every mission and speed, one line per heading μ (0° following, 90° beam, 180° head seas), from the table limiting_hs (the previous sheet). A gap is an unbounded limit (no criterion limits Hs within 2 × the largest Hs of the scatter); only periods with probability are computed.");
+    let note = format!("Limiting significant wave height against {pk} for every mission and speed, one line per heading μ (0° following, 90° beam, 180° head seas; beyond seven headings those on a 45° step), from the table limiting_hs (the previous sheet). A gap is an unbounded limit (no criterion limits Hs within 2 × the largest Hs of the scatter); only periods with probability are computed.");
     block_chart_sheet(
         "limiting_hs_chart",
         &note,

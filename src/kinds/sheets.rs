@@ -682,3 +682,21 @@ pub fn block_chart_sheet(
     s.print_rows = Some(2 + 16 * n.div_ceil(2));
     s
 }
+
+/// The headings drawn as lines in a chart with a line per heading: all of them up to seven;
+/// beyond that those on a 45° step (0°, 45°, 90°, …) when at least three are, else every
+/// k-th, so that a chart stays readable (the table beside it keeps every heading).
+pub fn chart_headings(headings: &[f64]) -> Vec<usize> {
+    const MAX_LINES: usize = 7;
+    if headings.len() <= MAX_LINES {
+        return (0..headings.len()).collect();
+    }
+    let on_45: Vec<usize> = (0..headings.len())
+        .filter(|&i| (headings[i].rem_euclid(45.0)).abs() < 1e-9)
+        .collect();
+    if on_45.len() >= 3 && on_45.len() <= MAX_LINES + 2 {
+        return on_45;
+    }
+    let k = headings.len().div_ceil(MAX_LINES);
+    (0..headings.len()).step_by(k).collect()
+}

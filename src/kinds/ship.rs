@@ -376,10 +376,11 @@ pub const fn ship_rows_for<const N: usize>(
     out
 }
 
-/// The wave frequencies of the `rao_used` tables: 0.1 to 2.5 rad/s in steps of 0.05 (49
-/// points), the range of ship motions in the sea states of a scatter diagram.
+/// The wave frequencies of the `rao_used` tables: 0.2 to 2.0 rad/s in steps of 0.05 (37
+/// points; wave periods 3.1 to 31 s), where the motions of a ship of 50 m and more respond
+/// (a resonance is some 0.1 rad/s wide, so two to three points cover it).
 pub fn rao_grid() -> Vec<f64> {
-    (0..49).map(|i| 0.1 + 0.05 * f64::from(i)).collect()
+    (0..37).map(|i| 0.2 + 0.05 * f64::from(i)).collect()
 }
 
 /// The headings of a closed-form `rao_used` table: each heading of the distribution once, in

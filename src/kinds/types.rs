@@ -45,8 +45,11 @@ pub struct ResultEntry {
 /// How much of a run's output to build.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Detail {
-    /// Everything: results, tables, the result workbook, the input echo.
+    /// Everything: results, tables, the result workbook and the input echo (`inputs`).
     Full,
+    /// Results, tables and the result workbook, without the input echo (a run whose JSON
+    /// document is not asked for: the echo of a large RAO table costs as much as its sweeps).
+    Workbook,
     /// The results, warnings and faults only (a design variant): no tables, no workbook, no
     /// input echo.
     Results,

@@ -204,9 +204,13 @@ pub type Evaluate<'a> =
 /// # Errors
 /// Problems of the variants table, of the base case, or of any variant (prefixed with its
 /// name).
-pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutput, Vec<Problem>> {
+pub fn run_with_variants(
+    book: &Book,
+    detail: super::types::Detail,
+    evaluate: &Evaluate<'_>,
+) -> Result<RunOutput, Vec<Problem>> {
     let variants = read(book);
-    let base = evaluate(book, &[], super::types::Detail::Full);
+    let base = evaluate(book, &[], detail);
     let (variants, mut base) = match (variants, base) {
         (Ok(v), Ok(b)) => (v, b),
         (v, b) => {
@@ -231,10 +235,12 @@ pub fn run_with_variants(book: &Book, evaluate: &Evaluate<'_>) -> Result<RunOutp
             (name.clone(), overrides)
         })
         .collect();
-    base.inputs.sheets.push(super::inputs::variants_sheet(
-        VARIANTS_SHEET.name,
-        &base.variants,
-    ));
+    if detail == super::types::Detail::Full {
+        base.inputs.sheets.push(super::inputs::variants_sheet(
+            VARIANTS_SHEET.name,
+            &base.variants,
+        ));
+    }
     let table = comparison(&variants, &base, &outs);
     for ((name, _), o) in variants.iter().zip(&outs) {
         base.faults

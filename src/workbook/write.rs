@@ -309,50 +309,126 @@ pub enum WriteError {
     Commit(#[from] super::commit::CommitError),
 }
 
-/// The cell formats of a workbook, one per (fill, bold, number format, text) in use.
-type Formats = HashMap<(Fill, bool, Option<&'static str>, bool), Format>;
+/// What sets a cell's look: fill, bold, number format (numbers only), text format.
+type FormatKey = (Fill, bool, Option<&'static str>, bool);
 
-/// Writes one cell with its format (created on first use) and its note.
-fn write_cell(
+/// The cell formats of a workbook, one per [`FormatKey`] in use.
+type Formats = HashMap<FormatKey, Format>;
+
+/// The format key of a cell (`None`: the default look, nothing to set).
+fn format_key(cell: &CellOut) -> Option<FormatKey> {
+    let num = match cell.value {
+        Out::Number(_) => cell.num_format,
+        _ => None,
+    };
+    let key = (cell.fill, cell.bold, num, cell.text_format);
+    (cell.fill.color().is_some() || cell.bold || num.is_some() || cell.text_format).then_some(key)
+}
+
+/// The writer's format of a key.
+fn format_of(key: FormatKey) -> Format {
+    let (fill, bold, num, text) = key;
+    let mut f = Format::new();
+    if let Some(c) = fill.color() {
+        f = f
+            .set_background_color(Color::RGB(c))
+            .set_border(FormatBorder::Thin)
+            .set_border_color(Color::RGB(0xA6A6A6));
+    }
+    if bold {
+        f = f.set_bold();
+    }
+    if let Some(n) = num {
+        f = f.set_num_format(n);
+    }
+    if text {
+        f = f.set_num_format("@");
+    }
+    f
+}
+
+/// Writes a sheet's cells: every value without a format, then the formats in vertical runs
+/// of equal look (one format lookup per run instead of one per cell — the writer hashes a
+/// whole format on every lookup), then the notes. A cell put twice keeps its last value.
+fn write_cells(
     ws: &mut rust_xlsxwriter::Worksheet,
-    (row, col): (u32, u16),
-    cell: &CellOut,
+    cells: &[(u32, u16, CellOut)],
     formats: &mut Formats,
 ) -> Result<(), XlsxError> {
-    let key = (cell.fill, cell.bold, cell.num_format, cell.text_format);
-    let fmt = formats.entry(key).or_insert_with(|| {
-        let mut f = Format::new();
-        if let Some(c) = cell.fill.color() {
-            f = f
-                .set_background_color(Color::RGB(c))
-                .set_border(FormatBorder::Thin)
-                .set_border_color(Color::RGB(0xA6A6A6));
-        }
-        if cell.bold {
-            f = f.set_bold();
-        }
-        if let (Some(n), Out::Number(_)) = (cell.num_format, &cell.value) {
-            f = f.set_num_format(n);
-        }
-        if cell.text_format {
-            f = f.set_num_format("@");
-        }
-        f
-    });
-    match &cell.value {
-        Out::Blank => ws.write_blank(row, col, fmt)?,
-        Out::Number(x) => ws.write_number_with_format(row, col, *x, fmt)?,
-        Out::Text(t) => ws.write_string_with_format(row, col, t, fmt)?,
-        Out::Bool(b) => ws.write_boolean_with_format(row, col, *b, fmt)?,
-    };
-    if let Some(c) = &cell.comment {
-        ws.insert_note(
-            row,
-            col,
-            &Note::new(c).set_author("seakeep").add_author_prefix(false),
-        )?;
+    // the last cell put at each place, in column-then-row order: bucketed by column (cells
+    // are put row by row, so each column's rows are mostly in order already)
+    let width = cells
+        .iter()
+        .map(|c| usize::from(c.1) + 1)
+        .max()
+        .unwrap_or(0);
+    let mut columns: Vec<Vec<usize>> = vec![Vec::new(); width];
+    for (i, c) in cells.iter().enumerate() {
+        columns[usize::from(c.1)].push(i);
     }
-    Ok(())
+    let mut order: Vec<usize> = Vec::with_capacity(cells.len());
+    for mut col in columns {
+        if !col.is_sorted_by_key(|&i| cells[i].0) {
+            col.sort_by_key(|&i| cells[i].0);
+        }
+        order.extend(col);
+    }
+    order.dedup_by(|later, earlier| {
+        let (a, b) = (&cells[*later], &cells[*earlier]);
+        if (a.0, a.1) == (b.0, b.1) {
+            // keep the one put last
+            *earlier = (*earlier).max(*later);
+            true
+        } else {
+            false
+        }
+    });
+    for &i in &order {
+        let (row, col, cell) = &cells[i];
+        match &cell.value {
+            Out::Blank => {}
+            Out::Number(x) => {
+                ws.write_number(*row, *col, *x)?;
+            }
+            Out::Text(t) => {
+                ws.write_string(*row, *col, t)?;
+            }
+            Out::Bool(b) => {
+                ws.write_boolean(*row, *col, *b)?;
+            }
+        }
+        if let Some(c) = &cell.comment {
+            ws.insert_note(
+                *row,
+                *col,
+                &Note::new(c).set_author("seakeep").add_author_prefix(false),
+            )?;
+        }
+    }
+    let mut run: Option<(u16, u32, u32, FormatKey)> = None;
+    let mut flush = |ws: &mut rust_xlsxwriter::Worksheet,
+                     run: Option<(u16, u32, u32, FormatKey)>|
+     -> Result<(), XlsxError> {
+        if let Some((col, r0, r1, key)) = run {
+            let f = formats.entry(key).or_insert_with(|| format_of(key));
+            ws.set_range_format(r0, col, r1, col, f)?;
+        }
+        Ok(())
+    };
+    for &i in &order {
+        let (row, col, cell) = &cells[i];
+        let key = format_key(cell);
+        run = match (run, key) {
+            (Some((c, r0, r1, k)), Some(key)) if c == *col && r1 + 1 == *row && k == key => {
+                Some((c, r0, *row, k))
+            }
+            (prev, key) => {
+                flush(ws, prev)?;
+                key.map(|k| (*col, *row, *row, k))
+            }
+        };
+    }
+    flush(ws, run)
 }
 
 /// A chart of sheet `sheet`.
@@ -429,6 +505,37 @@ fn print_setup(ws: &mut rust_xlsxwriter::Worksheet, s: &SheetOut) -> Result<(), 
     Ok(())
 }
 
+/// One sheet as a worksheet of the writer.
+fn worksheet(s: &SheetOut) -> Result<rust_xlsxwriter::Worksheet, XlsxError> {
+    let mut formats: Formats = HashMap::new();
+    let mut sheet = rust_xlsxwriter::Worksheet::new();
+    let ws = &mut sheet;
+    ws.set_name(&s.name)?;
+    for (c, w) in &s.widths {
+        ws.set_column_width(*c, *w)?;
+    }
+    write_cells(ws, &s.cells, &mut formats)?;
+    if let Some((r, c)) = s.freeze {
+        ws.set_freeze_panes(r, c)?;
+    }
+    for (r, c, words) in &s.validations {
+        let v = rust_xlsxwriter::DataValidation::new()
+            .allow_list_strings(&words.iter().map(String::as_str).collect::<Vec<_>>())?;
+        ws.add_data_validation(*r, *c, *r, *c, &v)?;
+    }
+    for &(r0, c0, r1, c1) in &s.heat_maps {
+        let scale = rust_xlsxwriter::ConditionalFormat2ColorScale::new()
+            .set_minimum_color(Color::RGB(0xFFFFFF))
+            .set_maximum_color(Color::RGB(0xF4A300));
+        ws.add_conditional_format(r0, c0, r1, c1, &scale)?;
+    }
+    print_setup(ws, s)?;
+    for ch in &s.charts {
+        ws.insert_chart(ch.anchor.0, ch.anchor.1, &chart(&s.name, ch))?;
+    }
+    Ok(sheet)
+}
+
 /// Builds the workbook bytes. Document properties are fixed so that regenerated files
 /// compare equal.
 ///
@@ -446,34 +553,13 @@ pub fn to_bytes(sheets: &[SheetOut]) -> Result<Vec<u8>, XlsxError> {
     // Deflate level 2, chosen by measurement (docs/PERFORMANCE.md): 16 % fewer instructions
     // than the default 6 for the short-term example, for files 8–15 % larger.
     wb.set_zip_compression_level(2);
-    let mut formats: Formats = HashMap::new();
-    for s in sheets {
-        let ws = wb.add_worksheet();
-        ws.set_name(&s.name)?;
-        for (c, w) in &s.widths {
-            ws.set_column_width(*c, *w)?;
-        }
-        for (row, col, cell) in &s.cells {
-            write_cell(ws, (*row, *col), cell, &mut formats)?;
-        }
-        if let Some((r, c)) = s.freeze {
-            ws.set_freeze_panes(r, c)?;
-        }
-        for (r, c, words) in &s.validations {
-            let v = rust_xlsxwriter::DataValidation::new()
-                .allow_list_strings(&words.iter().map(String::as_str).collect::<Vec<_>>())?;
-            ws.add_data_validation(*r, *c, *r, *c, &v)?;
-        }
-        for &(r0, c0, r1, c1) in &s.heat_maps {
-            let scale = rust_xlsxwriter::ConditionalFormat2ColorScale::new()
-                .set_minimum_color(Color::RGB(0xFFFFFF))
-                .set_maximum_color(Color::RGB(0xF4A300));
-            ws.add_conditional_format(r0, c0, r1, c1, &scale)?;
-        }
-        print_setup(ws, s)?;
-        for ch in &s.charts {
-            ws.insert_chart(ch.anchor.0, ch.anchor.1, &chart(&s.name, ch))?;
-        }
+    // The sheets are built in parallel (rayon, each with its own format cache) and added in
+    // order: the bytes do not depend on the number of threads.
+    use rayon::prelude::*;
+    let built: Vec<Result<rust_xlsxwriter::Worksheet, XlsxError>> =
+        sheets.par_iter().map(worksheet).collect();
+    for ws in built {
+        wb.push_worksheet(ws?);
     }
     wb.save_to_buffer()
 }
