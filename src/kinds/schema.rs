@@ -1029,6 +1029,13 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
     }
     if let Content::ParamsMatrix(_, m) | Content::Matrix(m) = spec.content {
         render_matrix(&mut s, list_header_row, m, fill);
+        // the matrix shares the parameter table's columns: the period columns narrow (a
+        // parameter's label may be cut by its value; the Note column says the rest)
+        let last = s.cells.iter().map(|(_, c, _)| *c).max().unwrap_or(4);
+        s.widths = std::iter::once((0, 28.0))
+            .chain([(1, 30.0)])
+            .chain((2..=last).map(|c| (c, 10.0)))
+            .collect();
     }
     if let Some(list) = list_of(spec) {
         render_list(&mut s, list_header_row, list, fill);
