@@ -685,15 +685,11 @@ pub fn evaluate_with<K: Kind>(
         return Ok(RunOutput {
             faults,
             results,
-            tables: Vec::new(),
             warnings: notes.warnings,
             log: notes.log,
-            workbook: Vec::new(),
-            headline: Vec::new(),
             defaults: defaults_applied(&ctx.params, info),
-            variants: Vec::new(),
             checks: report.checks,
-            inputs: InputDoc::default(),
+            ..RunOutput::default()
         });
     }
     let mut tables = Vec::new();
@@ -718,22 +714,7 @@ pub fn evaluate_with<K: Kind>(
         mark_data_sheet(s);
     }
     let input_name = sheets::input_name(book);
-    let mut condition = sheets::condition_lines(&ctx.params, info.sheets, report.condition_keys);
-    for t in report.condition_tables {
-        if let Some((_, m)) = ctx.matrices.iter().find(|(n, _)| n == t) {
-            let p = match m.period_kind {
-                crate::workbook::tables::PeriodKind::Tz => "Tz",
-                crate::workbook::tables::PeriodKind::Tp => "Tp",
-            };
-            condition.push((
-                format!("sea states ('{t}')"),
-                format!("{} Hs × {} {p} cells", m.hs.len(), m.periods.len()),
-            ));
-        } else {
-            condition.push((format!("'{t}'"), sheets::list_summary(ctx.list(t))));
-        }
-    }
-    condition.append(&mut report.condition);
+    let condition = condition(&ctx, info, &mut report);
     let summary = sheets::SummaryParts {
         kind: info,
         input: &input_name,
@@ -777,6 +758,29 @@ pub fn evaluate_with<K: Kind>(
             Detail::Workbook | Detail::Results => InputDoc::default(),
         },
     })
+}
+
+/// The condition run, for the Summary and the Results title: the kind's condition keys with
+/// their values, the size of its condition tables (and a short list's values), then the
+/// kind's own lines.
+fn condition(ctx: &ReadCtx<'_>, info: &KindInfo, report: &mut Report) -> Vec<(String, String)> {
+    let mut condition = sheets::condition_lines(&ctx.params, info.sheets, report.condition_keys);
+    for t in report.condition_tables {
+        if let Some(m) = ctx.matrix_of(t) {
+            let p = match m.period_kind {
+                crate::workbook::tables::PeriodKind::Tz => "Tz",
+                crate::workbook::tables::PeriodKind::Tp => "Tp",
+            };
+            condition.push((
+                format!("sea states ('{t}')"),
+                format!("{} Hs × {} {p} cells", m.hs.len(), m.periods.len()),
+            ));
+        } else {
+            condition.push((format!("'{t}'"), sheets::list_summary(ctx.list(t))));
+        }
+    }
+    condition.append(&mut report.condition);
+    condition
 }
 
 /// The document of the base case as read by `ctx`.

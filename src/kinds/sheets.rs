@@ -496,49 +496,55 @@ pub fn summary_sheet(p: &SummaryParts<'_>) -> SheetOut {
     }
     if !p.checks.is_empty() {
         section(&mut s, &mut row, "Criteria");
-        s.put(
-            row,
-            0,
-            CellOut::new(
-                "pass = the criterion holds in every operating condition (every speed, heading and sea state with probability); the share is the time it alone holds; governing = the one that holds least",
-                Fill::Guidance,
-            ),
-        );
-        row += 1;
-        for (c, h) in ["criterion", "limit", "time it holds", "verdict"]
-            .iter()
-            .enumerate()
-        {
-            s.put(row, c as u16, CellOut::new(*h, Fill::Plain).bold());
-        }
-        row += 1;
-        for c in p.checks {
-            let what = if c.governing {
-                format!("{} (governing)", c.what)
-            } else {
-                c.what.clone()
-            };
-            s.put(row, 0, CellOut::new(what, Fill::Plain));
-            s.put(row, 1, CellOut::new(c.limit.as_str(), Fill::Plain));
-            let v = c.share.map_or(Out::Blank, Out::Number);
-            s.put(
-                row,
-                2,
-                CellOut::new(v, Fill::Result)
-                    .format(crate::workbook::format::percent(c.share.unwrap_or(0.0))),
-            );
-            let (word, fill) = if c.pass {
-                ("pass", Fill::Pass)
-            } else {
-                ("fail", Fill::Fail)
-            };
-            s.put(row, 3, CellOut::new(word, fill));
-            row += 1;
-        }
+        criteria_rows(&mut s, row, p.checks);
     }
     s.active = true;
     s.widths = vec![(0, 60.0), (1, 34.0), (2, 12.0), (3, 16.0), (4, 10.0)];
     s
+}
+
+/// The criteria rows of the Summary from `row`: a guidance line, a header, then per criterion
+/// its name (the governing one marked), limit, share of the time it holds and verdict.
+fn criteria_rows(s: &mut SheetOut, mut row: u32, checks: &[super::types::Check]) {
+    s.put(
+        row,
+        0,
+        CellOut::new(
+            "pass = the criterion holds in every operating condition (every speed, heading and sea state with probability); the share is the time it alone holds; governing = the one that holds least",
+            Fill::Guidance,
+        ),
+    );
+    row += 1;
+    for (c, h) in ["criterion", "limit", "time it holds", "verdict"]
+        .iter()
+        .enumerate()
+    {
+        s.put(row, c as u16, CellOut::new(*h, Fill::Plain).bold());
+    }
+    row += 1;
+    for c in checks {
+        let what = if c.governing {
+            format!("{} (governing)", c.what)
+        } else {
+            c.what.clone()
+        };
+        s.put(row, 0, CellOut::new(what, Fill::Plain));
+        s.put(row, 1, CellOut::new(c.limit.as_str(), Fill::Plain));
+        let v = c.share.map_or(Out::Blank, Out::Number);
+        s.put(
+            row,
+            2,
+            CellOut::new(v, Fill::Result)
+                .format(crate::workbook::format::percent(c.share.unwrap_or(0.0))),
+        );
+        let (word, fill) = if c.pass {
+            ("pass", Fill::Pass)
+        } else {
+            ("fail", Fill::Fail)
+        };
+        s.put(row, 3, CellOut::new(word, fill));
+        row += 1;
+    }
 }
 
 /// A sheet for a result table, with the JSON column names as header and, on every numeric

@@ -56,7 +56,7 @@ pub enum Detail {
 }
 
 /// What a run produces.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct RunOutput {
     /// Faults found by the final check of the computed results (a NaN, an infinity, a
     /// probability outside [0, 1]): a run with faults is an internal error, and the CLI
