@@ -59,9 +59,17 @@ enum Command {
         /// Replace an existing file.
         #[arg(long)]
         force: bool,
+        /// Write the example input as a JSON input document instead (default ./KIND.json).
+        #[arg(long)]
+        json: bool,
     },
-    /// Print the JSON Schema (draft 2020-12) of the result document.
-    Schema,
+    /// Print the JSON Schema (draft 2020-12) of the result document (or, with --input, of
+    /// the input document).
+    Schema {
+        /// The schema of the input document (a result document's `inputs`).
+        #[arg(long)]
+        input: bool,
+    },
     /// List kinds, models, keys and plugin-formula functions.
     Models {
         /// As JSON on stdout.
@@ -201,10 +209,21 @@ pub fn main() -> ExitCode {
             kind,
             output,
             force,
-        } => template(&kind, output, force),
-        Command::Schema => {
+            json,
+        } => template(&kind, output, force, json),
+        Command::Schema { input } => {
             let names: Vec<&str> = KINDS.iter().map(|k| k.name()).collect();
-            match serde_json::to_string_pretty(&crate::schema::result_schema(&names)) {
+            let schema = if input {
+                let mut s = crate::schema::input_schema();
+                s["$schema"] = serde_json::json!("https://json-schema.org/draft/2020-12/schema");
+                s["$id"] = serde_json::json!("urn:seakeep:input-document:1");
+                s["title"] = serde_json::json!("seakeep input document");
+                s["properties"]["kind"]["enum"] = serde_json::json!(names);
+                s
+            } else {
+                crate::schema::result_schema(&names)
+            };
+            match serde_json::to_string_pretty(&schema) {
                 Ok(s) => {
                     println!("{s}");
                     ExitCode::SUCCESS
@@ -319,8 +338,22 @@ fn execute(
         None
     };
     check_outputs(inputs, out_path.as_deref(), a.json)?;
-    let mut book = Book::open(a.input).map_err(|p| Failure::Input(None, vec![p]))?;
-    let kind = kinds::detect(&book).map_err(|p| Failure::Input(None, vec![p]))?;
+    // a JSON input document is laid out as a workbook and read by the same reader; its
+    // problems are located by JSON pointer
+    let mut json_input = if crate::input_json::is_json(a.input) {
+        Some(crate::input_json::open(a.input).map_err(|p| Failure::Input(None, p))?)
+    } else {
+        None
+    };
+    let mut book = match json_input.as_mut() {
+        Some(j) => std::mem::take(&mut j.book),
+        None => Book::open(a.input).map_err(|p| Failure::Input(None, vec![p]))?,
+    };
+    let relocate = |p: Vec<Problem>| match &json_input {
+        Some(j) => j.relocate(p),
+        None => p,
+    };
+    let kind = kinds::detect(&book).map_err(|p| Failure::Input(None, relocate(vec![p])))?;
     for (name, path) in &a.side {
         if !kind.info().side_inputs.iter().any(|s| s.name == *name) {
             let owner = kinds::side_inputs()
@@ -343,7 +376,7 @@ fn execute(
     };
     let result = kind
         .run_with(&book, detail)
-        .map_err(|p| Failure::Input(Some(kind.name()), p))?;
+        .map_err(|p| Failure::Input(Some(kind.name()), relocate(p)))?;
     if !result.faults.is_empty() {
         return Err(Failure::Internal(format!(
             "internal error, please report it with the input: {}; nothing was written",
@@ -650,7 +683,22 @@ fn generated_at() -> String {
     )
 }
 
-fn template(kind: &str, output: Option<PathBuf>, force: bool) -> ExitCode {
+/// The example input of a kind as a JSON input document: the template read back and run,
+/// its `inputs` echo.
+fn template_json(k: &'static dyn AnyKind) -> Result<Vec<u8>, String> {
+    let book =
+        crate::workbook::read::book_of(&k.template(), PathBuf::from(format!("{}.xlsx", k.name())));
+    let out = k.run_with(&book, kinds::types::Detail::Full).map_err(|p| {
+        format!(
+            "the template does not run: {}",
+            p.first().map(ToString::to_string).unwrap_or_default()
+        )
+    })?;
+    json_bytes(&crate::input_json::to_json(&out.inputs))
+        .map_err(|_| "cannot serialise the JSON".to_string())
+}
+
+fn template(kind: &str, output: Option<PathBuf>, force: bool, json: bool) -> ExitCode {
     let Some(k) = kinds::by_name(kind) else {
         let known: Vec<&str> = KINDS.iter().map(|k| k.name()).collect();
         eprintln!(
@@ -659,13 +707,14 @@ fn template(kind: &str, output: Option<PathBuf>, force: bool) -> ExitCode {
         );
         return ExitCode::from(2);
     };
-    let path = output.unwrap_or_else(|| PathBuf::from(format!("{kind}.xlsx")));
+    let ext = if json { "json" } else { "xlsx" };
+    let path = output.unwrap_or_else(|| PathBuf::from(format!("{kind}.{ext}")));
     if !path
         .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("xlsx"))
+        .is_some_and(|e| e.eq_ignore_ascii_case(ext))
     {
         eprintln!(
-            "error: a template is an .xlsx workbook; {} does not end in .xlsx",
+            "error: a template is an .{ext} file here; {} does not end in .{ext}",
             path.display()
         );
         return ExitCode::from(2);
@@ -677,10 +726,12 @@ fn template(kind: &str, output: Option<PathBuf>, force: bool) -> ExitCode {
         );
         return ExitCode::from(2);
     }
-    match to_bytes(&k.template())
-        .map_err(|e| e.to_string())
-        .and_then(|b| write_atomic(&path, &b).map_err(|e| e.to_string()))
-    {
+    let bytes = if json {
+        template_json(k)
+    } else {
+        to_bytes(&k.template()).map_err(|e| e.to_string())
+    };
+    match bytes.and_then(|b| write_atomic(&path, &b).map_err(|e| e.to_string())) {
         Ok(()) => {
             eprintln!("wrote {}", path.display());
             ExitCode::SUCCESS

@@ -274,12 +274,29 @@ pub fn from_json(v: &J) -> Result<InputDoc, Vec<Problem>> {
     }
 }
 
-/// The workbook a JSON input document stands for (read by the same reader as a file);
-/// `path` names it in messages.
+/// A JSON input document laid out as a workbook, with where each cell came from.
+#[derive(Debug)]
+pub struct JsonInput {
+    /// The workbook it stands for (read by the same reader as a file).
+    pub book: crate::workbook::Book,
+    /// The document.
+    pub doc: InputDoc,
+    /// (sheet, cell) → JSON pointer.
+    pub pointers: crate::kinds::inputs::Pointers,
+}
+
+impl JsonInput {
+    /// The reader's problems located by JSON pointer (`/sheets/Main/lpp_m: …`).
+    pub fn relocate(&self, problems: Vec<Problem>) -> Vec<Problem> {
+        crate::kinds::inputs::relocate(problems, &self.pointers, &self.doc)
+    }
+}
+
+/// The workbook a JSON input document stands for; `path` names it in messages.
 ///
 /// # Errors
 /// See [`from_json`]; an unknown kind.
-pub fn book(v: &J, path: std::path::PathBuf) -> Result<crate::workbook::Book, Vec<Problem>> {
+pub fn book(v: &J, path: std::path::PathBuf) -> Result<JsonInput, Vec<Problem>> {
     let doc = from_json(v)?;
     let Some(kind) = crate::kinds::by_name(&doc.kind) else {
         let names: Vec<&str> = crate::kinds::KINDS.iter().map(|k| k.name()).collect();
@@ -297,5 +314,32 @@ pub fn book(v: &J, path: std::path::PathBuf) -> Result<crate::workbook::Book, Ve
         .iter()
         .chain([&crate::kinds::variants::VARIANTS_SHEET])
         .collect();
-    Ok(crate::kinds::inputs::to_book(&doc, &specs, path))
+    let (book, pointers) = crate::kinds::inputs::to_book(&doc, &specs, path);
+    Ok(JsonInput {
+        book,
+        doc,
+        pointers,
+    })
+}
+
+/// Reads a JSON input document from a file.
+///
+/// # Errors
+/// The file cannot be read or is not JSON (with its line and column), or see [`book`].
+pub fn open(path: &std::path::Path) -> Result<JsonInput, Vec<Problem>> {
+    let name = path.display();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| vec![Problem::general(format!("cannot read {name}: {e}"))])?;
+    let v: J = serde_json::from_str(&text).map_err(|e| {
+        vec![Problem::general(format!(
+            "{name} is not a JSON document: {e}"
+        ))]
+    })?;
+    book(&v, path.to_path_buf())
+}
+
+/// True for a path the CLI reads as a JSON input document (`.json`).
+pub fn is_json(path: &std::path::Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"))
 }

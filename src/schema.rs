@@ -20,7 +20,7 @@ pub fn input_schema() -> Value {
     json!({
         "type": "object",
         "description": "what the user entered, as entered (parameters read from a cell, list rows, the scatter matrix, formulas, variants; side files replacing a list as that sheet's rows, streamed side files by path): itself a valid input document that reproduces the results",
-        "required": ["kind", "sheets", "side_files"],
+        "required": ["kind", "sheets"],
         "additionalProperties": false,
         "properties": {
             "kind": { "type": "string" },

@@ -22,8 +22,9 @@ fn every_worked_examples_inputs_echo_reproduces_its_results_exactly() {
         // through text, as a design tool would pass it
         let text = serde_json::to_string(&json).expect("serialises");
         let back: serde_json::Value = serde_json::from_str(&text).expect("parses");
-        let again_book =
-            seakeep::input_json::book(&back, "inputs.json".into()).expect("a valid input document");
+        let again_book = seakeep::input_json::book(&back, "inputs.json".into())
+            .expect("a valid input document")
+            .book;
         let again_kind = kinds::detect(&again_book).expect("kind of the document");
         assert_eq!(again_kind.name(), kind.name());
         let again = again_kind.run(&again_book).expect("runs again");

@@ -107,12 +107,31 @@ fn header(s: &mut Sheet, row: u32, texts: &[&str]) {
     }
 }
 
+/// Escapes a key for a JSON pointer (RFC 6901).
+pub fn pointer_token(k: &str) -> String {
+    k.replace('~', "~0").replace('/', "~1")
+}
+
+/// Where each laid-out cell came from in the document: (sheet, A1 address) → JSON pointer.
+pub type Pointers = std::collections::HashMap<(String, String), String>;
+
 /// Lays one sheet out as the reader expects it: the parameter table (`Key | Parameter |
 /// Value`), a blank row, then the list (header = the spec's column keys), the matrix (corner
 /// `Hs \ Tz` or `Hs \ Tp`) or the formula table. `spec` is `None` for a sheet the kind does
-/// not know (it is laid out as a list or formulas as given).
-fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>) -> Sheet {
+/// not know (it is laid out as a list or formulas as given). Every cell's JSON pointer goes
+/// into `at`.
+fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>, at: &mut Pointers) -> Sheet {
     let mut s = Sheet::new(doc.name.as_str());
+    let base = format!("/sheets/{}", pointer_token(&doc.name));
+    let mut mark = |row: u32, col: u32, pointer: String| {
+        at.insert(
+            (
+                doc.name.clone(),
+                crate::workbook::problem::address(row, col),
+            ),
+            pointer,
+        );
+    };
     let mut row = 0u32;
     let has_params = spec.is_some_and(|sp| !param_rows(sp).is_empty()) || !doc.params.is_empty();
     if has_params {
@@ -122,6 +141,9 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>) -> Sheet {
             s.set(row, 0, Value::Text(k.clone()));
             if let Some(v) = value(v) {
                 s.set(row, 2, v);
+            }
+            for c in 0..5 {
+                mark(row, c, format!("{base}/{}", pointer_token(k)));
             }
             row += 1;
         }
@@ -142,8 +164,18 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>) -> Sheet {
         };
         let keys_ref: Vec<&str> = keys.iter().map(String::as_str).collect();
         header(&mut s, row, &keys_ref);
-        for r in rows {
+        for c in 0..keys.len() as u32 {
+            mark(row, c, format!("{base}/rows"));
+        }
+        for (i, r) in rows.iter().enumerate() {
             row += 1;
+            for (c, k) in keys.iter().enumerate() {
+                mark(
+                    row,
+                    c as u32,
+                    format!("{base}/rows/{i}/{}", pointer_token(k)),
+                );
+            }
             for (k, v) in r {
                 let col = keys.iter().position(|x| x == k);
                 if let (Some(c), Some(v)) = (col, value(v)) {
@@ -153,18 +185,24 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>) -> Sheet {
         }
     }
     if let Some(m) = &doc.matrix {
-        let corner = if m.periods_are_tp {
-            "Hs \\ Tp"
+        let (corner, pk) = if m.periods_are_tp {
+            ("Hs \\ Tp", "tp_s")
         } else {
-            "Hs \\ Tz"
+            ("Hs \\ Tz", "tz_s")
         };
         s.set(row, 0, Value::Text(corner.into()));
+        mark(row, 0, format!("{base}/matrix"));
         for (j, p) in m.periods.iter().enumerate() {
             s.set(row, 1 + j as u32, Value::Number(*p));
+            mark(row, 1 + j as u32, format!("{base}/matrix/{pk}/{j}"));
         }
         for (i, h) in m.hs.iter().enumerate() {
             let r = row + 1 + i as u32;
             s.set(r, 0, Value::Number(*h));
+            mark(r, 0, format!("{base}/matrix/hs_m/{i}"));
+            for j in 0..m.periods.len() {
+                mark(r, 1 + j as u32, format!("{base}/matrix/p/{i}/{j}"));
+            }
             for (j, v) in m.values.get(i).into_iter().flatten().enumerate() {
                 if *v != 0.0 {
                     s.set(r, 1 + j as u32, Value::Number(*v));
@@ -174,9 +212,11 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>) -> Sheet {
     }
     if let Some(fs) = &doc.formulas {
         header(&mut s, row, &["Name", "Expression", "Unit", "Description"]);
-        for f in fs {
+        for (i, f) in fs.iter().enumerate() {
             row += 1;
             for (c, t) in f.iter().enumerate() {
+                let field = ["name", "expression", "unit", "description"][c];
+                mark(row, c as u32, format!("{base}/formulas/{i}/{field}"));
                 if !t.is_empty() {
                     s.set(row, c as u32, Value::Text(t.clone()));
                 }
@@ -187,8 +227,10 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>) -> Sheet {
 }
 
 /// The workbook an input document stands for, read by the same reader as a file; `specs`
-/// are the sheets the kind reads (the `Variants` sheet included).
-pub fn to_book(doc: &InputDoc, specs: &[&SheetSpec], path: PathBuf) -> Book {
+/// are the sheets the kind reads (the `Variants` sheet included). With it, where each cell
+/// came from in the document ([`relocate`]).
+pub fn to_book(doc: &InputDoc, specs: &[&SheetSpec], path: PathBuf) -> (Book, Pointers) {
+    let mut at = Pointers::new();
     let sheets = doc
         .sheets
         .iter()
@@ -197,10 +239,10 @@ pub fn to_book(doc: &InputDoc, specs: &[&SheetSpec], path: PathBuf) -> Book {
                 .iter()
                 .copied()
                 .find(|s| s.name.eq_ignore_ascii_case(&d.name));
-            lay_out(d, spec)
+            lay_out(d, spec, &mut at)
         })
         .collect();
-    Book {
+    let book = Book {
         path,
         sheets,
         side_files: doc
@@ -208,5 +250,40 @@ pub fn to_book(doc: &InputDoc, specs: &[&SheetSpec], path: PathBuf) -> Book {
             .iter()
             .map(|(k, p)| (k.clone(), p.clone()))
             .collect(),
-    }
+    };
+    (book, at)
+}
+
+/// The problems of a laid-out document, located by JSON pointer instead of sheet and cell:
+/// `/sheets/Main/lpp_m: 'lpp_m' must be a positive number …`. A problem of a side file keeps
+/// its file and cell.
+pub fn relocate(
+    problems: Vec<crate::workbook::Problem>,
+    at: &Pointers,
+    doc: &InputDoc,
+) -> Vec<crate::workbook::Problem> {
+    problems
+        .into_iter()
+        .map(|p| {
+            let pointer = match (&p.sheet, &p.cell) {
+                (Some(s), Some(c)) => at.get(&(s.clone(), c.clone())).cloned(),
+                _ => None,
+            }
+            .or_else(|| {
+                let s = p.sheet.as_ref()?;
+                let known =
+                    doc.sheets.iter().any(|d| d.name.eq_ignore_ascii_case(s)) || p.cell.is_none();
+                known.then(|| format!("/sheets/{}", pointer_token(s)))
+            });
+            match pointer {
+                Some(ptr) => crate::workbook::Problem {
+                    sheet: None,
+                    cell: None,
+                    key: p.key,
+                    message: format!("{ptr}: {}", p.message),
+                },
+                None => p,
+            }
+        })
+        .collect()
 }

@@ -324,3 +324,29 @@ impl Book {
 #[cfg(test)]
 #[path = "tests/read.rs"]
 mod tests;
+
+/// The workbook a set of written sheets stands for, as the reader would see it once saved
+/// (numbers, text and booleans; blanks, formats and notes dropped).
+pub fn book_of(sheets: &[super::write::SheetOut], path: PathBuf) -> Book {
+    let sheets = sheets
+        .iter()
+        .map(|s| {
+            let mut sheet = Sheet::new(s.name.as_str());
+            for (r, c, cell) in &s.cells {
+                let v = match &cell.value {
+                    super::write::Out::Number(x) => Value::Number(*x),
+                    super::write::Out::Text(t) => Value::Text(t.clone()),
+                    super::write::Out::Bool(b) => Value::Bool(*b),
+                    super::write::Out::Blank => continue,
+                };
+                sheet.set(*r, u32::from(*c), v);
+            }
+            sheet
+        })
+        .collect();
+    Book {
+        path,
+        sheets,
+        side_files: Default::default(),
+    }
+}

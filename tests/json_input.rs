@@ -1,0 +1,205 @@
+//! `seakeep run input.json`: a JSON input document runs through the same reader as a
+//! workbook — the `inputs` echo of every worked example gives the same results and tables as
+//! the workbook, and a bad document is reported by JSON pointer, exit 2, nothing written.
+
+mod common;
+
+use serde_json::Value as J;
+
+fn read(path: &std::path::Path) -> J {
+    serde_json::from_str(&std::fs::read_to_string(path).expect("json")).expect("parses")
+}
+
+#[test]
+fn every_worked_examples_inputs_run_from_the_cli_give_its_results() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let mut checked = 0;
+    for entry in std::fs::read_dir(common::root().join("workbooks")).expect("workbooks/") {
+        let path = entry.expect("entry").path();
+        let name = path.to_string_lossy().to_string();
+        if !name.ends_with(".xlsx") || name.ends_with(".results.xlsx") {
+            continue;
+        }
+        let stem = path
+            .file_stem()
+            .expect("stem")
+            .to_string_lossy()
+            .to_string();
+        let first = dir.path().join(format!("{stem}.first.json"));
+        let o = format!("{}/", dir.path().display());
+        let (code, _, err) = common::run(&[
+            "run",
+            &name,
+            "-o",
+            &o,
+            "--json",
+            first.to_str().expect("utf8"),
+            "--quiet",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let doc = read(&first);
+        let input = dir.path().join(format!("{stem}.json"));
+        std::fs::write(
+            &input,
+            serde_json::to_string_pretty(&doc["inputs"]).expect("ser"),
+        )
+        .expect("write");
+        let again = dir.path().join(format!("{stem}.again.json"));
+        let (code, _, err) = common::run(&[
+            "run",
+            input.to_str().expect("utf8"),
+            "--json",
+            again.to_str().expect("utf8"),
+            "--quiet",
+        ]);
+        assert_eq!(code, 0, "{stem}: {err}");
+        // the default result workbook beside the input
+        assert!(dir.path().join(format!("{stem}.results.xlsx")).is_file());
+        let second = read(&again);
+        assert_eq!(second["kind"], doc["kind"]);
+        assert_eq!(second["results"], doc["results"], "{stem}: results");
+        assert_eq!(second["tables"], doc["tables"], "{stem}: tables");
+        assert_eq!(second["warnings"], doc["warnings"], "{stem}: warnings");
+        assert_eq!(
+            second["defaults_applied"], doc["defaults_applied"],
+            "{stem}"
+        );
+        assert_eq!(
+            second["inputs"], doc["inputs"],
+            "{stem}: the echo of the echo"
+        );
+        checked += 1;
+    }
+    assert!(checked >= 6);
+}
+
+/// Runs a JSON document; returns (exit code, stderr) and asserts nothing was written.
+fn run_doc(doc: &J) -> (i32, String) {
+    let dir = tempfile::tempdir().expect("tmp");
+    let input = dir.path().join("in.json");
+    std::fs::write(&input, doc.to_string()).expect("write");
+    let before = std::fs::read(&input).expect("read");
+    let out = dir.path().join("out.json");
+    let (code, _, err) = common::run(&[
+        "run",
+        input.to_str().expect("utf8"),
+        "--json",
+        out.to_str().expect("utf8"),
+    ]);
+    assert_eq!(
+        std::fs::read(&input).expect("read"),
+        before,
+        "input untouched"
+    );
+    assert!(!dir.path().join("in.results.xlsx").exists(), "no workbook");
+    (code, err)
+}
+
+fn example_inputs(stem: &str) -> J {
+    let dir = tempfile::tempdir().expect("tmp");
+    let json = dir.path().join("r.json");
+    let wb = common::root().join(format!("workbooks/{stem}.xlsx"));
+    let o = format!("{}/", dir.path().display());
+    let (code, _, err) = common::run(&[
+        "run",
+        wb.to_str().expect("utf8"),
+        "-o",
+        &o,
+        "--json",
+        json.to_str().expect("utf8"),
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    read(&json)["inputs"].clone()
+}
+
+#[test]
+fn a_bad_input_document_is_reported_by_json_pointer() {
+    let base = example_inputs("availability_fast_ferry");
+    // a parameter
+    let mut d = base.clone();
+    d["sheets"]["Main"]["lpp_m"] = J::from("abc");
+    let (code, err) = run_doc(&d);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains(
+            "/sheets/Main/lpp_m: 'lpp_m' must be a positive number (metres), found \"abc\""
+        ),
+        "{err}"
+    );
+    // a list cell
+    let mut d = base.clone();
+    d["sheets"]["Locations"]["rows"][1]["z_m"] = J::from("high");
+    let (code, err) = run_doc(&d);
+    assert_eq!(code, 2);
+    assert!(err.contains("/sheets/Locations/rows/1/z_m:"), "{err}");
+    // a scatter cell
+    let mut d = base.clone();
+    d["sheets"]["Scatter diag."]["matrix"]["p"][2][5] = J::from(-1.0);
+    let (code, err) = run_doc(&d);
+    assert_eq!(code, 2);
+    assert!(err.contains("/sheets/Scatter diag./matrix/p/2/5:"), "{err}");
+    // a missing required key
+    let mut d = base.clone();
+    d["sheets"]["Main"]
+        .as_object_mut()
+        .expect("object")
+        .remove("speed_kn");
+    let (code, err) = run_doc(&d);
+    assert_eq!(code, 2);
+    assert!(err.contains("/sheets/Main"), "{err}");
+    assert!(err.contains("speed_kn"), "{err}");
+    // a document that is not JSON, and one of an unknown kind
+    let dir = tempfile::tempdir().expect("tmp");
+    let broken = dir.path().join("broken.json");
+    std::fs::write(&broken, "{\"kind\": \"short-term\", ").expect("write");
+    let (code, _, err) = common::run(&["run", broken.to_str().expect("utf8")]);
+    assert_eq!(code, 2);
+    assert!(err.contains("broken.json is not a JSON document"), "{err}");
+    let (code, err) = run_doc(&serde_json::json!({ "kind": "long-range", "sheets": {} }));
+    assert_eq!(code, 2);
+    assert!(err.contains("/kind: 'long-range' is not a kind"), "{err}");
+}
+
+#[test]
+fn template_json_is_the_example_input_and_runs_to_the_templates_results() {
+    let dir = tempfile::tempdir().expect("tmp");
+    for kind in seakeep::kinds::KINDS.iter().map(|k| k.name()) {
+        let doc = dir.path().join(format!("{kind}.json"));
+        let (code, _, err) = common::run(&[
+            "template",
+            kind,
+            "--json",
+            "-o",
+            doc.to_str().expect("utf8"),
+        ]);
+        assert_eq!(code, 0, "{kind}: {err}");
+        assert_eq!(read(&doc)["kind"], kind);
+        let from_json = dir.path().join(format!("{kind}.from_json.json"));
+        let (code, _, err) = common::run(&[
+            "check",
+            doc.to_str().expect("utf8"),
+            "--json",
+            from_json.to_str().expect("utf8"),
+        ]);
+        assert_eq!(code, 0, "{kind}: {err}");
+        let xlsx = common::root().join(format!("templates/{kind}.xlsx"));
+        let from_xlsx = dir.path().join(format!("{kind}.from_xlsx.json"));
+        let (code, _, err) = common::run(&[
+            "check",
+            xlsx.to_str().expect("utf8"),
+            "--json",
+            from_xlsx.to_str().expect("utf8"),
+        ]);
+        assert_eq!(code, 0, "{kind}: {err}");
+        assert_eq!(
+            read(&from_json)["results"],
+            read(&from_xlsx)["results"],
+            "{kind}: the JSON template and the workbook template"
+        );
+    }
+    // a JSON template needs a .json name
+    let (code, _, err) = common::run(&["template", "short-term", "--json", "-o", "x.xlsx"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("does not end in .json"), "{err}");
+}
