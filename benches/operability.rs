@@ -21,20 +21,27 @@ fn bench(c: &mut Criterion) {
             b.iter(|| black_box(kind.evaluate(&book, &[]).expect("runs")))
         });
     }
-    let exe = root.join("target/release/seakeep");
-    if exe.is_file() {
+    // The binary, and side by side the previous build's when SEAKEEP_BASELINE_EXE names it
+    // (docs/PERFORMANCE.md).
+    let mut exes = vec![("", root.join("target/release/seakeep"))];
+    if let Some(b) = std::env::var_os("SEAKEEP_BASELINE_EXE") {
+        exes.push((" [baseline]", std::path::PathBuf::from(b)));
+    }
+    for (label, exe) in exes.into_iter().filter(|(_, e)| e.is_file()) {
         let out = tempfile::tempdir().expect("tmp");
         let o = format!("{}/", out.path().display());
-        let input = root.join("workbooks/operability_frigate.xlsx");
-        g.bench_function("cli run operability_frigate.xlsx (base + 1 variant)", |b| {
-            b.iter(|| {
-                let s = Command::new(&exe)
-                    .args(["run", input.to_str().expect("utf8"), "-o", &o, "--quiet"])
-                    .status()
-                    .expect("runs");
-                assert!(s.success());
-            })
-        });
+        for name in ["operability_frigate", "operability_frigate_external_rao"] {
+            let input = root.join(format!("workbooks/{name}.xlsx"));
+            g.bench_function(format!("cli run {name}.xlsx{label}"), |b| {
+                b.iter(|| {
+                    let s = Command::new(&exe)
+                        .args(["run", input.to_str().expect("utf8"), "-o", &o, "--quiet"])
+                        .status()
+                        .expect("runs");
+                    assert!(s.success());
+                })
+            });
+        }
     }
     g.finish();
 }

@@ -171,6 +171,12 @@ pub fn main() -> ExitCode {
         Ok(c) => c,
         Err(e) => e.exit(),
     };
+    // The pool's threads get a main thread's stack: design variants evaluate their plugin
+    // formulas there, and the formula engine's nesting limit is sized for 8 MiB. (An error
+    // means the pool was already built; it then keeps its own size.)
+    let _ = rayon::ThreadPoolBuilder::new()
+        .stack_size(8 << 20)
+        .build_global();
     if let Err(e) = install_signal_cleanup() {
         eprintln!("warning: no Ctrl-C handler: {e}");
     }

@@ -743,6 +743,25 @@ fn long_operator_chains_evaluate_without_deep_recursion() {
     for (k, _, want) in &cases {
         assert_eq!(&doc["results"][*k], want, "{k}");
     }
+    // and in a design variant, evaluated on a worker thread of the pool (given a main
+    // thread's stack by the CLI)
+    let header = key_row(&s, "Variants", "variant");
+    put(&mut s, "Variants", header + 1, 0, Out::Text("v1".into()));
+    put(&mut s, "Variants", header + 1, 1, Out::Text("lpp_m".into()));
+    put(&mut s, "Variants", header + 1, 2, Out::Number(90.0));
+    let p = case.path("chains_variant.xlsx");
+    save(&s, &p);
+    let (code, out, err) = run(&["check", p.to_str().expect("utf8"), "--json", "-"]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).expect("json");
+    let rows = doc["tables"]["variants"]["rows"]
+        .as_array()
+        .expect("variants table");
+    let row = rows
+        .iter()
+        .find(|r| r[0] == "power_tower")
+        .expect("the formula in the variant");
+    assert_eq!(row[2], json!(1.0));
 }
 
 #[test]

@@ -199,6 +199,10 @@ pub fn column_name(variant: &str) -> String {
 pub type Evaluate<'a> =
     dyn Fn(&Book, &[Override], super::types::Detail) -> Result<RunOutput, Vec<Problem>> + Sync + 'a;
 
+/// The stack of the thread that hands the variants to the pool (a main thread's: it may
+/// evaluate one itself).
+const VARIANT_STACK: usize = 8 << 20;
+
 /// Runs the base case and every variant of a workbook.
 ///
 /// # Errors
@@ -210,7 +214,29 @@ pub fn run_with_variants(
     evaluate: &Evaluate<'_>,
 ) -> Result<RunOutput, Vec<Problem>> {
     let variants = read(book);
-    let base = evaluate(book, &[], detail);
+    // The base case and the variants side by side: the base's report and workbook, built on
+    // one thread, overlap the variants' models (each evaluation is independent, so the
+    // results do not depend on the number of threads). A variant's problems count only when
+    // the base case and the variants table are valid.
+    let listed: &[(String, Vec<Override>)] = variants.as_deref().unwrap_or(&[]);
+    // The base case stays on the calling thread (its stack: the formula engine's nesting
+    // limit is sized for a main thread's), the variants go to the thread pool.
+    let stopped = || {
+        vec![Problem::general(
+            "internal error: the evaluation of a design variant stopped",
+        )]
+    };
+    let (base, outs) = std::thread::scope(|s| {
+        let variants = std::thread::Builder::new()
+            .stack_size(VARIANT_STACK)
+            .spawn_scoped(s, || run_variants(book, evaluate, listed));
+        let base = evaluate(book, &[], detail);
+        let outs = match variants {
+            Ok(h) => h.join().unwrap_or_else(|_| Err(stopped())),
+            Err(_) => Err(stopped()),
+        };
+        (base, outs)
+    });
     let (variants, mut base) = match (variants, base) {
         (Ok(v), Ok(b)) => (v, b),
         (v, b) => {
@@ -224,7 +250,7 @@ pub fn run_with_variants(
     if variants.is_empty() {
         return Ok(base);
     }
-    let outs = run_variants(book, evaluate, &variants)?;
+    let outs = outs?;
     base.variants = variants
         .iter()
         .map(|(name, o)| {
