@@ -2,8 +2,10 @@
 //! key and table cell is compared with `tests/golden/<stem>.json` (relative tolerance 1e-9,
 //! absolute 1e-12 near zero). The goldens were produced once and reviewed; to regenerate one
 //! after a deliberate model change, run
-//! `cargo run --release -- run workbooks/X.xlsx -o out/ --json tests/golden/X.json`
-//! and review the diff before committing.
+//! `cargo run --release -- run workbooks/X.xlsx -o out/ --json tests/golden/X.json`,
+//! drop its `inputs` member (the input echo, up to 8 MB for the external RAO table; it is
+//! tested by tests/inputs_echo.rs and tests/json_input.rs, not pinned here) and review the diff
+//! before committing.
 
 mod common;
 
