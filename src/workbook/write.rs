@@ -206,7 +206,8 @@ pub struct SheetOut {
     /// Drop-down lists: (row, column, allowed words).
     pub validations: Vec<(u32, u16, Vec<String>)>,
     /// Heat maps: cell ranges (first row, first column, last row, last column) coloured
-    /// from white (smallest) to orange (largest) by a colour-scale conditional format.
+    /// from white (smallest) through light orange (the median cell) to orange (largest) by a
+    /// colour-scale conditional format.
     pub heat_maps: Vec<(u32, u16, u32, u16)>,
 }
 
@@ -524,8 +525,11 @@ fn worksheet(s: &SheetOut) -> Result<rust_xlsxwriter::Worksheet, XlsxError> {
         ws.add_data_validation(*r, *c, *r, *c, &v)?;
     }
     for &(r0, c0, r1, c1) in &s.heat_maps {
-        let scale = rust_xlsxwriter::ConditionalFormat2ColorScale::new()
+        // white → light orange at the median cell → orange: the rare sea states of the tail
+        // stay visible beside the few most frequent ones
+        let scale = rust_xlsxwriter::ConditionalFormat3ColorScale::new()
             .set_minimum_color(Color::RGB(0xFFFFFF))
+            .set_midpoint_color(Color::RGB(0xFCE4C4))
             .set_maximum_color(Color::RGB(0xF4A300));
         ws.add_conditional_format(r0, c0, r1, c1, &scale)?;
     }
