@@ -12,6 +12,8 @@
 //!   "side_files": { "samples": "maxima.csv" } }
 //! ```
 //!
+//! A relative path in `side_files` is taken relative to the document's folder.
+//!
 //! A sheet's object holds its parameters by key (only those the user entered; the others
 //! take their defaults), `rows` for its list, `matrix` for its scatter diagram (`tp_s`
 //! instead of `tz_s` for peak periods) and `formulas` for the `Formulas` sheet.
@@ -297,7 +299,15 @@ impl JsonInput {
 /// # Errors
 /// See [`from_json`]; an unknown kind.
 pub fn book(v: &J, path: std::path::PathBuf) -> Result<JsonInput, Vec<Problem>> {
-    let doc = from_json(v)?;
+    let mut doc = from_json(v)?;
+    // a side file named relative to the document is found beside it
+    if let Some(dir) = path.parent() {
+        for (_, p) in &mut doc.side_files {
+            if p.is_relative() {
+                *p = dir.join(&*p);
+            }
+        }
+    }
     let Some(kind) = crate::kinds::by_name(&doc.kind) else {
         let names: Vec<&str> = crate::kinds::KINDS.iter().map(|k| k.name()).collect();
         return Err(vec![at(

@@ -69,6 +69,25 @@ fn csv_samples_give_the_same_answer_as_the_sheet() {
         template_only["results"]["capsize_probability_exposure"],
         "the CSV samples were not used"
     );
+    // the input echo names the streamed file (absolute), not its rows, and runs again from
+    // another folder to the same results
+    let samples = from_csv["inputs"]["side_files"]["samples"]
+        .as_str()
+        .expect("the samples file named");
+    assert!(std::path::Path::new(samples).is_absolute(), "{samples}");
+    assert!(from_csv["inputs"]["sheets"].get("Samples").is_none());
+    let elsewhere = tempfile::tempdir().expect("tmp");
+    let doc = elsewhere.path().join("again.json");
+    std::fs::write(&doc, from_csv["inputs"].to_string()).expect("write");
+    let again = run_path(&doc, &[]);
+    assert_eq!(again["results"], from_csv["results"]);
+    // a relative side file is found beside the document, whatever the current folder
+    let mut relative = from_csv["inputs"].clone();
+    relative["side_files"]["samples"] = serde_json::json!("s.csv");
+    let beside = dir.path().join("relative.json");
+    std::fs::write(&beside, relative.to_string()).expect("write");
+    let again = run_path(&beside, &[]);
+    assert_eq!(again["results"], from_csv["results"]);
 }
 
 #[test]

@@ -794,7 +794,9 @@ fn input_doc(ctx: &ReadCtx<'_>, info: &KindInfo) -> InputDoc {
         let side_path = side.and_then(|s| ctx.side_file(s.name).map(|p| (s, p)));
         if let Some((s, p)) = side_path {
             if matches!(s.mode, SideMode::Streamed(_)) {
-                doc.side_files.push((s.name.to_string(), p.to_path_buf()));
+                // absolute, so that the document runs from any folder
+                let p = std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
+                doc.side_files.push((s.name.to_string(), p));
                 continue;
             }
         }
