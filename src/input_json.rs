@@ -300,6 +300,28 @@ impl JsonInput {
 /// See [`from_json`]; an unknown kind.
 pub fn book(v: &J, path: std::path::PathBuf) -> Result<JsonInput, Vec<Problem>> {
     let mut doc = from_json(v)?;
+    // the same cell budget as a workbook's
+    let cells: usize = doc
+        .sheets
+        .iter()
+        .map(|s| {
+            s.params.len()
+                + s.rows.as_ref().map_or(0, |r| r.iter().map(Vec::len).sum())
+                + s.matrix
+                    .as_ref()
+                    .map_or(0, |m| m.hs.len() * (m.periods.len() + 1))
+                + s.formulas.as_ref().map_or(0, |f| 4 * f.len())
+        })
+        .sum();
+    if cells > crate::workbook::read::MAX_CELLS {
+        return Err(vec![at(
+            "/sheets",
+            format!(
+                "the document holds {cells} values; at most {} are read (use a side file such as --samples for long tables)",
+                crate::workbook::read::MAX_CELLS
+            ),
+        )]);
+    }
     // a side file named relative to the document is found beside it
     if let Some(dir) = path.parent() {
         for (_, p) in &mut doc.side_files {
@@ -338,6 +360,17 @@ pub fn book(v: &J, path: std::path::PathBuf) -> Result<JsonInput, Vec<Problem>> 
 /// The file cannot be read or is not JSON (with its line and column), or see [`book`].
 pub fn open(path: &std::path::Path) -> Result<JsonInput, Vec<Problem>> {
     let name = path.display();
+    // the same text budget as a workbook's, checked before the file is read
+    let limit = crate::workbook::read::MAX_TEXT_BYTES;
+    if let Ok(m) = std::fs::metadata(path) {
+        if m.len() > limit as u64 {
+            return Err(vec![Problem::general(format!(
+                "{name} is {} MiB; a JSON input document of at most {} MiB is read",
+                m.len() >> 20,
+                limit >> 20
+            ))]);
+        }
+    }
     let text = std::fs::read_to_string(path)
         .map_err(|e| vec![Problem::general(format!("cannot read {name}: {e}"))])?;
     let v: J = serde_json::from_str(&text).map_err(|e| {

@@ -203,3 +203,29 @@ fn template_json_is_the_example_input_and_runs_to_the_templates_results() {
     assert_eq!(code, 2);
     assert!(err.contains("does not end in .json"), "{err}");
 }
+
+#[test]
+fn an_oversized_input_document_is_refused_before_it_is_read_or_laid_out() {
+    let dir = tempfile::tempdir().expect("tmp");
+    // a (sparse) file above the text budget: refused by its size
+    let huge = dir.path().join("huge.json");
+    let f = std::fs::File::create(&huge).expect("create");
+    f.set_len(300 << 20).expect("sparse file");
+    drop(f);
+    let (code, _, err) = common::run(&["check", huge.to_str().expect("utf8")]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("huge.json is 300 MiB; a JSON input document of at most 256 MiB is read"),
+        "{err}"
+    );
+    // more values than a workbook may hold: refused before they become cells
+    let n = seakeep::workbook::read::MAX_CELLS / 5 + 1;
+    let rows: Vec<J> = (0..n)
+        .map(|_| serde_json::json!({ "speed_kn": 10, "heading_deg": 0, "hs_m": 1, "tp_s": 5, "max_roll_deg": 1 }))
+        .collect();
+    let doc =
+        serde_json::json!({ "kind": "capsize-risk", "sheets": { "Samples": { "rows": rows } } });
+    let (code, err) = run_doc(&doc);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("/sheets: the document holds"), "{err}");
+}
