@@ -1032,8 +1032,14 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
         // the matrix shares the parameter table's columns: the period columns narrow (a
         // parameter's label may be cut by its value; the Note column says the rest)
         let last = s.cells.iter().map(|(_, c, _)| *c).max().unwrap_or(4);
+        // column B also holds the parameter labels when the sheet has a parameter table
+        let b = if matches!(spec.content, Content::ParamsMatrix(..)) {
+            30.0
+        } else {
+            10.0
+        };
         s.widths = std::iter::once((0, 28.0))
-            .chain([(1, 30.0)])
+            .chain([(1, b)])
             .chain((2..=last).map(|c| (c, 10.0)))
             .collect();
     }
