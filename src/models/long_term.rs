@@ -498,7 +498,7 @@ pub fn q_whipping(mix: &Mixture, m: f64, fraction: f64, std_ratio: f64) -> f64 {
 /// # Examples
 /// ```
 /// use seakeep::models::long_term::iacs_rule_moments;
-/// let (hog, sag) = iacs_rule_moments(175.0, 25.4, 0.572).unwrap();
+/// let (hog, sag) = iacs_rule_moments(175.0, 25.4, 0.572).unwrap_or((0.0, 0.0));
 /// assert!(sag > hog && hog > 0.0);
 /// assert!(iacs_rule_moments(80.0, 12.0, 0.5).is_none()); // below 90 m
 /// ```

@@ -75,7 +75,7 @@ impl Range {
     /// ```
     /// use seakeep::models::validity::FROUDE;
     /// assert!(FROUDE.check(0.3, "").is_none());
-    /// let w = FROUDE.check(0.69, " at 40 kn").unwrap();
+    /// let w = FROUDE.check(0.69, " at 40 kn").unwrap_or_default();
     /// assert!(w.contains("Froude number Fn 0.690 at 40 kn lies outside [0, 0.4], the validity range"));
     /// ```
     pub fn check(&self, value: f64, what: &str) -> Option<String> {
