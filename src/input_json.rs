@@ -18,7 +18,7 @@
 //! take their defaults), `rows` for its list, `matrix` for its scatter diagram (`tp_s`
 //! instead of `tz_s` for peak periods) and `formulas` for the `Formulas` sheet.
 
-use crate::kinds::inputs::{InputDoc, MatrixDoc, SheetDoc};
+use crate::kinds::inputs::{pointer_token, InputDoc, MatrixDoc, SheetDoc};
 use crate::kinds::TCell;
 use crate::workbook::Problem;
 use serde_json::{json, Map, Value as J};
@@ -70,11 +70,6 @@ pub fn to_json(doc: &InputDoc) -> J {
         .map(|(k, p)| (k.clone(), json!(p.display().to_string())))
         .collect();
     json!({ "kind": doc.kind, "sheets": sheets, "side_files": side })
-}
-
-/// Escapes a key for a JSON pointer (RFC 6901).
-fn esc(k: &str) -> String {
-    k.replace('~', "~0").replace('/', "~1")
 }
 
 /// A problem at a JSON pointer.
@@ -167,7 +162,7 @@ fn rows(v: &J, pointer: &str, problems: &mut Vec<Problem>) -> Vec<Vec<(String, T
             J::Object(o) => o
                 .iter()
                 .map(|(k, v)| {
-                    let p = format!("{pointer}/{i}/{}", esc(k));
+                    let p = format!("{pointer}/{i}/{}", pointer_token(k));
                     (k.to_lowercase(), scalar(v, &p, problems))
                 })
                 .collect(),
@@ -232,7 +227,7 @@ pub fn from_json(v: &J) -> Result<InputDoc, Vec<Problem>> {
     match v.get("sheets") {
         Some(J::Object(sheets)) => {
             for (name, s) in sheets {
-                let base = format!("/sheets/{}", esc(name));
+                let base = format!("/sheets/{}", pointer_token(name));
                 let J::Object(o) = s else {
                     problems.push(at(&base, "must be an object"));
                     continue;
@@ -242,7 +237,7 @@ pub fn from_json(v: &J) -> Result<InputDoc, Vec<Problem>> {
                     ..SheetDoc::default()
                 };
                 for (k, v) in o {
-                    let p = format!("{base}/{}", esc(k));
+                    let p = format!("{base}/{}", pointer_token(k));
                     match k.as_str() {
                         "rows" => sheet.rows = Some(rows(v, &p, &mut problems)),
                         "matrix" => sheet.matrix = matrix(v, &p, &mut problems),
@@ -265,7 +260,10 @@ pub fn from_json(v: &J) -> Result<InputDoc, Vec<Problem>> {
         for (k, p) in side {
             match p {
                 J::String(s) => doc.side_files.push((k.clone(), s.into())),
-                _ => problems.push(at(&format!("/side_files/{}", esc(k)), "must be a path")),
+                _ => problems.push(at(
+                    &format!("/side_files/{}", pointer_token(k)),
+                    "must be a path",
+                )),
             }
         }
     }

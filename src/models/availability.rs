@@ -135,7 +135,8 @@ pub struct Availability {
     /// [mode][tz]: availability given the Tz column (`None` for a zero-probability column).
     pub by_tz: [Vec<Option<f64>>; 2],
     /// [mode][criterion]: the total availability the vertical (0) or the horizontal (1)
-    /// acceleration limit alone would allow.
+    /// acceleration limit alone would allow ([S], docs/models/availability.md §4: the sum of
+    /// §1 with one condition).
     pub by_criterion: [[f64; 2]; 2],
     /// [mode][heading][tz]: governing unit-Hs RMS accelerations.
     pub governing: [Vec<Vec<Governing>>; 2],
@@ -150,7 +151,8 @@ pub struct Availability {
 impl AvailabilityCase {
     /// The motion RAOs the model uses at one heading (the centre direction, before
     /// spreading) at the service speed: per wave frequency ω the RAOs of both modes
-    /// ([without, with] active stabilisation), at midship on the centreline.
+    /// ([without, with] active stabilisation), at midship on the centreline
+    /// (docs/models/availability.md §4; the RAOs themselves are those of docs/models/cfe.md).
     ///
     /// # Errors
     /// A degenerate heading.

@@ -392,7 +392,7 @@ pub struct Operability {
     /// [mission][speed][heading][period]: limiting Hs.
     pub limits: Vec<Vec<Vec<Vec<Limit>>>>,
     /// Per criterion: the total operability it alone would allow, in [0, 1] (at least the
-    /// operability of every mission it belongs to).
+    /// operability of every mission it belongs to; [S], docs/models/operability.md §3).
     pub by_criterion: Vec<f64>,
     /// [criterion][speed][heading][period]: limiting Hs of each criterion alone.
     pub criterion_limits: Vec<Vec<Vec<Vec<Option<f64>>>>>,
@@ -632,7 +632,8 @@ impl OperabilityCase {
     /// The motion RAOs the model uses at one speed and heading (the centre direction, before
     /// spreading): per wave frequency ω its encounter frequency ω_e and heave (m/m), pitch
     /// and roll (rad/m) at midship on the centreline, closed-form or from the external table
-    /// as interpolated and moved to midship.
+    /// as interpolated and moved to midship (docs/models/operability.md §3; the closed form of
+    /// docs/models/cfe.md, the table of docs/models/external_rao.md).
     ///
     /// # Errors
     /// A degenerate condition, or a heading missing from the external table.
