@@ -9,12 +9,8 @@ use seakeep::workbook::Book;
 #[test]
 fn every_worked_examples_inputs_echo_reproduces_its_results_exactly() {
     let mut checked = 0;
-    for entry in std::fs::read_dir(common::root().join("workbooks")).expect("workbooks/") {
-        let path = entry.expect("entry").path();
+    for path in common::examples() {
         let name = path.to_string_lossy().to_string();
-        if !name.ends_with(".xlsx") || name.ends_with(".results.xlsx") {
-            continue;
-        }
         let book = Book::open(&path).expect("opens");
         let kind = kinds::detect(&book).expect("kind");
         let first = kind.run(&book).expect("runs");

@@ -14,30 +14,13 @@ fn read(path: &std::path::Path) -> J {
 fn every_worked_examples_inputs_run_from_the_cli_give_its_results() {
     let dir = tempfile::tempdir().expect("tmp");
     let mut checked = 0;
-    for entry in std::fs::read_dir(common::root().join("workbooks")).expect("workbooks/") {
-        let path = entry.expect("entry").path();
-        let name = path.to_string_lossy().to_string();
-        if !name.ends_with(".xlsx") || name.ends_with(".results.xlsx") {
-            continue;
-        }
+    for path in common::examples() {
         let stem = path
             .file_stem()
             .expect("stem")
             .to_string_lossy()
             .to_string();
-        let first = dir.path().join(format!("{stem}.first.json"));
-        let o = format!("{}/", dir.path().display());
-        let (code, _, err) = common::run(&[
-            "run",
-            &name,
-            "-o",
-            &o,
-            "--json",
-            first.to_str().expect("utf8"),
-            "--quiet",
-        ]);
-        assert_eq!(code, 0, "{err}");
-        let doc = read(&first);
+        let doc = common::document_of(&path, &[]);
         let input = dir.path().join(format!("{stem}.json"));
         std::fs::write(
             &input,
@@ -96,21 +79,8 @@ fn run_doc(doc: &J) -> (i32, String) {
 }
 
 fn example_inputs(stem: &str) -> J {
-    let dir = tempfile::tempdir().expect("tmp");
-    let json = dir.path().join("r.json");
     let wb = common::root().join(format!("workbooks/{stem}.xlsx"));
-    let o = format!("{}/", dir.path().display());
-    let (code, _, err) = common::run(&[
-        "run",
-        wb.to_str().expect("utf8"),
-        "-o",
-        &o,
-        "--json",
-        json.to_str().expect("utf8"),
-        "--quiet",
-    ]);
-    assert_eq!(code, 0, "{err}");
-    read(&json)["inputs"].clone()
+    common::document_of(&wb, &[])["inputs"].clone()
 }
 
 #[test]

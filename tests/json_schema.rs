@@ -36,27 +36,10 @@ fn validate(validator: &jsonschema::Validator, doc: &serde_json::Value, what: &s
 fn every_worked_example_and_an_error_document_validate() {
     let validator = jsonschema::validator_for(&schema()).expect("a valid draft 2020-12 schema");
     let dir = tempfile::tempdir().expect("tmp");
-    let mut n = 0;
-    for entry in std::fs::read_dir(common::root().join("workbooks")).expect("workbooks/") {
-        let path = entry.expect("entry").path();
-        if path.extension().is_none_or(|e| e != "xlsx") {
-            continue;
-        }
-        let json = dir.path().join("r.json");
-        let (code, _, err) = common::run(&[
-            "check",
-            path.to_str().expect("utf8"),
-            "--json",
-            json.to_str().expect("utf8"),
-            "--quiet",
-        ]);
-        assert_eq!(code, 0, "{err}");
-        let doc: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+    for path in common::examples() {
+        let doc = common::document_of(&path, &[]);
         validate(&validator, &doc, &path.display().to_string());
-        n += 1;
     }
-    assert!(n >= 6);
     // an error document
     let bad = dir.path().join("bad.xlsx");
     std::fs::write(&bad, b"not a workbook").expect("write");
@@ -95,28 +78,10 @@ fn the_input_schema_is_committed_and_every_inputs_echo_validates_against_it() {
         "regenerate with `seakeep schema --input > docs/schema/input.schema.json`"
     );
     let validator = jsonschema::validator_for(&schema).expect("a valid draft 2020-12 schema");
-    let dir = tempfile::tempdir().expect("tmp");
-    let mut n = 0;
-    for entry in std::fs::read_dir(common::root().join("workbooks")).expect("workbooks/") {
-        let path = entry.expect("entry").path();
-        if path.extension().is_none_or(|e| e != "xlsx") {
-            continue;
-        }
-        let json = dir.path().join("r.json");
-        let (code, _, err) = common::run(&[
-            "check",
-            path.to_str().expect("utf8"),
-            "--json",
-            json.to_str().expect("utf8"),
-            "--quiet",
-        ]);
-        assert_eq!(code, 0, "{err}");
-        let doc: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parse");
+    for path in common::examples() {
+        let doc = common::document_of(&path, &[]);
         validate(&validator, &doc["inputs"], &path.display().to_string());
-        n += 1;
     }
-    assert!(n >= 6);
     // a document of an unknown kind does not validate
     let bad = serde_json::json!({ "kind": "long-range", "sheets": {} });
     assert!(!validator.is_valid(&bad));

@@ -8,29 +8,22 @@ use seakeep::kinds;
 use seakeep::workbook::write::{Out, SheetOut};
 use seakeep::workbook::Book;
 use std::io::Read;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-/// Every worked example (not the results).
-fn examples() -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(common::root().join("workbooks"))
-        .expect("workbooks/")
-        .filter_map(Result::ok)
-        .map(|e| e.path())
-        .filter(|p| {
-            let n = p.to_string_lossy();
-            n.ends_with(".xlsx") && !n.ends_with(".results.xlsx")
-        })
-        .collect();
-    v.sort();
-    assert!(v.len() >= 6, "the worked examples");
-    v
+use common::examples;
+
+/// The whole output of a worked example, in process.
+fn run_example(path: &Path) -> kinds::RunOutput {
+    let book = Book::open(path).expect("opens");
+    kinds::detect(&book)
+        .expect("kind")
+        .run(&book)
+        .expect("runs")
 }
 
 /// The result sheets of a worked example, in process.
 fn result_sheets(path: &Path) -> Vec<SheetOut> {
-    let book = Book::open(path).expect("opens");
-    let kind = kinds::detect(&book).expect("kind");
-    kind.run(&book).expect("runs").workbook
+    run_example(path).workbook
 }
 
 /// The value as a number format shows it (Excel's rounding), for the formats seakeep uses.
@@ -403,11 +396,7 @@ fn the_json_lists_the_defaults_applied_and_the_variants_with_their_overrides() {
 fn no_numeric_column_of_a_result_table_or_grid_holds_text() {
     let mut checked = 0;
     for path in examples() {
-        let book = Book::open(&path).expect("opens");
-        let out = kinds::detect(&book)
-            .expect("kind")
-            .run(&book)
-            .expect("runs");
+        let out = run_example(&path);
         let tables: Vec<&str> = out.tables.iter().map(|t| t.name.as_str()).collect();
         for s in out
             .workbook
@@ -456,11 +445,7 @@ fn no_numeric_column_of_a_result_table_or_grid_holds_text() {
 fn every_numeric_column_of_a_result_table_states_its_unit_in_the_header() {
     let mut checked = 0;
     for path in examples() {
-        let book = Book::open(&path).expect("opens");
-        let out = kinds::detect(&book)
-            .expect("kind")
-            .run(&book)
-            .expect("runs");
+        let out = run_example(&path);
         for t in &out.tables {
             let Some(s) = out.workbook.iter().find(|s| s.name == t.name) else {
                 continue;
@@ -505,11 +490,7 @@ fn the_summary_judges_every_criterion_and_marks_the_governing_one() {
         ("operability_frigate", 2),
     ] {
         let path = common::root().join(format!("workbooks/{stem}.xlsx"));
-        let book = Book::open(&path).expect("opens");
-        let out = kinds::detect(&book)
-            .expect("kind")
-            .run(&book)
-            .expect("runs");
+        let out = run_example(&path);
         assert!(!out.checks.is_empty(), "{stem}: criteria judged");
         let governing = out.checks.iter().filter(|c| c.governing).count();
         assert_eq!(
@@ -561,11 +542,7 @@ fn the_summary_judges_every_criterion_and_marks_the_governing_one() {
     }
     // the availability example's horizontal comfort limit binds, the vertical one does not
     let path = common::root().join("workbooks/availability_fast_ferry.xlsx");
-    let book = Book::open(&path).expect("opens");
-    let out = kinds::detect(&book)
-        .expect("kind")
-        .run(&book)
-        .expect("runs");
+    let out = run_example(&path);
     assert!(out.checks[0].pass && !out.checks[1].pass && out.checks[1].governing);
     // its share equals the availability when the other limit never binds
     let a = out

@@ -203,3 +203,36 @@ pub fn run_bad(sheets: &[SheetOut], expect: &[&str]) -> serde_json::Value {
     assert_eq!(doc["ok"], false);
     doc
 }
+
+/// Every worked example in `workbooks/` (not their results), sorted.
+pub fn examples() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("workbooks"))
+        .expect("workbooks/")
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|p| {
+            let n = p.to_string_lossy();
+            n.ends_with(".xlsx") && !n.ends_with(".results.xlsx")
+        })
+        .collect();
+    v.sort();
+    assert!(v.len() >= 6, "the worked examples");
+    v
+}
+
+/// The JSON document of an input file (`check --json`, exit 0), with extra arguments.
+pub fn document_of(path: &Path, extra: &[&str]) -> serde_json::Value {
+    let dir = tempfile::tempdir().expect("tmp");
+    let json = dir.path().join("doc.json");
+    let mut args = vec![
+        "check",
+        path.to_str().expect("utf8"),
+        "--json",
+        json.to_str().expect("utf8"),
+        "--quiet",
+    ];
+    args.extend_from_slice(extra);
+    let (code, _, err) = run(&args);
+    assert_eq!(code, 0, "{}: {err}", path.display());
+    serde_json::from_str(&std::fs::read_to_string(json).expect("json")).expect("parse")
+}
