@@ -538,18 +538,7 @@ pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
         let rows: Vec<J> = t
             .rows
             .iter()
-            .map(|row| {
-                J::Array(
-                    row.iter()
-                        .map(|c| match c {
-                            TCell::Number(x) => json!(x),
-                            TCell::Text(s) => json!(s),
-                            TCell::Bool(b) => json!(b),
-                            TCell::Blank => J::Null,
-                        })
-                        .collect(),
-                )
-            })
+            .map(|row| J::Array(row.iter().map(crate::input_json::cell).collect()))
             .collect();
         tables.insert(
             t.name.to_string(),
@@ -610,17 +599,12 @@ pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
 
 /// Keys and written values as a JSON object.
 fn out_map(pairs: &[(String, TCell)]) -> J {
-    let mut m = Map::new();
-    for (k, v) in pairs {
-        let v = match v {
-            TCell::Number(x) => json!(x),
-            TCell::Text(s) => json!(s),
-            TCell::Bool(b) => json!(b),
-            TCell::Blank => J::Null,
-        };
-        m.insert(k.clone(), v);
-    }
-    J::Object(m)
+    J::Object(
+        pairs
+            .iter()
+            .map(|(k, v)| (k.clone(), crate::input_json::cell(v)))
+            .collect(),
+    )
 }
 
 /// A result as the console shows it: as its workbook format shows it, with its unit.

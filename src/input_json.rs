@@ -23,8 +23,8 @@ use crate::kinds::TCell;
 use crate::workbook::Problem;
 use serde_json::{json, Map, Value as J};
 
-/// A cell value as JSON.
-fn cell(v: &TCell) -> J {
+/// A cell value as JSON (`null` for a blank).
+pub fn cell(v: &TCell) -> J {
     match v {
         TCell::Number(x) => json!(x),
         TCell::Text(t) => json!(t),
