@@ -419,10 +419,25 @@ impl FormulaCriteria for Formulas<'_> {
     }
 }
 
-/// A criterion row as read, for labels and tables.
+/// What a criterion judges and its limit in words (`None` for a boolean formula).
+type Described = (String, Option<String>);
+
+/// A criterion row as read, for labels and tables: what it judges and its limit in words
+/// (`None` for a boolean formula, which is its own test).
 struct CriterionRow {
     mission: String,
-    label: String,
+    what: String,
+    limit: Option<String>,
+}
+
+impl CriterionRow {
+    /// The criterion in a few words, e.g. "roll rms ≤ 4 deg".
+    fn label(&self) -> String {
+        match &self.limit {
+            Some(l) => format!("{} {l}", self.what),
+            None => self.what.clone(),
+        }
+    }
 }
 
 /// True when the column `key` is given: some record has a value in it (a list reads a missing
@@ -592,19 +607,20 @@ fn read_criteria(
         let t_ref = r.num("reference_period_s").unwrap_or(0.0);
         let made = match super::driver::record_word::<StatisticWord>(r, "statistic") {
             Some(None) => formula_criterion(r, scope, &resp_text, out.targets.len()).map(
-                |(c, label, target)| {
+                |(c, what, target)| {
                     out.targets.push(target);
-                    (c, label)
+                    (c, (what, None))
                 },
             ),
             stat => response_criterion(r, scope, &resp_text, stat.flatten(), t_ref),
         };
         match made {
-            Ok((crit, label)) => {
+            Ok((crit, (what, limit))) => {
                 out.crits.push(crit);
                 out.rows.push(CriterionRow {
                     mission: missions[mi].name.clone(),
-                    label,
+                    what,
+                    limit,
                 });
                 missions[mi].criteria.push(out.crits.len() - 1);
             }
@@ -751,7 +767,7 @@ fn response_criterion(
     name: &str,
     stat: Option<Statistic>,
     t_ref: f64,
-) -> Result<(Criterion, String), Vec<Problem>> {
+) -> Result<(Criterion, Described), Vec<Problem>> {
     let at = |c: u32, m: String| vec![Problem::cell(scope.sheet, r.row, c, m)];
     let (response, statistic) = criterion_response(r, scope, name, stat)?;
     let li = criterion_location(r, scope, response)?;
@@ -812,10 +828,9 @@ fn response_criterion(
             },
             limit: limit / factor,
         },
-        format!(
-            "{} {}{at_loc}{peak} ≤ {limit} {unit}",
-            response.word(),
-            statistic.word()
+        (
+            format!("{} {}{at_loc}{peak}", response.word(), statistic.word()),
+            Some(format!("≤ {limit} {unit}")),
         ),
     ))
 }
@@ -1156,7 +1171,7 @@ fn criteria_columns<'a>() -> [Col<(usize, &'a CriterionRow)>; 3] {
     [
         Col::new("criterion", |(i, _)| num((i + 1) as f64)),
         Col::new("mission", |(_, c)| text(c.mission.as_str())),
-        Col::new("description", |(_, c)| text(c.label.as_str())),
+        Col::new("description", |(_, c)| text(c.label())),
     ]
 }
 
@@ -1377,10 +1392,8 @@ fn checks(input: &Input, o: &Output) -> Vec<Check> {
                     .iter()
                     .filter_map(|&ci| {
                         let row = input.criteria.rows.get(ci)?;
-                        let (what, limit) = match row.label.split_once(" ≤ ") {
-                            Some((w, l)) => (w.to_string(), format!("≤ {l}")),
-                            None => (row.label.clone(), "formula true".to_string()),
-                        };
+                        let what = row.what.clone();
+                        let limit = row.limit.clone().unwrap_or_else(|| "formula true".into());
                         let share = o.r.by_criterion.get(ci).copied().unwrap_or(f64::NAN);
                         Some((format!("{}: {what}", m.name), limit, share))
                     })
@@ -1463,9 +1476,9 @@ fn limit_rows<'a>(input: &'a Input, o: &'a Output, groups: &'a [String]) -> Vec<
                     let limit = o.r.limits[g][v][h][t];
                     let governing = limit.governing.map(|ci| {
                         if g == case.missions.len() {
-                            format!("{}: {}", rows[ci].mission, rows[ci].label)
+                            format!("{}: {}", rows[ci].mission, rows[ci].label())
                         } else {
-                            rows[ci].label.clone()
+                            rows[ci].label()
                         }
                     });
                     out.push(LimitRow {
@@ -1544,7 +1557,7 @@ fn operability_notes(input: &Input, r: &Computed, notes: &mut Notes) {
     if let Some((ci, v, h, t)) = r.calm_failures.first().copied() {
         notes.warnings.push(format!(
             "{} cells where a formula criterion is false already at Hs = 1e-6 m (limiting Hs 0), e.g. '{}' at {} kn, {}°, period {} s",
-            r.calm_failures.len(), input.criteria.rows[ci].label, case.speeds[v].0, case.headings[h].0, case.periods[t]
+            r.calm_failures.len(), input.criteria.rows[ci].label(), case.speeds[v].0, case.headings[h].0, case.periods[t]
         ));
     }
 }
