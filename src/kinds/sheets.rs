@@ -403,6 +403,11 @@ pub fn describe_sheet(s: &SheetOut) -> String {
         1 => ", with a chart".into(),
         n => format!(", with {n} charts"),
     };
+    if rows == 0 {
+        if let Some(d) = s.charts.first().and_then(|c| c.data_sheet.as_deref()) {
+            return format!("{} charts of the table '{d}'", s.charts.len());
+        }
+    }
     let data = match (s.print_rows.is_some(), s.charts.is_empty()) {
         (true, false) => "; prints its charts, the data below them stays on screen",
         (true, true) => "; a data sheet: prints its first rows only",
