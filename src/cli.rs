@@ -4,13 +4,12 @@
 use crate::engine::formulas::FUNCTIONS;
 use crate::engine::registry::models;
 use crate::engine::Scalar;
-use crate::kinds::driver::Fmt;
-use crate::kinds::{self, AnyKind, RunOutput, TCell, KINDS, VERSION};
+use crate::kinds::{self, AnyKind, KINDS, VERSION};
 use crate::workbook::commit::{install_signal_cleanup, CommitError, OutputSet};
 use crate::workbook::write::{to_bytes, write_atomic};
-use crate::workbook::{Book, Problem};
+use crate::workbook::Problem;
 use clap::{Arg, CommandFactory, FromArgMatches, Parser, Subcommand};
-use serde_json::{json, Map, Value as J};
+use serde_json::Value as J;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -24,13 +23,27 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Run a workbook and write the result workbook (and JSON with --json).
+    /// Run a workbook or JSON input document and write the result workbook (and JSON with
+    /// --json); several inputs or a folder run as a batch into the -o folder.
     Run {
-        /// Input workbook (.xlsx, .xlsm, .xls, .ods).
-        input: PathBuf,
+        /// Input workbook (.xlsx, .xlsm, .xls, .ods) or JSON input document (.json); several,
+        /// or a folder, for a batch.
+        #[arg(required = true, num_args = 1..)]
+        inputs: Vec<PathBuf>,
         /// Output file, or a directory (existing, or ending in '/'); default <stem>.results.xlsx beside the input.
+        /// A batch needs a folder: each input's results and batch_summary.{xlsx,json} go there.
         #[arg(short, long)]
         output: Option<PathBuf>,
+        /// A batch: also the inputs in the given folders' subfolders.
+        #[arg(long)]
+        recursive: bool,
+        /// A batch: the number of inputs run at once (default: one per core).
+        #[arg(long, value_name = "N")]
+        jobs: Option<usize>,
+        /// A batch: run only the K-th of N deterministic slices of the inputs (1 ≤ K ≤ N), for
+        /// a job array; the summary is batch_summary.K-of-N.{xlsx,json}.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<crate::batch::Shard>,
         /// Write the JSON document to FILE, or to stdout with '-'.
         #[arg(long, value_name = "FILE|-")]
         json: Option<String>,
@@ -38,9 +51,9 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
-    /// Validate a workbook and run every model; write no workbook.
+    /// Validate a workbook or JSON input document and run every model; write no workbook.
     Check {
-        /// Input workbook (.xlsx, .xlsm, .xls, .ods).
+        /// Input workbook (.xlsx, .xlsm, .xls, .ods) or JSON input document (.json).
         input: PathBuf,
         /// Write the JSON document to FILE, or to stdout with '-'.
         #[arg(long, value_name = "FILE|-")]
@@ -69,6 +82,16 @@ enum Command {
         /// The schema of the input document (a result document's `inputs`).
         #[arg(long)]
         input: bool,
+    },
+    /// Join the summaries of a sharded batch (batch_summary.K-of-N.json in each folder) into
+    /// one batch_summary.{xlsx,json}.
+    MergeSummaries {
+        /// Folders holding shard summaries.
+        #[arg(required = true, num_args = 1..)]
+        dirs: Vec<PathBuf>,
+        /// Folder for the merged summary (default: the first folder).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
     },
     /// List kinds, models, keys and plugin-formula functions.
     Models {
@@ -161,6 +184,167 @@ struct RunArgs<'a> {
     write: bool,
 }
 
+/// What a batch `run` is asked to do.
+struct BatchArgs<'a> {
+    inputs: &'a [PathBuf],
+    output: Option<&'a Path>,
+    json: Option<&'a str>,
+    quiet: bool,
+    recursive: bool,
+    jobs: Option<usize>,
+    shard: Option<crate::batch::Shard>,
+    side: &'a [(&'static str, PathBuf)],
+}
+
+/// A progress bar of a batch on stderr, on a terminal only (none when piped or quiet).
+fn batch_bar(quiet: bool, n: usize) -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    if quiet || !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new(n as u64);
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{bar:30} {pos}/{len} inputs ({elapsed}, about {eta} left)",
+    ) {
+        bar.set_style(style);
+    }
+    Some(bar)
+}
+
+/// Runs several inputs (files, folders) into one folder with a summary (see
+/// [`crate::batch`]); exit 2 if any input was invalid, else 1 if any failed.
+fn batch_run(b: &BatchArgs<'_>) -> ExitCode {
+    let refuse = |msg: String| {
+        eprintln!("error: {msg}");
+        eprintln!("nothing was run");
+        ExitCode::from(2)
+    };
+    if b.json.is_some() {
+        return refuse("--json applies to one input; a batch writes each input's <stem>.results.json and batch_summary.json into the -o folder".into());
+    }
+    if let Some((name, _)) = b.side.first() {
+        return refuse(format!("--{name} applies to one input; in a batch, name side files in each JSON input document's \"side_files\""));
+    }
+    let Some(out) = b.output else {
+        return refuse("a batch (several inputs or a folder) needs -o FOLDER for its results and batch_summary.xlsx".into());
+    };
+    if out.is_file() {
+        return refuse(format!(
+            "-o {}: a batch writes into a folder, and this is a file",
+            out.display()
+        ));
+    }
+    let all = match crate::batch::plan(b.inputs, out, b.recursive) {
+        Ok(p) => p,
+        Err(e) => return refuse(e),
+    };
+    let total = all.len();
+    let planned: Vec<crate::batch::Planned> = match b.shard {
+        Some(s) => all
+            .into_iter()
+            .filter(|p| p.index % s.n == s.k - 1)
+            .collect(),
+        None => all,
+    };
+    let inputs: Vec<&Path> = planned.iter().map(|p| p.input.as_path()).collect();
+    let outputs: Vec<&Path> = planned
+        .iter()
+        .flat_map(|p| [p.workbook.as_path(), p.json.as_path()])
+        .collect();
+    if let Err(e) = OutputSet::check_paths(&inputs, &outputs) {
+        return refuse(e.to_string());
+    }
+    let bar = batch_bar(b.quiet, planned.len());
+    let say = |line: String| match &bar {
+        Some(bar) => bar.suspend(|| eprintln!("{line}")),
+        None => eprintln!("{line}"),
+    };
+    let tick = |r: &crate::batch::Row| {
+        for e in &r.errors {
+            say(format!("error: {}: {e}", r.input));
+        }
+        if !b.quiet {
+            for w in &r.warnings {
+                say(format!("warning: {}: {w}", r.input));
+            }
+        }
+        if let Some(bar) = &bar {
+            bar.inc(1);
+        }
+    };
+    let rows = match crate::batch::run_all(&planned, b.jobs, &tick) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    let written = crate::batch::write_summary(out, &rows, b.shard, total, &inputs);
+    let count = |s: crate::batch::Status| rows.iter().filter(|r| r.status == s).count();
+    let code = crate::batch::exit_code(&rows);
+    match written {
+        Ok((x, j)) => {
+            if !b.quiet {
+                eprintln!("wrote {} and {}", x.display(), j.display());
+            }
+        }
+        Err(e) => {
+            eprintln!("error: the summary: {e}");
+            return ExitCode::from(1);
+        }
+    }
+    if !b.quiet || code != 0 {
+        eprintln!(
+            "batch: {} input(s): {} ok, {} invalid, {} failed",
+            rows.len(),
+            count(crate::batch::Status::Ok),
+            count(crate::batch::Status::Invalid),
+            count(crate::batch::Status::Failed)
+        );
+    }
+    ExitCode::from(code)
+}
+
+/// Joins shard summaries into one; exit 2/1/0 by the rows as a batch, 1 when a shard or an
+/// input is missing.
+fn merge_summaries(dirs: &[PathBuf], output: Option<&Path>) -> ExitCode {
+    let merged = match crate::batch::merge(dirs) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    for m in &merged.missing {
+        eprintln!("warning: {m}");
+    }
+    let Some(out) = output.or(dirs.first().map(PathBuf::as_path)) else {
+        return ExitCode::from(2);
+    };
+    let read: Vec<&Path> = merged.files.iter().map(PathBuf::as_path).collect();
+    match crate::batch::write_summary(out, &merged.rows, None, merged.total, &read) {
+        Ok((x, j)) => eprintln!(
+            "merged {} summaries ({} of {} inputs): wrote {} and {}",
+            merged.files.len(),
+            merged.rows.len(),
+            merged.total,
+            x.display(),
+            j.display()
+        ),
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(1);
+        }
+    }
+    match crate::batch::exit_code(&merged.rows) {
+        0 if !merged.missing.is_empty() => ExitCode::from(1),
+        c => ExitCode::from(c),
+    }
+}
+
 /// Parses the arguments and runs the command.
 pub fn main() -> ExitCode {
     let matches = Cli::command()
@@ -191,18 +375,43 @@ pub fn main() -> ExitCode {
         .unwrap_or_default();
     match cli.command {
         Command::Run {
-            input,
+            inputs,
             output,
             json,
             quiet,
-        } => run(&RunArgs {
-            input: &input,
-            output: output.as_deref(),
-            json: json.as_deref(),
-            quiet,
-            side,
-            write: true,
-        }),
+            recursive,
+            jobs,
+            shard,
+        } => {
+            let batch = inputs.len() > 1
+                || inputs.iter().any(|p| p.is_dir())
+                || recursive
+                || jobs.is_some()
+                || shard.is_some();
+            if batch {
+                return batch_run(&BatchArgs {
+                    inputs: &inputs,
+                    output: output.as_deref(),
+                    json: json.as_deref(),
+                    quiet,
+                    recursive,
+                    jobs,
+                    shard,
+                    side: &side,
+                });
+            }
+            let Some(input) = inputs.first() else {
+                return ExitCode::from(2);
+            };
+            run(&RunArgs {
+                input,
+                output: output.as_deref(),
+                json: json.as_deref(),
+                quiet,
+                side,
+                write: true,
+            })
+        }
         Command::Check { input, json, quiet } => run(&RunArgs {
             input: &input,
             output: None,
@@ -240,6 +449,7 @@ pub fn main() -> ExitCode {
                 }
             }
         }
+        Command::MergeSummaries { dirs, output } => merge_summaries(&dirs, output.as_deref()),
         Command::Models { json } => list_models(json),
     }
 }
@@ -337,59 +547,31 @@ fn commit_outputs(
 fn execute(
     a: &RunArgs<'_>,
     inputs: &[&Path],
-) -> Result<(&'static dyn AnyKind, RunOutput, Option<PathBuf>), Failure> {
+) -> Result<(crate::api::Document, Option<PathBuf>), Failure> {
     let out_path = if a.write {
         Some(output_path(a.input, a.output).map_err(|p| Failure::Input(None, vec![p]))?)
     } else {
         None
     };
     check_outputs(inputs, out_path.as_deref(), a.json)?;
-    // a JSON input document is laid out as a workbook and read by the same reader; its
-    // problems are located by JSON pointer
-    let mut json_input = if crate::input_json::is_json(a.input) {
-        Some(crate::input_json::open(a.input).map_err(|p| Failure::Input(None, p))?)
-    } else {
-        None
-    };
-    let mut book = match json_input.as_mut() {
-        Some(j) => std::mem::take(&mut j.book),
-        None => Book::open(a.input).map_err(|p| Failure::Input(None, vec![p]))?,
-    };
-    let relocate = |p: Vec<Problem>| match &json_input {
-        Some(j) => j.relocate(p),
-        None => p,
-    };
-    let kind = kinds::detect(&book).map_err(|p| Failure::Input(None, relocate(vec![p])))?;
-    for (name, path) in &a.side {
-        if !kind.info().side_inputs.iter().any(|s| s.name == *name) {
-            let owner = kinds::side_inputs()
-                .find(|(s, _)| s.name == *name)
-                .map_or("another", |(_, k)| k.name());
-            return Err(Failure::Input(
-                Some(kind.name()),
-                vec![Problem::general(format!(
-                    "--{name} applies to the {owner} kind, not to {}",
-                    kind.name()
-                ))],
-            ));
-        }
-        book.side_files.insert((*name).into(), path.clone());
-    }
+    let input = a
+        .side
+        .iter()
+        .fold(crate::api::Input::file(a.input), |i, (n, p)| {
+            i.side_file(*n, p.clone())
+        });
     // the input echo only for a JSON document
     let detail = match a.json {
         Some(_) => kinds::types::Detail::Full,
         None => kinds::types::Detail::Workbook,
     };
-    let result = kind
-        .run_with(&book, detail)
-        .map_err(|p| Failure::Input(Some(kind.name()), relocate(p)))?;
-    if !result.faults.is_empty() {
-        return Err(Failure::Internal(format!(
-            "internal error, please report it with the input: {}; nothing was written",
-            result.faults.join("; ")
-        )));
-    }
-    Ok((kind, result, out_path))
+    let doc = crate::api::run_with(&input, detail).map_err(|e| match e {
+        crate::api::Problems::Invalid { kind, problems } => Failure::Input(kind, problems),
+        crate::api::Problems::Internal(m) => {
+            Failure::Internal(format!("internal error, {m}; nothing was written"))
+        }
+    })?;
+    Ok((doc, out_path))
 }
 
 fn run(a: &RunArgs<'_>) -> ExitCode {
@@ -400,7 +582,7 @@ fn run(a: &RunArgs<'_>) -> ExitCode {
     let outcome = execute(a, &inputs);
     drop(progress);
     match outcome {
-        Ok((kind, result, path)) => succeeded(a, &inputs, kind, &result, path.as_deref()),
+        Ok((doc, path)) => succeeded(a, &inputs, &doc, path.as_deref()),
         Err(Failure::Input(kind, problems)) => {
             for p in &problems {
                 eprintln!("error: {p}");
@@ -410,15 +592,7 @@ fn run(a: &RunArgs<'_>) -> ExitCode {
                 problems.len(),
                 a.input.display()
             );
-            let doc = json!({
-                "seakeep": VERSION,
-                "schema_version": 2,
-                "kind": kind,
-                "input": a.input.display().to_string(),
-                "ok": false,
-                "warnings": [],
-                "errors": problems,
-            });
+            let doc = crate::api::Problems::Invalid { kind, problems }.to_json(a.input);
             if let Err(e) = commit_outputs(&inputs, None, a.json, Some(&doc)) {
                 eprintln!("error: {e}");
                 return ExitCode::from(1);
@@ -441,22 +615,22 @@ fn run(a: &RunArgs<'_>) -> ExitCode {
 fn succeeded(
     a: &RunArgs<'_>,
     inputs: &[&Path],
-    kind: &dyn AnyKind,
-    result: &RunOutput,
+    d: &crate::api::Document,
     path: Option<&Path>,
 ) -> ExitCode {
+    let result = d.output();
     if !a.quiet {
         for w in &result.warnings {
             eprintln!("warning: {w}");
         }
     }
     // the JSON document only when asked for
-    let doc = a.json.map(|_| success_json(kind, a.input, result));
+    let doc = a.json.map(|_| d.json());
     let workbook = match path {
-        Some(p) => match to_bytes(&result.workbook) {
+        Some(p) => match d.workbook() {
             Ok(b) => Some((p, b)),
             Err(e) => {
-                eprintln!("error: cannot build the workbook: {e}");
+                eprintln!("error: {e}");
                 return ExitCode::from(1);
             }
         },
@@ -498,7 +672,7 @@ fn succeeded(
             Some(p) => eprintln!("wrote {}", p.display()),
             None => eprintln!(
                 "{}: {} is valid ({} results)",
-                kind.name(),
+                d.kind(),
                 a.input.display(),
                 result.results.len()
             ),
@@ -513,98 +687,6 @@ fn succeeded(
         }
     }
     ExitCode::SUCCESS
-}
-
-fn scalar_json(v: Option<Scalar>) -> J {
-    match v {
-        Some(Scalar::Number(x)) if x.is_finite() => json!(x),
-        Some(Scalar::Bool(b)) => json!(b),
-        _ => J::Null,
-    }
-}
-
-/// The JSON document of a successful run (docs/CONTRACT.md §3).
-pub fn success_json(kind: &dyn AnyKind, input: &Path, r: &RunOutput) -> J {
-    let mut results = Map::new();
-    for e in &r.results {
-        let v = match (e.format == Fmt::Count, e.value) {
-            (true, Some(Scalar::Number(x))) if x.fract() == 0.0 => json!(x as i64),
-            _ => scalar_json(e.value),
-        };
-        results.insert(e.key.clone(), v);
-    }
-    let mut tables = Map::new();
-    for t in &r.tables {
-        let rows: Vec<J> = t
-            .rows
-            .iter()
-            .map(|row| J::Array(row.iter().map(crate::input_json::cell).collect()))
-            .collect();
-        tables.insert(
-            t.name.to_string(),
-            json!({ "columns": t.columns, "rows": rows }),
-        );
-    }
-    let mut result_info = Map::new();
-    let mut expected = Map::new();
-    for e in &r.results {
-        result_info.insert(
-            e.key.clone(),
-            json!({ "unit": e.unit, "description": e.quantity, "format": e.format.name() }),
-        );
-        if let Some(x) = e.expected {
-            expected.insert(e.key.clone(), json!(x));
-        }
-    }
-    let log: Vec<J> = r
-        .warnings
-        .iter()
-        .map(|w| json!({ "level": "warning", "message": w }))
-        .chain(
-            r.log
-                .iter()
-                .map(|l| json!({ "level": "info", "message": l })),
-        )
-        .collect();
-    json!({
-        "seakeep": VERSION,
-        "schema_version": 2,
-        "kind": kind.name(),
-        "input": input.display().to_string(),
-        "input_sha256": input_sha256(input),
-        "generated_at": generated_at(),
-        "ok": true,
-        "results": results,
-        "result_info": result_info,
-        "expected_largest": expected,
-        "tables": tables,
-        "warnings": r.warnings,
-        "log": log,
-        "defaults_applied": out_map(&r.defaults),
-        "inputs": crate::input_json::to_json(&r.inputs),
-        "criteria": r.checks.iter().map(|c| json!({
-            "criterion": c.what,
-            "limit": c.limit,
-            "share": c.share,
-            "pass": c.pass,
-            "governing": c.governing,
-        })).collect::<Vec<_>>(),
-        "variants": r.variants.iter().map(|(name, o)| json!({
-            "name": name,
-            "overrides": out_map(o),
-        })).collect::<Vec<_>>(),
-        "errors": [],
-    })
-}
-
-/// Keys and written values as a JSON object.
-fn out_map(pairs: &[(String, TCell)]) -> J {
-    J::Object(
-        pairs
-            .iter()
-            .map(|(k, v)| (k.clone(), crate::input_json::cell(v)))
-            .collect(),
-    )
 }
 
 /// A result as the console shows it: as its workbook format shows it, with its unit.
@@ -643,49 +725,10 @@ fn console_value(e: &crate::kinds::ResultEntry) -> String {
     }
 }
 
-/// The SHA-256 of the input file, hex (`null` when it cannot be read again).
-fn input_sha256(input: &Path) -> J {
-    use sha2::Digest;
-    match std::fs::read(input) {
-        Ok(bytes) => {
-            let digest = sha2::Sha256::digest(&bytes);
-            json!(digest
-                .iter()
-                .map(|b| format!("{b:02x}"))
-                .collect::<String>())
-        }
-        Err(_) => J::Null,
-    }
-}
-
-/// The current UTC time as ISO 8601 (`2026-12-16T05:22:17Z`).
-fn generated_at() -> String {
-    let secs = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_secs() as i64);
-    let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
-    let (y, m, d) = crate::kinds::sheets::civil_from_days(days);
-    format!(
-        "{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z",
-        rem / 3600,
-        rem % 3600 / 60,
-        rem % 60
-    )
-}
-
-/// The example input of a kind as a JSON input document: the template read back and run,
-/// its `inputs` echo.
+/// The example input of a kind as a JSON input document.
 fn template_json(k: &'static dyn AnyKind) -> Result<Vec<u8>, String> {
-    let book =
-        crate::workbook::read::book_of(&k.template(), PathBuf::from(format!("{}.xlsx", k.name())));
-    let out = k.run_with(&book, kinds::types::Detail::Full).map_err(|p| {
-        format!(
-            "the template does not run: {}",
-            p.first().map(ToString::to_string).unwrap_or_default()
-        )
-    })?;
-    json_bytes(&crate::input_json::to_json(&out.inputs))
-        .map_err(|_| "cannot serialise the JSON".to_string())
+    let doc = crate::api::template(k.name()).map_err(|e| e.to_string())?;
+    json_bytes(&doc).map_err(|_| "cannot serialise the JSON".to_string())
 }
 
 fn template(kind: &str, output: Option<PathBuf>, force: bool, json: bool) -> ExitCode {
@@ -733,43 +776,9 @@ fn template(kind: &str, output: Option<PathBuf>, force: bool, json: bool) -> Exi
     }
 }
 
-/// The kinds that call a model (derived from the kinds' model lists).
-fn used_by(model: &str) -> Vec<&'static str> {
-    KINDS
-        .iter()
-        .filter(|k| k.models().contains(&model))
-        .map(|k| k.name())
-        .collect()
-}
-
-fn models_json() -> J {
-    let kinds_json: Vec<J> = KINDS
-        .iter()
-        .map(|k| {
-            json!({
-                "kind": k.name(),
-                "signature_sheet": k.signature(),
-                "implemented": true,
-                "models": k.models(),
-                "input_keys": kinds::schema::input_keys(k.sheets()),
-                "result_keys": k.result_keys(),
-                "side_inputs": k.info().side_inputs.iter().map(|s| format!("--{}", s.name)).collect::<Vec<_>>(),
-            })
-        })
-        .collect();
-    let models_json: Vec<J> = models()
-        .map(|m| json!({"id": m.id(), "title": m.title(), "spec": m.spec(), "tags": m.tags(), "used_by": used_by(m.id()), "implementation": m.implementation()}))
-        .collect();
-    let functions: Vec<J> = FUNCTIONS
-        .iter()
-        .map(|(f, d)| json!({"function": f, "description": d}))
-        .collect();
-    json!({"seakeep": VERSION, "kinds": kinds_json, "models": models_json, "functions": functions})
-}
-
 fn list_models(as_json: bool) -> ExitCode {
     if as_json {
-        match serde_json::to_string_pretty(&models_json()) {
+        match serde_json::to_string_pretty(&crate::api::models_json()) {
             Ok(s) => println!("{s}"),
             Err(e) => {
                 eprintln!("error: {e}");
