@@ -120,7 +120,24 @@ pub fn plan(given: &[PathBuf], out: &Path, recursive: bool) -> Result<Vec<Planne
     let mut seen = std::collections::HashSet::new();
     for g in given {
         let found = if g.is_dir() {
-            folder_inputs(g, recursive)?
+            let found = folder_inputs(g, recursive)?;
+            if found.is_empty() {
+                return Err(format!(
+                    "{} is a folder with no inputs ({}{})",
+                    g.display(),
+                    INPUT_EXTENSIONS
+                        .iter()
+                        .map(|e| format!(".{e}"))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    if recursive {
+                        ""
+                    } else {
+                        "; subfolders are read with --recursive"
+                    }
+                ));
+            }
+            found
         } else if g.is_file() {
             let name = g.file_name().map(PathBuf::from).unwrap_or_default();
             vec![(name, g.clone())]
@@ -137,13 +154,13 @@ pub fn plan(given: &[PathBuf], out: &Path, recursive: bool) -> Result<Vec<Planne
     }
     // stems shared by two inputs of one folder keep their extensions
     let mut stems: HashMap<(PathBuf, String), usize> = HashMap::new();
-    for (rel, _) in &rel_inputs {
-        *stems.entry(stem_key(rel)).or_default() += 1;
+    for (_, input) in &rel_inputs {
+        *stems.entry(stem_key(input)).or_default() += 1;
     }
     let mut planned = Vec::with_capacity(rel_inputs.len());
     let mut outputs: HashMap<PathBuf, PathBuf> = HashMap::new();
     for (index, (rel, input)) in rel_inputs.into_iter().enumerate() {
-        let key = stem_key(&rel);
+        let key = stem_key(&input);
         let base = if stems.get(&key).copied().unwrap_or(0) > 1 {
             rel.file_name()
                 .map(|n| n.to_string_lossy().to_string())
@@ -172,10 +189,23 @@ pub fn plan(given: &[PathBuf], out: &Path, recursive: bool) -> Result<Vec<Planne
     Ok(planned)
 }
 
-fn stem_key(rel: &Path) -> (PathBuf, String) {
+/// The inputs of one shard (all of them without one): number modulo n = k − 1.
+pub fn select(all: Vec<Planned>, shard: Option<Shard>) -> Vec<Planned> {
+    match shard {
+        Some(s) => all
+            .into_iter()
+            .filter(|p| p.index % s.n == s.k - 1)
+            .collect(),
+        None => all,
+    }
+}
+
+/// An input's folder and stem: two inputs with one key keep their extensions.
+fn stem_key(input: &Path) -> (PathBuf, String) {
     (
-        rel.parent().map(Path::to_path_buf).unwrap_or_default(),
-        rel.file_stem()
+        input.parent().map(Path::to_path_buf).unwrap_or_default(),
+        input
+            .file_stem()
             .map(|s| s.to_string_lossy().to_string())
             .unwrap_or_default(),
     )
@@ -424,8 +454,9 @@ fn row_of_json(v: &J, file: &Path) -> Result<Row, String> {
     })
 }
 
-/// The summary workbook: a `Batch summary` sheet (one row per input, headline results in
-/// numeric columns `key [unit]`) and a `Problems` sheet (every error and warning).
+/// The summary workbook: a `Batch summary` sheet (one row per input: kind, status, counts,
+/// result workbook, first problem), per kind a sheet of the inputs run with their headline
+/// results in numeric columns `key [unit]`, and a `Problems` sheet (every error and warning).
 pub fn summary_workbook(rows: &[Row], shard: Option<Shard>, total: usize) -> Vec<SheetOut> {
     let count = |s: Status| rows.iter().filter(|r| r.status == s).count();
     let mut s = SheetOut::new("Batch summary");
@@ -439,55 +470,34 @@ pub fn summary_workbook(rows: &[Row], shard: Option<Shard>, total: usize) -> Vec
         count(Status::Failed),
     );
     s.put(0, 0, CellOut::new(title.as_str(), Fill::Guidance).bold());
-    // the headline columns: every key in first-seen order, with its unit
-    let mut keys: Vec<(String, String)> = Vec::new();
-    for r in rows {
-        for (k, _, u) in &r.headline {
-            if !keys.iter().any(|(x, _)| x == k) {
-                keys.push((k.clone(), u.clone()));
-            }
-        }
-    }
-    let mut header: Vec<String> = [
+    let header: Vec<String> = [
         "Input",
         "Kind",
         "Status",
         "Warnings",
         "Errors",
-        "First problem",
         "Result workbook",
+        "First problem",
     ]
     .iter()
     .map(|h| (*h).to_string())
     .collect();
-    header.extend(keys.iter().map(|(k, u)| match u.as_str() {
-        "" | "—" => k.clone(),
-        u => format!("{k} [{u}]"),
-    }));
     let table: Vec<Vec<Out>> = rows
         .iter()
         .map(|r| {
-            let mut v = vec![
+            vec![
                 Out::Text(r.input.clone()),
                 r.kind.clone().map_or(Out::Blank, Out::Text),
                 Out::Text(r.status.name().into()),
                 Out::Number(r.warnings.len() as f64),
                 Out::Number(r.errors.len() as f64),
-                r.errors
-                    .first()
-                    .map_or(Out::Blank, |p| Out::Text(p.to_string())),
                 r.outputs
                     .as_ref()
                     .map_or(Out::Blank, |(w, _)| Out::Text(w.clone())),
-            ];
-            v.extend(keys.iter().map(|(k, _)| {
-                r.headline
-                    .iter()
-                    .find(|(x, _, _)| x == k)
-                    .and_then(|(_, x, _)| *x)
-                    .map_or(Out::Blank, Out::Number)
-            }));
-            v
+                r.errors
+                    .first()
+                    .map_or(Out::Blank, |p| Out::Text(p.to_string())),
+            ]
         })
         .collect();
     s.table(2, &header, &table, Fill::Result);
@@ -509,6 +519,52 @@ pub fn summary_workbook(rows: &[Row], shard: Option<Shard>, total: usize) -> Vec
         }
     }
     s.fit_widths();
+    let mut book = vec![s];
+    // per kind, one row per input run with its headline results in numeric columns
+    let mut kinds: Vec<&str> = Vec::new();
+    for r in rows.iter().filter(|r| r.status == Status::Ok) {
+        if let Some(k) = r.kind.as_deref() {
+            if !kinds.contains(&k) {
+                kinds.push(k);
+            }
+        }
+    }
+    for kind in kinds {
+        let mine: Vec<&Row> = rows
+            .iter()
+            .filter(|r| r.status == Status::Ok && r.kind.as_deref() == Some(kind))
+            .collect();
+        let mut keys: Vec<(String, String)> = Vec::new();
+        for r in &mine {
+            for (k, _, u) in &r.headline {
+                if !keys.iter().any(|(x, _)| x == k) {
+                    keys.push((k.clone(), u.clone()));
+                }
+            }
+        }
+        let mut header = vec!["Input".to_string()];
+        header.extend(keys.iter().map(|(k, u)| match u.as_str() {
+            "" | "—" => k.clone(),
+            u => format!("{k} [{u}]"),
+        }));
+        let table: Vec<Vec<Out>> = mine
+            .iter()
+            .map(|r| {
+                let mut v = vec![Out::Text(r.input.clone())];
+                v.extend(keys.iter().map(|(k, _)| {
+                    r.headline
+                        .iter()
+                        .find(|(x, _, _)| x == k)
+                        .and_then(|(_, x, _)| *x)
+                        .map_or(Out::Blank, Out::Number)
+                }));
+                v
+            })
+            .collect();
+        let mut k = SheetOut::new(kind);
+        k.table(0, &header, &table, Fill::Result);
+        book.push(k);
+    }
     let mut p = SheetOut::new("Problems");
     let lines: Vec<Vec<Out>> = rows
         .iter()
@@ -536,7 +592,8 @@ pub fn summary_workbook(rows: &[Row], shard: Option<Shard>, total: usize) -> Vec
         &lines,
         Fill::Result,
     );
-    vec![s, p]
+    book.push(p);
+    book
 }
 
 /// The file names of a summary: `batch_summary` or `batch_summary.K-of-N`.

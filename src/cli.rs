@@ -247,12 +247,13 @@ fn batch_run(b: &BatchArgs<'_>) -> ExitCode {
         None => all,
     };
     let inputs: Vec<&Path> = planned.iter().map(|p| p.input.as_path()).collect();
-    let outputs: Vec<&Path> = planned
-        .iter()
-        .flat_map(|p| [p.workbook.as_path(), p.json.as_path()])
-        .collect();
-    if let Err(e) = OutputSet::check_paths(&inputs, &outputs) {
-        return refuse(e.to_string());
+    // no output may overwrite an input of the batch; an output that cannot be written (a
+    // folder where it goes) fails that input only, when it is committed
+    for p in &planned {
+        match OutputSet::check_paths(&inputs, &[p.workbook.as_path(), p.json.as_path()]) {
+            Ok(()) | Err(CommitError::IsDirectory(_)) => {}
+            Err(e) => return refuse(e.to_string()),
+        }
     }
     let bar = batch_bar(b.quiet, planned.len());
     let say = |line: String| match &bar {

@@ -254,7 +254,7 @@ fn a_directory_as_the_workbook() {
     let (code, _, err) = run(&["run", p.to_str().expect("utf8"), "-o", &out]);
     assert_eq!(code, 2, "{err}");
     assert!(
-        err.contains("folder.xlsx is a directory, not a workbook"),
+        err.contains("folder.xlsx is a folder with no inputs"),
         "{err}"
     );
     assert!(!case.out_dir().exists());

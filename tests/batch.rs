@@ -1,0 +1,251 @@
+//! Batch runs from the command line: every worked example plus an invalid file in one call,
+//! results identical to single runs whatever the thread count, mirrored output folders, one
+//! failure leaving the others' results, shards and their merge.
+
+mod common;
+
+use common::{document_of, examples, root, run};
+use serde_json::Value as J;
+use std::path::Path;
+
+fn read_json(p: &Path) -> J {
+    serde_json::from_str(
+        &std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display())),
+    )
+    .expect("JSON")
+}
+
+/// What a run computed (not when or from where).
+fn computed(doc: &J) -> J {
+    let mut d = doc.clone();
+    for k in ["generated_at", "input", "input_sha256", "inputs"] {
+        if let Some(o) = d.as_object_mut() {
+            o.remove(k);
+        }
+    }
+    d
+}
+
+fn summary_rows(dir: &Path, stem: &str) -> Vec<J> {
+    let s = read_json(&dir.join(format!("{stem}.json")));
+    s["rows"].as_array().expect("rows").clone()
+}
+
+#[test]
+fn a_batch_over_the_worked_examples_and_an_invalid_file_gives_every_result_and_exit_2() {
+    let d = tempfile::tempdir().expect("tmp");
+    let bad = d.path().join("bad.json");
+    std::fs::write(
+        &bad,
+        r#"{"kind": "short-term", "sheets": {"Short_term_stat": {"lpp_m": "abc"}}}"#,
+    )
+    .expect("write");
+    let out = d.path().join("out");
+    let workbooks = root().join("workbooks");
+    let (code, _, err) = run(&[
+        "run",
+        workbooks.to_str().expect("utf8"),
+        bad.to_str().expect("utf8"),
+        "-o",
+        out.to_str().expect("utf8"),
+        "--quiet",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("bad.json: /sheets/Short_term_stat/lpp_m: 'lpp_m' must be a positive number"),
+        "{err}"
+    );
+    let rows = summary_rows(&out, "batch_summary");
+    let examples = examples();
+    assert_eq!(rows.len(), examples.len() + 1);
+    assert!(out.join("batch_summary.xlsx").is_file());
+    for (i, ex) in examples.iter().enumerate() {
+        let stem = ex.file_stem().expect("stem").to_string_lossy();
+        let row = &rows[i];
+        assert_eq!(row["status"], "ok", "{row}");
+        assert_eq!(row["index"], i);
+        let wb = out.join(format!("{stem}.results.xlsx"));
+        assert!(wb.is_file(), "{}", wb.display());
+        // identical to a single run
+        let batch = read_json(&out.join(format!("{stem}.results.json")));
+        let single = document_of(ex, &[]);
+        assert_eq!(computed(&batch), computed(&single), "{stem}");
+        // the summary's headline numbers are the document's
+        for (k, v) in row["headline"].as_object().expect("headline") {
+            assert_eq!(v, &batch["results"][k], "{stem} {k}");
+            assert_eq!(row["units"][k], batch["result_info"][k]["unit"]);
+        }
+        assert!(!row["headline"].as_object().expect("headline").is_empty());
+    }
+    let last = rows.last().expect("bad row");
+    assert_eq!(last["status"], "invalid");
+    assert_eq!(last["ok"], false);
+    assert_eq!(last["kind"], "short-term");
+    assert!(last["outputs"].is_null());
+    assert!(
+        !out.join("bad.results.json").exists(),
+        "an invalid input writes nothing"
+    );
+}
+
+#[test]
+fn one_and_two_jobs_give_the_same_documents() {
+    let d = tempfile::tempdir().expect("tmp");
+    let workbooks = root().join("workbooks");
+    let mut docs = Vec::new();
+    for jobs in ["1", "2"] {
+        let out = d.path().join(jobs);
+        let (code, _, err) = run(&[
+            "run",
+            workbooks.to_str().expect("utf8"),
+            "-o",
+            out.to_str().expect("utf8"),
+            "--jobs",
+            jobs,
+            "--quiet",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let mut these = Vec::new();
+        for ex in examples() {
+            let stem = ex.file_stem().expect("stem").to_string_lossy().to_string();
+            these.push(computed(&read_json(
+                &out.join(format!("{stem}.results.json")),
+            )));
+        }
+        docs.push(these);
+    }
+    assert_eq!(docs[0], docs[1]);
+}
+
+#[test]
+fn outputs_mirror_subfolders_and_one_failure_leaves_the_others_in_place() {
+    let d = tempfile::tempdir().expect("tmp");
+    let input = d.path().join("in");
+    let example = root().join("workbooks/short_term_fast_ferry.xlsx");
+    for sub in ["a", "b"] {
+        std::fs::create_dir_all(input.join(sub)).expect("mkdir");
+        std::fs::copy(&example, input.join(sub).join("x.xlsx")).expect("copy");
+    }
+    let out = d.path().join("out");
+    // without --recursive the subfolders are not inputs: nothing to run is refused
+    let (code, _, err) = run(&[
+        "run",
+        input.to_str().expect("utf8"),
+        "-o",
+        out.to_str().expect("utf8"),
+        "--quiet",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("is a folder with no inputs") && err.contains("--recursive"),
+        "{err}"
+    );
+    assert!(!out.exists());
+    // b's JSON cannot be written (a folder stands where it goes): b fails, a is written
+    std::fs::create_dir_all(out.join("b/x.results.json")).expect("mkdir");
+    let (code, _, err) = run(&[
+        "run",
+        input.to_str().expect("utf8"),
+        "--recursive",
+        "-o",
+        out.to_str().expect("utf8"),
+        "--quiet",
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(out.join("a/x.results.xlsx").is_file());
+    assert!(out.join("a/x.results.json").is_file());
+    assert!(
+        !out.join("b/x.results.xlsx").exists(),
+        "the workbook and JSON of one input are committed together"
+    );
+    let rows = summary_rows(&out, "batch_summary");
+    assert_eq!(rows[0]["status"], "ok");
+    assert_eq!(rows[1]["status"], "failed");
+    assert!(rows[1]["errors"][0]["message"]
+        .as_str()
+        .is_some_and(|m| m.contains("x.results.json")));
+}
+
+#[test]
+fn shards_run_disjoint_slices_and_their_merge_is_the_whole_batch() {
+    let d = tempfile::tempdir().expect("tmp");
+    let workbooks = root().join("workbooks");
+    let w = workbooks.to_str().expect("utf8");
+    let whole = d.path().join("whole");
+    let shards = d.path().join("shards");
+    let (code, _, err) = run(&["run", w, "-o", whole.to_str().expect("utf8"), "--quiet"]);
+    assert_eq!(code, 0, "{err}");
+    for k in ["1/3", "2/3", "3/3"] {
+        let (code, _, err) = run(&[
+            "run",
+            w,
+            "-o",
+            shards.to_str().expect("utf8"),
+            "--shard",
+            k,
+            "--quiet",
+        ]);
+        assert_eq!(code, 0, "{err}");
+    }
+    let first = summary_rows(&shards, "batch_summary.1-of-3");
+    assert_eq!(
+        first.iter().map(|r| r["index"].clone()).collect::<Vec<_>>(),
+        [J::from(0), J::from(3)]
+    );
+    let merged = d.path().join("merged");
+    let (code, _, err) = run(&[
+        "merge-summaries",
+        shards.to_str().expect("utf8"),
+        "-o",
+        merged.to_str().expect("utf8"),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let strip_outputs = |rows: Vec<J>| -> Vec<J> {
+        rows.into_iter()
+            .map(|mut r| {
+                r["outputs"] = J::Null;
+                r
+            })
+            .collect()
+    };
+    assert_eq!(
+        strip_outputs(summary_rows(&merged, "batch_summary")),
+        strip_outputs(summary_rows(&whole, "batch_summary"))
+    );
+    assert!(merged.join("batch_summary.xlsx").is_file());
+    // a missing shard is named and the merge exits 1
+    std::fs::remove_file(shards.join("batch_summary.2-of-3.json")).expect("rm");
+    let (code, _, err) = run(&[
+        "merge-summaries",
+        shards.to_str().expect("utf8"),
+        "-o",
+        merged.to_str().expect("utf8"),
+    ]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("shard 2 of 3 is missing"), "{err}");
+}
+
+#[test]
+fn a_batch_without_an_output_folder_or_with_json_is_refused_before_it_runs() {
+    let w = root().join("workbooks");
+    let w = w.to_str().expect("utf8");
+    let (code, _, err) = run(&["run", w]);
+    assert_eq!(code, 2);
+    assert!(err.contains("needs -o FOLDER"), "{err}");
+    let d = tempfile::tempdir().expect("tmp");
+    let out = d.path().join("o");
+    let (code, _, err) = run(&["run", w, "-o", out.to_str().expect("utf8"), "--json", "-"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--json applies to one input"), "{err}");
+    assert!(!out.exists(), "nothing written");
+    let (code, _, err) = run(&[
+        "run",
+        w,
+        "-o",
+        out.to_str().expect("utf8"),
+        "--shard",
+        "4/3",
+    ]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--shard must be K/N"), "{err}");
+}
