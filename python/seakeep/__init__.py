@@ -1,0 +1,150 @@
+"""seakeep: closed-form seakeeping, operability and risk models, from Python.
+
+The same engine, reader and results as the ``seakeep`` command line::
+
+    import seakeep
+    doc = seakeep.run("workbooks/short_term_fast_ferry.xlsx")
+    print(doc["results"]["roll_rms_deg"], doc["result_info"]["roll_rms_deg"]["unit"])
+
+An input is a path (a workbook ``.xlsx``/``.xlsm``/``.xls``/``.ods`` or a JSON input
+document ``.json``) or a dict shaped as a JSON input document (``seakeep.template(kind)``,
+or the ``inputs`` of any result document). The result is the JSON v2 document as a dict
+(``seakeep.schemas()[0]`` is its JSON Schema).
+"""
+
+from __future__ import annotations
+
+import json as _json
+import os as _os
+from typing import Any, Dict, List, Mapping, Optional, Union
+
+from . import _seakeep
+
+__all__ = [
+    "run",
+    "check",
+    "template",
+    "models",
+    "schemas",
+    "to_pandas",
+    "InputError",
+    "SeakeepError",
+    "__version__",
+]
+
+__version__: str = _seakeep.version()
+
+Source = Union[str, "_os.PathLike[str]", Mapping[str, Any]]
+
+
+class SeakeepError(RuntimeError):
+    """An internal error of the engine (a fault in the computed results, or an output that
+    cannot be written); please report it with the input."""
+
+
+class InputError(ValueError):
+    """The input is invalid. ``problems`` lists every problem found, each a dict with
+    ``location`` (``Sheet!C7``, a CSV file and cell, a JSON pointer such as
+    ``/sheets/Main/lpp_m``, or ``""`` for the whole input), ``message``, and the raw
+    ``sheet``, ``cell`` and ``key`` (``None`` where they do not apply); ``kind`` is the
+    kind when it was recognised."""
+
+    def __init__(self, problems: List[Dict[str, Any]], kind: Optional[str] = None):
+        self.problems = problems
+        self.kind = kind
+        lines = [f"{p['location']}: {p['message']}" if p["location"] else p["message"] for p in problems]
+        super().__init__(f"{len(problems)} problem(s) in the input:\n  " + "\n  ".join(lines))
+
+
+def _located(p: Dict[str, Any]) -> Dict[str, Any]:
+    sheet, cell, message = p.get("sheet"), p.get("cell"), p.get("message", "")
+    if sheet and cell:
+        location = f"{sheet}!{cell}"
+    elif sheet:
+        location = sheet
+    elif message.startswith("/") and ": " in message:
+        location, message = message.split(": ", 1)
+    else:
+        location = ""
+    return {"location": location, "message": message, "sheet": sheet, "cell": cell, "key": p.get("key")}
+
+
+def _source(source: Source):
+    if isinstance(source, Mapping):
+        return _json.dumps(source), False
+    if isinstance(source, (str, _os.PathLike)):
+        return _os.fspath(source), True
+    raise TypeError(f"an input is a path or a dict (a JSON input document), not {type(source).__name__}")
+
+
+def _side(side_inputs: Optional[Mapping[str, Any]]):
+    return [(str(k), _os.fspath(v)) for k, v in (side_inputs or {}).items()]
+
+
+def _unwrap(status: str, text: str):
+    if status == "ok":
+        return _json.loads(text)
+    if status == "invalid":
+        doc = _json.loads(text)
+        raise InputError([_located(p) for p in doc.get("errors", [])], doc.get("kind"))
+    raise SeakeepError(text)
+
+
+def run(
+    source: Source,
+    side_inputs: Optional[Mapping[str, Any]] = None,
+    workbook: Union[str, "_os.PathLike[str]", None] = None,
+) -> Dict[str, Any]:
+    """Runs an input and returns its JSON v2 document as a dict.
+
+    ``side_inputs`` names side files as the kind declares them (``{"rao": path}`` for
+    operability, ``{"samples": path}`` for capsize risk), as the CLI's ``--rao`` and
+    ``--samples``. With ``workbook``, the result workbook is also written there (atomically;
+    never over the input).
+
+    Raises :class:`InputError` with every problem of an invalid input, and
+    :class:`SeakeepError` on an internal error.
+    """
+    text, is_path = _source(source)
+    out = None if workbook is None else _os.fspath(workbook)
+    return _unwrap(*_seakeep.run(text, is_path, _side(side_inputs), out))
+
+
+def check(source: Source, side_inputs: Optional[Mapping[str, Any]] = None) -> List[str]:
+    """Validates an input and runs its models (without tables or workbook); returns the
+    warnings. Raises :class:`InputError` as :func:`run`."""
+    text, is_path = _source(source)
+    return _unwrap(*_seakeep.check(text, is_path, _side(side_inputs)))
+
+
+def template(kind: str) -> Dict[str, Any]:
+    """The example input of a kind (``short-term``, ``long-term-vbm``, ``availability``,
+    ``operability``, ``capsize-risk``) as a JSON input document dict, ready to edit and
+    :func:`run`. Raises :class:`InputError` for an unknown kind."""
+    return _unwrap(*_seakeep.template(str(kind)))
+
+
+def models() -> List[Dict[str, Any]]:
+    """Every kind with its models, input keys, result keys and side inputs."""
+    return _json.loads(_seakeep.models())["kinds"]
+
+
+def schemas() -> tuple:
+    """The JSON Schemas (draft 2020-12) of the result document and of the input document."""
+    result, input_ = _seakeep.schemas()
+    return _json.loads(result), _json.loads(input_)
+
+
+def to_pandas(doc: Mapping[str, Any], table: str):
+    """A table of a result document (``doc["tables"][table]``) as a pandas DataFrame, its
+    columns named as in the document (``name [unit]`` in the workbook). Needs pandas
+    (``pip install "seakeep[pandas]"``)."""
+    try:
+        import pandas as pd
+    except ImportError as e:  # pragma: no cover - the message is the point
+        raise ImportError("seakeep.to_pandas needs pandas: pip install pandas") from e
+    tables = doc.get("tables", {})
+    if table not in tables:
+        raise KeyError(f"no table '{table}' in the document; its tables are {', '.join(tables)}")
+    t = tables[table]
+    return pd.DataFrame(t["rows"], columns=t["columns"])
