@@ -219,6 +219,11 @@ fn batch_run(b: &BatchArgs<'_>) -> ExitCode {
         eprintln!("nothing was run");
         ExitCode::from(2)
     };
+    // what the arguments name first: a missing path or an empty folder is the real mistake
+    let all = match crate::batch::plan(b.inputs, b.output.unwrap_or(Path::new("")), b.recursive) {
+        Ok(p) => p,
+        Err(e) => return refuse(e),
+    };
     if b.json.is_some() {
         return refuse("--json applies to one input; a batch writes each input's <stem>.results.json and batch_summary.json into the -o folder".into());
     }
@@ -234,10 +239,6 @@ fn batch_run(b: &BatchArgs<'_>) -> ExitCode {
             out.display()
         ));
     }
-    let all = match crate::batch::plan(b.inputs, out, b.recursive) {
-        Ok(p) => p,
-        Err(e) => return refuse(e),
-    };
     let total = all.len();
     let planned: Vec<crate::batch::Planned> = match b.shard {
         Some(s) => all

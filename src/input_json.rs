@@ -142,6 +142,29 @@ fn matrix(m: &J, pointer: &str, problems: &mut Vec<Problem>) -> Option<MatrixDoc
             Vec::new()
         }
     };
+    // a JSON row has no blank cells to pad it: every row holds one value per period
+    for (i, r) in values.iter().enumerate() {
+        if r.len() != periods.len() {
+            problems.push(at(
+                &format!("{pointer}/p/{i}"),
+                format!(
+                    "holds {} values; the diagram has {} periods ({pk})",
+                    r.len(),
+                    periods.len()
+                ),
+            ));
+        }
+    }
+    if values.len() != hs.len() && m.get("p").is_some_and(J::is_array) {
+        problems.push(at(
+            &format!("{pointer}/p"),
+            format!(
+                "holds {} rows; the diagram has {} wave heights (hs_m)",
+                values.len(),
+                hs.len()
+            ),
+        ));
+    }
     Some(MatrixDoc {
         periods_are_tp,
         hs,
@@ -344,6 +367,50 @@ pub fn book(v: &J, path: std::path::PathBuf) -> Result<JsonInput, Vec<Problem>> 
         .iter()
         .chain([&crate::kinds::variants::VARIANTS_SHEET])
         .collect();
+    // a document has no notes sheets to keep: a sheet the kind does not read, or a side
+    // file it does not take, would be lost without a word
+    let mut problems = Vec::new();
+    for s in &doc.sheets {
+        if !specs.iter().any(|x| x.name.eq_ignore_ascii_case(&s.name)) {
+            let names: Vec<&str> = specs.iter().map(|x| x.name).collect();
+            let near = names
+                .iter()
+                .min_by_key(|n| strsim::levenshtein(&n.to_lowercase(), &s.name.to_lowercase()))
+                .map(|n| format!(" (did you mean '{n}'?)"))
+                .unwrap_or_default();
+            problems.push(at(
+                &format!("/sheets/{}", pointer_token(&s.name)),
+                format!(
+                    "'{}' is not a sheet of the {} kind{near}; its sheets are {}",
+                    s.name,
+                    kind.name(),
+                    names.join(", ")
+                ),
+            ));
+        }
+    }
+    for (name, _) in &doc.side_files {
+        if !kind
+            .info()
+            .side_inputs
+            .iter()
+            .any(|x| x.name == name.as_str())
+        {
+            let owner = crate::kinds::side_inputs()
+                .find(|(x, _)| x.name == name.as_str())
+                .map_or_else(
+                    || "no kind".to_string(),
+                    |(_, k)| format!("the {} kind", k.name()),
+                );
+            problems.push(at(
+                &format!("/side_files/{}", pointer_token(name)),
+                format!("'{name}' is a side file of {owner}, not of {}", kind.name()),
+            ));
+        }
+    }
+    if !problems.is_empty() {
+        return Err(problems);
+    }
     let (book, pointers) = crate::kinds::inputs::to_book(&doc, &specs, path);
     Ok(JsonInput {
         book,

@@ -267,6 +267,383 @@ fn st_template(dir: &Path) -> PathBuf {
 // ---------------------------------------------------------------------------------------
 // The corpus
 
+// ---------------------------------------------------------------------------------------
+// JSON twins: the same defects in a JSON input document, located by JSON pointer
+
+/// The kind's example input as a JSON document with `edit` applied, saved as `input.json`;
+/// the standard command line on it.
+fn json_doc(dir: &Path, kind: &str, edit: impl FnOnce(&mut serde_json::Value)) -> Vec<String> {
+    let mut doc = seakeep::api::template(kind).expect("template");
+    edit(&mut doc);
+    let input = dir.join("input.json");
+    std::fs::write(&input, doc.to_string()).expect("write input.json");
+    std_args(dir, &input, &[])
+}
+
+/// A JSON template with the value at `pointer` set (created when its parent exists); the
+/// location is that pointer.
+fn jset(dir: &Path, kind: &str, pointer: &str, value: serde_json::Value) -> Setup {
+    let (parent, key) = pointer.rsplit_once('/').expect("a pointer");
+    let args = json_doc(dir, kind, |d| {
+        let at = d.pointer_mut(parent).expect("the parent exists");
+        match at {
+            serde_json::Value::Array(a) => a[key.parse::<usize>().expect("index")] = value,
+            serde_json::Value::Object(o) => {
+                o.insert(key.to_string(), value);
+            }
+            _ => panic!("{parent} is not a container"),
+        }
+    });
+    Setup {
+        args,
+        location: format!("{pointer}: "),
+    }
+}
+
+/// The short-term JSON template with one parameter set.
+fn jst(dir: &Path, key: &str, value: serde_json::Value) -> Setup {
+    jset(
+        dir,
+        "short-term",
+        &format!("/sheets/Short_term_stat/{key}"),
+        value,
+    )
+}
+
+/// A JSON input document written as given (for defects of the document itself).
+fn raw_json(dir: &Path, text: &str, location: &str) -> Setup {
+    let input = side(dir, "input.json", text.as_bytes());
+    Setup {
+        args: std_args(dir, &input, &[]),
+        location: location.into(),
+    }
+}
+
+/// The JSON twins of the workbook corpus and the defects only a JSON document can have.
+fn json_corpus() -> Vec<Hostile> {
+    use serde_json::json;
+    macro_rules! case {
+        ($name:literal, $exit:expr, $build:expr) => {
+            Hostile {
+                name: $name,
+                exit: $exit,
+                build: $build,
+            }
+        };
+    }
+    vec![
+        // --- parameter values ---
+        case!("json: text in a number cell", 2, |d| jst(
+            d,
+            "lpp_m",
+            json!("abc")
+        )),
+        case!("json: number as text with a unit", 2, |d| jst(
+            d,
+            "lpp_m",
+            json!("88 m")
+        )),
+        case!("json: boolean in a number cell", 2, |d| jst(
+            d,
+            "lpp_m",
+            json!(true)
+        )),
+        case!("json: zero length", 2, |d| jst(d, "lpp_m", json!(0.0))),
+        case!("json: negative Hs", 2, |d| jst(d, "hs_m", json!(-1.0))),
+        case!("json: NaN typed as text", 2, |d| jst(
+            d,
+            "speed_kn",
+            json!("NaN")
+        )),
+        case!("json: inf typed as text", 2, |d| jst(
+            d,
+            "hs_m",
+            json!("inf")
+        )),
+        case!("json: speed 1e308 kn", 2, |d| jst(
+            d,
+            "speed_kn",
+            json!(1e308)
+        )),
+        case!("json: speed 1e6 kn", 2, |d| jst(d, "speed_kn", json!(1e6))),
+        case!("json: Hs 1e200 m", 2, |d| jst(d, "hs_m", json!(1e200))),
+        case!("json: Tz 1e-300 s", 2, |d| jst(d, "tz_s", json!(1e-300))),
+        case!("json: Lpp 1e308 m", 2, |d| jst(d, "lpp_m", json!(1e308))),
+        case!("json: heading as a word", 2, |d| jst(
+            d,
+            "heading_deg",
+            json!("head")
+        )),
+        case!("json: enumeration word misspelt", 2, |d| jst(
+            d,
+            "smith_factor",
+            json!("fuller")
+        )),
+        case!("json: yes/no word unknown", 2, |d| jst(
+            d,
+            "active_stabilisation",
+            json!("maybe")
+        )),
+        case!(
+            "json: roll split above the water-plane coefficient",
+            2,
+            |d| jst(d, "roll_split", json!(0.9))
+        ),
+        case!("json: point 1000 km aft", 0, |d| {
+            let mut s = jst(d, "point_x_m", json!(-1e6));
+            s.location =
+                "location 'point' (x -1000000 m, y 3 m, z 7.5 m) lies outside the hull".into();
+            s
+        }),
+        case!("json: gamma of zero", 2, |d| jst(d, "gamma", json!(0.0))),
+        case!("json: missing required key", 2, |d| Setup {
+            args: json_doc(d, "short-term", |doc| {
+                doc["sheets"]["Short_term_stat"]
+                    .as_object_mut()
+                    .expect("sheet")
+                    .remove("lpp_m");
+            }),
+            location: "/sheets/Short_term_stat: the required key 'lpp_m'".into(),
+        }),
+        case!("json: unknown key", 2, |d| jst(d, "hs_mm", json!(1.0))),
+        case!(
+            "json: displacement contradicts the block coefficient",
+            2,
+            |d| {
+                // the message's reference to the other key is a pointer too
+                let mut s = jst(d, "displacement_t", json!(9000.0));
+                s.location = "displacement_t 9000 at /sheets/Short_term_stat/displacement_t".into();
+                s
+            }
+        ),
+        case!("json: a parameter as an array", 2, |d| jst(
+            d,
+            "lpp_m",
+            json!([88.0])
+        )),
+        case!("json: a parameter as an object", 2, |d| jst(
+            d,
+            "lpp_m",
+            json!({"value": 88.0})
+        )),
+        // --- lists ---
+        case!("json: location with text coordinates", 2, |d| jset(
+            d,
+            "short-term",
+            "/sheets/Locations/rows/0/x_m",
+            json!("forward")
+        )),
+        case!("json: location 1000 km aft", 0, |d| {
+            let mut s = jset(d, "short-term", "/sheets/Locations/rows/1/x_m", json!(-1e6));
+            s.location = "location 'saloon fwd port' (x -1000000 m".into();
+            s
+        }),
+        case!("json: a list that is not an array", 2, |d| jset(
+            d,
+            "short-term",
+            "/sheets/Locations/rows",
+            json!({"name": "bridge"})
+        )),
+        case!("json: a list row that is not an object", 2, |d| jset(
+            d,
+            "short-term",
+            "/sheets/Locations/rows/0",
+            json!([70.0, 0.0, 11.0])
+        )),
+        case!("json: an unknown location kind", 2, |d| jset(
+            d,
+            "availability",
+            "/sheets/Locations/rows/0/kind",
+            json!("diagonal")
+        )),
+        case!("json: an unknown response in a criterion", 2, |d| jset(
+            d,
+            "operability",
+            "/sheets/Criteria/rows/0/response",
+            json!("yaw_rate")
+        )),
+        case!("json: a negative criterion limit", 2, |d| jset(
+            d,
+            "operability",
+            "/sheets/Criteria/rows/1/limit",
+            json!(-1.0)
+        )),
+        case!("json: a negative speed", 2, |d| jset(
+            d,
+            "operability",
+            "/sheets/Speeds/rows/0/speed_kn",
+            json!(-10.0)
+        )),
+        case!("json: exposure of 1e308 h", 2, |d| jset(
+            d,
+            "capsize-risk",
+            "/sheets/Capsize risk/exposure_duration_h",
+            json!(1e308)
+        )),
+        case!("json: fit_min_points not an integer", 2, |d| jset(
+            d,
+            "capsize-risk",
+            "/sheets/Capsize risk/fit_min_points",
+            json!(2.5)
+        )),
+        case!("json: a negative maximum roll sample", 2, |d| jset(
+            d,
+            "capsize-risk",
+            "/sheets/Samples/rows/4/max_roll_deg",
+            json!(-2.0)
+        )),
+        // --- scatter diagrams ---
+        case!("json: negative scatter probability", 2, |d| jset(
+            d,
+            "availability",
+            "/sheets/Scatter diag./matrix/p/0/3",
+            json!(-3.0)
+        )),
+        case!("json: text in the scatter diagram", 2, |d| jset(
+            d,
+            "long-term-vbm",
+            "/sheets/Scatter diag./matrix/p/1/4",
+            json!("lots")
+        )),
+        case!("json: scatter periods not increasing", 2, |d| jset(
+            d,
+            "availability",
+            "/sheets/Scatter diag./matrix/tz_s/1",
+            json!(1.0)
+        )),
+        case!("json: a ragged scatter diagram", 2, |d| jset(
+            d,
+            "availability",
+            "/sheets/Scatter diag./matrix/p/0",
+            json!([1.0])
+        )),
+        // --- plugin formulas and variants ---
+        case!("json: formula with an unknown variable", 2, |d| Setup {
+            args: json_doc(d, "short-term", |doc| {
+                doc["sheets"]["Formulas"] = json!({"formulas": [
+                    {"name": "f_x", "expression": "lpp_m + no_such_key", "unit": "m", "description": ""}]});
+            }),
+            location: "/sheets/Formulas/formulas/0".into(),
+        }),
+        case!("json: formula syntax error", 2, |d| Setup {
+            args: json_doc(d, "short-term", |doc| {
+                doc["sheets"]["Formulas"] = json!({"formulas": [
+                    {"name": "syn_x", "expression": "1 +* 2", "unit": "", "description": ""}]});
+            }),
+            location: "/sheets/Formulas/formulas/0".into(),
+        }),
+        case!("json: formula cycle", 2, |d| Setup {
+            args: json_doc(d, "short-term", |doc| {
+                doc["sheets"]["Formulas"] = json!({"formulas": [
+                    {"name": "a_x", "expression": "b_x + 1", "unit": "", "description": ""},
+                    {"name": "b_x", "expression": "a_x * 2", "unit": "", "description": ""}]});
+            }),
+            location: "/sheets/Formulas".into(),
+        }),
+        case!("json: variant of an unknown key", 2, |d| Setup {
+            args: json_doc(d, "short-term", |doc| {
+                doc["sheets"]["Variants"] =
+                    json!({"rows": [{"variant": "v1", "key": "lpp_mm", "value": 90.0}]});
+            }),
+            location: "/sheets/Variants/rows/0/key".into(),
+        }),
+        case!("json: variant with a negative length", 2, |d| Setup {
+            args: json_doc(d, "short-term", |doc| {
+                doc["sheets"]["Variants"] =
+                    json!({"rows": [{"variant": "v1", "key": "lpp_m", "value": -5.0}]});
+            }),
+            location: "/sheets/Variants/rows/0/value".into(),
+        }),
+        // --- side files named in the document ---
+        case!("json: RAO CSV with text in a number column", 2, |d| {
+            side(
+                d,
+                "rao.csv",
+                format!("{RAO_HEADER}\n10,0,abc,1,0,1,0,1,0\n").as_bytes(),
+            );
+            Setup {
+                args: json_doc(d, "operability", |doc| {
+                    doc["side_files"] = json!({"rao": "rao.csv"})
+                }),
+                location: "rao.csv".into(),
+            }
+        }),
+        case!("json: samples CSV with a negative maximum", 2, |d| {
+            side(
+                d,
+                "s.csv",
+                b"speed_kn,heading_deg,hs_m,tp_s,max_roll_deg\n10,90,4.5,8.5,-1\n",
+            );
+            Setup {
+                args: json_doc(d, "capsize-risk", |doc| {
+                    doc["side_files"] = json!({"samples": "s.csv"})
+                }),
+                location: "s.csv!E2:".into(),
+            }
+        }),
+        case!("json: a side file of another kind", 2, |d| {
+            side(
+                d,
+                "s.csv",
+                b"speed_kn,heading_deg,hs_m,tp_s,max_roll_deg\n10,90,4.5,8.5,1\n",
+            );
+            Setup {
+                args: json_doc(d, "short-term", |doc| {
+                    doc["side_files"] = json!({"samples": "s.csv"})
+                }),
+                location: "/side_files/samples".into(),
+            }
+        }),
+        case!("json: a missing side file", 2, |d| Setup {
+            args: json_doc(d, "operability", |doc| doc["side_files"] =
+                json!({"rao": "nowhere.csv"})),
+            location: "nowhere.csv".into(),
+        }),
+        // --- the document itself ---
+        case!("json: not JSON", 2, |d| raw_json(
+            d,
+            "{\"kind\": \"short-term\",",
+            "input.json is not a JSON document"
+        )),
+        case!("json: an empty file", 2, |d| raw_json(
+            d,
+            "",
+            "input.json is not a JSON document"
+        )),
+        case!("json: an array, not an object", 2, |d| raw_json(
+            d,
+            "[1, 2]",
+            "must be an object"
+        )),
+        case!("json: no kind", 2, |d| raw_json(
+            d,
+            r#"{"sheets": {}}"#,
+            "/kind"
+        )),
+        case!("json: an unknown kind", 2, |d| raw_json(
+            d,
+            r#"{"kind": "long-range", "sheets": {}}"#,
+            "/kind: 'long-range' is not a kind"
+        )),
+        case!("json: sheets not an object", 2, |d| raw_json(
+            d,
+            r#"{"kind": "short-term", "sheets": [1]}"#,
+            "/sheets"
+        )),
+        case!("json: a number beyond f64", 2, |d| raw_json(
+            d,
+            r#"{"kind": "short-term", "sheets": {"Short_term_stat": {"lpp_m": 1e400}}}"#,
+            "input.json is not a JSON document"
+        )),
+        case!("json: an unknown sheet", 2, |d| jset(
+            d,
+            "short-term",
+            "/sheets/Short_term_stats",
+            json!({"lpp_m": 88.0})
+        )),
+    ]
+}
+
 fn corpus() -> Vec<Hostile> {
     macro_rules! case {
         ($name:literal, $exit:expr, $build:expr) => {
@@ -1134,8 +1511,20 @@ fn check(case: &Hostile) -> Result<(), String> {
 
 #[test]
 fn the_hostile_corpus() {
-    let cases = corpus();
-    assert!(cases.len() >= 60, "the corpus has {} cases", cases.len());
+    run_corpus(corpus(), 60);
+}
+
+#[test]
+fn the_hostile_corpus_as_json_documents() {
+    run_corpus(json_corpus(), 50);
+}
+
+fn run_corpus(cases: Vec<Hostile>, at_least: usize) {
+    assert!(
+        cases.len() >= at_least,
+        "the corpus has {} cases",
+        cases.len()
+    );
     let mut names: Vec<&str> = cases.iter().map(|c| c.name).collect();
     names.sort_unstable();
     names.dedup();

@@ -254,6 +254,32 @@ pub fn to_book(doc: &InputDoc, specs: &[&SheetSpec], path: PathBuf) -> (Book, Po
     (book, at)
 }
 
+/// A message's references to cells of the document (`… at Main!C34 …`) as JSON pointers.
+fn cells_to_pointers(message: &str, at: &Pointers, doc: &InputDoc) -> String {
+    let mut out = message.to_string();
+    for s in &doc.sheets {
+        let prefix = format!("{}!", s.name);
+        let mut from = 0;
+        while let Some(i) = out[from..].find(&prefix).map(|i| i + from) {
+            let start = i + prefix.len();
+            let len = out[start..]
+                .char_indices()
+                .find(|(_, c)| !c.is_ascii_alphanumeric())
+                .map_or(out.len() - start, |(j, _)| j);
+            let cell = &out[start..start + len];
+            match at.get(&(s.name.clone(), cell.to_string())) {
+                Some(ptr) => {
+                    let ptr = ptr.clone();
+                    out.replace_range(i..start + len, &ptr);
+                    from = i + ptr.len();
+                }
+                None => from = start,
+            }
+        }
+    }
+    out
+}
+
 /// The problems of a laid-out document, located by JSON pointer instead of sheet and cell:
 /// `/sheets/Main/lpp_m: 'lpp_m' must be a positive number …`. A problem of a side file keeps
 /// its file and cell.
@@ -275,14 +301,15 @@ pub fn relocate(
                     doc.sheets.iter().any(|d| d.name.eq_ignore_ascii_case(s)) || p.cell.is_none();
                 known.then(|| format!("/sheets/{}", pointer_token(s)))
             });
+            let message = cells_to_pointers(&p.message, at, doc);
             match pointer {
                 Some(ptr) => crate::workbook::Problem {
                     sheet: None,
                     cell: None,
                     key: p.key,
-                    message: format!("{ptr}: {}", p.message),
+                    message: format!("{ptr}: {message}"),
                 },
-                None => p,
+                None => crate::workbook::Problem { message, ..p },
             }
         })
         .collect()
