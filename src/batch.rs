@@ -345,16 +345,27 @@ pub fn run_all(
     let pool = b
         .build()
         .map_err(|e| format!("cannot start the threads: {e}"))?;
-    Ok(pool.install(|| {
-        planned
+    // the largest inputs first, one task each, so that a long run does not start last; the
+    // rows are put back in the plan's order
+    let mut order: Vec<(u64, usize)> = planned
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (std::fs::metadata(&p.input).map_or(0, |m| m.len()), i))
+        .collect();
+    order.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)));
+    let mut rows: Vec<(usize, Row)> = pool.install(|| {
+        order
             .par_iter()
-            .map(|p| {
-                let r = run_one(p);
+            .with_max_len(1)
+            .map(|&(_, i)| {
+                let r = run_one(&planned[i]);
                 tick(&r);
-                r
+                (i, r)
             })
             .collect()
-    }))
+    });
+    rows.sort_by_key(|(i, _)| *i);
+    Ok(rows.into_iter().map(|(_, r)| r).collect())
 }
 
 /// The summary of a batch (or of a shard) as JSON.

@@ -253,10 +253,22 @@ fn layers_point_one_way() {
     let g = graph();
     // (layer, layers it must not use)
     let rules: &[(&str, &[&str])] = &[
-        ("models", &["workbook", "engine", "kinds", "cli"]),
-        ("workbook", &["models", "engine", "kinds", "cli"]),
-        ("engine", &["workbook", "kinds", "cli", "models"]),
-        ("kinds", &["cli"]),
+        (
+            "models",
+            &["workbook", "engine", "kinds", "api", "batch", "cli"],
+        ),
+        (
+            "workbook",
+            &["models", "engine", "kinds", "api", "batch", "cli"],
+        ),
+        (
+            "engine",
+            &["workbook", "kinds", "api", "batch", "cli", "models"],
+        ),
+        ("kinds", &["api", "batch", "cli"]),
+        ("input_json", &["api", "batch", "cli"]),
+        ("api", &["batch", "cli"]),
+        ("batch", &["cli"]),
     ];
     let mut bad = Vec::new();
     for (m, deps) in &g {
