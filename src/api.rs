@@ -173,6 +173,8 @@ pub struct Document {
     input: PathBuf,
     /// The SHA-256 of the input file (`null` for a document in memory).
     sha256: J,
+    /// Every file read: the input file and the side files (also those a JSON document names).
+    files_read: Vec<PathBuf>,
     output: RunOutput,
 }
 
@@ -198,6 +200,11 @@ impl Document {
             Some(Scalar::Number(x)) => Some(x),
             _ => None,
         }
+    }
+    /// Every file the run read: the input file (none for a document in memory) and every
+    /// side file, also those a JSON document names. No output may be one of them.
+    pub fn files_read(&self) -> &[PathBuf] {
+        &self.files_read
     }
     /// The warnings (also in the Log sheet and the JSON).
     pub fn warnings(&self) -> &[String] {
@@ -263,11 +270,15 @@ pub fn run_with(input: &Input, detail: Detail) -> Result<Document, Problems> {
         (Source::File(p), None) => Book::open(p).map_err(|p| invalid(None, vec![p]))?,
         (Source::Json { .. }, None) => return Err(Problems::Internal("no document".into())),
     };
-    let relocate = |p: Vec<Problem>| match &json_input {
-        Some(j) => j.relocate(p),
-        None => p,
-    };
-    let kind = kinds::detect(&book).map_err(|p| invalid(None, relocate(vec![p])))?;
+    let kind = kinds::detect(&book).map_err(|p| {
+        let p = vec![p];
+        invalid(
+            None,
+            json_input
+                .as_ref()
+                .map_or_else(|| p.clone(), |j| j.relocate(p.clone())),
+        )
+    })?;
     for (name, path) in &input.side_files {
         if !kind
             .info()
@@ -290,10 +301,21 @@ pub fn run_with(input: &Input, detail: Detail) -> Result<Document, Problems> {
             ));
         }
         book.side_files.insert(name.clone(), path.clone());
+        if let Some(j) = json_input.as_mut() {
+            j.doc.side_files.push((name.clone(), path.clone()));
+        }
     }
-    let output = kind
-        .run_with(&book, detail)
-        .map_err(|p| invalid(Some(kind.name()), relocate(p)))?;
+    let files_read: Vec<PathBuf> = std::iter::once(input.path().to_path_buf())
+        .filter(|_| matches!(input.source, Source::File(_)))
+        .chain(book.side_files.values().cloned())
+        .collect();
+    let output = kind.run_with(&book, detail).map_err(|p| {
+        let p = match &json_input {
+            Some(j) => j.relocate(p),
+            None => p,
+        };
+        invalid(Some(kind.name()), p)
+    })?;
     if !output.faults.is_empty() {
         return Err(Problems::Internal(format!(
             "please report it with the input: {}",
@@ -308,6 +330,7 @@ pub fn run_with(input: &Input, detail: Detail) -> Result<Document, Problems> {
         kind,
         input: input.path().to_path_buf(),
         sha256,
+        files_read,
         output,
     })
 }

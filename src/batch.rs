@@ -315,7 +315,8 @@ pub fn run_one(p: &Planned) -> Row {
             );
         }
     }
-    let mut set = OutputSet::new(&[p.input.as_path()]);
+    let read: Vec<&Path> = doc.files_read().iter().map(PathBuf::as_path).collect();
+    let mut set = OutputSet::new(&read);
     set.add(p.workbook.clone(), bytes);
     set.add(p.json.clone(), text.into_bytes());
     if let Err(e) = set.commit() {

@@ -577,8 +577,15 @@ fn execute(
 }
 
 fn run(a: &RunArgs<'_>) -> ExitCode {
+    // the side files a JSON document names are inputs too, known before any work
+    let named = if crate::input_json::is_json(a.input) {
+        crate::input_json::side_files_of(a.input)
+    } else {
+        Vec::new()
+    };
     let inputs: Vec<&Path> = std::iter::once(a.input)
         .chain(a.side.iter().map(|(_, p)| p.as_path()))
+        .chain(named.iter().map(PathBuf::as_path))
         .collect();
     let progress = Progress::start(a.quiet, format!("running {}", a.input.display()));
     let outcome = execute(a, &inputs);

@@ -446,6 +446,31 @@ pub fn open(path: &std::path::Path) -> Result<JsonInput, Vec<Problem>> {
     book(&v, path.to_path_buf())
 }
 
+/// The side files a JSON input document names (relative ones resolved beside it), read
+/// without checking the rest: the files no output may overwrite, known before any work.
+/// Empty when the file cannot be read or parsed (its reader reports that).
+pub fn side_files_of(path: &std::path::Path) -> Vec<std::path::PathBuf> {
+    let within_budget = std::fs::metadata(path)
+        .is_ok_and(|m| m.len() <= crate::workbook::read::MAX_TEXT_BYTES as u64);
+    let Some(v) = within_budget
+        .then(|| std::fs::read_to_string(path).ok())
+        .flatten()
+        .and_then(|t| serde_json::from_str::<J>(&t).ok())
+    else {
+        return Vec::new();
+    };
+    let dir = path.parent().unwrap_or(std::path::Path::new(""));
+    v.get("side_files")
+        .and_then(J::as_object)
+        .map(|o| {
+            o.values()
+                .filter_map(J::as_str)
+                .map(|s| dir.join(s))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
 /// True for a path the CLI reads as a JSON input document (`.json`).
 pub fn is_json(path: &std::path::Path) -> bool {
     path.extension()

@@ -310,6 +310,30 @@ fn jst(dir: &Path, key: &str, value: serde_json::Value) -> Setup {
     )
 }
 
+/// The short-term JSON template with one plugin formula; the location is its expression.
+fn jformula(dir: &Path, name: &str, expression: &str) -> Setup {
+    let (name, expression) = (name.to_string(), expression.to_string());
+    Setup {
+        args: json_doc(dir, "short-term", |doc| {
+            doc["sheets"]["Formulas"] = serde_json::json!({"formulas": [
+                {"name": name, "expression": expression, "unit": "", "description": ""}]});
+        }),
+        location: "/sheets/Formulas/formulas/0/expression".into(),
+    }
+}
+
+/// A JSON template of `kind` naming the side file `file` (written with `text`) under `name`.
+fn jside(dir: &Path, kind: &str, name: &str, file: &str, text: &str, location: &str) -> Setup {
+    side(dir, file, text.as_bytes());
+    let (name, file) = (name.to_string(), file.to_string());
+    Setup {
+        args: json_doc(dir, kind, |doc| {
+            doc["side_files"] = serde_json::json!({ name: file });
+        }),
+        location: location.into(),
+    }
+}
+
 /// A JSON input document written as given (for defects of the document itself).
 fn raw_json(dir: &Path, text: &str, location: &str) -> Setup {
     let input = side(dir, "input.json", text.as_bytes());
@@ -598,6 +622,248 @@ fn json_corpus() -> Vec<Hostile> {
             args: json_doc(d, "operability", |doc| doc["side_files"] =
                 json!({"rao": "nowhere.csv"})),
             location: "nowhere.csv".into(),
+        }),
+        case!(
+            "json: formula of 32 767 characters (Excel's limit)",
+            0,
+            |d| {
+                let mut s = jformula(d, "long_x", &vec!["1"; 16_384].join("+"));
+                s.location = String::new();
+                s
+            }
+        ),
+        case!("json: formula nested 101 deep", 2, |d| jformula(
+            d,
+            "deep_x",
+            &format!("{}1{}", "(".repeat(101), ")".repeat(101))
+        )),
+        case!("json: formula with 30 000 open parentheses", 2, |d| {
+            jformula(d, "deep_y", &"(".repeat(30_000))
+        }),
+        case!("json: formula of 100 kB", 2, |d| jformula(
+            d,
+            "big_x",
+            &vec!["1"; 50_000].join("+")
+        )),
+        case!("json: formula with 17 prefix minus signs", 2, |d| jformula(
+            d,
+            "neg_x",
+            &format!("{}1", "-".repeat(17))
+        )),
+        case!("json: formula function with too many arguments", 2, |d| {
+            jformula(d, "pi_x", "pi(1, 2, 3)")
+        }),
+        case!("json: formula of sqrt(-1)", 2, |d| jformula(
+            d, "nan_x", "sqrt(-1)"
+        )),
+        case!("json: formula dividing by zero", 2, |d| jformula(
+            d, "inf_x", "1 / 0"
+        )),
+        case!("json: formula with an unknown function", 2, |d| jformula(
+            d,
+            "fn_x",
+            "frobnicate(1)"
+        )),
+        case!("json: formula mixing a boolean and a number", 2, |d| {
+            jformula(d, "type_x", "true + 1")
+        }),
+        case!("json: formula with an unbalanced parenthesis", 2, |d| {
+            jformula(d, "par_x", "(lpp_m + 1")
+        }),
+        case!("json: formula named like an input key", 2, |d| {
+            let mut s = jformula(d, "lpp_m", "1 + 1");
+            s.location = "/sheets/Formulas/formulas/0/name".into();
+            s
+        }),
+        case!("json: variant value as text", 2, |d| Setup {
+            args: json_doc(d, "short-term", |doc| {
+                doc["sheets"]["Variants"] =
+                    json!({"rows": [{"variant": "v1", "key": "lpp_m", "value": "long"}]});
+            }),
+            location: "/sheets/Variants/rows/0/value".into(),
+        }),
+        case!("json: 201 variants", 2, |d| Setup {
+            args: json_doc(d, "short-term", |doc| {
+                let rows: Vec<serde_json::Value> = (0..201)
+                    .map(|i| json!({"variant": format!("v{i}"), "key": "lpp_m", "value": 80.0 + f64::from(i) * 0.01}))
+                    .collect();
+                doc["sheets"]["Variants"] = json!({ "rows": rows });
+            }),
+            location: "/sheets/Variants".into(),
+        }),
+        case!("json: a 101 by 101 scatter", 2, |d| Setup {
+            args: json_doc(d, "availability", |doc| {
+                let n = 101;
+                let hs: Vec<f64> = (0..n).map(|i| 0.5 + f64::from(i)).collect();
+                let tz: Vec<f64> = (0..n).map(|i| 2.0 + 0.1 * f64::from(i)).collect();
+                let p = vec![vec![1.0; n as usize]; n as usize];
+                doc["sheets"]["Scatter diag."]["matrix"] = json!({"hs_m": hs, "tz_s": tz, "p": p});
+            }),
+            location: "/sheets/Scatter diag.".into(),
+        }),
+        case!("json: an unknown criteria set", 2, |d| jset(
+            d,
+            "availability",
+            "/sheets/Main/class_criteria",
+            json!("no such set")
+        )),
+        case!("json: negative incidence probability", 2, |d| jset(
+            d,
+            "availability",
+            "/sheets/Incidence distrib./rows/2/probability",
+            json!(-0.1)
+        )),
+        case!("json: cost as text", 2, |d| jset(
+            d,
+            "availability",
+            "/sheets/Cost Data/equipment_cost_eur",
+            json!("a lot")
+        )),
+        case!("json: negative profile probability", 2, |d| jset(
+            d,
+            "long-term-vbm",
+            "/sheets/Operational profile/rows/3/probability",
+            json!(-0.5)
+        )),
+        case!("json: zero operational years", 2, |d| jset(
+            d,
+            "long-term-vbm",
+            "/sheets/Long term VBM/operational_years",
+            json!(0.0)
+        )),
+        case!("json: an unknown location in a criterion", 2, |d| jset(
+            d,
+            "operability",
+            "/sheets/Criteria/rows/2/location",
+            json!("crow's nest")
+        )),
+        case!("json: --json over a side file the document names", 2, |d| {
+            let mut s = jside(
+                d,
+                "capsize-risk",
+                "samples",
+                "s.csv",
+                "speed_kn,heading_deg,hs_m,tp_s,max_roll_deg\n10,90,4.5,8.5,1\n",
+                "the same file as the input",
+            );
+            s.args = vec![
+                "check".into(),
+                p(&d.join("input.json")),
+                "--json".into(),
+                p(&d.join("s.csv")),
+            ];
+            s
+        }),
+        case!("json: RAO CSV with a header only", 2, |d| jside(
+            d,
+            "operability",
+            "rao",
+            "rao.csv",
+            &format!("{RAO_HEADER}\n"),
+            "rao.csv"
+        )),
+        case!("json: RAO CSV with frequencies not increasing", 2, |d| {
+            jside(
+                d,
+                "operability",
+                "rao",
+                "rao.csv",
+                &format!("{RAO_HEADER}\n10,0,0.8,1,0,1,0,1,0\n10,0,0.4,1,0,1,0,1,0\n"),
+                "rao.csv!C3",
+            )
+        }),
+        case!("json: RAO CSV with a NaN amplitude", 2, |d| jside(
+            d,
+            "operability",
+            "rao",
+            "rao.csv",
+            &format!("{RAO_HEADER}\n10,0,0.4,NaN,0,1,0,1,0\n"),
+            "rao.csv!D2"
+        )),
+        case!("json: RAO CSV that is a directory", 2, |d| {
+            std::fs::create_dir(d.join("rao.csv")).expect("mkdir");
+            Setup {
+                args: json_doc(d, "operability", |doc| {
+                    doc["side_files"] = json!({"rao": "rao.csv"})
+                }),
+                location: "rao.csv".into(),
+            }
+        }),
+        case!("json: samples CSV with a NaN maximum", 2, |d| jside(
+            d,
+            "capsize-risk",
+            "samples",
+            "s.csv",
+            "speed_kn,heading_deg,hs_m,tp_s,max_roll_deg\n10,90,4.5,8.5,NaN\n",
+            "s.csv!E2:"
+        )),
+        case!("json: samples CSV of endless zeros", 2, |d| Setup {
+            args: json_doc(d, "capsize-risk", |doc| doc["side_files"] =
+                json!({"samples": "/dev/zero"})),
+            location: "zero".into(),
+        }),
+        // --- files and outputs ---
+        case!("json: a directory as the document", 2, |d| {
+            let f = d.join("folder.json");
+            std::fs::create_dir(&f).expect("mkdir");
+            Setup {
+                args: vec![
+                    "check".into(),
+                    p(&f),
+                    "--json".into(),
+                    p(&d.join("errors.json")),
+                ],
+                location: "folder.json".into(),
+            }
+        }),
+        case!("json: a missing document", 2, |d| Setup {
+            args: std_args(d, &d.join("nowhere.json"), &[]),
+            location: "nowhere.json".into(),
+        }),
+        case!("json: --json equal to the input document", 2, |d| {
+            let mut s = jst(d, "hs_m", json!(2.0));
+            let input = d.join("input.json");
+            s.args = vec![
+                "run".into(),
+                p(&input),
+                "-o".into(),
+                format!("{}/", d.join("out").display()),
+                "--json".into(),
+                p(&input),
+            ];
+            s.location = "--json: the output".into();
+            s
+        }),
+        case!(
+            "json: --json another spelling of the input document",
+            2,
+            |d| {
+                let mut s = jst(d, "hs_m", json!(2.0));
+                s.args = vec![
+                    "check".into(),
+                    p(&d.join("input.json")),
+                    "--json".into(),
+                    format!("{}/./input.json", d.display()),
+                ];
+                s.location = "--json: the output".into();
+                s
+            }
+        ),
+        case!("json: -o a hard link to a side file", 2, |d| {
+            // a valid table, so that only the output check can stop the run
+            let rows = rao_rows().join("\n");
+            side(d, "rao.csv", format!("{RAO_HEADER}\n{rows}\n").as_bytes());
+            std::fs::hard_link(d.join("rao.csv"), d.join("link.xlsx")).expect("link");
+            Setup {
+                args: {
+                    let mut a = json_doc(d, "operability", |doc| {
+                        doc["side_files"] = json!({"rao": "rao.csv"})
+                    });
+                    a[3] = p(&d.join("link.xlsx"));
+                    a
+                },
+                location: "link.xlsx".into(),
+            }
         }),
         // --- the document itself ---
         case!("json: not JSON", 2, |d| raw_json(

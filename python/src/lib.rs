@@ -56,10 +56,8 @@ fn run(
             let doc = api::run(&input)?;
             if let Some(w) = &workbook {
                 let bytes = doc.workbook()?;
-                let inputs: Vec<&std::path::Path> = std::iter::once(input.path())
-                    .filter(|_| is_path)
-                    .chain(input.side_files().iter().map(|(_, p)| p.as_path()))
-                    .collect();
+                let inputs: Vec<&std::path::Path> =
+                    doc.files_read().iter().map(PathBuf::as_path).collect();
                 let mut set = seakeep::workbook::commit::OutputSet::new(&inputs);
                 set.add(PathBuf::from(w), bytes);
                 set.commit()

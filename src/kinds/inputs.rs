@@ -297,6 +297,15 @@ pub fn relocate(
             }
             .or_else(|| {
                 let s = p.sheet.as_ref()?;
+                // a side file's problem keeps its file (and cell)
+                let side_file = doc.side_files.iter().any(|(_, f)| {
+                    f.file_name()
+                        .is_some_and(|n| n.to_string_lossy() == s.as_str())
+                        || f.display().to_string() == *s
+                });
+                if side_file {
+                    return None;
+                }
                 let known =
                     doc.sheets.iter().any(|d| d.name.eq_ignore_ascii_case(s)) || p.cell.is_none();
                 known.then(|| format!("/sheets/{}", pointer_token(s)))
