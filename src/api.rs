@@ -171,8 +171,8 @@ impl Problems {
 pub struct Document {
     kind: &'static dyn AnyKind,
     input: PathBuf,
-    /// The SHA-256 of the input file (`null` for a document in memory).
-    sha256: J,
+    /// Whether the input is a file (its SHA-256 goes into the JSON document).
+    from_file: bool,
     /// Every file read: the input file and the side files (also those a JSON document names).
     files_read: Vec<PathBuf>,
     output: RunOutput,
@@ -217,7 +217,13 @@ impl Document {
     /// The JSON v2 document (`seakeep schema`): results with units, tables, warnings, log,
     /// defaults applied, the input echo, criteria and variants.
     pub fn json(&self) -> J {
-        success_json(self.kind, &self.input, self.sha256.clone(), &self.output)
+        // hashed only when the document is asked for (a large input costs milliseconds)
+        let sha256 = if self.from_file {
+            input_sha256(&self.input)
+        } else {
+            J::Null
+        };
+        success_json(self.kind, &self.input, sha256, &self.output)
     }
     /// The result workbook as `.xlsx` bytes.
     ///
@@ -322,14 +328,10 @@ pub fn run_with(input: &Input, detail: Detail) -> Result<Document, Problems> {
             output.faults.join("; ")
         )));
     }
-    let sha256 = match &input.source {
-        Source::File(p) => input_sha256(p),
-        Source::Json { .. } => J::Null,
-    };
     Ok(Document {
         kind,
         input: input.path().to_path_buf(),
-        sha256,
+        from_file: matches!(input.source, Source::File(_)),
         files_read,
         output,
     })

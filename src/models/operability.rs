@@ -693,9 +693,9 @@ impl OperabilityCase {
                 }
             };
             let t = Self::terms(&self.locations, &h, omega_e, k, vbm, cond, rel);
-            for (o, x) in out.iter_mut().zip(t.iter().chain(rel.iter().flatten())) {
-                *o += dw * x;
-            }
+            let (head, tail) = out.split_at_mut(NA.min(out.len()));
+            axpy(head, *dw, &t);
+            axpy(tail, *dw, rel.as_flattened());
         }
     }
 
@@ -769,6 +769,11 @@ impl OperabilityCase {
         let mut scratch = vec![0.0; stride];
         let mut out = Vec::with_capacity(grids.len());
         for g in grids {
+            // The four group sums of the last level evaluated. Halving the step keeps every
+            // node: the ends stay ends, the old odd nodes become the new j ≡ 2 (mod 4), the
+            // old even nodes all become j ≡ 0 (mod 4); only the new odd nodes are added.
+            let mut groups = vec![0.0; 4 * stride];
+            let mut last: Option<u32> = None;
             let result = super::waves::doubling(|level| {
                 // Fine grid: step 2^(LEVELS − level) finest units over [s0, e0]·FINE_UNITS.
                 let step = 1i64 << (LATTICE_LEVELS - level);
@@ -777,39 +782,56 @@ impl OperabilityCase {
                 // Each node is added once, to one of four groups: the two ends, the odd
                 // nodes, and the interior even nodes with j ≡ 0 or 2 (mod 4). Then
                 // fine = h/3 (B + 4 S1 + 2 (S0 + S2)) and coarse = 2h/3 (B + 4 S2 + 2 S0).
-                let mut groups = vec![0.0; 4 * stride];
-                for j in 0..=m {
-                    let k = g.s0 * FINE_UNITS + j * step;
-                    let slot = (k - kmin) as usize;
-                    let omega = || (k as f64 * LATTICE_HF).exp();
+                let incremental = level > 0 && last == Some(level - 1);
+                let (first, every) = if incremental {
+                    let (_ends, rest) = groups.split_at_mut(stride);
+                    let (s1, rest) = rest.split_at_mut(stride);
+                    let (s0, s2) = rest.split_at_mut(stride);
+                    for ((a, c), o) in s0.iter_mut().zip(s2.iter_mut()).zip(s1.iter_mut()) {
+                        *a += *c;
+                        *c = *o;
+                        *o = 0.0;
+                    }
+                    (1, 2)
+                } else {
+                    groups.iter_mut().for_each(|x| *x = 0.0);
+                    (0, 1)
+                };
+                last = Some(level);
+                // node j of this grid sits at lattice slot base + j·step
+                let base = (g.s0 * FINE_UNITS - kmin) as usize;
+                let (m, step) = (m as usize, step as usize);
+                let mut j = first;
+                while j <= m {
+                    let slot = base + j * step;
+                    let omega = || ((slot as i64 + kmin) as f64 * LATTICE_HF).exp();
                     if index[slot] == u32::MAX {
                         self.node(&directions, omega(), &mut coverage, &mut rel, &mut scratch);
                         index[slot] = (data.len() / stride) as u32;
                         data.extend_from_slice(&scratch);
                     }
                     let at = index[slot] as usize * stride;
-                    let node = &data[at..at + stride];
                     let js = if level == 0 {
-                        g.js[j as usize]
+                        g.js[j]
                     } else {
                         let w = omega();
                         w * g.sea.density(w)
                     };
                     let group = if j == 0 || j == m {
                         0
-                    } else if j % 2 == 1 {
+                    } else if j & 1 == 1 {
                         1
-                    } else if j % 4 == 0 {
+                    } else if j & 3 == 0 {
                         2
                     } else {
                         3
                     };
-                    for (q, t) in groups[group * stride..(group + 1) * stride]
-                        .iter_mut()
-                        .zip(node)
-                    {
-                        *q += js * t;
-                    }
+                    axpy(
+                        &mut groups[group * stride..(group + 1) * stride],
+                        js,
+                        &data[at..at + stride],
+                    );
+                    j += every;
                 }
                 let combine = |w: [f64; 4]| {
                     let mut sums = Sums::new(nl);
@@ -828,7 +850,7 @@ impl OperabilityCase {
                 let c = combine([2.0 * hfine / 3.0, 0.0, 4.0 * hfine / 3.0, 8.0 * hfine / 3.0]);
                 let (uc, uf) = (self.unit(&c, g.sea.tz()), self.unit(&f, g.sea.tz()));
                 let (sc, sf) = (Self::sigmas(&uc), Self::sigmas(&uf));
-                Ok(((uc, sc), (uf, sf), (m / 2 + 1) as usize))
+                Ok(((uc, sc), (uf, sf), m / 2 + 1))
             })?;
             out.push(result);
         }
@@ -1265,6 +1287,25 @@ pub fn msi_limit(acc_vertical: &Moments, limit_pct: f64) -> Option<f64> {
     let mu = -0.819 + 2.32 * w_bar.log10().powi(2);
     let z = Normal::new(0.0, 1.0).ok()?.inverse_cdf(limit_pct / 100.0);
     Some(10f64.powf(mu + 0.4 * z) / a1)
+}
+
+/// y += a·x. A function of its own so that the two slices are known not to overlap and the
+/// loop is vectorised (measured: docs/PERFORMANCE.md).
+#[inline]
+fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
+    let n = y.len().min(x.len());
+    let (y, x) = (&mut y[..n], &x[..n]);
+    let mut ys = y.chunks_exact_mut(4);
+    let mut xs = x.chunks_exact(4);
+    for (q, t) in (&mut ys).zip(&mut xs) {
+        q[0] += a * t[0];
+        q[1] += a * t[1];
+        q[2] += a * t[2];
+        q[3] += a * t[3];
+    }
+    for (q, t) in ys.into_remainder().iter_mut().zip(xs.remainder()) {
+        *q += a * t;
+    }
 }
 
 #[cfg(test)]
