@@ -41,6 +41,14 @@ pub fn key_of(q: Quantity) -> &'static str {
         Quantity::Root => "root",
         Quantity::Sweep => "sweep",
         Quantity::Formula => "formula",
+        Quantity::Displacement => "displacement_t",
+        Quantity::WaveComponents => "wave_components",
+        Quantity::GzCurve => "GZ curve",
+        Quantity::WaveAmplitude => "gz_wave_amplitude_m",
+        Quantity::RollDamping => "roll_damping_quadratic",
+        Quantity::TimeStep => "time_step_s",
+        Quantity::Duration => "duration_s",
+        Quantity::CapsizeAngle => "capsize_angle_deg",
     }
 }
 

@@ -11,6 +11,7 @@ pub mod external_rao;
 pub mod long_term;
 pub mod operability;
 pub mod responses;
+pub mod roll_sim;
 pub mod short_term;
 pub mod validity;
 pub mod waves;
@@ -94,6 +95,22 @@ pub enum Quantity {
     Sweep,
     /// A plugin formula.
     Formula,
+    /// Displacement.
+    Displacement,
+    /// The number of wave components of a realisation.
+    WaveComponents,
+    /// A righting-arm (GZ) curve.
+    GzCurve,
+    /// The reference wave amplitude of the righting arm in waves.
+    WaveAmplitude,
+    /// Roll damping of the time-domain equation.
+    RollDamping,
+    /// The time step of a simulation.
+    TimeStep,
+    /// The duration of a simulation.
+    Duration,
+    /// The capsize (risk threshold or stop) angle.
+    CapsizeAngle,
 }
 
 impl Quantity {
@@ -134,6 +151,14 @@ impl Quantity {
             Quantity::Root => "root search",
             Quantity::Sweep => "sweeps",
             Quantity::Formula => "formula",
+            Quantity::Displacement => "displacement",
+            Quantity::WaveComponents => "number of wave components",
+            Quantity::GzCurve => "righting-arm curve",
+            Quantity::WaveAmplitude => "reference wave amplitude of the GZ in waves",
+            Quantity::RollDamping => "roll damping",
+            Quantity::TimeStep => "time step",
+            Quantity::Duration => "simulated duration",
+            Quantity::CapsizeAngle => "capsize angle",
         }
     }
 }

@@ -1,0 +1,57 @@
+//! One 30-minute realisation of the roll equation with 200 wave components at dt = 0.05 s
+//! (plus the 60 s ramp): seaway, forcing and RK4 integration. Results: docs/PERFORMANCE.md.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use num_complex::Complex64;
+use seakeep::models::roll_sim::{
+    simulate, Forcing, Righting, RollModel, RunSettings, Seaway, WaveGz,
+};
+use seakeep::models::waves::{SeaState, SpectrumShape};
+use seakeep::models::G;
+
+fn bench(c: &mut Criterion) {
+    let gm = 1.224;
+    let righting = Righting::linear(
+        gm,
+        std::f64::consts::PI,
+        WaveGz::Gm {
+            crest: 0.9 * gm,
+            trough: 1.1 * gm,
+        },
+        2.0,
+    )
+    .expect("righting");
+    let model = RollModel::new(4077.0e3 * G, 11.7, 0.06, 0.1, righting).expect("model");
+    let sea = SeaState::from_tp(5.0, 11.0, SpectrumShape::new(1.0).expect("shape")).expect("sea");
+    let (sin_mu, cos_mu) = 60f64.to_radians().sin_cos();
+    let settings = RunSettings {
+        dt: 0.05,
+        ramp_s: 60.0,
+        duration_s: 1800.0,
+        initial_roll_rad: 0.0,
+        capsize_rad: 70f64.to_radians(),
+        stop_rad: 90f64.to_radians(),
+        reseed: 2000,
+    };
+    let mut g = c.benchmark_group("roll_sim");
+    g.sample_size(20);
+    g.bench_function(
+        "one 30-minute realisation, 200 components, dt 0.05 s",
+        |b| {
+            let mut r = 0u64;
+            b.iter(|| {
+                r += 1;
+                let w = Seaway::irregular(&sea, 200, (0.2, 3.0), 5.0, cos_mu, (1, 0, r))
+                    .expect("seaway");
+                let f = Forcing::new(&w, 124.5, cos_mu, |x| {
+                    Complex64::new(0.0, -sin_mu * 0.8 * 4077.0e3 * G * gm * x.k)
+                });
+                black_box(simulate(&model, &f, &settings, None).expect("runs"))
+            })
+        },
+    );
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,884 @@
+//! Time-domain roll in a seaway: random and regular long-crested seaways, the non-linear roll
+//! equation with the righting arm in waves from Grim's effective wave, RK4 integration with
+//! capsize detection, and the linearised frequency-domain RMS beside it
+//! (docs/models/roll_sim.md).
+//!
+//! Heave and pitch are not integrated: their effect on roll enters only through the righting
+//! arm in waves (the "Rolls" approach: heave and pitch linear and quasi-static, roll
+//! non-linear). Everything is referred to midship, SI inside (rad, s, N·m).
+
+use super::{positive, waves::SeaState, ModelError, Quantity, G};
+use num_complex::Complex64;
+use std::f64::consts::PI;
+
+// ---------------------------------------------------------------------------------------
+// Random numbers
+
+/// One output of splitmix64 from the state `x` (Steele, Lea & Flood 2014): the state advanced
+/// by the golden gamma, then mixed.
+///
+/// # Formula
+/// ```text
+/// z = x + 0x9E3779B97F4A7C15;  z = (z ⊕ z≫30)·0xBF58476D1CE4E5B9;  z = (z ⊕ z≫27)·0x94D049BB133111EB;  z ⊕ z≫31
+/// ```
+pub fn splitmix64(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// The splitmix64 generator of one realisation, seeded from (seed, condition, realisation) so
+/// that every realisation can be made alone, in any order, on any thread.
+#[derive(Debug, Clone)]
+pub struct Rng {
+    state: u64,
+}
+
+impl Rng {
+    /// The generator of realisation `r` of condition `c`.
+    ///
+    /// # Formula
+    /// ```text
+    /// s = splitmix64(splitmix64(splitmix64(seed) ⊕ c) ⊕ r)
+    /// ```
+    pub fn new(seed: u64, condition: u64, realisation: u64) -> Self {
+        Self {
+            state: splitmix64(splitmix64(splitmix64(seed) ^ condition) ^ realisation),
+        }
+    }
+    /// The next 64 random bits (the state advances by the golden gamma).
+    pub fn next_u64(&mut self) -> u64 {
+        let out = splitmix64(self.state);
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        out
+    }
+    /// Uniform in [0, 1) with 53 random bits.
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Seaway
+
+/// One wave component, referred to midship: elevation Re{a e^{i(ω_e t + ε)}} there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Component {
+    /// Wave frequency ω, rad/s.
+    pub omega: f64,
+    /// Wave number k = ω²/g (deep water), rad/m.
+    pub k: f64,
+    /// Encounter frequency ω_e = ω − k V cos μ, rad/s (signed).
+    pub omega_e: f64,
+    /// Amplitude a, m.
+    pub amplitude: f64,
+    /// Phase ε, rad.
+    pub phase: f64,
+}
+
+/// A long-crested seaway as seen by the ship: its components.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Seaway {
+    /// The components in frequency order.
+    pub components: Vec<Component>,
+}
+
+impl Seaway {
+    /// One random-phase realisation of a sea state (docs/models/roll_sim.md §1).
+    ///
+    /// `n` equal bins over [lo·ω_p, hi·ω_p]; in each a frequency drawn uniformly inside the
+    /// bin, then a phase uniform in [0, 2π) (drawn in that order, bin by bin, from
+    /// [`Rng::new`]`(seed, condition, realisation)`).
+    ///
+    /// # Formula
+    /// ```text
+    /// Δω = (ω_hi − ω_lo)/n,  ω_i = ω_lo + (i + u_i) Δω,  a_i = √(2 S(ω_i) Δω),  ε_i = 2π v_i
+    /// k_i = ω_i²/g,  ω_e,i = ω_i − k_i V cos μ
+    /// ```
+    ///
+    /// # Errors
+    /// No components, a frequency range that is empty or not positive, a speed that is not
+    /// finite.
+    #[allow(clippy::too_many_arguments)]
+    pub fn irregular(
+        sea: &SeaState,
+        n: usize,
+        (lo_factor, hi_factor): (f64, f64),
+        speed_m_s: f64,
+        cos_mu: f64,
+        (seed, condition, realisation): (u64, u64, u64),
+    ) -> Result<Self, ModelError> {
+        if n == 0 {
+            return Err(ModelError::new(
+                Quantity::WaveComponents,
+                "at least one wave component is needed",
+            ));
+        }
+        positive(Quantity::Omega, lo_factor)?;
+        if !hi_factor.is_finite() || hi_factor <= lo_factor {
+            return Err(ModelError::new(
+                Quantity::Omega,
+                format!("the frequency range [{lo_factor}, {hi_factor}]·ω_p is empty"),
+            ));
+        }
+        finite(Quantity::Speed, speed_m_s)?;
+        let (lo, hi) = (lo_factor * sea.omega_p(), hi_factor * sea.omega_p());
+        let dw = (hi - lo) / n as f64;
+        let mut rng = Rng::new(seed, condition, realisation);
+        let components = (0..n)
+            .map(|i| {
+                let omega = lo + (i as f64 + rng.uniform()) * dw;
+                let phase = 2.0 * PI * rng.uniform();
+                let k = omega * omega / G;
+                Component {
+                    omega,
+                    k,
+                    omega_e: omega - k * speed_m_s * cos_mu,
+                    amplitude: (2.0 * sea.density(omega) * dw).sqrt(),
+                    phase,
+                }
+            })
+            .collect();
+        Ok(Self { components })
+    }
+
+    /// A regular wave of height `h` and period `t`, phase 0.
+    ///
+    /// # Errors
+    /// A height or period that is not positive, a speed that is not finite.
+    pub fn regular(h: f64, t: f64, speed_m_s: f64, cos_mu: f64) -> Result<Self, ModelError> {
+        positive(Quantity::Hs, h)?;
+        positive(Quantity::Tp, t)?;
+        finite(Quantity::Speed, speed_m_s)?;
+        let omega = 2.0 * PI / t;
+        let k = omega * omega / G;
+        Ok(Self {
+            components: vec![Component {
+                omega,
+                k,
+                omega_e: omega - k * speed_m_s * cos_mu,
+                amplitude: h / 2.0,
+                phase: 0.0,
+            }],
+        })
+    }
+
+    /// Calm water: no components.
+    pub fn calm() -> Self {
+        Self {
+            components: Vec::new(),
+        }
+    }
+
+    /// The elevation at midship, by direct summation (the reference for the recurrences).
+    pub fn elevation(&self, t: f64) -> f64 {
+        self.components
+            .iter()
+            .map(|c| c.amplitude * (c.omega_e * t + c.phase).cos())
+            .sum()
+    }
+}
+
+fn finite(q: Quantity, x: f64) -> Result<f64, ModelError> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(ModelError::new(
+            q,
+            format!("must be a finite number, found {x}"),
+        ))
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Grim's effective wave
+
+/// Grim's effective-wave factor: the amplitude of the cos(2π x/L) part of the least-squares
+/// fit of a wave of wave number k, at heading μ, over the length L, per unit wave amplitude,
+/// as a function of q = k L cos μ / 2. Even in q; F(0) = 0 and F(±π) = 1 (the wave as long as
+/// the ship).
+///
+/// # Formula
+/// ```text
+/// F(q) = 2 q sin q / (π² − q²)
+/// near |q| = π, with d = |q| − π:  F = 2(π + d) · (sin d / d) / (2π + d),  sin d / d by its series
+/// ```
+pub fn grim_factor(q: f64) -> f64 {
+    let q = q.abs();
+    let d = q - PI;
+    if d.abs() < 1e-3 {
+        let d2 = d * d;
+        let sinc = 1.0 - d2 / 6.0 + d2 * d2 / 120.0;
+        2.0 * (PI + d) * sinc / (2.0 * PI + d)
+    } else {
+        2.0 * q * q.sin() / (PI * PI - q * q)
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Righting arm
+
+/// A monotone cubic (PCHIP, Fritsch & Carlson 1980) through points with ascending x.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pchip {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    d: Vec<f64>,
+}
+
+impl Pchip {
+    /// The interpolant of (x, y), x strictly ascending, at least two points.
+    ///
+    /// # Formula
+    /// ```text
+    /// δ_k = (y_{k+1} − y_k)/h_k;  interior slopes d_k = 0 where δ_{k−1} δ_k ≤ 0, else the
+    /// weighted harmonic mean (w1 + w2)/(w1/δ_{k−1} + w2/δ_k), w1 = 2h_k + h_{k−1}, w2 = h_k + 2h_{k−1};
+    /// end slopes by the three-point formula, limited to keep the shape
+    /// ```
+    ///
+    /// # Errors
+    /// Fewer than two points, lengths that differ, x not strictly ascending, a value not
+    /// finite.
+    pub fn new(x: Vec<f64>, y: Vec<f64>) -> Result<Self, ModelError> {
+        let n = x.len();
+        if n < 2 || y.len() != n {
+            return Err(ModelError::new(
+                Quantity::GzCurve,
+                format!(
+                    "needs at least two points with one value each (found {n} heels, {} values)",
+                    y.len()
+                ),
+            ));
+        }
+        if x.iter().chain(&y).any(|v| !v.is_finite()) {
+            return Err(ModelError::new(
+                Quantity::GzCurve,
+                "holds a value that is not a number",
+            ));
+        }
+        if let Some(i) = (1..n).find(|&i| x[i] <= x[i - 1]) {
+            return Err(ModelError::new(
+                Quantity::GzCurve,
+                format!(
+                    "heels must ascend: {} follows {} (point {})",
+                    x[i],
+                    x[i - 1],
+                    i + 1
+                ),
+            ));
+        }
+        let h: Vec<f64> = (0..n - 1).map(|k| x[k + 1] - x[k]).collect();
+        let delta: Vec<f64> = (0..n - 1).map(|k| (y[k + 1] - y[k]) / h[k]).collect();
+        let mut d = vec![0.0; n];
+        if n == 2 {
+            d[0] = delta[0];
+            d[1] = delta[0];
+        } else {
+            for k in 1..n - 1 {
+                if delta[k - 1] * delta[k] > 0.0 {
+                    let w1 = 2.0 * h[k] + h[k - 1];
+                    let w2 = h[k] + 2.0 * h[k - 1];
+                    d[k] = (w1 + w2) / (w1 / delta[k - 1] + w2 / delta[k]);
+                }
+            }
+            d[0] = end_slope(h[0], h[1], delta[0], delta[1]);
+            d[n - 1] = end_slope(h[n - 2], h[n - 3], delta[n - 2], delta[n - 3]);
+        }
+        Ok(Self { x, y, d })
+    }
+
+    /// The value at `t`; beyond the ends, the end's tangent line.
+    pub fn eval(&self, t: f64) -> f64 {
+        let n = self.x.len();
+        if t <= self.x[0] {
+            return self.y[0] + self.d[0] * (t - self.x[0]);
+        }
+        if t >= self.x[n - 1] {
+            return self.y[n - 1] + self.d[n - 1] * (t - self.x[n - 1]);
+        }
+        // the interval holding t (x ascending)
+        let k = self
+            .x
+            .partition_point(|&v| v <= t)
+            .saturating_sub(1)
+            .min(n - 2);
+        let h = self.x[k + 1] - self.x[k];
+        let s = (t - self.x[k]) / h;
+        let (s2, s3) = (s * s, s * s * s);
+        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
+        let h10 = s3 - 2.0 * s2 + s;
+        let h01 = -2.0 * s3 + 3.0 * s2;
+        let h11 = s3 - s2;
+        h00 * self.y[k] + h10 * h * self.d[k] + h01 * self.y[k + 1] + h11 * h * self.d[k + 1]
+    }
+
+    /// The largest x.
+    pub fn last_x(&self) -> f64 {
+        self.x[self.x.len() - 1]
+    }
+}
+
+/// The shape-preserving three-point end slope of PCHIP.
+fn end_slope(h0: f64, h1: f64, del0: f64, del1: f64) -> f64 {
+    let d = ((2.0 * h0 + h1) * del0 - h0 * del1) / (h0 + h1);
+    if d * del0 <= 0.0 {
+        0.0
+    } else if del0 * del1 <= 0.0 && d.abs() > 3.0 * del0.abs() {
+        3.0 * del0
+    } else {
+        d
+    }
+}
+
+/// How the righting arm changes in waves (docs/models/roll_sim.md §3).
+#[derive(Debug, Clone, PartialEq)]
+pub enum WaveGz {
+    /// It does not (no parametric roll, no loss of stability on the crest).
+    None,
+    /// Righting-arm curves with a crest and with a trough amidships, in a wave of the
+    /// reference amplitude.
+    Curves {
+        /// Crest amidships, m over rad.
+        crest: Pchip,
+        /// Trough amidships.
+        trough: Pchip,
+    },
+    /// Metacentric heights with a crest and with a trough amidships: ΔGZ = (GM_w − GM) sin φ.
+    Gm {
+        /// GM with a crest amidships, m.
+        crest: f64,
+        /// GM with a trough amidships, m.
+        trough: f64,
+    },
+}
+
+/// The righting arm GZ(φ, ζ_eff): calm-water curve (odd in φ) and its change in waves.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Righting {
+    calm: Pchip,
+    wave: WaveGz,
+    gm: f64,
+    amplitude_ref: f64,
+    clip: f64,
+}
+
+impl Righting {
+    /// A righting arm from its calm-water curve (heel in rad from 0, GZ in m, 0 at 0), how it
+    /// changes in waves, GM, the reference wave amplitude of the wave curves and the clip of
+    /// |ζ_eff| / amplitude.
+    ///
+    /// # Errors
+    /// A curve that does not start at 0 heel with GZ 0, a GM or reference amplitude that is
+    /// not positive, a clip below 1.
+    pub fn new(
+        calm: Pchip,
+        wave: WaveGz,
+        gm: f64,
+        amplitude_ref: f64,
+        clip: f64,
+    ) -> Result<Self, ModelError> {
+        positive(Quantity::Gm, gm)?;
+        let starts = |p: &Pchip| p.x[0] == 0.0 && p.y[0] == 0.0;
+        let all_start = starts(&calm)
+            && match &wave {
+                WaveGz::Curves { crest, trough } => starts(crest) && starts(trough),
+                _ => true,
+            };
+        if !all_start {
+            return Err(ModelError::new(
+                Quantity::GzCurve,
+                "every righting-arm curve must start at heel 0 with GZ 0",
+            ));
+        }
+        if !matches!(wave, WaveGz::None) {
+            positive(Quantity::WaveAmplitude, amplitude_ref)?;
+        }
+        if !clip.is_finite() || clip < 1.0 {
+            return Err(ModelError::new(
+                Quantity::WaveAmplitude,
+                format!("the clip of ζ_eff / amplitude must be at least 1, found {clip}"),
+            ));
+        }
+        Ok(Self {
+            calm,
+            wave,
+            gm,
+            amplitude_ref,
+            clip,
+        })
+    }
+
+    /// A linear righting arm GM φ up to `to_rad` (tests and the linear limit).
+    ///
+    /// # Errors
+    /// GM or `to_rad` not positive.
+    pub fn linear(
+        gm: f64,
+        to_rad: f64,
+        wave: WaveGz,
+        amplitude_ref: f64,
+    ) -> Result<Self, ModelError> {
+        positive(Quantity::GzCurve, to_rad)?;
+        let calm = Pchip::new(vec![0.0, to_rad], vec![0.0, gm * to_rad])?;
+        Self::new(calm, wave, gm, amplitude_ref, 1.5)
+    }
+
+    /// GM, m.
+    pub fn gm(&self) -> f64 {
+        self.gm
+    }
+
+    /// The largest heel of the calm-water curve, rad.
+    pub fn last_heel(&self) -> f64 {
+        self.calm.last_x()
+    }
+
+    /// GZ at heel φ (rad) with the effective wave ζ_eff at midship (m), and whether
+    /// |ζ_eff| / amplitude was held at the clip.
+    ///
+    /// # Formula
+    /// ```text
+    /// w = ζ_eff / a_ref, |w| ≤ clip;  GZ = gz_calm + w (gz_crest − gz_calm)  (w ≥ 0)
+    ///                                     gz_calm + |w| (gz_trough − gz_calm)  (w < 0)
+    /// GM form: gz_wave − gz_calm = (GM_w − GM) sin φ;  GZ(−φ) = −GZ(φ)
+    /// ```
+    pub fn gz(&self, phi: f64, zeta_eff: f64) -> (f64, bool) {
+        let a = phi.abs();
+        let calm = self.calm.eval(a);
+        let (extra, clipped) = match &self.wave {
+            WaveGz::None => (0.0, false),
+            _ => {
+                let w = zeta_eff / self.amplitude_ref;
+                let clipped = w.abs() > self.clip;
+                let w = w.clamp(-self.clip, self.clip);
+                let towards = match &self.wave {
+                    WaveGz::Curves { crest, trough } => {
+                        if w >= 0.0 {
+                            crest.eval(a) - calm
+                        } else {
+                            trough.eval(a) - calm
+                        }
+                    }
+                    WaveGz::Gm { crest, trough } => {
+                        let gm_w = if w >= 0.0 { *crest } else { *trough };
+                        (gm_w - self.gm) * a.sin()
+                    }
+                    WaveGz::None => 0.0,
+                };
+                (w.abs() * towards, clipped)
+            }
+        };
+        let g = calm + extra;
+        (if phi < 0.0 { -g } else { g }, clipped)
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// The roll equation
+
+/// The coefficients of the roll equation (docs/models/roll_sim.md §2).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RollModel {
+    /// (I + A) = Δg GM (T_N/2π)², N·m·s².
+    pub inertia: f64,
+    /// Linear damping B1 = 2 ζ_r (I + A) ω_N, N·m·s.
+    pub b1: f64,
+    /// Quadratic damping B2 = b2 (I + A), N·m·s².
+    pub b2: f64,
+    /// Displacement weight Δg, N.
+    pub weight: f64,
+    /// The righting arm.
+    pub righting: Righting,
+}
+
+impl RollModel {
+    /// The roll equation of a ship of weight Δg (N), natural period T_N (s), damping ratio
+    /// ζ_r and quadratic damping b2 (per rad), with its righting arm.
+    ///
+    /// # Formula
+    /// ```text
+    /// (I+A) = Δg GM (T_N/2π)²,  B1 = 2 ζ_r (I+A) ω_N,  B2 = b2 (I+A),  ω_N = 2π/T_N
+    /// ```
+    ///
+    /// # Errors
+    /// A weight or period that is not positive, a negative damping.
+    pub fn new(
+        weight_n: f64,
+        roll_period_s: f64,
+        zeta: f64,
+        b2: f64,
+        righting: Righting,
+    ) -> Result<Self, ModelError> {
+        positive(Quantity::Displacement, weight_n)?;
+        positive(Quantity::RollPeriod, roll_period_s)?;
+        for (name, v) in [("damping ratio ζ_r", zeta), ("quadratic damping b2", b2)] {
+            if !v.is_finite() || v < 0.0 {
+                return Err(ModelError::new(
+                    Quantity::RollDamping,
+                    format!("the {name} must be zero or positive, found {v}"),
+                ));
+            }
+        }
+        let omega_n = 2.0 * PI / roll_period_s;
+        let inertia = weight_n * righting.gm() / (omega_n * omega_n);
+        Ok(Self {
+            inertia,
+            b1: 2.0 * zeta * inertia * omega_n,
+            b2: b2 * inertia,
+            weight: weight_n,
+            righting,
+        })
+    }
+
+    /// The natural frequency ω_N = √(Δg GM / (I + A)), rad/s.
+    pub fn omega_n(&self) -> f64 {
+        (self.weight * self.righting.gm() / self.inertia).sqrt()
+    }
+
+    /// The damping ratio ζ_r = B1 / (2 (I + A) ω_N).
+    pub fn zeta(&self) -> f64 {
+        self.b1 / (2.0 * self.inertia * self.omega_n())
+    }
+}
+
+/// The forcing of one realisation: per component, the complex amplitudes of the moment and
+/// of the effective wave at t = 0 (phase included) and the encounter frequency.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Forcing {
+    omega_e: Vec<f64>,
+    moment: Vec<Complex64>,
+    zeta: Vec<Complex64>,
+}
+
+impl Forcing {
+    /// The forcing of a seaway at heading μ for a ship of length L, with the moment per unit
+    /// wave amplitude `moment(component)` (N·m per m; the kinds give the effective-slope
+    /// moment).
+    ///
+    /// # Formula
+    /// ```text
+    /// M(t) = Re Σ a_i M_c,i e^{i(ω_e,i t + ε_i)},   ζ_eff(t) = Re Σ a_i F(k_i L cos μ / 2) e^{i(ω_e,i t + ε_i)}
+    /// ```
+    pub fn new(
+        seaway: &Seaway,
+        length_m: f64,
+        cos_mu: f64,
+        moment: impl Fn(&Component) -> Complex64,
+    ) -> Self {
+        let c = &seaway.components;
+        let phasor = |x: &Component| Complex64::from_polar(x.amplitude, x.phase);
+        Self {
+            omega_e: c.iter().map(|x| x.omega_e).collect(),
+            moment: c.iter().map(|x| phasor(x) * moment(x)).collect(),
+            zeta: c
+                .iter()
+                .map(|x| phasor(x) * grim_factor(x.k * length_m * cos_mu / 2.0))
+                .collect(),
+        }
+    }
+
+    /// M(t) and ζ_eff(t) by direct summation (the reference for [`Phasors`]).
+    pub fn at(&self, t: f64) -> (f64, f64) {
+        let mut m = 0.0;
+        let mut z = 0.0;
+        for i in 0..self.omega_e.len() {
+            let e = Complex64::from_polar(1.0, self.omega_e[i] * t);
+            m += (self.moment[i] * e).re;
+            z += (self.zeta[i] * e).re;
+        }
+        (m, z)
+    }
+}
+
+/// Half-step phasors e^{iω_e t} of every component, advanced by one multiplication per half
+/// step and re-seeded from cos/sin every `reseed` half steps, which bounds the rounding
+/// drift (docs/models/roll_sim.md §4).
+#[derive(Debug, Clone)]
+pub struct Phasors<'a> {
+    forcing: &'a Forcing,
+    re: Vec<f64>,
+    im: Vec<f64>,
+    rot_re: Vec<f64>,
+    rot_im: Vec<f64>,
+    half: f64,
+    steps: u64,
+    reseed: u64,
+}
+
+impl<'a> Phasors<'a> {
+    /// Phasors at t = 0, advancing by `half` seconds per call of [`Phasors::advance`].
+    pub fn new(forcing: &'a Forcing, half: f64, reseed: u64) -> Self {
+        let n = forcing.omega_e.len();
+        Self {
+            forcing,
+            re: vec![1.0; n],
+            im: vec![0.0; n],
+            rot_re: forcing.omega_e.iter().map(|w| (w * half).cos()).collect(),
+            rot_im: forcing.omega_e.iter().map(|w| (w * half).sin()).collect(),
+            half,
+            steps: 0,
+            reseed: reseed.max(1),
+        }
+    }
+
+    /// M and ζ_eff at the current time.
+    pub fn values(&self) -> (f64, f64) {
+        let f = self.forcing;
+        let mut m = 0.0;
+        let mut z = 0.0;
+        for i in 0..self.re.len() {
+            let (r, s) = (self.re[i], self.im[i]);
+            m += f.moment[i].re * r - f.moment[i].im * s;
+            z += f.zeta[i].re * r - f.zeta[i].im * s;
+        }
+        (m, z)
+    }
+
+    /// Advances by one half step.
+    pub fn advance(&mut self) {
+        self.steps += 1;
+        if self.steps % self.reseed == 0 {
+            let t = self.steps as f64 * self.half;
+            for (i, w) in self.forcing.omega_e.iter().enumerate() {
+                let (s, c) = (w * t).sin_cos();
+                self.re[i] = c;
+                self.im[i] = s;
+            }
+            return;
+        }
+        for i in 0..self.re.len() {
+            let (r, s) = (self.re[i], self.im[i]);
+            self.re[i] = r * self.rot_re[i] - s * self.rot_im[i];
+            self.im[i] = r * self.rot_im[i] + s * self.rot_re[i];
+        }
+    }
+}
+
+/// How a realisation is run (docs/models/roll_sim.md §4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunSettings {
+    /// Time step, s.
+    pub dt: f64,
+    /// Ramp duration t_r, s (0: none).
+    pub ramp_s: f64,
+    /// Statistics window after the ramp, s.
+    pub duration_s: f64,
+    /// Initial heel, rad.
+    pub initial_roll_rad: f64,
+    /// Risk threshold φ_c, rad.
+    pub capsize_rad: f64,
+    /// Stop angle, rad.
+    pub stop_rad: f64,
+    /// Half steps between exact re-seeds of the phasors.
+    pub reseed: u64,
+}
+
+/// One time step of a recorded series.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time from the start, s.
+    pub t: f64,
+    /// Wave elevation at midship (with the ramp), m — filled by the caller when wanted.
+    pub zeta_eff: f64,
+    /// Exciting moment (with the ramp), N·m.
+    pub moment: f64,
+    /// Roll, rad.
+    pub phi: f64,
+    /// Roll rate, rad/s.
+    pub phi_dot: f64,
+}
+
+/// What one realisation gave.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunResult {
+    /// Largest |φ| in the window (the stop angle for a run stopped there), rad.
+    pub max_rad: f64,
+    /// |φ| reached the risk threshold (or the stop angle).
+    pub capsized: bool,
+    /// When the stop angle was reached, s from t = 0.
+    pub capsize_time_s: Option<f64>,
+    /// RMS roll over the window (up to the stop), rad.
+    pub rms_rad: f64,
+    /// Zero up-crossings of φ in the window.
+    pub cycles: u64,
+    /// Steps at which |ζ_eff| / amplitude was held at the clip.
+    pub clipped_steps: u64,
+    /// The recorded series (every `record_every` steps), when asked for.
+    pub series: Vec<Sample>,
+}
+
+/// The half-cosine ramp: 0 at t = 0, 1 from t_r on.
+///
+/// # Formula
+/// ```text
+/// r(t) = (1 − cos(π t / t_r)) / 2 for t < t_r, else 1
+/// ```
+pub fn ramp(t: f64, t_r: f64) -> f64 {
+    if t_r <= 0.0 || t >= t_r {
+        1.0
+    } else {
+        0.5 * (1.0 - (PI * t / t_r).cos())
+    }
+}
+
+/// Runs one realisation of the roll equation by classical RK4 (docs/models/roll_sim.md
+/// §2, §4), recording every `record_every` steps when given.
+///
+/// # Formula
+/// ```text
+/// (I+A) φ̈ + B1 φ̇ + B2 φ̇|φ̇| + Δg GZ(φ, r ζ_eff) = r M,   r the ramp
+/// ```
+///
+/// # Errors
+/// A time step or duration that is not positive, a stop angle below the risk threshold.
+pub fn simulate(
+    model: &RollModel,
+    forcing: &Forcing,
+    s: &RunSettings,
+    record_every: Option<u64>,
+) -> Result<RunResult, ModelError> {
+    positive(Quantity::TimeStep, s.dt)?;
+    positive(Quantity::Duration, s.duration_s)?;
+    positive(Quantity::CapsizeAngle, s.capsize_rad)?;
+    if s.stop_rad.is_nan() || s.stop_rad < s.capsize_rad {
+        return Err(ModelError::new(
+            Quantity::CapsizeAngle,
+            format!(
+                "the stop angle ({:.1}°) must not be below the risk threshold ({:.1}°)",
+                s.stop_rad.to_degrees(),
+                s.capsize_rad.to_degrees()
+            ),
+        ));
+    }
+    let end = s.ramp_s.max(0.0) + s.duration_s;
+    let n = (end / s.dt).ceil() as u64;
+    let first_window = (s.ramp_s.max(0.0) / s.dt).ceil() as u64;
+    let mut p = Phasors::new(forcing, s.dt / 2.0, s.reseed);
+    let (i, b1, b2, w) = (model.inertia, model.b1, model.b2, model.weight);
+    let mut clipped = 0u64;
+    // the clip is counted once per step, at its first stage
+    let accel = |phi: f64, v: f64, (m, z): (f64, f64), r: f64| {
+        let (gz, c) = model.righting.gz(phi, r * z);
+        ((r * m - b1 * v - b2 * v * v.abs() - w * gz) / i, c)
+    };
+    let (mut phi, mut v) = (s.initial_roll_rad, 0.0);
+    let mut f0 = p.values();
+    let mut out = RunResult {
+        max_rad: 0.0,
+        capsized: false,
+        capsize_time_s: None,
+        rms_rad: 0.0,
+        cycles: 0,
+        clipped_steps: 0,
+        series: Vec::new(),
+    };
+    let (mut sum2, mut count) = (0.0, 0u64);
+    let record = |out: &mut RunResult, step: u64, phi: f64, v: f64, (m, z): (f64, f64)| {
+        if let Some(e) = record_every {
+            if step % e.max(1) == 0 {
+                let t = step as f64 * s.dt;
+                let r = ramp(t, s.ramp_s);
+                out.series.push(Sample {
+                    t,
+                    zeta_eff: r * z,
+                    moment: r * m,
+                    phi,
+                    phi_dot: v,
+                });
+            }
+        }
+    };
+    record(&mut out, 0, phi, v, f0);
+    for step in 0..n {
+        let t = step as f64 * s.dt;
+        let h = s.dt;
+        p.advance();
+        let fh = p.values();
+        p.advance();
+        let f1 = p.values();
+        let (r0, rh, r1) = (
+            ramp(t, s.ramp_s),
+            ramp(t + h / 2.0, s.ramp_s),
+            ramp(t + h, s.ramp_s),
+        );
+        let k1p = v;
+        let (k1v, c) = accel(phi, v, f0, r0);
+        clipped += u64::from(c);
+        let k2p = v + h / 2.0 * k1v;
+        let k2v = accel(phi + h / 2.0 * k1p, k2p, fh, rh).0;
+        let k3p = v + h / 2.0 * k2v;
+        let k3v = accel(phi + h / 2.0 * k2p, k3p, fh, rh).0;
+        let k4p = v + h * k3v;
+        let k4v = accel(phi + h * k3p, k4p, f1, r1).0;
+        let last = phi;
+        phi += h / 6.0 * (k1p + 2.0 * k2p + 2.0 * k3p + k4p);
+        v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        f0 = f1;
+        record(&mut out, step + 1, phi, v, f1);
+        if !phi.is_finite() || phi.abs() >= s.stop_rad {
+            out.capsized = true;
+            out.max_rad = s.stop_rad;
+            out.capsize_time_s = Some(t + h);
+            break;
+        }
+        if step + 1 > first_window {
+            out.max_rad = out.max_rad.max(phi.abs());
+            sum2 += phi * phi;
+            count += 1;
+            if last < 0.0 && phi >= 0.0 {
+                out.cycles += 1;
+            }
+        }
+    }
+    if !out.capsized {
+        out.capsized = out.max_rad >= s.capsize_rad;
+    }
+    out.rms_rad = if count > 0 {
+        (sum2 / count as f64).sqrt()
+    } else {
+        0.0
+    };
+    out.clipped_steps = clipped;
+    Ok(out)
+}
+
+/// The RMS roll of the linearised equation (GM φ, b2 = 0, no GZ variation, ζ_r held) in a sea
+/// state, integrated over [ω_lo, ω_hi] by composite Simpson on `n` points (odd) of the
+/// continuous spectrum; `moment(ω, k, ω_e)` is the moment per unit wave amplitude.
+///
+/// # Formula
+/// ```text
+/// σ² = ∫ S(ω) |M_c(ω)|² / [ (C44 − (I+A) ω_e²)² + (B1 ω_e)² ] dω,   C44 = Δg GM
+/// ```
+///
+/// # Errors
+/// An empty range or fewer than three points.
+pub fn linear_rms(
+    model: &RollModel,
+    sea: &SeaState,
+    (lo, hi): (f64, f64),
+    n: usize,
+    speed_m_s: f64,
+    cos_mu: f64,
+    moment: impl Fn(f64, f64, f64) -> Complex64,
+) -> Result<f64, ModelError> {
+    let grid = super::waves::Grid::simpson(lo, hi, n.max(3) | 1)?;
+    let c44 = model.weight * model.righting.gm();
+    let var: f64 = grid
+        .omega
+        .iter()
+        .zip(&grid.weight)
+        .map(|(&w, &wt)| {
+            let k = w * w / G;
+            let we = w - k * speed_m_s * cos_mu;
+            let den = (c44 - model.inertia * we * we).powi(2) + (model.b1 * we).powi(2);
+            wt * sea.density(w) * moment(w, k, we).norm_sqr() / den
+        })
+        .sum();
+    Ok(var.sqrt())
+}
+
+#[cfg(test)]
+#[path = "tests/roll_sim.rs"]
+mod tests;

@@ -1,0 +1,353 @@
+//! The time-domain roll model against independent values: free decay (damped period and
+//! logarithmic decrement), RK4's fourth order against the analytic decay, the Mathieu
+//! instability threshold h = 4 ζ, Grim's factor, reproducible seeding, the phasor
+//! recurrences against direct sums, PCHIP, and the linear limit against the
+//! frequency-domain RMS.
+
+use super::*;
+use crate::models::waves::{SeaState, SpectrumShape};
+
+/// The capsize study's frigate: 4077 t, GM 1.224 m, T_N 11.7 s, L 124.5 m.
+const WEIGHT: f64 = 4077.0e3 * G;
+const GM: f64 = 1.224;
+const TN: f64 = 11.7;
+const L: f64 = 124.5;
+
+fn linear(zeta: f64, wave: WaveGz, a_ref: f64) -> RollModel {
+    let r = Righting::linear(GM, PI, wave, a_ref).unwrap();
+    RollModel::new(WEIGHT, TN, zeta, 0.0, r).unwrap()
+}
+
+fn settings(dt: f64, ramp_s: f64, duration_s: f64, phi0_deg: f64) -> RunSettings {
+    RunSettings {
+        dt,
+        ramp_s,
+        duration_s,
+        initial_roll_rad: phi0_deg.to_radians(),
+        capsize_rad: 70f64.to_radians(),
+        stop_rad: 90f64.to_radians(),
+        reseed: 2000,
+    }
+}
+
+fn calm_forcing() -> Forcing {
+    Forcing::new(&Seaway::calm(), L, 1.0, |_| Complex64::new(0.0, 0.0))
+}
+
+/// Times of the zero up-crossings of a series (linear interpolation).
+fn upcrossings(s: &[Sample]) -> Vec<f64> {
+    s.windows(2)
+        .filter(|w| w[0].phi < 0.0 && w[1].phi >= 0.0)
+        .map(|w| w[0].t + (w[1].t - w[0].t) * (-w[0].phi) / (w[1].phi - w[0].phi))
+        .collect()
+}
+
+/// The positive peaks of a series (parabola through the largest sample and its neighbours).
+fn peaks(s: &[Sample]) -> Vec<f64> {
+    s.windows(3)
+        .filter(|w| w[1].phi > w[0].phi && w[1].phi >= w[2].phi && w[1].phi > 0.0)
+        .map(|w| {
+            let (a, b, c) = (w[0].phi, w[1].phi, w[2].phi);
+            let den = a - 2.0 * b + c;
+            if den == 0.0 {
+                b
+            } else {
+                b - (a - c) * (a - c) / (8.0 * den)
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn free_decay_has_the_damped_period_and_the_logarithmic_decrement_of_its_damping() {
+    for zeta in [0.03, 0.08] {
+        let m = linear(zeta, WaveGz::None, 1.0);
+        assert!((m.zeta() - zeta).abs() < 1e-12);
+        let r = simulate(
+            &m,
+            &calm_forcing(),
+            &settings(0.02, 0.0, 120.0, 5.0),
+            Some(1),
+        )
+        .unwrap();
+        let ups = upcrossings(&r.series);
+        assert!(ups.len() >= 8, "{} cycles", ups.len());
+        let td = (ups[ups.len() - 1] - ups[0]) / (ups.len() - 1) as f64;
+        let expected = TN / (1.0 - zeta * zeta).sqrt();
+        assert!(
+            (td / expected - 1.0).abs() < 0.003,
+            "ζ {zeta}: damped period {td} s, expected {expected} s"
+        );
+        let p = peaks(&r.series);
+        let n = 5.min(p.len() - 1);
+        let delta = (p[0] / p[n]).ln() / n as f64;
+        let zeta_fit = delta / (4.0 * PI * PI + delta * delta).sqrt();
+        assert!(
+            (zeta_fit / zeta - 1.0).abs() < 0.02,
+            "ζ {zeta}: from the decrement {zeta_fit}"
+        );
+        assert!(!r.capsized && r.max_rad <= 5f64.to_radians() + 1e-12);
+    }
+}
+
+#[test]
+fn rk4_error_falls_sixteenfold_when_the_step_is_halved() {
+    let zeta = 0.05;
+    let m = linear(zeta, WaveGz::None, 1.0);
+    let wn = 2.0 * PI / TN;
+    let wd = wn * (1.0 - zeta * zeta).sqrt();
+    let phi0 = 5f64.to_radians();
+    let exact =
+        |t: f64| phi0 * (-zeta * wn * t).exp() * ((wd * t).cos() + zeta * wn / wd * (wd * t).sin());
+    let error = |dt: f64| {
+        let r = simulate(&m, &calm_forcing(), &settings(dt, 0.0, 60.0, 5.0), Some(1)).unwrap();
+        r.series
+            .iter()
+            .map(|s| (s.phi - exact(s.t)).abs())
+            .fold(0.0, f64::max)
+    };
+    let (e1, e2) = (error(0.4), error(0.2));
+    let ratio = e1 / e2;
+    assert!(
+        (ratio / 16.0 - 1.0).abs() < 0.2,
+        "errors {e1:e} and {e2:e}: ratio {ratio}"
+    );
+}
+
+/// Head seas, a regular wave as long as the ship, encountered at twice the natural frequency,
+/// with GM(t) = GM (1 + h cos ω_e t).
+fn mathieu(h_over_zeta: f64) -> RunResult {
+    let zeta = 0.05;
+    let a = 1.0;
+    let k = 2.0 * PI / L;
+    let omega = (G * k).sqrt();
+    let wn = 2.0 * PI / TN;
+    // ω_e = ω + k V (cos μ = −1) = 2 ω_N
+    let v = (2.0 * wn - omega) / k;
+    let sea = Seaway::regular(2.0 * a, 2.0 * PI / omega, v, -1.0).unwrap();
+    assert!((sea.components[0].omega_e - 2.0 * wn).abs() < 1e-12);
+    let h = h_over_zeta * zeta;
+    let m = linear(
+        zeta,
+        WaveGz::Gm {
+            crest: GM * (1.0 + h),
+            trough: GM * (1.0 - h),
+        },
+        a,
+    );
+    let f = Forcing::new(&sea, L, -1.0, |_| Complex64::new(0.0, 0.0));
+    // the effective wave is the wave itself (F(−π) = 1)
+    assert!((f.at(0.0).1 - a).abs() < 1e-12);
+    simulate(&m, &f, &settings(0.05, 60.0, 1800.0, 1.0), Some(20)).unwrap()
+}
+
+#[test]
+fn mathieu_roll_dies_out_below_the_threshold_and_capsizes_above_it() {
+    let below = mathieu(2.5);
+    assert!(!below.capsized);
+    let late: f64 = below
+        .series
+        .iter()
+        .filter(|s| s.t > 1500.0)
+        .map(|s| s.phi.abs())
+        .fold(0.0, f64::max);
+    assert!(
+        late < 0.05f64.to_radians(),
+        "h = 2.5 ζ: {} deg late",
+        late.to_degrees()
+    );
+    let above = mathieu(6.0);
+    assert!(
+        above.capsized,
+        "h = 6 ζ: max {} deg",
+        above.max_rad.to_degrees()
+    );
+    assert_eq!(above.max_rad, 90f64.to_radians());
+    assert!(above.capsize_time_s.is_some_and(|t| t > 60.0 && t < 1860.0));
+}
+
+#[test]
+fn grim_factor_is_zero_at_zero_one_at_pi_and_continuous_across_its_series() {
+    assert_eq!(grim_factor(0.0), 0.0);
+    assert!((grim_factor(PI) - 1.0).abs() < 1e-15);
+    assert!((grim_factor(-PI) - 1.0).abs() < 1e-15);
+    for d in [1e-3 - 1e-12, -(1e-3 - 1e-12)] {
+        let series = grim_factor(PI + d);
+        let direct =
+            2.0 * (PI + d + 2e-12) * (PI + d + 2e-12).sin() / (PI * PI - (PI + d + 2e-12).powi(2));
+        assert!((series - direct).abs() < 1e-10, "{series} vs {direct}");
+        // the slope there is 1/(2π)
+        assert!((series - 1.0 - d / (2.0 * PI)).abs() < 1e-6);
+    }
+    // a short wave is averaged out; even in q
+    assert!(grim_factor(40.0).abs() < 0.05);
+    assert_eq!(grim_factor(1.3), grim_factor(-1.3));
+}
+
+fn sea() -> SeaState {
+    SeaState::from_tp(4.0, 10.0, SpectrumShape::new(1.0).unwrap()).unwrap()
+}
+
+#[test]
+fn a_realisation_depends_only_on_its_seed_condition_and_index() {
+    let s = sea();
+    let make = |c, r| Seaway::irregular(&s, 200, (0.2, 3.0), 5.0, -0.5, (1, c, r)).unwrap();
+    assert_eq!(make(3, 7), make(3, 7));
+    assert_ne!(make(3, 7), make(3, 8));
+    assert_ne!(make(3, 7), make(4, 7));
+    // every frequency inside its bin, phases in [0, 2π), energy ≈ Hs²/16 over the range
+    let w = make(0, 0);
+    let dw = (3.0 - 0.2) * s.omega_p() / 200.0;
+    for (i, c) in w.components.iter().enumerate() {
+        let lo = 0.2 * s.omega_p() + i as f64 * dw;
+        assert!(c.omega >= lo && c.omega < lo + dw);
+        assert!((0.0..2.0 * PI).contains(&c.phase));
+    }
+    let m0: f64 = w
+        .components
+        .iter()
+        .map(|c| c.amplitude * c.amplitude / 2.0)
+        .sum();
+    assert!((m0 / (4.0 * 4.0 / 16.0) - 1.0).abs() < 0.05, "m0 {m0}");
+    // the seed mixes: known first outputs of splitmix64 from state 0
+    assert_eq!(splitmix64(0), 0xE220_A839_7B1D_CDAF);
+}
+
+#[test]
+fn phasor_recurrences_match_direct_sums_over_a_long_run() {
+    let w = Seaway::irregular(&sea(), 200, (0.2, 3.0), 8.0, -0.7, (5, 0, 0)).unwrap();
+    let f = Forcing::new(&w, L, -0.7, |c| Complex64::new(0.0, -1e6 * c.k));
+    let scale_m: f64 = f.moment.iter().map(|c| c.norm()).sum();
+    let scale_z: f64 = f.zeta.iter().map(|c| c.norm()).sum();
+    let half = 0.025;
+    let mut p = Phasors::new(&f, half, 2000);
+    let mut worst: f64 = 0.0;
+    for step in 1..=80_000u64 {
+        p.advance();
+        if step % 997 == 0 || step % 2000 == 1999 {
+            let (m, z) = p.values();
+            let (me, ze) = f.at(step as f64 * half);
+            worst = worst
+                .max((m - me).abs() / scale_m)
+                .max((z - ze).abs() / scale_z);
+        }
+    }
+    assert!(worst < 1e-11, "relative drift {worst:e}");
+    // the elevation of the seaway itself, by the same components
+    assert!(
+        (Forcing::new(&w, 0.0, 1.0, |_| Complex64::new(0.0, 0.0))
+            .at(3.0)
+            .1)
+            .abs()
+            < 1e-12
+    );
+}
+
+#[test]
+fn pchip_interpolates_keeps_monotone_data_monotone_and_rejects_bad_tables() {
+    let x = vec![0.0, 0.2, 0.5, 0.9, 1.2, 1.6];
+    let y = vec![0.0, 0.25, 0.7, 0.9, 0.6, 0.1];
+    let p = Pchip::new(x.clone(), y.clone()).unwrap();
+    for (a, b) in x.iter().zip(&y) {
+        assert!((p.eval(*a) - b).abs() < 1e-15);
+    }
+    // no overshoot on a monotone stretch
+    let mut last = 0.0;
+    for i in 0..=90 {
+        let v = p.eval(0.9 * f64::from(i) / 90.0);
+        assert!(v >= last - 1e-15 && v <= 0.9 + 1e-15);
+        last = v;
+    }
+    // linear data is reproduced exactly
+    let lin = Pchip::new(vec![0.0, 0.3, 1.0, 2.0], vec![0.0, 0.6, 2.0, 4.0]).unwrap();
+    assert!((lin.eval(1.7) - 3.4).abs() < 1e-14);
+    assert!(Pchip::new(vec![0.0, 0.5, 0.4], vec![0.0, 1.0, 2.0]).is_err());
+    assert!(Pchip::new(vec![0.0], vec![0.0]).is_err());
+    assert!(Pchip::new(vec![0.0, f64::NAN], vec![0.0, 1.0]).is_err());
+    // a curve not starting at (0, 0) is not a righting arm
+    let off = Pchip::new(vec![0.0, 1.0], vec![0.1, 1.0]).unwrap();
+    assert!(Righting::new(off, WaveGz::None, GM, 1.0, 1.5).is_err());
+}
+
+#[test]
+fn the_righting_arm_in_waves_is_odd_and_moves_towards_the_crest_and_trough_curves() {
+    let calm = Pchip::new(vec![0.0, 0.5, 1.0], vec![0.0, 0.5, 0.6]).unwrap();
+    let crest = Pchip::new(vec![0.0, 0.5, 1.0], vec![0.0, 0.3, 0.2]).unwrap();
+    let trough = Pchip::new(vec![0.0, 0.5, 1.0], vec![0.0, 0.7, 0.9]).unwrap();
+    let r = Righting::new(calm, WaveGz::Curves { crest, trough }, 1.0, 2.0, 1.5).unwrap();
+    assert_eq!(r.gz(0.5, 0.0), (0.5, false));
+    assert_eq!(r.gz(0.5, 2.0), (0.3, false));
+    assert_eq!(r.gz(0.5, -2.0), (0.7, false));
+    assert!((r.gz(0.5, 1.0).0 - 0.4).abs() < 1e-15);
+    assert_eq!(r.gz(-0.5, 2.0), (-0.3, false));
+    // held at 1.5 times the reference amplitude
+    let (held, clipped) = r.gz(0.5, 10.0);
+    assert!(clipped && (held - (0.5 - 1.5 * 0.2)).abs() < 1e-15);
+}
+
+/// The slope model's moment per unit wave amplitude at heading μ (r_e = 0.8).
+fn slope_moment(k: f64, sin_mu: f64, cos_mu: f64) -> Complex64 {
+    let c44 = WEIGHT * GM;
+    let u = k * cos_mu * L / 2.0;
+    let sinc = if u.abs() < 1e-3 {
+        1.0 - u * u / 6.0
+    } else {
+        u.sin() / u
+    };
+    Complex64::new(0.0, -sin_mu * 0.8 * c44 * k * sinc)
+}
+
+#[test]
+fn the_linear_limit_is_the_frequency_domain_rms() {
+    let zeta = 0.06;
+    let m = linear(zeta, WaveGz::None, 1.0);
+    let s = sea();
+    for (heading, knots) in [(90.0f64, 0.0), (135.0, 10.0)] {
+        let (sin_mu, cos_mu) = heading.to_radians().sin_cos();
+        let v = knots * 1852.0 / 3600.0;
+        let expected = linear_rms(
+            &m,
+            &s,
+            (0.2 * s.omega_p(), 3.0 * s.omega_p()),
+            4001,
+            v,
+            cos_mu,
+            |_, k, _| slope_moment(k, sin_mu, cos_mu),
+        )
+        .unwrap();
+        let var: f64 = (0..20u64)
+            .map(|r| {
+                let w = Seaway::irregular(&s, 200, (0.2, 3.0), v, cos_mu, (1, 0, r)).unwrap();
+                let f = Forcing::new(&w, L, cos_mu, |c| slope_moment(c.k, sin_mu, cos_mu));
+                let run = simulate(&m, &f, &settings(0.05, 60.0, 1800.0, 0.0), None).unwrap();
+                run.rms_rad * run.rms_rad
+            })
+            .sum::<f64>()
+            / 20.0;
+        let rms = var.sqrt();
+        assert!(
+            (rms / expected - 1.0).abs() < 0.03,
+            "μ {heading}°: time domain {} deg, frequency domain {} deg",
+            rms.to_degrees(),
+            expected.to_degrees()
+        );
+        assert!(expected.to_degrees() > 0.5, "a roll worth comparing");
+    }
+}
+
+#[test]
+fn bad_settings_are_refused() {
+    let m = linear(0.05, WaveGz::None, 1.0);
+    let f = calm_forcing();
+    let mut s = settings(0.05, 0.0, 10.0, 1.0);
+    s.dt = 0.0;
+    assert!(simulate(&m, &f, &s, None).is_err());
+    let mut s = settings(0.05, 0.0, 10.0, 1.0);
+    s.stop_rad = 0.5;
+    assert!(simulate(&m, &f, &s, None).is_err());
+    let r = Righting::linear(GM, PI, WaveGz::None, 1.0).unwrap();
+    assert!(RollModel::new(WEIGHT, TN, -0.1, 0.0, r.clone()).is_err());
+    assert!(RollModel::new(WEIGHT, 0.0, 0.1, 0.0, r).is_err());
+    assert!(Seaway::irregular(&sea(), 0, (0.2, 3.0), 0.0, 0.0, (1, 0, 0)).is_err());
+    assert!(Seaway::irregular(&sea(), 10, (0.2, 0.1), 0.0, 0.0, (1, 0, 0)).is_err());
+}
