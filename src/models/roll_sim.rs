@@ -593,66 +593,156 @@ impl Forcing {
 
 /// Half-step phasors e^{iω_e t} of every component, advanced by one multiplication per half
 /// step and re-seeded from cos/sin every `reseed` half steps, which bounds the rounding
-/// drift (docs/models/roll_sim.md §4).
+/// drift (docs/models/roll_sim.md §4). The arrays are padded to a multiple of [`LANES`] with
+/// zero coefficients and summed in that many lanes, so that the loop is vectorised and its
+/// result does not depend on how.
 #[derive(Debug, Clone)]
 pub struct Phasors<'a> {
     forcing: &'a Forcing,
-    re: Vec<f64>,
-    im: Vec<f64>,
-    rot_re: Vec<f64>,
-    rot_im: Vec<f64>,
+    /// Per block of [`LANES`] components: phasor (re, im), half-step rotation (re, im),
+    /// moment and effective-wave coefficients (re, im).
+    blocks: Vec<Block>,
     half: f64,
     steps: u64,
     reseed: u64,
+    #[cfg(target_arch = "x86_64")]
+    avx: bool,
+}
+
+/// The lanes of the phasor sums.
+pub const LANES: usize = 4;
+
+/// [`LANES`] components side by side.
+#[derive(Debug, Clone, Copy, Default)]
+struct Block {
+    re: [f64; LANES],
+    im: [f64; LANES],
+    rot_re: [f64; LANES],
+    rot_im: [f64; LANES],
+    m_re: [f64; LANES],
+    m_im: [f64; LANES],
+    z_re: [f64; LANES],
+    z_im: [f64; LANES],
 }
 
 impl<'a> Phasors<'a> {
     /// Phasors at t = 0, advancing by `half` seconds per call of [`Phasors::advance`].
     pub fn new(forcing: &'a Forcing, half: f64, reseed: u64) -> Self {
         let n = forcing.omega_e.len();
+        let blocks = (0..n.div_ceil(LANES))
+            .map(|b| {
+                // padding lanes: phasor 1, rotation 1, coefficients 0
+                let mut x = Block {
+                    re: [1.0; LANES],
+                    rot_re: [1.0; LANES],
+                    ..Block::default()
+                };
+                for l in 0..LANES {
+                    let i = b * LANES + l;
+                    if i < n {
+                        let (s, c) = (forcing.omega_e[i] * half).sin_cos();
+                        x.rot_re[l] = c;
+                        x.rot_im[l] = s;
+                        x.m_re[l] = forcing.moment[i].re;
+                        x.m_im[l] = forcing.moment[i].im;
+                        x.z_re[l] = forcing.zeta[i].re;
+                        x.z_im[l] = forcing.zeta[i].im;
+                    }
+                }
+                x
+            })
+            .collect();
         Self {
             forcing,
-            re: vec![1.0; n],
-            im: vec![0.0; n],
-            rot_re: forcing.omega_e.iter().map(|w| (w * half).cos()).collect(),
-            rot_im: forcing.omega_e.iter().map(|w| (w * half).sin()).collect(),
+            blocks,
             half,
             steps: 0,
             reseed: reseed.max(1),
+            #[cfg(target_arch = "x86_64")]
+            avx: std::arch::is_x86_feature_detected!("avx"),
         }
     }
 
     /// M and ζ_eff at the current time.
+    #[allow(clippy::needless_range_loop)]
     pub fn values(&self) -> (f64, f64) {
-        let f = self.forcing;
-        let mut m = 0.0;
-        let mut z = 0.0;
-        for i in 0..self.re.len() {
-            let (r, s) = (self.re[i], self.im[i]);
-            m += f.moment[i].re * r - f.moment[i].im * s;
-            z += f.zeta[i].re * r - f.zeta[i].im * s;
+        let mut m = [0.0; LANES];
+        let mut z = [0.0; LANES];
+        for b in &self.blocks {
+            for l in 0..LANES {
+                m[l] += b.m_re[l] * b.re[l] - b.m_im[l] * b.im[l];
+                z[l] += b.z_re[l] * b.re[l] - b.z_im[l] * b.im[l];
+            }
         }
-        (m, z)
+        (sum_lanes(&m), sum_lanes(&z))
     }
 
     /// Advances by one half step.
     pub fn advance(&mut self) {
+        let _ = self.advance_values();
+    }
+
+    /// Advances by one half step and returns M and ζ_eff there (one pass over the arrays).
+    pub fn advance_values(&mut self) -> (f64, f64) {
         self.steps += 1;
         if self.steps % self.reseed == 0 {
             let t = self.steps as f64 * self.half;
             for (i, w) in self.forcing.omega_e.iter().enumerate() {
                 let (s, c) = (w * t).sin_cos();
-                self.re[i] = c;
-                self.im[i] = s;
+                let b = &mut self.blocks[i / LANES];
+                b.re[i % LANES] = c;
+                b.im[i % LANES] = s;
             }
-            return;
+            return self.values();
         }
-        for i in 0..self.re.len() {
-            let (r, s) = (self.re[i], self.im[i]);
-            self.re[i] = r * self.rot_re[i] - s * self.rot_im[i];
-            self.im[i] = r * self.rot_im[i] + s * self.rot_re[i];
+        #[cfg(target_arch = "x86_64")]
+        if self.avx {
+            // SAFETY: `avx` is true only where the CPU was found to support AVX.
+            return unsafe { rotate_sum_avx(&mut self.blocks) };
+        }
+        rotate_sum(&mut self.blocks)
+    }
+}
+
+/// The rotation and sums compiled for AVX (a block's lanes in one register); without FMA the
+/// arithmetic, and so the result, is that of the portable loop.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn rotate_sum_avx(blocks: &mut [Block]) -> (f64, f64) {
+    rotate_sum(blocks)
+}
+
+/// Rotates every phasor by half a step and sums the moment and the effective wave.
+// lane loops index several arrays with one lane number: the form the vectoriser wants
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn rotate_sum(blocks: &mut [Block]) -> (f64, f64) {
+    let mut m = [0.0; LANES];
+    let mut z = [0.0; LANES];
+    // one statement per lane-wide operation, so that each becomes one vector instruction
+    for b in blocks {
+        let mut r2 = [0.0; LANES];
+        let mut s2 = [0.0; LANES];
+        for l in 0..LANES {
+            r2[l] = b.re[l] * b.rot_re[l] - b.im[l] * b.rot_im[l];
+        }
+        for l in 0..LANES {
+            s2[l] = b.re[l] * b.rot_im[l] + b.im[l] * b.rot_re[l];
+        }
+        b.re = r2;
+        b.im = s2;
+        for l in 0..LANES {
+            m[l] += b.m_re[l] * r2[l] - b.m_im[l] * s2[l];
+        }
+        for l in 0..LANES {
+            z[l] += b.z_re[l] * r2[l] - b.z_im[l] * s2[l];
         }
     }
+    (sum_lanes(&m), sum_lanes(&z))
+}
+
+fn sum_lanes(x: &[f64; LANES]) -> f64 {
+    (x[0] + x[1]) + (x[2] + x[3])
 }
 
 /// How a realisation is run (docs/models/roll_sim.md §4).
@@ -793,10 +883,8 @@ pub fn simulate(
     for step in 0..n {
         let t = step as f64 * s.dt;
         let h = s.dt;
-        p.advance();
-        let fh = p.values();
-        p.advance();
-        let f1 = p.values();
+        let fh = p.advance_values();
+        let f1 = p.advance_values();
         let (r0, rh, r1) = (
             ramp(t, s.ramp_s),
             ramp(t + h / 2.0, s.ramp_s),
