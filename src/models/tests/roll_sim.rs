@@ -351,3 +351,24 @@ fn bad_settings_are_refused() {
     assert!(Seaway::irregular(&sea(), 0, (0.2, 3.0), 0.0, 0.0, (1, 0, 0)).is_err());
     assert!(Seaway::irregular(&sea(), 10, (0.2, 0.1), 0.0, 0.0, (1, 0, 0)).is_err());
 }
+
+#[test]
+fn the_avx_and_portable_phasor_loops_give_the_same_bits() {
+    let w = Seaway::irregular(&sea(), 203, (0.2, 3.0), 8.0, -0.7, (9, 1, 2)).unwrap();
+    let f = Forcing::new(&w, L, -0.7, |c| Complex64::new(1e5 * c.k, -1e6 * c.k));
+    let mut a = Phasors::new(&f, 0.025, 2000);
+    let mut b = a.clone();
+    for _ in 0..500 {
+        let x = rotate_sum(&mut a.blocks);
+        #[cfg(target_arch = "x86_64")]
+        let y = if std::arch::is_x86_feature_detected!("avx") {
+            unsafe { rotate_sum_avx(&mut b.blocks) }
+        } else {
+            rotate_sum(&mut b.blocks)
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let y = rotate_sum(&mut b.blocks);
+        assert_eq!(x.0.to_bits(), y.0.to_bits());
+        assert_eq!(x.1.to_bits(), y.1.to_bits());
+    }
+}
