@@ -210,14 +210,38 @@ pub(crate) fn exp_neg(x: f64) -> f64 {
 #[derive(Debug, Clone)]
 pub struct SplitMix64(pub u64);
 
+/// One output of splitmix64 from the state `x` (Steele, Lea & Flood 2014): the state
+/// advanced by the golden gamma, then mixed.
+///
+/// # Formula
+/// ```text
+/// z = x + 0x9E3779B97F4A7C15;  z = (z ⊕ z≫30)·0xBF58476D1CE4E5B9;  z = (z ⊕ z≫27)·0x94D049BB133111EB;  z ⊕ z≫31
+/// ```
+pub fn splitmix64(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
 impl SplitMix64 {
+    /// The generator of realisation `r` of condition `c` of a run seeded with `seed`, so that
+    /// every realisation can be made alone, in any order, on any thread
+    /// (docs/models/roll_sim.md §1).
+    ///
+    /// # Formula
+    /// ```text
+    /// s = splitmix64(splitmix64(splitmix64(seed) ⊕ c) ⊕ r)
+    /// ```
+    pub fn seeded(seed: u64, condition: u64, realisation: u64) -> Self {
+        Self(splitmix64(
+            splitmix64(splitmix64(seed) ^ condition) ^ realisation,
+        ))
+    }
     /// The next uniform number in (0, 1).
     pub fn uniform(&mut self) -> f64 {
+        let z = splitmix64(self.0);
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
         ((z >> 11) as f64 + 0.5) / (1u64 << 53) as f64
     }
     /// A Gumbel variate with location b and scale a.

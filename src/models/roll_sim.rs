@@ -7,57 +7,9 @@
 //! arm in waves (the "Rolls" approach: heave and pitch linear and quasi-static, roll
 //! non-linear). Everything is referred to midship, SI inside (rad, s, N·m).
 
-use super::{positive, waves::SeaState, ModelError, Quantity, G};
+use super::{positive, waves::SeaState, ModelError, Quantity, SplitMix64, G};
 use num_complex::Complex64;
 use std::f64::consts::PI;
-
-// ---------------------------------------------------------------------------------------
-// Random numbers
-
-/// One output of splitmix64 from the state `x` (Steele, Lea & Flood 2014): the state advanced
-/// by the golden gamma, then mixed.
-///
-/// # Formula
-/// ```text
-/// z = x + 0x9E3779B97F4A7C15;  z = (z ⊕ z≫30)·0xBF58476D1CE4E5B9;  z = (z ⊕ z≫27)·0x94D049BB133111EB;  z ⊕ z≫31
-/// ```
-pub fn splitmix64(x: u64) -> u64 {
-    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
-/// The splitmix64 generator of one realisation, seeded from (seed, condition, realisation) so
-/// that every realisation can be made alone, in any order, on any thread.
-#[derive(Debug, Clone)]
-pub struct Rng {
-    state: u64,
-}
-
-impl Rng {
-    /// The generator of realisation `r` of condition `c`.
-    ///
-    /// # Formula
-    /// ```text
-    /// s = splitmix64(splitmix64(splitmix64(seed) ⊕ c) ⊕ r)
-    /// ```
-    pub fn new(seed: u64, condition: u64, realisation: u64) -> Self {
-        Self {
-            state: splitmix64(splitmix64(splitmix64(seed) ^ condition) ^ realisation),
-        }
-    }
-    /// The next 64 random bits (the state advances by the golden gamma).
-    pub fn next_u64(&mut self) -> u64 {
-        let out = splitmix64(self.state);
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        out
-    }
-    /// Uniform in [0, 1) with 53 random bits.
-    pub fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-}
 
 // ---------------------------------------------------------------------------------------
 // Seaway
@@ -88,8 +40,8 @@ impl Seaway {
     /// One random-phase realisation of a sea state (docs/models/roll_sim.md §1).
     ///
     /// `n` equal bins over [lo·ω_p, hi·ω_p]; in each a frequency drawn uniformly inside the
-    /// bin, then a phase uniform in [0, 2π) (drawn in that order, bin by bin, from
-    /// [`Rng::new`]`(seed, condition, realisation)`).
+    /// bin, then a phase uniform in (0, 2π) (drawn in that order, bin by bin, from
+    /// [`SplitMix64::seeded`]`(seed, condition, realisation)`).
     ///
     /// # Formula
     /// ```text
@@ -125,7 +77,7 @@ impl Seaway {
         finite(Quantity::Speed, speed_m_s)?;
         let (lo, hi) = (lo_factor * sea.omega_p(), hi_factor * sea.omega_p());
         let dw = (hi - lo) / n as f64;
-        let mut rng = Rng::new(seed, condition, realisation);
+        let mut rng = SplitMix64::seeded(seed, condition, realisation);
         let components = (0..n)
             .map(|i| {
                 let omega = lo + (i as f64 + rng.uniform()) * dw;

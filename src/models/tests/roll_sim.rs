@@ -209,8 +209,8 @@ fn a_realisation_depends_only_on_its_seed_condition_and_index() {
         .map(|c| c.amplitude * c.amplitude / 2.0)
         .sum();
     assert!((m0 / (4.0 * 4.0 / 16.0) - 1.0).abs() < 0.05, "m0 {m0}");
-    // the seed mixes: known first outputs of splitmix64 from state 0
-    assert_eq!(splitmix64(0), 0xE220_A839_7B1D_CDAF);
+    // the seed mixes: the first output of splitmix64 from state 0 (the published sequence)
+    assert_eq!(crate::models::splitmix64(0), 0xE220_A839_7B1D_CDAF);
 }
 
 #[test]
