@@ -50,6 +50,13 @@ fn bench(c: &mut Criterion) {
             })
         },
     );
+    g.bench_function("calm water, same steps", |b| {
+        b.iter(|| {
+            let w = Seaway::calm();
+            let f = Forcing::new(&w, 124.5, cos_mu, |_| Complex64::new(0.0, 0.0));
+            black_box(simulate(&model, &f, &settings, None).expect("runs"))
+        })
+    });
     g.finish();
 }
 

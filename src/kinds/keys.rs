@@ -49,6 +49,8 @@ pub fn key_of(q: Quantity) -> &'static str {
         Quantity::TimeStep => "time_step_s",
         Quantity::Duration => "duration_s",
         Quantity::CapsizeAngle => "capsize_angle_deg",
+        Quantity::WaterDepth => "water_depth_m",
+        Quantity::WaveRecord => "Waves",
     }
 }
 

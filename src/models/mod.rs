@@ -14,6 +14,7 @@ pub mod responses;
 pub mod roll_sim;
 pub mod short_term;
 pub mod validity;
+pub mod wave_train;
 pub mod waves;
 
 /// Gravitational acceleration, m/s² (docs/CONTRACT.md §1).
@@ -111,6 +112,10 @@ pub enum Quantity {
     Duration,
     /// The capsize (risk threshold or stop) angle.
     CapsizeAngle,
+    /// Water depth.
+    WaterDepth,
+    /// A registered wave record.
+    WaveRecord,
 }
 
 impl Quantity {
@@ -159,6 +164,8 @@ impl Quantity {
             Quantity::TimeStep => "time step",
             Quantity::Duration => "simulated duration",
             Quantity::CapsizeAngle => "capsize angle",
+            Quantity::WaterDepth => "water depth",
+            Quantity::WaveRecord => "wave record",
         }
     }
 }
