@@ -438,12 +438,80 @@ pub fn open(path: &std::path::Path) -> Result<JsonInput, Vec<Problem>> {
     }
     let text = std::fs::read_to_string(path)
         .map_err(|e| vec![Problem::general(format!("cannot read {name}: {e}"))])?;
-    let v: J = serde_json::from_str(&text).map_err(|e| {
+    let v: J = parse_strict(&text).map_err(|e| {
         vec![Problem::general(format!(
             "{name} is not a JSON document: {e}"
         ))]
     })?;
     book(&v, path.to_path_buf())
+}
+
+/// JSON text as a value, refusing an object that names a key twice (serde_json would keep
+/// the last silently; a workbook's duplicate key is an error too).
+///
+/// # Errors
+/// Not JSON, or a duplicate key (with its line and column).
+pub fn parse_strict(text: &str) -> Result<J, serde_json::Error> {
+    use serde::de::{DeserializeSeed, Deserializer, Error, MapAccess, SeqAccess, Visitor};
+    struct Strict;
+    impl<'de> DeserializeSeed<'de> for Strict {
+        type Value = J;
+        fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<J, D::Error> {
+            d.deserialize_any(self)
+        }
+    }
+    impl<'de> Visitor<'de> for Strict {
+        type Value = J;
+        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str("a JSON value")
+        }
+        fn visit_bool<E: Error>(self, v: bool) -> Result<J, E> {
+            Ok(J::Bool(v))
+        }
+        fn visit_i64<E: Error>(self, v: i64) -> Result<J, E> {
+            Ok(J::from(v))
+        }
+        fn visit_u64<E: Error>(self, v: u64) -> Result<J, E> {
+            Ok(J::from(v))
+        }
+        fn visit_f64<E: Error>(self, v: f64) -> Result<J, E> {
+            Ok(serde_json::Number::from_f64(v).map_or(J::Null, J::Number))
+        }
+        fn visit_str<E: Error>(self, v: &str) -> Result<J, E> {
+            Ok(J::String(v.to_string()))
+        }
+        fn visit_string<E: Error>(self, v: String) -> Result<J, E> {
+            Ok(J::String(v))
+        }
+        fn visit_unit<E: Error>(self) -> Result<J, E> {
+            Ok(J::Null)
+        }
+        fn visit_none<E: Error>(self) -> Result<J, E> {
+            Ok(J::Null)
+        }
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<J, A::Error> {
+            let mut out = Vec::new();
+            while let Some(v) = seq.next_element_seed(Strict)? {
+                out.push(v);
+            }
+            Ok(J::Array(out))
+        }
+        fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<J, A::Error> {
+            let mut out = Map::new();
+            while let Some(k) = map.next_key::<String>()? {
+                if out.contains_key(&k) {
+                    return Err(A::Error::custom(format!("the key '{k}' is given twice")));
+                }
+                let v = map.next_value_seed(Strict)?;
+                out.insert(k, v);
+            }
+            Ok(J::Object(out))
+        }
+    }
+    let mut de = serde_json::Deserializer::from_str(text);
+    let v = Strict.deserialize(&mut de)?;
+    de.end()?;
+    Ok(v)
 }
 
 /// The side files a JSON input document names (relative ones resolved beside it), read

@@ -865,6 +865,33 @@ fn json_corpus() -> Vec<Hostile> {
                 location: "link.xlsx".into(),
             }
         }),
+        case!("json: duplicate key", 2, |d| raw_json(
+            d,
+            r#"{"kind": "short-term", "sheets": {"Short_term_stat": {"lpp_m": 88.0, "lpp_m": 90.0}}}"#,
+            "the key 'lpp_m' is given twice"
+        )),
+        case!("json: --json into a missing folder", 1, |d| {
+            let mut s = jst(d, "hs_m", json!(2.0));
+            let missing = d.join("missing").join("x.json");
+            s.args[5] = p(&missing);
+            s.location = "x.json".into();
+            s
+        }),
+        case!("json: --json a directory", 1, |d| {
+            let mut s = jst(d, "hs_m", json!(2.0));
+            let j = d.join("j");
+            std::fs::create_dir(&j).expect("mkdir");
+            s.args[5] = p(&j);
+            s.location = "j".into();
+            s
+        }),
+        case!("json: -o an existing file with a slash", 1, |d| {
+            let mut s = jst(d, "hs_m", json!(2.0));
+            let f = side(d, "plain", b"x");
+            s.args[3] = format!("{}/", p(&f));
+            s.location = "plain".into();
+            s
+        }),
         // --- the document itself ---
         case!("json: not JSON", 2, |d| raw_json(
             d,
