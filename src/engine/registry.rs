@@ -191,6 +191,13 @@ pub static MODELS: &[Described] = &[
         tags: &[Tag::S],
         implementation: "models::capsize::fit, RiskCase::evaluate",
     },
+    Described {
+        id: "roll-simulation",
+        title: "time-domain roll: random and regular seaways, non-linear roll with GZ in waves (Grim's effective wave), RK4, capsize detection, linearised RMS",
+        spec: "docs/models/roll_sim.md",
+        tags: &[Tag::S, Tag::E],
+        implementation: "models::roll_sim::simulate, Seaway, Forcing, Righting",
+    },
 ];
 
 /// All models as trait objects.

@@ -11,6 +11,7 @@ pub mod inputs;
 pub mod keys;
 pub mod long_term_vbm;
 pub mod operability;
+pub mod roll_simulation;
 pub mod scatter;
 pub mod schema;
 pub mod sheets;
@@ -129,6 +130,7 @@ pub static KINDS: &[&dyn AnyKind] = &[
     &availability::Availability,
     &operability::Operability,
     &capsize_risk::CapsizeRisk,
+    &roll_simulation::RollSimulation,
 ];
 
 /// The kind of this name.

@@ -352,6 +352,14 @@ impl Ship {
             heave + d * pitch
         }
     }
+    /// The roll restoring coefficient C44 = Δ g GM, N·m per rad.
+    pub fn c44(&self) -> f64 {
+        self.c44
+    }
+    /// The critical roll damping B44_crit = C44 T_N / π, N·m·s per rad.
+    pub fn b44_crit(&self) -> f64 {
+        self.b44_crit
+    }
     /// Natural roll period used, s (input, or the IMO estimate when the input was 0).
     pub fn roll_period(&self) -> f64 {
         self.roll_period

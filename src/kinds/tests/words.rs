@@ -16,6 +16,7 @@ fn every_word_maps_to_its_value_and_back() {
     roundtrip::<LocationKind>();
     roundtrip::<PhaseConvention>();
     roundtrip::<PeakBasis>();
+    roundtrip::<crate::kinds::roll_simulation::SeawayKind>();
 }
 
 #[test]
@@ -30,6 +31,7 @@ fn every_schema_word_list_is_a_word_type() {
         PeakBasis::WORDS,
         crate::kinds::capsize_risk::GumbelFit::WORDS,
         crate::kinds::operability::StatisticWord::WORDS,
+        crate::kinds::roll_simulation::SeawayKind::WORDS,
     ];
     for k in crate::kinds::KINDS {
         for spec in k.sheets() {

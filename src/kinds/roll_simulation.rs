@@ -1,0 +1,1024 @@
+//! Kind `roll-simulation`: the non-linear roll equation in random and regular seaways with the
+//! righting arm in waves (docs/WORKBOOKS.md §6, docs/models/roll_sim.md).
+
+use super::driver::{
+    entry, num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
+};
+use super::schema::{
+    self, col, Bound, Content, Default as D, Example as X, List, Origin, Row, SheetSpec, Ty, Val,
+    ANY, NONNEG, POS,
+};
+use super::ship::{p, read_ship, ship_rows_for, SHIP_ROWS};
+use super::types::{Check, KindInfo, ResultEntry, TCell};
+use super::words::Word;
+use crate::engine::Scalar;
+use crate::models::cfe::{Condition, Ship};
+use crate::models::roll_sim::{
+    linear_rms, simulate, Forcing, Pchip, Righting, RollModel, RunResult, RunSettings, Sample,
+    Seaway, WaveGz,
+};
+use crate::models::waves::{SeaState, SpectrumShape};
+use crate::models::G;
+use crate::workbook::problem::ok_unless;
+use crate::workbook::write::{ChartKind, SheetOut};
+use crate::workbook::Problem;
+use rayon::prelude::*;
+use std::f64::consts::PI;
+
+/// The models the kind calls.
+#[rustfmt::skip]
+const MODELS: &[&str] = &["wave-spectrum", "encounter-frequency", "cfe-roll", "roll-simulation"];
+
+/// The static facts of the kind.
+const INFO: KindInfo = KindInfo::new(
+    "roll-simulation",
+    "Roll simulation",
+    "time-domain roll in random and regular seaways with the righting arm in waves (capsize study frigate)",
+    SHEETS,
+    MODELS,
+);
+
+/// The kind.
+pub struct RollSimulation;
+
+/// The ship rows with the capsize study's frigate (Table 2 of the study) as the example.
+#[rustfmt::skip]
+const FRIGATE: [Row; SHIP_ROWS.len()] = ship_rows_for(
+    "Ship (frigate of the capsize study, its Table 2)",
+    &[
+        ("lpp_m", X::Num(124.5), "the study's frigate"),
+        ("breadth_m", X::Num(14.7), "the study's frigate"),
+        ("draught_m", X::Num(4.64), "the study's frigate"),
+        ("displacement_t", X::Num(4077.0), "the study's frigate"),
+        ("block_coefficient", X::Empty, "from displacement_t"),
+        ("waterplane_coefficient", X::Num(0.78), "assumed"),
+        ("gm_m", X::Num(1.224), "the study's frigate"),
+        ("kg_m", X::Num(6.44), "the study's frigate"),
+        ("roll_period_s", X::Num(11.7), "the study's frigate"),
+        ("roll_added_damping_off", X::Num(0.1), "time-domain value (the S@S 1 and 2 belong to the full closed-form roll model)"),
+        ("roll_added_damping_on", X::Num(0.2), "time-domain value"),
+        ("roll_model", X::Empty, "not used: the excitation is the effective-slope moment"),
+        ("smith_factor", X::Empty, "not used here"),
+        ("spreading", X::Empty, "not used: long-crested seas"),
+    ],
+);
+
+#[rustfmt::skip]
+const SIM_ROWS: &[Row] = &[
+    Row::Section("Seaway (docs/models/roll_sim.md §1)"),
+    p("gamma", "JONSWAP peak enhancement γ (1 = ITTC/PM)", "—", Ty::Number(Bound::Incl(1.0), Bound::Incl(10.0)), D::Num(1.0), X::Num(1.0), ""),
+    p("wave_components", "wave components of a realisation", "—", Ty::Number(Bound::Incl(20.0), Bound::Incl(5000.0)), D::Num(200.0), X::Num(200.0), "an integer; equal bins, one random frequency in each"),
+    p("omega_low_factor", "lowest frequency ω_lo / ω_p", "—", Ty::Number(Bound::Excl(0.0), Bound::Open), D::Num(0.2), X::Num(0.2), ""),
+    p("omega_high_factor", "highest frequency ω_hi / ω_p", "—", Ty::Number(Bound::Excl(0.0), Bound::Open), D::Num(3.0), X::Num(3.0), "above omega_low_factor"),
+    p("random_seed", "random seed", "—", NONNEG, D::Num(1.0), X::Num(1.0), "an integer ≥ 0; realisations are reproducible per (seed, condition, realisation)"),
+    p("realisations", "realisations per condition (when the Conditions row leaves it blank)", "—", Ty::Number(Bound::Incl(1.0), Bound::Incl(10000.0)), D::Num(10.0), X::Num(10.0), "an integer ≥ 1"),
+    Row::Section("Roll equation (docs/models/roll_sim.md §2–3)"),
+    p("roll_damping_quadratic", "quadratic roll damping b2 (per rad)", "—", NONNEG, D::Num(0.0), X::Num(0.0), "B2 = b2 (I + A)"),
+    p("gz_wave_amplitude_m", "wave amplitude of the crest/trough GZ (and of gm_crest_m, gm_trough_m)", "m", POS, D::Computed("none (required with them)"), X::Num(2.0), "illustrative"),
+    p("gm_crest_m", "GM with a crest amidships (instead of the GZ curve's crest column)", "m", ANY, D::Computed("none"), X::Empty, "give both, with gz_wave_amplitude_m"),
+    p("gm_trough_m", "GM with a trough amidships", "m", ANY, D::Computed("none"), X::Empty, "give both, with gz_wave_amplitude_m"),
+    p("gz_wave_clip", "largest |ζ_eff| / gz_wave_amplitude_m applied", "—", Ty::Number(Bound::Incl(1.0), Bound::Open), D::Num(1.5), X::Num(1.5), ""),
+    Row::Section("Integration and capsize (docs/models/roll_sim.md §4)"),
+    p("initial_roll_deg", "initial heel φ_0", "deg", Ty::Number(Bound::Incl(0.0), Bound::Incl(45.0)), D::Num(0.0), X::Num(2.0), "starts parametric roll in head and following seas"),
+    p("duration_s", "simulated duration after the ramp D_s", "s", Ty::Number(Bound::Incl(60.0), Bound::Incl(36000.0)), D::Num(1800.0), X::Num(1800.0), "30 minutes as in the study"),
+    p("time_step_s", "time step dt", "s", POS, D::Computed("min(0.05 s, T_N/100)"), X::Empty, "at most T_N/20"),
+    p("capsize_angle_deg", "risk threshold φ_c", "deg", Ty::Number(Bound::Excl(0.0), Bound::Excl(180.0)), D::Num(70.0), X::Num(70.0), "the study assumed capsize at 70°"),
+    p("stop_angle_deg", "stop angle (a run stops there and counts as capsized)", "deg", Ty::Number(Bound::Excl(0.0), Bound::Incl(180.0)), D::Computed("max(90, capsize_angle_deg)"), X::Empty, "at least capsize_angle_deg"),
+    Row::Section("Stability criteria and the time series shown"),
+    p("vertical_prismatic_coefficient", "vertical prismatic coefficient C_VP", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("C_B / C_WP"), X::Empty, "sets the required GZ area"),
+    p("series_condition", "condition of the time series shown (1-based)", "—", Ty::Number(Bound::Incl(1.0), Bound::Open), D::Num(1.0), X::Num(1.0), "an integer"),
+    p("series_realisation", "realisation of the time series shown (1-based)", "—", Ty::Number(Bound::Incl(1.0), Bound::Open), D::Num(1.0), X::Num(1.0), "an integer"),
+    p("series_every", "every how many steps the time series is written", "—", Ty::Number(Bound::Incl(1.0), Bound::Open), D::Computed("max(1, round(0.5 s / dt))"), X::Empty, "an integer"),
+];
+
+/// Rows of the signature sheet: ship, then the simulation.
+pub const ROWS: &[Row] =
+    &schema::concat_rows::<{ SHIP_ROWS.len() + SIM_ROWS.len() }>(&FRIGATE, SIM_ROWS);
+
+/// The illustrative GZ curve of the template (docs/WORKBOOKS.md §6): a calm-water curve with
+/// the study frigate's GM as its initial slope, its maximum 0.90 m at 50° and vanishing at
+/// 98°, and crest and trough curves at 0.45 and 1.5 times it — not the frigate's
+/// hydrostatics; replace it with the ship's.
+#[rustfmt::skip]
+const GZ_EXAMPLES: [[X; 4]; 11] = [
+    [X::Num(0.0), X::Num(0.000), X::Num(0.000), X::Num(0.000)],
+    [X::Num(10.0), X::Num(0.216), X::Num(0.097), X::Num(0.324)],
+    [X::Num(20.0), X::Num(0.450), X::Num(0.203), X::Num(0.675)],
+    [X::Num(30.0), X::Num(0.700), X::Num(0.315), X::Num(1.050)],
+    [X::Num(40.0), X::Num(0.860), X::Num(0.387), X::Num(1.290)],
+    [X::Num(50.0), X::Num(0.900), X::Num(0.405), X::Num(1.350)],
+    [X::Num(60.0), X::Num(0.820), X::Num(0.369), X::Num(1.230)],
+    [X::Num(70.0), X::Num(0.660), X::Num(0.297), X::Num(0.990)],
+    [X::Num(80.0), X::Num(0.440), X::Num(0.198), X::Num(0.660)],
+    [X::Num(90.0), X::Num(0.200), X::Num(0.090), X::Num(0.300)],
+    [X::Num(100.0), X::Num(-0.040), X::Num(-0.018), X::Num(-0.060)],
+];
+const GZ_REFS: [&[X]; 11] = schema::example_refs(&GZ_EXAMPLES);
+
+const GZ: List = List {
+    columns: &[
+        col("heel_deg", NONNEG, true, "deg, ascending from 0"),
+        col("gz_calm_m", ANY, true, "m, calm water, 0 at 0°"),
+        col(
+            "gz_crest_m",
+            ANY,
+            false,
+            "m, crest amidships (optional, with gz_trough_m)",
+        ),
+        col(
+            "gz_trough_m",
+            ANY,
+            false,
+            "m, trough amidships (optional, with gz_crest_m)",
+        ),
+    ],
+    unique: &["heel_deg"],
+    examples: &GZ_REFS,
+};
+
+/// The seaway of a condition.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SeawayKind {
+    /// Random phases from the spectrum.
+    Irregular,
+    /// One regular wave: hs_m is its height H, tp_s its period T.
+    Regular,
+}
+words!(SeawayKind { "irregular" => SeawayKind::Irregular, "regular" => SeawayKind::Regular });
+
+#[rustfmt::skip]
+const CONDITIONS: List = List {
+    columns: &[
+        col("speed_kn", NONNEG, true, "kn"),
+        col("heading_deg", ANY, true, "deg: 0 following, 90 beam from starboard, 180 head"),
+        col("hs_m", POS, true, "m: Hs (irregular) or the wave height H (regular)"),
+        col("tp_s", POS, true, "s: Tp (irregular) or the wave period T (regular)"),
+        col("realisations", Ty::Number(Bound::Incl(1.0), Bound::Incl(10000.0)), false, "blank: the key realisations"),
+        col("seaway", Ty::Word(SeawayKind::WORDS), false, "irregular (default) or regular"),
+    ],
+    unique: &[],
+    examples: &[
+        &[X::Num(10.0), X::Num(90.0), X::Num(5.5), X::Num(11.7), X::Num(5.0), X::Text("irregular")],
+        &[X::Num(17.0), X::Num(45.0), X::Num(6.5), X::Num(12.4), X::Num(5.0), X::Text("irregular")],
+        &[X::Num(17.0), X::Num(15.0), X::Num(6.5), X::Num(12.4), X::Num(5.0), X::Text("irregular")],
+        &[X::Num(14.3), X::Num(180.0), X::Num(4.0), X::Num(8.93), X::Num(1.0), X::Text("regular")],
+    ],
+};
+
+const SHEETS: &[SheetSpec] = &[
+    SheetSpec {
+        name: "Roll simulation",
+        required: true,
+        guidance: &[
+            "seakeep time-domain roll simulation: non-linear roll with the righting arm in waves (Grim's effective wave), RK4, capsize detection",
+            "Heading μ: 0° following seas, 90° beam seas (waves from starboard), 180° head seas. Roll positive port up; the wave, moment and effective wave are referred to midship.",
+            schema::COLOUR_GUIDE,
+        ],
+        content: Content::Params(ROWS, None),
+    },
+    SheetSpec {
+        name: "GZ curve",
+        required: true,
+        guidance: &["Righting arm GZ (m) against heel (deg), from 0 to at least the stop angle. The template's curve is ILLUSTRATIVE (made from GM, see docs/WORKBOOKS.md §6): replace it with the ship's hydrostatics."],
+        content: Content::List(GZ),
+    },
+    SheetSpec {
+        name: "Conditions",
+        required: true,
+        guidance: &["One row per condition: speed, heading, sea state (Hs and Tp, or H and T of a regular wave), realisations, seaway."],
+        content: Content::List(CONDITIONS),
+    },
+    schema::FORMULAS_SHEET,
+];
+
+type R = ResultRow<Output>;
+#[rustfmt::skip]
+const RESULTS: &[R] = &[
+    R::new("roll_damping_ratio", "linear roll damping ratio ζ_r = μ_r + ζ_hyd(ω_N)", "—", Fmt::Real, |o| Some(o.zeta)),
+    R::new("roll_period_s", "natural roll period T_N", "s", Fmt::Real, |o| Some(o.roll_period)),
+    R::new("n_realisations", "realisations simulated", "—", Fmt::Count, |o| Some(o.runs.len() as f64)),
+    R::new("n_capsizes", "realisations that capsized", "—", Fmt::Count, |o| Some(o.runs.iter().filter(|r| r.2.capsized).count() as f64)),
+    R::new("gz_max_m", "largest righting arm GZ_max", "m", Fmt::Real, |o| Some(o.gz.max)),
+    R::new("gz_max_angle_deg", "heel of GZ_max", "deg", Fmt::Real, |o| Some(o.gz.max_angle)),
+    R::new("vanishing_angle_deg", "angle of vanishing stability", "deg", Fmt::Real, |o| o.gz.vanishing).if_missing("the GZ curve ends before GZ vanishes"),
+    R::new("gz_area_30_m_rad", "area under GZ to 30°", "m·rad", Fmt::Real, |o| o.gz.area_30),
+    R::new("gz_area_40_m_rad", "area under GZ to 40°", "m·rad", Fmt::Real, |o| o.gz.area_40),
+    R::new("gz_area_positive_m_rad", "area under the positive GZ", "m·rad", Fmt::Real, |o| o.gz.area_positive).if_missing("the GZ curve ends before GZ vanishes"),
+    R::new("gz_area_required_m_rad", "required area A_req (1.00 m·rad for C_VP ≤ 0.55, 0.67 for C_VP ≥ 0.70)", "m·rad", Fmt::Real, |o| Some(o.gz.area_required)),
+];
+
+impl Reported for Output {
+    const RESULTS: &'static [ResultRow<Self>] = RESULTS;
+}
+
+/// One condition of the `Conditions` list.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cond {
+    speed_kn: f64,
+    heading_deg: f64,
+    hs: f64,
+    tp: f64,
+    realisations: u64,
+    seaway: SeawayKind,
+}
+
+/// The typed input.
+pub struct Input {
+    ship: Ship,
+    model: RollModel,
+    conditions: Vec<Cond>,
+    gamma: f64,
+    components: usize,
+    band: (f64, f64),
+    seed: u64,
+    settings: RunSettings,
+    series: (usize, u64, u64),
+    gz_table: Vec<[f64; 4]>,
+    curves: bool,
+    vertical_prismatic: f64,
+}
+
+/// The models' output.
+pub struct Output {
+    zeta: f64,
+    roll_period: f64,
+    /// (condition, realisation, result), in that order.
+    runs: Vec<(usize, u64, RunResult)>,
+    /// Per condition: RMS of the linearised equation and of the slope model, rad.
+    linear: Vec<Option<(f64, f64)>>,
+    gz: GzCriteria,
+    series: Vec<Sample>,
+    series_eta: Vec<f64>,
+}
+
+/// The stability criteria of the calm-water GZ curve (docs/WORKBOOKS.md §6).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GzCriteria {
+    /// GZ_max, m.
+    pub max: f64,
+    /// The heel of GZ_max, deg.
+    pub max_angle: f64,
+    /// The angle of vanishing stability, deg (`None`: beyond the table).
+    pub vanishing: Option<f64>,
+    /// Area to 30°, m·rad (`None`: the table ends before).
+    pub area_30: Option<f64>,
+    /// Area to 40°, m·rad.
+    pub area_40: Option<f64>,
+    /// Area under the positive GZ, m·rad (`None`: the table ends before GZ vanishes).
+    pub area_positive: Option<f64>,
+    /// The required area A_req, m·rad.
+    pub area_required: f64,
+    /// GZ positive up to at least 90° (`None`: not known from the table).
+    pub positive_to_90: Option<bool>,
+}
+
+/// The criteria of a calm-water curve (heel in rad) for C_VP, by Simpson on 0.1° steps.
+///
+/// # Formula
+/// ```text
+/// A_req = 1.00 m·rad (C_VP ≤ 0.55), 0.67 (C_VP ≥ 0.70), linear between
+/// ```
+pub fn gz_criteria(calm: &Pchip, c_vp: f64) -> GzCriteria {
+    let end = calm.last_x();
+    let step = 0.1f64.to_radians();
+    let n = (end / step).floor() as usize;
+    let xs: Vec<f64> = (0..=n)
+        .map(|i| i as f64 * step)
+        .chain((n as f64 * step < end).then_some(end))
+        .collect();
+    let ys: Vec<f64> = xs.iter().map(|x| calm.eval(*x)).collect();
+    let (mut max, mut max_angle) = (f64::NEG_INFINITY, 0.0);
+    for (x, y) in xs.iter().zip(&ys) {
+        if *y > max {
+            max = *y;
+            max_angle = x.to_degrees();
+        }
+    }
+    // the first sign change to ≤ 0 after the start
+    let vanishing = xs
+        .windows(2)
+        .zip(ys.windows(2))
+        .skip(1)
+        .find(|(_, y)| y[0] > 0.0 && y[1] <= 0.0)
+        .map(|(x, y)| (x[0] + (x[1] - x[0]) * y[0] / (y[0] - y[1])).to_degrees());
+    let area_to = |to_deg: f64| -> Option<f64> {
+        let to = to_deg.to_radians();
+        if to > end + 1e-12 {
+            return None;
+        }
+        // trapezoid on the fine grid, the last piece to `to`
+        let mut a = 0.0;
+        for w in xs.windows(2) {
+            if w[1] <= to {
+                a += (w[1] - w[0]) * (calm.eval(w[0]) + calm.eval(w[1])) / 2.0;
+            } else if w[0] < to {
+                a += (to - w[0]) * (calm.eval(w[0]) + calm.eval(to)) / 2.0;
+            }
+        }
+        Some(a)
+    };
+    let area_required = if c_vp <= 0.55 {
+        1.0
+    } else if c_vp >= 0.70 {
+        0.67
+    } else {
+        1.0 + (0.67 - 1.0) * (c_vp - 0.55) / 0.15
+    };
+    let positive_to_90 = match vanishing {
+        Some(v) => Some(v >= 90.0),
+        None if end >= 90f64.to_radians() - 1e-12 => Some(true),
+        None => None,
+    };
+    GzCriteria {
+        max,
+        max_angle,
+        area_30: area_to(30.0),
+        area_40: area_to(40.0),
+        area_positive: vanishing.and_then(area_to),
+        vanishing,
+        area_required,
+        positive_to_90,
+    }
+}
+
+/// Reads the GZ curve: ascending heels from 0, GZ 0 there, reaching the stop angle; crest
+/// and trough columns together or not at all.
+fn read_gz(ctx: &ReadCtx<'_>, stop_deg: f64) -> Result<(Vec<[f64; 4]>, bool), Vec<Problem>> {
+    let sheet = "GZ curve";
+    let mut rows = Vec::new();
+    let mut problems = Vec::new();
+    let mut with_waves: Option<bool> = None;
+    for r in ctx.list(sheet) {
+        let heel = r.need("heel_deg", sheet);
+        let calm = r.need("gz_calm_m", sheet);
+        let (crest, trough) = (r.num("gz_crest_m"), r.num("gz_trough_m"));
+        let has = crest.is_some() || trough.is_some();
+        if crest.is_some() != trough.is_some() {
+            let missing = if crest.is_none() {
+                "gz_crest_m"
+            } else {
+                "gz_trough_m"
+            };
+            problems.push(r.at(
+                missing,
+                sheet,
+                "gz_crest_m and gz_trough_m go together: give both or neither",
+            ));
+        }
+        match with_waves {
+            None => with_waves = Some(has),
+            Some(w) if w != has => problems.push(r.at(
+                "gz_crest_m",
+                sheet,
+                "every row must give the crest and trough values, or none",
+            )),
+            _ => {}
+        }
+        match (heel, calm) {
+            (Ok(h), Ok(c)) => rows.push(([h, c, crest.unwrap_or(0.0), trough.unwrap_or(0.0)], r)),
+            (h, c) => problems.extend(h.err().into_iter().chain(c.err())),
+        }
+    }
+    if rows.len() < 2 {
+        problems.push(Problem::sheet(
+            sheet,
+            "the GZ curve needs at least two rows (heel 0 and more)",
+        ));
+    }
+    if let Some((first, r)) = rows.first() {
+        if first[0] != 0.0 {
+            problems.push(r.at(
+                "heel_deg",
+                sheet,
+                format!("the GZ curve must start at heel 0°, found {}", first[0]),
+            ));
+        } else {
+            for (j, key) in [(1, "gz_calm_m"), (2, "gz_crest_m"), (3, "gz_trough_m")] {
+                if first[j] != 0.0 && (j == 1 || with_waves == Some(true)) {
+                    problems.push(r.at(
+                        key,
+                        sheet,
+                        format!("GZ at heel 0° must be 0, found {}", first[j]),
+                    ));
+                }
+            }
+        }
+    }
+    for w in rows.windows(2) {
+        if w[1].0[0] <= w[0].0[0] {
+            problems.push(w[1].1.at(
+                "heel_deg",
+                sheet,
+                format!("heels must ascend: {} follows {}", w[1].0[0], w[0].0[0]),
+            ));
+        }
+    }
+    if let Some((last, r)) = rows.last() {
+        if last[0] < stop_deg {
+            problems.push(r.at(
+                "heel_deg",
+                sheet,
+                format!(
+                    "the GZ curve ends at {}°; it must reach the stop angle {stop_deg}°",
+                    last[0]
+                ),
+            ));
+        }
+    }
+    ok_unless(
+        problems,
+        (
+            rows.into_iter().map(|(v, _)| v).collect(),
+            with_waves == Some(true),
+        ),
+    )
+}
+
+/// An integer parameter.
+fn integer(ctx: &ReadCtx<'_>, key: &str) -> Result<u64, Vec<Problem>> {
+    let x = ctx.num(key)?;
+    if x.fract() != 0.0 || x < 0.0 {
+        return Err(vec![
+            ctx.at(key, format!("'{key}' must be a whole number, found {x}"))
+        ]);
+    }
+    Ok(x as u64)
+}
+
+impl Kind for RollSimulation {
+    type Input = Input;
+    type Output = Output;
+    const INFO: KindInfo = INFO;
+
+    fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
+        let sheet = "Roll simulation";
+        // the excitation is the effective-slope moment whatever the ship keys say
+        for key in ["roll_model", "smith_factor", "spreading"] {
+            if matches!(ctx.params.origin(key), Some(Origin::Cell(..))) {
+                ctx.notes.log.push(format!("{key} does not apply to the roll simulation (the excitation is the effective-slope moment, long-crested)"));
+            }
+        }
+        ctx.params
+            .set("roll_model", Val::Word("slope"), Origin::Default);
+        let ship = read_ship(ctx, sheet)?;
+        let t_n = ship.roll_period();
+        let mut problems = Vec::new();
+        let dt = match ctx.params.num("time_step_s") {
+            Some(dt) if dt > t_n / 20.0 => {
+                problems.push(ctx.at(
+                    "time_step_s",
+                    format!("the time step {dt} s is above T_N/20 = {:.3} s", t_n / 20.0),
+                ));
+                dt
+            }
+            Some(dt) => dt,
+            None => (t_n / 100.0).min(0.05),
+        };
+        let capsize = ctx.num("capsize_angle_deg")?;
+        let stop = ctx
+            .params
+            .num("stop_angle_deg")
+            .unwrap_or(capsize.max(90.0));
+        if stop < capsize {
+            problems.push(ctx.at(
+                "stop_angle_deg",
+                format!("the stop angle {stop}° is below capsize_angle_deg {capsize}°"),
+            ));
+        }
+        let (lo, hi) = (ctx.num("omega_low_factor")?, ctx.num("omega_high_factor")?);
+        if hi <= lo {
+            problems.push(ctx.at(
+                "omega_high_factor",
+                format!("omega_high_factor {hi} must exceed omega_low_factor {lo}"),
+            ));
+        }
+        let components = integer(ctx, "wave_components")?;
+        let seed = integer(ctx, "random_seed")?;
+        let default_realisations = integer(ctx, "realisations")?;
+        let gz = read_gz(ctx, stop);
+        let (table, curves) = match gz {
+            Ok(t) => t,
+            Err(p) => {
+                problems.extend(p);
+                return Err(problems);
+            }
+        };
+        let amplitude = ctx.params.num("gz_wave_amplitude_m");
+        let (gm_crest, gm_trough) = (ctx.params.num("gm_crest_m"), ctx.params.num("gm_trough_m"));
+        let gm = ship.particulars().gm;
+        let heel: Vec<f64> = table.iter().map(|r| r[0].to_radians()).collect();
+        let column = |j: usize| Pchip::new(heel.clone(), table.iter().map(|r| r[j]).collect());
+        let pchip = |j: usize| column(j).map_err(|e| vec![Problem::sheet("GZ curve", e.message)]);
+        let calm = pchip(1)?;
+        let wave = match (curves, gm_crest, gm_trough) {
+            (true, None, None) => WaveGz::Curves {
+                crest: pchip(2)?,
+                trough: pchip(3)?,
+            },
+            (false, Some(c), Some(t)) => WaveGz::Gm {
+                crest: c,
+                trough: t,
+            },
+            (false, None, None) => {
+                ctx.notes.log.push("the GZ curve has no crest and trough columns and gm_crest_m, gm_trough_m are blank: GZ does not vary in waves, so parametric roll and loss of stability on a crest are not modelled".into());
+                WaveGz::None
+            }
+            (true, _, _) => {
+                problems.push(ctx.at(
+                    "gm_crest_m",
+                    "give the crest and trough GZ columns or gm_crest_m and gm_trough_m, not both",
+                ));
+                WaveGz::None
+            }
+            (false, _, _) => {
+                problems.push(ctx.at(
+                    "gm_crest_m",
+                    "gm_crest_m and gm_trough_m go together: give both or neither",
+                ));
+                WaveGz::None
+            }
+        };
+        if !matches!(wave, WaveGz::None) && amplitude.is_none() {
+            problems.push(ctx.at(
+                "gz_wave_amplitude_m",
+                "the wave amplitude of the crest and trough GZ is needed with them",
+            ));
+        }
+        // the initial slope of the curve against GM
+        let slope = table.get(1).map(|r| r[1] / r[0].to_radians());
+        if let Some(s) = slope.filter(|s| (s / gm - 1.0).abs() > 0.1) {
+            ctx.notes.warnings.push(format!("GZ curve: the initial slope gz(φ_1)/φ_1 = {s:.3} m/rad differs from GM = {gm} m by more than 10 % (the inertia, the linearised RMS and T_N use GM)"));
+        }
+        let mut conditions = Vec::new();
+        let (mut log, mut warnings) = (Vec::new(), Vec::new());
+        for r in ctx.list("Conditions") {
+            let need = |k: &str| r.need(k, "Conditions");
+            let (v, h, hs, tp) = match (
+                need("speed_kn"),
+                need("heading_deg"),
+                need("hs_m"),
+                need("tp_s"),
+            ) {
+                (Ok(a), Ok(b), Ok(c), Ok(d)) => (a, b, c, d),
+                (a, b, c, d) => {
+                    problems.extend([a.err(), b.err(), c.err(), d.err()].into_iter().flatten());
+                    continue;
+                }
+            };
+            let seaway = super::driver::record_word::<SeawayKind>(r, "seaway")
+                .unwrap_or(SeawayKind::Irregular);
+            let n = match r.num("realisations") {
+                Some(x) if x.fract() != 0.0 => {
+                    problems.push(r.at(
+                        "realisations",
+                        "Conditions",
+                        format!("realisations must be a whole number, found {x}"),
+                    ));
+                    1
+                }
+                Some(x) => x as u64,
+                None => default_realisations,
+            };
+            let n = if seaway == SeawayKind::Regular && n > 1 {
+                log.push(format!("Conditions row {}: a regular wave is the same in every realisation; 1 realisation run instead of {n}", r.row + 1));
+                1
+            } else {
+                n
+            };
+            if seaway == SeawayKind::Regular {
+                let steep = hs / (G * tp * tp / (2.0 * PI));
+                if steep > 1.0 / 7.0 {
+                    warnings.push(format!("Conditions row {}: the regular wave H/λ = {steep:.3} is above 1/7, the breaking limit", r.row + 1));
+                }
+            }
+            conditions.push(Cond {
+                speed_kn: v,
+                heading_deg: h,
+                hs,
+                tp,
+                realisations: n,
+                seaway,
+            });
+        }
+        ctx.notes.log.extend(log);
+        ctx.notes.warnings.extend(warnings);
+        if conditions.is_empty() && problems.is_empty() {
+            problems.push(Problem::sheet(
+                "Conditions",
+                "no conditions: give at least one row",
+            ));
+        }
+        let series = (
+            integer(ctx, "series_condition")? as usize,
+            integer(ctx, "series_realisation")?,
+            match ctx.params.num("series_every") {
+                Some(x) => x.round().max(1.0) as u64,
+                None => (0.5 / dt).round().max(1.0) as u64,
+            },
+        );
+        let vertical_prismatic = ctx.params.num("vertical_prismatic_coefficient").unwrap_or(
+            ship.particulars().block_coefficient / ship.particulars().waterplane_coefficient,
+        );
+        if !problems.is_empty() {
+            return Err(problems);
+        }
+        let righting = Righting::new(
+            calm,
+            wave,
+            gm,
+            amplitude.unwrap_or(1.0),
+            ctx.num("gz_wave_clip")?,
+        )
+        .map_err(|e| vec![ctx.model(&e)])?;
+        // ζ_r = μ_r + ζ_hyd(ω_N): the hydrodynamic part at ω_e = ω_N (zero speed, beam seas)
+        let beam = Condition::new(0.0, 90.0).map_err(|e| vec![ctx.model(&e)])?;
+        let zeta_hyd = ship.rao_parts(&beam, 2.0 * PI / t_n).roll_hydro_damping / ship.b44_crit();
+        let zeta = ship.particulars().roll_added_damping + zeta_hyd;
+        let model = RollModel::new(
+            ship.displacement_kg() * G,
+            t_n,
+            zeta,
+            ctx.num("roll_damping_quadratic")?,
+            righting,
+        )
+        .map_err(|e| vec![ctx.model(&e)])?;
+        let settings = RunSettings {
+            dt,
+            ramp_s: (3.0 * t_n).max(60.0),
+            duration_s: ctx.num("duration_s")?,
+            initial_roll_rad: ctx.num("initial_roll_deg")?.to_radians(),
+            capsize_rad: capsize.to_radians(),
+            stop_rad: stop.to_radians(),
+            reseed: 2000,
+        };
+        ctx.notes.log.push("the roll simulation covers roll resonance, parametric roll and loss of stability on a wave crest; it does not model surge, surf-riding, broaching, sway-roll coupling or wind (docs/models/roll_sim.md §6) [E]".into());
+        Ok(Input {
+            ship,
+            model,
+            conditions,
+            gamma: ctx.num("gamma")?,
+            components: components as usize,
+            band: (lo, hi),
+            seed,
+            settings,
+            series,
+            gz_table: table,
+            curves,
+            vertical_prismatic,
+        })
+    }
+
+    fn compute(input: &Input, notes: &mut Notes) -> Result<Output, Vec<Problem>> {
+        let fail = |e: crate::models::ModelError| vec![Problem::general(e.to_string())];
+        let shape = SpectrumShape::new(input.gamma).map_err(fail)?;
+        let length = input.ship.particulars().lpp;
+        // every (condition, realisation), each from its own seed: the order of the results
+        // does not depend on the threads
+        let jobs: Vec<(usize, u64)> = input
+            .conditions
+            .iter()
+            .enumerate()
+            .flat_map(|(c, k)| (0..k.realisations).map(move |r| (c, r)))
+            .collect();
+        let (sc, sr, every) = input.series;
+        let run = |&(c, r): &(usize, u64)| -> Result<(usize, u64, RunResult, Vec<f64>), crate::models::ModelError> {
+            let k = &input.conditions[c];
+            let cond = Condition::new(k.speed_kn, k.heading_deg)?;
+            let v = k.speed_kn * 1852.0 / 3600.0;
+            let cos_mu = k.heading_deg.to_radians().cos();
+            let seaway = match k.seaway {
+                SeawayKind::Regular => Seaway::regular(k.hs, k.tp, v, cos_mu)?,
+                SeawayKind::Irregular => {
+                    let sea = SeaState::from_tp(k.hs, k.tp, shape)?;
+                    Seaway::irregular(&sea, input.components, input.band, v, cos_mu, (input.seed, c as u64, r))?
+                }
+            };
+            let forcing = Forcing::new(&seaway, length, cos_mu, |x| input.ship.rao_parts(&cond, x.omega).roll_moment);
+            let record = (c + 1 == sc && r + 1 == sr).then_some(every);
+            let out = simulate(&input.model, &forcing, &input.settings, record)?;
+            let eta: Vec<f64> = out.series.iter().map(|s| crate::models::roll_sim::ramp(s.t, input.settings.ramp_s) * seaway.elevation(s.t)).collect();
+            Ok((c, r, out, eta))
+        };
+        let done: Vec<_> = jobs
+            .par_iter()
+            .map(run)
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(fail)?;
+        let mut series = Vec::new();
+        let mut series_eta = Vec::new();
+        let mut runs = Vec::with_capacity(done.len());
+        for (c, r, mut out, eta) in done {
+            if !out.series.is_empty() {
+                series = std::mem::take(&mut out.series);
+                series_eta = eta;
+            }
+            runs.push((c, r, out));
+        }
+        if series.is_empty() {
+            notes.log.push(format!(
+                "no time series: condition {sc}, realisation {sr} was not run"
+            ));
+        }
+        let clipped: u64 = runs.iter().map(|r| r.2.clipped_steps).sum();
+        if clipped > 0 {
+            notes.log.push(format!(
+                "|ζ_eff| / gz_wave_amplitude_m was held at gz_wave_clip in {clipped} steps"
+            ));
+        }
+        // the linearised and the slope-model RMS beside every irregular condition
+        let linear: Vec<Option<(f64, f64)>> = input
+            .conditions
+            .iter()
+            .map(|k| {
+                if k.seaway == SeawayKind::Regular {
+                    return Ok(None);
+                }
+                let cond = Condition::new(k.speed_kn, k.heading_deg)?;
+                let sea = SeaState::from_tp(k.hs, k.tp, shape)?;
+                let band = (input.band.0 * sea.omega_p(), input.band.1 * sea.omega_p());
+                let v = k.speed_kn * 1852.0 / 3600.0;
+                let lin = linear_rms(&input.model, &sea, band, 2001, v, cond.cos_mu, |w, _, _| {
+                    input.ship.rao_parts(&cond, w).roll_moment
+                })?;
+                let slope: f64 = {
+                    let grid = crate::models::waves::Grid::simpson(band.0, band.1, 2001)?;
+                    let mu_r = input.ship.particulars().roll_added_damping;
+                    grid.omega
+                        .iter()
+                        .zip(&grid.weight)
+                        .map(|(w, wt)| {
+                            wt * sea.density(*w)
+                                * input
+                                    .ship
+                                    .rao_parts(&cond, *w)
+                                    .assemble(&input.ship, mu_r, 0.0)
+                                    .roll
+                                    .norm_sqr()
+                        })
+                        .sum::<f64>()
+                        .sqrt()
+                };
+                Ok(Some((lin, slope)))
+            })
+            .collect::<Result<_, crate::models::ModelError>>()
+            .map_err(fail)?;
+        let calm = Pchip::new(
+            input.gz_table.iter().map(|r| r[0].to_radians()).collect(),
+            input.gz_table.iter().map(|r| r[1]).collect(),
+        )
+        .map_err(fail)?;
+        let gz = gz_criteria(&calm, input.vertical_prismatic);
+        if gz.positive_to_90.is_none() {
+            notes.log.push("the GZ curve ends before 90° and before GZ vanishes: the criteria that need the rest are not available".into());
+        }
+        Ok(Output {
+            zeta: input.model.zeta(),
+            roll_period: input.ship.roll_period(),
+            runs,
+            linear,
+            gz,
+            series,
+            series_eta,
+        })
+    }
+
+    fn report(input: &Input, o: &Output) -> Report {
+        let condition_rows: Vec<CondRow<'_>> = input
+            .conditions
+            .iter()
+            .enumerate()
+            .map(|(c, k)| {
+                (
+                    *k,
+                    o.runs.iter().filter(|r| r.0 == c).map(|r| &r.2).collect(),
+                    o.linear[c],
+                )
+            })
+            .collect();
+        let cond_cols: Vec<Col<CondRow<'_>>> = vec![
+            Col::new("speed_kn", |r| num(r.0.speed_kn)),
+            Col::new("heading_deg", |r| num(r.0.heading_deg)),
+            Col::new("hs_m", |r| num(r.0.hs)),
+            Col::new("tp_s", |r| num(r.0.tp)),
+            Col::new("realisations", |r| num(r.1.len() as f64)),
+            Col::new("capsizes", |r| {
+                num(r.1.iter().filter(|x| x.capsized).count() as f64)
+            }),
+            Col::new("roll_max_mean_deg", |r| {
+                num(r.1.iter().map(|x| x.max_rad.to_degrees()).sum::<f64>()
+                    / r.1.len().max(1) as f64)
+            }),
+            Col::new("roll_max_largest_deg", |r| {
+                num(r
+                    .1
+                    .iter()
+                    .map(|x| x.max_rad.to_degrees())
+                    .fold(0.0, f64::max))
+            }),
+            Col::new("roll_rms_deg", |r| {
+                num((r.1.iter().map(|x| x.rms_rad * x.rms_rad).sum::<f64>()
+                    / r.1.len().max(1) as f64)
+                    .sqrt()
+                    .to_degrees())
+            }),
+            Col::new("roll_rms_linear_deg", |r| {
+                r.2.map_or(TCell::Blank, |x| num(x.0.to_degrees()))
+            }),
+            Col::new("roll_rms_slope_deg", |r| {
+                r.2.map_or(TCell::Blank, |x| num(x.1.to_degrees()))
+            }),
+        ];
+        let maxima_cols: Vec<Col<(usize, u64, RunResult)>> = vec![
+            Col::new("condition", |r| num((r.0 + 1) as f64)),
+            Col::new("realisation", |r| num((r.1 + 1) as f64)),
+            Col::new("roll_max_deg", |r| num(r.2.max_rad.to_degrees())),
+            Col::new("capsized", |r| TCell::Bool(r.2.capsized)),
+            Col::new("capsize_time_s", |r| {
+                r.2.capsize_time_s.map_or(TCell::Blank, num)
+            }),
+            Col::new("roll_rms_deg", |r| num(r.2.rms_rad.to_degrees())),
+            Col::new("roll_cycles", |r| num(r.2.cycles as f64)),
+        ];
+        let series: Vec<(Sample, f64)> = o
+            .series
+            .iter()
+            .copied()
+            .zip(o.series_eta.iter().copied())
+            .collect();
+        let series_cols: Vec<Col<(Sample, f64)>> = vec![
+            Col::new("time_s", |r| num(r.0.t)),
+            Col::new("eta_mid_m", |r| num(r.1)),
+            Col::new("zeta_eff_m", |r| num(r.0.zeta_eff)),
+            Col::new("moment_mnm", |r| num(r.0.moment / 1e6)),
+            Col::new("roll_deg", |r| num(r.0.phi.to_degrees())),
+            Col::new("roll_rate_deg_s", |r| num(r.0.phi_dot.to_degrees())),
+        ];
+        let gz_cols: Vec<Col<[f64; 4]>> = vec![
+            Col::new("heel_deg", |r| num(r[0])),
+            Col::new("gz_calm_m", |r| num(r[1])),
+            Col::new("gz_crest_m", |r| num(r[2])),
+            Col::new("gz_trough_m", |r| num(r[3])),
+        ];
+        let (sc, sr, _) = input.series;
+        let series_note = input
+            .conditions
+            .get(sc.saturating_sub(1))
+            .map_or(String::new(), |k| {
+                format!(
+                    "condition {sc} ({} kn, μ {}°, {} {} m, {} {} s), realisation {sr}",
+                    k.speed_kn,
+                    k.heading_deg,
+                    if k.seaway == SeawayKind::Regular {
+                        "H"
+                    } else {
+                        "Hs"
+                    },
+                    k.hs,
+                    if k.seaway == SeawayKind::Regular {
+                        "T"
+                    } else {
+                        "Tp"
+                    },
+                    k.tp
+                )
+            });
+        let time_chart = Chart {
+            kind: ChartKind::Lines,
+            title: format!("Wave, effective wave and roll, {series_note}"),
+            x_title: "time (s)".into(),
+            y_title: "m, deg".into(),
+            x: "time_s",
+            series: vec![
+                ("wave at midship (m)".into(), "eta_mid_m"),
+                ("effective wave (m)".into(), "zeta_eff_m"),
+                ("roll (deg)".into(), "roll_deg"),
+            ],
+            log_y: false,
+            anchor: (1, 8),
+        };
+        let gz_chart = Chart {
+            kind: ChartKind::Lines,
+            title: "Righting arm GZ in calm water, on a crest and in a trough".into(),
+            x_title: "heel (deg)".into(),
+            y_title: "GZ (m)".into(),
+            x: "heel_deg",
+            series: vec![
+                ("calm water".into(), "gz_calm_m"),
+                ("crest amidships".into(), "gz_crest_m"),
+                ("trough amidships".into(), "gz_trough_m"),
+            ],
+            log_y: false,
+            anchor: (1, 6),
+        };
+        // without crest and trough columns the three curves are the calm-water one
+        let gz_rows: Vec<[f64; 4]> = if input.curves {
+            input.gz_table.clone()
+        } else {
+            input
+                .gz_table
+                .iter()
+                .map(|r| [r[0], r[1], r[1], r[1]])
+                .collect()
+        };
+        let leading = vec![
+            bool_entry(
+                "gz_positive_to_90",
+                "GZ positive up to at least 90°",
+                o.gz.positive_to_90,
+            ),
+            bool_entry(
+                "gz_area_ok",
+                "area under the positive GZ at least A_req",
+                o.gz.area_positive.map(|a| a >= o.gz.area_required),
+            ),
+        ];
+        let mut checks = Vec::new();
+        if let Some(p) = o.gz.positive_to_90 {
+            checks.push(Check {
+                what: "GZ positive to 90°".into(),
+                limit: "vanishing angle ≥ 90°".into(),
+                share: None,
+                pass: p,
+                governing: false,
+            });
+        }
+        if let Some(a) = o.gz.area_positive {
+            checks.push(Check {
+                what: "area under the positive GZ".into(),
+                limit: format!("≥ {:.2} m·rad", o.gz.area_required),
+                share: None,
+                pass: a >= o.gz.area_required,
+                governing: false,
+            });
+        }
+        Report {
+            leading,
+            parts: vec![
+                Part::Table(
+                    table("condition_results", &cond_cols, condition_rows.iter()),
+                    Vec::new(),
+                ),
+                Part::Table(table("maxima", &maxima_cols, o.runs.iter()), Vec::new()),
+                Part::Table(
+                    table("time_series", &series_cols, series.iter()),
+                    vec![time_chart],
+                ),
+                Part::Table(table("gz_curves", &gz_cols, gz_rows.iter()), vec![gz_chart]),
+            ],
+            condition_keys: &["random_seed", "duration_s"],
+            condition_tables: &["Conditions"],
+            condition: Vec::new(),
+            headline: &[
+                "n_realisations",
+                "n_capsizes",
+                "roll_damping_ratio",
+                "gz_max_m",
+                "vanishing_angle_deg",
+            ],
+            chart_note: String::new(),
+            checks,
+        }
+    }
+
+    fn template() -> Vec<SheetOut> {
+        super::driver::default_template(SHEETS)
+    }
+}
+
+/// A condition with its runs and its linearised and slope-model RMS (rad).
+type CondRow<'a> = (Cond, Vec<&'a RunResult>, Option<(f64, f64)>);
+
+/// A yes/no result outside the declared rows (`None` = not available).
+fn bool_entry(key: &str, quantity: &str, value: Option<bool>) -> ResultEntry {
+    let mut e = entry(
+        key.into(),
+        quantity.into(),
+        "—",
+        Fmt::Real,
+        None,
+        String::new(),
+    );
+    match value {
+        Some(b) => e.value = Some(Scalar::Bool(b)),
+        None => e.note = "the GZ curve ends before it is known".into(),
+    }
+    e
+}
+
+/// The examples' GZ values, for the docs and tests: heel (deg), calm, crest, trough (m).
+pub fn template_gz() -> Vec<[f64; 4]> {
+    GZ_EXAMPLES
+        .iter()
+        .map(|r| {
+            let v = |x: &X| match x {
+                X::Num(n) => *n,
+                _ => 0.0,
+            };
+            [v(&r[0]), v(&r[1]), v(&r[2]), v(&r[3])]
+        })
+        .collect()
+}
+
+#[cfg(test)]
+#[path = "tests/roll_simulation.rs"]
+mod tests;
