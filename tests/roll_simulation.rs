@@ -218,3 +218,55 @@ fn a_steep_regular_wave_and_a_gz_slope_far_from_gm_are_warned() {
     assert!(w.contains("above 1/7, the breaking limit"), "{w}");
     assert!(w.contains("initial slope"), "{w}");
 }
+
+#[test]
+fn yes_no_results_are_written_as_words_and_the_time_history_chart_is_wide() {
+    use std::io::Read;
+    let out = seakeep::kinds::by_name("roll-simulation")
+        .expect("kind")
+        .run(&seakeep::workbook::read::book_of(
+            &template("roll-simulation"),
+            "rs.xlsx".into(),
+        ))
+        .expect("runs");
+    let bytes = seakeep::workbook::write::to_bytes(&out.workbook).expect("xlsx");
+    let mut z = zip::ZipArchive::new(std::io::Cursor::new(bytes)).expect("zip");
+    let names: Vec<String> = (0..z.len())
+        .filter_map(|i| {
+            z.by_index(i)
+                .ok()
+                .and_then(|f| f.name().ok().map(|n| n.to_string()))
+        })
+        .filter(|n| n.starts_with("xl/drawings/drawing"))
+        .collect();
+    let mut text = |name: &str| {
+        let mut s = String::new();
+        z.by_name(name)
+            .expect(name)
+            .read_to_string(&mut s)
+            .expect("read");
+        s
+    };
+    let styles = text("xl/styles.xml");
+    assert!(
+        styles.contains("&quot;yes&quot;;&quot;yes&quot;;&quot;no&quot;"),
+        "the yes/no format is in the workbook"
+    );
+    // the time-history chart spans 960 px (15 default columns), the others the default
+    let ends: Vec<u32> = names
+        .iter()
+        .map(|n| {
+            let d = text(n);
+            // the last column the chart reaches (its <xdr:to> anchor)
+            d.split("<xdr:to><xdr:col>")
+                .nth(1)
+                .and_then(|t| t.split('<').next())
+                .and_then(|c| c.parse().ok())
+                .unwrap_or(0)
+        })
+        .collect();
+    assert_eq!(ends.len(), 2, "{names:?}");
+    // time_series: 6 columns, the chart from column 7; 960 px reach 15 columns further
+    assert!(ends.iter().any(|c| *c >= 21), "a wide chart: {ends:?}");
+    assert!(ends.iter().any(|c| *c <= 13), "a default one: {ends:?}");
+}

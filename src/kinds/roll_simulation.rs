@@ -685,7 +685,8 @@ impl Kind for RollSimulation {
             let k = &input.conditions[c];
             let cond = Condition::new(k.speed_kn, k.heading_deg)?;
             let v = k.speed_kn * 1852.0 / 3600.0;
-            let cos_mu = k.heading_deg.to_radians().cos();
+            // exact at multiples of 90°: no effective wave in beam seas
+            let cos_mu = cond.cos_mu;
             let seaway = match k.seaway {
                 SeawayKind::Regular => Seaway::regular(k.hs, k.tp, v, cos_mu)?,
                 SeawayKind::Irregular => {

@@ -638,6 +638,8 @@ pub fn result_cell(r: &ResultEntry) -> (CellOut, String) {
     };
     let cell = match v {
         Out::Number(x) => CellOut::new(v, Fill::Result).format(r.format.excel(x)),
+        // a yes/no result reads yes or no (a boolean cell is 1 or 0 to a number format)
+        Out::Bool(_) => CellOut::new(v, Fill::Result).format("\"yes\";\"yes\";\"no\""),
         _ => CellOut::new(v, Fill::Result),
     };
     (cell, note)

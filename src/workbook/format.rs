@@ -61,14 +61,19 @@ pub fn significant(x: f64) -> &'static str {
 }
 
 /// The formats of a table column's numbers, one per value: integers as integers, otherwise
-/// one number of decimals for the column (from its largest value), each value that would
-/// show fewer than two significant figures in scientific notation.
+/// one number of decimals for the column (from its largest value, or more when every value
+/// has at most three decimals: then all of them), each value that would show fewer than two
+/// significant figures in scientific notation.
 ///
 /// ```
 /// use seakeep::workbook::format::column;
 /// assert_eq!(column(&[0.0, 45.0, 90.0]), vec!["0", "0", "0"]);
 /// assert_eq!(column(&[0.25, 0.5, 1e-7]), vec!["0.0000", "0.0000", "0.00E+00"]);
 /// assert_eq!(column(&[2.5, 17.25]), vec!["0.00", "0.00"]);
+/// // times every 0.5 s up to 1860 s: one decimal for all, not 5.00E-01 and "11" for 10.5
+/// assert_eq!(column(&[0.5, 10.5, 1860.0]), vec!["0.0", "0.0", "0.0"]);
+/// // a tiny value is never taken for an exact zero
+/// assert_eq!(column(&[1e-10, 0.5])[0], "0.00E+00");
 /// ```
 pub fn column(values: &[f64]) -> Vec<&'static str> {
     let finite = values.iter().filter(|x| x.is_finite());
@@ -77,6 +82,23 @@ pub fn column(values: &[f64]) -> Vec<&'static str> {
     if integers {
         let f = if m >= 1e4 { THOUSANDS } else { DECIMALS[0] };
         return vec![f; values.len()];
+    }
+    // a column whose values all have at most three decimals (times at 0.5 s, headings at
+    // 3.75°) shows each of them exactly, even where its largest value would ask for fewer
+    let exact = (1..=3).find(|k| {
+        let scale = 10f64.powi(*k);
+        values
+            .iter()
+            .filter(|x| x.is_finite())
+            // a non-zero value must not round to zero
+            .all(|x| {
+                let y = x * scale;
+                (y - y.round()).abs() < 1e-6 && (*x == 0.0 || y.round() != 0.0)
+            })
+    });
+    if let Some(k) = exact {
+        let d = decimals_for(m).unwrap_or(6).max(k as usize).min(6);
+        return vec![DECIMALS[d]; values.len()];
     }
     let d = decimals_for(m);
     values.iter().map(|x| with_decimals(*x, d)).collect()

@@ -319,7 +319,8 @@ type Formats = HashMap<FormatKey, Format>;
 /// The format key of a cell (`None`: the default look, nothing to set).
 fn format_key(cell: &CellOut) -> Option<FormatKey> {
     let num = match cell.value {
-        Out::Number(_) => cell.num_format,
+        // a boolean takes a format too ("yes";"yes";"no" shows it as a word)
+        Out::Number(_) | Out::Bool(_) => cell.num_format,
         _ => None,
     };
     let key = (cell.fill, cell.bold, num, cell.text_format);
@@ -432,6 +433,16 @@ fn write_cells(
     flush(ws, run)
 }
 
+/// The size of a chart of a long series (a time history): 960 × 400 px.
+const WIDE_CHART: (u32, u32) = (960, 400);
+
+/// True for a line chart of more than 500 points per series (a time history), drawn wide.
+fn wide(ch: &ChartOut) -> bool {
+    ch.kind == ChartKind::Lines
+        && ch.series_rows.is_empty()
+        && ch.rows.1.saturating_sub(ch.rows.0) > 500
+}
+
 /// A chart of sheet `sheet`.
 fn chart(sheet: &str, ch: &ChartOut) -> Chart {
     let mut chart = Chart::new(match ch.kind {
@@ -442,6 +453,17 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
     if ch.kind == ChartKind::Radar {
         // Polar pictures need room: 640 × 520 px instead of the 480 × 288 default.
         chart.set_width(640).set_height(520);
+    }
+    if wide(ch) {
+        chart.set_width(WIDE_CHART.0).set_height(WIDE_CHART.1);
+    }
+    if ch.kind == ChartKind::Lines {
+        // the x values as they are (0.5, 1860), not in the first data cell's format, and
+        // below the plot even where y goes negative
+        chart
+            .x_axis()
+            .set_num_format("General")
+            .set_label_position(rust_xlsxwriter::ChartAxisLabelPosition::Low);
     }
     chart.title().set_name(&ch.title);
     chart.x_axis().set_name(&ch.x_title);
@@ -479,17 +501,22 @@ fn print_setup(ws: &mut rust_xlsxwriter::Worksheet, s: &SheetOut) -> Result<(), 
     let last_chart_col = s
         .charts
         .iter()
-        .map(|c| c.anchor.1 + if c.kind == ChartKind::Radar { 9 } else { 7 })
+        .map(|c| {
+            c.anchor.1
+                + if c.kind == ChartKind::Radar {
+                    9
+                } else if wide(c) {
+                    15
+                } else {
+                    7
+                }
+        })
         .max()
         .unwrap_or(0);
-    let last_col = s
-        .cells
-        .iter()
-        .map(|(_, c, _)| *c)
-        .max()
-        .unwrap_or(0)
-        .max(last_chart_col);
-    if last_col < 16 {
+    let last_cell_col = s.cells.iter().map(|(_, c, _)| *c).max().unwrap_or(0);
+    let last_col = last_cell_col.max(last_chart_col);
+    // a narrow table beside a wide chart still prints one page wide (the chart scales with it)
+    if last_col < 16 || (last_cell_col < 10 && last_chart_col < 24) {
         ws.set_print_fit_to_pages(1, 0);
     } else {
         ws.set_repeat_columns(0, 0)?;
