@@ -265,6 +265,35 @@ fn main() -> Res<()> {
     )?;
     rows_below(&mut sheets, "RAO", "speed_kn", &frigate_rao_rows(x_ref)?)?;
     write("workbooks/operability_frigate_external_rao.xlsx", &sheets)?;
+
+    // Roll simulation of the capsize study's frigate (the template: beam seas at resonance,
+    // stern-quartering and nearly following seas, 5 realisations each, and a regular head sea
+    // that starts parametric roll), with a variant of more quadratic damping and a formula.
+    let mut sheets = by_name("roll-simulation")
+        .ok_or("roll-simulation")?
+        .template();
+    rows_below(
+        &mut sheets,
+        "Formulas",
+        "Name",
+        &texts(&[[
+            "gz_area_margin_m_rad",
+            "gz_area_positive_m_rad - gz_area_required_m_rad",
+            "m·rad",
+            "margin of the positive GZ area over the required",
+        ]]),
+    )?;
+    rows_below(
+        &mut sheets,
+        "Variants",
+        "variant",
+        &[variant(
+            "quadratic damping 0.2",
+            "roll_damping_quadratic",
+            Out::Number(0.2),
+        )],
+    )?;
+    write("workbooks/roll_simulation_frigate.xlsx", &sheets)?;
     Ok(())
 }
 

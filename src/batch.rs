@@ -222,8 +222,8 @@ pub struct Row {
     pub kind: Option<String>,
     /// `ok`, `invalid` (input problems) or `failed` (internal or output error).
     pub status: Status,
-    /// Headline results: key, value, unit.
-    pub headline: Vec<(String, Option<f64>, String)>,
+    /// Headline results: key, value as in the result document, unit.
+    pub headline: Vec<(String, J, String)>,
     /// Warnings.
     pub warnings: Vec<String>,
     /// Problems (invalid) or the error (failed).
@@ -293,17 +293,24 @@ pub fn run_one(p: &Planned) -> Row {
     row.kind = Some(doc.kind().to_string());
     row.warnings = doc.warnings().to_vec();
     let out = doc.output();
+    let json = doc.json();
     row.headline = out
         .headline
         .iter()
         .filter_map(|k| out.results.iter().find(|r| &r.key == k))
-        .map(|r| (r.key.clone(), doc.result(&r.key), r.unit.clone()))
+        .map(|r| {
+            (
+                r.key.clone(),
+                json["results"][&r.key].clone(),
+                r.unit.clone(),
+            )
+        })
         .collect();
     let bytes = match doc.workbook() {
         Ok(b) => b,
         Err(e) => return failed(row, e.to_string()),
     };
-    let text = match serde_json::to_string_pretty(&doc.json()) {
+    let text = match serde_json::to_string_pretty(&json) {
         Ok(t) => t + "\n",
         Err(e) => return failed(row, format!("cannot serialise the JSON: {e}")),
     };
@@ -394,7 +401,7 @@ fn row_json(r: &Row) -> J {
         "kind": r.kind,
         "ok": r.status == Status::Ok,
         "status": r.status.name(),
-        "headline": r.headline.iter().map(|(k, v, _)| (k.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
+        "headline": r.headline.iter().map(|(k, v, _)| (k.clone(), v.clone())).collect::<serde_json::Map<_, _>>(),
         "units": r.headline.iter().map(|(k, _, u)| (k.clone(), json!(u))).collect::<serde_json::Map<_, _>>(),
         "warnings": r.warnings,
         "errors": r.errors,
@@ -419,7 +426,7 @@ fn row_of_json(v: &J, file: &Path) -> Result<Row, String> {
             .map(|(k, x)| {
                 (
                     k.clone(),
-                    x.as_f64(),
+                    x.clone(),
                     u.get(k).and_then(J::as_str).unwrap_or("").to_string(),
                 )
             })
@@ -564,11 +571,11 @@ pub fn summary_workbook(rows: &[Row], shard: Option<Shard>, total: usize) -> Vec
             .map(|r| {
                 let mut v = vec![Out::Text(r.input.clone())];
                 v.extend(keys.iter().map(|(k, _)| {
-                    r.headline
-                        .iter()
-                        .find(|(x, _, _)| x == k)
-                        .and_then(|(_, x, _)| *x)
-                        .map_or(Out::Blank, Out::Number)
+                    match r.headline.iter().find(|(x, _, _)| x == k).map(|h| &h.1) {
+                        Some(J::Bool(b)) => Out::Bool(*b),
+                        Some(J::Number(x)) => x.as_f64().map_or(Out::Blank, Out::Number),
+                        _ => Out::Blank,
+                    }
                 }));
                 v
             })

@@ -190,7 +190,10 @@ fn shards_run_disjoint_slices_and_their_merge_is_the_whole_batch() {
     let first = summary_rows(&shards, "batch_summary.1-of-3");
     assert_eq!(
         first.iter().map(|r| r["index"].clone()).collect::<Vec<_>>(),
-        [J::from(0), J::from(3)]
+        (0..examples().len())
+            .step_by(3)
+            .map(J::from)
+            .collect::<Vec<_>>()
     );
     let merged = d.path().join("merged");
     let (code, _, err) = run(&[

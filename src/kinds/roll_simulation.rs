@@ -198,6 +198,7 @@ const RESULTS: &[R] = &[
     R::new("roll_period_s", "natural roll period T_N", "s", Fmt::Real, |o| Some(o.roll_period)),
     R::new("n_realisations", "realisations simulated", "—", Fmt::Count, |o| Some(o.runs.len() as f64)),
     R::new("n_capsizes", "realisations that capsized", "—", Fmt::Count, |o| Some(o.runs.iter().filter(|r| r.2.capsized).count() as f64)),
+    R::new("roll_max_largest_deg", "largest roll of all realisations (the stop angle for a capsized run)", "deg", Fmt::Real, |o| Some(o.runs.iter().map(|r| r.2.max_rad.to_degrees()).fold(0.0, f64::max))),
     R::new("gz_max_m", "largest righting arm GZ_max", "m", Fmt::Real, |o| Some(o.gz.max)),
     R::new("gz_max_angle_deg", "heel of GZ_max", "deg", Fmt::Real, |o| Some(o.gz.max_angle)),
     R::new("vanishing_angle_deg", "angle of vanishing stability", "deg", Fmt::Real, |o| o.gz.vanishing).if_missing("the GZ curve ends before GZ vanishes"),

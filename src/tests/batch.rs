@@ -122,7 +122,10 @@ fn row(index: usize, status: Status) -> Row {
         input: format!("in/{index}.xlsx"),
         kind: Some("short-term".into()),
         status,
-        headline: vec![("heave_rms_m".into(), Some(0.5 + index as f64), "m".into())],
+        headline: vec![
+            ("heave_rms_m".into(), json!(0.5 + index as f64), "m".into()),
+            ("gz_area_ok".into(), json!(index % 2 == 0), "—".into()),
+        ],
         warnings: vec![format!("warning {index}")],
         errors: if status == Status::Ok {
             vec![]
