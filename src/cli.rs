@@ -64,7 +64,7 @@ enum Command {
     },
     /// Write the example-filled, colour-coded input workbook of a kind.
     Template {
-        /// short-term, long-term-vbm, availability, operability or capsize-risk.
+        /// short-term, long-term-vbm, availability, operability, capsize-risk or roll-simulation.
         kind: String,
         /// Output file (default ./KIND.xlsx).
         #[arg(short, long)]

@@ -119,7 +119,7 @@ def check(source: Source, side_inputs: Optional[Mapping[str, Any]] = None) -> Li
 
 def template(kind: str) -> Dict[str, Any]:
     """The example input of a kind (``short-term``, ``long-term-vbm``, ``availability``,
-    ``operability``, ``capsize-risk``) as a JSON input document dict, ready to edit and
+    ``operability``, ``capsize-risk``, ``roll-simulation``) as a JSON input document dict, ready to edit and
     :func:`run`. Raises :class:`InputError` for an unknown kind."""
     return _unwrap(*_seakeep.template(str(kind)))
 

@@ -973,6 +973,7 @@ impl Kind for RollSimulation {
             headline: &[
                 "n_realisations",
                 "n_capsizes",
+                "roll_max_largest_deg",
                 "roll_damping_ratio",
                 "gz_max_m",
                 "vanishing_angle_deg",

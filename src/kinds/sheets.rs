@@ -511,14 +511,14 @@ pub fn summary_sheet(p: &SummaryParts<'_>) -> SheetOut {
 /// The criteria rows of the Summary from `row`: a guidance line, a header, then per criterion
 /// its name (the governing one marked), limit, share of the time it holds and verdict.
 fn criteria_rows(s: &mut SheetOut, mut row: u32, checks: &[super::types::Check]) {
-    s.put(
-        row,
-        0,
-        CellOut::new(
-            "pass = the criterion holds in every operating condition (every speed, heading and sea state with probability); the share is the time it alone holds; governing = the one that holds least",
-            Fill::Guidance,
-        ),
-    );
+    // criteria of the operating conditions have a share of the time; design criteria (of the
+    // GZ curve) hold or not
+    let guidance = if checks.iter().all(|c| c.share.is_none()) {
+        "pass = the design meets the criterion (a property of the ship, not of the operating conditions)"
+    } else {
+        "pass = the criterion holds in every operating condition (every speed, heading and sea state with probability); the share is the time it alone holds; governing = the one that holds least"
+    };
+    s.put(row, 0, CellOut::new(guidance, Fill::Guidance));
     row += 1;
     for (c, h) in ["criterion", "limit", "time it holds", "verdict"]
         .iter()
