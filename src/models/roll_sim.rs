@@ -671,26 +671,46 @@ fn rotate_sum_avx(blocks: &mut [Block]) -> (f64, f64) {
 fn rotate_sum(blocks: &mut [Block]) -> (f64, f64) {
     let mut m = [0.0; LANES];
     let mut z = [0.0; LANES];
-    // one statement per lane-wide operation, so that each becomes one vector instruction
-    for b in blocks {
-        let mut r2 = [0.0; LANES];
-        let mut s2 = [0.0; LANES];
-        for l in 0..LANES {
-            r2[l] = b.re[l] * b.rot_re[l] - b.im[l] * b.rot_im[l];
-        }
-        for l in 0..LANES {
-            s2[l] = b.re[l] * b.rot_im[l] + b.im[l] * b.rot_re[l];
-        }
-        b.re = r2;
-        b.im = s2;
-        for l in 0..LANES {
-            m[l] += b.m_re[l] * r2[l] - b.m_im[l] * s2[l];
-        }
-        for l in 0..LANES {
-            z[l] += b.z_re[l] * r2[l] - b.z_im[l] * s2[l];
-        }
+    // one statement per lane-wide operation, so that each becomes one vector instruction;
+    // two sets of sums (even and odd blocks) halve the chain of dependent additions
+    let mut m2 = [0.0; LANES];
+    let mut z2 = [0.0; LANES];
+    let mut pairs = blocks.chunks_exact_mut(2);
+    for pair in &mut pairs {
+        let (a, b) = pair.split_at_mut(1);
+        rotate_add(&mut a[0], &mut m, &mut z);
+        rotate_add(&mut b[0], &mut m2, &mut z2);
+    }
+    for b in pairs.into_remainder() {
+        rotate_add(b, &mut m, &mut z);
+    }
+    for l in 0..LANES {
+        m[l] += m2[l];
+        z[l] += z2[l];
     }
     (sum_lanes(&m), sum_lanes(&z))
+}
+
+/// One block: its phasors rotated by half a step, their moment and effective wave added.
+#[allow(clippy::needless_range_loop)]
+#[inline(always)]
+fn rotate_add(b: &mut Block, m: &mut [f64; LANES], z: &mut [f64; LANES]) {
+    let mut r2 = [0.0; LANES];
+    let mut s2 = [0.0; LANES];
+    for l in 0..LANES {
+        r2[l] = b.re[l] * b.rot_re[l] - b.im[l] * b.rot_im[l];
+    }
+    for l in 0..LANES {
+        s2[l] = b.re[l] * b.rot_im[l] + b.im[l] * b.rot_re[l];
+    }
+    b.re = r2;
+    b.im = s2;
+    for l in 0..LANES {
+        m[l] += b.m_re[l] * r2[l] - b.m_im[l] * s2[l];
+    }
+    for l in 0..LANES {
+        z[l] += b.z_re[l] * r2[l] - b.z_im[l] * s2[l];
+    }
 }
 
 fn sum_lanes(x: &[f64; LANES]) -> f64 {
