@@ -37,7 +37,7 @@ pub struct Seaway {
 }
 
 impl Seaway {
-    /// One random-phase realisation of a sea state (docs/models/roll_sim.md §1).
+    /// One random-phase realisation of a sea state [S] (docs/models/roll_sim.md §1).
     ///
     /// `n` equal bins over [lo·ω_p, hi·ω_p]; in each a frequency drawn uniformly inside the
     /// bin, then a phase uniform in (0, 2π) (drawn in that order, bin by bin, from
@@ -149,7 +149,7 @@ fn finite(q: Quantity, x: f64) -> Result<f64, ModelError> {
 /// Grim's effective-wave factor: the amplitude of the cos(2π x/L) part of the least-squares
 /// fit of a wave of wave number k, at heading μ, over the length L, per unit wave amplitude,
 /// as a function of q = k L cos μ / 2. Even in q; F(0) = 0 and F(±π) = 1 (the wave as long as
-/// the ship).
+/// the ship) [S] (docs/models/roll_sim.md §3).
 ///
 /// # Formula
 /// ```text
@@ -171,7 +171,8 @@ pub fn grim_factor(q: f64) -> f64 {
 // ---------------------------------------------------------------------------------------
 // Righting arm
 
-/// A monotone cubic (PCHIP, Fritsch & Carlson 1980) through points with ascending x.
+/// A monotone cubic (PCHIP, Fritsch & Carlson 1980) through points with ascending x [S]
+/// (docs/models/roll_sim.md §3).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pchip {
     x: Vec<f64>,
@@ -387,7 +388,7 @@ impl Righting {
     }
 
     /// GZ at heel φ (rad) with the effective wave ζ_eff at midship (m), and whether
-    /// |ζ_eff| / amplitude was held at the clip.
+    /// |ζ_eff| / amplitude was held at the clip [S] (docs/models/roll_sim.md §3).
     ///
     /// # Formula
     /// ```text
@@ -446,7 +447,8 @@ pub struct RollModel {
 
 impl RollModel {
     /// The roll equation of a ship of weight Δg (N), natural period T_N (s), damping ratio
-    /// ζ_r and quadratic damping b2 (per rad), with its righting arm.
+    /// ζ_r and quadratic damping b2 (per rad), with its righting arm [S][E]
+    /// (docs/models/roll_sim.md §2).
     ///
     /// # Formula
     /// ```text
@@ -770,7 +772,7 @@ pub struct RunResult {
     pub series: Vec<Sample>,
 }
 
-/// The half-cosine ramp: 0 at t = 0, 1 from t_r on.
+/// The half-cosine ramp: 0 at t = 0, 1 from t_r on [S] (docs/models/roll_sim.md §4).
 ///
 /// # Formula
 /// ```text
@@ -784,7 +786,7 @@ pub fn ramp(t: f64, t_r: f64) -> f64 {
     }
 }
 
-/// Runs one realisation of the roll equation by classical RK4 (docs/models/roll_sim.md
+/// Runs one realisation of the roll equation by classical RK4 [S] (docs/models/roll_sim.md
 /// §2, §4), recording every `record_every` steps when given.
 ///
 /// # Formula
@@ -905,7 +907,8 @@ pub fn simulate(
 
 /// The RMS roll of the linearised equation (GM φ, b2 = 0, no GZ variation, ζ_r held) in a sea
 /// state, integrated over [ω_lo, ω_hi] by composite Simpson on `n` points (odd) of the
-/// continuous spectrum; `moment(ω, k, ω_e)` is the moment per unit wave amplitude.
+/// continuous spectrum; `moment(ω, k, ω_e)` is the moment per unit wave amplitude [S]
+/// (docs/models/roll_sim.md §5).
 ///
 /// # Formula
 /// ```text

@@ -8,7 +8,8 @@ use num_complex::Complex64;
 use std::f64::consts::PI;
 
 /// The wave number of a frequency in water of depth `depth` (`None`: deep water), from the
-/// linear dispersion relation by Newton's method to 1e-12 relative.
+/// linear dispersion relation by Newton's method to 1e-12 relative [S]
+/// (docs/models/wave_train.md §2).
 ///
 /// # Formula
 /// ```text
@@ -79,7 +80,8 @@ pub const DEFAULT_ENERGY_KEPT: f64 = 0.999;
 impl WaveTrain {
     /// The components of a record η_n, n = 0 … N − 1, at a uniform step Δt, treated as
     /// periodic with T = N Δt, up to `omega_max` (`None`: the smallest frequency holding
-    /// [`DEFAULT_ENERGY_KEPT`] of the variance), with wave numbers for `depth`.
+    /// [`DEFAULT_ENERGY_KEPT`] of the variance), with wave numbers for `depth` [S]
+    /// (docs/models/wave_train.md §1).
     ///
     /// # Formula
     /// ```text
@@ -183,7 +185,7 @@ impl WaveTrain {
     }
 
     /// The elevation at the fixed point x (m, along the direction the waves travel) at time
-    /// t, for a probe at x_p.
+    /// t, for a probe at x_p [S] (docs/models/wave_train.md §3).
     ///
     /// # Formula
     /// ```text
@@ -201,7 +203,8 @@ impl WaveTrain {
     }
 
     /// The components as met by a ship whose midship is at x_0 at t = 0 and moves at speed V
-    /// on heading μ: (ω_e, complex amplitude at midship at t = 0).
+    /// on heading μ: (ω_e, complex amplitude at midship at t = 0) [S]
+    /// (docs/models/wave_train.md §3).
     ///
     /// # Formula
     /// ```text
@@ -225,7 +228,8 @@ impl WaveTrain {
             .collect()
     }
 
-    /// The same train registered at another probe x_1: A_j e^{−i k_j (x_1 − x_p)}.
+    /// The same train registered at another probe x_1: A_j e^{−i k_j (x_1 − x_p)} [S]
+    /// (docs/models/wave_train.md §3).
     pub fn moved_to(&self, x1: f64, x_p: f64) -> Self {
         let mut out = self.clone();
         for c in &mut out.components {
@@ -245,7 +249,7 @@ pub fn elevation(components: &[(f64, Complex64)], t: f64) -> (f64, f64) {
 
 /// Embeds a crest of height α at time t_0 in components (ω_e, complex amplitude)
 /// (constrained NewWave, Taylor, Jonathan & Harland 1997), changing each amplitude so that
-/// the elevation has η(t_0) = α and η̇(t_0) = 0.
+/// the elevation has η(t_0) = α and η̇(t_0) = 0 [S] (docs/models/wave_train.md §4).
 ///
 /// # Formula
 /// ```text

@@ -233,7 +233,7 @@ fn phasor_recurrences_match_direct_sums_over_a_long_run() {
         }
     }
     assert!(worst < 1e-11, "relative drift {worst:e}");
-    // the elevation of the seaway itself, by the same components
+    // a ship of no length sees no effective wave (F(0) = 0)
     assert!(
         (Forcing::new(&w, 0.0, 1.0, |_| Complex64::new(0.0, 0.0))
             .at(3.0)
