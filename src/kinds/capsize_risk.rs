@@ -2,7 +2,7 @@
 //! docs/models/capsize.md).
 
 use super::driver::{
-    num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
+    num, table, text, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
     SideInput, SideMode,
 };
 use super::scatter::{normalise_list, normalise_matrix};
@@ -13,7 +13,9 @@ use super::schema::{
 use super::ship::p;
 use super::types::{KindInfo, TCell, Table};
 use super::words::Word;
-use crate::models::capsize::{ConditionRisk, FitMethod, FitSettings, Key, Risk, RiskCase};
+use crate::models::capsize::{
+    ConditionRisk, FitMethod, FitSettings, Fitted, Gumbel, Key, Risk, RiskCase,
+};
 use crate::models::G;
 use crate::workbook::problem::ok_unless;
 use crate::workbook::tables::PeriodKind;
@@ -49,6 +51,7 @@ pub struct CapsizeRisk;
 const ROWS: &[Row] = &[
     Row::Section("Capsize criterion and durations"),
     p("capsize_angle_deg", "capsize angle φ_c", "deg", Ty::Number(Bound::Excl(0.0), Bound::Excl(180.0)), D::Num(70.0), X::Num(70.0), "the study assumed capsize at 70°"),
+    p("stop_angle_deg", "stop angle of the simulations: maxima at or above it are runs that capsized", "deg", Ty::Number(Bound::Excl(0.0), Bound::Incl(180.0)), D::Computed("max(90, capsize_angle_deg)"), X::Empty, "at least capsize_angle_deg"),
     p("simulation_duration_h", "duration of each simulation D_s", "h", POS, D::Num(0.5), X::Num(0.5), "30-minute simulations"),
     p("exposure_duration_h", "exposure duration D", "h", POS, D::Num(1.0), X::Num(1.0), "hourly risk"),
     p("fraction_at_sea", "fraction of the year at sea", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Num(0.33), X::Num(0.33), ""),
@@ -530,6 +533,9 @@ fn risk_problems(case: &RiskCase, e: crate::models::capsize::RiskProblems) -> Ve
     if !e.missing.is_empty() {
         p.push(Problem::sheet("Samples", format!("{} scatter cells with probability have neither samples nor a simulated higher Hs to scale from: {}", e.missing.len(), list(e.missing.iter().map(name).collect()))));
     }
+    if !e.empirical_source.is_empty() {
+        p.push(Problem::sheet("Samples", format!("{} scatter cells would be scaled from a simulated higher Hs whose fit is empirical (too few distinct maxima below the stop angle); simulate a lower Hs of the column: {}", e.empirical_source.len(), list(e.empirical_source.iter().map(|(k, k2)| format!("{} from Hs {} m", name(k), case.hs[*k2])).collect()))));
+    }
     for (k, m) in e.failed {
         p.push(Problem::sheet("Samples", format!("{}: {m}", name(&k))));
     }
@@ -572,6 +578,17 @@ impl Kind for CapsizeRisk {
 
     fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
         let fit = fit_settings(ctx)?;
+        let capsize_angle = ctx.num("capsize_angle_deg")?;
+        let stop_angle = ctx
+            .params
+            .num("stop_angle_deg")
+            .unwrap_or(capsize_angle.max(90.0));
+        if stop_angle < capsize_angle {
+            return Err(vec![ctx.at(
+                "stop_angle_deg",
+                format!("the stop angle {stop_angle}° is below capsize_angle_deg {capsize_angle}°"),
+            )]);
+        }
         let (scatter, w) = normalise_matrix(ctx.matrix("Scatter diag.")?, "Scatter diag.")?;
         ctx.notes.warnings.extend(w);
         let (mut sp, w) = normalise_list(ctx.list("Speeds"), "Speeds", "speed_kn", false)?;
@@ -597,7 +614,8 @@ impl Kind for CapsizeRisk {
                 p: scatter.p,
                 samples,
                 fit,
-                capsize_angle: ctx.num("capsize_angle_deg")?,
+                capsize_angle,
+                stop_angle,
                 simulation_h: ctx.num("simulation_duration_h")?,
                 exposure_h: ctx.num("exposure_duration_h")?,
                 fraction_at_sea: ctx.num("fraction_at_sea")?,
@@ -724,19 +742,29 @@ impl Cond<'_> {
     fn tp(&self) -> f64 {
         self.case.tp[self.c.key.3]
     }
+    /// `lsq-study`, `mle`, `empirical` or `none` (docs/models/capsize.md §2a).
+    fn fit_word(&self) -> &'static str {
+        match (&self.c.fitted, self.case.fit.method) {
+            (Fitted::Gumbel(_), FitMethod::LsqStudy { .. }) => "lsq-study",
+            (Fitted::Gumbel(_), FitMethod::Mle) => "mle",
+            (Fitted::Empirical(_), _) => "empirical",
+            (Fitted::Zero, _) => "none",
+        }
+    }
 }
 
-fn condition_columns<'a>() -> [Col<Cond<'a>>; 12] {
+fn condition_columns<'a>() -> [Col<Cond<'a>>; 13] {
     [
         Col::new("speed_kn", |r| num(r.speed())),
         Col::new("heading_deg", |r| num(r.heading())),
         Col::new("hs_m", |r| num(r.hs())),
         Col::new("tp_s", |r| num(r.tp())),
         Col::new("n", |r| num(r.c.n as f64)),
-        Col::new("a_deg", |r| num(r.c.gumbel.a)),
-        Col::new("b_deg", |r| num(r.c.gumbel.b)),
-        Col::new("mean_deg", |r| num(r.c.gumbel.mean())),
-        Col::new("sd_deg", |r| num(r.c.gumbel.sd())),
+        Col::new("fit", |r| text(r.fit_word())),
+        Col::new("a_deg", |r| num(r.c.fitted.gumbel().map(|g| g.a))),
+        Col::new("b_deg", |r| num(r.c.fitted.gumbel().map(|g| g.b))),
+        Col::new("mean_deg", |r| num(r.c.fitted.gumbel().map(Gumbel::mean))),
+        Col::new("sd_deg", |r| num(r.c.fitted.gumbel().map(Gumbel::sd))),
         Col::new("p_capsize", |r| num(r.c.p_capsize)),
         Col::new("p_capsize_sd", |r| num(r.c.p_capsize_sd)),
         Col::new("scaled", |r| TCell::Bool(r.c.scaled_from.is_some())),
@@ -837,6 +865,23 @@ fn risk_notes(case: &RiskCase, risk: &Risk, n_fitted: usize, notes: &mut Notes) 
         ),
         FitMethod::Mle => "Gumbel fit mle: maximum likelihood on all samples of each condition".into(),
     });
+    let count = |f: fn(&Fitted) -> bool| {
+        risk.conditions
+            .iter()
+            .filter(|c| c.scaled_from.is_none() && f(&c.fitted))
+            .count()
+    };
+    let (empirical, zero) = (
+        count(|f| matches!(f, Fitted::Empirical(_))),
+        count(|f| matches!(f, Fitted::Zero)),
+    );
+    let capsized = case
+        .samples
+        .values()
+        .flatten()
+        .filter(|x| **x >= case.stop_angle)
+        .count();
+    notes.log.push(format!("samples at or above the stop angle {}° count as runs that capsized: {capsized}; they count in N and in the plotting positions but are not fitted. {empirical} conditions empirical (fewer than 3 distinct maxima below the stop angle in the fit range: P from the share of maxima ≥ φ_c), {zero} with every maximum below 0.01° (P = 0, fit none)", case.stop_angle));
     notes.log.push("sample-size error: var(b) ≈ 1.16 a²/N, var(a) ≈ 1.45 a²/N (the seed's Monte-Carlo estimates; its garbled text leaves the pairing of the two constants uncertain), propagated linearly".into());
 }
 

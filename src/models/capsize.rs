@@ -127,48 +127,7 @@ pub fn fit(samples: &[f64], s: &FitSettings) -> Result<Gumbel, ModelError> {
     }
     match s.method {
         FitMethod::LsqStudy { bias_correction } => {
-            let largest = x[n - 1];
-            let mut start = if s.upper_range_deg > 0.0 {
-                x.iter()
-                    .position(|v| *v >= largest - s.upper_range_deg)
-                    .unwrap_or(0)
-            } else {
-                0
-            };
-            let min_pts = s.min_points.min(n);
-            if n - start < min_pts {
-                start = n - min_pts;
-            }
-            // y_i = −ln(−ln F_i), F_i = i/(N+1), on X_i over the fit range
-            let pts: Vec<(f64, f64)> = (start..n)
-                .map(|i| {
-                    let f = (i + 1) as f64 / (n + 1) as f64;
-                    (x[i], -(-f.ln()).ln())
-                })
-                .collect();
-            let m = pts.len() as f64;
-            let (mx, my) = pts
-                .iter()
-                .fold((0.0, 0.0), |a, p| (a.0 + p.0 / m, a.1 + p.1 / m));
-            let (sxx, sxy) = pts.iter().fold((0.0, 0.0), |a, p| {
-                (a.0 + (p.0 - mx).powi(2), a.1 + (p.0 - mx) * (p.1 - my))
-            });
-            if sxx <= 0.0 || sxy <= 0.0 {
-                return Err(ModelError::new(
-                    Quantity::Samples,
-                    "the samples in the fit range are all equal; widen fit_upper_range_deg",
-                ));
-            }
-            let slope = sxy / sxx;
-            let intercept = my - slope * mx;
-            let a_hat = 1.0 / slope;
-            let b = -intercept * a_hat;
-            let a = if bias_correction {
-                a_hat * (1.0 - 0.64 / (n as f64).sqrt())
-            } else {
-                a_hat
-            };
-            Ok(Gumbel { b, a })
+            lsq_fit(&x, fit_range(&x, s), n, bias_correction)
         }
         FitMethod::Mle => {
             // a solves a = mean − Σ x e^{−x/a} / Σ e^{−x/a}; b = −a ln(mean e^{−x/a}).
@@ -254,6 +213,214 @@ mod tests;
 /// One condition (indices into speeds, headings, Hs rows, Tp columns).
 pub type Key = (usize, usize, usize, usize);
 
+/// Maxima below this are "no roll": a condition whose maxima all lie below it has P = 0 (deg).
+pub const ZERO_ROLL_DEG: f64 = 0.01;
+
+/// What one condition's maxima allow (docs/models/capsize.md §2a): a Gumbel fit, the samples'
+/// own frequencies, or nothing because they never rolled.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Fitted {
+    /// A Gumbel fit (or its Hs scaling) of the maxima in the simulation duration.
+    Gumbel(Gumbel),
+    /// Too few distinct maxima below the stop angle in the fit range: the samples' own
+    /// exceedance frequencies, sorted ascending.
+    Empirical(Vec<f64>),
+    /// Every maximum below 0.01°: P(C | c) = 0 and Q_c ≡ 0.
+    Zero,
+}
+
+/// A condition's fit, its capsize probability in the exposure and the probability's
+/// sample-size standard deviation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConditionFit {
+    /// The fit.
+    pub fitted: Fitted,
+    /// P(C_D | c).
+    pub p: f64,
+    /// Its standard deviation.
+    pub sd: f64,
+}
+
+/// Limits of a condition's fit: the capsize angle φ_c, the stop angle of the simulations
+/// (samples at or above it are runs that capsized) and D/D_s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// φ_c, deg.
+    pub capsize_deg: f64,
+    /// Stop angle, deg (≥ φ_c).
+    pub stop_deg: f64,
+    /// D / D_s.
+    pub duration_ratio: f64,
+}
+
+/// The indices (into the sorted maxima) of the fit range of the study's least squares: the
+/// samples within `upper_range_deg` of the largest (0 = all), at least min(min_points, N).
+fn fit_range(x: &[f64], s: &FitSettings) -> usize {
+    let n = x.len();
+    let largest = x[n - 1];
+    let mut start = if s.upper_range_deg > 0.0 {
+        x.iter()
+            .position(|v| *v >= largest - s.upper_range_deg)
+            .unwrap_or(0)
+    } else {
+        0
+    };
+    let min_pts = s.min_points.min(n);
+    if n - start < min_pts {
+        start = n - min_pts;
+    }
+    start
+}
+
+/// Evaluates one condition's maxima with the rules that hold for every sample source [S]
+/// (docs/models/capsize.md §2a): all maxima below 0.01° → P = 0 (`Zero`); samples at or above
+/// the stop angle are capsized runs — they count in N and in the plotting positions of the
+/// others but are not fitted; fewer than 3 distinct maxima below the stop angle in the final
+/// fit range → `Empirical`; otherwise the Gumbel fit of [`fit`] on the maxima below the stop
+/// angle. `mle` with capsized runs is `Empirical` too (the likelihood of stopped runs is not
+/// that of their recorded maxima).
+///
+/// # Formula
+/// ```text
+/// empirical:  p = n_c/N (n_c: maxima ≥ φ_c),  P_D = 1 − (1 − p)^(D/D_s),
+///             sd_D = (D/D_s) (1 − p)^(D/D_s − 1) √(p(1 − p)/N)
+/// ```
+///
+/// # Errors
+/// Fewer than 3 samples; a Gumbel fit that fails.
+pub fn evaluate_condition(
+    samples: &[f64],
+    s: &FitSettings,
+    lim: &Limits,
+) -> Result<ConditionFit, ModelError> {
+    let n = samples.len();
+    if n < 3 {
+        return Err(ModelError::new(
+            Quantity::Samples,
+            format!("a condition needs at least 3 samples, found {n}"),
+        ));
+    }
+    let mut x: Vec<f64> = samples.to_vec();
+    x.sort_by(f64::total_cmp);
+    if x[n - 1] < ZERO_ROLL_DEG {
+        return Ok(ConditionFit {
+            fitted: Fitted::Zero,
+            p: 0.0,
+            sd: 0.0,
+        });
+    }
+    let capsized = x.iter().filter(|v| **v >= lim.stop_deg).count();
+    let start = match s.method {
+        FitMethod::LsqStudy { .. } => fit_range(&x, s),
+        FitMethod::Mle => 0,
+    };
+    let mut below: Vec<f64> = x[start.min(n - capsized)..n - capsized]
+        .iter()
+        .copied()
+        .filter(|v| *v < lim.stop_deg)
+        .collect();
+    below.dedup();
+    let empirical = below.len() < 3 || (capsized > 0 && s.method == FitMethod::Mle);
+    if empirical {
+        let nc = x.iter().filter(|v| **v >= lim.capsize_deg).count() as f64;
+        let nf = n as f64;
+        let p = nc / nf;
+        let r = lim.duration_ratio;
+        let pd = -((-p).ln_1p() * r).exp_m1();
+        let sd = if p < 1.0 {
+            r * (1.0 - p).powf(r - 1.0) * (p * (1.0 - p) / nf).sqrt()
+        } else {
+            0.0
+        };
+        return Ok(ConditionFit {
+            fitted: Fitted::Empirical(x),
+            p: pd,
+            sd,
+        });
+    }
+    let g = match s.method {
+        FitMethod::LsqStudy { bias_correction } => {
+            lsq_fit(&x[..n - capsized], start, n, bias_correction)?
+        }
+        FitMethod::Mle => fit(&x, s)?,
+    };
+    let (p, sd) = capsize_probability(&g, lim.capsize_deg, lim.duration_ratio, n);
+    Ok(ConditionFit {
+        fitted: Fitted::Gumbel(g),
+        p,
+        sd,
+    })
+}
+
+/// The study's least squares on the sorted maxima `x[start..m]` of a condition of `n` (the
+/// top `n − m` are runs that capsized): plotting positions i/(n+1) of the whole condition.
+fn lsq_fit(x: &[f64], start: usize, n: usize, bias_correction: bool) -> Result<Gumbel, ModelError> {
+    let pts: Vec<(f64, f64)> = (start..x.len())
+        .map(|i| {
+            let f = (i + 1) as f64 / (n + 1) as f64;
+            (x[i], -(-f.ln()).ln())
+        })
+        .collect();
+    least_squares(&pts, n, bias_correction)
+}
+
+/// Least squares of y on X, y = (X − b)/â, with the study's a = â (1 − 0.64/√N).
+fn least_squares(
+    pts: &[(f64, f64)],
+    n: usize,
+    bias_correction: bool,
+) -> Result<Gumbel, ModelError> {
+    let m = pts.len() as f64;
+    let (mx, my) = pts
+        .iter()
+        .fold((0.0, 0.0), |a, p| (a.0 + p.0 / m, a.1 + p.1 / m));
+    let (sxx, sxy) = pts.iter().fold((0.0, 0.0), |a, p| {
+        (a.0 + (p.0 - mx).powi(2), a.1 + (p.0 - mx) * (p.1 - my))
+    });
+    if sxx <= 0.0 || sxy <= 0.0 {
+        return Err(ModelError::new(
+            Quantity::Samples,
+            "the samples in the fit range are all equal; widen fit_upper_range_deg",
+        ));
+    }
+    let slope = sxy / sxx;
+    let intercept = my - slope * mx;
+    let a_hat = 1.0 / slope;
+    let b = -intercept * a_hat;
+    let a = if bias_correction {
+        a_hat * (1.0 - 0.64 / (n as f64).sqrt())
+    } else {
+        a_hat
+    };
+    Ok(Gumbel { b, a })
+}
+
+impl Fitted {
+    /// Q_c(φ): the probability that the maximum in the exposure exceeds φ (docs/models/capsize.md
+    /// §2a): 1 − F_D(φ) for a Gumbel, 1 − (1 − q(φ))^(D/D_s) with q(φ) the share of maxima
+    /// ≥ φ for an empirical condition, 0 for `Zero`.
+    pub fn exceedance(&self, phi: f64, duration_ratio: f64) -> f64 {
+        match self {
+            Fitted::Gumbel(g) => {
+                let gd = g.for_duration(duration_ratio);
+                -(-(-(phi - gd.b) / gd.a).exp()).exp_m1()
+            }
+            Fitted::Empirical(x) => {
+                let q = x.iter().filter(|v| **v >= phi).count() as f64 / x.len() as f64;
+                -((-q).ln_1p() * duration_ratio).exp_m1()
+            }
+            Fitted::Zero => 0.0,
+        }
+    }
+    /// The Gumbel, when there is one.
+    pub fn gumbel(&self) -> Option<&Gumbel> {
+        match self {
+            Fitted::Gumbel(g) => Some(g),
+            _ => None,
+        }
+    }
+}
+
 /// Everything the risk aggregation needs.
 #[derive(Debug, Clone)]
 pub struct RiskCase {
@@ -261,7 +428,7 @@ pub struct RiskCase {
     pub speeds: Vec<(f64, f64)>,
     /// Headings (deg) and probabilities (summing to 1).
     pub headings: Vec<(f64, f64)>,
-    /// Hs rows, m.
+    /// Hs rows, m, ascending.
     pub hs: Vec<f64>,
     /// Tp columns, s.
     pub tp: Vec<f64>,
@@ -273,6 +440,8 @@ pub struct RiskCase {
     pub fit: FitSettings,
     /// Capsize angle φ_c, deg.
     pub capsize_angle: f64,
+    /// Stop angle of the simulations, deg: samples at or above it are runs that capsized.
+    pub stop_angle: f64,
     /// Simulation duration D_s, h.
     pub simulation_h: f64,
     /// Exposure duration D, h.
@@ -288,8 +457,8 @@ pub struct ConditionRisk {
     pub key: Key,
     /// Samples of the condition (of its source when scaled).
     pub n: usize,
-    /// Gumbel of the maximum in the simulation duration.
-    pub gumbel: Gumbel,
+    /// The fit of the maximum in the simulation duration.
+    pub fitted: Fitted,
     /// P(C_D | c).
     pub p_capsize: f64,
     /// Its sample-size standard deviation.
@@ -321,33 +490,46 @@ pub struct RiskProblems {
     pub too_few: Vec<(Key, usize)>,
     /// Cells with probability and neither samples nor a scalable higher-Hs fit.
     pub missing: Vec<Key>,
+    /// Cells whose nearest simulated higher Hs is empirical (the Hs it is, as an index).
+    pub empirical_source: Vec<(Key, usize)>,
     /// Fit failures.
     pub failed: Vec<(Key, String)>,
 }
 
 impl RiskCase {
+    /// The limits of the conditions' fits.
+    pub fn limits(&self) -> Limits {
+        Limits {
+            capsize_deg: self.capsize_angle,
+            stop_deg: self.stop_angle,
+            duration_ratio: self.exposure_h / self.simulation_h,
+        }
+    }
+
     /// Fits, scales and aggregates [S] (docs/models/capsize.md): P(C_D) = Σ p_V p_μ p(Hs,Tp) P(C_D|c),
     /// var = Σ (p_V p_μ p)² var(P(C_D|c)), annual conversion.
     ///
     /// # Errors
     /// Every condition that cannot be evaluated.
     pub fn evaluate(&self) -> Result<Risk, RiskProblems> {
-        let ratio = self.exposure_h / self.simulation_h;
+        let lim = self.limits();
+        let ratio = lim.duration_ratio;
         let mut probs = RiskProblems {
             too_few: Vec::new(),
             missing: Vec::new(),
+            empirical_source: Vec::new(),
             failed: Vec::new(),
         };
-        let mut fitted: std::collections::BTreeMap<Key, (Gumbel, usize)> =
+        let mut fitted: std::collections::BTreeMap<Key, (ConditionFit, usize)> =
             std::collections::BTreeMap::new();
         for (k, s) in &self.samples {
             if s.len() < 3 {
                 probs.too_few.push((*k, s.len()));
                 continue;
             }
-            match fit(s, &self.fit) {
-                Ok(g) => {
-                    fitted.insert(*k, (g, s.len()));
+            match evaluate_condition(s, &self.fit, &lim) {
+                Ok(f) => {
+                    fitted.insert(*k, (f, s.len()));
                 }
                 Err(e) => probs.failed.push((*k, e.message)),
             }
@@ -359,13 +541,33 @@ impl RiskCase {
                     for (l, _) in self.tp.iter().enumerate() {
                         let key = (iv, ih, k, l);
                         let w = pv * ph * self.p[k][l];
-                        let (g, n, from) = if let Some((g, n)) = fitted.get(&key) {
-                            (*g, *n, None)
+                        let (fit, n, from) = if let Some((f, n)) = fitted.get(&key) {
+                            (f.clone(), *n, None)
                         } else if w > 0.0 && !self.samples.contains_key(&key) {
-                            match (k + 1..self.hs.len())
-                                .find_map(|k2| fitted.get(&(iv, ih, k2, l)).map(|f| (k2, *f)))
-                            {
-                                Some((k2, (g, n))) => (g.scaled(hs / self.hs[k2]), n, Some(k2)),
+                            let source = (k + 1..self.hs.len())
+                                .find_map(|k2| fitted.get(&(iv, ih, k2, l)).map(|f| (k2, f)));
+                            match source {
+                                Some((k2, (f, n))) => match &f.fitted {
+                                    Fitted::Gumbel(g) => {
+                                        let g = g.scaled(hs / self.hs[k2]);
+                                        let (p, sd) =
+                                            capsize_probability(&g, self.capsize_angle, ratio, *n);
+                                        (
+                                            ConditionFit {
+                                                fitted: Fitted::Gumbel(g),
+                                                p,
+                                                sd,
+                                            },
+                                            *n,
+                                            Some(k2),
+                                        )
+                                    }
+                                    Fitted::Zero => (f.clone(), *n, Some(k2)),
+                                    Fitted::Empirical(_) => {
+                                        probs.empirical_source.push((key, k2));
+                                        continue;
+                                    }
+                                },
                                 None => {
                                     probs.missing.push(key);
                                     continue;
@@ -374,13 +576,12 @@ impl RiskCase {
                         } else {
                             continue;
                         };
-                        let (p, sd) = capsize_probability(&g, self.capsize_angle, ratio, n);
                         conditions.push(ConditionRisk {
                             key,
                             n,
-                            gumbel: g,
-                            p_capsize: p,
-                            p_capsize_sd: sd,
+                            fitted: fit.fitted,
+                            p_capsize: fit.p,
+                            p_capsize_sd: fit.sd,
                             scaled_from: from,
                             weight: w,
                         });
@@ -388,7 +589,11 @@ impl RiskCase {
                 }
             }
         }
-        if !probs.too_few.is_empty() || !probs.missing.is_empty() || !probs.failed.is_empty() {
+        if !probs.too_few.is_empty()
+            || !probs.missing.is_empty()
+            || !probs.failed.is_empty()
+            || !probs.empirical_source.is_empty()
+        {
             return Err(probs);
         }
         let exposure: f64 = conditions.iter().map(|c| c.weight * c.p_capsize).sum();
@@ -404,15 +609,13 @@ impl RiskCase {
         })
     }
 
-    /// Exceedance probability of a roll angle in the exposure duration, Σ w_c (1 − F_D,c(φ)) [S]
+    /// Exceedance probability of a roll angle in the exposure duration, Σ w_c Q_c(φ) [S]
     /// (docs/models/capsize.md).
     pub fn exceedance(&self, risk: &Risk, phi: f64) -> f64 {
         let ratio = self.exposure_h / self.simulation_h;
         risk.conditions
             .iter()
-            .map(|c| {
-                c.weight * -(-(-(phi - c.gumbel.for_duration(ratio).b) / c.gumbel.a).exp()).exp_m1()
-            })
+            .map(|c| c.weight * c.fitted.exceedance(phi, ratio))
             .sum()
     }
 }

@@ -144,6 +144,7 @@ fn case_with(samples: std::collections::BTreeMap<Key, Vec<f64>>) -> RiskCase {
             min_points: 5,
         },
         capsize_angle: 70.0,
+        stop_angle: 90.0,
         simulation_h: 0.5,
         exposure_h: 1.0,
         fraction_at_sea: 0.33,
@@ -175,8 +176,9 @@ fn lower_hs_is_scaled_from_the_simulated_one_and_errors_are_listed() {
     let src = r.conditions.iter().find(|x| x.key.2 == 1).unwrap();
     assert_eq!(scaled.scaled_from, Some(1));
     assert!(
-        (scaled.gumbel.a - src.gumbel.a * 0.5).abs() < 1e-15
-            && (scaled.gumbel.b - src.gumbel.b * 0.5).abs() < 1e-15
+        (scaled.fitted.gumbel().unwrap().a - src.fitted.gumbel().unwrap().a * 0.5).abs() < 1e-15
+            && (scaled.fitted.gumbel().unwrap().b - src.fitted.gumbel().unwrap().b * 0.5).abs()
+                < 1e-15
     );
     assert_eq!(scaled.n, 10);
     // no higher simulated Hs: missing
@@ -190,6 +192,145 @@ fn lower_hs_is_scaled_from_the_simulated_one_and_errors_are_listed() {
     assert_eq!(e.missing, vec![(0, 0, 1, 0)]);
     let c3 = case_with([((0, 0, 1, 0), vec![1.0, 2.0])].into_iter().collect());
     assert_eq!(c3.evaluate().unwrap_err().too_few, vec![((0, 0, 1, 0), 2)]);
+}
+
+fn limits() -> Limits {
+    Limits {
+        capsize_deg: 70.0,
+        stop_deg: 90.0,
+        duration_ratio: 2.0,
+    }
+}
+
+fn lsq_all() -> FitSettings {
+    FitSettings {
+        method: FitMethod::LsqStudy {
+            bias_correction: true,
+        },
+        upper_range_deg: 0.0,
+        min_points: 5,
+    }
+}
+
+/// Hand least squares of −ln(−ln(i/(N+1))) on X_i for the given ranks (1-based) and values.
+fn hand_fit(points: &[(usize, f64)], n: usize) -> Gumbel {
+    let m = points.len() as f64;
+    let y: Vec<f64> = points
+        .iter()
+        .map(|(i, _)| -(-(*i as f64 / (n as f64 + 1.0)).ln()).ln())
+        .collect();
+    let xm = points.iter().map(|p| p.1).sum::<f64>() / m;
+    let ym = y.iter().sum::<f64>() / m;
+    let sxy: f64 = points
+        .iter()
+        .zip(&y)
+        .map(|(p, y)| (p.1 - xm) * (y - ym))
+        .sum();
+    let sxx: f64 = points.iter().map(|p| (p.1 - xm).powi(2)).sum();
+    let slope = sxy / sxx;
+    let a_hat = 1.0 / slope;
+    Gumbel {
+        b: xm - ym * a_hat,
+        a: a_hat * (1.0 - 0.64 / (n as f64).sqrt()),
+    }
+}
+
+#[test]
+fn runs_that_capsized_count_in_the_ranks_but_are_not_fitted() {
+    // 8 maxima below the stop angle and 2 stopped runs: the fit is on ranks 1..8 of N = 10
+    let below = [22.0, 25.0, 27.5, 31.0, 33.0, 36.0, 41.0, 48.0];
+    let mut s = below.to_vec();
+    s.extend([90.0, 90.0]);
+    let f = evaluate_condition(&s, &lsq_all(), &limits()).unwrap();
+    let hand = hand_fit(
+        &below
+            .iter()
+            .enumerate()
+            .map(|(i, x)| (i + 1, *x))
+            .collect::<Vec<_>>(),
+        10,
+    );
+    let g = f.fitted.gumbel().copied().unwrap();
+    assert!(
+        (g.a - hand.a).abs() < 1e-12 && (g.b - hand.b).abs() < 1e-12,
+        "{g:?} vs {hand:?}"
+    );
+    assert_eq!(f.p, capsize_probability(&g, 70.0, 2.0, 10).0);
+    // the value a stopped run reports does not matter
+    let mut s2 = below.to_vec();
+    s2.extend([120.0, 95.0]);
+    assert_eq!(evaluate_condition(&s2, &lsq_all(), &limits()).unwrap(), f);
+}
+
+#[test]
+fn conditions_that_never_rolled_have_zero_probability() {
+    let f = evaluate_condition(&[0.0, 0.0, 0.005, 0.0], &lsq_all(), &limits()).unwrap();
+    assert_eq!(f.fitted, Fitted::Zero);
+    assert_eq!((f.p, f.sd), (0.0, 0.0));
+    assert_eq!(f.fitted.exceedance(0.0, 2.0), 0.0);
+}
+
+#[test]
+fn too_few_distinct_maxima_below_the_stop_angle_are_empirical() {
+    // 8 of 10 capsized (≥ φ_c = 70 and at the stop angle), 2 distinct maxima below
+    let s = [30.0, 40.0, 90.0, 90.0, 90.0, 90.0, 90.0, 90.0, 90.0, 90.0];
+    let f = evaluate_condition(&s, &lsq_all(), &limits()).unwrap();
+    assert!(matches!(f.fitted, Fitted::Empirical(_)));
+    // P_Ds = 0.8; over D = 2 D_s: 1 − 0.2² = 0.96; sd = 2 · 0.2 · √(0.8 · 0.2 / 10)
+    assert!((f.p - 0.96).abs() < 1e-15, "{}", f.p);
+    assert!((f.sd - 0.4 * (0.016f64).sqrt()).abs() < 1e-15, "{}", f.sd);
+    // Q_c(35°): 9 of 10 maxima ≥ 35 → 1 − 0.1² = 0.99
+    assert!((f.fitted.exceedance(35.0, 2.0) - 0.99).abs() < 1e-15);
+    // three equal maxima below the stop angle are one distinct value: still empirical
+    let s = [20.0, 20.0, 20.0, 60.0, 90.0];
+    assert!(matches!(
+        evaluate_condition(&s, &lsq_all(), &limits())
+            .unwrap()
+            .fitted,
+        Fitted::Empirical(_)
+    ));
+    // the fit range counts: a window of 5° around the largest holds only two of them
+    let window = FitSettings {
+        upper_range_deg: 5.0,
+        min_points: 2,
+        ..lsq_all()
+    };
+    let s = [10.0, 20.0, 30.0, 40.0, 50.0, 52.0];
+    assert!(matches!(
+        evaluate_condition(&s, &window, &limits()).unwrap().fitted,
+        Fitted::Empirical(_)
+    ));
+    assert!(matches!(
+        evaluate_condition(&s, &lsq_all(), &limits())
+            .unwrap()
+            .fitted,
+        Fitted::Gumbel(_)
+    ));
+}
+
+#[test]
+fn an_empirical_source_is_refused_and_a_zero_source_scales_to_zero() {
+    let mut c = case_with(
+        [((0, 0, 1, 0), vec![30.0, 40.0, 90.0, 90.0, 90.0])]
+            .into_iter()
+            .collect(),
+    );
+    c.p = vec![vec![0.5], vec![0.5]];
+    assert_eq!(
+        c.evaluate().unwrap_err().empirical_source,
+        vec![((0, 0, 0, 0), 1)]
+    );
+    c.samples = [((0, 0, 1, 0), vec![0.0; 5])].into_iter().collect();
+    let r = c.evaluate().unwrap();
+    assert_eq!(r.exposure, 0.0);
+    assert!(r.conditions.iter().all(|x| x.fitted == Fitted::Zero));
+    assert_eq!(
+        r.conditions
+            .iter()
+            .filter(|x| x.scaled_from == Some(1))
+            .count(),
+        1
+    );
 }
 
 #[test]
