@@ -215,27 +215,102 @@ impl Reported for Output {
 /// One condition of the `Conditions` list.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Cond {
-    speed_kn: f64,
-    heading_deg: f64,
-    hs: f64,
-    tp: f64,
-    realisations: u64,
-    seaway: SeawayKind,
+    /// Speed, kn.
+    pub speed_kn: f64,
+    /// Heading μ, deg.
+    pub heading_deg: f64,
+    /// Hs (irregular) or H (regular), m.
+    pub hs: f64,
+    /// Tp (irregular) or T (regular), s.
+    pub tp: f64,
+    /// Realisations.
+    pub realisations: u64,
+    /// Seaway.
+    pub seaway: SeawayKind,
 }
 
-/// The typed input.
-pub struct Input {
+/// Everything a realisation needs besides its condition: the ship, the roll model, the seaway
+/// settings and the integration settings. Shared with the capsize-risk kind's simulated study.
+pub struct Simulator {
     ship: Ship,
     model: RollModel,
-    conditions: Vec<Cond>,
-    gamma: f64,
+    shape: SpectrumShape,
     components: usize,
     band: (f64, f64),
     seed: u64,
     settings: RunSettings,
-    series: (usize, u64, u64),
     gz_table: Vec<[f64; 4]>,
     curves: bool,
+}
+
+impl Simulator {
+    /// One realisation `r` (0-based) of condition `k`, seeded by (seed, `index`, `r`); with
+    /// `record`, the time series every that many steps and the midship wave beside it.
+    ///
+    /// # Errors
+    /// A condition the models refuse.
+    pub fn run(
+        &self,
+        index: u64,
+        k: &Cond,
+        r: u64,
+        record: Option<u64>,
+    ) -> Result<(RunResult, Vec<f64>), crate::models::ModelError> {
+        let cond = Condition::new(k.speed_kn, k.heading_deg)?;
+        let v = k.speed_kn * 1852.0 / 3600.0;
+        // exact at multiples of 90°: no effective wave in beam seas
+        let cos_mu = cond.cos_mu;
+        let seaway = match k.seaway {
+            SeawayKind::Regular => Seaway::regular(k.hs, k.tp, v, cos_mu)?,
+            SeawayKind::Irregular => {
+                let sea = SeaState::from_tp(k.hs, k.tp, self.shape)?;
+                Seaway::irregular(
+                    &sea,
+                    self.components,
+                    self.band,
+                    v,
+                    cos_mu,
+                    (self.seed, index, r),
+                )?
+            }
+        };
+        let length = self.ship.particulars().lpp;
+        let forcing = Forcing::new(&seaway, length, cos_mu, |x| {
+            self.ship.rao_parts(&cond, x.omega).roll_moment
+        });
+        let out = simulate(&self.model, &forcing, &self.settings, record)?;
+        let eta: Vec<f64> = out
+            .series
+            .iter()
+            .map(|s| {
+                crate::models::roll_sim::ramp(s.t, self.settings.ramp_s) * seaway.elevation(s.t)
+            })
+            .collect();
+        Ok((out, eta))
+    }
+
+    /// The time step, s.
+    pub fn dt(&self) -> f64 {
+        self.settings.dt
+    }
+
+    /// The natural roll period T_N, s.
+    pub fn roll_period(&self) -> f64 {
+        self.ship.roll_period()
+    }
+
+    /// The ship's calm-water GZ table (heel deg, GZ m, crest, trough) and whether it has the
+    /// crest and trough columns.
+    pub fn gz_table(&self) -> (&[[f64; 4]], bool) {
+        (&self.gz_table, self.curves)
+    }
+}
+
+/// The typed input.
+pub struct Input {
+    sim: Simulator,
+    conditions: Vec<Cond>,
+    series: (usize, u64, u64),
     vertical_prismatic: f64,
 }
 
@@ -446,6 +521,152 @@ fn integer(ctx: &ReadCtx<'_>, key: &str) -> Result<u64, Vec<Problem>> {
     Ok(x as u64)
 }
 
+/// Reads the ship, the seaway settings, the GZ curve and the roll equation of a simulation
+/// (docs/WORKBOOKS.md §6): everything but the conditions. The caller gives the risk threshold,
+/// the stop angle and the duration, whose keys differ between the kinds.
+///
+/// # Errors
+/// Every problem of those keys and of the `GZ curve` sheet, located.
+pub fn read_simulator(
+    ctx: &mut ReadCtx<'_>,
+    sheet: &str,
+    capsize: f64,
+    stop: f64,
+    duration_s: f64,
+) -> Result<Simulator, Vec<Problem>> {
+    // the excitation is the effective-slope moment whatever the ship keys say
+    for key in ["roll_model", "smith_factor", "spreading"] {
+        if matches!(ctx.params.origin(key), Some(Origin::Cell(..))) {
+            ctx.notes.log.push(format!("{key} does not apply to the roll simulation (the excitation is the effective-slope moment, long-crested)"));
+        }
+    }
+    ctx.params
+        .set("roll_model", Val::Word("slope"), Origin::Default);
+    let ship = read_ship(ctx, sheet)?;
+    let t_n = ship.roll_period();
+    let mut problems = Vec::new();
+    let dt = match ctx.params.num("time_step_s") {
+        Some(dt) if dt > t_n / 20.0 => {
+            problems.push(ctx.at(
+                "time_step_s",
+                format!("the time step {dt} s is above T_N/20 = {:.3} s", t_n / 20.0),
+            ));
+            dt
+        }
+        Some(dt) => dt,
+        None => (t_n / 100.0).min(0.05),
+    };
+    let (lo, hi) = (ctx.num("omega_low_factor")?, ctx.num("omega_high_factor")?);
+    if hi <= lo {
+        problems.push(ctx.at(
+            "omega_high_factor",
+            format!("omega_high_factor {hi} must exceed omega_low_factor {lo}"),
+        ));
+    }
+    let components = integer(ctx, "wave_components")?;
+    let seed = integer(ctx, "random_seed")?;
+    let gz = read_gz(ctx, stop);
+    let (table, curves) = match gz {
+        Ok(t) => t,
+        Err(p) => {
+            problems.extend(p);
+            return Err(problems);
+        }
+    };
+    let amplitude = ctx.params.num("gz_wave_amplitude_m");
+    let (gm_crest, gm_trough) = (ctx.params.num("gm_crest_m"), ctx.params.num("gm_trough_m"));
+    let gm = ship.particulars().gm;
+    let heel: Vec<f64> = table.iter().map(|r| r[0].to_radians()).collect();
+    let column = |j: usize| Pchip::new(heel.clone(), table.iter().map(|r| r[j]).collect());
+    let pchip = |j: usize| column(j).map_err(|e| vec![Problem::sheet("GZ curve", e.message)]);
+    let calm = pchip(1)?;
+    let wave = match (curves, gm_crest, gm_trough) {
+        (true, None, None) => WaveGz::Curves {
+            crest: pchip(2)?,
+            trough: pchip(3)?,
+        },
+        (false, Some(c), Some(t)) => WaveGz::Gm {
+            crest: c,
+            trough: t,
+        },
+        (false, None, None) => {
+            ctx.notes.log.push("the GZ curve has no crest and trough columns and gm_crest_m, gm_trough_m are blank: GZ does not vary in waves, so parametric roll and loss of stability on a crest are not modelled".into());
+            WaveGz::None
+        }
+        (true, _, _) => {
+            problems.push(ctx.at(
+                "gm_crest_m",
+                "give the crest and trough GZ columns or gm_crest_m and gm_trough_m, not both",
+            ));
+            WaveGz::None
+        }
+        (false, _, _) => {
+            problems.push(ctx.at(
+                "gm_crest_m",
+                "gm_crest_m and gm_trough_m go together: give both or neither",
+            ));
+            WaveGz::None
+        }
+    };
+    if !matches!(wave, WaveGz::None) && amplitude.is_none() {
+        problems.push(ctx.at(
+            "gz_wave_amplitude_m",
+            "the wave amplitude of the crest and trough GZ is needed with them",
+        ));
+    }
+    // the initial slope of the curve against GM
+    let slope = table.get(1).map(|r| r[1] / r[0].to_radians());
+    if let Some(s) = slope.filter(|s| (s / gm - 1.0).abs() > 0.1) {
+        ctx.notes.warnings.push(format!("GZ curve: the initial slope gz(φ_1)/φ_1 = {s:.3} m/rad differs from GM = {gm} m by more than 10 % (the inertia, the linearised RMS and T_N use GM)"));
+    }
+    if !problems.is_empty() {
+        return Err(problems);
+    }
+    let righting = Righting::new(
+        calm,
+        wave,
+        gm,
+        amplitude.unwrap_or(1.0),
+        ctx.num("gz_wave_clip")?,
+    )
+    .map_err(|e| vec![ctx.model(&e)])?;
+    // ζ_r = μ_r + ζ_hyd(ω_N): the hydrodynamic part at ω_e = ω_N (zero speed, beam seas)
+    let beam = Condition::new(0.0, 90.0).map_err(|e| vec![ctx.model(&e)])?;
+    let zeta_hyd = ship.rao_parts(&beam, 2.0 * PI / t_n).roll_hydro_damping / ship.b44_crit();
+    let zeta = ship.particulars().roll_added_damping + zeta_hyd;
+    let model = RollModel::new(
+        ship.displacement_kg() * G,
+        t_n,
+        zeta,
+        ctx.num("roll_damping_quadratic")?,
+        righting,
+    )
+    .map_err(|e| vec![ctx.model(&e)])?;
+    let settings = RunSettings {
+        dt,
+        ramp_s: (3.0 * t_n).max(60.0),
+        duration_s,
+        initial_roll_rad: ctx.num("initial_roll_deg")?.to_radians(),
+        capsize_rad: capsize.to_radians(),
+        stop_rad: stop.to_radians(),
+        reseed: 2000,
+    };
+    ctx.notes.log.push("the roll simulation covers roll resonance, parametric roll and loss of stability on a wave crest; it does not model surge, surf-riding, broaching, sway-roll coupling or wind (docs/models/roll_sim.md §6) [E]".into());
+    let shape =
+        SpectrumShape::new(ctx.num("gamma")?).map_err(|e| vec![ctx.at("gamma", e.message)])?;
+    Ok(Simulator {
+        ship,
+        model,
+        shape,
+        components: components as usize,
+        band: (lo, hi),
+        seed,
+        settings,
+        gz_table: table,
+        curves,
+    })
+}
+
 impl Kind for RollSimulation {
     type Input = Input;
     type Output = Output;
@@ -453,103 +674,21 @@ impl Kind for RollSimulation {
 
     fn read(ctx: &mut ReadCtx<'_>) -> Result<Input, Vec<Problem>> {
         let sheet = "Roll simulation";
-        // the excitation is the effective-slope moment whatever the ship keys say
-        for key in ["roll_model", "smith_factor", "spreading"] {
-            if matches!(ctx.params.origin(key), Some(Origin::Cell(..))) {
-                ctx.notes.log.push(format!("{key} does not apply to the roll simulation (the excitation is the effective-slope moment, long-crested)"));
-            }
-        }
-        ctx.params
-            .set("roll_model", Val::Word("slope"), Origin::Default);
-        let ship = read_ship(ctx, sheet)?;
-        let t_n = ship.roll_period();
-        let mut problems = Vec::new();
-        let dt = match ctx.params.num("time_step_s") {
-            Some(dt) if dt > t_n / 20.0 => {
-                problems.push(ctx.at(
-                    "time_step_s",
-                    format!("the time step {dt} s is above T_N/20 = {:.3} s", t_n / 20.0),
-                ));
-                dt
-            }
-            Some(dt) => dt,
-            None => (t_n / 100.0).min(0.05),
-        };
         let capsize = ctx.num("capsize_angle_deg")?;
         let stop = ctx
             .params
             .num("stop_angle_deg")
             .unwrap_or(capsize.max(90.0));
+        let mut problems = Vec::new();
         if stop < capsize {
             problems.push(ctx.at(
                 "stop_angle_deg",
                 format!("the stop angle {stop}° is below capsize_angle_deg {capsize}°"),
             ));
         }
-        let (lo, hi) = (ctx.num("omega_low_factor")?, ctx.num("omega_high_factor")?);
-        if hi <= lo {
-            problems.push(ctx.at(
-                "omega_high_factor",
-                format!("omega_high_factor {hi} must exceed omega_low_factor {lo}"),
-            ));
-        }
-        let components = integer(ctx, "wave_components")?;
-        let seed = integer(ctx, "random_seed")?;
+        let duration = ctx.num("duration_s")?;
+        let sim = read_simulator(ctx, sheet, capsize, stop, duration);
         let default_realisations = integer(ctx, "realisations")?;
-        let gz = read_gz(ctx, stop);
-        let (table, curves) = match gz {
-            Ok(t) => t,
-            Err(p) => {
-                problems.extend(p);
-                return Err(problems);
-            }
-        };
-        let amplitude = ctx.params.num("gz_wave_amplitude_m");
-        let (gm_crest, gm_trough) = (ctx.params.num("gm_crest_m"), ctx.params.num("gm_trough_m"));
-        let gm = ship.particulars().gm;
-        let heel: Vec<f64> = table.iter().map(|r| r[0].to_radians()).collect();
-        let column = |j: usize| Pchip::new(heel.clone(), table.iter().map(|r| r[j]).collect());
-        let pchip = |j: usize| column(j).map_err(|e| vec![Problem::sheet("GZ curve", e.message)]);
-        let calm = pchip(1)?;
-        let wave = match (curves, gm_crest, gm_trough) {
-            (true, None, None) => WaveGz::Curves {
-                crest: pchip(2)?,
-                trough: pchip(3)?,
-            },
-            (false, Some(c), Some(t)) => WaveGz::Gm {
-                crest: c,
-                trough: t,
-            },
-            (false, None, None) => {
-                ctx.notes.log.push("the GZ curve has no crest and trough columns and gm_crest_m, gm_trough_m are blank: GZ does not vary in waves, so parametric roll and loss of stability on a crest are not modelled".into());
-                WaveGz::None
-            }
-            (true, _, _) => {
-                problems.push(ctx.at(
-                    "gm_crest_m",
-                    "give the crest and trough GZ columns or gm_crest_m and gm_trough_m, not both",
-                ));
-                WaveGz::None
-            }
-            (false, _, _) => {
-                problems.push(ctx.at(
-                    "gm_crest_m",
-                    "gm_crest_m and gm_trough_m go together: give both or neither",
-                ));
-                WaveGz::None
-            }
-        };
-        if !matches!(wave, WaveGz::None) && amplitude.is_none() {
-            problems.push(ctx.at(
-                "gz_wave_amplitude_m",
-                "the wave amplitude of the crest and trough GZ is needed with them",
-            ));
-        }
-        // the initial slope of the curve against GM
-        let slope = table.get(1).map(|r| r[1] / r[0].to_radians());
-        if let Some(s) = slope.filter(|s| (s / gm - 1.0).abs() > 0.1) {
-            ctx.notes.warnings.push(format!("GZ curve: the initial slope gz(φ_1)/φ_1 = {s:.3} m/rad differs from GM = {gm} m by more than 10 % (the inertia, the linearised RMS and T_N use GM)"));
-        }
         let mut conditions = Vec::new();
         let (mut log, mut warnings) = (Vec::new(), Vec::new());
         for r in ctx.list("Conditions") {
@@ -609,6 +748,15 @@ impl Kind for RollSimulation {
                 "no conditions: give at least one row",
             ));
         }
+        let sim = match sim {
+            Ok(sim) if problems.is_empty() => sim,
+            Ok(_) => return Err(problems),
+            Err(p) => {
+                problems.extend(p);
+                return Err(problems);
+            }
+        };
+        let dt = sim.settings.dt;
         let series = (
             integer(ctx, "series_condition")? as usize,
             integer(ctx, "series_realisation")?,
@@ -617,62 +765,21 @@ impl Kind for RollSimulation {
                 None => (0.5 / dt).round().max(1.0) as u64,
             },
         );
-        let vertical_prismatic = ctx.params.num("vertical_prismatic_coefficient").unwrap_or(
-            ship.particulars().block_coefficient / ship.particulars().waterplane_coefficient,
-        );
-        if !problems.is_empty() {
-            return Err(problems);
-        }
-        let righting = Righting::new(
-            calm,
-            wave,
-            gm,
-            amplitude.unwrap_or(1.0),
-            ctx.num("gz_wave_clip")?,
-        )
-        .map_err(|e| vec![ctx.model(&e)])?;
-        // ζ_r = μ_r + ζ_hyd(ω_N): the hydrodynamic part at ω_e = ω_N (zero speed, beam seas)
-        let beam = Condition::new(0.0, 90.0).map_err(|e| vec![ctx.model(&e)])?;
-        let zeta_hyd = ship.rao_parts(&beam, 2.0 * PI / t_n).roll_hydro_damping / ship.b44_crit();
-        let zeta = ship.particulars().roll_added_damping + zeta_hyd;
-        let model = RollModel::new(
-            ship.displacement_kg() * G,
-            t_n,
-            zeta,
-            ctx.num("roll_damping_quadratic")?,
-            righting,
-        )
-        .map_err(|e| vec![ctx.model(&e)])?;
-        let settings = RunSettings {
-            dt,
-            ramp_s: (3.0 * t_n).max(60.0),
-            duration_s: ctx.num("duration_s")?,
-            initial_roll_rad: ctx.num("initial_roll_deg")?.to_radians(),
-            capsize_rad: capsize.to_radians(),
-            stop_rad: stop.to_radians(),
-            reseed: 2000,
-        };
-        ctx.notes.log.push("the roll simulation covers roll resonance, parametric roll and loss of stability on a wave crest; it does not model surge, surf-riding, broaching, sway-roll coupling or wind (docs/models/roll_sim.md §6) [E]".into());
+        let particulars = sim.ship.particulars();
+        let vertical_prismatic = ctx
+            .params
+            .num("vertical_prismatic_coefficient")
+            .unwrap_or(particulars.block_coefficient / particulars.waterplane_coefficient);
         Ok(Input {
-            ship,
-            model,
+            sim,
             conditions,
-            gamma: ctx.num("gamma")?,
-            components: components as usize,
-            band: (lo, hi),
-            seed,
-            settings,
             series,
-            gz_table: table,
-            curves,
             vertical_prismatic,
         })
     }
 
     fn compute(input: &Input, notes: &mut Notes) -> Result<Output, Vec<Problem>> {
         let fail = |e: crate::models::ModelError| vec![Problem::general(e.to_string())];
-        let shape = SpectrumShape::new(input.gamma).map_err(fail)?;
-        let length = input.ship.particulars().lpp;
         // every (condition, realisation), each from its own seed: the order of the results
         // does not depend on the threads
         let jobs: Vec<(usize, u64)> = input
@@ -682,24 +789,12 @@ impl Kind for RollSimulation {
             .flat_map(|(c, k)| (0..k.realisations).map(move |r| (c, r)))
             .collect();
         let (sc, sr, every) = input.series;
-        let run = |&(c, r): &(usize, u64)| -> Result<(usize, u64, RunResult, Vec<f64>), crate::models::ModelError> {
-            let k = &input.conditions[c];
-            let cond = Condition::new(k.speed_kn, k.heading_deg)?;
-            let v = k.speed_kn * 1852.0 / 3600.0;
-            // exact at multiples of 90°: no effective wave in beam seas
-            let cos_mu = cond.cos_mu;
-            let seaway = match k.seaway {
-                SeawayKind::Regular => Seaway::regular(k.hs, k.tp, v, cos_mu)?,
-                SeawayKind::Irregular => {
-                    let sea = SeaState::from_tp(k.hs, k.tp, shape)?;
-                    Seaway::irregular(&sea, input.components, input.band, v, cos_mu, (input.seed, c as u64, r))?
-                }
-            };
-            let forcing = Forcing::new(&seaway, length, cos_mu, |x| input.ship.rao_parts(&cond, x.omega).roll_moment);
+        let sim = &input.sim;
+        let shape = sim.shape;
+        let run = |&(c, r): &(usize, u64)| {
             let record = (c + 1 == sc && r + 1 == sr).then_some(every);
-            let out = simulate(&input.model, &forcing, &input.settings, record)?;
-            let eta: Vec<f64> = out.series.iter().map(|s| crate::models::roll_sim::ramp(s.t, input.settings.ramp_s) * seaway.elevation(s.t)).collect();
-            Ok((c, r, out, eta))
+            sim.run(c as u64, &input.conditions[c], r, record)
+                .map(|(out, eta)| (c, r, out, eta))
         };
         let done: Vec<_> = jobs
             .par_iter()
@@ -737,23 +832,23 @@ impl Kind for RollSimulation {
                 }
                 let cond = Condition::new(k.speed_kn, k.heading_deg)?;
                 let sea = SeaState::from_tp(k.hs, k.tp, shape)?;
-                let band = (input.band.0 * sea.omega_p(), input.band.1 * sea.omega_p());
+                let band = (sim.band.0 * sea.omega_p(), sim.band.1 * sea.omega_p());
                 let v = k.speed_kn * 1852.0 / 3600.0;
-                let lin = linear_rms(&input.model, &sea, band, 2001, v, cond.cos_mu, |w, _, _| {
-                    input.ship.rao_parts(&cond, w).roll_moment
+                let lin = linear_rms(&sim.model, &sea, band, 2001, v, cond.cos_mu, |w, _, _| {
+                    sim.ship.rao_parts(&cond, w).roll_moment
                 })?;
                 let slope: f64 = {
                     let grid = crate::models::waves::Grid::simpson(band.0, band.1, 2001)?;
-                    let mu_r = input.ship.particulars().roll_added_damping;
+                    let mu_r = sim.ship.particulars().roll_added_damping;
                     grid.omega
                         .iter()
                         .zip(&grid.weight)
                         .map(|(w, wt)| {
                             wt * sea.density(*w)
-                                * input
+                                * sim
                                     .ship
                                     .rao_parts(&cond, *w)
-                                    .assemble(&input.ship, mu_r, 0.0)
+                                    .assemble(&sim.ship, mu_r, 0.0)
                                     .roll
                                     .norm_sqr()
                         })
@@ -765,8 +860,8 @@ impl Kind for RollSimulation {
             .collect::<Result<_, crate::models::ModelError>>()
             .map_err(fail)?;
         let calm = Pchip::new(
-            input.gz_table.iter().map(|r| r[0].to_radians()).collect(),
-            input.gz_table.iter().map(|r| r[1]).collect(),
+            sim.gz_table.iter().map(|r| r[0].to_radians()).collect(),
+            sim.gz_table.iter().map(|r| r[1]).collect(),
         )
         .map_err(fail)?;
         let gz = gz_criteria(&calm, input.vertical_prismatic);
@@ -774,8 +869,8 @@ impl Kind for RollSimulation {
             notes.log.push("the GZ curve ends before 90° and before GZ vanishes: the criteria that need the rest are not available".into());
         }
         Ok(Output {
-            zeta: input.model.zeta(),
-            roll_period: input.ship.roll_period(),
+            zeta: sim.model.zeta(),
+            roll_period: sim.ship.roll_period(),
             runs,
             linear,
             gz,
@@ -913,10 +1008,11 @@ impl Kind for RollSimulation {
             anchor: (1, 6),
         };
         // without crest and trough columns the three curves are the calm-water one
-        let gz_rows: Vec<[f64; 4]> = if input.curves {
-            input.gz_table.clone()
+        let gz_rows: Vec<[f64; 4]> = if input.sim.curves {
+            input.sim.gz_table.clone()
         } else {
             input
+                .sim
                 .gz_table
                 .iter()
                 .map(|r| [r[0], r[1], r[1], r[1]])
