@@ -47,7 +47,16 @@ fn texts(rows: &[[&str; 4]]) -> Vec<Vec<Out>> {
         .collect()
 }
 
+/// Writes a workbook; with command-line arguments only those whose name contains one of them
+/// (`cargo run --example make_workbooks -- simulated` writes the simulated capsize study only).
 fn write(name: &str, sheets: &[SheetOut]) -> Res<()> {
+    let only: Vec<String> = std::env::args().skip(1).collect();
+    if !only.is_empty() && !only.iter().any(|o| name.contains(o.as_str())) {
+        return Ok(());
+    }
+    if let Some(dir) = Path::new(name).parent() {
+        std::fs::create_dir_all(dir)?;
+    }
     save(Path::new(name), sheets)?;
     eprintln!("wrote {name}");
     Ok(())
@@ -294,6 +303,117 @@ fn main() -> Res<()> {
         )],
     )?;
     write("workbooks/roll_simulation_frigate.xlsx", &sheets)?;
+
+    // Capsize risk from the ship's own simulations, reduced to run in seconds (docs/WORKBOOKS.md
+    // §5): one speed, three heading bins, the four Bales Tp columns around the roll resonance
+    // and five of their Hs rows, 5 (10 above P = 1e-3) realisations of 100 components at
+    // dt = 0.1 s.
+    let mut sheets = capsize_simulated_base()?;
+    set_value(
+        &mut sheets,
+        "Capsize risk",
+        "realisations",
+        Out::Number(5.0),
+    )?;
+    set_value(
+        &mut sheets,
+        "Capsize risk",
+        "realisations_high",
+        Out::Number(10.0),
+    )?;
+    set_value(
+        &mut sheets,
+        "Roll model",
+        "wave_components",
+        Out::Number(100.0),
+    )?;
+    set_value(&mut sheets, "Roll model", "time_step_s", Out::Number(0.1))?;
+    rows_below(&mut sheets, "Speeds", "speed_kn", &numbers(&[&[17.0, 1.0]]))?;
+    rows_below(
+        &mut sheets,
+        "Headings",
+        "heading_deg",
+        &numbers(&[&[0.0, 0.25], &[90.0, 0.5], &[180.0, 0.25]]),
+    )?;
+    let (tp, hs) = ([12.4, 13.9, 15.0, 16.4], [4.5, 6.5, 8.5, 10.5, 12.5]);
+    set_scatter(&mut sheets, &tp, &hs)?;
+    write("workbooks/capsize_risk_frigate_simulated.xlsx", &sheets)?;
+
+    // The study as it was run: three speeds, 13 headings (end bins at 3.75° and 176.25°), the
+    // Bales scattergram, 10 (20) realisations of 30 minutes with 200 components at 0.05 s.
+    let sheets = capsize_simulated_base()?;
+    write("workbooks/studies/capsize_risk_frigate_full.xlsx", &sheets)?;
+    Ok(())
+}
+
+/// The capsize-risk template with samples_source = simulate and no sample rows.
+fn capsize_simulated_base() -> Res<Vec<SheetOut>> {
+    let mut sheets = by_name("capsize-risk").ok_or("capsize-risk")?.template();
+    set_value(
+        &mut sheets,
+        "Capsize risk",
+        "samples_source",
+        Out::Text("simulate".into()),
+    )?;
+    rows_below(&mut sheets, "Samples", "speed_kn", &[])?;
+    Ok(sheets)
+}
+
+fn numbers(rows: &[&[f64]]) -> Vec<Vec<Out>> {
+    rows.iter()
+        .map(|r| r.iter().map(|x| Out::Number(*x)).collect())
+        .collect()
+}
+
+/// Replaces the scatter of `Scatter diag.` by the Bales counts of the given Tp columns and Hs
+/// rows.
+fn set_scatter(sheets: &mut [SheetOut], tp: &[f64], hs: &[f64]) -> Res<()> {
+    let (periods, rows, values) = seakeep::kinds::schema::parse_csv_matrix(include_str!(
+        "../data/bales_north_atlantic_tp.csv"
+    ));
+    let s = sheets
+        .iter_mut()
+        .find(|s| s.name == "Scatter diag.")
+        .ok_or("no scatter sheet")?;
+    let corner = s
+        .cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text("Hs \\ Tp".into()))
+        .map(|(r, _, _)| *r)
+        .ok_or("no corner")?;
+    s.cells.retain(|(r, _, _)| *r < corner);
+    s.put(corner, 0, CellOut::new("Hs \\ Tp", Fill::Input).bold());
+    for (j, t) in tp.iter().enumerate() {
+        s.put(corner, 1 + j as u16, CellOut::new(*t, Fill::Input).bold());
+    }
+    for (i, h) in hs.iter().enumerate() {
+        let k = rows.iter().position(|x| x == h).ok_or("no such Hs row")?;
+        s.put(
+            corner + 1 + i as u32,
+            0,
+            CellOut::new(*h, Fill::Input).bold(),
+        );
+        for (j, t) in tp.iter().enumerate() {
+            let l = periods
+                .iter()
+                .position(|x| x == t)
+                .ok_or("no such Tp column")?;
+            let v = values[k].get(l).copied().unwrap_or(0.0);
+            s.put(
+                corner + 1 + i as u32,
+                1 + j as u16,
+                CellOut::new(v, Fill::Input),
+            );
+        }
+    }
+    s.put(
+        0,
+        3,
+        CellOut::new(
+            "Reduced: the Bales (1981) counts of the Tp columns 12.4–16.4 s and the Hs rows 4.5–12.5 m only",
+            Fill::Guidance,
+        ),
+    );
     Ok(())
 }
 

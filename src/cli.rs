@@ -47,6 +47,10 @@ enum Command {
         /// Write the JSON document to FILE, or to stdout with '-'.
         #[arg(long, value_name = "FILE|-")]
         json: Option<String>,
+        /// capsize-risk with samples_source = simulate: also write the simulated maxima as a
+        /// CSV in the --samples format (one run, not a batch).
+        #[arg(long, value_name = "FILE.csv")]
+        samples_out: Option<PathBuf>,
         /// Print only errors: no warnings, no "wrote" lines (warnings stay in the Log sheet and the JSON).
         #[arg(long)]
         quiet: bool,
@@ -132,6 +136,17 @@ impl Progress {
             }
             b.set_draw_target(indicatif::ProgressDrawTarget::stderr());
             b.enable_steady_tick(std::time::Duration::from_millis(120));
+            // a simulated study reports its progress: columns done / to do, runs, capsizes
+            let base = b.message();
+            while !s.load(std::sync::atomic::Ordering::Relaxed) {
+                if let Some(st) = kinds::progress::status() {
+                    b.set_message(format!(
+                        "{base}: {}/{} scatter columns, {} simulations, {} capsized",
+                        st.done, st.total, st.runs, st.capsizes
+                    ));
+                }
+                std::thread::sleep(std::time::Duration::from_millis(200));
+            }
         });
         Some(Self {
             bar,
@@ -179,6 +194,8 @@ struct RunArgs<'a> {
     input: &'a Path,
     output: Option<&'a Path>,
     json: Option<&'a str>,
+    /// `--samples-out`: the simulated samples as CSV.
+    samples_out: Option<&'a Path>,
     quiet: bool,
     side: Vec<(&'static str, PathBuf)>,
     write: bool,
@@ -384,12 +401,17 @@ pub fn main() -> ExitCode {
             recursive,
             jobs,
             shard,
+            samples_out,
         } => {
             let batch = inputs.len() > 1
                 || inputs.iter().any(|p| p.is_dir())
                 || recursive
                 || jobs.is_some()
                 || shard.is_some();
+            if batch && samples_out.is_some() {
+                eprintln!("error: --samples-out writes the samples of one run, not of a batch; nothing was written");
+                return ExitCode::from(2);
+            }
             if batch {
                 return batch_run(&BatchArgs {
                     inputs: &inputs,
@@ -409,6 +431,7 @@ pub fn main() -> ExitCode {
                 input,
                 output: output.as_deref(),
                 json: json.as_deref(),
+                samples_out: samples_out.as_deref(),
                 quiet,
                 side,
                 write: true,
@@ -418,6 +441,7 @@ pub fn main() -> ExitCode {
             input: &input,
             output: None,
             json: json.as_deref(),
+            samples_out: None,
             quiet,
             side,
             write: false,
@@ -493,6 +517,7 @@ fn check_outputs(
     inputs: &[&Path],
     out_path: Option<&Path>,
     json: Option<&str>,
+    samples_out: Option<&Path>,
 ) -> Result<(), Failure> {
     let json_path = json.filter(|j| *j != "-").map(Path::new);
     let refused = |option: &str, e: CommitError| match e {
@@ -506,7 +531,14 @@ fn check_outputs(
     if let Some(j) = json_path {
         OutputSet::check_paths(inputs, &[j]).map_err(|e| refused("--json", e))?;
     }
-    let outputs: Vec<&Path> = out_path.into_iter().chain(json_path).collect();
+    if let Some(c) = samples_out {
+        OutputSet::check_paths(inputs, &[c]).map_err(|e| refused("--samples-out", e))?;
+    }
+    let outputs: Vec<&Path> = out_path
+        .into_iter()
+        .chain(json_path)
+        .chain(samples_out)
+        .collect();
     OutputSet::check_paths(&[], &outputs).map_err(|e| refused("--json", e))
 }
 
@@ -524,6 +556,7 @@ fn commit_outputs(
     workbook: Option<(&Path, Vec<u8>)>,
     json: Option<&str>,
     doc: Option<&J>,
+    extra: Option<(&Path, Vec<u8>)>,
 ) -> Result<(), String> {
     let text = match (json, doc) {
         (Some(_), Some(doc)) => {
@@ -537,6 +570,9 @@ fn commit_outputs(
     }
     if let (Some(j), Some(t)) = (json.filter(|j| *j != "-"), &text) {
         set.add(PathBuf::from(j), t.clone());
+    }
+    if let Some((p, bytes)) = extra {
+        set.add(p.to_path_buf(), bytes);
     }
     set.commit().map_err(|e| e.to_string())?;
     if let (Some("-"), Some(t)) = (json, &text) {
@@ -555,7 +591,7 @@ fn execute(
     } else {
         None
     };
-    check_outputs(inputs, out_path.as_deref(), a.json)?;
+    check_outputs(inputs, out_path.as_deref(), a.json, a.samples_out)?;
     let input = a
         .side
         .iter()
@@ -602,7 +638,7 @@ fn run(a: &RunArgs<'_>) -> ExitCode {
                 a.input.display()
             );
             let doc = crate::api::Problems::Invalid { kind, problems }.to_json(a.input);
-            if let Err(e) = commit_outputs(&inputs, None, a.json, Some(&doc)) {
+            if let Err(e) = commit_outputs(&inputs, None, a.json, Some(&doc), None) {
                 eprintln!("error: {e}");
                 return ExitCode::from(1);
             }
@@ -633,6 +669,17 @@ fn succeeded(
             eprintln!("warning: {w}");
         }
     }
+    // the simulated samples, when asked for, before anything is written
+    let samples = match a.samples_out {
+        Some(p) => match result.tables.iter().find(|t| t.name == "simulated_samples") {
+            Some(t) => Some((p, t.to_csv().into_bytes())),
+            None => {
+                eprintln!("error: --samples-out: {} simulated no samples (capsize-risk with samples_source = simulate does); nothing was written", a.input.display());
+                return ExitCode::from(2);
+            }
+        },
+        None => None,
+    };
     // the JSON document only when asked for
     let doc = a.json.map(|_| d.json());
     let workbook = match path {
@@ -669,7 +716,7 @@ fn succeeded(
             return ExitCode::from(1);
         }
     }
-    if let Err(e) = commit_outputs(inputs, workbook, a.json, doc.as_ref()) {
+    if let Err(e) = commit_outputs(inputs, workbook, a.json, doc.as_ref(), samples) {
         for d in &created {
             let _ = std::fs::remove_dir(d);
         }
@@ -688,6 +735,9 @@ fn succeeded(
         }
         if let Some(j) = a.json.filter(|j| *j != "-") {
             eprintln!("wrote {j}");
+        }
+        if let Some(p) = a.samples_out {
+            eprintln!("wrote {}", p.display());
         }
         for key in &result.headline {
             if let Some(e) = result.results.iter().find(|r| &r.key == key) {

@@ -5,6 +5,7 @@ use super::driver::{
     num, table, text, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
     SideInput, SideMode,
 };
+use super::roll_simulation::{read_simulator, Cond as RollCond, SeawayKind, Simulator};
 use super::scatter::{normalise_list, normalise_matrix};
 use super::schema::{
     self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
@@ -13,6 +14,7 @@ use super::schema::{
 use super::ship::p;
 use super::types::{KindInfo, TCell, Table};
 use super::words::Word;
+use crate::models::capsize::evaluate_condition;
 use crate::models::capsize::{
     ConditionRisk, FitMethod, FitSettings, Fitted, Gumbel, Key, Risk, RiskCase,
 };
@@ -21,6 +23,7 @@ use crate::workbook::problem::ok_unless;
 use crate::workbook::tables::PeriodKind;
 use crate::workbook::write::{CellOut, ChartKind, Fill, Out, SheetOut};
 use crate::workbook::Problem;
+use rayon::prelude::*;
 use std::collections::BTreeMap;
 
 /// The models the kind calls.
@@ -55,6 +58,11 @@ const ROWS: &[Row] = &[
     p("simulation_duration_h", "duration of each simulation D_s", "h", POS, D::Num(0.5), X::Num(0.5), "30-minute simulations"),
     p("exposure_duration_h", "exposure duration D", "h", POS, D::Num(1.0), X::Num(1.0), "hourly risk"),
     p("fraction_at_sea", "fraction of the year at sea", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Num(0.33), X::Num(0.33), ""),
+    Row::Section("Samples"),
+    p("samples_source", "where the maxima come from", "sheet|simulate", Ty::Word(SamplesSource::WORDS), D::Word("sheet"), X::Text("sheet"), "sheet: the Samples sheet or --samples; simulate: the study of docs/models/capsize.md §7 with the Roll model and GZ curve sheets"),
+    p("realisations", "realisations per simulated condition (simulate)", "—", Ty::Number(Bound::Incl(3.0), Bound::Incl(10000.0)), D::Num(10.0), X::Num(10.0), "an integer ≥ 3"),
+    p("realisations_high", "realisations where P(C_D | c) > 1e-3 (simulate)", "—", Ty::Number(Bound::Incl(3.0), Bound::Incl(10000.0)), D::Num(20.0), X::Num(20.0), "an integer ≥ realisations"),
+    p("risk_floor", "go down the Hs rows while P(C_D | c) ≥ this (simulate)", "—", Ty::Number(Bound::Excl(0.0), Bound::Excl(1.0)), D::Num(1e-6), X::Num(1e-6), "the first Hs below it is simulated and scaled to the lower ones"),
     Row::Section("Gumbel fit"),
     p("fit_upper_range_deg", "fit the samples within this range of the largest (0 = all)", "deg", Ty::Number(Bound::Incl(0.0), Bound::Open), D::Num(30.0), X::Num(30.0), "lsq-study"),
     p("fit_min_points", "fit at least this many samples", "—", Ty::Number(Bound::Incl(3.0), Bound::Open), D::Num(5.0), X::Num(5.0), "an integer ≥ 3"),
@@ -144,12 +152,38 @@ const SHEETS: &[SheetSpec] = &[
     },
     SheetSpec {
         name: "Samples",
-        required: true,
+        required: false,
         guidance: &["One row per simulation: its condition and its largest |roll| (deg). A capsized run reports at least the simulator's stop angle. --samples FILE.csv replaces this sheet."],
         content: Content::List(SAMPLES),
     },
+    SheetSpec {
+        name: "Roll model",
+        required: false,
+        guidance: &[
+            "Only with samples_source = simulate: the ship and the roll simulation of docs/WORKBOOKS.md §6 (the roll-simulation kind's keys but its duration, φ_c, stop angle and realisations, which are this kind's).",
+            "Heading μ: 0° following seas, 90° beam seas (waves from starboard), 180° head seas.",
+            schema::COLOUR_GUIDE,
+        ],
+        content: Content::Params(super::roll_simulation::ROLL_MODEL_ROWS, None),
+    },
+    SheetSpec {
+        name: "GZ curve",
+        required: false,
+        guidance: &["Only with samples_source = simulate: righting arm GZ (m) against heel (deg), from 0 to at least the stop angle. The template's curve is ILLUSTRATIVE (docs/WORKBOOKS.md §6): replace it with the ship's hydrostatics."],
+        content: Content::List(super::roll_simulation::GZ),
+    },
     schema::FORMULAS_SHEET,
 ];
+
+/// Where the maxima come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SamplesSource {
+    /// The `Samples` sheet or a `--samples` CSV.
+    Sheet,
+    /// Simulated here with the roll simulation (docs/models/capsize.md §7).
+    Simulate,
+}
+words!(SamplesSource { "sheet" => SamplesSource::Sheet, "simulate" => SamplesSource::Simulate });
 
 /// The fit method word of `gumbel_fit`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -169,6 +203,8 @@ const RESULTS: &[R] = &[
     R::new("capsize_probability_annual", "annual capsize probability", "—", Fmt::Probability, |o| Some(o.risk.annual)),
     R::new("n_conditions_fitted", "conditions with a Gumbel fit", "—", Fmt::Count, |o| Some(o.n_fitted as f64)),
     R::new("n_conditions_scaled", "conditions scaled from a higher simulated Hs", "—", Fmt::Count, |o| Some((o.risk.conditions.len() - o.n_fitted) as f64)),
+    R::new("n_simulations", "simulations run (samples_source = simulate)", "—", Fmt::Count, |o| o.simulated.as_ref().map(|s| s.len() as f64)).if_missing("samples_source = sheet: nothing simulated"),
+    R::new("n_simulated_capsizes", "simulations that capsized (samples_source = simulate)", "—", Fmt::Count, |o| o.simulated.as_ref().map(|s| s.iter().filter(|x| x.capsized).count() as f64)).if_missing("samples_source = sheet: nothing simulated"),
     R::new("most_likely_coverage", "share of the risk in the most_likely table", "—", Fmt::Real, |o| o.given(o.top.iter().map(|c| c.weight * c.p_capsize).sum())),
 ];
 
@@ -447,6 +483,31 @@ fn read_csv(
 /// The typed input.
 pub struct Input {
     case: RiskCase,
+    study: Option<Study>,
+}
+
+/// The simulated study of `samples_source = simulate` (docs/models/capsize.md §7).
+pub struct Study {
+    sim: Simulator,
+    plan: StudyPlan,
+}
+
+/// P(C_D | c) above which a simulated condition is topped up to `realisations_high`.
+pub const TOP_UP_ABOVE: f64 = 1e-3;
+
+/// One simulation of the study.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Simulated {
+    /// The condition.
+    pub key: Key,
+    /// The heading simulated (the bin's centre), deg.
+    pub heading_deg: f64,
+    /// Realisation, 0-based.
+    pub realisation: u64,
+    /// Largest |roll|, deg (at least the stop angle when it capsized).
+    pub max_roll_deg: f64,
+    /// Whether it capsized.
+    pub capsized: bool,
 }
 
 /// The models' output.
@@ -454,6 +515,8 @@ pub struct Output {
     risk: Risk,
     n_fitted: usize,
     top: Vec<ConditionRisk>,
+    /// The simulations of a simulated study, in condition then realisation order.
+    simulated: Option<Vec<Simulated>>,
 }
 
 impl Output {
@@ -563,6 +626,253 @@ fn fit_settings(ctx: &ReadCtx<'_>) -> Result<FitSettings, Vec<Problem>> {
     })
 }
 
+/// The heading each bin is simulated at: the centre (lo + hi)/2 of its bin, the interior bins
+/// reaching half way to their neighbours and the end bins from their heading to half way
+/// (3.75° and 176.25° for the study's 0–180° in 15°).
+fn bin_centres(h: &[(f64, f64)]) -> Vec<f64> {
+    let n = h.len();
+    (0..n)
+        .map(|i| {
+            if n < 2 {
+                return h[i].0;
+            }
+            let lo = if i == 0 {
+                h[0].0
+            } else {
+                (h[i - 1].0 + h[i].0) / 2.0
+            };
+            let hi = if i == n - 1 {
+                h[n - 1].0
+            } else {
+                (h[i].0 + h[i + 1].0) / 2.0
+            };
+            (lo + hi) / 2.0
+        })
+        .collect()
+}
+
+/// An integer key of the study.
+fn study_integer(ctx: &ReadCtx<'_>, key: &str) -> Result<u64, Vec<Problem>> {
+    let x = ctx.num(key)?;
+    if x.fract() != 0.0 {
+        return Err(vec![
+            ctx.at(key, format!("'{key}' must be a whole number, found {x}"))
+        ]);
+    }
+    Ok(x as u64)
+}
+
+/// Reads the simulated study: the `Roll model` and `GZ curve` sheets and the study keys.
+fn read_study(
+    ctx: &mut ReadCtx<'_>,
+    headings: &[(f64, f64)],
+    capsize: f64,
+    stop: f64,
+    simulation_h: f64,
+) -> Result<Study, Vec<Problem>> {
+    if ctx.side_file("samples").is_some() {
+        return Err(vec![ctx.at(
+            "samples_source",
+            "--samples together with samples_source = simulate: give one source of maxima (set samples_source = sheet to read the file)",
+        )]);
+    }
+    let missing: Vec<&str> = ["Roll model", "GZ curve"]
+        .into_iter()
+        .filter(|s| ctx.book.sheet(s).is_none())
+        .collect();
+    if !missing.is_empty() {
+        return Err(vec![ctx.at(
+            "samples_source",
+            format!(
+                "samples_source = simulate needs the sheet(s) {} (the template has them)",
+                missing
+                    .iter()
+                    .map(|s| format!("'{s}'"))
+                    .collect::<Vec<_>>()
+                    .join(" and ")
+            ),
+        )]);
+    }
+    if ctx
+        .book
+        .sheet("Samples")
+        .is_some_and(|_| !ctx.list("Samples").is_empty())
+    {
+        ctx.notes.log.push("samples_source = simulate: the rows of the Samples sheet are not used (the simulated ones are in simulated_samples)".into());
+    }
+    let realisations = study_integer(ctx, "realisations")?;
+    let realisations_high = study_integer(ctx, "realisations_high")?;
+    if realisations_high < realisations {
+        return Err(vec![ctx.at(
+            "realisations_high",
+            format!("realisations_high {realisations_high} is below realisations {realisations}"),
+        )]);
+    }
+    let sim = read_simulator(ctx, "Roll model", capsize, stop, simulation_h * 3600.0)?;
+    Ok(Study {
+        sim,
+        plan: StudyPlan {
+            realisations,
+            realisations_high,
+            risk_floor: ctx.num("risk_floor")?,
+            simulated_heading: bin_centres(headings),
+        },
+    })
+}
+
+/// How the adaptive study chooses its simulations (docs/models/capsize.md §7).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyPlan {
+    /// Realisations of every simulated condition.
+    pub realisations: u64,
+    /// Realisations where P(C_D | c) > [`TOP_UP_ABOVE`].
+    pub realisations_high: u64,
+    /// Go down the Hs rows of a column while P(C_D | c) is at least this.
+    pub risk_floor: f64,
+    /// The heading each bin is simulated at, by heading index.
+    pub simulated_heading: Vec<f64>,
+}
+
+/// The adaptive study (docs/models/capsize.md §7) with any simulator: for every (speed,
+/// heading bin, Tp column) with probability, the Hs rows of the column with probability from
+/// the largest down — `realisations` runs, topped up to `realisations_high` when P(C_D | c) >
+/// 1e-3 — while P(C_D | c) ≥ `risk_floor`; the first Hs below the floor is the last simulated
+/// (an empirical condition is not a scaling source, so the study goes on below one).
+/// `run(key, from, to)` gives realisations `from..to` of a condition as (largest |roll| in deg,
+/// capsized). Columns run in parallel and are collected in order, so with a simulator whose
+/// realisations do not depend on the threads, neither do the samples.
+///
+/// # Errors
+/// The condition whose simulation or fit failed, with the message.
+pub fn adaptive_study<F>(
+    case: &RiskCase,
+    plan: &StudyPlan,
+    run: F,
+) -> Result<Vec<Simulated>, (Key, String)>
+where
+    F: Fn(Key, u64, u64) -> Result<Vec<(f64, bool)>, String> + Sync,
+{
+    let (nh, nhs, ntp) = (case.headings.len(), case.hs.len(), case.tp.len());
+    let columns: Vec<(usize, usize, usize)> = (0..case.speeds.len())
+        .flat_map(|iv| (0..nh).flat_map(move |ih| (0..ntp).map(move |l| (iv, ih, l))))
+        .filter(|&(iv, ih, l)| {
+            case.speeds[iv].1 > 0.0
+                && case.headings[ih].1 > 0.0
+                && (0..nhs).any(|k| case.p[k][l] > 0.0)
+        })
+        .collect();
+    let lim = case.limits();
+    crate::kinds::progress::start(columns.len() as u64);
+    let column = |&(iv, ih, l): &(usize, usize, usize)| -> Result<Vec<Simulated>, (Key, String)> {
+        let mut out = Vec::new();
+        for k in (0..nhs).rev().filter(|k| case.p[*k][l] > 0.0) {
+            let key = (iv, ih, k, l);
+            let batch = |from: u64, to: u64| -> Result<Vec<Simulated>, (Key, String)> {
+                let runs = run(key, from, to).map_err(|m| (key, m))?;
+                let capsizes = runs.iter().filter(|x| x.1).count() as u64;
+                crate::kinds::progress::ran(runs.len() as u64, capsizes);
+                Ok(runs
+                    .into_iter()
+                    .zip(from..)
+                    .map(|((max_roll_deg, capsized), realisation)| Simulated {
+                        key,
+                        heading_deg: plan.simulated_heading[ih],
+                        realisation,
+                        max_roll_deg,
+                        capsized,
+                    })
+                    .collect())
+            };
+            let fit_of = |runs: &[Simulated]| {
+                let maxima: Vec<f64> = runs.iter().map(|x| x.max_roll_deg).collect();
+                evaluate_condition(&maxima, &case.fit, &lim).map_err(|e| (key, e.message))
+            };
+            let mut runs = batch(0, plan.realisations)?;
+            let mut fit = fit_of(&runs)?;
+            if fit.p > TOP_UP_ABOVE && plan.realisations_high > plan.realisations {
+                runs.extend(batch(plan.realisations, plan.realisations_high)?);
+                fit = fit_of(&runs)?;
+            }
+            out.extend(runs);
+            if fit.p < plan.risk_floor && !matches!(fit.fitted, Fitted::Empirical(_)) {
+                break;
+            }
+        }
+        crate::kinds::progress::part_done();
+        Ok(out)
+    };
+    let done: Result<Vec<Vec<Simulated>>, (Key, String)> = columns.par_iter().map(column).collect();
+    crate::kinds::progress::finish();
+    done.map(|v| v.into_iter().flatten().collect())
+}
+
+/// The study with the roll simulation: realisation r of condition (i, j, k, l) seeded by
+/// (random_seed, ((i n_heading + j) n_hs + k) n_tp + l, r), realisations in parallel.
+fn simulate_study(case: &RiskCase, st: &Study) -> Result<Vec<Simulated>, Vec<Problem>> {
+    let (nh, nhs, ntp) = (case.headings.len(), case.hs.len(), case.tp.len());
+    let run = |(iv, ih, k, l): Key, from: u64, to: u64| {
+        let index = (((iv * nh + ih) * nhs + k) * ntp + l) as u64;
+        let cond = RollCond {
+            speed_kn: case.speeds[iv].0,
+            heading_deg: st.plan.simulated_heading[ih],
+            hs: case.hs[k],
+            tp: case.tp[l],
+            realisations: to,
+            seaway: SeawayKind::Irregular,
+        };
+        (from..to)
+            .into_par_iter()
+            .map(|r| {
+                st.sim
+                    .run(index, &cond, r, None)
+                    .map(|(o, _)| (o.max_rad.to_degrees(), o.capsized))
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| e.to_string())
+    };
+    adaptive_study(case, &st.plan, run).map_err(|(k, m)| {
+        vec![Problem::general(format!(
+            "the simulation of (speed {} kn, heading {}°, Hs {} m, Tp {} s) failed: {m}",
+            case.speeds[k.0].0, st.plan.simulated_heading[k.1], case.hs[k.2], case.tp[k.3]
+        ))]
+    })
+}
+
+/// The Log lines of a simulated study.
+fn study_notes(case: &RiskCase, st: &Study, runs: &[Simulated], notes: &mut Notes) {
+    let mut per: BTreeMap<Key, u64> = BTreeMap::new();
+    for r in runs {
+        *per.entry(r.key).or_default() += 1;
+    }
+    let topped = per.values().filter(|n| **n > st.plan.realisations).count();
+    let capsized = runs.iter().filter(|r| r.capsized).count();
+    let centres: Vec<String> = case
+        .headings
+        .iter()
+        .zip(&st.plan.simulated_heading)
+        .map(|(h, c)| format!("{}° at {}°", h.0, c))
+        .collect();
+    notes.log.push(format!(
+        "samples_source = simulate: {} conditions simulated with {} realisations each, {topped} of them topped up to {} (P(C_D | c) > {TOP_UP_ABOVE:e}), {} simulations of {} s after a ramp, {capsized} capsized; each column of the scatter goes down in Hs while P(C_D | c) ≥ {:e} (docs/models/capsize.md §7)",
+        per.len(),
+        st.plan.realisations,
+        st.plan.realisations_high,
+        runs.len(),
+        st.sim.duration_s(),
+        st.plan.risk_floor
+    ));
+    notes.log.push(format!(
+        "heading bins simulated at their centres: {}",
+        centres.join(", ")
+    ));
+    notes.log.push(format!(
+        "roll model: T_N {:.4} s, ζ_r {:.4}, time step {} s; realisation r of the condition (speed i, heading j, Hs k, Tp l) is seeded by (random_seed, ((i·n_heading + j)·n_hs + k)·n_tp + l, r), so the samples do not depend on the threads",
+        st.sim.roll_period(),
+        st.sim.zeta(),
+        st.sim.dt()
+    ));
+}
+
 impl Kind for CapsizeRisk {
     type Input = Input;
     type Output = Output;
@@ -604,8 +914,28 @@ impl Kind for CapsizeRisk {
             hs: &scatter.hs,
             tp: &scatter.tz,
         };
-        let samples = samples(ctx, &assign)?;
+        let simulation_h = ctx.num("simulation_duration_h")?;
+        let source = ctx.word::<SamplesSource>("samples_source")?;
+        let (samples, study) = match source {
+            SamplesSource::Sheet => {
+                if ctx.side_file("samples").is_none() && ctx.book.sheet("Samples").is_none() {
+                    return Err(vec![ctx.at("samples_source", "samples_source = sheet needs the Samples sheet (or --samples FILE.csv); the sheet is missing")]);
+                }
+                if ctx.book.sheet("Roll model").is_some() {
+                    ctx.notes.log.push(
+                        "samples_source = sheet: the Roll model and GZ curve sheets are not used"
+                            .into(),
+                    );
+                }
+                (samples(ctx, &assign)?, None)
+            }
+            SamplesSource::Simulate => {
+                let study = read_study(ctx, &hd, capsize_angle, stop_angle, simulation_h)?;
+                (BTreeMap::new(), Some(study))
+            }
+        };
         Ok(Input {
+            study,
             case: RiskCase {
                 speeds: sp,
                 headings: hd,
@@ -616,7 +946,7 @@ impl Kind for CapsizeRisk {
                 fit,
                 capsize_angle,
                 stop_angle,
-                simulation_h: ctx.num("simulation_duration_h")?,
+                simulation_h,
                 exposure_h: ctx.num("exposure_duration_h")?,
                 fraction_at_sea: ctx.num("fraction_at_sea")?,
             },
@@ -624,7 +954,21 @@ impl Kind for CapsizeRisk {
     }
 
     fn compute(input: &Input, notes: &mut Notes) -> Result<Output, Vec<Problem>> {
-        let case = &input.case;
+        let mut owned = None;
+        let simulated = match &input.study {
+            Some(st) => {
+                let runs = simulate_study(&input.case, st)?;
+                let mut case = input.case.clone();
+                for r in &runs {
+                    case.samples.entry(r.key).or_default().push(r.max_roll_deg);
+                }
+                study_notes(&case, st, &runs, notes);
+                owned = Some(case);
+                Some(runs)
+            }
+            None => None,
+        };
+        let case = owned.as_ref().unwrap_or(&input.case);
         let risk = case.evaluate().map_err(|e| risk_problems(case, e))?;
         let n_fitted = risk
             .conditions
@@ -643,6 +987,7 @@ impl Kind for CapsizeRisk {
             risk,
             n_fitted,
             top,
+            simulated,
         })
     }
 
@@ -691,6 +1036,19 @@ impl Kind for CapsizeRisk {
                 Vec::new(),
             ),
         ];
+        if let Some(sim) = &o.simulated {
+            let rows = sim.iter().map(|x| SimRow {
+                speed_kn: case.speeds[x.key.0].0,
+                heading_deg: x.heading_deg,
+                hs_m: case.hs[x.key.2],
+                tp_s: case.tp[x.key.3],
+                run: *x,
+            });
+            parts.push(Part::Table(
+                table("simulated_samples", SIMULATED_COLUMNS, rows),
+                Vec::new(),
+            ));
+        }
         let guidance = guidance_sheet(&case.speeds, &case.headings, &marginals[2]);
         parts.extend(marginals.into_iter().map(|t| Part::Table(t, Vec::new())));
         parts.push(Part::Sheet(guidance));
@@ -711,6 +1069,7 @@ impl Kind for CapsizeRisk {
                 "exposure_duration_h",
                 "fraction_at_sea",
                 "gumbel_fit",
+                "samples_source",
             ],
             condition_tables: &["Speeds", "Headings", "Scatter diag."],
             headline: &[
@@ -770,6 +1129,26 @@ fn condition_columns<'a>() -> [Col<Cond<'a>>; 13] {
         Col::new("scaled", |r| TCell::Bool(r.c.scaled_from.is_some())),
     ]
 }
+
+/// A row of `simulated_samples`: the `--samples` columns, the realisation and whether it
+/// capsized.
+struct SimRow {
+    speed_kn: f64,
+    heading_deg: f64,
+    hs_m: f64,
+    tp_s: f64,
+    run: Simulated,
+}
+
+const SIMULATED_COLUMNS: &[Col<SimRow>] = &[
+    Col::new("speed_kn", |r| num(r.speed_kn)),
+    Col::new("heading_deg", |r| num(r.heading_deg)),
+    Col::new("hs_m", |r| num(r.hs_m)),
+    Col::new("tp_s", |r| num(r.tp_s)),
+    Col::new("max_roll_deg", |r| num(r.run.max_roll_deg)),
+    Col::new("realisation", |r| num((r.run.realisation + 1) as f64)),
+    Col::new("capsized", |r| TCell::Bool(r.run.capsized)),
+];
 
 const EXCEEDANCE_COLUMNS: &[Col<(f64, f64, f64)>] = &[
     Col::new("roll_deg", |r| num(r.0)),

@@ -11,6 +11,7 @@ pub mod inputs;
 pub mod keys;
 pub mod long_term_vbm;
 pub mod operability;
+pub mod progress;
 pub mod roll_simulation;
 pub mod scatter;
 pub mod schema;

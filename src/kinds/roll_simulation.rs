@@ -63,27 +63,53 @@ const FRIGATE: [Row; SHIP_ROWS.len()] = ship_rows_for(
     ],
 );
 
+/// The seaway keys (shared with the capsize-risk study).
 #[rustfmt::skip]
-const SIM_ROWS: &[Row] = &[
+pub(crate) const SEAWAY_ROWS: &[Row] = &[
     Row::Section("Seaway (docs/models/roll_sim.md §1)"),
     p("gamma", "JONSWAP peak enhancement γ (1 = ITTC/PM)", "—", Ty::Number(Bound::Incl(1.0), Bound::Incl(10.0)), D::Num(1.0), X::Num(1.0), ""),
     p("wave_components", "wave components of a realisation", "—", Ty::Number(Bound::Incl(20.0), Bound::Incl(5000.0)), D::Num(200.0), X::Num(200.0), "an integer; equal bins, one random frequency in each"),
     p("omega_low_factor", "lowest frequency ω_lo / ω_p", "—", Ty::Number(Bound::Excl(0.0), Bound::Open), D::Num(0.2), X::Num(0.2), ""),
     p("omega_high_factor", "highest frequency ω_hi / ω_p", "—", Ty::Number(Bound::Excl(0.0), Bound::Open), D::Num(3.0), X::Num(3.0), "above omega_low_factor"),
     p("random_seed", "random seed", "—", NONNEG, D::Num(1.0), X::Num(1.0), "an integer ≥ 0; realisations are reproducible per (seed, condition, realisation)"),
+];
+
+/// The realisations per condition.
+#[rustfmt::skip]
+const REALISATION_ROWS: &[Row] = &[
     p("realisations", "realisations per condition (when the Conditions row leaves it blank)", "—", Ty::Number(Bound::Incl(1.0), Bound::Incl(10000.0)), D::Num(10.0), X::Num(10.0), "an integer ≥ 1"),
+];
+
+/// The roll-equation and GZ-in-waves keys (shared with the capsize-risk study).
+#[rustfmt::skip]
+pub(crate) const EQUATION_ROWS: &[Row] = &[
     Row::Section("Roll equation (docs/models/roll_sim.md §2–3)"),
     p("roll_damping_quadratic", "quadratic roll damping b2 (per rad)", "—", NONNEG, D::Num(0.0), X::Num(0.0), "B2 = b2 (I + A)"),
     p("gz_wave_amplitude_m", "wave amplitude of the crest/trough GZ (and of gm_crest_m, gm_trough_m)", "m", POS, D::Computed("none (required with them)"), X::Num(2.0), "illustrative"),
     p("gm_crest_m", "GM with a crest amidships (instead of the GZ curve's crest column)", "m", ANY, D::Computed("none"), X::Empty, "give both, with gz_wave_amplitude_m"),
     p("gm_trough_m", "GM with a trough amidships", "m", ANY, D::Computed("none"), X::Empty, "give both, with gz_wave_amplitude_m"),
     p("gz_wave_clip", "largest |ζ_eff| / gz_wave_amplitude_m applied", "—", Ty::Number(Bound::Incl(1.0), Bound::Open), D::Num(1.5), X::Num(1.5), ""),
+];
+
+/// The start and the time step (shared with the capsize-risk study).
+#[rustfmt::skip]
+pub(crate) const STEP_ROWS: &[Row] = &[
     Row::Section("Integration and capsize (docs/models/roll_sim.md §4)"),
     p("initial_roll_deg", "initial heel φ_0", "deg", Ty::Number(Bound::Incl(0.0), Bound::Incl(45.0)), D::Num(0.0), X::Num(2.0), "starts parametric roll in head and following seas"),
-    p("duration_s", "simulated duration after the ramp D_s", "s", Ty::Number(Bound::Incl(60.0), Bound::Incl(36000.0)), D::Num(1800.0), X::Num(1800.0), "30 minutes as in the study"),
     p("time_step_s", "time step dt", "s", POS, D::Computed("min(0.05 s, T_N/100)"), X::Empty, "at most T_N/20"),
+];
+
+/// The duration, risk threshold and stop angle (the capsize-risk kind has its own).
+#[rustfmt::skip]
+const RUN_ROWS: &[Row] = &[
+    p("duration_s", "simulated duration after the ramp D_s", "s", Ty::Number(Bound::Incl(60.0), Bound::Incl(36000.0)), D::Num(1800.0), X::Num(1800.0), "30 minutes as in the study"),
     p("capsize_angle_deg", "risk threshold φ_c", "deg", Ty::Number(Bound::Excl(0.0), Bound::Excl(180.0)), D::Num(70.0), X::Num(70.0), "the study assumed capsize at 70°"),
     p("stop_angle_deg", "stop angle (a run stops there and counts as capsized)", "deg", Ty::Number(Bound::Excl(0.0), Bound::Incl(180.0)), D::Computed("max(90, capsize_angle_deg)"), X::Empty, "at least capsize_angle_deg"),
+];
+
+/// The stability-criteria and time-series keys.
+#[rustfmt::skip]
+const CRITERIA_ROWS: &[Row] = &[
     Row::Section("Stability criteria and the time series shown"),
     p("vertical_prismatic_coefficient", "vertical prismatic coefficient C_VP", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("C_B / C_WP"), X::Empty, "sets the required GZ area"),
     p("series_condition", "condition of the time series shown (1-based)", "—", Ty::Number(Bound::Incl(1.0), Bound::Open), D::Num(1.0), X::Num(1.0), "an integer"),
@@ -91,9 +117,25 @@ const SIM_ROWS: &[Row] = &[
     p("series_every", "every how many steps the time series is written", "—", Ty::Number(Bound::Incl(1.0), Bound::Open), D::Computed("max(1, round(0.5 s / dt))"), X::Empty, "an integer"),
 ];
 
+const SIM_A: [Row; SEAWAY_ROWS.len() + REALISATION_ROWS.len()] =
+    schema::concat_rows(SEAWAY_ROWS, REALISATION_ROWS);
+const SIM_B: [Row; SIM_A.len() + EQUATION_ROWS.len()] = schema::concat_rows(&SIM_A, EQUATION_ROWS);
+const SIM_C: [Row; SIM_B.len() + STEP_ROWS.len()] = schema::concat_rows(&SIM_B, STEP_ROWS);
+const SIM_D: [Row; SIM_C.len() + RUN_ROWS.len()] = schema::concat_rows(&SIM_C, RUN_ROWS);
+const SIM_ROWS: [Row; SIM_D.len() + CRITERIA_ROWS.len()] =
+    schema::concat_rows(&SIM_D, CRITERIA_ROWS);
+
 /// Rows of the signature sheet: ship, then the simulation.
 pub const ROWS: &[Row] =
-    &schema::concat_rows::<{ SHIP_ROWS.len() + SIM_ROWS.len() }>(&FRIGATE, SIM_ROWS);
+    &schema::concat_rows::<{ SHIP_ROWS.len() + SIM_ROWS.len() }>(&FRIGATE, &SIM_ROWS);
+
+const RM_A: [Row; SHIP_ROWS.len() + SEAWAY_ROWS.len()] = schema::concat_rows(&FRIGATE, SEAWAY_ROWS);
+const RM_B: [Row; RM_A.len() + EQUATION_ROWS.len()] = schema::concat_rows(&RM_A, EQUATION_ROWS);
+const RM_C: [Row; RM_B.len() + STEP_ROWS.len()] = schema::concat_rows(&RM_B, STEP_ROWS);
+
+/// The rows of the capsize-risk kind's `Roll model` sheet: ship, seaway, roll equation, start
+/// and time step (its duration, φ_c, stop angle and realisations are the study's keys).
+pub const ROLL_MODEL_ROWS: &[Row] = &RM_C;
 
 /// The illustrative GZ curve of the template (docs/WORKBOOKS.md §6): a calm-water curve with
 /// the study frigate's GM as its initial slope, its maximum 0.90 m at 50° and vanishing at
@@ -115,7 +157,7 @@ const GZ_EXAMPLES: [[X; 4]; 11] = [
 ];
 const GZ_REFS: [&[X]; 11] = schema::example_refs(&GZ_EXAMPLES);
 
-const GZ: List = List {
+pub(crate) const GZ: List = List {
     columns: &[
         col("heel_deg", NONNEG, true, "deg, ascending from 0"),
         col("gz_calm_m", ANY, true, "m, calm water, 0 at 0°"),
@@ -287,6 +329,16 @@ impl Simulator {
             })
             .collect();
         Ok((out, eta))
+    }
+
+    /// The linear damping ratio ζ_r.
+    pub fn zeta(&self) -> f64 {
+        self.model.zeta()
+    }
+
+    /// The simulated duration after the ramp, s.
+    pub fn duration_s(&self) -> f64 {
+        self.settings.duration_s
     }
 
     /// The time step, s.

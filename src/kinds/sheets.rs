@@ -229,6 +229,14 @@ pub fn ship_lines(
         "kg_m",
         "roll_period_s",
     ];
+    // no ship given (e.g. a capsize-risk study from samples, whose optional Roll model sheet
+    // is absent): no Ship block of defaults
+    if SHIP
+        .iter()
+        .all(|k| !matches!(params.origin(k), Some(schema::Origin::Cell(..))))
+    {
+        return Vec::new();
+    }
     SHIP.iter()
         .filter_map(|k| {
             let p = param_spec(sheets, k)?;

@@ -23,6 +23,41 @@ pub struct Table {
     pub rows: Vec<Vec<TCell>>,
 }
 
+impl Table {
+    /// The table as CSV: a header of the column names, one line per row; numbers in the
+    /// shortest form that reads back to the same double, yes/no for booleans, text quoted
+    /// when it holds a comma, a quote or a line break.
+    ///
+    /// # Examples
+    /// ```
+    /// use seakeep::kinds::{Table, TCell};
+    /// let t = Table {
+    ///     name: "t".into(),
+    ///     columns: vec!["x_m".into(), "ok".into()],
+    ///     rows: vec![vec![TCell::Number(0.1), TCell::Bool(true)]],
+    /// };
+    /// assert_eq!(t.to_csv(), "x_m,ok\n0.1,yes\n");
+    /// ```
+    pub fn to_csv(&self) -> String {
+        let field = |c: &TCell| match c {
+            TCell::Blank => String::new(),
+            TCell::Number(x) => format!("{x}"),
+            TCell::Bool(b) => (if *b { "yes" } else { "no" }).to_string(),
+            TCell::Text(t) if t.contains([',', '"', '\n', '\r']) => {
+                format!("\"{}\"", t.replace('"', "\"\""))
+            }
+            TCell::Text(t) => t.clone(),
+        };
+        let mut out = self.columns.join(",");
+        out.push('\n');
+        for r in &self.rows {
+            out.push_str(&r.iter().map(field).collect::<Vec<_>>().join(","));
+            out.push('\n');
+        }
+        out
+    }
+}
+
 /// One scalar result with its presentation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ResultEntry {

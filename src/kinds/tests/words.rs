@@ -17,6 +17,7 @@ fn every_word_maps_to_its_value_and_back() {
     roundtrip::<PhaseConvention>();
     roundtrip::<PeakBasis>();
     roundtrip::<crate::kinds::roll_simulation::SeawayKind>();
+    roundtrip::<crate::kinds::capsize_risk::SamplesSource>();
 }
 
 #[test]
@@ -32,6 +33,7 @@ fn every_schema_word_list_is_a_word_type() {
         crate::kinds::capsize_risk::GumbelFit::WORDS,
         crate::kinds::operability::StatisticWord::WORDS,
         crate::kinds::roll_simulation::SeawayKind::WORDS,
+        crate::kinds::capsize_risk::SamplesSource::WORDS,
     ];
     for k in crate::kinds::KINDS {
         for spec in k.sheets() {
