@@ -315,13 +315,20 @@ pub fn run_with(input: &Input, detail: Detail) -> Result<Document, Problems> {
         .filter(|_| matches!(input.source, Source::File(_)))
         .chain(book.side_files.values().cloned())
         .collect();
-    let output = kind.run_with(&book, detail).map_err(|p| {
+    let mut output = kind.run_with(&book, detail).map_err(|p| {
         let p = match &json_input {
             Some(j) => j.relocate(p),
             None => p,
         };
         invalid(Some(kind.name()), p)
     })?;
+    // the console's and the JSON's warnings name the document's JSON pointers (the result
+    // workbook's Log keeps the cells of its own echo sheets)
+    if let Some(j) = &json_input {
+        for w in &mut output.warnings {
+            *w = j.relocate_text(w);
+        }
+    }
     if !output.faults.is_empty() {
         return Err(Problems::Internal(format!(
             "please report it with the input: {}",

@@ -313,6 +313,11 @@ impl JsonInput {
     pub fn relocate(&self, problems: Vec<Problem>) -> Vec<Problem> {
         crate::kinds::inputs::relocate(problems, &self.pointers, &self.doc)
     }
+
+    /// A warning's references to cells of the laid-out document as JSON pointers.
+    pub fn relocate_text(&self, text: &str) -> String {
+        crate::kinds::inputs::cells_to_pointers(text, &self.pointers, &self.doc)
+    }
 }
 
 /// The workbook a JSON input document stands for; `path` names it in messages.

@@ -516,6 +516,113 @@ fn json_corpus() -> Vec<Hostile> {
             "/sheets/Samples/rows/4/max_roll_deg",
             json!(-2.0)
         )),
+        // --- the roll simulation and the simulated capsize study ---
+        case!("json: GZ heels not ascending", 2, |d| jset(
+            d,
+            "roll-simulation",
+            "/sheets/GZ curve/rows/3/heel_deg",
+            json!(5.0)
+        )),
+        case!("json: GZ curve not starting at 0", 2, |d| jset(
+            d,
+            "roll-simulation",
+            "/sheets/GZ curve/rows/0/heel_deg",
+            json!(1.0)
+        )),
+        case!("json: GZ curve not reaching the stop angle", 2, |d| Setup {
+            args: json_doc(d, "roll-simulation", |doc| {
+                doc["sheets"]["Roll simulation"]["stop_angle_deg"] = json!(120.0);
+            }),
+            location: "/sheets/GZ curve/rows/10/heel_deg: ".into(),
+        }),
+        case!("json: GZ heel as text", 2, |d| jset(
+            d,
+            "roll-simulation",
+            "/sheets/GZ curve/rows/2/heel_deg",
+            json!("twenty")
+        )),
+        case!("json: GZ initial slope far from GM (warning)", 0, |d| {
+            let mut s = jset(
+                d,
+                "roll-simulation",
+                "/sheets/GZ curve/rows/1/gz_calm_m",
+                json!(0.4),
+            );
+            s.args.push("--quiet".into());
+            s.args.pop();
+            s
+        }),
+        case!("json: negative quadratic roll damping", 2, |d| jset(
+            d,
+            "roll-simulation",
+            "/sheets/Roll simulation/roll_damping_quadratic",
+            json!(-0.1)
+        )),
+        case!("json: time step above T_N/20", 2, |d| jset(
+            d,
+            "roll-simulation",
+            "/sheets/Roll simulation/time_step_s",
+            json!(1.0)
+        )),
+        case!("json: zero realisations", 2, |d| jset(
+            d,
+            "roll-simulation",
+            "/sheets/Roll simulation/realisations",
+            json!(0)
+        )),
+        case!("json: zero realisations on a condition", 2, |d| jset(
+            d,
+            "roll-simulation",
+            "/sheets/Conditions/rows/0/realisations",
+            json!(0)
+        )),
+        case!(
+            "json: a regular wave above the breaking limit (warning)",
+            0,
+            |d| jset(
+                d,
+                "roll-simulation",
+                "/sheets/Conditions/rows/3/hs_m",
+                json!(20.0)
+            )
+        ),
+        case!("json: an unknown seaway word", 2, |d| jset(
+            d,
+            "roll-simulation",
+            "/sheets/Conditions/rows/0/seaway",
+            json!("confused")
+        )),
+        case!(
+            "json: simulated study with realisations_high below realisations",
+            2,
+            |d| Setup {
+                args: json_doc(d, "capsize-risk", |doc| {
+                    doc["sheets"]["Capsize risk"]["samples_source"] = json!("simulate");
+                    doc["sheets"]["Capsize risk"]["realisations_high"] = json!(5);
+                }),
+                location: "/sheets/Capsize risk/realisations_high: ".into(),
+            }
+        ),
+        case!("json: simulated study without its GZ curve", 2, |d| Setup {
+            args: json_doc(d, "capsize-risk", |doc| {
+                doc["sheets"]["Capsize risk"]["samples_source"] = json!("simulate");
+                if let Some(o) = doc["sheets"].as_object_mut() {
+                    o.remove("GZ curve");
+                }
+            }),
+            location: "/sheets/Capsize risk/samples_source: ".into(),
+        }),
+        case!(
+            "json: simulated study with a time step above T_N/20",
+            2,
+            |d| Setup {
+                args: json_doc(d, "capsize-risk", |doc| {
+                    doc["sheets"]["Capsize risk"]["samples_source"] = json!("simulate");
+                    doc["sheets"]["Roll model"]["time_step_s"] = json!(1.0);
+                }),
+                location: "/sheets/Roll model/time_step_s: ".into(),
+            }
+        ),
         // --- scatter diagrams ---
         case!("json: negative scatter probability", 2, |d| jset(
             d,
@@ -1422,6 +1529,165 @@ fn corpus() -> Vec<Hostile> {
             4,
             Out::Number(-2.0)
         )),
+        // --- the roll simulation and the simulated capsize study ---
+        case!("GZ heels not ascending", 2, |d| list_cell(
+            d,
+            "roll-simulation",
+            "GZ curve",
+            "heel_deg",
+            3,
+            0,
+            Out::Number(5.0)
+        )),
+        case!("GZ curve not starting at 0", 2, |d| list_cell(
+            d,
+            "roll-simulation",
+            "GZ curve",
+            "heel_deg",
+            0,
+            0,
+            Out::Number(1.0)
+        )),
+        case!("GZ curve not reaching the stop angle", 2, |d| {
+            let mut s = template("roll-simulation");
+            set_param(
+                &mut s,
+                "Roll simulation",
+                "stop_angle_deg",
+                Out::Number(120.0),
+            );
+            let last = *list_rows(&s, "GZ curve", "heel_deg").last().expect("rows");
+            book(d, &s, format!("GZ curve!A{}", last + 1))
+        }),
+        case!("GZ heel as text", 2, |d| list_cell(
+            d,
+            "roll-simulation",
+            "GZ curve",
+            "heel_deg",
+            2,
+            0,
+            text("twenty")
+        )),
+        case!("GZ initial slope far from GM (warning)", 0, |d| {
+            let mut s = template("roll-simulation");
+            let r = list_rows(&s, "GZ curve", "heel_deg");
+            put(&mut s, "GZ curve", r[1], 1, Out::Number(0.4));
+            book(d, &s, format!("GZ curve!B{}", r[1] + 1))
+        }),
+        case!("negative quadratic roll damping", 2, |d| param(
+            d,
+            "roll-simulation",
+            "Roll simulation",
+            "roll_damping_quadratic",
+            Out::Number(-0.1)
+        )),
+        case!("time step above T_N/20", 2, |d| param(
+            d,
+            "roll-simulation",
+            "Roll simulation",
+            "time_step_s",
+            Out::Number(1.0)
+        )),
+        case!("zero realisations", 2, |d| param(
+            d,
+            "roll-simulation",
+            "Roll simulation",
+            "realisations",
+            Out::Number(0.0)
+        )),
+        case!("zero realisations on a condition", 2, |d| list_cell(
+            d,
+            "roll-simulation",
+            "Conditions",
+            "speed_kn",
+            0,
+            4,
+            Out::Number(0.0)
+        )),
+        case!(
+            "a regular wave above the breaking limit (warning)",
+            0,
+            |d| list_cell(
+                d,
+                "roll-simulation",
+                "Conditions",
+                "speed_kn",
+                3,
+                2,
+                Out::Number(20.0)
+            )
+        ),
+        case!("an unknown seaway word", 2, |d| list_cell(
+            d,
+            "roll-simulation",
+            "Conditions",
+            "speed_kn",
+            0,
+            5,
+            text("confused")
+        )),
+        case!(
+            "simulated study: realisations_high below realisations",
+            2,
+            |d| {
+                let mut s = template("capsize-risk");
+                set_param(&mut s, "Capsize risk", "samples_source", text("simulate"));
+                set_param(
+                    &mut s,
+                    "Capsize risk",
+                    "realisations_high",
+                    Out::Number(5.0),
+                );
+                let row = key_row(&s, "Capsize risk", "realisations_high") + 1;
+                book(d, &s, format!("Capsize risk!C{row}"))
+            }
+        ),
+        case!("simulated study without its GZ curve", 2, |d| {
+            let mut s = template("capsize-risk");
+            set_param(&mut s, "Capsize risk", "samples_source", text("simulate"));
+            s.retain(|x| x.name != "GZ curve");
+            let row = key_row(&s, "Capsize risk", "samples_source") + 1;
+            book(d, &s, format!("Capsize risk!C{row}"))
+        }),
+        case!("simulated study with a time step above T_N/20", 2, |d| {
+            let mut s = template("capsize-risk");
+            set_param(&mut s, "Capsize risk", "samples_source", text("simulate"));
+            set_param(&mut s, "Roll model", "time_step_s", Out::Number(1.0));
+            let row = key_row(&s, "Roll model", "time_step_s") + 1;
+            book(d, &s, format!("Roll model!C{row}"))
+        }),
+        case!("simulated study with --samples", 2, |d| {
+            let mut s = template("capsize-risk");
+            set_param(&mut s, "Capsize risk", "samples_source", text("simulate"));
+            let row = key_row(&s, "Capsize risk", "samples_source") + 1;
+            let input = d.join("input.xlsx");
+            save(&s, &input);
+            let csv = side(
+                d,
+                "samples.csv",
+                b"speed_kn,heading_deg,hs_m,tp_s,max_roll_deg\n",
+            );
+            Setup {
+                args: std_args(d, &input, &["--samples".into(), p(&csv)]),
+                location: format!("Capsize risk!C{row}"),
+            }
+        }),
+        case!("--samples-out onto the input", 2, |d| {
+            let input = d.join("input.xlsx");
+            save(&template("capsize-risk"), &input);
+            Setup {
+                args: std_args(d, &input, &["--samples-out".into(), p(&input)]),
+                location: "--samples-out".into(),
+            }
+        }),
+        case!("--samples-out of a study from samples", 2, |d| {
+            let input = d.join("input.xlsx");
+            save(&template("capsize-risk"), &input);
+            Setup {
+                args: std_args(d, &input, &["--samples-out".into(), p(&d.join("s.csv"))]),
+                location: "simulated no samples".into(),
+            }
+        }),
         // --- side CSV files ---
         case!("RAO CSV with a header only", 2, |d| {
             let f = side(d, "rao.csv", format!("{RAO_HEADER}\n").as_bytes());

@@ -217,6 +217,15 @@ fn a_steep_regular_wave_and_a_gz_slope_far_from_gm_are_warned() {
     let w = doc["warnings"].to_string();
     assert!(w.contains("above 1/7, the breaking limit"), "{w}");
     assert!(w.contains("initial slope"), "{w}");
+    // each names its cell
+    assert!(
+        w.contains(&format!("Conditions!C{}: the regular wave", c[3] + 1)),
+        "{w}"
+    );
+    assert!(
+        w.contains(&format!("GZ curve!B{}: the initial slope", r[1] + 1)),
+        "{w}"
+    );
 }
 
 #[test]

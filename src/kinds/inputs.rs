@@ -255,7 +255,7 @@ pub fn to_book(doc: &InputDoc, specs: &[&SheetSpec], path: PathBuf) -> (Book, Po
 }
 
 /// A message's references to cells of the document (`… at Main!C34 …`) as JSON pointers.
-fn cells_to_pointers(message: &str, at: &Pointers, doc: &InputDoc) -> String {
+pub fn cells_to_pointers(message: &str, at: &Pointers, doc: &InputDoc) -> String {
     let mut out = message.to_string();
     for s in &doc.sheets {
         let prefix = format!("{}!", s.name);

@@ -669,7 +669,13 @@ pub fn read_simulator(
     // the initial slope of the curve against GM
     let slope = table.get(1).map(|r| r[1] / r[0].to_radians());
     if let Some(s) = slope.filter(|s| (s / gm - 1.0).abs() > 0.1) {
-        ctx.notes.warnings.push(format!("GZ curve: the initial slope gz(φ_1)/φ_1 = {s:.3} m/rad differs from GM = {gm} m by more than 10 % (the inertia, the linearised RMS and T_N use GM)"));
+        let message = format!("the initial slope gz(φ_1)/φ_1 = {s:.3} m/rad differs from GM = {gm} m by more than 10 % (the inertia, the linearised RMS and T_N use GM)");
+        // named at the cell of the first heel above 0
+        let at = ctx.list("GZ curve").get(1).map_or_else(
+            || format!("GZ curve: {message}"),
+            |r| r.at("gz_calm_m", "GZ curve", message.clone()).to_string(),
+        );
+        ctx.notes.warnings.push(at);
     }
     if !problems.is_empty() {
         return Err(problems);
@@ -780,7 +786,7 @@ impl Kind for RollSimulation {
             if seaway == SeawayKind::Regular {
                 let steep = hs / (G * tp * tp / (2.0 * PI));
                 if steep > 1.0 / 7.0 {
-                    warnings.push(format!("Conditions row {}: the regular wave H/λ = {steep:.3} is above 1/7, the breaking limit", r.row + 1));
+                    warnings.push(r.at("hs_m", "Conditions", format!("the regular wave H/λ = {steep:.3} is above 1/7, the breaking limit")).to_string());
                 }
             }
             conditions.push(Cond {
