@@ -545,8 +545,8 @@ impl Forcing {
     }
 }
 
-/// Half-step phasors e^{iω_e t} of every component, advanced by one multiplication per half
-/// step and re-seeded from cos/sin every `reseed` half steps, which bounds the rounding
+/// Phasors e^{iω_e t} of every component, advanced by one multiplication per step and
+/// re-seeded from cos/sin every `reseed` steps, which bounds the rounding
 /// drift (docs/models/roll_sim.md §4). The arrays are padded to a multiple of [`LANES`] with
 /// zero coefficients and summed in that many lanes, so that the loop is vectorised and its
 /// result does not depend on how.
@@ -734,7 +734,7 @@ pub struct RunSettings {
     pub capsize_rad: f64,
     /// Stop angle, rad.
     pub stop_rad: f64,
-    /// Half steps between exact re-seeds of the phasors.
+    /// Steps between exact re-seeds of the phasors.
     pub reseed: u64,
 }
 
@@ -818,7 +818,11 @@ pub fn simulate(
     let end = s.ramp_s.max(0.0) + s.duration_s;
     let n = (end / s.dt).ceil() as u64;
     let first_window = (s.ramp_s.max(0.0) / s.dt).ceil() as u64;
-    let mut p = Phasors::new(forcing, s.dt / 2.0, s.reseed);
+    // The forcing depends on time only: the phasors advance by whole steps and the value at
+    // the half step is the four-point midpoint interpolant of the whole steps around it,
+    // (9 (f_n + f_n+1) − (f_n−1 + f_n+2)) / 16, whose relative error for a component of
+    // encounter frequency ω is 1 − (9 cos(ωh/2) − cos(3ωh/2))/8 ≈ (3/128) (ωh)⁴ (docs/models/roll_sim.md §4).
+    let mut p = Phasors::new(forcing, s.dt, s.reseed);
     let (i, b1, b2, w) = (model.inertia, model.b1, model.b2, model.weight);
     let mut clipped = 0u64;
     // the clip is counted once per step, at its first stage
@@ -827,7 +831,9 @@ pub fn simulate(
         ((r * m - b1 * v - b2 * v * v.abs() - w * gz) / i, c)
     };
     let (mut phi, mut v) = (s.initial_roll_rad, 0.0);
+    let mut fm1 = forcing.at(-s.dt);
     let mut f0 = p.values();
+    let mut f1 = p.advance_values();
     let mut out = RunResult {
         max_rad: 0.0,
         capsized: false,
@@ -857,8 +863,11 @@ pub fn simulate(
     for step in 0..n {
         let t = step as f64 * s.dt;
         let h = s.dt;
-        let fh = p.advance_values();
-        let f1 = p.advance_values();
+        let f2 = p.advance_values();
+        let fh = (
+            (9.0 * (f0.0 + f1.0) - (fm1.0 + f2.0)) / 16.0,
+            (9.0 * (f0.1 + f1.1) - (fm1.1 + f2.1)) / 16.0,
+        );
         let (r0, rh, r1) = (
             ramp(t, s.ramp_s),
             ramp(t + h / 2.0, s.ramp_s),
@@ -876,8 +885,8 @@ pub fn simulate(
         let last = phi;
         phi += h / 6.0 * (k1p + 2.0 * k2p + 2.0 * k3p + k4p);
         v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-        f0 = f1;
         record(&mut out, step + 1, phi, v, f1);
+        (fm1, f0, f1) = (f0, f1, f2);
         if !phi.is_finite() || phi.abs() >= s.stop_rad {
             out.capsized = true;
             out.max_rad = s.stop_rad;

@@ -167,6 +167,29 @@ fn mathieu_roll_dies_out_below_the_threshold_and_capsizes_above_it() {
 }
 
 #[test]
+fn a_regular_beam_sea_well_above_resonance_gives_the_forced_amplitude() {
+    // dt 0.2 s and ω = 1.5 rad/s: θ = ω dt = 0.3, where the four-point half-step forcing is
+    // within 2e-4 and the mean of the neighbouring steps would be 1.1 % low
+    let zeta = 0.06;
+    let m = linear(zeta, WaveGz::None, 1.0);
+    let omega = 1.5;
+    let sea = Seaway::regular(2.0, 2.0 * PI / omega, 0.0, 0.0).unwrap();
+    let moment = 4.0e6;
+    let f = Forcing::new(&sea, L, 0.0, |_| Complex64::new(moment, 0.0));
+    let r = simulate(&m, &f, &settings(0.2, 60.0, 1800.0, 0.0), None).unwrap();
+    // steady state: φ_a = M_a / √((C44 − I ω²)² + (B1 ω)²), M_a = moment · H/2
+    let c44 = WEIGHT * GM;
+    let amplitude =
+        moment / ((c44 - m.inertia * omega * omega).powi(2) + (m.b1 * omega).powi(2)).sqrt();
+    let rms = amplitude / 2f64.sqrt();
+    assert!(
+        (r.rms_rad / rms - 1.0).abs() < 1e-3,
+        "RMS {} against {rms}",
+        r.rms_rad
+    );
+}
+
+#[test]
 fn grim_factor_is_zero_at_zero_one_at_pi_and_continuous_across_its_series() {
     assert_eq!(grim_factor(0.0), 0.0);
     assert!((grim_factor(PI) - 1.0).abs() < 1e-15);
