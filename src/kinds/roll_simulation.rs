@@ -8,7 +8,7 @@ use super::schema::{
     self, col, Bound, Content, Default as D, Example as X, List, Origin, Row, SheetSpec, Ty, Val,
     ANY, NONNEG, POS,
 };
-use super::ship::{p, read_ship, ship_rows_for, SHIP_ROWS};
+use super::ship::{p, read_ship, ship_rows_except, SHIP_ROWS};
 use super::types::{Check, KindInfo, ResultEntry, TCell};
 use super::words::Word;
 use crate::engine::Scalar;
@@ -41,9 +41,22 @@ const INFO: KindInfo = KindInfo::new(
 /// The kind.
 pub struct RollSimulation;
 
+/// The ship keys the roll simulation does not use: the excitation is always the
+/// effective-slope moment of a long-crested sea, and heave, pitch and the horizontal
+/// accelerations are not computed. [`read_simulator`] gives them fixed values.
+const UNUSED_SHIP_KEYS: &[&str] = &[
+    "lcg_m",
+    "pitch_damping_off",
+    "pitch_damping_on",
+    "smith_factor",
+    "roll_model",
+    "include_gravity",
+    "spreading",
+];
+
 /// The ship rows with the capsize study's frigate (Table 2 of the study) as the example.
 #[rustfmt::skip]
-const FRIGATE: [Row; SHIP_ROWS.len()] = ship_rows_for(
+const FRIGATE: [Row; SHIP_ROWS.len() - UNUSED_SHIP_KEYS.len()] = ship_rows_except(
     "Ship (frigate of the capsize study, its Table 2)",
     &[
         ("lpp_m", X::Num(124.5), "the study's frigate"),
@@ -57,10 +70,8 @@ const FRIGATE: [Row; SHIP_ROWS.len()] = ship_rows_for(
         ("roll_period_s", X::Num(11.7), "the study's frigate"),
         ("roll_added_damping_off", X::Num(0.1), "time-domain value (the S@S 1 and 2 belong to the full closed-form roll model)"),
         ("roll_added_damping_on", X::Num(0.2), "time-domain value"),
-        ("roll_model", X::Empty, "not used: the excitation is the effective-slope moment"),
-        ("smith_factor", X::Empty, "not used here"),
-        ("spreading", X::Empty, "not used: long-crested seas"),
     ],
+    UNUSED_SHIP_KEYS,
 );
 
 /// The seaway keys (shared with the capsize-risk study).
@@ -127,9 +138,9 @@ const SIM_ROWS: [Row; SIM_D.len() + CRITERIA_ROWS.len()] =
 
 /// Rows of the signature sheet: ship, then the simulation.
 pub const ROWS: &[Row] =
-    &schema::concat_rows::<{ SHIP_ROWS.len() + SIM_ROWS.len() }>(&FRIGATE, &SIM_ROWS);
+    &schema::concat_rows::<{ FRIGATE.len() + SIM_ROWS.len() }>(&FRIGATE, &SIM_ROWS);
 
-const RM_A: [Row; SHIP_ROWS.len() + SEAWAY_ROWS.len()] = schema::concat_rows(&FRIGATE, SEAWAY_ROWS);
+const RM_A: [Row; FRIGATE.len() + SEAWAY_ROWS.len()] = schema::concat_rows(&FRIGATE, SEAWAY_ROWS);
 const RM_B: [Row; RM_A.len() + EQUATION_ROWS.len()] = schema::concat_rows(&RM_A, EQUATION_ROWS);
 const RM_C: [Row; RM_B.len() + STEP_ROWS.len()] = schema::concat_rows(&RM_B, STEP_ROWS);
 
@@ -586,14 +597,19 @@ pub fn read_simulator(
     stop: f64,
     duration_s: f64,
 ) -> Result<Simulator, Vec<Problem>> {
-    // the excitation is the effective-slope moment whatever the ship keys say
-    for key in ["roll_model", "smith_factor", "spreading"] {
-        if matches!(ctx.params.origin(key), Some(Origin::Cell(..))) {
-            ctx.notes.log.push(format!("{key} does not apply to the roll simulation (the excitation is the effective-slope moment, long-crested)"));
-        }
+    // the excitation is the effective-slope moment of a long-crested sea; heave, pitch and
+    // the horizontal accelerations are not computed: the ship keys of those are not on the
+    // sheet, and the closed form gets fixed values for them
+    for (key, value) in [
+        ("roll_model", Val::Word("slope")),
+        ("smith_factor", Val::Word("full")),
+        ("spreading", Val::Word("long-crested")),
+        ("pitch_damping_off", Val::Num(0.0)),
+        ("pitch_damping_on", Val::Num(0.0)),
+        ("include_gravity", Val::Bool(false)),
+    ] {
+        ctx.params.set(key, value, Origin::Default);
     }
-    ctx.params
-        .set("roll_model", Val::Word("slope"), Origin::Default);
     let ship = read_ship(ctx, sheet)?;
     let t_n = ship.roll_period();
     let mut problems = Vec::new();

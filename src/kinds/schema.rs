@@ -1307,6 +1307,10 @@ fn render_formulas(s: &mut SheetOut, row: u32, fill: Fillin<'_>) {
 /// Concatenates two row lists at compile time (a kind's signature sheet is the shared ship
 /// rows followed by its own): `concat_rows::<{ A.len() + B.len() }>(A, B)`.
 pub const fn concat_rows<const N: usize>(a: &'static [Row], b: &'static [Row]) -> [Row; N] {
+    assert!(
+        N == a.len() + b.len(),
+        "concat_rows: N must be a.len() + b.len()"
+    );
     let mut out = [Row::Section(""); N];
     let mut i = 0;
     while i < a.len() {

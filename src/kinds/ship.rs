@@ -376,6 +376,46 @@ pub const fn ship_rows_for<const N: usize>(
     out
 }
 
+/// The ship rows of [`ship_rows_for`] without the keys `except` (a kind whose models do not
+/// use them); `N` must be `SHIP_ROWS.len() − except.len()` (checked when the constant is built).
+pub const fn ship_rows_except<const N: usize>(
+    title: &'static str,
+    examples: &'static [(&'static str, X, &'static str)],
+    except: &'static [&'static str],
+) -> [Row; N] {
+    const ALL: usize = SHIP_ROWS.len();
+    let all: [Row; ALL] = ship_rows_for(title, examples);
+    let mut out = [Row::Section(""); N];
+    let (mut i, mut n) = (0, 0);
+    while i < ALL {
+        let skip = match all[i] {
+            Row::Param(p) => {
+                let mut j = 0;
+                let mut found = false;
+                while j < except.len() {
+                    if same(except[j], p.key) {
+                        found = true;
+                    }
+                    j += 1;
+                }
+                found
+            }
+            Row::Section(_) => false,
+        };
+        if !skip {
+            assert!(n < N, "ship_rows_except: N is too small");
+            out[n] = all[i];
+            n += 1;
+        }
+        i += 1;
+    }
+    assert!(
+        n == N,
+        "ship_rows_except: N must be SHIP_ROWS.len() − except.len()"
+    );
+    out
+}
+
 /// The wave frequencies of the `rao_used` tables: 0.2 to 2.0 rad/s in steps of 0.05 (37
 /// points; wave periods 3.1 to 31 s), where the motions of a ship of 50 m and more respond
 /// (a resonance is some 0.1 rad/s wide, so two to three points cover it).
