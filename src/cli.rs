@@ -145,7 +145,8 @@ impl Progress {
                         st.done, st.total, st.runs, st.capsizes
                     ));
                 }
-                std::thread::sleep(std::time::Duration::from_millis(200));
+                // short, so that the end of the run is not kept waiting
+                std::thread::sleep(std::time::Duration::from_millis(50));
             }
         });
         Some(Self {

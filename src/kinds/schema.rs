@@ -1306,6 +1306,9 @@ fn render_formulas(s: &mut SheetOut, row: u32, fill: Fillin<'_>) {
 
 /// Concatenates two row lists at compile time (a kind's signature sheet is the shared ship
 /// rows followed by its own): `concat_rows::<{ A.len() + B.len() }>(A, B)`.
+///
+/// # Panics
+/// When `N` is not `a.len() + b.len()` — at compile time, where it builds a constant.
 pub const fn concat_rows<const N: usize>(a: &'static [Row], b: &'static [Row]) -> [Row; N] {
     assert!(
         N == a.len() + b.len(),

@@ -377,7 +377,11 @@ pub const fn ship_rows_for<const N: usize>(
 }
 
 /// The ship rows of [`ship_rows_for`] without the keys `except` (a kind whose models do not
-/// use them); `N` must be `SHIP_ROWS.len() − except.len()` (checked when the constant is built).
+/// use them).
+///
+/// # Panics
+/// When `N` is not `SHIP_ROWS.len() − except.len()` — at compile time, where it builds a
+/// constant.
 pub const fn ship_rows_except<const N: usize>(
     title: &'static str,
     examples: &'static [(&'static str, X, &'static str)],
