@@ -28,7 +28,7 @@ use std::collections::BTreeMap;
 
 /// The models the kind calls.
 #[rustfmt::skip]
-const MODELS: &[&str] = &["capsize-risk"];
+const MODELS: &[&str] = &["capsize-risk", "wave-spectrum", "encounter-frequency", "cfe-roll", "roll-simulation"];
 
 /// The static facts of the kind.
 const INFO: KindInfo = KindInfo::new(
