@@ -623,6 +623,20 @@ fn json_corpus() -> Vec<Hostile> {
                 location: "/sheets/Roll model/time_step_s: ".into(),
             }
         ),
+        case!("json: wave train with a step that is not uniform", 2, |d| {
+            Setup {
+                args: json_doc(d, "roll-simulation", |doc| {
+                    let rows: Vec<serde_json::Value> = (0..200)
+                        .map(|i| {
+                            let t = f64::from(i) * 0.5 + if i == 50 { 0.2 } else { 0.0 };
+                            json!({"time_s": t, "eta_m": (t / 2.0).cos()})
+                        })
+                        .collect();
+                    doc["sheets"]["Waves"] = json!({ "rows": rows });
+                }),
+                location: "/sheets/Waves/rows/50/time_s: ".into(),
+            }
+        }),
         // --- scatter diagrams ---
         case!("json: negative scatter probability", 2, |d| jset(
             d,
@@ -1686,6 +1700,67 @@ fn corpus() -> Vec<Hostile> {
             Setup {
                 args: std_args(d, &input, &["--samples-out".into(), p(&d.join("s.csv"))]),
                 location: "simulated no samples".into(),
+            }
+        }),
+        case!("wave train with a step that is not uniform", 2, |d| {
+            let mut s = template("roll-simulation");
+            let header = key_row(&s, "Waves", "time_s");
+            for i in 0..200u32 {
+                let t = f64::from(i) * 0.5 + if i == 50 { 0.2 } else { 0.0 };
+                put(&mut s, "Waves", header + 1 + i, 0, Out::Number(t));
+                put(
+                    &mut s,
+                    "Waves",
+                    header + 1 + i,
+                    1,
+                    Out::Number((t / 2.0).cos()),
+                );
+            }
+            book(d, &s, format!("Waves!A{}", header + 1 + 50 + 1))
+        }),
+        case!("--waves CSV with a step that is not uniform", 2, |d| {
+            let input = d.join("input.xlsx");
+            save(&template("roll-simulation"), &input);
+            let mut text = String::from("time_s,eta_m\n");
+            for i in 0..200 {
+                let t = f64::from(i) * 0.5 + if i == 50 { 0.2 } else { 0.0 };
+                text.push_str(&format!("{t},{}\n", (t / 2.0).cos()));
+            }
+            let csv = side(d, "waves.csv", text.as_bytes());
+            Setup {
+                args: std_args(d, &input, &["--waves".into(), p(&csv)]),
+                location: "waves.csv!A52".into(),
+            }
+        }),
+        case!("--waves CSV with a text elevation", 2, |d| {
+            let input = d.join("input.xlsx");
+            save(&template("roll-simulation"), &input);
+            let csv = side(
+                d,
+                "waves.csv",
+                b"time_s,eta_m\n0,0.1\n0.5,0.2\n1,high\n1.5,0.1\n",
+            );
+            Setup {
+                args: std_args(d, &input, &["--waves".into(), p(&csv)]),
+                location: "waves.csv!B4".into(),
+            }
+        }),
+        case!("wave train shorter than two peak periods", 2, |d| {
+            let input = d.join("input.xlsx");
+            save(&template("roll-simulation"), &input);
+            let mut text = String::from("time_s,eta_m\n");
+            for i in 0..30 {
+                let t = f64::from(i) * 0.5;
+                text.push_str(&format!(
+                    "{t},{}\n",
+                    (2.0 * std::f64::consts::PI * t / 15.0).cos()
+                ));
+            }
+            let csv = side(d, "waves.csv", text.as_bytes());
+            Setup {
+                args: std_args(d, &input, &["--waves".into(), p(&csv)]),
+                location: "waves.csv: the wave train lasts 15.0 s, less than two peak periods"
+                    .into(),
             }
         }),
         // --- side CSV files ---

@@ -7,6 +7,7 @@ mod common;
 use common::*;
 use seakeep::workbook::write::{Out, SheetOut};
 use serde_json::Value as J;
+use std::f64::consts::PI;
 
 const SHEET: &str = "Roll simulation";
 
@@ -278,4 +279,199 @@ fn yes_no_results_are_written_as_words_and_the_time_history_chart_is_wide() {
     // time_series: 6 columns, the chart from column 7; 960 px reach 15 columns further
     assert!(ends.iter().any(|c| *c >= 21), "a wide chart: {ends:?}");
     assert!(ends.iter().any(|c| *c <= 13), "a default one: {ends:?}");
+}
+
+// --- deterministic runs in a registered wave train (docs/models/wave_train.md §6) ---
+
+/// The template with one Conditions row (speed, heading, H, T, one realisation, `seaway`).
+fn one_condition(speed: f64, heading: f64, h: f64, t: f64, seaway: &str) -> Vec<SheetOut> {
+    let mut s = template("roll-simulation");
+    let rows = list_rows(&s, "Conditions", "speed_kn");
+    for sheet in s.iter_mut().filter(|x| x.name == "Conditions") {
+        sheet.cells.retain(|(r, _, _)| !rows[1..].contains(r));
+    }
+    for (c, v) in [speed, heading, h, t, 1.0].into_iter().enumerate() {
+        put(&mut s, "Conditions", rows[0], c as u16, Out::Number(v));
+    }
+    put(&mut s, "Conditions", rows[0], 5, Out::Text(seaway.into()));
+    s
+}
+
+/// Writes a wave record on the `Waves` sheet below its header.
+fn with_waves(s: &mut [SheetOut], record: &[(f64, f64)]) {
+    let header = key_row(s, "Waves", "time_s");
+    for (i, (t, e)) in record.iter().enumerate() {
+        put(s, "Waves", header + 1 + i as u32, 0, Out::Number(*t));
+        put(s, "Waves", header + 1 + i as u32, 1, Out::Number(*e));
+    }
+}
+
+/// A periodic record of cosines (bin j of a 4096 × 0.5 s record, amplitude, phase).
+fn record(parts: &[(usize, f64, f64)]) -> Vec<(f64, f64)> {
+    let (n, dt) = (4096usize, 0.5);
+    let period = n as f64 * dt;
+    (0..n)
+        .map(|i| {
+            let t = i as f64 * dt;
+            let e = parts
+                .iter()
+                .map(|(j, a, p)| a * (2.0 * PI * *j as f64 / period * t + p).cos())
+                .sum();
+            (t, e)
+        })
+        .collect()
+}
+
+fn column(doc: &serde_json::Value, table: &str, col: &str) -> Vec<f64> {
+    let t = &doc["tables"][table];
+    let i = t["columns"]
+        .as_array()
+        .expect("columns")
+        .iter()
+        .position(|c| c == col)
+        .unwrap_or_else(|| panic!("{table} has no {col}"));
+    t["rows"]
+        .as_array()
+        .expect("rows")
+        .iter()
+        .map(|r| r[i].as_f64().unwrap_or(f64::NAN))
+        .collect()
+}
+
+#[test]
+fn a_regular_train_gives_the_regular_run() {
+    // one cosine of H = 4 m at bin 180 of a 2048 s record: T = 2048/180 s, beam seas, V = 0
+    let t = 2048.0 / 180.0;
+    let mut regular = one_condition(0.0, 90.0, 4.0, t, "regular");
+    // the deterministic run lasts the record: the ramp (60 s) and then 1988 s
+    set_param(&mut regular, SHEET, "duration_s", Out::Number(1988.0));
+    let mut train = one_condition(0.0, 90.0, 4.0, t, "irregular");
+    with_waves(&mut train, &record(&[(180, 2.0, 0.0)]));
+    let (a, b) = (run_json(&regular), run_json(&train));
+    for col in ["roll_max_deg", "roll_rms_deg"] {
+        let (x, y) = (column(&a, "maxima", col), column(&b, "maxima", col));
+        assert_eq!(x.len(), 1);
+        assert!(
+            (x[0] - y[0]).abs() <= 1e-9 * x[0].abs(),
+            "{col}: {x:?} vs {y:?}"
+        );
+    }
+    assert!(
+        b["tables"]["condition_results"]["rows"][0][9].is_null(),
+        "no linearised RMS"
+    );
+    let log = b["log"].to_string();
+    assert!(
+        log.contains("deterministic run in the registered train"),
+        "{log}"
+    );
+    assert!(
+        log.contains("validity: the waves met between t = 0.0 s and 2048.0 s"),
+        "{log}"
+    );
+}
+
+#[test]
+fn a_moving_ship_meets_the_train_shifted_by_its_path() {
+    // head seas at 10 kn, midship 200 m down-wave of the probe at t = 0
+    let parts = [(150, 1.2, 0.3), (180, 1.5, -1.1), (210, 0.9, 2.0)];
+    let mut s = one_condition(10.0, 180.0, 1.0, 10.0, "irregular");
+    set_param(&mut s, SHEET, "ship_start_x_m", Out::Number(200.0));
+    set_param(&mut s, SHEET, "probe_x_m", Out::Number(0.0));
+    with_waves(&mut s, &record(&parts));
+    let doc = run_json(&s);
+    let time = column(&doc, "time_series", "time_s");
+    let (mid, probe) = (
+        column(&doc, "time_series", "eta_mid_m"),
+        column(&doc, "time_series", "eta_probe_m"),
+    );
+    let v = 10.0 * 1852.0 / 3600.0;
+    let g = seakeep::models::G;
+    let mut checked = 0;
+    for ((t, m), p) in time.iter().zip(&mid).zip(&probe) {
+        // direct superposition along the path x_s(t) = x_0 + V cos μ t, cos μ = −1
+        let xs = 200.0 - v * t;
+        let (mut at_ship, mut at_probe) = (0.0, 0.0);
+        for (j, a, ph) in parts {
+            let w = 2.0 * PI * j as f64 / 2048.0;
+            let k = w * w / g;
+            at_ship += a * (w * t - k * xs + ph).cos();
+            at_probe += a * (w * t + ph).cos();
+        }
+        assert!(
+            (m - at_ship).abs() < 1e-9,
+            "t {t}: midship {m} vs {at_ship}"
+        );
+        assert!(
+            (p - at_probe).abs() < 1e-9,
+            "t {t}: probe {p} vs {at_probe}"
+        );
+        checked += 1;
+    }
+    assert!(checked > 3000, "{checked}");
+}
+
+#[test]
+fn the_waves_csv_equals_the_waves_sheet() {
+    let rec = record(&[(160, 1.0, 0.5), (190, 1.4, 0.0)]);
+    let mut sheet = one_condition(12.0, 60.0, 1.0, 10.0, "irregular");
+    with_waves(&mut sheet, &rec);
+    let a = run_json(&sheet);
+    let dir = tempfile::tempdir().expect("tmp");
+    let csv = dir.path().join("waves.csv");
+    let text: String = std::iter::once("time_s,eta_m".to_string())
+        .chain(rec.iter().map(|(t, e)| format!("{t},{e}")))
+        .collect::<Vec<_>>()
+        .join("\n");
+    std::fs::write(&csv, text).expect("csv");
+    let wb = dir.path().join("case.xlsx");
+    save(&one_condition(12.0, 60.0, 1.0, 10.0, "irregular"), &wb);
+    let json = dir.path().join("r.json");
+    let o = format!("{}/", dir.path().display());
+    let (code, _, err) = run(&[
+        "run",
+        wb.to_str().expect("utf8"),
+        "--waves",
+        csv.to_str().expect("utf8"),
+        "-o",
+        &o,
+        "--json",
+        json.to_str().expect("utf8"),
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let b: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    assert_eq!(a["results"], b["results"]);
+    assert_eq!(a["tables"], b["tables"]);
+}
+
+#[test]
+fn a_bad_wave_train_is_refused_at_its_place() {
+    // a step that is not uniform, at its row
+    let mut rec = record(&[(180, 1.0, 0.0)]);
+    rec[100].0 += 0.1;
+    let mut s = one_condition(0.0, 90.0, 1.0, 10.0, "irregular");
+    with_waves(&mut s, &rec);
+    let row = key_row(&s, "Waves", "time_s") + 1 + 100 + 1;
+    run_bad(
+        &s,
+        &[&format!("Waves!A{row}: the time step must be uniform")],
+    );
+    // text as an elevation
+    let mut s = one_condition(0.0, 90.0, 1.0, 10.0, "irregular");
+    with_waves(&mut s, &record(&[(180, 1.0, 0.0)]));
+    let row = key_row(&s, "Waves", "time_s") + 1 + 7;
+    put(&mut s, "Waves", row, 1, Out::Text("high".into()));
+    run_bad(&s, &[&format!("Waves!B{}", row + 1)]);
+    // shorter than two peak periods (and than the ramp)
+    let mut s = one_condition(0.0, 90.0, 1.0, 10.0, "irregular");
+    let short: Vec<(f64, f64)> = (0..30)
+        .map(|i| (i as f64 * 0.5, (2.0 * PI * i as f64 * 0.5 / 15.0).cos()))
+        .collect();
+    with_waves(&mut s, &short);
+    run_bad(
+        &s,
+        &["Waves: the wave train lasts 15.0 s, less than two peak periods"],
+    );
 }

@@ -198,6 +198,13 @@ pub static MODELS: &[Described] = &[
         tags: &[Tag::S, Tag::E],
         implementation: "models::roll_sim::simulate, Seaway, Forcing, Righting",
     },
+    Described {
+        id: "wave-train",
+        title: "registered wave trains: DFT of a periodic record, linear dispersion (deep or finite depth), the train at a fixed point and as met by a moving ship",
+        spec: "docs/models/wave_train.md",
+        tags: &[Tag::S],
+        implementation: "models::wave_train::WaveTrain::from_record, encountered, at_point",
+    },
 ];
 
 /// All models as trait objects.

@@ -9,14 +9,15 @@ use super::schema::{
     ANY, NONNEG, POS,
 };
 use super::ship::{p, read_ship, ship_rows_except, SHIP_ROWS};
-use super::types::{Check, KindInfo, ResultEntry, TCell};
+use super::types::{Check, KindInfo, ResultEntry, SideInput, SideMode, TCell};
 use super::words::Word;
 use crate::engine::Scalar;
 use crate::models::cfe::{Condition, Ship};
 use crate::models::roll_sim::{
-    linear_rms, simulate, Forcing, Pchip, Righting, RollModel, RunResult, RunSettings, Sample,
-    Seaway, WaveGz,
+    linear_rms, simulate, Component, Forcing, Pchip, Righting, RollModel, RunResult, RunSettings,
+    Sample, Seaway, WaveGz,
 };
+use crate::models::wave_train::WaveTrain;
 use crate::models::waves::{SeaState, SpectrumShape};
 use crate::models::G;
 use crate::workbook::problem::ok_unless;
@@ -27,7 +28,7 @@ use std::f64::consts::PI;
 
 /// The models the kind calls.
 #[rustfmt::skip]
-const MODELS: &[&str] = &["wave-spectrum", "encounter-frequency", "cfe-roll", "roll-simulation"];
+const MODELS: &[&str] = &["wave-spectrum", "encounter-frequency", "cfe-roll", "roll-simulation", "wave-train"];
 
 /// The static facts of the kind.
 const INFO: KindInfo = KindInfo::new(
@@ -36,6 +37,14 @@ const INFO: KindInfo = KindInfo::new(
     "time-domain roll in random and regular seaways with the righting arm in waves (capsize study frigate)",
     SHEETS,
     MODELS,
+)
+.with_side_inputs(
+    &[SideInput {
+        name: "waves",
+        help: "A registered wave train as CSV (time_s,eta_m at a uniform step), replacing the Waves sheet: a deterministic run",
+        mode: SideMode::ReplacesList("Waves"),
+    }],
+    &[],
 );
 
 /// The kind.
@@ -118,6 +127,16 @@ const RUN_ROWS: &[Row] = &[
     p("stop_angle_deg", "stop angle (a run stops there and counts as capsized)", "deg", Ty::Number(Bound::Excl(0.0), Bound::Incl(180.0)), D::Computed("max(90, capsize_angle_deg)"), X::Empty, "at least capsize_angle_deg"),
 ];
 
+/// The keys of a deterministic run (a `Waves` sheet or `--waves`).
+#[rustfmt::skip]
+const DETERMINISTIC_ROWS: &[Row] = &[
+    Row::Section("Deterministic wave train (with a Waves sheet or --waves; docs/models/wave_train.md)"),
+    p("probe_x_m", "position of the wave probe, earth-fixed, along the direction the waves travel", "m", ANY, D::Num(0.0), X::Num(0.0), "only with a wave train"),
+    p("ship_start_x_m", "position of midship at t = 0 on the same axis", "m", ANY, D::Num(0.0), X::Num(0.0), "only with a wave train"),
+    p("water_depth_m", "water depth", "m", POS, D::Computed("deep water"), X::Empty, "blank: deep water"),
+    p("omega_max_rad_s", "highest wave frequency kept from the train", "rad/s", POS, D::Computed("the smallest holding 99.9 % of the variance"), X::Empty, "the Log gives the components kept and the energy dropped"),
+];
+
 /// The stability-criteria and time-series keys.
 #[rustfmt::skip]
 const CRITERIA_ROWS: &[Row] = &[
@@ -133,8 +152,10 @@ const SIM_A: [Row; SEAWAY_ROWS.len() + REALISATION_ROWS.len()] =
 const SIM_B: [Row; SIM_A.len() + EQUATION_ROWS.len()] = schema::concat_rows(&SIM_A, EQUATION_ROWS);
 const SIM_C: [Row; SIM_B.len() + STEP_ROWS.len()] = schema::concat_rows(&SIM_B, STEP_ROWS);
 const SIM_D: [Row; SIM_C.len() + RUN_ROWS.len()] = schema::concat_rows(&SIM_C, RUN_ROWS);
-const SIM_ROWS: [Row; SIM_D.len() + CRITERIA_ROWS.len()] =
-    schema::concat_rows(&SIM_D, CRITERIA_ROWS);
+const SIM_E: [Row; SIM_D.len() + DETERMINISTIC_ROWS.len()] =
+    schema::concat_rows(&SIM_D, DETERMINISTIC_ROWS);
+const SIM_ROWS: [Row; SIM_E.len() + CRITERIA_ROWS.len()] =
+    schema::concat_rows(&SIM_E, CRITERIA_ROWS);
 
 /// Rows of the signature sheet: ship, then the simulation.
 pub const ROWS: &[Row] =
@@ -241,8 +262,23 @@ const SHEETS: &[SheetSpec] = &[
         guidance: &["One row per condition: speed, heading, sea state (Hs and Tp, or H and T of a regular wave), realisations, seaway."],
         content: Content::List(CONDITIONS),
     },
+    SheetSpec {
+        name: "Waves",
+        required: false,
+        guidance: &["Optional: a registered wave train at the probe (time_s ascending at a uniform step, eta_m). With it the run is deterministic: the first Conditions row gives the speed and heading, the train the sea (docs/models/wave_train.md). --waves FILE.csv replaces this sheet."],
+        content: Content::List(WAVES),
+    },
     schema::FORMULAS_SHEET,
 ];
+
+const WAVES: List = List {
+    columns: &[
+        col("time_s", ANY, true, "s, uniform step"),
+        col("eta_m", ANY, true, "m, elevation at the probe"),
+    ],
+    unique: &[],
+    examples: &[],
+};
 
 type R = ResultRow<Output>;
 #[rustfmt::skip]
@@ -327,11 +363,7 @@ impl Simulator {
                 )?
             }
         };
-        let length = self.ship.particulars().lpp;
-        let forcing = Forcing::new(&seaway, length, cos_mu, |x| {
-            self.ship.rao_parts(&cond, x.omega).roll_moment
-        });
-        let out = simulate(&self.model, &forcing, &self.settings, record)?;
+        let out = self.run_in(&cond, &seaway, &self.settings, record, None)?;
         let eta: Vec<f64> = out
             .series
             .iter()
@@ -340,6 +372,87 @@ impl Simulator {
             })
             .collect();
         Ok((out, eta))
+    }
+
+    /// One run in a given seaway. With `depth`, the components' wave numbers are those of
+    /// finite depth and the slope moment of the closed form (which uses the deep-water k) is
+    /// scaled by k/k_deep, the ratio of the wave slopes (docs/models/wave_train.md §2).
+    fn run_in(
+        &self,
+        cond: &Condition,
+        seaway: &Seaway,
+        settings: &RunSettings,
+        record: Option<u64>,
+        depth: Option<f64>,
+    ) -> Result<RunResult, crate::models::ModelError> {
+        let length = self.ship.particulars().lpp;
+        let forcing = Forcing::new(seaway, length, cond.cos_mu, |x| {
+            let slope = match depth {
+                Some(_) => x.k * G / (x.omega * x.omega),
+                None => 1.0,
+            };
+            self.ship.rao_parts(cond, x.omega).roll_moment * slope
+        });
+        simulate(&self.model, &forcing, settings, record)
+    }
+
+    /// The deterministic run in a registered train (docs/models/wave_train.md §3): the ship
+    /// with midship at `x0` at t = 0 moving at the speed and heading of `k` through the train
+    /// registered at `x_p`, over the record [0, T] (the ramp, then T − t_r); the time series
+    /// every `every` steps with the wave at midship and at the probe (both without the ramp).
+    ///
+    /// # Errors
+    /// A record not longer than the ramp; a condition the models refuse.
+    pub fn run_train(
+        &self,
+        det: &Deterministic,
+        train: &WaveTrain,
+        k: &Cond,
+        every: u64,
+    ) -> Result<(RunResult, Vec<f64>, Vec<f64>), crate::models::ModelError> {
+        let cond = Condition::new(k.speed_kn, k.heading_deg)?;
+        let v = k.speed_kn * 1852.0 / 3600.0;
+        let t = train.period;
+        if t <= self.settings.ramp_s + self.settings.dt {
+            return Err(crate::models::ModelError::new(
+                crate::models::Quantity::WaveRecord,
+                format!(
+                    "the wave train lasts {t} s, not longer than the ramp of {} s",
+                    self.settings.ramp_s
+                ),
+            ));
+        }
+        let met = train.encountered(det.ship_start_x, det.probe_x, v, cond.cos_mu);
+        let seaway = Seaway {
+            components: met
+                .iter()
+                .zip(&train.components)
+                .map(|((omega_e, a), c)| Component {
+                    omega: c.omega,
+                    k: c.k,
+                    omega_e: *omega_e,
+                    amplitude: a.norm(),
+                    phase: a.arg(),
+                })
+                .collect(),
+        };
+        let settings = RunSettings {
+            duration_s: t - self.settings.ramp_s,
+            ..self.settings
+        };
+        let out = self.run_in(&cond, &seaway, &settings, Some(every), det.depth)?;
+        let mid: Vec<f64> = out
+            .series
+            .iter()
+            // from the components the roll equation is driven by
+            .map(|s| train.mean + seaway.elevation(s.t))
+            .collect();
+        let probe: Vec<f64> = out
+            .series
+            .iter()
+            .map(|s| train.at_point(det.probe_x, det.probe_x, s.t))
+            .collect();
+        Ok((out, mid, probe))
     }
 
     /// The linear damping ratio ζ_r.
@@ -369,12 +482,32 @@ impl Simulator {
     }
 }
 
+/// A registered wave train and where it was registered (docs/models/wave_train.md).
+#[derive(Debug, Clone)]
+pub struct Deterministic {
+    /// The record η_n at the probe, m.
+    pub eta: Vec<f64>,
+    /// Its time step, s.
+    pub dt: f64,
+    /// The highest frequency kept (None: 99.9 % of the variance), rad/s.
+    pub omega_max: Option<f64>,
+    /// Probe position x_p, m.
+    pub probe_x: f64,
+    /// Midship at t = 0, m.
+    pub ship_start_x: f64,
+    /// Water depth (None: deep water), m.
+    pub depth: Option<f64>,
+    /// Where the record came from (the sheet, or the `--waves` file), for messages.
+    pub source: String,
+}
+
 /// The typed input.
 pub struct Input {
     sim: Simulator,
     conditions: Vec<Cond>,
     series: (usize, u64, u64),
     vertical_prismatic: f64,
+    deterministic: Option<Deterministic>,
 }
 
 /// The models' output.
@@ -388,6 +521,10 @@ pub struct Output {
     gz: GzCriteria,
     series: Vec<Sample>,
     series_eta: Vec<f64>,
+    /// A deterministic run: the wave at the probe beside the time series (else empty).
+    series_probe: Vec<f64>,
+    /// The conditions as run (a deterministic run: the train's Hs and peak period).
+    conditions: Vec<Cond>,
 }
 
 /// The stability criteria of the calm-water GZ curve (docs/WORKBOOKS.md §6).
@@ -741,6 +878,187 @@ pub fn read_simulator(
     })
 }
 
+/// Reads the registered wave train of the `Waves` sheet or of `--waves` (the same list): time
+/// ascending at a uniform step (within 1e-6 of the first step), numbers everywhere, at least
+/// four samples; `None` without rows.
+fn read_waves(ctx: &ReadCtx<'_>) -> Result<Option<Deterministic>, Vec<Problem>> {
+    let rows = ctx.list("Waves");
+    if rows.is_empty() {
+        return Ok(None);
+    }
+    // the sheet, or the --waves file that replaced it
+    let source = ctx.list_source("Waves");
+    let sheet = source.as_str();
+    let mut problems = Vec::new();
+    let mut eta = Vec::with_capacity(rows.len());
+    let mut times: Vec<f64> = Vec::with_capacity(rows.len());
+    let mut step = None;
+    for r in rows {
+        let (t, e) = match (r.need("time_s", sheet), r.need("eta_m", sheet)) {
+            (Ok(t), Ok(e)) => (t, e),
+            (t, e) => {
+                problems.extend(t.err().into_iter().chain(e.err()));
+                continue;
+            }
+        };
+        if let Some(&last) = times.last() {
+            let d = t - last;
+            match step {
+                None if d > 0.0 => step = Some(d),
+                None => problems.push(r.at("time_s", sheet, format!("time must ascend: {t} s follows {last} s"))),
+                Some(h) if (d - h).abs() > 1e-6 * h => problems.push(r.at(
+                    "time_s",
+                    sheet,
+                    format!("the time step must be uniform: {t} s follows {last} s, a step of {d} s against the first step of {h} s"),
+                )),
+                Some(_) => {}
+            }
+        }
+        times.push(t);
+        eta.push(e);
+        if problems.len() > 50 {
+            break;
+        }
+    }
+    if problems.is_empty() && eta.len() < 4 {
+        problems.push(Problem::sheet(
+            sheet,
+            format!(
+                "a wave train needs at least four samples, found {}",
+                eta.len()
+            ),
+        ));
+    }
+    let dt = step.unwrap_or(0.0);
+    ok_unless(
+        problems,
+        Some(Deterministic {
+            eta,
+            dt,
+            omega_max: ctx.params.num("omega_max_rad_s"),
+            probe_x: ctx.params.num("probe_x_m").unwrap_or(0.0),
+            ship_start_x: ctx.params.num("ship_start_x_m").unwrap_or(0.0),
+            depth: ctx.params.num("water_depth_m"),
+            source: source.clone(),
+        }),
+    )
+}
+
+/// The stability criteria of the calm-water GZ curve, with a Log line when it is short.
+fn gz_of(input: &Input, notes: &mut Notes) -> Result<GzCriteria, Vec<Problem>> {
+    let sim = &input.sim;
+    let calm = Pchip::new(
+        sim.gz_table.iter().map(|r| r[0].to_radians()).collect(),
+        sim.gz_table.iter().map(|r| r[1]).collect(),
+    )
+    .map_err(|e| vec![Problem::general(e.to_string())])?;
+    let gz = gz_criteria(&calm, input.vertical_prismatic);
+    if gz.positive_to_90.is_none() {
+        notes.log.push("the GZ curve ends before 90° and before GZ vanishes: the criteria that need the rest are not available".into());
+    }
+    Ok(gz)
+}
+
+/// The group velocity of a component (deep or finite depth): c_g = (ω/k)/2 (1 + 2kh/sinh 2kh).
+fn group_velocity(omega: f64, k: f64, depth: Option<f64>) -> f64 {
+    let c = omega / k;
+    match depth {
+        Some(h) if 2.0 * k * h < 700.0 => c / 2.0 * (1.0 + 2.0 * k * h / (2.0 * k * h).sinh()),
+        _ => c / 2.0,
+    }
+}
+
+/// A deterministic run in the registered train (docs/models/wave_train.md §3, §6): one run over
+/// the record with the first condition's speed and heading; the Log gives the components
+/// kept and the window of validity.
+fn deterministic(
+    input: &Input,
+    det: &Deterministic,
+    notes: &mut Notes,
+) -> Result<Output, Vec<Problem>> {
+    let at_waves = |m: String| vec![Problem::sheet(&det.source, m)];
+    let train = WaveTrain::from_record(&det.eta, det.dt, det.omega_max, det.depth)
+        .map_err(|e| at_waves(e.message))?;
+    let peak = train
+        .components
+        .iter()
+        .max_by(|a, b| a.amplitude.norm().total_cmp(&b.amplitude.norm()))
+        .copied()
+        .ok_or_else(|| at_waves("the wave train has no components below omega_max_rad_s".into()))?;
+    let tp = 2.0 * PI / peak.omega;
+    if train.period < 2.0 * tp {
+        return Err(at_waves(format!(
+            "the wave train lasts {:.1} s, less than two peak periods (2 × {tp:.2} s)",
+            train.period
+        )));
+    }
+    let kept: f64 = train.variance - train.dropped_variance;
+    notes.log.push(format!(
+        "deterministic run in the registered train: {} of {} components kept (ω ≤ {:.4} rad/s), {:.3} % of the variance dropped; the mean level {:.4} m is a constant (no dynamics); Hs 4σ = {:.3} m, peak period {tp:.2} s, record {} samples at {} s ({:.1} s)",
+        train.components.len(),
+        train.available,
+        train.components.last().map_or(0.0, |c| c.omega),
+        100.0 * train.dropped_variance / train.variance.max(f64::MIN_POSITIVE),
+        // no "-0.0000" for a mean of rounding size
+        if train.mean.abs() < 5e-5 { 0.0 } else { train.mean },
+        4.0 * kept.sqrt(),
+        det.eta.len(),
+        det.dt,
+        train.period
+    ));
+    let first = input.conditions.first().copied().ok_or_else(|| {
+        vec![Problem::sheet(
+            "Conditions",
+            "no conditions: the first row gives the speed and heading of a deterministic run",
+        )]
+    })?;
+    let cond = Cond {
+        hs: 4.0 * kept.sqrt(),
+        tp,
+        realisations: 1,
+        seaway: SeawayKind::Irregular,
+        ..first
+    };
+    // the waves met at t passed the probe at τ = t − (x_s(t) − x_p)/c_g, x_s = x_0 + V cos μ t
+    let c = Condition::new(cond.speed_kn, cond.heading_deg)
+        .map_err(|e| vec![Problem::general(e.to_string())])?;
+    let v = cond.speed_kn * 1852.0 / 3600.0;
+    let cg = group_velocity(peak.omega, peak.k, det.depth);
+    let slope = 1.0 - v * c.cos_mu / cg;
+    let offset = (det.ship_start_x - det.probe_x) / cg;
+    let (mut lo, mut hi) = (0.0f64, train.period);
+    if slope.abs() > 1e-12 {
+        let (a, b) = (offset / slope, (train.period + offset) / slope);
+        lo = lo.max(a.min(b));
+        hi = hi.min(a.max(b));
+    } else if !(0.0..=train.period).contains(&(-offset)) {
+        hi = lo - 1.0;
+    }
+    if hi > lo {
+        notes.log.push(format!("validity: the waves met between t = {lo:.1} s and {hi:.1} s passed the probe inside the record (group velocity {cg:.2} m/s at the peak); outside that window the periodic record stands in for waves that were not registered"));
+    } else {
+        notes.warnings.push(format!("{}: no part of the run meets waves that passed the probe inside the record (group velocity {cg:.2} m/s at the peak): the periodic record stands in for waves that were not registered", det.source));
+    }
+    let (_, _, every) = input.series;
+    let (out, mid, probe) = input
+        .sim
+        .run_train(det, &train, &cond, every)
+        .map_err(|e| at_waves(e.message))?;
+    let mut out = out;
+    let series = std::mem::take(&mut out.series);
+    Ok(Output {
+        zeta: input.sim.model.zeta(),
+        roll_period: input.sim.ship.roll_period(),
+        runs: vec![(0, 0, out)],
+        linear: vec![None],
+        gz: gz_of(input, notes)?,
+        series,
+        series_eta: mid,
+        series_probe: probe,
+        conditions: vec![cond],
+    })
+}
+
 impl Kind for RollSimulation {
     type Input = Input;
     type Output = Output;
@@ -822,6 +1140,16 @@ impl Kind for RollSimulation {
                 "no conditions: give at least one row",
             ));
         }
+        let deterministic = match read_waves(ctx) {
+            Ok(d) => d,
+            Err(p) => {
+                problems.extend(p);
+                None
+            }
+        };
+        if deterministic.is_some() && conditions.len() > 1 {
+            ctx.notes.log.push(format!("a deterministic run: the speed and heading of the first Conditions row are used; its Hs, period and realisations and the other {} rows are not", conditions.len() - 1));
+        }
         let sim = match sim {
             Ok(sim) if problems.is_empty() => sim,
             Ok(_) => return Err(problems),
@@ -849,11 +1177,15 @@ impl Kind for RollSimulation {
             conditions,
             series,
             vertical_prismatic,
+            deterministic,
         })
     }
 
     fn compute(input: &Input, notes: &mut Notes) -> Result<Output, Vec<Problem>> {
         let fail = |e: crate::models::ModelError| vec![Problem::general(e.to_string())];
+        if let Some(det) = &input.deterministic {
+            return deterministic(input, det, notes);
+        }
         // every (condition, realisation), each from its own seed: the order of the results
         // does not depend on the threads
         let jobs: Vec<(usize, u64)> = input
@@ -933,28 +1265,21 @@ impl Kind for RollSimulation {
             })
             .collect::<Result<_, crate::models::ModelError>>()
             .map_err(fail)?;
-        let calm = Pchip::new(
-            sim.gz_table.iter().map(|r| r[0].to_radians()).collect(),
-            sim.gz_table.iter().map(|r| r[1]).collect(),
-        )
-        .map_err(fail)?;
-        let gz = gz_criteria(&calm, input.vertical_prismatic);
-        if gz.positive_to_90.is_none() {
-            notes.log.push("the GZ curve ends before 90° and before GZ vanishes: the criteria that need the rest are not available".into());
-        }
         Ok(Output {
             zeta: sim.model.zeta(),
             roll_period: sim.ship.roll_period(),
             runs,
             linear,
-            gz,
+            gz: gz_of(input, notes)?,
             series,
             series_eta,
+            series_probe: Vec::new(),
+            conditions: input.conditions.clone(),
         })
     }
 
     fn report(input: &Input, o: &Output) -> Report {
-        let condition_rows: Vec<CondRow<'_>> = input
+        let condition_rows: Vec<CondRow<'_>> = o
             .conditions
             .iter()
             .enumerate()
@@ -1010,13 +1335,15 @@ impl Kind for RollSimulation {
             Col::new("roll_rms_deg", |r| num(r.2.rms_rad.to_degrees())),
             Col::new("roll_cycles", |r| num(r.2.cycles as f64)),
         ];
-        let series: Vec<(Sample, f64)> = o
+        let series: Vec<(Sample, f64, Option<f64>)> = o
             .series
             .iter()
             .copied()
             .zip(o.series_eta.iter().copied())
+            .enumerate()
+            .map(|(i, (s, e))| (s, e, o.series_probe.get(i).copied()))
             .collect();
-        let series_cols: Vec<Col<(Sample, f64)>> = vec![
+        let mut series_cols: Vec<Col<(Sample, f64, Option<f64>)>> = vec![
             Col::new("time_s", |r| num(r.0.t)),
             Col::new("eta_mid_m", |r| num(r.1)),
             Col::new("zeta_eff_m", |r| num(r.0.zeta_eff)),
@@ -1024,6 +1351,9 @@ impl Kind for RollSimulation {
             Col::new("roll_deg", |r| num(r.0.phi.to_degrees())),
             Col::new("roll_rate_deg_s", |r| num(r.0.phi_dot.to_degrees())),
         ];
+        if !o.series_probe.is_empty() {
+            series_cols.insert(2, Col::new("eta_probe_m", |r| num(r.2)));
+        }
         let gz_cols: Vec<Col<[f64; 4]>> = vec![
             Col::new("heel_deg", |r| num(r[0])),
             Col::new("gz_calm_m", |r| num(r[1])),
@@ -1031,39 +1361,53 @@ impl Kind for RollSimulation {
             Col::new("gz_trough_m", |r| num(r[3])),
         ];
         let (sc, sr, _) = input.series;
-        let series_note = input
+        let deterministic = o
             .conditions
-            .get(sc.saturating_sub(1))
-            .map_or(String::new(), |k| {
-                format!(
-                    "condition {sc} ({} kn, μ {}°, {} {} m, {} {} s), realisation {sr}",
-                    k.speed_kn,
-                    k.heading_deg,
-                    if k.seaway == SeawayKind::Regular {
-                        "H"
-                    } else {
-                        "Hs"
-                    },
-                    k.hs,
-                    if k.seaway == SeawayKind::Regular {
-                        "T"
-                    } else {
-                        "Tp"
-                    },
-                    k.tp
-                )
-            });
+            .first()
+            .filter(|_| input.deterministic.is_some());
+        let series_note = match deterministic {
+            Some(k) => format!(
+                "the registered wave train ({} kn, μ {}°, Hs {:.2} m, Tp {:.2} s)",
+                k.speed_kn, k.heading_deg, k.hs, k.tp
+            ),
+            None => input
+                .conditions
+                .get(sc.saturating_sub(1))
+                .map_or(String::new(), |k| {
+                    format!(
+                        "condition {sc} ({} kn, μ {}°, {} {} m, {} {} s), realisation {sr}",
+                        k.speed_kn,
+                        k.heading_deg,
+                        if k.seaway == SeawayKind::Regular {
+                            "H"
+                        } else {
+                            "Hs"
+                        },
+                        k.hs,
+                        if k.seaway == SeawayKind::Regular {
+                            "T"
+                        } else {
+                            "Tp"
+                        },
+                        k.tp
+                    )
+                }),
+        };
+        let mut time_series = vec![
+            ("wave at midship (m)".into(), "eta_mid_m"),
+            ("effective wave (m)".into(), "zeta_eff_m"),
+            ("roll (deg)".into(), "roll_deg"),
+        ];
+        if deterministic.is_some() {
+            time_series.insert(1, ("wave at the probe (m)".into(), "eta_probe_m"));
+        }
         let time_chart = Chart {
             kind: ChartKind::Lines,
             title: format!("Wave, effective wave and roll, {series_note}"),
             x_title: "time (s)".into(),
             y_title: "m, deg".into(),
             x: "time_s",
-            series: vec![
-                ("wave at midship (m)".into(), "eta_mid_m"),
-                ("effective wave (m)".into(), "zeta_eff_m"),
-                ("roll (deg)".into(), "roll_deg"),
-            ],
+            series: time_series,
             log_y: false,
             anchor: (1, 8),
         };
