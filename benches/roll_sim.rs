@@ -29,6 +29,7 @@ fn bench(c: &mut Criterion) {
         ramp_s: 60.0,
         duration_s: 1800.0,
         initial_roll_rad: 0.0,
+        initial_rate_rad_s: 0.0,
         capsize_rad: 70f64.to_radians(),
         stop_rad: 90f64.to_radians(),
         reseed: 2000,

@@ -637,6 +637,12 @@ fn json_corpus() -> Vec<Hostile> {
                 location: "/sheets/Waves/rows/50/time_s: ".into(),
             }
         }),
+        case!("json: measured roll without a wave train", 2, |d| Setup {
+            args: json_doc(d, "roll-simulation", |doc| {
+                doc["sheets"]["Measured roll"] = json!({ "rows": [{"time_s": 0.0, "roll_deg": 1.0}, {"time_s": 0.5, "roll_deg": 1.2}] });
+            }),
+            location: "/sheets/Measured roll: a measured roll series needs the wave train".into(),
+        }),
         // --- scatter diagrams ---
         case!("json: negative scatter probability", 2, |d| jset(
             d,
@@ -1761,6 +1767,41 @@ fn corpus() -> Vec<Hostile> {
                 args: std_args(d, &input, &["--waves".into(), p(&csv)]),
                 location: "waves.csv: the wave train lasts 15.0 s, less than two peak periods"
                     .into(),
+            }
+        }),
+        case!("--measured CSV with time going back", 2, |d| {
+            let mut s = template("roll-simulation");
+            let header = key_row(&s, "Waves", "time_s");
+            for i in 0..200u32 {
+                let t = f64::from(i) * 0.5;
+                put(&mut s, "Waves", header + 1 + i, 0, Out::Number(t));
+                put(
+                    &mut s,
+                    "Waves",
+                    header + 1 + i,
+                    1,
+                    Out::Number((t / 2.0).cos()),
+                );
+            }
+            let input = d.join("input.xlsx");
+            save(&s, &input);
+            let csv = side(
+                d,
+                "roll.csv",
+                b"time_s,roll_deg\n0,1\n0.5,1.2\n0.4,1.1\n1,0.9\n",
+            );
+            Setup {
+                args: std_args(d, &input, &["--measured".into(), p(&csv)]),
+                location: "roll.csv!A4".into(),
+            }
+        }),
+        case!("--measured without a wave train", 2, |d| {
+            let input = d.join("input.xlsx");
+            save(&template("roll-simulation"), &input);
+            let csv = side(d, "roll.csv", b"time_s,roll_deg\n0,1\n0.5,1.2\n");
+            Setup {
+                args: std_args(d, &input, &["--measured".into(), p(&csv)]),
+                location: "roll.csv: a measured roll series needs the wave train".into(),
             }
         }),
         // --- side CSV files ---

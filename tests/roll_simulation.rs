@@ -475,3 +475,84 @@ fn a_bad_wave_train_is_refused_at_its_place() {
         &["Waves: the wave train lasts 15.0 s, less than two peak periods"],
     );
 }
+
+/// Writes a measured roll series on the `Measured roll` sheet below its header.
+fn with_measured(s: &mut [SheetOut], series: &[(f64, f64)]) {
+    let header = key_row(s, "Measured roll", "time_s");
+    for (i, (t, r)) in series.iter().enumerate() {
+        put(
+            s,
+            "Measured roll",
+            header + 1 + i as u32,
+            0,
+            Out::Number(*t),
+        );
+        put(
+            s,
+            "Measured roll",
+            header + 1 + i as u32,
+            1,
+            Out::Number(*r),
+        );
+    }
+}
+
+#[test]
+fn a_simulated_roll_fed_back_as_measured_is_matched_and_a_delay_is_found() {
+    let parts = [(150, 1.2, 0.3), (180, 1.5, -1.1), (210, 0.9, 2.0)];
+    let base = || {
+        let mut s = one_condition(5.0, 60.0, 1.0, 10.0, "irregular");
+        with_waves(&mut s, &record(&parts));
+        s
+    };
+    let first = run_json(&base());
+    assert!(first["results"]["roll_correlation"].is_null());
+    let (t, roll) = (
+        column(&first, "time_series", "time_s"),
+        column(&first, "time_series", "roll_deg"),
+    );
+    let series: Vec<(f64, f64)> = t.iter().copied().zip(roll.iter().copied()).collect();
+    // fed back: the second run starts from its roll and rate at t = 0 without a ramp
+    let mut s = base();
+    with_measured(&mut s, &series);
+    let again = run_json(&s);
+    let r = &again["results"];
+    assert!(r["roll_correlation"].as_f64().unwrap_or(0.0) > 0.999, "{r}");
+    assert_eq!(r["roll_lag_s"].as_f64(), Some(0.0), "{r}");
+    assert!(
+        r["roll_rms_difference_deg"].as_f64().unwrap_or(1.0) < 0.05 * 8.0,
+        "{r}"
+    );
+    assert_eq!(
+        column(&again, "time_series", "roll_measured_deg")[100],
+        series[100].1
+    );
+    // it started from the measured roll and rate (from the first two samples)
+    let (r0, v0) = (
+        column(&again, "time_series", "roll_deg")[0],
+        column(&again, "time_series", "roll_rate_deg_s")[0],
+    );
+    let rate = (series[1].1 - series[0].1) / (series[1].0 - series[0].0);
+    assert!(
+        (r0 - series[0].1).abs() < 1e-12 && (v0 - rate).abs() < 1e-9,
+        "{r0} {v0} {rate}"
+    );
+    // the same series measured 2 s later: the simulation is 2 s early (lag −2 s)
+    let late: Vec<(f64, f64)> = series.iter().map(|(t, r)| (t + 2.0, *r)).collect();
+    let mut s = base();
+    with_measured(&mut s, &late);
+    let shifted = run_json(&s);
+    assert_eq!(
+        shifted["results"]["roll_lag_s"].as_f64(),
+        Some(-2.0),
+        "{}",
+        shifted["results"]
+    );
+    // a measured series without a wave train
+    let mut s = one_condition(5.0, 60.0, 1.0, 10.0, "irregular");
+    with_measured(&mut s, &series[..10]);
+    run_bad(
+        &s,
+        &["Measured roll: a measured roll series needs the wave train"],
+    );
+}

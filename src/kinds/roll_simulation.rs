@@ -39,11 +39,18 @@ const INFO: KindInfo = KindInfo::new(
     MODELS,
 )
 .with_side_inputs(
-    &[SideInput {
-        name: "waves",
-        help: "A registered wave train as CSV (time_s,eta_m at a uniform step), replacing the Waves sheet: a deterministic run",
-        mode: SideMode::ReplacesList("Waves"),
-    }],
+    &[
+        SideInput {
+            name: "waves",
+            help: "A registered wave train as CSV (time_s,eta_m at a uniform step), replacing the Waves sheet: a deterministic run",
+            mode: SideMode::ReplacesList("Waves"),
+        },
+        SideInput {
+            name: "measured",
+            help: "A measured roll series as CSV (time_s,roll_deg on the wave train's time base), replacing the Measured roll sheet",
+            mode: SideMode::ReplacesList("Measured roll"),
+        },
+    ],
     &[],
 );
 
@@ -268,6 +275,12 @@ const SHEETS: &[SheetSpec] = &[
         guidance: &["Optional: a registered wave train at the probe (time_s ascending at a uniform step, eta_m). With it the run is deterministic: the first Conditions row gives the speed and heading, the train the sea (docs/models/wave_train.md). --waves FILE.csv replaces this sheet."],
         content: Content::List(WAVES),
     },
+    SheetSpec {
+        name: "Measured roll",
+        required: false,
+        guidance: &["Optional, with a wave train: the roll measured in it (time_s ascending on the train's time base, roll_deg). The run starts from its first roll and rate without a ramp and is compared with it (correlation, RMS difference, lag). --measured FILE.csv replaces this sheet."],
+        content: Content::List(MEASURED),
+    },
     schema::FORMULAS_SHEET,
 ];
 
@@ -275,6 +288,15 @@ const WAVES: List = List {
     columns: &[
         col("time_s", ANY, true, "s, uniform step"),
         col("eta_m", ANY, true, "m, elevation at the probe"),
+    ],
+    unique: &[],
+    examples: &[],
+};
+
+const MEASURED: List = List {
+    columns: &[
+        col("time_s", ANY, true, "s, ascending"),
+        col("roll_deg", ANY, true, "deg, measured roll"),
     ],
     unique: &[],
     examples: &[],
@@ -288,6 +310,9 @@ const RESULTS: &[R] = &[
     R::new("n_realisations", "realisations simulated", "—", Fmt::Count, |o| Some(o.runs.len() as f64)),
     R::new("n_capsizes", "realisations that capsized", "—", Fmt::Count, |o| Some(o.runs.iter().filter(|r| r.2.capsized).count() as f64)),
     R::new("roll_max_largest_deg", "largest roll of all realisations (the stop angle for a capsized run)", "deg", Fmt::Real, |o| Some(o.runs.iter().map(|r| r.2.max_rad.to_degrees()).fold(0.0, f64::max))),
+    R::new("roll_correlation", "correlation of the simulated with the measured roll (Pearson, validity window)", "—", Fmt::Real, |o| o.comparison.map(|c| c.correlation)).if_missing("no measured roll series"),
+    R::new("roll_rms_difference_deg", "RMS of simulated minus measured roll (validity window)", "deg", Fmt::Real, |o| o.comparison.map(|c| c.rms_difference_deg)).if_missing("no measured roll series"),
+    R::new("roll_lag_s", "shift of the simulated roll that best matches the measured (positive = later)", "s", Fmt::Real, |o| o.comparison.map(|c| c.lag_s)).if_missing("no measured roll series"),
     R::new("gz_max_m", "largest righting arm GZ_max", "m", Fmt::Real, |o| Some(o.gz.max)),
     R::new("gz_max_angle_deg", "heel of GZ_max", "deg", Fmt::Real, |o| Some(o.gz.max_angle)),
     R::new("vanishing_angle_deg", "angle of vanishing stability", "deg", Fmt::Real, |o| o.gz.vanishing).if_missing("the GZ curve ends before GZ vanishes"),
@@ -436,9 +461,19 @@ impl Simulator {
                 })
                 .collect(),
         };
-        let settings = RunSettings {
-            duration_s: t - self.settings.ramp_s,
-            ..self.settings
+        // from a measured state: no ramp, the whole record
+        let settings = match det.measured.as_slice() {
+            [(t0, p0), (t1, p1), ..] => RunSettings {
+                ramp_s: 0.0,
+                duration_s: t,
+                initial_roll_rad: interpolate(&det.measured, 0.0),
+                initial_rate_rad_s: (p1 - p0) / (t1 - t0),
+                ..self.settings
+            },
+            _ => RunSettings {
+                duration_s: t - self.settings.ramp_s,
+                ..self.settings
+            },
         };
         let out = self.run_in(&cond, &seaway, &settings, Some(every), det.depth)?;
         let mid: Vec<f64> = out
@@ -499,6 +534,8 @@ pub struct Deterministic {
     pub depth: Option<f64>,
     /// Where the record came from (the sheet, or the `--waves` file), for messages.
     pub source: String,
+    /// A measured roll series (time s, roll rad), ascending.
+    pub measured: Vec<(f64, f64)>,
 }
 
 /// The typed input.
@@ -525,6 +562,21 @@ pub struct Output {
     series_probe: Vec<f64>,
     /// The conditions as run (a deterministic run: the train's Hs and peak period).
     conditions: Vec<Cond>,
+    /// A measured series beside the time series (else empty), deg.
+    series_measured: Vec<f64>,
+    /// The comparison with a measured series.
+    comparison: Option<Comparison>,
+}
+
+/// Simulated against measured roll (docs/models/wave_train.md §6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Comparison {
+    /// Pearson correlation.
+    pub correlation: f64,
+    /// RMS of the difference, deg.
+    pub rms_difference_deg: f64,
+    /// The shift of the simulated series that maximises the cross-correlation, s.
+    pub lag_s: f64,
 }
 
 /// The stability criteria of the calm-water GZ curve (docs/WORKBOOKS.md §6).
@@ -858,6 +910,7 @@ pub fn read_simulator(
         ramp_s: (3.0 * t_n).max(60.0),
         duration_s,
         initial_roll_rad: ctx.num("initial_roll_deg")?.to_radians(),
+        initial_rate_rad_s: 0.0,
         capsize_rad: capsize.to_radians(),
         stop_rad: stop.to_radians(),
         reseed: 2000,
@@ -878,12 +931,117 @@ pub fn read_simulator(
     })
 }
 
+/// Reads the measured roll series (time ascending, at least two rows), in rad.
+fn read_measured(ctx: &ReadCtx<'_>, problems: &mut Vec<Problem>) -> Vec<(f64, f64)> {
+    let source = ctx.list_source("Measured roll");
+    let sheet = source.as_str();
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    for r in ctx.list("Measured roll") {
+        match (r.need("time_s", sheet), r.need("roll_deg", sheet)) {
+            (Ok(t), Ok(phi)) => {
+                if let Some(&(last, _)) = out.last() {
+                    if t <= last {
+                        problems.push(r.at(
+                            "time_s",
+                            sheet,
+                            format!("time must ascend: {t} s follows {last} s"),
+                        ));
+                        continue;
+                    }
+                }
+                out.push((t, phi.to_radians()));
+            }
+            (a, b) => problems.extend(a.err().into_iter().chain(b.err())),
+        }
+    }
+    if out.len() == 1 {
+        problems.push(Problem::sheet(
+            sheet,
+            "a measured roll series needs at least two rows",
+        ));
+    }
+    out
+}
+
+/// Linear interpolation of an ascending series (held at its ends).
+fn interpolate(s: &[(f64, f64)], t: f64) -> f64 {
+    let i = s.partition_point(|p| p.0 <= t);
+    match i {
+        0 => s.first().map_or(0.0, |p| p.1),
+        _ if i >= s.len() => s.last().map_or(0.0, |p| p.1),
+        _ => {
+            let (a, b) = (s[i - 1], s[i]);
+            a.1 + (b.1 - a.1) * (t - a.0) / (b.0 - a.0)
+        }
+    }
+}
+
+/// Pearson correlation, RMS difference and the best shift (within ±`max_lag` samples of step
+/// `h`) of a simulated against a measured series on the same times [S]
+/// (docs/models/wave_train.md §6).
+///
+/// # Formula
+/// ```text
+/// ρ = Σ (x − x̄)(y − ȳ) / √(Σ (x − x̄)² Σ (y − ȳ)²),  RMS = √(mean (x − y)²),
+/// lag = the s maximising ρ(x(t + s), y(t)) (positive: the simulation is later)
+/// ```
+fn compare(sim: &[f64], meas: &[f64], h: f64, max_lag: usize) -> Comparison {
+    let corr = |x: &[f64], y: &[f64]| {
+        let n = x.len().min(y.len()) as f64;
+        let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+        let (mut sxy, mut sxx, mut syy) = (0.0, 0.0, 0.0);
+        for (a, b) in x.iter().zip(y) {
+            sxy += (a - mx) * (b - my);
+            sxx += (a - mx) * (a - mx);
+            syy += (b - my) * (b - my);
+        }
+        if sxx > 0.0 && syy > 0.0 {
+            sxy / (sxx * syy).sqrt()
+        } else {
+            0.0
+        }
+    };
+    let n = sim.len().min(meas.len());
+    let mut best = (0i64, f64::NEG_INFINITY);
+    let max_lag = max_lag.min(n / 4) as i64;
+    for lag in -max_lag..=max_lag {
+        // x(t + s) against y(t): simulated sample i + lag with measured sample i
+        let (x, y) = if lag >= 0 {
+            (&sim[lag as usize..n], &meas[..n - lag as usize])
+        } else {
+            (&sim[..n - (-lag) as usize], &meas[(-lag) as usize..n])
+        };
+        let c = corr(x, y);
+        if c > best.1 {
+            best = (lag, c);
+        }
+    }
+    let rms = (sim[..n]
+        .iter()
+        .zip(&meas[..n])
+        .map(|(a, b)| (a - b) * (a - b))
+        .sum::<f64>()
+        / n.max(1) as f64)
+        .sqrt();
+    Comparison {
+        correlation: corr(&sim[..n], &meas[..n]),
+        rms_difference_deg: rms,
+        lag_s: best.0 as f64 * h,
+    }
+}
+
 /// Reads the registered wave train of the `Waves` sheet or of `--waves` (the same list): time
 /// ascending at a uniform step (within 1e-6 of the first step), numbers everywhere, at least
 /// four samples; `None` without rows.
 fn read_waves(ctx: &ReadCtx<'_>) -> Result<Option<Deterministic>, Vec<Problem>> {
     let rows = ctx.list("Waves");
     if rows.is_empty() {
+        if !ctx.list("Measured roll").is_empty() {
+            return Err(vec![Problem::sheet(
+                &ctx.list_source("Measured roll"),
+                "a measured roll series needs the wave train it was measured in (a Waves sheet or --waves)",
+            )]);
+        }
         return Ok(None);
     }
     // the sheet, or the --waves file that replaced it
@@ -930,6 +1088,7 @@ fn read_waves(ctx: &ReadCtx<'_>) -> Result<Option<Deterministic>, Vec<Problem>> 
         ));
     }
     let dt = step.unwrap_or(0.0);
+    let measured = read_measured(ctx, &mut problems);
     ok_unless(
         problems,
         Some(Deterministic {
@@ -940,6 +1099,7 @@ fn read_waves(ctx: &ReadCtx<'_>) -> Result<Option<Deterministic>, Vec<Problem>> 
             ship_start_x: ctx.params.num("ship_start_x_m").unwrap_or(0.0),
             depth: ctx.params.num("water_depth_m"),
             source: source.clone(),
+            measured,
         }),
     )
 }
@@ -1046,6 +1206,30 @@ fn deterministic(
         .map_err(|e| at_waves(e.message))?;
     let mut out = out;
     let series = std::mem::take(&mut out.series);
+    let (series_measured, comparison) = if det.measured.is_empty() {
+        (Vec::new(), None)
+    } else {
+        let measured: Vec<f64> = series
+            .iter()
+            .map(|x| interpolate(&det.measured, x.t).to_degrees())
+            .collect();
+        // the validity window, from t_r on (a measured series that was itself ramped is
+        // compared after its ramp)
+        let from = lo.max(input.sim.settings.ramp_s);
+        let idx: Vec<usize> = (0..series.len())
+            .filter(|i| series[*i].t >= from && series[*i].t <= hi)
+            .collect();
+        let sim: Vec<f64> = idx.iter().map(|i| series[*i].phi.to_degrees()).collect();
+        let meas: Vec<f64> = idx.iter().map(|i| measured[*i]).collect();
+        let h = every as f64 * input.sim.settings.dt;
+        let max_lag = (input.sim.ship.roll_period() / h).round() as usize;
+        let c = (sim.len() >= 8).then(|| compare(&sim, &meas, h, max_lag));
+        match c {
+            Some(_) => notes.log.push(format!("measured roll compared over t = {from:.1} … {hi:.1} s ({} samples every {h} s): the run starts from the measured roll and rate at t = 0 without a ramp", sim.len())),
+            None => notes.warnings.push("the measured roll could not be compared: fewer than 8 samples of the time series lie in the validity window after t_r".into()),
+        }
+        (measured, c)
+    };
     Ok(Output {
         zeta: input.sim.model.zeta(),
         roll_period: input.sim.ship.roll_period(),
@@ -1056,8 +1240,13 @@ fn deterministic(
         series_eta: mid,
         series_probe: probe,
         conditions: vec![cond],
+        series_measured,
+        comparison,
     })
 }
+
+/// A row of the time series: the sample, the wave at midship, at the probe, the measured roll.
+type Row4 = (Sample, f64, Option<f64>, Option<f64>);
 
 impl Kind for RollSimulation {
     type Input = Input;
@@ -1275,6 +1464,8 @@ impl Kind for RollSimulation {
             series_eta,
             series_probe: Vec::new(),
             conditions: input.conditions.clone(),
+            series_measured: Vec::new(),
+            comparison: None,
         })
     }
 
@@ -1335,15 +1526,22 @@ impl Kind for RollSimulation {
             Col::new("roll_rms_deg", |r| num(r.2.rms_rad.to_degrees())),
             Col::new("roll_cycles", |r| num(r.2.cycles as f64)),
         ];
-        let series: Vec<(Sample, f64, Option<f64>)> = o
+        let series: Vec<Row4> = o
             .series
             .iter()
             .copied()
             .zip(o.series_eta.iter().copied())
             .enumerate()
-            .map(|(i, (s, e))| (s, e, o.series_probe.get(i).copied()))
+            .map(|(i, (s, e))| {
+                (
+                    s,
+                    e,
+                    o.series_probe.get(i).copied(),
+                    o.series_measured.get(i).copied(),
+                )
+            })
             .collect();
-        let mut series_cols: Vec<Col<(Sample, f64, Option<f64>)>> = vec![
+        let mut series_cols: Vec<Col<Row4>> = vec![
             Col::new("time_s", |r| num(r.0.t)),
             Col::new("eta_mid_m", |r| num(r.1)),
             Col::new("zeta_eff_m", |r| num(r.0.zeta_eff)),
@@ -1353,6 +1551,9 @@ impl Kind for RollSimulation {
         ];
         if !o.series_probe.is_empty() {
             series_cols.insert(2, Col::new("eta_probe_m", |r| num(r.2)));
+        }
+        if !o.series_measured.is_empty() {
+            series_cols.push(Col::new("roll_measured_deg", |r| num(r.3)));
         }
         let gz_cols: Vec<Col<[f64; 4]>> = vec![
             Col::new("heel_deg", |r| num(r[0])),
@@ -1400,6 +1601,9 @@ impl Kind for RollSimulation {
         ];
         if deterministic.is_some() {
             time_series.insert(1, ("wave at the probe (m)".into(), "eta_probe_m"));
+        }
+        if !o.series_measured.is_empty() {
+            time_series.push(("measured roll (deg)".into(), "roll_measured_deg"));
         }
         let time_chart = Chart {
             kind: ChartKind::Lines,

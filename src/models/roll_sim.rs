@@ -730,6 +730,8 @@ pub struct RunSettings {
     pub duration_s: f64,
     /// Initial heel, rad.
     pub initial_roll_rad: f64,
+    /// Initial roll rate φ̇_0, rad/s (a run started from a measured state; else 0).
+    pub initial_rate_rad_s: f64,
     /// Risk threshold φ_c, rad.
     pub capsize_rad: f64,
     /// Stop angle, rad.
@@ -830,7 +832,7 @@ pub fn simulate(
         let (gz, c) = model.righting.gz(phi, r * z);
         ((r * m - b1 * v - b2 * v * v.abs() - w * gz) / i, c)
     };
-    let (mut phi, mut v) = (s.initial_roll_rad, 0.0);
+    let (mut phi, mut v) = (s.initial_roll_rad, s.initial_rate_rad_s);
     let mut fm1 = forcing.at(-s.dt);
     let mut f0 = p.values();
     let mut f1 = p.advance_values();

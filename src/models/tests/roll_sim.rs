@@ -24,6 +24,7 @@ fn settings(dt: f64, ramp_s: f64, duration_s: f64, phi0_deg: f64) -> RunSettings
         ramp_s,
         duration_s,
         initial_roll_rad: phi0_deg.to_radians(),
+        initial_rate_rad_s: 0.0,
         capsize_rad: 70f64.to_radians(),
         stop_rad: 90f64.to_radians(),
         reseed: 2000,
