@@ -98,6 +98,23 @@ impl Gumbel {
     }
 }
 
+/// The maxima of a condition sorted ascending.
+///
+/// # Errors
+/// Fewer than 3 samples.
+fn sorted(samples: &[f64]) -> Result<Vec<f64>, ModelError> {
+    let n = samples.len();
+    if n < 3 {
+        return Err(ModelError::new(
+            Quantity::Samples,
+            format!("a condition needs at least 3 samples, found {n}"),
+        ));
+    }
+    let mut x = samples.to_vec();
+    x.sort_by(f64::total_cmp);
+    Ok(x)
+}
+
 /// Fits a Gumbel distribution to the maxima of one condition (≥ 3 samples) [S]
 /// (docs/models/capsize.md): the study's least squares on the Gumbel plot, or maximum likelihood.
 ///
@@ -110,15 +127,8 @@ impl Gumbel {
 /// # Errors
 /// Fewer than 3 samples, or samples that are all equal.
 pub fn fit(samples: &[f64], s: &FitSettings) -> Result<Gumbel, ModelError> {
-    let n = samples.len();
-    if n < 3 {
-        return Err(ModelError::new(
-            Quantity::Samples,
-            format!("a condition needs at least 3 samples, found {n}"),
-        ));
-    }
-    let mut x: Vec<f64> = samples.to_vec();
-    x.sort_by(f64::total_cmp);
+    let x = sorted(samples)?;
+    let n = x.len();
     if x[n - 1] == x[0] {
         return Err(ModelError::new(
             Quantity::Samples,
@@ -293,15 +303,8 @@ pub fn evaluate_condition(
     s: &FitSettings,
     lim: &Limits,
 ) -> Result<ConditionFit, ModelError> {
-    let n = samples.len();
-    if n < 3 {
-        return Err(ModelError::new(
-            Quantity::Samples,
-            format!("a condition needs at least 3 samples, found {n}"),
-        ));
-    }
-    let mut x: Vec<f64> = samples.to_vec();
-    x.sort_by(f64::total_cmp);
+    let x = sorted(samples)?;
+    let n = x.len();
     if x[n - 1] < ZERO_ROLL_DEG {
         return Ok(ConditionFit {
             fitted: Fitted::Zero,
@@ -396,7 +399,7 @@ fn least_squares(
 }
 
 impl Fitted {
-    /// Q_c(φ): the probability that the maximum in the exposure exceeds φ (docs/models/capsize.md
+    /// Q_c(φ): the probability that the maximum in the exposure exceeds φ [S] (docs/models/capsize.md
     /// §2a): 1 − F_D(φ) for a Gumbel, 1 − (1 − q(φ))^(D/D_s) with q(φ) the share of maxima
     /// ≥ φ for an empirical condition, 0 for `Zero`.
     pub fn exceedance(&self, phi: f64, duration_ratio: f64) -> f64 {
