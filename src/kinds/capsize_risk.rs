@@ -5,7 +5,7 @@ use super::driver::{
     num, table, text, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
     SideInput, SideMode,
 };
-use super::roll_simulation::{read_simulator, Cond as RollCond, SeawayKind, Simulator};
+use super::roll_simulation::{integer, read_simulator, Cond as RollCond, SeawayKind, Simulator};
 use super::scatter::{normalise_list, normalise_matrix};
 use super::schema::{
     self, col, Bound, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
@@ -651,17 +651,6 @@ fn bin_centres(h: &[(f64, f64)]) -> Vec<f64> {
         .collect()
 }
 
-/// An integer key of the study.
-fn study_integer(ctx: &ReadCtx<'_>, key: &str) -> Result<u64, Vec<Problem>> {
-    let x = ctx.num(key)?;
-    if x.fract() != 0.0 {
-        return Err(vec![
-            ctx.at(key, format!("'{key}' must be a whole number, found {x}"))
-        ]);
-    }
-    Ok(x as u64)
-}
-
 /// Reads the simulated study: the `Roll model` and `GZ curve` sheets and the study keys.
 fn read_study(
     ctx: &mut ReadCtx<'_>,
@@ -700,8 +689,8 @@ fn read_study(
     {
         ctx.notes.log.push("samples_source = simulate: the rows of the Samples sheet are not used (the simulated ones are in simulated_samples)".into());
     }
-    let realisations = study_integer(ctx, "realisations")?;
-    let realisations_high = study_integer(ctx, "realisations_high")?;
+    let realisations = integer(ctx, "realisations")?;
+    let realisations_high = integer(ctx, "realisations_high")?;
     if realisations_high < realisations {
         return Err(vec![ctx.at(
             "realisations_high",
@@ -733,7 +722,7 @@ pub struct StudyPlan {
     pub simulated_heading: Vec<f64>,
 }
 
-/// The adaptive study (docs/models/capsize.md §7) with any simulator: for every (speed,
+/// The adaptive study [S] (docs/models/capsize.md §7) with any simulator: for every (speed,
 /// heading bin, Tp column) with probability, the Hs rows of the column with probability from
 /// the largest down — `realisations` runs, topped up to `realisations_high` when P(C_D | c) >
 /// 1e-3 — while P(C_D | c) ≥ `risk_floor`; the first Hs below the floor is the last simulated

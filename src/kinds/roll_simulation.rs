@@ -762,8 +762,11 @@ fn read_gz(ctx: &ReadCtx<'_>, stop_deg: f64) -> Result<(Vec<[f64; 4]>, bool), Ve
     )
 }
 
-/// An integer parameter.
-fn integer(ctx: &ReadCtx<'_>, key: &str) -> Result<u64, Vec<Problem>> {
+/// An integer parameter (≥ 0).
+///
+/// # Errors
+/// A value that is not a whole number, at its cell.
+pub(crate) fn integer(ctx: &ReadCtx<'_>, key: &str) -> Result<u64, Vec<Problem>> {
     let x = ctx.num(key)?;
     if x.fract() != 0.0 || x < 0.0 {
         return Err(vec![
@@ -1119,7 +1122,12 @@ fn gz_of(input: &Input, notes: &mut Notes) -> Result<GzCriteria, Vec<Problem>> {
     Ok(gz)
 }
 
-/// The group velocity of a component (deep or finite depth): c_g = (ω/k)/2 (1 + 2kh/sinh 2kh).
+/// The group velocity of a component (deep or finite depth) [S] (docs/models/wave_train.md §6).
+///
+/// # Formula
+/// ```text
+/// c_g = (ω/k)/2 (1 + 2kh/sinh 2kh)      (deep water: (ω/k)/2)
+/// ```
 fn group_velocity(omega: f64, k: f64, depth: Option<f64>) -> f64 {
     let c = omega / k;
     match depth {
