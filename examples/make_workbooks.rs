@@ -365,22 +365,28 @@ fn numbers(rows: &[&[f64]]) -> Vec<Vec<Out>> {
         .collect()
 }
 
+/// The `Scatter diag.` sheet and the row of its corner cell (`Hs \ Tp` or `Hs \ Tz`).
+fn scatter_corner<'a>(sheets: &'a mut [SheetOut], corner: &str) -> Res<(&'a mut SheetOut, u32)> {
+    let s = sheets
+        .iter_mut()
+        .find(|s| s.name == "Scatter diag.")
+        .ok_or("no scatter sheet")?;
+    let row = s
+        .cells
+        .iter()
+        .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text(corner.into()))
+        .map(|(r, _, _)| *r)
+        .ok_or("no corner")?;
+    Ok((s, row))
+}
+
 /// Replaces the scatter of `Scatter diag.` by the Bales counts of the given Tp columns and Hs
 /// rows.
 fn set_scatter(sheets: &mut [SheetOut], tp: &[f64], hs: &[f64]) -> Res<()> {
     let (periods, rows, values) = seakeep::kinds::schema::parse_csv_matrix(include_str!(
         "../data/bales_north_atlantic_tp.csv"
     ));
-    let s = sheets
-        .iter_mut()
-        .find(|s| s.name == "Scatter diag.")
-        .ok_or("no scatter sheet")?;
-    let corner = s
-        .cells
-        .iter()
-        .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text("Hs \\ Tp".into()))
-        .map(|(r, _, _)| *r)
-        .ok_or("no corner")?;
+    let (s, corner) = scatter_corner(sheets, "Hs \\ Tp")?;
     s.cells.retain(|(r, _, _)| *r < corner);
     s.put(corner, 0, CellOut::new("Hs \\ Tp", Fill::Input).bold());
     for (j, t) in tp.iter().enumerate() {
@@ -442,16 +448,7 @@ fn set_value(sheets: &mut [SheetOut], sheet: &str, key: &str, v: Out) -> Res<()>
 /// Tp = Tz / (Tz/Tp of γ = 1), the same sea states.
 fn scatter_to_tp(sheets: &mut [SheetOut]) -> Res<()> {
     let ratio = seakeep::models::waves::SpectrumShape::new(1.0)?.tz_over_tp();
-    let s = sheets
-        .iter_mut()
-        .find(|s| s.name == "Scatter diag.")
-        .ok_or("no scatter sheet")?;
-    let corner = s
-        .cells
-        .iter()
-        .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text("Hs \\ Tz".into()))
-        .map(|(r, _, _)| *r)
-        .ok_or("no corner")?;
+    let (s, corner) = scatter_corner(sheets, "Hs \\ Tz")?;
     for (r, c, cell) in s.cells.iter_mut() {
         if *r == corner {
             match (&cell.value, *c) {

@@ -343,6 +343,16 @@ fn raw_json(dir: &Path, text: &str, location: &str) -> Setup {
     }
 }
 
+/// A wave train of 200 samples at 0.5 s whose 51st sample is 0.2 s late.
+fn uneven_train() -> Vec<(f64, f64)> {
+    (0..200)
+        .map(|i| {
+            let t = f64::from(i) * 0.5 + if i == 50 { 0.2 } else { 0.0 };
+            (t, (t / 2.0).cos())
+        })
+        .collect()
+}
+
 /// The JSON twins of the workbook corpus and the defects only a JSON document can have.
 fn json_corpus() -> Vec<Hostile> {
     use serde_json::json;
@@ -626,11 +636,9 @@ fn json_corpus() -> Vec<Hostile> {
         case!("json: wave train with a step that is not uniform", 2, |d| {
             Setup {
                 args: json_doc(d, "roll-simulation", |doc| {
-                    let rows: Vec<serde_json::Value> = (0..200)
-                        .map(|i| {
-                            let t = f64::from(i) * 0.5 + if i == 50 { 0.2 } else { 0.0 };
-                            json!({"time_s": t, "eta_m": (t / 2.0).cos()})
-                        })
+                    let rows: Vec<serde_json::Value> = uneven_train()
+                        .into_iter()
+                        .map(|(t, e)| json!({"time_s": t, "eta_m": e}))
                         .collect();
                     doc["sheets"]["Waves"] = json!({ "rows": rows });
                 }),
@@ -1711,16 +1719,9 @@ fn corpus() -> Vec<Hostile> {
         case!("wave train with a step that is not uniform", 2, |d| {
             let mut s = template("roll-simulation");
             let header = key_row(&s, "Waves", "time_s");
-            for i in 0..200u32 {
-                let t = f64::from(i) * 0.5 + if i == 50 { 0.2 } else { 0.0 };
+            for (i, (t, e)) in (0u32..).zip(uneven_train()) {
                 put(&mut s, "Waves", header + 1 + i, 0, Out::Number(t));
-                put(
-                    &mut s,
-                    "Waves",
-                    header + 1 + i,
-                    1,
-                    Out::Number((t / 2.0).cos()),
-                );
+                put(&mut s, "Waves", header + 1 + i, 1, Out::Number(e));
             }
             book(d, &s, format!("Waves!A{}", header + 1 + 50 + 1))
         }),
@@ -1728,9 +1729,8 @@ fn corpus() -> Vec<Hostile> {
             let input = d.join("input.xlsx");
             save(&template("roll-simulation"), &input);
             let mut text = String::from("time_s,eta_m\n");
-            for i in 0..200 {
-                let t = f64::from(i) * 0.5 + if i == 50 { 0.2 } else { 0.0 };
-                text.push_str(&format!("{t},{}\n", (t / 2.0).cos()));
+            for (t, e) in uneven_train() {
+                text.push_str(&format!("{t},{e}\n"));
             }
             let csv = side(d, "waves.csv", text.as_bytes());
             Setup {

@@ -322,17 +322,10 @@ fn record(parts: &[(usize, f64, f64)]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-fn column(doc: &serde_json::Value, table: &str, col: &str) -> Vec<f64> {
-    let t = &doc["tables"][table];
-    let i = t["columns"]
-        .as_array()
-        .expect("columns")
-        .iter()
-        .position(|c| c == col)
-        .unwrap_or_else(|| panic!("{table} has no {col}"));
-    t["rows"]
-        .as_array()
-        .expect("rows")
+/// A numeric column of a table (NaN where blank).
+fn column(doc: &J, table: &str, name: &str) -> Vec<f64> {
+    let i = col(doc, table, name);
+    rows(doc, table)
         .iter()
         .map(|r| r[i].as_f64().unwrap_or(f64::NAN))
         .collect()
