@@ -7,6 +7,7 @@
 //! arm in waves (the "Rolls" approach: heave and pitch linear and quasi-static, roll
 //! non-linear). Everything is referred to midship, SI inside (rad, s, N·m).
 
+use super::wave_train::{constrain_crest, wavenumber, TrainComponent, WaveTrain};
 use super::{positive, waves::SeaState, ModelError, Quantity, SplitMix64, G};
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -93,6 +94,116 @@ impl Seaway {
             })
             .collect();
         Ok(Self { components })
+    }
+
+    /// One random-phase realisation on the periodic grid of a tailored sequence [S]
+    /// (docs/models/wave_train.md §5): every ω_j = 2πj/T_s inside [ω_lo, ω_hi] (absolute,
+    /// rad/s), no jitter, one phase per component drawn from
+    /// [`SplitMix64::seeded`]`(seed, condition, realisation)` in frequency order, wave numbers
+    /// for `depth` (`None`: deep water). The sequence repeats itself after T_s at every fixed
+    /// point, so that its train at the probe can be written as a record of length T_s.
+    ///
+    /// # Formula
+    /// ```text
+    /// Δω = 2π/T_s,  ω_j = j Δω for ⌈ω_lo/Δω⌉ ≤ j ≤ ⌊ω_hi/Δω⌋,  a_j = √(2 S(ω_j) Δω),  ε_j = 2π v_j
+    /// ω_j² = g k_j tanh(k_j h),  ω_e,j = ω_j − k_j V cos μ
+    /// ```
+    ///
+    /// # Errors
+    /// A period or band that is not positive, a band holding no harmonic of 2π/T_s, a speed
+    /// that is not finite, a depth that is not positive.
+    #[allow(clippy::too_many_arguments)]
+    pub fn periodic(
+        sea: &SeaState,
+        (lo, hi): (f64, f64),
+        period: f64,
+        speed_m_s: f64,
+        cos_mu: f64,
+        depth: Option<f64>,
+        (seed, condition, realisation): (u64, u64, u64),
+    ) -> Result<Self, ModelError> {
+        positive(Quantity::TimeStep, period)?;
+        positive(Quantity::Omega, lo)?;
+        finite(Quantity::Speed, speed_m_s)?;
+        let dw = 2.0 * PI / period;
+        let (first, last) = ((lo / dw).ceil().max(1.0), (hi / dw).floor());
+        if last.is_nan() || last < first {
+            return Err(ModelError::new(
+                Quantity::Omega,
+                format!("the band [{lo:.4}, {hi:.4}] rad/s holds no harmonic of 2π/{period} s"),
+            ));
+        }
+        let mut rng = SplitMix64::seeded(seed, condition, realisation);
+        let mut components = Vec::with_capacity((last - first) as usize + 1);
+        for j in first as u64..=last as u64 {
+            let omega = j as f64 * dw;
+            let k = wavenumber(omega, depth)?;
+            components.push(Component {
+                omega,
+                k,
+                omega_e: omega - k * speed_m_s * cos_mu,
+                amplitude: (2.0 * sea.density(omega) * dw).sqrt(),
+                phase: 2.0 * PI * rng.uniform(),
+            });
+        }
+        Ok(Self { components })
+    }
+
+    /// The components as (ω_e, complex amplitude a e^{iε} at midship at t = 0).
+    pub fn phasors(&self) -> Vec<(f64, Complex64)> {
+        self.components
+            .iter()
+            .map(|c| (c.omega_e, Complex64::from_polar(c.amplitude, c.phase)))
+            .collect()
+    }
+
+    /// Embeds a crest of height α at midship at time t_0 (constrained NewWave, see
+    /// [`constrain_crest`]): every component's amplitude and phase change, its frequencies
+    /// stay, so the moment and the effective wave built from the seaway follow the crest [S]
+    /// (docs/models/wave_train.md §5).
+    ///
+    /// # Errors
+    /// A seaway without energy or without a component of non-zero encounter frequency.
+    pub fn constrain_crest(&mut self, alpha: f64, t0: f64) -> Result<(), ModelError> {
+        let mut p = self.phasors();
+        constrain_crest(&mut p, alpha, t0)?;
+        for (c, (_, a)) in self.components.iter_mut().zip(&p) {
+            c.amplitude = a.norm();
+            c.phase = a.arg();
+        }
+        Ok(())
+    }
+
+    /// The train at a probe x_p of a seaway met by a ship whose midship was at x_0 at t = 0,
+    /// as a periodic record of length `period` (the seaway of [`Seaway::periodic`]): what a
+    /// wave maker must generate there [S] (docs/models/wave_train.md §5).
+    ///
+    /// # Formula
+    /// ```text
+    /// A_j(x_p) = a_j e^{iε_j} e^{+i k_j (x_0 − x_p)}
+    /// ```
+    pub fn at_probe(&self, period: f64, x0: f64, x_p: f64) -> WaveTrain {
+        let components: Vec<TrainComponent> = self
+            .components
+            .iter()
+            .map(|c| TrainComponent {
+                omega: c.omega,
+                k: c.k,
+                amplitude: Complex64::from_polar(c.amplitude, c.phase + c.k * (x0 - x_p)),
+            })
+            .collect();
+        let variance = components
+            .iter()
+            .map(|c| c.amplitude.norm_sqr() / 2.0)
+            .sum();
+        WaveTrain {
+            mean: 0.0,
+            available: components.len(),
+            components,
+            period,
+            variance,
+            dropped_variance: 0.0,
+        }
     }
 
     /// A regular wave of height `h` and period `t`, phase 0.

@@ -184,6 +184,49 @@ impl WaveTrain {
         })
     }
 
+    /// The record of the train at its probe: N samples at Δt = T/N, t_n = n Δt, by one inverse
+    /// FFT (every component's frequency a harmonic 2πj/T with j < N/2) [S]
+    /// (docs/models/wave_train.md §5). [`WaveTrain::from_record`] of the result returns the
+    /// components.
+    ///
+    /// # Formula
+    /// ```text
+    /// η_n = A_0 + Re Σ_j A_j e^{2πi j n/N}
+    /// ```
+    ///
+    /// # Errors
+    /// Fewer than four samples; a component that is not a harmonic of 2π/T or lies at or above
+    /// the Nyquist frequency of N samples.
+    pub fn samples(&self, n: usize) -> Result<Vec<f64>, ModelError> {
+        if n < 4 {
+            return Err(ModelError::new(
+                Quantity::WaveRecord,
+                format!("a wave record needs at least four samples, asked for {n}"),
+            ));
+        }
+        let mut buf = vec![Complex64::new(0.0, 0.0); n];
+        let dw = 2.0 * PI / self.period;
+        for c in &self.components {
+            let j = (c.omega / dw).round();
+            if (c.omega / dw - j).abs() > 1e-9 * j.max(1.0) || j < 1.0 || 2.0 * j >= n as f64 {
+                return Err(ModelError::new(
+                    Quantity::WaveRecord,
+                    format!(
+                        "the component at {:.6} rad/s is not a harmonic below the Nyquist frequency of {n} samples over {} s",
+                        c.omega, self.period
+                    ),
+                ));
+            }
+            let j = j as usize;
+            buf[j] += c.amplitude / 2.0;
+            buf[n - j] += c.amplitude.conj() / 2.0;
+        }
+        rustfft::FftPlanner::new()
+            .plan_fft_inverse(n)
+            .process(&mut buf);
+        Ok(buf.iter().map(|z| self.mean + z.re).collect())
+    }
+
     /// The elevation at the fixed point x (m, along the direction the waves travel) at time
     /// t, for a probe at x_p [S] (docs/models/wave_train.md §3).
     ///

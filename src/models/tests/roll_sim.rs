@@ -396,3 +396,138 @@ fn the_avx_and_portable_phasor_loops_give_the_same_bits() {
         assert_eq!(x.1.to_bits(), y.1.to_bits());
     }
 }
+
+/// A tailored sequence: the frigate at 10 kn in bow-quartering seas, 200 s after a 60 s ramp.
+fn tailored(period: f64, depth: Option<f64>) -> (Seaway, f64) {
+    let s = sea();
+    let cos_mu = 150f64.to_radians().cos();
+    let band = (0.2 * s.omega_p(), 3.0 * s.omega_p());
+    let w = Seaway::periodic(&s, band, period, 5.0, cos_mu, depth, (7, 0, 0)).unwrap();
+    (w, cos_mu)
+}
+
+#[test]
+fn a_periodic_realisation_lies_on_the_harmonics_and_its_probe_record_returns_it() {
+    let period = 260.0;
+    let (w, _) = tailored(period, Some(40.0));
+    let s = sea();
+    let dw = 2.0 * PI / period;
+    for c in &w.components {
+        let j = c.omega / dw;
+        assert!(
+            (j - j.round()).abs() < 1e-12,
+            "ω = {} is not a harmonic",
+            c.omega
+        );
+        assert!(c.omega >= 0.2 * s.omega_p() && c.omega <= 3.0 * s.omega_p());
+        let k = crate::models::wave_train::wavenumber(c.omega, Some(40.0)).unwrap();
+        assert_eq!(c.k, k);
+    }
+    // the same seed, the same phases; another realisation, others
+    assert_eq!(w, tailored(period, Some(40.0)).0);
+    let other = Seaway::periodic(
+        &s,
+        (0.2 * s.omega_p(), 3.0 * s.omega_p()),
+        period,
+        5.0,
+        0.0,
+        None,
+        (7, 0, 1),
+    )
+    .unwrap();
+    assert_ne!(w.components[0].phase, other.components[0].phase);
+    // the probe record, transformed back with every component kept, gives the components
+    let train = w.at_probe(period, 30.0, -50.0);
+    let n = 5200;
+    let record = train.samples(n).unwrap();
+    let back = WaveTrain::from_record(&record, period / n as f64, Some(100.0), Some(40.0)).unwrap();
+    let size = train
+        .components
+        .iter()
+        .map(|c| c.amplitude.norm())
+        .fold(0.0, f64::max);
+    let mut found = 0;
+    for c in &back.components {
+        match train
+            .components
+            .iter()
+            .find(|x| (x.omega - c.omega).abs() < 1e-9)
+        {
+            Some(x) => {
+                assert!((x.amplitude - c.amplitude).norm() < 1e-12 * size);
+                found += 1;
+            }
+            None => assert!(
+                c.amplitude.norm() < 1e-12 * size,
+                "a component that was not there"
+            ),
+        }
+    }
+    assert_eq!(found, train.components.len());
+    // and the record is the direct sum at the probe
+    for i in [0, 17, 2600, 5199] {
+        let t = i as f64 * period / n as f64;
+        assert!((record[i] - train.at_point(-50.0, -50.0, t)).abs() < 1e-12 * size * 100.0);
+    }
+    // a component that is not a harmonic, or above Nyquist, is refused
+    assert!(train.samples(8).is_err());
+    let mut off = train.clone();
+    off.components[0].omega *= 1.001;
+    assert!(off.samples(n).is_err());
+}
+
+#[test]
+fn a_constrained_crest_stands_at_its_time_and_drives_moment_effective_wave_and_roll_linearly() {
+    let period = 260.0;
+    let (free, cos_mu) = tailored(period, None);
+    let (alpha, t0) = (3.2, 150.0);
+    let mut crest = free.clone();
+    crest.constrain_crest(alpha, t0).unwrap();
+    let (eta, rate) = crate::models::wave_train::elevation(&crest.phasors(), t0);
+    assert!((eta - alpha).abs() < 1e-9, "η(t0) = {eta}");
+    assert!(rate.abs() < 1e-9, "η̇(t0) = {rate}");
+    assert!((crest.elevation(t0) - alpha).abs() < 1e-9);
+    // the correction as components of its own: the same frequencies, the difference of the
+    // complex amplitudes
+    let correction = Seaway {
+        components: free
+            .components
+            .iter()
+            .zip(crest.phasors())
+            .map(|(c, (_, a))| {
+                let d = a - Complex64::from_polar(c.amplitude, c.phase);
+                Component {
+                    amplitude: d.norm(),
+                    phase: d.arg(),
+                    ..*c
+                }
+            })
+            .collect(),
+    };
+    let sin_mu = 150f64.to_radians().sin();
+    let forcing = |w: &Seaway| Forcing::new(w, L, cos_mu, |c| slope_moment(c.k, sin_mu, cos_mu));
+    let (fc, ff, fd) = (forcing(&crest), forcing(&free), forcing(&correction));
+    let (m_size, z_size) = (fc.at(t0).0.abs(), fc.at(t0).1.abs());
+    assert!(m_size > 0.0 && z_size > 0.0);
+    for t in [0.0, 37.5, t0, 222.2] {
+        let (mc, zc) = fc.at(t);
+        let (mf, zf) = ff.at(t);
+        let (md, zd) = fd.at(t);
+        assert!((mc - mf - md).abs() < 1e-9 * m_size, "M({t})");
+        assert!((zc - zf - zd).abs() < 1e-9 * z_size, "ζ_eff({t})");
+    }
+    // a linear run's roll is the unconstrained roll plus the roll due to the correction
+    let m = linear(0.06, WaveGz::None, 1.0);
+    let run = |f: &Forcing, phi0: f64| {
+        simulate(&m, f, &settings(0.05, 60.0, 200.0, phi0), Some(1))
+            .unwrap()
+            .series
+    };
+    let (rc, rf, rd) = (run(&fc, 2.0), run(&ff, 2.0), run(&fd, 0.0));
+    let size = rc.iter().map(|s| s.phi.abs()).fold(0.0, f64::max);
+    assert!(size.to_degrees() > 1.0, "a roll worth comparing");
+    assert_eq!(rc.len(), rf.len());
+    for ((c, f), d) in rc.iter().zip(&rf).zip(&rd) {
+        assert!((c.phi - f.phi - d.phi).abs() < 1e-9 * size, "t = {}", c.t);
+    }
+}
