@@ -51,6 +51,11 @@ enum Command {
         /// CSV in the --samples format (one run, not a batch).
         #[arg(long, value_name = "FILE.csv")]
         samples_out: Option<PathBuf>,
+        /// roll-simulation with a design crest on the series condition: also write the wave
+        /// train at the probe that makes it (time_s,eta_m), for a wave maker or --waves (one
+        /// run, not a batch).
+        #[arg(long, value_name = "FILE.csv")]
+        waves_out: Option<PathBuf>,
         /// Print only errors: no warnings, no "wrote" lines (warnings stay in the Log sheet and the JSON).
         #[arg(long)]
         quiet: bool,
@@ -190,13 +195,37 @@ fn side_args() -> Vec<Arg> {
         .collect()
 }
 
+/// A result table that `run` also writes as CSV when asked.
+struct CsvOut {
+    /// The option.
+    flag: &'static str,
+    /// The result table.
+    table: &'static str,
+    /// What makes the table, for the message when it is missing.
+    needs: &'static str,
+}
+
+/// `--samples-out`.
+const SAMPLES_OUT: CsvOut = CsvOut {
+    flag: "--samples-out",
+    table: "simulated_samples",
+    needs: "simulated no samples (capsize-risk with samples_source = simulate does)",
+};
+
+/// `--waves-out`.
+const WAVES_OUT: CsvOut = CsvOut {
+    flag: "--waves-out",
+    table: "wave_maker_train",
+    needs: "made no tailored sequence (roll-simulation with design_crest_m on the series_condition row does)",
+};
+
 /// What `run` and `check` are asked to do.
 struct RunArgs<'a> {
     input: &'a Path,
     output: Option<&'a Path>,
     json: Option<&'a str>,
-    /// `--samples-out`: the simulated samples as CSV.
-    samples_out: Option<&'a Path>,
+    /// `--samples-out`, `--waves-out`: result tables also written as CSV.
+    csv_out: Vec<(&'static CsvOut, &'a Path)>,
     quiet: bool,
     side: Vec<(&'static str, PathBuf)>,
     write: bool,
@@ -403,14 +432,23 @@ pub fn main() -> ExitCode {
             jobs,
             shard,
             samples_out,
+            waves_out,
         } => {
+            let csv_out: Vec<(&'static CsvOut, &Path)> =
+                [(&SAMPLES_OUT, &samples_out), (&WAVES_OUT, &waves_out)]
+                    .into_iter()
+                    .filter_map(|(c, p)| p.as_deref().map(|p| (c, p)))
+                    .collect();
             let batch = inputs.len() > 1
                 || inputs.iter().any(|p| p.is_dir())
                 || recursive
                 || jobs.is_some()
                 || shard.is_some();
-            if batch && samples_out.is_some() {
-                eprintln!("error: --samples-out writes the samples of one run, not of a batch; nothing was written");
+            if let (true, Some((c, _))) = (batch, csv_out.first()) {
+                eprintln!(
+                    "error: {} writes a table of one run, not of a batch; nothing was written",
+                    c.flag
+                );
                 return ExitCode::from(2);
             }
             if batch {
@@ -432,7 +470,7 @@ pub fn main() -> ExitCode {
                 input,
                 output: output.as_deref(),
                 json: json.as_deref(),
-                samples_out: samples_out.as_deref(),
+                csv_out,
                 quiet,
                 side,
                 write: true,
@@ -442,7 +480,7 @@ pub fn main() -> ExitCode {
             input: &input,
             output: None,
             json: json.as_deref(),
-            samples_out: None,
+            csv_out: Vec::new(),
             quiet,
             side,
             write: false,
@@ -518,7 +556,7 @@ fn check_outputs(
     inputs: &[&Path],
     out_path: Option<&Path>,
     json: Option<&str>,
-    samples_out: Option<&Path>,
+    csv_out: &[(&'static CsvOut, &Path)],
 ) -> Result<(), Failure> {
     let json_path = json.filter(|j| *j != "-").map(Path::new);
     let refused = |option: &str, e: CommitError| match e {
@@ -532,13 +570,13 @@ fn check_outputs(
     if let Some(j) = json_path {
         OutputSet::check_paths(inputs, &[j]).map_err(|e| refused("--json", e))?;
     }
-    if let Some(c) = samples_out {
-        OutputSet::check_paths(inputs, &[c]).map_err(|e| refused("--samples-out", e))?;
+    for (c, p) in csv_out {
+        OutputSet::check_paths(inputs, &[p]).map_err(|e| refused(c.flag, e))?;
     }
     let outputs: Vec<&Path> = out_path
         .into_iter()
         .chain(json_path)
-        .chain(samples_out)
+        .chain(csv_out.iter().map(|(_, p)| *p))
         .collect();
     OutputSet::check_paths(&[], &outputs).map_err(|e| refused("--json", e))
 }
@@ -557,7 +595,7 @@ fn commit_outputs(
     workbook: Option<(&Path, Vec<u8>)>,
     json: Option<&str>,
     doc: Option<&J>,
-    extra: Option<(&Path, Vec<u8>)>,
+    extra: Vec<(&Path, Vec<u8>)>,
 ) -> Result<(), String> {
     let text = match (json, doc) {
         (Some(_), Some(doc)) => {
@@ -572,7 +610,7 @@ fn commit_outputs(
     if let (Some(j), Some(t)) = (json.filter(|j| *j != "-"), &text) {
         set.add(PathBuf::from(j), t.clone());
     }
-    if let Some((p, bytes)) = extra {
+    for (p, bytes) in extra {
         set.add(p.to_path_buf(), bytes);
     }
     set.commit().map_err(|e| e.to_string())?;
@@ -592,7 +630,7 @@ fn execute(
     } else {
         None
     };
-    check_outputs(inputs, out_path.as_deref(), a.json, a.samples_out)?;
+    check_outputs(inputs, out_path.as_deref(), a.json, &a.csv_out)?;
     let input = a
         .side
         .iter()
@@ -639,7 +677,7 @@ fn run(a: &RunArgs<'_>) -> ExitCode {
                 a.input.display()
             );
             let doc = crate::api::Problems::Invalid { kind, problems }.to_json(a.input);
-            if let Err(e) = commit_outputs(&inputs, None, a.json, Some(&doc), None) {
+            if let Err(e) = commit_outputs(&inputs, None, a.json, Some(&doc), Vec::new()) {
                 eprintln!("error: {e}");
                 return ExitCode::from(1);
             }
@@ -670,17 +708,22 @@ fn succeeded(
             eprintln!("warning: {w}");
         }
     }
-    // the simulated samples, when asked for, before anything is written
-    let samples = match a.samples_out {
-        Some(p) => match result.tables.iter().find(|t| t.name == "simulated_samples") {
-            Some(t) => Some((p, t.to_csv().into_bytes())),
+    // the tables asked for as CSV, before anything is written
+    let mut csv = Vec::with_capacity(a.csv_out.len());
+    for (c, p) in &a.csv_out {
+        match result.tables.iter().find(|t| t.name == c.table) {
+            Some(t) => csv.push((*p, t.to_csv().into_bytes())),
             None => {
-                eprintln!("error: --samples-out: {} simulated no samples (capsize-risk with samples_source = simulate does); nothing was written", a.input.display());
+                eprintln!(
+                    "error: {}: {} {}; nothing was written",
+                    c.flag,
+                    a.input.display(),
+                    c.needs
+                );
                 return ExitCode::from(2);
             }
-        },
-        None => None,
-    };
+        }
+    }
     // the JSON document only when asked for
     let doc = a.json.map(|_| d.json());
     let workbook = match path {
@@ -717,7 +760,7 @@ fn succeeded(
             return ExitCode::from(1);
         }
     }
-    if let Err(e) = commit_outputs(inputs, workbook, a.json, doc.as_ref(), samples) {
+    if let Err(e) = commit_outputs(inputs, workbook, a.json, doc.as_ref(), csv) {
         for d in &created {
             let _ = std::fs::remove_dir(d);
         }
@@ -737,7 +780,7 @@ fn succeeded(
         if let Some(j) = a.json.filter(|j| *j != "-") {
             eprintln!("wrote {j}");
         }
-        if let Some(p) = a.samples_out {
+        for (_, p) in &a.csv_out {
             eprintln!("wrote {}", p.display());
         }
         for key in &result.headline {

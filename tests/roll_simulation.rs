@@ -549,3 +549,213 @@ fn a_simulated_roll_fed_back_as_measured_is_matched_and_a_delay_is_found() {
         &["Measured roll: a measured roll series needs the wave train"],
     );
 }
+
+// --- tailored sequences: a design crest at midship (docs/models/wave_train.md §5) ---
+
+/// One irregular condition (beam seas at 10 kn unless given) with a design crest α at t_0,
+/// `n` realisations, 240 s after the ramp, every step in the time series.
+fn tailored(heading: f64, alpha: f64, t0: Option<f64>, n: f64) -> Vec<SheetOut> {
+    let mut s = one_condition(10.0, heading, 5.5, 11.7, "irregular");
+    let rows = list_rows(&s, "Conditions", "speed_kn");
+    put(&mut s, "Conditions", rows[0], 4, Out::Number(n));
+    put(&mut s, "Conditions", rows[0], 6, Out::Number(alpha));
+    if let Some(t0) = t0 {
+        put(&mut s, "Conditions", rows[0], 7, Out::Number(t0));
+    }
+    set_param(&mut s, SHEET, "duration_s", Out::Number(240.0));
+    set_param(&mut s, SHEET, "series_every", Out::Number(1.0));
+    set_param(&mut s, SHEET, "ship_start_x_m", Out::Number(-150.0));
+    set_param(&mut s, SHEET, "probe_x_m", Out::Number(40.0));
+    s
+}
+
+/// The value of a time-series column at the sample nearest t.
+fn at_time(doc: &J, name: &str, t: f64) -> f64 {
+    let time = column(doc, "time_series", "time_s");
+    let i = (0..time.len())
+        .min_by(|a, b| (time[*a] - t).abs().total_cmp(&(time[*b] - t).abs()))
+        .expect("samples");
+    column(doc, "time_series", name)[i]
+}
+
+#[test]
+fn a_design_crest_stands_at_midship_and_its_wave_maker_train_puts_it_there_again() {
+    let (alpha, t0) = (4.5, 150.0);
+    // bow-quartering seas at 10 kn: the ship moves through the sequence
+    let s = tailored(135.0, alpha, Some(t0), 3.0);
+    let dir = tempfile::tempdir().expect("tmp");
+    let wb = dir.path().join("tailored.xlsx");
+    save(&s, &wb);
+    let (json, csv) = (dir.path().join("t.json"), dir.path().join("maker.csv"));
+    let o = format!("{}/", dir.path().display());
+    let path = |p: &std::path::Path| p.to_str().expect("utf8").to_string();
+    let (code, _, err) = run(&[
+        "run",
+        &path(&wb),
+        "-o",
+        &o,
+        "--json",
+        &path(&json),
+        "--waves-out",
+        &path(&csv),
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let doc: J =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    // the crest at its time: η(t0) = α, η̇(t0) = 0 (a maximum between its neighbours)
+    let time = column(&doc, "time_series", "time_s");
+    let eta = column(&doc, "time_series", "eta_mid_m");
+    let i = time
+        .iter()
+        .position(|t| (t - t0).abs() < 1e-6)
+        .expect("t0 sampled");
+    assert!((eta[i] - alpha).abs() < 1e-9, "η(t0) = {}", eta[i]);
+    let dt = time[1] - time[0];
+    let slope = (eta[i + 1] - eta[i - 1]) / (2.0 * dt);
+    let curvature = (eta[i + 1] - 2.0 * eta[i] + eta[i - 1]) / (dt * dt);
+    assert!(
+        slope.abs() < 1e-3 * curvature.abs(),
+        "η̇(t0) ≈ {slope}, η̈ ≈ {curvature}"
+    );
+    assert_eq!(
+        column(&doc, "maxima", "realisation").len(),
+        3,
+        "every realisation tailored"
+    );
+    let log = doc["log"].to_string();
+    assert!(
+        log.contains("condition 1: a tailored sequence, the crest 4.5 m"),
+        "{log}"
+    );
+    // the wave-maker train: one sample per step over T_s = t_r + D_s, as the table
+    let text = std::fs::read_to_string(&csv).expect("csv");
+    assert!(text.starts_with("time_s,eta_m\n"), "{}", &text[..40]);
+    let samples = text.lines().count() - 1;
+    let ramp = (3.0f64 * 11.7).max(60.0);
+    assert_eq!(samples, ((ramp + 240.0) / dt).round() as usize);
+    assert_eq!(rows(&doc, "wave_maker_train").len(), samples);
+    // read back with --waves (omega_max_rad_s above the sequence's top, as the Log gives it):
+    // the crest α at midship at t0 again
+    let top: f64 = log
+        .split("omega_max_rad_s ≥ ")
+        .nth(1)
+        .and_then(|r| r.split(')').next())
+        .and_then(|x| x.parse().ok())
+        .expect("the Log gives the top frequency");
+    let mut back = one_condition(10.0, 135.0, 5.5, 11.7, "irregular");
+    set_param(&mut back, SHEET, "series_every", Out::Number(1.0));
+    set_param(&mut back, SHEET, "ship_start_x_m", Out::Number(-150.0));
+    set_param(&mut back, SHEET, "probe_x_m", Out::Number(40.0));
+    set_param(&mut back, SHEET, "omega_max_rad_s", Out::Number(top));
+    let wb2 = dir.path().join("back.xlsx");
+    save(&back, &wb2);
+    let json2 = dir.path().join("b.json");
+    let (code, _, err) = run(&[
+        "check",
+        &path(&wb2),
+        "--waves",
+        &path(&csv),
+        "--json",
+        &path(&json2),
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let b: J =
+        serde_json::from_str(&std::fs::read_to_string(&json2).expect("json")).expect("parses");
+    let again = at_time(&b, "eta_mid_m", t0);
+    assert!((again - alpha).abs() < 1e-6, "read back: η(t0) = {again}");
+    // and the ship rolls in it as in the tailored run (the same components, the same ramp)
+    let (r1, r2) = (
+        at_time(&doc, "roll_deg", 200.0),
+        at_time(&b, "roll_deg", 200.0),
+    );
+    assert!(
+        (r1 - r2).abs() < 1e-6 * r1.abs().max(1.0),
+        "roll {r1} vs {r2}"
+    );
+}
+
+#[test]
+fn bad_design_crests_and_a_probe_outside_the_basin_are_located() {
+    let s = tailored(90.0, 3.0, Some(20.0), 1.0);
+    let row = list_rows(&s, "Conditions", "speed_kn")[0] + 1;
+    run_bad(
+        &s,
+        &[&format!(
+            "Conditions!H{row}: the design crest's time 20 s lies outside the run after the ramp"
+        )],
+    );
+    // a time without a crest, a crest on a regular wave
+    let mut s = tailored(90.0, 3.0, Some(100.0), 1.0);
+    let r0 = row - 1;
+    put(&mut s, "Conditions", r0, 6, Out::Blank);
+    run_bad(
+        &s,
+        &[&format!(
+            "Conditions!H{row}: design_time_s needs design_crest_m"
+        )],
+    );
+    let mut s = tailored(90.0, 3.0, Some(100.0), 1.0);
+    put(&mut s, "Conditions", r0, 5, Out::Text("regular".into()));
+    run_bad(
+        &s,
+        &[&format!(
+            "Conditions!G{row}: a design crest is embedded in an irregular seaway"
+        )],
+    );
+    // the probe beyond the basin
+    let mut s = tailored(90.0, 3.0, Some(100.0), 1.0);
+    set_param(&mut s, SHEET, "basin_length_m", Out::Number(30.0));
+    let probe = key_row(&s, SHEET, "probe_x_m") + 1;
+    run_bad(
+        &s,
+        &[&format!(
+            "{SHEET}!C{probe}: the probe at 40 m lies outside the basin [0, 30] m"
+        )],
+    );
+    // a crest above the breaking limit is warned at its cell, and run; the ship leaving the
+    // basin too
+    let mut s = tailored(180.0, 30.0, None, 1.0);
+    set_param(&mut s, SHEET, "basin_length_m", Out::Number(400.0));
+    let doc = run_json(&s);
+    let warnings = doc["warnings"].to_string();
+    assert!(
+        warnings.contains(&format!(
+            "Conditions!G{row}: the design crest 30 m is above the breaking limit"
+        )),
+        "{warnings}"
+    );
+    assert!(
+        warnings.contains("leaves the basin [0, 400] m"),
+        "{warnings}"
+    );
+    // blank design_time_s: the middle of the run after the ramp
+    let log = doc["log"].to_string();
+    let ramp = (3.0f64 * 11.7).max(60.0);
+    assert!(log.contains(&format!("at t = {} s", ramp + 120.0)), "{log}");
+}
+
+#[test]
+fn waves_out_without_a_tailored_series_writes_nothing() {
+    let s = one_condition(10.0, 90.0, 5.5, 11.7, "irregular");
+    let dir = tempfile::tempdir().expect("tmp");
+    let wb = dir.path().join("plain.xlsx");
+    save(&s, &wb);
+    let csv = dir.path().join("maker.csv");
+    let o = format!("{}/out/", dir.path().display());
+    let (code, _, err) = run(&[
+        "run",
+        wb.to_str().expect("utf8"),
+        "-o",
+        &o,
+        "--waves-out",
+        csv.to_str().expect("utf8"),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("--waves-out") && err.contains("made no tailored sequence"),
+        "{err}"
+    );
+    assert!(!csv.exists() && !dir.path().join("out").exists());
+}

@@ -808,6 +808,7 @@ fn simulate_study(case: &RiskCase, st: &Study) -> Result<Vec<Simulated>, Vec<Pro
             tp: case.tp[l],
             realisations: to,
             seaway: SeawayKind::Irregular,
+            design: None,
         };
         (from..to)
             .into_par_iter()

@@ -137,10 +137,11 @@ const RUN_ROWS: &[Row] = &[
 /// The keys of a deterministic run (a `Waves` sheet or `--waves`).
 #[rustfmt::skip]
 const DETERMINISTIC_ROWS: &[Row] = &[
-    Row::Section("Deterministic wave train (with a Waves sheet or --waves; docs/models/wave_train.md)"),
-    p("probe_x_m", "position of the wave probe, earth-fixed, along the direction the waves travel", "m", ANY, D::Num(0.0), X::Num(0.0), "only with a wave train"),
-    p("ship_start_x_m", "position of midship at t = 0 on the same axis", "m", ANY, D::Num(0.0), X::Num(0.0), "only with a wave train"),
-    p("water_depth_m", "water depth", "m", POS, D::Computed("deep water"), X::Empty, "blank: deep water"),
+    Row::Section("Deterministic and tailored wave sequences (a Waves sheet or --waves, or design_crest_m in Conditions; docs/models/wave_train.md)"),
+    p("probe_x_m", "position of the wave probe, earth-fixed, along the direction the waves travel", "m", ANY, D::Num(0.0), X::Num(0.0), "with a wave train or a design crest"),
+    p("ship_start_x_m", "position of midship at t = 0 on the same axis", "m", ANY, D::Num(0.0), X::Num(0.0), "with a wave train or a design crest"),
+    p("basin_length_m", "length of the basin, from x = 0 along the same axis", "m", POS, D::Computed("none (no basin)"), X::Empty, "the probe must lie in [0, basin_length_m]"),
+    p("water_depth_m", "water depth", "m", POS, D::Computed("deep water"), X::Empty, "blank: deep water; with a wave train or a design crest"),
     p("omega_max_rad_s", "highest wave frequency kept from the train", "rad/s", POS, D::Computed("the smallest holding 99.9 % of the variance"), X::Empty, "the Log gives the components kept and the energy dropped"),
 ];
 
@@ -236,6 +237,8 @@ const CONDITIONS: List = List {
         col("tp_s", POS, true, "s: Tp (irregular) or the wave period T (regular)"),
         col("realisations", Ty::Number(Bound::Incl(1.0), Bound::Incl(10000.0)), false, "blank: the key realisations"),
         col("seaway", Ty::Word(SeawayKind::WORDS), false, "irregular (default) or regular"),
+        col("design_crest_m", POS, false, "m: a crest of this height at midship at design_time_s in every realisation (a tailored sequence, irregular only); blank: none"),
+        col("design_time_s", NONNEG, false, "s: when the design crest stands at midship, in [t_r, t_r + duration_s]; blank: t_r + duration_s/2"),
     ],
     unique: &[],
     examples: &[
@@ -266,7 +269,7 @@ const SHEETS: &[SheetSpec] = &[
     SheetSpec {
         name: "Conditions",
         required: true,
-        guidance: &["One row per condition: speed, heading, sea state (Hs and Tp, or H and T of a regular wave), realisations, seaway."],
+        guidance: &["One row per condition: speed, heading, sea state (Hs and Tp, or H and T of a regular wave), realisations, seaway; optionally a design crest (height at midship and its time) that every realisation of the row then meets (docs/models/wave_train.md §5)."],
         content: Content::List(CONDITIONS),
     },
     SheetSpec {
@@ -341,6 +344,22 @@ pub struct Cond {
     pub realisations: u64,
     /// Seaway.
     pub seaway: SeawayKind,
+    /// A tailored sequence: the crest height α at midship (m) and its time t_0 (s).
+    pub design: Option<(f64, f64)>,
+}
+
+/// Where a wave sequence meets the ship: the probe, midship at t = 0, the water depth
+/// (docs/models/wave_train.md §3).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Place {
+    /// Probe position x_p, m.
+    pub probe_x: f64,
+    /// Midship at t = 0, m.
+    pub ship_start_x: f64,
+    /// Water depth (None: deep water), m.
+    pub depth: Option<f64>,
+    /// The basin length, if given, m.
+    pub basin: Option<f64>,
 }
 
 /// Everything a realisation needs besides its condition: the ship, the roll model, the seaway
@@ -399,6 +418,65 @@ impl Simulator {
         Ok((out, eta))
     }
 
+    /// One realisation `r` (0-based) of a tailored condition `k` (docs/models/wave_train.md §5):
+    /// a random realisation on the periodic grid of T_s = t_r + D_s (rounded up to whole
+    /// steps) with the crest α at midship at t_0, met from `place`; with `record`, the time
+    /// series every that many steps and the midship wave beside it. Returns the seaway met
+    /// (constrained) and T_s as well, for the train at the probe.
+    ///
+    /// # Errors
+    /// A condition without a design crest; a condition the models refuse.
+    pub fn run_tailored(
+        &self,
+        index: u64,
+        k: &Cond,
+        r: u64,
+        record: Option<u64>,
+        place: &Place,
+    ) -> Result<(RunResult, Vec<f64>, Seaway, f64), crate::models::ModelError> {
+        let Some((alpha, t0)) = k.design else {
+            return Err(crate::models::ModelError::new(
+                crate::models::Quantity::WaveRecord,
+                "a tailored run needs a design crest",
+            ));
+        };
+        let cond = Condition::new(k.speed_kn, k.heading_deg)?;
+        let v = k.speed_kn * 1852.0 / 3600.0;
+        let sea = SeaState::from_tp(k.hs, k.tp, self.shape)?;
+        let band = (self.band.0 * sea.omega_p(), self.band.1 * sea.omega_p());
+        let period = self.sequence_period();
+        let mut seaway = Seaway::periodic(
+            &sea,
+            band,
+            period,
+            v,
+            cond.cos_mu,
+            place.depth,
+            (self.seed, index, r),
+        )?;
+        seaway.constrain_crest(alpha, t0)?;
+        let out = self.run_in(&cond, &seaway, &self.settings, record, place.depth)?;
+        let eta: Vec<f64> = out
+            .series
+            .iter()
+            .map(|s| {
+                crate::models::roll_sim::ramp(s.t, self.settings.ramp_s) * seaway.elevation(s.t)
+            })
+            .collect();
+        Ok((out, eta, seaway, period))
+    }
+
+    /// The period T_s of a tailored sequence: t_r + D_s rounded up to whole time steps, s.
+    pub fn sequence_period(&self) -> f64 {
+        let dt = self.settings.dt;
+        ((self.settings.ramp_s + self.settings.duration_s) / dt - 1e-9).ceil() * dt
+    }
+
+    /// The ramp t_r, s.
+    pub fn ramp_s(&self) -> f64 {
+        self.settings.ramp_s
+    }
+
     /// One run in a given seaway. With `depth`, the components' wave numbers are those of
     /// finite depth and the slope moment of the closed form (which uses the deep-water k) is
     /// scaled by k/k_deep, the ratio of the wave slopes (docs/models/wave_train.md §2).
@@ -431,6 +509,7 @@ impl Simulator {
     pub fn run_train(
         &self,
         det: &Deterministic,
+        place: &Place,
         train: &WaveTrain,
         k: &Cond,
         every: u64,
@@ -447,7 +526,7 @@ impl Simulator {
                 ),
             ));
         }
-        let met = train.encountered(det.ship_start_x, det.probe_x, v, cond.cos_mu);
+        let met = train.encountered(place.ship_start_x, place.probe_x, v, cond.cos_mu);
         let seaway = Seaway {
             components: met
                 .iter()
@@ -475,7 +554,7 @@ impl Simulator {
                 ..self.settings
             },
         };
-        let out = self.run_in(&cond, &seaway, &settings, Some(every), det.depth)?;
+        let out = self.run_in(&cond, &seaway, &settings, Some(every), place.depth)?;
         let mid: Vec<f64> = out
             .series
             .iter()
@@ -485,7 +564,7 @@ impl Simulator {
         let probe: Vec<f64> = out
             .series
             .iter()
-            .map(|s| train.at_point(det.probe_x, det.probe_x, s.t))
+            .map(|s| train.at_point(place.probe_x, place.probe_x, s.t))
             .collect();
         Ok((out, mid, probe))
     }
@@ -526,12 +605,6 @@ pub struct Deterministic {
     pub dt: f64,
     /// The highest frequency kept (None: 99.9 % of the variance), rad/s.
     pub omega_max: Option<f64>,
-    /// Probe position x_p, m.
-    pub probe_x: f64,
-    /// Midship at t = 0, m.
-    pub ship_start_x: f64,
-    /// Water depth (None: deep water), m.
-    pub depth: Option<f64>,
     /// Where the record came from (the sheet, or the `--waves` file), for messages.
     pub source: String,
     /// A measured roll series (time s, roll rad), ascending.
@@ -545,6 +618,7 @@ pub struct Input {
     series: (usize, u64, u64),
     vertical_prismatic: f64,
     deterministic: Option<Deterministic>,
+    place: Place,
 }
 
 /// The models' output.
@@ -566,6 +640,9 @@ pub struct Output {
     series_measured: Vec<f64>,
     /// The comparison with a measured series.
     comparison: Option<Comparison>,
+    /// A tailored series condition: its train at the probe, one sample per time step (else
+    /// empty), m.
+    wave_maker: Vec<f64>,
 }
 
 /// Simulated against measured roll (docs/models/wave_train.md §6).
@@ -1098,9 +1175,6 @@ fn read_waves(ctx: &ReadCtx<'_>) -> Result<Option<Deterministic>, Vec<Problem>> 
             eta,
             dt,
             omega_max: ctx.params.num("omega_max_rad_s"),
-            probe_x: ctx.params.num("probe_x_m").unwrap_or(0.0),
-            ship_start_x: ctx.params.num("ship_start_x_m").unwrap_or(0.0),
-            depth: ctx.params.num("water_depth_m"),
             source: source.clone(),
             measured,
         }),
@@ -1145,7 +1219,7 @@ fn deterministic(
     notes: &mut Notes,
 ) -> Result<Output, Vec<Problem>> {
     let at_waves = |m: String| vec![Problem::sheet(&det.source, m)];
-    let train = WaveTrain::from_record(&det.eta, det.dt, det.omega_max, det.depth)
+    let train = WaveTrain::from_record(&det.eta, det.dt, det.omega_max, input.place.depth)
         .map_err(|e| at_waves(e.message))?;
     let peak = train
         .components
@@ -1191,9 +1265,9 @@ fn deterministic(
     let c = Condition::new(cond.speed_kn, cond.heading_deg)
         .map_err(|e| vec![Problem::general(e.to_string())])?;
     let v = cond.speed_kn * 1852.0 / 3600.0;
-    let cg = group_velocity(peak.omega, peak.k, det.depth);
+    let cg = group_velocity(peak.omega, peak.k, input.place.depth);
     let slope = 1.0 - v * c.cos_mu / cg;
-    let offset = (det.ship_start_x - det.probe_x) / cg;
+    let offset = (input.place.ship_start_x - input.place.probe_x) / cg;
     let (mut lo, mut hi) = (0.0f64, train.period);
     if slope.abs() > 1e-12 {
         let (a, b) = (offset / slope, (train.period + offset) / slope);
@@ -1207,10 +1281,13 @@ fn deterministic(
     } else {
         notes.warnings.push(format!("{}: no part of the run meets waves that passed the probe inside the record (group velocity {cg:.2} m/s at the peak): the periodic record stands in for waves that were not registered", det.source));
     }
+    if let Some(w) = basin_warning(&input.place, v * c.cos_mu, train.period) {
+        notes.warnings.push(format!("{}: {w}", det.source));
+    }
     let (_, _, every) = input.series;
     let (out, mid, probe) = input
         .sim
-        .run_train(det, &train, &cond, every)
+        .run_train(det, &input.place, &train, &cond, every)
         .map_err(|e| at_waves(e.message))?;
     let mut out = out;
     let series = std::mem::take(&mut out.series);
@@ -1250,6 +1327,77 @@ fn deterministic(
         conditions: vec![cond],
         series_measured,
         comparison,
+        wave_maker: Vec::new(),
+    })
+}
+
+/// The Log of a tailored condition (docs/models/wave_train.md §5): the sequence's grid, its
+/// highest frequency (the `omega_max_rad_s` that reads its train back whole), and the most
+/// probable largest crest the ship would meet in the run without the design crest; a warning
+/// when the ship leaves the basin.
+fn tailored_log(
+    input: &Input,
+    c: usize,
+    k: &Cond,
+    notes: &mut Notes,
+) -> Result<(), crate::models::ModelError> {
+    let Some((alpha, t0)) = k.design else {
+        return Ok(());
+    };
+    let sim = &input.sim;
+    let cond = Condition::new(k.speed_kn, k.heading_deg)?;
+    let v = k.speed_kn * 1852.0 / 3600.0;
+    let sea = SeaState::from_tp(k.hs, k.tp, sim.shape)?;
+    let band = (sim.band.0 * sea.omega_p(), sim.band.1 * sea.omega_p());
+    let period = sim.sequence_period();
+    let free = Seaway::periodic(
+        &sea,
+        band,
+        period,
+        v,
+        cond.cos_mu,
+        input.place.depth,
+        (sim.seed, c as u64, 0),
+    )?;
+    let (m0, m2) = free.components.iter().fold((0.0, 0.0), |(a, b), x| {
+        let s = x.amplitude * x.amplitude / 2.0;
+        (a + s, b + s * x.omega_e * x.omega_e)
+    });
+    let top = free.components.last().map_or(0.0, |x| x.omega);
+    // Rayleigh crests: the most probable largest of N_e = D_s / T_z,e is σ √(2 ln N_e)
+    let expected = if m2 > 0.0 {
+        let n = sim.duration_s() / (2.0 * PI * (m0 / m2).sqrt());
+        format!(
+            "{:.2} m (σ √(2 ln N), N = {n:.0} encountered zero up-crossings)",
+            m0.sqrt() * (2.0 * n.max(1.0).ln()).sqrt()
+        )
+    } else {
+        "not defined (no encounter frequency)".into()
+    };
+    notes.log.push(format!(
+        "condition {}: a tailored sequence, the crest {alpha} m at midship at t = {t0} s in every realisation: {} components on ω_j = 2πj/T_s, T_s = {period} s, from {:.4} to {top:.6} rad/s (read the --waves-out train back with omega_max_rad_s ≥ {:.6}); the most probable largest crest met in {} s without it is {expected}",
+        c + 1,
+        free.components.len(),
+        free.components.first().map_or(0.0, |x| x.omega),
+        // rounded up, so that the value as printed keeps the top component
+        (top * 1e6).ceil() / 1e6,
+        sim.duration_s(),
+    ));
+    if let Some(warning) = basin_warning(&input.place, v * cond.cos_mu, period) {
+        notes
+            .warnings
+            .push(format!("condition {}: {warning}", c + 1));
+    }
+    Ok(())
+}
+
+/// When midship, at x_0 + V cos μ t for t in [0, T], leaves the basin [0, L_b].
+fn basin_warning(place: &Place, velocity: f64, t: f64) -> Option<String> {
+    let b = place.basin?;
+    let (a, e) = (place.ship_start_x, place.ship_start_x + velocity * t);
+    let (lo, hi) = (a.min(e), a.max(e));
+    (lo < 0.0 || hi > b).then(|| {
+        format!("midship moves from x = {a:.1} m to {e:.1} m in {t:.1} s and leaves the basin [0, {b}] m of basin_length_m")
     })
 }
 
@@ -1278,6 +1426,28 @@ impl Kind for RollSimulation {
         let duration = ctx.num("duration_s")?;
         let sim = read_simulator(ctx, sheet, capsize, stop, duration);
         let default_realisations = integer(ctx, "realisations")?;
+        let place = Place {
+            probe_x: ctx.params.num("probe_x_m").unwrap_or(0.0),
+            ship_start_x: ctx.params.num("ship_start_x_m").unwrap_or(0.0),
+            depth: ctx.params.num("water_depth_m"),
+            basin: ctx.params.num("basin_length_m"),
+        };
+        if let Some(b) = place.basin {
+            if !(0.0..=b).contains(&place.probe_x) {
+                problems.push(ctx.at(
+                    "probe_x_m",
+                    format!(
+                        "the probe at {} m lies outside the basin [0, {b}] m of basin_length_m",
+                        place.probe_x
+                    ),
+                ));
+            }
+        }
+        // the window a design crest may stand in: after the ramp, inside the run
+        let window = sim
+            .as_ref()
+            .ok()
+            .map(|s| (s.ramp_s(), s.ramp_s() + s.duration_s()));
         let mut conditions = Vec::new();
         let (mut log, mut warnings) = (Vec::new(), Vec::new());
         for r in ctx.list("Conditions") {
@@ -1320,6 +1490,36 @@ impl Kind for RollSimulation {
                     warnings.push(r.at("hs_m", "Conditions", format!("the regular wave H/λ = {steep:.3} is above 1/7, the breaking limit")).to_string());
                 }
             }
+            let design = match (r.num("design_crest_m"), r.num("design_time_s")) {
+                (None, None) => None,
+                (None, Some(_)) => {
+                    problems.push(r.at(
+                        "design_time_s",
+                        "Conditions",
+                        "design_time_s needs design_crest_m, the crest that stands at midship then",
+                    ));
+                    None
+                }
+                (Some(_), _) if seaway == SeawayKind::Regular => {
+                    problems.push(r.at("design_crest_m", "Conditions", "a design crest is embedded in an irregular seaway; a regular wave has its crests already"));
+                    None
+                }
+                (Some(alpha), t0) => {
+                    let (lo, hi) = window.unwrap_or((0.0, f64::INFINITY));
+                    let t0 = t0.unwrap_or((lo + hi) / 2.0);
+                    if !(lo..=hi).contains(&t0) {
+                        problems.push(r.at("design_time_s", "Conditions", format!("the design crest's time {t0} s lies outside the run after the ramp, [t_r, t_r + duration_s] = [{lo:.1}, {hi:.1}] s")));
+                    }
+                    // the limit of a crest of the peak wave: H/2 with H/λ = 0.142 tanh(kh) (Miche)
+                    let k_p = crate::models::wave_train::wavenumber(2.0 * PI / tp, place.depth)
+                        .unwrap_or((2.0 * PI / tp).powi(2) / G);
+                    let limit = 0.142 * PI / k_p * place.depth.map_or(1.0, |d| (k_p * d).tanh());
+                    if alpha > limit {
+                        warnings.push(r.at("design_crest_m", "Conditions", format!("the design crest {alpha} m is above the breaking limit of a wave of the peak period, H/2 = 0.071 λ_p tanh(k_p h) = {limit:.2} m: the linear sequence does not break, the sea it stands for would")).to_string());
+                    }
+                    Some((alpha, t0))
+                }
+            };
             conditions.push(Cond {
                 speed_kn: v,
                 heading_deg: h,
@@ -1327,6 +1527,7 @@ impl Kind for RollSimulation {
                 tp,
                 realisations: n,
                 seaway,
+                design,
             });
         }
         ctx.notes.log.extend(log);
@@ -1344,6 +1545,9 @@ impl Kind for RollSimulation {
                 None
             }
         };
+        if deterministic.is_some() && conditions.iter().any(|c| c.design.is_some()) {
+            ctx.notes.log.push("a deterministic run: the design crests of Conditions are not used (the wave train is the sea)".into());
+        }
         if deterministic.is_some() && conditions.len() > 1 {
             ctx.notes.log.push(format!("a deterministic run: the speed and heading of the first Conditions row are used; its Hs, period and realisations and the other {} rows are not", conditions.len() - 1));
         }
@@ -1375,6 +1579,7 @@ impl Kind for RollSimulation {
             series,
             vertical_prismatic,
             deterministic,
+            place,
         })
     }
 
@@ -1396,9 +1601,18 @@ impl Kind for RollSimulation {
         let shape = sim.shape;
         let run = |&(c, r): &(usize, u64)| {
             let record = (c + 1 == sc && r + 1 == sr).then_some(every);
-            sim.run(c as u64, &input.conditions[c], r, record)
-                .map(|(out, eta)| (c, r, out, eta))
+            let k = &input.conditions[c];
+            if k.design.is_some() {
+                sim.run_tailored(c as u64, k, r, record, &input.place)
+                    .map(|(out, eta, w, period)| (c, r, out, eta, record.map(|_| (w, period))))
+            } else {
+                sim.run(c as u64, k, r, record)
+                    .map(|(out, eta)| (c, r, out, eta, None))
+            }
         };
+        for (c, k) in input.conditions.iter().enumerate() {
+            tailored_log(input, c, k, notes).map_err(fail)?;
+        }
         let done: Vec<_> = jobs
             .par_iter()
             .map(run)
@@ -1407,10 +1621,20 @@ impl Kind for RollSimulation {
         let mut series = Vec::new();
         let mut series_eta = Vec::new();
         let mut runs = Vec::with_capacity(done.len());
-        for (c, r, mut out, eta) in done {
+        let mut wave_maker = Vec::new();
+        for (c, r, mut out, eta, tailored) in done {
             if !out.series.is_empty() {
                 series = std::mem::take(&mut out.series);
                 series_eta = eta;
+            }
+            if let Some((w, period)) = tailored {
+                // the train at the probe, one sample per time step over T_s
+                let n = (period / sim.settings.dt).round() as usize;
+                let place = &input.place;
+                wave_maker = w
+                    .at_probe(period, place.ship_start_x, place.probe_x)
+                    .samples(n)
+                    .map_err(fail)?;
             }
             runs.push((c, r, out));
         }
@@ -1474,6 +1698,7 @@ impl Kind for RollSimulation {
             conditions: input.conditions.clone(),
             series_measured: Vec::new(),
             comparison: None,
+            wave_maker,
         })
     }
 
@@ -1599,7 +1824,9 @@ impl Kind for RollSimulation {
                             "Tp"
                         },
                         k.tp
-                    )
+                    ) + &k.design.map_or(String::new(), |(a, t0)| {
+                        format!(", design crest {a} m at {t0} s")
+                    })
                 }),
         };
         let mut time_series = vec![
@@ -1692,7 +1919,20 @@ impl Kind for RollSimulation {
                     vec![time_chart],
                 ),
                 Part::Table(table("gz_curves", &gz_cols, gz_rows.iter()), vec![gz_chart]),
-            ],
+            ]
+            .into_iter()
+            .chain((!o.wave_maker.is_empty()).then(|| {
+                let dt = input.sim.settings.dt;
+                let cols: Vec<Col<(f64, f64)>> = vec![
+                    Col::new("time_s", |r| num(r.0)),
+                    Col::new("eta_m", |r| num(r.1)),
+                ];
+                let rows: Vec<(f64, f64)> = (0..o.wave_maker.len())
+                    .map(|i| (i as f64 * dt, o.wave_maker[i]))
+                    .collect();
+                Part::Table(table("wave_maker_train", &cols, rows.iter()), Vec::new())
+            }))
+            .collect(),
             condition_keys: &["random_seed", "duration_s"],
             condition_tables: &["Conditions"],
             condition: Vec::new(),
