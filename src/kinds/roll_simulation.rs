@@ -269,7 +269,7 @@ const SHEETS: &[SheetSpec] = &[
     SheetSpec {
         name: "Conditions",
         required: true,
-        guidance: &["One row per condition: speed, heading, sea state (Hs and Tp, or H and T of a regular wave), realisations, seaway; optionally a design crest (height at midship and its time) that every realisation of the row then meets (docs/models/wave_train.md §5)."],
+        guidance: &["One row per condition: speed, heading, sea state (Hs and Tp, or H and T of a regular wave), realisations, seaway; optionally a design crest (height at midship and its time) that every realisation of the row then meets (docs/models/wave_train.md §7)."],
         content: Content::List(CONDITIONS),
     },
     SheetSpec {
@@ -418,7 +418,7 @@ impl Simulator {
         Ok((out, eta))
     }
 
-    /// One realisation `r` (0-based) of a tailored condition `k` (docs/models/wave_train.md §5):
+    /// One realisation `r` (0-based) of a tailored condition `k` (docs/models/wave_train.md §7):
     /// a random realisation on the periodic grid of T_s = t_r + D_s (rounded up to whole
     /// steps) with the crest α at midship at t_0, met from `place`; with `record`, the time
     /// series every that many steps and the midship wave beside it. Returns the seaway met
@@ -1331,7 +1331,7 @@ fn deterministic(
     })
 }
 
-/// The Log of a tailored condition (docs/models/wave_train.md §5): the sequence's grid, its
+/// The Log of a tailored condition (docs/models/wave_train.md §7): the sequence's grid, its
 /// highest frequency (the `omega_max_rad_s` that reads its train back whole), and the most
 /// probable largest crest the ship would meet in the run without the design crest; a warning
 /// when the ship leaves the basin.

@@ -97,7 +97,7 @@ impl Seaway {
     }
 
     /// One random-phase realisation on the periodic grid of a tailored sequence [S]
-    /// (docs/models/wave_train.md §5): every ω_j = 2πj/T_s inside [ω_lo, ω_hi] (absolute,
+    /// (docs/models/wave_train.md §7): every ω_j = 2πj/T_s inside [ω_lo, ω_hi] (absolute,
     /// rad/s), no jitter, one phase per component drawn from
     /// [`SplitMix64::seeded`]`(seed, condition, realisation)` in frequency order, wave numbers
     /// for `depth` (`None`: deep water). The sequence repeats itself after T_s at every fixed
@@ -160,7 +160,7 @@ impl Seaway {
     /// Embeds a crest of height α at midship at time t_0 (constrained NewWave, see
     /// [`constrain_crest`]): every component's amplitude and phase change, its frequencies
     /// stay, so the moment and the effective wave built from the seaway follow the crest [S]
-    /// (docs/models/wave_train.md §5).
+    /// (docs/models/wave_train.md §7).
     ///
     /// # Errors
     /// A seaway without energy or without a component of non-zero encounter frequency.
@@ -176,7 +176,7 @@ impl Seaway {
 
     /// The train at a probe x_p of a seaway met by a ship whose midship was at x_0 at t = 0,
     /// as a periodic record of length `period` (the seaway of [`Seaway::periodic`]): what a
-    /// wave maker must generate there [S] (docs/models/wave_train.md §5).
+    /// wave maker must generate there [S] (docs/models/wave_train.md §7).
     ///
     /// # Formula
     /// ```text

@@ -186,7 +186,7 @@ impl WaveTrain {
 
     /// The record of the train at its probe: N samples at Δt = T/N, t_n = n Δt, by one inverse
     /// FFT (every component's frequency a harmonic 2πj/T with j < N/2) [S]
-    /// (docs/models/wave_train.md §5). [`WaveTrain::from_record`] of the result returns the
+    /// (docs/models/wave_train.md §7). [`WaveTrain::from_record`] of the result returns the
     /// components.
     ///
     /// # Formula
