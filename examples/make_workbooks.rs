@@ -343,7 +343,135 @@ fn main() -> Res<()> {
     // Bales scattergram, 10 (20) realisations of 30 minutes with 200 components at 0.05 s.
     let sheets = capsize_simulated_base()?;
     write("workbooks/studies/capsize_risk_frigate_full.xlsx", &sheets)?;
+
+    roll_simulation_deterministic()?;
     Ok(())
+}
+
+/// The frigate of the roll-simulation template in a model basin (full scale): one condition,
+/// 8 kn at μ = 120°, a JONSWAP sea of Hs 5.5 m, Tp 11.7 s (γ 3.3), 600 s after the ramp at
+/// dt = 0.1 s; the probe at x = 200 m, midship at 1500 m at t = 0, a basin of 1600 m.
+fn basin_case() -> Res<Vec<SheetOut>> {
+    let mut sheets = by_name("roll-simulation")
+        .ok_or("roll-simulation")?
+        .template();
+    for (key, v) in [
+        ("gamma", 3.3),
+        ("random_seed", 2026.0),
+        ("duration_s", 600.0),
+        ("time_step_s", 0.1),
+        ("probe_x_m", 200.0),
+        ("ship_start_x_m", 1500.0),
+        ("basin_length_m", 1600.0),
+    ] {
+        set_value(&mut sheets, "Roll simulation", key, Out::Number(v))?;
+    }
+    let row = vec![
+        Out::Number(8.0),
+        Out::Number(120.0),
+        Out::Number(5.5),
+        Out::Number(11.7),
+        Out::Number(1.0),
+        Out::Text("irregular".into()),
+    ];
+    rows_below(&mut sheets, "Conditions", "speed_kn", &[row])?;
+    Ok(sheets)
+}
+
+/// Runs a workbook through the library and returns the columns of one result table.
+fn run_table(sheets: &[SheetOut], table: &str, columns: &[&str]) -> Res<Vec<Vec<f64>>> {
+    let dir = tempfile::tempdir()?;
+    let path = dir.path().join("case.xlsx");
+    save(&path, sheets)?;
+    let doc = seakeep::api::run(&seakeep::api::Input::file(&path))
+        .map_err(|e| format!("{:?}", e.problems()))?;
+    let t = doc
+        .output()
+        .tables
+        .iter()
+        .find(|t| t.name == table)
+        .ok_or(format!("no table {table}"))?;
+    columns
+        .iter()
+        .map(|c| {
+            let i = t
+                .columns
+                .iter()
+                .position(|x| x == c)
+                .ok_or(format!("{table} has no {c}"))?;
+            t.rows
+                .iter()
+                .map(|r| match r.get(i) {
+                    Some(seakeep::kinds::TCell::Number(x)) => Ok(*x),
+                    _ => Err(format!("{table}.{c}: not a number").into()),
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The deterministic worked example `workbooks/roll_simulation_deterministic.xlsx`
+/// (docs/WORKBOOKS.md §6), made in three steps from [`basin_case`]:
+///
+/// 1. the basin's wave train: the tailored sequence of the case (seed 2026) with a design crest
+///    of 5.5 m at midship at t = 400 s, as the wave maker would generate it at the probe
+///    (`wave_maker_train`, 6 600 samples at 0.1 s);
+/// 2. the "measured" roll: the same train run with a ship that differs from the prediction by a
+///    quadratic roll damping b2 = 0.15 (the prediction has 0), every step, plus Gaussian
+///    measurement noise of σ = 0.1° (statrs' normal quantile of SplitMix64 uniforms seeded 2026);
+/// 3. the example: the prediction (the template's frigate, b2 = 0) with that train on its
+///    `Waves` sheet and that roll on its `Measured roll` sheet.
+fn roll_simulation_deterministic() -> Res<()> {
+    use statrs::distribution::{ContinuousCDF, Normal};
+    let name = "workbooks/roll_simulation_deterministic.xlsx";
+    let mut tailored = basin_case()?;
+    let row = vec![
+        Out::Number(8.0),
+        Out::Number(120.0),
+        Out::Number(5.5),
+        Out::Number(11.7),
+        Out::Number(1.0),
+        Out::Text("irregular".into()),
+        Out::Number(5.5),
+        Out::Number(400.0),
+    ];
+    rows_below(&mut tailored, "Conditions", "speed_kn", &[row])?;
+    let train = run_table(&tailored, "wave_maker_train", &["time_s", "eta_m"])?;
+    let waves: Vec<Vec<Out>> = train[0]
+        .iter()
+        .zip(&train[1])
+        .map(|(t, e)| vec![Out::Number(*t), Out::Number(*e)])
+        .collect();
+    let mut basin = basin_case()?;
+    rows_below(&mut basin, "Waves", "time_s", &waves)?;
+    set_value(
+        &mut basin,
+        "Roll simulation",
+        "roll_damping_quadratic",
+        Out::Number(0.15),
+    )?;
+    set_value(
+        &mut basin,
+        "Roll simulation",
+        "series_every",
+        Out::Number(1.0),
+    )?;
+    let roll = run_table(&basin, "time_series", &["time_s", "roll_deg"])?;
+    let noise = Normal::new(0.0, 0.1)?;
+    let mut rng = seakeep::models::SplitMix64::seeded(2026, 0, 0);
+    let measured: Vec<Vec<Out>> = roll[0]
+        .iter()
+        .zip(&roll[1])
+        .map(|(t, r)| {
+            let e = noise.inverse_cdf(rng.uniform());
+            // rounded as a data logger would write it
+            vec![Out::Number(*t), Out::Number(((r + e) * 1e4).round() / 1e4)]
+        })
+        .collect();
+    let mut sheets = basin_case()?;
+    rows_below(&mut sheets, "Waves", "time_s", &waves)?;
+    rows_below(&mut sheets, "Measured roll", "time_s", &measured)?;
+    write(name, &sheets)
 }
 
 /// The capsize-risk template with samples_source = simulate and no sample rows.

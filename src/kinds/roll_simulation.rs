@@ -1850,6 +1850,22 @@ impl Kind for RollSimulation {
             log_y: false,
             anchor: (1, 8),
         };
+        // with a measured series, the comparison on its own: the two rolls and the wave met
+        let compare_chart = (!o.series_measured.is_empty()).then(|| Chart {
+            kind: ChartKind::Lines,
+            title: format!("Simulated and measured roll with the wave at midship, {series_note}"),
+            x_title: "time (s)".into(),
+            y_title: "roll (deg), wave (m)".into(),
+            x: "time_s",
+            series: vec![
+                // the measurement first, the simulation drawn over it
+                ("measured roll (deg)".into(), "roll_measured_deg"),
+                ("simulated roll (deg)".into(), "roll_deg"),
+                ("wave at midship (m)".into(), "eta_mid_m"),
+            ],
+            log_y: false,
+            anchor: (22, 8),
+        });
         let gz_chart = Chart {
             kind: ChartKind::Lines,
             title: "Righting arm GZ in calm water, on a crest and in a trough".into(),
@@ -1916,7 +1932,7 @@ impl Kind for RollSimulation {
                 Part::Table(table("maxima", &maxima_cols, o.runs.iter()), Vec::new()),
                 Part::Table(
                     table("time_series", &series_cols, series.iter()),
-                    vec![time_chart],
+                    std::iter::once(time_chart).chain(compare_chart).collect(),
                 ),
                 Part::Table(table("gz_curves", &gz_cols, gz_rows.iter()), vec![gz_chart]),
             ]

@@ -479,11 +479,16 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
     let sheet = ch.data_sheet.as_deref().unwrap_or(sheet);
     for (i, (name, col)) in ch.series.iter().enumerate() {
         let (r0, r1) = ch.series_rows.get(i).copied().unwrap_or(ch.rows);
-        chart
+        let series = chart
             .add_series()
             .set_name(name.as_str())
             .set_categories((sheet, r0, ch.x_col, r1, ch.x_col))
             .set_values((sheet, r0, *col, r1, *col));
+        if wide(ch) {
+            // a long time history in thin lines, so that a series drawn over another (a
+            // simulation over its measurement) leaves the other visible where they differ
+            series.set_format(rust_xlsxwriter::ChartLine::new().set_width(1.0));
+        }
     }
     chart
 }
@@ -515,8 +520,9 @@ fn print_setup(ws: &mut rust_xlsxwriter::Worksheet, s: &SheetOut) -> Result<(), 
         .unwrap_or(0);
     let last_cell_col = s.cells.iter().map(|(_, c, _)| *c).max().unwrap_or(0);
     let last_col = last_cell_col.max(last_chart_col);
-    // a narrow table beside a wide chart still prints one page wide (the chart scales with it)
-    if last_col < 16 || (last_cell_col < 10 && last_chart_col < 24) {
+    // a narrow table (up to 10 columns) beside a wide chart still prints one page wide (the
+    // chart scales with it)
+    if last_col < 16 || (last_cell_col < 10 && last_chart_col < 26) {
         ws.set_print_fit_to_pages(1, 0);
     } else {
         ws.set_repeat_columns(0, 0)?;
