@@ -1,11 +1,14 @@
 //! One 30-minute realisation of the roll equation with 200 wave components at dt = 0.05 s
-//! (plus the 60 s ramp): seaway, forcing and RK4 integration. Results: docs/PERFORMANCE.md.
+//! (plus the 60 s ramp): seaway, forcing and RK4 integration; and a deterministic run: a
+//! registered train of 2^16 samples transformed (default cut-off) and 30 minutes simulated in
+//! it. Results: docs/PERFORMANCE.md.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use num_complex::Complex64;
 use seakeep::models::roll_sim::{
-    simulate, Forcing, Righting, RollModel, RunSettings, Seaway, WaveGz,
+    simulate, Component, Forcing, Righting, RollModel, RunSettings, Seaway, WaveGz,
 };
+use seakeep::models::wave_train::WaveTrain;
 use seakeep::models::waves::{SeaState, SpectrumShape};
 use seakeep::models::G;
 
@@ -50,6 +53,55 @@ fn bench(c: &mut Criterion) {
                 black_box(simulate(&model, &f, &settings, None).expect("runs"))
             })
         },
+    );
+    // a basin record: a JONSWAP train of 1860 s (the ramp and 30 minutes) sampled 2^16 times,
+    // with 1 mm of white measurement noise, so that every bin up to Nyquist holds energy
+    let n = 1usize << 16;
+    let period = 1860.0;
+    let band = (0.2 * sea.omega_p(), 3.0 * sea.omega_p());
+    let clean = Seaway::periodic(&sea, band, period, 0.0, 1.0, None, (1, 0, 0))
+        .expect("seaway")
+        .at_probe(period, 0.0, 0.0)
+        .samples(n)
+        .expect("record");
+    let mut rng = seakeep::models::SplitMix64::seeded(7, 0, 0);
+    let record: Vec<f64> = clean
+        .iter()
+        .map(|x| x + 0.001 * (rng.uniform() - 0.5) * 12f64.sqrt())
+        .collect();
+    let dt_record = period / n as f64;
+    let deterministic = || {
+        let train = WaveTrain::from_record(&record, dt_record, None, None).expect("train");
+        let seaway = Seaway {
+            components: train
+                .encountered(-100.0, 0.0, 5.0, cos_mu)
+                .iter()
+                .zip(&train.components)
+                .map(|((omega_e, a), c)| Component {
+                    omega: c.omega,
+                    k: c.k,
+                    omega_e: *omega_e,
+                    amplitude: a.norm(),
+                    phase: a.arg(),
+                })
+                .collect(),
+        };
+        let f = Forcing::new(&seaway, 124.5, cos_mu, |x| {
+            Complex64::new(0.0, -sin_mu * 0.8 * 4077.0e3 * G * gm * x.k)
+        });
+        (
+            train.components.len(),
+            simulate(&model, &f, &settings, None).expect("runs"),
+        )
+    };
+    eprintln!(
+        "deterministic: {} of {} components kept by the default cut-off",
+        deterministic().0,
+        n / 2
+    );
+    g.bench_function(
+        "deterministic: 2^16-sample train transformed, 30 minutes simulated in it",
+        |b| b.iter(|| black_box(deterministic())),
     );
     g.bench_function("calm water, same steps", |b| {
         b.iter(|| {

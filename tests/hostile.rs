@@ -645,6 +645,15 @@ fn json_corpus() -> Vec<Hostile> {
                 location: "/sheets/Waves/rows/50/time_s: ".into(),
             }
         }),
+        case!("json: a design crest inside the ramp", 2, |d| Setup {
+            args: json_doc(d, "roll-simulation", |doc| {
+                doc["sheets"]["Conditions"]["rows"][0]["design_crest_m"] = json!(4.0);
+                doc["sheets"]["Conditions"]["rows"][0]["design_time_s"] = json!(10.0);
+            }),
+            location:
+                "/sheets/Conditions/rows/0/design_time_s: the design crest's time 10 s lies outside"
+                    .into(),
+        }),
         case!("json: measured roll without a wave train", 2, |d| Setup {
             args: json_doc(d, "roll-simulation", |doc| {
                 doc["sheets"]["Measured roll"] = json!({ "rows": [{"time_s": 0.0, "roll_deg": 1.0}, {"time_s": 0.5, "roll_deg": 1.2}] });
@@ -1714,6 +1723,22 @@ fn corpus() -> Vec<Hostile> {
             Setup {
                 args: std_args(d, &input, &["--samples-out".into(), p(&d.join("s.csv"))]),
                 location: "simulated no samples".into(),
+            }
+        }),
+        case!("--waves-out onto the input", 2, |d| {
+            let input = d.join("input.xlsx");
+            save(&template("roll-simulation"), &input);
+            Setup {
+                args: std_args(d, &input, &["--waves-out".into(), p(&input)]),
+                location: "--waves-out".into(),
+            }
+        }),
+        case!("--waves-out of a run without a design crest", 2, |d| {
+            let input = d.join("input.xlsx");
+            save(&template("roll-simulation"), &input);
+            Setup {
+                args: std_args(d, &input, &["--waves-out".into(), p(&d.join("w.csv"))]),
+                location: "made no tailored sequence".into(),
             }
         }),
         case!("wave train with a step that is not uniform", 2, |d| {
