@@ -5,8 +5,8 @@ use super::driver::{
     entry, num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
 };
 use super::schema::{
-    self, col, Bound, Content, Default as D, Example as X, List, Origin, Row, SheetSpec, Ty, Val,
-    ANY, NONNEG, POS,
+    self, col, Bound, Content, Default as D, Example as X, List, Origin, Record, Row, SheetSpec,
+    Ty, Val, ANY, NONNEG, POS,
 };
 use super::ship::{p, read_ship, ship_rows_except, SHIP_ROWS};
 use super::types::{Check, KindInfo, ResultEntry, SideInput, SideMode, TCell};
@@ -1181,6 +1181,74 @@ fn read_waves(ctx: &ReadCtx<'_>) -> Result<Option<Deterministic>, Vec<Problem>> 
     )
 }
 
+/// The probe, the ship's start, the depth and the basin of a deterministic or tailored run;
+/// a probe outside the basin is a problem at `probe_x_m`.
+fn read_place(ctx: &ReadCtx<'_>, problems: &mut Vec<Problem>) -> Place {
+    let place = Place {
+        probe_x: ctx.params.num("probe_x_m").unwrap_or(0.0),
+        ship_start_x: ctx.params.num("ship_start_x_m").unwrap_or(0.0),
+        depth: ctx.params.num("water_depth_m"),
+        basin: ctx.params.num("basin_length_m"),
+    };
+    if let Some(b) = place.basin {
+        if !(0.0..=b).contains(&place.probe_x) {
+            problems.push(ctx.at(
+                "probe_x_m",
+                format!(
+                    "the probe at {} m lies outside the basin [0, {b}] m of basin_length_m",
+                    place.probe_x
+                ),
+            ));
+        }
+    }
+    place
+}
+
+/// The design crest (α, t_0) of a `Conditions` row (docs/models/wave_train.md §7): t_0 blank
+/// is the middle of `window` = [t_r, t_r + D_s]; a time without a crest, a crest on a regular
+/// wave and t_0 outside the window are problems at their cells, a crest above the breaking
+/// limit of the peak wave (period `tp`, water `depth`) a warning.
+fn read_design(
+    r: &Record,
+    seaway: SeawayKind,
+    tp: f64,
+    window: Option<(f64, f64)>,
+    depth: Option<f64>,
+    problems: &mut Vec<Problem>,
+    warnings: &mut Vec<String>,
+) -> Option<(f64, f64)> {
+    match (r.num("design_crest_m"), r.num("design_time_s")) {
+        (None, None) => None,
+        (None, Some(_)) => {
+            problems.push(r.at(
+                "design_time_s",
+                "Conditions",
+                "design_time_s needs design_crest_m, the crest that stands at midship then",
+            ));
+            None
+        }
+        (Some(_), _) if seaway == SeawayKind::Regular => {
+            problems.push(r.at("design_crest_m", "Conditions", "a design crest is embedded in an irregular seaway; a regular wave has its crests already"));
+            None
+        }
+        (Some(alpha), t0) => {
+            let (lo, hi) = window.unwrap_or((0.0, f64::INFINITY));
+            let t0 = t0.unwrap_or((lo + hi) / 2.0);
+            if !(lo..=hi).contains(&t0) {
+                problems.push(r.at("design_time_s", "Conditions", format!("the design crest's time {t0} s lies outside the run after the ramp, [t_r, t_r + duration_s] = [{lo:.1}, {hi:.1}] s")));
+            }
+            // the limit of a crest of the peak wave: H/2 with H/λ = 0.142 tanh(kh) (Miche)
+            let k_p = crate::models::wave_train::wavenumber(2.0 * PI / tp, depth)
+                .unwrap_or((2.0 * PI / tp).powi(2) / G);
+            let limit = 0.142 * PI / k_p * depth.map_or(1.0, |d| (k_p * d).tanh());
+            if alpha > limit {
+                warnings.push(r.at("design_crest_m", "Conditions", format!("the design crest {alpha} m is above the breaking limit of a wave of the peak period, H/2 = 0.071 λ_p tanh(k_p h) = {limit:.2} m: the linear sequence does not break, the sea it stands for would")).to_string());
+            }
+            Some((alpha, t0))
+        }
+    }
+}
+
 /// The stability criteria of the calm-water GZ curve, with a Log line when it is short.
 fn gz_of(input: &Input, notes: &mut Notes) -> Result<GzCriteria, Vec<Problem>> {
     let sim = &input.sim;
@@ -1331,6 +1399,42 @@ fn deterministic(
     })
 }
 
+/// The linearised RMS and the slope model's RMS of an irregular condition, rad (None for a
+/// regular wave): both by quadrature of the continuous spectrum over [ω_lo, ω_hi]
+/// (docs/models/roll_sim.md §5).
+fn linear_of(sim: &Simulator, k: &Cond) -> Result<Option<(f64, f64)>, crate::models::ModelError> {
+    let shape = sim.shape;
+    if k.seaway == SeawayKind::Regular {
+        return Ok(None);
+    }
+    let cond = Condition::new(k.speed_kn, k.heading_deg)?;
+    let sea = SeaState::from_tp(k.hs, k.tp, shape)?;
+    let band = (sim.band.0 * sea.omega_p(), sim.band.1 * sea.omega_p());
+    let v = k.speed_kn * 1852.0 / 3600.0;
+    let lin = linear_rms(&sim.model, &sea, band, 2001, v, cond.cos_mu, |w, _, _| {
+        sim.ship.rao_parts(&cond, w).roll_moment
+    })?;
+    let slope: f64 = {
+        let grid = crate::models::waves::Grid::simpson(band.0, band.1, 2001)?;
+        let mu_r = sim.ship.particulars().roll_added_damping;
+        grid.omega
+            .iter()
+            .zip(&grid.weight)
+            .map(|(w, wt)| {
+                wt * sea.density(*w)
+                    * sim
+                        .ship
+                        .rao_parts(&cond, *w)
+                        .assemble(&sim.ship, mu_r, 0.0)
+                        .roll
+                        .norm_sqr()
+            })
+            .sum::<f64>()
+            .sqrt()
+    };
+    Ok(Some((lin, slope)))
+}
+
 /// The Log of a tailored condition (docs/models/wave_train.md §7): the sequence's grid, its
 /// highest frequency (the `omega_max_rad_s` that reads its train back whole), and the most
 /// probable largest crest the ship would meet in the run without the design crest; a warning
@@ -1426,23 +1530,7 @@ impl Kind for RollSimulation {
         let duration = ctx.num("duration_s")?;
         let sim = read_simulator(ctx, sheet, capsize, stop, duration);
         let default_realisations = integer(ctx, "realisations")?;
-        let place = Place {
-            probe_x: ctx.params.num("probe_x_m").unwrap_or(0.0),
-            ship_start_x: ctx.params.num("ship_start_x_m").unwrap_or(0.0),
-            depth: ctx.params.num("water_depth_m"),
-            basin: ctx.params.num("basin_length_m"),
-        };
-        if let Some(b) = place.basin {
-            if !(0.0..=b).contains(&place.probe_x) {
-                problems.push(ctx.at(
-                    "probe_x_m",
-                    format!(
-                        "the probe at {} m lies outside the basin [0, {b}] m of basin_length_m",
-                        place.probe_x
-                    ),
-                ));
-            }
-        }
+        let place = read_place(ctx, &mut problems);
         // the window a design crest may stand in: after the ramp, inside the run
         let window = sim
             .as_ref()
@@ -1490,36 +1578,15 @@ impl Kind for RollSimulation {
                     warnings.push(r.at("hs_m", "Conditions", format!("the regular wave H/λ = {steep:.3} is above 1/7, the breaking limit")).to_string());
                 }
             }
-            let design = match (r.num("design_crest_m"), r.num("design_time_s")) {
-                (None, None) => None,
-                (None, Some(_)) => {
-                    problems.push(r.at(
-                        "design_time_s",
-                        "Conditions",
-                        "design_time_s needs design_crest_m, the crest that stands at midship then",
-                    ));
-                    None
-                }
-                (Some(_), _) if seaway == SeawayKind::Regular => {
-                    problems.push(r.at("design_crest_m", "Conditions", "a design crest is embedded in an irregular seaway; a regular wave has its crests already"));
-                    None
-                }
-                (Some(alpha), t0) => {
-                    let (lo, hi) = window.unwrap_or((0.0, f64::INFINITY));
-                    let t0 = t0.unwrap_or((lo + hi) / 2.0);
-                    if !(lo..=hi).contains(&t0) {
-                        problems.push(r.at("design_time_s", "Conditions", format!("the design crest's time {t0} s lies outside the run after the ramp, [t_r, t_r + duration_s] = [{lo:.1}, {hi:.1}] s")));
-                    }
-                    // the limit of a crest of the peak wave: H/2 with H/λ = 0.142 tanh(kh) (Miche)
-                    let k_p = crate::models::wave_train::wavenumber(2.0 * PI / tp, place.depth)
-                        .unwrap_or((2.0 * PI / tp).powi(2) / G);
-                    let limit = 0.142 * PI / k_p * place.depth.map_or(1.0, |d| (k_p * d).tanh());
-                    if alpha > limit {
-                        warnings.push(r.at("design_crest_m", "Conditions", format!("the design crest {alpha} m is above the breaking limit of a wave of the peak period, H/2 = 0.071 λ_p tanh(k_p h) = {limit:.2} m: the linear sequence does not break, the sea it stands for would")).to_string());
-                    }
-                    Some((alpha, t0))
-                }
-            };
+            let design = read_design(
+                r,
+                seaway,
+                tp,
+                window,
+                place.depth,
+                &mut problems,
+                &mut warnings,
+            );
             conditions.push(Cond {
                 speed_kn: v,
                 heading_deg: h,
@@ -1598,7 +1665,6 @@ impl Kind for RollSimulation {
             .collect();
         let (sc, sr, every) = input.series;
         let sim = &input.sim;
-        let shape = sim.shape;
         let run = |&(c, r): &(usize, u64)| {
             let record = (c + 1 == sc && r + 1 == sr).then_some(every);
             let k = &input.conditions[c];
@@ -1653,37 +1719,7 @@ impl Kind for RollSimulation {
         let linear: Vec<Option<(f64, f64)>> = input
             .conditions
             .iter()
-            .map(|k| {
-                if k.seaway == SeawayKind::Regular {
-                    return Ok(None);
-                }
-                let cond = Condition::new(k.speed_kn, k.heading_deg)?;
-                let sea = SeaState::from_tp(k.hs, k.tp, shape)?;
-                let band = (sim.band.0 * sea.omega_p(), sim.band.1 * sea.omega_p());
-                let v = k.speed_kn * 1852.0 / 3600.0;
-                let lin = linear_rms(&sim.model, &sea, band, 2001, v, cond.cos_mu, |w, _, _| {
-                    sim.ship.rao_parts(&cond, w).roll_moment
-                })?;
-                let slope: f64 = {
-                    let grid = crate::models::waves::Grid::simpson(band.0, band.1, 2001)?;
-                    let mu_r = sim.ship.particulars().roll_added_damping;
-                    grid.omega
-                        .iter()
-                        .zip(&grid.weight)
-                        .map(|(w, wt)| {
-                            wt * sea.density(*w)
-                                * sim
-                                    .ship
-                                    .rao_parts(&cond, *w)
-                                    .assemble(&sim.ship, mu_r, 0.0)
-                                    .roll
-                                    .norm_sqr()
-                        })
-                        .sum::<f64>()
-                        .sqrt()
-                };
-                Ok(Some((lin, slope)))
-            })
+            .map(|k| linear_of(sim, k))
             .collect::<Result<_, crate::models::ModelError>>()
             .map_err(fail)?;
         Ok(Output {
