@@ -543,13 +543,13 @@ fn criteria_rows(s: &mut SheetOut, mut row: u32, checks: &[super::types::Check])
         };
         s.put(row, 0, CellOut::new(what, Fill::Plain));
         s.put(row, 1, CellOut::new(c.limit.as_str(), Fill::Plain));
-        let v = c.share.map_or(Out::Blank, Out::Number);
-        s.put(
-            row,
-            2,
-            CellOut::new(v, Fill::Result)
-                .format(crate::workbook::format::percent(c.share.unwrap_or(0.0))),
-        );
+        // a design criterion has no share of the time: it holds always or never
+        let cell = match c.share {
+            Some(x) => CellOut::new(Out::Number(x), Fill::Result)
+                .format(crate::workbook::format::percent(x)),
+            None => CellOut::new("— (design)", Fill::Plain),
+        };
+        s.put(row, 2, cell);
         let (word, fill) = if c.pass {
             ("pass", Fill::Pass)
         } else {
