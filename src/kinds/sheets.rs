@@ -307,24 +307,35 @@ pub fn condition_lines(
         .collect()
 }
 
-/// A list table in a few words: its size, and its first column's values when short.
+/// A list table in a few words: its size, and its first column's values when short
+/// ("3 rows; speed_kn: 10, 17, 17").
 pub fn list_summary(records: &[schema::Record]) -> String {
     let first = |r: &schema::Record| {
         let mut vals: Vec<(&&str, &Option<schema::Val>)> = r.values.iter().collect();
         vals.sort_by_key(|(k, _)| r.columns.get(**k).copied().unwrap_or(u32::MAX));
-        vals.first().and_then(|(_, v)| match v {
-            Some(schema::Val::Num(x)) => Some(crate::kinds::scatter::trimmed(*x, 4)),
-            Some(schema::Val::Text(t)) => Some(t.clone()),
-            Some(schema::Val::Word(w)) => Some((*w).to_string()),
-            _ => None,
+        vals.first().and_then(|(k, v)| {
+            let v = match v {
+                Some(schema::Val::Num(x)) => crate::kinds::scatter::trimmed(*x, 4),
+                Some(schema::Val::Text(t)) => t.clone(),
+                Some(schema::Val::Word(w)) => (*w).to_string(),
+                _ => return None,
+            };
+            Some((**k, v))
         })
     };
     let n = records.len();
-    if n <= 12 {
-        let vals: Vec<String> = records.iter().filter_map(first).collect();
-        format!("{n} rows: {}", vals.join(", "))
+    let size = if n == 1 {
+        "1 row".to_string()
     } else {
         format!("{n} rows")
+    };
+    let vals: Vec<(&str, String)> = records.iter().filter_map(first).collect();
+    match vals.first() {
+        Some((key, _)) if n <= 12 => {
+            let shown: Vec<&str> = vals.iter().map(|(_, v)| v.as_str()).collect();
+            format!("{size}; {key}: {}", shown.join(", "))
+        }
+        _ => size,
     }
 }
 
@@ -421,7 +432,12 @@ pub fn describe_sheet(s: &SheetOut) -> String {
         (true, true) => "; a data sheet: prints its first rows only",
         _ => "",
     };
-    format!("table of {rows} rows × {cols} columns{charts}{data}")
+    let rows = if rows == 1 {
+        "1 row".to_string()
+    } else {
+        format!("{rows} rows")
+    };
+    format!("table of {rows} × {cols} columns{charts}{data}")
 }
 
 /// The `Summary` sheet: what was run, on which ship and condition, the headline results,
