@@ -410,12 +410,13 @@ fn run_table(sheets: &[SheetOut], table: &str, columns: &[&str]) -> Res<Vec<Vec<
         .collect()
 }
 
-/// The deterministic worked example `workbooks/roll_simulation_deterministic.xlsx`
-/// (docs/WORKBOOKS.md §6), made in three steps from [`basin_case`]:
+/// The tailored and the deterministic worked examples `workbooks/roll_simulation_tailored.xlsx`
+/// and `workbooks/roll_simulation_deterministic.xlsx` (docs/WORKBOOKS.md §6), made in three
+/// steps from [`basin_case`]:
 ///
 /// 1. the basin's wave train: the tailored sequence of the case (seed 2026) with a design crest
-///    of 5.5 m at midship at t = 400 s, as the wave maker would generate it at the probe
-///    (`wave_maker_train`, 6 600 samples at 0.1 s);
+///    of 5.5 m at midship at t = 400 s (the tailored example), as the wave maker would generate
+///    it at the probe (`wave_maker_train`, 6 600 samples at 0.1 s);
 /// 2. the "measured" roll: the same train run with a ship that differs from the prediction by a
 ///    quadratic roll damping b2 = 0.15 (the prediction has 0), every step, plus Gaussian
 ///    measurement noise of σ = 0.1° (statrs' normal quantile of SplitMix64 uniforms seeded 2026);
@@ -436,6 +437,7 @@ fn roll_simulation_deterministic() -> Res<()> {
         Out::Number(400.0),
     ];
     rows_below(&mut tailored, "Conditions", "speed_kn", &[row])?;
+    write("workbooks/roll_simulation_tailored.xlsx", &tailored)?;
     let train = run_table(&tailored, "wave_maker_train", &["time_s", "eta_m"])?;
     let waves: Vec<Vec<Out>> = train[0]
         .iter()

@@ -759,3 +759,62 @@ fn waves_out_without_a_tailored_series_writes_nothing() {
     );
     assert!(!csv.exists() && !dir.path().join("out").exists());
 }
+
+#[test]
+fn the_deterministic_examples_train_is_the_tailored_examples_wave_maker_train() {
+    // workbooks/roll_simulation_deterministic.xlsx was made from roll_simulation_tailored.xlsx
+    // (examples/make_workbooks.rs): its Waves sheet is the tailored run's --waves-out train
+    let dir = tempfile::tempdir().expect("tmp");
+    let csv = dir.path().join("maker.csv");
+    let tailored = root().join("workbooks/roll_simulation_tailored.xlsx");
+    let json = dir.path().join("t.json");
+    let o = format!("{}/", dir.path().display());
+    let (code, _, err) = run(&[
+        "run",
+        tailored.to_str().expect("utf8"),
+        "-o",
+        &o,
+        "--json",
+        json.to_str().expect("utf8"),
+        "--waves-out",
+        csv.to_str().expect("utf8"),
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    // the crest of the documentation: 5.5 m at midship at t = 400 s
+    let t: J =
+        serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
+    assert!((at_time(&t, "eta_mid_m", 400.0) - 5.5).abs() < 1e-9);
+    let made: Vec<(f64, f64)> = std::fs::read_to_string(&csv)
+        .expect("csv")
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let (t, e) = l.split_once(',').expect("two fields");
+            (t.parse().expect("time"), e.parse().expect("eta"))
+        })
+        .collect();
+    let doc = document_of(
+        &root().join("workbooks/roll_simulation_deterministic.xlsx"),
+        &[],
+    );
+    let committed: Vec<(f64, f64)> = doc["inputs"]["sheets"]["Waves"]["rows"]
+        .as_array()
+        .expect("Waves rows")
+        .iter()
+        .map(|r| {
+            (
+                r["time_s"].as_f64().expect("t"),
+                r["eta_m"].as_f64().expect("eta"),
+            )
+        })
+        .collect();
+    assert_eq!(made.len(), 6600);
+    assert_eq!(made.len(), committed.len());
+    for ((t, e), (tc, ec)) in made.iter().zip(&committed) {
+        assert!(
+            (t - tc).abs() < 1e-12 && (e - ec).abs() < 1e-12,
+            "{t} {e} vs {tc} {ec}"
+        );
+    }
+}
