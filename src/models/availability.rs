@@ -251,17 +251,18 @@ impl AvailabilityCase {
         out
     }
 
-    /// Simpson sums of the integrands at `samples[0], samples[stride], …` with `weights`.
-    fn integrate(samples: &[[[f64; 12]; 2]], stride: usize, weights: &[f64]) -> [Unit; 2] {
-        let mut sums = [[0.0; 12]; 2];
-        for (i, w) in weights.iter().enumerate() {
-            let t = &samples[i * stride];
-            for m in 0..2 {
-                for q in 0..12 {
-                    sums[m][q] += w * t[m][q];
-                }
+    /// Adds one integration point's integrands `t` of both modes with weight `w` to `sums`.
+    #[inline]
+    fn accumulate(sums: &mut [[f64; 12]; 2], w: f64, t: &[[f64; 12]; 2]) {
+        for m in 0..2 {
+            for q in 0..12 {
+                sums[m][q] += w * t[m][q];
             }
         }
+    }
+
+    /// The unit moments of both modes from their Simpson sums.
+    fn units(sums: [[f64; 12]; 2]) -> [Unit; 2] {
         sums.map(|c| {
             let mut unit = Unit::zero();
             let idx = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
@@ -287,23 +288,25 @@ impl AvailabilityCase {
             .into_iter()
             .map(|(off, w)| Condition::new(self.speed_kn, heading + off).map(|c| (c, w)))
             .collect::<Result<_, _>>()?;
+        let mut dirs: Vec<(RaoParts, f64)> = Vec::with_capacity(directions.len());
         converge(lo, hi, |fine, coarse| {
-            let mut dirs: Vec<(RaoParts, f64)> = Vec::with_capacity(directions.len());
-            let samples: Vec<[[f64; 12]; 2]> = fine
-                .omega
-                .iter()
-                .map(|w| {
-                    dirs.clear();
-                    dirs.extend(
-                        directions
-                            .iter()
-                            .map(|(c, dw)| (self.ship.rao_parts(c, *w), *dw)),
-                    );
-                    self.integrand(&dirs, sea.density(*w))
-                })
-                .collect();
-            let uc = Self::integrate(&samples, 2, &coarse.weight);
-            let uf = Self::integrate(&samples, 1, &fine.weight);
+            // the Simpson sums of the fine grid and of the coarse one (its even points),
+            // accumulated point by point in ascending order
+            let (mut sf, mut sc) = ([[0.0; 12]; 2], [[0.0; 12]; 2]);
+            for (i, (w, wf)) in fine.omega.iter().zip(&fine.weight).enumerate() {
+                dirs.clear();
+                dirs.extend(
+                    directions
+                        .iter()
+                        .map(|(c, dw)| (self.ship.rao_parts(c, *w), *dw)),
+                );
+                let t = self.integrand(&dirs, sea.density(*w));
+                Self::accumulate(&mut sf, *wf, &t);
+                if i % 2 == 0 {
+                    Self::accumulate(&mut sc, coarse.weight[i / 2], &t);
+                }
+            }
+            let (uc, uf) = (Self::units(sc), Self::units(sf));
             let sig = |u: &[Unit; 2]| -> Vec<f64> {
                 u.iter().flat_map(|m| self.location_sigmas(m)).collect()
             };
