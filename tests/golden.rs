@@ -1,6 +1,6 @@
 //! Golden files: every workbook in `workbooks/` is run through the binary and every result
 //! key and table cell is compared with `tests/golden/<stem>.json` (relative tolerance 1e-9,
-//! absolute 1e-12 near zero). The goldens were produced once and reviewed; to regenerate one
+//! absolute 1e-12 near zero), the warnings and the Log lines exactly. The goldens were produced once and reviewed; to regenerate one
 //! after a deliberate model change, run
 //! `cargo run --release -- run workbooks/X.xlsx -o out/ --json tests/golden/X.json`,
 //! drop its `inputs` member (the input echo, up to 8 MB for the external RAO table; it is
@@ -70,7 +70,7 @@ fn every_worked_example_matches_its_golden_json() {
         let got: J =
             serde_json::from_str(&std::fs::read_to_string(&json).expect("json")).expect("parses");
         let mut problems = Vec::new();
-        for k in ["seakeep", "kind", "ok", "warnings", "errors"] {
+        for k in ["seakeep", "kind", "ok", "warnings", "log", "errors"] {
             close(&got[k], &golden[k], k, &mut problems);
         }
         let (gr, wr) = (
