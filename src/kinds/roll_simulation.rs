@@ -1479,9 +1479,10 @@ fn tailored_log(
         "not defined (no encounter frequency)".into()
     };
     notes.log.push(format!(
-        "condition {}: a tailored sequence, the crest {alpha} m at midship at t = {t0} s in every realisation: {} components on ω_j = 2πj/T_s, T_s = {period} s, from {:.4} to {top:.6} rad/s (read the --waves-out train back with omega_max_rad_s ≥ {:.6}); the most probable largest crest met in {} s without it is {expected}",
+        "condition {}: a tailored sequence, the crest {alpha} m at midship at t = {t0} s in every realisation: {} components on ω_j = 2πj/T_s, T_s = {} s, from {:.4} to {top:.6} rad/s (read the --waves-out train back with omega_max_rad_s ≥ {:.6}); the most probable largest crest met in {} s without it is {expected}",
         c + 1,
         free.components.len(),
+        super::scatter::trimmed(period, 6),
         free.components.first().map_or(0.0, |x| x.omega),
         // rounded up, so that the value as printed keeps the top component
         (top * 1e6).ceil() / 1e6,
