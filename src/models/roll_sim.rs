@@ -122,7 +122,7 @@ impl Seaway {
         depth: Option<f64>,
         (seed, condition, realisation): (u64, u64, u64),
     ) -> Result<Self, ModelError> {
-        positive(Quantity::TimeStep, period)?;
+        positive(Quantity::Duration, period)?;
         positive(Quantity::Omega, lo)?;
         finite(Quantity::Speed, speed_m_s)?;
         let dw = 2.0 * PI / period;
