@@ -469,6 +469,11 @@ fn a_periodic_realisation_lies_on_the_harmonics_and_its_probe_record_returns_it(
         let t = i as f64 * period / n as f64;
         assert!((record[i] - train.at_point(-50.0, -50.0, t)).abs() < 1e-12 * size * 100.0);
     }
+    // no period, or a band narrower than one harmonic step, is refused
+    let cos_mu = 0.0;
+    assert!(Seaway::periodic(&s, (0.5, 1.0), 0.0, 5.0, cos_mu, None, (7, 0, 0)).is_err());
+    let narrow = (0.5001 * dw, 0.9999 * dw);
+    assert!(Seaway::periodic(&s, narrow, period, 5.0, cos_mu, None, (7, 0, 0)).is_err());
     // a component that is not a harmonic, or above Nyquist, is refused
     assert!(train.samples(8).is_err());
     let mut off = train.clone();
