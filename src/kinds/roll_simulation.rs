@@ -911,46 +911,9 @@ pub fn read_simulator(
         }
     };
     let amplitude = ctx.params.num("gz_wave_amplitude_m");
-    let (gm_crest, gm_trough) = (ctx.params.num("gm_crest_m"), ctx.params.num("gm_trough_m"));
     let gm = ship.particulars().gm;
-    let heel: Vec<f64> = table.iter().map(|r| r[0].to_radians()).collect();
-    let column = |j: usize| Pchip::new(heel.clone(), table.iter().map(|r| r[j]).collect());
-    let pchip = |j: usize| column(j).map_err(|e| vec![Problem::sheet("GZ curve", e.message)]);
-    let calm = pchip(1)?;
-    let wave = match (curves, gm_crest, gm_trough) {
-        (true, None, None) => WaveGz::Curves {
-            crest: pchip(2)?,
-            trough: pchip(3)?,
-        },
-        (false, Some(c), Some(t)) => WaveGz::Gm {
-            crest: c,
-            trough: t,
-        },
-        (false, None, None) => {
-            ctx.notes.log.push("the GZ curve has no crest and trough columns and gm_crest_m, gm_trough_m are blank: GZ does not vary in waves, so parametric roll and loss of stability on a crest are not modelled".into());
-            WaveGz::None
-        }
-        (true, _, _) => {
-            problems.push(ctx.at(
-                "gm_crest_m",
-                "give the crest and trough GZ columns or gm_crest_m and gm_trough_m, not both",
-            ));
-            WaveGz::None
-        }
-        (false, _, _) => {
-            problems.push(ctx.at(
-                "gm_crest_m",
-                "gm_crest_m and gm_trough_m go together: give both or neither",
-            ));
-            WaveGz::None
-        }
-    };
-    if !matches!(wave, WaveGz::None) && amplitude.is_none() {
-        problems.push(ctx.at(
-            "gz_wave_amplitude_m",
-            "the wave amplitude of the crest and trough GZ is needed with them",
-        ));
-    }
+    let calm = gz_column(&table, 1)?;
+    let wave = read_wave_gz(ctx, &table, curves, &mut problems)?;
     // the initial slope of the curve against GM
     let slope = table.get(1).map(|r| r[1] / r[0].to_radians());
     if let Some(s) = slope.filter(|s| (s / gm - 1.0).abs() > 0.1) {
@@ -1009,6 +972,65 @@ pub fn read_simulator(
         gz_table: table,
         curves,
     })
+}
+
+/// One column of the GZ table (heel in rad) as a PCHIP curve; a bad column is a problem of
+/// the `GZ curve` sheet.
+fn gz_column(table: &[[f64; 4]], j: usize) -> Result<Pchip, Vec<Problem>> {
+    Pchip::new(
+        table.iter().map(|r| r[0].to_radians()).collect(),
+        table.iter().map(|r| r[j]).collect(),
+    )
+    .map_err(|e| vec![Problem::sheet("GZ curve", e.message)])
+}
+
+/// How GZ varies in waves (docs/models/roll_sim.md §3): the crest and trough columns of the
+/// table, or `gm_crest_m` and `gm_trough_m`, or not at all (a Log line); giving both, one of
+/// the two keys, or either without `gz_wave_amplitude_m` is a problem at the key.
+fn read_wave_gz(
+    ctx: &mut ReadCtx<'_>,
+    table: &[[f64; 4]],
+    curves: bool,
+    problems: &mut Vec<Problem>,
+) -> Result<WaveGz, Vec<Problem>> {
+    let amplitude = ctx.params.num("gz_wave_amplitude_m");
+    let (gm_crest, gm_trough) = (ctx.params.num("gm_crest_m"), ctx.params.num("gm_trough_m"));
+    let pchip = |j: usize| gz_column(table, j);
+    let wave = match (curves, gm_crest, gm_trough) {
+        (true, None, None) => WaveGz::Curves {
+            crest: pchip(2)?,
+            trough: pchip(3)?,
+        },
+        (false, Some(c), Some(t)) => WaveGz::Gm {
+            crest: c,
+            trough: t,
+        },
+        (false, None, None) => {
+            ctx.notes.log.push("the GZ curve has no crest and trough columns and gm_crest_m, gm_trough_m are blank: GZ does not vary in waves, so parametric roll and loss of stability on a crest are not modelled".into());
+            WaveGz::None
+        }
+        (true, _, _) => {
+            problems.push(ctx.at(
+                "gm_crest_m",
+                "give the crest and trough GZ columns or gm_crest_m and gm_trough_m, not both",
+            ));
+            WaveGz::None
+        }
+        (false, _, _) => {
+            problems.push(ctx.at(
+                "gm_crest_m",
+                "gm_crest_m and gm_trough_m go together: give both or neither",
+            ));
+            WaveGz::None
+        }
+    };
+    if !matches!(wave, WaveGz::None) && amplitude.is_none() {
+        problems.push(ctx.at(
+            "gz_wave_amplitude_m",
+            "the wave amplitude of the crest and trough GZ is needed with them",
+        ));
+    }
+    Ok(wave)
 }
 
 /// Reads the measured roll series (time ascending, at least two rows), in rad.
@@ -1179,6 +1201,77 @@ fn read_waves(ctx: &ReadCtx<'_>) -> Result<Option<Deterministic>, Vec<Problem>> 
             measured,
         }),
     )
+}
+
+/// One `Conditions` row (docs/WORKBOOKS.md §6): speed, heading, sea state, realisations
+/// (blank: `default_realisations`; one for a regular wave), seaway and design crest; `None`
+/// when a required cell is missing (its problem added). A regular wave steeper than 1/7 is
+/// warned.
+fn read_condition(
+    r: &Record,
+    default_realisations: u64,
+    window: Option<(f64, f64)>,
+    depth: Option<f64>,
+    problems: &mut Vec<Problem>,
+    log: &mut Vec<String>,
+    warnings: &mut Vec<String>,
+) -> Option<Cond> {
+    let need = |k: &str| r.need(k, "Conditions");
+    let (v, h, hs, tp) = match (
+        need("speed_kn"),
+        need("heading_deg"),
+        need("hs_m"),
+        need("tp_s"),
+    ) {
+        (Ok(a), Ok(b), Ok(c), Ok(d)) => (a, b, c, d),
+        (a, b, c, d) => {
+            problems.extend([a.err(), b.err(), c.err(), d.err()].into_iter().flatten());
+            return None;
+        }
+    };
+    let seaway =
+        super::driver::record_word::<SeawayKind>(r, "seaway").unwrap_or(SeawayKind::Irregular);
+    let n = match r.num("realisations") {
+        Some(x) if x.fract() != 0.0 => {
+            problems.push(r.at(
+                "realisations",
+                "Conditions",
+                format!("realisations must be a whole number, found {x}"),
+            ));
+            1
+        }
+        Some(x) => x as u64,
+        None => default_realisations,
+    };
+    let n = if seaway == SeawayKind::Regular && n > 1 {
+        log.push(format!("Conditions row {}: a regular wave is the same in every realisation; 1 realisation run instead of {n}", r.row + 1));
+        1
+    } else {
+        n
+    };
+    if seaway == SeawayKind::Regular {
+        let steep = hs / (G * tp * tp / (2.0 * PI));
+        if steep > 1.0 / 7.0 {
+            warnings.push(
+                r.at(
+                    "hs_m",
+                    "Conditions",
+                    format!("the regular wave H/λ = {steep:.3} is above 1/7, the breaking limit"),
+                )
+                .to_string(),
+            );
+        }
+    }
+    let design = read_design(r, seaway, tp, window, depth, problems, warnings);
+    Some(Cond {
+        speed_kn: v,
+        heading_deg: h,
+        hs,
+        tp,
+        realisations: n,
+        seaway,
+        design,
+    })
 }
 
 /// The probe, the ship's start, the depth and the basin of a deterministic or tailored run;
@@ -1540,63 +1633,16 @@ impl Kind for RollSimulation {
         let mut conditions = Vec::new();
         let (mut log, mut warnings) = (Vec::new(), Vec::new());
         for r in ctx.list("Conditions") {
-            let need = |k: &str| r.need(k, "Conditions");
-            let (v, h, hs, tp) = match (
-                need("speed_kn"),
-                need("heading_deg"),
-                need("hs_m"),
-                need("tp_s"),
-            ) {
-                (Ok(a), Ok(b), Ok(c), Ok(d)) => (a, b, c, d),
-                (a, b, c, d) => {
-                    problems.extend([a.err(), b.err(), c.err(), d.err()].into_iter().flatten());
-                    continue;
-                }
-            };
-            let seaway = super::driver::record_word::<SeawayKind>(r, "seaway")
-                .unwrap_or(SeawayKind::Irregular);
-            let n = match r.num("realisations") {
-                Some(x) if x.fract() != 0.0 => {
-                    problems.push(r.at(
-                        "realisations",
-                        "Conditions",
-                        format!("realisations must be a whole number, found {x}"),
-                    ));
-                    1
-                }
-                Some(x) => x as u64,
-                None => default_realisations,
-            };
-            let n = if seaway == SeawayKind::Regular && n > 1 {
-                log.push(format!("Conditions row {}: a regular wave is the same in every realisation; 1 realisation run instead of {n}", r.row + 1));
-                1
-            } else {
-                n
-            };
-            if seaway == SeawayKind::Regular {
-                let steep = hs / (G * tp * tp / (2.0 * PI));
-                if steep > 1.0 / 7.0 {
-                    warnings.push(r.at("hs_m", "Conditions", format!("the regular wave H/λ = {steep:.3} is above 1/7, the breaking limit")).to_string());
-                }
-            }
-            let design = read_design(
+            let row = read_condition(
                 r,
-                seaway,
-                tp,
+                default_realisations,
                 window,
                 place.depth,
                 &mut problems,
+                &mut log,
                 &mut warnings,
             );
-            conditions.push(Cond {
-                speed_kn: v,
-                heading_deg: h,
-                hs,
-                tp,
-                realisations: n,
-                seaway,
-                design,
-            });
+            conditions.extend(row);
         }
         ctx.notes.log.extend(log);
         ctx.notes.warnings.extend(warnings);
@@ -1740,252 +1786,19 @@ impl Kind for RollSimulation {
     }
 
     fn report(input: &Input, o: &Output) -> Report {
-        let condition_rows: Vec<CondRow<'_>> = o
-            .conditions
-            .iter()
-            .enumerate()
-            .map(|(c, k)| {
-                (
-                    *k,
-                    o.runs.iter().filter(|r| r.0 == c).map(|r| &r.2).collect(),
-                    o.linear[c],
-                )
-            })
-            .collect();
-        let cond_cols: Vec<Col<CondRow<'_>>> = vec![
-            Col::new("speed_kn", |r| num(r.0.speed_kn)),
-            Col::new("heading_deg", |r| num(r.0.heading_deg)),
-            Col::new("hs_m", |r| num(r.0.hs)),
-            Col::new("tp_s", |r| num(r.0.tp)),
-            Col::new("realisations", |r| num(r.1.len() as f64)),
-            Col::new("capsizes", |r| {
-                num(r.1.iter().filter(|x| x.capsized).count() as f64)
-            }),
-            Col::new("roll_max_mean_deg", |r| {
-                num(r.1.iter().map(|x| x.max_rad.to_degrees()).sum::<f64>()
-                    / r.1.len().max(1) as f64)
-            }),
-            Col::new("roll_max_largest_deg", |r| {
-                num(r
-                    .1
-                    .iter()
-                    .map(|x| x.max_rad.to_degrees())
-                    .fold(0.0, f64::max))
-            }),
-            Col::new("roll_rms_deg", |r| {
-                num((r.1.iter().map(|x| x.rms_rad * x.rms_rad).sum::<f64>()
-                    / r.1.len().max(1) as f64)
-                    .sqrt()
-                    .to_degrees())
-            }),
-            Col::new("roll_rms_linear_deg", |r| {
-                r.2.map_or(TCell::Blank, |x| num(x.0.to_degrees()))
-            }),
-            Col::new("roll_rms_slope_deg", |r| {
-                r.2.map_or(TCell::Blank, |x| num(x.1.to_degrees()))
-            }),
+        let (leading, checks) = gz_checks(o);
+        let mut parts = vec![
+            condition_part(o),
+            maxima_part(o),
+            series_part(o, &series_note(input, o), input.deterministic.is_some()),
+            gz_part(input),
         ];
-        let maxima_cols: Vec<Col<(usize, u64, RunResult)>> = vec![
-            Col::new("condition", |r| num((r.0 + 1) as f64)),
-            Col::new("realisation", |r| num((r.1 + 1) as f64)),
-            Col::new("roll_max_deg", |r| num(r.2.max_rad.to_degrees())),
-            Col::new("capsized", |r| TCell::Bool(r.2.capsized)),
-            Col::new("capsize_time_s", |r| {
-                r.2.capsize_time_s.map_or(TCell::Blank, num)
-            }),
-            Col::new("roll_rms_deg", |r| num(r.2.rms_rad.to_degrees())),
-            Col::new("roll_cycles", |r| num(r.2.cycles as f64)),
-        ];
-        let series: Vec<Row4> = o
-            .series
-            .iter()
-            .copied()
-            .zip(o.series_eta.iter().copied())
-            .enumerate()
-            .map(|(i, (s, e))| {
-                (
-                    s,
-                    e,
-                    o.series_probe.get(i).copied(),
-                    o.series_measured.get(i).copied(),
-                )
-            })
-            .collect();
-        let mut series_cols: Vec<Col<Row4>> = vec![
-            Col::new("time_s", |r| num(r.0.t)),
-            Col::new("eta_mid_m", |r| num(r.1)),
-            Col::new("zeta_eff_m", |r| num(r.0.zeta_eff)),
-            Col::new("moment_mnm", |r| num(r.0.moment / 1e6)),
-            Col::new("roll_deg", |r| num(r.0.phi.to_degrees())),
-            Col::new("roll_rate_deg_s", |r| num(r.0.phi_dot.to_degrees())),
-        ];
-        if !o.series_probe.is_empty() {
-            series_cols.insert(2, Col::new("eta_probe_m", |r| num(r.2)));
-        }
-        if !o.series_measured.is_empty() {
-            series_cols.push(Col::new("roll_measured_deg", |r| num(r.3)));
-        }
-        let gz_cols: Vec<Col<[f64; 4]>> = vec![
-            Col::new("heel_deg", |r| num(r[0])),
-            Col::new("gz_calm_m", |r| num(r[1])),
-            Col::new("gz_crest_m", |r| num(r[2])),
-            Col::new("gz_trough_m", |r| num(r[3])),
-        ];
-        let (sc, sr, _) = input.series;
-        let deterministic = o
-            .conditions
-            .first()
-            .filter(|_| input.deterministic.is_some());
-        let series_note = match deterministic {
-            Some(k) => format!(
-                "the registered wave train ({} kn, μ {}°, Hs {:.2} m, Tp {:.2} s)",
-                k.speed_kn, k.heading_deg, k.hs, k.tp
-            ),
-            None => input
-                .conditions
-                .get(sc.saturating_sub(1))
-                .map_or(String::new(), |k| {
-                    format!(
-                        "condition {sc} ({} kn, μ {}°, {} {} m, {} {} s), realisation {sr}",
-                        k.speed_kn,
-                        k.heading_deg,
-                        if k.seaway == SeawayKind::Regular {
-                            "H"
-                        } else {
-                            "Hs"
-                        },
-                        k.hs,
-                        if k.seaway == SeawayKind::Regular {
-                            "T"
-                        } else {
-                            "Tp"
-                        },
-                        k.tp
-                    ) + &k.design.map_or(String::new(), |(a, t0)| {
-                        format!(", design crest {a} m at {t0} s")
-                    })
-                }),
-        };
-        let mut time_series = vec![
-            ("wave at midship (m)".into(), "eta_mid_m"),
-            ("effective wave (m)".into(), "zeta_eff_m"),
-            ("roll (deg)".into(), "roll_deg"),
-        ];
-        if deterministic.is_some() {
-            time_series.insert(1, ("wave at the probe (m)".into(), "eta_probe_m"));
-        }
-        if !o.series_measured.is_empty() {
-            time_series.push(("measured roll (deg)".into(), "roll_measured_deg"));
-        }
-        let time_chart = Chart {
-            kind: ChartKind::Lines,
-            title: format!("Wave, effective wave and roll, {series_note}"),
-            x_title: "time (s)".into(),
-            y_title: "m, deg".into(),
-            x: "time_s",
-            series: time_series,
-            log_y: false,
-            anchor: (1, 8),
-        };
-        // with a measured series, the comparison on its own: the two rolls and the wave met
-        let compare_chart = (!o.series_measured.is_empty()).then(|| Chart {
-            kind: ChartKind::Lines,
-            title: format!("Simulated and measured roll with the wave at midship, {series_note}"),
-            x_title: "time (s)".into(),
-            y_title: "roll (deg), wave (m)".into(),
-            x: "time_s",
-            series: vec![
-                // the measurement first, the simulation drawn over it
-                ("measured roll (deg)".into(), "roll_measured_deg"),
-                ("simulated roll (deg)".into(), "roll_deg"),
-                ("wave at midship (m)".into(), "eta_mid_m"),
-            ],
-            log_y: false,
-            anchor: (22, 8),
-        });
-        let gz_chart = Chart {
-            kind: ChartKind::Lines,
-            title: "Righting arm GZ in calm water, on a crest and in a trough".into(),
-            x_title: "heel (deg)".into(),
-            y_title: "GZ (m)".into(),
-            x: "heel_deg",
-            series: vec![
-                ("calm water".into(), "gz_calm_m"),
-                ("crest amidships".into(), "gz_crest_m"),
-                ("trough amidships".into(), "gz_trough_m"),
-            ],
-            log_y: false,
-            anchor: (1, 6),
-        };
-        // without crest and trough columns the three curves are the calm-water one
-        let gz_rows: Vec<[f64; 4]> = if input.sim.curves {
-            input.sim.gz_table.clone()
-        } else {
-            input
-                .sim
-                .gz_table
-                .iter()
-                .map(|r| [r[0], r[1], r[1], r[1]])
-                .collect()
-        };
-        let leading = vec![
-            bool_entry(
-                "gz_positive_to_90",
-                "GZ positive up to at least 90°",
-                o.gz.positive_to_90,
-            ),
-            bool_entry(
-                "gz_area_ok",
-                "area under the positive GZ at least A_req",
-                o.gz.area_positive.map(|a| a >= o.gz.area_required),
-            ),
-        ];
-        let mut checks = Vec::new();
-        if let Some(p) = o.gz.positive_to_90 {
-            checks.push(Check {
-                what: "GZ positive to 90°".into(),
-                limit: "vanishing angle ≥ 90°".into(),
-                share: None,
-                pass: p,
-                governing: false,
-            });
-        }
-        if let Some(a) = o.gz.area_positive {
-            checks.push(Check {
-                what: "area under the positive GZ".into(),
-                limit: format!("≥ {:.2} m·rad", o.gz.area_required),
-                share: None,
-                pass: a >= o.gz.area_required,
-                governing: false,
-            });
+        if !o.wave_maker.is_empty() {
+            parts.push(wave_maker_part(o, input.sim.settings.dt));
         }
         Report {
             leading,
-            parts: vec![
-                Part::Table(
-                    table("condition_results", &cond_cols, condition_rows.iter()),
-                    Vec::new(),
-                ),
-                Part::Table(table("maxima", &maxima_cols, o.runs.iter()), Vec::new()),
-                Part::Table(
-                    table("time_series", &series_cols, series.iter()),
-                    std::iter::once(time_chart).chain(compare_chart).collect(),
-                ),
-                Part::Table(table("gz_curves", &gz_cols, gz_rows.iter()), vec![gz_chart]),
-            ]
-            .into_iter()
-            .chain((!o.wave_maker.is_empty()).then(|| {
-                let dt = input.sim.settings.dt;
-                let cols: Vec<Col<(f64, f64)>> = vec![
-                    Col::new("time_s", |r| num(r.0)),
-                    Col::new("eta_m", |r| num(r.1)),
-                ];
-                let rows: Vec<(f64, f64)> = (0..o.wave_maker.len())
-                    .map(|i| (i as f64 * dt, o.wave_maker[i]))
-                    .collect();
-                Part::Table(table("wave_maker_train", &cols, rows.iter()), Vec::new())
-            }))
-            .collect(),
+            parts,
             condition_keys: &["random_seed", "duration_s"],
             condition_tables: &["Conditions"],
             condition: Vec::new(),
@@ -2005,6 +1818,275 @@ impl Kind for RollSimulation {
     fn template() -> Vec<SheetOut> {
         super::driver::default_template(SHEETS)
     }
+}
+
+/// The `condition_results` table: per condition its runs and the linearised RMS beside them.
+fn condition_part(o: &Output) -> Part {
+    let condition_rows: Vec<CondRow<'_>> = o
+        .conditions
+        .iter()
+        .enumerate()
+        .map(|(c, k)| {
+            (
+                *k,
+                o.runs.iter().filter(|r| r.0 == c).map(|r| &r.2).collect(),
+                o.linear[c],
+            )
+        })
+        .collect();
+    let cond_cols: Vec<Col<CondRow<'_>>> = vec![
+        Col::new("speed_kn", |r| num(r.0.speed_kn)),
+        Col::new("heading_deg", |r| num(r.0.heading_deg)),
+        Col::new("hs_m", |r| num(r.0.hs)),
+        Col::new("tp_s", |r| num(r.0.tp)),
+        Col::new("realisations", |r| num(r.1.len() as f64)),
+        Col::new("capsizes", |r| {
+            num(r.1.iter().filter(|x| x.capsized).count() as f64)
+        }),
+        Col::new("roll_max_mean_deg", |r| {
+            num(r.1.iter().map(|x| x.max_rad.to_degrees()).sum::<f64>() / r.1.len().max(1) as f64)
+        }),
+        Col::new("roll_max_largest_deg", |r| {
+            num(r
+                .1
+                .iter()
+                .map(|x| x.max_rad.to_degrees())
+                .fold(0.0, f64::max))
+        }),
+        Col::new("roll_rms_deg", |r| {
+            num(
+                (r.1.iter().map(|x| x.rms_rad * x.rms_rad).sum::<f64>() / r.1.len().max(1) as f64)
+                    .sqrt()
+                    .to_degrees(),
+            )
+        }),
+        Col::new("roll_rms_linear_deg", |r| {
+            r.2.map_or(TCell::Blank, |x| num(x.0.to_degrees()))
+        }),
+        Col::new("roll_rms_slope_deg", |r| {
+            r.2.map_or(TCell::Blank, |x| num(x.1.to_degrees()))
+        }),
+    ];
+    Part::Table(
+        table("condition_results", &cond_cols, condition_rows.iter()),
+        Vec::new(),
+    )
+}
+
+/// The `maxima` table: one row per realisation.
+fn maxima_part(o: &Output) -> Part {
+    let maxima_cols: Vec<Col<(usize, u64, RunResult)>> = vec![
+        Col::new("condition", |r| num((r.0 + 1) as f64)),
+        Col::new("realisation", |r| num((r.1 + 1) as f64)),
+        Col::new("roll_max_deg", |r| num(r.2.max_rad.to_degrees())),
+        Col::new("capsized", |r| TCell::Bool(r.2.capsized)),
+        Col::new("capsize_time_s", |r| {
+            r.2.capsize_time_s.map_or(TCell::Blank, num)
+        }),
+        Col::new("roll_rms_deg", |r| num(r.2.rms_rad.to_degrees())),
+        Col::new("roll_cycles", |r| num(r.2.cycles as f64)),
+    ];
+    Part::Table(table("maxima", &maxima_cols, o.runs.iter()), Vec::new())
+}
+
+/// The condition of the time series, for chart titles.
+fn series_note(input: &Input, o: &Output) -> String {
+    let (sc, sr, _) = input.series;
+    let deterministic = o
+        .conditions
+        .first()
+        .filter(|_| input.deterministic.is_some());
+    match deterministic {
+        Some(k) => format!(
+            "the registered wave train ({} kn, μ {}°, Hs {:.2} m, Tp {:.2} s)",
+            k.speed_kn, k.heading_deg, k.hs, k.tp
+        ),
+        None => input
+            .conditions
+            .get(sc.saturating_sub(1))
+            .map_or(String::new(), |k| {
+                format!(
+                    "condition {sc} ({} kn, μ {}°, {} {} m, {} {} s), realisation {sr}",
+                    k.speed_kn,
+                    k.heading_deg,
+                    if k.seaway == SeawayKind::Regular {
+                        "H"
+                    } else {
+                        "Hs"
+                    },
+                    k.hs,
+                    if k.seaway == SeawayKind::Regular {
+                        "T"
+                    } else {
+                        "Tp"
+                    },
+                    k.tp
+                ) + &k.design.map_or(String::new(), |(a, t0)| {
+                    format!(", design crest {a} m at {t0} s")
+                })
+            }),
+    }
+}
+
+/// The `time_series` table with its charts: wave, effective wave and roll; with a measured
+/// series also the comparison of the two rolls with the wave at midship.
+fn series_part(o: &Output, series_note: &str, deterministic: bool) -> Part {
+    let series: Vec<Row4> = o
+        .series
+        .iter()
+        .copied()
+        .zip(o.series_eta.iter().copied())
+        .enumerate()
+        .map(|(i, (s, e))| {
+            (
+                s,
+                e,
+                o.series_probe.get(i).copied(),
+                o.series_measured.get(i).copied(),
+            )
+        })
+        .collect();
+    let mut series_cols: Vec<Col<Row4>> = vec![
+        Col::new("time_s", |r| num(r.0.t)),
+        Col::new("eta_mid_m", |r| num(r.1)),
+        Col::new("zeta_eff_m", |r| num(r.0.zeta_eff)),
+        Col::new("moment_mnm", |r| num(r.0.moment / 1e6)),
+        Col::new("roll_deg", |r| num(r.0.phi.to_degrees())),
+        Col::new("roll_rate_deg_s", |r| num(r.0.phi_dot.to_degrees())),
+    ];
+    if !o.series_probe.is_empty() {
+        series_cols.insert(2, Col::new("eta_probe_m", |r| num(r.2)));
+    }
+    if !o.series_measured.is_empty() {
+        series_cols.push(Col::new("roll_measured_deg", |r| num(r.3)));
+    }
+    let mut time_series = vec![
+        ("wave at midship (m)".into(), "eta_mid_m"),
+        ("effective wave (m)".into(), "zeta_eff_m"),
+        ("roll (deg)".into(), "roll_deg"),
+    ];
+    if deterministic {
+        time_series.insert(1, ("wave at the probe (m)".into(), "eta_probe_m"));
+    }
+    if !o.series_measured.is_empty() {
+        time_series.push(("measured roll (deg)".into(), "roll_measured_deg"));
+    }
+    let time_chart = Chart {
+        kind: ChartKind::Lines,
+        title: format!("Wave, effective wave and roll, {series_note}"),
+        x_title: "time (s)".into(),
+        y_title: "m, deg".into(),
+        x: "time_s",
+        series: time_series,
+        log_y: false,
+        anchor: (1, 8),
+    };
+    // with a measured series, the comparison on its own: the two rolls and the wave met
+    let compare_chart = (!o.series_measured.is_empty()).then(|| Chart {
+        kind: ChartKind::Lines,
+        title: format!("Simulated and measured roll with the wave at midship, {series_note}"),
+        x_title: "time (s)".into(),
+        y_title: "roll (deg), wave (m)".into(),
+        x: "time_s",
+        series: vec![
+            // the measurement first, the simulation drawn over it
+            ("measured roll (deg)".into(), "roll_measured_deg"),
+            ("simulated roll (deg)".into(), "roll_deg"),
+            ("wave at midship (m)".into(), "eta_mid_m"),
+        ],
+        log_y: false,
+        anchor: (22, 8),
+    });
+    Part::Table(
+        table("time_series", &series_cols, series.iter()),
+        std::iter::once(time_chart).chain(compare_chart).collect(),
+    )
+}
+
+/// The `gz_curves` table with its chart (without crest and trough columns the three curves
+/// are the calm-water one).
+fn gz_part(input: &Input) -> Part {
+    let gz_cols: Vec<Col<[f64; 4]>> = vec![
+        Col::new("heel_deg", |r| num(r[0])),
+        Col::new("gz_calm_m", |r| num(r[1])),
+        Col::new("gz_crest_m", |r| num(r[2])),
+        Col::new("gz_trough_m", |r| num(r[3])),
+    ];
+    let gz_chart = Chart {
+        kind: ChartKind::Lines,
+        title: "Righting arm GZ in calm water, on a crest and in a trough".into(),
+        x_title: "heel (deg)".into(),
+        y_title: "GZ (m)".into(),
+        x: "heel_deg",
+        series: vec![
+            ("calm water".into(), "gz_calm_m"),
+            ("crest amidships".into(), "gz_crest_m"),
+            ("trough amidships".into(), "gz_trough_m"),
+        ],
+        log_y: false,
+        anchor: (1, 6),
+    };
+    // without crest and trough columns the three curves are the calm-water one
+    let gz_rows: Vec<[f64; 4]> = if input.sim.curves {
+        input.sim.gz_table.clone()
+    } else {
+        input
+            .sim
+            .gz_table
+            .iter()
+            .map(|r| [r[0], r[1], r[1], r[1]])
+            .collect()
+    };
+    Part::Table(table("gz_curves", &gz_cols, gz_rows.iter()), vec![gz_chart])
+}
+
+/// The `wave_maker_train` table of a tailored series condition: the train at the probe, one
+/// sample per time step `dt`.
+fn wave_maker_part(o: &Output, dt: f64) -> Part {
+    let cols: Vec<Col<(f64, f64)>> = vec![
+        Col::new("time_s", |r| num(r.0)),
+        Col::new("eta_m", |r| num(r.1)),
+    ];
+    let rows: Vec<(f64, f64)> = (0..o.wave_maker.len())
+        .map(|i| (i as f64 * dt, o.wave_maker[i]))
+        .collect();
+    Part::Table(table("wave_maker_train", &cols, rows.iter()), Vec::new())
+}
+
+/// The yes/no results and the Summary's criteria of the calm-water GZ curve.
+fn gz_checks(o: &Output) -> (Vec<ResultEntry>, Vec<Check>) {
+    let leading = vec![
+        bool_entry(
+            "gz_positive_to_90",
+            "GZ positive up to at least 90°",
+            o.gz.positive_to_90,
+        ),
+        bool_entry(
+            "gz_area_ok",
+            "area under the positive GZ at least A_req",
+            o.gz.area_positive.map(|a| a >= o.gz.area_required),
+        ),
+    ];
+    let mut checks = Vec::new();
+    if let Some(p) = o.gz.positive_to_90 {
+        checks.push(Check {
+            what: "GZ positive to 90°".into(),
+            limit: "vanishing angle ≥ 90°".into(),
+            share: None,
+            pass: p,
+            governing: false,
+        });
+    }
+    if let Some(a) = o.gz.area_positive {
+        checks.push(Check {
+            what: "area under the positive GZ".into(),
+            limit: format!("≥ {:.2} m·rad", o.gz.area_required),
+            share: None,
+            pass: a >= o.gz.area_required,
+            governing: false,
+        });
+    }
+    (leading, checks)
 }
 
 /// A condition with its runs and its linearised and slope-model RMS (rad).
