@@ -141,13 +141,13 @@ impl Progress {
             }
             b.set_draw_target(indicatif::ProgressDrawTarget::stderr());
             b.enable_steady_tick(std::time::Duration::from_millis(120));
-            // a simulated study reports its progress: columns done / to do, runs, capsizes
+            // a simulation reports its progress: parts done / to do, runs, capsizes
             let base = b.message();
             while !s.load(std::sync::atomic::Ordering::Relaxed) {
                 if let Some(st) = kinds::progress::status() {
                     b.set_message(format!(
-                        "{base}: {}/{} scatter columns, {} simulations, {} capsized",
-                        st.done, st.total, st.runs, st.capsizes
+                        "{base}: {}/{} {}, {} simulations, {} capsized",
+                        st.done, st.total, st.unit, st.runs, st.capsizes
                     ));
                 }
                 // short, so that the end of the run is not kept waiting

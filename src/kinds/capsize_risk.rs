@@ -751,7 +751,7 @@ where
         })
         .collect();
     let lim = case.limits();
-    crate::kinds::progress::start(columns.len() as u64);
+    crate::kinds::progress::start(columns.len() as u64, "scatter columns");
     let column = |&(iv, ih, l): &(usize, usize, usize)| -> Result<Vec<Simulated>, (Key, String)> {
         let mut out = Vec::new();
         for k in (0..nhs).rev().filter(|k| case.p[*k][l] > 0.0) {

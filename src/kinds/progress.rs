@@ -9,6 +9,7 @@ static DONE: AtomicU64 = AtomicU64::new(0);
 static TOTAL: AtomicU64 = AtomicU64::new(0);
 static RUNS: AtomicU64 = AtomicU64::new(0);
 static CAPSIZES: AtomicU64 = AtomicU64::new(0);
+static UNIT: std::sync::Mutex<&'static str> = std::sync::Mutex::new("parts");
 
 /// What has been done so far.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -17,14 +18,20 @@ pub struct Status {
     pub done: u64,
     /// Parts to do in all.
     pub total: u64,
+    /// What a part is, in the plural ("scatter columns", "realisations").
+    pub unit: &'static str,
     /// Simulations run.
     pub runs: u64,
     /// Of them, runs that capsized.
     pub capsizes: u64,
 }
 
-/// Starts a computation of `total` parts (the counters restart at zero).
-pub fn start(total: u64) {
+/// Starts a computation of `total` parts, each a `unit` ("scatter columns"; the counters
+/// restart at zero).
+pub fn start(total: u64, unit: &'static str) {
+    if let Ok(mut u) = UNIT.lock() {
+        *u = unit;
+    }
     DONE.store(0, Ordering::Relaxed);
     RUNS.store(0, Ordering::Relaxed);
     CAPSIZES.store(0, Ordering::Relaxed);
@@ -53,6 +60,7 @@ pub fn status() -> Option<Status> {
     ACTIVE.load(Ordering::Relaxed).then(|| Status {
         done: DONE.load(Ordering::Relaxed),
         total: TOTAL.load(Ordering::Relaxed),
+        unit: UNIT.lock().map_or("parts", |u| *u),
         runs: RUNS.load(Ordering::Relaxed),
         capsizes: CAPSIZES.load(Ordering::Relaxed),
     })

@@ -1726,11 +1726,20 @@ impl Kind for RollSimulation {
         for (c, k) in input.conditions.iter().enumerate() {
             tailored_log(input, c, k, notes).map_err(fail)?;
         }
-        let done: Vec<_> = jobs
+        crate::kinds::progress::start(jobs.len() as u64, "realisations");
+        let done: Result<Vec<_>, _> = jobs
             .par_iter()
-            .map(run)
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(fail)?;
+            .map(|j| {
+                let out = run(j);
+                if let Ok(x) = &out {
+                    crate::kinds::progress::ran(1, u64::from(x.2.capsized));
+                }
+                crate::kinds::progress::part_done();
+                out
+            })
+            .collect();
+        crate::kinds::progress::finish();
+        let done = done.map_err(fail)?;
         let mut series = Vec::new();
         let mut series_eta = Vec::new();
         let mut runs = Vec::with_capacity(done.len());
