@@ -120,3 +120,34 @@ fn every_enumeration_and_switch_key_of_every_template_has_a_drop_down() {
     }
     assert!(checked >= 20, "only {checked} keys");
 }
+
+#[test]
+fn every_list_header_fits_its_column() {
+    // a list sheet's columns are as wide as their headers: design_time_s, the eighth column of
+    // the roll simulation's Conditions, and reference_period_s of the operability Criteria
+    // are not cut
+    for (kind, sheet, key) in [
+        ("roll-simulation", "Conditions", "design_time_s"),
+        ("roll-simulation", "Conditions", "design_crest_m"),
+        ("operability", "Criteria", "reference_period_s"),
+        ("capsize-risk", "Samples", "max_roll_deg"),
+    ] {
+        let sheets = common::template(kind);
+        let s = sheets.iter().find(|s| s.name == sheet).expect("sheet");
+        let col = s
+            .cells
+            .iter()
+            .find(|(_, _, c)| c.value == seakeep::workbook::write::Out::Text(key.into()))
+            .map(|(_, c, _)| *c)
+            .expect("header");
+        let width = s
+            .widths
+            .iter()
+            .find(|(c, _)| *c == col)
+            .map_or(8.43, |w| w.1);
+        assert!(
+            width >= key.chars().count() as f64 + 1.0,
+            "{kind} {sheet}!{key}: width {width}"
+        );
+    }
+}

@@ -1047,6 +1047,18 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
         render_list(&mut s, list_header_row, list, fill);
         if matches!(spec.content, Content::List(_)) {
             s.freeze = Some((list_header_row + 1, 0));
+            // a list alone: each column as wide as its header and values (at least 10), so
+            // that a sixth or later column's header is not cut; the guidance above overflows
+            let (head, list): (Vec<_>, Vec<_>) = std::mem::take(&mut s.cells)
+                .into_iter()
+                .partition(|(r, _, _)| *r < list_header_row);
+            s.cells = list;
+            s.fit_widths();
+            let list = std::mem::replace(&mut s.cells, head);
+            s.cells.extend(list);
+            for w in &mut s.widths {
+                w.1 = w.1.max(10.0);
+            }
         }
     }
     if let Content::Formulas = spec.content {
