@@ -172,6 +172,32 @@ impl Drop for Progress {
     }
 }
 
+/// `seakeep schema`: the JSON Schema of the result document, or with `input` of the input
+/// document, on stdout.
+fn schema(input: bool) -> ExitCode {
+    let names: Vec<&str> = KINDS.iter().map(|k| k.name()).collect();
+    let schema = if input {
+        let mut s = crate::schema::input_schema();
+        s["$schema"] = serde_json::json!("https://json-schema.org/draft/2020-12/schema");
+        s["$id"] = serde_json::json!("urn:seakeep:input-document:1");
+        s["title"] = serde_json::json!("seakeep input document");
+        s["properties"]["kind"]["enum"] = serde_json::json!(names);
+        s
+    } else {
+        crate::schema::result_schema(&names)
+    };
+    match serde_json::to_string_pretty(&schema) {
+        Ok(s) => {
+            println!("{s}");
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
 /// An outcome that maps to an exit code.
 enum Failure {
     /// Exit 2: invalid input.
@@ -491,29 +517,7 @@ pub fn main() -> ExitCode {
             force,
             json,
         } => template(&kind, output, force, json),
-        Command::Schema { input } => {
-            let names: Vec<&str> = KINDS.iter().map(|k| k.name()).collect();
-            let schema = if input {
-                let mut s = crate::schema::input_schema();
-                s["$schema"] = serde_json::json!("https://json-schema.org/draft/2020-12/schema");
-                s["$id"] = serde_json::json!("urn:seakeep:input-document:1");
-                s["title"] = serde_json::json!("seakeep input document");
-                s["properties"]["kind"]["enum"] = serde_json::json!(names);
-                s
-            } else {
-                crate::schema::result_schema(&names)
-            };
-            match serde_json::to_string_pretty(&schema) {
-                Ok(s) => {
-                    println!("{s}");
-                    ExitCode::SUCCESS
-                }
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    ExitCode::from(1)
-                }
-            }
-        }
+        Command::Schema { input } => schema(input),
         Command::MergeSummaries { dirs, output } => merge_summaries(&dirs, output.as_deref()),
         Command::Models { json } => list_models(json),
     }
