@@ -473,6 +473,57 @@ fn row_of_json(v: &J, file: &Path) -> Result<Row, String> {
     })
 }
 
+/// Per kind of the inputs that ran, a sheet of one row per input with its headline results
+/// in numeric columns.
+fn kind_sheets(rows: &[Row]) -> Vec<SheetOut> {
+    let mut sheets = Vec::new();
+    let mut kinds: Vec<&str> = Vec::new();
+    for r in rows.iter().filter(|r| r.status == Status::Ok) {
+        if let Some(k) = r.kind.as_deref() {
+            if !kinds.contains(&k) {
+                kinds.push(k);
+            }
+        }
+    }
+    for kind in kinds {
+        let mine: Vec<&Row> = rows
+            .iter()
+            .filter(|r| r.status == Status::Ok && r.kind.as_deref() == Some(kind))
+            .collect();
+        let mut keys: Vec<(String, String)> = Vec::new();
+        for r in &mine {
+            for (k, _, u) in &r.headline {
+                if !keys.iter().any(|(x, _)| x == k) {
+                    keys.push((k.clone(), u.clone()));
+                }
+            }
+        }
+        let mut header = vec!["Input".to_string()];
+        header.extend(keys.iter().map(|(k, u)| match u.as_str() {
+            "" | "—" => k.clone(),
+            u => format!("{k} [{u}]"),
+        }));
+        let table: Vec<Vec<Out>> = mine
+            .iter()
+            .map(|r| {
+                let mut v = vec![Out::Text(r.input.clone())];
+                v.extend(keys.iter().map(|(k, _)| {
+                    match r.headline.iter().find(|(x, _, _)| x == k).map(|h| &h.1) {
+                        Some(J::Bool(b)) => Out::Bool(*b),
+                        Some(J::Number(x)) => x.as_f64().map_or(Out::Blank, Out::Number),
+                        _ => Out::Blank,
+                    }
+                }));
+                v
+            })
+            .collect();
+        let mut k = SheetOut::new(kind);
+        k.table(0, &header, &table, Fill::Result);
+        sheets.push(k);
+    }
+    sheets
+}
+
 /// The summary workbook: a `Batch summary` sheet (one row per input: kind, status, counts,
 /// result workbook, first problem), per kind a sheet of the inputs run with their headline
 /// results in numeric columns `key [unit]`, and a `Problems` sheet (every error and warning).
@@ -539,51 +590,7 @@ pub fn summary_workbook(rows: &[Row], shard: Option<Shard>, total: usize) -> Vec
     }
     s.fit_widths();
     let mut book = vec![s];
-    // per kind, one row per input run with its headline results in numeric columns
-    let mut kinds: Vec<&str> = Vec::new();
-    for r in rows.iter().filter(|r| r.status == Status::Ok) {
-        if let Some(k) = r.kind.as_deref() {
-            if !kinds.contains(&k) {
-                kinds.push(k);
-            }
-        }
-    }
-    for kind in kinds {
-        let mine: Vec<&Row> = rows
-            .iter()
-            .filter(|r| r.status == Status::Ok && r.kind.as_deref() == Some(kind))
-            .collect();
-        let mut keys: Vec<(String, String)> = Vec::new();
-        for r in &mine {
-            for (k, _, u) in &r.headline {
-                if !keys.iter().any(|(x, _)| x == k) {
-                    keys.push((k.clone(), u.clone()));
-                }
-            }
-        }
-        let mut header = vec!["Input".to_string()];
-        header.extend(keys.iter().map(|(k, u)| match u.as_str() {
-            "" | "—" => k.clone(),
-            u => format!("{k} [{u}]"),
-        }));
-        let table: Vec<Vec<Out>> = mine
-            .iter()
-            .map(|r| {
-                let mut v = vec![Out::Text(r.input.clone())];
-                v.extend(keys.iter().map(|(k, _)| {
-                    match r.headline.iter().find(|(x, _, _)| x == k).map(|h| &h.1) {
-                        Some(J::Bool(b)) => Out::Bool(*b),
-                        Some(J::Number(x)) => x.as_f64().map_or(Out::Blank, Out::Number),
-                        _ => Out::Blank,
-                    }
-                }));
-                v
-            })
-            .collect();
-        let mut k = SheetOut::new(kind);
-        k.table(0, &header, &table, Fill::Result);
-        book.push(k);
-    }
+    book.extend(kind_sheets(rows));
     let mut p = SheetOut::new("Problems");
     let lines: Vec<Vec<Out>> = rows
         .iter()
