@@ -818,3 +818,45 @@ fn the_deterministic_examples_train_is_the_tailored_examples_wave_maker_train() 
         );
     }
 }
+
+#[test]
+fn in_finite_depth_the_ship_meets_the_train_with_the_finite_depth_wave_numbers() {
+    // the moving-ship case in 25 m of water: k from ω² = g k tanh(k h), longer waves than in
+    // deep water at the same ω
+    let parts = [(150, 1.2, 0.3), (180, 1.5, -1.1), (210, 0.9, 2.0)];
+    let depth = 25.0;
+    let mut s = one_condition(10.0, 180.0, 1.0, 10.0, "irregular");
+    set_param(&mut s, SHEET, "ship_start_x_m", Out::Number(200.0));
+    set_param(&mut s, SHEET, "water_depth_m", Out::Number(depth));
+    with_waves(&mut s, &record(&parts));
+    let doc = run_json(&s);
+    let time = column(&doc, "time_series", "time_s");
+    let mid = column(&doc, "time_series", "eta_mid_m");
+    let v = 10.0 * 1852.0 / 3600.0;
+    let g = seakeep::models::G;
+    let (mut checked, mut deep_differs) = (0, false);
+    for (t, m) in time.iter().zip(&mid) {
+        let xs = 200.0 - v * t;
+        let (mut finite, mut deep) = (0.0, 0.0);
+        for (j, a, ph) in parts {
+            let w = 2.0 * PI * j as f64 / 2048.0;
+            // the dispersion relation by bisection, independent of the model's Newton
+            let (mut lo, mut hi) = (w * w / g, w / (g * depth).sqrt() * 2.0);
+            for _ in 0..200 {
+                let k = 0.5 * (lo + hi);
+                if g * k * (k * depth).tanh() > w * w {
+                    hi = k;
+                } else {
+                    lo = k;
+                }
+            }
+            let k = 0.5 * (lo + hi);
+            finite += a * (w * t - k * xs + ph).cos();
+            deep += a * (w * t - w * w / g * xs + ph).cos();
+        }
+        assert!((m - finite).abs() < 1e-9, "t {t}: midship {m} vs {finite}");
+        deep_differs |= (m - deep).abs() > 0.1;
+        checked += 1;
+    }
+    assert!(checked > 3000 && deep_differs, "{checked}");
+}
