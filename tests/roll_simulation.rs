@@ -860,3 +860,35 @@ fn in_finite_depth_the_ship_meets_the_train_with_the_finite_depth_wave_numbers()
     }
     assert!(checked > 3000 && deep_differs, "{checked}");
 }
+
+#[test]
+fn in_finite_depth_the_slope_moment_grows_with_the_wave_slope() {
+    // one regular component in beam seas at rest, midship at the probe: the moment in 20 m of
+    // water is the deep-water moment times k g/ω², the ratio of the wave slopes
+    let rec = record(&[(180, 1.0, 0.4)]);
+    let run_in = |depth: Option<f64>| {
+        let mut s = one_condition(0.0, 90.0, 1.0, 10.0, "irregular");
+        if let Some(h) = depth {
+            set_param(&mut s, SHEET, "water_depth_m", Out::Number(h));
+        }
+        with_waves(&mut s, &rec);
+        column(&run_json(&s), "time_series", "moment_mnm")
+    };
+    let (deep, finite) = (run_in(None), run_in(Some(20.0)));
+    let w = 2.0 * PI * 180.0 / 2048.0;
+    let g = seakeep::models::G;
+    let k = seakeep::models::wave_train::wavenumber(w, Some(20.0)).expect("k");
+    // the dispersion residual: an independent check of k
+    assert!((g * k * (k * 20.0).tanh() - w * w).abs() < 1e-12);
+    let ratio = k * g / (w * w);
+    assert!(ratio > 1.05, "a depth that matters: {ratio}");
+    let size = deep.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let mut checked = 0;
+    for (d, f) in deep.iter().zip(&finite) {
+        if d.abs() > 0.5 * size {
+            assert!((f / d - ratio).abs() < 1e-9, "{f} / {d} vs {ratio}");
+            checked += 1;
+        }
+    }
+    assert!(checked > 100, "{checked}");
+}
