@@ -1,10 +1,12 @@
-//! The progress of a long computation (the capsize-risk kind's simulated study), for a front
-//! end to show: counters a kind bumps from any thread and the front end reads while it waits.
-//! The kinds know no terminal; the CLI turns these counters into its progress line.
+//! The progress of a long computation (the capsize-risk kind's simulated study, the roll
+//! simulation), for a front end to show: counters a kind bumps from any thread and the front end
+//! reads while it waits. Computations that run at once (a base case and its design variants)
+//! add up: the counters restart only when none is running. The kinds know no terminal; the CLI
+//! turns these counters into its progress line.
 
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, Ordering};
 
-static ACTIVE: AtomicBool = AtomicBool::new(false);
+static ACTIVE: AtomicU64 = AtomicU64::new(0);
 static DONE: AtomicU64 = AtomicU64::new(0);
 static TOTAL: AtomicU64 = AtomicU64::new(0);
 static RUNS: AtomicU64 = AtomicU64::new(0);
@@ -26,17 +28,19 @@ pub struct Status {
     pub capsizes: u64,
 }
 
-/// Starts a computation of `total` parts, each a `unit` ("scatter columns"; the counters
-/// restart at zero).
+/// Starts a computation of `total` parts, each a `unit` ("scatter columns"): the counters
+/// restart at zero when no other computation is running, and `total` is added to them.
 pub fn start(total: u64, unit: &'static str) {
     if let Ok(mut u) = UNIT.lock() {
+        if ACTIVE.fetch_add(1, Ordering::SeqCst) == 0 {
+            DONE.store(0, Ordering::SeqCst);
+            RUNS.store(0, Ordering::SeqCst);
+            CAPSIZES.store(0, Ordering::SeqCst);
+            TOTAL.store(0, Ordering::SeqCst);
+        }
+        TOTAL.fetch_add(total, Ordering::SeqCst);
         *u = unit;
     }
-    DONE.store(0, Ordering::Relaxed);
-    RUNS.store(0, Ordering::Relaxed);
-    CAPSIZES.store(0, Ordering::Relaxed);
-    TOTAL.store(total, Ordering::Relaxed);
-    ACTIVE.store(true, Ordering::Relaxed);
 }
 
 /// Counts `runs` simulations of which `capsizes` capsized.
@@ -50,14 +54,15 @@ pub fn part_done() {
     DONE.fetch_add(1, Ordering::Relaxed);
 }
 
-/// Ends the computation.
+/// Ends one computation started by [`start`].
 pub fn finish() {
-    ACTIVE.store(false, Ordering::Relaxed);
+    // never below zero, even for a finish without its start
+    let _ = ACTIVE.fetch_update(Ordering::SeqCst, Ordering::SeqCst, |n| n.checked_sub(1));
 }
 
 /// The status of the running computation, if any.
 pub fn status() -> Option<Status> {
-    ACTIVE.load(Ordering::Relaxed).then(|| Status {
+    (ACTIVE.load(Ordering::Relaxed) > 0).then(|| Status {
         done: DONE.load(Ordering::Relaxed),
         total: TOTAL.load(Ordering::Relaxed),
         unit: UNIT.lock().map_or("parts", |u| *u),
