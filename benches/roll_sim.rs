@@ -6,7 +6,7 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use num_complex::Complex64;
 use seakeep::models::roll_sim::{
-    simulate, Component, Forcing, Righting, RollModel, RunSettings, Seaway, WaveGz,
+    simulate, Forcing, Righting, RollModel, RunSettings, Seaway, WaveGz,
 };
 use seakeep::models::wave_train::WaveTrain;
 use seakeep::models::waves::{SeaState, SpectrumShape};
@@ -72,20 +72,7 @@ fn bench(c: &mut Criterion) {
     let dt_record = period / n as f64;
     let deterministic = || {
         let train = WaveTrain::from_record(&record, dt_record, None, None).expect("train");
-        let seaway = Seaway {
-            components: train
-                .encountered(-100.0, 0.0, 5.0, cos_mu)
-                .iter()
-                .zip(&train.components)
-                .map(|((omega_e, a), c)| Component {
-                    omega: c.omega,
-                    k: c.k,
-                    omega_e: *omega_e,
-                    amplitude: a.norm(),
-                    phase: a.arg(),
-                })
-                .collect(),
-        };
+        let seaway = Seaway::from_train(&train, -100.0, 0.0, 5.0, cos_mu);
         let f = Forcing::new(&seaway, 124.5, cos_mu, |x| {
             Complex64::new(0.0, -sin_mu * 0.8 * 4077.0e3 * G * gm * x.k)
         });

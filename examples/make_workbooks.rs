@@ -366,16 +366,22 @@ fn basin_case() -> Res<Vec<SheetOut>> {
     ] {
         set_value(&mut sheets, "Roll simulation", key, Out::Number(v))?;
     }
-    let row = vec![
-        Out::Number(8.0),
-        Out::Number(120.0),
-        Out::Number(5.5),
-        Out::Number(11.7),
-        Out::Number(1.0),
-        Out::Text("irregular".into()),
-    ];
-    rows_below(&mut sheets, "Conditions", "speed_kn", &[row])?;
+    rows_below(
+        &mut sheets,
+        "Conditions",
+        "speed_kn",
+        &[basin_condition(&[])],
+    )?;
     Ok(sheets)
+}
+
+/// The basin case's `Conditions` row: 8 kn, μ = 120°, Hs 5.5 m, Tp 11.7 s, one irregular
+/// realisation, then `extra` cells (the design crest and its time).
+fn basin_condition(extra: &[f64]) -> Vec<Out> {
+    let mut row: Vec<Out> = [8.0, 120.0, 5.5, 11.7, 1.0].map(Out::Number).to_vec();
+    row.push(Out::Text("irregular".into()));
+    row.extend(extra.iter().map(|x| Out::Number(*x)));
+    row
 }
 
 /// Runs a workbook through the library and returns the columns of one result table.
@@ -426,17 +432,12 @@ fn roll_simulation_deterministic() -> Res<()> {
     use statrs::distribution::{ContinuousCDF, Normal};
     let name = "workbooks/roll_simulation_deterministic.xlsx";
     let mut tailored = basin_case()?;
-    let row = vec![
-        Out::Number(8.0),
-        Out::Number(120.0),
-        Out::Number(5.5),
-        Out::Number(11.7),
-        Out::Number(1.0),
-        Out::Text("irregular".into()),
-        Out::Number(5.5),
-        Out::Number(400.0),
-    ];
-    rows_below(&mut tailored, "Conditions", "speed_kn", &[row])?;
+    rows_below(
+        &mut tailored,
+        "Conditions",
+        "speed_kn",
+        &[basin_condition(&[5.5, 400.0])],
+    )?;
     write("workbooks/roll_simulation_tailored.xlsx", &tailored)?;
     let train = run_table(&tailored, "wave_maker_train", &["time_s", "eta_m"])?;
     let waves: Vec<Vec<Out>> = train[0]

@@ -14,8 +14,8 @@ use super::words::Word;
 use crate::engine::Scalar;
 use crate::models::cfe::{Condition, Ship};
 use crate::models::roll_sim::{
-    linear_rms, simulate, Component, Forcing, Pchip, Righting, RollModel, RunResult, RunSettings,
-    Sample, Seaway, WaveGz,
+    linear_rms, simulate, Forcing, Pchip, Righting, RollModel, RunResult, RunSettings, Sample,
+    Seaway, WaveGz,
 };
 use crate::models::wave_train::WaveTrain;
 use crate::models::waves::{SeaState, SpectrumShape};
@@ -526,20 +526,7 @@ impl Simulator {
                 ),
             ));
         }
-        let met = train.encountered(place.ship_start_x, place.probe_x, v, cond.cos_mu);
-        let seaway = Seaway {
-            components: met
-                .iter()
-                .zip(&train.components)
-                .map(|((omega_e, a), c)| Component {
-                    omega: c.omega,
-                    k: c.k,
-                    omega_e: *omega_e,
-                    amplitude: a.norm(),
-                    phase: a.arg(),
-                })
-                .collect(),
-        };
+        let seaway = Seaway::from_train(train, place.ship_start_x, place.probe_x, v, cond.cos_mu);
         // from a measured state: no ramp, the whole record
         let settings = match det.measured.as_slice() {
             [(t0, p0), (t1, p1), ..] => RunSettings {
@@ -1980,36 +1967,49 @@ fn series_part(o: &Output, series_note: &str, deterministic: bool) -> Part {
     if !o.series_measured.is_empty() {
         time_series.push(("measured roll (deg)".into(), "roll_measured_deg"));
     }
-    let time_chart = Chart {
-        kind: ChartKind::Lines,
-        title: format!("Wave, effective wave and roll, {series_note}"),
-        x_title: "time (s)".into(),
-        y_title: "m, deg".into(),
-        x: "time_s",
-        series: time_series,
-        log_y: false,
-        anchor: (1, 8),
-    };
+    let time_chart = series_chart(
+        format!("Wave, effective wave and roll, {series_note}"),
+        "m, deg",
+        time_series,
+        1,
+    );
     // with a measured series, the comparison on its own: the two rolls and the wave met
-    let compare_chart = (!o.series_measured.is_empty()).then(|| Chart {
-        kind: ChartKind::Lines,
-        title: format!("Simulated and measured roll with the wave at midship, {series_note}"),
-        x_title: "time (s)".into(),
-        y_title: "roll (deg), wave (m)".into(),
-        x: "time_s",
-        series: vec![
-            // the measurement first, the simulation drawn over it
-            ("measured roll (deg)".into(), "roll_measured_deg"),
-            ("simulated roll (deg)".into(), "roll_deg"),
-            ("wave at midship (m)".into(), "eta_mid_m"),
-        ],
-        log_y: false,
-        anchor: (22, 8),
+    let compare_chart = (!o.series_measured.is_empty()).then(|| {
+        series_chart(
+            format!("Simulated and measured roll with the wave at midship, {series_note}"),
+            "roll (deg), wave (m)",
+            vec![
+                // the measurement first, the simulation drawn over it
+                ("measured roll (deg)".into(), "roll_measured_deg"),
+                ("simulated roll (deg)".into(), "roll_deg"),
+                ("wave at midship (m)".into(), "eta_mid_m"),
+            ],
+            22,
+        )
     });
     Part::Table(
         table("time_series", &series_cols, series.iter()),
         std::iter::once(time_chart).chain(compare_chart).collect(),
     )
+}
+
+/// A line chart of `time_series` columns against time, anchored at `row` beside the table.
+fn series_chart(
+    title: String,
+    y_title: &str,
+    series: Vec<(String, &'static str)>,
+    row: u32,
+) -> Chart {
+    Chart {
+        kind: ChartKind::Lines,
+        title,
+        x_title: "time (s)".into(),
+        y_title: y_title.into(),
+        x: "time_s",
+        series,
+        log_y: false,
+        anchor: (row, 8),
+    }
 }
 
 /// The `gz_curves` table with its chart (without crest and trough columns the three curves

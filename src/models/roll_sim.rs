@@ -227,6 +227,31 @@ impl Seaway {
         })
     }
 
+    /// The components of a registered train as met by a ship whose midship is at x_0 at
+    /// t = 0 and moves at speed V on heading μ ([`WaveTrain::encountered`]) [S]
+    /// (docs/models/wave_train.md §3).
+    ///
+    /// # Formula
+    /// ```text
+    /// ω_e,j = ω_j − k_j V cos μ,   a_j e^{iε_j} = A_j e^{−i k_j (x_0 − x_p)}
+    /// ```
+    pub fn from_train(train: &WaveTrain, x0: f64, x_p: f64, speed_m_s: f64, cos_mu: f64) -> Self {
+        Self {
+            components: train
+                .encountered(x0, x_p, speed_m_s, cos_mu)
+                .iter()
+                .zip(&train.components)
+                .map(|((omega_e, a), c)| Component {
+                    omega: c.omega,
+                    k: c.k,
+                    omega_e: *omega_e,
+                    amplitude: a.norm(),
+                    phase: a.arg(),
+                })
+                .collect(),
+        }
+    }
+
     /// Calm water: no components.
     pub fn calm() -> Self {
         Self {
