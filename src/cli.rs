@@ -641,10 +641,11 @@ fn execute(
         .fold(crate::api::Input::file(a.input), |i, (n, p)| {
             i.side_file(*n, p.clone())
         });
-    // the input echo only for a JSON document
-    let detail = match a.json {
-        Some(_) => kinds::types::Detail::Full,
-        None => kinds::types::Detail::Workbook,
+    // the input echo only for a JSON document, the result workbook only when it is written
+    let detail = match (a.write, a.json) {
+        (true, Some(_)) => kinds::types::Detail::Full,
+        (true, None) => kinds::types::Detail::Workbook,
+        (false, _) => kinds::types::Detail::Json,
     };
     let doc = crate::api::run_with(&input, detail).map_err(|e| match e {
         crate::api::Problems::Invalid { kind, problems } => Failure::Input(kind, problems),

@@ -334,6 +334,53 @@ fn the_users_notes_side_cells_and_extra_sheets_survive_a_run() {
         Out::Text(t) if t.contains("sheet 'Notes' is not read") && t.contains("values only"))));
 }
 
+/// Everything of a run but its result workbook, for comparing details.
+fn without_workbook(mut o: kinds::RunOutput) -> kinds::RunOutput {
+    o.workbook.clear();
+    o
+}
+
+#[test]
+fn check_builds_no_workbook_but_the_document_run_writes() {
+    use seakeep::kinds::types::Detail;
+    use seakeep::workbook::write::{CellOut, Fill};
+    // a worked example of every kind with variants, and a book with sheets of the user's own
+    // (a clash with a result sheet's name renames the copy, which the Log states)
+    let dir = tempfile::tempdir().expect("tmp");
+    let mut s = common::template("short-term");
+    let mut notes = SheetOut::new("Notes");
+    notes.put(0, 0, CellOut::new("design review 3", Fill::Plain));
+    let mut clash = SheetOut::new("Summary");
+    clash.put(1, 1, CellOut::new(7.0, Fill::Plain));
+    s.push(notes);
+    s.push(clash);
+    let mine = dir.path().join("mine.xlsx");
+    common::save(&s, &mine);
+    let mut books: Vec<std::path::PathBuf> = examples();
+    books.push(mine.clone());
+    for path in &books {
+        let book = Book::open(path).expect("opens");
+        let kind = kinds::detect(&book).expect("kind");
+        let full = kind.run_with(&book, Detail::Full).expect("runs");
+        let json = kind.run_with(&book, Detail::Json).expect("checks");
+        assert!(json.workbook.is_empty(), "{}", path.display());
+        assert!(!full.workbook.is_empty(), "{}", path.display());
+        assert_eq!(without_workbook(full), json, "{}", path.display());
+    }
+    let book = Book::open(&mine).expect("opens");
+    let out = kinds::detect(&book)
+        .expect("kind")
+        .run_with(&book, Detail::Json)
+        .expect("checks");
+    assert!(
+        out.log
+            .iter()
+            .any(|l| l.contains("sheet 'Summary' is not read") && l.contains("'Summary (input)'")),
+        "{:?}",
+        out.log
+    );
+}
+
 #[test]
 fn the_console_names_the_files_written_and_the_headline_results() {
     let dir = tempfile::tempdir().expect("tmp");

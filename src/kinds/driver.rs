@@ -186,6 +186,15 @@ const CHARTS_BESIDE_AT_MOST: usize = 8;
 
 /// The sheets of a result table with charts: the table, its charts beside it, or for a wide
 /// table a `… charts` sheet before it with the charts in two columns.
+/// The names of the sheets [`table_with_charts`] makes for `t`.
+fn table_sheet_names(t: &Table, charts: &[Chart]) -> Vec<String> {
+    if charts.is_empty() || t.columns.len() <= CHARTS_BESIDE_AT_MOST {
+        vec![t.name.clone()]
+    } else {
+        vec![format!("{} charts", t.name), t.name.clone()]
+    }
+}
+
 fn table_with_charts(t: &Table, charts: &[Chart], note: &str) -> Vec<SheetOut> {
     let mut outs: Vec<ChartOut> = charts.iter().map(|c| c.on(t)).collect();
     for c in &mut outs {
@@ -663,7 +672,7 @@ pub fn evaluate_with<K: Kind>(
     let output = K::compute(&input, &mut notes)?;
     let mut report = match detail {
         Detail::Results => K::report_results(&input, &output),
-        Detail::Full | Detail::Workbook => K::report(&input, &output),
+        Detail::Full | Detail::Workbook | Detail::Json => K::report(&input, &output),
     };
     let mut results = std::mem::take(&mut report.leading);
     let n_leading = results.len();
@@ -689,6 +698,46 @@ pub fn evaluate_with<K: Kind>(
             log: notes.log,
             defaults: defaults_applied(&ctx.params, info),
             checks: report.checks,
+            ..RunOutput::default()
+        });
+    }
+    if detail == Detail::Json {
+        // the tables, the headline keys and the Log lines of the workbook `run` would write
+        let mut tables = Vec::new();
+        let mut names = vec!["Summary".to_string(), "Results".to_string()];
+        for part in std::mem::take(&mut report.parts) {
+            match part {
+                Part::Table(t, charts) => {
+                    names.extend(table_sheet_names(&t, &charts));
+                    tables.push(t);
+                }
+                Part::Sheet(s) => names.push(s.name),
+                Part::Shown(t, s) => {
+                    names.push(s.name);
+                    tables.push(t);
+                }
+            }
+        }
+        names.extend(echoed(&ctx).map(|spec| spec.name.to_string()));
+        let taken: Vec<&str> = names
+            .iter()
+            .map(String::as_str)
+            .chain(["Log", "Variants results"])
+            .collect();
+        extra_sheet_names(book, info, &taken, &mut notes.log);
+        return Ok(RunOutput {
+            faults,
+            headline: sheets::headline(&results, n_leading, report.headline)
+                .iter()
+                .map(|r| r.key.clone())
+                .collect(),
+            results,
+            tables,
+            warnings: notes.warnings,
+            log: notes.log,
+            defaults: defaults_applied(&ctx.params, info),
+            checks: report.checks,
+            inputs: input_doc(&ctx, info),
             ..RunOutput::default()
         });
     }
@@ -754,7 +803,7 @@ pub fn evaluate_with<K: Kind>(
         variants: Vec::new(),
         checks,
         inputs: match detail {
-            Detail::Full => input_doc(&ctx, info),
+            Detail::Full | Detail::Json => input_doc(&ctx, info),
             Detail::Workbook | Detail::Results => InputDoc::default(),
         },
     })
@@ -924,20 +973,22 @@ pub fn fit_workbook(out: &mut RunOutput) {
     }
 }
 
+/// The input sheets that are echoed into the result workbook (each under its own name).
+fn echoed<'a>(ctx: &'a ReadCtx<'_>) -> impl Iterator<Item = &'a SheetSpec> + 'a {
+    ctx.info.sheets.iter().filter(|spec| {
+        (spec.required || ctx.book.sheet(spec.name).is_some())
+            && !ctx.info.not_echoed.contains(&spec.name)
+            && !ctx
+                .info
+                .side_inputs
+                .iter()
+                .any(|s| s.sheet() == spec.name && ctx.from_side_file(s.name))
+    })
+}
+
 /// The echo of every input sheet read, with the values used.
 fn echo(ctx: &ReadCtx<'_>) -> Vec<SheetOut> {
-    ctx.info
-        .sheets
-        .iter()
-        .filter(|spec| {
-            (spec.required || ctx.book.sheet(spec.name).is_some())
-                && !ctx.info.not_echoed.contains(&spec.name)
-                && !ctx
-                    .info
-                    .side_inputs
-                    .iter()
-                    .any(|s| s.sheet() == spec.name && ctx.from_side_file(s.name))
-        })
+    echoed(ctx)
         .map(|spec| {
             let recs = ctx.list(spec.name);
             let mx = ctx
@@ -1008,14 +1059,14 @@ fn keep_user_text(
     }
 }
 
-/// The user's sheets that the kind does not read, copied as values (after the echoes),
-/// each with a Log line; a name that a result sheet already has gets " (input)".
-fn extra_sheets(
-    book: &Book,
+/// The user's sheets that the kind does not read, each with the name it gets in the result
+/// workbook (" (input)" added when a result sheet already has it) and its Log line.
+fn extra_sheet_names<'b>(
+    book: &'b Book,
     info: &KindInfo,
     taken: &[&str],
     log: &mut Vec<String>,
-) -> Vec<SheetOut> {
+) -> Vec<(&'b crate::workbook::read::Sheet, String)> {
     let known = |n: &str| {
         info.sheets
             .iter()
@@ -1029,6 +1080,25 @@ fn extra_sheets(
         if taken.iter().any(|t| t.eq_ignore_ascii_case(&name)) {
             name = format!("{} (input)", name.chars().take(22).collect::<String>());
         }
+        log.push(format!(
+            "sheet '{}' is not read by the {} kind; copied into the result workbook as '{name}' (values only)",
+            sheet.name, info.name
+        ));
+        out.push((sheet, name));
+    }
+    out
+}
+
+/// The user's sheets that the kind does not read, copied as values (after the echoes),
+/// each with a Log line ([`extra_sheet_names`]).
+fn extra_sheets(
+    book: &Book,
+    info: &KindInfo,
+    taken: &[&str],
+    log: &mut Vec<String>,
+) -> Vec<SheetOut> {
+    let mut out = Vec::new();
+    for (sheet, name) in extra_sheet_names(book, info, taken, log) {
         let mut s = SheetOut::new(name.as_str());
         for ((r, c), v) in sheet.cells() {
             if let Ok(c) = u16::try_from(*c) {
@@ -1036,10 +1106,6 @@ fn extra_sheets(
             }
         }
         s.fit_widths();
-        log.push(format!(
-            "sheet '{}' is not read by the {} kind; copied into the result workbook as '{name}' (values only)",
-            sheet.name, info.name
-        ));
         out.push(s);
     }
     out

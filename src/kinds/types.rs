@@ -85,6 +85,10 @@ pub enum Detail {
     /// Results, tables and the result workbook, without the input echo (a run whose JSON
     /// document is not asked for: the echo of a large RAO table costs as much as its sweeps).
     Workbook,
+    /// Results, tables and the input echo without the result workbook (`check --json`: a
+    /// workbook that is never written is not built; the JSON document is the one `run`
+    /// writes).
+    Json,
     /// The results, warnings and faults only (a design variant): no tables, no workbook, no
     /// input echo.
     Results,

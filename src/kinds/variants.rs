@@ -261,7 +261,10 @@ pub fn run_with_variants(
             (name.clone(), overrides)
         })
         .collect();
-    if detail == super::types::Detail::Full {
+    if matches!(
+        detail,
+        super::types::Detail::Full | super::types::Detail::Json
+    ) {
         base.inputs.sheets.push(super::inputs::variants_sheet(
             VARIANTS_SHEET.name,
             &base.variants,
@@ -294,6 +297,10 @@ pub fn run_with_variants(
     ));
     // Workbook: the comparison right after Results, the Variants echo with the other input
     // echoes before the Log, and the Log refreshed.
+    if detail == super::types::Detail::Json {
+        base.tables.push(table);
+        return Ok(base);
+    }
     let results_at = base
         .workbook
         .iter()
