@@ -6,10 +6,10 @@
 //! cross-spectral moments of heave, pitch and roll for Hs = 1 m; every location's variance is a
 //! quadratic form of them, and every Hs row scales the RMS by Hs.
 
-use super::cfe::{Condition, Rao, RaoParts, Ship};
+use super::cfe::{Condition, PartsSweep, Rao, RaoParts, Ship};
 use super::short_term::Spreading;
-use super::waves::{converge, peak, SeaState, SpectrumShape};
-use super::{ModelError, G};
+use super::waves::{converge, peak, Grid, SeaState, SpectrumShape, GRID_START};
+use super::{ModelError, Quantity, G};
 use nalgebra::{Matrix3, Vector3};
 
 /// Which acceleration a location is judged on.
@@ -115,6 +115,27 @@ impl Unit {
 
 /// Unit moments of both modes, the Simpson count used and whether it converged.
 type Swept = ([Unit; 2], usize, bool);
+
+/// One Tz column's unit-Hs sea state with the grids of the first doubling level (fine and
+/// coarse) and the spectrum on the fine grid: the same for every heading, so computed once.
+struct Column {
+    sea: SeaState,
+    first: (Grid, Grid, Vec<f64>),
+}
+
+impl Column {
+    fn new(tz: f64, shape: SpectrumShape) -> Result<Self, ModelError> {
+        let sea = SeaState::from_tz(1.0, tz, shape)?;
+        let (lo, hi) = sea.integration_range();
+        let fine = Grid::simpson(lo, hi, 2 * GRID_START - 1)?;
+        let coarse = Grid::simpson(lo, hi, GRID_START)?;
+        let density = fine.omega.iter().map(|w| sea.density(*w)).collect();
+        Ok(Self {
+            sea,
+            first: (fine, coarse, density),
+        })
+    }
+}
 
 /// The largest unit-Hs RMS accelerations over the vertical and horizontal locations, m/s².
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -279,9 +300,7 @@ impl AvailabilityCase {
     /// One converged sweep for a heading and Tz column: RAO parts are evaluated once on the
     /// fine grid of each doubling step and serve both the coarse and the fine Simpson sums and
     /// both stabilisation modes (docs/models/waves.md §3).
-    fn sweep(&self, heading: f64, tz: f64) -> Result<Swept, ModelError> {
-        let sea = SeaState::from_tz(1.0, tz, self.shape)?;
-        let (lo, hi) = sea.integration_range();
+    fn sweep(&self, heading: f64, column: &Column) -> Result<Swept, ModelError> {
         let directions: Vec<(Condition, f64)> = self
             .spreading
             .directions()
@@ -289,18 +308,34 @@ impl AvailabilityCase {
             .map(|(off, w)| Condition::new(self.speed_kn, heading + off).map(|c| (c, w)))
             .collect::<Result<_, _>>()?;
         let mut dirs: Vec<(RaoParts, f64)> = Vec::with_capacity(directions.len());
+        let mut level = 0;
+        let (lo, hi) = column.sea.integration_range();
         converge(lo, hi, |fine, coarse| {
+            // the first level's grids and spectrum are the column's, shared by every heading
+            let (fine, coarse, density) = match (level, &column.first) {
+                (0, (f, c, d)) => (f, c, Some(d)),
+                _ => (fine, coarse, None),
+            };
+            level += 1;
             // the Simpson sums of the fine grid and of the coarse one (its even points),
             // accumulated point by point in ascending order
             let (mut sf, mut sc) = ([[0.0; 12]; 2], [[0.0; 12]; 2]);
+            // the RAO parts of every direction along the uniform fine grid, the Smith factor
+            // and the phases by recurrence (docs/models/cfe.md §5)
+            let mut along: Vec<(PartsSweep<'_>, f64)> = directions
+                .iter()
+                .map(|(c, dw)| (self.ship.parts_sweep(c, fine.lo, fine.h, fine.len()), *dw))
+                .collect();
             for (i, (w, wf)) in fine.omega.iter().zip(&fine.weight).enumerate() {
                 dirs.clear();
-                dirs.extend(
-                    directions
-                        .iter()
-                        .map(|(c, dw)| (self.ship.rao_parts(c, *w), *dw)),
-                );
-                let t = self.integrand(&dirs, sea.density(*w));
+                for (sweep, dw) in &mut along {
+                    let parts = sweep.next().ok_or_else(|| {
+                        ModelError::new(Quantity::Sweep, "a direction's sweep ended early")
+                    })?;
+                    dirs.push((parts, *dw));
+                }
+                let s = density.map_or_else(|| column.sea.density(*w), |d| d[i]);
+                let t = self.integrand(&dirs, s);
                 Self::accumulate(&mut sf, *wf, &t);
                 if i % 2 == 0 {
                     Self::accumulate(&mut sc, coarse.weight[i / 2], &t);
@@ -337,9 +372,15 @@ impl AvailabilityCase {
         let tasks: Vec<(usize, usize)> = (0..headings.len())
             .flat_map(|i| (0..nt).map(move |j| (i, j)))
             .collect();
+        let columns: Vec<Column> = self
+            .scatter
+            .tz
+            .par_iter()
+            .map(|tz| Column::new(*tz, self.shape))
+            .collect::<Result<_, _>>()?;
         let results: Vec<Result<Swept, ModelError>> = tasks
             .par_iter()
-            .map(|(i, j)| self.sweep(headings[*i], self.scatter.tz[*j]))
+            .map(|(i, j)| self.sweep(headings[*i], &columns[*j]))
             .collect();
         let zero = Governing {
             vertical: 0.0,

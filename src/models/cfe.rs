@@ -460,16 +460,35 @@ impl Ship {
     /// quadratic recurrences in j instead of `sin_cos` and `exp` at every frequency
     /// ([`QuadraticPhase`](super::QuadraticPhase)).
     pub fn rao_sweep(&self, cond: &Condition, omega0: f64, h: f64, n: usize) -> RaoSweep<'_> {
+        RaoSweep(self.sweep_parts(cond, omega0, h, n, self.p.pitch_damping > 0.0))
+    }
+
+    /// The RAO parts ([`Ship::rao_parts`]) at the frequencies ω_j = ω₀ + j h, j = 0 … n − 1,
+    /// with the same recurrences as [`Ship::rao_sweep`] (to about 1e-12 relative of
+    /// [`Ship::rao_parts`] at each ω).
+    pub fn parts_sweep(&self, cond: &Condition, omega0: f64, h: f64, n: usize) -> PartsSweep<'_> {
+        self.sweep_parts(cond, omega0, h, n, true)
+    }
+
+    fn sweep_parts(
+        &self,
+        cond: &Condition,
+        omega0: f64,
+        h: f64,
+        n: usize,
+        bell: bool,
+    ) -> PartsSweep<'_> {
         let p = &self.p;
         let x1 = -p.lpp / 2.0 + p.roll_split * p.lpp;
         let smith = -self.smith_depth(cond) / G;
-        RaoSweep {
+        PartsSweep {
             ship: self,
             cond: *cond,
             omega0,
             h,
             j: 0,
             n,
+            bell,
             u: super::QuadraticPhase::of_omega_squared(cond.cos_mu * p.lpp / (2.0 * G), omega0, h),
             x1: super::QuadraticPhase::of_omega_squared(cond.cos_mu * x1 / G, omega0, h),
             kappa: super::QuadraticExp::of_omega_squared(smith, omega0, h),
@@ -781,21 +800,36 @@ impl Ship {
 
 /// The RAOs on a uniform frequency grid ([`Ship::rao_sweep`]).
 #[derive(Debug, Clone)]
-pub struct RaoSweep<'a> {
+pub struct RaoSweep<'a>(PartsSweep<'a>);
+
+impl Iterator for RaoSweep<'_> {
+    type Item = Rao;
+    fn next(&mut self) -> Option<Rao> {
+        let s = self.0.ship;
+        self.0
+            .next()
+            .map(|parts| parts.assemble(s, s.p.roll_added_damping, s.p.pitch_damping))
+    }
+}
+
+/// The RAO parts on a uniform frequency grid ([`Ship::parts_sweep`]).
+#[derive(Debug, Clone)]
+pub struct PartsSweep<'a> {
     ship: &'a Ship,
     cond: Condition,
     omega0: f64,
     h: f64,
     j: usize,
     n: usize,
+    bell: bool,
     u: super::QuadraticPhase,
     x1: super::QuadraticPhase,
     kappa: super::QuadraticExp,
 }
 
-impl Iterator for RaoSweep<'_> {
-    type Item = Rao;
-    fn next(&mut self) -> Option<Rao> {
+impl Iterator for PartsSweep<'_> {
+    type Item = RaoParts;
+    fn next(&mut self) -> Option<RaoParts> {
         if self.j >= self.n {
             return None;
         }
@@ -811,7 +845,6 @@ impl Iterator for RaoSweep<'_> {
         }
         let ex1 = self.x1.next_value();
         let kappa = self.kappa.next_value();
-        let s = self.ship;
         let tr = Trig {
             kappa,
             su: eu.im,
@@ -819,10 +852,7 @@ impl Iterator for RaoSweep<'_> {
             sx1: ex1.im,
             cx1: ex1.re,
         };
-        Some(
-            s.parts_with(&self.cond, omega, s.p.pitch_damping > 0.0, tr)
-                .assemble(s, s.p.roll_added_damping, s.p.pitch_damping),
-        )
+        Some(self.ship.parts_with(&self.cond, omega, self.bell, tr))
     }
 }
 

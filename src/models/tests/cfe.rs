@@ -547,6 +547,52 @@ fn the_recurrence_sweep_equals_the_pointwise_raos() {
 }
 
 #[test]
+fn the_parts_sweep_equals_the_pointwise_parts() {
+    // The parts of both stabilisation settings along a Simpson grid (the availability
+    // sweep), against Ship::rao_parts at each ω: every part, with the pitch bell.
+    let ships = [
+        s175(),
+        with(|p| p.roll_model = RollModel::Slope),
+        with(|p| p.smith_factor = SmithFactor::Effective),
+    ];
+    let rel = |a: f64, b: f64| (a - b).abs() / (b.abs() + 1e-6);
+    let mut worst: f64 = 0.0;
+    for ship in &ships {
+        for speed in [0.0, 20.0, 40.0] {
+            for heading in [0.0, 45.0, 90.0, 135.0, 180.0, 300.0] {
+                let cond = Condition::new(speed, heading).unwrap();
+                let (lo, n) = (0.08, 801);
+                let h = (2.4 - lo) / (n - 1) as f64;
+                let mut count = 0;
+                for (j, a) in ship.parts_sweep(&cond, lo, h, n).enumerate() {
+                    let b = ship.rao_parts(&cond, lo + h * j as f64);
+                    assert_eq!(a.omega, b.omega);
+                    assert_eq!(a.pitch_bell, b.pitch_bell);
+                    for (x, y) in [
+                        (a.heave, b.heave),
+                        (a.pitch, b.pitch),
+                        (a.roll_moment, b.roll_moment),
+                    ] {
+                        let e = (x - y).norm() / (y.norm() + 1e-6);
+                        worst = worst.max(e);
+                        assert!(e < 1e-10, "{x} vs {y}: {speed} kn {heading}° j {j}");
+                    }
+                    assert!(rel(a.roll_hydro_damping, b.roll_hydro_damping) < 1e-12);
+                    assert!(rel(a.roll_restoring, b.roll_restoring) < 1e-12);
+                    assert!((a.vbm - b.vbm).abs() <= 1e-10 * b.vbm + 1e-3);
+                    count += 1;
+                }
+                assert_eq!(count, n);
+            }
+        }
+    }
+    assert!(
+        worst > 0.0,
+        "the recurrences differ from sin_cos in the last bits"
+    );
+}
+
+#[test]
 fn quadratic_recurrences_follow_the_direct_values() {
     let mut p = crate::models::QuadraticPhase::of_omega_squared(3.7, 0.2, 0.001);
     let mut e = crate::models::QuadraticExp::of_omega_squared(-0.9, 0.2, 0.001);
