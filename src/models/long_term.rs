@@ -557,60 +557,86 @@ pub fn vbm_unit_moments_speeds(
     shape: SpectrumShape,
     spreading: Spreading,
 ) -> Result<Vec<(Moments, usize, bool)>, ModelError> {
-    let sea = SeaState::from_tz(1.0, tz, shape)?;
+    let column = TzColumn::new(tz, shape)?;
+    speeds_on(ship, speeds_kn, heading, &column, spreading)
+}
+
+/// One Tz column's unit-Hs sea state and the spectrum on the fine grid of the first doubling
+/// level: the same for every speed and heading, so computed once per column.
+struct TzColumn {
+    sea: SeaState,
+    density: Vec<f64>,
+}
+
+impl TzColumn {
+    fn new(tz: f64, shape: SpectrumShape) -> Result<Self, ModelError> {
+        let sea = SeaState::from_tz(1.0, tz, shape)?;
+        let (lo, hi) = sea.integration_range();
+        let fine = Grid::simpson(lo, hi, 2 * GRID_START - 1)?;
+        let density = fine.omega.iter().map(|w| sea.density(*w)).collect();
+        Ok(Self { sea, density })
+    }
+}
+
+/// [`vbm_unit_moments_speeds`] on a column whose first-level spectrum is computed.
+fn speeds_on(
+    ship: &Ship,
+    speeds_kn: &[f64],
+    heading: f64,
+    column: &TzColumn,
+    spreading: Spreading,
+) -> Result<Vec<(Moments, usize, bool)>, ModelError> {
+    let sea = &column.sea;
     let (lo, hi) = sea.integration_range();
     let dirs: Vec<(Condition, f64)> = spreading
         .directions()
         .into_iter()
         .map(|(off, w)| Condition::new(0.0, heading + off).map(|c| (c, w)))
         .collect::<Result<_, _>>()?;
+    let nd = dirs.len();
     let speeds: Vec<f64> = speeds_kn.iter().map(|v| v * super::KNOT).collect();
     let mut out: Vec<Option<(Moments, usize, bool)>> = vec![None; speeds.len()];
     let mut n = GRID_START;
+    // base[i·nd + d] = S(ω_i) dw_d |VBM base|², one buffer for every level
+    let mut base: Vec<f64> = Vec::new();
     loop {
         let n2 = 2 * n - 1;
         let fine = Grid::simpson(lo, hi, n2)?;
         let coarse = Grid::simpson(lo, hi, n)?;
-        // base[i][d] = S(ω_i) dw_d |VBM base|²
-        let base: Vec<Vec<f64>> = fine
-            .omega
-            .iter()
-            .map(|w| {
-                let s = sea.density(*w);
-                dirs.iter()
-                    .map(|(c, dw)| {
-                        let b = ship.vbm_base(c, *w);
-                        dw * s * b * b
-                    })
-                    .collect()
-            })
-            .collect();
+        base.clear();
+        for (i, w) in fine.omega.iter().enumerate() {
+            let s = if n == GRID_START {
+                column.density[i]
+            } else {
+                sea.density(*w)
+            };
+            base.extend(dirs.iter().map(|(c, dw)| {
+                let b = ship.vbm_base(c, *w);
+                dw * s * b * b
+            }));
+        }
         for (iv, v) in speeds.iter().enumerate() {
             if out[iv].is_some() {
                 continue;
             }
-            let samples: Vec<(f64, f64)> = fine
-                .omega
-                .iter()
-                .zip(&base)
-                .map(|(w, bs)| {
-                    dirs.iter().zip(bs).fold((0.0, 0.0), |acc, ((c, _), b)| {
-                        let (we, f) = ship.vbm_speed_factor(*v, c.cos_mu, *w);
-                        let a = b * f * f;
-                        (acc.0 + a, acc.1 + a * we * we)
-                    })
-                })
-                .collect();
-            let sum = |stride: usize, weights: &[f64]| {
-                weights
-                    .iter()
-                    .enumerate()
-                    .fold(Moments::default(), |m, (i, w)| Moments {
-                        m0: m.m0 + w * samples[i * stride].0,
-                        m2: m.m2 + w * samples[i * stride].1,
-                    })
-            };
-            let (mc, mf) = (sum(2, &coarse.weight), sum(1, &fine.weight));
+            // the fine and the coarse Simpson sums (the coarse grid is the even points),
+            // accumulated in ascending order as the points are evaluated
+            let (mut mf, mut mc) = (Moments::default(), Moments::default());
+            for (i, (w, bs)) in fine.omega.iter().zip(base.chunks_exact(nd)).enumerate() {
+                let (m0, m2) = dirs.iter().zip(bs).fold((0.0, 0.0), |acc, ((c, _), b)| {
+                    let (we, f) = ship.vbm_speed_factor(*v, c.cos_mu, *w);
+                    let a = b * f * f;
+                    (acc.0 + a, acc.1 + a * we * we)
+                });
+                let wf = fine.weight[i];
+                mf.m0 += wf * m0;
+                mf.m2 += wf * m2;
+                if i % 2 == 0 {
+                    let wc = coarse.weight[i / 2];
+                    mc.m0 += wc * m0;
+                    mc.m2 += wc * m2;
+                }
+            }
             if !sigmas_changed(&[mc.sigma()], &[mf.sigma()]) {
                 out[iv] = Some((mc, n, true));
             } else if n2 >= GRID_MAX {
@@ -642,11 +668,26 @@ pub fn vbm_unit_moments_many(
             None => groups.push(((*h, *t), vec![i])),
         }
     }
+    let mut tzs: Vec<f64> = Vec::new();
+    for (_, _, t) in triples {
+        if !tzs.contains(t) {
+            tzs.push(*t);
+        }
+    }
+    let columns: Vec<TzColumn> = tzs
+        .par_iter()
+        .map(|t| TzColumn::new(*t, shape))
+        .collect::<Result<_, _>>()?;
     let done: Vec<Result<Vec<Sweep>, ModelError>> = groups
         .par_iter()
         .map(|((h, t), idx)| {
             let speeds: Vec<f64> = idx.iter().map(|i| triples[*i].0).collect();
-            vbm_unit_moments_speeds(ship, &speeds, *h, *t, shape, spreading)
+            let column = tzs
+                .iter()
+                .position(|x| x == t)
+                .and_then(|j| columns.get(j))
+                .ok_or_else(|| ModelError::new(Quantity::Sweep, "a Tz without its column"))?;
+            speeds_on(ship, &speeds, *h, column, spreading)
         })
         .collect();
     let mut out = vec![(Moments::default(), 0, true); triples.len()];
