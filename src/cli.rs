@@ -598,15 +598,10 @@ fn commit_outputs(
     inputs: &[&Path],
     workbook: Option<(&Path, Vec<u8>)>,
     json: Option<&str>,
-    doc: Option<&J>,
+    text: Option<Vec<u8>>,
     extra: Vec<(&Path, Vec<u8>)>,
 ) -> Result<(), String> {
-    let text = match (json, doc) {
-        (Some(_), Some(doc)) => {
-            Some(json_bytes(doc).map_err(|_| "cannot serialise the JSON".to_string())?)
-        }
-        _ => None,
-    };
+    let text = json.and(text);
     let mut set = OutputSet::new(inputs);
     if let Some((p, bytes)) = workbook {
         set.add(p.to_path_buf(), bytes);
@@ -682,7 +677,8 @@ fn run(a: &RunArgs<'_>) -> ExitCode {
                 a.input.display()
             );
             let doc = crate::api::Problems::Invalid { kind, problems }.to_json(a.input);
-            if let Err(e) = commit_outputs(&inputs, None, a.json, Some(&doc), Vec::new()) {
+            let text = json_bytes(&doc).ok();
+            if let Err(e) = commit_outputs(&inputs, None, a.json, text, Vec::new()) {
                 eprintln!("error: {e}");
                 return ExitCode::from(1);
             }
@@ -729,17 +725,26 @@ fn succeeded(
             }
         }
     }
-    // the JSON document only when asked for
-    let doc = a.json.map(|_| d.json());
-    let workbook = match path {
-        Some(p) => match d.workbook() {
-            Ok(b) => Some((p, b)),
-            Err(e) => {
-                eprintln!("error: {e}");
-                return ExitCode::from(1);
-            }
-        },
-        None => None,
+    // the JSON document (only when asked for) and the workbook, built side by side
+    let (text, workbook) = std::thread::scope(|s| {
+        let text = s.spawn(|| a.json.map(|_| json_bytes(&d.json())));
+        let workbook = path.map(|p| d.workbook().map(|b| (p, b)));
+        (text.join(), workbook)
+    });
+    let workbook = match workbook.transpose() {
+        Ok(w) => w,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    let text = match text {
+        Ok(Some(Ok(t))) => Some(t),
+        Ok(None) => None,
+        Ok(Some(Err(_))) | Err(_) => {
+            eprintln!("error: internal error, cannot build the JSON document; nothing was written");
+            return ExitCode::from(1);
+        }
     };
     // A new output folder (`-o new/dir/`) is made only now, and removed again if the outputs
     // cannot be written.
@@ -765,7 +770,7 @@ fn succeeded(
             return ExitCode::from(1);
         }
     }
-    if let Err(e) = commit_outputs(inputs, workbook, a.json, doc.as_ref(), csv) {
+    if let Err(e) = commit_outputs(inputs, workbook, a.json, text, csv) {
         for d in &created {
             let _ = std::fs::remove_dir(d);
         }
