@@ -321,7 +321,7 @@ impl AvailabilityCase {
             // accumulated point by point in ascending order
             let (mut sf, mut sc) = ([[0.0; 12]; 2], [[0.0; 12]; 2]);
             // the RAO parts of every direction along the uniform fine grid, the Smith factor
-            // and the phases by recurrence (docs/models/cfe.md §5)
+            // and the phases by recurrence (docs/CONVENTIONS.md)
             let mut along: Vec<(PartsSweep<'_>, f64)> = directions
                 .iter()
                 .map(|(c, dw)| (self.ship.parts_sweep(c, fine.lo, fine.h, fine.len()), *dw))
