@@ -587,9 +587,11 @@ fn check_outputs(
 
 /// The JSON document as bytes, for stdout (`-`) or a file.
 fn json_bytes(doc: &J) -> Result<Vec<u8>, Failure> {
-    serde_json::to_string_pretty(doc)
-        .map(|t| (t + "\n").into_bytes())
-        .map_err(|e| Failure::Internal(e.to_string()))
+    let mut bytes = serde_json::to_vec_pretty(doc).map_err(|e| Failure::Internal(e.to_string()))?;
+    bytes.push(b'\n');
+    // the buffer grew by doubling: give the slack back before the workbook's peak
+    bytes.shrink_to_fit();
+    Ok(bytes)
 }
 
 /// Commits the run's outputs together: the workbook (if any) and the JSON file (if any);
@@ -725,24 +727,21 @@ fn succeeded(
             }
         }
     }
-    // the JSON document (only when asked for) and the workbook, built side by side
-    let (text, workbook) = std::thread::scope(|s| {
-        let text = s.spawn(|| a.json.map(|_| json_bytes(&d.json())));
-        let workbook = path.map(|p| d.workbook().map(|b| (p, b)));
-        (text.join(), workbook)
-    });
-    let workbook = match workbook.transpose() {
+    // The workbook, then the JSON document (only when asked for) as bytes: the document's
+    // tree is dropped once serialised, so the two peaks do not add up.
+    let workbook = match path.map(|p| d.workbook().map(|b| (p, b))).transpose() {
         Ok(w) => w,
         Err(e) => {
             eprintln!("error: {e}");
             return ExitCode::from(1);
         }
     };
-    let text = match text {
-        Ok(Some(Ok(t))) => Some(t),
-        Ok(None) => None,
-        Ok(Some(Err(_))) | Err(_) => {
-            eprintln!("error: internal error, cannot build the JSON document; nothing was written");
+    let text = match a.json.map(|_| json_bytes(&d.json())).transpose() {
+        Ok(t) => t,
+        Err(_) => {
+            eprintln!(
+                "error: internal error, cannot serialise the JSON document; nothing was written"
+            );
             return ExitCode::from(1);
         }
     };
