@@ -23,7 +23,7 @@ use crate::models::availability::{
 };
 use crate::models::cfe::{Rao, Ship};
 use crate::models::waves::{SeaState, SpectrumShape, BUCKLEY_STEEPNESS};
-use crate::models::{ModelError, G};
+use crate::models::G;
 use crate::workbook::tables::PeriodKind;
 use crate::workbook::write::{CellOut, ChartKind, Fill, Out, SheetOut};
 use crate::workbook::Problem;
@@ -337,122 +337,6 @@ fn locations(ctx: &mut ReadCtx<'_>, ship: &Ship) -> Result<Vec<Location>, Vec<Pr
     Ok(out)
 }
 
-/// One evaluation of the availability model, shared by the runs that ask for the same case.
-type Shared = std::sync::Arc<Slot>;
-
-/// A value set once, with a wait for it (`OnceLock::wait` is newer than the crate's MSRV).
-#[derive(Default)]
-struct Slot {
-    value: std::sync::Mutex<Option<Result<Computed, ModelError>>>,
-    ready: std::sync::Condvar,
-}
-
-impl Slot {
-    fn lock(&self) -> std::sync::MutexGuard<'_, Option<Result<Computed, ModelError>>> {
-        self.value
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner)
-    }
-    /// Sets the value unless it is set already, and wakes the waiters.
-    fn set(&self, v: Result<Computed, ModelError>) {
-        let mut g = self.lock();
-        if g.is_none() {
-            *g = Some(v);
-        }
-        self.ready.notify_all();
-    }
-    fn get(&self) -> Option<Result<Computed, ModelError>> {
-        self.lock().clone()
-    }
-    /// Blocks until the value is set.
-    fn wait(&self) -> Result<Computed, ModelError> {
-        let mut g = self.lock();
-        loop {
-            if let Some(v) = g.as_ref() {
-                return v.clone();
-            }
-            g = self
-                .ready
-                .wait(g)
-                .unwrap_or_else(std::sync::PoisonError::into_inner);
-        }
-    }
-}
-
-/// The cases evaluated last and their evaluations (the last [`SHARED_CASES`]).
-static SHARED: std::sync::Mutex<Vec<(AvailabilityCase, Shared)>> =
-    std::sync::Mutex::new(Vec::new());
-
-/// How many recent cases [`evaluate_shared`] keeps.
-const SHARED_CASES: usize = 8;
-
-/// Evaluates the case, or takes the evaluation of an equal case made (or being made) by
-/// another run: a design variant that changes nothing the model sees — `active_stabilisation`
-/// only selects the mode reported, both modes are always computed — costs no second
-/// evaluation, even while the base case's is still running on another thread (a waiting
-/// thread of the pool helps with the pool's work meanwhile). The same computation either way,
-/// so the results do not depend on which run evaluates first. Returns whether the evaluation
-/// was shared. Only the last [`SHARED_CASES`] cases are kept, so a long batch or Python
-/// session holds no more.
-fn evaluate_shared(case: &AvailabilityCase) -> (Result<Computed, ModelError>, bool) {
-    // The model takes the damping of both modes from `modes`, never the ship's own (which
-    // is the selected mode's): the key holds the ship with the first mode's settings.
-    let Ok(ship) = case
-        .ship
-        .with_damping(case.modes[0].roll_added, case.modes[0].pitch)
-    else {
-        return (case.evaluate(), false);
-    };
-    let key = AvailabilityCase {
-        ship,
-        ..case.clone()
-    };
-    let (cell, owner) = {
-        let mut shared = SHARED
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner);
-        match shared.iter().find(|(c, _)| *c == key) {
-            Some((_, cell)) => (cell.clone(), false),
-            None => {
-                let cell = Shared::default();
-                if shared.len() >= SHARED_CASES {
-                    shared.remove(0);
-                }
-                shared.push((key, cell.clone()));
-                (cell, true)
-            }
-        }
-    };
-    if owner {
-        // the cell is filled even if the evaluation unwinds, so that no waiter waits forever
-        struct Fill<'a>(&'a Shared);
-        impl Drop for Fill<'_> {
-            fn drop(&mut self) {
-                self.0.set(Err(ModelError::new(
-                    crate::models::Quantity::Sweep,
-                    "the shared evaluation stopped",
-                )));
-            }
-        }
-        let guard = Fill(&cell);
-        let r = case.evaluate();
-        cell.set(r.clone());
-        drop(guard);
-        return (r, false);
-    }
-    loop {
-        if let Some(r) = cell.get() {
-            return (r, true);
-        }
-        match rayon::yield_now() {
-            Some(rayon::Yield::Executed) => {}
-            Some(rayon::Yield::Idle) => std::thread::yield_now(),
-            // not a thread of the pool: block until the evaluation is in
-            None => return (cell.wait(), true),
-        }
-    }
-}
-
 /// The two damping modes, each checked against the ship model.
 fn modes(ctx: &ReadCtx<'_>, ship: &crate::models::cfe::Ship) -> Result<[Damping; 2], Vec<Problem>> {
     let keys = [
@@ -533,8 +417,9 @@ impl Kind for Availability {
 
     fn compute(input: &Input, notes: &mut Notes) -> Result<Output, Vec<Problem>> {
         let case = &input.case;
-        let (a, _) = evaluate_shared(case);
-        let a = a.map_err(|e| vec![Problem::general(format!("availability model: {e}"))])?;
+        let a = case
+            .evaluate()
+            .map_err(|e| vec![Problem::general(format!("availability model: {e}"))])?;
         sweep_notes(case, &a, notes);
         let labour = input.labour_hours * input.labour_rate;
         let overhead = input.overhead_pct / 100.0 * labour;
@@ -873,7 +758,3 @@ fn grid_sheet(
         .collect();
     s
 }
-
-#[cfg(test)]
-#[path = "tests/availability.rs"]
-mod tests;

@@ -66,7 +66,7 @@ pub struct Damping {
 }
 
 /// Everything the availability model needs.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct AvailabilityCase {
     /// The ship (its own damping settings are not used; see `modes`).
     pub ship: Ship,
