@@ -184,8 +184,6 @@ impl Chart {
 /// so that the charts are in view when the sheet opens.
 const CHARTS_BESIDE_AT_MOST: usize = 8;
 
-/// The sheets of a result table with charts: the table, its charts beside it, or for a wide
-/// table a `… charts` sheet before it with the charts in two columns.
 /// The names of the sheets [`table_with_charts`] makes for `t`.
 fn table_sheet_names(t: &Table, charts: &[Chart]) -> Vec<String> {
     if charts.is_empty() || t.columns.len() <= CHARTS_BESIDE_AT_MOST {
@@ -195,6 +193,8 @@ fn table_sheet_names(t: &Table, charts: &[Chart]) -> Vec<String> {
     }
 }
 
+/// The sheets of a result table with charts: the table, its charts beside it, or for a wide
+/// table a `… charts` sheet before it with the charts in two columns.
 fn table_with_charts(t: &Table, charts: &[Chart], note: &str) -> Vec<SheetOut> {
     let mut outs: Vec<ChartOut> = charts.iter().map(|c| c.on(t)).collect();
     for c in &mut outs {

@@ -8,7 +8,7 @@
 
 use super::cfe::{Condition, PartsSweep, Rao, RaoParts, Ship};
 use super::short_term::Spreading;
-use super::waves::{converge, peak, Grid, SeaState, SpectrumShape, GRID_START};
+use super::waves::{doubling, peak, Grid, SeaState, SpectrumShape, GRID_START};
 use super::{ModelError, Quantity, G};
 use nalgebra::{Matrix3, Vector3};
 
@@ -308,15 +308,19 @@ impl AvailabilityCase {
             .map(|(off, w)| Condition::new(self.speed_kn, heading + off).map(|c| (c, w)))
             .collect::<Result<_, _>>()?;
         let mut dirs: Vec<(RaoParts, f64)> = Vec::with_capacity(directions.len());
-        let mut level = 0;
         let (lo, hi) = column.sea.integration_range();
-        converge(lo, hi, |fine, coarse| {
-            // the first level's grids and spectrum are the column's, shared by every heading
-            let (fine, coarse, density) = match (level, &column.first) {
-                (0, (f, c, d)) => (f, c, Some(d)),
-                _ => (fine, coarse, None),
+        // the doubling test of docs/models/waves.md §3 (as `waves::converge`), the first
+        // level's grids and spectrum the column's, shared by every heading
+        doubling(|level| {
+            let n = (GRID_START - 1) * (1 << level) + 1;
+            let later;
+            let (fine, coarse, density) = if level == 0 {
+                let (f, c, d) = &column.first;
+                (f, c, Some(d))
+            } else {
+                later = (Grid::simpson(lo, hi, 2 * n - 1)?, Grid::simpson(lo, hi, n)?);
+                (&later.0, &later.1, None)
             };
-            level += 1;
             // the Simpson sums of the fine grid and of the coarse one (its even points),
             // accumulated point by point in ascending order
             let (mut sf, mut sc) = ([[0.0; 12]; 2], [[0.0; 12]; 2]);
@@ -346,7 +350,7 @@ impl AvailabilityCase {
                 u.iter().flat_map(|m| self.location_sigmas(m)).collect()
             };
             let (sc, sf) = (sig(&uc), sig(&uf));
-            Ok(((uc, sc), (uf, sf)))
+            Ok(((uc, sc), (uf, sf), n))
         })
     }
 
