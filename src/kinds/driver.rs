@@ -184,6 +184,10 @@ impl Chart {
 /// so that the charts are in view when the sheet opens.
 const CHARTS_BESIDE_AT_MOST: usize = 8;
 
+/// The result sheets added after a kind's own (the Log, and the comparison of design
+/// variants): a user's sheet of the same name is copied under another.
+const SHEETS_ADDED_LATER: [&str; 2] = ["Log", "Variants results"];
+
 /// The names of the sheets [`table_with_charts`] makes for `t`.
 fn table_sheet_names(t: &Table, charts: &[Chart]) -> Vec<String> {
     if charts.is_empty() || t.columns.len() <= CHARTS_BESIDE_AT_MOST {
@@ -722,7 +726,7 @@ pub fn evaluate_with<K: Kind>(
         let taken: Vec<&str> = names
             .iter()
             .map(String::as_str)
-            .chain(["Log", "Variants results"])
+            .chain(SHEETS_ADDED_LATER)
             .collect();
         extra_sheet_names(book, info, &taken, &mut notes.log);
         return Ok(RunOutput {
@@ -787,7 +791,7 @@ pub fn evaluate_with<K: Kind>(
     let taken: Vec<&str> = taken
         .iter()
         .map(String::as_str)
-        .chain(["Log", "Variants results"])
+        .chain(SHEETS_ADDED_LATER)
         .collect();
     workbook.extend(extra_sheets(book, info, &taken, &mut notes.log));
     workbook.push(sheets::log_sheet(&notes.warnings, &notes.log));

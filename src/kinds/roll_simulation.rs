@@ -408,13 +408,7 @@ impl Simulator {
             }
         };
         let out = self.run_in(&cond, &seaway, &self.settings, record, None)?;
-        let eta: Vec<f64> = out
-            .series
-            .iter()
-            .map(|s| {
-                crate::models::roll_sim::ramp(s.t, self.settings.ramp_s) * seaway.elevation(s.t)
-            })
-            .collect();
+        let eta = self.wave_met(&out, &seaway);
         Ok((out, eta))
     }
 
@@ -456,14 +450,18 @@ impl Simulator {
         )?;
         seaway.constrain_crest(alpha, t0)?;
         let out = self.run_in(&cond, &seaway, &self.settings, record, place.depth)?;
-        let eta: Vec<f64> = out
-            .series
+        let eta = self.wave_met(&out, &seaway);
+        Ok((out, eta, seaway, period))
+    }
+
+    /// The wave at midship at every recorded step of a run, ramped as the excitation is.
+    fn wave_met(&self, out: &RunResult, seaway: &Seaway) -> Vec<f64> {
+        out.series
             .iter()
             .map(|s| {
                 crate::models::roll_sim::ramp(s.t, self.settings.ramp_s) * seaway.elevation(s.t)
             })
-            .collect();
-        Ok((out, eta, seaway, period))
+            .collect()
     }
 
     /// The period T_s of a tailored sequence: t_r + D_s rounded up to whole time steps, s.
