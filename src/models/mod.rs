@@ -8,6 +8,7 @@ pub mod availability;
 pub mod capsize;
 pub mod cfe;
 pub mod external_rao;
+pub mod lattice;
 pub mod long_term;
 pub mod operability;
 pub mod responses;

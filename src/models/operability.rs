@@ -9,6 +9,7 @@
 
 use super::cfe::{Condition, Ship};
 use super::external_rao::{Coverage, ExternalRaos, Motions};
+use super::lattice::{axpy, sweep_columns, Column};
 use super::responses::{mii_per_hour, msi_pct, EventRates, Operator, Point, PointMoments};
 use super::short_term::Spreading;
 use super::waves::{converge, peak, Moments, SeaState, SpectrumShape};
@@ -409,25 +410,6 @@ pub struct Operability {
     pub calm_failures: Vec<(usize, usize, usize, usize)>,
 }
 
-/// The halvings of the lattice step are the doubling levels of docs/models/waves.md §3.
-const LATTICE_LEVELS: u32 = super::waves::GRID_LEVELS;
-/// Finest lattice nodes per coarse step h₀ (h₀/2 … h₀/16 fine).
-const FINE_UNITS: i64 = 1 << (LATTICE_LEVELS + 1);
-/// The coarse lattice step in u = ln ω: ln 30 / 400 (401 points on [0.2, 6] ω_p).
-const LATTICE_H0: f64 = 0.008_502_993_454_155_389;
-/// The finest lattice step h₀ / 16.
-const LATTICE_HF: f64 = LATTICE_H0 / FINE_UNITS as f64;
-
-/// One period column on the lattice: its sea state (Hs = 1 m), coarse node span [s0, e0]
-/// (multiples of h₀) and ω S(ω) at the nodes of its first fine grid (step h₀/2).
-#[derive(Debug, Clone)]
-struct PeriodGrid {
-    sea: SeaState,
-    s0: i64,
-    e0: i64,
-    js: Vec<f64>,
-}
-
 /// The number of accumulators per frequency: 6 cross terms × 4 powers of ω_e², the wave
 /// terms 1, ω_e², ω_e⁴ and the VBM m0, m2.
 const NA: usize = 29;
@@ -725,28 +707,12 @@ impl OperabilityCase {
         self.sweeps_on(speed_kn, heading_deg, &grids)
     }
 
-    /// The lattice span of every period column and ω S(ω) on its first fine grid (these do
-    /// not depend on speed or heading, so they are computed once per run).
-    fn lattice(&self, periods: &[f64]) -> Result<Vec<PeriodGrid>, ModelError> {
+    /// The lattice column of every period (these do not depend on speed or heading, so
+    /// they are built once per run).
+    fn lattice(&self, periods: &[f64]) -> Result<Vec<Column>, ModelError> {
         periods
             .iter()
-            .map(|t| {
-                let sea = self.sea(*t)?;
-                let (lo, hi) = sea.integration_range();
-                let s0 = (lo.ln() / LATTICE_H0).floor() as i64;
-                let mut e0 = (hi.ln() / LATTICE_H0).ceil() as i64;
-                if (e0 - s0) % 2 != 0 {
-                    e0 += 1;
-                }
-                let step = 1i64 << LATTICE_LEVELS;
-                let js = (0..=2 * (e0 - s0))
-                    .map(|j| {
-                        let omega = ((s0 * FINE_UNITS + j * step) as f64 * LATTICE_HF).exp();
-                        omega * sea.density(omega)
-                    })
-                    .collect();
-                Ok(PeriodGrid { sea, s0, e0, js })
-            })
+            .map(|t| Ok(Column::new(self.sea(*t)?)))
             .collect()
     }
 
@@ -755,105 +721,24 @@ impl OperabilityCase {
         &self,
         speed_kn: f64,
         heading_deg: f64,
-        grids: &[PeriodGrid],
+        grids: &[Column],
     ) -> Result<(Vec<(Unit, usize, bool)>, Coverage), ModelError> {
         let directions = self.directions(speed_kn, heading_deg)?;
-        let kmin = grids.iter().map(|g| g.s0).min().unwrap_or(0) * FINE_UNITS;
-        let kmax = grids.iter().map(|g| g.e0).max().unwrap_or(0) * FINE_UNITS;
         let nl = self.locations.len();
-        let stride = NA + 3 * nl;
-        let mut index = vec![u32::MAX; (kmax - kmin + 1).max(0) as usize];
-        let mut data: Vec<f64> = Vec::new();
         let mut coverage = Coverage::default();
         let mut rel: Vec<[f64; 3]> = Vec::with_capacity(nl);
-        let mut scratch = vec![0.0; stride];
-        let mut out = Vec::with_capacity(grids.len());
-        for g in grids {
-            // The four group sums of the last level evaluated. Halving the step keeps every
-            // node: the ends stay ends, the old odd nodes become the new j ≡ 2 (mod 4), the
-            // old even nodes all become j ≡ 0 (mod 4); only the new odd nodes are added.
-            let mut groups = vec![0.0; 4 * stride];
-            let mut last: Option<u32> = None;
-            let result = super::waves::doubling(|level| {
-                // Fine grid: step 2^(LEVELS − level) finest units over [s0, e0]·FINE_UNITS.
-                let step = 1i64 << (LATTICE_LEVELS - level);
-                let m = (g.e0 - g.s0) * FINE_UNITS / step; // fine intervals (even)
-                let hfine = LATTICE_HF * step as f64;
-                // Each node is added once, to one of four groups: the two ends, the odd
-                // nodes, and the interior even nodes with j ≡ 0 or 2 (mod 4). Then
-                // fine = h/3 (B + 4 S1 + 2 (S0 + S2)) and coarse = 2h/3 (B + 4 S2 + 2 S0).
-                let incremental = level > 0 && last == Some(level - 1);
-                let (first, every) = if incremental {
-                    let (_ends, rest) = groups.split_at_mut(stride);
-                    let (s1, rest) = rest.split_at_mut(stride);
-                    let (s0, s2) = rest.split_at_mut(stride);
-                    for ((a, c), o) in s0.iter_mut().zip(s2.iter_mut()).zip(s1.iter_mut()) {
-                        *a += *c;
-                        *c = *o;
-                        *o = 0.0;
-                    }
-                    (1, 2)
-                } else {
-                    groups.iter_mut().for_each(|x| *x = 0.0);
-                    (0, 1)
-                };
-                last = Some(level);
-                // node j of this grid sits at lattice slot base + j·step
-                let base = (g.s0 * FINE_UNITS - kmin) as usize;
-                let (m, step) = (m as usize, step as usize);
-                let mut j = first;
-                while j <= m {
-                    let slot = base + j * step;
-                    let omega = || ((slot as i64 + kmin) as f64 * LATTICE_HF).exp();
-                    if index[slot] == u32::MAX {
-                        self.node(&directions, omega(), &mut coverage, &mut rel, &mut scratch);
-                        index[slot] = (data.len() / stride) as u32;
-                        data.extend_from_slice(&scratch);
-                    }
-                    let at = index[slot] as usize * stride;
-                    let js = if level == 0 {
-                        g.js[j]
-                    } else {
-                        let w = omega();
-                        w * g.sea.density(w)
-                    };
-                    let group = if j == 0 || j == m {
-                        0
-                    } else if j & 1 == 1 {
-                        1
-                    } else if j & 3 == 0 {
-                        2
-                    } else {
-                        3
-                    };
-                    axpy(
-                        &mut groups[group * stride..(group + 1) * stride],
-                        js,
-                        &data[at..at + stride],
-                    );
-                    j += every;
-                }
-                let combine = |w: [f64; 4]| {
-                    let mut sums = Sums::new(nl);
-                    let flat: Vec<f64> = (0..stride)
-                        .map(|i| (0..4).map(|q| w[q] * groups[q * stride + i]).sum())
-                        .collect();
-                    sums.add(1.0, &flat);
-                    sums
-                };
-                let f = combine([
-                    hfine / 3.0,
-                    4.0 * hfine / 3.0,
-                    2.0 * hfine / 3.0,
-                    2.0 * hfine / 3.0,
-                ]);
-                let c = combine([2.0 * hfine / 3.0, 0.0, 4.0 * hfine / 3.0, 8.0 * hfine / 3.0]);
-                let (uc, uf) = (self.unit(&c, g.sea.tz()), self.unit(&f, g.sea.tz()));
-                let (sc, sf) = (Self::sigmas(&uc), Self::sigmas(&uf));
-                Ok(((uc, sc), (uf, sf), m / 2 + 1))
-            })?;
-            out.push(result);
-        }
+        let out = sweep_columns(
+            grids,
+            NA + 3 * nl,
+            |omega, out| self.node(&directions, omega, &mut coverage, &mut rel, out),
+            |g, flat| {
+                let mut sums = Sums::new(nl);
+                sums.add(1.0, flat);
+                let u = self.unit(&sums, g.sea().tz());
+                let s = Self::sigmas(&u);
+                Ok((u, s))
+            },
+        )?;
         Ok((out, coverage))
     }
 
@@ -1090,7 +975,7 @@ impl OperabilityCase {
         &self,
         v: usize,
         h: usize,
-        grids: &[PeriodGrid],
+        grids: &[Column],
         periods: &[f64],
         cap: f64,
         formulas: &dyn FormulaCriteria,
@@ -1287,25 +1172,6 @@ pub fn msi_limit(acc_vertical: &Moments, limit_pct: f64) -> Option<f64> {
     let mu = -0.819 + 2.32 * w_bar.log10().powi(2);
     let z = Normal::new(0.0, 1.0).ok()?.inverse_cdf(limit_pct / 100.0);
     Some(10f64.powf(mu + 0.4 * z) / a1)
-}
-
-/// y += a·x. A function of its own so that the two slices are known not to overlap and the
-/// loop is vectorised (measured: docs/PERFORMANCE.md).
-#[inline]
-fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
-    let n = y.len().min(x.len());
-    let (y, x) = (&mut y[..n], &x[..n]);
-    let mut ys = y.chunks_exact_mut(4);
-    let mut xs = x.chunks_exact(4);
-    for (q, t) in (&mut ys).zip(&mut xs) {
-        q[0] += a * t[0];
-        q[1] += a * t[1];
-        q[2] += a * t[2];
-        q[3] += a * t[3];
-    }
-    for (q, t) in ys.into_remainder().iter_mut().zip(xs.remainder()) {
-        *q += a * t;
-    }
 }
 
 #[cfg(test)]

@@ -119,15 +119,16 @@ fn unit_moments_equal_the_short_term_analysis() {
                 "{a:?} {b:?}"
             );
         }
-        // The shared log-frequency lattice converges to the same moments within the 0.1 %
-        // doubling tolerance on σ (0.3 % on the variance, allowing both grids' errors).
+        // The shared log-frequency lattice integrates over exactly the same range
+        // (docs/models/lattice.md §1): only the two quadratures' errors differ (a lattice
+        // widened to the nearest coarse nodes missed by 2.6e-4 to 1.8e-3 here).
         let l = &lattice[0].0;
         for (a, b) in l.ship.iter().zip([st.heave, st.pitch, st.roll, st.vbm]) {
-            assert!(close(a.m0, b.m0, 3e-3), "lattice {a:?} vs {b:?}");
+            assert!(close(a.m0, b.m0, 1e-5), "lattice {a:?} vs {b:?}");
         }
         for (a, b) in l.points.iter().zip(&st.points) {
             for (x, y) in a.sigmas().iter().zip(b.sigmas()) {
-                assert!(close(*x, y, 2e-3), "lattice σ {x} vs {y}");
+                assert!(close(*x, y, 1e-5), "lattice σ {x} vs {y}");
             }
         }
         for (a, b) in unit.points.iter().zip(&st.points) {
@@ -520,14 +521,6 @@ proptest! {
             }
         }
     }
-}
-
-#[test]
-fn the_lattice_step_gives_401_points_on_the_natural_range() {
-    use crate::models::waves::{GRID_HIGH, GRID_LOW, GRID_START};
-    let h0 = (GRID_HIGH / GRID_LOW).ln() / (GRID_START - 1) as f64;
-    assert!((LATTICE_H0 - h0).abs() < 1e-17, "{LATTICE_H0} vs {h0}");
-    assert_eq!(LATTICE_HF * 16.0, LATTICE_H0);
 }
 
 #[test]

@@ -1,0 +1,282 @@
+//! The log-frequency lattice shared by the period columns of a scatter diagram
+//! (docs/models/lattice.md).
+//!
+//! A response integral ∫ f(ω) S(ω) dω over a column's [0.2 ω_p, 6 ω_p] is taken as
+//! ∫ f(e^u) S(e^u) e^u du in u = ln ω on one lattice of nodes u = j·h shared by every period
+//! column: composite Simpson over the coarse nodes inside the column's range, and over each of
+//! the two end pieces between the range's ends and the first and last of those nodes (each
+//! shorter than two coarse steps) the integral of the cubic through four neighbouring lattice
+//! nodes, interval by interval. The coarse step h₀ = ln 30 / 400 gives the 401 points
+//! of the natural range; the doubling test of docs/models/waves.md §3 halves the step down to
+//! h₀/16 (about 6 400 points), the end pieces' with it. The integrand's frequency part f
+//! depends on ω, not on the period, so each lattice node is evaluated once for every column;
+//! in u every spectrum has the same shape, shifted.
+
+use super::waves::{doubling, SeaState, GRID_LEVELS};
+use super::ModelError;
+
+/// The halvings of the lattice step are the doubling levels of docs/models/waves.md §3.
+const LATTICE_LEVELS: u32 = GRID_LEVELS;
+/// Finest lattice nodes per coarse step h₀ (h₀/2 … h₀/16 fine).
+const FINE_UNITS: i64 = 1 << (LATTICE_LEVELS + 1);
+/// The coarse lattice step in u = ln ω: ln 30 / 400 (401 points on [0.2, 6] ω_p).
+const LATTICE_H0: f64 = 0.008_502_993_454_155_389;
+/// The finest lattice step h₀ / 16.
+const LATTICE_HF: f64 = LATTICE_H0 / FINE_UNITS as f64;
+
+/// One period column on the lattice: its sea state, its range [u_lo, u_hi] in u = ln ω, the
+/// span [s0, e0] of the coarse lattice nodes inside it (multiples of h₀, e0 − s0 even) and
+/// ω S(ω) at the nodes of its first fine grid (step h₀/2). It does not depend on speed or
+/// heading, so it is built once per run.
+#[derive(Debug, Clone)]
+pub struct Column {
+    sea: SeaState,
+    u_lo: f64,
+    u_hi: f64,
+    s0: i64,
+    e0: i64,
+    js: Vec<f64>,
+}
+
+impl Column {
+    /// The lattice column of a sea state (Hs = 1 m for unit moments).
+    pub fn new(sea: SeaState) -> Self {
+        let (lo, hi) = sea.integration_range();
+        let (u_lo, u_hi) = (lo.ln(), hi.ln());
+        let s0 = (u_lo / LATTICE_H0).ceil() as i64;
+        let mut e0 = (u_hi / LATTICE_H0).floor() as i64;
+        if (e0 - s0) % 2 != 0 {
+            e0 -= 1;
+        }
+        let step = 1i64 << LATTICE_LEVELS;
+        let js = (0..=2 * (e0 - s0))
+            .map(|j| {
+                let omega = ((s0 * FINE_UNITS + j * step) as f64 * LATTICE_HF).exp();
+                omega * sea.density(omega)
+            })
+            .collect();
+        Self {
+            sea,
+            u_lo,
+            u_hi,
+            s0,
+            e0,
+            js,
+        }
+    }
+
+    /// The column's sea state.
+    pub fn sea(&self) -> &SeaState {
+        &self.sea
+    }
+
+    /// The lattice nodes (at `st` finest units apart, as multiples of that spacing) and the
+    /// weights (in u) of the two end pieces [u_lo, s0 h₀] and [e0 h₀, u_hi]: each interval
+    /// [i, i + 1] of the spacing h that a piece covers, wholly or in part, gets the integral
+    /// of the cubic through the nodes i − 1 … i + 2.
+    ///
+    /// # Formula
+    /// ```text
+    /// ∫_a^b of P−1 = −x(x−1)(x−2)/6, P0 = (x+1)(x−1)(x−2)/2, P1 = −(x+1)x(x−2)/2,
+    /// P2 = (x+1)x(x−1)/6, 0 ≤ a < b ≤ 1; a whole interval: h (−1, 13, 13, −1)/24
+    /// ```
+    fn end_weights(&self, st: i64) -> Vec<(i64, f64)> {
+        let h = st as f64 * LATTICE_HF;
+        // the antiderivatives of the four Lagrange polynomials
+        let f = |x: f64| {
+            let (x2, x3, x4) = (x * x, x * x * x, x * x * x * x);
+            [
+                -(x4 / 4.0 - x3 + x2) / 6.0,
+                (x4 / 4.0 - 2.0 * x3 / 3.0 - x2 / 2.0 + 2.0 * x) / 2.0,
+                -(x4 / 4.0 - x3 / 3.0 - x2) / 2.0,
+                (x4 / 4.0 - x2 / 2.0) / 6.0,
+            ]
+        };
+        let mut out = Vec::new();
+        let mut interval = |i: i64, a: f64, b: f64| {
+            let (fa, fb) = (f(a), f(b));
+            for k in 0..4 {
+                out.push((i - 1 + k as i64, h * (fb[k] - fa[k])));
+            }
+        };
+        // left: from u_lo up to node s0 h₀ (a multiple of every spacing)
+        let start = (self.u_lo / h).floor() as i64;
+        for i in start..self.s0 * FINE_UNITS / st {
+            let a = if i == start {
+                (self.u_lo / h - i as f64).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            interval(i, a, 1.0);
+        }
+        // right: from node e0 h₀ up to u_hi
+        let last = (self.u_hi / h).ceil() as i64;
+        for i in self.e0 * FINE_UNITS / st..last {
+            let b = if i == last - 1 {
+                (self.u_hi / h - i as f64).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
+            interval(i, 0.0, b);
+        }
+        out
+    }
+}
+
+/// Converged sums of every column from one evaluation of the frequency part per lattice node
+/// (docs/models/lattice.md).
+///
+/// `node(ω, out)` writes the `stride` terms of the integrand's frequency part at ω (no
+/// spectrum, no weight); `finish(column, sums)` turns a column's Simpson sums of
+/// ∫ terms · S dω into its result and the σ of every reported response, which the doubling
+/// test of docs/models/waves.md §3 compares between the coarse and the fine grid. Returns, per
+/// column, the result of the grid used, its Simpson point count and whether it converged.
+///
+/// # Errors
+/// Whatever `finish` returns.
+#[allow(clippy::type_complexity)]
+pub fn sweep_columns<T>(
+    columns: &[Column],
+    stride: usize,
+    mut node: impl FnMut(f64, &mut [f64]),
+    mut finish: impl FnMut(&Column, &[f64]) -> Result<(T, Vec<f64>), ModelError>,
+) -> Result<Vec<(T, usize, bool)>, ModelError> {
+    // the columns' nodes and those of their end pieces (less than two coarse steps beyond)
+    let kmin = (columns.iter().map(|g| g.s0).min().unwrap_or(0) - 3) * FINE_UNITS;
+    let kmax = (columns.iter().map(|g| g.e0).max().unwrap_or(0) + 4) * FINE_UNITS;
+    // the terms of every node evaluated so far, by lattice slot
+    let mut index = vec![u32::MAX; (kmax - kmin + 1).max(0) as usize];
+    let mut data: Vec<f64> = Vec::new();
+    let mut scratch = vec![0.0; stride];
+    let mut out = Vec::with_capacity(columns.len());
+    for g in columns {
+        // The four group sums of the last level evaluated. Halving the step keeps every
+        // node: the ends stay ends, the old odd nodes become the new j ≡ 2 (mod 4), the
+        // old even nodes all become j ≡ 0 (mod 4); only the new odd nodes are added.
+        let mut groups = vec![0.0; 4 * stride];
+        let mut last: Option<u32> = None;
+        let result = doubling(|level| {
+            // Fine grid: step 2^(LEVELS − level) finest units over [s0, e0]·FINE_UNITS.
+            let step = 1i64 << (LATTICE_LEVELS - level);
+            let m = (g.e0 - g.s0) * FINE_UNITS / step; // fine intervals (even)
+            let hfine = LATTICE_HF * step as f64;
+            // Each node is added once, to one of four groups: the two ends, the odd
+            // nodes, and the interior even nodes with j ≡ 0 or 2 (mod 4). Then
+            // fine = h/3 (B + 4 S1 + 2 (S0 + S2)) and coarse = 2h/3 (B + 4 S2 + 2 S0).
+            let incremental = level > 0 && last == Some(level - 1);
+            let (first, every) = if incremental {
+                let (_ends, rest) = groups.split_at_mut(stride);
+                let (s1, rest) = rest.split_at_mut(stride);
+                let (s0, s2) = rest.split_at_mut(stride);
+                for ((a, c), o) in s0.iter_mut().zip(s2.iter_mut()).zip(s1.iter_mut()) {
+                    *a += *c;
+                    *c = *o;
+                    *o = 0.0;
+                }
+                (1, 2)
+            } else {
+                groups.iter_mut().for_each(|x| *x = 0.0);
+                (0, 1)
+            };
+            last = Some(level);
+            // node j of this grid sits at lattice slot base + j·step
+            let base = (g.s0 * FINE_UNITS - kmin) as usize;
+            let (m, step) = (m as usize, step as usize);
+            let mut j = first;
+            while j <= m {
+                let slot = base + j * step;
+                let omega = || ((slot as i64 + kmin) as f64 * LATTICE_HF).exp();
+                if index[slot] == u32::MAX {
+                    node(omega(), &mut scratch);
+                    index[slot] = (data.len() / stride) as u32;
+                    data.extend_from_slice(&scratch);
+                }
+                let at = index[slot] as usize * stride;
+                let js = if level == 0 {
+                    g.js[j]
+                } else {
+                    let w = omega();
+                    w * g.sea.density(w)
+                };
+                let group = if j == 0 || j == m {
+                    0
+                } else if j & 1 == 1 {
+                    1
+                } else if j & 3 == 0 {
+                    2
+                } else {
+                    3
+                };
+                axpy(
+                    &mut groups[group * stride..(group + 1) * stride],
+                    js,
+                    &data[at..at + stride],
+                );
+                j += every;
+            }
+            let combine = |w: [f64; 4]| -> Vec<f64> {
+                (0..stride)
+                    .map(|i| (0..4).map(|q| w[q] * groups[q * stride + i]).sum())
+                    .collect()
+            };
+            let mut f = combine([
+                hfine / 3.0,
+                4.0 * hfine / 3.0,
+                2.0 * hfine / 3.0,
+                2.0 * hfine / 3.0,
+            ]);
+            let mut c = combine([2.0 * hfine / 3.0, 0.0, 4.0 * hfine / 3.0, 8.0 * hfine / 3.0]);
+            // The end pieces on the lattice nodes at the fine and the coarse spacing (shared
+            // with the other columns, evaluated once).
+            let mut points = m / 2 + 1;
+            for (sums, st, coarse) in [(&mut f, step, false), (&mut c, 2 * step, true)] {
+                let weights = g.end_weights(st as i64);
+                if coarse {
+                    // one point more per interval of the end pieces
+                    points += weights.len() / 4;
+                }
+                for (n, w) in weights {
+                    let slot = (n * st as i64 - kmin) as usize;
+                    let omega = ((slot as i64 + kmin) as f64 * LATTICE_HF).exp();
+                    if index[slot] == u32::MAX {
+                        node(omega, &mut scratch);
+                        index[slot] = (data.len() / stride) as u32;
+                        data.extend_from_slice(&scratch);
+                    }
+                    let at = index[slot] as usize * stride;
+                    axpy(
+                        sums,
+                        w * omega * g.sea.density(omega),
+                        &data[at..at + stride],
+                    );
+                }
+            }
+            Ok((finish(g, &c)?, finish(g, &f)?, points))
+        })?;
+        out.push(result);
+    }
+    Ok(out)
+}
+
+/// y += a·x. A function of its own so that the two slices are known not to overlap and the
+/// loop is vectorised (measured: docs/PERFORMANCE.md).
+#[inline]
+pub(crate) fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
+    let n = y.len().min(x.len());
+    let (y, x) = (&mut y[..n], &x[..n]);
+    let mut ys = y.chunks_exact_mut(4);
+    let mut xs = x.chunks_exact(4);
+    for (q, t) in (&mut ys).zip(&mut xs) {
+        q[0] += a * t[0];
+        q[1] += a * t[1];
+        q[2] += a * t[2];
+        q[3] += a * t[3];
+    }
+    for (q, t) in ys.into_remainder().iter_mut().zip(xs.remainder()) {
+        *q += a * t;
+    }
+}
+
+#[cfg(test)]
+#[path = "tests/lattice.rs"]
+mod tests;

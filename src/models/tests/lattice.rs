@@ -1,0 +1,55 @@
+use super::*;
+use crate::models::waves::{SpectrumShape, GRID_HIGH, GRID_LOW, GRID_START};
+use statrs::function::erf::erf;
+
+#[test]
+fn the_lattice_step_gives_401_points_on_the_natural_range() {
+    let h0 = (GRID_HIGH / GRID_LOW).ln() / (GRID_START - 1) as f64;
+    assert!((LATTICE_H0 - h0).abs() < 1e-17, "{LATTICE_H0} vs {h0}");
+    assert_eq!(LATTICE_HF * 16.0, LATTICE_H0);
+}
+
+/// m0 and m2 of a Pierson–Moskowitz spectrum (Hs = 1) over exactly [0.2 ω_p, 6 ω_p], in
+/// closed form: with S = (5/16) ω_p⁴ ω⁻⁵ e^{−c ω⁻⁴}, c = 1.25 ω_p⁴,
+/// m0 = (1/16) [e^{−c b⁻⁴} − e^{−c a⁻⁴}],
+/// m2 = (5/16) ω_p⁴ √π/(4√c) [erf(√c a⁻²) − erf(√c b⁻²)].
+fn pm_truncated(wp: f64) -> (f64, f64) {
+    let (a, b) = (GRID_LOW * wp, GRID_HIGH * wp);
+    let c = 1.25 * wp.powi(4);
+    let m0 = ((-c / b.powi(4)).exp() - (-c / a.powi(4)).exp()) / 16.0;
+    let m2 = 5.0 / 16.0 * wp.powi(4) * std::f64::consts::PI.sqrt() / (4.0 * c.sqrt())
+        * (erf(c.sqrt() / (a * a)) - erf(c.sqrt() / (b * b)));
+    (m0, m2)
+}
+
+#[test]
+fn the_columns_integrate_over_exactly_the_model_range() {
+    // Each column's sums are ∫ f S dω over exactly [0.2 ω_p, 6 ω_p] with its end pieces (a
+    // lattice widened or narrowed to the nodes would miss by about 1e-6 of m0 here), for
+    // periods whose range ends fall anywhere between the lattice nodes.
+    let shape = SpectrumShape::new(1.0).unwrap();
+    let columns: Vec<Column> = [3.7, 6.25, 9.5, 14.1, 19.0]
+        .iter()
+        .map(|tz| Column::new(SeaState::from_tz(1.0, *tz, shape).unwrap()))
+        .collect();
+    let mut nodes = 0;
+    let out = sweep_columns(
+        &columns,
+        2,
+        |w, t| {
+            nodes += 1;
+            t[0] = 1.0;
+            t[1] = w * w;
+        },
+        |_, s| Ok(([s[0], s[1]], vec![s[0].sqrt(), s[1].sqrt()])),
+    )
+    .unwrap();
+    for (g, (m, n, ok)) in columns.iter().zip(&out) {
+        let (m0, m2) = pm_truncated(g.sea().omega_p());
+        assert!((m[0] / m0 - 1.0).abs() < 1e-9, "m0 {} vs {m0}", m[0]);
+        assert!((m[1] / m2 - 1.0).abs() < 1e-9, "m2 {} vs {m2}", m[1]);
+        assert!(*ok && *n >= 401 && *n <= 405, "{n}");
+    }
+    // the lattice nodes are shared: far fewer evaluations than 801 per column
+    assert!(nodes < 2 * 801, "{nodes} evaluations");
+}
