@@ -6,10 +6,11 @@
 //! cross-spectral moments of heave, pitch and roll for Hs = 1 m; every location's variance is a
 //! quadratic form of them, and every Hs row scales the RMS by Hs.
 
-use super::cfe::{Condition, PartsSweep, Rao, RaoParts, Ship};
+use super::cfe::{Condition, Rao, RaoParts, Ship};
+use super::lattice::{sweep_columns, Column};
 use super::short_term::Spreading;
-use super::waves::{doubling, peak, Grid, SeaState, SpectrumShape, GRID_START};
-use super::{ModelError, Quantity, G};
+use super::waves::{peak, SeaState, SpectrumShape};
+use super::{ModelError, G};
 use nalgebra::{Matrix3, Vector3};
 
 /// Which acceleration a location is judged on.
@@ -116,27 +117,6 @@ impl Unit {
 /// Unit moments of both modes, the Simpson count used and whether it converged.
 type Swept = ([Unit; 2], usize, bool);
 
-/// One Tz column's unit-Hs sea state with the grids of the first doubling level (fine and
-/// coarse) and the spectrum on the fine grid: the same for every heading, so computed once.
-struct Column {
-    sea: SeaState,
-    first: (Grid, Grid, Vec<f64>),
-}
-
-impl Column {
-    fn new(tz: f64, shape: SpectrumShape) -> Result<Self, ModelError> {
-        let sea = SeaState::from_tz(1.0, tz, shape)?;
-        let (lo, hi) = sea.integration_range();
-        let fine = Grid::simpson(lo, hi, 2 * GRID_START - 1)?;
-        let coarse = Grid::simpson(lo, hi, GRID_START)?;
-        let density = fine.omega.iter().map(|w| sea.density(*w)).collect();
-        Ok(Self {
-            sea,
-            first: (fine, coarse, density),
-        })
-    }
-}
-
 /// The largest unit-Hs RMS accelerations over the vertical and horizontal locations, m/s².
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Governing {
@@ -231,15 +211,15 @@ impl AvailabilityCase {
         }
     }
 
-    /// The integrand of both modes at one frequency, all spreading directions combined, before
-    /// the Simpson weight: 6 cross-spectral terms ω_e⁴ Re(h_i h_j*) S and ω_e^{2n} |H|² S of
-    /// pitch and roll. The directions are added as the centre and then the pairs (−θ, +θ), each
+    /// The frequency part of the integrand of both modes at one frequency (before the spectrum
+    /// and the Simpson weight), all spreading directions combined with their weights: 6
+    /// cross-spectral terms ω_e⁴ Re(h_i h_j*) and ω_e^{2n} |H|² of pitch and roll. The directions are added as the centre and then the pairs (−θ, +θ), each
     /// pair summed first, so that μ and 360° − μ stay bit-identical.
-    fn integrand(&self, dirs: &[(RaoParts, f64)], density: f64) -> [[f64; 12]; 2] {
+    fn integrand(&self, dirs: &[(RaoParts, f64)]) -> [[f64; 12]; 2] {
         let mut out = [[0.0; 12]; 2];
         for (m, c) in out.iter_mut().enumerate() {
             let term = |(parts, dw): &(RaoParts, f64)| -> [f64; 12] {
-                let s = dw * density;
+                let s = *dw;
                 let we2 = parts.omega_e * parts.omega_e;
                 let r = parts.assemble(&self.ship, self.modes[m].roll_added, self.modes[m].pitch);
                 let s4 = s * we2 * we2;
@@ -272,16 +252,6 @@ impl AvailabilityCase {
         out
     }
 
-    /// Adds one integration point's integrands `t` of both modes with weight `w` to `sums`.
-    #[inline]
-    fn accumulate(sums: &mut [[f64; 12]; 2], w: f64, t: &[[f64; 12]; 2]) {
-        for m in 0..2 {
-            for q in 0..12 {
-                sums[m][q] += w * t[m][q];
-            }
-        }
-    }
-
     /// The unit moments of both modes from their Simpson sums.
     fn units(sums: [[f64; 12]; 2]) -> [Unit; 2] {
         sums.map(|c| {
@@ -297,10 +267,11 @@ impl AvailabilityCase {
         })
     }
 
-    /// One converged sweep for a heading and Tz column: RAO parts are evaluated once on the
-    /// fine grid of each doubling step and serve both the coarse and the fine Simpson sums and
-    /// both stabilisation modes (docs/models/waves.md §3).
-    fn sweep(&self, heading: f64, column: &Column) -> Result<Swept, ModelError> {
+    /// Converged sweeps of every Tz column at one heading on the shared log-frequency
+    /// lattice (docs/models/lattice.md): the RAO parts of every direction are evaluated once
+    /// per lattice node and serve every Tz column, both stabilisation modes and the coarse and
+    /// the fine Simpson sums.
+    fn sweeps(&self, heading: f64, columns: &[Column]) -> Result<Vec<Swept>, ModelError> {
         let directions: Vec<(Condition, f64)> = self
             .spreading
             .directions()
@@ -308,50 +279,30 @@ impl AvailabilityCase {
             .map(|(off, w)| Condition::new(self.speed_kn, heading + off).map(|c| (c, w)))
             .collect::<Result<_, _>>()?;
         let mut dirs: Vec<(RaoParts, f64)> = Vec::with_capacity(directions.len());
-        let (lo, hi) = column.sea.integration_range();
-        // the doubling test of docs/models/waves.md §3 (as `waves::converge`), the first
-        // level's grids and spectrum the column's, shared by every heading
-        doubling(|level| {
-            let n = (GRID_START - 1) * (1 << level) + 1;
-            let later;
-            let (fine, coarse, density) = if level == 0 {
-                let (f, c, d) = &column.first;
-                (f, c, Some(d))
-            } else {
-                later = (Grid::simpson(lo, hi, 2 * n - 1)?, Grid::simpson(lo, hi, n)?);
-                (&later.0, &later.1, None)
-            };
-            // the Simpson sums of the fine grid and of the coarse one (its even points),
-            // accumulated point by point in ascending order
-            let (mut sf, mut sc) = ([[0.0; 12]; 2], [[0.0; 12]; 2]);
-            // the RAO parts of every direction along the uniform fine grid, the Smith factor
-            // and the phases by recurrence (docs/CONVENTIONS.md)
-            let mut along: Vec<(PartsSweep<'_>, f64)> = directions
-                .iter()
-                .map(|(c, dw)| (self.ship.parts_sweep(c, fine.lo, fine.h, fine.len()), *dw))
-                .collect();
-            for (i, (w, wf)) in fine.omega.iter().zip(&fine.weight).enumerate() {
+        sweep_columns(
+            columns,
+            24,
+            |omega, out| {
                 dirs.clear();
-                for (sweep, dw) in &mut along {
-                    let parts = sweep.next().ok_or_else(|| {
-                        ModelError::new(Quantity::Sweep, "a direction's sweep ended early")
-                    })?;
-                    dirs.push((parts, *dw));
-                }
-                let s = density.map_or_else(|| column.sea.density(*w), |d| d[i]);
-                let t = self.integrand(&dirs, s);
-                Self::accumulate(&mut sf, *wf, &t);
-                if i % 2 == 0 {
-                    Self::accumulate(&mut sc, coarse.weight[i / 2], &t);
-                }
-            }
-            let (uc, uf) = (Self::units(sc), Self::units(sf));
-            let sig = |u: &[Unit; 2]| -> Vec<f64> {
-                u.iter().flat_map(|m| self.location_sigmas(m)).collect()
-            };
-            let (sc, sf) = (sig(&uc), sig(&uf));
-            Ok(((uc, sc), (uf, sf), n))
-        })
+                dirs.extend(
+                    directions
+                        .iter()
+                        .map(|(c, dw)| (self.ship.rao_parts(c, omega), *dw)),
+                );
+                // the spectrum comes with the lattice's weights
+                let t = self.integrand(&dirs);
+                out[..12].copy_from_slice(&t[0]);
+                out[12..].copy_from_slice(&t[1]);
+            },
+            |_, flat| {
+                let mut sums = [[0.0; 12]; 2];
+                sums[0].copy_from_slice(&flat[..12]);
+                sums[1].copy_from_slice(&flat[12..24]);
+                let units = Self::units(sums);
+                let sigmas = units.iter().flat_map(|u| self.location_sigmas(u)).collect();
+                Ok((units, sigmas))
+            },
+        )
     }
 
     /// True when every location has its mirror (x, −y, z) of the same kind in the list.
@@ -373,18 +324,15 @@ impl AvailabilityCase {
     ) -> Result<(Vec<Vec<[Governing; 2]>>, (usize, bool)), ModelError> {
         use rayon::prelude::*;
         let nt = self.scatter.tz.len();
-        let tasks: Vec<(usize, usize)> = (0..headings.len())
-            .flat_map(|i| (0..nt).map(move |j| (i, j)))
-            .collect();
         let columns: Vec<Column> = self
             .scatter
             .tz
-            .par_iter()
-            .map(|tz| Column::new(*tz, self.shape))
+            .iter()
+            .map(|tz| SeaState::from_tz(1.0, *tz, self.shape).map(Column::new))
             .collect::<Result<_, _>>()?;
-        let results: Vec<Result<Swept, ModelError>> = tasks
+        let results: Vec<Result<Vec<Swept>, ModelError>> = headings
             .par_iter()
-            .map(|(i, j)| self.sweep(headings[*i], &columns[*j]))
+            .map(|h| self.sweeps(*h, &columns))
             .collect();
         let zero = Governing {
             vertical: 0.0,
@@ -392,10 +340,11 @@ impl AvailabilityCase {
         };
         let mut gov = vec![vec![[zero; 2]; nt]; headings.len()];
         let mut grid = (0usize, true);
-        for ((i, j), r) in tasks.iter().zip(results) {
-            let (units, n, ok) = r?;
-            grid = (grid.0.max(n), grid.1 && ok);
-            gov[*i][*j] = [self.governing(&units[0]), self.governing(&units[1])];
+        for (i, r) in results.into_iter().enumerate() {
+            for (j, (units, n, ok)) in r?.into_iter().enumerate() {
+                grid = (grid.0.max(n), grid.1 && ok);
+                gov[i][j] = [self.governing(&units[0]), self.governing(&units[1])];
+            }
         }
         Ok((gov, grid))
     }
