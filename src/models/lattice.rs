@@ -258,10 +258,29 @@ pub fn sweep_columns<T>(
     Ok(out)
 }
 
-/// y += a·x. A function of its own so that the two slices are known not to overlap and the
-/// loop is vectorised (measured: docs/PERFORMANCE.md).
+/// y += a·x, compiled for AVX where the CPU has it (runtime detection, cached by the standard
+/// library): without FMA the arithmetic, and so every result, is that of the portable loop.
 #[inline]
 pub(crate) fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU was found to support AVX.
+        return unsafe { axpy_avx(y, a, x) };
+    }
+    axpy_portable(y, a, x)
+}
+
+/// [`axpy`] for AVX (four lanes per instruction).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn axpy_avx(y: &mut [f64], a: f64, x: &[f64]) {
+    axpy_portable(y, a, x)
+}
+
+/// y += a·x. A function of its own so that the two slices are known not to overlap and the
+/// loop is vectorised (measured: docs/PERFORMANCE.md).
+#[inline(always)]
+fn axpy_portable(y: &mut [f64], a: f64, x: &[f64]) {
     let n = y.len().min(x.len());
     let (y, x) = (&mut y[..n], &x[..n]);
     let mut ys = y.chunks_exact_mut(4);

@@ -53,3 +53,21 @@ fn the_columns_integrate_over_exactly_the_model_range() {
     // the lattice nodes are shared: far fewer evaluations than 801 per column
     assert!(nodes < 2 * 801, "{nodes} evaluations");
 }
+
+#[test]
+fn the_dispatched_axpy_equals_the_portable_loop_bit_for_bit() {
+    // the AVX build of the loop must not fuse the multiply and the add (results must not
+    // depend on the CPU); lengths around the 4-lane blocks and values of mixed magnitude
+    let mut rng = crate::models::SplitMix64(7);
+    for n in [0, 1, 3, 4, 5, 24, 41, 67] {
+        let x: Vec<f64> = (0..n).map(|_| (rng.uniform() - 0.5) * 1e3).collect();
+        let y0: Vec<f64> = (0..n).map(|_| (rng.uniform() - 0.5) * 1e-3).collect();
+        let a = 0.1 + rng.uniform();
+        let (mut y1, mut y2) = (y0.clone(), y0.clone());
+        axpy(&mut y1, a, &x);
+        axpy_portable(&mut y2, a, &x);
+        let exact: Vec<f64> = y0.iter().zip(&x).map(|(y, x)| y + a * x).collect();
+        assert_eq!(y1, y2);
+        assert_eq!(y1, exact);
+    }
+}
