@@ -684,13 +684,10 @@ impl OperabilityCase {
     /// Converged unit moments of every period column at one speed and heading
     /// (docs/models/waves.md §3), sharing the RAO evaluations between the columns.
     ///
-    /// The integrals ∫ f dω are taken as ∫ f(e^u) e^u du by composite Simpson in u = ln ω on
-    /// one lattice of nodes u = j·h shared by every column: each column's range
-    /// [0.2 ω_p, 6 ω_p] is widened to the nearest coarse nodes (less than one coarse step,
-    /// about 0.9 % in ω), the coarse step h₀ = ln 30 / 400 gives the 401 points of the
-    /// natural range, and the doubling test of docs/models/waves.md §3 halves the step down to
-    /// h₀/16 (about 6 400 points). RAOs depend on ω, not on the period, so each lattice node
-    /// is evaluated once for all columns; in u every spectrum has the same shape, shifted.
+    /// The integrals are taken in u = ln ω on the log-frequency lattice shared by every
+    /// column, each over exactly its own [0.2 ω_p, 6 ω_p] ([`sweep_columns`],
+    /// docs/models/lattice.md): RAOs depend on ω, not on the period, so each lattice node is
+    /// evaluated once for all columns.
     /// Returns, per column, the unit moments, the Simpson count used and whether it
     /// converged, and the external table coverage.
     ///
