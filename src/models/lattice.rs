@@ -146,7 +146,9 @@ pub fn sweep_columns<T>(
     let kmax = (columns.iter().map(|g| g.e0).max().unwrap_or(0) + 4) * FINE_UNITS;
     // the terms of every node evaluated so far, by lattice slot
     let mut index = vec![u32::MAX; (kmax - kmin + 1).max(0) as usize];
-    let mut data: Vec<f64> = Vec::new();
+    // room for every node of the first level (spacing 2^LATTICE_LEVELS finest units)
+    let mut data: Vec<f64> =
+        Vec::with_capacity(((kmax - kmin) / (1 << LATTICE_LEVELS) + 1).max(0) as usize * stride);
     let mut scratch = vec![0.0; stride];
     let mut out = Vec::with_capacity(columns.len());
     for g in columns {
