@@ -647,7 +647,7 @@ fn checks(c: &Criterion, by_criterion: [f64; 2]) -> Vec<Check> {
 fn sweep_notes(case: &AvailabilityCase, a: &Computed, notes: &mut Notes) {
     let sc = &case.scatter;
     notes.log.push(format!(
-        "{} RAO sweeps ({} headings{} × {} Tz columns), largest Simpson grid {} points{}",
+        "{} RAO sweeps ({} headings{} × {} Tz columns), largest Simpson grid {} points{}; one shared log-frequency lattice per heading",
         a.sweeps,
         case.incidence.len(),
         if case.mirror_symmetric() {
