@@ -280,20 +280,11 @@ fn axpy_avx(y: &mut [f64], a: f64, x: &[f64]) {
 }
 
 /// y += a·x. A function of its own so that the two slices are known not to overlap and the
-/// loop is vectorised (measured: docs/PERFORMANCE.md).
+/// loop is vectorised; the plain zipped loop vectorises better than one in blocks of four
+/// (measured: docs/PERFORMANCE.md).
 #[inline(always)]
 fn axpy_portable(y: &mut [f64], a: f64, x: &[f64]) {
-    let n = y.len().min(x.len());
-    let (y, x) = (&mut y[..n], &x[..n]);
-    let mut ys = y.chunks_exact_mut(4);
-    let mut xs = x.chunks_exact(4);
-    for (q, t) in (&mut ys).zip(&mut xs) {
-        q[0] += a * t[0];
-        q[1] += a * t[1];
-        q[2] += a * t[2];
-        q[3] += a * t[3];
-    }
-    for (q, t) in ys.into_remainder().iter_mut().zip(xs.remainder()) {
+    for (q, t) in y.iter_mut().zip(x) {
         *q += a * t;
     }
 }
