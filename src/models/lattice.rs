@@ -138,6 +138,23 @@ impl Column {
 pub fn sweep_columns<T>(
     columns: &[Column],
     stride: usize,
+    node: impl FnMut(f64, &mut [f64]),
+    finish: impl FnMut(&Column, &[f64]) -> Result<(T, Vec<f64>), ModelError>,
+) -> Result<Vec<(T, usize, bool)>, ModelError> {
+    #[cfg(target_arch = "x86_64")]
+    let avx = std::arch::is_x86_feature_detected!("avx");
+    #[cfg(not(target_arch = "x86_64"))]
+    let avx = false;
+    sweep_columns_on(avx, columns, stride, node, finish)
+}
+
+/// [`sweep_columns`] with the accumulation compiled for AVX (`avx`, only where the CPU has
+/// it) or not: the same results to the last bit either way.
+#[allow(clippy::type_complexity)]
+fn sweep_columns_on<T>(
+    avx: bool,
+    columns: &[Column],
+    stride: usize,
     mut node: impl FnMut(f64, &mut [f64]),
     mut finish: impl FnMut(&Column, &[f64]) -> Result<(T, Vec<f64>), ModelError>,
 ) -> Result<Vec<(T, usize, bool)>, ModelError> {
@@ -184,37 +201,51 @@ pub fn sweep_columns<T>(
             // node j of this grid sits at lattice slot base + j·step
             let base = (g.s0 * FINE_UNITS - kmin) as usize;
             let (m, step) = (m as usize, step as usize);
-            let mut j = first;
-            while j <= m {
-                let slot = base + j * step;
-                let omega = || ((slot as i64 + kmin) as f64 * LATTICE_HF).exp();
-                if index[slot] == u32::MAX {
-                    node(omega(), &mut scratch);
-                    index[slot] = (data.len() / stride) as u32;
-                    data.extend_from_slice(&scratch);
-                }
-                let at = index[slot] as usize * stride;
-                let js = if level == 0 {
-                    g.js[j]
-                } else {
-                    let w = omega();
-                    w * g.sea.density(w)
+            let uses = Uses {
+                base,
+                step,
+                m,
+                first,
+                every,
+                kmin,
+                stride,
+                js: (level == 0).then_some(g.js.as_slice()),
+                sea: &g.sea,
+            };
+            #[cfg(target_arch = "x86_64")]
+            if avx && std::arch::is_x86_feature_detected!("avx") {
+                // SAFETY: the CPU was found to support AVX.
+                unsafe {
+                    add_uses_avx(
+                        &uses,
+                        &mut index,
+                        &mut data,
+                        &mut scratch,
+                        &mut groups,
+                        &mut node,
+                    )
                 };
-                let group = if j == 0 || j == m {
-                    0
-                } else if j & 1 == 1 {
-                    1
-                } else if j & 3 == 0 {
-                    2
-                } else {
-                    3
-                };
-                axpy(
-                    &mut groups[group * stride..(group + 1) * stride],
-                    js,
-                    &data[at..at + stride],
+            } else {
+                add_uses(
+                    &uses,
+                    &mut index,
+                    &mut data,
+                    &mut scratch,
+                    &mut groups,
+                    &mut node,
                 );
-                j += every;
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            {
+                let _ = avx;
+                add_uses(
+                    &uses,
+                    &mut index,
+                    &mut data,
+                    &mut scratch,
+                    &mut groups,
+                    &mut node,
+                );
             }
             let combine = |w: [f64; 4]| -> Vec<f64> {
                 (0..stride)
@@ -258,6 +289,82 @@ pub fn sweep_columns<T>(
         out.push(result);
     }
     Ok(out)
+}
+
+/// One level's nodes of a column's main span: node j at lattice slot base + j·step, for
+/// j = first, first + every, … ≤ m, with ω S(ω) from `js` (the first level) or computed.
+struct Uses<'a> {
+    base: usize,
+    step: usize,
+    m: usize,
+    first: usize,
+    every: usize,
+    kmin: i64,
+    stride: usize,
+    js: Option<&'a [f64]>,
+    sea: &'a SeaState,
+}
+
+/// Adds every node of `u` to its Simpson group (the two ends, the odd nodes, the interior
+/// even nodes j ≡ 0 and j ≡ 2 mod 4), evaluating the nodes not yet in `data`.
+#[inline(always)]
+fn add_uses(
+    u: &Uses<'_>,
+    index: &mut [u32],
+    data: &mut Vec<f64>,
+    scratch: &mut [f64],
+    groups: &mut [f64],
+    node: &mut impl FnMut(f64, &mut [f64]),
+) {
+    let stride = u.stride;
+    let mut j = u.first;
+    while j <= u.m {
+        let slot = u.base + j * u.step;
+        let omega = || ((slot as i64 + u.kmin) as f64 * LATTICE_HF).exp();
+        if index[slot] == u32::MAX {
+            node(omega(), scratch);
+            index[slot] = (data.len() / stride) as u32;
+            data.extend_from_slice(scratch);
+        }
+        let at = index[slot] as usize * stride;
+        let js = match u.js {
+            Some(js) => js[j],
+            None => {
+                let w = omega();
+                w * u.sea.density(w)
+            }
+        };
+        let group = if j == 0 || j == u.m {
+            0
+        } else if j & 1 == 1 {
+            1
+        } else if j & 3 == 0 {
+            2
+        } else {
+            3
+        };
+        axpy_portable(
+            &mut groups[group * stride..(group + 1) * stride],
+            js,
+            &data[at..at + stride],
+        );
+        j += u.every;
+    }
+}
+
+/// [`add_uses`] compiled for AVX (the axpy four lanes per instruction; without FMA the same
+/// arithmetic).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn add_uses_avx(
+    u: &Uses<'_>,
+    index: &mut [u32],
+    data: &mut Vec<f64>,
+    scratch: &mut [f64],
+    groups: &mut [f64],
+    node: &mut impl FnMut(f64, &mut [f64]),
+) {
+    add_uses(u, index, data, scratch, groups, node)
 }
 
 /// y += a·x, compiled for AVX where the CPU has it (runtime detection, cached by the standard

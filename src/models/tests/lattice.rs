@@ -71,3 +71,29 @@ fn the_dispatched_axpy_equals_the_portable_loop_bit_for_bit() {
         assert_eq!(y1, exact);
     }
 }
+
+#[test]
+fn the_avx_sweep_equals_the_portable_sweep_bit_for_bit() {
+    // the accumulation compiled for AVX (with the node function inlined into it) must give
+    // the portable build's sums to the last bit; a node with transcendental functions and
+    // products, 13 terms (not a multiple of the four lanes), columns that refine
+    let shape = SpectrumShape::new(3.3).unwrap();
+    let columns: Vec<Column> = [2.5, 4.0, 7.5, 12.0]
+        .iter()
+        .map(|tz| Column::new(SeaState::from_tz(1.0, *tz, shape).unwrap()))
+        .collect();
+    let node = |w: f64, t: &mut [f64]| {
+        for (i, x) in t.iter_mut().enumerate() {
+            let k = 1.0 + i as f64;
+            *x = (k * w).sin().powi(2) * (-0.3 * k * w).exp() + w.powi(i as i32 % 5) / k;
+        }
+    };
+    let finish =
+        |_: &Column, s: &[f64]| Ok((s.to_vec(), s.iter().map(|x| x.abs().sqrt()).collect()));
+    let a = sweep_columns_on(true, &columns, 13, node, finish).unwrap();
+    let b = sweep_columns_on(false, &columns, 13, node, finish).unwrap();
+    assert_eq!(a, b);
+    assert!(a
+        .iter()
+        .all(|(s, _, _)| s.iter().all(|x| x.is_finite() && *x != 0.0)));
+}
