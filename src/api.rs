@@ -225,6 +225,40 @@ impl Document {
         };
         success_json(self.kind, &self.input, sha256, &self.output)
     }
+    /// [`Document::json`] serialised as indented JSON text, the same bytes as
+    /// `serde_json::to_vec_pretty(&doc.json())`, with the tables (most of a large document)
+    /// written straight from the results instead of through a JSON tree.
+    ///
+    /// # Errors
+    /// The document cannot be serialised.
+    ///
+    /// # Examples
+    /// ```
+    /// use seakeep::api::{self, Input};
+    /// let doc = api::run(&Input::json(api::template("short-term").unwrap())).unwrap();
+    /// assert_eq!(doc.json_pretty().unwrap(), serde_json::to_vec_pretty(&doc.json()).unwrap());
+    /// ```
+    pub fn json_pretty(&self) -> Result<Vec<u8>, serde_json::Error> {
+        let sha256 = if self.from_file {
+            input_sha256(&self.input)
+        } else {
+            J::Null
+        };
+        let tables = &self.output.tables;
+        let unique = tables
+            .iter()
+            .enumerate()
+            .all(|(i, t)| tables[..i].iter().all(|u| u.name != t.name));
+        if !unique {
+            // the tree keeps the last table of a name where the first stood
+            return serde_json::to_vec_pretty(&self.json());
+        }
+        let head = success_head(self.kind, &self.input, sha256, &self.output);
+        serde_json::to_vec_pretty(&Streamed {
+            head: &head,
+            tables: &self.output.tables,
+        })
+    }
     /// The result workbook as `.xlsx` bytes.
     ///
     /// # Errors
@@ -421,14 +455,7 @@ fn scalar_json(v: Option<Scalar>) -> J {
 
 /// The JSON document of a successful run (docs/CONTRACT.md §3).
 fn success_json(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J {
-    let mut results = Map::new();
-    for e in &r.results {
-        let v = match (e.format == Fmt::Count, e.value) {
-            (true, Some(Scalar::Number(x))) if x.fract() == 0.0 => json!(x as i64),
-            _ => scalar_json(e.value),
-        };
-        results.insert(e.key.clone(), v);
-    }
+    let mut doc = success_head(kind, input, sha256, r);
     let mut tables = Map::new();
     for t in &r.tables {
         let rows: Vec<J> = t
@@ -440,6 +467,108 @@ fn success_json(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J
             t.name.to_string(),
             json!({ "columns": t.columns, "rows": rows }),
         );
+    }
+    // the key is in place already (insertion order is kept): only its value changes
+    doc["tables"] = J::Object(tables);
+    doc
+}
+
+/// A success document with its tables as in [`success_json`], serialised without building
+/// their JSON tree.
+struct Streamed<'a> {
+    /// The document, its `tables` a placeholder.
+    head: &'a J,
+    tables: &'a [kinds::types::Table],
+}
+
+impl serde::Serialize for Streamed<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let J::Object(fields) = self.head else {
+            return self.head.serialize(s);
+        };
+        let mut m = s.serialize_map(Some(fields.len()))?;
+        for (k, v) in fields {
+            if k == "tables" {
+                m.serialize_entry(k, &TablesOut(self.tables))?;
+            } else {
+                m.serialize_entry(k, v)?;
+            }
+        }
+        m.end()
+    }
+}
+
+/// The `tables` object: name → { columns, rows }.
+struct TablesOut<'a>(&'a [kinds::types::Table]);
+
+impl serde::Serialize for TablesOut<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(self.0.len()))?;
+        for t in self.0 {
+            m.serialize_entry(&t.name, &TableOut(t))?;
+        }
+        m.end()
+    }
+}
+
+/// One table: its columns and rows of cells.
+struct TableOut<'a>(&'a kinds::types::Table);
+
+impl serde::Serialize for TableOut<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(2))?;
+        m.serialize_entry("columns", &self.0.columns)?;
+        m.serialize_entry("rows", &RowsOut(&self.0.rows))?;
+        m.end()
+    }
+}
+
+/// Rows of cells, each as [`crate::input_json::cell`] writes it.
+struct RowsOut<'a>(&'a [Vec<TCell>]);
+
+impl serde::Serialize for RowsOut<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeSeq;
+        let mut rows = s.serialize_seq(Some(self.0.len()))?;
+        for r in self.0 {
+            rows.serialize_element(&CellsOut(r))?;
+        }
+        rows.end()
+    }
+}
+
+/// One row.
+struct CellsOut<'a>(&'a [TCell]);
+
+impl serde::Serialize for CellsOut<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeSeq;
+        let mut row = s.serialize_seq(Some(self.0.len()))?;
+        for c in self.0 {
+            match c {
+                // as `json!(x)`: a non-finite number is null
+                TCell::Number(x) if x.is_finite() => row.serialize_element(x)?,
+                TCell::Number(_) | TCell::Blank => row.serialize_element(&())?,
+                TCell::Text(t) => row.serialize_element(t)?,
+                TCell::Bool(b) => row.serialize_element(b)?,
+            }
+        }
+        row.end()
+    }
+}
+
+/// The success document with `tables` a placeholder (null), in the document's key order.
+fn success_head(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J {
+    let mut results = Map::new();
+    for e in &r.results {
+        let v = match (e.format == Fmt::Count, e.value) {
+            (true, Some(Scalar::Number(x))) if x.fract() == 0.0 => json!(x as i64),
+            _ => scalar_json(e.value),
+        };
+        results.insert(e.key.clone(), v);
     }
     let mut result_info = Map::new();
     let mut expected = Map::new();
@@ -473,7 +602,7 @@ fn success_json(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J
         "results": results,
         "result_info": result_info,
         "expected_largest": expected,
-        "tables": tables,
+        "tables": J::Null,
         "warnings": r.warnings,
         "log": log,
         "defaults_applied": out_map(&r.defaults),
@@ -532,4 +661,33 @@ pub fn generated_at() -> String {
         rem % 3600 / 60,
         rem % 60
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_streamed_row_is_written_as_the_json_tree_writes_it() {
+        // every kind of cell, the numbers JSON cannot hold among them (null in both)
+        let row = vec![
+            TCell::Number(0.1),
+            TCell::Number(-0.0),
+            TCell::Number(1e-300),
+            TCell::Number(3.0),
+            TCell::Number(f64::NAN),
+            TCell::Number(f64::INFINITY),
+            TCell::Blank,
+            TCell::Bool(true),
+            TCell::Text("a \"quoted\" ≤ 20 per hour\n".into()),
+        ];
+        let rows = vec![row.clone(), Vec::new()];
+        let streamed = serde_json::to_string_pretty(&RowsOut(&rows)).expect("streamed");
+        let tree = J::Array(
+            rows.iter()
+                .map(|r| J::Array(r.iter().map(crate::input_json::cell).collect()))
+                .collect(),
+        );
+        assert_eq!(streamed, serde_json::to_string_pretty(&tree).expect("tree"));
+    }
 }

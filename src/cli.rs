@@ -587,7 +587,12 @@ fn check_outputs(
 
 /// The JSON document as bytes, for stdout (`-`) or a file.
 fn json_bytes(doc: &J) -> Result<Vec<u8>, Failure> {
-    let mut bytes = serde_json::to_vec_pretty(doc).map_err(|e| Failure::Internal(e.to_string()))?;
+    finish_json(serde_json::to_vec_pretty(doc))
+}
+
+/// The serialised JSON document with its final newline.
+fn finish_json(bytes: Result<Vec<u8>, serde_json::Error>) -> Result<Vec<u8>, Failure> {
+    let mut bytes = bytes.map_err(|e| Failure::Internal(e.to_string()))?;
     bytes.push(b'\n');
     // the buffer grew by doubling: give the slack back before the workbook's peak
     bytes.shrink_to_fit();
@@ -727,8 +732,8 @@ fn succeeded(
             }
         }
     }
-    // The workbook, then the JSON document (only when asked for) as bytes: the document's
-    // tree is dropped once serialised, so the two peaks do not add up.
+    // The workbook, then the JSON document (only when asked for) as bytes, its tables written
+    // straight from the results: the two peaks do not add up.
     let workbook = match path.map(|p| d.workbook().map(|b| (p, b))).transpose() {
         Ok(w) => w,
         Err(e) => {
@@ -736,7 +741,7 @@ fn succeeded(
             return ExitCode::from(1);
         }
     };
-    let text = match a.json.map(|_| json_bytes(&d.json())).transpose() {
+    let text = match a.json.map(|_| finish_json(d.json_pretty())).transpose() {
         Ok(t) => t,
         Err(_) => {
             eprintln!(
