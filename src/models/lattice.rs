@@ -161,12 +161,16 @@ fn sweep_columns_on<T>(
     // the columns' nodes and those of their end pieces (less than two coarse steps beyond)
     let kmin = (columns.iter().map(|g| g.s0).min().unwrap_or(0) - 3) * FINE_UNITS;
     let kmax = (columns.iter().map(|g| g.e0).max().unwrap_or(0) + 4) * FINE_UNITS;
-    // the terms of every node evaluated so far, by lattice slot
-    let mut index = vec![u32::MAX; (kmax - kmin + 1).max(0) as usize];
-    // room for every node of the first level (spacing 2^LATTICE_LEVELS finest units)
-    let mut data: Vec<f64> =
-        Vec::with_capacity(((kmax - kmin) / (1 << LATTICE_LEVELS) + 1).max(0) as usize * stride);
-    let mut scratch = vec![0.0; stride];
+    let mut nodes = Nodes {
+        kmin,
+        stride,
+        index: vec![u32::MAX; (kmax - kmin + 1).max(0) as usize],
+        // room for every node of the first level (spacing 2^LATTICE_LEVELS finest units)
+        data: Vec::with_capacity(
+            ((kmax - kmin) / (1 << LATTICE_LEVELS) + 1).max(0) as usize * stride,
+        ),
+        scratch: vec![0.0; stride],
+    };
     let mut out = Vec::with_capacity(columns.len());
     for g in columns {
         // The four group sums of the last level evaluated. Halving the step keeps every
@@ -207,46 +211,10 @@ fn sweep_columns_on<T>(
                 m,
                 first,
                 every,
-                kmin,
-                stride,
                 js: (level == 0).then_some(g.js.as_slice()),
                 sea: &g.sea,
             };
-            #[cfg(target_arch = "x86_64")]
-            if avx && std::arch::is_x86_feature_detected!("avx") {
-                // SAFETY: the CPU was found to support AVX.
-                unsafe {
-                    add_uses_avx(
-                        &uses,
-                        &mut index,
-                        &mut data,
-                        &mut scratch,
-                        &mut groups,
-                        &mut node,
-                    )
-                };
-            } else {
-                add_uses(
-                    &uses,
-                    &mut index,
-                    &mut data,
-                    &mut scratch,
-                    &mut groups,
-                    &mut node,
-                );
-            }
-            #[cfg(not(target_arch = "x86_64"))]
-            {
-                let _ = avx;
-                add_uses(
-                    &uses,
-                    &mut index,
-                    &mut data,
-                    &mut scratch,
-                    &mut groups,
-                    &mut node,
-                );
-            }
+            add_uses_on(avx, &uses, &mut nodes, &mut groups, &mut node);
             let combine = |w: [f64; 4]| -> Vec<f64> {
                 (0..stride)
                     .map(|i| (0..4).map(|q| w[q] * groups[q * stride + i]).sum())
@@ -270,17 +238,12 @@ fn sweep_columns_on<T>(
                 }
                 for (n, w) in weights {
                     let slot = (n * st as i64 - kmin) as usize;
-                    let omega = ((slot as i64 + kmin) as f64 * LATTICE_HF).exp();
-                    if index[slot] == u32::MAX {
-                        node(omega, &mut scratch);
-                        index[slot] = (data.len() / stride) as u32;
-                        data.extend_from_slice(&scratch);
-                    }
-                    let at = index[slot] as usize * stride;
+                    let omega = nodes.omega(slot);
+                    let at = nodes.at(slot, &mut node);
                     axpy(
                         sums,
                         w * omega * g.sea.density(omega),
-                        &data[at..at + stride],
+                        &nodes.data[at..at + stride],
                     );
                 }
             }
@@ -291,6 +254,38 @@ fn sweep_columns_on<T>(
     Ok(out)
 }
 
+/// The terms of every lattice node evaluated so far, by lattice slot (each node evaluated
+/// once, for every column and level that uses it).
+struct Nodes {
+    /// The finest-unit index of slot 0.
+    kmin: i64,
+    stride: usize,
+    /// Per slot, the node's row in `data` (`u32::MAX`: not evaluated yet).
+    index: Vec<u32>,
+    data: Vec<f64>,
+    scratch: Vec<f64>,
+}
+
+impl Nodes {
+    /// ω at a lattice slot.
+    #[inline(always)]
+    fn omega(&self, slot: usize) -> f64 {
+        ((slot as i64 + self.kmin) as f64 * LATTICE_HF).exp()
+    }
+
+    /// Where the node's terms start in `data`, evaluated by `node` the first time they are
+    /// asked for.
+    #[inline(always)]
+    fn at(&mut self, slot: usize, node: &mut impl FnMut(f64, &mut [f64])) -> usize {
+        if self.index[slot] == u32::MAX {
+            node(self.omega(slot), &mut self.scratch);
+            self.index[slot] = (self.data.len() / self.stride) as u32;
+            self.data.extend_from_slice(&self.scratch);
+        }
+        self.index[slot] as usize * self.stride
+    }
+}
+
 /// One level's nodes of a column's main span: node j at lattice slot base + j·step, for
 /// j = first, first + every, … ≤ m, with ω S(ω) from `js` (the first level) or computed.
 struct Uses<'a> {
@@ -299,38 +294,46 @@ struct Uses<'a> {
     m: usize,
     first: usize,
     every: usize,
-    kmin: i64,
-    stride: usize,
     js: Option<&'a [f64]>,
     sea: &'a SeaState,
 }
 
-/// Adds every node of `u` to its Simpson group (the two ends, the odd nodes, the interior
-/// even nodes j ≡ 0 and j ≡ 2 mod 4), evaluating the nodes not yet in `data`.
+/// [`add_uses`], compiled for AVX when `avx` and the CPU has it.
 #[inline(always)]
-fn add_uses(
+fn add_uses_on(
+    avx: bool,
     u: &Uses<'_>,
-    index: &mut [u32],
-    data: &mut Vec<f64>,
-    scratch: &mut [f64],
+    nodes: &mut Nodes,
     groups: &mut [f64],
     node: &mut impl FnMut(f64, &mut [f64]),
 ) {
-    let stride = u.stride;
+    #[cfg(target_arch = "x86_64")]
+    if avx && std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: the CPU was found to support AVX.
+        return unsafe { add_uses_avx(u, nodes, groups, node) };
+    }
+    let _ = avx;
+    add_uses(u, nodes, groups, node)
+}
+
+/// Adds every node of `u` to its Simpson group (the two ends, the odd nodes, the interior
+/// even nodes j ≡ 0 and j ≡ 2 mod 4), evaluating the nodes not yet evaluated.
+#[inline(always)]
+fn add_uses(
+    u: &Uses<'_>,
+    nodes: &mut Nodes,
+    groups: &mut [f64],
+    node: &mut impl FnMut(f64, &mut [f64]),
+) {
+    let stride = nodes.stride;
     let mut j = u.first;
     while j <= u.m {
         let slot = u.base + j * u.step;
-        let omega = || ((slot as i64 + u.kmin) as f64 * LATTICE_HF).exp();
-        if index[slot] == u32::MAX {
-            node(omega(), scratch);
-            index[slot] = (data.len() / stride) as u32;
-            data.extend_from_slice(scratch);
-        }
-        let at = index[slot] as usize * stride;
+        let at = nodes.at(slot, node);
         let js = match u.js {
             Some(js) => js[j],
             None => {
-                let w = omega();
+                let w = nodes.omega(slot);
                 w * u.sea.density(w)
             }
         };
@@ -346,7 +349,7 @@ fn add_uses(
         axpy_portable(
             &mut groups[group * stride..(group + 1) * stride],
             js,
-            &data[at..at + stride],
+            &nodes.data[at..at + stride],
         );
         j += u.every;
     }
@@ -358,13 +361,11 @@ fn add_uses(
 #[target_feature(enable = "avx")]
 fn add_uses_avx(
     u: &Uses<'_>,
-    index: &mut [u32],
-    data: &mut Vec<f64>,
-    scratch: &mut [f64],
+    nodes: &mut Nodes,
     groups: &mut [f64],
     node: &mut impl FnMut(f64, &mut [f64]),
 ) {
-    add_uses(u, index, data, scratch, groups, node)
+    add_uses(u, nodes, groups, node)
 }
 
 /// y += a·x, compiled for AVX where the CPU has it (runtime detection, cached by the standard
