@@ -217,13 +217,16 @@ impl Document {
     /// The JSON v2 document (`seakeep schema`): results with units, tables, warnings, log,
     /// defaults applied, the input echo, criteria and variants.
     pub fn json(&self) -> J {
-        // hashed only when the document is asked for (a large input costs milliseconds)
-        let sha256 = if self.from_file {
+        success_json(self.kind, &self.input, self.sha256(), &self.output)
+    }
+    /// The input file's SHA-256, hashed only when the document is asked for (a large input
+    /// costs milliseconds); null for a document in memory.
+    fn sha256(&self) -> J {
+        if self.from_file {
             input_sha256(&self.input)
         } else {
             J::Null
-        };
-        success_json(self.kind, &self.input, sha256, &self.output)
+        }
     }
     /// [`Document::json`] serialised as indented JSON text, the same bytes as
     /// `serde_json::to_vec_pretty(&doc.json())`, with the tables (most of a large document)
@@ -239,11 +242,6 @@ impl Document {
     /// assert_eq!(doc.json_pretty().unwrap(), serde_json::to_vec_pretty(&doc.json()).unwrap());
     /// ```
     pub fn json_pretty(&self) -> Result<Vec<u8>, serde_json::Error> {
-        let sha256 = if self.from_file {
-            input_sha256(&self.input)
-        } else {
-            J::Null
-        };
         let tables = &self.output.tables;
         let unique = tables
             .iter()
@@ -253,7 +251,7 @@ impl Document {
             // the tree keeps the last table of a name where the first stood
             return serde_json::to_vec_pretty(&self.json());
         }
-        let head = success_head(self.kind, &self.input, sha256, &self.output);
+        let head = success_head(self.kind, &self.input, self.sha256(), &self.output);
         serde_json::to_vec_pretty(&Streamed {
             head: &head,
             tables: &self.output.tables,
