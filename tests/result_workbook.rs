@@ -758,3 +758,45 @@ fn a_chart_with_a_line_per_heading_draws_at_most_about_seven() {
         .expect("sheet");
     assert!(rao.charts.iter().all(|c| c.series.len() == 5));
 }
+
+/// A row of `Variants results` is one quantity across the variants: each of its numbers is
+/// in the format that quantity has on `Results` (availability 0.6990, not 6.99E-01 from a
+/// column that also holds counts and costs), a difference too.
+#[test]
+fn each_variants_results_row_is_in_its_quantitys_format() {
+    let mut rows = 0;
+    for path in examples() {
+        let out = run_example(&path);
+        let Some(sheet) = out.workbook.iter().find(|s| s.name == "Variants results") else {
+            continue;
+        };
+        for (row, col, cell) in &sheet.cells {
+            let (Out::Number(x), true) = (&cell.value, *row > 0 && *col >= 2) else {
+                continue;
+            };
+            let r = &out.results[*row as usize - 1];
+            rows += usize::from(*col == 2);
+            if *col == 2 {
+                // the base column: as the same result on Results
+                let (on_results, _) = seakeep::kinds::sheets::result_cell(r);
+                assert_eq!(
+                    cell.num_format,
+                    on_results.num_format,
+                    "{}: {}",
+                    path.display(),
+                    r.key
+                );
+            }
+            if r.key.starts_with("availability") && x.abs() >= 0.01 {
+                let f = cell.num_format.unwrap_or("General");
+                assert!(
+                    !f.contains('E'),
+                    "{}: {} = {x} in {f}",
+                    path.display(),
+                    r.key
+                );
+            }
+        }
+    }
+    assert!(rows >= 10, "only {rows} rows of Variants results checked");
+}

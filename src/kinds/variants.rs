@@ -315,6 +315,7 @@ pub fn run_with_variants(
     }
     let mut sheet = super::sheets::table_sheet_headed(&shown, &shown.columns, Vec::new());
     sheet.name = "Variants results".into();
+    row_formats(&mut sheet, &base.results);
     base.workbook.insert(results_at + 1, sheet);
     let log_at = base
         .workbook
@@ -396,6 +397,27 @@ fn comparison(variants: &[(String, Vec<Override>)], base: &RunOutput, outs: &[Ru
         columns,
         rows,
     }
+}
+
+/// Each row of the `Variants results` sheet in its result's own format (a row is one
+/// quantity across the variants: availability as 0.6990, a count as an integer, a cost with
+/// thousands), the differences too, a small probability difference in scientific notation
+/// (the column-wide choice of a table mixes availabilities, counts and costs in one column
+/// and showed 0.699 as 6.99E-01).
+fn row_formats(
+    sheet: &mut crate::workbook::write::SheetOut,
+    results: &[super::types::ResultEntry],
+) {
+    use crate::workbook::write::Out;
+    for (row, _, cell) in sheet.cells.iter_mut().filter(|(r, c, _)| *r > 0 && *c >= 2) {
+        match (results.get(*row as usize - 1), &cell.value) {
+            (Some(r), Out::Number(x)) => cell.num_format = Some(r.format.excel(x.abs())),
+            // as on Results: a yes/no result reads yes or no, not 1 or 0
+            (Some(_), Out::Bool(_)) => cell.num_format = Some("\"yes\";\"yes\";\"no\""),
+            _ => {}
+        }
+    }
+    sheet.fit_widths();
 }
 
 fn echo_sheet(variants: &[(String, Vec<Override>)]) -> crate::workbook::write::SheetOut {
