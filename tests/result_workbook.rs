@@ -800,3 +800,36 @@ fn each_variants_results_row_is_in_its_quantitys_format() {
     }
     assert!(rows >= 10, "only {rows} rows of Variants results checked");
 }
+
+/// The `Log` sheet wraps its messages in a column a page wide and gives a long message the
+/// rows it needs, so that the sheet prints at full size.
+#[test]
+fn the_log_wraps_a_long_message_in_rows_of_its_own_height() {
+    use seakeep::kinds::sheets::{log_sheet, wrapped_lines, LOG_MESSAGE_WIDTH};
+    // by hand: "aaa bbb ccc" in 7 characters is "aaa bbb" and "ccc"; a 10-letter word in 4
+    // characters takes 3 lines ("abcd", "efgh", "ij"), and "x abcdefghij y" 4 ("x", the
+    // word, "ij y"); one short word takes 1
+    assert_eq!(wrapped_lines("aaa bbb ccc", 7), 2);
+    assert_eq!(wrapped_lines("aaa bbb", 7), 1);
+    assert_eq!(wrapped_lines("abcdefghij", 4), 3);
+    assert_eq!(wrapped_lines("x abcdefghij y", 4), 4);
+    assert_eq!(wrapped_lines("ok", 110), 1);
+    let long = "Hs 3.5, Tz 4.5; ".repeat(40);
+    let s = log_sheet(std::slice::from_ref(&long), &["short".to_string()]);
+    assert!(s
+        .cells
+        .iter()
+        .filter(|(r, _, _)| *r > 0)
+        .all(|(_, _, c)| c.wrap));
+    assert_eq!(
+        s.widths.iter().find(|(c, _)| *c == 1).map(|w| w.1),
+        Some(LOG_MESSAGE_WIDTH)
+    );
+    let lines = wrapped_lines(&long, (LOG_MESSAGE_WIDTH * 1.15) as usize);
+    assert!(lines >= 5, "{lines}");
+    assert_eq!(
+        s.heights,
+        vec![(1, 15.0 * lines as f64)],
+        "the short line keeps its height"
+    );
+}

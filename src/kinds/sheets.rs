@@ -602,23 +602,57 @@ pub fn table_sheet_headed(t: &Table, header: &[String], charts: Vec<ChartOut>) -
     s
 }
 
+/// The width of the `Log` sheet's message column, in characters.
+pub const LOG_MESSAGE_WIDTH: f64 = 110.0;
+
+/// The number of lines `text` takes wrapped at word boundaries in a column `width`
+/// characters wide (a word longer than the column takes lines of its own).
+pub fn wrapped_lines(text: &str, width: usize) -> usize {
+    let width = width.max(1);
+    let (mut lines, mut used) = (1, 0);
+    for word in text.split_whitespace() {
+        let n = word.chars().count();
+        let need = if used == 0 { n } else { used + 1 + n };
+        if need <= width {
+            used = need;
+        } else {
+            lines += usize::from(used > 0) + (n.saturating_sub(1)) / width;
+            used = (n - 1) % width + 1;
+        }
+    }
+    lines
+}
+
 /// The `Log` sheet.
 pub fn log_sheet(warnings: &[String], log: &[String]) -> SheetOut {
     let mut s = SheetOut::new("Log");
     s.put(0, 0, CellOut::new("Kind", Fill::Guidance).bold());
     s.put(0, 1, CellOut::new("Message", Fill::Guidance).bold());
+    // Messages wrap in a column of 110 characters: a long one (the list of sea states beyond
+    // a limit) reads on the sheet and the page stays printable at full size (one line of 160
+    // characters shrank the whole page to a third).
     let mut row = 1;
     for w in warnings {
-        s.put(row, 0, CellOut::new("warning", Fill::Fail));
-        s.put(row, 1, CellOut::new(w.as_str(), Fill::Plain));
+        s.put(row, 0, CellOut::new("warning", Fill::Fail).wrapped());
+        s.put(row, 1, CellOut::new(w.as_str(), Fill::Plain).wrapped());
         row += 1;
     }
     for l in log {
-        s.put(row, 0, CellOut::new("info", Fill::Intermediate));
-        s.put(row, 1, CellOut::new(l.as_str(), Fill::Plain));
+        s.put(row, 0, CellOut::new("info", Fill::Intermediate).wrapped());
+        s.put(row, 1, CellOut::new(l.as_str(), Fill::Plain).wrapped());
         row += 1;
     }
-    s.widths = vec![(0, 10.0), (1, 160.0)];
+    s.widths = vec![(0, 10.0), (1, LOG_MESSAGE_WIDTH)];
+    s.heights = warnings
+        .iter()
+        .chain(log)
+        .enumerate()
+        .filter_map(|(i, m)| {
+            // a column width counts digits; running text is about 15 % narrower
+            let lines = wrapped_lines(m, (LOG_MESSAGE_WIDTH * 1.15) as usize);
+            (lines > 1).then(|| (i as u32 + 1, 15.0 * lines as f64))
+        })
+        .collect();
     s.freeze = Some((1, 0));
     s
 }

@@ -109,6 +109,8 @@ pub struct CellOut {
     pub comment: Option<String>,
     /// Format as text (the Expression column of `Formulas`).
     pub text_format: bool,
+    /// Text wrapped within the column's width, aligned to the top (long messages).
+    pub wrap: bool,
 }
 
 impl CellOut {
@@ -121,6 +123,7 @@ impl CellOut {
             num_format: None,
             comment: None,
             text_format: false,
+            wrap: false,
         }
     }
     /// Bold.
@@ -141,6 +144,12 @@ impl CellOut {
     /// Formatted as text.
     pub fn as_text(mut self) -> Self {
         self.text_format = true;
+        self
+    }
+    /// Text wrapped within the column's width (a long message reads in the column, not
+    /// across the page).
+    pub fn wrapped(mut self) -> Self {
+        self.wrap = true;
         self
     }
 }
@@ -209,6 +218,9 @@ pub struct SheetOut {
     /// from white (smallest) through light orange (the median cell) to orange (largest) by a
     /// colour-scale conditional format.
     pub heat_maps: Vec<(u32, u16, u32, u16)>,
+    /// Row heights (zero-based row, points) where a row holds wrapped text of several
+    /// lines: the readers do not grow a row for its wrapped text on opening.
+    pub heights: Vec<(u32, f64)>,
 }
 
 impl SheetOut {
@@ -310,8 +322,8 @@ pub enum WriteError {
     Commit(#[from] super::commit::CommitError),
 }
 
-/// What sets a cell's look: fill, bold, number format (numbers only), text format.
-type FormatKey = (Fill, bool, Option<&'static str>, bool);
+/// What sets a cell's look: fill, bold, number format (numbers only), text format, wrap.
+type FormatKey = (Fill, bool, Option<&'static str>, bool, bool);
 
 /// The cell formats of a workbook, one per [`FormatKey`] in use.
 type Formats = HashMap<FormatKey, Format>;
@@ -323,13 +335,14 @@ fn format_key(cell: &CellOut) -> Option<FormatKey> {
         Out::Number(_) | Out::Bool(_) => cell.num_format,
         _ => None,
     };
-    let key = (cell.fill, cell.bold, num, cell.text_format);
-    (cell.fill.color().is_some() || cell.bold || num.is_some() || cell.text_format).then_some(key)
+    let key = (cell.fill, cell.bold, num, cell.text_format, cell.wrap);
+    (cell.fill.color().is_some() || cell.bold || num.is_some() || cell.text_format || cell.wrap)
+        .then_some(key)
 }
 
 /// The writer's format of a key.
 fn format_of(key: FormatKey) -> Format {
-    let (fill, bold, num, text) = key;
+    let (fill, bold, num, text, wrap) = key;
     let mut f = Format::new();
     if let Some(c) = fill.color() {
         f = f
@@ -345,6 +358,11 @@ fn format_of(key: FormatKey) -> Format {
     }
     if text {
         f = f.set_num_format("@");
+    }
+    if wrap {
+        f = f
+            .set_text_wrap()
+            .set_align(rust_xlsxwriter::FormatAlign::Top);
     }
     f
 }
@@ -549,6 +567,9 @@ fn worksheet(s: &SheetOut) -> Result<rust_xlsxwriter::Worksheet, XlsxError> {
         ws.set_column_width(*c, *w)?;
     }
     write_cells(ws, &s.cells, &mut formats)?;
+    for (r, h) in &s.heights {
+        ws.set_row_height(*r, *h)?;
+    }
     if let Some((r, c)) = s.freeze {
         ws.set_freeze_panes(r, c)?;
     }
