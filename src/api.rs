@@ -252,10 +252,7 @@ impl Document {
             return serde_json::to_vec_pretty(&self.json());
         }
         let head = success_head(self.kind, &self.input, self.sha256(), &self.output);
-        serde_json::to_vec_pretty(&Streamed {
-            head: &head,
-            tables: &self.output.tables,
-        })
+        pretty_document(&head, &self.output.tables)
     }
     /// The result workbook as `.xlsx` bytes.
     ///
@@ -471,91 +468,154 @@ fn success_json(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J
     doc
 }
 
-/// A success document with its tables as in [`success_json`], serialised without building
-/// their JSON tree.
-struct Streamed<'a> {
-    /// The document, its `tables` a placeholder.
-    head: &'a J,
-    tables: &'a [kinds::types::Table],
+/// The indent level of a table's `rows` member in the document (document → `tables` →
+/// table → `rows`): its rows stand one level deeper, their cells two.
+const ROWS_LEVEL: usize = 3;
+/// A table of at least this many rows is written in parallel, [`ROWS_CHUNK`] rows a task.
+const PARALLEL_ROWS: usize = 512;
+/// Rows per task of a table written in parallel.
+const ROWS_CHUNK: usize = 256;
+
+/// `level` indents of two spaces, as `serde_json`'s pretty printer writes them.
+fn indent(out: &mut Vec<u8>, level: usize) {
+    out.extend(std::iter::repeat_n(b' ', 2 * level));
 }
 
-impl serde::Serialize for Streamed<'_> {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        use serde::ser::SerializeMap;
-        let J::Object(fields) = self.head else {
-            return self.head.serialize(s);
-        };
-        let mut m = s.serialize_map(Some(fields.len()))?;
-        for (k, v) in fields {
-            if k == "tables" {
-                m.serialize_entry(k, &TablesOut(self.tables))?;
+/// The success document's text as `serde_json::to_vec_pretty` writes [`success_json`],
+/// without building the tables' JSON tree: the head (every member but the tables) by
+/// serde_json with `tables` null, then the tables written in its place, a long table's rows
+/// in parallel (chunks joined in order, so the text does not depend on the number of
+/// threads). Tables must have distinct names (the tree keeps one table of a name).
+fn pretty_document(head: &J, tables: &[kinds::types::Table]) -> Result<Vec<u8>, serde_json::Error> {
+    let text = serde_json::to_vec_pretty(head)?;
+    // A raw line break never stands inside a pretty-printed string (it is escaped there), so
+    // this is the top-level member and nothing else.
+    const AT: &[u8] = b"\n  \"tables\": null";
+    let Some(at) = text.windows(AT.len()).position(|w| w == AT) else {
+        return Err(serde::ser::Error::custom(
+            "the document head has no tables member",
+        ));
+    };
+    let split = at + AT.len() - b"null".len();
+    let mut out =
+        Vec::with_capacity(text.len() + tables.iter().map(|t| t.rows.len() * 96).sum::<usize>());
+    out.extend_from_slice(&text[..split]);
+    pretty_tables(&mut out, tables)?;
+    out.extend_from_slice(&text[split + b"null".len()..]);
+    Ok(out)
+}
+
+/// The `tables` object at level 1: name → { columns, rows }.
+fn pretty_tables(
+    out: &mut Vec<u8>,
+    tables: &[kinds::types::Table],
+) -> Result<(), serde_json::Error> {
+    if tables.is_empty() {
+        out.extend_from_slice(b"{}");
+        return Ok(());
+    }
+    out.push(b'{');
+    for (i, t) in tables.iter().enumerate() {
+        out.extend_from_slice(if i == 0 { b"\n" } else { b",\n" });
+        indent(out, ROWS_LEVEL - 1);
+        serde_json::to_writer(&mut *out, &t.name)?;
+        out.extend_from_slice(b": {\n");
+        indent(out, ROWS_LEVEL);
+        out.extend_from_slice(b"\"columns\": ");
+        pretty_strings(out, &t.columns, ROWS_LEVEL)?;
+        out.extend_from_slice(b",\n");
+        indent(out, ROWS_LEVEL);
+        out.extend_from_slice(b"\"rows\": ");
+        if t.rows.is_empty() {
+            out.extend_from_slice(b"[]");
+        } else {
+            out.push(b'[');
+            if t.rows.len() >= PARALLEL_ROWS {
+                use rayon::prelude::*;
+                let chunks: Vec<Vec<u8>> = t
+                    .rows
+                    .par_chunks(ROWS_CHUNK)
+                    .enumerate()
+                    .map(|(k, c)| {
+                        let mut o = Vec::with_capacity(c.len() * 96);
+                        pretty_rows(&mut o, c, k * ROWS_CHUNK).map(|()| o)
+                    })
+                    .collect::<Result<_, _>>()?;
+                for c in &chunks {
+                    out.extend_from_slice(c);
+                }
             } else {
-                m.serialize_entry(k, v)?;
+                pretty_rows(out, &t.rows, 0)?;
             }
+            out.push(b'\n');
+            indent(out, ROWS_LEVEL);
+            out.push(b']');
         }
-        m.end()
+        out.push(b'\n');
+        indent(out, ROWS_LEVEL - 1);
+        out.push(b'}');
     }
+    out.push(b'\n');
+    indent(out, ROWS_LEVEL - 2);
+    out.push(b'}');
+    Ok(())
 }
 
-/// The `tables` object: name → { columns, rows }.
-struct TablesOut<'a>(&'a [kinds::types::Table]);
+/// An array of strings whose member stands at `level`.
+fn pretty_strings(
+    out: &mut Vec<u8>,
+    items: &[String],
+    level: usize,
+) -> Result<(), serde_json::Error> {
+    if items.is_empty() {
+        out.extend_from_slice(b"[]");
+        return Ok(());
+    }
+    out.push(b'[');
+    for (i, c) in items.iter().enumerate() {
+        out.extend_from_slice(if i == 0 { b"\n" } else { b",\n" });
+        indent(out, level + 1);
+        serde_json::to_writer(&mut *out, c)?;
+    }
+    out.push(b'\n');
+    indent(out, level);
+    out.push(b']');
+    Ok(())
+}
 
-impl serde::Serialize for TablesOut<'_> {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        use serde::ser::SerializeMap;
-        let mut m = s.serialize_map(Some(self.0.len()))?;
-        for t in self.0 {
-            m.serialize_entry(&t.name, &TableOut(t))?;
+/// Rows `rows` (from index `first` of their table) as the pretty printer writes them inside
+/// the table's `rows` array: each on a new line after a comma (none before the table's first
+/// row), its cells one per line, each cell as [`crate::input_json::cell`] makes it.
+fn pretty_rows(
+    out: &mut Vec<u8>,
+    rows: &[Vec<TCell>],
+    first: usize,
+) -> Result<(), serde_json::Error> {
+    for (i, r) in rows.iter().enumerate() {
+        out.extend_from_slice(if first + i == 0 { b"\n" } else { b",\n" });
+        indent(out, ROWS_LEVEL + 1);
+        if r.is_empty() {
+            out.extend_from_slice(b"[]");
+            continue;
         }
-        m.end()
-    }
-}
-
-/// One table: its columns and rows of cells.
-struct TableOut<'a>(&'a kinds::types::Table);
-
-impl serde::Serialize for TableOut<'_> {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        use serde::ser::SerializeMap;
-        let mut m = s.serialize_map(Some(2))?;
-        m.serialize_entry("columns", &self.0.columns)?;
-        m.serialize_entry("rows", &RowsOut(&self.0.rows))?;
-        m.end()
-    }
-}
-
-/// Rows of cells, each as [`crate::input_json::cell`] writes it.
-struct RowsOut<'a>(&'a [Vec<TCell>]);
-
-impl serde::Serialize for RowsOut<'_> {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        use serde::ser::SerializeSeq;
-        let mut rows = s.serialize_seq(Some(self.0.len()))?;
-        for r in self.0 {
-            rows.serialize_element(&CellsOut(r))?;
-        }
-        rows.end()
-    }
-}
-
-/// One row.
-struct CellsOut<'a>(&'a [TCell]);
-
-impl serde::Serialize for CellsOut<'_> {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        use serde::ser::SerializeSeq;
-        let mut row = s.serialize_seq(Some(self.0.len()))?;
-        for c in self.0 {
+        out.push(b'[');
+        for (j, c) in r.iter().enumerate() {
+            out.extend_from_slice(if j == 0 { b"\n" } else { b",\n" });
+            indent(out, ROWS_LEVEL + 2);
+            // each scalar by serde_json itself, so that it is written as the tree writes it
             match c {
                 // as `json!(x)`: a non-finite number is null
-                TCell::Number(x) if x.is_finite() => row.serialize_element(x)?,
-                TCell::Number(_) | TCell::Blank => row.serialize_element(&())?,
-                TCell::Text(t) => row.serialize_element(t)?,
-                TCell::Bool(b) => row.serialize_element(b)?,
+                TCell::Number(x) if x.is_finite() => serde_json::to_writer(&mut *out, x)?,
+                TCell::Number(_) | TCell::Blank => out.extend_from_slice(b"null"),
+                TCell::Text(t) => serde_json::to_writer(&mut *out, t)?,
+                TCell::Bool(b) => serde_json::to_writer(&mut *out, b)?,
             }
         }
-        row.end()
+        out.push(b'\n');
+        indent(out, ROWS_LEVEL + 1);
+        out.push(b']');
     }
+    Ok(())
 }
 
 /// The success document with `tables` a placeholder (null), in the document's key order.
@@ -666,7 +726,8 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_streamed_row_is_written_as_the_json_tree_writes_it() {
+    fn the_tables_are_written_as_the_json_tree_writes_them() {
+        use kinds::types::Table;
         // every kind of cell, the numbers JSON cannot hold among them (null in both)
         let row = vec![
             TCell::Number(0.1),
@@ -679,13 +740,55 @@ mod tests {
             TCell::Bool(true),
             TCell::Text("a \"quoted\" ≤ 20 per hour\n".into()),
         ];
-        let rows = vec![row.clone(), Vec::new()];
-        let streamed = serde_json::to_string_pretty(&RowsOut(&rows)).expect("streamed");
-        let tree = J::Array(
-            rows.iter()
-                .map(|r| J::Array(r.iter().map(crate::input_json::cell).collect()))
+        // a table long enough to be written in parallel, its length not a whole number of
+        // chunks, an empty row inside it
+        let mut long: Vec<Vec<TCell>> = (0..PARALLEL_ROWS + ROWS_CHUNK + 3)
+            .map(|i| vec![TCell::Number(i as f64 / 7.0), TCell::Text(format!("r{i}"))])
+            .collect();
+        long[ROWS_CHUNK] = Vec::new();
+        let tables = vec![
+            Table {
+                name: "cells".into(),
+                columns: (0..row.len()).map(|i| format!("c{i}")).collect(),
+                rows: vec![row.clone(), Vec::new()],
+            },
+            Table {
+                name: "a \"long\" one".into(),
+                columns: Vec::new(),
+                rows: long,
+            },
+            Table {
+                name: "empty".into(),
+                columns: vec!["x".into()],
+                rows: Vec::new(),
+            },
+        ];
+        let head = json!({ "ok": true, "tables": null, "after": [1, { "k": "tables" }] });
+        let text = pretty_document(&head, &tables).expect("text");
+        let mut tree = head.clone();
+        tree["tables"] = J::Object(
+            tables
+                .iter()
+                .map(|t| {
+                    let rows: Vec<J> = t
+                        .rows
+                        .iter()
+                        .map(|r| J::Array(r.iter().map(crate::input_json::cell).collect()))
+                        .collect();
+                    (
+                        t.name.clone(),
+                        json!({ "columns": t.columns, "rows": rows }),
+                    )
+                })
                 .collect(),
         );
-        assert_eq!(streamed, serde_json::to_string_pretty(&tree).expect("tree"));
+        assert_eq!(
+            String::from_utf8(text).expect("utf8"),
+            serde_json::to_string_pretty(&tree).expect("tree")
+        );
+        // no tables: an empty object
+        let none = pretty_document(&head, &[]).expect("text");
+        tree["tables"] = json!({});
+        assert_eq!(none, serde_json::to_vec_pretty(&tree).expect("tree"));
     }
 }
