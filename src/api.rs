@@ -649,35 +649,49 @@ fn success_head(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J
                 .map(|l| json!({ "level": "info", "message": l })),
         )
         .collect();
-    json!({
-        "seakeep": VERSION,
-        "schema_version": 2,
-        "kind": kind.name(),
-        "input": input.display().to_string(),
-        "input_sha256": sha256,
-        "generated_at": generated_at(),
-        "ok": true,
-        "results": results,
-        "result_info": result_info,
-        "expected_largest": expected,
-        "tables": J::Null,
-        "warnings": r.warnings,
-        "log": log,
-        "defaults_applied": out_map(&r.defaults),
-        "inputs": crate::input_json::to_json(&r.inputs),
-        "criteria": r.checks.iter().map(|c| json!({
-            "criterion": c.what,
-            "limit": c.limit,
-            "share": c.share,
-            "pass": c.pass,
-            "governing": c.governing,
-        })).collect::<Vec<_>>(),
-        "variants": r.variants.iter().map(|(name, o)| json!({
-            "name": name,
-            "overrides": out_map(o),
-        })).collect::<Vec<_>>(),
-        "errors": [],
-    })
+    // The members moved into place: `json!` would copy each value it is given (through
+    // `to_value`), the input echo of an external RAO table among them (7.6 MB of JSON).
+    let members: [(&str, J); 18] = [
+        ("seakeep", J::from(VERSION)),
+        ("schema_version", J::from(2)),
+        ("kind", J::from(kind.name())),
+        ("input", J::from(input.display().to_string())),
+        ("input_sha256", sha256),
+        ("generated_at", J::from(generated_at())),
+        ("ok", J::from(true)),
+        ("results", J::Object(results)),
+        ("result_info", J::Object(result_info)),
+        ("expected_largest", J::Object(expected)),
+        ("tables", J::Null),
+        ("warnings", J::from(r.warnings.clone())),
+        ("log", J::Array(log)),
+        ("defaults_applied", out_map(&r.defaults)),
+        ("inputs", crate::input_json::to_json(&r.inputs)),
+        (
+            "criteria",
+            r.checks
+                .iter()
+                .map(|c| {
+                    json!({
+                        "criterion": c.what,
+                        "limit": c.limit,
+                        "share": c.share,
+                        "pass": c.pass,
+                        "governing": c.governing,
+                    })
+                })
+                .collect(),
+        ),
+        (
+            "variants",
+            r.variants
+                .iter()
+                .map(|(name, o)| json!({ "name": name, "overrides": out_map(o) }))
+                .collect(),
+        ),
+        ("errors", J::Array(Vec::new())),
+    ];
+    J::Object(members.into_iter().map(|(k, v)| (k.to_string(), v)).collect())
 }
 
 /// Keys and written values as a JSON object.

@@ -69,7 +69,12 @@ pub fn to_json(doc: &InputDoc) -> J {
         .iter()
         .map(|(k, p)| (k.clone(), json!(p.display().to_string())))
         .collect();
-    json!({ "kind": doc.kind, "sheets": sheets, "side_files": side })
+    // moved into place (`json!` would copy the sheets, the bulk of the echo)
+    let mut out = Map::new();
+    out.insert("kind".into(), J::from(doc.kind.clone()));
+    out.insert("sheets".into(), J::Object(sheets));
+    out.insert("side_files".into(), J::Object(side));
+    J::Object(out)
 }
 
 /// A problem at a JSON pointer.
