@@ -691,7 +691,12 @@ fn success_head(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J
         ),
         ("errors", J::Array(Vec::new())),
     ];
-    J::Object(members.into_iter().map(|(k, v)| (k.to_string(), v)).collect())
+    J::Object(
+        members
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v))
+            .collect(),
+    )
 }
 
 /// Keys and written values as a JSON object.
