@@ -4,13 +4,13 @@
 /// Reliability tags of docs/CONTRACT.md (verified, reconstructed, standard, engineering substitute).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
 pub enum Tag {
-    /// [V] verified in two or more independent sources.
+    /// \[V\] verified in two or more independent sources.
     V,
-    /// [R] reconstructed from the verified model.
+    /// \[R\] reconstructed from the verified model.
     R,
-    /// [S] standard textbook or rule formula.
+    /// \[S\] standard textbook or rule formula.
     S,
-    /// [E] engineering substitute chosen here.
+    /// \[E\] engineering substitute chosen here.
     E,
 }
 

@@ -722,7 +722,7 @@ pub struct StudyPlan {
     pub simulated_heading: Vec<f64>,
 }
 
-/// The adaptive study [S] (docs/models/capsize.md §7) with any simulator: for every (speed,
+/// The adaptive study \[S\] (docs/models/capsize.md §7) with any simulator: for every (speed,
 /// heading bin, Tp column) with probability, the Hs rows of the column with probability from
 /// the largest down — `realisations` runs, topped up to `realisations_high` when P(C_D | c) >
 /// 1e-3 — while P(C_D | c) ≥ `risk_floor`; the first Hs below the floor is the last simulated

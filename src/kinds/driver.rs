@@ -5,7 +5,7 @@
 //!   by the schema, into the kind's typed input struct;
 //! - [`Kind::compute`]: the typed input into the kind's typed output — the only place models
 //!   are called;
-//! - its result rows ([`Kind::RESULTS`]: key, quantity, unit, format and value together) and
+//! - its result rows ([`Reported::RESULTS`]: key, quantity, unit, format and value together) and
 //!   [`Kind::report`]: its tables (declared column by column with [`Col`]), charts (by column
 //!   name) and any sheet of its own.
 //!

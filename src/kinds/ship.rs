@@ -307,7 +307,7 @@ pub fn read_ship(ctx: &mut super::driver::ReadCtx<'_>, sheet: &str) -> Result<Sh
     Ok(ship)
 }
 
-/// The `Log` lines every kind with a ship writes: the [E] default roll split, the validity of
+/// The `Log` lines every kind with a ship writes: the \[E\] default roll split, the validity of
 /// the roll model in use, and the IMO estimate of the roll period when it was used.
 pub fn ship_log(params: &Params, ship: &Ship) -> Vec<String> {
     let mut log = Vec::new();

@@ -266,7 +266,7 @@ struct Location {
     has_freeboard: bool,
 }
 
-/// The template's fast ferry as a [`Ship`](crate::models::cfe::Ship) (for benchmarks and
+/// The template's fast ferry as a [`Ship`] (for benchmarks and
 /// examples that need the template's ship without a workbook).
 ///
 /// # Errors

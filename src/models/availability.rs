@@ -53,7 +53,7 @@ pub struct Scatter {
     pub hs: Vec<f64>,
     /// Tz bin centres, s (increasing).
     pub tz: Vec<f64>,
-    /// Probabilities p[hs][tz], summing to 1.
+    /// Probabilities p\[hs\]\[tz\], summing to 1.
     pub p: Vec<Vec<f64>>,
 }
 
@@ -131,15 +131,15 @@ pub struct Governing {
 pub struct Availability {
     /// [without, with] stabilisation: total availability.
     pub total: [f64; 2],
-    /// [mode][heading]: availability given the heading.
+    /// \[mode\]\[heading\]: availability given the heading.
     pub by_heading: [Vec<f64>; 2],
-    /// [mode][tz]: availability given the Tz column (`None` for a zero-probability column).
+    /// \[mode\]\[tz\]: availability given the Tz column (`None` for a zero-probability column).
     pub by_tz: [Vec<Option<f64>>; 2],
-    /// [mode][criterion]: the total availability the vertical (0) or the horizontal (1)
-    /// acceleration limit alone would allow ([S], docs/models/availability.md §4: the sum of
+    /// \[mode\]\[criterion\]: the total availability the vertical (0) or the horizontal (1)
+    /// acceleration limit alone would allow (\[S\], docs/models/availability.md §4: the sum of
     /// §1 with one condition).
     pub by_criterion: [[f64; 2]; 2],
-    /// [mode][heading][tz]: governing unit-Hs RMS accelerations.
+    /// \[mode\]\[heading\]\[tz\]: governing unit-Hs RMS accelerations.
     pub governing: [Vec<Vec<Governing>>; 2],
     /// Peak factor √(2 ln N) per Tz column (1 for RMS criteria), and whether it was clamped.
     pub peak_factor: Vec<(f64, bool)>,
@@ -367,7 +367,7 @@ impl AvailabilityCase {
             .collect()
     }
 
-    /// Computes the availability Σ_i Σ_(Hs,Tz) p(μ_i) p(Hs,Tz) Γ [S] (docs/WORKBOOKS.md §3), with
+    /// Computes the availability Σ_i Σ_(Hs,Tz) p(μ_i) p(Hs,Tz) Γ \[S\] (docs/WORKBOOKS.md §3), with
     /// peaks σ √(2 ln N) (docs/models/waves.md §6) and horizontal σ_h² = σ_x² + σ_y²
     /// (docs/models/responses.md §1).
     ///

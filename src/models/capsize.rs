@@ -42,7 +42,7 @@ pub struct Gumbel {
 }
 
 impl Gumbel {
-    /// F(X) = exp(−exp(−(X − b)/a)) [S] (docs/models/capsize.md).
+    /// F(X) = exp(−exp(−(X − b)/a)) \[S\] (docs/models/capsize.md).
     ///
     /// # Formula
     /// ```text
@@ -51,7 +51,7 @@ impl Gumbel {
     pub fn cdf(&self, x: f64) -> f64 {
         (-(-(x - self.b) / self.a).exp()).exp()
     }
-    /// Mean b + 0.5772 a [S] (docs/models/capsize.md).
+    /// Mean b + 0.5772 a \[S\] (docs/models/capsize.md).
     ///
     /// # Formula
     /// ```text
@@ -60,7 +60,7 @@ impl Gumbel {
     pub fn mean(&self) -> f64 {
         self.b + EULER * self.a
     }
-    /// Standard deviation π a / √6 [S] (docs/models/capsize.md).
+    /// Standard deviation π a / √6 \[S\] (docs/models/capsize.md).
     ///
     /// # Formula
     /// ```text
@@ -69,7 +69,7 @@ impl Gumbel {
     pub fn sd(&self) -> f64 {
         PI * self.a / 6f64.sqrt()
     }
-    /// The distribution of the maximum over `ratio` = D / D_s times the duration [S]
+    /// The distribution of the maximum over `ratio` = D / D_s times the duration \[S\]
     /// (docs/models/capsize.md):
     /// F_D = F^(D/D_s), i.e. b_D = b + a ln(D/D_s), same scale.
     ///
@@ -84,7 +84,7 @@ impl Gumbel {
         }
     }
     /// Scales both parameters: the study's linear-response assumption for unsimulated lower Hs
-    /// [S] (docs/models/capsize.md).
+    /// \[S\] (docs/models/capsize.md).
     ///
     /// # Formula
     /// ```text
@@ -115,7 +115,7 @@ fn sorted(samples: &[f64]) -> Result<Vec<f64>, ModelError> {
     Ok(x)
 }
 
-/// Fits a Gumbel distribution to the maxima of one condition (≥ 3 samples) [S]
+/// Fits a Gumbel distribution to the maxima of one condition (≥ 3 samples) \[S\]
 /// (docs/models/capsize.md): the study's least squares on the Gumbel plot, or maximum likelihood.
 ///
 /// # Formula
@@ -196,7 +196,7 @@ pub fn capsize_probability(
     (p, var.sqrt())
 }
 
-/// Annual probability from the probability per exposure: 1 − (1 − P)^(8766 f_sea / D) [S]
+/// Annual probability from the probability per exposure: 1 − (1 − P)^(8766 f_sea / D) \[S\]
 /// (docs/models/capsize.md).
 ///
 /// # Formula
@@ -282,7 +282,7 @@ fn fit_range(x: &[f64], s: &FitSettings) -> usize {
     start
 }
 
-/// Evaluates one condition's maxima with the rules that hold for every sample source [S]
+/// Evaluates one condition's maxima with the rules that hold for every sample source \[S\]
 /// (docs/models/capsize.md §2a): all maxima below 0.01° → P = 0 (`Zero`); samples at or above
 /// the stop angle are capsized runs — they count in N and in the plotting positions of the
 /// others but are not fitted; fewer than 3 distinct maxima below the stop angle in the final
@@ -399,7 +399,7 @@ fn least_squares(
 }
 
 impl Fitted {
-    /// Q_c(φ): the probability that the maximum in the exposure exceeds φ [S] (docs/models/capsize.md
+    /// Q_c(φ): the probability that the maximum in the exposure exceeds φ \[S\] (docs/models/capsize.md
     /// §2a): 1 − F_D(φ) for a Gumbel, 1 − (1 − q(φ))^(D/D_s) with q(φ) the share of maxima
     /// ≥ φ for an empirical condition, 0 for `Zero`.
     pub fn exceedance(&self, phi: f64, duration_ratio: f64) -> f64 {
@@ -435,7 +435,7 @@ pub struct RiskCase {
     pub hs: Vec<f64>,
     /// Tp columns, s.
     pub tp: Vec<f64>,
-    /// Scatter probabilities p[hs][tp], summing to 1.
+    /// Scatter probabilities p\[hs\]\[tp\], summing to 1.
     pub p: Vec<Vec<f64>>,
     /// Samples (max roll, deg) by condition.
     pub samples: std::collections::BTreeMap<Key, Vec<f64>>,
@@ -509,7 +509,7 @@ impl RiskCase {
         }
     }
 
-    /// Fits, scales and aggregates [S] (docs/models/capsize.md): P(C_D) = Σ p_V p_μ p(Hs,Tp) P(C_D|c),
+    /// Fits, scales and aggregates \[S\] (docs/models/capsize.md): P(C_D) = Σ p_V p_μ p(Hs,Tp) P(C_D|c),
     /// var = Σ (p_V p_μ p)² var(P(C_D|c)), annual conversion.
     ///
     /// # Errors
@@ -612,7 +612,7 @@ impl RiskCase {
         })
     }
 
-    /// Exceedance probability of a roll angle in the exposure duration, Σ w_c Q_c(φ) [S]
+    /// Exceedance probability of a roll angle in the exposure duration, Σ w_c Q_c(φ) \[S\]
     /// (docs/models/capsize.md).
     pub fn exceedance(&self, risk: &Risk, phi: f64) -> f64 {
         let ratio = self.exposure_h / self.simulation_h;

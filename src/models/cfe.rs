@@ -337,7 +337,7 @@ impl Ship {
     pub fn cg_from_midship(&self) -> f64 {
         self.p.lcg.map_or(0.0, |x| x - self.p.lpp / 2.0)
     }
-    /// Heave at the CG from the RAOs (heave of midship, pitch) [R]
+    /// Heave at the CG from the RAOs (heave of midship, pitch) \[R\]
     /// (docs/models/responses.md §1): the vertical motion of the CG on the centreline.
     ///
     /// # Formula
@@ -665,7 +665,7 @@ impl Ship {
         }
     }
 
-    /// |VBM| amidships at ω [V] (docs/models/cfe.md §4), N·m per m, with ω_e: the VBM alone, for
+    /// |VBM| amidships at ω \[V\] (docs/models/cfe.md §4), N·m per m, with ω_e: the VBM alone, for
     /// the long-term statistics that need nothing else.
     ///
     /// # Formula
@@ -897,7 +897,7 @@ pub struct RaoParts {
 
 impl RaoParts {
     /// The RAOs with extra roll damping μ_r (fraction of critical) and pitch reduction c_p
-    /// (docs/models/cfe.md §2.2 [V], §3 [V], §3.1 [S]).
+    /// (docs/models/cfe.md §2.2 \[V\], §3 \[V\], §3.1 \[S\]).
     /// Both roll models share the oscillator C44 (1 − ω_e²/ω_N²) + i ω_e (B44_hyd + μ_r B44_crit)
     /// (for the slope model this is 2 ζ_r ω_e/ω_N C44 with ζ_r = μ_r + B44_hyd/B44_crit).
     #[inline]
@@ -993,7 +993,7 @@ impl Ship {
 }
 
 /// IMO estimate of the natural roll period T_N = 2 C B / √GM,
-/// C = 0.373 + 0.023 B/T − 0.043 L/100 [S] (docs/models/cfe.md §3).
+/// C = 0.373 + 0.023 B/T − 0.043 L/100 \[S\] (docs/models/cfe.md §3).
 ///
 /// # Formula
 /// ```text
@@ -1012,7 +1012,7 @@ pub fn imo_roll_period(lpp: f64, breadth: f64, draught: f64, gm: f64) -> f64 {
     2.0 * c * breadth / gm.sqrt()
 }
 
-/// The natural roll period from the roll radius of gyration (added inertia included) [S]
+/// The natural roll period from the roll radius of gyration (added inertia included) \[S\]
 /// (docs/models/cfe.md §3).
 ///
 /// # Formula

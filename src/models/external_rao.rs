@@ -17,7 +17,7 @@ pub enum PhaseConvention {
 }
 
 impl PhaseConvention {
-    /// The complex RAO of an amplitude and a phase in degrees [S] (docs/CONTRACT.md §3: seakeep's phases
+    /// The complex RAO of an amplitude and a phase in degrees \[S\] (docs/CONTRACT.md §3: seakeep's phases
     /// lead; docs/WORKBOOKS.md §4: a table declares lead or lag).
     ///
     /// # Formula
@@ -47,7 +47,7 @@ pub struct Reference {
 pub type Motions = [Complex64; 3];
 
 /// Moves RAOs given at `r` with phases relative to the crest at `r` to midship on the
-/// centreline with phases relative to the crest at midship [R] (docs/models/responses.md §1, §2):
+/// centreline with phases relative to the crest at midship \[R\] (docs/models/responses.md §1, §2):
 /// the phases are shifted by the wave phase at `r`, e^{−ik(x_r cos μ + y_r sin μ)}, and the
 /// vertical motion of `r`, H_w + x_r H_θ + y_r H_φ, gives the heave at midship.
 ///

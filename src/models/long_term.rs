@@ -1,8 +1,8 @@
 //! Long-term statistics of the midship vertical wave bending moment over an operational
 //! profile and a scatter diagram (docs/models/long_term.md): the cycle-weighted Rayleigh mixture Q(M),
 //! the peaks in the operational time, P_max, the most probable largest value, the 1e-8 level,
-//! the Weibull fit, the non-linear hog/sag [E] and whipping [E] substitutes and the IACS
-//! UR S11 rule moments [S].
+//! the Weibull fit, the non-linear hog/sag \[E\] and whipping \[E\] substitutes and the IACS
+//! UR S11 rule moments \[S\].
 
 use super::cfe::{Condition, Ship};
 use super::short_term::Spreading;
@@ -65,7 +65,7 @@ impl Mixture {
         })
     }
 
-    /// Q(M) = Σ p ν exp(−M²/(2σ²)) / Σ p ν [S] (docs/models/long_term.md): probability that an
+    /// Q(M) = Σ p ν exp(−M²/(2σ²)) / Σ p ν \[S\] (docs/models/long_term.md): probability that an
     /// individual peak exceeds M (N·m), with every σ multiplied by
     /// `sigma_factor` (1 for the linear moment).
     ///
@@ -116,7 +116,7 @@ impl Mixture {
     }
 
     /// Q at the equally spaced levels M_i = i Δ, i = 0 … n − 1, for each σ factor f (Q with
-    /// every σ multiplied by f): out[f][i]. Each term's exp(−(iΔ)²/(2 f² σ²)) follows from the
+    /// every σ multiplied by f): out\[f\]\[i\]. Each term's exp(−(iΔ)²/(2 f² σ²)) follows from the
     /// previous level by the exact recurrence e_{i+1} = e_i r_i, r_{i+1} = r_i s
     /// (r_0 = exp(−Δ²/(2f²σ²)), s = r_0²), so the table costs two multiplications per term and
     /// level instead of an exponential (relative drift below n² · 1e-16).
@@ -154,7 +154,7 @@ impl Mixture {
         self.q_scaled(m, 1.0)
     }
 
-    /// Number of peaks in `years`: N = years · 365.25 · 86400 · Σ p ν [S] (docs/models/long_term.md).
+    /// Number of peaks in `years`: N = years · 365.25 · 86400 · Σ p ν \[S\] (docs/models/long_term.md).
     ///
     /// # Formula
     /// ```text
@@ -456,7 +456,7 @@ impl Weibull {
     }
 }
 
-/// Non-linear sag/hog factor ε [E] (docs/models/long_term.md; the original S@S formula was not
+/// Non-linear sag/hog factor ε \[E\] (docs/models/long_term.md; the original S@S formula was not
 /// available): the sag/hog ratio r of the IACS UR S11 rule wave moments, increased by a
 /// bow-flare coefficient, ε = (r − 1)/(r + 1), r = 0.11 (C_B' + 0.7)/(0.19 C_B') (1 + f),
 /// C_B' = max(C_B, 0.6). Peaks map to M_sag = M (1 + ε), M_hog = M (1 − ε).
@@ -471,7 +471,7 @@ pub fn hog_sag_epsilon(block_coefficient: f64, bow_flare_coefficient: f64) -> f6
     (r - 1.0) / (r + 1.0)
 }
 
-/// Whipping exceedance [E] (docs/models/long_term.md): a fraction r_w of the peaks carries whipping
+/// Whipping exceedance \[E\] (docs/models/long_term.md): a fraction r_w of the peaks carries whipping
 /// with standard deviation s_w σ, so those peaks are Rayleigh with σ √(1 + s_w²):
 /// Q_whip(M) = (1 − r_w) Q(M) + r_w Q_σtot(M).
 ///
@@ -486,7 +486,7 @@ pub fn q_whipping(mix: &Mixture, m: f64, fraction: f64, std_ratio: f64) -> f64 {
     (1.0 - fraction) * mix.q(m) + fraction * mix.q_scaled(m, (1.0 + std_ratio * std_ratio).sqrt())
 }
 
-/// IACS UR S11 wave bending moments amidships [S], kN·m: (hogging, sagging magnitude), `None`
+/// IACS UR S11 wave bending moments amidships \[S\], kN·m: (hogging, sagging magnitude), `None`
 /// outside 90–500 m (docs/models/long_term.md).
 ///
 /// # Formula

@@ -226,7 +226,7 @@ pub struct Context<'a> {
 }
 
 impl State<'_> {
-    /// The value of a response statistic at this Hs [S], SI units (m, rad, m/s, m/s², N·m, per
+    /// The value of a response statistic at this Hs \[S\], SI units (m, rad, m/s, m/s², N·m, per
     /// hour, %): σ ∝ Hs, significant 2σ, peak σ √(2 ln N) (docs/models/waves.md §6), event rates
     /// (docs/models/responses.md §2), MSI (§3), MII (§4). `None` for a location index out of range or
     /// a location response without one.
@@ -358,7 +358,7 @@ pub struct OperabilityCase {
     pub hs: Vec<f64>,
     /// Period bin centres (s), increasing.
     pub periods: Vec<f64>,
-    /// p[hs][period], summing to 1.
+    /// p\[hs\]\[period\], summing to 1.
     pub p: Vec<Vec<f64>>,
     /// Locations.
     pub locations: Vec<Point>,
@@ -386,16 +386,16 @@ pub struct Limit {
 pub struct Operability {
     /// Per mission (then "all" last): total operability in [0, 1].
     pub total: Vec<f64>,
-    /// [mission][speed][heading]: operability given speed and heading.
+    /// \[mission\]\[speed\]\[heading\]: operability given speed and heading.
     pub polar: Vec<Vec<Vec<f64>>>,
-    /// [mission][speed]: operability given the speed.
+    /// \[mission\]\[speed\]: operability given the speed.
     pub by_speed: Vec<Vec<f64>>,
-    /// [mission][speed][heading][period]: limiting Hs.
+    /// \[mission\]\[speed\]\[heading\]\[period\]: limiting Hs.
     pub limits: Vec<Vec<Vec<Vec<Limit>>>>,
     /// Per criterion: the total operability it alone would allow, in [0, 1] (at least the
-    /// operability of every mission it belongs to; [S], docs/models/operability.md §3).
+    /// operability of every mission it belongs to; \[S\], docs/models/operability.md §3).
     pub by_criterion: Vec<f64>,
-    /// [criterion][speed][heading][period]: limiting Hs of each criterion alone.
+    /// \[criterion\]\[speed\]\[heading\]\[period\]: limiting Hs of each criterion alone.
     pub criterion_limits: Vec<Vec<Vec<Vec<Option<f64>>>>>,
     /// Largest Simpson point count and whether every sweep converged.
     pub grid: (usize, bool),
@@ -819,7 +819,7 @@ impl OperabilityCase {
         t
     }
 
-    /// The limiting Hs of one criterion in a cell [S], `None` = unbounded (docs/WORKBOOKS.md §4):
+    /// The limiting Hs of one criterion in a cell \[S\], `None` = unbounded (docs/WORKBOOKS.md §4):
     /// exact for linear statistics, event rates and MSI; bisection to [`HS_TOLERANCE`] for
     /// MII and formulas. `cap` = 2 × the largest Hs of the scatter.
     ///
@@ -889,7 +889,7 @@ impl OperabilityCase {
     }
 
     /// Computes the operability of every mission and of all criteria together
-    /// Σ_V Σ_μ Σ_(Hs,T) p(V) p(μ) p(Hs,T) [Hs ≤ Hs_lim(V, μ, T)] [S] (docs/WORKBOOKS.md §4).
+    /// Σ_V Σ_μ Σ_(Hs,T) p(V) p(μ) p(Hs,T) [Hs ≤ Hs_lim(V, μ, T)] \[S\] (docs/WORKBOOKS.md §4).
     ///
     /// # Formula
     /// ```text
@@ -1107,7 +1107,7 @@ pub fn bisect(
     Ok(Some(lo))
 }
 
-/// The Hs at which an event rate per hour reaches `limit` [S] (docs/models/responses.md §2): the
+/// The Hs at which an event rate per hour reaches `limit` \[S\] (docs/models/responses.md §2): the
 /// rate 3600 ν_r exp(−a/Hs²) has ν_r independent of Hs, so Hs = √(a / ln(3600 ν_r/limit));
 /// `None` when the rate never reaches the limit.
 ///
@@ -1148,7 +1148,7 @@ pub fn event_limit(
     Some((a / (top / limit).ln()).sqrt())
 }
 
-/// The Hs at which the MSI reaches `limit` % [S] (docs/models/responses.md §3): ā scales with Hs and
+/// The Hs at which the MSI reaches `limit` % \[S\] (docs/models/responses.md §3): ā scales with Hs and
 /// ω̄ does not, so log10 Hs = μ_MSI + 0.4 Φ⁻¹(limit/100) − log10 ā₁; `None` for limits of
 /// 100 % or more or a zero acceleration.
 ///

@@ -272,7 +272,7 @@ impl PointMoments {
     }
 }
 
-/// Ochi's threshold velocity for slamming, v_th = 0.093 √(g Lpp) m/s [S]
+/// Ochi's threshold velocity for slamming, v_th = 0.093 √(g Lpp) m/s \[S\]
 /// (docs/models/responses.md §2).
 ///
 /// # Formula
@@ -341,7 +341,7 @@ impl EventRates {
     }
 }
 
-/// Motion sickness incidence (O'Hanlon & McCauley, Lloyd's form) in %, 2-hour exposure [S]
+/// Motion sickness incidence (O'Hanlon & McCauley, Lloyd's form) in %, 2-hour exposure \[S\]
 /// (docs/models/responses.md §3), from the vertical-acceleration moments (m/s²). Zero acceleration
 /// gives 0 %.
 ///
@@ -360,7 +360,7 @@ pub fn msi_pct(acc_vertical: &Moments) -> f64 {
 }
 
 /// MSI % from the mean absolute vertical acceleration ā (g) and the characteristic
-/// frequency ω̄ (rad/s) [S] (docs/models/responses.md §3).
+/// frequency ω̄ (rad/s) \[S\] (docs/models/responses.md §3).
 pub fn msi_from(a_bar_g: f64, omega_bar: f64) -> f64 {
     use statrs::distribution::{ContinuousCDF, Normal};
     let mu = -0.819 + 2.32 * omega_bar.log10().powi(2);

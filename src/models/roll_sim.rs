@@ -38,7 +38,7 @@ pub struct Seaway {
 }
 
 impl Seaway {
-    /// One random-phase realisation of a sea state [S] (docs/models/roll_sim.md §1).
+    /// One random-phase realisation of a sea state \[S\] (docs/models/roll_sim.md §1).
     ///
     /// `n` equal bins over [lo·ω_p, hi·ω_p]; in each a frequency drawn uniformly inside the
     /// bin, then a phase uniform in (0, 2π) (drawn in that order, bin by bin, from
@@ -96,7 +96,7 @@ impl Seaway {
         Ok(Self { components })
     }
 
-    /// One random-phase realisation on the periodic grid of a tailored sequence [S]
+    /// One random-phase realisation on the periodic grid of a tailored sequence \[S\]
     /// (docs/models/wave_train.md §7): every ω_j = 2πj/T_s inside [ω_lo, ω_hi] (absolute,
     /// rad/s), no jitter, one phase per component drawn from
     /// [`SplitMix64::seeded`]`(seed, condition, realisation)` in frequency order, wave numbers
@@ -159,7 +159,7 @@ impl Seaway {
 
     /// Embeds a crest of height α at midship at time t_0 (constrained NewWave, see
     /// [`constrain_crest`]): every component's amplitude and phase change, its frequencies
-    /// stay, so the moment and the effective wave built from the seaway follow the crest [S]
+    /// stay, so the moment and the effective wave built from the seaway follow the crest \[S\]
     /// (docs/models/wave_train.md §7).
     ///
     /// # Errors
@@ -176,7 +176,7 @@ impl Seaway {
 
     /// The train at a probe x_p of a seaway met by a ship whose midship was at x_0 at t = 0,
     /// as a periodic record of length `period` (the seaway of [`Seaway::periodic`]): what a
-    /// wave maker must generate there [S] (docs/models/wave_train.md §7).
+    /// wave maker must generate there \[S\] (docs/models/wave_train.md §7).
     ///
     /// # Formula
     /// ```text
@@ -228,7 +228,7 @@ impl Seaway {
     }
 
     /// The components of a registered train as met by a ship whose midship is at x_0 at
-    /// t = 0 and moves at speed V on heading μ ([`WaveTrain::encountered`]) [S]
+    /// t = 0 and moves at speed V on heading μ ([`WaveTrain::encountered`]) \[S\]
     /// (docs/models/wave_train.md §3).
     ///
     /// # Formula
@@ -285,7 +285,7 @@ fn finite(q: Quantity, x: f64) -> Result<f64, ModelError> {
 /// Grim's effective-wave factor: the amplitude of the cos(2π x/L) part of the least-squares
 /// fit of a wave of wave number k, at heading μ, over the length L, per unit wave amplitude,
 /// as a function of q = k L cos μ / 2. Even in q; F(0) = 0 and F(±π) = 1 (the wave as long as
-/// the ship) [S] (docs/models/roll_sim.md §3).
+/// the ship) \[S\] (docs/models/roll_sim.md §3).
 ///
 /// # Formula
 /// ```text
@@ -307,7 +307,7 @@ pub fn grim_factor(q: f64) -> f64 {
 // ---------------------------------------------------------------------------------------
 // Righting arm
 
-/// A monotone cubic (PCHIP, Fritsch & Carlson 1980) through points with ascending x [S]
+/// A monotone cubic (PCHIP, Fritsch & Carlson 1980) through points with ascending x \[S\]
 /// (docs/models/roll_sim.md §3).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pchip {
@@ -524,7 +524,7 @@ impl Righting {
     }
 
     /// GZ at heel φ (rad) with the effective wave ζ_eff at midship (m), and whether
-    /// |ζ_eff| / amplitude was held at the clip [S] (docs/models/roll_sim.md §3).
+    /// |ζ_eff| / amplitude was held at the clip \[S\] (docs/models/roll_sim.md §3).
     ///
     /// # Formula
     /// ```text
@@ -583,7 +583,7 @@ pub struct RollModel {
 
 impl RollModel {
     /// The roll equation of a ship of weight Δg (N), natural period T_N (s), damping ratio
-    /// ζ_r and quadratic damping b2 (per rad), with its righting arm [S][E]
+    /// ζ_r and quadratic damping b2 (per rad), with its righting arm \[S\]\[E\]
     /// (docs/models/roll_sim.md §2).
     ///
     /// # Formula
@@ -910,7 +910,7 @@ pub struct RunResult {
     pub series: Vec<Sample>,
 }
 
-/// The half-cosine ramp: 0 at t = 0, 1 from t_r on [S] (docs/models/roll_sim.md §4).
+/// The half-cosine ramp: 0 at t = 0, 1 from t_r on \[S\] (docs/models/roll_sim.md §4).
 ///
 /// # Formula
 /// ```text
@@ -924,7 +924,7 @@ pub fn ramp(t: f64, t_r: f64) -> f64 {
     }
 }
 
-/// Runs one realisation of the roll equation by classical RK4 [S] (docs/models/roll_sim.md
+/// Runs one realisation of the roll equation by classical RK4 \[S\] (docs/models/roll_sim.md
 /// §2, §4), recording every `record_every` steps when given.
 ///
 /// # Formula
@@ -1054,7 +1054,7 @@ pub fn simulate(
 
 /// The RMS roll of the linearised equation (GM φ, b2 = 0, no GZ variation, ζ_r held) in a sea
 /// state, integrated over [ω_lo, ω_hi] by composite Simpson on `n` points (odd) of the
-/// continuous spectrum; `moment(ω, k, ω_e)` is the moment per unit wave amplitude [S]
+/// continuous spectrum; `moment(ω, k, ω_e)` is the moment per unit wave amplitude \[S\]
 /// (docs/models/roll_sim.md §5).
 ///
 /// # Formula

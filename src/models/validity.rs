@@ -34,7 +34,7 @@ pub const BREADTH_DRAUGHT: Range = Range::new("breadth-to-draught ratio B/T", (1
 pub const VBM_BLOCK: Range = Range::new("block coefficient C_B", (0.6, 1.0), "closed-form midship VBM",
     "the VBM's correction factor uses C_B' = max(C_B, 0.6), so finer hulls are treated as C_B = 0.6 (Jensen & Mansour 2002)");
 
-/// Peak wavelength over length λ_p/L of one sea state [E].
+/// Peak wavelength over length λ_p/L of one sea state \[E\].
 #[rustfmt::skip]
 pub const WAVELENGTH: Range = Range::new("peak wavelength over length λ_p/L", (0.3, f64::INFINITY), "closed-form RAOs",
     "[E] in shorter waves the responses are small and set by the box model's short-wave zeros; the panel-method comparison of docs/models/cfe.md §6 covers λ_p/L ≈ 0.9–3");

@@ -8,7 +8,7 @@ use num_complex::Complex64;
 use std::f64::consts::PI;
 
 /// The wave number of a frequency in water of depth `depth` (`None`: deep water), from the
-/// linear dispersion relation by Newton's method to 1e-12 relative [S]
+/// linear dispersion relation by Newton's method to 1e-12 relative \[S\]
 /// (docs/models/wave_train.md §2).
 ///
 /// # Formula
@@ -80,7 +80,7 @@ pub const DEFAULT_ENERGY_KEPT: f64 = 0.999;
 impl WaveTrain {
     /// The components of a record η_n, n = 0 … N − 1, at a uniform step Δt, treated as
     /// periodic with T = N Δt, up to `omega_max` (`None`: the smallest frequency holding
-    /// [`DEFAULT_ENERGY_KEPT`] of the variance), with wave numbers for `depth` [S]
+    /// [`DEFAULT_ENERGY_KEPT`] of the variance), with wave numbers for `depth` \[S\]
     /// (docs/models/wave_train.md §1).
     ///
     /// # Formula
@@ -185,7 +185,7 @@ impl WaveTrain {
     }
 
     /// The record of the train at its probe: N samples at Δt = T/N, t_n = n Δt, by one inverse
-    /// FFT (every component's frequency a harmonic 2πj/T with j < N/2) [S]
+    /// FFT (every component's frequency a harmonic 2πj/T with j < N/2) \[S\]
     /// (docs/models/wave_train.md §7). [`WaveTrain::from_record`] of the result returns the
     /// components.
     ///
@@ -228,7 +228,7 @@ impl WaveTrain {
     }
 
     /// The elevation at the fixed point x (m, along the direction the waves travel) at time
-    /// t, for a probe at x_p [S] (docs/models/wave_train.md §3).
+    /// t, for a probe at x_p \[S\] (docs/models/wave_train.md §3).
     ///
     /// # Formula
     /// ```text
@@ -246,7 +246,7 @@ impl WaveTrain {
     }
 
     /// The components as met by a ship whose midship is at x_0 at t = 0 and moves at speed V
-    /// on heading μ: (ω_e, complex amplitude at midship at t = 0) [S]
+    /// on heading μ: (ω_e, complex amplitude at midship at t = 0) \[S\]
     /// (docs/models/wave_train.md §3).
     ///
     /// # Formula
@@ -271,7 +271,7 @@ impl WaveTrain {
             .collect()
     }
 
-    /// The same train registered at another probe x_1: A_j e^{−i k_j (x_1 − x_p)} [S]
+    /// The same train registered at another probe x_1: A_j e^{−i k_j (x_1 − x_p)} \[S\]
     /// (docs/models/wave_train.md §3).
     pub fn moved_to(&self, x1: f64, x_p: f64) -> Self {
         let mut out = self.clone();
@@ -292,7 +292,7 @@ pub fn elevation(components: &[(f64, Complex64)], t: f64) -> (f64, f64) {
 
 /// Embeds a crest of height α at time t_0 in components (ω_e, complex amplitude)
 /// (constrained NewWave, Taylor, Jonathan & Harland 1997), changing each amplitude so that
-/// the elevation has η(t_0) = α and η̇(t_0) = 0 [S] (docs/models/wave_train.md §4).
+/// the elevation has η(t_0) = α and η̇(t_0) = 0 \[S\] (docs/models/wave_train.md §4).
 ///
 /// # Formula
 /// ```text

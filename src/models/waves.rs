@@ -14,10 +14,10 @@ pub const GRID_START: usize = 401;
 pub const GRID_MAX: usize = 6401;
 /// Relative change of any σ that forces another doubling (docs/models/waves.md §3).
 pub const GRID_TOLERANCE: f64 = 1e-3;
-/// Buckley steepness limit H/λ [S] (docs/models/waves.md §7).
+/// Buckley steepness limit H/λ \[S\] (docs/models/waves.md §7).
 pub const BUCKLEY_STEEPNESS: f64 = 0.049;
 
-/// Encounter frequency ω_e = ω − k V cos μ with k = ω²/g [V] (docs/models/waves.md §1).
+/// Encounter frequency ω_e = ω − k V cos μ with k = ω²/g \[V\] (docs/models/waves.md §1).
 ///
 /// `cos_mu` is the cosine of the heading (0° following, 180° head seas); ω_e is signed.
 ///
@@ -37,7 +37,7 @@ pub fn encounter_frequency(omega: f64, speed_m_s: f64, cos_mu: f64) -> f64 {
     omega * (1.0 - omega * speed_m_s * cos_mu / G)
 }
 
-/// The normalised JONSWAP shape for one peak enhancement γ [S] (docs/models/waves.md §2).
+/// The normalised JONSWAP shape for one peak enhancement γ \[S\] (docs/models/waves.md §2).
 ///
 /// Holds the exact normalisation C(γ) and the period ratios Tz/Tp and T1/Tp, all computed over
 /// [0, ∞) once per γ: the Pierson–Moskowitz moments are closed-form
@@ -440,7 +440,7 @@ pub struct Peak {
     pub clamped: bool,
 }
 
-/// Most probable peak in N cycles [S] (docs/models/waves.md §6). For N < e^½ the peak is σ (and
+/// Most probable peak in N cycles \[S\] (docs/models/waves.md §6). For N < e^½ the peak is σ (and
 /// the expected largest value σ (1 + 0.5772)), flagged `clamped` so the caller can warn.
 ///
 /// # Formula
