@@ -14,6 +14,7 @@
 
 use super::waves::{doubling, SeaState, GRID_LEVELS};
 use super::ModelError;
+use std::sync::OnceLock;
 
 /// The halvings of the lattice step are the doubling levels of docs/models/waves.md §3.
 const LATTICE_LEVELS: u32 = GRID_LEVELS;
@@ -25,9 +26,9 @@ const LATTICE_H0: f64 = 0.008_502_993_454_155_389;
 const LATTICE_HF: f64 = LATTICE_H0 / FINE_UNITS as f64;
 
 /// One period column on the lattice: its sea state, its range [u_lo, u_hi] in u = ln ω, the
-/// span [s0, e0] of the coarse lattice nodes inside it (multiples of h₀, e0 − s0 even) and
-/// ω S(ω) at the nodes of its first fine grid (step h₀/2). It does not depend on speed or
-/// heading, so it is built once per run.
+/// span [s0, e0] of the coarse lattice nodes inside it (multiples of h₀, e0 − s0 even) and,
+/// per doubling level, the spectrum at that level's nodes. It does not depend on speed or
+/// heading, so it is built once per run and shared by every sweep (and thread).
 #[derive(Debug, Clone)]
 pub struct Column {
     sea: SeaState,
@@ -35,7 +36,19 @@ pub struct Column {
     u_hi: f64,
     s0: i64,
     e0: i64,
+    /// Per level, made by the first sweep that reaches it (most sweeps stop early).
+    levels: [OnceLock<Level>; LATTICE_LEVELS as usize + 1],
+}
+
+/// The spectrum's part of one doubling level of a column: the same for every speed and
+/// heading, so computed once per run instead of once per sweep (two exponentials a node).
+#[derive(Debug, Clone)]
+struct Level {
+    /// ω S(ω) at node j = 0 … m of the level's grid over the main span.
     js: Vec<f64>,
+    /// The end pieces at the fine (0) and the coarse (1) spacing: per weight, the node (in
+    /// finest units) and its factor w ω S(ω).
+    ends: [Vec<(i64, f64)>; 2],
 }
 
 impl Column {
@@ -48,21 +61,40 @@ impl Column {
         if (e0 - s0) % 2 != 0 {
             e0 -= 1;
         }
-        let step = 1i64 << LATTICE_LEVELS;
-        let js = (0..=2 * (e0 - s0))
-            .map(|j| {
-                let omega = ((s0 * FINE_UNITS + j * step) as f64 * LATTICE_HF).exp();
-                omega * sea.density(omega)
-            })
-            .collect();
         Self {
             sea,
             u_lo,
             u_hi,
             s0,
             e0,
-            js,
+            levels: Default::default(),
         }
+    }
+
+    /// The spectrum's part of doubling level `level` (grid step 2^(LEVELS − level) finest
+    /// units), made the first time it is asked for.
+    fn level(&self, level: u32) -> &Level {
+        self.levels[level as usize].get_or_init(|| {
+            let step = 1i64 << (LATTICE_LEVELS - level);
+            let m = (self.e0 - self.s0) * FINE_UNITS / step;
+            let omega = |k: i64| (k as f64 * LATTICE_HF).exp();
+            let js = (0..=m)
+                .map(|j| {
+                    let w = omega(self.s0 * FINE_UNITS + j * step);
+                    w * self.sea.density(w)
+                })
+                .collect();
+            let ends = [step, 2 * step].map(|st| {
+                self.end_weights(st)
+                    .into_iter()
+                    .map(|(n, w)| {
+                        let o = omega(n * st);
+                        (n * st, w * o * self.sea.density(o))
+                    })
+                    .collect()
+            });
+            Level { js, ends }
+        })
     }
 
     /// The column's sea state.
@@ -205,14 +237,14 @@ fn sweep_columns_on<T>(
             // node j of this grid sits at lattice slot base + j·step
             let base = (g.s0 * FINE_UNITS - kmin) as usize;
             let (m, step) = (m as usize, step as usize);
+            let spectrum = g.level(level);
             let uses = Uses {
                 base,
                 step,
                 m,
                 first,
                 every,
-                js: (level == 0).then_some(g.js.as_slice()),
-                sea: &g.sea,
+                js: &spectrum.js,
             };
             add_uses_on(avx, &uses, &mut nodes, &mut groups, &mut node);
             let combine = |w: [f64; 4]| -> Vec<f64> {
@@ -229,22 +261,12 @@ fn sweep_columns_on<T>(
             let mut c = combine([2.0 * hfine / 3.0, 0.0, 4.0 * hfine / 3.0, 8.0 * hfine / 3.0]);
             // The end pieces on the lattice nodes at the fine and the coarse spacing (shared
             // with the other columns, evaluated once).
-            let mut points = m / 2 + 1;
-            for (sums, st, coarse) in [(&mut f, step, false), (&mut c, 2 * step, true)] {
-                let weights = g.end_weights(st as i64);
-                if coarse {
-                    // one point more per interval of the end pieces
-                    points += weights.len() / 4;
-                }
-                for (n, w) in weights {
-                    let slot = (n * st as i64 - kmin) as usize;
-                    let omega = nodes.omega(slot);
-                    let at = nodes.at(slot, &mut node);
-                    axpy(
-                        sums,
-                        w * omega * g.sea.density(omega),
-                        &nodes.data[at..at + stride],
-                    );
+            // one point more per interval of the coarse end pieces
+            let points = m / 2 + 1 + spectrum.ends[1].len() / 4;
+            for (sums, ends) in [(&mut f, &spectrum.ends[0]), (&mut c, &spectrum.ends[1])] {
+                for &(k, a) in ends {
+                    let at = nodes.at((k - kmin) as usize, &mut node);
+                    axpy(sums, a, &nodes.data[at..at + stride]);
                 }
             }
             Ok((finish(g, &c)?, finish(g, &f)?, points))
@@ -287,15 +309,14 @@ impl Nodes {
 }
 
 /// One level's nodes of a column's main span: node j at lattice slot base + j·step, for
-/// j = first, first + every, … ≤ m, with ω S(ω) from `js` (the first level) or computed.
+/// j = first, first + every, … ≤ m, with ω S(ω) = `js[j]`.
 struct Uses<'a> {
     base: usize,
     step: usize,
     m: usize,
     first: usize,
     every: usize,
-    js: Option<&'a [f64]>,
-    sea: &'a SeaState,
+    js: &'a [f64],
 }
 
 /// [`add_uses`], compiled for AVX when `avx` and the CPU has it.
@@ -330,13 +351,7 @@ fn add_uses(
     while j <= u.m {
         let slot = u.base + j * u.step;
         let at = nodes.at(slot, node);
-        let js = match u.js {
-            Some(js) => js[j],
-            None => {
-                let w = nodes.omega(slot);
-                w * u.sea.density(w)
-            }
-        };
+        let js = u.js[j];
         let group = if j == 0 || j == u.m {
             0
         } else if j & 1 == 1 {

@@ -97,3 +97,53 @@ fn the_avx_sweep_equals_the_portable_sweep_bit_for_bit() {
         .iter()
         .all(|(s, _, _)| s.iter().all(|x| x.is_finite() && *x != 0.0)));
 }
+
+#[test]
+fn columns_shared_by_sweeps_give_the_results_of_fresh_ones() {
+    // The spectrum's part of each level is made by the first sweep that reaches it and reused
+    // by the later ones (the columns are shared by every speed and heading): a sweep on
+    // shared columns must equal the same sweep on fresh ones to the last bit, whichever
+    // sweep came first and however far each refined.
+    let shape = SpectrumShape::new(3.3).unwrap();
+    let fresh = || -> Vec<Column> {
+        [2.5, 4.0, 7.5, 12.0]
+            .iter()
+            .map(|tz| Column::new(SeaState::from_tz(1.0, *tz, shape).unwrap()))
+            .collect()
+    };
+    // smooth: converges at once; sharp resonance: refines to the last level
+    let smooth = |w: f64, t: &mut [f64]| {
+        t[0] = w * w;
+        t[1] = 1.0;
+    };
+    let sharp = |w: f64, t: &mut [f64]| {
+        let r = 1.0 / ((1.0 - (w / 0.9).powi(2)).powi(2) + (0.004 * w).powi(2));
+        t[0] = r;
+        t[1] = r * w * w;
+    };
+    let finish = |_: &Column, s: &[f64]| Ok((s.to_vec(), s.iter().map(|x| x.sqrt()).collect()));
+    let alone_smooth = sweep_columns(&fresh(), 2, smooth, finish).unwrap();
+    let alone_sharp = sweep_columns(&fresh(), 2, sharp, finish).unwrap();
+    assert!(alone_smooth.iter().any(|r| r.1 < 1000));
+    assert!(
+        alone_sharp.iter().any(|r| r.1 > 3000),
+        "the sharp node refines"
+    );
+    for order in [[true, false], [false, true]] {
+        let shared = fresh();
+        for first_smooth in order {
+            let (got, want) = if first_smooth {
+                (
+                    sweep_columns(&shared, 2, smooth, finish).unwrap(),
+                    &alone_smooth,
+                )
+            } else {
+                (
+                    sweep_columns(&shared, 2, sharp, finish).unwrap(),
+                    &alone_sharp,
+                )
+            };
+            assert_eq!(&got, want);
+        }
+    }
+}
