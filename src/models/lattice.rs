@@ -202,6 +202,7 @@ fn sweep_columns_on<T>(
             ((kmax - kmin) / (1 << LATTICE_LEVELS) + 1).max(0) as usize * stride,
         ),
         scratch: vec![0.0; stride],
+        uses: Default::default(),
     };
     let mut out = Vec::with_capacity(columns.len());
     for g in columns {
@@ -286,6 +287,9 @@ struct Nodes {
     index: Vec<u32>,
     data: Vec<f64>,
     scratch: Vec<f64>,
+    /// Per Simpson group, the (ω S(ω), row start in `data`) of one level's nodes in order
+    /// (buffers reused from level to level).
+    uses: [Vec<(f64, usize)>; 4],
 }
 
 impl Nodes {
@@ -338,7 +342,10 @@ fn add_uses_on(
 }
 
 /// Adds every node of `u` to its Simpson group (the two ends, the odd nodes, the interior
-/// even nodes j ≡ 0 and j ≡ 2 mod 4), evaluating the nodes not yet evaluated.
+/// even nodes j ≡ 0 and j ≡ 2 mod 4), evaluating the nodes not yet evaluated: first every
+/// node in order, then each group's nodes four at a time into the group's sums. A group's
+/// sums take their nodes in the order of j, one product after the other, so the blocking
+/// changes no bit; it loads and stores each sum once per four nodes.
 #[inline(always)]
 fn add_uses(
     u: &Uses<'_>,
@@ -347,11 +354,11 @@ fn add_uses(
     node: &mut impl FnMut(f64, &mut [f64]),
 ) {
     let stride = nodes.stride;
+    let mut lists = std::mem::take(&mut nodes.uses);
+    lists.iter_mut().for_each(Vec::clear);
     let mut j = u.first;
     while j <= u.m {
-        let slot = u.base + j * u.step;
-        let at = nodes.at(slot, node);
-        let js = u.js[j];
+        let at = nodes.at(u.base + j * u.step, node);
         let group = if j == 0 || j == u.m {
             0
         } else if j & 1 == 1 {
@@ -361,12 +368,35 @@ fn add_uses(
         } else {
             3
         };
-        axpy_portable(
-            &mut groups[group * stride..(group + 1) * stride],
-            js,
-            &nodes.data[at..at + stride],
-        );
+        lists[group].push((u.js[j], at));
         j += u.every;
+    }
+    for (g, list) in lists.iter().enumerate() {
+        let sums = &mut groups[g * stride..(g + 1) * stride];
+        let x = |at: usize| &nodes.data[at..at + stride];
+        let mut blocks = list.chunks_exact(4);
+        for b in &mut blocks {
+            axpy4(
+                sums,
+                [b[0].0, b[1].0, b[2].0, b[3].0],
+                [x(b[0].1), x(b[1].1), x(b[2].1), x(b[3].1)],
+            );
+        }
+        for &(a, at) in blocks.remainder() {
+            axpy_portable(sums, a, x(at));
+        }
+    }
+    nodes.uses = lists;
+}
+
+/// y += a₀x₀; y += a₁x₁; y += a₂x₂; y += a₃x₃, each element's products added one after the
+/// other (the four axpys' arithmetic, bit for bit), with one load and store of y.
+#[inline(always)]
+fn axpy4(y: &mut [f64], a: [f64; 4], x: [&[f64]; 4]) {
+    let n = y.len();
+    let (x0, x1, x2, x3) = (&x[0][..n], &x[1][..n], &x[2][..n], &x[3][..n]);
+    for i in 0..n {
+        y[i] = (((y[i] + a[0] * x0[i]) + a[1] * x1[i]) + a[2] * x2[i]) + a[3] * x3[i];
     }
 }
 

@@ -147,3 +147,24 @@ fn columns_shared_by_sweeps_give_the_results_of_fresh_ones() {
         }
     }
 }
+
+#[test]
+fn four_nodes_at_once_add_as_four_axpys_bit_for_bit() {
+    // the blocked accumulation adds each node's product to the running sum in turn, as four
+    // axpys do; values of mixed magnitude, so that any other order of additions shows
+    let mut rng = crate::models::SplitMix64(11);
+    for n in [1, 3, 4, 13, 24, 41] {
+        let mut v =
+            |scale: f64| -> Vec<f64> { (0..n).map(|_| (rng.uniform() - 0.5) * scale).collect() };
+        let x = [v(1e3), v(1.0), v(1e-3), v(1e6)];
+        let y0 = v(1e-2);
+        let a = [0.3, 1.7, 2.9, 1e-4];
+        let mut blocked = y0.clone();
+        axpy4(&mut blocked, a, [&x[0], &x[1], &x[2], &x[3]]);
+        let mut one_by_one = y0.clone();
+        for k in 0..4 {
+            axpy_portable(&mut one_by_one, a[k], &x[k]);
+        }
+        assert_eq!(blocked, one_by_one, "n = {n}");
+    }
+}
