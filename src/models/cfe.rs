@@ -504,6 +504,27 @@ impl Ship {
     /// [`Ship::rao_parts`], with the pitch bell left at 0 unless `bell`.
     #[inline]
     fn parts(&self, cond: &Condition, omega: f64, bell: bool) -> RaoParts {
+        let tr = self.trig(cond, omega);
+        self.parts_with(cond, omega, bell, tr)
+    }
+
+    /// The part of the RAOs at ω that depends on the heading and not on the speed (the Smith
+    /// factor and the sines and cosines of c L/2 and c x1, c = k cos μ): computed once per
+    /// frequency, it serves every speed at that heading ([`Ship::rao_at_heading`]).
+    pub fn heading_part(&self, cond: &Condition, omega: f64) -> HeadingPart {
+        HeadingPart(self.trig(cond, omega))
+    }
+
+    /// [`Ship::rao`] from the heading's part at ω ([`Ship::heading_part`] of a condition with
+    /// the same heading): the same value to the last bit.
+    pub fn rao_at_heading(&self, cond: &Condition, omega: f64, part: HeadingPart) -> Rao {
+        self.parts_with(cond, omega, self.p.pitch_damping > 0.0, part.0)
+            .assemble(self, self.p.roll_added_damping, self.p.pitch_damping)
+    }
+
+    /// The Smith factor and the sines and cosines of c L/2 and c x1 at ω.
+    #[inline]
+    fn trig(&self, cond: &Condition, omega: f64) -> Trig {
         let p = &self.p;
         let l = p.lpp;
         let k = omega * omega / G;
@@ -535,18 +556,13 @@ impl Ship {
                 (0.0, 1.0, su, cu)
             }
         };
-        self.parts_with(
-            cond,
-            omega,
-            bell,
-            Trig {
-                kappa,
-                su,
-                cu,
-                sx1,
-                cx1,
-            },
-        )
+        Trig {
+            kappa,
+            su,
+            cu,
+            sx1,
+            cx1,
+        }
     }
 
     /// True when the full roll model's exciting moment needs e^{−i c x1}.
@@ -857,7 +873,7 @@ impl Iterator for PartsSweep<'_> {
 }
 
 /// The Smith factor κ and the sines and cosines of u = cL/2 and c x1 at one frequency.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 struct Trig {
     kappa: f64,
     su: f64,
@@ -865,6 +881,11 @@ struct Trig {
     sx1: f64,
     cx1: f64,
 }
+
+/// The heading's part of the RAOs at one frequency ([`Ship::heading_part`]): the same for every
+/// speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeadingPart(Trig);
 
 /// ln 1e30: where 2kTα² exceeds it, the radiation terms of the heave and pitch model are
 /// negligible (below 1e-30 relative).

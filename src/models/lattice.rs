@@ -170,7 +170,23 @@ impl Column {
 pub fn sweep_columns<T>(
     columns: &[Column],
     stride: usize,
-    node: impl FnMut(f64, &mut [f64]),
+    mut node: impl FnMut(f64, &mut [f64]),
+    finish: impl FnMut(&Column, &[f64]) -> Result<(T, Vec<f64>), ModelError>,
+) -> Result<Vec<(T, usize, bool)>, ModelError> {
+    sweep_columns_at(columns, stride, |_, omega, out| node(omega, out), finish)
+}
+
+/// [`sweep_columns`] with the node's place on the lattice: `node(slot, ω, out)` gets the
+/// node's slot in [`lattice_slots`] of the same columns as well, so that whatever a caller
+/// keeps per node (for the sweeps of other speeds at the same heading) can be kept by slot.
+///
+/// # Errors
+/// Whatever `finish` returns.
+#[allow(clippy::type_complexity)]
+pub fn sweep_columns_at<T>(
+    columns: &[Column],
+    stride: usize,
+    node: impl FnMut(usize, f64, &mut [f64]),
     finish: impl FnMut(&Column, &[f64]) -> Result<(T, Vec<f64>), ModelError>,
 ) -> Result<Vec<(T, usize, bool)>, ModelError> {
     #[cfg(target_arch = "x86_64")]
@@ -180,6 +196,21 @@ pub fn sweep_columns<T>(
     sweep_columns_on(avx, columns, stride, node, finish)
 }
 
+/// The first lattice index (in finest units) and the number of lattice slots that the sweeps
+/// of `columns` can use: their nodes and those of their end pieces (less than two coarse
+/// steps beyond).
+fn lattice_span(columns: &[Column]) -> (i64, usize) {
+    let kmin = (columns.iter().map(|g| g.s0).min().unwrap_or(0) - 3) * FINE_UNITS;
+    let kmax = (columns.iter().map(|g| g.e0).max().unwrap_or(0) + 4) * FINE_UNITS;
+    (kmin, (kmax - kmin + 1).max(0) as usize)
+}
+
+/// The number of lattice slots a sweep of `columns` can ask for: the slots that
+/// [`sweep_columns_at`] passes are below it.
+pub fn lattice_slots(columns: &[Column]) -> usize {
+    lattice_span(columns).1
+}
+
 /// [`sweep_columns`] with the accumulation compiled for AVX (`avx`, only where the CPU has
 /// it) or not: the same results to the last bit either way.
 #[allow(clippy::type_complexity)]
@@ -187,20 +218,16 @@ fn sweep_columns_on<T>(
     avx: bool,
     columns: &[Column],
     stride: usize,
-    mut node: impl FnMut(f64, &mut [f64]),
+    mut node: impl FnMut(usize, f64, &mut [f64]),
     mut finish: impl FnMut(&Column, &[f64]) -> Result<(T, Vec<f64>), ModelError>,
 ) -> Result<Vec<(T, usize, bool)>, ModelError> {
-    // the columns' nodes and those of their end pieces (less than two coarse steps beyond)
-    let kmin = (columns.iter().map(|g| g.s0).min().unwrap_or(0) - 3) * FINE_UNITS;
-    let kmax = (columns.iter().map(|g| g.e0).max().unwrap_or(0) + 4) * FINE_UNITS;
+    let (kmin, slots) = lattice_span(columns);
     let mut nodes = Nodes {
         kmin,
         stride,
-        index: vec![u32::MAX; (kmax - kmin + 1).max(0) as usize],
+        index: vec![u32::MAX; slots],
         // room for every node of the first level (spacing 2^LATTICE_LEVELS finest units)
-        data: Vec::with_capacity(
-            ((kmax - kmin) / (1 << LATTICE_LEVELS) + 1).max(0) as usize * stride,
-        ),
+        data: Vec::with_capacity((slots / (1 << LATTICE_LEVELS) + 1) * stride),
         scratch: vec![0.0; stride],
         uses: Default::default(),
     };
@@ -302,9 +329,9 @@ impl Nodes {
     /// Where the node's terms start in `data`, evaluated by `node` the first time they are
     /// asked for.
     #[inline(always)]
-    fn at(&mut self, slot: usize, node: &mut impl FnMut(f64, &mut [f64])) -> usize {
+    fn at(&mut self, slot: usize, node: &mut impl FnMut(usize, f64, &mut [f64])) -> usize {
         if self.index[slot] == u32::MAX {
-            node(self.omega(slot), &mut self.scratch);
+            node(slot, self.omega(slot), &mut self.scratch);
             self.index[slot] = (self.data.len() / self.stride) as u32;
             self.data.extend_from_slice(&self.scratch);
         }
@@ -330,7 +357,7 @@ fn add_uses_on(
     u: &Uses<'_>,
     nodes: &mut Nodes,
     groups: &mut [f64],
-    node: &mut impl FnMut(f64, &mut [f64]),
+    node: &mut impl FnMut(usize, f64, &mut [f64]),
 ) {
     #[cfg(target_arch = "x86_64")]
     if avx && std::arch::is_x86_feature_detected!("avx") {
@@ -351,7 +378,7 @@ fn add_uses(
     u: &Uses<'_>,
     nodes: &mut Nodes,
     groups: &mut [f64],
-    node: &mut impl FnMut(f64, &mut [f64]),
+    node: &mut impl FnMut(usize, f64, &mut [f64]),
 ) {
     let stride = nodes.stride;
     let mut lists = std::mem::take(&mut nodes.uses);
@@ -408,7 +435,7 @@ fn add_uses_avx(
     u: &Uses<'_>,
     nodes: &mut Nodes,
     groups: &mut [f64],
-    node: &mut impl FnMut(f64, &mut [f64]),
+    node: &mut impl FnMut(usize, f64, &mut [f64]),
 ) {
     add_uses(u, nodes, groups, node)
 }

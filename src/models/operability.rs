@@ -7,9 +7,9 @@
 //! phase at the point). Linear statistics then scale with Hs, the event rates and the MSI are
 //! inverted exactly, and the MII and formula criteria are bisected.
 
-use super::cfe::{Condition, Ship};
+use super::cfe::{Condition, HeadingPart, Ship};
 use super::external_rao::{Coverage, ExternalRaos, Motions};
-use super::lattice::{axpy, sweep_columns, Column};
+use super::lattice::{axpy, lattice_slots, sweep_columns_at, Column};
 use super::responses::{mii_per_hour, msi_pct, EventRates, Operator, Point, PointMoments};
 use super::short_term::Spreading;
 use super::waves::{converge, peak, Moments, SeaState, SpectrumShape};
@@ -653,31 +653,84 @@ impl OperabilityCase {
 
     /// The integrand terms at ω summed over the spreading directions (weights included, S
     /// not): `out` gets the [`NA`] cross terms and then 3 relative-motion terms per location.
+    ///
+    /// With `kept` (a heading's [`HeadingCache`] and the node's lattice slot), the parts that
+    /// do not depend on the speed are taken from it, or computed and kept at the node's first
+    /// use; the results are the same to the last bit.
+    #[allow(clippy::too_many_arguments)]
     fn node(
         &self,
         directions: &[(Condition, f64, Option<&super::external_rao::RaoTable>)],
         omega: f64,
         coverage: &mut Coverage,
         rel: &mut Vec<[f64; 3]>,
+        kept: Option<(&mut HeadingCache, usize)>,
+        waves: &mut Vec<(f64, f64)>,
         out: &mut [f64],
     ) {
         out.iter_mut().for_each(|x| *x = 0.0);
-        for (cond, dw, table) in directions {
-            let (h, omega_e, k, vbm) = match (table, &self.motions) {
+        let nl = self.locations.len();
+        let kept = kept.map(|(cache, slot)| {
+            let row = cache.row(slot, |parts, waves| {
+                self.heading_parts(directions, omega, parts, waves)
+            });
+            (&*cache, row)
+        });
+        for (d, (cond, dw, table)) in directions.iter().enumerate() {
+            let (h, omega_e, vbm) = match (table, &self.motions) {
                 (Some(t), MotionSource::External(x)) => {
                     let h = x.midship(t, omega, cond.cos_mu, cond.sin_mu, coverage);
                     let (we, vbm) = self.ship.vbm(cond, omega);
-                    (h, we, omega * omega / G, vbm)
+                    (h, we, vbm)
                 }
                 _ => {
-                    let r = self.ship.rao(cond, omega);
-                    ([r.heave, r.pitch, r.roll], r.omega_e, r.k, r.vbm)
+                    let part = kept.and_then(|(c, row)| c.parts[row * directions.len() + d]);
+                    let r = match part {
+                        Some(p) => self.ship.rao_at_heading(cond, omega, p),
+                        None => self.ship.rao(cond, omega),
+                    };
+                    ([r.heave, r.pitch, r.roll], r.omega_e, r.vbm)
                 }
             };
-            let t = Self::terms(&self.locations, &h, omega_e, k, vbm, cond, rel);
+            let phases = match kept {
+                Some((c, row)) => {
+                    let at = (row * directions.len() + d) * nl;
+                    &c.waves[at..at + nl]
+                }
+                None => {
+                    waves.clear();
+                    waves.extend(wave_phases(&self.locations, omega * omega / G, cond));
+                    waves.as_slice()
+                }
+            };
+            let t = Self::terms(&self.locations, &h, omega_e, vbm, phases, rel);
             let (head, tail) = out.split_at_mut(NA.min(out.len()));
             axpy(head, *dw, &t);
             axpy(tail, *dw, rel.as_flattened());
+        }
+    }
+
+    /// The parts of a node that do not depend on the speed, per spreading direction: the
+    /// closed-form RAOs' heading part (none for an external table) and per location the sine
+    /// and cosine of the wave phase.
+    fn heading_parts(
+        &self,
+        directions: &[(Condition, f64, Option<&super::external_rao::RaoTable>)],
+        omega: f64,
+        parts: &mut Vec<Option<HeadingPart>>,
+        waves: &mut Vec<(f64, f64)>,
+    ) {
+        let k = omega * omega / G;
+        parts.extend(
+            directions
+                .iter()
+                .map(|(cond, _, table)| match (table, &self.motions) {
+                    (Some(_), MotionSource::External(_)) => None,
+                    _ => Some(self.ship.heading_part(cond, omega)),
+                }),
+        );
+        for (cond, _, _) in directions {
+            waves.extend(wave_phases(&self.locations, k, cond));
         }
     }
 
@@ -701,7 +754,8 @@ impl OperabilityCase {
         periods: &[f64],
     ) -> Result<(Vec<(Unit, usize, bool)>, Coverage), ModelError> {
         let grids = self.lattice(periods)?;
-        self.sweeps_on(speed_kn, heading_deg, &grids)
+        let mut kept = HeadingCache::new(lattice_slots(&grids));
+        self.sweeps_on(speed_kn, heading_deg, &grids, &mut kept)
     }
 
     /// The lattice column of every period (these do not depend on speed or heading, so
@@ -714,20 +768,35 @@ impl OperabilityCase {
     }
 
     #[allow(clippy::type_complexity)]
+    /// The sweeps of one speed and heading; `kept` holds what the sweeps of the heading's
+    /// other speeds computed already (and gets what this one computes).
     fn sweeps_on(
         &self,
         speed_kn: f64,
         heading_deg: f64,
         grids: &[Column],
+        kept: &mut HeadingCache,
     ) -> Result<(Vec<(Unit, usize, bool)>, Coverage), ModelError> {
         let directions = self.directions(speed_kn, heading_deg)?;
         let nl = self.locations.len();
         let mut coverage = Coverage::default();
         let mut rel: Vec<[f64; 3]> = Vec::with_capacity(nl);
-        let out = sweep_columns(
+        let mut waves = Vec::new();
+        let out = sweep_columns_at(
             grids,
             NA + 3 * nl,
-            |omega, out| self.node(&directions, omega, &mut coverage, &mut rel, out),
+            |slot, omega, out| {
+                let at = Some((&mut *kept, slot));
+                self.node(
+                    &directions,
+                    omega,
+                    &mut coverage,
+                    &mut rel,
+                    at,
+                    &mut waves,
+                    out,
+                )
+            },
             |g, flat| {
                 let mut sums = Sums::new(nl);
                 sums.add(1.0, flat);
@@ -758,10 +827,12 @@ impl OperabilityCase {
         let mut coverage = Coverage::default();
         let mut rel = Vec::with_capacity(nl);
         let mut node = vec![0.0; NA + 3 * nl];
+        let mut waves = Vec::with_capacity(nl);
         converge(lo, hi, |fine, coarse| {
             let (mut c, mut f) = (Sums::new(nl), Sums::new(nl));
             for (i, (omega, wf)) in fine.omega.iter().zip(&fine.weight).enumerate() {
-                self.node(&directions, *omega, &mut coverage, &mut rel, &mut node);
+                let (d, w) = (&directions, *omega);
+                self.node(d, w, &mut coverage, &mut rel, None, &mut waves, &mut node);
                 let s = sea.density(*omega);
                 f.add(wf * s, &node);
                 if i % 2 == 0 {
@@ -782,9 +853,8 @@ impl OperabilityCase {
         locations: &[Point],
         h: &[Complex64; 3],
         omega_e: f64,
-        k: f64,
         vbm: f64,
-        cond: &Condition,
+        phases: &[(f64, f64)],
         rel: &mut Vec<[f64; 3]>,
     ) -> [f64; NA] {
         let we2 = omega_e * omega_e;
@@ -809,10 +879,8 @@ impl OperabilityCase {
         t[27] = vbm * vbm;
         t[28] = vbm * vbm * we2;
         rel.clear();
-        rel.extend(locations.iter().map(|p| {
+        rel.extend(locations.iter().zip(phases).map(|(p, &(sp, cp))| {
             let hz = h[0] + h[1] * p.x_m + h[2] * p.y;
-            let phase = -k * (p.x_m * cond.cos_mu + p.y * cond.sin_mu);
-            let (sp, cp) = phase.sin_cos();
             let re = (hz * Complex64::new(cp, -sp)).re;
             [re, re * we2, re * we2 * we2]
         }));
@@ -913,9 +981,24 @@ impl OperabilityCase {
         let active: Vec<usize> = (0..nt).filter(|t| columns[*t]).collect();
         let periods: Vec<f64> = active.iter().map(|t| self.periods[*t]).collect();
         let grids = self.lattice(&periods)?;
-        let swept: Vec<Result<(Vec<PeriodLimits>, Coverage), ModelError>> = pairs
-            .par_iter()
-            .map(|&(v, h)| self.pair_limits(v, h, &grids, &periods, cap, formulas))
+        // One task per heading, its speeds one after the other: they share what does not
+        // depend on the speed ([`HeadingCache`]).
+        let slots = lattice_slots(&grids);
+        let by_heading: Vec<Vec<PairResult>> = (0..nh)
+            .into_par_iter()
+            .map(|h| {
+                let mut kept = HeadingCache::new(slots);
+                (0..nv)
+                    .map(|v| self.pair_limits(v, h, &grids, &periods, cap, formulas, &mut kept))
+                    .collect()
+            })
+            .collect();
+        let mut by_heading: Vec<std::vec::IntoIter<_>> =
+            by_heading.into_iter().map(Vec::into_iter).collect();
+        // back in the order of `pairs` (speed-major)
+        let swept: Vec<PairResult> = pairs
+            .iter()
+            .filter_map(|&(_, h)| by_heading[h].next())
             .collect();
         let nc = self.criteria.len();
         let mut criterion_limits = vec![vec![vec![vec![None; nt]; nh]; nv]; nc];
@@ -968,6 +1051,7 @@ impl OperabilityCase {
 
     /// The limiting Hs of every criterion at one (speed, heading) for every swept period,
     /// with the grid used and the criteria false already in calm water.
+    #[allow(clippy::too_many_arguments)]
     fn pair_limits(
         &self,
         v: usize,
@@ -976,9 +1060,10 @@ impl OperabilityCase {
         periods: &[f64],
         cap: f64,
         formulas: &dyn FormulaCriteria,
+        kept: &mut HeadingCache,
     ) -> Result<(Vec<PeriodLimits>, Coverage), ModelError> {
         let (speed, heading) = (self.speeds[v].0, self.headings[h].0);
-        let (units, cov) = self.sweeps_on(speed, heading, grids)?;
+        let (units, cov) = self.sweeps_on(speed, heading, grids, kept)?;
         let mut cells = Vec::with_capacity(periods.len());
         for ((unit, n, ok), period) in units.iter().zip(periods) {
             let mut lims = Vec::with_capacity(self.criteria.len());
@@ -1169,6 +1254,63 @@ pub fn msi_limit(acc_vertical: &Moments, limit_pct: f64) -> Option<f64> {
     let mu = -0.819 + 2.32 * w_bar.log10().powi(2);
     let z = Normal::new(0.0, 1.0).ok()?.inverse_cdf(limit_pct / 100.0);
     Some(10f64.powf(mu + 0.4 * z) / a1)
+}
+
+/// The limiting Hs of one (speed, heading) for every swept period, and the external table's
+/// coverage ([`OperabilityCase::pair_limits`]).
+type PairResult = Result<(Vec<PeriodLimits>, Coverage), ModelError>;
+
+/// What the sweeps of one heading keep per lattice node for the heading's other speeds:
+/// per spreading direction the closed-form RAOs' heading part ([`HeadingPart`]) and per
+/// location the sine and cosine of the wave phase −k(x cos μ + y sin μ). None of it depends
+/// on the speed; with three speeds it saves two of every three `sin_cos` and Smith-factor
+/// exponentials of the sweeps.
+struct HeadingCache {
+    /// Per lattice slot, the node's row (`u32::MAX`: not computed yet).
+    index: Vec<u32>,
+    /// Per row, one entry per direction.
+    parts: Vec<Option<HeadingPart>>,
+    /// Per row, per direction, one (sin, cos) per location.
+    waves: Vec<(f64, f64)>,
+    rows: usize,
+}
+
+impl HeadingCache {
+    /// An empty cache for sweeps over `slots` lattice slots ([`lattice_slots`]).
+    fn new(slots: usize) -> Self {
+        Self {
+            index: vec![u32::MAX; slots],
+            parts: Vec::new(),
+            waves: Vec::new(),
+            rows: 0,
+        }
+    }
+
+    /// The row of the node at `slot`, appended by `make` at its first use.
+    fn row(
+        &mut self,
+        slot: usize,
+        make: impl FnOnce(&mut Vec<Option<HeadingPart>>, &mut Vec<(f64, f64)>),
+    ) -> usize {
+        if self.index[slot] == u32::MAX {
+            make(&mut self.parts, &mut self.waves);
+            self.index[slot] = self.rows as u32;
+            self.rows += 1;
+        }
+        self.index[slot] as usize
+    }
+}
+
+/// Per location the sine and cosine of the wave phase −k(x cos μ + y sin μ) of
+/// ζ = e^{−ik(x cos μ + y sin μ)} at wave number `k`.
+fn wave_phases<'a>(
+    locations: &'a [Point],
+    k: f64,
+    cond: &'a Condition,
+) -> impl Iterator<Item = (f64, f64)> + 'a {
+    locations
+        .iter()
+        .map(move |p| (-k * (p.x_m * cond.cos_mu + p.y * cond.sin_mu)).sin_cos())
 }
 
 #[cfg(test)]

@@ -608,3 +608,34 @@ fn quadratic_recurrences_follow_the_direct_values() {
         );
     }
 }
+
+#[test]
+fn the_heading_part_serves_every_speed_bit_for_bit() {
+    // the part of the RAOs kept per heading and frequency for the sweeps of the other speeds
+    // (the Smith factor, the phases of c L/2 and c x1) must not depend on the speed: made at
+    // one speed, it gives every other speed's RAOs to the last bit
+    for model in [RollModel::Full, RollModel::Slope] {
+        for smith in [SmithFactor::Full, SmithFactor::Effective] {
+            let ship = with(|p| {
+                p.roll_model = model;
+                p.smith_factor = smith;
+                p.pitch_damping = 0.5;
+            });
+            for mu in (0..360).step_by(15) {
+                let made_at = Condition::new(0.0, mu as f64).unwrap();
+                for kn in [0.0, 12.0, 27.5, 40.0] {
+                    let cond = Condition::new(kn, mu as f64).unwrap();
+                    for i in 0..=40 {
+                        let omega = 0.1 + 0.09 * i as f64;
+                        let part = ship.heading_part(&made_at, omega);
+                        assert_eq!(
+                            ship.rao_at_heading(&cond, omega, part),
+                            ship.rao(&cond, omega),
+                            "{model:?} {smith:?} {kn} kn {mu}° ω={omega}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

@@ -82,7 +82,7 @@ fn the_avx_sweep_equals_the_portable_sweep_bit_for_bit() {
         .iter()
         .map(|tz| Column::new(SeaState::from_tz(1.0, *tz, shape).unwrap()))
         .collect();
-    let node = |w: f64, t: &mut [f64]| {
+    let node = |_: usize, w: f64, t: &mut [f64]| {
         for (i, x) in t.iter_mut().enumerate() {
             let k = 1.0 + i as f64;
             *x = (k * w).sin().powi(2) * (-0.3 * k * w).exp() + w.powi(i as i32 % 5) / k;

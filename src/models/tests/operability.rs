@@ -646,3 +646,38 @@ fn the_raos_used_are_the_closed_form_or_the_table_moved_to_midship() {
     // a heading the table does not hold is an error, not a silent closed form
     assert!(x.raos_used(speed, 7.0, &omegas).is_err());
 }
+
+#[test]
+fn the_speeds_of_a_heading_share_their_kept_parts_and_sweep_as_alone() {
+    // A heading's sweeps keep, per lattice node, what does not depend on the speed (the
+    // closed-form RAOs' heading part and the wave phases at the locations, one off the
+    // centreline) for its other speeds: each speed's sweep on the shared cache equals its
+    // sweep on a fresh one to the last bit, and the cache holds each node once. With
+    // directional spreading too (several directions per node).
+    for spreading in [Spreading::LongCrested, Spreading::Cos2] {
+        let c = OperabilityCase {
+            spreading,
+            ..case()
+        };
+        let grids = c.lattice(&c.periods).unwrap();
+        let slots = lattice_slots(&grids);
+        for heading in [0.0, 60.0, 135.0, 270.0] {
+            let mut shared = HeadingCache::new(slots);
+            let mut nodes = 0;
+            for speed in [0.0, 15.0, 30.0] {
+                let (a, _) = c.sweeps_on(speed, heading, &grids, &mut shared).unwrap();
+                let mut fresh = HeadingCache::new(slots);
+                let (b, _) = c.sweeps_on(speed, heading, &grids, &mut fresh).unwrap();
+                assert_eq!(a, b, "{speed} kn, {heading}°");
+                nodes = nodes.max(fresh.rows);
+            }
+            assert!(nodes > 400, "{nodes}");
+            // the speeds' nodes once each, not once per speed
+            assert!(
+                shared.rows >= nodes && shared.rows < 2 * nodes,
+                "{} vs {nodes}",
+                shared.rows
+            );
+        }
+    }
+}
