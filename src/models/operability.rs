@@ -738,7 +738,7 @@ impl OperabilityCase {
     /// (docs/models/waves.md §3), sharing the RAO evaluations between the columns.
     ///
     /// The integrals are taken in u = ln ω on the log-frequency lattice shared by every
-    /// column, each over exactly its own [0.2 ω_p, 6 ω_p] ([`sweep_columns`],
+    /// column, each over exactly its own [0.2 ω_p, 6 ω_p] ([`sweep_columns_at`],
     /// docs/models/lattice.md): RAOs depend on ω, not on the period, so each lattice node is
     /// evaluated once for all columns.
     /// Returns, per column, the unit moments, the Simpson count used and whether it
@@ -767,9 +767,9 @@ impl OperabilityCase {
             .collect()
     }
 
-    #[allow(clippy::type_complexity)]
     /// The sweeps of one speed and heading; `kept` holds what the sweeps of the heading's
     /// other speeds computed already (and gets what this one computes).
+    #[allow(clippy::type_complexity)]
     fn sweeps_on(
         &self,
         speed_kn: f64,
@@ -847,7 +847,8 @@ impl OperabilityCase {
 
     /// The integrand terms at one frequency before the weight w·S: the cross terms
     /// ω_e^{2n} Re(h_i h_j*), the wave terms ω_e^{2n}, |VBM|² (× ω_e²) and per location
-    /// ω_e^{2n} Re(H_z ζ*) with ζ = e^{−ik(x_m cos μ + y sin μ)}.
+    /// ω_e^{2n} Re(H_z ζ*) with ζ = e^{−ik(x_m cos μ + y sin μ)}, from `phases` (per location
+    /// the sine and cosine of −k(x_m cos μ + y sin μ), [`wave_phases`]).
     #[inline]
     fn terms(
         locations: &[Point],
