@@ -251,8 +251,17 @@ impl Document {
             // the tree keeps the last table of a name where the first stood
             return serde_json::to_vec_pretty(&self.json());
         }
-        let head = success_head(self.kind, &self.input, self.sha256(), &self.output);
-        pretty_document(&head, &self.output.tables)
+        // the input echo written straight from the document where its tree would hold the
+        // same members (it is the bulk of the document for an external RAO table)
+        let inputs = Some(&self.output.inputs).filter(|d| inputs_writable(d));
+        let head = success_head(
+            self.kind,
+            &self.input,
+            self.sha256(),
+            &self.output,
+            inputs.is_none(),
+        );
+        pretty_document(&head, &self.output.tables, inputs)
     }
     /// The result workbook as `.xlsx` bytes.
     ///
@@ -450,7 +459,7 @@ fn scalar_json(v: Option<Scalar>) -> J {
 
 /// The JSON document of a successful run (docs/CONTRACT.md §3).
 fn success_json(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J {
-    let mut doc = success_head(kind, input, sha256, r);
+    let mut doc = success_head(kind, input, sha256, r, true);
     let mut tables = Map::new();
     for t in &r.tables {
         let rows: Vec<J> = t
@@ -486,23 +495,231 @@ fn indent(out: &mut Vec<u8>, level: usize) {
 /// serde_json with `tables` null, then the tables written in its place, a long table's rows
 /// in parallel (chunks joined in order, so the text does not depend on the number of
 /// threads). Tables must have distinct names (the tree keeps one table of a name).
-fn pretty_document(head: &J, tables: &[kinds::types::Table]) -> Result<Vec<u8>, serde_json::Error> {
+fn pretty_document(
+    head: &J,
+    tables: &[kinds::types::Table],
+    inputs: Option<&crate::kinds::inputs::InputDoc>,
+) -> Result<Vec<u8>, serde_json::Error> {
     let text = serde_json::to_vec_pretty(head)?;
     // A raw line break never stands inside a pretty-printed string (it is escaped there), so
-    // this is the top-level member and nothing else.
-    const AT: &[u8] = b"\n  \"tables\": null";
-    let Some(at) = text.windows(AT.len()).position(|w| w == AT) else {
-        return Err(serde::ser::Error::custom(
-            "the document head has no tables member",
-        ));
+    // these are the top-level members and nothing else.
+    let find = |member: &[u8]| -> Result<usize, serde_json::Error> {
+        text.windows(member.len())
+            .position(|w| w == member)
+            .map(|at| at + member.len() - b"null".len())
+            .ok_or_else(|| serde::ser::Error::custom("the document head lacks a member"))
     };
-    let split = at + AT.len() - b"null".len();
-    let mut out =
-        Vec::with_capacity(text.len() + tables.iter().map(|t| t.rows.len() * 96).sum::<usize>());
-    out.extend_from_slice(&text[..split]);
-    pretty_tables(&mut out, tables)?;
-    out.extend_from_slice(&text[split + b"null".len()..]);
+    let mut holes = vec![(find(b"\n  \"tables\": null")?, true)];
+    if inputs.is_some() {
+        holes.push((find(b"\n  \"inputs\": null")?, false));
+    }
+    holes.sort_unstable();
+    let rows: usize = tables.iter().map(|t| t.rows.len()).sum();
+    let mut out = Vec::with_capacity(text.len() + rows * 96);
+    let mut from = 0;
+    for (at, is_tables) in holes {
+        out.extend_from_slice(&text[from..at]);
+        match (is_tables, inputs) {
+            (true, _) => pretty_tables(&mut out, tables)?,
+            (false, Some(doc)) => pretty_inputs(&mut out, doc)?,
+            (false, None) => out.extend_from_slice(b"null"),
+        }
+        from = at + b"null".len();
+    }
+    out.extend_from_slice(&text[from..]);
     Ok(out)
+}
+
+/// Whether the input echo can be written straight from the document as its JSON tree
+/// ([`crate::input_json::to_json`]) writes it: distinct sheet names, distinct keys in each
+/// sheet and each row, and no parameter named as a member the echo adds (a JSON object keeps
+/// one member of a name).
+fn inputs_writable(doc: &crate::kinds::inputs::InputDoc) -> bool {
+    fn distinct<'a>(keys: impl Iterator<Item = &'a str>) -> bool {
+        let mut seen = std::collections::HashSet::new();
+        keys.into_iter().all(|k| seen.insert(k))
+    }
+    let side = doc.side_files.iter().map(|(k, _)| k.as_str());
+    distinct(doc.sheets.iter().map(|s| s.name.as_str()))
+        && distinct(side)
+        && doc.sheets.iter().all(|s| {
+            distinct(s.params.iter().map(|(k, _)| k.as_str()))
+                && s.params
+                    .iter()
+                    .all(|(k, _)| !matches!(k.as_str(), "rows" | "matrix" | "formulas"))
+                && s.rows
+                    .iter()
+                    .flatten()
+                    .all(|r| distinct(r.iter().map(|(k, _)| k.as_str())))
+        })
+}
+
+/// `value` pretty-printed with its members at `level` + 1 (its lines indented by `level`).
+fn pretty_value_at(out: &mut Vec<u8>, value: &J, level: usize) -> Result<(), serde_json::Error> {
+    for b in serde_json::to_vec_pretty(value)? {
+        out.push(b);
+        if b == b'\n' {
+            indent(out, level);
+        }
+    }
+    Ok(())
+}
+
+/// A member's separator: a line break after the object's opening brace or after a comma, then
+/// the member's indent.
+fn member(out: &mut Vec<u8>, first: bool, level: usize) {
+    out.extend_from_slice(if first { b"\n" } else { b",\n" });
+    indent(out, level);
+}
+
+/// A scalar cell as [`crate::input_json::cell`] makes it (a non-finite number is null).
+fn pretty_cell(out: &mut Vec<u8>, c: &TCell) -> Result<(), serde_json::Error> {
+    match c {
+        TCell::Number(x) if x.is_finite() => serde_json::to_writer(&mut *out, x),
+        TCell::Number(_) | TCell::Blank => {
+            out.extend_from_slice(b"null");
+            Ok(())
+        }
+        TCell::Text(t) => serde_json::to_writer(&mut *out, t),
+        TCell::Bool(b) => serde_json::to_writer(&mut *out, b),
+    }
+}
+
+/// The document's `inputs` member at level 1, as the pretty printer writes
+/// [`crate::input_json::to_json`]; a long list's rows in parallel, joined in order.
+fn pretty_inputs(
+    out: &mut Vec<u8>,
+    doc: &crate::kinds::inputs::InputDoc,
+) -> Result<(), serde_json::Error> {
+    out.push(b'{');
+    member(out, true, 2);
+    out.extend_from_slice(b"\"kind\": ");
+    serde_json::to_writer(&mut *out, &doc.kind)?;
+    member(out, false, 2);
+    out.extend_from_slice(b"\"sheets\": ");
+    if doc.sheets.is_empty() {
+        out.extend_from_slice(b"{}");
+    } else {
+        out.push(b'{');
+        for (i, s) in doc.sheets.iter().enumerate() {
+            member(out, i == 0, 3);
+            serde_json::to_writer(&mut *out, &s.name)?;
+            out.extend_from_slice(b": ");
+            pretty_sheet(out, s)?;
+        }
+        out.push(b'\n');
+        indent(out, 2);
+        out.push(b'}');
+    }
+    member(out, false, 2);
+    out.extend_from_slice(b"\"side_files\": ");
+    let side: Map<String, J> = doc
+        .side_files
+        .iter()
+        .map(|(k, p)| (k.clone(), json!(p.display().to_string())))
+        .collect();
+    pretty_value_at(out, &J::Object(side), 2)?;
+    out.push(b'\n');
+    indent(out, 1);
+    out.push(b'}');
+    Ok(())
+}
+
+/// One sheet of the input echo, its members at level 4.
+fn pretty_sheet(
+    out: &mut Vec<u8>,
+    s: &crate::kinds::inputs::SheetDoc,
+) -> Result<(), serde_json::Error> {
+    let mut first = true;
+    let mut next = |out: &mut Vec<u8>, key: &str| -> Result<(), serde_json::Error> {
+        if first {
+            out.push(b'{');
+        }
+        member(out, first, 4);
+        first = false;
+        serde_json::to_writer(&mut *out, key)?;
+        out.extend_from_slice(b": ");
+        Ok(())
+    };
+    for (k, v) in &s.params {
+        next(out, k)?;
+        pretty_cell(out, v)?;
+    }
+    if let Some(rows) = &s.rows {
+        next(out, "rows")?;
+        if rows.is_empty() {
+            out.extend_from_slice(b"[]");
+        } else {
+            out.push(b'[');
+            if rows.len() >= PARALLEL_ROWS {
+                use rayon::prelude::*;
+                let chunks: Vec<Vec<u8>> = rows
+                    .par_chunks(ROWS_CHUNK)
+                    .enumerate()
+                    .map(|(k, c)| {
+                        let mut o = Vec::with_capacity(c.len() * 256);
+                        pretty_records(&mut o, c, k * ROWS_CHUNK).map(|()| o)
+                    })
+                    .collect::<Result<_, _>>()?;
+                for c in &chunks {
+                    out.extend_from_slice(c);
+                }
+            } else {
+                pretty_records(out, rows, 0)?;
+            }
+            out.push(b'\n');
+            indent(out, 4);
+            out.push(b']');
+        }
+    }
+    if let Some(m) = &s.matrix {
+        next(out, "matrix")?;
+        let period = if m.periods_are_tp { "tp_s" } else { "tz_s" };
+        let value = json!({ "hs_m": m.hs, period: m.periods, "p": m.values });
+        pretty_value_at(out, &value, 4)?;
+    }
+    if let Some(fs) = &s.formulas {
+        next(out, "formulas")?;
+        let value: Vec<J> = fs
+            .iter()
+            .map(|[n, e, u, d]| json!({ "name": n, "expression": e, "unit": u, "description": d }))
+            .collect();
+        pretty_value_at(out, &J::Array(value), 4)?;
+    }
+    if first {
+        out.extend_from_slice(b"{}");
+    } else {
+        out.push(b'\n');
+        indent(out, 3);
+        out.push(b'}');
+    }
+    Ok(())
+}
+
+/// List rows (from index `first` of their list) as objects at level 5 of the input echo.
+fn pretty_records(
+    out: &mut Vec<u8>,
+    rows: &[Vec<(String, TCell)>],
+    first: usize,
+) -> Result<(), serde_json::Error> {
+    for (i, r) in rows.iter().enumerate() {
+        member(out, first + i == 0, 5);
+        if r.is_empty() {
+            out.extend_from_slice(b"{}");
+            continue;
+        }
+        out.push(b'{');
+        for (j, (k, v)) in r.iter().enumerate() {
+            member(out, j == 0, 6);
+            serde_json::to_writer(&mut *out, k)?;
+            out.extend_from_slice(b": ");
+            pretty_cell(out, v)?;
+        }
+        out.push(b'\n');
+        indent(out, 5);
+        out.push(b'}');
+    }
+    Ok(())
 }
 
 /// The `tables` object at level 1: name → { columns, rows }.
@@ -618,8 +835,15 @@ fn pretty_rows(
     Ok(())
 }
 
-/// The success document with `tables` a placeholder (null), in the document's key order.
-fn success_head(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J {
+/// The success document in the document's key order, with `tables` a placeholder (null), and
+/// `inputs` too unless `with_inputs`.
+fn success_head(
+    kind: &dyn AnyKind,
+    input: &Path,
+    sha256: J,
+    r: &RunOutput,
+    with_inputs: bool,
+) -> J {
     let mut results = Map::new();
     for e in &r.results {
         let v = match (e.format == Fmt::Count, e.value) {
@@ -666,7 +890,14 @@ fn success_head(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J
         ("warnings", J::from(r.warnings.clone())),
         ("log", J::Array(log)),
         ("defaults_applied", out_map(&r.defaults)),
-        ("inputs", crate::input_json::to_json(&r.inputs)),
+        (
+            "inputs",
+            if with_inputs {
+                crate::input_json::to_json(&r.inputs)
+            } else {
+                J::Null
+            },
+        ),
         (
             "criteria",
             r.checks
@@ -745,6 +976,101 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_input_echo_is_written_as_the_json_tree_writes_it() {
+        use crate::kinds::inputs::{InputDoc, MatrixDoc, SheetDoc};
+        let cells = vec![
+            ("a \"quoted\" key".to_string(), TCell::Number(0.1)),
+            ("nan".into(), TCell::Number(f64::NAN)),
+            ("blank".into(), TCell::Blank),
+            ("yes".into(), TCell::Bool(true)),
+            ("text".into(), TCell::Text("≤ 20\nper hour".into())),
+        ];
+        // a list long enough to be written in parallel, an empty row inside it
+        let mut long: Vec<Vec<(String, TCell)>> = (0..PARALLEL_ROWS + 7)
+            .map(|i| {
+                vec![
+                    ("x_m".into(), TCell::Number(i as f64 / 3.0)),
+                    ("n".into(), TCell::Text(format!("p{i}"))),
+                ]
+            })
+            .collect();
+        long[3] = Vec::new();
+        let doc = InputDoc {
+            kind: "operability".into(),
+            sheets: vec![
+                SheetDoc {
+                    name: "Main".into(),
+                    params: cells.clone(),
+                    ..SheetDoc::default()
+                },
+                SheetDoc {
+                    name: "Empty".into(),
+                    ..SheetDoc::default()
+                },
+                SheetDoc {
+                    name: "List".into(),
+                    params: vec![("gamma".into(), TCell::Number(3.3))],
+                    rows: Some(long),
+                    ..SheetDoc::default()
+                },
+                SheetDoc {
+                    name: "No rows".into(),
+                    rows: Some(Vec::new()),
+                    ..SheetDoc::default()
+                },
+                SheetDoc {
+                    name: "Scatter diag.".into(),
+                    matrix: Some(MatrixDoc {
+                        periods_are_tp: true,
+                        hs: vec![0.5, 1.5],
+                        periods: vec![6.0],
+                        values: vec![vec![0.25], vec![0.75]],
+                    }),
+                    ..SheetDoc::default()
+                },
+                SheetDoc {
+                    name: "Formulas".into(),
+                    formulas: Some(vec![[
+                        "a".into(),
+                        "2 * lpp_m".into(),
+                        "m".into(),
+                        String::new(),
+                    ]]),
+                    ..SheetDoc::default()
+                },
+            ],
+            side_files: vec![("rao".into(), std::path::PathBuf::from("raos.csv"))],
+        };
+        let head = |inputs: J| json!({ "ok": true, "tables": null, "inputs": inputs, "after": [] });
+        assert!(inputs_writable(&doc));
+        let text = pretty_document(&head(J::Null), &[], Some(&doc)).expect("text");
+        let mut tree = head(crate::input_json::to_json(&doc));
+        tree["tables"] = json!({});
+        assert_eq!(
+            String::from_utf8(text).expect("utf8"),
+            serde_json::to_string_pretty(&tree).expect("tree")
+        );
+        // a key twice in a row, a parameter named as a member the echo adds, a sheet twice:
+        // the tree keeps one member of a name, so those documents go through the tree
+        let mut twice = doc.clone();
+        twice.sheets[0]
+            .params
+            .push(("yes".into(), TCell::Bool(false)));
+        let mut named = doc.clone();
+        named.sheets[0]
+            .params
+            .push(("rows".into(), TCell::Number(1.0)));
+        let mut sheets = doc.clone();
+        sheets.sheets.push(SheetDoc {
+            name: "Main".into(),
+            ..SheetDoc::default()
+        });
+        for d in [twice, named, sheets] {
+            assert!(!inputs_writable(&d));
+        }
+    }
+
+    #[test]
     fn the_tables_are_written_as_the_json_tree_writes_them() {
         use kinds::types::Table;
         // every kind of cell, the numbers JSON cannot hold among them (null in both)
@@ -783,7 +1109,7 @@ mod tests {
             },
         ];
         let head = json!({ "ok": true, "tables": null, "after": [1, { "k": "tables" }] });
-        let text = pretty_document(&head, &tables).expect("text");
+        let text = pretty_document(&head, &tables, None).expect("text");
         let mut tree = head.clone();
         tree["tables"] = J::Object(
             tables
@@ -806,7 +1132,7 @@ mod tests {
             serde_json::to_string_pretty(&tree).expect("tree")
         );
         // no tables: an empty object
-        let none = pretty_document(&head, &[]).expect("text");
+        let none = pretty_document(&head, &[], None).expect("text");
         tree["tables"] = json!({});
         assert_eq!(none, serde_json::to_vec_pretty(&tree).expect("tree"));
     }
