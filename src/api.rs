@@ -572,7 +572,8 @@ fn member(out: &mut Vec<u8>, first: bool, level: usize) {
     indent(out, level);
 }
 
-/// A scalar cell as [`crate::input_json::cell`] makes it (a non-finite number is null).
+/// A scalar cell as [`crate::input_json::cell`] makes it (a non-finite number is null), written
+/// by serde_json itself so that it reads as the tree writes it.
 fn pretty_cell(out: &mut Vec<u8>, c: &TCell) -> Result<(), serde_json::Error> {
     match c {
         TCell::Number(x) if x.is_finite() => serde_json::to_writer(&mut *out, x),
@@ -651,22 +652,7 @@ fn pretty_sheet(
             out.extend_from_slice(b"[]");
         } else {
             out.push(b'[');
-            if rows.len() >= PARALLEL_ROWS {
-                use rayon::prelude::*;
-                let chunks: Vec<Vec<u8>> = rows
-                    .par_chunks(ROWS_CHUNK)
-                    .enumerate()
-                    .map(|(k, c)| {
-                        let mut o = Vec::with_capacity(c.len() * 256);
-                        pretty_records(&mut o, c, k * ROWS_CHUNK).map(|()| o)
-                    })
-                    .collect::<Result<_, _>>()?;
-                for c in &chunks {
-                    out.extend_from_slice(c);
-                }
-            } else {
-                pretty_records(out, rows, 0)?;
-            }
+            chunked(out, rows, 256, pretty_records)?;
             out.push(b'\n');
             indent(out, 4);
             out.push(b']');
@@ -747,23 +733,7 @@ fn pretty_tables(
             out.extend_from_slice(b"[]");
         } else {
             out.push(b'[');
-            if t.rows.len() >= PARALLEL_ROWS {
-                use rayon::prelude::*;
-                let chunks: Vec<Vec<u8>> = t
-                    .rows
-                    .par_chunks(ROWS_CHUNK)
-                    .enumerate()
-                    .map(|(k, c)| {
-                        let mut o = Vec::with_capacity(c.len() * 96);
-                        pretty_rows(&mut o, c, k * ROWS_CHUNK).map(|()| o)
-                    })
-                    .collect::<Result<_, _>>()?;
-                for c in &chunks {
-                    out.extend_from_slice(c);
-                }
-            } else {
-                pretty_rows(out, &t.rows, 0)?;
-            }
+            chunked(out, &t.rows, 96, pretty_rows)?;
             out.push(b'\n');
             indent(out, ROWS_LEVEL);
             out.push(b']');
@@ -809,28 +779,46 @@ fn pretty_rows(
     first: usize,
 ) -> Result<(), serde_json::Error> {
     for (i, r) in rows.iter().enumerate() {
-        out.extend_from_slice(if first + i == 0 { b"\n" } else { b",\n" });
-        indent(out, ROWS_LEVEL + 1);
+        member(out, first + i == 0, ROWS_LEVEL + 1);
         if r.is_empty() {
             out.extend_from_slice(b"[]");
             continue;
         }
         out.push(b'[');
         for (j, c) in r.iter().enumerate() {
-            out.extend_from_slice(if j == 0 { b"\n" } else { b",\n" });
-            indent(out, ROWS_LEVEL + 2);
-            // each scalar by serde_json itself, so that it is written as the tree writes it
-            match c {
-                // as `json!(x)`: a non-finite number is null
-                TCell::Number(x) if x.is_finite() => serde_json::to_writer(&mut *out, x)?,
-                TCell::Number(_) | TCell::Blank => out.extend_from_slice(b"null"),
-                TCell::Text(t) => serde_json::to_writer(&mut *out, t)?,
-                TCell::Bool(b) => serde_json::to_writer(&mut *out, b)?,
-            }
+            member(out, j == 0, ROWS_LEVEL + 2);
+            pretty_cell(out, c)?;
         }
         out.push(b'\n');
         indent(out, ROWS_LEVEL + 1);
         out.push(b']');
+    }
+    Ok(())
+}
+
+/// `items` written by `write(out, part, index of its first item)`: at least [`PARALLEL_ROWS`]
+/// of them in parallel chunks of [`ROWS_CHUNK`] (about `bytes` bytes an item) joined in order,
+/// so that the text does not depend on the number of threads; fewer in one go.
+fn chunked<T: Sync>(
+    out: &mut Vec<u8>,
+    items: &[T],
+    bytes: usize,
+    write: impl Fn(&mut Vec<u8>, &[T], usize) -> Result<(), serde_json::Error> + Sync,
+) -> Result<(), serde_json::Error> {
+    use rayon::prelude::*;
+    if items.len() < PARALLEL_ROWS {
+        return write(out, items, 0);
+    }
+    let chunks: Vec<Vec<u8>> = items
+        .par_chunks(ROWS_CHUNK)
+        .enumerate()
+        .map(|(k, c)| {
+            let mut o = Vec::with_capacity(c.len() * bytes);
+            write(&mut o, c, k * ROWS_CHUNK).map(|()| o)
+        })
+        .collect::<Result<_, _>>()?;
+    for c in &chunks {
+        out.extend_from_slice(c);
     }
     Ok(())
 }
