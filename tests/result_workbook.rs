@@ -833,3 +833,46 @@ fn the_log_wraps_a_long_message_in_rows_of_its_own_height() {
         "the short line keeps its height"
     );
 }
+
+/// The Summary's guide to the sheets tells an optional input sheet left empty (the frigate's
+/// `Formulas`) from an input sheet with entries (its `Locations`), instead of calling both
+/// "the input as used".
+#[test]
+fn the_summary_tells_an_empty_optional_sheet_from_an_input() {
+    let path = common::root()
+        .join("workbooks")
+        .join("operability_frigate.xlsx");
+    let sheets = result_sheets(&path);
+    let summary = sheets
+        .iter()
+        .find(|s| s.name == "Summary")
+        .expect("Summary");
+    let guide = |name: &str| -> String {
+        let row = summary
+            .cells
+            .iter()
+            .filter(|(_, c, cell)| *c == 0 && cell.value == Out::Text(name.into()))
+            .map(|(r, _, _)| *r)
+            .max()
+            .expect("a guide line");
+        summary
+            .cells
+            .iter()
+            .filter(|(r, c, _)| *r == row && *c > 0)
+            .find_map(|(_, _, cell)| match &cell.value {
+                Out::Text(t) if !t.is_empty() => Some(t.clone()),
+                _ => None,
+            })
+            .expect("its description")
+    };
+    assert!(
+        guide("Formulas").starts_with("nothing entered"),
+        "{}",
+        guide("Formulas")
+    );
+    assert!(
+        guide("Locations").starts_with("the input as used"),
+        "{}",
+        guide("Locations")
+    );
+}

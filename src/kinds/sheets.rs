@@ -373,7 +373,16 @@ pub fn append_guide(workbook: &mut [SheetOut], inputs: &[&str], warnings: usize)
                 "Results" => "every scalar result with its unit".to_string(),
                 "Log" => "warnings and information of the run".to_string(),
                 n if inputs.iter().any(|i| i.eq_ignore_ascii_case(n)) => {
-                    format!("the input as used (defaults shown in grey){data}")
+                    // an optional sheet left empty (no plugin formulas, no variants) says so
+                    // instead of promising an input that is not there
+                    let entered = s.cells.iter().any(|(_, _, c)| {
+                        matches!(c.fill, Fill::Input | Fill::Intermediate) && c.value != Out::Blank
+                    });
+                    if entered {
+                        format!("the input as used (defaults shown in grey){data}")
+                    } else {
+                        "nothing entered (an optional sheet, kept for the next run)".to_string()
+                    }
                 }
                 _ => describe_sheet(s),
             };
