@@ -12,6 +12,22 @@ fn with(f: impl FnOnce(&mut ShipParticulars)) -> Ship {
     Ship::new(p).unwrap()
 }
 
+/// The S175 with each roll model and each Smith factor, pitch stabilisation on (c_p = 0.5).
+fn every_roll_model_and_smith_factor() -> Vec<(RollModel, SmithFactor, Ship)> {
+    let mut out = Vec::new();
+    for model in [RollModel::Full, RollModel::Slope] {
+        for smith in [SmithFactor::Full, SmithFactor::Effective] {
+            let ship = with(|p| {
+                p.roll_model = model;
+                p.smith_factor = smith;
+                p.pitch_damping = 0.5;
+            });
+            out.push((model, smith, ship));
+        }
+    }
+    out
+}
+
 /// Agreement to 4 significant figures: |a − b| ≤ 0.5 in the 4th digit of b.
 fn sig4(a: f64, b: f64) -> bool {
     if b == 0.0 {
@@ -243,35 +259,28 @@ fn continuity_across_series_switches() {
 
 #[test]
 fn raos_finite_for_every_speed_heading_and_frequency() {
-    for model in [RollModel::Full, RollModel::Slope] {
-        for smith in [SmithFactor::Full, SmithFactor::Effective] {
-            let ship = with(|p| {
-                p.roll_model = model;
-                p.smith_factor = smith;
-                p.pitch_damping = 0.5;
-            });
-            for kn in 0..=45 {
-                for mu in (0..360).step_by(5) {
-                    let cond = Condition::new(kn as f64, mu as f64).unwrap();
-                    for i in 0..=99 {
-                        let omega = 0.05 + (5.0 - 0.05) * i as f64 / 99.0;
-                        let r = ship.rao(&cond, omega);
-                        assert!(
-                            r.heave.re.is_finite()
-                                && r.heave.im.is_finite()
-                                && r.pitch.re.is_finite()
-                                && r.pitch.im.is_finite()
-                                && r.roll.re.is_finite()
-                                && r.roll.im.is_finite()
-                                && r.vbm.is_finite(),
-                            "{model:?} {smith:?} {kn} kn {mu}° ω={omega}"
-                        );
-                    }
-                    // exactly at ω_e = 0
-                    if let Some(w0) = cond.zero_encounter_omega() {
-                        let r = ship.rao(&cond, w0);
-                        assert!(r.roll.norm().is_finite() && r.heave.norm().is_finite());
-                    }
+    for (model, smith, ship) in every_roll_model_and_smith_factor() {
+        for kn in 0..=45 {
+            for mu in (0..360).step_by(5) {
+                let cond = Condition::new(kn as f64, mu as f64).unwrap();
+                for i in 0..=99 {
+                    let omega = 0.05 + (5.0 - 0.05) * i as f64 / 99.0;
+                    let r = ship.rao(&cond, omega);
+                    assert!(
+                        r.heave.re.is_finite()
+                            && r.heave.im.is_finite()
+                            && r.pitch.re.is_finite()
+                            && r.pitch.im.is_finite()
+                            && r.roll.re.is_finite()
+                            && r.roll.im.is_finite()
+                            && r.vbm.is_finite(),
+                        "{model:?} {smith:?} {kn} kn {mu}° ω={omega}"
+                    );
+                }
+                // exactly at ω_e = 0
+                if let Some(w0) = cond.zero_encounter_omega() {
+                    let r = ship.rao(&cond, w0);
+                    assert!(r.roll.norm().is_finite() && r.heave.norm().is_finite());
                 }
             }
         }
@@ -614,26 +623,19 @@ fn the_heading_part_serves_every_speed_bit_for_bit() {
     // the part of the RAOs kept per heading and frequency for the sweeps of the other speeds
     // (the Smith factor, the phases of c L/2 and c x1) must not depend on the speed: made at
     // one speed, it gives every other speed's RAOs to the last bit
-    for model in [RollModel::Full, RollModel::Slope] {
-        for smith in [SmithFactor::Full, SmithFactor::Effective] {
-            let ship = with(|p| {
-                p.roll_model = model;
-                p.smith_factor = smith;
-                p.pitch_damping = 0.5;
-            });
-            for mu in (0..360).step_by(15) {
-                let made_at = Condition::new(0.0, mu as f64).unwrap();
-                for kn in [0.0, 12.0, 27.5, 40.0] {
-                    let cond = Condition::new(kn, mu as f64).unwrap();
-                    for i in 0..=40 {
-                        let omega = 0.1 + 0.09 * i as f64;
-                        let part = ship.heading_part(&made_at, omega);
-                        assert_eq!(
-                            ship.rao_at_heading(&cond, omega, part),
-                            ship.rao(&cond, omega),
-                            "{model:?} {smith:?} {kn} kn {mu}° ω={omega}"
-                        );
-                    }
+    for (model, smith, ship) in every_roll_model_and_smith_factor() {
+        for mu in (0..360).step_by(15) {
+            let made_at = Condition::new(0.0, mu as f64).unwrap();
+            for kn in [0.0, 12.0, 27.5, 40.0] {
+                let cond = Condition::new(kn, mu as f64).unwrap();
+                for i in 0..=40 {
+                    let omega = 0.1 + 0.09 * i as f64;
+                    let part = ship.heading_part(&made_at, omega);
+                    assert_eq!(
+                        ship.rao_at_heading(&cond, omega, part),
+                        ship.rao(&cond, omega),
+                        "{model:?} {smith:?} {kn} kn {mu}° ω={omega}"
+                    );
                 }
             }
         }
