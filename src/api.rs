@@ -688,22 +688,39 @@ fn pretty_records(
     rows: &[Vec<(String, TCell)>],
     first: usize,
 ) -> Result<(), serde_json::Error> {
-    for (i, r) in rows.iter().enumerate() {
-        member(out, first + i == 0, 5);
-        if r.is_empty() {
-            out.extend_from_slice(b"{}");
+    pretty_items(out, rows, first, 5, *b"{}", |out, (k, v)| {
+        serde_json::to_writer(&mut *out, k)?;
+        out.extend_from_slice(b": ");
+        pretty_cell(out, v)
+    })
+}
+
+/// Items `items` (from index `first` of their array) at `level`, each an array or an object
+/// (`brackets`) with its members one per line at `level` + 1, each written by `write`: as
+/// the pretty printer writes them, each item on a new line after a comma (none before the
+/// array's first item), an empty item as `[]` or `{}`.
+fn pretty_items<T>(
+    out: &mut Vec<u8>,
+    items: &[Vec<T>],
+    first: usize,
+    level: usize,
+    brackets: [u8; 2],
+    write: impl Fn(&mut Vec<u8>, &T) -> Result<(), serde_json::Error>,
+) -> Result<(), serde_json::Error> {
+    for (i, item) in items.iter().enumerate() {
+        member(out, first + i == 0, level);
+        if item.is_empty() {
+            out.extend_from_slice(&brackets);
             continue;
         }
-        out.push(b'{');
-        for (j, (k, v)) in r.iter().enumerate() {
-            member(out, j == 0, 6);
-            serde_json::to_writer(&mut *out, k)?;
-            out.extend_from_slice(b": ");
-            pretty_cell(out, v)?;
+        out.push(brackets[0]);
+        for (j, x) in item.iter().enumerate() {
+            member(out, j == 0, level + 1);
+            write(out, x)?;
         }
         out.push(b'\n');
-        indent(out, 5);
-        out.push(b'}');
+        indent(out, level);
+        out.push(brackets[1]);
     }
     Ok(())
 }
@@ -778,22 +795,7 @@ fn pretty_rows(
     rows: &[Vec<TCell>],
     first: usize,
 ) -> Result<(), serde_json::Error> {
-    for (i, r) in rows.iter().enumerate() {
-        member(out, first + i == 0, ROWS_LEVEL + 1);
-        if r.is_empty() {
-            out.extend_from_slice(b"[]");
-            continue;
-        }
-        out.push(b'[');
-        for (j, c) in r.iter().enumerate() {
-            member(out, j == 0, ROWS_LEVEL + 2);
-            pretty_cell(out, c)?;
-        }
-        out.push(b'\n');
-        indent(out, ROWS_LEVEL + 1);
-        out.push(b']');
-    }
-    Ok(())
+    pretty_items(out, rows, first, ROWS_LEVEL + 1, *b"[]", pretty_cell)
 }
 
 /// `items` written by `write(out, part, index of its first item)`: at least [`PARALLEL_ROWS`]
