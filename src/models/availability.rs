@@ -213,8 +213,9 @@ impl AvailabilityCase {
 
     /// The frequency part of the integrand of both modes at one frequency (before the spectrum
     /// and the Simpson weight), all spreading directions combined with their weights: 6
-    /// cross-spectral terms ω_e⁴ Re(h_i h_j*) and ω_e^{2n} |H|² of pitch and roll. The directions are added as the centre and then the pairs (−θ, +θ), each
-    /// pair summed first, so that μ and 360° − μ stay bit-identical.
+    /// cross-spectral terms ω_e⁴ Re(h_i h_j*) and ω_e^{2n} |H|² of pitch and roll. The
+    /// directions are added as the centre and then the pairs (−θ, +θ), each pair summed first,
+    /// so that μ and 360° − μ stay bit-identical.
     fn integrand(&self, dirs: &[(RaoParts, f64)]) -> [[f64; 12]; 2] {
         let mut out = [[0.0; 12]; 2];
         for (m, c) in out.iter_mut().enumerate() {

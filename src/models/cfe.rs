@@ -509,8 +509,9 @@ impl Ship {
     }
 
     /// The part of the RAOs at ω that depends on the heading and not on the speed (the Smith
-    /// factor and the sines and cosines of c L/2 and c x1, c = k cos μ): computed once per
-    /// frequency, it serves every speed at that heading ([`Ship::rao_at_heading`]).
+    /// factor κ \[V\] and the sines and cosines of c L/2 and c x1, c = k cos μ, k = ω²/g;
+    /// docs/models/cfe.md §1–§3): computed once per frequency, it serves every speed at that
+    /// heading ([`Ship::rao_at_heading`]).
     pub fn heading_part(&self, cond: &Condition, omega: f64) -> HeadingPart {
         HeadingPart(self.trig(cond, omega))
     }

@@ -40,8 +40,9 @@ pub struct Column {
     levels: [OnceLock<Level>; LATTICE_LEVELS as usize + 1],
 }
 
-/// The spectrum's part of one doubling level of a column: the same for every speed and
-/// heading, so computed once per run instead of once per sweep (two exponentials a node).
+/// The spectrum's part of one doubling level of a column (docs/models/lattice.md §1, §3: the
+/// integrand in u = ln ω carries ω S(ω)): the same for every speed and heading, so computed
+/// once per run instead of once per sweep (two exponentials a node).
 #[derive(Debug, Clone)]
 struct Level {
     /// ω S(ω) at node j = 0 … m of the level's grid over the main span.

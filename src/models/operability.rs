@@ -1302,8 +1302,9 @@ impl HeadingCache {
     }
 }
 
-/// Per location the sine and cosine of the wave phase −k(x cos μ + y sin μ) of
-/// ζ = e^{−ik(x cos μ + y sin μ)} at wave number `k`.
+/// Per location the sine and cosine of the wave phase −k(x cos μ + y sin μ) of the wave
+/// elevation at the point, ζ = e^{−ik(x cos μ + y sin μ)} at wave number `k` \[S\]
+/// (docs/models/responses.md §2).
 fn wave_phases<'a>(
     locations: &'a [Point],
     k: f64,
