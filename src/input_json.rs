@@ -372,7 +372,7 @@ pub fn book(v: &J, path: std::path::PathBuf) -> Result<JsonInput, Vec<Problem>> 
             ),
         )]);
     };
-    let specs: Vec<&crate::kinds::schema::SheetSpec> = kind
+    let specs: Vec<&'static crate::kinds::schema::SheetSpec> = kind
         .sheets()
         .iter()
         .chain([&crate::kinds::variants::VARIANTS_SHEET])

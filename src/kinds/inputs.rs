@@ -112,25 +112,53 @@ pub fn pointer_token(k: &str) -> String {
     k.replace('~', "~0").replace('/', "~1")
 }
 
+/// (sheet, A1 address) → JSON pointer of every laid-out cell.
+type PointerMap = std::collections::HashMap<(String, String), String>;
+
 /// Where each laid-out cell came from in the document: (sheet, A1 address) → JSON pointer.
-pub type Pointers = std::collections::HashMap<(String, String), String>;
+/// Made only when a problem or a warning names a cell, by laying the document out again
+/// with the pointers: most runs never ask, and making them is most of the cost of laying a
+/// document out.
+#[derive(Debug, Default)]
+pub struct Pointers {
+    /// The spec each sheet of the document was laid out with.
+    specs: Vec<Option<&'static SheetSpec>>,
+    map: std::sync::OnceLock<PointerMap>,
+}
+
+impl Pointers {
+    /// The JSON pointer of a laid-out cell of `doc` (the document the book was laid out
+    /// from), e.g. ("Main", "C3") → `/sheets/Main/lpp_m`.
+    fn get(&self, doc: &InputDoc, sheet: &str, cell: &str) -> Option<&String> {
+        let map = self.map.get_or_init(|| {
+            let mut at = PointerMap::new();
+            for (d, spec) in doc.sheets.iter().zip(&self.specs) {
+                lay_out(d, *spec, Some(&mut at));
+            }
+            at
+        });
+        map.get(&(sheet.to_string(), cell.to_string()))
+    }
+}
 
 /// Lays one sheet out as the reader expects it: the parameter table (`Key | Parameter |
 /// Value`), a blank row, then the list (header = the spec's column keys), the matrix (corner
 /// `Hs \ Tz` or `Hs \ Tp`) or the formula table. `spec` is `None` for a sheet the kind does
-/// not know (it is laid out as a list or formulas as given). Every cell's JSON pointer goes
-/// into `at`.
-fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>, at: &mut Pointers) -> Sheet {
+/// not know (it is laid out as a list or formulas as given). With `at`, every cell's JSON
+/// pointer goes into it (the pointers are made only then).
+fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>, mut at: Option<&mut PointerMap>) -> Sheet {
     let mut s = Sheet::new(doc.name.as_str());
     let base = format!("/sheets/{}", pointer_token(&doc.name));
-    let mut mark = |row: u32, col: u32, pointer: String| {
-        at.insert(
-            (
-                doc.name.clone(),
-                crate::workbook::problem::address(row, col),
-            ),
-            pointer,
-        );
+    let mut mark = |row: u32, col: u32, pointer: &dyn Fn() -> String| {
+        if let Some(at) = at.as_deref_mut() {
+            at.insert(
+                (
+                    doc.name.clone(),
+                    crate::workbook::problem::address(row, col),
+                ),
+                pointer(),
+            );
+        }
     };
     let mut row = 0u32;
     let has_params = spec.is_some_and(|sp| !param_rows(sp).is_empty()) || !doc.params.is_empty();
@@ -143,7 +171,7 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>, at: &mut Pointers) -> Sheet
                 s.set(row, 2, v);
             }
             for c in 0..5 {
-                mark(row, c, format!("{base}/{}", pointer_token(k)));
+                mark(row, c, &|| format!("{base}/{}", pointer_token(k)));
             }
             row += 1;
         }
@@ -165,16 +193,14 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>, at: &mut Pointers) -> Sheet
         let keys_ref: Vec<&str> = keys.iter().map(String::as_str).collect();
         header(&mut s, row, &keys_ref);
         for c in 0..keys.len() as u32 {
-            mark(row, c, format!("{base}/rows"));
+            mark(row, c, &|| format!("{base}/rows"));
         }
         for (i, r) in rows.iter().enumerate() {
             row += 1;
             for (c, k) in keys.iter().enumerate() {
-                mark(
-                    row,
-                    c as u32,
-                    format!("{base}/rows/{i}/{}", pointer_token(k)),
-                );
+                mark(row, c as u32, &|| {
+                    format!("{base}/rows/{i}/{}", pointer_token(k))
+                });
             }
             for (k, v) in r {
                 let col = keys.iter().position(|x| x == k);
@@ -191,17 +217,17 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>, at: &mut Pointers) -> Sheet
             ("Hs \\ Tz", "tz_s")
         };
         s.set(row, 0, Value::Text(corner.into()));
-        mark(row, 0, format!("{base}/matrix"));
+        mark(row, 0, &|| format!("{base}/matrix"));
         for (j, p) in m.periods.iter().enumerate() {
             s.set(row, 1 + j as u32, Value::Number(*p));
-            mark(row, 1 + j as u32, format!("{base}/matrix/{pk}/{j}"));
+            mark(row, 1 + j as u32, &|| format!("{base}/matrix/{pk}/{j}"));
         }
         for (i, h) in m.hs.iter().enumerate() {
             let r = row + 1 + i as u32;
             s.set(r, 0, Value::Number(*h));
-            mark(r, 0, format!("{base}/matrix/hs_m/{i}"));
+            mark(r, 0, &|| format!("{base}/matrix/hs_m/{i}"));
             for j in 0..m.periods.len() {
-                mark(r, 1 + j as u32, format!("{base}/matrix/p/{i}/{j}"));
+                mark(r, 1 + j as u32, &|| format!("{base}/matrix/p/{i}/{j}"));
             }
             for (j, v) in m.values.get(i).into_iter().flatten().enumerate() {
                 if *v != 0.0 {
@@ -216,7 +242,7 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>, at: &mut Pointers) -> Sheet
             row += 1;
             for (c, t) in f.iter().enumerate() {
                 let field = ["name", "expression", "unit", "description"][c];
-                mark(row, c as u32, format!("{base}/formulas/{i}/{field}"));
+                mark(row, c as u32, &|| format!("{base}/formulas/{i}/{field}"));
                 if !t.is_empty() {
                     s.set(row, c as u32, Value::Text(t.clone()));
                 }
@@ -229,8 +255,8 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>, at: &mut Pointers) -> Sheet
 /// The workbook an input document stands for, read by the same reader as a file; `specs`
 /// are the sheets the kind reads (the `Variants` sheet included). With it, where each cell
 /// came from in the document ([`relocate`]).
-pub fn to_book(doc: &InputDoc, specs: &[&SheetSpec], path: PathBuf) -> (Book, Pointers) {
-    let mut at = Pointers::new();
+pub fn to_book(doc: &InputDoc, specs: &[&'static SheetSpec], path: PathBuf) -> (Book, Pointers) {
+    let mut at = Pointers::default();
     let sheets = doc
         .sheets
         .iter()
@@ -239,7 +265,8 @@ pub fn to_book(doc: &InputDoc, specs: &[&SheetSpec], path: PathBuf) -> (Book, Po
                 .iter()
                 .copied()
                 .find(|s| s.name.eq_ignore_ascii_case(&d.name));
-            lay_out(d, spec, &mut at)
+            at.specs.push(spec);
+            lay_out(d, spec, None)
         })
         .collect();
     let book = Book {
@@ -267,7 +294,7 @@ pub fn cells_to_pointers(message: &str, at: &Pointers, doc: &InputDoc) -> String
                 .find(|(_, c)| !c.is_ascii_alphanumeric())
                 .map_or(out.len() - start, |(j, _)| j);
             let cell = &out[start..start + len];
-            match at.get(&(s.name.clone(), cell.to_string())) {
+            match at.get(doc, &s.name, cell) {
                 Some(ptr) => {
                     let ptr = ptr.clone();
                     out.replace_range(i..start + len, &ptr);
@@ -292,7 +319,7 @@ pub fn relocate(
         .into_iter()
         .map(|p| {
             let pointer = match (&p.sheet, &p.cell) {
-                (Some(s), Some(c)) => at.get(&(s.clone(), c.clone())).cloned(),
+                (Some(s), Some(c)) => at.get(doc, s, c).cloned(),
                 _ => None,
             }
             .or_else(|| {
@@ -323,3 +350,7 @@ pub fn relocate(
         })
         .collect()
 }
+
+#[cfg(test)]
+#[path = "tests/inputs.rs"]
+mod tests;
