@@ -227,6 +227,10 @@ pub fn run_with_variants(
         )]
     };
     let (base, outs) = std::thread::scope(|s| {
+        // no thread for a run without variants
+        if listed.is_empty() {
+            return (evaluate(book, &[], detail), Ok(Vec::new()));
+        }
         let variants = std::thread::Builder::new()
             .stack_size(VARIANT_STACK)
             .spawn_scoped(s, || run_variants(book, evaluate, listed));
