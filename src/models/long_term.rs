@@ -322,6 +322,12 @@ pub fn solve_newton_bracketed(
         } else {
             f64::NAN
         };
+        // A Newton step below the last bit of x leaves x where it is, at an end of the
+        // bracket just moved to it: x is the root to f64 precision (without this, the
+        // "step leaves the bracket" fallback would bisect the whole bracket and start again).
+        if newton == x {
+            return Ok(x);
+        }
         let next = if newton > lo && newton < hi {
             newton
         } else {
@@ -394,36 +400,34 @@ impl Weibull {
     /// A level that cannot be solved.
     pub fn fit(qd: impl Fn(f64) -> (f64, f64) + Sync, scale: f64) -> Result<Self, ModelError> {
         // Levels rise in Q, so each root lies below the previous one: within a chunk each
-        // level is bracketed by [0.9, 1] × the previous root (widened if needed) and started
-        // from the log-linear extrapolation of the two previous roots; chunks run in parallel.
+        // level is bracketed by [0, previous root] — ln Q − ln target is positive at 0
+        // (Q = 1 above every target) and negative at the previous root (Q there is the
+        // previous, smaller target), so neither end needs an evaluation. Each is started
+        // on the straight line through the two previous points in the fit's own plane
+        // (ln M, ln(−ln Q)), where Weibull-like data lie almost on a line (after one point,
+        // a line of slope 2, the Rayleigh shape of short-term peaks). Chunks run in parallel.
         let solve_chunk = |levels: &[usize]| -> Result<Vec<(f64, f64)>, ModelError> {
             let mut out: Vec<(f64, f64)> = Vec::with_capacity(levels.len());
-            let mut prev: Vec<f64> = Vec::new();
             for i in levels {
                 let lq = -9.0 + 7.0 * *i as f64 / 140.0;
                 let target = 10f64.powf(lq);
                 let lt = target.ln();
+                let y = (-lt).ln();
                 let g = |m: f64| {
                     let (q, d) = qd(m);
                     (q.ln() - lt, d / q)
                 };
-                let m = match prev.as_slice() {
+                let m = match out.as_slice() {
                     [] => level_with_slope(&qd, target, scale)?,
-                    [.., p] => {
-                        let p = *p;
-                        let mut lo = 0.9 * p;
-                        while g(lo).0 <= 0.0 && lo > f64::MIN_POSITIVE {
-                            lo *= 0.5;
-                        }
-                        let guess = match prev.as_slice() {
-                            [.., a, b] => b * b / a,
-                            _ => p,
+                    [.., (xb, yb)] => {
+                        let slope = match out.as_slice() {
+                            [.., (xa, ya), _] => (xb - xa) / (yb - ya),
+                            _ => 0.5,
                         };
-                        solve_newton_bracketed(g, lo, p, guess)?
+                        solve_newton_bracketed(g, 0.0, xb.exp(), (xb + slope * (y - yb)).exp())?
                     }
                 };
-                prev.push(m);
-                out.push((m.ln(), (-lt).ln()));
+                out.push((m.ln(), y));
             }
             Ok(out)
         };

@@ -191,3 +191,28 @@ fn q_table_recurrence_equals_direct_evaluation() {
         }
     }
 }
+
+/// Each level after the first of a chunk is bracketed by 0 and the previous root with no
+/// evaluation at either end, started on the line through the two previous points, and ends
+/// when a Newton step no longer moves it: about three evaluations a level for a two-component
+/// mixture (942 before: one for the bracket, and a bisection of the whole bracket whenever
+/// the last Newton step was below one ulp).
+#[test]
+fn the_weibull_fit_costs_about_three_evaluations_a_level() {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let mix = two_components();
+    let calls = AtomicUsize::new(0);
+    let w = Weibull::fit(
+        |m| {
+            calls.fetch_add(1, Ordering::Relaxed);
+            mix.q_slope(m)
+        },
+        mix.sigma_max(),
+    )
+    .unwrap();
+    let n = calls.load(Ordering::Relaxed);
+    // 8 chunks, each with a first level found from scratch (10 evaluations here)
+    assert!(n <= 8 * 10 + 133 * 3, "{n} evaluations for 141 levels");
+    // every level solved: the fit reproduces Q at 1e-2 and 1e-9 within its residual
+    assert!(w.residual < 0.1, "{w:?}");
+}
