@@ -292,7 +292,8 @@ fn exact_root(value: f64) -> Result<bool, ModelError> {
 /// Root of g inside a bracket [lo, hi] with g(lo) > 0 ≥ g(hi), by Newton steps on g with
 /// its derivative (`gd` returns both), falling back to bisection whenever a step would leave
 /// the bracket or g is not finite; the bracket shrinks at every step, and the stopping rule is
-/// a relative step or bracket width of 1e-14 — a bracketing method without an iteration count.
+/// a relative step or bracket width of 1e-14, or a Newton step too small to change x — a
+/// bracketing method without an iteration count.
 ///
 /// # Errors
 /// g is NaN inside the bracket.

@@ -213,6 +213,6 @@ fn the_weibull_fit_costs_about_three_evaluations_a_level() {
     let n = calls.load(Ordering::Relaxed);
     // 8 chunks, each with a first level found from scratch (10 evaluations here)
     assert!(n <= 8 * 10 + 133 * 3, "{n} evaluations for 141 levels");
-    // every level solved: the fit reproduces Q at 1e-2 and 1e-9 within its residual
+    // every level solved, on a mixture that is nearly Weibull over 1e-9 … 1e-2
     assert!(w.residual < 0.1, "{w:?}");
 }
