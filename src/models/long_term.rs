@@ -5,8 +5,9 @@
 //! UR S11 rule moments \[S\].
 
 use super::cfe::{Condition, Ship};
+use super::lattice::{sweep_columns, Column};
 use super::short_term::Spreading;
-use super::waves::{sigmas_changed, Grid, Moments, SeaState, SpectrumShape, GRID_MAX, GRID_START};
+use super::waves::{Moments, SeaState, SpectrumShape};
 use super::{exp_neg, ModelError, Quantity};
 use rayon::prelude::*;
 
@@ -525,8 +526,8 @@ pub fn iacs_rule_moments(lpp: f64, breadth: f64, block_coefficient: f64) -> Opti
     ))
 }
 
-/// Unit-Hs VBM moments of one (speed, heading, Tz) on a converged grid (docs/models/waves.md §3):
-/// [`vbm_unit_moments_speeds`] with one speed.
+/// Unit-Hs VBM moments of one (speed, heading, Tz) on a converged lattice grid:
+/// [`vbm_unit_moments_many`] with one triple.
 ///
 /// # Errors
 /// A bad sea state or condition.
@@ -538,7 +539,7 @@ pub fn vbm_unit_moments(
     shape: SpectrumShape,
     spreading: Spreading,
 ) -> Result<Sweep, ModelError> {
-    vbm_unit_moments_speeds(ship, &[speed_kn], heading, tz, shape, spreading)?
+    vbm_unit_moments_many(ship, &[(speed_kn, heading, tz)], shape, spreading)?
         .into_iter()
         .next()
         .ok_or_else(|| ModelError::new(Quantity::Sweep, "no speed"))
@@ -547,161 +548,171 @@ pub fn vbm_unit_moments(
 /// Unit-Hs moments, the Simpson count used and whether the 0.1 % test passed.
 pub type Sweep = (Moments, usize, bool);
 
-/// Unit-Hs VBM moments of several speeds at one heading and Tz, on converged grids: the
-/// speed-independent part of the VBM is evaluated once per frequency and direction and serves
-/// every speed (only F_V and F_C depend on it); each speed stops doubling when its own σ has
-/// converged (docs/models/waves.md §3).
+/// Per lattice column, the moments of every speed, the Simpson count used and whether the
+/// doubling test passed.
+type ColumnSweeps = Vec<(Vec<Moments>, usize, bool)>;
+
+/// The unit-Hs VBM moments of many (speed, heading, Tz) triples on the log-frequency lattice
+/// shared by the Tz columns (docs/models/lattice.md): per heading one sweep, in which the
+/// speed-independent part of the VBM is evaluated once per lattice node and direction and
+/// serves every Tz column and speed (only F_V and F_C depend on the speed). A column refines
+/// until the σ of every speed asked for at it has passed the doubling test
+/// (docs/models/waves.md §3); the headings run in parallel. Headings that need the same Tz
+/// columns share them, and with them the spectrum at each column's nodes.
 ///
 /// # Errors
 /// A bad sea state or condition.
-pub fn vbm_unit_moments_speeds(
-    ship: &Ship,
-    speeds_kn: &[f64],
-    heading: f64,
-    tz: f64,
-    shape: SpectrumShape,
-    spreading: Spreading,
-) -> Result<Vec<(Moments, usize, bool)>, ModelError> {
-    let column = TzColumn::new(tz, shape)?;
-    speeds_on(ship, speeds_kn, heading, &column, spreading)
-}
-
-/// One Tz column's unit-Hs sea state and the spectrum on the fine grid of the first doubling
-/// level: the same for every speed and heading, so computed once per column.
-struct TzColumn {
-    sea: SeaState,
-    density: Vec<f64>,
-}
-
-impl TzColumn {
-    fn new(tz: f64, shape: SpectrumShape) -> Result<Self, ModelError> {
-        let sea = SeaState::from_tz(1.0, tz, shape)?;
-        let (lo, hi) = sea.integration_range();
-        let fine = Grid::simpson(lo, hi, 2 * GRID_START - 1)?;
-        let density = fine.omega.iter().map(|w| sea.density(*w)).collect();
-        Ok(Self { sea, density })
-    }
-}
-
-/// [`vbm_unit_moments_speeds`] on a column whose first-level spectrum is computed.
-fn speeds_on(
-    ship: &Ship,
-    speeds_kn: &[f64],
-    heading: f64,
-    column: &TzColumn,
-    spreading: Spreading,
-) -> Result<Vec<(Moments, usize, bool)>, ModelError> {
-    let sea = &column.sea;
-    let (lo, hi) = sea.integration_range();
-    let dirs: Vec<(Condition, f64)> = spreading
-        .directions()
-        .into_iter()
-        .map(|(off, w)| Condition::new(0.0, heading + off).map(|c| (c, w)))
-        .collect::<Result<_, _>>()?;
-    let nd = dirs.len();
-    let speeds: Vec<f64> = speeds_kn.iter().map(|v| v * super::KNOT).collect();
-    let mut out: Vec<Option<(Moments, usize, bool)>> = vec![None; speeds.len()];
-    let mut n = GRID_START;
-    // base[i·nd + d] = S(ω_i) dw_d |VBM base|², one buffer for every level
-    let mut base: Vec<f64> = Vec::new();
-    loop {
-        let n2 = 2 * n - 1;
-        let fine = Grid::simpson(lo, hi, n2)?;
-        let coarse = Grid::simpson(lo, hi, n)?;
-        base.clear();
-        for (i, w) in fine.omega.iter().enumerate() {
-            let s = if n == GRID_START {
-                column.density[i]
-            } else {
-                sea.density(*w)
-            };
-            base.extend(dirs.iter().map(|(c, dw)| {
-                let b = ship.vbm_base(c, *w);
-                dw * s * b * b
-            }));
-        }
-        for (iv, v) in speeds.iter().enumerate() {
-            if out[iv].is_some() {
-                continue;
-            }
-            // the fine and the coarse Simpson sums (the coarse grid is the even points),
-            // accumulated in ascending order as the points are evaluated
-            let (mut mf, mut mc) = (Moments::default(), Moments::default());
-            for (i, (w, bs)) in fine.omega.iter().zip(base.chunks_exact(nd)).enumerate() {
-                let (m0, m2) = dirs.iter().zip(bs).fold((0.0, 0.0), |acc, ((c, _), b)| {
-                    let (we, f) = ship.vbm_speed_factor(*v, c.cos_mu, *w);
-                    let a = b * f * f;
-                    (acc.0 + a, acc.1 + a * we * we)
-                });
-                let wf = fine.weight[i];
-                mf.m0 += wf * m0;
-                mf.m2 += wf * m2;
-                if i % 2 == 0 {
-                    let wc = coarse.weight[i / 2];
-                    mc.m0 += wc * m0;
-                    mc.m2 += wc * m2;
-                }
-            }
-            if !sigmas_changed(&[mc.sigma()], &[mf.sigma()]) {
-                out[iv] = Some((mc, n, true));
-            } else if n2 >= GRID_MAX {
-                out[iv] = Some((mf, n2, false));
-            }
-        }
-        if out.iter().all(Option::is_some) {
-            return Ok(out.into_iter().flatten().collect());
-        }
-        n = n2;
-    }
-}
-
-/// The unit-Hs moments of many (speed, heading, Tz) triples: grouped by (heading, Tz), the
-/// groups in parallel.
-///
-/// # Errors
-/// The first failing group.
 pub fn vbm_unit_moments_many(
     ship: &Ship,
     triples: &[(f64, f64, f64)],
     shape: SpectrumShape,
     spreading: Spreading,
-) -> Result<Vec<(Moments, usize, bool)>, ModelError> {
-    let mut groups: Vec<((f64, f64), Vec<usize>)> = Vec::new();
-    for (i, (_, h, t)) in triples.iter().enumerate() {
-        match groups.iter_mut().find(|g| g.0 == (*h, *t)) {
-            Some(g) => g.1.push(i),
-            None => groups.push(((*h, *t), vec![i])),
+) -> Result<Vec<Sweep>, ModelError> {
+    /// One heading's sweep: its speeds and Tz values (in the order first asked for), the
+    /// column set it runs on, and which (column, speed) pairs were asked for.
+    struct Heading {
+        heading: f64,
+        speeds: Vec<f64>,
+        tzs: Vec<f64>,
+        set: usize,
+        asked: Vec<Vec<bool>>,
+    }
+    let mut headings: Vec<Heading> = Vec::new();
+    for (v, h, t) in triples {
+        let g = match headings.iter().position(|g| g.heading == *h) {
+            Some(i) => &mut headings[i],
+            None => {
+                headings.push(Heading {
+                    heading: *h,
+                    speeds: Vec::new(),
+                    tzs: Vec::new(),
+                    set: 0,
+                    asked: Vec::new(),
+                });
+                let last = headings.len() - 1;
+                &mut headings[last]
+            }
+        };
+        if !g.speeds.contains(v) {
+            g.speeds.push(*v);
+        }
+        if !g.tzs.contains(t) {
+            g.tzs.push(*t);
         }
     }
-    let mut tzs: Vec<f64> = Vec::new();
-    for (_, _, t) in triples {
-        if !tzs.contains(t) {
-            tzs.push(*t);
+    // the column sets, each made once (the spectrum of a column level is made by the first
+    // sweep that reaches it and kept for the others)
+    let mut sets: Vec<(Vec<f64>, Vec<Column>)> = Vec::new();
+    for g in &mut headings {
+        g.set = match sets.iter().position(|(tzs, _)| *tzs == g.tzs) {
+            Some(i) => i,
+            None => {
+                let columns = g
+                    .tzs
+                    .iter()
+                    .map(|tz| SeaState::from_tz(1.0, *tz, shape).map(Column::new))
+                    .collect::<Result<_, _>>()?;
+                sets.push((g.tzs.clone(), columns));
+                sets.len() - 1
+            }
+        };
+        g.asked = vec![vec![false; g.speeds.len()]; g.tzs.len()];
+    }
+    for (v, h, t) in triples {
+        if let Some(g) = headings.iter_mut().find(|g| g.heading == *h) {
+            let (j, s) = (
+                g.tzs.iter().position(|x| x == t),
+                g.speeds.iter().position(|x| x == v),
+            );
+            if let (Some(j), Some(s)) = (j, s) {
+                g.asked[j][s] = true;
+            }
         }
     }
-    let columns: Vec<TzColumn> = tzs
+    let done: Vec<Result<ColumnSweeps, ModelError>> = headings
         .par_iter()
-        .map(|t| TzColumn::new(*t, shape))
-        .collect::<Result<_, _>>()?;
-    let done: Vec<Result<Vec<Sweep>, ModelError>> = groups
-        .par_iter()
-        .map(|((h, t), idx)| {
-            let speeds: Vec<f64> = idx.iter().map(|i| triples[*i].0).collect();
-            let column = tzs
-                .iter()
-                .position(|x| x == t)
-                .and_then(|j| columns.get(j))
-                .ok_or_else(|| ModelError::new(Quantity::Sweep, "a Tz without its column"))?;
-            speeds_on(ship, &speeds, *h, column, spreading)
+        .map(|g| {
+            heading_sweep(
+                ship,
+                g.heading,
+                &g.speeds,
+                &sets[g.set].1,
+                &g.asked,
+                spreading,
+            )
         })
         .collect();
-    let mut out = vec![(Moments::default(), 0, true); triples.len()];
-    for ((_, idx), r) in groups.iter().zip(done) {
-        for (i, m) in idx.iter().zip(r?) {
-            out[*i] = m;
-        }
-    }
-    Ok(out)
+    let done: Vec<ColumnSweeps> = done.into_iter().collect::<Result<_, _>>()?;
+    triples
+        .iter()
+        .map(|(v, h, t)| {
+            let i = headings.iter().position(|g| g.heading == *h);
+            let found = i.and_then(|i| {
+                let g = &headings[i];
+                let j = g.tzs.iter().position(|x| x == t)?;
+                let s = g.speeds.iter().position(|x| x == v)?;
+                let (moments, n, ok) = done[i].get(j)?;
+                Some((*moments.get(s)?, *n, *ok))
+            });
+            found.ok_or_else(|| ModelError::new(Quantity::Sweep, "a triple without its sweep"))
+        })
+        .collect()
+}
+
+/// One heading's unit-Hs VBM moments at every speed (kn) and lattice column: per column, the
+/// moments of each speed, the Simpson count used and whether the doubling test passed. Only
+/// the speeds `asked[column][speed]` take part in a column's doubling test.
+fn heading_sweep(
+    ship: &Ship,
+    heading: f64,
+    speeds_kn: &[f64],
+    columns: &[Column],
+    asked: &[Vec<bool>],
+    spreading: Spreading,
+) -> Result<ColumnSweeps, ModelError> {
+    let dirs: Vec<(Condition, f64)> = spreading
+        .directions()
+        .into_iter()
+        .map(|(off, w)| Condition::new(0.0, heading + off).map(|c| (c, w)))
+        .collect::<Result<_, _>>()?;
+    let speeds: Vec<f64> = speeds_kn.iter().map(|v| v * super::KNOT).collect();
+    let ns = speeds.len();
+    sweep_columns(
+        columns,
+        2 * ns,
+        |omega, out| {
+            // per speed: Σ_d dw |VBM|² and Σ_d dw |VBM|² ω_e² (the spectrum comes with the
+            // lattice's weights)
+            out.iter_mut().for_each(|x| *x = 0.0);
+            for (c, dw) in &dirs {
+                let b = ship.vbm_base(c, omega);
+                let base = dw * b * b;
+                for (s, v) in speeds.iter().enumerate() {
+                    let (we, f) = ship.vbm_speed_factor(*v, c.cos_mu, omega);
+                    let a = base * f * f;
+                    out[2 * s] += a;
+                    out[2 * s + 1] += a * we * we;
+                }
+            }
+        },
+        |column, sums| {
+            let moments: Vec<Moments> = sums
+                .chunks_exact(2)
+                .map(|m| Moments { m0: m[0], m2: m[1] })
+                .collect();
+            let asked = columns
+                .iter()
+                .position(|c| std::ptr::eq(c, column))
+                .and_then(|j| asked.get(j));
+            let sigmas = moments
+                .iter()
+                .enumerate()
+                .filter(|(s, _)| asked.is_some_and(|a| a.get(*s).copied().unwrap_or(false)))
+                .map(|(_, m)| m.sigma())
+                .collect();
+            Ok((moments, sigmas))
+        },
+    )
 }
 
 #[cfg(test)]

@@ -135,21 +135,55 @@ fn bisection_finds_roots_to_full_precision() {
     assert!(solve_decreasing(|x| -1.0 - x, 1.0).is_err());
 }
 
+/// The speeds of a heading share its lattice sweep: each speed's sums are its own, so a speed
+/// swept with others equals its sweep alone on the same grid, bit for bit; where the group
+/// refined further (its column waits for every speed), within the doubling test's 0.1 %.
 #[test]
 fn grouped_speed_sweeps_equal_single_sweeps() {
     let ship = ships::ship([175.0, 25.4, 9.5, 0.572, 0.715, 1.0, 9.5], |p| {
         p.roll_period = 10.0;
     });
     let shape = SpectrumShape::new(1.0).unwrap();
+    let mut same_grid = 0;
     for spreading in [Spreading::LongCrested, Spreading::Cos2] {
-        let many = vbm_unit_moments_speeds(&ship, &[0.0, 5.0, 20.0], 150.0, 8.5, shape, spreading)
-            .unwrap();
-        for (v, m) in [0.0, 5.0, 20.0].iter().zip(&many) {
+        let triples: Vec<(f64, f64, f64)> =
+            [0.0, 5.0, 20.0].iter().map(|v| (*v, 150.0, 8.5)).collect();
+        let many = vbm_unit_moments_many(&ship, &triples, shape, spreading).unwrap();
+        for ((v, _, _), m) in triples.iter().zip(&many) {
             let one = vbm_unit_moments(&ship, *v, 150.0, 8.5, shape, spreading).unwrap();
-            assert_eq!(one.1, m.1);
-            assert!((one.0.sigma() / m.0.sigma() - 1.0).abs() < 1e-12, "{v}");
-            assert!((one.0.m2 / m.0.m2 - 1.0).abs() < 1e-12);
+            assert!(m.1 >= one.1, "{v}: the group refines at least as far");
+            if one.1 == m.1 {
+                same_grid += 1;
+                assert_eq!(one.0, m.0, "{v}");
+            } else {
+                assert!((one.0.sigma() / m.0.sigma() - 1.0).abs() < 2e-3, "{v}");
+            }
         }
+    }
+    assert!(same_grid > 0, "no speed on the grid of its own sweep");
+}
+
+/// Several headings and Tz columns in one call give each triple the moments of its own
+/// sweep (the grouping by heading and column set changes nothing).
+#[test]
+fn many_triples_give_each_the_moments_of_its_own_sweep() {
+    let ship = ships::ship([175.0, 25.4, 9.5, 0.572, 0.715, 1.0, 9.5], |p| {
+        p.roll_period = 10.0;
+    });
+    let shape = SpectrumShape::new(1.0).unwrap();
+    let triples = [
+        (10.0, 180.0, 6.5),
+        (10.0, 150.0, 8.5),
+        (10.0, 180.0, 10.5),
+        (10.0, 0.0, 8.5),
+        (10.0, 150.0, 6.5),
+    ];
+    let many = vbm_unit_moments_many(&ship, &triples, shape, Spreading::Cos2).unwrap();
+    for ((v, h, t), m) in triples.iter().zip(&many) {
+        let one = vbm_unit_moments(&ship, *v, *h, *t, shape, Spreading::Cos2).unwrap();
+        assert_eq!(one.1, m.1, "{h} {t}");
+        assert_eq!(one.0, m.0, "{h} {t}");
+        assert!(m.0.sigma() > 0.0);
     }
 }
 
@@ -215,4 +249,44 @@ fn the_weibull_fit_costs_about_three_evaluations_a_level() {
     assert!(n <= 8 * 10 + 133 * 3, "{n} evaluations for 141 levels");
     // every level solved, on a mixture that is nearly Weibull over 1e-9 … 1e-2
     assert!(w.residual < 0.1, "{w:?}");
+}
+
+/// The lattice sweep against a dense uniform Simpson integration of the same integrand
+/// (40 001 points over each column's [0.2, 6] ω_p): within the doubling test's 0.1 % in σ,
+/// for head, bow-quartering and following seas, long- and short-crested.
+#[test]
+fn lattice_moments_match_a_dense_uniform_integration() {
+    use crate::models::waves::Grid;
+    let ship = ships::ship([175.0, 25.4, 9.5, 0.572, 0.715, 1.0, 9.5], |p| {
+        p.roll_period = 10.0;
+    });
+    let shape = SpectrumShape::new(1.0).unwrap();
+    for spreading in [Spreading::LongCrested, Spreading::Cos2] {
+        for (v, h, tz) in [(16.0, 180.0, 6.5), (10.0, 150.0, 9.5), (5.0, 0.0, 11.5)] {
+            let (m, _, ok) = vbm_unit_moments(&ship, v, h, tz, shape, spreading).unwrap();
+            assert!(ok);
+            let sea = SeaState::from_tz(1.0, tz, shape).unwrap();
+            let (lo, hi) = sea.integration_range();
+            let grid = Grid::simpson(lo, hi, 40_001).unwrap();
+            let (mut m0, mut m2) = (0.0, 0.0);
+            for (w, wt) in grid.omega.iter().zip(&grid.weight) {
+                for (off, dw) in spreading.directions() {
+                    let c = Condition::new(0.0, h + off).unwrap();
+                    let b = ship.vbm_base(&c, *w);
+                    let (we, f) = ship.vbm_speed_factor(v * crate::models::KNOT, c.cos_mu, *w);
+                    let a = wt * sea.density(*w) * dw * b * b * f * f;
+                    m0 += a;
+                    m2 += a * we * we;
+                }
+            }
+            let dense = Moments { m0, m2 };
+            assert!(
+                (m.sigma() / dense.sigma() - 1.0).abs() < 1e-3,
+                "{v} kn {h}° Tz {tz}: {} vs {}",
+                m.sigma(),
+                dense.sigma()
+            );
+            assert!((m.m2 / dense.m2 - 1.0).abs() < 2e-3, "{v} kn {h}° Tz {tz}");
+        }
+    }
 }
