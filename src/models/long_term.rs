@@ -552,6 +552,55 @@ pub type Sweep = (Moments, usize, bool);
 /// doubling test passed.
 type ColumnSweeps = Vec<(Vec<Moments>, usize, bool)>;
 
+/// One heading's sweep: its speeds (kn) and Tz values in the order first asked for, the
+/// column set it runs on, and which (Tz, speed) pairs were asked for (`asked[tz][speed]`).
+struct Heading {
+    heading: f64,
+    speeds: Vec<f64>,
+    tzs: Vec<f64>,
+    set: usize,
+    asked: Vec<Vec<bool>>,
+}
+
+/// The (speed, heading, Tz) triples grouped by heading.
+fn by_heading(triples: &[(f64, f64, f64)]) -> Vec<Heading> {
+    let mut headings: Vec<Heading> = Vec::new();
+    for &(v, h, t) in triples {
+        let i = match headings.iter().position(|g| g.heading == h) {
+            Some(i) => i,
+            None => {
+                headings.push(Heading {
+                    heading: h,
+                    speeds: Vec::new(),
+                    tzs: Vec::new(),
+                    set: 0,
+                    asked: Vec::new(),
+                });
+                headings.len() - 1
+            }
+        };
+        let g = &mut headings[i];
+        let s = match g.speeds.iter().position(|x| *x == v) {
+            Some(s) => s,
+            None => {
+                g.speeds.push(v);
+                g.asked.iter_mut().for_each(|row| row.push(false));
+                g.speeds.len() - 1
+            }
+        };
+        let j = match g.tzs.iter().position(|x| *x == t) {
+            Some(j) => j,
+            None => {
+                g.tzs.push(t);
+                g.asked.push(vec![false; g.speeds.len()]);
+                g.tzs.len() - 1
+            }
+        };
+        g.asked[j][s] = true;
+    }
+    headings
+}
+
 /// The unit-Hs VBM moments of many (speed, heading, Tz) triples on the log-frequency lattice
 /// shared by the Tz columns (docs/models/lattice.md): per heading one sweep, in which the
 /// speed-independent part of the VBM is evaluated once per lattice node and direction and
@@ -568,38 +617,7 @@ pub fn vbm_unit_moments_many(
     shape: SpectrumShape,
     spreading: Spreading,
 ) -> Result<Vec<Sweep>, ModelError> {
-    /// One heading's sweep: its speeds and Tz values (in the order first asked for), the
-    /// column set it runs on, and which (column, speed) pairs were asked for.
-    struct Heading {
-        heading: f64,
-        speeds: Vec<f64>,
-        tzs: Vec<f64>,
-        set: usize,
-        asked: Vec<Vec<bool>>,
-    }
-    let mut headings: Vec<Heading> = Vec::new();
-    for (v, h, t) in triples {
-        let g = match headings.iter().position(|g| g.heading == *h) {
-            Some(i) => &mut headings[i],
-            None => {
-                headings.push(Heading {
-                    heading: *h,
-                    speeds: Vec::new(),
-                    tzs: Vec::new(),
-                    set: 0,
-                    asked: Vec::new(),
-                });
-                let last = headings.len() - 1;
-                &mut headings[last]
-            }
-        };
-        if !g.speeds.contains(v) {
-            g.speeds.push(*v);
-        }
-        if !g.tzs.contains(t) {
-            g.tzs.push(*t);
-        }
-    }
+    let mut headings = by_heading(triples);
     // the column sets, each made once (the spectrum of a column level is made by the first
     // sweep that reaches it and kept for the others)
     let mut sets: Vec<(Vec<f64>, Vec<Column>)> = Vec::new();
@@ -616,42 +634,20 @@ pub fn vbm_unit_moments_many(
                 sets.len() - 1
             }
         };
-        g.asked = vec![vec![false; g.speeds.len()]; g.tzs.len()];
     }
-    for (v, h, t) in triples {
-        if let Some(g) = headings.iter_mut().find(|g| g.heading == *h) {
-            let (j, s) = (
-                g.tzs.iter().position(|x| x == t),
-                g.speeds.iter().position(|x| x == v),
-            );
-            if let (Some(j), Some(s)) = (j, s) {
-                g.asked[j][s] = true;
-            }
-        }
-    }
-    let done: Vec<Result<ColumnSweeps, ModelError>> = headings
+    let done: Vec<ColumnSweeps> = headings
         .par_iter()
-        .map(|g| {
-            heading_sweep(
-                ship,
-                g.heading,
-                &g.speeds,
-                &sets[g.set].1,
-                &g.asked,
-                spreading,
-            )
-        })
-        .collect();
-    let done: Vec<ColumnSweeps> = done.into_iter().collect::<Result<_, _>>()?;
+        .map(|g| heading_sweep(ship, g, &sets[g.set].1, spreading))
+        .collect::<Result<_, _>>()?;
     triples
         .iter()
         .map(|(v, h, t)| {
             let i = headings.iter().position(|g| g.heading == *h);
             let found = i.and_then(|i| {
-                let g = &headings[i];
+                let g = headings.get(i)?;
                 let j = g.tzs.iter().position(|x| x == t)?;
                 let s = g.speeds.iter().position(|x| x == v)?;
-                let (moments, n, ok) = done[i].get(j)?;
+                let (moments, n, ok) = done.get(i)?.get(j)?;
                 Some((*moments.get(s)?, *n, *ok))
             });
             found.ok_or_else(|| ModelError::new(Quantity::Sweep, "a triple without its sweep"))
@@ -659,23 +655,22 @@ pub fn vbm_unit_moments_many(
         .collect()
 }
 
-/// One heading's unit-Hs VBM moments at every speed (kn) and lattice column: per column, the
-/// moments of each speed, the Simpson count used and whether the doubling test passed. Only
-/// the speeds `asked[column][speed]` take part in a column's doubling test.
+/// One heading's unit-Hs VBM moments at every speed and lattice column (its Tz values, in
+/// order): per column, the moments of each speed, the Simpson count used and whether the
+/// doubling test passed. Only the speeds asked for at a column take part in its doubling test.
 fn heading_sweep(
     ship: &Ship,
-    heading: f64,
-    speeds_kn: &[f64],
+    g: &Heading,
     columns: &[Column],
-    asked: &[Vec<bool>],
     spreading: Spreading,
 ) -> Result<ColumnSweeps, ModelError> {
     let dirs: Vec<(Condition, f64)> = spreading
         .directions()
         .into_iter()
-        .map(|(off, w)| Condition::new(0.0, heading + off).map(|c| (c, w)))
+        .map(|(off, w)| Condition::new(0.0, g.heading + off).map(|c| (c, w)))
         .collect::<Result<_, _>>()?;
-    let speeds: Vec<f64> = speeds_kn.iter().map(|v| v * super::KNOT).collect();
+    let speeds: Vec<f64> = g.speeds.iter().map(|v| v * super::KNOT).collect();
+    let asked = &g.asked;
     let ns = speeds.len();
     sweep_columns(
         columns,
