@@ -773,7 +773,7 @@ fn shares(
 /// The Log lines of the long-term analysis.
 fn long_term_notes(input: &Input, sw: &Sweeps, lv: &Levels, notes: &mut Notes) {
     let n_grid = sw.unit.iter().map(|u| u.1).max().unwrap_or(0);
-    notes.log.push(format!("{} unit-Hs VBM sweeps ({} (speed, heading) pairs × {} Tz columns + {} check headings), largest Simpson grid {n_grid} points", sw.triples.len(), sw.pairs.len(), input.scatter.tz.len(), sw.check_headings.len()));
+    notes.log.push(format!("{} unit-Hs VBM sweeps ({} (speed, heading) pairs × {} Tz columns + {} check headings), largest Simpson grid {n_grid} points; one shared log-frequency lattice per heading", sw.triples.len(), sw.pairs.len(), input.scatter.tz.len(), sw.check_headings.len()));
     notes.log.push(format!("[E] non-linear hog/sag: ε = (r − 1)/(r + 1) with r the IACS sag/hog rule ratio × (1 + bow_flare_coefficient); ε = {:.6} (docs/models/long_term.md)", lv.eps));
     notes.log.push(format!("[E] whipping: a fraction r_w = {} of the peaks is Rayleigh with σ √(1 + s_w²), s_w = {} (docs/models/long_term.md)", input.whip_fraction, input.whip_ratio));
     notes.log.push(format!(
