@@ -572,6 +572,14 @@ fn member(out: &mut Vec<u8>, first: bool, level: usize) {
     indent(out, level);
 }
 
+/// Closes an array or object (`bracket`) whose members were written one per line: a new line,
+/// the indentation of `level`, the bracket.
+fn close(out: &mut Vec<u8>, level: usize, bracket: u8) {
+    out.push(b'\n');
+    indent(out, level);
+    out.push(bracket);
+}
+
 /// A scalar cell as [`crate::input_json::cell`] makes it (a non-finite number is null), written
 /// by serde_json itself so that it reads as the tree writes it.
 fn pretty_cell(out: &mut Vec<u8>, c: &TCell) -> Result<(), serde_json::Error> {
@@ -608,9 +616,7 @@ fn pretty_inputs(
             out.extend_from_slice(b": ");
             pretty_sheet(out, s)?;
         }
-        out.push(b'\n');
-        indent(out, 2);
-        out.push(b'}');
+        close(out, 2, b'}');
     }
     member(out, false, 2);
     out.extend_from_slice(b"\"side_files\": ");
@@ -620,9 +626,7 @@ fn pretty_inputs(
         .map(|(k, p)| (k.clone(), json!(p.display().to_string())))
         .collect();
     pretty_value_at(out, &J::Object(side), 2)?;
-    out.push(b'\n');
-    indent(out, 1);
-    out.push(b'}');
+    close(out, 1, b'}');
     Ok(())
 }
 
@@ -653,9 +657,7 @@ fn pretty_sheet(
         } else {
             out.push(b'[');
             chunked(out, rows, 256, pretty_records)?;
-            out.push(b'\n');
-            indent(out, 4);
-            out.push(b']');
+            close(out, 4, b']');
         }
     }
     if let Some(m) = &s.matrix {
@@ -675,9 +677,7 @@ fn pretty_sheet(
     if first {
         out.extend_from_slice(b"{}");
     } else {
-        out.push(b'\n');
-        indent(out, 3);
-        out.push(b'}');
+        close(out, 3, b'}');
     }
     Ok(())
 }
@@ -718,9 +718,7 @@ fn pretty_items<T>(
             member(out, j == 0, level + 1);
             write(out, x)?;
         }
-        out.push(b'\n');
-        indent(out, level);
-        out.push(brackets[1]);
+        close(out, level, brackets[1]);
     }
     Ok(())
 }
@@ -751,17 +749,11 @@ fn pretty_tables(
         } else {
             out.push(b'[');
             chunked(out, &t.rows, 96, pretty_rows)?;
-            out.push(b'\n');
-            indent(out, ROWS_LEVEL);
-            out.push(b']');
+            close(out, ROWS_LEVEL, b']');
         }
-        out.push(b'\n');
-        indent(out, ROWS_LEVEL - 1);
-        out.push(b'}');
+        close(out, ROWS_LEVEL - 1, b'}');
     }
-    out.push(b'\n');
-    indent(out, ROWS_LEVEL - 2);
-    out.push(b'}');
+    close(out, ROWS_LEVEL - 2, b'}');
     Ok(())
 }
 
@@ -781,9 +773,7 @@ fn pretty_strings(
         indent(out, level + 1);
         serde_json::to_writer(&mut *out, c)?;
     }
-    out.push(b'\n');
-    indent(out, level);
-    out.push(b']');
+    close(out, level, b']');
     Ok(())
 }
 
