@@ -396,7 +396,7 @@ impl Weibull {
     }
 
     /// Least squares of ln(−ln Q) against ln M at 141 levels of Q uniformly spaced in log10 Q
-    /// from −9 to −2, solving M for each level.
+    /// from −9 to −2, solving M for each level \[S\] (docs/models/long_term.md §2).
     ///
     /// # Errors
     /// A level that cannot be solved.
@@ -656,8 +656,14 @@ pub fn vbm_unit_moments_many(
 }
 
 /// One heading's unit-Hs VBM moments at every speed and lattice column (its Tz values, in
-/// order): per column, the moments of each speed, the Simpson count used and whether the
-/// doubling test passed. Only the speeds asked for at a column take part in its doubling test.
+/// order; docs/models/long_term.md §1, docs/models/lattice.md): per column, the moments of
+/// each speed, the Simpson count used and whether the doubling test passed. Only the speeds
+/// asked for at a column take part in its doubling test.
+///
+/// # Formula
+/// ```text
+/// m0 = ∫ Σ_d w_d |VBM_base(ω, μ_d)|² (F_V F_C)² S(ω) dω,   m2 = the same with ω_e²
+/// ```
 fn heading_sweep(
     ship: &Ship,
     g: &Heading,
