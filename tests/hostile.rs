@@ -220,41 +220,90 @@ fn rao_csv(line_end: &str) -> String {
     s
 }
 
-/// The short-term template with one plugin formula whose expression is `expression`, written
-/// as a hand-made .xlsx: beyond Excel's 32 767 characters, which no Excel-compatible writer
-/// produces but a file can hold. The expression goes in as a shared string.
-fn oversized_formula(dir: &Path, expression: &str) -> Setup {
+/// The parts of the .xlsx `bytes` with `edit` applied to each part by name and `extra` parts
+/// added, written with `method`: a hand-made file beyond what Excel writes.
+fn rezip(
+    bytes: Vec<u8>,
+    method: zip::CompressionMethod,
+    edit: impl Fn(&str, Vec<u8>) -> Vec<u8>,
+    extra: &[(&str, &[u8])],
+) -> Vec<u8> {
     use std::io::{Read, Write};
-    let mut s = template("short-term");
-    add_formulas(&mut s, &[("big_x", "PLACEHOLDER_EXPRESSION")]);
-    let row = key_row(&s, "Formulas", "Name") + 2;
-    let bytes = seakeep::workbook::write::to_bytes(&s).expect("bytes");
     let mut archive = zip::ZipArchive::new(std::io::Cursor::new(bytes)).expect("zip");
     let mut out = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
-    let stored =
-        zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
+    let opts = zip::write::SimpleFileOptions::default().compression_method(method);
     for i in 0..archive.len() {
         let mut entry = archive.by_index(i).expect("entry");
         let name = entry.name().expect("entry name").to_string();
         let mut content = Vec::new();
         entry.read_to_end(&mut content).expect("read entry");
-        if name == "xl/sharedStrings.xml" {
+        out.start_file(name.as_str(), opts).expect("start");
+        out.write_all(&edit(&name, content)).expect("write entry");
+    }
+    for (name, content) in extra {
+        out.start_file(*name, opts).expect("start");
+        out.write_all(content).expect("write entry");
+    }
+    out.finish().expect("finish").into_inner()
+}
+
+/// The short-term template with one plugin formula whose expression is `expression`, written
+/// as a hand-made .xlsx: beyond Excel's 32 767 characters, which no Excel-compatible writer
+/// produces but a file can hold. The expression goes in as a shared string.
+fn oversized_formula(dir: &Path, expression: &str) -> Setup {
+    let mut s = template("short-term");
+    add_formulas(&mut s, &[("big_x", "PLACEHOLDER_EXPRESSION")]);
+    let row = key_row(&s, "Formulas", "Name") + 2;
+    let bytes = seakeep::workbook::write::to_bytes(&s).expect("bytes");
+    let bytes = rezip(
+        bytes,
+        zip::CompressionMethod::Stored,
+        |name, content| {
+            if name != "xl/sharedStrings.xml" {
+                return content;
+            }
             let text = String::from_utf8(content).expect("utf8");
             assert!(text.contains("PLACEHOLDER_EXPRESSION"));
-            content = text
-                .replace("PLACEHOLDER_EXPRESSION", expression)
-                .into_bytes();
-        }
-        out.start_file(name, stored).expect("start");
-        out.write_all(&content).expect("write entry");
-    }
-    let bytes = out.finish().expect("finish").into_inner();
+            text.replace("PLACEHOLDER_EXPRESSION", expression)
+                .into_bytes()
+        },
+        &[],
+    );
     let input = dir.join("input.xlsx");
     std::fs::write(&input, bytes).expect("write");
     Setup {
         args: std_args(dir, &input, &[]),
         location: format!("Formulas!B{row}"),
     }
+}
+
+/// The short-term template as `name`, its parts edited by `edit`, `extra` parts added,
+/// deflated: a small file that may inflate to far more.
+fn rezipped_template(
+    dir: &Path,
+    name: &str,
+    edit: impl Fn(&str, Vec<u8>) -> Vec<u8>,
+    extra: &[(&str, &[u8])],
+    location: &str,
+) -> Setup {
+    let bytes = seakeep::workbook::write::to_bytes(&template("short-term")).expect("bytes");
+    let bytes = rezip(bytes, zip::CompressionMethod::Deflated, edit, extra);
+    let input = dir.join(name);
+    std::fs::write(&input, bytes).expect("write");
+    Setup {
+        args: std_args(dir, &input, &[]),
+        location: location.into(),
+    }
+}
+
+/// The first sheet's part with `pad` inserted before the end of its cells.
+fn pad_sheet(name: &str, content: Vec<u8>, pad: &[u8]) -> Vec<u8> {
+    if name != "xl/worksheets/sheet1.xml" {
+        return content;
+    }
+    let text = String::from_utf8(content).expect("utf8");
+    let (head, tail) = text.split_once("</sheetData>").expect("sheet data");
+    [head.as_bytes(), pad, b"</sheetData>", tail.as_bytes()].concat()
 }
 
 /// The standard command line of the short-term template with extra arguments.
@@ -1093,6 +1142,41 @@ fn corpus() -> Vec<Hostile> {
     }
     vec![
         // --- parameter values (short-term) ---
+        // --- the file's parts (#31) ---
+        case!("a sheet part inflating to 300 MiB of white space", 2, |d| {
+            let pad = vec![b' '; 300 << 20];
+            rezipped_template(
+                d,
+                "input.xlsx",
+                |n, c| pad_sheet(n, c, &pad),
+                &[],
+                "'xl/worksheets/sheet1.xml' inflates to more than 256 MiB",
+            )
+        }),
+        case!("parts inflating to more than 1 GiB together", 2, |d| {
+            let pad = vec![b' '; 200 << 20];
+            let parts: Vec<(String, &[u8])> = (0..6)
+                .map(|i| (format!("xl/media/pad{i}.bin"), pad.as_slice()))
+                .collect();
+            let parts: Vec<(&str, &[u8])> = parts.iter().map(|(n, c)| (n.as_str(), *c)).collect();
+            rezipped_template(
+                d,
+                "input.xlsx",
+                |_, c| c,
+                &parts,
+                "more than 1024 MiB together",
+            )
+        }),
+        case!("an .xlsm with macros", 0, |d| rezipped_template(
+            d,
+            "input.xlsm",
+            |_, c| c,
+            &[(
+                "xl/vbaProject.bin",
+                b"\xd0\xcf\x11\xe0 macros that are never run"
+            )],
+            "input.xlsm carries macros (VBA); they were not run"
+        )),
         case!("text in a number cell", 2, |d| st(d, "lpp_m", text("abc"))),
         case!("number as text with a unit", 2, |d| st(
             d,

@@ -121,6 +121,98 @@ pub const MAX_CELLS: usize = 2_000_000;
 /// copy in memory, and this bounds them (256 MiB) far above any real input.
 pub const MAX_TEXT_BYTES: usize = 256 << 20;
 
+/// The most bytes one part (zip entry) of an .xlsx, .xlsm or .ods may inflate to, counted
+/// while it is inflated (the sizes the zip directory declares are not trusted). A sheet of
+/// two million cells, the cell limit, is about 100 MB of XML; a few-MB file of white space or
+/// of empty rows that inflates to gigabytes is refused before calamine parses it.
+pub const MAX_PART_BYTES: u64 = 256 << 20;
+
+/// The most bytes all the parts of a workbook together may inflate to.
+pub const MAX_INFLATED_BYTES: u64 = 1 << 30;
+
+/// The most parts (zip entries) a workbook may hold; Excel writes a few dozen.
+pub const MAX_PARTS: usize = 10_000;
+
+/// What a workbook may hold: its cells, their text and its inflated parts.
+#[derive(Debug, Clone, Copy)]
+struct Limits {
+    cells: usize,
+    text: usize,
+    part: u64,
+    inflated: u64,
+}
+
+const LIMITS: Limits = Limits {
+    cells: MAX_CELLS,
+    text: MAX_TEXT_BYTES,
+    part: MAX_PART_BYTES,
+    inflated: MAX_INFLATED_BYTES,
+};
+
+/// What the zip pass found: the inflated size of the shared strings, and whether the file
+/// carries macros.
+#[derive(Debug, Default)]
+struct ZipFacts {
+    shared_strings: u64,
+    macros: bool,
+}
+
+/// Every part of a zip-based workbook inflated once into nothing, counting its bytes, before
+/// calamine reads any of it. A damaged archive or part is left to calamine, whose message
+/// names it; a file that is not a zip (an .xls) has nothing to count.
+fn zip_facts(path: &Path, limits: Limits) -> Result<ZipFacts, Problem> {
+    use std::io::Read;
+    let Ok(file) = std::fs::File::open(path) else {
+        return Ok(ZipFacts::default());
+    };
+    let mut file = std::io::BufReader::new(file);
+    let mut magic = [0u8; 4];
+    if file.read_exact(&mut magic).is_err() || &magic != b"PK\x03\x04" {
+        return Ok(ZipFacts::default());
+    }
+    let Ok(mut archive) = zip::ZipArchive::new(file) else {
+        return Ok(ZipFacts::default());
+    };
+    let name = path.display();
+    if archive.len() > MAX_PARTS {
+        return Err(Problem::general(format!(
+            "{name} holds {} parts (zip entries); a workbook of at most {MAX_PARTS} is read (Excel writes a few dozen)",
+            archive.len()
+        )));
+    }
+    let mut facts = ZipFacts::default();
+    let mut total = 0u64;
+    for i in 0..archive.len() {
+        let Ok(mut entry) = archive.by_index(i) else {
+            continue;
+        };
+        let part = entry.name().map(|n| n.to_string()).unwrap_or_default();
+        let lower = part.to_ascii_lowercase();
+        facts.macros |= lower.ends_with("vbaproject.bin");
+        let mut limited = (&mut entry).take(limits.part + 1);
+        let Ok(n) = std::io::copy(&mut limited, &mut std::io::sink()) else {
+            continue;
+        };
+        if n > limits.part {
+            return Err(Problem::general(format!(
+                "{name}: its part '{part}' inflates to more than {} MiB; seakeep reads at most that much of one part (a sheet within the cell limit is far smaller: clear the unused rows and cells, save it again)",
+                limits.part >> 20
+            )));
+        }
+        total += n;
+        if total > limits.inflated {
+            return Err(Problem::general(format!(
+                "{name}: its parts inflate to more than {} MiB together; seakeep reads at most that much of a workbook (clear the unused rows and cells, save it again)",
+                limits.inflated >> 20
+            )));
+        }
+        if lower == "xl/sharedstrings.xml" {
+            facts.shared_strings = n;
+        }
+    }
+    Ok(facts)
+}
+
 /// The cells and text a workbook may still hold.
 struct CellBudget {
     limit: usize,
@@ -249,6 +341,9 @@ pub struct Book {
     pub sheets: Vec<Sheet>,
     /// Side files given with the workbook (e.g. `samples` → a CSV that replaces a sheet).
     pub side_files: std::collections::BTreeMap<String, PathBuf>,
+    /// What the reader noticed about the file itself (macros it does not carry), for the
+    /// run's warnings.
+    pub warnings: Vec<String>,
 }
 
 impl Book {
@@ -257,12 +352,25 @@ impl Book {
     /// # Errors
     /// A missing, empty, unreadable or corrupt file, as one general [`Problem`].
     pub fn open(path: &Path) -> Result<Self, Problem> {
-        Self::open_within(path, MAX_CELLS, MAX_TEXT_BYTES)
+        Self::open_limited(path, LIMITS)
     }
 
     /// [`Book::open`] with at most `limit` non-empty cells holding at most `text_limit` bytes
     /// of text.
+    #[cfg(test)]
     fn open_within(path: &Path, limit: usize, text_limit: usize) -> Result<Self, Problem> {
+        Self::open_limited(
+            path,
+            Limits {
+                cells: limit,
+                text: text_limit,
+                ..LIMITS
+            },
+        )
+    }
+
+    /// [`Book::open`] within `limits`.
+    fn open_limited(path: &Path, limits: Limits) -> Result<Self, Problem> {
         let meta = std::fs::metadata(path)
             .map_err(|e| Problem::general(format!("cannot read {}: {e}", path.display())))?;
         if meta.is_dir() {
@@ -277,18 +385,29 @@ impl Book {
                 path.display()
             )));
         }
+        // the parts are inflated and counted before calamine holds any of them
+        let facts = zip_facts(path, limits)?;
         let wb = open_workbook_auto(path).map_err(|e| {
             Problem::general(format!(
                 "{} is not a readable workbook (.xlsx, .xlsm, .xls, .ods): {e}",
                 path.display()
             ))
         })?;
+        // calamine holds every shared string, used or not: they count against the text
+        // budget as the copies in the cells do
         let mut budget = CellBudget {
-            limit,
+            limit: limits.cells,
             used: 0,
-            text_limit,
-            text_used: 0,
+            text_limit: limits.text,
+            text_used: usize::try_from(facts.shared_strings).unwrap_or(usize::MAX),
         };
+        if budget.text_used > budget.text_limit {
+            return Err(Problem::general(format!(
+                "{}: its shared strings hold more than {} MiB of text; seakeep reads at most that much (clear the unused cells and save it again, which drops unused strings)",
+                path.display(),
+                limits.text >> 20
+            )));
+        }
         let sheets = match wb {
             // .xlsx and .xlsm are streamed cell by cell: a stray cell far outside the
             // tables (ZZ140000) costs one map entry, not a grid of its used range.
@@ -301,10 +420,18 @@ impl Book {
             }
             mut other => ranged_sheets(path, &mut other, &mut budget)?,
         };
+        let mut warnings = Vec::new();
+        if facts.macros {
+            warnings.push(format!(
+                "{} carries macros (VBA); they were not run, and the result workbook (.xlsx) does not carry them",
+                path.file_name().map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().to_string())
+            ));
+        }
         Ok(Self {
             path: path.to_path_buf(),
             sheets,
             side_files: std::collections::BTreeMap::new(),
+            warnings,
         })
     }
 
@@ -348,5 +475,6 @@ pub fn book_of(sheets: &[super::write::SheetOut], path: PathBuf) -> Book {
         path,
         sheets,
         side_files: Default::default(),
+        warnings: Vec::new(),
     }
 }

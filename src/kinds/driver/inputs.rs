@@ -294,6 +294,7 @@ pub fn to_book(doc: &InputDoc, specs: &[&'static SheetSpec], path: PathBuf) -> (
             .iter()
             .map(|(k, p)| (k.clone(), p.clone()))
             .collect(),
+        warnings: Vec::new(),
     };
     (book, at)
 }

@@ -703,6 +703,7 @@ fn side_list(
         path: path.to_path_buf(),
         sheets: vec![sheet],
         side_files: Default::default(),
+        warnings: Vec::new(),
     };
     let recs = sheet_spec::read_list(&book, spec).map_err(|ps| {
         ps.into_iter()
@@ -740,6 +741,7 @@ pub fn evaluate_with<K: Kind>(
         .collect();
     let vars = (!K::OWN_FORMULAS).then(|| sheets::formula_variables(info.sheets, &keys));
     let mut ctx = ReadCtx::new(book, overrides, info, vars)?;
+    ctx.notes.warnings.extend(book.warnings.iter().cloned());
     ctx.notes.warnings.extend(misspelt_sheets(book, info));
     let input = K::read(&mut ctx)?;
     let mut notes = std::mem::take(&mut ctx.notes);
