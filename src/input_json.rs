@@ -450,16 +450,38 @@ pub fn book(v: &J, path: std::path::PathBuf) -> Result<JsonInput, Vec<Problem>> 
     })
 }
 
+/// The most values (numbers, texts, booleans, nulls, arrays and objects, each counted once)
+/// a JSON input document may hold: twice the cell limit, room for the cells and the rows and
+/// objects that hold them. Counted while the document is parsed, so a document of empty arrays
+/// or of one long number array stops at the limit, not after it has been built in memory.
+pub const MAX_JSON_VALUES: usize = 2 * crate::workbook::read::MAX_CELLS;
+
+/// The file at `path` as a buffered reader of at most `limit` bytes, its UTF-8 byte-order
+/// mark (Windows editors write one) skipped as in the CSV reader.
+fn text_reader(path: &std::path::Path, limit: u64) -> std::io::Result<impl std::io::BufRead> {
+    use std::io::{BufRead, Read};
+    let file = std::fs::File::open(path)?;
+    let mut r = std::io::BufReader::with_capacity(1 << 16, file.take(limit));
+    if r.fill_buf()?.starts_with(b"\xef\xbb\xbf") {
+        r.consume(3);
+    }
+    Ok(r)
+}
+
 /// Reads a JSON input document from a file.
 ///
+/// The file is parsed once, streaming from the file (its text is never held whole), and
+/// the values are counted during the parse ([`MAX_JSON_VALUES`]).
+///
 /// # Errors
-/// The file cannot be read or is not JSON (with its line and column), or see [`book`].
+/// The file cannot be read or is not JSON (with its line and column), holds more than
+/// [`MAX_JSON_VALUES`] values, or see [`book`].
 pub fn open(path: &std::path::Path) -> Result<JsonInput, Vec<Problem>> {
     let name = path.display();
     // the same text budget as a workbook's, checked before the file is read
-    let limit = crate::workbook::read::MAX_TEXT_BYTES;
+    let limit = crate::workbook::read::MAX_TEXT_BYTES as u64;
     if let Ok(m) = std::fs::metadata(path) {
-        if m.len() > limit as u64 {
+        if m.len() > limit {
             return Err(vec![Problem::general(format!(
                 "{name} is {} MiB; a JSON input document of at most {} MiB is read",
                 m.len() >> 20,
@@ -467,112 +489,153 @@ pub fn open(path: &std::path::Path) -> Result<JsonInput, Vec<Problem>> {
             ))]);
         }
     }
-    let text = std::fs::read_to_string(path)
+    let reader = text_reader(path, limit)
         .map_err(|e| vec![Problem::general(format!("cannot read {name}: {e}"))])?;
-    // a UTF-8 byte-order mark (Windows editors write one) is not part of the document, as in
-    // the CSV reader
-    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
-    let v: J = parse_strict(text).map_err(|e| {
-        vec![Problem::general(format!(
-            "{name} is not a JSON document: {e}"
-        ))]
+    let v: J = parse_strict(reader, MAX_JSON_VALUES).map_err(|e| {
+        let e = e.to_string();
+        let what = if e.contains("values; at most") {
+            "holds too much"
+        } else {
+            "is not a JSON document"
+        };
+        vec![Problem::general(format!("{name} {what}: {e}"))]
     })?;
     book(&v, path.to_path_buf())
 }
 
 /// JSON text as a value, refusing an object that names a key twice (serde_json would keep
-/// the last silently; a workbook's duplicate key is an error too).
+/// the last silently; a workbook's duplicate key is an error too) and a document of more
+/// than `max_values` values (counted as they are parsed).
 ///
 /// # Errors
-/// Not JSON, or a duplicate key (with its line and column).
-pub fn parse_strict(text: &str) -> Result<J, serde_json::Error> {
+/// Not JSON, a duplicate key or the value past `max_values` (with its line and column).
+pub fn parse_strict(reader: impl std::io::Read, max_values: usize) -> Result<J, serde_json::Error> {
     use serde::de::{DeserializeSeed, Deserializer, Error, MapAccess, SeqAccess, Visitor};
-    struct Strict;
-    impl<'de> DeserializeSeed<'de> for Strict {
+    use std::cell::Cell;
+    /// The visitor, with the values parsed so far and the limit.
+    #[derive(Clone, Copy)]
+    struct Strict<'a> {
+        count: &'a Cell<usize>,
+        max: usize,
+    }
+    impl Strict<'_> {
+        /// One more value, or the error past the limit.
+        fn one<E: Error>(self) -> Result<(), E> {
+            let n = self.count.get() + 1;
+            self.count.set(n);
+            if n > self.max {
+                return Err(E::custom(format!(
+                    "more than {} values; at most that many are read (a long table belongs in a side file such as --samples)",
+                    self.max
+                )));
+            }
+            Ok(())
+        }
+    }
+    impl<'de> DeserializeSeed<'de> for Strict<'_> {
         type Value = J;
         fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<J, D::Error> {
             d.deserialize_any(self)
         }
     }
-    impl<'de> Visitor<'de> for Strict {
+    impl<'de> Visitor<'de> for Strict<'_> {
         type Value = J;
         fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
             f.write_str("a JSON value")
         }
         fn visit_bool<E: Error>(self, v: bool) -> Result<J, E> {
+            self.one()?;
             Ok(J::Bool(v))
         }
         fn visit_i64<E: Error>(self, v: i64) -> Result<J, E> {
+            self.one()?;
             Ok(J::from(v))
         }
         fn visit_u64<E: Error>(self, v: u64) -> Result<J, E> {
+            self.one()?;
             Ok(J::from(v))
         }
         fn visit_f64<E: Error>(self, v: f64) -> Result<J, E> {
+            self.one()?;
             Ok(serde_json::Number::from_f64(v).map_or(J::Null, J::Number))
         }
         fn visit_str<E: Error>(self, v: &str) -> Result<J, E> {
+            self.one()?;
             Ok(J::String(v.to_string()))
         }
         fn visit_string<E: Error>(self, v: String) -> Result<J, E> {
+            self.one()?;
             Ok(J::String(v))
         }
         fn visit_unit<E: Error>(self) -> Result<J, E> {
+            self.one()?;
             Ok(J::Null)
         }
         fn visit_none<E: Error>(self) -> Result<J, E> {
+            self.one()?;
             Ok(J::Null)
         }
         fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<J, A::Error> {
+            self.one()?;
             let mut out = Vec::new();
-            while let Some(v) = seq.next_element_seed(Strict)? {
+            while let Some(v) = seq.next_element_seed(self)? {
                 out.push(v);
             }
             Ok(J::Array(out))
         }
         fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<J, A::Error> {
+            self.one()?;
             let mut out = Map::new();
             while let Some(k) = map.next_key::<String>()? {
                 if out.contains_key(&k) {
                     return Err(A::Error::custom(format!("the key '{k}' is given twice")));
                 }
-                let v = map.next_value_seed(Strict)?;
+                let v = map.next_value_seed(self)?;
                 out.insert(k, v);
             }
             Ok(J::Object(out))
         }
     }
-    let mut de = serde_json::Deserializer::from_str(text);
-    let v = Strict.deserialize(&mut de)?;
+    let count = Cell::new(0);
+    let seed = Strict {
+        count: &count,
+        max: max_values,
+    };
+    let mut de = serde_json::Deserializer::from_reader(reader);
+    let v = seed.deserialize(&mut de)?;
     de.end()?;
     Ok(v)
 }
 
 /// The side files a JSON input document names (relative ones resolved beside it), read
 /// without checking the rest: the files no output may overwrite, known before any work.
-/// Empty when the file cannot be read or parsed (its reader reports that).
+/// Only `side_files` is kept: the rest of the document is skipped as it streams past, so a
+/// batch's plan holds no document. Empty when the file cannot be read or parsed (its reader
+/// reports that).
 pub fn side_files_of(path: &std::path::Path) -> Vec<std::path::PathBuf> {
+    /// The one member the plan needs; every other member is skipped unparsed into values.
+    #[derive(serde::Deserialize)]
+    struct SideFiles {
+        #[serde(default)]
+        side_files: Map<String, J>,
+    }
     // a regular file only (a named pipe would block here; the run refuses it), within the
     // text budget, a byte-order mark skipped
-    let within_budget = std::fs::metadata(path)
-        .is_ok_and(|m| m.is_file() && m.len() <= crate::workbook::read::MAX_TEXT_BYTES as u64);
-    let Some(v) = within_budget
-        .then(|| std::fs::read_to_string(path).ok())
+    let limit = crate::workbook::read::MAX_TEXT_BYTES as u64;
+    let regular = std::fs::metadata(path).is_ok_and(|m| m.is_file() && m.len() <= limit);
+    let Some(doc) = regular
+        .then(|| text_reader(path, limit).ok())
         .flatten()
-        .and_then(|t| serde_json::from_str::<J>(t.strip_prefix('\u{feff}').unwrap_or(&t)).ok())
+        .and_then(|r| serde_json::from_reader::<_, SideFiles>(r).ok())
     else {
         return Vec::new();
     };
     let dir = path.parent().unwrap_or(std::path::Path::new(""));
-    v.get("side_files")
-        .and_then(J::as_object)
-        .map(|o| {
-            o.values()
-                .filter_map(J::as_str)
-                .map(|s| dir.join(s))
-                .collect()
-        })
-        .unwrap_or_default()
+    doc.side_files
+        .values()
+        .filter_map(J::as_str)
+        .map(|s| dir.join(s))
+        .collect()
 }
 
 /// True for a path the CLI reads as a JSON input document (`.json`).

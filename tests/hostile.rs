@@ -1058,6 +1058,48 @@ fn json_corpus() -> Vec<Hostile> {
                 location: "link.xlsx".into(),
             }
         }),
+        // --- the second round (#31): the document's size, its names ---
+        case!("json: five million empty arrays", 2, |d| {
+            let body = "[],".repeat(5_000_000);
+            let text = format!(r#"{{"kind": "short-term", "junk": [{body} []]}}"#);
+            raw_json(
+                d,
+                &text,
+                "more than 4000000 values; at most that many are read",
+            )
+        }),
+        case!("json: a 40 MB array of numbers", 2, |d| {
+            let body = "1.5,".repeat(10_000_000);
+            let text =
+                format!(r#"{{"kind": "short-term", "sheets": {{"Junk": {{"x": [{body} 0]}}}}}}"#);
+            raw_json(d, &text, "at line 1 column")
+        }),
+        case!("json: a UTF-8 byte-order mark", 0, |d| {
+            let doc = seakeep::api::template("short-term").expect("template");
+            raw_json(d, &format!("\u{feff}{doc}"), "")
+        }),
+        case!("json: two sheets differing only in case", 2, |d| {
+            let args = json_doc(d, "short-term", |doc| {
+                let copy = doc["sheets"]["Locations"].clone();
+                doc["sheets"]["locations"] = copy;
+            });
+            Setup {
+                args,
+                location: "the sheet 'locations' differs only in case from the sheet 'Locations'"
+                    .into(),
+            }
+        }),
+        case!("json: a key given twice in two cases", 2, |d| jst(
+            d,
+            "LPP_M",
+            json!(100.0)
+        )),
+        case!("json: a misspelt column in a list row", 2, |d| jset(
+            d,
+            "short-term",
+            "/sheets/Locations/rows/0/freebord_m",
+            json!(5.0)
+        )),
         case!("json: duplicate key", 2, |d| raw_json(
             d,
             r#"{"kind": "short-term", "sheets": {"Short_term_stat": {"lpp_m": 88.0, "lpp_m": 90.0}}}"#,
@@ -1142,6 +1184,78 @@ fn corpus() -> Vec<Hostile> {
     }
     vec![
         // --- parameter values (short-term) ---
+        // --- batches (#31) ---
+        case!("batch: --jobs 100000", 2, |d| {
+            let input = d.join("in");
+            std::fs::create_dir_all(&input).expect("mkdir");
+            save(&template("short-term"), &input.join("x.xlsx"));
+            Setup {
+                args: vec![
+                    "run".into(),
+                    p(&input),
+                    "--jobs".into(),
+                    "100000".into(),
+                    "-o".into(),
+                    format!("{}/", d.join("out").display()),
+                ],
+                location: "--jobs 100000: give 1 to".into(),
+            }
+        }),
+        case!(
+            "batch: a shard's output onto another shard's input",
+            2,
+            |d| {
+                let input = d.join("in");
+                std::fs::create_dir_all(&input).expect("mkdir");
+                save(&template("short-term"), &input.join("a.xlsx"));
+                save(&template("availability"), &input.join("a.results.xlsx"));
+                Setup {
+                    args: vec![
+                        "run".into(),
+                        p(&input.join("a.xlsx")),
+                        p(&input.join("a.results.xlsx")),
+                        "--shard".into(),
+                        "1/2".into(),
+                        "-o".into(),
+                        format!("{}/", input.display()),
+                    ],
+                    location: "a.results.xlsx".into(),
+                }
+            }
+        ),
+        case!("batch: --recursive through two link loops", 0, |d| {
+            let input = d.join("in");
+            std::fs::create_dir_all(input.join("sub")).expect("mkdir");
+            save(&template("short-term"), &input.join("x.xlsx"));
+            std::os::unix::fs::symlink(&input, input.join("loop1")).expect("link");
+            std::os::unix::fs::symlink(&input, input.join("sub/loop2")).expect("link");
+            Setup {
+                args: vec![
+                    "run".into(),
+                    p(&input),
+                    "--recursive".into(),
+                    "-o".into(),
+                    format!("{}/", d.join("out").display()),
+                ],
+                location: String::new(),
+            }
+        }),
+        case!("batch: an input named like a result", 0, |d| {
+            let input = d.join("in");
+            std::fs::create_dir_all(&input).expect("mkdir");
+            for name in ["a.xlsx", "hull.results.v2.xlsx", "a.results.xlsx"] {
+                save(&template("short-term"), &input.join(name));
+            }
+            Setup {
+                args: vec![
+                    "run".into(),
+                    p(&input),
+                    "-o".into(),
+                    format!("{}/", d.join("out").display()),
+                ],
+                location: "a.results.xlsx is not run: it is named like a seakeep result".into(),
+            }
+        }),
         // --- the file's parts (#31) ---
         case!("a sheet part inflating to 300 MiB of white space", 2, |d| {
             let pad = vec![b' '; 300 << 20];
@@ -2487,7 +2601,12 @@ fn snapshot(dir: &Path) -> BTreeMap<PathBuf, u64> {
         };
         for e in entries.filter_map(Result::ok) {
             let path = e.path();
-            if path.is_dir() {
+            // a link is not followed (a case may build links in a loop)
+            let Ok(t) = e.file_type() else { continue };
+            if t.is_symlink() {
+                continue;
+            }
+            if t.is_dir() {
                 stack.push(path);
             } else {
                 let mut h = std::collections::hash_map::DefaultHasher::new();

@@ -268,3 +268,23 @@ fn sheets_and_keys_that_differ_only_in_case_are_errors_naming_both() {
         "{err}"
     );
 }
+
+#[test]
+fn values_are_counted_while_the_document_is_parsed() {
+    use seakeep::input_json::parse_strict;
+    // an object, its key's array and three numbers: five values (keys are not values)
+    let text = r#"{"a": [1, 2.5, 3]}"#;
+    assert!(parse_strict(text.as_bytes(), 5).is_ok());
+    let e = parse_strict(text.as_bytes(), 4).expect_err("five values are over four");
+    assert!(e.to_string().contains("more than 4 values"), "{e}");
+    // empty containers count: a document of empty arrays is not free
+    let empties = format!("[{}[]]", "[],".repeat(99));
+    assert!(parse_strict(empties.as_bytes(), 101).is_ok());
+    let e = parse_strict(empties.as_bytes(), 100).expect_err("101 values");
+    // the error is located where the limit was passed
+    assert!(e.to_string().contains("line 1 column"), "{e}");
+    assert_eq!(
+        seakeep::input_json::MAX_JSON_VALUES,
+        2 * seakeep::workbook::read::MAX_CELLS
+    );
+}
