@@ -1100,6 +1100,29 @@ fn json_corpus() -> Vec<Hostile> {
             "/sheets/Locations/rows/0/freebord_m",
             json!(5.0)
         )),
+        case!("json: 50 001 plugin formulas", 2, |d| Setup {
+            args: json_doc(d, "short-term", |doc| {
+                let fs: Vec<serde_json::Value> = (0..50_001)
+                    .map(|i| json!({"name": format!("f{i}"), "expression": "1", "unit": "", "description": ""}))
+                    .collect();
+                doc["sheets"]["Formulas"] = json!({ "formulas": fs });
+            }),
+            location: "/sheets/Formulas/formulas/50000/name: 50001 plugin formulas; at most 50000"
+                .into(),
+        }),
+        case!("json: 62 formulas at Excel's cell limit", 2, |d| {
+            Setup {
+            args: json_doc(d, "short-term", |doc| {
+                let long = format!("1{}", "+1".repeat(16_383));
+                let fs: Vec<serde_json::Value> = (0..62)
+                    .map(|i| json!({"name": format!("g{i}"), "expression": long, "unit": "", "description": ""}))
+                    .collect();
+                doc["sheets"]["Formulas"] = json!({ "formulas": fs });
+            }),
+            location: "/sheets/Formulas/formulas/61/expression: formula 'g61': the expressions up to this one hold"
+                .into(),
+        }
+        }),
         case!("json: duplicate key", 2, |d| raw_json(
             d,
             r#"{"kind": "short-term", "sheets": {"Short_term_stat": {"lpp_m": 88.0, "lpp_m": 90.0}}}"#,

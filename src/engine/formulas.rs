@@ -238,6 +238,7 @@ struct Scope<'a> {
     known: &'a [String],
     known_set: HashSet<&'a str>,
     names: Vec<&'a str>,
+    names_set: HashSet<&'a str>,
     functions: HashSet<&'static str>,
 }
 
@@ -367,6 +368,48 @@ pub const MAX_NESTING: usize = 100;
 /// The longest run of prefix operators (`- - - x`, `!!x`) accepted.
 pub const MAX_PREFIX_RUN: usize = 16;
 
+/// The most plugin formulas a workbook may hold: far more than any design study uses (a few
+/// hundred), few enough that their trees, results and echo stay within the memory budget.
+pub const MAX_FORMULAS: usize = 50_000;
+/// The most characters all expressions together may hold. A parsed expression costs about
+/// 125 bytes a character at worst (`1+1+…`): two million characters stay near 250 MB, where
+/// a thousand expressions at Excel's cell limit would take 4 GB.
+pub const MAX_FORMULA_TEXT: usize = 2_000_000;
+
+/// The formulas against their count and their total text, before any is parsed: the error
+/// at the first formula past a limit.
+fn check_set_limits(rows: &[Source]) -> Result<(), FormulaError> {
+    if rows.len() > MAX_FORMULAS {
+        let r = &rows[MAX_FORMULAS];
+        return Err(FormulaError::new(
+            MAX_FORMULAS,
+            &r.name,
+            Part::Name,
+            format!(
+                "{} plugin formulas; at most {MAX_FORMULAS} are evaluated (this is formula {})",
+                rows.len(),
+                MAX_FORMULAS + 1
+            ),
+        ));
+    }
+    let mut total = 0usize;
+    for (index, r) in rows.iter().enumerate() {
+        total += r.expression.chars().count();
+        if total > MAX_FORMULA_TEXT {
+            return Err(FormulaError::new(
+                index,
+                &r.name,
+                Part::Expression,
+                format!(
+                    "formula '{}': the expressions up to this one hold {total} characters; at most {MAX_FORMULA_TEXT} are accepted in all",
+                    r.name
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Checks an expression against the limits before it is parsed, so that no input can make
 /// the recursive parser overflow its stack or take super-linear time.
 ///
@@ -432,7 +475,7 @@ impl Scope<'_> {
         let mut problems = Vec::new();
         let mut deps: Vec<String> = Vec::new();
         for v in tree.iter_variable_identifiers() {
-            if !self.known_set.contains(v) && !self.names.contains(&v) {
+            if !self.known_set.contains(v) && !self.names_set.contains(v) {
                 let all = self.known.iter().map(String::as_str);
                 let near = closest(v, all.chain(self.names.iter().copied()));
                 problems.push(at(format!(
@@ -481,13 +524,16 @@ impl FormulaSet {
     /// # Errors
     /// Every problem found, each naming the formula's index: bad or duplicate names, names
     /// equal to a key, syntax errors, assignment, unknown variables or functions (with the
-    /// closest known names), cycles.
+    /// closest known names), cycles; more than [`MAX_FORMULAS`] formulas or
+    /// [`MAX_FORMULA_TEXT`] characters of expressions (checked before any is parsed).
     pub fn parse(rows: &[Source], known: &[String]) -> Result<Self, Vec<FormulaError>> {
+        check_set_limits(rows).map_err(|e| vec![e])?;
         let mut problems = Vec::new();
         let scope = Scope {
             known,
             known_set: known.iter().map(String::as_str).collect(),
             names: rows.iter().map(|r| r.name.as_str()).collect(),
+            names_set: rows.iter().map(|r| r.name.as_str()).collect(),
             functions: function_names(),
         };
         let mut seen: HashMap<&str, usize> = HashMap::new();
@@ -538,18 +584,23 @@ impl FormulaSet {
     /// The indices (evaluation order) of `target` and every formula it uses, directly or
     /// through others; empty when `target` is not a formula.
     pub fn closure(&self, target: &str) -> Vec<usize> {
-        let mut need: HashSet<&str> = HashSet::new();
+        let by_name: HashMap<&str, usize> = self
+            .formulas
+            .iter()
+            .enumerate()
+            .map(|(i, f)| (f.name.as_str(), i))
+            .collect();
+        let mut need = vec![false; self.formulas.len()];
         let mut stack = vec![target];
         while let Some(n) = stack.pop() {
-            if let Some(f) = self.formulas.iter().find(|f| f.name == n) {
-                if need.insert(f.name.as_str()) {
-                    stack.extend(f.deps.iter().map(String::as_str));
+            if let Some(&i) = by_name.get(n) {
+                if !need[i] {
+                    need[i] = true;
+                    stack.extend(self.formulas[i].deps.iter().map(String::as_str));
                 }
             }
         }
-        (0..self.formulas.len())
-            .filter(|i| need.contains(self.formulas[*i].name.as_str()))
-            .collect()
+        (0..self.formulas.len()).filter(|i| need[*i]).collect()
     }
 
     /// Evaluates the formulas `closure` (from [`FormulaSet::closure`]; the last is the
@@ -564,7 +615,8 @@ impl FormulaSet {
         functions: &Functions,
         lookup: &dyn Fn(&str) -> Option<Scalar>,
     ) -> Result<Scalar, String> {
-        let mut done: Vec<(&str, Scalar)> = Vec::with_capacity(closure.len());
+        let mut done: HashMap<&str, Scalar> = HashMap::with_capacity(closure.len());
+        let mut last = None;
         let mut vars: Vec<(&str, Value)> = Vec::new();
         for &i in closure {
             let Some(f) = self.formulas.get(i) else {
@@ -573,9 +625,8 @@ impl FormulaSet {
             vars.clear();
             for d in &f.deps {
                 let v = done
-                    .iter()
-                    .find(|(n, _)| *n == d.as_str())
-                    .map(|(_, v)| *v)
+                    .get(d.as_str())
+                    .copied()
                     .or_else(|| lookup(d))
                     .ok_or_else(|| format!("formula '{}': '{d}' is not available here", f.name))?;
                 vars.push((
@@ -591,11 +642,10 @@ impl FormulaSet {
                 vars: &vars,
             };
             let v = scalar_of(&f.name, f.tree.eval_with_context(&ctx))?;
-            done.push((f.name.as_str(), v));
+            done.insert(f.name.as_str(), v);
+            last = Some(v);
         }
-        done.last()
-            .map(|(_, v)| *v)
-            .ok_or_else(|| "no formula to evaluate".to_string())
+        last.ok_or_else(|| "no formula to evaluate".to_string())
     }
 
     /// Formulas in evaluation order.
@@ -615,7 +665,9 @@ impl FormulaSet {
     /// gives a non-finite or non-scalar value.
     pub fn evaluate(&self, vars: &Quantities) -> Result<Vec<(String, Scalar)>, Vec<FormulaError>> {
         let mut ctx = context();
-        let mut out = Vec::new();
+        let mut out: Vec<(String, Scalar)> = Vec::new();
+        // the values so far by name (a lookup per dependency, not a scan of `out`)
+        let mut value_of: HashMap<&str, Scalar> = HashMap::new();
         let mut problems = Vec::new();
         let mut failed: HashSet<&str> = HashSet::new();
         for f in &self.formulas {
@@ -628,7 +680,7 @@ impl FormulaSet {
                 }
                 let value = vars
                     .get(d)
-                    .or_else(|| out.iter().find(|(n, _)| n == d).map(|(_, v)| Some(*v)));
+                    .or_else(|| value_of.get(d.as_str()).map(|v| Some(*v)));
                 match value {
                     Some(Some(Scalar::Number(x))) => set(&mut ctx, d, Value::Float(x)),
                     Some(Some(Scalar::Bool(b))) => set(&mut ctx, d, Value::Boolean(b)),
@@ -646,7 +698,10 @@ impl FormulaSet {
                 continue;
             }
             match scalar_of(&f.name, f.tree.eval_with_context(&ctx)) {
-                Ok(v) => out.push((f.name.clone(), v)),
+                Ok(v) => {
+                    value_of.insert(f.name.as_str(), v);
+                    out.push((f.name.clone(), v));
+                }
                 Err(message) => {
                     problems.push(at(message));
                     failed.insert(&f.name);
@@ -671,7 +726,12 @@ fn set(ctx: &mut HashMapContext, name: &str, v: Value) {
 /// cycle is an error naming the formulas on it.
 fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<FormulaError>> {
     let names: Vec<String> = formulas.iter().map(|f| f.name.clone()).collect();
-    let idx = |n: &str| names.iter().position(|m| m == n);
+    let by_name: HashMap<&str, usize> = names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| (n.as_str(), i))
+        .collect();
+    let idx = |n: &str| by_name.get(n).copied();
     let n = formulas.len();
     let mut indegree = vec![0usize; n];
     let mut users: Vec<Vec<usize>> = vec![Vec::new(); n];
@@ -683,42 +743,49 @@ fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<FormulaError>> {
             }
         }
     }
-    // Stable: among ready formulas keep the sheet order.
-    let mut ready: Vec<usize> = (0..n).filter(|i| indegree[*i] == 0).collect();
+    // Stable: among ready formulas keep the sheet order (the smallest index first).
+    let mut ready: std::collections::BinaryHeap<std::cmp::Reverse<usize>> = (0..n)
+        .filter(|i| indegree[*i] == 0)
+        .map(std::cmp::Reverse)
+        .collect();
     let mut done = Vec::new();
-    while let Some(pos) = ready
-        .iter()
-        .enumerate()
-        .min_by_key(|(_, i)| **i)
-        .map(|(p, _)| p)
-    {
-        let i = ready.remove(pos);
+    while let Some(std::cmp::Reverse(i)) = ready.pop() {
         done.push(i);
         for &u in &users[i] {
             indegree[u] -= 1;
             if indegree[u] == 0 {
-                ready.push(u);
+                ready.push(std::cmp::Reverse(u));
             }
         }
     }
     if done.len() < n {
         // Walk from a remaining formula along remaining dependencies until a name repeats.
-        let rest: Vec<usize> = (0..n).filter(|i| !done.contains(i)).collect();
-        let mut path: Vec<usize> = vec![rest[0]];
+        let mut left = vec![true; n];
+        for &i in &done {
+            left[i] = false;
+        }
+        // some formula is left: fewer were done than there are
+        let first_left = left.iter().position(|l| *l).unwrap_or(0);
+        let mut on_path = vec![false; n];
+        let mut path: Vec<usize> = vec![first_left];
+        on_path[first_left] = true;
         loop {
             let cur = path[path.len() - 1];
             let Some(next) = formulas[cur]
                 .deps
                 .iter()
                 .filter_map(|d| idx(d))
-                .find(|j| rest.contains(j))
+                .find(|j| left[*j])
             else {
                 break;
             };
-            if let Some(p) = path.iter().position(|x| *x == next) {
-                path.drain(..p);
+            if on_path[next] {
+                if let Some(p) = path.iter().position(|x| *x == next) {
+                    path.drain(..p);
+                }
                 break;
             }
+            on_path[next] = true;
             path.push(next);
         }
         let cycle: Vec<&str> = path.iter().map(|i| names[*i].as_str()).collect();

@@ -23,10 +23,12 @@ impl Scalar {
     }
 }
 
-/// Named quantities in a fixed order; `None` = not available.
+/// Named quantities in a fixed order; `None` = not available. A name is found through an
+/// index, so setting or getting each of N quantities costs O(N), not O(N²).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Quantities {
     entries: Vec<(String, Option<Scalar>)>,
+    index: std::collections::HashMap<String, usize>,
 }
 
 impl Quantities {
@@ -36,9 +38,10 @@ impl Quantities {
     }
     /// Sets a quantity (replacing an existing one of that name in place).
     pub fn set(&mut self, name: &str, value: Option<Scalar>) {
-        if let Some(e) = self.entries.iter_mut().find(|e| e.0 == name) {
+        if let Some(e) = self.index.get(name).and_then(|&i| self.entries.get_mut(i)) {
             e.1 = value;
         } else {
+            self.index.insert(name.to_string(), self.entries.len());
             self.entries.push((name.to_string(), value));
         }
     }
@@ -48,7 +51,10 @@ impl Quantities {
     }
     /// The value of a quantity: outer `None` = unknown name, inner `None` = not available.
     pub fn get(&self, name: &str) -> Option<Option<Scalar>> {
-        self.entries.iter().find(|e| e.0 == name).map(|e| e.1)
+        self.index
+            .get(name)
+            .and_then(|&i| self.entries.get(i))
+            .map(|e| e.1)
     }
     /// The number of a quantity, if known and available.
     pub fn get_number(&self, name: &str) -> Option<f64> {

@@ -193,3 +193,71 @@ fn functions_check_their_argument_count_in_plain_words() {
         assert!(eval(&[("x", e)]).is_ok(), "{e}");
     }
 }
+
+#[test]
+fn the_count_and_the_text_of_all_formulas_are_bounded_before_any_is_parsed() {
+    let (names, _) = vars();
+    let many: Vec<(String, String)> = (0..=MAX_FORMULAS)
+        .map(|i| (format!("f{i}"), "1".to_string()))
+        .collect();
+    let list: Vec<(&str, &str)> = many.iter().map(|(n, e)| (n.as_str(), e.as_str())).collect();
+    assert!(FormulaSet::parse(&rows(&list[..MAX_FORMULAS]), &names).is_ok());
+    let e = FormulaSet::parse(&rows(&list), &names).expect_err("one formula over");
+    assert_eq!(e.len(), 1);
+    assert_eq!(e[0].index, MAX_FORMULAS);
+    assert!(
+        e[0].message.contains("at most 50000 are evaluated"),
+        "{}",
+        e[0].message
+    );
+    // expressions within Excel's cell limit each, over the total together: refused at the
+    // formula that passes it (this one would not even parse: nothing is parsed first)
+    let long = "1+".repeat(MAX_EXPRESSION_CHARS / 2);
+    let n = MAX_FORMULA_TEXT / long.len() + 1;
+    let big: Vec<(String, String)> = (0..n).map(|i| (format!("g{i}"), long.clone())).collect();
+    let list: Vec<(&str, &str)> = big.iter().map(|(n, e)| (n.as_str(), e.as_str())).collect();
+    let e = FormulaSet::parse(&rows(&list), &names).expect_err("over the text");
+    assert_eq!(e.len(), 1);
+    assert_eq!(e[0].index, n - 1);
+    assert!(
+        e[0].message.contains("at most 2000000 are accepted in all"),
+        "{}",
+        e[0].message
+    );
+}
+
+#[test]
+fn a_long_chain_of_formulas_evaluates_in_order_to_its_value() {
+    // 20 000 formulas, each using the one before: the values and their order (the lookups
+    // by name are indexed; docs/PERFORMANCE.md measures the time)
+    let (names, q) = vars();
+    let chain: Vec<(String, String)> = (0..20_000)
+        .map(|i| {
+            let e = if i == 0 {
+                "msi_pct".to_string()
+            } else {
+                format!("c{} + 1", i - 1)
+            };
+            (format!("c{i}"), e)
+        })
+        .rev()
+        .collect();
+    let list: Vec<(&str, &str)> = chain
+        .iter()
+        .map(|(n, e)| (n.as_str(), e.as_str()))
+        .collect();
+    let set = FormulaSet::parse(&rows(&list), &names).expect("parses");
+    let out = set.evaluate(&q).expect("evaluates");
+    assert_eq!(out.len(), 20_000);
+    assert_eq!(out[0].0, "c0");
+    assert_eq!(
+        out[19_999],
+        ("c19999".to_string(), Scalar::Number(4.0 + 19_999.0))
+    );
+    let closure = set.closure("c19999");
+    assert_eq!(closure.len(), 20_000);
+    let v = set
+        .evaluate_target(&closure, &Functions::new(), &|n| q.get(n).flatten())
+        .expect("the target");
+    assert_eq!(v, Scalar::Number(4.0 + 19_999.0));
+}

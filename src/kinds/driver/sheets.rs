@@ -85,8 +85,10 @@ pub fn append_formulas(
     let values = set
         .evaluate(&vars)
         .map_err(|e| formula_problems(e, rows, sheet))?;
+    let by_name: std::collections::HashMap<&str, Scalar> =
+        values.iter().map(|(n, v)| (n.as_str(), *v)).collect();
     for f in set.formulas() {
-        let v = values.iter().find(|(n, _)| *n == f.name).map(|(_, v)| *v);
+        let v = by_name.get(f.name.as_str()).copied();
         results.push(ResultEntry {
             key: f.name.clone(),
             quantity: if f.description.is_empty() {
