@@ -472,12 +472,8 @@ fn json_corpus() -> Vec<Hostile> {
             2,
             |d| jst(d, "roll_split", json!(0.9))
         ),
-        case!("json: point 1000 km aft", 0, |d| {
-            let mut s = jst(d, "point_x_m", json!(-1e6));
-            s.location =
-                "location 'point' (x -1000000 m, y 3 m, z 7.5 m) lies outside the hull".into();
-            s
-        }),
+        // beyond the plausible ±1 000 m (a point far outside the hull within it is a warning)
+        case!("json: point 1000 km aft", 2, |d| jst(d, "point_x_m", json!(-1e6))),
         case!("json: gamma of zero", 2, |d| jst(d, "gamma", json!(0.0))),
         case!("json: missing required key", 2, |d| Setup {
             args: json_doc(d, "short-term", |doc| {
@@ -1314,6 +1310,21 @@ fn corpus() -> Vec<Hostile> {
             )],
             "input.xlsm carries macros (VBA); they were not run"
         )),
+        case!(
+            "Lpp 1e-300 m (a NaN result before its lower bound)",
+            2,
+            |d| st(d, "lpp_m", Out::Number(1e-300))
+        ),
+        case!("operator CG 1e-300 m above the deck", 2, |d| st(
+            d,
+            "operator_cg_height_m",
+            Out::Number(1e-300)
+        )),
+        case!("a point far outside the hull (short-term)", 0, |d| {
+            let mut s = st(d, "point_y_m", Out::Number(-40.0));
+            s.location = "location 'point' (x 75 m, y -40 m, z 7.5 m) lies outside the hull".into();
+            s
+        }),
         case!("text in a number cell", 2, |d| st(d, "lpp_m", text("abc"))),
         case!("number as text with a unit", 2, |d| st(
             d,
@@ -1358,12 +1369,8 @@ fn corpus() -> Vec<Hostile> {
             "roll_split",
             Out::Number(0.9)
         )),
-        case!("point 1000 km aft", 0, |d| {
-            let mut s = st(d, "point_x_m", Out::Number(-1e6));
-            s.location =
-                "location 'point' (x -1000000 m, y 3 m, z 7.5 m) lies outside the hull".into();
-            s
-        }),
+        // beyond the plausible ±1 000 m (a point far outside the hull within it is a warning)
+        case!("point 1000 km aft", 2, |d| st(d, "point_x_m", Out::Number(-1e6))),
         case!("gamma of zero", 2, |d| st(d, "gamma", Out::Number(0.0))),
         case!("missing required key", 2, |d| {
             let mut s = template("short-term");
@@ -2750,5 +2757,76 @@ fn run_corpus(cases: Vec<Hostile>, at_least: usize) {
         failures.len(),
         cases.len(),
         failures.join("\n")
+    );
+}
+
+/// Every numeric input of every kind's template (its parameters and the first row of each
+/// list) set, one at a time, to a finite extreme: 1e-300, 1e300 and -1e300. Each is either
+/// accepted or refused as an input error (exit 2 at its cell); none reaches the final check
+/// of the results as a NaN or an infinity (an internal error, exit 1: "please report it").
+/// The plausible ranges declared with the keys are what closes these (docs/RELIABILITY.md §3).
+#[test]
+fn a_finite_extreme_input_is_an_input_error_or_a_result_never_an_internal_error() {
+    use seakeep::api::{self, Input, Problems};
+    let mut cases = Vec::new();
+    for kind in seakeep::kinds::KINDS.iter().map(|k| k.name()) {
+        let doc = api::template(kind).expect("template");
+        let Some(sheets) = doc["sheets"].as_object() else {
+            continue;
+        };
+        for (sheet, body) in sheets {
+            let Some(body) = body.as_object() else {
+                continue;
+            };
+            for (key, v) in body {
+                if v.is_number() {
+                    cases.push((kind, format!("/sheets/{sheet}/{key}")));
+                }
+            }
+            if let Some(row) = body
+                .get("rows")
+                .and_then(|r| r.get(0))
+                .and_then(|r| r.as_object())
+            {
+                for (key, v) in row {
+                    if v.is_number() {
+                        cases.push((kind, format!("/sheets/{sheet}/rows/0/{key}")));
+                    }
+                }
+            }
+        }
+    }
+    assert!(cases.len() > 150, "{} numeric inputs", cases.len());
+    let run = |(kind, pointer): &(&str, String), x: f64| -> Option<String> {
+        let mut doc = api::template(kind).expect("template");
+        *doc.pointer_mut(pointer).expect("the pointer") = serde_json::json!(x);
+        match api::check(&Input::json_named(doc, "extreme.json")) {
+            Err(Problems::Internal(m)) => Some(format!("{kind} {pointer} = {x:e}: {m}")),
+            _ => None,
+        }
+    };
+    let faults: Vec<String> = std::thread::scope(|scope| {
+        let halves: Vec<_> = cases
+            .chunks(cases.len().div_ceil(2))
+            .map(|chunk| {
+                scope.spawn(move || {
+                    chunk
+                        .iter()
+                        .flat_map(|c| [1e-300, 1e300, -1e300].map(|x| run(c, x)))
+                        .flatten()
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        halves
+            .into_iter()
+            .flat_map(|h| h.join().expect("thread"))
+            .collect()
+    });
+    assert!(
+        faults.is_empty(),
+        "{} internal errors:\n{}",
+        faults.len(),
+        faults.join("\n")
     );
 }

@@ -58,7 +58,7 @@ pub(crate) mod key {
     pub const SPREADING: Param = keys::SPREADING.example(X::Text("long-crested"), "");
     pub const GAMMA: Param = keys::GAMMA.example(X::Num(1.0), "");
     pub const OPERATIONAL_YEARS: Param = Param::new("operational_years", "operational time", "years", POS, D::Num(20.0)).example(X::Num(20.0), "");
-    pub const WEATHER_ROUTING_FACTOR: Param = Param::new("weather_routing_factor", "weather-routing factor w on every linear moment (1 = none)", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Num(1.0)).example(X::Num(1.0), "");
+    pub const WEATHER_ROUTING_FACTOR: Param = Param::new("weather_routing_factor", "weather-routing factor w on every linear moment (1 = none)", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Num(1.0)).example(X::Num(1.0), "").plausible(0.01, 1.0);
     pub const BOW_FLARE_COEFFICIENT: Param = Param::new("bow_flare_coefficient", "bow-flare increase of the sag/hog ratio", "—", NONNEG, D::Num(0.0)).example(X::Num(0.0), "[E] 0 = IACS rule ratio");
     pub const WHIPPING_PEAK_FRACTION: Param = Param::new("whipping_peak_fraction", "fraction of peaks with whipping r_w", "—", Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)), D::Num(0.0)).example(X::Num(0.1), "[E] assumed");
     pub const WHIPPING_STD_RATIO: Param = Param::new("whipping_std_ratio", "whipping σ ÷ wave σ of the same condition s_w", "—", NONNEG, D::Num(0.0)).example(X::Num(0.5), "[E] assumed");

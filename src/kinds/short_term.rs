@@ -54,9 +54,9 @@ pub(crate) mod key {
     pub const GAMMA: Param = keys::GAMMA.example(X::Num(1.0), "");
     pub const REFERENCE_PERIOD_S: Param = Param::new("reference_period_s", "reference period for peaks (0 = RMS only)", "s", Ty::Number(Bound::Incl(0.0), Bound::Open), D::Num(300.0)).example(X::Num(300.0), "most probable peak σ √(2 ln N), N = T_ref / Tz");
     pub const PEAK_COUNT_BASIS: Param = Param::new("peak_count_basis", "cycles counted with the wave or the response Tz", "wave|response", Ty::Word(PeakBasis::WORDS), D::Word("wave")).example(X::Text("wave"), "wave: the S@S rule");
-    pub const POINT_X_M: Param = Param::new("point_x_m", "x of the point", "m", ANY, D::Required).example(X::Num(75.0), "forward passenger area, assumed");
-    pub const POINT_Y_M: Param = Param::new("point_y_m", "y of the point (positive to port)", "m", ANY, D::Num(0.0)).example(X::Num(3.0), "off the centreline, so roll enters");
-    pub const POINT_Z_M: Param = Param::new("point_z_m", "z of the point", "m", ANY, D::Required).example(X::Num(7.5), "upper deck, assumed");
+    pub const POINT_X_M: Param = Param::new("point_x_m", "x of the point", "m", ANY, D::Required).example(X::Num(75.0), "forward passenger area, assumed").plausible(-1000.0, 1000.0);
+    pub const POINT_Y_M: Param = Param::new("point_y_m", "y of the point (positive to port)", "m", ANY, D::Num(0.0)).example(X::Num(3.0), "off the centreline, so roll enters").plausible(-1000.0, 1000.0);
+    pub const POINT_Z_M: Param = Param::new("point_z_m", "z of the point", "m", ANY, D::Required).example(X::Num(7.5), "upper deck, assumed").plausible(-1000.0, 1000.0);
     pub const LOCAL_DRAUGHT_M: Param = Param::new("local_draught_m", "local draught at the point's x (slamming, emergence)", "m", POS, D::Key(&keys::DRAUGHT_M)).example(X::Num(2.0), "assumed");
     pub const FREEBOARD_M: Param = Param::new("freeboard_m", "freeboard at the point's x (deck wetness)", "m", POS, D::Required).example(X::Num(4.8), "assumed");
     pub const OPERATOR_HALF_STANCE_M: Param = keys::OPERATOR_HALF_STANCE_M.example(X::Num(0.25), "MII");

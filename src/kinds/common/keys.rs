@@ -16,21 +16,21 @@ use crate::models::{ModelError, Quantity};
 #[rustfmt::skip]
 mod ship {
     use super::*;
-    pub const LPP_M: Param = Param::new("lpp_m", "length between perpendiculars Lpp", "m", POS, D::Required).plausible(0.0, 500.0).on_summary();
-    pub const BREADTH_M: Param = Param::new("breadth_m", "moulded waterline breadth B0", "m", POS, D::Required).plausible(0.0, 100.0).on_summary();
-    pub const DRAUGHT_M: Param = Param::new("draught_m", "draught T", "m", POS, D::Required).plausible(0.0, 50.0).on_summary();
+    pub const LPP_M: Param = Param::new("lpp_m", "length between perpendiculars Lpp", "m", POS, D::Required).plausible(1.0, 500.0).on_summary();
+    pub const BREADTH_M: Param = Param::new("breadth_m", "moulded waterline breadth B0", "m", POS, D::Required).plausible(0.1, 100.0).on_summary();
+    pub const DRAUGHT_M: Param = Param::new("draught_m", "draught T", "m", POS, D::Required).plausible(0.01, 50.0).on_summary();
     pub const DISPLACEMENT_T: Param = Param::new("displacement_t", "displacement Δ (C_B = Δ / (1.025 Lpp B0 T))", "t", POS, D::Computed("from block_coefficient")).on_summary();
-    pub const BLOCK_COEFFICIENT: Param = Param::new("block_coefficient", "block coefficient C_B", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("from displacement_t")).on_summary();
+    pub const BLOCK_COEFFICIENT: Param = Param::new("block_coefficient", "block coefficient C_B", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("from displacement_t")).plausible(0.1, 1.0).on_summary();
     pub const WATERPLANE_COEFFICIENT: Param = Param::new("waterplane_coefficient", "water-plane coefficient C_WP", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("(1 + 2 C_B)/3"));
-    pub const GM_M: Param = Param::new("gm_m", "transverse metacentric height GM (free-surface corrected)", "m", POS, D::Required).on_summary();
-    pub const KG_M: Param = Param::new("kg_m", "centre of gravity above the baseline KG", "m", POS, D::Required).on_summary();
+    pub const GM_M: Param = Param::new("gm_m", "transverse metacentric height GM (free-surface corrected)", "m", POS, D::Required).plausible(0.0, 50.0).on_summary();
+    pub const KG_M: Param = Param::new("kg_m", "centre of gravity above the baseline KG", "m", POS, D::Required).plausible(0.0, 100.0).on_summary();
     pub const LCG_M: Param = Param::new("lcg_m", "longitudinal centre of gravity LCG from the AP", "m", Ty::Number(Bound::Incl(0.0), Bound::Open), D::Computed("Lpp/2 (midship)"));
-    pub const ROLL_PERIOD_S: Param = Param::new("roll_period_s", "natural roll period T_N (0 = IMO estimate)", "s", Ty::ZeroOrPositive, D::Num(0.0)).on_summary();
+    pub const ROLL_PERIOD_S: Param = Param::new("roll_period_s", "natural roll period T_N (0 = IMO estimate)", "s", Ty::ZeroOrPositive, D::Num(0.0)).plausible(0.0, 100.0).on_summary();
     pub const ROLL_GYRADIUS_M: Param = Param::new("roll_gyradius_m", "roll radius of gyration k_xx, added inertia included", "m", POS, D::Computed("none (roll_period_s or the IMO estimate)"));
     pub const ROLL_SPLIT: Param = Param::new("roll_split", "δ of the two-part roll hull", "—", Ty::Number(Bound::Excl(0.0), Bound::Excl(1.0)), D::Num(0.4));
     pub const ACTIVE_STABILISATION: Param = Param::new("active_stabilisation", "active stabilisation fitted and working", "yes/no", Ty::Switch, D::Switch(false));
-    pub const ROLL_ADDED_DAMPING_OFF: Param = Param::new("roll_added_damping_off", "extra roll damping μ_r without stabilisation (fraction of critical)", "—", Ty::Number(Bound::Incl(0.01), Bound::Open), D::Num(1.0));
-    pub const ROLL_ADDED_DAMPING_ON: Param = Param::new("roll_added_damping_on", "extra roll damping μ_r with stabilisation", "—", Ty::Number(Bound::Incl(0.01), Bound::Open), D::Num(2.0));
+    pub const ROLL_ADDED_DAMPING_OFF: Param = Param::new("roll_added_damping_off", "extra roll damping μ_r without stabilisation (fraction of critical)", "—", Ty::Number(Bound::Incl(0.01), Bound::Open), D::Num(1.0)).plausible(0.0, 100.0);
+    pub const ROLL_ADDED_DAMPING_ON: Param = Param::new("roll_added_damping_on", "extra roll damping μ_r with stabilisation", "—", Ty::Number(Bound::Incl(0.01), Bound::Open), D::Num(2.0)).plausible(0.0, 100.0);
     pub const PITCH_DAMPING_OFF: Param = Param::new("pitch_damping_off", "pitch-moment reduction c_p without stabilisation", "—", Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)), D::Num(0.0));
     pub const PITCH_DAMPING_ON: Param = Param::new("pitch_damping_on", "pitch-moment reduction c_p with stabilisation", "—", Ty::Number(Bound::Incl(0.0), Bound::Incl(1.0)), D::Num(0.5));
     pub const SMITH_FACTOR: Param = Param::new("smith_factor", "Smith correction factor κ", "full|effective", Ty::Word(SmithFactor::WORDS), D::Word("full"));
@@ -50,8 +50,8 @@ mod sea {
     pub const HS_M: Param = Param::new("hs_m", "significant wave height Hs", "m", POS, D::Required).plausible(0.0, 30.0);
     pub const TZ_S: Param = Param::new("tz_s", "mean zero up-crossing period Tz", "s", POS, D::Required).plausible(1.0, 30.0);
     pub const GAMMA: Param = Param::new("gamma", "JONSWAP peak enhancement γ (1 = ITTC/PM)", "—", Ty::Number(Bound::Incl(1.0), Bound::Incl(10.0)), D::Num(1.0));
-    pub const OPERATOR_HALF_STANCE_M: Param = Param::new("operator_half_stance_m", "operator half stance width l", "m", POS, D::Num(0.25));
-    pub const OPERATOR_CG_HEIGHT_M: Param = Param::new("operator_cg_height_m", "operator centre of gravity above the deck h", "m", POS, D::Num(1.0));
+    pub const OPERATOR_HALF_STANCE_M: Param = Param::new("operator_half_stance_m", "operator half stance width l", "m", POS, D::Num(0.25)).plausible(0.01, 5.0);
+    pub const OPERATOR_CG_HEIGHT_M: Param = Param::new("operator_cg_height_m", "operator centre of gravity above the deck h", "m", POS, D::Num(1.0)).plausible(0.1, 5.0);
 }
 pub use sea::*;
 
