@@ -378,6 +378,7 @@ pub fn run_one(p: &Planned) -> Row {
     if let Err(e) = set.commit() {
         return failed(row, format!("{e}; nothing was written for this input"));
     }
+    WRITTEN.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
     row.outputs = Some((
         p.workbook.display().to_string(),
         p.json.display().to_string(),
@@ -385,8 +386,24 @@ pub fn run_one(p: &Planned) -> Row {
     row
 }
 
+/// Inputs of the running batch whose results were written, and the inputs it runs: what an
+/// interrupted batch says it wrote.
+static WRITTEN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+static PLANNED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// What Ctrl-C says in a batch: how many inputs' results were written.
+fn interrupted_batch() -> String {
+    use std::sync::atomic::Ordering::SeqCst;
+    format!(
+        "the results of {} of {} inputs were written (each input's workbook and JSON complete); the others and the batch summary were not",
+        WRITTEN.load(SeqCst),
+        PLANNED.load(SeqCst)
+    )
+}
+
 /// Runs the planned inputs on `jobs` threads (all cores when `None`), calling `tick` after
-/// each; the rows come back in the plan's order, whatever the thread count.
+/// each; the rows come back in the plan's order, whatever the thread count. Ctrl-C meanwhile
+/// says how many inputs' results were written.
 ///
 /// # Errors
 /// The thread pool cannot be built.
@@ -402,6 +419,9 @@ pub fn run_all(
     let pool = b
         .build()
         .map_err(|e| format!("cannot start the threads: {e}"))?;
+    WRITTEN.store(0, std::sync::atomic::Ordering::SeqCst);
+    PLANNED.store(planned.len(), std::sync::atomic::Ordering::SeqCst);
+    crate::workbook::commit::set_interrupt_report(interrupted_batch);
     // the largest inputs first, one task each, so that a long run does not start last; the
     // rows are put back in the plan's order
     let mut order: Vec<(u64, usize)> = planned

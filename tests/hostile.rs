@@ -473,7 +473,11 @@ fn json_corpus() -> Vec<Hostile> {
             |d| jst(d, "roll_split", json!(0.9))
         ),
         // beyond the plausible ±1 000 m (a point far outside the hull within it is a warning)
-        case!("json: point 1000 km aft", 2, |d| jst(d, "point_x_m", json!(-1e6))),
+        case!("json: point 1000 km aft", 2, |d| jst(
+            d,
+            "point_x_m",
+            json!(-1e6)
+        )),
         case!("json: gamma of zero", 2, |d| jst(d, "gamma", json!(0.0))),
         case!("json: missing required key", 2, |d| Setup {
             args: json_doc(d, "short-term", |doc| {
@@ -1370,7 +1374,11 @@ fn corpus() -> Vec<Hostile> {
             Out::Number(0.9)
         )),
         // beyond the plausible ±1 000 m (a point far outside the hull within it is a warning)
-        case!("point 1000 km aft", 2, |d| st(d, "point_x_m", Out::Number(-1e6))),
+        case!("point 1000 km aft", 2, |d| st(
+            d,
+            "point_x_m",
+            Out::Number(-1e6)
+        )),
         case!("gamma of zero", 2, |d| st(d, "gamma", Out::Number(0.0))),
         case!("missing required key", 2, |d| {
             let mut s = template("short-term");

@@ -5,6 +5,7 @@
 mod common;
 
 use common::*;
+use seakeep::workbook::write::Out;
 use std::path::{Path, PathBuf};
 
 fn files(dir: &Path) -> Vec<PathBuf> {
@@ -235,4 +236,147 @@ fn an_existing_file_given_as_output_folder_is_an_output_error() {
     assert_eq!(code, 1, "{err}");
     assert!(err.contains("cannot create the folder"), "{err}");
     assert_eq!(files(dir.path()), listing);
+}
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_batch_says_how_many_inputs_results_were_written() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let input = dir.path().join("in");
+    std::fs::create_dir(&input).expect("mkdir");
+    for name in ["a.xlsx", "b.xlsx", "c.xlsx"] {
+        save(&template("short-term"), &input.join(name));
+    }
+    let out = dir.path().join("out");
+    let child = std::process::Command::new(bin())
+        .args(["run", s(&input), "-o", s(&out), "--jobs", "1"])
+        .env("SEAKEEP_TEST_COMMIT_DELAY_MS", "1500")
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    // one input's results in place and the next one's staged: interrupt there
+    let start = std::time::Instant::now();
+    loop {
+        let listing = if out.is_dir() {
+            files(&out)
+        } else {
+            Vec::new()
+        };
+        let name = |f: &PathBuf| {
+            f.file_name()
+                .map_or(String::new(), |n| n.to_string_lossy().to_string())
+        };
+        // a lock (.seakeep-lock-a.results.json) is not a result
+        let done = listing
+            .iter()
+            .filter(|f| name(f).ends_with(".results.json") && !name(f).starts_with(".seakeep-"))
+            .count();
+        let staged = listing.iter().filter(|f| s(f).ends_with(".tmp")).count();
+        if done == 1 && staged == 2 {
+            break;
+        }
+        assert!(
+            start.elapsed().as_secs() < 60,
+            "the batch did not get there: {listing:?}"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let status = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill");
+    assert!(status.success());
+    let output = child.wait_with_output().expect("wait");
+    let err = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(130), "{err}");
+    assert!(
+        err.contains("interrupted: the results of 1 of 3 inputs were written"),
+        "{err}"
+    );
+    // the first input's workbook and JSON, nothing else: no temporary file, no lock
+    let left: Vec<String> = files(&out)
+        .iter()
+        .map(|f| f.file_name().expect("name").to_string_lossy().to_string())
+        .collect();
+    assert_eq!(left.len(), 2, "{left:?}");
+    assert!(left.iter().all(|n| n.contains(".results.")), "{left:?}");
+}
+
+#[cfg(unix)]
+#[test]
+fn a_second_run_onto_the_same_outputs_waits_for_the_first_and_its_pair_is_what_stays() {
+    // run A pauses between staging and renaming; run B, started then onto the same workbook
+    // and JSON, waits for A's lock: A's pair is replaced by B's whole, never one of each
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    for (d, hs) in [(&a, 2.0), (&b, 3.0)] {
+        std::fs::create_dir(d).expect("mkdir");
+        let mut t = template("short-term");
+        set_param(&mut t, "Short_term_stat", "hs_m", Out::Number(hs));
+        save(&t, &d.join("x.xlsx"));
+    }
+    let out = dir.path().join("out");
+    std::fs::create_dir(&out).expect("mkdir");
+    let args = |d: &Path| {
+        vec![
+            "run".to_string(),
+            s(&d.join("x.xlsx")).to_string(),
+            "-o".into(),
+            s(&out.join("x.results.xlsx")).to_string(),
+            "--json".into(),
+            s(&out.join("x.json")).to_string(),
+        ]
+    };
+    let first = std::process::Command::new(bin())
+        .args(args(&a))
+        .env("SEAKEEP_TEST_COMMIT_DELAY_MS", "2000")
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let start = std::time::Instant::now();
+    while files(&out)
+        .iter()
+        .filter(|f| s(f).ends_with(".tmp"))
+        .count()
+        < 2
+    {
+        assert!(start.elapsed().as_secs() < 60, "run A staged nothing");
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let second = std::process::Command::new(bin())
+        .args(args(&b))
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let second = second.wait_with_output().expect("wait");
+    // B finished after A: A's process is gone when B's commit was allowed
+    let first = first.wait_with_output().expect("wait");
+    assert_eq!(first.status.code(), Some(0));
+    assert_eq!(
+        second.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&second.stderr)
+    );
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("x.json")).expect("json")).expect("parse");
+    assert!(
+        json["input"].as_str().is_some_and(|p| p.contains("/b/")),
+        "the JSON is not B's: {}",
+        json["input"]
+    );
+    // the workbook is B's too: the one B writes alone
+    let alone = dir.path().join("alone.xlsx");
+    let mut solo = args(&b);
+    solo[3] = s(&alone).to_string();
+    solo.truncate(4);
+    let solo: Vec<&str> = solo.iter().map(String::as_str).collect();
+    let (code, _, err) = run(&solo);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(
+        std::fs::read(out.join("x.results.xlsx")).expect("xlsx"),
+        std::fs::read(&alone).expect("alone"),
+        "the workbook of one run beside the JSON of the other"
+    );
+    assert_eq!(files(&out).len(), 2, "{:?}", files(&out));
 }

@@ -8,7 +8,12 @@
 //!    (`.seakeep-*.tmp`), and only when all of them are written and synced renames them into
 //!    place, so a failed run leaves nothing behind;
 //! 3. temporary files are registered while they exist; [`install_signal_cleanup`] removes
-//!    them on Ctrl-C (SIGINT) or SIGTERM before the process exits with 130.
+//!    them on Ctrl-C (SIGINT) or SIGTERM before the process exits with 130;
+//! 4. while a set is staged and renamed it holds a lock beside each of its outputs
+//!    (`.seakeep-lock-NAME`, taken in path order), so two runs writing the same outputs at
+//!    once commit one after the other: the workbook of one run never ends up beside the JSON
+//!    of the other. A run waits up to [`LOCK_WAIT`] for another's lock; a lock older than
+//!    [`LOCK_STALE`] was left by a run that died and is taken over.
 //!
 //! The renames of step 2 are individually atomic; a failure between two renames (the disk
 //! vanishing mid-way) can leave the earlier outputs in place, never a partial file.
@@ -42,6 +47,16 @@ pub enum CommitError {
     /// An output path names a directory.
     #[error("the output {0} is a directory; give a file name")]
     IsDirectory(String),
+    /// Another run holds the lock on an output for longer than this run waits.
+    #[error("another seakeep run is writing {output} (its lock {lock} is held for more than {waited_s} s); wait for it to finish, or remove the lock if no run is going")]
+    Locked {
+        /// The output as given.
+        output: String,
+        /// The lock file.
+        lock: String,
+        /// How long this run waited, s.
+        waited_s: u64,
+    },
     /// The file system refused a write.
     #[error("cannot write {path}: {source}")]
     Io {
@@ -218,7 +233,13 @@ impl OutputSet {
     /// # Errors
     /// See [`OutputSet::check`]; a temporary file that cannot be written or renamed.
     pub fn commit(self) -> Result<(), CommitError> {
+        self.commit_waiting(LOCK_WAIT)
+    }
+
+    /// [`OutputSet::commit`] waiting at most `wait` for another run's locks.
+    fn commit_waiting(self, wait: std::time::Duration) -> Result<(), CommitError> {
         self.check()?;
+        let _locks = lock_all(self.outputs.iter().map(|(p, _)| p.as_path()), wait)?;
         let mut staged = Vec::with_capacity(self.outputs.len());
         for (path, bytes) in &self.outputs {
             match stage(path, bytes) {
@@ -249,6 +270,83 @@ impl OutputSet {
         }
         first_error.map_or(Ok(()), Err)
     }
+}
+
+/// How long a run waits for another run's lock on one of its outputs: a commit (staging and
+/// renaming) takes seconds at most.
+pub const LOCK_WAIT: std::time::Duration = std::time::Duration::from_secs(60);
+/// A lock older than this was left by a run that died without its handler (`kill -9`, a
+/// power cut) and is taken over.
+pub const LOCK_STALE: std::time::Duration = std::time::Duration::from_secs(600);
+
+/// The lock file beside `output`.
+fn lock_path(output: &Path) -> PathBuf {
+    let name = output
+        .file_name()
+        .map_or_else(|| "output".into(), |n| n.to_string_lossy().to_string());
+    output.with_file_name(format!(".seakeep-lock-{name}"))
+}
+
+/// The locks of a set's outputs, removed when dropped.
+struct Locks(Vec<PathBuf>);
+
+impl Drop for Locks {
+    fn drop(&mut self) {
+        for l in &self.0 {
+            let _ = std::fs::remove_file(l);
+            unregister(l);
+        }
+    }
+}
+
+/// Takes the lock of every output, in path order (two sets sharing outputs cannot wait on
+/// each other), waiting up to `wait` for each one another run holds.
+fn lock_all<'a>(
+    outputs: impl Iterator<Item = &'a Path>,
+    wait: std::time::Duration,
+) -> Result<Locks, CommitError> {
+    let mut targets: Vec<&Path> = outputs.collect();
+    targets.sort();
+    targets.dedup();
+    let mut locks = Locks(Vec::with_capacity(targets.len()));
+    for out in targets {
+        let lock = lock_path(out);
+        let start = std::time::Instant::now();
+        loop {
+            match std::fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&lock)
+            {
+                Ok(mut f) => {
+                    register(&lock);
+                    let _ = writeln!(f, "{}", std::process::id());
+                    locks.0.push(lock);
+                    break;
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                    let age = std::fs::metadata(&lock)
+                        .and_then(|m| m.modified())
+                        .ok()
+                        .and_then(|t| t.elapsed().ok());
+                    if age.is_some_and(|a| a > LOCK_STALE) {
+                        let _ = std::fs::remove_file(&lock);
+                        continue;
+                    }
+                    if start.elapsed() > wait {
+                        return Err(CommitError::Locked {
+                            output: out.display().to_string(),
+                            lock: lock.display().to_string(),
+                            waited_s: wait.as_secs(),
+                        });
+                    }
+                    std::thread::sleep(std::time::Duration::from_millis(25));
+                }
+                Err(e) => return Err(io_error(out, e)),
+            }
+        }
+    }
+    Ok(locks)
 }
 
 /// With `SEAKEEP_TEST_COMMIT_DELAY_MS` set, waits that long between writing the temporary
@@ -341,10 +439,27 @@ pub fn remove_temporary_files() {
 pub fn install_signal_cleanup() -> Result<(), String> {
     ctrlc::set_handler(|| {
         remove_temporary_files();
-        eprintln!("interrupted: nothing was written");
+        let said = INTERRUPT_REPORT
+            .lock()
+            .ok()
+            .and_then(|r| *r)
+            .map_or_else(|| "nothing was written".to_string(), |f| f());
+        eprintln!("interrupted: {said}");
         std::process::exit(130);
     })
     .map_err(|e| e.to_string())
+}
+
+/// What the signal handler says was written, when a caller (a batch) wrote some outputs
+/// before it; `None`: "nothing was written".
+static INTERRUPT_REPORT: Mutex<Option<fn() -> String>> = Mutex::new(None);
+
+/// Sets what the signal handler says after "interrupted: " (a batch's count of the inputs
+/// whose results were written).
+pub fn set_interrupt_report(report: fn() -> String) {
+    if let Ok(mut r) = INTERRUPT_REPORT.lock() {
+        *r = Some(report);
+    }
 }
 
 #[cfg(test)]

@@ -85,3 +85,71 @@ fn a_staged_file_is_registered_for_the_signal_cleanup() {
         .iter()
         .any(|q| q.starts_with(dir.path()) && !q.ends_with(tmp.path().file_name().unwrap())));
 }
+
+#[test]
+fn an_output_locked_by_another_run_is_waited_for_then_refused_and_left_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r.json");
+    std::fs::write(&out, b"the other run's").unwrap();
+    // another run holds the lock (a fresh lock file)
+    let lock = lock_path(&out);
+    std::fs::write(&lock, b"12345\n").unwrap();
+    let mut set = OutputSet::new(&[]);
+    set.add(out.clone(), b"ours".to_vec());
+    let start = std::time::Instant::now();
+    let e = set
+        .commit_waiting(std::time::Duration::from_millis(200))
+        .unwrap_err();
+    assert!(start.elapsed() >= std::time::Duration::from_millis(200));
+    assert!(matches!(e, CommitError::Locked { .. }), "{e}");
+    assert!(
+        e.to_string().contains("another seakeep run is writing"),
+        "{e}"
+    );
+    assert_eq!(std::fs::read(&out).unwrap(), b"the other run's");
+    assert!(lock.is_file(), "another run's lock is not ours to remove");
+    assert!(temp_files(dir.path()).is_empty());
+}
+
+#[test]
+fn a_stale_lock_is_taken_over_and_a_commit_leaves_no_lock() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r.json");
+    let lock = lock_path(&out);
+    let f = std::fs::File::create(&lock).unwrap();
+    let old = std::time::SystemTime::now() - LOCK_STALE - std::time::Duration::from_secs(5);
+    f.set_modified(old).unwrap();
+    drop(f);
+    let mut set = OutputSet::new(&[]);
+    set.add(out.clone(), b"ours".to_vec());
+    set.commit_waiting(std::time::Duration::from_millis(200))
+        .unwrap();
+    assert_eq!(std::fs::read(&out).unwrap(), b"ours");
+    assert!(!lock.exists(), "the lock is removed after the commit");
+}
+
+#[test]
+fn two_sets_sharing_outputs_commit_one_after_the_other() {
+    // two threads commit {a, b} with their own contents, many times: a and b always come
+    // from the same set (without the locks the renames interleave)
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a.xlsx"), dir.path().join("b.json"));
+    for round in 0..40 {
+        std::thread::scope(|scope| {
+            for who in [b'1', b'2'] {
+                let (a, b) = (a.clone(), b.clone());
+                scope.spawn(move || {
+                    let mut set = OutputSet::new(&[]);
+                    set.add(a, vec![who; 200_000]);
+                    set.add(b, vec![who; 10]);
+                    set.commit().unwrap();
+                });
+            }
+        });
+        let (x, y) = (std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
+        assert_eq!(
+            x[0], y[0],
+            "round {round}: the outputs of two runs side by side"
+        );
+    }
+}
