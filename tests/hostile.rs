@@ -21,6 +21,7 @@ use common::*;
 use seakeep::workbook::write::{Out, SheetOut};
 use std::collections::BTreeMap;
 use std::hash::{Hash, Hasher};
+use std::os::unix::fs::FileTypeExt;
 use std::path::{Path, PathBuf};
 
 /// What a case's builder returns: the command line and the place its message must name.
@@ -1123,6 +1124,36 @@ fn json_corpus() -> Vec<Hostile> {
                 .into(),
         }
         }),
+        case!("json: arrays nested 10 000 deep", 2, |d| {
+            let text = format!(
+                r#"{{"kind": "short-term", "sheets": {{"Junk": {{"x": {}{}}}}}}}"#,
+                "[".repeat(10_000),
+                "]".repeat(10_000)
+            );
+            raw_json(d, &text, "recursion limit exceeded at line 1 column")
+        }),
+        case!("json: a 300 MiB (sparse) document", 2, |d| {
+            let input = d.join("input.json");
+            let f = std::fs::File::create(&input).expect("create");
+            f.set_len(300 << 20).expect("sparse");
+            Setup {
+                args: std_args(d, &input, &[]),
+                location: "input.json is 300 MiB; a JSON input document of at most 256 MiB is read"
+                    .into(),
+            }
+        }),
+        case!("json: a named pipe as the input", 2, |d| {
+            let input = d.join("input.json");
+            let made = std::process::Command::new("mkfifo")
+                .arg(&input)
+                .status()
+                .expect("mkfifo");
+            assert!(made.success());
+            Setup {
+                args: std_args(d, &input, &[]),
+                location: "is not a regular file (a pipe, a socket or a device)".into(),
+            }
+        }),
         case!("json: duplicate key", 2, |d| raw_json(
             d,
             r#"{"kind": "short-term", "sheets": {"Short_term_stat": {"lpp_m": 88.0, "lpp_m": 90.0}}}"#,
@@ -1278,6 +1309,57 @@ fn corpus() -> Vec<Hostile> {
                 ],
                 location: "a.results.xlsx is not run: it is named like a seakeep result".into(),
             }
+        }),
+        case!(
+            "merge-summaries: one shard twice with different rows",
+            2,
+            |d| {
+                // shard 1/2 of two different batches, each in its own folder
+                let mut dirs = Vec::new();
+                for (i, names) in [["a.xlsx", "b.xlsx"], ["c.xlsx", "e.xlsx"]]
+                    .iter()
+                    .enumerate()
+                {
+                    let input = d.join(format!("in{i}"));
+                    std::fs::create_dir_all(&input).expect("mkdir");
+                    for n in names {
+                        save(&template("short-term"), &input.join(n));
+                    }
+                    let out = d.join(format!("shard{i}"));
+                    let (code, _, err) = run(&[
+                        "run",
+                        &p(&input),
+                        "--shard",
+                        "1/2",
+                        "-o",
+                        &p(&out),
+                        "--quiet",
+                    ]);
+                    assert_eq!(code, 0, "{err}");
+                    dirs.push(p(&out));
+                }
+                Setup {
+                    args: vec![
+                        "merge-summaries".into(),
+                        dirs[0].clone(),
+                        dirs[1].clone(),
+                        "-o".into(),
+                        p(&d.join("merged")),
+                    ],
+                    location: "shard 1 of 2 is given twice with different content".into(),
+                }
+            }
+        ),
+        case!("a workbook of 10 001 parts", 2, |d| {
+            let names: Vec<String> = (0..10_001).map(|i| format!("xl/media/p{i}.bin")).collect();
+            let parts: Vec<(&str, &[u8])> = names.iter().map(|n| (n.as_str(), &b"x"[..])).collect();
+            rezipped_template(
+                d,
+                "input.xlsx",
+                |_, c| c,
+                &parts,
+                "parts (zip entries); a workbook of at most 10000 is read",
+            )
         }),
         // --- the file's parts (#31) ---
         case!("a sheet part inflating to 300 MiB of white space", 2, |d| {
@@ -2510,6 +2592,18 @@ fn corpus() -> Vec<Hostile> {
             let csv = side(d, "rao.csv", &bytes);
             with_rao(d, &csv, "more than 2000000 non-empty cells")
         }),
+        case!("--rao: 64 lines of one MiB each", 2, |d| {
+            // the issue's case: 64 one-field lines just under the line limit (2.4 GB before
+            // the field limit)
+            let mut bytes = Vec::from(RAO_HEADER.as_bytes());
+            bytes.push(b'\n');
+            for _ in 0..64 {
+                bytes.extend(std::iter::repeat_n(b'7', (1 << 20) - 2));
+                bytes.push(b'\n');
+            }
+            let csv = side(d, "rao.csv", &bytes);
+            with_rao(d, &csv, "field 1 is 1048574 bytes long")
+        }),
         // --- the work of a simulation, bounded before it starts ---
         case!("roll simulation: a time step of 1e-12 s", 2, |d| param(
             d,
@@ -2641,7 +2735,8 @@ fn snapshot(dir: &Path) -> BTreeMap<PathBuf, u64> {
             let path = e.path();
             // a link is not followed (a case may build links in a loop)
             let Ok(t) = e.file_type() else { continue };
-            if t.is_symlink() {
+            // nor a named pipe read (it would block)
+            if t.is_symlink() || t.is_fifo() {
                 continue;
             }
             if t.is_dir() {
