@@ -419,6 +419,340 @@ fn fuzz_xlsx() {
     });
 }
 
+// ---------------------------------------------------------------------------------------
+// json (input documents)
+
+/// One edit of a JSON input document.
+#[derive(Debug, Clone)]
+enum JsonEdit {
+    /// The value at the n-th node (in document order) replaced.
+    Set(usize, serde_json::Value),
+    /// The n-th object member removed.
+    Remove(usize),
+    /// The n-th object member renamed: upper case, a near miss, or another member's name.
+    Rename(usize, u8),
+    /// A member added to the n-th object.
+    Add(usize, String, serde_json::Value),
+}
+
+fn json_leaf() -> impl Strategy<Value = serde_json::Value> {
+    use serde_json::json;
+    prop_oneof![
+        3 => prop::sample::select(&[
+            0.0, -1.0, 1.0, 0.5, 2.0, 90.0, 1e6, 1e300, -1e300, 1e-300, 4.9e-324, 3.0e9, 0.1,
+        ][..]).prop_map(|x| json!(x)),
+        1 => any::<i64>().prop_map(|x| json!(x)),
+        2 => prop::sample::select(&[
+            "abc", "yes", "no", "lpp_m", "Main", "rows", "matrix", "full", "simulate", "1e400",
+            "", " ", "bridge", "samples.csv", "../x.csv", "/dev/zero", "é", "Formulas",
+        ][..]).prop_map(|s| json!(s)),
+        1 => any::<bool>().prop_map(|b| json!(b)),
+        1 => Just(serde_json::Value::Null),
+    ]
+}
+
+fn json_value() -> impl Strategy<Value = serde_json::Value> {
+    json_leaf().prop_recursive(3, 24, 6, |inner| {
+        prop_oneof![
+            prop::collection::vec(inner.clone(), 0..6).prop_map(serde_json::Value::Array),
+            prop::collection::vec(
+                (
+                    prop::sample::select(&["hs_m", "tz_s", "p", "rows", "x_m", "name", "a"][..]),
+                    inner
+                ),
+                0..4
+            )
+            .prop_map(|kv| serde_json::Value::Object(
+                kv.into_iter().map(|(k, v)| (k.to_string(), v)).collect()
+            )),
+        ]
+    })
+}
+
+fn json_edit() -> impl Strategy<Value = JsonEdit> {
+    prop_oneof![
+        5 => (any::<usize>(), json_value()).prop_map(|(i, v)| JsonEdit::Set(i, v)),
+        2 => any::<usize>().prop_map(JsonEdit::Remove),
+        2 => (any::<usize>(), any::<u8>()).prop_map(|(i, k)| JsonEdit::Rename(i, k)),
+        2 => (any::<usize>(), prop::sample::select(&["lpp_m", "LPP_M", "rows", "matrix", "formulas", "Locations", "locations", "side_files", "junk"][..]), json_value())
+            .prop_map(|(i, k, v)| JsonEdit::Add(i, k.to_string(), v)),
+    ]
+}
+
+/// Every node of `v` by its JSON pointer, in document order.
+fn pointers(v: &serde_json::Value, at: String, out: &mut Vec<String>) {
+    out.push(at.clone());
+    match v {
+        serde_json::Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                pointers(x, format!("{at}/{i}"), out);
+            }
+        }
+        serde_json::Value::Object(o) => {
+            for (k, x) in o {
+                pointers(
+                    x,
+                    format!("{at}/{}", k.replace('~', "~0").replace('/', "~1")),
+                    out,
+                );
+            }
+        }
+        _ => {}
+    }
+}
+
+fn apply(doc: &mut serde_json::Value, edit: &JsonEdit) {
+    let mut all = Vec::new();
+    pointers(doc, String::new(), &mut all);
+    let objects: Vec<String> = all
+        .iter()
+        .filter(|p| doc.pointer(p).is_some_and(serde_json::Value::is_object))
+        .cloned()
+        .collect();
+    let members: Vec<(String, String)> = objects
+        .iter()
+        .flat_map(|p| {
+            let keys: Vec<String> = doc
+                .pointer(p)
+                .and_then(serde_json::Value::as_object)
+                .map(|o| o.keys().cloned().collect())
+                .unwrap_or_default();
+            keys.into_iter().map(move |k| (p.clone(), k))
+        })
+        .collect();
+    match edit {
+        JsonEdit::Set(i, v) => {
+            let p = &all[i % all.len()];
+            if let Some(x) = doc.pointer_mut(p) {
+                *x = v.clone();
+            }
+        }
+        JsonEdit::Remove(i) if !members.is_empty() => {
+            let (p, k) = &members[i % members.len()];
+            if let Some(o) = doc
+                .pointer_mut(p)
+                .and_then(serde_json::Value::as_object_mut)
+            {
+                o.remove(k);
+            }
+        }
+        JsonEdit::Rename(i, how) if !members.is_empty() => {
+            let (p, k) = &members[i % members.len()];
+            let new = match how % 3 {
+                0 => k.to_uppercase(),
+                1 => format!("{k}x"),
+                _ => members[usize::from(*how) % members.len()].1.clone(),
+            };
+            if let Some(o) = doc
+                .pointer_mut(p)
+                .and_then(serde_json::Value::as_object_mut)
+            {
+                if let Some(v) = o.remove(k) {
+                    o.insert(new, v);
+                }
+            }
+        }
+        JsonEdit::Add(i, k, v) if !objects.is_empty() => {
+            let p = &objects[i % objects.len()];
+            if let Some(o) = doc
+                .pointer_mut(p)
+                .and_then(serde_json::Value::as_object_mut)
+            {
+                o.insert(k.clone(), v.clone());
+            }
+        }
+        _ => {}
+    }
+}
+
+#[test]
+fn fuzz_json() {
+    use seakeep::api::{self, Input, Problems};
+    let dir = tempfile::tempdir().expect("tmp");
+    let docs: Vec<serde_json::Value> = KINDS
+        .iter()
+        .map(|k| api::template(k.name()).expect("template"))
+        .collect();
+    let path = dir.path().join("fuzz.json");
+    let cases = (
+        0..docs.len(),
+        prop::collection::vec(json_edit(), 1..6),
+        prop::collection::vec(mutation(), 0..2),
+    );
+    fuzz("json", 60, cases, |(k, edits, bytes_mutations)| {
+        let mut doc = docs[k].clone();
+        for e in &edits {
+            apply(&mut doc, e);
+        }
+        let mut bytes = doc.to_string().into_bytes();
+        for m in &bytes_mutations {
+            mutate(&mut bytes, m);
+        }
+        std::fs::write(&path, &bytes).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        match api::check(&Input::file(&path)) {
+            Ok(_) => {}
+            Err(Problems::Invalid { problems, .. }) => {
+                prop_assert!(!problems.is_empty(), "an error without a problem");
+                for p in &problems {
+                    let text = p.to_string();
+                    // located: a JSON pointer, the file, or a side file it names
+                    prop_assert!(
+                        text.contains('/') || text.contains("fuzz.json") || text.contains(".csv"),
+                        "an unlocated problem: {text}"
+                    );
+                }
+            }
+            Err(Problems::Internal(m)) => {
+                prop_assert!(false, "an internal error: {m}");
+            }
+        }
+        Ok(())
+    });
+}
+
+// ---------------------------------------------------------------------------------------
+// batch planning (folders, links, names)
+
+/// One entry of a generated folder tree.
+#[derive(Debug, Clone)]
+enum Entry {
+    /// A file `dir/name` (`dir` an index of the folders so far).
+    File(usize, &'static str),
+    /// A folder `dir/name`.
+    Folder(usize, &'static str),
+    /// A link `dir/name` to folder `target` (possibly an ancestor: a loop).
+    Link(usize, &'static str, usize),
+    /// A link to a file that does not exist.
+    Dangling(usize, &'static str),
+}
+
+const NAMES: &[&str] = &[
+    "a.xlsx",
+    "a.json",
+    "a.results.xlsx",
+    "a.results.json",
+    "b.XLSX",
+    "batch_summary.json",
+    "batch_summary.xlsx",
+    "a.results.v2.xlsx",
+    "x.xlsm",
+    "x.ods",
+    "x.xls",
+    ".hidden.xlsx",
+    "notes.txt",
+    "a",
+    "sub",
+    "é.xlsx",
+    "with space.json",
+    "a.xlsx.json",
+    "..xlsx",
+    "c.Json",
+];
+
+fn entry() -> impl Strategy<Value = Entry> {
+    let name = prop::sample::select(NAMES);
+    prop_oneof![
+        5 => (0usize..8, name.clone()).prop_map(|(d, n)| Entry::File(d, n)),
+        3 => (0usize..8, name.clone()).prop_map(|(d, n)| Entry::Folder(d, n)),
+        2 => (0usize..8, name.clone(), 0usize..8).prop_map(|(d, n, t)| Entry::Link(d, n, t)),
+        1 => (0usize..8, name).prop_map(|(d, n)| Entry::Dangling(d, n)),
+    ]
+}
+
+#[test]
+fn fuzz_batch_planning() {
+    use seakeep::batch;
+    use seakeep::workbook::commit::{InputIds, OutputSet};
+    let cases = (
+        prop::collection::vec(entry(), 0..24),
+        any::<bool>(),
+        0u8..4,
+        (1usize..4, 1usize..4),
+    );
+    fuzz(
+        "batch-planning",
+        150,
+        cases,
+        |(entries, recursive, out_at, (k, n))| {
+            let dir = tempfile::tempdir().map_err(|e| TestCaseError::fail(e.to_string()))?;
+            let root = dir.path().join("in");
+            std::fs::create_dir(&root).map_err(|e| TestCaseError::fail(e.to_string()))?;
+            let mut folders = vec![root.clone()];
+            let mut files = Vec::new();
+            for e in &entries {
+                let at = |d: usize| folders[d % folders.len()].clone();
+                match e {
+                    Entry::File(d, name) => {
+                        let p = at(*d).join(name);
+                        if std::fs::write(&p, b"x").is_ok() {
+                            files.push(p);
+                        }
+                    }
+                    Entry::Folder(d, name) => {
+                        let p = at(*d).join(name);
+                        if std::fs::create_dir(&p).is_ok() {
+                            folders.push(p);
+                        }
+                    }
+                    Entry::Link(d, name, t) => {
+                        let target = at(*t);
+                        let _ = std::os::unix::fs::symlink(target, at(*d).join(name));
+                    }
+                    Entry::Dangling(d, name) => {
+                        let _ = std::os::unix::fs::symlink("/nonexistent/x", at(*d).join(name));
+                    }
+                }
+            }
+            // the results inside the tree, beside it, or in a folder of it
+            let out = match out_at {
+                0 => dir.path().join("out"),
+                1 => root.clone(),
+                2 => folders[folders.len() - 1].clone(),
+                _ => root.join("sub").join("deeper"),
+            };
+            let mut given = vec![root.clone()];
+            given.extend(files.iter().take(2).cloned());
+            let t = Instant::now();
+            match batch::plan_noting(&given, &out, recursive) {
+                Err(m) => prop_assert!(!m.trim().is_empty()),
+                Ok((planned, _skipped)) => {
+                    prop_assert!(
+                        t.elapsed() < Duration::from_secs(5),
+                        "planning took {:?}",
+                        t.elapsed()
+                    );
+                    let mut outs = std::collections::HashSet::new();
+                    for p in &planned {
+                        // a file, or a link to nothing, which its run reports as unreadable
+                        prop_assert!(
+                            p.input.is_file() || p.input.symlink_metadata().is_ok(),
+                            "{} is not in the folder",
+                            p.input.display()
+                        );
+                        prop_assert!(
+                            outs.insert(p.workbook.clone()),
+                            "two inputs write {}",
+                            p.workbook.display()
+                        );
+                        prop_assert!(outs.insert(p.json.clone()));
+                    }
+                    let shard = (k <= n).then(|| batch::Shard { k, n });
+                    let chosen = batch::select(planned.clone(), shard);
+                    prop_assert!(chosen.len() <= planned.len());
+                    // the output check against the whole batch: an error, never a panic
+                    let inputs: Vec<&std::path::Path> =
+                        planned.iter().map(|p| p.input.as_path()).collect();
+                    let ids = InputIds::of(&inputs);
+                    for p in &chosen {
+                        let _ = OutputSet::check_against(&ids, &[&p.workbook, &p.json]);
+                    }
+                }
+            }
+            Ok(())
+        },
+    );
+}
+
 /// The harness itself: a target whose property fails must fail the test (so a crash in a
 /// reader cannot pass unnoticed).
 #[test]
