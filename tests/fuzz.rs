@@ -736,7 +736,7 @@ fn fuzz_batch_planning() {
                         );
                         prop_assert!(outs.insert(p.json.clone()));
                     }
-                    let shard = (k <= n).then(|| batch::Shard { k, n });
+                    let shard = (k <= n).then_some(batch::Shard { k, n });
                     let chosen = batch::select(planned.clone(), shard);
                     prop_assert!(chosen.len() <= planned.len());
                     // the output check against the whole batch: an error, never a panic
