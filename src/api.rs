@@ -336,15 +336,22 @@ pub fn run_watched(
         (Source::File(p), None) => Book::open(p).map_err(|p| invalid(None, vec![p]))?,
         (Source::Json { .. }, None) => return Err(Problems::Internal("no document".into())),
     };
-    let kind = kinds::detect(&book).map_err(|p| {
-        let p = vec![p];
-        invalid(
-            None,
-            json_input
-                .as_ref()
-                .map_or_else(|| p.clone(), |j| j.relocate(p.clone())),
-        )
-    })?;
+    // a document names its kind: a missing signature sheet is then that kind's missing
+    // sheet, not an unknown workbook
+    let named = json_input
+        .as_ref()
+        .and_then(|j| kinds::by_name(&j.doc.kind));
+    let kind = named
+        .map_or_else(|| kinds::detect(&book), Ok)
+        .map_err(|p| {
+            let p = vec![p];
+            invalid(
+                None,
+                json_input
+                    .as_ref()
+                    .map_or_else(|| p.clone(), |j| j.relocate(p.clone())),
+            )
+        })?;
     for (name, path) in &input.side_files {
         if !kind
             .info()

@@ -238,6 +238,37 @@ pub fn plan_noting(
     Ok((planned, skipped_results))
 }
 
+/// The inputs of one shard of a planned batch, each output checked against every input of
+/// the whole batch — of any shard, not only this one's — identified once, so that planning
+/// N inputs costs O(N) (`benches/batch_plan.rs`). An output that cannot be written (a folder
+/// where it goes) fails that input only, when it is committed.
+///
+/// # Errors
+/// An output that is an input of the batch, or two outputs that are one file (the message).
+pub fn checked_shard(all: Vec<Planned>, shard: Option<Shard>) -> Result<Vec<Planned>, String> {
+    use crate::workbook::commit::{CommitError, InputIds, OutputSet};
+    let inputs: Vec<&Path> = all.iter().map(|p| p.input.as_path()).collect();
+    let ids = InputIds::of(&inputs);
+    let mut problem = None;
+    for p in &all {
+        if shard.is_some_and(|s| p.index % s.n != s.k - 1) {
+            continue;
+        }
+        match OutputSet::check_against(&ids, &[p.workbook.as_path(), p.json.as_path()]) {
+            Ok(()) | Err(CommitError::IsDirectory(_)) => {}
+            Err(e) => {
+                problem = Some(e.to_string());
+                break;
+            }
+        }
+    }
+    drop(ids);
+    match problem {
+        Some(e) => Err(e),
+        None => Ok(select(all, shard)),
+    }
+}
+
 /// The inputs of one shard (all of them without one): number modulo n = k − 1.
 pub fn select(all: Vec<Planned>, shard: Option<Shard>) -> Vec<Planned> {
     match shard {

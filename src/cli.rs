@@ -317,26 +317,13 @@ fn batch_run(b: &BatchArgs<'_>) -> ExitCode {
         ));
     }
     let total = all.len();
-    // no output may overwrite an input of the whole batch — of any shard, not only this
-    // one's — identified once, so that the check is O(N)
+    // the summary may overwrite no input of the whole batch either
     let all_paths: Vec<PathBuf> = all.iter().map(|p| p.input.clone()).collect();
     let inputs: Vec<&Path> = all_paths.iter().map(PathBuf::as_path).collect();
-    let all_inputs = crate::workbook::commit::InputIds::of(&inputs);
-    let planned: Vec<crate::batch::Planned> = match b.shard {
-        Some(s) => all
-            .into_iter()
-            .filter(|p| p.index % s.n == s.k - 1)
-            .collect(),
-        None => all,
+    let planned = match crate::batch::checked_shard(all, b.shard) {
+        Ok(p) => p,
+        Err(e) => return refuse(e),
     };
-    // an output that cannot be written (a folder where it goes) fails that input only, when
-    // it is committed
-    for p in &planned {
-        match OutputSet::check_against(&all_inputs, &[p.workbook.as_path(), p.json.as_path()]) {
-            Ok(()) | Err(CommitError::IsDirectory(_)) => {}
-            Err(e) => return refuse(e.to_string()),
-        }
-    }
     let bar = batch_bar(b.quiet, planned.len());
     let say = |line: String| match &bar {
         Some(bar) => bar.suspend(|| eprintln!("{line}")),

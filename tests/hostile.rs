@@ -1154,6 +1154,17 @@ fn json_corpus() -> Vec<Hostile> {
                 location: "is not a regular file (a pipe, a socket or a device)".into(),
             }
         }),
+        case!("json: the signature sheet removed", 2, |d| Setup {
+            // found by the JSON fuzz target: the document names its kind, so this is that
+            // kind's missing sheet at /sheets/Main, not an unknown workbook
+            args: json_doc(d, "availability", |doc| {
+                doc["sheets"]
+                    .as_object_mut()
+                    .expect("sheets")
+                    .remove("Main");
+            }),
+            location: "/sheets/Main: the required sheet 'Main' is missing".into(),
+        }),
         case!("json: duplicate key", 2, |d| raw_json(
             d,
             r#"{"kind": "short-term", "sheets": {"Short_term_stat": {"lpp_m": 88.0, "lpp_m": 90.0}}}"#,

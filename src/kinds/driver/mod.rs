@@ -674,11 +674,15 @@ fn missing_sheets(book: &Book, info: &KindInfo) -> Result<(), Vec<Problem>> {
                 .find(|i| i.sheet() == s.name)
                 .map(|i| format!(" (or give --{} FILE.csv)", i.name))
                 .unwrap_or_default();
-            Problem::general(format!(
-                "the required sheet '{}' is missing{side} (sheets found: {})",
+            // at the sheet: a JSON document's problem is then located at /sheets/NAME
+            Problem::sheet(
                 s.name,
-                book.sheet_names().join(", ")
-            ))
+                format!(
+                    "the required sheet '{}' is missing{side} (sheets found: {})",
+                    s.name,
+                    book.sheet_names().join(", ")
+                ),
+            )
         })
         .collect();
     ok_unless(missing, ())

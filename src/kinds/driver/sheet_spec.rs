@@ -658,11 +658,15 @@ pub fn check_sheets(book: &Book, sheets: &[SheetSpec]) -> Vec<Problem> {
         .iter()
         .filter(|s| s.required && book.sheet(s.name).is_none())
         .map(|s| {
-            Problem::general(format!(
-                "the required sheet '{}' is missing (sheets found: {})",
+            // at the sheet: a JSON document's problem is then located at /sheets/NAME
+            Problem::sheet(
                 s.name,
-                book.sheet_names().join(", ")
-            ))
+                format!(
+                    "the required sheet '{}' is missing (sheets found: {})",
+                    s.name,
+                    book.sheet_names().join(", ")
+                ),
+            )
         })
         .collect()
 }
