@@ -12,7 +12,8 @@
 //!   budget of 256 MiB, from a file of a few MB);
 //! - `capsize.xlsx` + `samples_500k.csv` — 500 000 simulated maxima as `--samples` (the CSV row
 //!   limit);
-//! - `operability.xlsx` + `rao_500k.csv` — an external RAO table of 500 000 rows as `--rao`;
+//! - `operability.xlsx` + `rao_222k.csv` — an external RAO table of 222 000 rows as `--rao`
+//!   (9 columns: just under the 2 000 000 cells a CSV read as a table may hold);
 //! - `long_term_100x100_v200.xlsx` — long-term VBM with a 100 × 100 scatter (the matrix limit)
 //!   and 200 design variants (the variant limit);
 //! - `availability_100x100.xlsx` and `availability_100x100_v200.xlsx` — availability with a
@@ -132,15 +133,17 @@ fn main() -> Res<()> {
     std::fs::write(dir.join("samples_500k.csv"), csv)?;
     eprintln!("wrote samples_500k.csv ({} rows)", rows.len());
 
-    // 3. An external RAO table of 500 000 rows (3 speeds × 13 headings × 12 820 frequencies).
+    // 3. An external RAO table of 222 000 rows (3 speeds × 13 headings × 5 692 frequencies): 9
+    // columns, just under the 2 000 000 cells of a CSV read as a table.
     write("operability.xlsx", &template("operability")?)?;
     let mut csv = String::from("speed_kn,heading_deg,omega_rad_s,heave_amp_m_m,heave_phase_deg,roll_amp_deg_m,roll_phase_deg,pitch_amp_deg_m,pitch_phase_deg\n");
     let mut n = 0;
-    let per_pair = 500_000 / 39;
+    const ROWS: usize = 222_000;
+    let per_pair = (ROWS / 39) as u32;
     'all: for v in [10, 17, 24] {
         for h in (0..=180).step_by(15) {
             for i in 0..per_pair {
-                if n == 500_000 {
+                if n == ROWS {
                     break 'all;
                 }
                 let w = 0.05 + 4.0 * f64::from(i) / f64::from(per_pair);
@@ -155,8 +158,8 @@ fn main() -> Res<()> {
             }
         }
     }
-    std::fs::write(dir.join("rao_500k.csv"), csv)?;
-    eprintln!("wrote rao_500k.csv ({n} rows)");
+    std::fs::write(dir.join("rao_222k.csv"), csv)?;
+    eprintln!("wrote rao_222k.csv ({n} rows)");
 
     // 4. Long-term VBM: 100 × 100 scatter and 200 variants.
     let mut s = template("long-term-vbm")?;

@@ -627,7 +627,7 @@ fn absurd_physical_inputs_are_refused_with_their_range() {
         (
             "lpp_m",
             1e308,
-            "'lpp_m' = 1e308 m lies outside the plausible range [0, 500] m",
+            "'lpp_m' = 1e308 m lies outside the plausible range [1, 500] m",
         ),
     ];
     for (key, value, want) in cases {

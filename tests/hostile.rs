@@ -517,11 +517,13 @@ fn json_corpus() -> Vec<Hostile> {
             "/sheets/Locations/rows/0/x_m",
             json!("forward")
         )),
-        case!("json: location 1000 km aft", 0, |d| {
-            let mut s = jset(d, "short-term", "/sheets/Locations/rows/1/x_m", json!(-1e6));
-            s.location = "location 'saloon fwd port' (x -1000000 m".into();
-            s
-        }),
+        // beyond the plausible ±1 000 m of a coordinate: at its cell
+        case!("json: location 1000 km aft", 2, |d| jset(
+            d,
+            "short-term",
+            "/sheets/Locations/rows/1/x_m",
+            json!(-1e6)
+        )),
         case!("json: a list that is not an array", 2, |d| jset(
             d,
             "short-term",
@@ -1523,19 +1525,16 @@ fn corpus() -> Vec<Hostile> {
             1,
             text("forward")
         )),
-        case!("location 1000 km aft", 0, |d| {
-            let mut s = list_cell(
-                d,
-                "short-term",
-                "Locations",
-                "name",
-                1,
-                1,
-                Out::Number(-1e6),
-            );
-            s.location = "location 'saloon fwd port' (x -1000000 m".into();
-            s
-        }),
+        // beyond the plausible ±1 000 m of a coordinate: at its cell
+        case!("location 1000 km aft", 2, |d| list_cell(
+            d,
+            "short-term",
+            "Locations",
+            "name",
+            1,
+            1,
+            Out::Number(-1e6),
+        )),
         // --- plugin formulas ---
         case!("formula cycle", 2, |d| {
             let mut s = template("short-term");

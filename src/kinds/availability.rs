@@ -80,9 +80,9 @@ pub(crate) mod locations {
     use crate::kinds::driver::sheet_spec::{col, Column};
     pub const NAME: Column = col("name", Ty::Name, true, "");
     pub const KIND: Column = col("kind", Ty::Word(LocationKind::WORDS), true, "horizontal or vertical");
-    pub const X_M: Column = col("x_m", ANY, true, "m from AP");
-    pub const Y_M: Column = col("y_m", ANY, true, "m, positive to port");
-    pub const Z_M: Column = col("z_m", ANY, true, "m from baseline");
+    pub const X_M: Column = col("x_m", ANY, true, "m from AP").plausible(-1000.0, 1000.0);
+    pub const Y_M: Column = col("y_m", ANY, true, "m, positive to port").plausible(-1000.0, 1000.0);
+    pub const Z_M: Column = col("z_m", ANY, true, "m from baseline").plausible(-1000.0, 1000.0);
 }
 
 #[rustfmt::skip]

@@ -432,7 +432,14 @@ impl Kind for StabilityKind {
     }
 
     fn compute(input: &Input, notes: &mut Notes) -> Result<Output, Vec<Problem>> {
-        let fail = |e: crate::models::ModelError| vec![Problem::general(e.to_string())];
+        // the hull's models fail on the hull and its loading: at the offsets (a JSON
+        // document's /sheets/Hull offsets, or the --hull CSV)
+        let fail = |e: crate::models::ModelError| {
+            vec![Problem::sheet(
+                &input.source,
+                format!("{e} (check the offsets and the loading)"),
+            )]
+        };
         let c = Condition::new(input.afloat.clone(), input.loading).map_err(fail)?;
         let a = &c.afloat;
         let lpp = a.lpp;

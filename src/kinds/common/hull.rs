@@ -32,9 +32,9 @@ pub const MAX_STATION_POINTS: usize = 10_000;
 #[rustfmt::skip]
 pub(crate) mod offsets {
     use super::*;
-    pub const X_M: Column = col("x_m", ANY, true, "m from AP");
-    pub const Z_M: Column = col("z_m", ANY, true, "m from baseline");
-    pub const Y_M: Column = col("y_m", NONNEG, true, "m, half-breadth");
+    pub const X_M: Column = col("x_m", ANY, true, "m from AP").plausible(-1000.0, 1000.0);
+    pub const Z_M: Column = col("z_m", ANY, true, "m from baseline").plausible(-1000.0, 1000.0);
+    pub const Y_M: Column = col("y_m", NONNEG, true, "m, half-breadth").plausible(-1000.0, 1000.0);
 }
 
 /// The offsets list: one row per point.

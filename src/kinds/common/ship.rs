@@ -229,9 +229,9 @@ pub const POINT_COLUMNS: &[Column] = &[point::NAME, point::X_M, point::Y_M, poin
 pub mod point {
     use super::*;
     pub const NAME: Column = col("name", Ty::Name, true, "");
-    pub const X_M: Column = col("x_m", ANY, true, "m from AP");
-    pub const Y_M: Column = col("y_m", ANY, true, "m, positive to port");
-    pub const Z_M: Column = col("z_m", ANY, true, "m from baseline");
+    pub const X_M: Column = col("x_m", ANY, true, "m from AP").plausible(-1000.0, 1000.0);
+    pub const Y_M: Column = col("y_m", ANY, true, "m, positive to port").plausible(-1000.0, 1000.0);
+    pub const Z_M: Column = col("z_m", ANY, true, "m from baseline").plausible(-1000.0, 1000.0);
     pub const LOCAL_DRAUGHT_M: Column = col("local_draught_m", POS, false, "m at the point's x (slamming, emergence); default draught_m");
     pub const FREEBOARD_M: Column = col("freeboard_m", POS, false, "m at the point's x (deck wetness); blank = no deck wetness");
 }
