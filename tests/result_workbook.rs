@@ -883,3 +883,52 @@ fn the_summary_tells_an_empty_optional_sheet_from_an_input() {
         guide("Locations")
     );
 }
+
+#[test]
+fn the_summary_lists_the_warnings_themselves_validity_first() {
+    let mut seen_validity = false;
+    for path in examples() {
+        let out = run_example(&path);
+        let summary = &out.workbook[0];
+        assert_eq!(summary.name, "Summary");
+        let texts: Vec<(u32, String)> = summary
+            .cells
+            .iter()
+            .filter(|(_, c, _)| *c == 0)
+            .filter_map(|(r, _, cell)| match &cell.value {
+                Out::Text(t) => Some((*r, t.clone())),
+                _ => None,
+            })
+            .collect();
+        let at = texts
+            .iter()
+            .position(|(_, t)| t == "Warnings")
+            .unwrap_or_else(|| panic!("{}: no Warnings section", path.display()));
+        let shown: Vec<&str> = texts[at + 1..]
+            .iter()
+            .map(|(_, t)| t.as_str())
+            .take_while(|t| out.warnings.iter().any(|w| w == t))
+            .collect();
+        let n = out.warnings.len();
+        assert_eq!(shown.len(), n.min(10), "{}: {shown:?}", path.display());
+        // validity warnings first
+        let validity = |w: &str| w.contains("the validity range");
+        let first_other = shown
+            .iter()
+            .position(|w| !validity(w))
+            .unwrap_or(shown.len());
+        assert!(
+            shown[first_other..].iter().all(|w| !validity(w)),
+            "{}: a validity warning after another: {shown:?}",
+            path.display()
+        );
+        seen_validity |= shown.iter().any(|w| validity(w));
+        let tail = &texts[at + 1 + shown.len()].1;
+        match n {
+            0 => assert_eq!(tail, "none"),
+            1..=10 => assert!(tail.starts_with("also on the Log sheet"), "{tail}"),
+            _ => assert_eq!(tail, &format!("{} more on the Log sheet", n - 10)),
+        }
+    }
+    assert!(seen_validity, "no worked example shows a validity warning");
+}

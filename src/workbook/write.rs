@@ -26,6 +26,8 @@ pub enum Fill {
     Pass,
     /// A five-step colour scale, 0 = red (worst) … 4 = green (best), for result grids.
     Scale(u8),
+    /// Light orange `#FFEB9C`: a warning the reader must see (the Summary's warnings).
+    Warning,
     /// No fill.
     Plain,
 }
@@ -39,6 +41,7 @@ impl Fill {
             Fill::Guidance => Some(0x92D050),
             Fill::Fail => Some(0xFFC7CE),
             Fill::Pass => Some(0xBDD7EE),
+            Fill::Warning => Some(0xFFEB9C),
             Fill::Scale(step) => Some(match step {
                 0 => 0xF8696B,
                 1 => 0xFBAA77,

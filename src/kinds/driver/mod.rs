@@ -1022,14 +1022,13 @@ fn mark_data_sheet(s: &mut SheetOut) {
 /// Summary's guide to the sheets as they finally are.
 pub fn finish(out: &mut RunOutput, info: &KindInfo) {
     fit_workbook(out);
-    let warnings = out.warnings.len();
     let inputs: Vec<&str> = info
         .sheets
         .iter()
         .map(|s| s.name)
         .chain([self::variants::VARIANTS_SHEET.name])
         .collect();
-    sheets::append_guide(&mut out.workbook, &inputs, warnings);
+    sheets::append_guide(&mut out.workbook, &inputs, &out.warnings);
 }
 
 /// Makes the result workbook fit Excel's limits (long texts cut, cells beyond the grid left

@@ -368,7 +368,7 @@ pub fn headline<'a>(
 /// the input as used, the Log.
 ///
 /// `inputs` are the names of the kind's input sheets.
-pub fn append_guide(workbook: &mut [SheetOut], inputs: &[&str], warnings: usize) {
+pub fn append_guide(workbook: &mut [SheetOut], inputs: &[&str], warnings: &[String]) {
     let guide: Vec<(String, String)> = workbook
         .iter()
         .skip(1)
@@ -410,20 +410,52 @@ pub fn append_guide(workbook: &mut [SheetOut], inputs: &[&str], warnings: usize)
         *row += 1;
     };
     section(summary, &mut row, "Warnings");
-    let (w, fill) = match warnings {
-        0 => ("none".to_string(), Fill::Plain),
-        1 => ("1 warning: see the Log sheet".to_string(), Fill::Fail),
-        n => (format!("{n} warnings: see the Log sheet"), Fill::Fail),
-    };
-    summary.put(row, 0, CellOut::new("Warnings", Fill::Plain).bold());
-    summary.put(row, 1, CellOut::new(w, fill));
-    row += 2;
+    row = summary_warnings(summary, row, warnings) + 1;
     section(summary, &mut row, "Where to look next");
     for (name, what) in guide {
         summary.put(row, 0, CellOut::new(name, Fill::Plain).bold());
         summary.put(row, 1, CellOut::new(what, Fill::Plain));
         row += 1;
     }
+}
+
+/// The most warnings the Summary lists; the others are counted, and all are on the Log.
+pub const SUMMARY_WARNINGS: usize = 10;
+
+/// True for a warning that a model is used outside its validity range.
+fn is_validity(w: &str) -> bool {
+    w.contains("the validity range")
+}
+
+/// The warnings themselves on the Summary from `row` (validity warnings first, then the
+/// others in the run's order; at most [`SUMMARY_WARNINGS`], then "N more on the Log sheet"),
+/// each wrapped in the warning colour across the first column; the next free row.
+pub fn summary_warnings(summary: &mut SheetOut, mut row: u32, warnings: &[String]) -> u32 {
+    if warnings.is_empty() {
+        summary.put(row, 0, CellOut::new("none", Fill::Plain));
+        return row + 1;
+    }
+    let ordered = warnings
+        .iter()
+        .filter(|w| is_validity(w))
+        .chain(warnings.iter().filter(|w| !is_validity(w)));
+    for w in ordered.take(SUMMARY_WARNINGS) {
+        summary.put(row, 0, CellOut::new(w.as_str(), Fill::Warning).wrapped());
+        // the first column is 60 wide; running text is about 15 % narrower than digits
+        let lines = wrapped_lines(w, 69);
+        if lines > 1 {
+            summary.heights.push((row, 15.0 * lines as f64));
+        }
+        row += 1;
+    }
+    let more = warnings.len().saturating_sub(SUMMARY_WARNINGS);
+    let tail = match more {
+        0 => "also on the Log sheet, with the run's information".to_string(),
+        1 => "1 more on the Log sheet".to_string(),
+        n => format!("{n} more on the Log sheet"),
+    };
+    summary.put(row, 0, CellOut::new(tail, Fill::Plain));
+    row + 1
 }
 
 /// One line on what a result sheet holds.
@@ -825,3 +857,7 @@ pub fn chart_headings(headings: &[f64]) -> Vec<usize> {
     let k = headings.len().div_ceil(MAX_LINES);
     (0..headings.len()).step_by(k).collect()
 }
+
+#[cfg(test)]
+#[path = "tests/sheets.rs"]
+mod tests;
