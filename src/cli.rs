@@ -548,9 +548,21 @@ fn output_path(input: &Path, output: Option<&Path>) -> Result<PathBuf, Problem> 
         .file_stem()
         .map(|s| s.to_string_lossy().to_string())
         .unwrap_or_else(|| "seakeep".into());
+    // a result run again keeps its name: x.results.xlsx gives x.results.xlsx, never
+    // x.results.results.xlsx
+    let stem = stem.strip_suffix(".results").unwrap_or(&stem);
     let name = format!("{stem}.results.xlsx");
     let path = match output {
-        None => input.with_file_name(name),
+        None => {
+            let beside = input.with_file_name(&name);
+            if beside.file_name() == input.file_name() {
+                return Err(Problem::general(format!(
+                    "the result would replace its input {}: give -o (a folder or another file name)",
+                    input.display()
+                )));
+            }
+            beside
+        }
         Some(o) => {
             let s = o.to_string_lossy();
             if o.is_dir() {

@@ -380,3 +380,33 @@ fn a_second_run_onto_the_same_outputs_waits_for_the_first_and_its_pair_is_what_s
     );
     assert_eq!(files(&out).len(), 2, "{:?}", files(&out));
 }
+
+#[test]
+fn a_result_run_again_keeps_its_name_and_never_replaces_itself() {
+    // x.results.xlsx beside itself would be the input: refused, nothing written; into a
+    // folder it is DIR/x.results.xlsx, never x.results.results.xlsx
+    let dir = tempfile::tempdir().expect("tempdir");
+    let input = dir.path().join("x.results.xlsx");
+    save(&template("short-term"), &input);
+    let before = std::fs::read(&input).expect("read");
+    let listing = files(dir.path());
+    let (code, _, err) = run(&["run", s(&input)]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("the result would replace its input") && err.contains("give -o"),
+        "{err}"
+    );
+    assert_eq!(files(dir.path()), listing, "something was written");
+    assert_eq!(std::fs::read(&input).expect("read"), before);
+    let out = format!("{}/", dir.path().join("out").display());
+    let (code, _, err) = run(&["run", s(&input), "-o", &out, "--quiet"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(dir.path().join("out/x.results.xlsx").is_file());
+    assert!(!dir.path().join("out/x.results.results.xlsx").exists());
+    // an ordinary input still gets <stem>.results.xlsx beside it
+    let plain = dir.path().join("y.xlsx");
+    save(&template("short-term"), &plain);
+    let (code, _, err) = run(&["run", s(&plain), "--quiet"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(dir.path().join("y.results.xlsx").is_file());
+}
