@@ -1102,6 +1102,11 @@ impl Kind for CapsizeRisk {
             .count();
         if risk.exposure <= 0.0 {
             notes.warnings.push("the capsize probability is 0 to double precision: the conditional probabilities given capsize are not available".into());
+        } else if risk.exposure_sd > risk.exposure {
+            notes.warnings.push(format!(
+                "the capsize probability per exposure {:.3e} has a sample-size standard deviation {:.3e}, larger than itself: the estimate is not resolved (an order of magnitude at best); more samples, or more realisations (realisations_high), resolve it",
+                risk.exposure, risk.exposure_sd
+            ));
         }
         let mut ranked: Vec<&ConditionRisk> =
             risk.conditions.iter().filter(|c| c.weight > 0.0).collect();
@@ -1206,11 +1211,22 @@ impl Kind for CapsizeRisk {
                 key::SAMPLES_SOURCE,
             ],
             condition_tables: &["Speeds", "Headings", "Scatter diag."],
-            headline: &[
-                "capsize_probability_exposure",
-                "capsize_probability_exposure_sd",
-                "capsize_probability_annual",
-            ],
+            // a simulated study also says how many simulations it ran and how many capsized
+            headline: if input.study.is_some() {
+                &[
+                    "capsize_probability_exposure",
+                    "capsize_probability_exposure_sd",
+                    "capsize_probability_annual",
+                    "n_simulations",
+                    "n_simulated_capsizes",
+                ]
+            } else {
+                &[
+                    "capsize_probability_exposure",
+                    "capsize_probability_exposure_sd",
+                    "capsize_probability_annual",
+                ]
+            },
             ..Report::default()
         }
     }
