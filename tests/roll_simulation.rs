@@ -1067,3 +1067,34 @@ fn a_measured_series_shorter_than_the_train_is_compared_where_it_exists() {
         .collect::<Vec<_>>();
     assert!(!after.is_empty() && after.iter().all(|(_, m)| m.is_nan()));
 }
+
+#[test]
+fn a_deterministic_run_beside_a_measured_roll_shows_the_comparison_on_its_summary() {
+    let summary = |name: &str| -> Vec<String> {
+        let book =
+            seakeep::workbook::Book::open(&root().join("workbooks").join(name)).expect("opens");
+        let out = seakeep::kinds::detect(&book)
+            .expect("kind")
+            .run(&book)
+            .expect("runs");
+        out.workbook[0]
+            .cells
+            .iter()
+            .filter_map(|(_, _, c)| match &c.value {
+                seakeep::workbook::write::Out::Text(t) => Some(t.clone()),
+                _ => None,
+            })
+            .collect()
+    };
+    let labels = [
+        "correlation of the simulated with the measured roll (Pearson, validity window)",
+        "RMS of simulated minus measured roll (validity window)",
+        "shift of the simulated roll that best matches the measured (positive = later)",
+    ];
+    let with = summary("roll_simulation_deterministic.xlsx");
+    for l in labels {
+        assert!(with.iter().any(|t| t == l), "the Summary lacks '{l}'");
+    }
+    let without = summary("roll_simulation_frigate.xlsx");
+    assert!(!without.iter().any(|t| t == labels[0]));
+}

@@ -2532,14 +2532,30 @@ impl Kind for RollSimulation {
             condition_keys: &[key::RANDOM_SEED, key::DURATION_S],
             condition_tables: &["Conditions"],
             condition: Vec::new(),
-            headline: &[
-                "n_realisations",
-                "n_capsizes",
-                "roll_max_largest_deg",
-                "roll_damping_ratio",
-                "gz_max_m",
-                "vanishing_angle_deg",
-            ],
+            // a deterministic run beside a measured roll says how the two compare
+            headline: if o.comparison.is_some() {
+                &[
+                    "n_realisations",
+                    "n_capsizes",
+                    "roll_max_largest_deg",
+                    "roll_damping_ratio",
+                    "gz_max_m",
+                    "vanishing_angle_deg",
+                    "roll_correlation",
+                    "roll_rms_difference_deg",
+                    "roll_lag_s",
+                    "roll_compared_s",
+                ]
+            } else {
+                &[
+                    "n_realisations",
+                    "n_capsizes",
+                    "roll_max_largest_deg",
+                    "roll_damping_ratio",
+                    "gz_max_m",
+                    "vanishing_angle_deg",
+                ]
+            },
             chart_note: String::new(),
             checks,
         }
