@@ -2847,23 +2847,7 @@ fn run_corpus(cases: Vec<Hostile>, at_least: usize) {
     names.sort_unstable();
     names.dedup();
     assert_eq!(names.len(), cases.len(), "case names must be unique");
-    let failures: Vec<String> = std::thread::scope(|scope| {
-        let chunks: Vec<_> = cases
-            .chunks(cases.len().div_ceil(2))
-            .map(|chunk| {
-                scope.spawn(move || {
-                    chunk
-                        .iter()
-                        .filter_map(|c| check(c).err())
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        chunks
-            .into_iter()
-            .flat_map(|h| h.join().expect("runner thread"))
-            .collect()
-    });
+    let failures = in_two_halves(&cases, |c| check(c).err().into_iter().collect());
     assert!(
         failures.is_empty(),
         "{} of {} hostile cases failed:\n{}",
@@ -2918,22 +2902,10 @@ fn a_finite_extreme_input_is_an_input_error_or_a_result_never_an_internal_error(
             _ => None,
         }
     };
-    let faults: Vec<String> = std::thread::scope(|scope| {
-        let halves: Vec<_> = cases
-            .chunks(cases.len().div_ceil(2))
-            .map(|chunk| {
-                scope.spawn(move || {
-                    chunk
-                        .iter()
-                        .flat_map(|c| [1e-300, 1e300, -1e300].map(|x| run(c, x)))
-                        .flatten()
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        halves
+    let faults = in_two_halves(&cases, |c| {
+        [1e-300, 1e300, -1e300]
             .into_iter()
-            .flat_map(|h| h.join().expect("thread"))
+            .filter_map(|x| run(c, x))
             .collect()
     });
     assert!(
@@ -2942,4 +2914,19 @@ fn a_finite_extreme_input_is_an_input_error_or_a_result_never_an_internal_error(
         faults.len(),
         faults.join("\n")
     );
+}
+
+/// `f` over `items` on two threads (the machine's two cores), the outputs in order.
+fn in_two_halves<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> Vec<R> + Sync) -> Vec<R> {
+    let f = &f;
+    std::thread::scope(|scope| {
+        let halves: Vec<_> = items
+            .chunks(items.len().div_ceil(2).max(1))
+            .map(|chunk| scope.spawn(move || chunk.iter().flat_map(f).collect::<Vec<R>>()))
+            .collect();
+        halves
+            .into_iter()
+            .flat_map(|h| h.join().expect("runner thread"))
+            .collect()
+    })
 }
