@@ -1,12 +1,13 @@
 //! Kind `capsize-risk`: capsize risk from simulated maximum roll angles (docs/WORKBOOKS.md §5,
 //! docs/models/capsize.md).
 
+use super::common::conditions::{headings, speeds, HEADINGS, SPEEDS};
 use super::common::hull::{self as hull_kind, HullTable, HULL_SIDE_INPUT};
 use super::common::scatter::{normalise_list, normalise_matrix};
 use super::driver::progress::Progress;
 use super::driver::sheet_spec::{
     self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
-    ANY, NONNEG, POS,
+    ANY, POS,
 };
 use super::driver::types::{KindInfo, TCell, Table};
 use super::driver::words::Word;
@@ -103,56 +104,6 @@ const ROWS: &[Row] = &[
     key::GUMBEL_FIT.row(),
     key::BIAS_CORRECTION.row(),
 ];
-
-/// The columns of the list `SPEEDS`, each declared once.
-#[rustfmt::skip]
-pub(crate) mod speeds {
-    use super::*;
-    use crate::kinds::driver::sheet_spec::{col, Column};
-    pub const SPEED_KN: Column = col("speed_kn", NONNEG, true, "kn").plausible(0.0, 80.0);
-    pub const PROBABILITY: Column = col("probability", ANY, true, "probability or count");
-}
-
-pub(crate) const SPEEDS: List = List {
-    columns: &[speeds::SPEED_KN, speeds::PROBABILITY],
-    unique: &[],
-    examples: &[
-        &[X::Num(10.0), X::Num(1.0 / 3.0)],
-        &[X::Num(17.0), X::Num(1.0 / 3.0)],
-        &[X::Num(24.0), X::Num(1.0 / 3.0)],
-    ],
-};
-
-const HEADING_EXAMPLES: [[X; 2]; 13] = {
-    let mut out = [[X::Empty; 2]; 13];
-    let mut i = 0;
-    while i < 13 {
-        let p = if i == 0 || i == 12 {
-            1.0 / 24.0
-        } else {
-            1.0 / 12.0
-        };
-        out[i] = [X::Num(15.0 * i as f64), X::Num(p)];
-        i += 1;
-    }
-    out
-};
-const HEADING_REFS: [&[X]; 13] = sheet_spec::example_refs(&HEADING_EXAMPLES);
-
-/// The columns of the list `HEADINGS`, each declared once.
-#[rustfmt::skip]
-pub(crate) mod headings {
-    use super::*;
-    use crate::kinds::driver::sheet_spec::{col, Column};
-    pub const HEADING_DEG: Column = col("heading_deg", ANY, true, "deg: 0 following, 90 beam from starboard, 180 head");
-    pub const PROBABILITY: Column = col("probability", ANY, true, "probability or count");
-}
-
-pub(crate) const HEADINGS: List = List {
-    columns: &[headings::HEADING_DEG, headings::PROBABILITY],
-    unique: &[],
-    examples: &HEADING_REFS,
-};
 
 /// The columns of the list `SAMPLES`, each declared once.
 #[rustfmt::skip]

@@ -1,7 +1,7 @@
 //! Kind `operability`: operability against mission criteria over speeds, headings and a
 //! scatter diagram, on the closed-form RAOs or an external RAO table (docs/WORKBOOKS.md §4).
 
-use super::capsize_risk::{headings, speeds, HEADINGS, SPEEDS};
+use super::common::conditions::{headings, speeds, HEADINGS, SPEEDS};
 use super::common::scatter::{normalise_list, normalise_matrix};
 use super::common::ship::{
     location_scale, outside_hull, point, rao_grid, rao_headings, read_ship, ship_rows_for,

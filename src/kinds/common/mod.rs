@@ -2,6 +2,7 @@
 //! resolution into a validated ship, and the normalisation of scatter diagrams and
 //! probability lists.
 
+pub mod conditions;
 pub mod hull;
 pub mod keys;
 pub mod scatter;
