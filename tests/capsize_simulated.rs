@@ -430,25 +430,9 @@ fn samples_and_simulate_together_are_refused_and_samples_out_needs_a_simulation(
 #[test]
 fn the_summary_of_a_simulated_study_counts_its_simulations_and_says_when_the_estimate_is_unresolved(
 ) {
-    let summary_text = |path: &std::path::Path| -> (Vec<String>, Vec<String>) {
-        let book = seakeep::workbook::Book::open(path).expect("opens");
-        let out = seakeep::kinds::detect(&book)
-            .expect("kind")
-            .run(&book)
-            .expect("runs");
-        let texts = out.workbook[0]
-            .cells
-            .iter()
-            .filter_map(|(_, _, c)| match &c.value {
-                Out::Text(t) => Some(t.clone()),
-                _ => None,
-            })
-            .collect();
-        (texts, out.warnings)
-    };
     // simulated: 90 simulations, none capsized, sd 1.5e-6 above the estimate 6.2e-7
     let (texts, warnings) =
-        summary_text(&root().join("workbooks/capsize_risk_frigate_simulated.xlsx"));
+        summary_texts(&root().join("workbooks/capsize_risk_frigate_simulated.xlsx"));
     for label in [
         "simulations run (samples_source = simulate)",
         "simulations that capsized (samples_source = simulate)",
@@ -465,7 +449,7 @@ fn the_summary_of_a_simulated_study_counts_its_simulations_and_says_when_the_est
         "the caveat is not on the Summary"
     );
     // from the Samples sheet: sd 3.4e-6 below the estimate 5.0e-6, nothing simulated
-    let (texts, warnings) = summary_text(&root().join("workbooks/capsize_risk_frigate.xlsx"));
+    let (texts, warnings) = summary_texts(&root().join("workbooks/capsize_risk_frigate.xlsx"));
     assert!(!warnings.iter().any(|w| w.contains(caveat)), "{warnings:?}");
     assert!(!texts.iter().any(|t| t.starts_with("simulations run")));
 }

@@ -1070,22 +1070,7 @@ fn a_measured_series_shorter_than_the_train_is_compared_where_it_exists() {
 
 #[test]
 fn a_deterministic_run_beside_a_measured_roll_shows_the_comparison_on_its_summary() {
-    let summary = |name: &str| -> Vec<String> {
-        let book =
-            seakeep::workbook::Book::open(&root().join("workbooks").join(name)).expect("opens");
-        let out = seakeep::kinds::detect(&book)
-            .expect("kind")
-            .run(&book)
-            .expect("runs");
-        out.workbook[0]
-            .cells
-            .iter()
-            .filter_map(|(_, _, c)| match &c.value {
-                seakeep::workbook::write::Out::Text(t) => Some(t.clone()),
-                _ => None,
-            })
-            .collect()
-    };
+    let summary = |name: &str| summary_texts(&root().join("workbooks").join(name)).0;
     let labels = [
         "correlation of the simulated with the measured roll (Pearson, validity window)",
         "RMS of simulated minus measured roll (validity window)",

@@ -253,3 +253,23 @@ pub fn table_column(doc: &serde_json::Value, table: &str, col: &str) -> Vec<f64>
         .map(|r| r[i].as_f64().unwrap_or(f64::NAN))
         .collect()
 }
+
+/// A worked example (or any input workbook) run in process: the texts of its Summary and its
+/// warnings.
+#[allow(dead_code)] // not every test file reads a Summary
+pub fn summary_texts(path: &Path) -> (Vec<String>, Vec<String>) {
+    let book = seakeep::workbook::Book::open(path).expect("opens");
+    let out = seakeep::kinds::detect(&book)
+        .expect("kind")
+        .run(&book)
+        .expect("runs");
+    let texts = out.workbook[0]
+        .cells
+        .iter()
+        .filter_map(|(_, _, c)| match &c.value {
+            Out::Text(t) => Some(t.clone()),
+            _ => None,
+        })
+        .collect();
+    (texts, out.warnings)
+}
