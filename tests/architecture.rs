@@ -351,3 +351,43 @@ fn no_two_files_import_each_other() {
         bad.join("\n")
     );
 }
+
+/// A kind is a folder or file directly under `src/kinds` other than the driver and what the
+/// kinds share (`common`): e.g. `kinds::roll_simulation` with its `parts` and `types`.
+fn kind_of(m: &[String]) -> Option<&str> {
+    match m {
+        [k, kind, ..] if k == "kinds" && kind != "driver" && kind != "common" => Some(kind),
+        _ => None,
+    }
+}
+
+#[test]
+fn no_kind_imports_another_kind() {
+    let g = graph();
+    let mut bad = Vec::new();
+    let mut kinds = BTreeSet::new();
+    for (m, deps) in &g {
+        let from = kind_of(m);
+        kinds.extend(from);
+        // the driver and the shared modules know no kind either (the registry in
+        // kinds/mod.rs is the one place that lists them)
+        let shared =
+            matches!(m.as_slice(), [k, s, ..] if k == "kinds" && (s == "driver" || s == "common"));
+        for d in deps {
+            match (from, kind_of(d)) {
+                (Some(a), Some(b)) if a != b => bad.push(format!("{} uses {}", name(m), name(d))),
+                (None, Some(_)) if shared => bad.push(format!("{} uses {}", name(m), name(d))),
+                _ => {}
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "kind files that import another kind:\n{}",
+        bad.join("\n")
+    );
+    // the checker sees the kinds and their imports of what they share
+    assert!(kinds.len() >= 7, "kinds found: {kinds:?}");
+    let module = |m: &str| m.split("::").map(String::from).collect::<Vec<_>>();
+    assert!(g[&module("kinds::capsize_risk")].contains(&module("kinds::common::simulator")));
+}

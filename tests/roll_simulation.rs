@@ -85,7 +85,7 @@ fn parametric_roll_grows_in_head_seas_only_when_the_gz_varies_in_waves() {
     let mut s = head_seas_only();
     let gz = list_rows(&s, "GZ curve", "heel_deg");
     for (i, r) in gz.iter().enumerate() {
-        let calm = seakeep::kinds::roll_simulation::template_gz()[i][1];
+        let calm = seakeep::kinds::common::simulator::template_gz()[i][1];
         put(&mut s, "GZ curve", *r, 2, Out::Number(calm));
         put(&mut s, "GZ curve", *r, 3, Out::Number(calm));
     }
@@ -131,51 +131,6 @@ fn results_do_not_depend_on_the_threads_and_topping_up_keeps_the_first_realisati
     assert_eq!(m6.len(), 9);
     assert_eq!(&m6[..3], &m3[..3], "realisations 1–3 of condition 1 kept");
     assert_eq!(&m6[6..], &m3[3..], "condition 2 unchanged");
-}
-
-#[test]
-fn the_gz_criteria_of_a_sine_curve_are_its_hand_values() {
-    // GZ = 0.5 sin 2φ from 0 to 100° in 5° steps: maximum 0.5 at 45°, vanishing at 90°,
-    // area to 30° 0.25 (1 − cos 60°) = 0.125, positive area 0.5 m·rad
-    let heel: Vec<f64> = (0..=20).map(|i| 5.0 * f64::from(i)).collect();
-    let calm = seakeep::models::roll_sim::Pchip::new(
-        heel.iter().map(|h| h.to_radians()).collect(),
-        heel.iter()
-            .map(|h| 0.5 * (2.0 * h.to_radians()).sin())
-            .collect(),
-    )
-    .expect("curve");
-    let g = seakeep::kinds::roll_simulation::gz_criteria(&calm, 0.625);
-    assert!((g.max - 0.5).abs() < 1e-3 && (g.max_angle - 45.0).abs() < 0.2);
-    assert!((g.vanishing.expect("vanishes") - 90.0).abs() < 0.05);
-    assert!((g.area_30.expect("a30") - 0.125).abs() < 1e-3);
-    assert!((g.area_positive.expect("area") - 0.5).abs() < 1e-3);
-    // C_VP 0.625 halfway between 0.55 and 0.70
-    assert!((g.area_required - 0.835).abs() < 1e-12);
-    assert_eq!(g.positive_to_90, Some(true));
-}
-
-#[test]
-fn the_design_criteria_areas_are_the_stability_kinds_area_function() {
-    // the typed curve's areas are the rule of the stability criteria (models::stability::area)
-    // on the curve's 0.1° points with the limit inserted, to the bit
-    let heel: Vec<f64> = (0..=20).map(|i| 5.0 * f64::from(i)).collect();
-    let calm = seakeep::models::roll_sim::Pchip::new(
-        heel.iter().map(|h| h.to_radians()).collect(),
-        heel.iter()
-            .map(|h| 0.6 * h.to_radians().sin() * (1.0 - h / 120.0))
-            .collect(),
-    )
-    .expect("curve");
-    let g = seakeep::kinds::roll_simulation::gz_criteria(&calm, 0.6);
-    let step = 0.1f64.to_radians();
-    let pts: Vec<(f64, f64)> = (0..=1000)
-        .map(|i| f64::from(i) * step)
-        .filter(|x| *x <= 100f64.to_radians() + 1e-12)
-        .map(|x| (x, calm.eval(x)))
-        .collect();
-    let a30 = seakeep::models::stability::area(&pts, 0.0, 30f64.to_radians());
-    assert_eq!(g.area_30, Some(a30));
 }
 
 #[test]
@@ -922,7 +877,7 @@ fn in_finite_depth_the_slope_moment_grows_with_the_wave_slope() {
 fn without_gz_variation(s: &mut [SheetOut]) {
     let gz = list_rows(s, "GZ curve", "heel_deg");
     for (i, r) in gz.iter().enumerate() {
-        let calm = seakeep::kinds::roll_simulation::template_gz()[i][1];
+        let calm = seakeep::kinds::common::simulator::template_gz()[i][1];
         put(s, "GZ curve", *r, 2, Out::Number(calm));
         put(s, "GZ curve", *r, 3, Out::Number(calm));
     }

@@ -4,6 +4,10 @@
 use super::common::conditions::{headings, speeds, HEADINGS, SPEEDS};
 use super::common::hull::{self as hull_kind, HullTable, HULL_SIDE_INPUT};
 use super::common::scatter::{normalise_list, normalise_matrix};
+use super::common::simulator::{
+    integer, read_simulator, Cond as RollCond, SeawayKind, Simulator, GZ, HULL_OFFSETS_SHEET,
+    ROLL_MODEL_ROWS,
+};
 use super::driver::progress::Progress;
 use super::driver::sheet_spec::{
     self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Row, SheetSpec, Ty,
@@ -15,7 +19,6 @@ use super::driver::{
     num, table, text, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
     SideInput, SideMode, SideOutput,
 };
-use super::roll_simulation::{integer, read_simulator, Cond as RollCond, SeawayKind, Simulator};
 use crate::models::capsize::evaluate_condition;
 use crate::models::capsize::{
     ConditionRisk, FitMethod, FitSettings, Fitted, Gumbel, Key, Risk, RiskCase,
@@ -162,15 +165,15 @@ const SHEETS: &[SheetSpec] = &[
             "Heading μ: 0° following seas, 90° beam seas (waves from starboard), 180° head seas.",
             sheet_spec::COLOUR_GUIDE,
         ],
-        content: Content::Params(super::roll_simulation::ROLL_MODEL_ROWS, None),
+        content: Content::Params(ROLL_MODEL_ROWS, None),
     },
     SheetSpec {
         name: "GZ curve",
         required: false,
         guidance: &["Only with samples_source = simulate and no hull: righting arm GZ (m) against heel (deg), from 0 to at least the stop angle. The template's curve is ILLUSTRATIVE (docs/WORKBOOKS.md §6): replace it with the ship's hydrostatics, or give the hull."],
-        content: Content::List(super::roll_simulation::GZ),
+        content: Content::List(GZ),
     },
-    super::roll_simulation::HULL_OFFSETS_SHEET,
+    HULL_OFFSETS_SHEET,
     sheet_spec::FORMULAS_SHEET,
 ];
 

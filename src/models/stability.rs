@@ -8,6 +8,7 @@
 //! limit. The same [`area`] serves the roll simulation's design criteria.
 
 use super::quadrature::integrate;
+use super::roll_sim::Pchip;
 use super::{ModelError, Quantity};
 
 /// The bisection tolerance on an angle, rad.
@@ -659,6 +660,120 @@ fn weather(
         wind_heel,
         areas,
     })
+}
+
+/// The design criteria of a calm-water GZ curve (docs/models/stability.md §6): the simple
+/// design rules the roll simulation and its capsize study report beside the simulated roll.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DesignCriteria {
+    /// GZ_max, m.
+    pub max: f64,
+    /// The heel of GZ_max, deg.
+    pub max_angle: f64,
+    /// The angle of vanishing stability, deg (`None`: beyond the table).
+    pub vanishing: Option<f64>,
+    /// Area to 30°, m·rad (`None`: the table ends before).
+    pub area_30: Option<f64>,
+    /// Area to 40°, m·rad.
+    pub area_40: Option<f64>,
+    /// Area under the positive GZ, m·rad (`None`: the table ends before GZ vanishes).
+    pub area_positive: Option<f64>,
+    /// The required area A_req, m·rad.
+    pub area_required: f64,
+    /// GZ positive up to at least 90° (`None`: not known from the table).
+    pub positive_to_90: Option<bool>,
+}
+
+impl DesignCriteria {
+    /// The area criterion: the area under the positive GZ at least A_req (`None`: the curve
+    /// ends before GZ vanishes, so the area is not known).
+    pub fn area_ok(&self) -> Option<bool> {
+        self.area_positive.map(|a| a >= self.area_required)
+    }
+}
+
+/// The criteria of a calm-water curve (heel in rad) for C_VP: the areas by the rule of the
+/// stability criteria ([`area`]) on 0.1° steps of the curve.
+///
+/// # Formula
+/// ```text
+/// A_req = 1.00 m·rad (C_VP ≤ 0.55), 0.67 (C_VP ≥ 0.70), linear between
+/// ```
+///
+/// # Examples
+/// ```
+/// use seakeep::models::roll_sim::Pchip;
+/// use seakeep::models::stability::design_criteria;
+/// // GZ = 0.5 sin 2φ, tabulated every 5° to 100°: GZ_max 0.5 m at 45°, vanishing at 90°,
+/// // the positive area 0.5 m·rad
+/// let heel: Vec<f64> = (0..=20).map(|i| (5.0 * f64::from(i)).to_radians()).collect();
+/// let gz: Vec<f64> = heel.iter().map(|h| 0.5 * (2.0 * h).sin()).collect();
+/// let c = design_criteria(&Pchip::new(heel, gz).unwrap(), 0.70);
+/// assert!((c.vanishing.unwrap() - 90.0).abs() < 0.05);
+/// assert_eq!(c.area_required, 0.67);
+/// assert_eq!(c.area_ok(), Some(false));
+/// ```
+pub fn design_criteria(calm: &Pchip, c_vp: f64) -> DesignCriteria {
+    let end = calm.last_x();
+    let step = 0.1f64.to_radians();
+    let n = (end / step).floor() as usize;
+    let xs: Vec<f64> = (0..=n)
+        .map(|i| i as f64 * step)
+        .chain((n as f64 * step < end).then_some(end))
+        .collect();
+    let ys: Vec<f64> = xs.iter().map(|x| calm.eval(*x)).collect();
+    let (mut max, mut max_angle) = (f64::NEG_INFINITY, 0.0);
+    for (x, y) in xs.iter().zip(&ys) {
+        if *y > max {
+            max = *y;
+            max_angle = x.to_degrees();
+        }
+    }
+    // the first sign change to ≤ 0 after the start
+    let vanishing = xs
+        .windows(2)
+        .zip(ys.windows(2))
+        .skip(1)
+        .find(|(_, y)| y[0] > 0.0 && y[1] <= 0.0)
+        .map(|(x, y)| (x[0] + (x[1] - x[0]) * y[0] / (y[0] - y[1])).to_degrees());
+    // the areas by the rule of the stability criteria (§1) on the
+    // fine grid's points from the curve's PCHIP, the limits inserted
+    let mut points: Vec<(f64, f64)> = xs.iter().copied().zip(ys.iter().copied()).collect();
+    for limit in [30f64.to_radians(), 40f64.to_radians()]
+        .into_iter()
+        .chain(vanishing.map(f64::to_radians))
+    {
+        if limit <= end + 1e-12 && points.iter().all(|p| (p.0 - limit).abs() > 1e-12) {
+            let i = points.partition_point(|p| p.0 < limit);
+            points.insert(i, (limit, calm.eval(limit)));
+        }
+    }
+    let area_to = |to_deg: f64| -> Option<f64> {
+        let to = to_deg.to_radians();
+        (to <= end + 1e-12).then(|| area(&points, 0.0, to))
+    };
+    let area_required = if c_vp <= 0.55 {
+        1.0
+    } else if c_vp >= 0.70 {
+        0.67
+    } else {
+        1.0 + (0.67 - 1.0) * (c_vp - 0.55) / 0.15
+    };
+    let positive_to_90 = match vanishing {
+        Some(v) => Some(v >= 90.0),
+        None if end >= 90f64.to_radians() - 1e-12 => Some(true),
+        None => None,
+    };
+    DesignCriteria {
+        max,
+        max_angle,
+        area_30: area_to(30.0),
+        area_40: area_to(40.0),
+        area_positive: vanishing.and_then(area_to),
+        vanishing,
+        area_required,
+        positive_to_90,
+    }
 }
 
 #[cfg(test)]

@@ -7,3 +7,4 @@ pub mod hull;
 pub mod keys;
 pub mod scatter;
 pub mod ship;
+pub mod simulator;

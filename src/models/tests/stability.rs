@@ -399,3 +399,93 @@ fn the_vanishing_angle_is_the_first_down_crossing_found_to_1e10_rad() {
         a.vanishing_deg
     );
 }
+
+#[test]
+fn the_design_criteria_of_a_sine_curve_are_its_hand_values() {
+    // GZ = 0.5 sin 2φ from 0 to 100° in 5° steps: maximum 0.5 at 45°, vanishing at 90°,
+    // area to 30° 0.25 (1 − cos 60°) = 0.125, positive area 0.5 m·rad
+    let heel: Vec<f64> = (0..=20).map(|i| 5.0 * f64::from(i)).collect();
+    let calm = crate::models::roll_sim::Pchip::new(
+        heel.iter().map(|h| h.to_radians()).collect(),
+        heel.iter()
+            .map(|h| 0.5 * (2.0 * h.to_radians()).sin())
+            .collect(),
+    )
+    .expect("curve");
+    let g = design_criteria(&calm, 0.625);
+    assert!((g.max - 0.5).abs() < 1e-3 && (g.max_angle - 45.0).abs() < 0.2);
+    assert!((g.vanishing.expect("vanishes") - 90.0).abs() < 0.05);
+    assert!((g.area_30.expect("a30") - 0.125).abs() < 1e-3);
+    assert!((g.area_positive.expect("area") - 0.5).abs() < 1e-3);
+    // C_VP 0.625 halfway between 0.55 and 0.70
+    assert!((g.area_required - 0.835).abs() < 1e-12);
+    assert_eq!(g.positive_to_90, Some(true));
+}
+
+#[test]
+fn the_design_criteria_areas_are_the_stability_kinds_area_function() {
+    // the typed curve's areas are the rule of the stability criteria (area)
+    // on the curve's 0.1° points with the limit inserted, to the bit
+    let heel: Vec<f64> = (0..=20).map(|i| 5.0 * f64::from(i)).collect();
+    let calm = crate::models::roll_sim::Pchip::new(
+        heel.iter().map(|h| h.to_radians()).collect(),
+        heel.iter()
+            .map(|h| 0.6 * h.to_radians().sin() * (1.0 - h / 120.0))
+            .collect(),
+    )
+    .expect("curve");
+    let g = design_criteria(&calm, 0.6);
+    let step = 0.1f64.to_radians();
+    let pts: Vec<(f64, f64)> = (0..=1000)
+        .map(|i| f64::from(i) * step)
+        .filter(|x| *x <= 100f64.to_radians() + 1e-12)
+        .map(|x| (x, calm.eval(x)))
+        .collect();
+    let a30 = area(&pts, 0.0, 30f64.to_radians());
+    assert_eq!(g.area_30, Some(a30));
+}
+
+#[test]
+fn the_required_area_follows_the_vertical_prismatic_coefficient() {
+    // A_req: 1.00 m·rad up to C_VP 0.55, 0.67 from 0.70, linear between
+    let heel: Vec<f64> = (0..=20).map(|i| 5.0 * f64::from(i)).collect();
+    let calm = crate::models::roll_sim::Pchip::new(
+        heel.iter().map(|h| h.to_radians()).collect(),
+        heel.iter()
+            .map(|h| 0.5 * (2.0 * h.to_radians()).sin())
+            .collect(),
+    )
+    .expect("curve");
+    for (c_vp, want) in [
+        (0.3, 1.0),
+        (0.5, 1.0),
+        (0.52, 1.0),
+        (0.55, 1.0),
+        (0.60, 0.89),
+        (0.70, 0.67),
+        (0.72, 0.67),
+        (0.9, 0.67),
+    ] {
+        let got = design_criteria(&calm, c_vp).area_required;
+        assert!(
+            (got - want).abs() < 1e-12,
+            "C_VP {c_vp}: {got} against {want}"
+        );
+    }
+    // a curve that ends at 60°, before 90° and before it vanishes: those criteria unknown
+    let short: Vec<f64> = (0..=12).map(|i| 5.0 * f64::from(i)).collect();
+    let calm = crate::models::roll_sim::Pchip::new(
+        short.iter().map(|h| h.to_radians()).collect(),
+        short
+            .iter()
+            .map(|h| 0.5 * (2.0 * h.to_radians()).sin())
+            .collect(),
+    )
+    .expect("curve");
+    let g = design_criteria(&calm, 0.6);
+    assert_eq!(
+        (g.vanishing, g.area_positive, g.positive_to_90),
+        (None, None, None)
+    );
+    assert!(g.area_40.is_some());
+}

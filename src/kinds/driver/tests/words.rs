@@ -16,7 +16,7 @@ fn every_word_maps_to_its_value_and_back() {
     roundtrip::<LocationKind>();
     roundtrip::<PhaseConvention>();
     roundtrip::<PeakBasis>();
-    roundtrip::<crate::kinds::roll_simulation::SeawayKind>();
+    roundtrip::<crate::kinds::common::simulator::SeawayKind>();
     roundtrip::<crate::kinds::capsize_risk::SamplesSource>();
     roundtrip::<crate::models::hydrostatics::TrimMode>();
 }
@@ -33,7 +33,7 @@ fn every_schema_word_list_is_a_word_type() {
         PeakBasis::WORDS,
         crate::kinds::capsize_risk::GumbelFit::WORDS,
         crate::kinds::operability::StatisticWord::WORDS,
-        crate::kinds::roll_simulation::SeawayKind::WORDS,
+        crate::kinds::common::simulator::SeawayKind::WORDS,
         crate::kinds::capsize_risk::SamplesSource::WORDS,
         crate::models::hydrostatics::TrimMode::WORDS,
     ];
