@@ -1,8 +1,13 @@
 //! Kind `operability`: operability against mission criteria over speeds, headings and a
 //! scatter diagram, on the closed-form RAOs or an external RAO table (docs/WORKBOOKS.md §4).
 
-use super::common::conditions::{headings, speeds, HEADINGS, SPEEDS};
-use super::common::scatter::{normalise_list, normalise_matrix};
+mod parts;
+mod types;
+use parts::*;
+use types::*;
+pub use types::{Input, Output};
+
+use super::common::conditions::{HEADINGS, SPEEDS};
 use super::common::ship::{
     location_scale, outside_hull, point, rao_grid, rao_headings, read_ship, ship_rows_for,
     validity_warnings, SHIP_ROWS,
@@ -11,21 +16,18 @@ use super::driver::sheet_spec::{
     self, Column, Content, Default as D, Example as X, List, MatrixSpec, Record, Row, SheetSpec,
     Ty, Val, ANY, NONNEG, POS,
 };
-use super::driver::sheets::{block_chart_sheet, table_sheet, BlockChart};
-use super::driver::types::{Check, KindInfo, ResultEntry, TCell, Table};
+use super::driver::types::KindInfo;
 use super::driver::words::Word;
 use super::driver::{
-    entry, num, table, text, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
-    SideInput, SideMode,
+    table, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow, SideInput, SideMode,
 };
 use crate::engine::formulas::{closest, did_you_mean, FormulaSet, Functions};
 use crate::engine::{Quantities, Scalar};
-use crate::models::availability::Scatter;
 use crate::models::cfe::Ship;
-use crate::models::external_rao::{ExternalRaos, Motions, PhaseConvention, RaoTable, Reference};
+use crate::models::external_rao::{ExternalRaos, PhaseConvention, RaoTable, Reference};
 use crate::models::operability::{
-    Context, Criterion, FormulaCriteria, Limit, Measure, Mission, MotionSource,
-    Operability as Computed, OperabilityCase, Response, State, Statistic,
+    Context, Criterion, FormulaCriteria, Measure, Mission, MotionSource, Operability as Computed,
+    OperabilityCase, Response, State, Statistic,
 };
 use crate::models::responses::{Operator, Point};
 use crate::models::short_term::Spreading;
@@ -34,7 +36,6 @@ use crate::models::Share;
 use crate::models::G;
 use crate::workbook::problem::ok_unless;
 use crate::workbook::tables::PeriodKind;
-use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, SheetOut};
 use crate::workbook::Problem;
 use std::collections::HashMap;
 
@@ -219,7 +220,7 @@ const SHEETS: &[SheetSpec] = &[
         name: "Scatter diag.",
         required: true,
         guidance: &["Scatter diagram Hs (m) × Tz or Tp (s): the corner 'Hs \\ Tz' or 'Hs \\ Tp' decides; probabilities or counts (normalised with a warning). Template: IACS Rec. 34 North Atlantic (per 100 000)."],
-        content: Content::Matrix(MatrixSpec { corner: "Hs \\ Tz", accepts: &[PeriodKind::Tz, PeriodKind::Tp], template_csv: include_str!("../../data/iacs_rec34_north_atlantic.csv") }),
+        content: Content::Matrix(MatrixSpec { corner: "Hs \\ Tz", accepts: &[PeriodKind::Tz, PeriodKind::Tp], template_csv: include_str!("../../../data/iacs_rec34_north_atlantic.csv") }),
     },
     SheetSpec {
         name: "Locations",
@@ -331,17 +332,6 @@ fn phases_needed(r: Response, p: Option<&Point>) -> [bool; 3] {
     }
 }
 
-/// A per-sea-state formula variable.
-#[derive(Debug, Clone, Copy)]
-enum Var {
-    Speed,
-    Heading,
-    Hs,
-    Tz,
-    Tp,
-    Stat(Response, Statistic, Option<usize>),
-}
-
 /// The boolean formula criteria of a run.
 struct Formulas<'a> {
     set: &'a FormulaSet,
@@ -416,24 +406,6 @@ impl FormulaCriteria for Formulas<'_> {
 
 /// What a criterion judges and its limit in words (`None` for a boolean formula).
 type Described = (String, Option<String>);
-
-/// A criterion row as read, for labels and tables: what it judges and its limit in words
-/// (`None` for a boolean formula, which is its own test).
-struct CriterionRow {
-    mission: String,
-    what: String,
-    limit: Option<String>,
-}
-
-impl CriterionRow {
-    /// The criterion in a few words, e.g. "roll rms ≤ 4 deg".
-    fn label(&self) -> String {
-        match &self.limit {
-            Some(l) => format!("{} {l}", self.what),
-            None => self.what.clone(),
-        }
-    }
-}
 
 /// True when the column `key` is given: some record has a value in it (a list reads a missing
 /// optional column and an empty one alike).
@@ -578,15 +550,6 @@ type Target = (Vec<usize>, f64);
 
 /// Mission names and their result-key names.
 type MissionKeys = Vec<(String, String)>;
-
-/// The criteria as read: model criteria (SI limits), their labels, and per formula criterion
-/// its closure and reference period.
-#[derive(Default)]
-struct Criteria {
-    crits: Vec<Criterion>,
-    rows: Vec<CriterionRow>,
-    targets: Vec<(Vec<usize>, f64)>,
-}
 
 /// Reads the `Criteria` rows; the missions receive their criteria.
 ///
@@ -1106,29 +1069,6 @@ const MODELS: &[&str] = &[
     "operability",
 ];
 
-/// The typed input.
-pub struct Input {
-    case: OperabilityCase,
-    set: FormulaSet,
-    criteria: Criteria,
-    vars: HashMap<String, Var>,
-    inputs: Quantities,
-    mission_keys: Vec<(String, String)>,
-    phases: [bool; 3],
-}
-
-/// The models' output.
-pub struct Output {
-    r: Computed,
-    block_coefficient: f64,
-    roll_period: f64,
-    /// The RAOs used: per speed and heading, per ω of [`rao_grid`], ω_e and the motions.
-    raos: Vec<RaosAt>,
-}
-
-/// The RAOs used at one (speed, heading): per ω, ω_e and the motions.
-type RaosAt = (f64, f64, Vec<(f64, Motions)>);
-
 type R = ResultRow<Output>;
 #[rustfmt::skip]
 const RESULTS: &[R] = &[
@@ -1139,58 +1079,6 @@ const RESULTS: &[R] = &[
 
 impl Reported for Output {
     const RESULTS: &'static [ResultRow<Self>] = RESULTS;
-}
-
-/// One (mission, speed, heading, period) cell of the `limiting_hs` table.
-struct LimitRow<'a> {
-    mission: &'a str,
-    speed: f64,
-    heading: f64,
-    period: f64,
-    limit: Limit,
-    governing: Option<String>,
-}
-
-fn limit_columns<'a>() -> [Col<LimitRow<'a>>; 6] {
-    [
-        Col::new("mission", |r| text(r.mission)),
-        Col::new("speed_kn", |r| num(r.speed)),
-        Col::new("heading_deg", |r| num(r.heading)),
-        Col::new("period_s", |r| num(r.period)),
-        Col::new("hs_lim_m", |r| num(r.limit.hs)),
-        Col::new("governing_criterion", |r| {
-            r.governing.clone().map_or(TCell::Blank, TCell::Text)
-        }),
-    ]
-}
-
-/// (mission, speed, heading or probability, operability 0–1).
-type GroupRow<'a> = (&'a str, f64, f64, f64);
-
-fn polar_columns<'a>() -> [Col<GroupRow<'a>>; 4] {
-    [
-        Col::new("mission", |r| text(r.0)),
-        Col::new("speed_kn", |r| num(r.1)),
-        Col::new("heading_deg", |r| num(r.2)),
-        Col::new("operability_pct", |r| num(100.0 * r.3)),
-    ]
-}
-
-fn by_speed_columns<'a>() -> [Col<GroupRow<'a>>; 4] {
-    [
-        Col::new("mission", |r| text(r.0)),
-        Col::new("speed_kn", |r| num(r.1)),
-        Col::new("probability", |r| num(r.2)),
-        Col::new("operability_pct", |r| num(100.0 * r.3)),
-    ]
-}
-
-fn criteria_columns<'a>() -> [Col<(usize, &'a CriterionRow)>; 3] {
-    [
-        Col::new("criterion", |(i, _)| num((i + 1) as f64)),
-        Col::new("mission", |(_, c)| text(c.mission.as_str())),
-        Col::new("description", |(_, c)| text(c.label())),
-    ]
 }
 
 impl Kind for Operability {
@@ -1411,54 +1299,6 @@ impl Kind for Operability {
     }
 }
 
-/// Every criterion of every mission with the share of the operating time it alone holds,
-/// the governing one marked per mission.
-fn checks(input: &Input, o: &Output) -> Vec<Check> {
-    input
-        .case
-        .missions
-        .iter()
-        .flat_map(|m| {
-            Check::group(
-                m.criteria
-                    .iter()
-                    .filter_map(|&ci| {
-                        let row = input.criteria.rows.get(ci)?;
-                        let what = row.what.clone();
-                        let limit = row.limit.clone().unwrap_or_else(|| "formula true".into());
-                        let share = o.r.by_criterion.get(ci).copied().unwrap_or(f64::NAN);
-                        Some((format!("{}: {what}", m.name), limit, share))
-                    })
-                    .collect(),
-            )
-        })
-        .collect()
-}
-
-/// The scatter diagram (and whether its columns are Tp), the speeds and the headings,
-/// normalised.
-#[allow(clippy::type_complexity)]
-fn distributions(
-    ctx: &mut ReadCtx<'_>,
-) -> Result<(Scatter, bool, Vec<Share>, Vec<Share>), Vec<Problem>> {
-    let matrix = ctx.matrix("Scatter diag.")?;
-    let periods_are_tp = matrix.period_kind == PeriodKind::Tp;
-    let (scatter, w) = normalise_matrix(matrix, &ctx.sheet_name("Scatter diag."))?;
-    ctx.notes.warnings.extend(w);
-    let list = |name: &str, columns: (&Column, &Column), heading: bool| {
-        normalise_list(ctx.list(name), &ctx.sheet_name(name), columns, heading)
-    };
-    let (sp, w_sp) = list("Speeds", (&speeds::SPEED_KN, &speeds::PROBABILITY), false)?;
-    let (hd, w_hd) = list(
-        "Headings",
-        (&headings::HEADING_DEG, &headings::PROBABILITY),
-        true,
-    )?;
-    ctx.notes.warnings.extend(w_sp);
-    ctx.notes.warnings.extend(w_hd);
-    Ok((scatter, periods_are_tp, sp, hd))
-}
-
 /// The result keys the criteria decide, and every name a formula may use: the input keys,
 /// those results and the per-sea-state variables.
 fn formula_names(
@@ -1476,60 +1316,6 @@ fn formula_names(
     known.sort();
     known.dedup();
     (result_names, known)
-}
-
-/// One result per mission: its operability in %.
-fn mission_results(input: &Input, o: &Output) -> Vec<ResultEntry> {
-    input
-        .mission_keys
-        .iter()
-        .enumerate()
-        .map(|(mi, (name, key))| {
-            entry(
-                format!("operability_{key}_pct"),
-                format!("operability of mission '{name}'"),
-                "%",
-                Fmt::Real,
-                Some(100.0 * o.r.total[mi]),
-                format!("{} criteria", input.case.missions[mi].criteria.len()),
-            )
-        })
-        .collect()
-}
-
-/// The rows of the `limiting_hs` table: every group, speed, heading and swept period.
-fn limit_rows<'a>(input: &'a Input, o: &'a Output, groups: &'a [String]) -> Vec<LimitRow<'a>> {
-    let case = &input.case;
-    let rows = &input.criteria.rows;
-    let mut out = Vec::new();
-    for (g, gname) in groups.iter().enumerate() {
-        for (v, Share { value: speed, .. }) in case.speeds.iter().enumerate() {
-            for (h, Share { value: heading, .. }) in case.headings.iter().enumerate() {
-                for (t, period) in case.periods.iter().enumerate() {
-                    if !o.r.columns[t] {
-                        continue;
-                    }
-                    let limit = o.r.limits[g][v][h][t];
-                    let governing = limit.governing.map(|ci| {
-                        if g == case.missions.len() {
-                            format!("{}: {}", rows[ci].mission, rows[ci].label())
-                        } else {
-                            rows[ci].label()
-                        }
-                    });
-                    out.push(LimitRow {
-                        mission: gname,
-                        speed: *speed,
-                        heading: *heading,
-                        period: *period,
-                        limit,
-                        governing,
-                    });
-                }
-            }
-        }
-    }
-    out
 }
 
 /// Warns about per-sea-state formulas that no criterion uses (they are not reported).
@@ -1598,317 +1384,6 @@ fn operability_notes(input: &Input, r: &Computed, notes: &mut Notes) {
     }
 }
 
-/// The radar-chart data: operability by heading, one column per mission and speed, and one
-/// radar chart per mission with a series per speed. With headings on 0–180° and every
-/// location on the centreline, the other side is drawn mirrored (marked as such).
-fn chart_sheet(
-    groups: &[String],
-    sp: &[Share],
-    hd: &[Share],
-    polar: &[Vec<Vec<f64>>],
-    mirrored: bool,
-) -> SheetOut {
-    let mut s = SheetOut::new("operability_chart");
-    let mut headings: Vec<(f64, usize, bool)> = hd
-        .iter()
-        .enumerate()
-        .map(|(i, Share { value: h, .. })| (*h, i, false))
-        .collect();
-    if mirrored {
-        for (i, Share { value: h, .. }) in hd.iter().enumerate() {
-            if *h > 0.0 && *h < 180.0 {
-                headings.push((360.0 - h, i, true));
-            }
-        }
-    }
-    headings.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let note = if mirrored {
-        "Operability (%) by heading for each speed. Headings above 180° are the mirror images of the computed ones (centreline locations), for the picture only."
-    } else {
-        "Operability (%) by heading for each speed."
-    };
-    s.put(0, 0, CellOut::new(note, Fill::Guidance));
-    let top = 2u32;
-    s.put(top, 0, CellOut::new("heading_deg", Fill::Guidance).bold());
-    let mut c = 1u16;
-    let mut charts = Vec::new();
-    let n = headings.len() as u32;
-    for (g, name) in groups.iter().enumerate() {
-        let mut series = Vec::new();
-        for (v, Share { value: speed, .. }) in sp.iter().enumerate() {
-            let title = format!("{name} {speed} kn");
-            s.put(top, c, CellOut::new(title.as_str(), Fill::Guidance).bold());
-            for (k, (_, i, m)) in headings.iter().enumerate() {
-                // Computed values on the red-to-green scale (0–100 %), mirrored ones grey.
-                let pct = 100.0 * polar[g][v][*i];
-                let fill = if *m {
-                    Fill::Intermediate
-                } else {
-                    Fill::Scale((pct / 25.0).round() as u8)
-                };
-                s.put(
-                    top + 1 + k as u32,
-                    c,
-                    CellOut::new(pct, fill).format(crate::workbook::format::fixed(pct, 1)),
-                );
-            }
-            series.push((format!("{speed} kn"), c));
-            c += 1;
-        }
-        charts.push(ChartOut {
-            kind: ChartKind::Radar,
-            title: format!("Operability by heading: {name} (%)"),
-            x_title: "heading μ (deg; 0 following, 180 head)".into(),
-            y_title: "operability %".into(),
-            x_col: 0,
-            series,
-            rows: (top + 1, top + n),
-            log_y: false,
-            anchor: (top + 2 + n + 28 * g as u32, 0),
-            series_rows: Vec::new(),
-            data_sheet: None,
-            series_x: Vec::new(),
-            size: None,
-        });
-    }
-    for (k, (h, _, _)) in headings.iter().enumerate() {
-        s.put(
-            top + 1 + k as u32,
-            0,
-            CellOut::new(*h, Fill::Guidance).bold(),
-        );
-    }
-    s.charts = charts;
-    s.widths = (0..c)
-        .map(|i| (i, if i == 0 { 12.0 } else { 16.0 }))
-        .collect();
-    s
-}
-
-/// The `rao_used` table: per speed, heading and ω the motion RAOs at midship.
-fn rao_table(o: &Output) -> Table {
-    let grid = rao_grid();
-    let rows = o.raos.iter().flat_map(|(v, h, r)| {
-        grid.iter()
-            .zip(r)
-            .map(move |(w, (we, m))| (*v, *h, *w, *we, *m))
-    });
-    table("rao_used", RAO_USED_COLUMNS, rows)
-}
-
-type RaoUsedRow = (f64, f64, f64, f64, Motions);
-const RAO_USED_COLUMNS: &[Col<RaoUsedRow>] = &[
-    Col::new("speed_kn", |r| num(r.0)),
-    Col::new("heading_deg", |r| num(r.1)),
-    Col::new("omega_rad_s", |r| num(r.2)),
-    Col::new("omega_e_rad_s", |r| num(r.3)),
-    Col::new("heave_amp_m_m", |r| num(r.4[0].norm())),
-    Col::new("pitch_amp_deg_m", |r| num(r.4[1].norm().to_degrees())),
-    Col::new("roll_amp_deg_m", |r| num(r.4[2].norm().to_degrees())),
-];
-
-/// Charts of the RAOs used against ω, per speed: heave, pitch and roll, a line per heading,
-/// drawn from the `rao_used` table (a block of rows per speed and heading, in that order).
-fn rao_chart_sheet(case: &OperabilityCase, o: &Output) -> SheetOut {
-    let source = match case.motions {
-        MotionSource::ClosedForm => "closed-form RAOs",
-        MotionSource::External(_) => "RAOs of the external table (interpolated, moved to midship)",
-    };
-    let n = rao_grid().len() as u32;
-    let col = |name: &str| {
-        RAO_USED_COLUMNS
-            .iter()
-            .position(|c| c.name == name)
-            .unwrap_or(0) as u16
-    };
-    let per_speed: Vec<f64> = o
-        .raos
-        .iter()
-        .filter(|(s, _, _)| *s == case.speeds[0].value)
-        .map(|(_, h, _)| *h)
-        .collect();
-    let drawn: Vec<f64> = super::driver::sheets::chart_headings(&per_speed)
-        .into_iter()
-        .map(|i| per_speed[i])
-        .collect();
-    let mut charts = Vec::new();
-    for Share { value: speed, .. } in &case.speeds {
-        let v = crate::kinds::common::scatter::trimmed(*speed, 3);
-        for (title, y, column) in [
-            ("Heave", "heave amplitude (m per m)", "heave_amp_m_m"),
-            ("Pitch", "pitch amplitude (deg per m)", "pitch_amp_deg_m"),
-            ("Roll", "roll amplitude (deg per m)", "roll_amp_deg_m"),
-        ] {
-            let series = o
-                .raos
-                .iter()
-                .enumerate()
-                .filter(|(_, (s, h, _))| s == speed && drawn.contains(h))
-                .map(|(b, (_, h, _))| {
-                    let first = 1 + b as u32 * n;
-                    let label = format!("μ {}°", crate::kinds::common::scatter::trimmed(*h, 4));
-                    (label, col(column), (first, first + n - 1))
-                })
-                .collect();
-            charts.push(BlockChart {
-                title: format!("{title} RAO at {v} kn"),
-                y_title: y.into(),
-                x_col: col("omega_rad_s"),
-                series,
-            });
-        }
-    }
-    let note = format!("The {source} the operability used (centre direction of the spreading, amplitude per metre of wave amplitude, at midship on the centreline) against the wave frequency ω, from the table rao_used (the next sheet, with ω_e beside every ω); a line per heading μ (0° following, 90° beam, 180° head seas; beyond seven headings those on a 45° step, the table holds every one).");
-    block_chart_sheet(
-        "rao_used_chart",
-        &note,
-        "rao_used",
-        "wave frequency ω (rad/s)",
-        charts,
-    )
-}
-
-/// Limiting Hs against the period, one chart per mission (and "all") and speed with a line
-/// per heading, drawn from the `limiting_hs` sheet (rows by mission, speed, heading and
-/// swept period); an unbounded limit is a blank cell there, a gap in its line.
-fn limiting_chart_sheet(
-    groups: &[String],
-    case: &OperabilityCase,
-    r: &Computed,
-    pk: &str,
-) -> SheetOut {
-    let nt = r.columns.iter().filter(|c| **c).count() as u32;
-    let (nv, nh) = (case.speeds.len(), case.headings.len());
-    let col = |name: &str| {
-        limit_columns()
-            .iter()
-            .position(|c| c.name == name)
-            .unwrap_or(0) as u16
-    };
-    let headings: Vec<f64> = case
-        .headings
-        .iter()
-        .map(|Share { value: h, .. }| *h)
-        .collect();
-    let drawn = super::driver::sheets::chart_headings(&headings);
-    let mut charts = Vec::new();
-    for (g, name) in groups.iter().enumerate() {
-        for (v, Share { value: speed, .. }) in case.speeds.iter().enumerate() {
-            let speed = crate::kinds::common::scatter::trimmed(*speed, 3);
-            let series = case
-                .headings
-                .iter()
-                .enumerate()
-                .filter(|(h, _)| drawn.contains(h))
-                .map(|(h, Share { value: heading, .. })| {
-                    let first = 1 + ((g * nv + v) * nh + h) as u32 * nt;
-                    let label =
-                        format!("μ {}°", crate::kinds::common::scatter::trimmed(*heading, 4));
-                    (label, col("hs_lim_m"), (first, first + nt - 1))
-                })
-                .collect();
-            charts.push(BlockChart {
-                title: format!("Limiting Hs against {pk}: {name}, {speed} kn"),
-                y_title: "limiting Hs (m)".into(),
-                x_col: col("period_s"),
-                series,
-            });
-        }
-    }
-    let note = format!("Limiting significant wave height against {pk} for every mission and speed, one line per heading μ (0° following, 90° beam, 180° head seas; beyond seven headings those on a 45° step), from the table limiting_hs (the previous sheet). A gap is an unbounded limit (no criterion limits Hs within 2 × the largest Hs of the scatter); only periods with probability are computed.");
-    block_chart_sheet(
-        "limiting_hs_chart",
-        &note,
-        "limiting_hs",
-        &format!("{pk} (s)"),
-        charts,
-    )
-}
-
-/// The limiting-Hs table; an unbounded cell stays a blank number cell (no text in a numeric
-/// column) with a note saying so, and its governing criterion reads "none within 2 × max Hs".
-fn limiting_sheet(t: &Table) -> SheetOut {
-    let mut s = table_sheet(t, Vec::new());
-    for (i, row) in t.rows.iter().enumerate() {
-        if matches!(row.get(4), Some(TCell::Blank)) {
-            let r = 1 + i as u32;
-            s.cells
-                .retain(|(rr, c, _)| !(*rr == r && (*c == 4 || *c == 5)));
-            s.put(
-                r,
-                4,
-                CellOut::new(TCell::Blank, Fill::Result)
-                    .comment("unbounded (> max): no criterion limits Hs within 2 × the largest Hs of the scatter"),
-            );
-            s.put(r, 5, CellOut::new("none within 2 × max Hs", Fill::Result));
-        }
-    }
-    s
-}
-
-/// Per mission and speed, a heading × period grid of the limiting Hs coloured by a scale
-/// (red = low, green = high or unbounded).
-fn grid_sheet(
-    groups: &[String],
-    case: &OperabilityCase,
-    r: &Computed,
-    pk: &str,
-    cap: f64,
-) -> SheetOut {
-    let (sp, hd, periods) = (&case.speeds, &case.headings, &case.periods);
-    let (columns, limits) = (&r.columns, &r.limits);
-    let mut s = SheetOut::new("limiting_hs_grid");
-    s.put(0, 0, CellOut::new(format!("Limiting Hs (m) for every mission, speed, heading and {pk}; colour scale from red (0) to green (≥ the largest Hs of the scatter, {:.1} m); a dark green cell without a number = unbounded (> max, see its note); no fill = column without probability (not computed).", cap / 2.0), Fill::Guidance));
-    let mut row = 2u32;
-    for (g, name) in groups.iter().enumerate() {
-        for (v, Share { value: speed, .. }) in sp.iter().enumerate() {
-            s.put(
-                row,
-                0,
-                CellOut::new(format!("{name}, {speed} kn"), Fill::Guidance).bold(),
-            );
-            row += 1;
-            s.put(
-                row,
-                0,
-                CellOut::new(format!("μ \\ {pk}"), Fill::Guidance).bold(),
-            );
-            for (t, p) in periods.iter().enumerate() {
-                s.put(
-                    row,
-                    1 + t as u16,
-                    CellOut::new(*p, Fill::Guidance).bold().format("0.0"),
-                );
-            }
-            row += 1;
-            for (h, Share { value: heading, .. }) in hd.iter().enumerate() {
-                s.put(row, 0, CellOut::new(*heading, Fill::Guidance).bold());
-                for t in 0..periods.len() {
-                    if !columns[t] {
-                        continue; // no probability in this column: not computed, left blank
-                    }
-                    let l = limits[g][v][h][t].hs;
-                    let frac = l.map_or(1.0, |x| (x / (cap / 2.0)).min(1.0));
-                    let step = (frac * 4.0).round() as u8;
-                    let cell = match l {
-                        Some(x) => CellOut::new(x, Fill::Scale(step))
-                            .format(crate::workbook::format::fixed(x, 2)),
-                        None => CellOut::new(TCell::Blank, Fill::Scale(4))
-                            .comment("unbounded (> max): no criterion limits Hs"),
-                    };
-                    s.put(row, 1 + t as u16, cell);
-                }
-                row += 1;
-            }
-            row += 1;
-        }
-    }
-    s.widths = (0..=periods.len() as u16)
-        .map(|c| (c, if c == 0 { 22.0 } else { 7.0 }))
-        .collect();
-    s
-}
-
 #[cfg(test)]
-#[path = "tests/operability.rs"]
+#[path = "../tests/operability.rs"]
 mod tests;
