@@ -154,24 +154,7 @@ pub fn result_schema(kinds: &[&str]) -> Value {
                 "additionalProperties": scalar("null never appears")
             },
             "inputs": input_schema(),
-            "criteria": {
-                "type": "array",
-                "description": "the criteria judged in the base case (availability: the acceleration limits; operability: every criterion of every mission); empty for kinds without criteria",
-                "items": {
-                    "type": "object",
-                    "required": ["criterion", "limit", "share", "pass", "governing"],
-                    "additionalProperties": false,
-                    "properties": {
-                        "criterion": { "type": "string" },
-                        "limit": { "type": "string", "description": "the limit in words with its unit" },
-                        "share": { "type": ["number", "null"], "minimum": 0, "maximum": 1, "description": "the share of the operating time the criterion alone holds; null = not available" },
-                        "pass": { "type": "boolean", "description": "true when it holds in every operating condition (share 1)" },
-                        "governing": { "type": "boolean", "description": "the criterion that holds least in its group (mission); at most one per group" },
-                        "value": { "type": "number", "description": "a design criterion's value (stability: the area, the GZ, the angle), in the limit's unit" },
-                        "margin": { "type": "number", "description": "how far a design criterion's value is on the right side of its limit (negative: it fails)" }
-                    }
-                }
-            },
+            "criteria": criteria_schema(),
             "variants": {
                 "type": "array",
                 "items": {
@@ -202,5 +185,29 @@ pub fn result_schema(kinds: &[&str]) -> Value {
         "if": { "properties": { "ok": { "const": true } } },
         "then": { "required": ["schema_version", "results", "result_info", "expected_largest", "tables", "log", "defaults_applied", "inputs", "criteria", "variants"] },
         "else": { "not": { "anyOf": [{ "required": ["results"] }, { "required": ["tables"] }] } }
+    })
+}
+
+/// The schema of the `criteria` array: the criteria judged in the base case.
+fn criteria_schema() -> Value {
+    json!({
+        "type": "array",
+        "description": "the criteria judged in the base case (availability: the acceleration limits; operability: every criterion of every mission); empty for kinds without criteria",
+        "items": {
+            "type": "object",
+            "required": ["criterion", "limit", "share", "pass", "governing"],
+            "additionalProperties": false,
+            "properties": {
+                "criterion": { "type": "string" },
+                "limit": { "type": "string", "description": "the limit in words with its unit" },
+                "share": { "type": ["number", "null"], "minimum": 0, "maximum": 1, "description": "the share of the operating time the criterion alone holds; null = not available" },
+                "pass": { "type": "boolean", "description": "the verdict: with `required`, the share reaches it; without, it holds in every operating condition (share 1), or the design meets it" },
+                "required": { "type": "number", "exclusiveMinimum": 0, "maximum": 1, "description": "the share of the operating time the criterion must hold for a pass (operability: required_operability_pct / 100)" },
+                "holds_everywhere": { "type": ["boolean", "null"], "description": "with `required`: whether the criterion holds in every operating condition (share 1); null when the share is not available" },
+                "governing": { "type": "boolean", "description": "the criterion that holds least in its group (mission); at most one per group" },
+                "value": { "type": "number", "description": "a design criterion's value (stability: the area, the GZ, the angle), in the limit's unit" },
+                "margin": { "type": "number", "description": "how far a design criterion's value is on the right side of its limit (negative: it fails)" }
+            }
+        }
     })
 }

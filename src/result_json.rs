@@ -469,6 +469,12 @@ fn success_head(
                         "pass": c.pass,
                         "governing": c.governing,
                     });
+                    // a criterion judged against a required share of the time (operability),
+                    // and whether it holds in every condition beside that verdict
+                    if let Some(q) = c.required {
+                        j["required"] = json!(q);
+                        j["holds_everywhere"] = json!(c.holds_everywhere());
+                    }
                     // a design criterion's value and margin (the stability criteria)
                     if let Some(v) = c.value.filter(|v| v.is_finite()) {
                         j["value"] = json!(v);

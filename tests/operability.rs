@@ -632,3 +632,66 @@ fn a_linear_limit_over_the_short_term_rms_at_one_metre_gives_the_limiting_hs() {
         );
     }
 }
+
+#[test]
+fn every_verdict_is_the_time_held_against_the_required_level() {
+    // over the kind's worked examples: the verdict is the share of the time against the
+    // required level (90 % when blank), whether it holds everywhere is said apart, and the
+    // criterion is named in words with its unit
+    for name in [
+        "operability_frigate.xlsx",
+        "operability_frigate_external_rao.xlsx",
+    ] {
+        let doc = run_example(name, &[]);
+        let crits = doc["criteria"].as_array().expect("criteria");
+        let (mut passes_not_everywhere, mut fails) = (0, 0);
+        for c in crits {
+            let share = c["share"].as_f64().expect("share");
+            assert_eq!(c["required"].as_f64(), Some(0.9), "{name}: {c}");
+            assert_eq!(c["pass"], J::Bool(share >= 0.9), "{name}: {c}");
+            assert_eq!(c["holds_everywhere"], J::Bool(share >= 1.0), "{name}: {c}");
+            let words = c["criterion"].as_str().expect("name");
+            assert!(!words.contains('_'), "{name}: a raw key in '{words}'");
+            assert!(
+                words.ends_with(')') || words.contains(" per hour"),
+                "{name}: no unit in '{words}'"
+            );
+            passes_not_everywhere += usize::from(share >= 0.9 && share < 1.0);
+            fails += usize::from(share < 0.9);
+        }
+        assert!(
+            passes_not_everywhere > 0 && fails > 0,
+            "{name}: both kinds of verdict"
+        );
+        let (texts, _) = summary_texts(&root().join("workbooks").join(name));
+        for h in ["required", "in every condition"] {
+            assert!(texts.iter().any(|t| t == h), "{name}: Summary column '{h}'");
+        }
+    }
+}
+
+#[test]
+fn a_criterions_required_operability_sets_its_verdict() {
+    // roll RMS ≤ 4 deg holds part of the time: pass at 1 %, fail at 100 %
+    let verdict = |required: Out| {
+        let mut row = crit("t", "roll", b(), "rms", n(4.0), b());
+        row.push(required);
+        let doc = run_json(&small(&[row]));
+        let c = doc["criteria"][0].clone();
+        let share = c["share"].as_f64().expect("share");
+        assert!(share > 0.01 && share < 1.0, "{c}");
+        (
+            c["pass"].as_bool(),
+            c["required"].as_f64(),
+            c["holds_everywhere"].as_bool(),
+        )
+    };
+    assert_eq!(verdict(n(1.0)), (Some(true), Some(0.01), Some(false)));
+    assert_eq!(verdict(n(100.0)), (Some(false), Some(1.0), Some(false)));
+    assert_eq!(verdict(b()).1, Some(0.9), "blank: 90 %");
+    for bad in [n(0.0), n(120.0), t("most")] {
+        let mut row = crit("t", "roll", b(), "rms", n(4.0), b());
+        row.push(bad);
+        run_bad(&small(&[row]), &["Criteria!G", "required_operability_pct"]);
+    }
+}

@@ -554,7 +554,9 @@ fn the_summary_judges_every_criterion_and_marks_the_governing_one() {
         for c in &out.checks {
             let share = c.share.expect("share");
             assert!((0.0..=1.0).contains(&share));
-            assert_eq!(c.pass, share == 1.0, "{stem}: {c:?}");
+            // against the required level where the criterion has one (operability), else
+            // holding everywhere (availability)
+            assert_eq!(c.pass, share >= c.required.unwrap_or(1.0), "{stem}: {c:?}");
         }
         // the governing criterion holds least in its group
         let worst = out

@@ -758,6 +758,7 @@ fn check(c: &Criterion) -> Check {
         limit,
         share: None,
         pass: c.pass,
+        required: None,
         governing: false,
         value: c.value,
         margin: c.margin(),

@@ -587,8 +587,11 @@ pub fn summary_sheet(p: &SummaryParts<'_>) -> SheetOut {
 fn criteria_rows(s: &mut SheetOut, mut row: u32, checks: &[super::types::Check]) {
     // criteria of the operating conditions have a share of the time; design criteria (of the
     // GZ curve) hold or not
+    let required = checks.iter().any(|c| c.required.is_some());
     let guidance = if checks.iter().all(|c| c.share.is_none()) {
         "pass = the design meets the criterion (a property of the ship, not of the operating conditions)"
+    } else if required {
+        "pass = the time the criterion alone holds reaches the required operability (required_operability_pct on Criteria, default 90 %); 'in every condition' = it holds at every speed, heading and sea state with probability; governing = the one that holds least"
     } else {
         "pass = the criterion holds in every operating condition (every speed, heading and sea state with probability); the share is the time it alone holds; governing = the one that holds least"
     };
@@ -598,10 +601,19 @@ fn criteria_rows(s: &mut SheetOut, mut row: u32, checks: &[super::types::Check])
         design_rows(s, row, checks);
         return;
     }
-    for (c, h) in ["criterion", "limit", "time it holds", "verdict"]
-        .iter()
-        .enumerate()
-    {
+    let headers: &[&str] = if required {
+        &[
+            "criterion",
+            "limit",
+            "time it holds",
+            "required",
+            "verdict",
+            "in every condition",
+        ]
+    } else {
+        &["criterion", "limit", "time it holds", "verdict"]
+    };
+    for (c, h) in headers.iter().enumerate() {
         s.put(row, c as u16, CellOut::new(*h, Fill::Plain).bold());
     }
     row += 1;
@@ -620,12 +632,33 @@ fn criteria_rows(s: &mut SheetOut, mut row: u32, checks: &[super::types::Check])
             None => CellOut::new("— (design)", Fill::Plain),
         };
         s.put(row, 2, cell);
+        let mut col = 3;
+        if required {
+            s.put(
+                row,
+                col,
+                match c.required {
+                    Some(q) => CellOut::new(Out::Number(q), Fill::Plain)
+                        .format(crate::workbook::format::percent(q)),
+                    None => CellOut::new("—", Fill::Plain),
+                },
+            );
+            col += 1;
+        }
         let (word, fill) = if c.pass {
             ("pass", Fill::Pass)
         } else {
             ("fail", Fill::Fail)
         };
-        s.put(row, 3, CellOut::new(word, fill));
+        s.put(row, col, CellOut::new(word, fill));
+        if required {
+            let everywhere = match c.holds_everywhere() {
+                Some(true) => "yes",
+                Some(false) => "no",
+                None => "—",
+            };
+            s.put(row, col + 1, CellOut::new(everywhere, Fill::Plain));
+        }
         row += 1;
     }
 }

@@ -289,8 +289,13 @@ pub struct Check {
     /// The share of the operating time the criterion alone holds, in [0, 1] (`None` = not
     /// available).
     pub share: Option<f64>,
-    /// True when it holds in every operating condition (share 1).
+    /// The verdict: with a required share, the share reaches it; without one, the criterion
+    /// holds in every operating condition (share 1) — or, for a design criterion, the design
+    /// meets it.
     pub pass: bool,
+    /// The share of the operating time the criterion must hold for a pass, in (0, 1]
+    /// (operability: `required_operability_pct` / 100; `None`: it must hold always).
+    pub required: Option<f64>,
     /// True for the criterion that governs its group (the smallest share; one per group).
     pub governing: bool,
     /// A design criterion's value in the limit's unit (`None`: not a design criterion, or no
@@ -335,10 +340,29 @@ impl Check {
                 limit,
                 share: share.is_finite().then_some(share),
                 pass: share >= 1.0,
+                required: None,
                 governing: worst == Some(i),
                 value: None,
                 margin: None,
             })
             .collect()
+    }
+
+    /// The check judged against a required share of the time: the verdict is then whether
+    /// the share reaches it (within [`Check::SHARE_TOLERANCE`]), and whether it holds in
+    /// every condition is [`Check::holds_everywhere`].
+    #[must_use]
+    pub fn requiring(mut self, required: f64) -> Self {
+        self.required = Some(required);
+        self.pass = self
+            .share
+            .is_some_and(|s| s >= required - Self::SHARE_TOLERANCE);
+        self
+    }
+
+    /// Whether the criterion holds in every operating condition (`None`: a design criterion,
+    /// or the share is not available).
+    pub fn holds_everywhere(&self) -> Option<bool> {
+        self.share.map(|s| s >= 1.0)
     }
 }

@@ -13,8 +13,8 @@ use super::common::ship::{
     validity_warnings, SHIP_ROWS,
 };
 use super::driver::sheet_spec::{
-    self, Column, Content, Default as D, Example as X, List, MatrixSpec, Record, Row, SheetSpec,
-    Ty, Val, ANY, NONNEG, POS,
+    self, Bound, Column, Content, Default as D, Example as X, List, MatrixSpec, Record, Row,
+    SheetSpec, Ty, Val, ANY, NONNEG, POS,
 };
 use super::driver::types::KindInfo;
 use super::driver::words::Word;
@@ -134,6 +134,10 @@ words!(StatisticWord {
     "formula" => None,
 });
 
+/// The share of the time a criterion must hold for a pass when its row leaves
+/// `required_operability_pct` blank, %.
+pub const DEFAULT_REQUIRED_PCT: f64 = 90.0;
+
 const TBV: X = X::Text("to be verified: commonly quoted, no primary source checked");
 
 /// The columns of the list `CRITERIA`, each declared once.
@@ -147,24 +151,25 @@ pub(crate) mod criteria {
     pub const STATISTIC: Column = col("statistic", Ty::Word(StatisticWord::WORDS), true, "rms, significant (2σ), peak, per_hour, pct or formula");
     pub const LIMIT: Column = col("limit", ANY, false, "largest allowed value: m, deg, m/s, g, MN·m, per hour or % (blank for formulas)");
     pub const REFERENCE_PERIOD_S: Column = col("reference_period_s", NONNEG, false, "s, for peak (most probable peak in the period)");
+    pub const REQUIRED_OPERABILITY_PCT: Column = col("required_operability_pct", Ty::Number(Bound::Excl(0.0), Bound::Incl(100.0)), false, "%: the share of the time the criterion must hold for a pass (blank: 90)");
     pub const NOTE: Column = col("note", Ty::Name, false, "source of the criterion");
 }
 
 #[rustfmt::skip]
 const CRITERIA: List = List {
-    columns: &[criteria::MISSION, criteria::RESPONSE, criteria::LOCATION, criteria::STATISTIC, criteria::LIMIT, criteria::REFERENCE_PERIOD_S, criteria::NOTE],
+    columns: &[criteria::MISSION, criteria::RESPONSE, criteria::LOCATION, criteria::STATISTIC, criteria::LIMIT, criteria::REFERENCE_PERIOD_S, criteria::REQUIRED_OPERABILITY_PCT, criteria::NOTE],
     unique: &[],
     examples: &[
-        &[X::Text("transit"), X::Text("roll"), X::Empty, X::Text("rms"), X::Num(4.0), X::Empty, TBV],
-        &[X::Text("transit"), X::Text("pitch"), X::Empty, X::Text("rms"), X::Num(1.5), X::Empty, TBV],
-        &[X::Text("transit"), X::Text("vertical_acc"), X::Text("bridge"), X::Text("rms"), X::Num(0.2), X::Empty, TBV],
-        &[X::Text("transit"), X::Text("transverse_acc"), X::Text("bridge"), X::Text("rms"), X::Num(0.1), X::Empty, TBV],
-        &[X::Text("transit"), X::Text("slamming"), X::Text("bow keel"), X::Text("per_hour"), X::Num(20.0), X::Empty, TBV],
-        &[X::Text("transit"), X::Text("msi"), X::Text("bridge"), X::Text("pct"), X::Num(20.0), X::Empty, TBV],
-        &[X::Text("helicopter operations"), X::Text("roll"), X::Empty, X::Text("rms"), X::Num(2.5), X::Empty, TBV],
-        &[X::Text("helicopter operations"), X::Text("pitch"), X::Empty, X::Text("rms"), X::Num(1.0), X::Empty, TBV],
-        &[X::Text("helicopter operations"), X::Text("vertical_velocity"), X::Text("flight deck"), X::Text("rms"), X::Num(1.0), X::Empty, TBV],
-        &[X::Text("helicopter operations"), X::Text("mii"), X::Text("flight deck"), X::Text("per_hour"), X::Num(60.0), X::Empty, TBV],
+        &[X::Text("transit"), X::Text("roll"), X::Empty, X::Text("rms"), X::Num(4.0), X::Empty, X::Num(90.0), TBV],
+        &[X::Text("transit"), X::Text("pitch"), X::Empty, X::Text("rms"), X::Num(1.5), X::Empty, X::Num(90.0), TBV],
+        &[X::Text("transit"), X::Text("vertical_acc"), X::Text("bridge"), X::Text("rms"), X::Num(0.2), X::Empty, X::Num(90.0), TBV],
+        &[X::Text("transit"), X::Text("transverse_acc"), X::Text("bridge"), X::Text("rms"), X::Num(0.1), X::Empty, X::Num(90.0), TBV],
+        &[X::Text("transit"), X::Text("slamming"), X::Text("bow keel"), X::Text("per_hour"), X::Num(20.0), X::Empty, X::Num(90.0), TBV],
+        &[X::Text("transit"), X::Text("msi"), X::Text("bridge"), X::Text("pct"), X::Num(20.0), X::Empty, X::Num(90.0), TBV],
+        &[X::Text("helicopter operations"), X::Text("roll"), X::Empty, X::Text("rms"), X::Num(2.5), X::Empty, X::Num(90.0), TBV],
+        &[X::Text("helicopter operations"), X::Text("pitch"), X::Empty, X::Text("rms"), X::Num(1.0), X::Empty, X::Num(90.0), TBV],
+        &[X::Text("helicopter operations"), X::Text("vertical_velocity"), X::Text("flight deck"), X::Text("rms"), X::Num(1.0), X::Empty, X::Num(90.0), TBV],
+        &[X::Text("helicopter operations"), X::Text("mii"), X::Text("flight deck"), X::Text("per_hour"), X::Num(60.0), X::Empty, X::Num(90.0), TBV],
     ],
 };
 
@@ -305,6 +310,43 @@ fn unit_of(r: Response) -> (&'static str, f64) {
         }
         Response::Msi => ("%", 1.0),
         Response::Heave | Response::VerticalMotion | Response::RelativeMotion => ("m", 1.0),
+    }
+}
+
+/// A response in words, as an engineer names it (the workbook word is its key).
+fn response_words(r: Response) -> &'static str {
+    match r {
+        Response::Heave => "heave",
+        Response::Pitch => "pitch",
+        Response::Roll => "roll",
+        Response::Vbm => "vertical bending moment",
+        Response::VerticalMotion => "vertical motion",
+        Response::RelativeMotion => "relative motion",
+        Response::VerticalVelocity => "vertical velocity",
+        Response::VerticalAcc => "vertical acceleration",
+        Response::LongitudinalAcc => "longitudinal acceleration",
+        Response::TransverseAcc => "transverse acceleration",
+        Response::HorizontalAcc => "horizontal acceleration",
+        Response::Lfe => "lateral force estimator",
+        Response::Slamming => "slams",
+        Response::DeckWetness => "deck wettings",
+        Response::Emergence => "emergences",
+        Response::Msi => "motion sickness incidence (2 h)",
+        Response::Mii => "motion-induced interruptions",
+    }
+}
+
+/// A criterion in words with its unit, e.g. "RMS roll (deg)", "slams per hour at bow keel",
+/// "most probable peak pitch in 3600 s (deg)".
+fn criterion_words(response: Response, statistic: Statistic, at_loc: &str, t_ref: f64) -> String {
+    let (unit, _) = unit_of(response);
+    let name = response_words(response);
+    match statistic {
+        Statistic::Rms => format!("RMS {name}{at_loc} ({unit})"),
+        Statistic::Significant => format!("significant {name} (2σ){at_loc} ({unit})"),
+        Statistic::Peak => format!("most probable peak {name} in {t_ref} s{at_loc} ({unit})"),
+        Statistic::PerHour => format!("{name} {unit}{at_loc}"),
+        Statistic::Pct => format!("{name}{at_loc} ({unit})"),
     }
 }
 
@@ -596,6 +638,10 @@ fn read_criteria(
                     mission: missions[mi].name.clone(),
                     what,
                     limit,
+                    required: r
+                        .num(&criteria::REQUIRED_OPERABILITY_PCT)
+                        .unwrap_or(DEFAULT_REQUIRED_PCT)
+                        / 100.0,
                 });
                 missions[mi].criteria.push(out.crits.len() - 1);
             }
@@ -788,11 +834,6 @@ fn response_criterion(
     } else {
         String::new()
     };
-    let peak = if statistic == Statistic::Peak {
-        format!(" in {t_ref} s")
-    } else {
-        String::new()
-    };
     Ok((
         Criterion {
             measure: Measure::Response {
@@ -804,7 +845,7 @@ fn response_criterion(
             limit: limit / factor,
         },
         (
-            format!("{} {}{at_loc}{peak}", response.word(), statistic.word()),
+            criterion_words(response, statistic, &at_loc, t_ref),
             Some(format!("≤ {limit} {unit}")),
         ),
     ))

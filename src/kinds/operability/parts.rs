@@ -77,18 +77,26 @@ pub(super) fn checks(input: &Input, o: &Output) -> Vec<Check> {
         .missions
         .iter()
         .flat_map(|m| {
-            Check::group(
-                m.criteria
-                    .iter()
-                    .filter_map(|&ci| {
-                        let row = input.criteria.rows.get(ci)?;
-                        let what = row.what.clone();
+            let rows: Vec<_> = m
+                .criteria
+                .iter()
+                .filter_map(|&ci| Some((ci, input.criteria.rows.get(ci)?)))
+                .collect();
+            let group = Check::group(
+                rows.iter()
+                    .map(|(ci, row)| {
                         let limit = row.limit.clone().unwrap_or_else(|| "formula true".into());
-                        let share = o.r.by_criterion.get(ci).copied().unwrap_or(f64::NAN);
-                        Some((format!("{}: {what}", m.name), limit, share))
+                        let share = o.r.by_criterion.get(*ci).copied().unwrap_or(f64::NAN);
+                        (format!("{}: {}", m.name, row.what), limit, share)
                     })
                     .collect(),
-            )
+            );
+            // the verdict: the time it holds against the required level
+            group
+                .into_iter()
+                .zip(&rows)
+                .map(|(c, (_, row))| c.requiring(row.required))
+                .collect::<Vec<_>>()
         })
         .collect()
 }

@@ -26,6 +26,8 @@ pub(super) struct CriterionRow {
     pub(super) mission: String,
     pub(super) what: String,
     pub(super) limit: Option<String>,
+    /// The share of the time it must hold for a pass, in (0, 1].
+    pub(super) required: f64,
 }
 
 impl CriterionRow {
