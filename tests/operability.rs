@@ -656,7 +656,7 @@ fn every_verdict_is_the_time_held_against_the_required_level() {
                 words.ends_with(')') || words.contains(" per hour"),
                 "{name}: no unit in '{words}'"
             );
-            passes_not_everywhere += usize::from(share >= 0.9 && share < 1.0);
+            passes_not_everywhere += usize::from((0.9..1.0).contains(&share));
             fails += usize::from(share < 0.9);
         }
         assert!(
