@@ -934,3 +934,58 @@ fn the_summary_lists_the_warnings_themselves_validity_first() {
     }
     assert!(seen_validity, "no worked example shows a validity warning");
 }
+
+#[test]
+fn every_table_column_has_one_format_and_no_numeric_noise() {
+    // over every worked example: on each result table's sheet, the numbers of a column share
+    // one number format; in the tables (the JSON and the sheets), no number is non-zero and
+    // below Table::TINY × its column's largest
+    for path in common::examples() {
+        let out = run_example(&path);
+        let stem = path
+            .file_stem()
+            .expect("stem")
+            .to_string_lossy()
+            .to_string();
+        for t in &out.tables {
+            for (j, c) in t.columns.iter().enumerate() {
+                let xs: Vec<f64> = t
+                    .rows
+                    .iter()
+                    .filter_map(|r| match r.get(j) {
+                        Some(kinds::TCell::Number(x)) if x.is_finite() => Some(*x),
+                        _ => None,
+                    })
+                    .collect();
+                let m = xs.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                let noise = xs
+                    .iter()
+                    .filter(|x| **x != 0.0 && x.abs() < kinds::Table::TINY * m)
+                    .count();
+                assert_eq!(
+                    noise, 0,
+                    "{stem}: {}.{c} has {noise} numbers of noise",
+                    t.name
+                );
+            }
+            let Some(sheet) = out.workbook.iter().find(|s| s.name == t.name) else {
+                continue;
+            };
+            let mut formats: std::collections::BTreeMap<u16, std::collections::BTreeSet<&str>> =
+                Default::default();
+            for (_, col, cell) in &sheet.cells {
+                if let (Out::Number(_), Some(f)) = (&cell.value, cell.num_format) {
+                    formats.entry(*col).or_default().insert(f);
+                }
+            }
+            for (col, f) in formats {
+                assert_eq!(
+                    f.len(),
+                    1,
+                    "{stem}: sheet {} column {col} has formats {f:?}",
+                    t.name
+                );
+            }
+        }
+    }
+}

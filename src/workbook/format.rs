@@ -7,7 +7,8 @@
 //! For a value (or a table column) of largest magnitude `m`, the number of decimals is
 //! `d = clamp(3 − floor(log10 m), 0, 6)`: 0.5 → `0.5000`, 12.3 → `12.30`, 1500 → `1500`. A
 //! non-zero value that would show fewer than two significant figures with `d` decimals
-//! (`|x| < 10^(1−d)`) is shown in scientific notation, `0.00E+00`.
+//! (`|x| < 10^(1−d)`) is shown in scientific notation, `0.00E+00` — in a table column, the
+//! whole column then is.
 
 /// Fixed-decimal formats, by number of decimals.
 const DECIMALS: [&str; 7] = ["0", "0.0", "0.00", "0.000", "0.0000", "0.00000", "0.000000"];
@@ -60,48 +61,61 @@ pub fn significant(x: f64) -> &'static str {
     with_decimals(x, decimals_for(x.abs()))
 }
 
-/// The formats of a table column's numbers, one per value: integers as integers, otherwise
-/// one number of decimals for the column (from its largest value, or more when every value
-/// has at most three decimals: then all of them), each value that would show fewer than two
-/// significant figures in scientific notation.
+/// The format of a table column's numbers — one for the whole column, as an engineer writes
+/// a table: integers as integers; otherwise fixed decimals chosen from the column's largest
+/// value (or more when every value has at most three decimals: then all of them), when every
+/// non-zero value then keeps at least two significant figures; otherwise scientific for the
+/// whole column. Returned once per value, for the writer.
 ///
 /// ```
 /// use seakeep::workbook::format::column;
 /// assert_eq!(column(&[0.0, 45.0, 90.0]), vec!["0", "0", "0"]);
-/// assert_eq!(column(&[0.25, 0.5, 1e-7]), vec!["0.0000", "0.0000", "0.00E+00"]);
 /// assert_eq!(column(&[2.5, 17.25]), vec!["0.00", "0.00"]);
 /// // times every 0.5 s up to 1860 s: one decimal for all, not 5.00E-01 and "11" for 10.5
 /// assert_eq!(column(&[0.5, 10.5, 1860.0]), vec!["0.0", "0.0", "0.0"]);
+/// // a value that fixed decimals would hide makes the whole column scientific
+/// assert_eq!(column(&[0.25, 0.5, 1e-7]), vec!["0.00E+00"; 3]);
 /// // a tiny value is never taken for an exact zero
 /// assert_eq!(column(&[1e-10, 0.5])[0], "0.00E+00");
 /// ```
 pub fn column(values: &[f64]) -> Vec<&'static str> {
-    let finite = values.iter().filter(|x| x.is_finite());
-    let integers = finite.clone().all(|x| x.fract() == 0.0 && x.abs() < 1e15);
-    let m = finite.fold(0.0f64, |m, x| m.max(x.abs()));
-    if integers {
-        let f = if m >= 1e4 { THOUSANDS } else { DECIMALS[0] };
-        return vec![f; values.len()];
+    vec![column_format(values); values.len()]
+}
+
+/// The one format of a column ([`column`]).
+fn column_format(values: &[f64]) -> &'static str {
+    let finite = || values.iter().copied().filter(|x| x.is_finite());
+    let m = finite().fold(0.0f64, |m, x| m.max(x.abs()));
+    if finite().all(|x| x.fract() == 0.0 && x.abs() < 1e15) {
+        return if m >= 1e4 { THOUSANDS } else { DECIMALS[0] };
     }
     // a column whose values all have at most three decimals (times at 0.5 s, headings at
     // 3.75°) shows each of them exactly, even where its largest value would ask for fewer
     let exact = (1..=3).find(|k| {
         let scale = 10f64.powi(*k);
-        values
-            .iter()
-            .filter(|x| x.is_finite())
-            // a non-zero value must not round to zero
-            .all(|x| {
-                let y = x * scale;
-                (y - y.round()).abs() < 1e-6 && (*x == 0.0 || y.round() != 0.0)
-            })
+        // a non-zero value must not round to zero
+        finite().all(|x| {
+            let y = x * scale;
+            (y - y.round()).abs() < 1e-6 && (x == 0.0 || y.round() != 0.0)
+        })
     });
     if let Some(k) = exact {
         let d = decimals_for(m).unwrap_or(6).max(k as usize).min(6);
-        return vec![DECIMALS[d]; values.len()];
+        return DECIMALS[d];
     }
-    let d = decimals_for(m);
-    values.iter().map(|x| with_decimals(*x, d)).collect()
+    let Some(d) = decimals_for(m) else {
+        return SCIENTIFIC;
+    };
+    // every non-zero value keeps two significant figures with d decimals, or none is fixed
+    let floor = 10f64.powi(1 - d as i32);
+    if finite().any(|x| x != 0.0 && x.abs() < floor) {
+        return SCIENTIFIC;
+    }
+    if d == 0 && m >= 1e4 {
+        THOUSANDS
+    } else {
+        DECIMALS[d]
+    }
 }
 
 /// `d` fixed decimals (at most 6), as a grid of ratios or percentages reads best, unless that

@@ -782,6 +782,12 @@ pub fn evaluate_with<K: Kind>(
             ..RunOutput::default()
         });
     }
+    // numbers far below their column's largest are 0 in every output (Table::TINY)
+    for part in &mut report.parts {
+        if let Part::Table(t, _) | Part::Shown(t, _) = part {
+            t.flush_tiny();
+        }
+    }
     if detail == Detail::Json {
         // the tables, the headline keys and the Log lines of the workbook `run` would write
         let mut tables = Vec::new();

@@ -24,6 +24,50 @@ pub struct Table {
 }
 
 impl Table {
+    /// A number whose magnitude is below this share of its column's largest is written as 0
+    /// (in the JSON, the workbook and a CSV): round-off of a sum or a far tail of a
+    /// distribution (1.26E-293 beside 0.25), not a value an engineer reads.
+    pub const TINY: f64 = 1e-30;
+
+    /// Writes as 0 every number below [`Table::TINY`] × the largest magnitude of its column.
+    ///
+    /// # Examples
+    /// ```
+    /// use seakeep::kinds::{Table, TCell};
+    /// let mut t = Table {
+    ///     name: "t".into(),
+    ///     columns: vec!["p".into(), "q".into()],
+    ///     rows: vec![
+    ///         vec![TCell::Number(0.25), TCell::Number(1e-300)],
+    ///         vec![TCell::Number(1.26e-293), TCell::Number(2e-300)],
+    ///     ],
+    /// };
+    /// t.flush_tiny();
+    /// // p: 1.26e-293 is far below 1e-30 × 0.25; q: every value is of the same order
+    /// assert_eq!(t.rows[1][0], TCell::Number(0.0));
+    /// assert_eq!(t.rows[1][1], TCell::Number(2e-300));
+    /// ```
+    pub fn flush_tiny(&mut self) {
+        for j in 0..self.columns.len() {
+            let largest = self
+                .rows
+                .iter()
+                .filter_map(|r| match r.get(j) {
+                    Some(TCell::Number(x)) if x.is_finite() => Some(x.abs()),
+                    _ => None,
+                })
+                .fold(0.0f64, f64::max);
+            let floor = largest * Self::TINY;
+            for r in &mut self.rows {
+                if let Some(TCell::Number(x)) = r.get_mut(j) {
+                    if *x != 0.0 && x.abs() < floor {
+                        *x = 0.0;
+                    }
+                }
+            }
+        }
+    }
+
     /// The table as CSV: a header of the column names, one line per row; numbers in the
     /// shortest form that reads back to the same double, yes/no for booleans, text quoted
     /// when it holds a comma, a quote or a line break.

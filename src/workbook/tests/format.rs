@@ -33,3 +33,27 @@ fn widths_follow_the_format() {
     assert_eq!(shown_width(1_934_000.0, THOUSANDS), 9);
     assert_eq!(shown_width(1e-7, SCIENTIFIC), 8);
 }
+
+#[test]
+fn a_column_has_one_format() {
+    // mixed magnitudes: every value scientific, not fixed beside scientific
+    let f = column(&[0.9, 0.02, 3e-9, 0.0]);
+    assert!(f.iter().all(|x| *x == SCIENTIFIC), "{f:?}");
+    // every value keeps two figures at the largest's decimals: all fixed
+    assert_eq!(column(&[0.9, 0.02, 0.0015]), vec!["0.0000"; 3]);
+    // large values with a small one: two figures of 0.5 need one decimal, so scientific
+    assert_eq!(column(&[12_345.678_9, 0.531_7]), vec![SCIENTIFIC; 2]);
+    assert_eq!(column(&[12_345.678_9, 53.177_7]), vec![THOUSANDS; 2]);
+    // no format of a column shows a non-zero value with fewer than two figures
+    let mut x = 1e-9;
+    while x < 1e9 {
+        let vals = [x, x * 7.3, x * 0.0123, 0.0];
+        let f = column(&vals);
+        assert!(f.windows(2).all(|w| w[0] == w[1]));
+        for v in &vals[..3] {
+            let rel = ((shown(*v, f[0]) - v) / v).abs();
+            assert!(rel < 0.05, "{v} in {} of {vals:?}", f[0]);
+        }
+        x *= 4.1;
+    }
+}
