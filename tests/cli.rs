@@ -518,7 +518,8 @@ fn plugin_formulas_in_json_and_workbook() {
             .and_then(|r| results.get(r, 2).cloned())
     };
     assert_eq!(find("half"), Some(Value::Number(0.5)));
-    assert_eq!(find("comfort_ok"), Some(Value::Bool(false)));
+    // a boolean reads no in the workbook (false in the JSON)
+    assert_eq!(find("comfort_ok"), Some(Value::Text("no".into())));
     // the echoed Formulas sheet keeps the expressions
     let f = book.sheet("Formulas").expect("Formulas echoed");
     assert!(f

@@ -989,3 +989,40 @@ fn every_table_column_has_one_format_and_no_numeric_noise() {
         }
     }
 }
+
+#[test]
+fn booleans_read_yes_or_no_in_every_result_workbook() {
+    // a workbook cell never holds TRUE/FALSE (Excel shows those whatever the format); the
+    // JSON keeps true/false
+    let dir = tempfile::tempdir().expect("tmp");
+    let mut seen = 0;
+    for path in common::examples() {
+        let out = format!("{}/", dir.path().display());
+        let (code, _, err) =
+            common::run(&["run", path.to_str().expect("utf8"), "-o", &out, "--quiet"]);
+        assert_eq!(code, 0, "{err}");
+        let stem = path
+            .file_stem()
+            .expect("stem")
+            .to_string_lossy()
+            .to_string();
+        let written = dir.path().join(format!(
+            "{}.results.xlsx",
+            stem.trim_end_matches(".results")
+        ));
+        let book = Book::open(&written).expect("result");
+        for s in &book.sheets {
+            for ((r, c), v) in s.cells() {
+                assert!(
+                    !matches!(v, seakeep::workbook::Value::Bool(_)),
+                    "{stem}: {}!R{}C{} is a boolean",
+                    s.name,
+                    r + 1,
+                    c + 1
+                );
+                seen += usize::from(matches!(v.text(), Some("yes" | "no")));
+            }
+        }
+    }
+    assert!(seen > 0, "yes/no cells written");
+}

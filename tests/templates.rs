@@ -151,3 +151,48 @@ fn every_list_header_fits_its_column() {
         );
     }
 }
+
+#[test]
+fn templates_show_numbers_as_typed() {
+    // no example value with a dozen decimals (0.3333333333333333, 0.04000000000000001), and
+    // no input format with optional decimals (`0.####`, which shows a typed 4 as "4.")
+    for kind in seakeep::kinds::KINDS {
+        let path = common::root()
+            .join("templates")
+            .join(format!("{}.xlsx", kind.name()));
+        let book = Book::open(&path).expect("template");
+        for s in &book.sheets {
+            for ((r, c), v) in s.cells() {
+                if let seakeep::workbook::Value::Number(x) = v {
+                    let digits = format!("{x}").split('.').nth(1).map_or(0, str::len);
+                    assert!(
+                        digits < 10,
+                        "{}: {}!R{}C{} holds {x}",
+                        kind.name(),
+                        s.name,
+                        r + 1,
+                        c + 1
+                    );
+                }
+            }
+        }
+        let styles = zip_part(&path, "xl/styles.xml");
+        assert!(
+            !styles.contains("0.####"),
+            "{}: a format with optional decimals",
+            kind.name()
+        );
+    }
+}
+
+/// One part of a zip file as text.
+fn zip_part(path: &std::path::Path, part: &str) -> String {
+    use std::io::Read;
+    let mut z = zip::ZipArchive::new(std::fs::File::open(path).expect("open")).expect("zip");
+    let mut text = String::new();
+    z.by_name(part)
+        .expect("part")
+        .read_to_string(&mut text)
+        .expect("utf8");
+    text
+}

@@ -143,7 +143,8 @@ const PROFILE_ROWS: [[X; 5]; 60] = {
                     bands[b].1,
                     speeds[s],
                     45.0 * h as f64,
-                    bands[b].2[s] * 0.2,
+                    // a fifth to each heading (÷ 5, not × 0.2: 0.04, not 0.04000000000000001)
+                    bands[b].2[s] / 5.0,
                 );
                 i += 1;
                 h += 1;

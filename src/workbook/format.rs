@@ -13,6 +13,15 @@
 /// Fixed-decimal formats, by number of decimals.
 const DECIMALS: [&str; 7] = ["0", "0.0", "0.00", "0.000", "0.0000", "0.00000", "0.000000"];
 
+/// The format with `d` fixed decimals (at most 6).
+///
+/// ```
+/// assert_eq!(seakeep::workbook::format::decimals(2), "0.00");
+/// ```
+pub fn decimals(d: usize) -> &'static str {
+    DECIMALS[d.min(6)]
+}
+
 /// Scientific notation with three significant figures.
 pub const SCIENTIFIC: &str = "0.00E+00";
 /// Thousands separators, no decimals (large values, costs).

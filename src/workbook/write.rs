@@ -283,6 +283,44 @@ impl SheetOut {
         self.fit_widths();
     }
 
+    /// Input numbers shown as typed: with the decimals they have (up to four: a fraction such
+    /// as 1/3 as `0.3333`, not 0.333333333333333; the stored value stays exact), integers in
+    /// the General format — never a format with optional decimals (`0.####`), which shows an
+    /// integer typed over it as "4.".
+    ///
+    /// # Examples
+    /// ```
+    /// use seakeep::workbook::write::{CellOut, Fill, SheetOut};
+    /// let mut s = SheetOut::new("Main");
+    /// s.put(0, 1, CellOut::new(0.25, Fill::Input));
+    /// s.put(1, 1, CellOut::new(1.0 / 3.0, Fill::Input));
+    /// s.put(2, 1, CellOut::new(4.0, Fill::Input));
+    /// s.show_inputs_as_typed();
+    /// let f: Vec<_> = s.cells.iter().map(|c| c.2.num_format).collect();
+    /// assert_eq!(f, vec![Some("0.00"), Some("0.0000"), None]);
+    /// ```
+    pub fn show_inputs_as_typed(&mut self) {
+        for (_, _, cell) in self.cells.iter_mut() {
+            if let (Out::Number(x), None, Fill::Input | Fill::Intermediate) =
+                (&cell.value, cell.num_format, cell.fill)
+            {
+                if x.fract() != 0.0 && x.is_finite() {
+                    cell.num_format = Some(if x.abs() >= 1e-3 {
+                        let k = (1..=4)
+                            .find(|k| {
+                                let y = x * 10f64.powi(*k);
+                                (y - y.round()).abs() < 1e-6 * y.abs().max(1.0)
+                            })
+                            .unwrap_or(4);
+                        super::format::decimals(k as usize)
+                    } else {
+                        super::format::SCIENTIFIC
+                    });
+                }
+            }
+        }
+    }
+
     /// Sets every column's width from what it shows: the longest text of at most 60
     /// characters (longer guidance lines overflow into empty neighbours), numbers as their
     /// format shows them, headers included; 6 to 60 characters.
@@ -420,8 +458,10 @@ fn write_cells(
             Out::Text(t) => {
                 ws.write_string(*row, *col, t)?;
             }
+            // yes/no as an engineer writes them (Excel would show TRUE/FALSE whatever the
+            // format); the JSON keeps true/false, and a yes/no input reads back the same
             Out::Bool(b) => {
-                ws.write_boolean(*row, *col, *b)?;
+                ws.write_string(*row, *col, if *b { "yes" } else { "no" })?;
             }
         }
         if let Some(c) = &cell.comment {

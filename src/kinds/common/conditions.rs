@@ -17,9 +17,10 @@ pub(crate) const SPEEDS: List = List {
     columns: &[speeds::SPEED_KN, speeds::PROBABILITY],
     unique: &[],
     examples: &[
-        &[X::Num(10.0), X::Num(1.0 / 3.0)],
-        &[X::Num(17.0), X::Num(1.0 / 3.0)],
-        &[X::Num(24.0), X::Num(1.0 / 3.0)],
+        // counts (normalised when read): equal thirds, without 0.3333333333333333 in a cell
+        &[X::Num(10.0), X::Num(1.0)],
+        &[X::Num(17.0), X::Num(1.0)],
+        &[X::Num(24.0), X::Num(1.0)],
     ],
 };
 
@@ -27,11 +28,9 @@ const HEADING_EXAMPLES: [[X; 2]; 13] = {
     let mut out = [[X::Empty; 2]; 13];
     let mut i = 0;
     while i < 13 {
-        let p = if i == 0 || i == 12 {
-            1.0 / 24.0
-        } else {
-            1.0 / 12.0
-        };
+        // counts: the ends (following and head seas) half the others, as for a heading
+        // distribution uniform over 0–360° folded onto 0–180°
+        let p = if i == 0 || i == 12 { 1.0 } else { 2.0 };
         out[i] = [X::Num(15.0 * i as f64), X::Num(p)];
         i += 1;
     }

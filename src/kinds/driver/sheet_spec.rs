@@ -1200,7 +1200,7 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
     if let Content::Formulas = spec.content {
         render_formulas(&mut s, row, fill);
     }
-    show_as_typed(&mut s);
+    s.show_inputs_as_typed();
     s
 }
 
@@ -1391,24 +1391,6 @@ fn choices(ty: &Ty) -> Option<Vec<String>> {
         Ty::Switch => Some(vec!["yes".into(), "no".into()]),
         Ty::Word(words) => Some(words.iter().map(|w| (*w).to_string()).collect()),
         _ => None,
-    }
-}
-
-/// Input numbers shown as typed: a fraction such as 1/3 as `0.3333`, not 0.333333333333333
-/// (the stored value stays exact); integers in the General format.
-fn show_as_typed(s: &mut SheetOut) {
-    for (_, _, cell) in s.cells.iter_mut() {
-        if let (Out::Number(x), None, Fill::Input | Fill::Intermediate) =
-            (&cell.value, cell.num_format, cell.fill)
-        {
-            if x.fract() != 0.0 && x.is_finite() {
-                cell.num_format = Some(if x.abs() >= 1e-3 {
-                    "0.####"
-                } else {
-                    crate::workbook::format::SCIENTIFIC
-                });
-            }
-        }
     }
 }
 
