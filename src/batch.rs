@@ -619,6 +619,16 @@ fn kind_sheets(rows: &[Row]) -> Vec<SheetOut> {
             .collect();
         let mut k = SheetOut::new(kind);
         k.table(0, &header, &table, Fill::Result);
+        // the input's name opens its result workbook
+        for (row, c, x) in &mut k.cells {
+            let target = (*row >= 1 && *c == 0)
+                .then(|| mine.get(*row as usize - 1))
+                .flatten()
+                .and_then(|r| r.outputs.as_ref());
+            if let Some((w, _)) = target {
+                x.link = Some(w.clone());
+            }
+        }
         sheets.push(k);
     }
     sheets
@@ -647,6 +657,7 @@ pub fn summary_workbook(rows: &[Row], shard: Option<Shard>, total: usize) -> Vec
         "Warnings",
         "Errors",
         "Result workbook",
+        "Result JSON",
         "First problem",
     ]
     .iter()
@@ -664,6 +675,9 @@ pub fn summary_workbook(rows: &[Row], shard: Option<Shard>, total: usize) -> Vec
                 r.outputs
                     .as_ref()
                     .map_or(Out::Blank, |(w, _)| Out::Text(w.clone())),
+                r.outputs
+                    .as_ref()
+                    .map_or(Out::Blank, |(_, j)| Out::Text(j.clone())),
                 r.errors
                     .first()
                     .map_or(Out::Blank, |p| Out::Text(p.to_string())),
@@ -685,6 +699,12 @@ pub fn summary_workbook(rows: &[Row], shard: Option<Shard>, total: usize) -> Vec
                 }
             }
             3 | 4 => x.num_format = Some("0"),
+            // each input's result workbook and JSON, a link to open
+            5 | 6 => {
+                if let Out::Text(t) = &x.value {
+                    x.link = Some(t.clone());
+                }
+            }
             _ => {}
         }
     }
@@ -748,7 +768,22 @@ pub fn write_summary(
         out.join(format!("{stem}.xlsx")),
         out.join(format!("{stem}.json")),
     );
-    let book = to_bytes(&summary_workbook(rows, shard, total))
+    // the workbook's links and paths relative to the folder it is in (the JSON keeps the
+    // paths as written)
+    let shown: Vec<Row> = rows
+        .iter()
+        .map(|r| {
+            let mut r = r.clone();
+            let near = |p: &str| {
+                Path::new(p)
+                    .strip_prefix(out)
+                    .map_or_else(|_| p.to_string(), |q| q.display().to_string())
+            };
+            r.outputs = r.outputs.map(|(w, j)| (near(&w), near(&j)));
+            r
+        })
+        .collect();
+    let book = to_bytes(&summary_workbook(&shown, shard, total))
         .map_err(|e| format!("cannot build the summary workbook: {e}"))?;
     let text = serde_json::to_string_pretty(&summary_json(rows, shard, total))
         .map_err(|e| format!("cannot serialise the summary: {e}"))?;

@@ -368,3 +368,61 @@ fn only_exact_result_names_are_skipped_and_each_skip_is_named() {
         "{err}"
     );
 }
+
+#[test]
+fn the_batch_summary_links_each_input_to_its_result_files() {
+    // two worked examples of two kinds: on the overview each row links its result workbook
+    // and JSON (paths relative to the summary, which exist), and on each kind's sheet the
+    // input's name, beside its headline results, opens its workbook
+    let d = tempfile::tempdir().expect("tmp");
+    let out = d.path().join("out");
+    let workbooks = root().join("workbooks");
+    let inputs = ["stability_box_barge.xlsx", "short_term_fast_ferry.xlsx"];
+    let mut args = vec!["run".to_string()];
+    args.extend(
+        inputs
+            .iter()
+            .map(|i| workbooks.join(i).display().to_string()),
+    );
+    args.extend(["-o".into(), out.display().to_string(), "--quiet".into()]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let (code, _, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    let book = out.join("batch_summary.xlsx");
+    let mut z = zip::ZipArchive::new(std::fs::File::open(&book).expect("open")).expect("zip");
+    let mut targets = Vec::new();
+    for i in 0..z.len() {
+        let mut f = z.by_index(i).expect("part");
+        let name = f.name().expect("name").to_string();
+        if name.starts_with("xl/worksheets/_rels/") {
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut f, &mut text).expect("rels");
+            for t in text.split("Target=\"").skip(1) {
+                targets.push((
+                    name.clone(),
+                    t.split('"').next().expect("quote").to_string(),
+                ));
+            }
+        }
+    }
+    for stem in ["stability_box_barge", "short_term_fast_ferry"] {
+        for ext in ["results.xlsx", "results.json"] {
+            let name = format!("{stem}.{ext}");
+            let linked: Vec<_> = targets.iter().filter(|(_, t)| *t == name).collect();
+            assert!(!linked.is_empty(), "no link to {name} in {targets:?}");
+            assert!(
+                out.join(&name).is_file(),
+                "{name} exists beside the summary"
+            );
+        }
+    }
+    // the overview and the two kind sheets all link
+    let sheets: std::collections::BTreeSet<_> = targets.iter().map(|(s, _)| s.clone()).collect();
+    assert_eq!(sheets.len(), 3, "{sheets:?}");
+    // the kind sheets show the headline results beside the link
+    let b = seakeep::workbook::Book::open(&book).expect("summary");
+    let stab = b.sheet("stability").expect("stability sheet");
+    assert!(stab
+        .cells()
+        .any(|(_, v)| matches!(v, seakeep::workbook::Value::Number(_))));
+}

@@ -114,6 +114,9 @@ pub struct CellOut {
     pub text_format: bool,
     /// Text wrapped within the column's width, aligned to the top (long messages).
     pub wrap: bool,
+    /// A text cell that links to a file, its path relative to the workbook's folder (the
+    /// batch summary's links to each input's results).
+    pub link: Option<String>,
 }
 
 impl CellOut {
@@ -127,7 +130,14 @@ impl CellOut {
             comment: None,
             text_format: false,
             wrap: false,
+            link: None,
         }
+    }
+    /// A link to a file, its path relative to the workbook's folder; the cell's text is
+    /// what it shows.
+    pub fn link(mut self, path: impl Into<String>) -> Self {
+        self.link = Some(path.into());
+        self
     }
     /// Bold.
     pub fn bold(mut self) -> Self {
@@ -455,9 +465,16 @@ fn write_cells(
             Out::Number(x) => {
                 ws.write_number(*row, *col, *x)?;
             }
-            Out::Text(t) => {
-                ws.write_string(*row, *col, t)?;
-            }
+            Out::Text(t) => match &cell.link {
+                // a relative file link (file:/// with a relative path is written relative)
+                Some(path) => {
+                    let url = rust_xlsxwriter::Url::new(format!("file:///{path}")).set_text(t);
+                    ws.write_url(*row, *col, url)?;
+                }
+                None => {
+                    ws.write_string(*row, *col, t)?;
+                }
+            },
             // yes/no as an engineer writes them (Excel would show TRUE/FALSE whatever the
             // format); the JSON keeps true/false, and a yes/no input reads back the same
             Out::Bool(b) => {
