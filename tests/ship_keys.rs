@@ -111,3 +111,36 @@ fn the_roll_period_follows_from_the_radius_of_gyration() {
         .to_string()
         .contains("both roll_period_s (9 s) and roll_gyradius_m (6.5 m) are given"));
 }
+
+#[test]
+fn a_missing_displacement_and_block_coefficient_are_asked_for_with_the_other_missing_keys() {
+    // one run names every missing key: lpp_m blank and neither displacement_t nor
+    // block_coefficient — both problems in the same run, the pair at its cell
+    let mut s = template("short-term");
+    set_param(&mut s, ST, "lpp_m", Out::Blank);
+    set_param(&mut s, ST, "block_coefficient", Out::Blank);
+    set_param(&mut s, ST, "displacement_t", Out::Blank);
+    // at the first of the two rows
+    let row = key_row(&s, ST, "block_coefficient").min(key_row(&s, ST, "displacement_t")) + 1;
+    let doc = run_bad(
+        &s,
+        &[
+            "the required key 'lpp_m' has no value",
+            &format!(
+                "{ST}!C{row}: give displacement_t or block_coefficient (exactly one is required)"
+            ),
+        ],
+    );
+    assert!(doc["errors"].as_array().expect("errors").len() >= 2);
+    // a kind that may read a hull says which one a hull takes
+    let mut s = template("roll-simulation");
+    set_param(&mut s, "Roll simulation", "lpp_m", Out::Blank);
+    set_param(&mut s, "Roll simulation", "displacement_t", Out::Blank);
+    run_bad(
+        &s,
+        &[
+            "the required key 'lpp_m' has no value",
+            "give displacement_t or block_coefficient (exactly one is required; with a hull (sheet 'Hull offsets' or --hull), displacement_t)",
+        ],
+    );
+}

@@ -189,9 +189,19 @@ fn the_summary_workbook_has_a_row_per_input_and_per_kind_numeric_headline_column
     assert_eq!(at(s, 3, 2).map(|c| c.fill), Some(Fill::Pass));
     assert_eq!(at(s, 4, 2).map(|c| c.fill), Some(Fill::Fail));
     assert_eq!(
-        at(s, 4, 6).map(|c| c.value),
+        at(s, 4, 7).map(|c| c.value),
         Some(Out::Text("Main!C7: bad".into()))
     );
+    // the ok input's result workbook and JSON are links to what they show; the invalid
+    // input has neither
+    for c in [5, 6] {
+        let cell = at(s, 3, c).expect("cell");
+        let Out::Text(shown) = &cell.value else {
+            panic!("{cell:?}")
+        };
+        assert_eq!(cell.link.as_ref(), Some(shown));
+        assert!(at(s, 4, c).is_none_or(|x| x.link.is_none()));
+    }
     // the kind's sheet holds the inputs run, with numbers under `key [unit]`
     let k = &book[1];
     assert_eq!(k.name, "short-term");

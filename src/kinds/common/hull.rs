@@ -18,8 +18,8 @@ use crate::workbook::problem::ok_unless;
 use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, Out, SheetOut};
 use crate::workbook::Problem;
 
-/// The sheet of the offsets.
-pub const HULL_SHEET: &str = "Hull offsets";
+/// The sheet of the offsets (declared with the sheet schema, whose reader names it).
+pub use crate::kinds::driver::sheet_spec::HULL_SHEET;
 
 /// The most points an offsets table may have.
 pub const MAX_HULL_POINTS: usize = 100_000;

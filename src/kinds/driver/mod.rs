@@ -18,6 +18,7 @@
 pub mod words;
 pub mod inputs;
 pub mod progress;
+pub mod render;
 pub mod sheet_spec;
 pub mod sheets;
 pub mod types;
@@ -359,10 +360,10 @@ pub trait Kind: Sync + 'static {
 pub fn default_template(sheets: &[SheetSpec]) -> Vec<SheetOut> {
     sheets
         .iter()
-        .map(|s| sheet_spec::render(s, sheet_spec::Fillin::Template))
-        .chain([sheet_spec::render(
+        .map(|s| render::render(s, render::Fillin::Template))
+        .chain([render::render(
             &self::variants::VARIANTS_SHEET,
-            sheet_spec::Fillin::Template,
+            render::Fillin::Template,
         )])
         .collect()
 }
@@ -1088,9 +1089,9 @@ fn echo(ctx: &ReadCtx<'_>) -> Vec<SheetOut> {
                 .iter()
                 .find(|(n, _)| *n == spec.name)
                 .map(|(_, m)| m);
-            let mut s = sheet_spec::render(
+            let mut s = render::render(
                 spec,
-                sheet_spec::Fillin::Echo(&ctx.params, recs, &ctx.formula_rows, mx),
+                render::Fillin::Echo(&ctx.params, recs, &ctx.formula_rows, mx),
             );
             if let Some(user) = ctx.book.sheet(spec.name) {
                 keep_user_text(&mut s, user, spec, &ctx.params);

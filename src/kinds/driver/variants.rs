@@ -426,7 +426,7 @@ fn row_formats(
 
 fn echo_sheet(variants: &[(String, Vec<Override>)]) -> crate::workbook::write::SheetOut {
     use crate::workbook::write::{CellOut, Fill, Out};
-    let mut s = super::sheet_spec::render(&VARIANTS_SHEET, super::sheet_spec::Fillin::Template);
+    let mut s = super::render::render(&VARIANTS_SHEET, super::render::Fillin::Template);
     let header = s
         .cells
         .iter()
