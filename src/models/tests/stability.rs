@@ -400,18 +400,27 @@ fn the_vanishing_angle_is_the_first_down_crossing_found_to_1e10_rad() {
     );
 }
 
+/// A calm-water curve tabulated every 5° from 0 to `last_deg`, GZ = f(heel in deg), as the
+/// roll simulation reads a typed table (PCHIP in the heel in radians).
+fn tabulated(last_deg: u32, f: impl Fn(f64) -> f64) -> crate::models::roll_sim::Pchip {
+    let heel: Vec<f64> = (0..=last_deg / 5).map(|i| 5.0 * f64::from(i)).collect();
+    crate::models::roll_sim::Pchip::new(
+        heel.iter().map(|h| h.to_radians()).collect(),
+        heel.iter().map(|h| f(*h)).collect(),
+    )
+    .expect("curve")
+}
+
+/// GZ = 0.5 sin 2φ (heel in deg).
+fn half_sin_2(h: f64) -> f64 {
+    0.5 * (2.0 * h.to_radians()).sin()
+}
+
 #[test]
 fn the_design_criteria_of_a_sine_curve_are_its_hand_values() {
     // GZ = 0.5 sin 2φ from 0 to 100° in 5° steps: maximum 0.5 at 45°, vanishing at 90°,
     // area to 30° 0.25 (1 − cos 60°) = 0.125, positive area 0.5 m·rad
-    let heel: Vec<f64> = (0..=20).map(|i| 5.0 * f64::from(i)).collect();
-    let calm = crate::models::roll_sim::Pchip::new(
-        heel.iter().map(|h| h.to_radians()).collect(),
-        heel.iter()
-            .map(|h| 0.5 * (2.0 * h.to_radians()).sin())
-            .collect(),
-    )
-    .expect("curve");
+    let calm = tabulated(100, half_sin_2);
     let g = design_criteria(&calm, 0.625);
     assert!((g.max - 0.5).abs() < 1e-3 && (g.max_angle - 45.0).abs() < 0.2);
     assert!((g.vanishing.expect("vanishes") - 90.0).abs() < 0.05);
@@ -426,14 +435,7 @@ fn the_design_criteria_of_a_sine_curve_are_its_hand_values() {
 fn the_design_criteria_areas_are_the_stability_kinds_area_function() {
     // the typed curve's areas are the rule of the stability criteria (area)
     // on the curve's 0.1° points with the limit inserted, to the bit
-    let heel: Vec<f64> = (0..=20).map(|i| 5.0 * f64::from(i)).collect();
-    let calm = crate::models::roll_sim::Pchip::new(
-        heel.iter().map(|h| h.to_radians()).collect(),
-        heel.iter()
-            .map(|h| 0.6 * h.to_radians().sin() * (1.0 - h / 120.0))
-            .collect(),
-    )
-    .expect("curve");
+    let calm = tabulated(100, |h| 0.6 * h.to_radians().sin() * (1.0 - h / 120.0));
     let g = design_criteria(&calm, 0.6);
     let step = 0.1f64.to_radians();
     let pts: Vec<(f64, f64)> = (0..=1000)
@@ -448,14 +450,7 @@ fn the_design_criteria_areas_are_the_stability_kinds_area_function() {
 #[test]
 fn the_required_area_follows_the_vertical_prismatic_coefficient() {
     // A_req: 1.00 m·rad up to C_VP 0.55, 0.67 from 0.70, linear between
-    let heel: Vec<f64> = (0..=20).map(|i| 5.0 * f64::from(i)).collect();
-    let calm = crate::models::roll_sim::Pchip::new(
-        heel.iter().map(|h| h.to_radians()).collect(),
-        heel.iter()
-            .map(|h| 0.5 * (2.0 * h.to_radians()).sin())
-            .collect(),
-    )
-    .expect("curve");
+    let calm = tabulated(100, half_sin_2);
     for (c_vp, want) in [
         (0.3, 1.0),
         (0.5, 1.0),
@@ -473,15 +468,7 @@ fn the_required_area_follows_the_vertical_prismatic_coefficient() {
         );
     }
     // a curve that ends at 60°, before 90° and before it vanishes: those criteria unknown
-    let short: Vec<f64> = (0..=12).map(|i| 5.0 * f64::from(i)).collect();
-    let calm = crate::models::roll_sim::Pchip::new(
-        short.iter().map(|h| h.to_radians()).collect(),
-        short
-            .iter()
-            .map(|h| 0.5 * (2.0 * h.to_radians()).sin())
-            .collect(),
-    )
-    .expect("curve");
+    let calm = tabulated(60, half_sin_2);
     let g = design_criteria(&calm, 0.6);
     assert_eq!(
         (g.vanishing, g.area_positive, g.positive_to_90),
