@@ -818,13 +818,12 @@ pub struct Merged {
     pub missing: Vec<String>,
 }
 
-/// Reads the shard summaries in `dirs` (`batch_summary.K-of-N.json`, or a folder's
-/// `batch_summary.json` when it has no shard summaries) and joins their rows.
+/// The summaries in `dirs`: each folder's shard summaries (`batch_summary.K-of-N.json`, in
+/// name order), or its `batch_summary.json` when it has none.
 ///
 /// # Errors
-/// A folder without a summary, a summary that is not one, two summaries with different rows
-/// for one input number.
-pub fn merge(dirs: &[PathBuf]) -> Result<Merged, String> {
+/// A folder that cannot be listed or holds no batch summary.
+fn summary_files(dirs: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
     let mut files = Vec::new();
     for d in dirs {
         let mut shards: Vec<PathBuf> = std::fs::read_dir(d)
@@ -848,6 +847,17 @@ pub fn merge(dirs: &[PathBuf]) -> Result<Merged, String> {
         }
         files.extend(shards);
     }
+    Ok(files)
+}
+
+/// Reads the shard summaries in `dirs` (`batch_summary.K-of-N.json`, or a folder's
+/// `batch_summary.json` when it has no shard summaries) and joins their rows.
+///
+/// # Errors
+/// A folder without a summary, a summary that is not one, two summaries with different rows
+/// for one input number.
+pub fn merge(dirs: &[PathBuf]) -> Result<Merged, String> {
+    let files = summary_files(dirs)?;
     let mut by_index: BTreeMap<usize, Row> = BTreeMap::new();
     let mut totals = std::collections::BTreeSet::new();
     let mut seen_shards: BTreeMap<usize, std::collections::BTreeSet<usize>> = BTreeMap::new();

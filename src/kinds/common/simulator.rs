@@ -747,6 +747,32 @@ pub(crate) fn integer(ctx: &ReadCtx<'_>, key: &Param) -> Result<u64, Vec<Problem
     Ok(x as u64)
 }
 
+/// The time step: `time_step_s` when given (above T_N/20 or below T_N/10 000 a problem at
+/// its cell), else min(0.05 s, T_N/100).
+fn time_step(ctx: &ReadCtx<'_>, t_n: f64, problems: &mut Vec<Problem>) -> f64 {
+    match ctx.params.num(&key::TIME_STEP_S) {
+        Some(dt) if dt > t_n / 20.0 => {
+            problems.push(ctx.at(
+                &key::TIME_STEP_S,
+                format!("the time step {dt} s is above T_N/20 = {:.3} s", t_n / 20.0),
+            ));
+            dt
+        }
+        Some(dt) if dt < t_n / 10_000.0 => {
+            problems.push(ctx.at(
+                &key::TIME_STEP_S,
+                format!(
+                    "the time step {dt} s is below T_N/10 000 = {:.3e} s: nothing gains from it, and the run would not end",
+                    t_n / 10_000.0
+                ),
+            ));
+            dt
+        }
+        Some(dt) => dt,
+        None => (t_n / 100.0).min(0.05),
+    }
+}
+
 /// Reads the ship, the seaway settings, the GZ curve and the roll equation of a simulation
 /// (docs/WORKBOOKS.md §6): everything but the conditions. The caller gives the risk threshold,
 /// the stop angle and the duration, whose keys differ between the kinds.
@@ -782,27 +808,7 @@ pub fn read_simulator(
     let ship = read_ship(ctx, sheet)?;
     let t_n = ship.roll_period();
     let mut problems = Vec::new();
-    let dt = match ctx.params.num(&key::TIME_STEP_S) {
-        Some(dt) if dt > t_n / 20.0 => {
-            problems.push(ctx.at(
-                &key::TIME_STEP_S,
-                format!("the time step {dt} s is above T_N/20 = {:.3} s", t_n / 20.0),
-            ));
-            dt
-        }
-        Some(dt) if dt < t_n / 10_000.0 => {
-            problems.push(ctx.at(
-                &key::TIME_STEP_S,
-                format!(
-                    "the time step {dt} s is below T_N/10 000 = {:.3e} s: nothing gains from it, and the run would not end",
-                    t_n / 10_000.0
-                ),
-            ));
-            dt
-        }
-        Some(dt) => dt,
-        None => (t_n / 100.0).min(0.05),
-    };
+    let dt = time_step(ctx, t_n, &mut problems);
     let (lo, hi) = (
         ctx.num(&key::OMEGA_LOW_FACTOR)?,
         ctx.num(&key::OMEGA_HIGH_FACTOR)?,

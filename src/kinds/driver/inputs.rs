@@ -141,6 +141,37 @@ impl Pointers {
     }
 }
 
+/// The columns of a list laid out from a document: the list's columns, then any other key a
+/// row names (a misspelt `freebord_m`), so that the reader reports it as an unknown column at
+/// that row's key instead of dropping it; with the row that first names each such key.
+fn list_keys<V>(
+    spec: Option<&SheetSpec>,
+    rows: &[Vec<(String, V)>],
+) -> (Vec<String>, Vec<(String, usize)>) {
+    let mut first_seen: Vec<(String, usize)> = Vec::new();
+    let mut keys: Vec<String> = match spec.and_then(sheet_spec::list_of) {
+        Some(list) => list.columns.iter().map(|c| c.key.to_string()).collect(),
+        None => {
+            let mut keys: Vec<String> = Vec::new();
+            for (k, _) in rows.iter().flatten() {
+                if !keys.contains(k) {
+                    keys.push(k.clone());
+                }
+            }
+            keys
+        }
+    };
+    for (i, r) in rows.iter().enumerate() {
+        for (k, _) in r {
+            if !keys.contains(k) {
+                keys.push(k.clone());
+                first_seen.push((k.clone(), i));
+            }
+        }
+    }
+    (keys, first_seen)
+}
+
 /// Lays one sheet out as the reader expects it: the parameter table (`Key | Parameter |
 /// Value`), a blank row, then the list (header = the spec's column keys), the matrix (corner
 /// `Hs \ Tz` or `Hs \ Tp`) or the formula table. `spec` is `None` for a sheet the kind does
@@ -178,30 +209,7 @@ fn lay_out(doc: &SheetDoc, spec: Option<&SheetSpec>, mut at: Option<&mut Pointer
         row += 1;
     }
     if let Some(rows) = &doc.rows {
-        // the list's columns, then any other key a row names (a misspelt `freebord_m`), so
-        // that the reader reports it as an unknown column at that row's key instead of
-        // dropping it
-        let mut first_seen: Vec<(String, usize)> = Vec::new();
-        let mut keys: Vec<String> = match spec.and_then(sheet_spec::list_of) {
-            Some(list) => list.columns.iter().map(|c| c.key.to_string()).collect(),
-            None => {
-                let mut keys: Vec<String> = Vec::new();
-                for (k, _) in rows.iter().flatten() {
-                    if !keys.contains(k) {
-                        keys.push(k.clone());
-                    }
-                }
-                keys
-            }
-        };
-        for (i, r) in rows.iter().enumerate() {
-            for (k, _) in r {
-                if !keys.contains(k) {
-                    keys.push(k.clone());
-                    first_seen.push((k.clone(), i));
-                }
-            }
-        }
+        let (keys, first_seen) = list_keys(spec, rows);
         let keys_ref: Vec<&str> = keys.iter().map(String::as_str).collect();
         header(&mut s, row, &keys_ref);
         for (c, k) in keys.iter().enumerate() {
