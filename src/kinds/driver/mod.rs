@@ -271,6 +271,16 @@ fn table_with_charts(t: &Table, charts: &[Chart], note: &str) -> Vec<SheetOut> {
     vec![chart_sheet, sheets::table_sheet(t, Vec::new())]
 }
 
+/// Numbers far below their column's largest are 0 in every output ([`Table::TINY`]): the
+/// result tables of the parts, before the JSON and the workbook are made from them.
+fn flush_noise(parts: &mut [Part]) {
+    for part in parts {
+        if let Part::Table(t, _) | Part::Shown(t, _) = part {
+            t.flush_tiny();
+        }
+    }
+}
+
 /// One sheet after `Results`: a result table (also in the JSON) or a sheet of the kind's own.
 pub enum Part {
     /// A result table with its charts.
@@ -783,12 +793,7 @@ pub fn evaluate_with<K: Kind>(
             ..RunOutput::default()
         });
     }
-    // numbers far below their column's largest are 0 in every output (Table::TINY)
-    for part in &mut report.parts {
-        if let Part::Table(t, _) | Part::Shown(t, _) = part {
-            t.flush_tiny();
-        }
-    }
+    flush_noise(&mut report.parts);
     if detail == Detail::Json {
         // the tables, the headline keys and the Log lines of the workbook `run` would write
         let mut tables = Vec::new();
