@@ -157,7 +157,7 @@ impl Problems {
         };
         json!({
             "seakeep": VERSION,
-            "schema_version": 2,
+            "schema_version": crate::result_json::SCHEMA_VERSION,
             "kind": self.kind(),
             "input": input.display().to_string(),
             "ok": false,

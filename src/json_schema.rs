@@ -61,27 +61,27 @@ pub fn input_schema() -> Value {
     })
 }
 
-/// The schema of the result document, version 2, for the kinds named in `kinds`.
+/// The schema of the result document, version 3, for the kinds named in `kinds`.
 ///
 /// ```
 /// let s = seakeep::json_schema::result_schema(&["short-term"]);
 /// assert_eq!(s["$schema"], "https://json-schema.org/draft/2020-12/schema");
-/// assert_eq!(s["properties"]["schema_version"]["const"], 2);
+/// assert_eq!(s["properties"]["schema_version"]["const"], 3);
 /// ```
 pub fn result_schema(kinds: &[&str]) -> Value {
     let mut kind_enum: Vec<Value> = kinds.iter().map(|k| json!(k)).collect();
     kind_enum.push(Value::Null);
     json!({
         "$schema": "https://json-schema.org/draft/2020-12/schema",
-        "$id": "urn:seakeep:result-document:2",
-        "title": "seakeep result document, version 2",
+        "$id": "urn:seakeep:result-document:3",
+        "title": "seakeep result document, version 3",
         "description": "Written by `seakeep run --json` and `seakeep check --json` on exit 0 (ok: true) and exit 2 (ok: false). Units follow the key's suffix (docs/CONTRACT.md §3) and are stated per result in result_info.",
         "type": "object",
         "required": ["seakeep", "kind", "input", "ok", "warnings", "errors"],
         "additionalProperties": false,
         "properties": {
             "seakeep": { "type": "string", "description": "the engine's version" },
-            "schema_version": { "const": 2 },
+            "schema_version": { "const": 3, "description": "3 since 2026-12-25: tables carry units and descriptions; variants_list" },
             "kind": { "enum": kind_enum, "description": "null when the kind could not be detected (an error document)" },
             "input": { "type": "string", "description": "the input file as given" },
             "input_sha256": {
@@ -121,10 +121,20 @@ pub fn result_schema(kinds: &[&str]) -> Value {
                 "type": "object",
                 "additionalProperties": {
                     "type": "object",
-                    "required": ["columns", "rows"],
+                    "required": ["columns", "units", "descriptions", "rows"],
                     "additionalProperties": false,
                     "properties": {
                         "columns": { "type": "array", "items": { "type": "string" } },
+                        "units": {
+                            "type": "object",
+                            "description": "column → unit by the suffix rule; '—' for a dimensionless number, '' for a column of text or yes/no (and for the variants table, whose rows are in their key's unit)",
+                            "additionalProperties": { "type": "string" }
+                        },
+                        "descriptions": {
+                            "type": "object",
+                            "description": "column → what it holds, in words",
+                            "additionalProperties": { "type": "string" }
+                        },
                         "rows": {
                             "type": "array",
                             "items": {
@@ -167,6 +177,20 @@ pub fn result_schema(kinds: &[&str]) -> Value {
                     }
                 }
             },
+            "variants_list": {
+                "type": "array",
+                "description": "the design variants as given: name as written on the Variants sheet, column = the name of its columns in the variants table (lower case, words joined by _), and its overrides",
+                "items": {
+                    "type": "object",
+                    "required": ["name", "column", "overrides"],
+                    "additionalProperties": false,
+                    "properties": {
+                        "name": { "type": "string" },
+                        "column": { "type": "string", "pattern": "^[a-z0-9_]+$" },
+                        "overrides": { "type": "object", "additionalProperties": scalar("the value as read") }
+                    }
+                }
+            },
             "errors": {
                 "type": "array",
                 "items": {
@@ -183,7 +207,7 @@ pub fn result_schema(kinds: &[&str]) -> Value {
             }
         },
         "if": { "properties": { "ok": { "const": true } } },
-        "then": { "required": ["schema_version", "results", "result_info", "expected_largest", "tables", "log", "defaults_applied", "inputs", "criteria", "variants"] },
+        "then": { "required": ["schema_version", "results", "result_info", "expected_largest", "tables", "log", "defaults_applied", "inputs", "criteria", "variants", "variants_list"] },
         "else": { "not": { "anyOf": [{ "required": ["results"] }, { "required": ["tables"] }] } }
     })
 }

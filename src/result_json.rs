@@ -17,6 +17,9 @@ fn scalar_json(v: Option<Scalar>) -> J {
     }
 }
 
+/// The version of the result document (docs/CONTRACT.md §3 lists what each version added).
+pub const SCHEMA_VERSION: u32 = 3;
+
 /// The JSON document of a successful run (docs/CONTRACT.md §3).
 pub fn tree(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J {
     let mut doc = success_head(kind, input, sha256, r, true);
@@ -27,9 +30,10 @@ pub fn tree(kind: &dyn AnyKind, input: &Path, sha256: J, r: &RunOutput) -> J {
             .iter()
             .map(|row| J::Array(row.iter().map(crate::input_json::cell).collect()))
             .collect();
+        let (units, descriptions) = column_meta(t, &r.variants);
         tables.insert(
             t.name.to_string(),
-            json!({ "columns": t.columns, "rows": rows }),
+            json!({ "columns": t.columns, "units": units, "descriptions": descriptions, "rows": rows }),
         );
     }
     // the key is in place already (insertion order is kept): only its value changes
@@ -62,7 +66,19 @@ pub fn text(
     // same members (it is the bulk of the document for an external RAO table)
     let inputs = Some(&r.inputs).filter(|d| inputs_writable(d));
     let head = success_head(kind, input, sha256, r, inputs.is_none());
-    pretty_document(&head, &r.tables, inputs)
+    pretty_document(&head, &r.tables, &r.variants, inputs)
+}
+
+/// The `units` and `descriptions` of table `t`: column name → unit, column name → meaning
+/// ([`kinds::driver::columns::of_table`]).
+fn column_meta(t: &kinds::Table, variants: &[(String, Vec<(String, TCell)>)]) -> (J, J) {
+    let meta = kinds::driver::columns::of_table(t, variants);
+    let (mut units, mut descriptions) = (Map::new(), Map::new());
+    for (c, (unit, what)) in t.columns.iter().zip(meta) {
+        units.insert(c.clone(), J::from(unit));
+        descriptions.insert(c.clone(), J::from(what));
+    }
+    (J::Object(units), J::Object(descriptions))
 }
 
 /// The indent level of a table's `rows` member in the document (document → `tables` →
@@ -86,6 +102,7 @@ fn indent(out: &mut Vec<u8>, level: usize) {
 fn pretty_document(
     head: &J,
     tables: &[kinds::Table],
+    variants: &[(String, Vec<(String, TCell)>)],
     inputs: Option<&crate::kinds::InputDoc>,
 ) -> Result<Vec<u8>, serde_json::Error> {
     let text = serde_json::to_vec_pretty(head)?;
@@ -108,7 +125,7 @@ fn pretty_document(
     for (at, is_tables) in holes {
         out.extend_from_slice(&text[from..at]);
         match (is_tables, inputs) {
-            (true, _) => pretty_tables(&mut out, tables)?,
+            (true, _) => pretty_tables(&mut out, tables, variants)?,
             (false, Some(doc)) => pretty_inputs(&mut out, doc)?,
             (false, None) => out.extend_from_slice(b"null"),
         }
@@ -306,7 +323,11 @@ fn pretty_items<T>(
 }
 
 /// The `tables` object at level 1: name → { columns, rows }.
-fn pretty_tables(out: &mut Vec<u8>, tables: &[kinds::Table]) -> Result<(), serde_json::Error> {
+fn pretty_tables(
+    out: &mut Vec<u8>,
+    tables: &[kinds::Table],
+    variants: &[(String, Vec<(String, TCell)>)],
+) -> Result<(), serde_json::Error> {
     if tables.is_empty() {
         out.extend_from_slice(b"{}");
         return Ok(());
@@ -320,6 +341,14 @@ fn pretty_tables(out: &mut Vec<u8>, tables: &[kinds::Table]) -> Result<(), serde
         indent(out, ROWS_LEVEL);
         out.extend_from_slice(b"\"columns\": ");
         pretty_strings(out, &t.columns, ROWS_LEVEL)?;
+        let (units, descriptions) = column_meta(t, variants);
+        for (name, value) in [("units", units), ("descriptions", descriptions)] {
+            out.extend_from_slice(b",\n");
+            indent(out, ROWS_LEVEL);
+            serde_json::to_writer(&mut *out, name)?;
+            out.extend_from_slice(b": ");
+            pretty_value_at(out, &value, ROWS_LEVEL)?;
+        }
         out.extend_from_slice(b",\n");
         indent(out, ROWS_LEVEL);
         out.extend_from_slice(b"\"rows\": ");
@@ -434,9 +463,9 @@ fn success_head(
         .collect();
     // The members moved into place: `json!` would copy each value it is given (through
     // `to_value`), the input echo of an external RAO table among them (7.6 MB of JSON).
-    let members: [(&str, J); 18] = [
+    let members: [(&str, J); 19] = [
         ("seakeep", J::from(VERSION)),
-        ("schema_version", J::from(2)),
+        ("schema_version", J::from(SCHEMA_VERSION)),
         ("kind", J::from(kind.name())),
         ("input", J::from(input.display().to_string())),
         ("input_sha256", sha256),
@@ -491,6 +520,19 @@ fn success_head(
             r.variants
                 .iter()
                 .map(|(name, o)| json!({ "name": name, "overrides": out_map(o) }))
+                .collect(),
+        ),
+        (
+            "variants_list",
+            r.variants
+                .iter()
+                .map(|(name, o)| {
+                    json!({
+                        "name": name,
+                        "column": kinds::driver::variants::column_name(name),
+                        "overrides": out_map(o),
+                    })
+                })
                 .collect(),
         ),
         ("errors", J::Array(Vec::new())),
@@ -616,7 +658,7 @@ mod tests {
         };
         let head = |inputs: J| json!({ "ok": true, "tables": null, "inputs": inputs, "after": [] });
         assert!(inputs_writable(&doc));
-        let text = pretty_document(&head(J::Null), &[], Some(&doc)).expect("text");
+        let text = pretty_document(&head(J::Null), &[], &[], Some(&doc)).expect("text");
         let mut tree = head(crate::input_json::to_json(&doc));
         tree["tables"] = json!({});
         assert_eq!(
@@ -682,7 +724,7 @@ mod tests {
             },
         ];
         let head = json!({ "ok": true, "tables": null, "after": [1, { "k": "tables" }] });
-        let text = pretty_document(&head, &tables, None).expect("text");
+        let text = pretty_document(&head, &tables, &[], None).expect("text");
         let mut tree = head.clone();
         tree["tables"] = J::Object(
             tables
@@ -693,9 +735,10 @@ mod tests {
                         .iter()
                         .map(|r| J::Array(r.iter().map(crate::input_json::cell).collect()))
                         .collect();
+                    let (units, descriptions) = column_meta(t, &[]);
                     (
                         t.name.clone(),
-                        json!({ "columns": t.columns, "rows": rows }),
+                        json!({ "columns": t.columns, "units": units, "descriptions": descriptions, "rows": rows }),
                     )
                 })
                 .collect(),
@@ -705,7 +748,7 @@ mod tests {
             serde_json::to_string_pretty(&tree).expect("tree")
         );
         // no tables: an empty object
-        let none = pretty_document(&head, &[], None).expect("text");
+        let none = pretty_document(&head, &[], &[], None).expect("text");
         tree["tables"] = json!({});
         assert_eq!(none, serde_json::to_vec_pretty(&tree).expect("tree"));
     }

@@ -228,7 +228,7 @@ fn the_json_states_units_descriptions_and_expected_values() {
     assert_eq!(code, 0, "{err}");
     let doc: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(json).expect("json")).expect("parse");
-    assert_eq!(doc["schema_version"], 2);
+    assert_eq!(doc["schema_version"], 3);
     assert_eq!(doc["result_info"]["roll_max_deg"]["unit"], "deg");
     assert_eq!(doc["result_info"]["roll_max_deg"]["format"], "real");
     assert!(doc["result_info"]["roll_max_deg"]["description"]
@@ -808,6 +808,41 @@ fn each_variants_results_row_is_in_its_quantitys_format() {
         }
     }
     assert!(rows >= 10, "only {rows} rows of Variants results checked");
+}
+
+/// `Variants results` heads each variant's columns with the name the user gave it
+/// ("GM +20 %"), as the JSON's `variants_list` gives it, not the JSON column name.
+#[test]
+fn the_variants_results_columns_are_headed_by_the_names_given() {
+    let mut seen = 0;
+    for path in examples() {
+        let out = run_example(&path);
+        let Some(sheet) = out.workbook.iter().find(|s| s.name == "Variants results") else {
+            continue;
+        };
+        let header: Vec<String> = sheet
+            .cells
+            .iter()
+            .filter(|(row, _, _)| *row == 0)
+            .map(|(_, _, c)| match &c.value {
+                Out::Text(t) => t.clone(),
+                other => format!("{other:?}"),
+            })
+            .collect();
+        assert_eq!(header[..3], ["key", "unit", "base"], "{}", path.display());
+        let doc = common::document_of(&path, &[]);
+        let list = doc["variants_list"].as_array().expect("variants_list");
+        for (i, v) in list.iter().enumerate() {
+            let name = v["name"].as_str().expect("name");
+            assert_eq!(header[3 + 2 * i], name, "{}", path.display());
+            assert_eq!(header[4 + 2 * i], format!("Δ {name}"));
+            seen += usize::from(name != v["column"].as_str().expect("column"));
+        }
+    }
+    assert!(
+        seen >= 2,
+        "names that differ from their column names: {seen}"
+    );
 }
 
 /// The `Log` sheet wraps its messages in a column a page wide and gives a long message the

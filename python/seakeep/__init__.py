@@ -8,7 +8,7 @@ The same engine, reader and results as the ``seakeep`` command line::
 
 An input is a path (a workbook ``.xlsx``/``.xlsm``/``.xls``/``.ods`` or a JSON input
 document ``.json``) or a dict shaped as a JSON input document (``seakeep.template(kind)``,
-or the ``inputs`` of any result document). The result is the JSON v2 document as a dict
+or the ``inputs`` of any result document). The result is the JSON v3 document as a dict
 (``seakeep.schemas()[0]`` is its JSON Schema).
 """
 
@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import json as _json
 import os as _os
-from typing import Any, Dict, List, Mapping, Optional, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
 from . import _seakeep
 
@@ -95,7 +95,7 @@ def run(
     side_inputs: Optional[Mapping[str, Any]] = None,
     workbook: Union[str, "_os.PathLike[str]", None] = None,
 ) -> Dict[str, Any]:
-    """Runs an input and returns its JSON v2 document as a dict.
+    """Runs an input and returns its JSON v3 document as a dict.
 
     ``side_inputs`` names side files as the kind declares them (``{"rao": path}`` for
     operability, ``{"samples": path}`` for capsize risk), as the CLI's ``--rao`` and
@@ -135,16 +135,43 @@ def schemas() -> tuple:
     return _json.loads(result), _json.loads(input_)
 
 
-def to_pandas(doc: Mapping[str, Any], table: str):
-    """A table of a result document (``doc["tables"][table]``) as a pandas DataFrame, its
-    columns named as in the document (``name [unit]`` in the workbook). Needs pandas
-    (``pip install "seakeep[pandas]"``)."""
+def to_pandas(doc: Union[Mapping[str, Any], Sequence[Mapping[str, Any]]], table: Optional[str] = None):
+    """A result document as a pandas DataFrame, with the units and descriptions in ``attrs``.
+
+    - ``to_pandas(doc, "rao")``: the table ``doc["tables"]["rao"]``, its columns named as in
+      the document (``name [unit]`` in the workbook); ``df.attrs["units"]`` and
+      ``df.attrs["descriptions"]`` map each column to its unit and meaning.
+    - ``to_pandas(doc)``: the scalar results as a one-row frame (columns = result keys, in the
+      kind's order), ``attrs["units"]`` and ``attrs["descriptions"]`` from ``result_info``.
+    - ``to_pandas([doc1, doc2, ...])``: the results of several documents of one kind (a sweep),
+      one row each.
+
+    Needs pandas (``pip install "seakeep[pandas]"``)."""
     try:
         import pandas as pd
     except ImportError as e:  # pragma: no cover - the message is the point
         raise ImportError("seakeep.to_pandas needs pandas: pip install pandas") from e
+    if table is None:
+        docs = [doc] if isinstance(doc, Mapping) else list(doc)
+        if not docs:
+            raise ValueError("to_pandas needs at least one result document")
+        kinds = {d.get("kind") for d in docs}
+        if len(kinds) != 1:
+            raise ValueError(f"the documents are of different kinds: {sorted(map(str, kinds))}")
+        info = docs[0].get("result_info", {})
+        df = pd.DataFrame([d.get("results", {}) for d in docs], columns=list(info))
+        df.attrs["units"] = {k: v.get("unit", "") for k, v in info.items()}
+        df.attrs["descriptions"] = {k: v.get("description", "") for k, v in info.items()}
+        df.attrs["kind"] = docs[0].get("kind")
+        return df
+    if not isinstance(doc, Mapping):
+        raise TypeError("to_pandas(doc, table) takes one result document")
     tables = doc.get("tables", {})
     if table not in tables:
         raise KeyError(f"no table '{table}' in the document; its tables are {', '.join(tables)}")
     t = tables[table]
-    return pd.DataFrame(t["rows"], columns=t["columns"])
+    df = pd.DataFrame(t["rows"], columns=t["columns"])
+    df.attrs["units"] = dict(t.get("units", {}))
+    df.attrs["descriptions"] = dict(t.get("descriptions", {}))
+    df.attrs["table"] = table
+    return df

@@ -44,7 +44,7 @@ def test_there_are_worked_examples():
 @pytest.mark.parametrize("example", EXAMPLES, ids=lambda p: p.stem)
 def test_run_gives_the_cli_document_of_every_worked_example(example):
     doc = seakeep.run(example)
-    assert doc["ok"] is True and doc["schema_version"] == 2
+    assert doc["ok"] is True and doc["schema_version"] == 3
     assert computed(doc) == computed(cli_document(example))
 
 
@@ -153,5 +153,23 @@ def test_to_pandas_gives_the_table_with_its_columns():
     assert isinstance(df, pd.DataFrame)
     assert list(df.columns) == doc["tables"][name]["columns"]
     assert df.shape[0] == len(doc["tables"][name]["rows"])
+    assert df.attrs["units"]["speed_kn"] == "kn"
+    assert set(df.attrs["descriptions"]) == set(df.columns)
+    assert all(df.attrs["descriptions"].values())
     with pytest.raises(KeyError):
         seakeep.to_pandas(doc, "no such table")
+
+
+def test_to_pandas_gives_the_results_as_one_row_with_units():
+    pd = pytest.importorskip("pandas")
+    doc = seakeep.run(ROOT / "workbooks" / "short_term_fast_ferry.xlsx")
+    df = seakeep.to_pandas(doc)
+    assert df.shape == (1, len(doc["results"]))
+    assert list(df.columns) == list(doc["results"])
+    assert df["roll_rms_deg"][0] == pytest.approx(doc["results"]["roll_rms_deg"])
+    assert df.attrs["units"]["roll_rms_deg"] == "deg"
+    two = seakeep.to_pandas([doc, doc])
+    assert two.shape[0] == 2
+    other = seakeep.run(ROOT / "workbooks" / "long_term_vbm_s175.xlsx")
+    with pytest.raises(ValueError):
+        seakeep.to_pandas([doc, other])

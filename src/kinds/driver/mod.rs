@@ -16,6 +16,7 @@
 
 #[macro_use]
 pub mod words;
+pub mod columns;
 pub mod inputs;
 pub mod progress;
 pub mod render;

@@ -317,7 +317,13 @@ pub fn run_with_variants(
     for (row, r) in shown.rows.iter_mut().zip(&base.results) {
         row.insert(1, TCell::Text(r.unit.clone()));
     }
-    let mut sheet = super::sheets::table_sheet_headed(&shown, &shown.columns, Vec::new());
+    // headed by the variants' names as given ("GM +20 %"), not the JSON's column names
+    let mut header: Vec<String> = ["key", "unit", "base"].map(String::from).to_vec();
+    for (name, _) in &variants {
+        header.push(name.clone());
+        header.push(format!("Δ {name}"));
+    }
+    let mut sheet = super::sheets::table_sheet_headed(&shown, &header, Vec::new());
     sheet.name = "Variants results".into();
     row_formats(&mut sheet, &base.results);
     base.workbook.insert(results_at + 1, sheet);
