@@ -334,6 +334,149 @@ fn the_users_notes_side_cells_and_extra_sheets_survive_a_run() {
         Out::Text(t) if t.contains("sheet 'Notes' is not read") && t.contains("values only"))));
 }
 
+/// The user's text survives a run as written: a retitled section, a note of their own in a
+/// blank row, a comment on an input cell (theirs first, the generated one after a blank
+/// line), a comment on a cell the kind does not read, and an extra sheet with its comment,
+/// all read back from the written result workbook.
+#[test]
+fn the_users_titles_comments_and_notes_are_kept_as_written() {
+    use common::{key_row, save, template};
+    use seakeep::workbook::write::{CellOut, Fill};
+    let sheet = "Short_term_stat";
+    let mut s = template("short-term");
+    let lpp = key_row(&s, sheet, "lpp_m");
+    let gm = key_row(&s, sheet, "gm_m");
+    let st = s.iter_mut().find(|x| x.name == sheet).expect("sheet");
+    // the first section title (column B, above the first key) retitled
+    let title_row = lpp - 1;
+    let title = st
+        .cells
+        .iter_mut()
+        .find(|(r, c, _)| *r == title_row && *c == 1)
+        .expect("a section title above lpp_m");
+    let template_title = title.2.value.clone();
+    title.2.value = Out::Text("Ship — as built, survey of March".into());
+    // a comment of the user's own in place of the generated one, and one added after it
+    let generated = |st: &SheetOut, row: u32| {
+        st.cells
+            .iter()
+            .find(|(r, c, _)| *r == row && *c == 2)
+            .and_then(|(_, _, cell)| cell.comment.clone())
+            .expect("the template's comment")
+    };
+    let (g_lpp, g_gm) = (generated(st, lpp), generated(st, gm));
+    for (r, c, cell) in &mut st.cells {
+        if *c == 2 && *r == lpp {
+            cell.comment = Some("Lpp from the GA, rev. B".into());
+        }
+        if *c == 2 && *r == gm {
+            cell.comment = Some(format!("{g_gm}\ninclining test 2026-11"));
+        }
+    }
+    // a note of their own in a blank row below the parameter table (column A empty, so the
+    // reader skips it), with a comment of its own
+    let blank = st.cells.iter().map(|(r, _, _)| *r).max().expect("rows") + 2;
+    st.put(
+        blank,
+        1,
+        CellOut::new("checked by R. Jansen", Fill::Plain).comment("see the review minutes"),
+    );
+    let mut notes = SheetOut::new("Review notes");
+    notes.put(
+        0,
+        0,
+        CellOut::new("open points", Fill::Plain).comment("for the next loop"),
+    );
+    notes.put(1, 0, CellOut::new(3.0, Fill::Plain));
+    s.push(notes);
+    let dir = tempfile::tempdir().expect("tmp");
+    let (input, result) = (dir.path().join("mine.xlsx"), dir.path().join("out.xlsx"));
+    save(&s, &input);
+    let (code, _, err) = common::run(&[
+        "run",
+        input.to_str().expect("utf8"),
+        "-o",
+        result.to_str().expect("utf8"),
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let book = seakeep::workbook::read::Book::open(&result).expect("the result reads back");
+    let echo = book.sheet(sheet).expect("echo");
+    let text = |r: u32, c: u32| echo.get(r, c).and_then(|v| v.text()).map(str::to_string);
+    assert_eq!(
+        text(title_row, 1).as_deref(),
+        Some("Ship — as built, survey of March")
+    );
+    assert_ne!(
+        Out::Text(text(title_row, 1).unwrap_or_default()),
+        template_title
+    );
+    assert_eq!(
+        echo.comment(lpp, 2),
+        Some(format!("Lpp from the GA, rev. B\n\n{g_lpp}").as_str()),
+        "theirs verbatim, the generated comment after a blank line"
+    );
+    assert_eq!(
+        echo.comment(gm, 2),
+        Some(format!("inclining test 2026-11\n\n{g_gm}").as_str()),
+        "the generated comment once"
+    );
+    assert_eq!(text(blank, 1).as_deref(), Some("checked by R. Jansen"));
+    assert_eq!(echo.comment(blank, 1), Some("see the review minutes"));
+    let extra = book.sheet("Review notes").expect("the extra sheet");
+    assert_eq!(extra.get(0, 0).and_then(|v| v.text()), Some("open points"));
+    assert_eq!(extra.comment(0, 0), Some("for the next loop"));
+    // the echo's untouched input cells keep only the generated comment
+    let b = key_row(&s, sheet, "breadth_m");
+    assert!(echo.comment(b, 2).is_some_and(|c| !c.contains("\n\n")));
+}
+
+/// A section title of the user's stays with its section when the template's rows have moved:
+/// the deterministic roll example was written with an older template whose "Integration and
+/// capsize" title stands where the echo's "Hull" title stands now; each title in the echo stays
+/// directly above its own section's first key.
+#[test]
+fn a_users_section_title_stays_with_its_section_when_rows_moved() {
+    let path = common::root().join("workbooks/roll_simulation_deterministic.xlsx");
+    let user = seakeep::workbook::read::Book::open(&path).expect("input");
+    let user = user.sheet("Roll simulation").expect("sheet");
+    let out = result_sheets(&path);
+    let echo = out
+        .iter()
+        .find(|x| x.name == "Roll simulation")
+        .expect("echo");
+    let echo_at = |r: u32, c: u16| {
+        echo.cells
+            .iter()
+            .find(|(rr, cc, _)| *rr == r && *cc == c)
+            .map(|(_, _, cell)| cell.value.clone())
+    };
+    let row_of = |key: &str| {
+        echo.cells
+            .iter()
+            .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text(key.into()))
+            .map(|(r, _, _)| *r)
+            .expect("key row")
+    };
+    let title = |r: u32| match echo_at(r, 1) {
+        Some(Out::Text(t)) => t,
+        other => panic!("no title at row {r}: {other:?}"),
+    };
+    // the layout did move: the user's integration title stands at the echo's hull title row
+    let hull_title = row_of("lcg_m") - 1;
+    let users = user
+        .get(hull_title, 1)
+        .and_then(|v| v.text())
+        .unwrap_or_default();
+    assert!(users.starts_with("Integration"), "{users}");
+    assert!(
+        title(hull_title).starts_with("Hull"),
+        "{}",
+        title(hull_title)
+    );
+    assert!(title(row_of("initial_roll_deg") - 1).starts_with("Integration"));
+}
+
 /// Everything of a run but its result workbook, for comparing details.
 fn without_workbook(mut o: kinds::RunOutput) -> kinds::RunOutput {
     o.workbook.clear();

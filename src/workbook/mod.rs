@@ -2,6 +2,7 @@
 //! rust_xlsxwriter. Knows cells, sheets, tables and colours — nothing of ships.
 
 pub mod coerce;
+pub mod comments;
 pub mod commit;
 pub mod csv;
 pub mod format;

@@ -66,6 +66,8 @@ pub struct Sheet {
     /// Sheet name as in the workbook.
     pub name: String,
     cells: BTreeMap<(u32, u32), Value>,
+    /// Cell comments (notes) by (row, column), from an .xlsx or .xlsm.
+    comments: BTreeMap<(u32, u32), String>,
 }
 
 impl Sheet {
@@ -74,6 +76,7 @@ impl Sheet {
         Self {
             name: name.into(),
             cells: BTreeMap::new(),
+            comments: BTreeMap::new(),
         }
     }
     /// Sets a cell (a blank or whitespace text removes it).
@@ -104,6 +107,23 @@ impl Sheet {
     /// Every non-blank cell in row-major order.
     pub fn cells(&self) -> impl Iterator<Item = (&(u32, u32), &Value)> {
         self.cells.iter()
+    }
+    /// Every cell comment (note) in row-major order.
+    pub fn comments(&self) -> impl Iterator<Item = (&(u32, u32), &String)> {
+        self.comments.iter()
+    }
+    /// The comment (note) on (row, col).
+    pub fn comment(&self, row: u32, col: u32) -> Option<&str> {
+        self.comments.get(&(row, col)).map(String::as_str)
+    }
+    /// Sets the comment on (row, col) (a blank text removes it).
+    pub fn set_comment(&mut self, row: u32, col: u32, text: impl Into<String>) {
+        let text = text.into();
+        if text.trim().is_empty() {
+            self.comments.remove(&(row, col));
+        } else {
+            self.comments.insert((row, col), text);
+        }
     }
     /// True when row `row` is blank in columns `cols`.
     pub fn row_blank(&self, row: u32, cols: impl IntoIterator<Item = u32>) -> bool {
@@ -155,6 +175,8 @@ const LIMITS: Limits = Limits {
 struct ZipFacts {
     shared_strings: u64,
     macros: bool,
+    /// A zip workbook (.xlsx, .xlsm) whose parts were all counted within the limits.
+    zip: bool,
 }
 
 /// Every part of a zip-based workbook inflated once into nothing, counting its bytes, before
@@ -210,6 +232,7 @@ fn zip_facts(path: &Path, limits: Limits) -> Result<ZipFacts, Problem> {
             facts.shared_strings = n;
         }
     }
+    facts.zip = true;
     Ok(facts)
 }
 
@@ -408,7 +431,7 @@ impl Book {
                 limits.text >> 20
             )));
         }
-        let sheets = match wb {
+        let mut sheets = match wb {
             // .xlsx and .xlsm are streamed cell by cell: a stray cell far outside the
             // tables (ZZ140000) costs one map entry, not a grid of its used range.
             Sheets::Xlsx(mut x) => {
@@ -421,6 +444,16 @@ impl Book {
             mut other => ranged_sheets(path, &mut other, &mut budget)?,
         };
         let mut warnings = Vec::new();
+        if facts.zip {
+            // the parts are bounded by the zip pass above
+            let (comments, left_out) = super::comments::read(path, limits.part);
+            for sheet in &mut sheets {
+                if let Some(c) = comments.get(&sheet.name) {
+                    sheet.comments = c.clone();
+                }
+            }
+            warnings.extend(left_out);
+        }
         if facts.macros {
             warnings.push(format!(
                 "{} carries macros (VBA); they were not run, and the result workbook (.xlsx) does not carry them",

@@ -18,6 +18,7 @@
 pub mod words;
 pub mod columns;
 pub mod inputs;
+pub mod keep;
 pub mod progress;
 pub mod render;
 pub mod sheet_spec;
@@ -1100,64 +1101,11 @@ fn echo(ctx: &ReadCtx<'_>) -> Vec<SheetOut> {
                 render::Fillin::Echo(&ctx.params, recs, &ctx.formula_rows, mx),
             );
             if let Some(user) = ctx.book.sheet(spec.name) {
-                keep_user_text(&mut s, user, spec, &ctx.params);
+                keep::keep_user_text(&mut s, user, spec, &ctx.params);
             }
             s
         })
         .collect()
-}
-
-/// Keeps what the user wrote in the echo of one of their input sheets: the Parameter and
-/// Note text of every key read from a cell (never the template's in its place), and every
-/// cell to the right of the echoed tables (side calculations, own notes) as a value.
-fn keep_user_text(
-    echo: &mut SheetOut,
-    user: &crate::workbook::Sheet,
-    spec: &sheet_spec::SheetSpec,
-    params: &sheet_spec::Params,
-) {
-    let rows = match &spec.content {
-        sheet_spec::Content::Params(rows, _) | sheet_spec::Content::ParamsMatrix(rows, _) => *rows,
-        _ => &[],
-    };
-    for r in rows {
-        let sheet_spec::Row::Param(p) = r else {
-            continue;
-        };
-        let Some(sheet_spec::Origin::Cell(sheet, at)) = params.origin(p) else {
-            continue;
-        };
-        if !sheet.eq_ignore_ascii_case(&user.name) {
-            continue;
-        }
-        let Some(echo_row) = echo
-            .cells
-            .iter()
-            .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text(p.key.into()))
-            .map(|(row, _, _)| *row)
-        else {
-            continue;
-        };
-        for col in [1u16, 4] {
-            let theirs = user.get(*at, u32::from(col));
-            if theirs.is_none() && col == 1 {
-                continue; // no label of their own: the schema's stays
-            }
-            echo.cells
-                .retain(|(rr, cc, _)| !(*rr == echo_row && *cc == col));
-            if let Some(v) = theirs {
-                echo.put(echo_row, col, CellOut::new(v.to_out(), Fill::Plain));
-            }
-        }
-    }
-    let right = echo.cells.iter().map(|(_, c, _)| *c).max().unwrap_or(0);
-    for ((r, c), v) in user.cells() {
-        if let Ok(c) = u16::try_from(*c) {
-            if c > right {
-                echo.put(*r, c, CellOut::new(v.to_out(), Fill::Plain));
-            }
-        }
-    }
 }
 
 /// The user's sheets that the kind does not read, each with the name it gets in the result
@@ -1204,6 +1152,11 @@ fn extra_sheets(
         for ((r, c), v) in sheet.cells() {
             if let Ok(c) = u16::try_from(*c) {
                 s.put(*r, c, CellOut::new(v.to_out(), Fill::Plain));
+            }
+        }
+        for ((r, c), text) in sheet.comments() {
+            if let Ok(c) = u16::try_from(*c) {
+                keep::attach_comment(&mut s, *r, c, text);
             }
         }
         s.fit_widths();
