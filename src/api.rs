@@ -121,6 +121,10 @@ pub enum Problems {
     /// built (CLI exit 1).
     #[error("internal error: {0}")]
     Internal(String),
+    /// The run was stopped through its [`Progress`] handle ([`Progress::stop`], as the
+    /// Python package does on Ctrl-C) before it finished; nothing was computed to the end.
+    #[error("the run was interrupted")]
+    Interrupted,
 }
 
 fn first(p: &[Problem]) -> String {
@@ -134,14 +138,14 @@ impl Problems {
     pub fn problems(&self) -> &[Problem] {
         match self {
             Self::Invalid { problems, .. } => problems,
-            Self::Internal(_) => &[],
+            Self::Internal(_) | Self::Interrupted => &[],
         }
     }
     /// The kind, when it was recognised.
     pub fn kind(&self) -> Option<&'static str> {
         match self {
             Self::Invalid { kind, .. } => *kind,
-            Self::Internal(_) => None,
+            Self::Internal(_) | Self::Interrupted => None,
         }
     }
     /// The JSON document of a failed run (`ok: false`, `errors`).
@@ -153,6 +157,11 @@ impl Problems {
                 .collect(),
             Self::Internal(m) => {
                 vec![json!({"sheet": null, "cell": null, "key": null, "message": m})]
+            }
+            Self::Interrupted => {
+                vec![
+                    json!({"sheet": null, "cell": null, "key": null, "message": "the run was interrupted"}),
+                ]
             }
         };
         json!({
@@ -383,6 +392,9 @@ pub fn run_watched(
         .chain(book.side_files.values().cloned())
         .collect();
     let mut output = kind.run_with(&book, detail, progress).map_err(|p| {
+        if progress.stopped() {
+            return Problems::Interrupted;
+        }
         let p = match &json_input {
             Some(j) => j.relocate(p),
             None => p,

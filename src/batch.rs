@@ -367,6 +367,7 @@ pub fn run_one(p: &Planned) -> Row {
                     return row;
                 }
                 Problems::Internal(m) => return failed(row, format!("internal error: {m}")),
+                Problems::Interrupted => return failed(row, "interrupted".to_string()),
             }
         }
     };

@@ -695,6 +695,9 @@ fn execute(
         crate::api::Problems::Internal(m) => {
             Failure::Internal(format!("internal error, {m}; nothing was written"))
         }
+        crate::api::Problems::Interrupted => {
+            Failure::Internal("the run was interrupted; nothing was written".to_string())
+        }
     })?;
     Ok((doc, out_path))
 }

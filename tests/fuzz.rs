@@ -605,6 +605,9 @@ fn fuzz_json() {
             Err(Problems::Internal(m)) => {
                 prop_assert!(false, "an internal error: {m}");
             }
+            Err(Problems::Interrupted) => {
+                prop_assert!(false, "interrupted, though nothing asked it to stop");
+            }
         }
         Ok(())
     });

@@ -16,7 +16,8 @@ from __future__ import annotations
 
 import json as _json
 import os as _os
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+import sys as _sys
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Union
 
 from . import _seakeep
 
@@ -82,6 +83,8 @@ def _side(side_inputs: Optional[Mapping[str, Any]]):
 
 
 def _unwrap(status: str, text: str):
+    if status == "interrupted":
+        raise KeyboardInterrupt("the seakeep run was interrupted")
     if status == "ok":
         return _json.loads(text)
     if status == "invalid":
@@ -90,10 +93,56 @@ def _unwrap(status: str, text: str):
     raise SeakeepError(text)
 
 
+Progress = Union[None, bool, str, Callable[[Dict[str, Any]], Any]]
+
+
+class _Tqdm:
+    """A tqdm bar fed by the engine's progress (created at the first report)."""
+
+    def __init__(self, tqdm):
+        self._tqdm = tqdm
+        self._bar = None
+
+    def __call__(self, status: Dict[str, Any]) -> None:
+        if self._bar is None:
+            self._bar = self._tqdm(total=status["total"], unit=f" {status['unit']}", desc="seakeep")
+        self._bar.total = status["total"]
+        self._bar.n = status["done"]
+        self._bar.set_postfix(runs=status["runs"], capsizes=status["capsizes"], refresh=False)
+        self._bar.refresh()
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
+
+
+def _progress(progress: Progress):
+    """The callback for the native run (or None) and a closer for a tqdm bar."""
+    if progress is None or progress is False:
+        return None, lambda: None
+    if callable(progress):
+        def report(done, total, unit, runs, capsizes):
+            progress({"done": done, "total": total, "unit": unit, "runs": runs, "capsizes": capsizes})
+        return report, lambda: None
+    if progress is True or progress == "auto":
+        try:
+            from tqdm.auto import tqdm
+        except ImportError:
+            if progress is True:
+                raise ImportError("progress=True shows a tqdm bar: pip install tqdm") from None
+            return None, lambda: None
+        if progress == "auto" and not (hasattr(_sys.stderr, "isatty") and _sys.stderr.isatty()):
+            return None, lambda: None
+        bar = _Tqdm(tqdm)
+        return (lambda *s: bar(dict(zip(("done", "total", "unit", "runs", "capsizes"), s)))), bar.close
+    raise TypeError("progress is a callable, True (a tqdm bar), 'auto' or None")
+
+
 def run(
     source: Source,
     side_inputs: Optional[Mapping[str, Any]] = None,
     workbook: Union[str, "_os.PathLike[str]", None] = None,
+    progress: Progress = "auto",
 ) -> Dict[str, Any]:
     """Runs an input and returns its JSON v3 document as a dict.
 
@@ -102,19 +151,41 @@ def run(
     ``--samples``. With ``workbook``, the result workbook is also written there (atomically;
     never over the input).
 
+    ``progress``: while a long kind runs (a roll simulation, a simulated capsize study), a
+    callable is called about ten times a second with a dict ``{"done", "total", "unit",
+    "runs", "capsizes"}`` when it changed; ``True`` shows a tqdm bar; ``"auto"`` (the
+    default) shows one when tqdm is installed and stderr is a terminal; ``None`` shows
+    nothing.
+
+    Ctrl-C interrupts the run within a second (``KeyboardInterrupt``): the engine looks
+    between realisations and every 65 536 time steps; nothing is written then.
+
     Raises :class:`InputError` with every problem of an invalid input, and
     :class:`SeakeepError` on an internal error.
     """
     text, is_path = _source(source)
     out = None if workbook is None else _os.fspath(workbook)
-    return _unwrap(*_seakeep.run(text, is_path, _side(side_inputs), out))
+    report, close = _progress(progress)
+    try:
+        return _unwrap(*_seakeep.run(text, is_path, _side(side_inputs), out, report))
+    finally:
+        close()
 
 
-def check(source: Source, side_inputs: Optional[Mapping[str, Any]] = None) -> List[str]:
+def check(
+    source: Source,
+    side_inputs: Optional[Mapping[str, Any]] = None,
+    progress: Progress = "auto",
+) -> List[str]:
     """Validates an input and runs its models (without tables or workbook); returns the
-    warnings. Raises :class:`InputError` as :func:`run`."""
+    warnings. Raises :class:`InputError` as :func:`run`; ``progress`` and Ctrl-C as
+    :func:`run`."""
     text, is_path = _source(source)
-    return _unwrap(*_seakeep.check(text, is_path, _side(side_inputs)))
+    report, close = _progress(progress)
+    try:
+        return _unwrap(*_seakeep.check(text, is_path, _side(side_inputs), report))
+    finally:
+        close()
 
 
 def template(kind: str) -> Dict[str, Any]:

@@ -1,5 +1,5 @@
 from os import PathLike
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 Source = Union[str, PathLike[str], Mapping[str, Any]]
 
@@ -16,8 +16,13 @@ def run(
     source: Source,
     side_inputs: Optional[Mapping[str, Union[str, PathLike[str]]]] = ...,
     workbook: Union[str, PathLike[str], None] = ...,
+    progress: Union[None, bool, str, Callable[[Dict[str, Any]], Any]] = ...,
 ) -> Dict[str, Any]: ...
-def check(source: Source, side_inputs: Optional[Mapping[str, Union[str, PathLike[str]]]] = ...) -> List[str]: ...
+def check(
+    source: Source,
+    side_inputs: Optional[Mapping[str, Union[str, PathLike[str]]]] = ...,
+    progress: Union[None, bool, str, Callable[[Dict[str, Any]], Any]] = ...,
+) -> List[str]: ...
 def template(kind: str) -> Dict[str, Any]: ...
 def models() -> List[Dict[str, Any]]: ...
 def schemas() -> Tuple[Dict[str, Any], Dict[str, Any]]: ...

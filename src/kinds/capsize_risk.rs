@@ -834,10 +834,11 @@ fn simulate_study(
         (from..to)
             .into_par_iter()
             .map(|r| {
-                sim.run(index, &cond, r, None).map(|(o, _)| {
-                    clipped.fetch_add(o.clipped_steps, std::sync::atomic::Ordering::Relaxed);
-                    (o.max_rad.to_degrees(), o.capsized)
-                })
+                sim.run(index, &cond, r, None, progress.stop_flag())
+                    .map(|(o, _)| {
+                        clipped.fetch_add(o.clipped_steps, std::sync::atomic::Ordering::Relaxed);
+                        (o.max_rad.to_degrees(), o.capsized)
+                    })
             })
             .collect::<Result<Vec<_>, _>>()
             .map_err(|e| e.to_string())

@@ -11,6 +11,7 @@ use super::wave_train::{constrain_crest, wavenumber, TrainComponent, WaveTrain};
 use super::{positive, waves::SeaState, ModelError, Quantity, SplitMix64, G};
 use num_complex::Complex64;
 use std::f64::consts::PI;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 // ---------------------------------------------------------------------------------------
 // Seaway
@@ -1190,6 +1191,25 @@ pub fn simulate(
     s: &RunSettings,
     record_every: Option<u64>,
 ) -> Result<RunResult, ModelError> {
+    simulate_until(model, forcing, s, record_every, &AtomicBool::new(false))
+}
+
+/// A run of [`simulate_until`] looks at its stop flag every this many time steps (and at
+/// the first): about 40 ms of work for a 200-component sea on one core.
+pub const STOP_CHECK_STEPS: u64 = 1 << 16;
+
+/// [`simulate`] that gives up when `stop` is set (looked at every [`STOP_CHECK_STEPS`]
+/// steps), so that a front end can interrupt a long study.
+///
+/// # Errors
+/// As [`simulate`]; and a [`Quantity::Duration`] error "interrupted" when stopped.
+pub fn simulate_until(
+    model: &RollModel,
+    forcing: &Forcing,
+    s: &RunSettings,
+    record_every: Option<u64>,
+    stop: &AtomicBool,
+) -> Result<RunResult, ModelError> {
     positive(Quantity::TimeStep, s.dt)?;
     positive(Quantity::Duration, s.duration_s)?;
     positive(Quantity::CapsizeAngle, s.capsize_rad)?;
@@ -1249,6 +1269,12 @@ pub fn simulate(
     };
     record(&mut out, 0, phi, v, f0);
     for step in 0..n {
+        if step % STOP_CHECK_STEPS == 0 && stop.load(Ordering::Relaxed) {
+            return Err(ModelError::new(
+                Quantity::Duration,
+                "interrupted: the run was stopped before its end",
+            ));
+        }
         let t = step as f64 * s.dt;
         let h = s.dt;
         let f2 = p.advance_values();

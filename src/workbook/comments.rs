@@ -221,7 +221,7 @@ fn cell_ref(r: &str) -> Option<(u32, u32)> {
         a * 26 + (c.to_ascii_uppercase() as u32 - 'A' as u32 + 1)
     }) - 1;
     let row: u32 = digits.parse().ok()?;
-    (row >= 1).then_some((row - 1, col))
+    row.checked_sub(1).map(|r| (r, col))
 }
 
 #[cfg(test)]

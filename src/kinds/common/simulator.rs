@@ -16,8 +16,8 @@ use crate::kinds::driver::{Notes, ReadCtx};
 use crate::models::cfe::{Condition, Ship};
 use crate::models::hydrostatics::{Condition as HydroCondition, Particulars};
 use crate::models::roll_sim::{
-    effective_wave_extreme, effective_wave_sigma, grim_factor, simulate, Forcing, Pchip, Righting,
-    RollModel, RunResult, RunSettings, Seaway, WaveGz,
+    effective_wave_extreme, effective_wave_sigma, grim_factor, simulate_until, Forcing, Pchip,
+    Righting, RollModel, RunResult, RunSettings, Seaway, WaveGz,
 };
 use crate::models::wave_train::WaveTrain;
 use crate::models::waves::{SeaState, SpectrumShape};
@@ -25,6 +25,7 @@ use crate::models::G;
 use crate::workbook::problem::ok_unless;
 use crate::workbook::Problem;
 use std::f64::consts::PI;
+use std::sync::atomic::AtomicBool;
 
 /// The input keys of the simulator set-up, each declared once (name, label, unit, type and
 /// range, default, the template's example and note); both kinds read them through these.
@@ -308,6 +309,7 @@ impl Simulator {
         k: &Cond,
         r: u64,
         record: Option<u64>,
+        stop: &AtomicBool,
     ) -> Result<(RunResult, Vec<f64>), crate::models::ModelError> {
         let cond = Condition::new(k.speed_kn, k.heading_deg)?;
         let v = k.speed_kn * 1852.0 / 3600.0;
@@ -327,7 +329,7 @@ impl Simulator {
                 )?
             }
         };
-        let out = self.run_in(&cond, &seaway, &self.settings, record, None)?;
+        let out = self.run_in(&cond, &seaway, &self.settings, record, None, stop)?;
         let eta = self.wave_met(&out, &seaway);
         Ok((out, eta))
     }
@@ -347,10 +349,11 @@ impl Simulator {
         r: u64,
         record: Option<u64>,
         place: &Place,
+        stop: &AtomicBool,
     ) -> Result<(RunResult, Vec<f64>, Seaway, f64), crate::models::ModelError> {
         let cond = Condition::new(k.speed_kn, k.heading_deg)?;
         let (seaway, _, period) = self.tailored_seaway(index, k, r, place)?;
-        let out = self.run_in(&cond, &seaway, &self.settings, record, place.depth)?;
+        let out = self.run_in(&cond, &seaway, &self.settings, record, place.depth, stop)?;
         let eta = self.wave_met(&out, &seaway);
         Ok((out, eta, seaway, period))
     }
@@ -414,6 +417,7 @@ impl Simulator {
         settings: &RunSettings,
         record: Option<u64>,
         depth: Option<f64>,
+        stop: &AtomicBool,
     ) -> Result<RunResult, crate::models::ModelError> {
         if self.hull.is_some() && !matches!(self.model.righting.wave(), WaveGz::Table(_)) {
             return Err(crate::models::ModelError::new(
@@ -426,7 +430,7 @@ impl Simulator {
             Some(_) => self.ship.roll_moment_at(cond, x.omega, x.k),
             None => self.ship.rao_parts(cond, x.omega).roll_moment,
         });
-        simulate(&self.model, &forcing, settings, record)
+        simulate_until(&self.model, &forcing, settings, record, stop)
     }
 
     /// The deterministic run in a registered train (docs/models/wave_train.md §3): the ship
@@ -443,6 +447,7 @@ impl Simulator {
         train: &WaveTrain,
         k: &Cond,
         every: u64,
+        stop: &AtomicBool,
     ) -> Result<(RunResult, Vec<f64>, Vec<f64>), crate::models::ModelError> {
         let cond = Condition::new(k.speed_kn, k.heading_deg)?;
         let v = k.speed_kn * 1852.0 / 3600.0;
@@ -471,7 +476,7 @@ impl Simulator {
                 ..self.settings
             },
         };
-        let out = self.run_in(&cond, &seaway, &settings, Some(every), place.depth)?;
+        let out = self.run_in(&cond, &seaway, &settings, Some(every), place.depth, stop)?;
         let mid: Vec<f64> = out
             .series
             .iter()

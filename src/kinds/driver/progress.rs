@@ -6,7 +6,7 @@
 //! (two studies in one process) do not share their counts. The kinds know no terminal; the
 //! CLI turns the counts into its progress line.
 
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// What has been done so far.
@@ -33,6 +33,8 @@ struct Counts {
     runs: AtomicU64,
     capsizes: AtomicU64,
     unit: Mutex<&'static str>,
+    /// A stop was asked for (kept until the handle is dropped).
+    stop: AtomicBool,
 }
 
 /// A handle on the progress of one run: cheap to clone (the clones share the counts), safe to
@@ -76,7 +78,36 @@ impl Progress {
             runs: AtomicU64::new(0),
             capsizes: AtomicU64::new(0),
             unit: Mutex::new("parts"),
+            stop: AtomicBool::new(false),
         }))
+    }
+
+    /// Asks the run on this handle to stop: the long kinds look between realisations and
+    /// every [`crate::models::roll_sim::STOP_CHECK_STEPS`] time steps, and the run returns
+    /// [`crate::api::Problems::Interrupted`]. From any thread; it cannot be undone.
+    ///
+    /// ```
+    /// use seakeep::api::{self, Input, Problems};
+    /// use seakeep::kinds::{Detail, Progress};
+    /// let progress = Progress::new();
+    /// progress.stop();
+    /// let input = Input::json(api::template("roll-simulation")?);
+    /// let r = api::run_watched(&input, Detail::Results, &progress);
+    /// assert!(matches!(r, Err(Problems::Interrupted)));
+    /// # Ok::<(), api::Problems>(())
+    /// ```
+    pub fn stop(&self) {
+        self.0.stop.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether a stop was asked for.
+    pub fn stopped(&self) -> bool {
+        self.0.stop.load(Ordering::Relaxed)
+    }
+
+    /// The flag [`Progress::stop`] sets, for a model's loop to look at.
+    pub fn stop_flag(&self) -> &AtomicBool {
+        &self.0.stop
     }
 
     /// Starts a computation of `total` parts, each a `unit` ("scatter columns"): the counts

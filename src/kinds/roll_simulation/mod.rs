@@ -721,8 +721,16 @@ fn deterministic(
     };
     let (own, table) = prepare(input, zeta_train).map_err(fail)?.unzip();
     let sim = own.as_ref().unwrap_or(&input.sim);
+    let progress = notes.progress.clone();
     let (out, mid, probe) = sim
-        .run_train(det, &input.place, &train, &cond, every)
+        .run_train(
+            det,
+            &input.place,
+            &train,
+            &cond,
+            every,
+            progress.stop_flag(),
+        )
         .map_err(|e| at_waves(e.message))?;
     let mut out = out;
     let series = std::mem::take(&mut out.series);
@@ -1088,21 +1096,23 @@ impl Kind for RollSimulation {
             .collect();
         let (sc, sr, every) = input.series;
         let sim = own.as_ref().unwrap_or(&input.sim);
+        let progress = notes.progress.clone();
+        // a stop asked for through the handle ends each realisation at its next look
+        let stop = progress.stop_flag();
         let run = |&(c, r): &(usize, u64)| {
             let record = (c + 1 == sc && r + 1 == sr).then_some(every);
             let k = &input.conditions[c];
             if k.design.is_some() {
-                sim.run_tailored(c as u64, k, r, record, &input.place)
+                sim.run_tailored(c as u64, k, r, record, &input.place, stop)
                     .map(|(out, eta, w, period)| (c, r, out, eta, record.map(|_| (w, period))))
             } else {
-                sim.run(c as u64, k, r, record)
+                sim.run(c as u64, k, r, record, stop)
                     .map(|(out, eta)| (c, r, out, eta, None))
             }
         };
         for (c, k) in input.conditions.iter().enumerate() {
             tailored_log(input, c, k, notes).map_err(fail)?;
         }
-        let progress = notes.progress.clone();
         progress.start(jobs.len() as u64, "realisations");
         let done: Result<Vec<_>, _> = jobs
             .par_iter()
