@@ -180,15 +180,16 @@ fn the_written_workbook_opens_on_the_summary_and_prints_with_titles() {
     assert!(part(&bytes, "xl/worksheets/sheet1.xml").contains("tabSelected=\"1\""));
     // table headers repeat on every page
     assert!(book.contains("_xlnm.Print_Titles"), "{book}");
-    // a narrow table prints one page wide, with file, sheet and page in header and footer
+    // a narrow table prints at full size on A4 (an explicit scale, tests/print.rs), with
+    // file, sheet and page in header and footer
     let i = sheets
         .iter()
         .position(|s| s.name == "by_speed")
         .expect("by_speed")
         + 1;
     let sheet = part(&bytes, &format!("xl/worksheets/sheet{i}.xml"));
-    assert!(sheet.contains("fitToPage=\"1\""), "fit to page");
-    assert!(sheet.contains("fitToHeight=\"0\""), "one page wide");
+    assert!(!sheet.contains("fitToPage=\"1\""), "no fit to page");
+    assert!(sheet.contains("paperSize=\"9\""), "A4");
     assert!(sheet.contains("&amp;P of &amp;N"), "page numbers");
     // a data sheet's print area is limited
     assert!(

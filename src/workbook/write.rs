@@ -525,6 +525,17 @@ fn wide(ch: &ChartOut) -> bool {
         && ch.rows.1.saturating_sub(ch.rows.0) > 500
 }
 
+/// The size of a chart, px: as given, else 960 × 400 for a long time history, 640 × 520 for a
+/// polar picture (which needs room), 480 × 288 (the writer's default) for any other.
+fn chart_size(ch: &ChartOut) -> (u32, u32) {
+    match ch.size {
+        Some(size) => size,
+        None if wide(ch) => WIDE_CHART,
+        None if ch.kind == ChartKind::Radar => (640, 520),
+        None => (480, 288),
+    }
+}
+
 /// A chart of sheet `sheet`.
 fn chart(sheet: &str, ch: &ChartOut) -> Chart {
     let mut chart = Chart::new(match ch.kind {
@@ -532,16 +543,8 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
         ChartKind::Columns => ChartType::Column,
         ChartKind::Radar => ChartType::Radar,
     });
-    if ch.kind == ChartKind::Radar {
-        // Polar pictures need room: 640 × 520 px instead of the 480 × 288 default.
-        chart.set_width(640).set_height(520);
-    }
-    if wide(ch) {
-        chart.set_width(WIDE_CHART.0).set_height(WIDE_CHART.1);
-    }
-    if let Some((w, h)) = ch.size {
-        chart.set_width(w).set_height(h);
-    }
+    let (w, h) = chart_size(ch);
+    chart.set_width(w).set_height(h);
     if ch.kind == ChartKind::Lines {
         // the x values as they are (0.5, 1860), not in the first data cell's format, and
         // below the plot even where y goes negative
@@ -579,48 +582,130 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
     chart
 }
 
-/// Page setup: landscape; one page wide when the sheet is at most 16 columns wide (wider
-/// grids print across pages with their first column repeated, never at an unreadable
-/// size); the header rows repeated; file, sheet and page in the header and footer; a data
-/// sheet's print area limited to its first rows.
-fn print_setup(ws: &mut rust_xlsxwriter::Worksheet, s: &SheetOut) -> Result<(), XlsxError> {
-    ws.set_landscape();
-    ws.set_header("&L&F&R&A");
-    ws.set_footer("&CPage &P of &N");
-    // the charts are part of the page: a 480 px chart reaches 7.5 default columns (64 px)
-    // right of its anchor, a 640 px radar chart 10
-    let last_chart_col = s
+/// Excel's paper size code of A4.
+pub const PAPER_A4: u8 = 9;
+
+/// The width a sheet may take on an A4 page in landscape, in Excel's pixels at 96 dpi: the
+/// 988 px between the writer's default margins ((297 mm / 25.4 − 1.4 in) × 96) over 1.34,
+/// since LibreOffice lays the same column widths out 4/3 as wide as Excel does (measured: a
+/// column of 60.71 characters, 425 px = 4.43 in in Excel, is 5.90 in in LibreOffice's ODS
+/// export, and so are the others of the Summary), so that a sheet meant for one page width
+/// prints on one in both (with room to spare in Excel).
+pub const PRINT_WIDTH_PX: f64 = (297.0 / 25.4 - 1.4) * 96.0 / 1.34;
+
+/// The font size of every cell, pt (the writer's Calibri 11).
+pub const FONT_PT: f64 = 11.0;
+
+/// The smallest print scale, %: 64 % of 11 pt is 7.04 pt, the smallest type printed.
+pub const MIN_PRINT_SCALE: u16 = 64;
+
+/// The width in pixels of a column `width` characters wide (Excel's rule for Calibri 11: 7 px
+/// a character and 5 px of padding, rounded; below one character, 12 px a character).
+pub fn column_px(width: f64) -> f64 {
+    if width < 1.0 {
+        (width * 12.0 + 0.5).floor()
+    } else {
+        (width * 7.0 + 0.5).floor() + 5.0
+    }
+}
+
+/// The default column width of a sheet, characters (64 px).
+const DEFAULT_WIDTH: f64 = 8.43;
+
+/// The width of column `c` of a sheet, characters.
+fn column_width(s: &SheetOut, c: u16) -> f64 {
+    s.widths
+        .iter()
+        .rev()
+        .find(|(k, _)| *k == c)
+        .map_or(DEFAULT_WIDTH, |(_, w)| *w)
+}
+
+/// The last row and column a sheet prints: its cells and the cells its charts cover (rows of
+/// 20 px unless set, columns by their widths).
+fn print_extent(s: &SheetOut) -> (u32, u16) {
+    let row_px = |r: u32| {
+        s.heights
+            .iter()
+            .rev()
+            .find(|(k, _)| *k == r)
+            .map_or(20.0, |(_, h)| h / 0.75)
+    };
+    let mut last_row = s.cells.iter().map(|(r, _, _)| *r).max().unwrap_or(0);
+    let mut last_col = s.cells.iter().map(|(_, c, _)| *c).max().unwrap_or(0);
+    for ch in &s.charts {
+        let (w, h) = chart_size(ch);
+        let (mut col, mut px) = (ch.anchor.1, 0.0);
+        while px < f64::from(w) && col < u16::MAX {
+            px += column_px(column_width(s, col));
+            col += 1;
+        }
+        let (mut row, mut py) = (ch.anchor.0, 0.0);
+        while py < f64::from(h) && row < u32::MAX {
+            py += row_px(row);
+            row += 1;
+        }
+        last_col = last_col.max(col.saturating_sub(1));
+        last_row = last_row.max(row.saturating_sub(1));
+    }
+    // within Excel's grid (a chart near its edge is cut there)
+    (last_row.min(1_048_575), last_col.min(16_383))
+}
+
+/// The width of what a sheet prints, px: its columns up to the last used one, and each chart
+/// from the left edge of its anchor column.
+pub fn content_px(s: &SheetOut) -> f64 {
+    let width = |c: u16| column_width(s, c);
+    let left_of = |c: u16| (0..c).map(|k| column_px(width(k))).sum::<f64>();
+    let cells = s
+        .cells
+        .iter()
+        .map(|(_, c, _)| *c)
+        .max()
+        .map_or(0.0, |c| left_of(c) + column_px(width(c)));
+    let charts = s
         .charts
         .iter()
-        .map(|c| {
-            c.anchor.1
-                + if let Some((w, _)) = c.size {
-                    (w / 64) as u16
-                } else if c.kind == ChartKind::Radar {
-                    9
-                } else if wide(c) {
-                    15
-                } else {
-                    7
-                }
-        })
-        .max()
-        .unwrap_or(0);
-    let last_cell_col = s.cells.iter().map(|(_, c, _)| *c).max().unwrap_or(0);
-    let last_col = last_cell_col.max(last_chart_col);
-    // a narrow table (up to 10 columns) beside a wide chart still prints one page wide (the
-    // chart scales with it)
-    if last_col < 16 || (last_cell_col < 10 && last_chart_col < 26) {
-        ws.set_print_fit_to_pages(1, 0);
-    } else {
+        .map(|c| left_of(c.anchor.1) + f64::from(chart_size(c).0))
+        .fold(0.0, f64::max);
+    cells.max(charts)
+}
+
+/// The print scale of a sheet, %: 100 when it fits the width of an A4 landscape page, else the
+/// scale that makes it fit, never below [`MIN_PRINT_SCALE`] (a wider sheet prints across
+/// pages in column groups, its key column repeated on each).
+pub fn print_scale(s: &SheetOut) -> u16 {
+    let w = content_px(s);
+    if w <= PRINT_WIDTH_PX {
+        return 100;
+    }
+    ((PRINT_WIDTH_PX / w * 100.0).floor() as u16).max(MIN_PRINT_SCALE)
+}
+
+/// Page setup: A4 landscape at [`print_scale`] (an explicit scale, never fit-to-page, so that
+/// type never prints below 7 pt); a sheet wider than the page at the smallest scale prints
+/// across pages in column groups with its first column repeated on each; the header rows
+/// repeated; file, sheet and page in the header and footer; a data sheet's print area limited
+/// to its first rows.
+fn print_setup(ws: &mut rust_xlsxwriter::Worksheet, s: &SheetOut) -> Result<(), XlsxError> {
+    ws.set_landscape();
+    ws.set_paper_size(PAPER_A4);
+    ws.set_header("&L&F&R&A");
+    ws.set_footer("&CPage &P of &N");
+    let (last_row, last_col) = print_extent(s);
+    let scale = print_scale(s);
+    ws.set_print_scale(scale);
+    if content_px(s) * f64::from(scale) / 100.0 > PRINT_WIDTH_PX {
         ws.set_repeat_columns(0, 0)?;
     }
     if let Some(r) = s.print_header {
         ws.set_repeat_rows(0, r)?;
     }
-    if let Some(n) = s.print_rows {
-        ws.set_print_area(0, 0, n.saturating_sub(1), last_col)?;
-    }
+    // the print area is the cells and the charts: a long title in the first row does not
+    // overflow onto pages of its own (LibreOffice prints overflowing text); a data sheet
+    // prints its first rows
+    let last_row = s.print_rows.map_or(last_row, |n| n.saturating_sub(1));
+    ws.set_print_area(0, 0, last_row, last_col)?;
     if s.active {
         ws.set_active(true);
     }
