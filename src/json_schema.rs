@@ -117,34 +117,7 @@ pub fn result_schema(kinds: &[&str]) -> Value {
                 "description": "per most probable peak (key of results), the expected largest value in the same reference period",
                 "additionalProperties": { "type": "number" }
             },
-            "tables": {
-                "type": "object",
-                "additionalProperties": {
-                    "type": "object",
-                    "required": ["columns", "units", "descriptions", "rows"],
-                    "additionalProperties": false,
-                    "properties": {
-                        "columns": { "type": "array", "items": { "type": "string" } },
-                        "units": {
-                            "type": "object",
-                            "description": "column → unit by the suffix rule; '—' for a dimensionless number, '' for a column of text or yes/no (and for the variants table, whose rows are in their key's unit)",
-                            "additionalProperties": { "type": "string" }
-                        },
-                        "descriptions": {
-                            "type": "object",
-                            "description": "column → what it holds, in words",
-                            "additionalProperties": { "type": "string" }
-                        },
-                        "rows": {
-                            "type": "array",
-                            "items": {
-                                "type": "array",
-                                "items": scalar("null = no value in this row: not available, or not applicable to the row; in limiting_hs.hs_lim_m (and governing_criterion) null means unbounded: no criterion limits Hs within the scatter diagram")
-                            }
-                        }
-                    }
-                }
-            },
+            "tables": tables_schema(),
             "warnings": { "type": "array", "items": { "type": "string" } },
             "log": {
                 "type": "array",
@@ -165,32 +138,8 @@ pub fn result_schema(kinds: &[&str]) -> Value {
             },
             "inputs": input_schema(),
             "criteria": criteria_schema(),
-            "variants": {
-                "type": "array",
-                "items": {
-                    "type": "object",
-                    "required": ["name", "overrides"],
-                    "additionalProperties": false,
-                    "properties": {
-                        "name": { "type": "string" },
-                        "overrides": { "type": "object", "additionalProperties": scalar("the value as read") }
-                    }
-                }
-            },
-            "variants_list": {
-                "type": "array",
-                "description": "the design variants as given: name as written on the Variants sheet, column = the name of its columns in the variants table (lower case, words joined by _), and its overrides",
-                "items": {
-                    "type": "object",
-                    "required": ["name", "column", "overrides"],
-                    "additionalProperties": false,
-                    "properties": {
-                        "name": { "type": "string" },
-                        "column": { "type": "string", "pattern": "^[a-z0-9_]+$" },
-                        "overrides": { "type": "object", "additionalProperties": scalar("the value as read") }
-                    }
-                }
-            },
+            "variants": variants_schema(),
+            "variants_list": variants_list_schema(),
             "errors": {
                 "type": "array",
                 "items": {
@@ -209,6 +158,73 @@ pub fn result_schema(kinds: &[&str]) -> Value {
         "if": { "properties": { "ok": { "const": true } } },
         "then": { "required": ["schema_version", "results", "result_info", "expected_largest", "tables", "log", "defaults_applied", "inputs", "criteria", "variants", "variants_list"] },
         "else": { "not": { "anyOf": [{ "required": ["results"] }, { "required": ["tables"] }] } }
+    })
+}
+
+/// The schema of the `tables` object: each table's columns, units, descriptions and rows.
+fn tables_schema() -> Value {
+    json!({
+        "type": "object",
+        "additionalProperties": {
+            "type": "object",
+            "required": ["columns", "units", "descriptions", "rows"],
+            "additionalProperties": false,
+            "properties": {
+                "columns": { "type": "array", "items": { "type": "string" } },
+                "units": {
+                    "type": "object",
+                    "description": "column → unit by the suffix rule; '—' for a dimensionless number, '' for a column of text or yes/no (and for the variants table, whose rows are in their key's unit)",
+                    "additionalProperties": { "type": "string" }
+                },
+                "descriptions": {
+                    "type": "object",
+                    "description": "column → what it holds, in words",
+                    "additionalProperties": { "type": "string" }
+                },
+                "rows": {
+                    "type": "array",
+                    "items": {
+                        "type": "array",
+                        "items": scalar("null = no value in this row: not available, or not applicable to the row; in limiting_hs.hs_lim_m (and governing_criterion) null means unbounded: no criterion limits Hs within the scatter diagram")
+                    }
+                }
+            }
+        }
+    })
+}
+
+/// The schema of the `variants` array (version 2): each design variant's name and overrides.
+fn variants_schema() -> Value {
+    json!({
+        "type": "array",
+        "items": {
+            "type": "object",
+            "required": ["name", "overrides"],
+            "additionalProperties": false,
+            "properties": {
+                "name": { "type": "string" },
+                "overrides": { "type": "object", "additionalProperties": scalar("the value as read") }
+            }
+        }
+    })
+}
+
+/// The schema of the `variants_list` array (version 3): each variant's name as given, its
+/// column name in the variants table and its overrides.
+fn variants_list_schema() -> Value {
+    json!({
+        "type": "array",
+        "description": "the design variants as given: name as written on the Variants sheet, column = the name of its columns in the variants table (lower case, words joined by _), and its overrides",
+        "items": {
+            "type": "object",
+            "required": ["name", "column", "overrides"],
+            "additionalProperties": false,
+            "properties": {
+                "name": { "type": "string" },
+                "column": { "type": "string", "pattern": "^[a-z0-9_]+$" },
+                "overrides": { "type": "object", "additionalProperties": scalar("the value as read") }
+            }
+        }
     })
 }
 

@@ -1194,6 +1194,27 @@ pub fn simulate(
     simulate_until(model, forcing, s, record_every, &AtomicBool::new(false))
 }
 
+impl RunSettings {
+    /// A positive time step, duration and capsize angle, and a stop angle not below the
+    /// capsize angle.
+    fn check(&self) -> Result<(), ModelError> {
+        positive(Quantity::TimeStep, self.dt)?;
+        positive(Quantity::Duration, self.duration_s)?;
+        positive(Quantity::CapsizeAngle, self.capsize_rad)?;
+        if self.stop_rad.is_nan() || self.stop_rad < self.capsize_rad {
+            return Err(ModelError::new(
+                Quantity::CapsizeAngle,
+                format!(
+                    "the stop angle ({:.1}°) must not be below the risk threshold ({:.1}°)",
+                    self.stop_rad.to_degrees(),
+                    self.capsize_rad.to_degrees()
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// A run of [`simulate_until`] looks at its stop flag every this many time steps (and at
 /// the first): about 40 ms of work for a 200-component sea on one core.
 pub const STOP_CHECK_STEPS: u64 = 1 << 16;
@@ -1210,19 +1231,7 @@ pub fn simulate_until(
     record_every: Option<u64>,
     stop: &AtomicBool,
 ) -> Result<RunResult, ModelError> {
-    positive(Quantity::TimeStep, s.dt)?;
-    positive(Quantity::Duration, s.duration_s)?;
-    positive(Quantity::CapsizeAngle, s.capsize_rad)?;
-    if s.stop_rad.is_nan() || s.stop_rad < s.capsize_rad {
-        return Err(ModelError::new(
-            Quantity::CapsizeAngle,
-            format!(
-                "the stop angle ({:.1}°) must not be below the risk threshold ({:.1}°)",
-                s.stop_rad.to_degrees(),
-                s.capsize_rad.to_degrees()
-            ),
-        ));
-    }
+    s.check()?;
     let end = s.ramp_s.max(0.0) + s.duration_s;
     let n = (end / s.dt).ceil() as u64;
     let first_window = (s.ramp_s.max(0.0) / s.dt).ceil() as u64;

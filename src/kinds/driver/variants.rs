@@ -317,13 +317,7 @@ pub fn run_with_variants(
     for (row, r) in shown.rows.iter_mut().zip(&base.results) {
         row.insert(1, TCell::Text(r.unit.clone()));
     }
-    // headed by the variants' names as given ("GM +20 %"), not the JSON's column names
-    let mut header: Vec<String> = ["key", "unit", "base"].map(String::from).to_vec();
-    for (name, _) in &variants {
-        header.push(name.clone());
-        header.push(format!("Δ {name}"));
-    }
-    let mut sheet = super::sheets::table_sheet_headed(&shown, &header, Vec::new());
+    let mut sheet = super::sheets::table_sheet_headed(&shown, &given_header(&variants), Vec::new());
     sheet.name = "Variants results".into();
     row_formats(&mut sheet, &base.results);
     base.workbook.insert(results_at + 1, sheet);
@@ -407,6 +401,17 @@ fn comparison(variants: &[(String, Vec<Override>)], base: &RunOutput, outs: &[Ru
         columns,
         rows,
     }
+}
+
+/// The header of the `Variants results` sheet: `key`, `unit`, `base`, then each variant's
+/// name as given (`GM +20 %`) and its difference (`Δ GM +20 %`), not the JSON's column names.
+fn given_header(variants: &[(String, Vec<Override>)]) -> Vec<String> {
+    let mut header: Vec<String> = ["key", "unit", "base"].map(String::from).to_vec();
+    for (name, _) in variants {
+        header.push(name.clone());
+        header.push(format!("Δ {name}"));
+    }
+    header
 }
 
 /// Each row of the `Variants results` sheet in its result's own format (a row is one
