@@ -989,6 +989,76 @@ fn the_variants_results_columns_are_headed_by_the_names_given() {
     );
 }
 
+/// A chart of probabilities (exceedance, availability, shares) has its y axis from 0 to 1, a
+/// logarithmic one ending at 1, never beyond; a chart of percentages 0 to 100. In every worked
+/// example's result workbook, read back from the written chart parts as well.
+#[test]
+fn probability_axes_end_at_one_and_percentages_at_a_hundred() {
+    let mut seen = 0;
+    for path in examples() {
+        let sheets = result_sheets(&path);
+        for s in &sheets {
+            for c in &s.charts {
+                let y = c.y_title.to_lowercase();
+                let percent = y.contains('%');
+                let probability =
+                    !percent && (y.contains("probability") || y.starts_with("availability"));
+                if !(percent || probability) {
+                    continue;
+                }
+                let at = format!("{}: '{}' on {}", path.display(), c.title, s.name);
+                let top = if percent { 100.0 } else { 1.0 };
+                assert_eq!(c.y_range.1, Some(top), "{at}: the axis ends at {top}");
+                if c.log_y {
+                    assert_eq!(c.y_range.0, None, "{at}: a log axis has no zero");
+                } else {
+                    assert_eq!(c.y_range.0, Some(0.0), "{at}: from 0");
+                }
+                seen += 1;
+            }
+        }
+        // as written
+        let bytes = seakeep::workbook::write::to_bytes(&sheets).expect("bytes");
+        let mut z = zip::ZipArchive::new(std::io::Cursor::new(bytes.as_slice())).expect("zip");
+        for i in 0..z.len() {
+            let mut f = z.by_index(i).expect("part");
+            if !f.name().is_ok_and(|n| n.starts_with("xl/charts/chart")) {
+                continue;
+            }
+            let mut x = String::new();
+            std::io::Read::read_to_string(&mut f, &mut x).expect("xml");
+            if x.contains("probability of exceedance") {
+                assert!(x.contains("<c:logBase val=\"10\"/>"), "{}", path.display());
+                assert!(
+                    x.contains("<c:max val=\"1\"/>"),
+                    "{}: log axis ends at 1",
+                    path.display()
+                );
+            }
+        }
+    }
+    assert!(seen >= 6, "{seen} probability or percentage charts");
+}
+
+/// Every chart's title is one line (no line break, the condition moved under the plot into
+/// the x-axis title), in every worked example's result workbook.
+#[test]
+fn chart_titles_are_one_line_with_the_condition_under_the_plot() {
+    let mut moved = 0;
+    for path in examples() {
+        for s in result_sheets(&path) {
+            for c in &s.charts {
+                let (title, x_title) = seakeep::workbook::write::chart_titles(c);
+                let at = format!("{}: '{}' on {}", path.display(), c.title, s.name);
+                assert!(!title.contains('\n') && !title.contains(" — "), "{at}");
+                assert!(x_title.starts_with(c.x_title.as_str()), "{at}");
+                moved += usize::from(x_title != c.x_title);
+            }
+        }
+    }
+    assert!(moved >= 5, "{moved} conditions moved under the plot");
+}
+
 /// The `Log` sheet wraps its messages in a column a page wide and gives a long message the
 /// rows it needs, so that the sheet prints at full size.
 #[test]

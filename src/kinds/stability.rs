@@ -963,6 +963,7 @@ fn gz_chart_sheet(input: &Input, o: &Output, note: &str) -> SheetOut {
         data_sheet: None,
         series_x: Vec::new(),
         size: Some((860, 520)),
+        y_range: (None, None),
     });
     s.widths = vec![(0, 28.0), (1, 10.0), (2, 12.0)];
     s.print_rows = Some(data_row0);
@@ -1020,6 +1021,7 @@ fn body_plan_sheet(input: &Input) -> SheetOut {
         data_sheet: None,
         series_x: Vec::new(),
         size: Some((720, 520)),
+        y_range: (None, None),
     });
     s.widths = vec![(0, 12.0), (1, 10.0), (2, 10.0), (3, 10.0)];
     s.print_rows = Some(r0);
@@ -1110,6 +1112,7 @@ fn waves_chart_sheet(input: &Input, o: &Output, note: &str) -> SheetOut {
         data_sheet: None,
         series_x: Vec::new(),
         size: Some((800, 440)),
+        y_range: (None, None),
     });
     s.widths = vec![(0, 10.0), (1, 12.0)];
     s.print_rows = Some(r0);

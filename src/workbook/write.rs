@@ -197,6 +197,9 @@ pub struct ChartOut {
     pub series_x: Vec<u16>,
     /// The chart's size in pixels (`None`: the kind's default, 480 × 288).
     pub size: Option<(u32, u32)>,
+    /// Fixed ends of the y axis (`None`: the writer's choice): a probability axis runs 0 to 1
+    /// (a logarithmic one ends at 1), a percentage 0 to 100.
+    pub y_range: (Option<f64>, Option<f64>),
 }
 
 /// Chart kinds in use.
@@ -536,6 +539,42 @@ fn chart_size(ch: &ChartOut) -> (u32, u32) {
     }
 }
 
+/// A chart's title and x-axis title as written: the title up to " — " (one line), the
+/// condition after it beside the x-axis title (`roll angle (deg) — capsize at 70°, …`).
+///
+/// ```
+/// use seakeep::workbook::write::{chart_titles, ChartKind, ChartOut};
+/// let ch = ChartOut {
+///     kind: ChartKind::Lines,
+///     title: "Probability that the roll is exceeded — capsize at 70°".into(),
+///     x_title: "roll angle (deg)".into(),
+///     y_title: "probability".into(),
+///     x_col: 0,
+///     series: Vec::new(),
+///     rows: (1, 2),
+///     log_y: true,
+///     anchor: (0, 4),
+///     series_rows: Vec::new(),
+///     data_sheet: None,
+///     series_x: Vec::new(),
+///     size: None,
+///     y_range: (None, Some(1.0)),
+/// };
+/// assert_eq!(
+///     chart_titles(&ch),
+///     ("Probability that the roll is exceeded".to_string(), "roll angle (deg) — capsize at 70°".to_string())
+/// );
+/// ```
+pub fn chart_titles(ch: &ChartOut) -> (String, String) {
+    match ch.title.split_once(" — ") {
+        Some((head, condition)) => (
+            head.trim().to_string(),
+            format!("{} — {}", ch.x_title, condition.trim()),
+        ),
+        None => (ch.title.clone(), ch.x_title.clone()),
+    }
+}
+
 /// A chart of sheet `sheet`.
 fn chart(sheet: &str, ch: &ChartOut) -> Chart {
     let mut chart = Chart::new(match ch.kind {
@@ -553,16 +592,33 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
             .set_num_format("General")
             .set_label_position(rust_xlsxwriter::ChartAxisLabelPosition::Low);
     }
-    chart.title().set_name(&ch.title);
-    chart.x_axis().set_name(&ch.x_title);
+    // a one-line title that leaves the plot its room: the condition after " — " goes to the
+    // x-axis title, under the plot
+    let (title, x_title) = chart_titles(ch);
+    chart
+        .title()
+        .set_name(&title)
+        .set_font(rust_xlsxwriter::ChartFont::new().set_bold().set_size(12));
+    chart.x_axis().set_name(&x_title);
     chart.y_axis().set_name(&ch.y_title);
     if ch.log_y {
-        // decades as 1E-08, not 0.00000001
-        chart.y_axis().set_log_base(10).set_num_format("0E+00");
+        // decades as 1E-08, not 0.00000001, each of them ticked
+        chart
+            .y_axis()
+            .set_log_base(10)
+            .set_major_unit(10.0)
+            .set_num_format("0E+00");
     }
     if ch.kind == ChartKind::Columns {
         // bars start at zero: a zoomed axis makes 0.9997 look like half of 1.0000
         chart.y_axis().set_min(0.0);
+    }
+    if let Some(lo) = ch.y_range.0 {
+        chart.y_axis().set_min(lo);
+    }
+    if let Some(hi) = ch.y_range.1 {
+        // a probability never beyond 1 (a logarithmic axis ticks each decade below it)
+        chart.y_axis().set_max(hi);
     }
     let sheet = ch.data_sheet.as_deref().unwrap_or(sheet);
     for (i, (name, col)) in ch.series.iter().enumerate() {

@@ -653,6 +653,7 @@ pub fn table_chart_sheet(t: &HullTable, note: &str) -> SheetOut {
         data_sheet: None,
         series_x: Vec::new(),
         size: Some((800, 440)),
+        y_range: (None, None),
     });
     s.widths = vec![(0, 10.0)];
     s.print_rows = Some(r0);

@@ -168,6 +168,31 @@ pub fn description(name: &str) -> Option<&'static str> {
         .map(|i| COLUMNS[i].1)
 }
 
+/// The range a column's values lie in by its name, for the ends of a chart's axis: (0, 1) for
+/// a probability, a share of the time or of a total (`probability`, `availability`, `p_…`
+/// but a standard deviation, `q_…`, `share_…`), (0, 100) for a percentage (`…_pct`).
+///
+/// ```
+/// use seakeep::kinds::driver::columns::bounds;
+/// assert_eq!(bounds("q_annual"), Some((0.0, 1.0)));
+/// assert_eq!(bounds("operability_pct"), Some((0.0, 100.0)));
+/// assert_eq!(bounds("p_capsize_sd"), None);
+/// assert_eq!(bounds("roll_deg"), None);
+/// ```
+pub fn bounds(name: &str) -> Option<(f64, f64)> {
+    let probability = matches!(name, "probability" | "availability")
+        || name.starts_with("q_")
+        || name.starts_with("share_")
+        || (name.starts_with("p_") && !name.ends_with("_sd"));
+    if probability {
+        Some((0.0, 1.0))
+    } else if name.ends_with("_pct") {
+        Some((0.0, 100.0))
+    } else {
+        None
+    }
+}
+
 /// The unit and the description of each column of `t`, in column order.
 ///
 /// The unit follows the suffix rule ([`super::units::of_name`], `—` for a dimensionless

@@ -216,6 +216,21 @@ impl Chart {
             data_sheet: None,
             series_x: Vec::new(),
             size: None,
+            y_range: self.y_range(),
+        }
+    }
+
+    /// Fixed ends of the y axis when every series is a probability (0 to 1; a logarithmic
+    /// axis only ends at 1) or a percentage (0 to 100), by the columns' names
+    /// ([`columns::bounds`]).
+    fn y_range(&self) -> (Option<f64>, Option<f64>) {
+        let mut bounds = self.series.iter().map(|(_, c)| columns::bounds(c));
+        let first = bounds.next().flatten();
+        match first {
+            Some((lo, hi)) if bounds.all(|b| b == first) => {
+                (if self.log_y { None } else { Some(lo) }, Some(hi))
+            }
+            _ => (None, None),
         }
     }
 }

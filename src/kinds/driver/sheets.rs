@@ -866,6 +866,7 @@ pub fn block_chart_sheet(
                 data_sheet: Some(data.to_string()),
                 series_x: Vec::new(),
                 size: None,
+                y_range: (None, None),
             }
         })
         .collect();

@@ -254,6 +254,8 @@ pub(super) fn chart_sheet(
             data_sheet: None,
             series_x: Vec::new(),
             size: None,
+            // a percentage of the time: 0 to 100
+            y_range: (Some(0.0), Some(100.0)),
         });
     }
     for (k, (h, _, _)) in headings.iter().enumerate() {
