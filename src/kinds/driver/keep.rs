@@ -28,10 +28,14 @@ pub fn keep_user_text(echo: &mut SheetOut, user: &Sheet, spec: &SheetSpec, param
                 echo.put(echo_row, col, CellOut::new(v.to_out(), Fill::Plain));
             }
         }
-        for ((r, c), text) in user.comments() {
-            if let (true, Ok(c)) = (*r == at, u16::try_from(*c)) {
-                attach_comment(echo, echo_row, c, text);
-            }
+    }
+    // the echo's cells by position, so that what follows costs one look-up a cell of the
+    // user's (a large sheet has a large echo)
+    let mut at = index(echo);
+    for ((r, c), text) in user.comments() {
+        let Ok(c) = u16::try_from(*c) else { continue };
+        if let Some((_, echo_row)) = key_rows.iter().find(|(u, _)| u == r) {
+            attach_comment(echo, &mut at, *echo_row, c, text);
         }
     }
     let right = echo.cells.iter().map(|(_, c, _)| *c).max().unwrap_or(0);
@@ -65,7 +69,7 @@ pub fn keep_user_text(echo: &mut SheetOut, user: &Sheet, spec: &SheetSpec, param
     for ((r, c), v) in user.cells() {
         let Ok(c) = u16::try_from(*c) else { continue };
         if c > right {
-            echo.put(*r, c, CellOut::new(v.to_out(), Fill::Plain));
+            put(echo, &mut at, *r, c, CellOut::new(v.to_out(), Fill::Plain));
             continue;
         }
         if is_anchor(*r) || in_user_table(*r) {
@@ -73,13 +77,9 @@ pub fn keep_user_text(echo: &mut SheetOut, user: &Sheet, spec: &SheetSpec, param
         }
         let Some(t) = target(*r) else { continue };
         // a title or note of theirs: in place of the template's text there, in its style
-        match echo
-            .cells
-            .iter_mut()
-            .find(|(rr, cc, _)| *rr == t && *cc == c)
-        {
-            Some((_, _, cell)) => cell.value = v.to_out(),
-            None => echo.put(t, c, CellOut::new(v.to_out(), Fill::Plain)),
+        match at.get(&(t, c)) {
+            Some(&i) => echo.cells[i].2.value = v.to_out(),
+            None => put(echo, &mut at, t, c, CellOut::new(v.to_out(), Fill::Plain)),
         }
     }
     // comments elsewhere: beside the cells they stand on; in a table only on its header, when
@@ -94,8 +94,8 @@ pub fn keep_user_text(echo: &mut SheetOut, user: &Sheet, spec: &SheetSpec, param
         } else if in_user_table(*r) {
             let header = Some(*r) == user_start && echo_start == user_start;
             let same = user.get(*r, u32::from(c)).and_then(|v| v.text()).is_some_and(|k| {
-                echo.cells.iter().any(|(er, ec, cell)| {
-                    *er == *r && *ec == c && matches!(&cell.value, Out::Text(t) if t.eq_ignore_ascii_case(k.trim()))
+                at.get(&(*r, c)).is_some_and(|&i| {
+                    matches!(&echo.cells[i].2.value, Out::Text(t) if t.eq_ignore_ascii_case(k.trim()))
                 })
             });
             (header && same).then_some(*r)
@@ -105,22 +105,42 @@ pub fn keep_user_text(echo: &mut SheetOut, user: &Sheet, spec: &SheetSpec, param
             target(*r)
         };
         if let Some(t) = to {
-            attach_comment(echo, t, c, text);
+            attach_comment(echo, &mut at, t, c, text);
         }
     }
+}
+
+/// The index of each cell of a sheet by its (row, column) (the last one written there).
+pub type Index = std::collections::HashMap<(u32, u16), usize>;
+
+/// The [`Index`] of `s`'s cells.
+pub fn index(s: &SheetOut) -> Index {
+    s.cells
+        .iter()
+        .enumerate()
+        .map(|(i, (r, c, _))| ((*r, *c), i))
+        .collect()
+}
+
+/// Writes `cell` at (`row`, `col`), keeping `at` up to date.
+fn put(s: &mut SheetOut, at: &mut Index, row: u32, col: u16, cell: CellOut) {
+    at.insert((row, col), s.cells.len());
+    s.put(row, col, cell);
 }
 
 /// The user's comment `theirs` on the echo's cell (`row`, `col`): verbatim, the generated
 /// comment the echo has there after a blank line (once: a comment that already holds it, as
 /// one read back from a seakeep workbook does, is not given it twice).
-pub fn attach_comment(echo: &mut SheetOut, row: u32, col: u16, theirs: &str) {
-    match echo
-        .cells
-        .iter_mut()
-        .find(|(r, c, _)| *r == row && *c == col)
-    {
-        Some((_, _, cell)) => cell.comment = Some(merged(cell.comment.as_deref(), theirs)),
-        None => echo.put(
+/// `at` is the [`Index`] of `echo`'s cells, kept up to date.
+pub fn attach_comment(echo: &mut SheetOut, at: &mut Index, row: u32, col: u16, theirs: &str) {
+    match at.get(&(row, col)) {
+        Some(&i) => {
+            let cell = &mut echo.cells[i].2;
+            cell.comment = Some(merged(cell.comment.as_deref(), theirs));
+        }
+        None => put(
+            echo,
+            at,
             row,
             col,
             CellOut::new(Out::Blank, Fill::Plain).comment(theirs),

@@ -1169,9 +1169,10 @@ fn extra_sheets(
                 s.put(*r, c, CellOut::new(v.to_out(), Fill::Plain));
             }
         }
+        let mut at = keep::index(&s);
         for ((r, c), text) in sheet.comments() {
             if let Ok(c) = u16::try_from(*c) {
-                keep::attach_comment(&mut s, *r, c, text);
+                keep::attach_comment(&mut s, &mut at, *r, c, text);
             }
         }
         s.fit_widths();
