@@ -69,6 +69,10 @@ def test_a_long_simulation_reports_progress_and_stops_on_ctrl_c():
             pressed["at"] = time.monotonic()
             os.kill(os.getpid(), signal.SIGINT)
 
+        # Python's own Ctrl-C handler, as in a terminal or a notebook: a process started in
+        # the background (as CI may start the tests) inherits SIGINT ignored, and Python then
+        # leaves it so
+        previous = signal.signal(signal.SIGINT, signal.default_int_handler)
         timer = threading.Timer(seconds, ctrl_c)
         timer.start()
         try:
@@ -77,6 +81,7 @@ def test_a_long_simulation_reports_progress_and_stops_on_ctrl_c():
             stopped = time.monotonic()
         finally:
             timer.cancel()
+            signal.signal(signal.SIGINT, previous)
         assert "at" in pressed, "the run ended before Ctrl-C"
         return stopped - pressed["at"]
 
