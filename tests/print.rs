@@ -169,14 +169,7 @@ fn every_sheet_prints_on_a4_at_a_readable_explicit_scale() {
         assert_eq!(code, 0, "{}: {err}", path.display());
         sheets += check_workbook(&out);
     }
-    let (code, out, err) = common::run(&["models", "--json"]);
-    assert_eq!(code, 0, "{err}");
-    let models: serde_json::Value = serde_json::from_str(&out).expect("models");
-    for k in models["kinds"].as_array().expect("kinds") {
-        let kind = k["kind"].as_str().expect("kind");
-        let book = dir.path().join(format!("{kind}.xlsx"));
-        let (code, _, err) = common::run(&["template", kind, "-o", book.to_str().expect("utf8")]);
-        assert_eq!(code, 0, "{err}");
+    for (_, book) in common::template_books(dir.path()) {
         sheets += check_workbook(&book);
     }
     assert!(sheets > 100, "{sheets} sheets checked");

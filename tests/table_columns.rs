@@ -12,14 +12,7 @@ fn documents() -> Vec<(String, Value)> {
         .map(|p| (p.display().to_string(), common::document_of(&p, &[])))
         .collect();
     let dir = tempfile::tempdir().expect("tmp");
-    let (code, out, err) = common::run(&["models", "--json"]);
-    assert_eq!(code, 0, "{err}");
-    let models: Value = serde_json::from_str(&out).expect("models");
-    for k in models["kinds"].as_array().expect("kinds") {
-        let kind = k["kind"].as_str().expect("kind");
-        let book = dir.path().join(format!("{kind}.xlsx"));
-        let (code, _, err) = common::run(&["template", kind, "-o", book.to_str().expect("utf8")]);
-        assert_eq!(code, 0, "{err}");
+    for (kind, book) in common::template_books(dir.path()) {
         docs.push((format!("template {kind}"), common::document_of(&book, &[])));
     }
     docs

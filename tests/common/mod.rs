@@ -273,3 +273,23 @@ pub fn summary_texts(path: &Path) -> (Vec<String>, Vec<String>) {
         .collect();
     (texts, out.warnings)
 }
+
+/// Each kind's template written by `seakeep template KIND -o DIR/KIND.xlsx`: (kind, path).
+#[allow(dead_code)]
+pub fn template_books(dir: &Path) -> Vec<(String, PathBuf)> {
+    let (code, out, err) = run(&["models", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let models: serde_json::Value = serde_json::from_str(&out).expect("models");
+    models["kinds"]
+        .as_array()
+        .expect("kinds")
+        .iter()
+        .map(|k| {
+            let kind = k["kind"].as_str().expect("kind").to_string();
+            let book = dir.join(format!("{kind}.xlsx"));
+            let (code, _, err) = run(&["template", &kind, "-o", book.to_str().expect("utf8")]);
+            assert_eq!(code, 0, "{err}");
+            (kind, book)
+        })
+        .collect()
+}
