@@ -120,7 +120,23 @@ fn check_workbook(path: &Path) -> usize {
         let Some(dim) = attr(&xml, "dimension", "ref") else {
             continue;
         };
-        let last = column_of(dim.rsplit(':').next().unwrap_or(&dim));
+        // the cells that print: those within the print area (a chart's own data right of
+        // it is not printed)
+        let area = workbook
+            .split("<definedName ")
+            .skip(1)
+            .find(|d| d.starts_with(&format!("name=\"_xlnm.Print_Area\" localSheetId=\"{i}\"")))
+            .and_then(|d| d.split('>').nth(1))
+            .and_then(|d| d.split('<').next())
+            .map(|r| {
+                r.rsplit(':')
+                    .next()
+                    .unwrap_or(r)
+                    .trim_start_matches('$')
+                    .to_string()
+            });
+        let used = column_of(dim.rsplit(':').next().unwrap_or(&dim));
+        let last = area.as_deref().map_or(used, |a| column_of(a).min(used));
         let px = column_px(&xml, last);
         let printed = px.iter().sum::<f64>() * scale / 100.0;
         let repeats_first_column = workbook.split("<definedName ").skip(1).any(|d| {

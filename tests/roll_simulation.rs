@@ -254,8 +254,9 @@ fn yes_no_results_are_written_as_words_and_the_time_history_chart_is_wide() {
         })
         .collect();
     assert_eq!(ends.len(), 2, "{names:?}");
-    // time_series: 6 columns, the chart from column 7; 960 px reach 15 columns further
-    assert!(ends.iter().any(|c| *c >= 21), "a wide chart: {ends:?}");
+    // the time history is on the sheet `time_series charts` from column A (the table and a
+    // 960 px chart beside it would not print on one page width): 960 px reach column 15
+    assert!(ends.iter().any(|c| *c >= 15), "a wide chart: {ends:?}");
     assert!(ends.iter().any(|c| *c <= 13), "a default one: {ends:?}");
 }
 

@@ -533,6 +533,7 @@ impl Kind for Availability {
             series: vec![("availability".into(), "availability")],
             log_y: false,
             anchor: (1, 5),
+            ..Chart::default()
         };
         Report {
             leading: Vec::new(),
@@ -549,6 +550,7 @@ impl Kind for Availability {
                         series: vec![("availability".into(), "availability")],
                         log_y: false,
                         anchor: (1, 3),
+                        ..Chart::default()
                     }],
                 ),
                 Part::Table(

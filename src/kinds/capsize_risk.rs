@@ -16,13 +16,14 @@ use super::driver::sheet_spec::{
 use super::driver::types::{KindInfo, TCell, Table};
 use super::driver::words::Word;
 use super::driver::{
-    num, table, text, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
-    SideInput, SideMode, SideOutput,
+    num, table, text, Chart, Col, Fmt, Kind, Line, Notes, Part, ReadCtx, Report, Reported,
+    ResultRow, SideInput, SideMode, SideOutput,
 };
 use crate::models::capsize::evaluate_condition;
 use crate::models::capsize::{
     ConditionRisk, FitMethod, FitSettings, Fitted, Gumbel, Key, Risk, RiskCase,
 };
+use crate::models::capsize::{RISK_INTOLERABLE_PER_YEAR, RISK_NEGLIGIBLE_PER_YEAR};
 use crate::models::Share;
 use crate::models::G;
 use crate::workbook::problem::ok_unless;
@@ -1091,6 +1092,20 @@ impl Kind for CapsizeRisk {
             ],
             log_y: true,
             anchor: (1, 5),
+            // the capsize angle, and the individual-risk bounds of IMO's FSA guidelines for
+            // orientation (docs/models/capsize.md §5)
+            lines: vec![
+                Line::at_x(
+                    format!(
+                        "capsize angle {}°",
+                        crate::kinds::common::scatter::trimmed(case.capsize_angle, 1)
+                    ),
+                    case.capsize_angle,
+                ),
+                Line::at_y("10⁻³ a year (FSA: intolerable)", RISK_INTOLERABLE_PER_YEAR),
+                Line::at_y("10⁻⁶ a year (FSA: negligible)", RISK_NEGLIGIBLE_PER_YEAR),
+            ],
+            ..Chart::default()
         };
         let cond = |c| Cond { case, c };
         let exceedance = (0..=90).map(|d| {

@@ -9,7 +9,7 @@ use super::driver::sheet_spec::{
 };
 use super::driver::types::KindInfo;
 use super::driver::{
-    num, table, Chart, Col, Fmt, Kind, Notes, Part, ReadCtx, Report, Reported, ResultRow,
+    num, table, Chart, Col, Fmt, Kind, Line, Notes, Part, ReadCtx, Report, Reported, ResultRow,
 };
 use crate::engine::Quantities;
 use crate::models::availability::Scatter;
@@ -596,6 +596,8 @@ impl Kind for LongTermVbm {
             ],
             log_y: true,
             anchor: (1, 8),
+            lines: vbm_lines(o.rule),
+            ..Chart::default()
         };
         let check = o.check.iter().map(|(h, m)| (*h, *m, o.max_3h(m)));
         Report {
@@ -834,4 +836,16 @@ fn long_term_notes(input: &Input, sw: &Sweeps, lv: &Levels, notes: &mut Notes) {
             input.routing
         ));
     }
+}
+/// The lines of the exceedance chart: the IACS UR S11 hogging and sagging wave moments when
+/// the rule applies, and the 10⁻⁸ level of the design moment.
+fn vbm_lines(rule: Option<(f64, f64)>) -> Vec<Line> {
+    let mut lines = Vec::new();
+    if let Some((hog, sag)) = rule {
+        let mnm = |x: f64| format!("{:.0}", x / 1e3);
+        lines.push(Line::at_x(format!("rule hog {} MN·m", mnm(hog)), hog / 1e3));
+        lines.push(Line::at_x(format!("rule sag {} MN·m", mnm(sag)), sag / 1e3));
+    }
+    lines.push(Line::at_y("Q = 10⁻⁸ (design level)", 1e-8));
+    lines
 }

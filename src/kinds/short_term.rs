@@ -478,31 +478,40 @@ impl Kind for ShortTerm {
             series: vec![(name.into(), col)],
             log_y: false,
             anchor: (row, 20),
+            ..Chart::default()
         };
         let mut charts = vec![
             chart("Heave RAO", "m/m", "heave", "heave_amp_m_m", 1),
             chart("Pitch RAO", "deg/m", "pitch", "pitch_amp_deg_m", 17),
             chart("Roll RAO", "deg/m", "roll", "roll_amp_deg_m", 33),
             chart("VBM RAO amidships", "MN·m/m", "VBM", "vbm_mnm_m", 49),
-            chart(
-                "Heave RAO phase",
-                "deg (lead +)",
-                "heave",
-                "heave_phase_deg",
-                65,
-            ),
-            chart(
-                "Roll RAO phase",
-                "deg (lead +)",
-                "roll",
-                "roll_phase_deg",
-                81,
-            ),
+            // a phase where its amplitude is below 1 % of the largest is noise: not drawn
+            Chart {
+                masked_by: Some("heave_amp_m_m"),
+                ..chart(
+                    "Heave RAO phase",
+                    "deg (lead +)",
+                    "heave",
+                    "heave_phase_deg",
+                    65,
+                )
+            },
+            Chart {
+                masked_by: Some("roll_amp_deg_m"),
+                ..chart(
+                    "Roll RAO phase",
+                    "deg (lead +)",
+                    "roll",
+                    "roll_phase_deg",
+                    81,
+                )
+            },
         ];
         charts.push(Chart {
             title: "Roll RAO against the encounter frequency".into(),
-            x_title: "encounter frequency ω_e (rad/s)".into(),
+            x_title: "encounter frequency ω_e (rad/s), where the roll has energy".into(),
             x: "omega_e_rad_s",
+            x_range: energetic_omega_e(o),
             ..chart("", "deg/m", "roll", "roll_amp_deg_m", 97)
         });
         let spectrum = Chart {
@@ -603,4 +612,36 @@ fn integration_notes(input: &Input, m: &ShortTermMoments, notes: &mut Notes) {
     }
     notes.log.push("slamming threshold velocity v_th = 0.093 √(g Lpp) (Ochi); dynamic swell-up is not modelled".into());
     notes.log.push("MII: small-angle form without Graham's −(h/3)·φ̈ term; MSI from the mean absolute vertical acceleration and ω̄ in rad/s".into());
+}
+/// The share of its peak above which a spectrum has energy, for the range of a chart: 1 %.
+const ENERGY_SHARE: f64 = 0.01;
+
+/// The range of encounter frequencies over which the roll RAO is drawn: the ω_e of the wave
+/// frequencies where the roll response spectrum |RAO|²·S(ω) is at least [`ENERGY_SHARE`] of
+/// its peak, out to the next 0.5 rad/s on each side (`None` ends when the roll has no
+/// energy).
+fn energetic_omega_e(o: &Output) -> (Option<f64>, Option<f64>) {
+    let response: Vec<f64> = o
+        .rao
+        .iter()
+        .zip(&o.spectrum)
+        .map(|((r, _), (_, s))| r.roll.norm_sqr() * s)
+        .collect();
+    let r_peak = response.iter().copied().fold(0.0_f64, f64::max);
+    let energetic = o
+        .rao
+        .iter()
+        .zip(&response)
+        .filter(|(_, r)| r_peak > 0.0 && **r >= ENERGY_SHARE * r_peak)
+        .map(|((rao, _), _)| rao.omega_e)
+        .filter(|w| w.is_finite());
+    let Some((lo, hi)) = energetic.fold(None, |acc: Option<(f64, f64)>, w| {
+        Some(acc.map_or((w, w), |(a, b)| (a.min(w), b.max(w))))
+    }) else {
+        return (None, None);
+    };
+    (
+        Some((lo * 2.0).floor() / 2.0),
+        Some((hi * 2.0).ceil() / 2.0),
+    )
 }

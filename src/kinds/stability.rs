@@ -793,6 +793,7 @@ fn curves_of_form() -> Vec<Chart> {
         series,
         log_y: false,
         anchor: (1, 0),
+        ..Chart::default()
     };
     vec![
         chart(
@@ -964,6 +965,7 @@ fn gz_chart_sheet(input: &Input, o: &Output, note: &str) -> SheetOut {
         series_x: Vec::new(),
         size: Some((860, 520)),
         y_range: (None, None),
+        ..ChartOut::default()
     });
     s.widths = vec![(0, 28.0), (1, 10.0), (2, 12.0)];
     s.print_rows = Some(data_row0);
@@ -1022,6 +1024,7 @@ fn body_plan_sheet(input: &Input) -> SheetOut {
         series_x: Vec::new(),
         size: Some((720, 520)),
         y_range: (None, None),
+        ..ChartOut::default()
     });
     s.widths = vec![(0, 12.0), (1, 10.0), (2, 10.0), (3, 10.0)];
     s.print_rows = Some(r0);
@@ -1113,6 +1116,7 @@ fn waves_chart_sheet(input: &Input, o: &Output, note: &str) -> SheetOut {
         series_x: Vec::new(),
         size: Some((800, 440)),
         y_range: (None, None),
+        ..ChartOut::default()
     });
     s.widths = vec![(0, 10.0), (1, 12.0)];
     s.print_rows = Some(r0);

@@ -6,6 +6,16 @@ use super::long_term::solve_decreasing;
 use super::{ModelError, Quantity, Share};
 use std::f64::consts::PI;
 
+/// The individual risk a year above which IMO's Formal Safety Assessment guidelines take a
+/// risk to crew as intolerable (MSC-MEPC.2/Circ.12/Rev.2, appendix 4): 10⁻³. Drawn on the
+/// exceedance chart for orientation: the annual capsize probability bounds the individual
+/// risk of capsize to a crew member from above.
+pub const RISK_INTOLERABLE_PER_YEAR: f64 = 1e-3;
+
+/// The individual risk a year below which the same guidelines take a risk as negligible:
+/// 10⁻⁶.
+pub const RISK_NEGLIGIBLE_PER_YEAR: f64 = 1e-6;
+
 /// Euler–Mascheroni constant as the study used it.
 const EULER: f64 = 0.5772;
 

@@ -200,6 +200,50 @@ pub struct ChartOut {
     /// Fixed ends of the y axis (`None`: the writer's choice): a probability axis runs 0 to 1
     /// (a logarithmic one ends at 1), a percentage 0 to 100.
     pub y_range: (Option<f64>, Option<f64>),
+    /// Fixed ends of the x axis of a line chart (`None`: the writer's choice).
+    pub x_range: (Option<f64>, Option<f64>),
+    /// The title of a secondary y axis on the right, for the series styled
+    /// [`SeriesStyle::Secondary`] (metres beside degrees).
+    pub y2_title: Option<String>,
+    /// Per series its style; empty or shorter: [`SeriesStyle::Plain`].
+    pub styles: Vec<SeriesStyle>,
+}
+
+impl Default for ChartOut {
+    /// A line chart with no series at (0, 0).
+    fn default() -> Self {
+        Self {
+            kind: ChartKind::Lines,
+            title: String::new(),
+            x_title: String::new(),
+            y_title: String::new(),
+            x_col: 0,
+            series: Vec::new(),
+            rows: (1, 1),
+            log_y: false,
+            anchor: (0, 0),
+            series_rows: Vec::new(),
+            data_sheet: None,
+            series_x: Vec::new(),
+            size: None,
+            y_range: (None, None),
+            x_range: (None, None),
+            y2_title: None,
+            styles: Vec::new(),
+        }
+    }
+}
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SeriesStyle {
+    /// A line in the series' colour, against the primary y axis.
+    #[default]
+    Plain,
+    /// A line against the secondary y axis (on the right).
+    Secondary,
+    /// A criterion's line (a limit, a rule value, a level): dashed, in the series' colour.
+    Criterion,
 }
 
 /// Chart kinds in use.
@@ -232,6 +276,9 @@ pub struct SheetOut {
     pub print_header: Option<u32>,
     /// A data sheet that few people print: only its first rows are in the print area.
     pub print_rows: Option<u32>,
+    /// Only the columns before this one are in the print area (the charts' own data to their
+    /// right is not printed).
+    pub print_cols: Option<u16>,
     /// Drop-down lists: (row, column, allowed words).
     pub validations: Vec<(u32, u16, Vec<String>)>,
     /// Heat maps: cell ranges (first row, first column, last row, last column) coloured
@@ -529,18 +576,24 @@ fn wide(ch: &ChartOut) -> bool {
 }
 
 /// The size of a chart, px: as given, else 960 × 400 for a long time history, 640 × 520 for a
-/// polar picture (which needs room), 480 × 288 (the writer's default) for any other.
-fn chart_size(ch: &ChartOut) -> (u32, u32) {
+/// polar picture (which needs room), 560 × 400 for a chart with criteria's lines (their
+/// legend under the plot), 480 × 288 (the writer's default) for any other.
+pub fn chart_size(ch: &ChartOut) -> (u32, u32) {
     match ch.size {
         Some(size) => size,
         None if wide(ch) => WIDE_CHART,
         None if ch.kind == ChartKind::Radar => (640, 520),
+        // the legend of criteria's lines under the plot takes height
+        None if ch.kind == ChartKind::Lines && ch.styles.contains(&SeriesStyle::Criterion) => {
+            (560, 400)
+        }
         None => (480, 288),
     }
 }
 
 /// A chart's title and x-axis title as written: the title up to " — " (one line), the
-/// condition after it beside the x-axis title (`roll angle (deg) — capsize at 70°, …`).
+/// condition after it beside the x-axis title (`roll angle (deg) — capsize at 70°, …`); a
+/// title longer than [`MAX_CHART_TITLE`] without " — " moves its last bracketed part there.
 ///
 /// ```
 /// use seakeep::workbook::write::{chart_titles, ChartKind, ChartOut};
@@ -557,8 +610,8 @@ fn chart_size(ch: &ChartOut) -> (u32, u32) {
 ///     series_rows: Vec::new(),
 ///     data_sheet: None,
 ///     series_x: Vec::new(),
-///     size: None,
 ///     y_range: (None, Some(1.0)),
+///     ..ChartOut::default()
 /// };
 /// assert_eq!(
 ///     chart_titles(&ch),
@@ -566,14 +619,30 @@ fn chart_size(ch: &ChartOut) -> (u32, u32) {
 /// );
 /// ```
 pub fn chart_titles(ch: &ChartOut) -> (String, String) {
-    match ch.title.split_once(" — ") {
-        Some((head, condition)) => (
-            head.trim().to_string(),
-            format!("{} — {}", ch.x_title, condition.trim()),
-        ),
-        None => (ch.title.clone(), ch.x_title.clone()),
+    let (mut head, mut conditions) = match ch.title.split_once(" — ") {
+        Some((head, condition)) => (head.trim(), vec![condition.trim()]),
+        None => (ch.title.as_str(), Vec::new()),
+    };
+    // a head too long for one line ending in a bracketed condition: the bracket goes first
+    if head.chars().count() > MAX_CHART_TITLE {
+        if let Some((h, bracket)) = head.strip_suffix(')').and_then(|t| t.rsplit_once(" (")) {
+            head = h.trim();
+            conditions.insert(0, bracket.trim());
+        }
     }
+    if conditions.is_empty() {
+        return (ch.title.clone(), ch.x_title.clone());
+    }
+    (
+        head.to_string(),
+        format!("{} — {}", ch.x_title, conditions.join("; ")),
+    )
 }
+
+/// The longest chart title kept whole on its line, characters (a 12 pt bold line across a
+/// 480 px chart); a longer one ending in a bracketed condition moves the condition under the
+/// plot.
+pub const MAX_CHART_TITLE: usize = 60;
 
 /// A chart of sheet `sheet`.
 fn chart(sheet: &str, ch: &ChartOut) -> Chart {
@@ -620,6 +689,15 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
         // a probability never beyond 1 (a logarithmic axis ticks each decade below it)
         chart.y_axis().set_max(hi);
     }
+    if let Some(lo) = ch.x_range.0 {
+        chart.x_axis().set_min(lo);
+    }
+    if let Some(hi) = ch.x_range.1 {
+        chart.x_axis().set_max(hi);
+    }
+    if let Some(t) = &ch.y2_title {
+        chart.y2_axis().set_name(t);
+    }
     let sheet = ch.data_sheet.as_deref().unwrap_or(sheet);
     for (i, (name, col)) in ch.series.iter().enumerate() {
         let (r0, r1) = ch.series_rows.get(i).copied().unwrap_or(ch.rows);
@@ -629,12 +707,31 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
             .set_name(name.as_str())
             .set_categories((sheet, r0, x, r1, x))
             .set_values((sheet, r0, *col, r1, *col));
-        if wide(ch) {
+        let style = ch.styles.get(i).copied().unwrap_or_default();
+        if style == SeriesStyle::Criterion {
+            // wider than a gridline, which a level on a decade lies on
+            series.set_format(
+                rust_xlsxwriter::ChartLine::new()
+                    .set_width(2.25)
+                    .set_dash_type(rust_xlsxwriter::ChartLineDashType::Dash),
+            );
+        } else if wide(ch) {
             // a long time history in thin lines, so that a series drawn over another (a
             // simulation over its measurement) leaves the other visible where they differ
             series.set_format(rust_xlsxwriter::ChartLine::new().set_width(1.0));
         }
+        if style == SeriesStyle::Secondary {
+            series.set_secondary_axis(true);
+        }
     }
+    if ch.kind == ChartKind::Lines && ch.styles.contains(&SeriesStyle::Criterion) {
+        // the criteria's names are long: under the plot, which keeps the chart's width
+        chart
+            .legend()
+            .set_position(rust_xlsxwriter::ChartLegendPosition::Bottom);
+    }
+    // a masked series (a phase where its amplitude is negligible) breaks, not drawn to zero
+    chart.show_empty_cells_as(rust_xlsxwriter::ChartEmptyCells::Gaps);
     chart
 }
 
@@ -680,6 +777,16 @@ fn column_width(s: &SheetOut, c: u16) -> f64 {
 /// The last row and column a sheet prints: its cells and the cells its charts cover (rows of
 /// 20 px unless set, columns by their widths).
 fn print_extent(s: &SheetOut) -> (u32, u16) {
+    let (last_row, last_col) = used_extent(s);
+    match s.print_cols {
+        Some(n) => (last_row, last_col.min(n.saturating_sub(1))),
+        None => (last_row, last_col),
+    }
+}
+
+/// The last row and column a sheet uses: its cells and the cells its charts cover (rows of
+/// 20 px unless set, columns by their widths), within Excel's grid.
+pub fn used_extent(s: &SheetOut) -> (u32, u16) {
     let row_px = |r: u32| {
         s.heights
             .iter()
@@ -717,6 +824,7 @@ pub fn content_px(s: &SheetOut) -> f64 {
         .cells
         .iter()
         .map(|(_, c, _)| *c)
+        .filter(|c| s.print_cols.is_none_or(|n| *c < n))
         .max()
         .map_or(0.0, |c| left_of(c) + column_px(width(c)));
     let charts = s
@@ -937,4 +1045,23 @@ pub fn fit_excel_limits(sheets: &mut [SheetOut], full: &str) -> Vec<String> {
         }
     }
     notes
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_print_area_ends_before_print_cols() {
+        let mut s = SheetOut::new("t");
+        for c in 0..6 {
+            s.put(0, c, CellOut::new(1.0, Fill::Result));
+        }
+        assert_eq!(print_extent(&s), (0, 5));
+        let all = content_px(&s);
+        s.print_cols = Some(3);
+        assert_eq!(print_extent(&s), (0, 2), "columns 0–2 print");
+        assert_eq!(used_extent(&s), (0, 5), "all six are used");
+        assert!(content_px(&s) < all, "the scale is chosen for what prints");
+    }
 }

@@ -654,6 +654,7 @@ pub fn table_chart_sheet(t: &HullTable, note: &str) -> SheetOut {
         series_x: Vec::new(),
         size: Some((800, 440)),
         y_range: (None, None),
+        ..ChartOut::default()
     });
     s.widths = vec![(0, 10.0)];
     s.print_rows = Some(r0);
@@ -695,6 +696,7 @@ pub fn sim_parts(c: &Condition, level: &Particulars, t: &HullTable) -> Vec<Part>
         series: vec![("GZ calm water (m)".into(), "gz_m")],
         log_y: false,
         anchor: (1, 7),
+        ..Chart::default()
     };
     vec![
         Part::Table(

@@ -16,6 +16,7 @@
 
 #[macro_use]
 pub mod words;
+pub mod charts;
 pub mod columns;
 pub mod inputs;
 pub mod keep;
@@ -27,6 +28,8 @@ pub mod types;
 pub mod units;
 pub mod variants;
 
+use self::charts::{table_sheet_names, table_with_charts};
+pub use self::charts::{Chart, Line};
 use self::inputs::{InputDoc, MatrixDoc, SheetDoc};
 use self::progress::Progress;
 use self::sheet_spec::{Override, Param, Params, Record, SheetSpec};
@@ -38,7 +41,7 @@ use crate::engine::formulas::FormulaSet;
 use crate::engine::{Quantities, Scalar};
 use crate::workbook::problem::ok_unless;
 use crate::workbook::tables::{FormulaRow, Matrix};
-use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, Out, SheetOut};
+use crate::workbook::write::{CellOut, Fill, Out, SheetOut};
 use crate::workbook::{Book, Problem};
 use std::path::Path;
 
@@ -171,122 +174,9 @@ pub fn table<R, I: std::borrow::Borrow<R>>(
     }
 }
 
-/// A chart on a table sheet, its axes and series named by column.
-#[derive(Debug, Clone)]
-pub struct Chart {
-    /// Kind.
-    pub kind: ChartKind,
-    /// Title.
-    pub title: String,
-    /// X-axis title.
-    pub x_title: String,
-    /// Y-axis title.
-    pub y_title: String,
-    /// The column of the x values (categories).
-    pub x: &'static str,
-    /// (series name, column).
-    pub series: Vec<(String, &'static str)>,
-    /// Logarithmic y axis.
-    pub log_y: bool,
-    /// Top-left cell (row, column).
-    pub anchor: (u32, u16),
-}
-
-impl Chart {
-    /// The chart for the sheet of `t` (rows 1..n; columns resolved by name, unknown names
-    /// dropped).
-    fn on(&self, t: &Table) -> ChartOut {
-        let col = |name: &str| t.columns.iter().position(|c| c == name).map(|i| i as u16);
-        ChartOut {
-            kind: self.kind,
-            title: self.title.clone(),
-            x_title: self.x_title.clone(),
-            y_title: self.y_title.clone(),
-            x_col: col(self.x).unwrap_or(0),
-            series: self
-                .series
-                .iter()
-                .filter_map(|(n, c)| col(c).map(|i| (n.clone(), i)))
-                .collect(),
-            rows: (1, t.rows.len() as u32),
-            log_y: self.log_y,
-            // beside the table, one column right of its last
-            anchor: (self.anchor.0, t.columns.len() as u16 + 1),
-            series_rows: Vec::new(),
-            data_sheet: None,
-            series_x: Vec::new(),
-            size: None,
-            y_range: self.y_range(),
-        }
-    }
-
-    /// Fixed ends of the y axis when every series is a probability (0 to 1; a logarithmic
-    /// axis only ends at 1) or a percentage (0 to 100), by the columns' names
-    /// ([`columns::bounds`]).
-    fn y_range(&self) -> (Option<f64>, Option<f64>) {
-        let mut bounds = self.series.iter().map(|(_, c)| columns::bounds(c));
-        let first = bounds.next().flatten();
-        match first {
-            Some((lo, hi)) if bounds.all(|b| b == first) => {
-                (if self.log_y { None } else { Some(lo) }, Some(hi))
-            }
-            _ => (None, None),
-        }
-    }
-}
-
-/// Tables wider than this get their charts on a sheet of their own, placed before the table,
-/// so that the charts are in view when the sheet opens.
-const CHARTS_BESIDE_AT_MOST: usize = 8;
-
 /// The result sheets added after a kind's own (the Log, and the comparison of design
 /// variants): a user's sheet of the same name is copied under another.
 const SHEETS_ADDED_LATER: [&str; 2] = ["Log", "Variants results"];
-
-/// The names of the sheets [`table_with_charts`] makes for `t`.
-fn table_sheet_names(t: &Table, charts: &[Chart]) -> Vec<String> {
-    if charts.is_empty() || t.columns.len() <= CHARTS_BESIDE_AT_MOST {
-        vec![t.name.clone()]
-    } else {
-        vec![format!("{} charts", t.name), t.name.clone()]
-    }
-}
-
-/// The sheets of a result table with charts: the table, its charts beside it, or for a wide
-/// table a `… charts` sheet before it with the charts in two columns.
-fn table_with_charts(t: &Table, charts: &[Chart], note: &str) -> Vec<SheetOut> {
-    let mut outs: Vec<ChartOut> = charts.iter().map(|c| c.on(t)).collect();
-    for c in &mut outs {
-        if !note.is_empty() {
-            c.title = format!("{} — {note}", c.title);
-        }
-        if c.kind == ChartKind::Columns {
-            c.y_title = format!("{} (axis from 0)", c.y_title);
-        }
-    }
-    if outs.is_empty() || t.columns.len() <= CHARTS_BESIDE_AT_MOST {
-        return vec![sheets::table_sheet(t, outs)];
-    }
-    let mut chart_sheet = SheetOut::new(format!("{} charts", t.name));
-    chart_sheet.put(
-        0,
-        0,
-        CellOut::new(
-            if note.is_empty() {
-                format!("Charts of the table '{}' (the next sheet)", t.name)
-            } else {
-                format!("Charts of the table '{}' (the next sheet); {note}", t.name)
-            },
-            Fill::Guidance,
-        ),
-    );
-    for (i, c) in outs.iter_mut().enumerate() {
-        c.anchor = (2 + 16 * (i / 2) as u32, 9 * (i % 2) as u16);
-        c.data_sheet = Some(t.name.clone());
-    }
-    chart_sheet.charts = outs;
-    vec![chart_sheet, sheets::table_sheet(t, Vec::new())]
-}
 
 /// Numbers far below their column's largest are 0 in every output ([`Table::TINY`]): the
 /// result tables of the parts, before the JSON and the workbook are made from them.

@@ -867,6 +867,7 @@ pub fn block_chart_sheet(
                 series_x: Vec::new(),
                 size: None,
                 y_range: (None, None),
+                ..ChartOut::default()
             }
         })
         .collect();

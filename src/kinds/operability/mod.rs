@@ -1305,6 +1305,7 @@ impl Kind for Operability {
             parts: vec![
                 Part::Sheet(chart_sheet(
                     &groups,
+                    &required_levels(input),
                     &case.speeds,
                     &case.headings,
                     &o.r.polar,
@@ -1423,6 +1424,24 @@ fn operability_notes(input: &Input, r: &Computed, notes: &mut Notes) {
             r.calm_failures.len(), input.criteria.rows[ci].label(), case.speeds[v].value, case.headings[h].value, case.periods[t]
         ));
     }
+}
+
+/// Per mission, then for all missions together, the highest required operability of its
+/// criteria, %: the level drawn on its radar chart.
+fn required_levels(input: &Input) -> Vec<f64> {
+    let highest = |criteria: &mut dyn Iterator<Item = usize>| {
+        criteria
+            .filter_map(|ci| input.criteria.rows.get(ci))
+            .map(|row| 100.0 * row.required)
+            .fold(f64::NAN, f64::max)
+    };
+    input
+        .case
+        .missions
+        .iter()
+        .map(|m| highest(&mut m.criteria.iter().copied()))
+        .chain([highest(&mut (0..input.criteria.rows.len()))])
+        .collect()
 }
 
 #[cfg(test)]

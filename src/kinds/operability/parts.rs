@@ -3,7 +3,7 @@
 
 use super::types::*;
 use crate::kinds::common::conditions::{headings, speeds};
-use crate::kinds::common::scatter::{normalise_list, normalise_matrix};
+use crate::kinds::common::scatter::{normalise_list, normalise_matrix, trimmed};
 use crate::kinds::common::ship::rao_grid;
 use crate::kinds::driver::sheet_spec::Column;
 use crate::kinds::driver::sheets::{block_chart_sheet, table_sheet, BlockChart};
@@ -14,7 +14,7 @@ use crate::models::external_rao::Motions;
 use crate::models::operability::{Limit, MotionSource, Operability as Computed, OperabilityCase};
 use crate::models::Share;
 use crate::workbook::tables::PeriodKind;
-use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, SheetOut};
+use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, SeriesStyle, SheetOut};
 use crate::workbook::Problem;
 
 /// One (mission, speed, heading, period) cell of the `limiting_hs` table.
@@ -188,6 +188,7 @@ pub(super) fn limit_rows<'a>(
 /// location on the centreline, the other side is drawn mirrored (marked as such).
 pub(super) fn chart_sheet(
     groups: &[String],
+    required: &[f64],
     sp: &[Share],
     hd: &[Share],
     polar: &[Vec<Vec<f64>>],
@@ -240,6 +241,23 @@ pub(super) fn chart_sheet(
             series.push((format!("{speed} kn"), c));
             c += 1;
         }
+        // the required level: a dashed circle
+        let mut styles = vec![SeriesStyle::Plain; series.len()];
+        if let Some(level) = required.get(g).copied().filter(|r| r.is_finite()) {
+            let title = format!("{name} required");
+            s.put(top, c, CellOut::new(title.as_str(), Fill::Guidance).bold());
+            for k in 0..headings.len() {
+                s.put(
+                    top + 1 + k as u32,
+                    c,
+                    CellOut::new(level, Fill::Intermediate)
+                        .format(crate::workbook::format::fixed(level, 1)),
+                );
+            }
+            series.push((format!("required {}", trimmed(level, 1)) + " %", c));
+            styles.push(SeriesStyle::Criterion);
+            c += 1;
+        }
         charts.push(ChartOut {
             kind: ChartKind::Radar,
             title: format!("Operability by heading: {name} (%)"),
@@ -256,6 +274,8 @@ pub(super) fn chart_sheet(
             size: None,
             // a percentage of the time: 0 to 100
             y_range: (Some(0.0), Some(100.0)),
+            styles,
+            ..ChartOut::default()
         });
     }
     for (k, (h, _, _)) in headings.iter().enumerate() {

@@ -166,16 +166,16 @@ pub(super) fn series_part(o: &Output, series_note: &str, deterministic: bool) ->
         time_series.push(("measured roll (deg)".into(), "roll_measured_deg"));
     }
     let time_chart = series_chart(
-        format!("Wave, effective wave and roll, {series_note}"),
-        "m, deg",
+        format!("Wave, effective wave and roll — {series_note}"),
+        "roll (deg)",
         time_series,
         1,
     );
     // with a measured series, the comparison on its own: the two rolls and the wave met
     let compare_chart = (!o.series_measured.is_empty()).then(|| {
         series_chart(
-            format!("Simulated and measured roll with the wave at midship, {series_note}"),
-            "roll (deg), wave (m)",
+            format!("Simulated and measured roll with the wave at midship — {series_note}"),
+            "roll (deg)",
             vec![
                 // the measurement first, the simulation drawn over it
                 ("measured roll (deg)".into(), "roll_measured_deg"),
@@ -191,7 +191,13 @@ pub(super) fn series_part(o: &Output, series_note: &str, deterministic: bool) ->
     )
 }
 
-/// A line chart of `time_series` columns against time, anchored at `row` beside the table.
+/// The span of a time-series chart, s: a window around the largest roll (the table keeps the
+/// whole run).
+pub(super) const SERIES_WINDOW_S: f64 = 300.0;
+
+/// A line chart of `time_series` columns against time, anchored at `row` beside the table:
+/// [`SERIES_WINDOW_S`] around the largest roll, the roll in degrees on the left axis and the
+/// waves in metres on the right.
 pub(super) fn series_chart(
     title: String,
     y_title: &str,
@@ -207,6 +213,9 @@ pub(super) fn series_chart(
         series,
         log_y: false,
         anchor: (row, 8),
+        window: Some(("roll_deg", SERIES_WINDOW_S)),
+        y2: Some(("m", "wave elevation (m)".into())),
+        ..Chart::default()
     }
 }
 
@@ -232,6 +241,7 @@ pub(super) fn gz_part(input: &Input) -> Part {
         ],
         log_y: false,
         anchor: (1, 6),
+        ..Chart::default()
     };
     // without crest and trough columns the three curves are the calm-water one
     let gz_rows: Vec<[f64; 4]> = if input.sim.curves {
