@@ -1080,33 +1080,7 @@ impl Kind for CapsizeRisk {
 
     fn report(input: &Input, o: &Output) -> Report {
         let case = &input.case;
-        let chart = Chart {
-            kind: ChartKind::Lines,
-            title: "Probability that the roll angle is exceeded".into(),
-            x_title: "roll angle (deg)".into(),
-            y_title: "probability of exceedance".into(),
-            x: "roll_deg",
-            series: vec![
-                ("per exposure".into(), "q_exposure"),
-                ("annual".into(), "q_annual"),
-            ],
-            log_y: true,
-            anchor: (1, 5),
-            // the capsize angle, and the individual-risk bounds of IMO's FSA guidelines for
-            // orientation (docs/models/capsize.md §5)
-            lines: vec![
-                Line::at_x(
-                    format!(
-                        "capsize angle {}°",
-                        crate::kinds::common::scatter::trimmed(case.capsize_angle, 1)
-                    ),
-                    case.capsize_angle,
-                ),
-                Line::at_y("10⁻³ a year (FSA: intolerable)", RISK_INTOLERABLE_PER_YEAR),
-                Line::at_y("10⁻⁶ a year (FSA: negligible)", RISK_NEGLIGIBLE_PER_YEAR),
-            ],
-            ..Chart::default()
-        };
+        let chart = exceedance_chart(case.capsize_angle);
         let cond = |c| Cond { case, c };
         let exceedance = (0..=90).map(|d| {
             let q = case.exceedance(&o.risk, d as f64);
@@ -1444,6 +1418,38 @@ fn guidance_sheet(sp: &[Share], hd: &[Share], by_sh: &Table, simulated: bool) ->
     }
     s.widths = vec![(0, 22.0), (1, 12.0), (2, 12.0), (3, 12.0), (4, 12.0)];
     s
+}
+
+/// The exceedance chart: the roll exceeded per exposure and a year, with the capsize angle
+/// and, for orientation, the FSA levels of annual risk.
+fn exceedance_chart(capsize_angle: f64) -> Chart {
+    Chart {
+        kind: ChartKind::Lines,
+        title: "Probability that the roll angle is exceeded".into(),
+        x_title: "roll angle (deg)".into(),
+        y_title: "probability of exceedance".into(),
+        x: "roll_deg",
+        series: vec![
+            ("per exposure".into(), "q_exposure"),
+            ("annual".into(), "q_annual"),
+        ],
+        log_y: true,
+        anchor: (1, 5),
+        // the capsize angle, and the individual-risk bounds of IMO's FSA guidelines for
+        // orientation (docs/models/capsize.md §5)
+        lines: vec![
+            Line::at_x(
+                format!(
+                    "capsize angle {}°",
+                    crate::kinds::common::scatter::trimmed(capsize_angle, 1)
+                ),
+                capsize_angle,
+            ),
+            Line::at_y("10⁻³ a year (FSA: intolerable)", RISK_INTOLERABLE_PER_YEAR),
+            Line::at_y("10⁻⁶ a year (FSA: negligible)", RISK_NEGLIGIBLE_PER_YEAR),
+        ],
+        ..Chart::default()
+    }
 }
 
 #[cfg(test)]

@@ -469,58 +469,15 @@ impl Kind for ShortTerm {
     }
 
     fn report(input: &Input, o: &Output) -> Report {
-        let chart = |title: &str, y: &str, name: &str, col: &'static str, row: u32| Chart {
-            kind: ChartKind::Lines,
-            title: title.into(),
-            x_title: "wave frequency ω (rad/s)".into(),
-            y_title: y.into(),
-            x: "omega_rad_s",
-            series: vec![(name.into(), col)],
-            log_y: false,
-            anchor: (row, 20),
-            ..Chart::default()
-        };
-        let mut charts = vec![
-            chart("Heave RAO", "m/m", "heave", "heave_amp_m_m", 1),
-            chart("Pitch RAO", "deg/m", "pitch", "pitch_amp_deg_m", 17),
-            chart("Roll RAO", "deg/m", "roll", "roll_amp_deg_m", 33),
-            chart("VBM RAO amidships", "MN·m/m", "VBM", "vbm_mnm_m", 49),
-            // a phase where its amplitude is below 1 % of the largest is noise: not drawn
-            Chart {
-                masked_by: Some("heave_amp_m_m"),
-                ..chart(
-                    "Heave RAO phase",
-                    "deg (lead +)",
-                    "heave",
-                    "heave_phase_deg",
-                    65,
-                )
-            },
-            Chart {
-                masked_by: Some("roll_amp_deg_m"),
-                ..chart(
-                    "Roll RAO phase",
-                    "deg (lead +)",
-                    "roll",
-                    "roll_phase_deg",
-                    81,
-                )
-            },
-        ];
-        charts.push(Chart {
-            title: "Roll RAO against the encounter frequency".into(),
-            x_title: "encounter frequency ω_e (rad/s), where the roll has energy".into(),
-            x: "omega_e_rad_s",
-            x_range: energetic_omega_e(o),
-            ..chart("", "deg/m", "roll", "roll_amp_deg_m", 97)
-        });
+        let charts = rao_charts(o);
         let spectrum = Chart {
             title: "Wave spectrum".into(),
             x_title: "wave frequency ω (rad/s)".into(),
             y_title: "S(ω) (m²·s)".into(),
             x: "omega_rad_s",
             series: vec![("wave".into(), "s_m2_s")],
-            ..chart("", "", "", "s_m2_s", 1)
+            anchor: (1, 20),
+            ..Chart::default()
         };
         let mut parts = vec![
             Part::Table(table("rao", RAO_COLUMNS, o.rao.iter().copied()), charts),
@@ -613,6 +570,58 @@ fn integration_notes(input: &Input, m: &ShortTermMoments, notes: &mut Notes) {
     notes.log.push("slamming threshold velocity v_th = 0.093 √(g Lpp) (Ochi); dynamic swell-up is not modelled".into());
     notes.log.push("MII: small-angle form without Graham's −(h/3)·φ̈ term; MSI from the mean absolute vertical acceleration and ω̄ in rad/s".into());
 }
+/// The charts of the `rao` table: heave, pitch, roll and VBM amplitudes, the heave and roll
+/// phases (where their amplitude is not negligible) against ω, and the roll against ω_e where
+/// the roll has energy.
+fn rao_charts(o: &Output) -> Vec<Chart> {
+    let chart = |title: &str, y: &str, name: &str, col: &'static str, row: u32| Chart {
+        kind: ChartKind::Lines,
+        title: title.into(),
+        x_title: "wave frequency ω (rad/s)".into(),
+        y_title: y.into(),
+        x: "omega_rad_s",
+        series: vec![(name.into(), col)],
+        log_y: false,
+        anchor: (row, 20),
+        ..Chart::default()
+    };
+    let mut charts = vec![
+        chart("Heave RAO", "m/m", "heave", "heave_amp_m_m", 1),
+        chart("Pitch RAO", "deg/m", "pitch", "pitch_amp_deg_m", 17),
+        chart("Roll RAO", "deg/m", "roll", "roll_amp_deg_m", 33),
+        chart("VBM RAO amidships", "MN·m/m", "VBM", "vbm_mnm_m", 49),
+        // a phase where its amplitude is below 1 % of the largest is noise: not drawn
+        Chart {
+            masked_by: Some("heave_amp_m_m"),
+            ..chart(
+                "Heave RAO phase",
+                "deg (lead +)",
+                "heave",
+                "heave_phase_deg",
+                65,
+            )
+        },
+        Chart {
+            masked_by: Some("roll_amp_deg_m"),
+            ..chart(
+                "Roll RAO phase",
+                "deg (lead +)",
+                "roll",
+                "roll_phase_deg",
+                81,
+            )
+        },
+    ];
+    charts.push(Chart {
+        title: "Roll RAO against the encounter frequency".into(),
+        x_title: "encounter frequency ω_e (rad/s), where the roll has energy".into(),
+        x: "omega_e_rad_s",
+        x_range: energetic_omega_e(o),
+        ..chart("", "deg/m", "roll", "roll_amp_deg_m", 97)
+    });
+    charts
+}
+
 /// The share of its peak above which a spectrum has energy, for the range of a chart: 1 %.
 const ENERGY_SHARE: f64 = 0.01;
 

@@ -698,6 +698,21 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
     if let Some(t) = &ch.y2_title {
         chart.y2_axis().set_name(t);
     }
+    add_series(&mut chart, sheet, ch);
+    if ch.kind == ChartKind::Lines && ch.styles.contains(&SeriesStyle::Criterion) {
+        // the criteria's names are long: under the plot, which keeps the chart's width
+        chart
+            .legend()
+            .set_position(rust_xlsxwriter::ChartLegendPosition::Bottom);
+    }
+    // a masked series (a phase where its amplitude is negligible) breaks, not drawn to zero
+    chart.show_empty_cells_as(rust_xlsxwriter::ChartEmptyCells::Gaps);
+    chart
+}
+
+/// The series of a chart, read from sheet `sheet` (or the chart's data sheet), each in its
+/// style.
+fn add_series(chart: &mut Chart, sheet: &str, ch: &ChartOut) {
     let sheet = ch.data_sheet.as_deref().unwrap_or(sheet);
     for (i, (name, col)) in ch.series.iter().enumerate() {
         let (r0, r1) = ch.series_rows.get(i).copied().unwrap_or(ch.rows);
@@ -724,15 +739,6 @@ fn chart(sheet: &str, ch: &ChartOut) -> Chart {
             series.set_secondary_axis(true);
         }
     }
-    if ch.kind == ChartKind::Lines && ch.styles.contains(&SeriesStyle::Criterion) {
-        // the criteria's names are long: under the plot, which keeps the chart's width
-        chart
-            .legend()
-            .set_position(rust_xlsxwriter::ChartLegendPosition::Bottom);
-    }
-    // a masked series (a phase where its amplitude is negligible) breaks, not drawn to zero
-    chart.show_empty_cells_as(rust_xlsxwriter::ChartEmptyCells::Gaps);
-    chart
 }
 
 /// Excel's paper size code of A4.

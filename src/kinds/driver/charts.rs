@@ -195,25 +195,7 @@ impl Chart {
             }
         }
         own.extend(self.line_series(&xs[first..=last.min(xs.len().saturating_sub(1))], &ys));
-        let mut x_range = self.x_range;
-        let x_title = match (first, last) {
-            // a window says which part of the table it shows, and fills the plot
-            (a, b) if a > 0 || b + 1 < t.rows.len() => {
-                let x_at = |r: usize| xs.get(r).copied().flatten();
-                x_range = (x_range.0.or(x_at(a)), x_range.1.or(x_at(b)));
-                let at = |r: usize| x_at(r).map_or(String::new(), short);
-                let whole = extent(xs.iter().flatten().copied()).unwrap_or((0.0, 0.0));
-                format!(
-                    "{}, {} to {} of {} to {}",
-                    self.x_title,
-                    at(a),
-                    at(b),
-                    short(whole.0),
-                    short(whole.1)
-                )
-            }
-            _ => self.x_title.clone(),
-        };
+        let (x_title, x_range) = self.x_axis(t, &xs, (first, last));
         let out = ChartOut {
             kind: self.kind,
             title: self.title.clone(),
@@ -232,6 +214,35 @@ impl Chart {
             ..ChartOut::default()
         };
         Some((out, own))
+    }
+
+    /// The x-axis title and range: as declared, or for a window the part of the table it
+    /// shows (`time (s), 250 to 550 of 0 to 660`) over the window's x values.
+    fn x_axis(
+        &self,
+        t: &Table,
+        xs: &[Option<f64>],
+        (first, last): (usize, usize),
+    ) -> (String, (Option<f64>, Option<f64>)) {
+        if first == 0 && last + 1 >= t.rows.len() {
+            return (self.x_title.clone(), self.x_range);
+        }
+        let x_at = |r: usize| xs.get(r).copied().flatten();
+        let range = (
+            self.x_range.0.or(x_at(first)),
+            self.x_range.1.or(x_at(last)),
+        );
+        let at = |r: usize| x_at(r).map_or(String::new(), short);
+        let whole = extent(xs.iter().flatten().copied()).unwrap_or((0.0, 0.0));
+        let title = format!(
+            "{}, {} to {} of {} to {}",
+            self.x_title,
+            at(first),
+            at(last),
+            short(whole.0),
+            short(whole.1)
+        );
+        (title, range)
     }
 
     /// The zero-based first and last table rows drawn: all of them, or the window.
