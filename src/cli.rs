@@ -415,6 +415,65 @@ fn merge_summaries(dirs: &[PathBuf], output: Option<&Path>) -> ExitCode {
     }
 }
 
+/// The side inputs given to `run` or `check` (`--hull`, `--samples`, …), each name once.
+fn given_side_inputs(matches: &clap::ArgMatches) -> Vec<(&'static str, PathBuf)> {
+    matches
+        .subcommand_matches("run")
+        .or_else(|| matches.subcommand_matches("check"))
+        .map(|m| {
+            let mut side: Vec<(&'static str, PathBuf)> = Vec::new();
+            for (s, _) in kinds::side_inputs() {
+                if side.iter().all(|(n, _)| *n != s.name) {
+                    if let Some(p) = m.get_one::<PathBuf>(s.name) {
+                        side.push((s.name, p.clone()));
+                    }
+                }
+            }
+            side
+        })
+        .unwrap_or_default()
+}
+
+/// The side outputs given to `run` (`--samples-out`, `--waves-out`).
+fn given_side_outputs(matches: &clap::ArgMatches) -> Vec<(&'static kinds::SideOutput, PathBuf)> {
+    matches
+        .subcommand_matches("run")
+        .map(|m| {
+            kinds::side_outputs()
+                .filter_map(|(s, _)| m.get_one::<PathBuf>(s.name).map(|p| (s, p.clone())))
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// Exit 2 with the message when `run`'s flags do not go together: a side output of a batch,
+/// or `--jobs` outside 1 to the cap.
+fn refused_flags(
+    batch: bool,
+    csv_out: &[(&'static kinds::SideOutput, &Path)],
+    jobs: Option<usize>,
+) -> Option<ExitCode> {
+    if let (true, Some((c, _))) = (batch, csv_out.first()) {
+        eprintln!(
+            "error: --{} writes a table of one run, not of a batch; nothing was written",
+            c.name
+        );
+        return Some(ExitCode::from(2));
+    }
+    if let Some(n) = jobs {
+        let cap = crate::batch::max_jobs();
+        if n == 0 || n > cap {
+            eprintln!(
+                        "error: --jobs {n}: give 1 to {cap} (at most {} × the machine's {} cores: more inputs at once only share the same cores); nothing was run",
+                        crate::batch::JOBS_PER_CORE,
+                        cap / crate::batch::JOBS_PER_CORE
+                    );
+            return Some(ExitCode::from(2));
+        }
+    }
+    None
+}
+
 /// Parses the arguments and runs the command.
 pub fn main() -> ExitCode {
     let matches = Cli::command()
@@ -439,29 +498,8 @@ pub fn main() -> ExitCode {
     if let Err(e) = install_signal_cleanup() {
         eprintln!("warning: no Ctrl-C handler: {e}");
     }
-    let side: Vec<(&'static str, PathBuf)> = matches
-        .subcommand_matches("run")
-        .or_else(|| matches.subcommand_matches("check"))
-        .map(|m| {
-            let mut side: Vec<(&'static str, PathBuf)> = Vec::new();
-            for (s, _) in kinds::side_inputs() {
-                if side.iter().all(|(n, _)| *n != s.name) {
-                    if let Some(p) = m.get_one::<PathBuf>(s.name) {
-                        side.push((s.name, p.clone()));
-                    }
-                }
-            }
-            side
-        })
-        .unwrap_or_default();
-    let side_out: Vec<(&'static kinds::SideOutput, PathBuf)> = matches
-        .subcommand_matches("run")
-        .map(|m| {
-            kinds::side_outputs()
-                .filter_map(|(s, _)| m.get_one::<PathBuf>(s.name).map(|p| (s, p.clone())))
-                .collect()
-        })
-        .unwrap_or_default();
+    let side = given_side_inputs(&matches);
+    let side_out = given_side_outputs(&matches);
     match cli.command {
         Command::Run {
             inputs,
@@ -479,23 +517,8 @@ pub fn main() -> ExitCode {
                 || recursive
                 || jobs.is_some()
                 || shard.is_some();
-            if let (true, Some((c, _))) = (batch, csv_out.first()) {
-                eprintln!(
-                    "error: --{} writes a table of one run, not of a batch; nothing was written",
-                    c.name
-                );
-                return ExitCode::from(2);
-            }
-            if let Some(n) = jobs {
-                let cap = crate::batch::max_jobs();
-                if n == 0 || n > cap {
-                    eprintln!(
-                        "error: --jobs {n}: give 1 to {cap} (at most {} × the machine's {} cores: more inputs at once only share the same cores); nothing was run",
-                        crate::batch::JOBS_PER_CORE,
-                        cap / crate::batch::JOBS_PER_CORE
-                    );
-                    return ExitCode::from(2);
-                }
+            if let Some(refused) = refused_flags(batch, &csv_out, jobs) {
+                return refused;
             }
             if batch {
                 return batch_run(&BatchArgs {

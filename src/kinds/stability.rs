@@ -357,6 +357,52 @@ fn read_cross(ctx: &ReadCtx<'_>) -> Result<Vec<f64>, Vec<Problem>> {
     ok_unless(problems, out)
 }
 
+/// The warnings of deck edges under water upright: at each station whose deck edge the
+/// upright waterline `(draught at x_ref, trim slope)` is above.
+fn decks_under_water(input: &Input, (d, tau): (f64, f64), x_ref: f64) -> Vec<String> {
+    input
+        .stations
+        .iter()
+        .filter_map(|s| {
+            let w = d + tau * (s.x - x_ref);
+            (w > s.deck_z + 1e-9).then(|| {
+                format!(
+                    "the deck is under water upright at the station x {} m ({}, row {}): the waterline {:.3} m is above its deck edge {} m",
+                    s.x,
+                    input.source,
+                    s.row + 1,
+                    w,
+                    s.deck_z
+                )
+            })
+        })
+        .collect()
+}
+
+/// The heels of the reported curve, deg: the regular ones, the criteria's angles that are not
+/// whole degrees (up to the last heel), 30°, 40° and the downflooding angle, sorted, once
+/// each.
+fn reported_heels(input: &Input, regular: &[f64], points: &[(f64, f64)]) -> Vec<f64> {
+    let mut heels: Vec<f64> = regular.to_vec();
+    for (x, _) in points {
+        let d = x.to_degrees();
+        let whole = (d - d.round()).abs() < 1e-9;
+        if d <= input.heel_max + 1e-9 && !whole {
+            heels.push(d);
+        }
+    }
+    for d in [30.0, 40.0]
+        .into_iter()
+        .chain(input.downflooding)
+        .filter(|d| *d <= input.heel_max)
+    {
+        heels.push(d);
+    }
+    heels.sort_by(f64::total_cmp);
+    heels.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    heels
+}
+
 impl Kind for StabilityKind {
     type Input = Input;
     type Output = Output;
@@ -457,20 +503,9 @@ impl Kind for StabilityKind {
             gm: kb + bm - c.kg_eff,
             gm_solid: kb + bm - input.loading.kg,
         };
-        // deck edges under water upright
-        for s in &input.stations {
-            let w = up.d + up.tau * (s.x - a.x_ref);
-            if w > s.deck_z + 1e-9 {
-                notes.warnings.push(format!(
-                    "the deck is under water upright at the station x {} m ({}, row {}): the waterline {:.3} m is above its deck edge {} m",
-                    s.x,
-                    input.source,
-                    s.row + 1,
-                    w,
-                    s.deck_z
-                ));
-            }
-        }
+        notes
+            .warnings
+            .extend(decks_under_water(input, (up.d, up.tau), a.x_ref));
         let reach = input.heel_max.max(90.0);
         let deck_edge = c.deck_edge_angle(reach).map_err(fail)?;
         let waterline_length = waterline_length(&c, input);
@@ -515,23 +550,7 @@ impl Kind for StabilityKind {
         }
         // the reported curve: the regular heels and the criteria's angles
         let regular = heel_grid(input.heel_max, input.heel_step);
-        let mut heels: Vec<f64> = regular.clone();
-        for (x, _) in &assessment.points {
-            let d = x.to_degrees();
-            let whole = (d - d.round()).abs() < 1e-9;
-            if d <= input.heel_max + 1e-9 && !whole {
-                heels.push(d);
-            }
-        }
-        for d in [30.0, 40.0]
-            .into_iter()
-            .chain(input.downflooding)
-            .filter(|d| *d <= input.heel_max)
-        {
-            heels.push(d);
-        }
-        heels.sort_by(f64::total_cmp);
-        heels.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+        let heels = reported_heels(input, &regular, &assessment.points);
         let rad: Vec<f64> = heels.iter().map(|d| d.to_radians()).collect();
         let curve: Vec<GzRow> = c
             .curve(&rad, None)
@@ -833,18 +852,10 @@ fn curves_of_form() -> Vec<Chart> {
     ]
 }
 
-/// The GZ curve with the GM line, the criteria's angles, the wind levers and the weather
-/// criterion's areas a and b, on a sheet with the chart's data.
-fn gz_chart_sheet(input: &Input, o: &Output, note: &str) -> SheetOut {
-    let mut s = SheetOut::new("GZ and criteria");
-    s.put(
-        0,
-        0,
-        CellOut::new(
-            "The righting arm GZ of the loading condition (calm water, balanced in heave and trim at every heel), the GM line, the criteria's angles and, with the weather criterion, the wind levers and the areas a and b. The chart's data below (grey).",
-            Fill::Guidance,
-        ),
-    );
+/// The lines of the GZ chart, each as (name, points (heel in degrees, metres)): GZ, the GM
+/// line, the criteria's angles up to the curve, and with the weather criterion the levers
+/// l_w1 and l_w2 and the areas a and b hatched.
+fn gz_chart_lines(input: &Input, o: &Output) -> Vec<(String, Vec<(f64, f64)>)> {
     let a = &o.assessment;
     let deg = |pts: &[(f64, f64)]| -> Vec<(f64, f64)> {
         pts.iter().map(|(x, y)| (x.to_degrees(), *y)).collect()
@@ -919,6 +930,22 @@ fn gz_chart_sheet(input: &Input, o: &Output, note: &str) -> SheetOut {
             }
         }
     }
+    series
+}
+
+/// The GZ curve with the GM line, the criteria's angles, the wind levers and the weather
+/// criterion's areas a and b, on a sheet with the chart's data.
+fn gz_chart_sheet(input: &Input, o: &Output, note: &str) -> SheetOut {
+    let mut s = SheetOut::new("GZ and criteria");
+    s.put(
+        0,
+        0,
+        CellOut::new(
+            "The righting arm GZ of the loading condition (calm water, balanced in heave and trim at every heel), the GM line, the criteria's angles and, with the weather criterion, the wind levers and the areas a and b. The chart's data below (grey).",
+            Fill::Guidance,
+        ),
+    );
+    let series = gz_chart_lines(input, o);
     // the chart's data below it: one block of rows per line (name, heel, value)
     let data_row0 = 30u32;
     s.put(

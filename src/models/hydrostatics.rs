@@ -406,6 +406,41 @@ fn fmt(x: f64) -> String {
     }
 }
 
+/// The Newton step (Δd, Δτ) on the balance residual `r` = ((V − V_t)/V_t, (M_x − LCG·V)/(V_t·L))
+/// from the waterplane sums `s`, `(V_t, LCG, L)` the target; with fixed trim the draught only.
+/// `None` where the Jacobian is singular or the waterplane vanishes.
+fn newton_step(
+    s: &Sums,
+    r: (f64, f64),
+    (vt, lcg, l): (f64, f64, f64),
+    free: bool,
+) -> Option<(f64, f64)> {
+    if free {
+        let j11 = s.c / vt;
+        let j12 = s.cx / vt;
+        let j21 = (s.xc - lcg * s.c) / (vt * l);
+        let j22 = (s.xcx - lcg * s.cx) / (vt * l);
+        let det = j11 * j22 - j12 * j21;
+        (det.is_finite() && det.abs() > 1e-300 && s.c > 0.0).then(|| {
+            (
+                -(r.0 * j22 - r.1 * j12) / det,
+                -(j11 * r.1 - j21 * r.0) / det,
+            )
+        })
+    } else {
+        (s.c > 0.0).then(|| (-r.0 * vt / s.c, 0.0))
+    }
+}
+
+/// A step scaled down so that no station's waterline moves by more than `reach` (the
+/// stations at most `half_length` from the reference).
+fn within_reach((dd, dt): (f64, f64), reach: f64, half_length: f64) -> (f64, f64) {
+    let scale = (dd.abs() / reach)
+        .max(dt.abs() * half_length / reach)
+        .max(1.0);
+    (dd / scale, dt / scale)
+}
+
 impl Condition {
     /// A loading condition of `afloat`: Δ floated (the hull must hold it), LCG resolved, the
     /// upright balance found.
@@ -675,29 +710,10 @@ impl Condition {
             if iteration == MAX_ITERATIONS {
                 break;
             }
-            // the Newton step
-            let step = if free {
-                let j11 = s.c / vt;
-                let j12 = s.cx / vt;
-                let j21 = (s.xc - lcg * s.c) / (vt * l);
-                let j22 = (s.xcx - lcg * s.cx) / (vt * l);
-                let det = j11 * j22 - j12 * j21;
-                (det.is_finite() && det.abs() > 1e-300 && s.c > 0.0).then(|| {
-                    (
-                        -(r.0 * j22 - r.1 * j12) / det,
-                        -(j11 * r.1 - j21 * r.0) / det,
-                    )
-                })
-            } else {
-                (s.c > 0.0).then(|| (-r.0 * vt / s.c, 0.0))
-            };
+            // the Newton step within the trust region, halved until the residual falls
+            let step = newton_step(&s, r, (vt, lcg, l), free)
+                .map(|step| within_reach(step, reach, half_length));
             let mut moved = false;
-            let step = step.map(|(dd, dt)| {
-                let scale = (dd.abs() / reach)
-                    .max(dt.abs() * half_length / reach)
-                    .max(1.0);
-                (dd / scale, dt / scale)
-            });
             if let Some((dd, dt)) = step {
                 let mut lambda = 1.0;
                 for _ in 0..LINE_SEARCH {

@@ -538,28 +538,11 @@ fn weather(
     let l1 = w.pressure * w.area * w.lever / (1000.0 * super::G * ship.displacement);
     let l2 = 1.5 * l1;
     let phi0 = curve.cross(l1, true, 0.0)?;
-    // the roll-back angle
-    let (d, b) = (ship.draught, ship.breadth);
-    let x1 = X1.at(b / d);
-    let x2 = X2.at(ship.cb);
-    let k = if w.sharp_bilge {
-        0.7
-    } else {
-        K.at(100.0 * w.bilge_keel_area / (w.waterline_length * b))
-    };
-    let r = 0.73 + 0.6 * (ship.kg - d) / d;
-    let (roll_period, s, phi1) = if ship.gm > 0.0 {
-        let c = 0.373 + 0.023 * b / d - 0.043 * w.waterline_length / 100.0;
-        let t = 2.0 * c * b / ship.gm.sqrt();
-        let s = S.at(t);
-        (
-            Some(t),
-            s,
-            Some(109.0 * k * x1 * x2 * (r * s).max(0.0).sqrt()),
-        )
-    } else {
-        (None, f64::NAN, None)
-    };
+    let RollBack {
+        roll_period,
+        factors,
+        phi1,
+    } = roll_back(ship, w);
     let phi_c1 = curve.cross(l2, true, 0.0)?;
     let phi_c2 = match phi_c1 {
         Some(c1) => curve.cross(l2, false, c1 + 1e-9)?,
@@ -611,6 +594,77 @@ fn weather(
         // the gust heels the ship beyond its stability: no area b
         None => Some(0.0),
     };
+    let (wind_heel, areas) = weather_verdicts(ship, phi0, phi_c1, area_a, area_b);
+    let gm_ok = ship.gm > 0.0;
+    Ok(Weather {
+        lever_steady: l1,
+        lever_gust: l2,
+        wind_heel_deg: phi0.map(f64::to_degrees),
+        roll_back_deg: phi1,
+        roll_period,
+        factors,
+        phi_c1_deg: phi_c1.map(f64::to_degrees),
+        phi2_deg: Some(phi2.to_degrees()),
+        area_a: if gm_ok { area_a } else { None },
+        area_b: if gm_ok { area_b } else { None },
+        wind_heel,
+        areas,
+    })
+}
+
+/// The roll-back angle φ_1 of the weather criterion and what it is made of.
+struct RollBack {
+    /// The roll period T_r, s (`None` without positive GM).
+    roll_period: Option<f64>,
+    /// X1, X2, k, r, s.
+    factors: [f64; 5],
+    /// φ_1, deg (`None` without positive GM).
+    phi1: Option<f64>,
+}
+
+/// # Formula
+///
+/// φ_1 = 109 k X1 X2 √(r s) (deg), r = 0.73 + 0.6 (KG − d)/d, T_r = 2 C B / √GM with
+/// C = 0.373 + 0.023 B/d − 0.043 L_wl/100; X1(B/d), X2(C_B), k (bilge keels; 0.7 for a sharp
+/// bilge) and s(T_r) from the Code's tables (2008 IS Code, Part A, 2.3).
+fn roll_back(ship: &Particulars, w: &Wind) -> RollBack {
+    let (d, b) = (ship.draught, ship.breadth);
+    let x1 = X1.at(b / d);
+    let x2 = X2.at(ship.cb);
+    let k = if w.sharp_bilge {
+        0.7
+    } else {
+        K.at(100.0 * w.bilge_keel_area / (w.waterline_length * b))
+    };
+    let r = 0.73 + 0.6 * (ship.kg - d) / d;
+    let (roll_period, s, phi1) = if ship.gm > 0.0 {
+        let c = 0.373 + 0.023 * b / d - 0.043 * w.waterline_length / 100.0;
+        let t = 2.0 * c * b / ship.gm.sqrt();
+        let s = S.at(t);
+        (
+            Some(t),
+            s,
+            Some(109.0 * k * x1 * x2 * (r * s).max(0.0).sqrt()),
+        )
+    } else {
+        (None, f64::NAN, None)
+    };
+    RollBack {
+        roll_period,
+        factors: [x1, x2, k, r, s],
+        phi1,
+    }
+}
+
+/// The weather criterion's two verdicts: the heel under the steady wind (φ_0 ≤ 16° and
+/// ≤ 0.8 × the deck-edge angle) and area b ≥ area a, each with why it cannot be judged.
+fn weather_verdicts(
+    ship: &Particulars,
+    phi0: Option<f64>,
+    phi_c1: Option<f64>,
+    area_a: Option<f64>,
+    area_b: Option<f64>,
+) -> (Criterion, Criterion) {
     let deck_limit = ship.deck_edge_deg.map_or(limits::WIND_HEEL, |de| {
         limits::WIND_HEEL.min(limits::WIND_HEEL_DECK_EDGE * de)
     });
@@ -645,21 +699,7 @@ fn weather(
         areas.note = "the steady wind heels the ship beyond its stability".into();
         areas.pass = false;
     }
-    let gm_ok = ship.gm > 0.0;
-    Ok(Weather {
-        lever_steady: l1,
-        lever_gust: l2,
-        wind_heel_deg: phi0.map(f64::to_degrees),
-        roll_back_deg: phi1,
-        roll_period,
-        factors: [x1, x2, k, r, s],
-        phi_c1_deg: phi_c1.map(f64::to_degrees),
-        phi2_deg: Some(phi2.to_degrees()),
-        area_a: if gm_ok { area_a } else { None },
-        area_b: if gm_ok { area_b } else { None },
-        wind_heel,
-        areas,
-    })
+    (wind_heel, areas)
 }
 
 /// The design criteria of a calm-water GZ curve (docs/models/stability.md §6): the simple

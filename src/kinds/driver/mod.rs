@@ -689,23 +689,71 @@ pub fn evaluate_with<K: Kind>(
         let sheet = ctx.sheet_name("Formulas");
         sheets::append_formulas(&mut results, &q, set, (&ctx.formula_rows, &sheet))?;
     }
-    if detail == Detail::Results {
-        return Ok(RunOutput {
-            faults,
-            results,
-            warnings: notes.warnings,
-            log: notes.log,
-            defaults: defaults_applied(&ctx.params, info),
-            checks: report.checks,
-            ..RunOutput::default()
-        });
+    let run = Evaluated {
+        faults,
+        results,
+        n_leading,
+        report,
+        notes,
+    };
+    Ok(match detail {
+        Detail::Results => run.results_only(&ctx, info),
+        Detail::Json => run.json_only(book, &ctx, info),
+        Detail::Full | Detail::Workbook => run.with_workbook(book, &ctx, info, detail),
+    })
+}
+
+/// The result tables of the parts and the sheets after `Results` (each table with its charts).
+fn part_sheets(parts: Vec<Part>, chart_note: &str) -> (Vec<Table>, Vec<SheetOut>) {
+    let mut tables = Vec::new();
+    let mut after = Vec::new();
+    for part in parts {
+        match part {
+            Part::Table(t, charts) => {
+                after.extend(table_with_charts(&t, &charts, chart_note));
+                tables.push(t);
+            }
+            Part::Sheet(s) => after.push(s),
+            Part::Shown(t, s) => {
+                after.push(s);
+                tables.push(t);
+            }
+        }
     }
-    flush_noise(&mut report.parts);
-    if detail == Detail::Json {
-        // the tables, the headline keys and the Log lines of the workbook `run` would write
+    (tables, after)
+}
+
+/// What a run computed, before it is presented: the results (the kind's leading ones first),
+/// the engine's faults, the kind's report and the notes.
+struct Evaluated {
+    faults: Vec<String>,
+    results: Vec<ResultEntry>,
+    n_leading: usize,
+    report: Report,
+    notes: Notes,
+}
+
+impl Evaluated {
+    /// The results, the notes and the checks, no tables (a sweep's variant).
+    fn results_only(self, ctx: &ReadCtx<'_>, info: &KindInfo) -> RunOutput {
+        RunOutput {
+            faults: self.faults,
+            results: self.results,
+            warnings: self.notes.warnings,
+            log: self.notes.log,
+            defaults: defaults_applied(&ctx.params, info),
+            checks: self.report.checks,
+            ..RunOutput::default()
+        }
+    }
+
+    /// The tables, the headline keys and the Log lines of the workbook `run` would write,
+    /// without the workbook.
+    fn json_only(mut self, book: &Book, ctx: &ReadCtx<'_>, info: &KindInfo) -> RunOutput {
+        flush_noise(&mut self.report.parts);
         let mut tables = Vec::new();
         let mut names = vec!["Summary".to_string(), "Results".to_string()];
-        for part in std::mem::take(&mut report.parts) {
+        for part in std::mem::take(&mut self.report.parts) {
             match part {
                 Part::Table(t, charts) => {
                     names.extend(table_sheet_names(&t, &charts));
@@ -718,95 +766,94 @@ pub fn evaluate_with<K: Kind>(
                 }
             }
         }
-        names.extend(echoed(&ctx).map(|spec| spec.name.to_string()));
+        names.extend(echoed(ctx).map(|spec| spec.name.to_string()));
         let taken: Vec<&str> = names
             .iter()
             .map(String::as_str)
             .chain(SHEETS_ADDED_LATER)
             .collect();
-        extra_sheet_names(book, info, &taken, &mut notes.log);
-        return Ok(RunOutput {
-            faults,
-            headline: sheets::headline(&results, n_leading, report.headline)
+        extra_sheet_names(book, info, &taken, &mut self.notes.log);
+        RunOutput {
+            faults: self.faults,
+            headline: sheets::headline(&self.results, self.n_leading, self.report.headline)
                 .iter()
                 .map(|r| r.key.clone())
                 .collect(),
-            results,
+            results: self.results,
             tables,
-            warnings: notes.warnings,
-            log: notes.log,
+            warnings: self.notes.warnings,
+            log: self.notes.log,
             defaults: defaults_applied(&ctx.params, info),
-            checks: report.checks,
-            inputs: input_doc(&ctx, info),
+            checks: self.report.checks,
+            inputs: input_doc(ctx, info),
             ..RunOutput::default()
-        });
-    }
-    let mut tables = Vec::new();
-    let mut after = Vec::new();
-    for part in std::mem::take(&mut report.parts) {
-        match part {
-            Part::Table(t, charts) => {
-                after.extend(table_with_charts(&t, &charts, &report.chart_note));
-                tables.push(t);
-            }
-            Part::Sheet(s) => after.push(s),
-            Part::Shown(t, s) => {
-                after.push(s);
-                tables.push(t);
-            }
         }
     }
-    // Summary first (the sheet the workbook opens on), the results and their tables, then
-    // the input as used (long echoes after the results), then the Log.
-    let mut echoes = echo(&ctx);
-    for s in after.iter_mut().chain(echoes.iter_mut()) {
-        mark_data_sheet(s);
+
+    /// The result workbook (Summary first, the results and their tables, the input as used,
+    /// the user's other sheets, the Log) with the tables and, for `Detail::Full`, the input
+    /// document.
+    fn with_workbook(
+        mut self,
+        book: &Book,
+        ctx: &ReadCtx<'_>,
+        info: &KindInfo,
+        detail: Detail,
+    ) -> RunOutput {
+        flush_noise(&mut self.report.parts);
+        let parts = std::mem::take(&mut self.report.parts);
+        let (tables, mut after) = part_sheets(parts, &self.report.chart_note);
+        // Summary first (the sheet the workbook opens on), the results and their tables,
+        // then the input as used (long echoes after the results), then the Log.
+        let mut echoes = echo(ctx);
+        for s in after.iter_mut().chain(echoes.iter_mut()) {
+            mark_data_sheet(s);
+        }
+        let input_name = sheets::input_name(book);
+        let condition = condition(ctx, info, &mut self.report);
+        let summary = sheets::SummaryParts {
+            kind: info,
+            input: &input_name,
+            ship: sheets::ship_lines(&ctx.params, info.sheets, &self.results),
+            condition: &condition,
+            headline: sheets::headline(&self.results, self.n_leading, self.report.headline),
+            checks: &self.report.checks,
+        };
+        let headline: Vec<String> = summary.headline.iter().map(|r| r.key.clone()).collect();
+        let mut workbook = vec![sheets::summary_sheet(&summary)];
+        workbook.push(sheets::results_sheet(
+            info,
+            &input_name,
+            &condition,
+            &self.results,
+        ));
+        workbook.extend(after);
+        workbook.extend(echoes);
+        let taken: Vec<String> = workbook.iter().map(|s| s.name.clone()).collect();
+        let taken: Vec<&str> = taken
+            .iter()
+            .map(String::as_str)
+            .chain(SHEETS_ADDED_LATER)
+            .collect();
+        workbook.extend(extra_sheets(book, info, &taken, &mut self.notes.log));
+        workbook.push(sheets::log_sheet(&self.notes.warnings, &self.notes.log));
+        RunOutput {
+            faults: self.faults,
+            results: self.results,
+            tables,
+            warnings: self.notes.warnings,
+            log: self.notes.log,
+            workbook,
+            headline,
+            defaults: defaults_applied(&ctx.params, info),
+            variants: Vec::new(),
+            checks: self.report.checks,
+            inputs: match detail {
+                Detail::Full | Detail::Json => input_doc(ctx, info),
+                Detail::Workbook | Detail::Results => InputDoc::default(),
+            },
+        }
     }
-    let input_name = sheets::input_name(book);
-    let condition = condition(&ctx, info, &mut report);
-    let summary = sheets::SummaryParts {
-        kind: info,
-        input: &input_name,
-        ship: sheets::ship_lines(&ctx.params, info.sheets, &results),
-        condition: &condition,
-        headline: sheets::headline(&results, n_leading, report.headline),
-        checks: &report.checks,
-    };
-    let checks = report.checks.clone();
-    let headline: Vec<String> = summary.headline.iter().map(|r| r.key.clone()).collect();
-    let mut workbook = vec![sheets::summary_sheet(&summary)];
-    workbook.push(sheets::results_sheet(
-        info,
-        &input_name,
-        &condition,
-        &results,
-    ));
-    workbook.extend(after);
-    workbook.extend(echoes);
-    let taken: Vec<String> = workbook.iter().map(|s| s.name.clone()).collect();
-    let taken: Vec<&str> = taken
-        .iter()
-        .map(String::as_str)
-        .chain(SHEETS_ADDED_LATER)
-        .collect();
-    workbook.extend(extra_sheets(book, info, &taken, &mut notes.log));
-    workbook.push(sheets::log_sheet(&notes.warnings, &notes.log));
-    Ok(RunOutput {
-        faults,
-        results,
-        tables,
-        warnings: notes.warnings,
-        log: notes.log,
-        workbook,
-        headline,
-        defaults: defaults_applied(&ctx.params, info),
-        variants: Vec::new(),
-        checks,
-        inputs: match detail {
-            Detail::Full | Detail::Json => input_doc(&ctx, info),
-            Detail::Workbook | Detail::Results => InputDoc::default(),
-        },
-    })
 }
 
 /// The condition run, for the Summary and the Results title: the kind's condition keys with

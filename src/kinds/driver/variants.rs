@@ -275,7 +275,22 @@ pub fn run_with_variants(
         ));
     }
     let table = comparison(&variants, &base, &outs);
-    for ((name, _), o) in variants.iter().zip(&outs) {
+    merge_notes(&mut base, &variants, &outs);
+    // Workbook: the comparison right after Results, the Variants echo with the other input
+    // echoes before the Log, and the Log refreshed.
+    if detail == super::types::Detail::Json {
+        base.tables.push(table);
+        return Ok(base);
+    }
+    add_sheets(&mut base, &variants, &table);
+    base.tables.push(table);
+    Ok(base)
+}
+
+/// The variants' faults and warnings (each named by its variant, a warning the base has
+/// already once) and a Log line of the variants evaluated, into the base's.
+fn merge_notes(base: &mut RunOutput, variants: &[(String, Vec<Override>)], outs: &[RunOutput]) {
+    for ((name, _), o) in variants.iter().zip(outs) {
         base.faults
             .extend(o.faults.iter().map(|f| format!("variant '{name}': {f}")));
         for w in &o.warnings {
@@ -299,12 +314,11 @@ pub fn run_with_variants(
             .collect::<Vec<_>>()
             .join("; ")
     ));
-    // Workbook: the comparison right after Results, the Variants echo with the other input
-    // echoes before the Log, and the Log refreshed.
-    if detail == super::types::Detail::Json {
-        base.tables.push(table);
-        return Ok(base);
-    }
+}
+
+/// The workbook's variant sheets: the comparison right after `Results` (each row's unit
+/// beside its key), the `Variants` echo before the Log, and the Log refreshed.
+fn add_sheets(base: &mut RunOutput, variants: &[(String, Vec<Override>)], table: &Table) {
     let results_at = base
         .workbook
         .iter()
@@ -317,7 +331,7 @@ pub fn run_with_variants(
     for (row, r) in shown.rows.iter_mut().zip(&base.results) {
         row.insert(1, TCell::Text(r.unit.clone()));
     }
-    let mut sheet = super::sheets::table_sheet_headed(&shown, &given_header(&variants), Vec::new());
+    let mut sheet = super::sheets::table_sheet_headed(&shown, &given_header(variants), Vec::new());
     sheet.name = "Variants results".into();
     row_formats(&mut sheet, &base.results);
     base.workbook.insert(results_at + 1, sheet);
@@ -326,12 +340,10 @@ pub fn run_with_variants(
         .iter()
         .position(|s| s.name == "Log")
         .unwrap_or(base.workbook.len());
-    base.workbook.insert(log_at, echo_sheet(&variants));
+    base.workbook.insert(log_at, echo_sheet(variants));
     if let Some(log) = base.workbook.iter_mut().find(|s| s.name == "Log") {
         *log = super::sheets::log_sheet(&base.warnings, &base.log);
     }
-    base.tables.push(table);
-    Ok(base)
 }
 
 /// Every variant, in parallel; a variant's problems are prefixed with its name.
