@@ -187,6 +187,27 @@ fn the_criteria_are_drawn_as_lines_where_they_are() {
         );
     }
     assert!(l.iter().any(|x| x.1.iter().all(|p| p.1 == 1e-8)), "{l:?}");
+    // stability: the criteria's angles (30°, 40°, …) up to the curve, and the weather
+    // criterion's levers across it
+    for stem in ["stability_frigate", "stability_box_barge"] {
+        let out = run(stem);
+        let (s, ch) = charts(&out)
+            .into_iter()
+            .find(|(_, c)| c.title.starts_with("GZ and the IS Code criteria"))
+            .expect("the GZ chart");
+        let l = lines(&out, s, ch);
+        for angle in [30.0, 40.0] {
+            assert!(
+                l.iter().any(|x| x.1.iter().all(|p| p.0 == angle)),
+                "{stem}: {angle}°: {l:?}"
+            );
+        }
+        assert!(
+            l.iter()
+                .all(|x| !x.0.starts_with("GZ") && !x.0.starts_with("area")),
+            "{stem}: the curve and the areas are not criteria's lines: {l:?}"
+        );
+    }
     // operability: the required level (90 % by default) as a circle on every radar chart
     for stem in ["operability_frigate", "operability_frigate_external_rao"] {
         let out = run(stem);

@@ -22,7 +22,7 @@ use crate::models::hydrostatics::{
 };
 use crate::models::stability::{self, Assessment, Criterion, Wind};
 use crate::workbook::problem::ok_unless;
-use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, Out, SheetOut};
+use crate::workbook::write::{CellOut, ChartKind, ChartOut, Fill, Out, SeriesStyle, SheetOut};
 use crate::workbook::Problem;
 
 /// The models the kind calls.
@@ -852,10 +852,27 @@ fn curves_of_form() -> Vec<Chart> {
     ]
 }
 
-/// The lines of the GZ chart, each as (name, points (heel in degrees, metres)): GZ, the GM
-/// line, the criteria's angles up to the curve, and with the weather criterion the levers
-/// l_w1 and l_w2 and the areas a and b hatched.
-fn gz_chart_lines(input: &Input, o: &Output) -> Vec<(String, Vec<(f64, f64)>)> {
+/// One line of the GZ chart: its name, points (heel in degrees, metres) and style.
+struct GzLine {
+    name: String,
+    points: Vec<(f64, f64)>,
+    style: SeriesStyle,
+}
+
+impl GzLine {
+    fn new(name: String, points: Vec<(f64, f64)>, style: SeriesStyle) -> Self {
+        Self {
+            name,
+            points,
+            style,
+        }
+    }
+}
+
+/// The lines of the GZ chart, each as (name, points (heel in degrees, metres), style): GZ,
+/// the GM line, the criteria's angles up to the curve (dashed), and with the weather
+/// criterion the levers l_w1 and l_w2 (dashed) and the areas a and b hatched.
+fn gz_chart_lines(input: &Input, o: &Output) -> Vec<GzLine> {
     let a = &o.assessment;
     let deg = |pts: &[(f64, f64)]| -> Vec<(f64, f64)> {
         pts.iter().map(|(x, y)| (x.to_degrees(), *y)).collect()
@@ -866,11 +883,16 @@ fn gz_chart_lines(input: &Input, o: &Output) -> Vec<(String, Vec<(f64, f64)>)> {
         .filter(|(x, _)| *x <= input.heel_max.max(50.0) + 1e-9)
         .collect();
     let gm = o.upright.gm;
-    let mut series: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
-    series.push(("GZ (m)".into(), curve.clone()));
-    series.push((
+    let mut series: Vec<GzLine> = Vec::new();
+    series.push(GzLine::new(
+        "GZ (m)".into(),
+        curve.clone(),
+        SeriesStyle::Plain,
+    ));
+    series.push(GzLine::new(
         format!("GM = {gm:.3} m at 1 rad"),
         vec![(0.0, 0.0), (180.0 / std::f64::consts::PI, gm)],
+        SeriesStyle::Plain,
     ));
     let gz_at = |x: f64| -> f64 {
         curve
@@ -896,7 +918,11 @@ fn gz_chart_lines(input: &Input, o: &Output) -> Vec<(String, Vec<(f64, f64)>)> {
         marks.push((format!("vanishing {v:.1}°"), v));
     }
     for (name, x) in marks.into_iter().filter(|(_, x)| *x <= end) {
-        series.push((name, vec![(x, 0.0), (x, gz_at(x))]));
+        series.push(GzLine::new(
+            name,
+            vec![(x, 0.0), (x, gz_at(x))],
+            SeriesStyle::Criterion,
+        ));
     }
     if let Some(w) = &a.weather {
         let top = end.min(input.heel_max.max(50.0));
@@ -904,28 +930,32 @@ fn gz_chart_lines(input: &Input, o: &Output) -> Vec<(String, Vec<(f64, f64)>)> {
             .wind_heel_deg
             .zip(w.roll_back_deg)
             .map_or(0.0, |(p0, p1)| (p0 - p1).min(0.0));
-        series.push((
+        series.push(GzLine::new(
             format!("l_w1 = {:.3} m", w.lever_steady),
             vec![(from, w.lever_steady), (top, w.lever_steady)],
+            SeriesStyle::Criterion,
         ));
-        series.push((
+        series.push(GzLine::new(
             format!("l_w2 = {:.3} m", w.lever_gust),
             vec![(from, w.lever_gust), (top, w.lever_gust)],
+            SeriesStyle::Criterion,
         ));
         // area a: from φ_0 − φ_1 (the curve mirrored) to φ_c1, between l_w2 and GZ; each area
         // drawn as one line hatching it (up and down between the lever and the curve)
         let odd = |x: f64| if x < 0.0 { -gz_at(-x) } else { gz_at(x) };
         if let (Some(p0), Some(p1), Some(c1)) = (w.wind_heel_deg, w.roll_back_deg, w.phi_c1_deg) {
-            series.push((
+            series.push(GzLine::new(
                 format!("area a = {:.4} m·rad", w.area_a.unwrap_or(f64::NAN)),
                 hatch(p0 - p1, c1, w.lever_gust, &odd),
+                SeriesStyle::Plain,
             ));
         }
         if let (Some(c1), Some(p2)) = (w.phi_c1_deg, w.phi2_deg) {
             if p2 > c1 {
-                series.push((
+                series.push(GzLine::new(
                     format!("area b = {:.4} m·rad", w.area_b.unwrap_or(f64::NAN)),
                     hatch(c1, p2, w.lever_gust, &odd),
+                    SeriesStyle::Plain,
                 ));
             }
         }
@@ -966,7 +996,14 @@ fn gz_chart_sheet(input: &Input, o: &Output, note: &str) -> SheetOut {
     let mut row = data_row0 + 2;
     let mut chart_series = Vec::new();
     let mut series_rows = Vec::new();
-    for (name, pts) in &series {
+    let mut styles = Vec::new();
+    for GzLine {
+        name,
+        points: pts,
+        style,
+    } in &series
+    {
+        styles.push(*style);
         let first = row;
         for (x, y) in pts {
             s.put(row, 0, CellOut::new(name.as_str(), Fill::Intermediate));
@@ -992,6 +1029,7 @@ fn gz_chart_sheet(input: &Input, o: &Output, note: &str) -> SheetOut {
         series_x: Vec::new(),
         size: Some((860, 520)),
         y_range: (None, None),
+        styles,
         ..ChartOut::default()
     });
     s.widths = vec![(0, 28.0), (1, 10.0), (2, 12.0)];
