@@ -39,7 +39,6 @@
 //! # Ok::<(), seakeep::api::Problems>(())
 //! ```
 
-use crate::engine::formulas::FUNCTIONS;
 use crate::engine::registry::models;
 use crate::engine::Scalar;
 use crate::kinds::Detail;
@@ -476,7 +475,7 @@ pub fn models_json() -> J {
     let models_json: Vec<J> = models()
         .map(|m| json!({"id": m.id(), "title": m.title(), "spec": m.spec(), "tags": m.tags(), "used_by": used_by(m.id()), "implementation": m.implementation()}))
         .collect();
-    let functions: Vec<J> = FUNCTIONS
+    let functions: Vec<J> = crate::engine::functions::listing()
         .iter()
         .map(|(f, d)| json!({"function": f, "description": d}))
         .collect();

@@ -1,7 +1,6 @@
 //! The command line (docs/CONTRACT.md §2): `run`, `check`, `template`, `models`; exit codes 0
 //! (success), 2 (invalid input, every problem listed), 1 (internal or output error).
 
-use crate::engine::formulas::FUNCTIONS;
 use crate::engine::registry::models;
 use crate::engine::Scalar;
 use crate::kinds::{self, AnyKind, KINDS, VERSION};
@@ -996,7 +995,7 @@ fn list_models(as_json: bool) -> ExitCode {
         println!("  {}", k.result_keys().join(", "));
     }
     println!("\nPlugin-formula functions (evalexpr, floating point):");
-    for (f, d) in FUNCTIONS {
+    for (f, d) in crate::engine::functions::listing() {
         println!("  {f:<28} {d}");
     }
     ExitCode::SUCCESS

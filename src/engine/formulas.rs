@@ -3,46 +3,15 @@
 //!
 //! Dialect: evalexpr 11 with every integer literal read as a float (`1/2` = 0.5), `^` for
 //! powers (`-2^2` = −4, unlike Excel's 4), `&&`, `||`, `!`, comparisons, `if(c, a, b)`, and the
-//! functions of [`FUNCTIONS`]. Assignment and `;` are rejected.
+//! functions of [`super::functions::Func`]. Assignment and `;` are rejected.
 
+use super::functions::Func;
 use super::{Quantities, Scalar};
 use evalexpr::{
     build_operator_tree, ContextWithMutableFunctions, ContextWithMutableVariables, EvalexprError,
-    Function, HashMapContext, Node, Operator, Value,
+    HashMapContext, Node, Operator, Value,
 };
 use std::collections::{HashMap, HashSet};
-
-/// The functions available to formulas, with a one-line description (`seakeep models`).
-pub const FUNCTIONS: &[(&str, &str)] = &[
-    ("sqrt(x)", "square root"),
-    ("exp(x)", "e to the power x"),
-    ("ln(x)", "natural logarithm"),
-    ("log10(x)", "decimal logarithm"),
-    ("pow(x, y)", "x to the power y (same as x ^ y)"),
-    (
-        "sin(x), cos(x), tan(x)",
-        "trigonometric functions of an angle in radians",
-    ),
-    (
-        "asin(x), acos(x), atan(x)",
-        "inverse trigonometric functions, radians",
-    ),
-    ("atan2(y, x)", "angle of the point (x, y), radians"),
-    ("abs(x)", "absolute value"),
-    (
-        "min(a, b, …), max(a, b, …)",
-        "smallest and largest argument",
-    ),
-    ("floor(x), ceil(x), round(x)", "rounding"),
-    ("deg(x), rad(x)", "radians to degrees, degrees to radians"),
-    ("erf(x)", "error function (statrs)"),
-    (
-        "norm_cdf(x)",
-        "standard normal cumulative distribution (statrs)",
-    ),
-    ("pi()", "π"),
-    ("if(c, a, b)", "a when c is true, else b"),
-];
 
 /// One parsed formula.
 #[derive(Debug, Clone, PartialEq)]
@@ -121,7 +90,7 @@ impl Formula {
 pub struct Functions(HashMapContext);
 
 impl Functions {
-    /// The context with every function of [`FUNCTIONS`].
+    /// The context with every function of [`super::functions::Func`].
     pub fn new() -> Self {
         Self(context())
     }
@@ -225,12 +194,7 @@ fn normalise(node: &mut Node) -> Result<(), String> {
 }
 
 fn function_names() -> HashSet<&'static str> {
-    [
-        "sqrt", "exp", "ln", "log10", "pow", "sin", "cos", "tan", "asin", "acos", "atan", "atan2",
-        "abs", "min", "max", "floor", "ceil", "round", "deg", "rad", "erf", "norm_cdf", "pi", "if",
-    ]
-    .into_iter()
-    .collect()
+    Func::ALL.into_iter().map(Func::name).collect()
 }
 
 /// What a formula may refer to while the set is parsed.
@@ -262,19 +226,6 @@ fn argument_count(node: &Node) -> usize {
     }
 }
 
-/// (least, most) arguments of the functions that check their count.
-fn arity(name: &str) -> Option<(usize, usize)> {
-    match name {
-        "pi" => Some((0, 0)),
-        "atan2" | "pow" => Some((2, 2)),
-        "if" => Some((3, 3)),
-        "min" | "max" => Some((1, usize::MAX)),
-        "sqrt" | "exp" | "ln" | "log10" | "sin" | "cos" | "tan" | "asin" | "acos" | "atan"
-        | "abs" | "floor" | "ceil" | "round" | "deg" | "rad" | "erf" | "norm_cdf" => Some((1, 1)),
-        _ => None,
-    }
-}
-
 /// A problem, in plain words, for every call with the wrong number of arguments.
 fn arity_problems(tree: &Node) -> Vec<String> {
     let words = |n: usize| if n == 1 { "argument" } else { "arguments" };
@@ -283,7 +234,7 @@ fn arity_problems(tree: &Node) -> Vec<String> {
             let Operator::FunctionIdentifier { identifier } = node.operator() else {
                 return None;
             };
-            let (lo, hi) = arity(identifier)?;
+            let (lo, hi) = Func::named(identifier)?.arity();
             let n = node.children().first().map_or(0, argument_count);
             if (lo..=hi).contains(&n) {
                 return None;
@@ -806,78 +757,14 @@ fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<FormulaError>> {
     Ok(done.into_iter().filter_map(|i| slots[i].take()).collect())
 }
 
-fn num_arg(v: &Value) -> Result<f64, EvalexprError> {
-    v.as_number()
-}
-
-fn nums(v: &Value) -> Result<Vec<f64>, EvalexprError> {
-    match v {
-        Value::Tuple(t) => t.iter().map(num_arg).collect(),
-        other => Ok(vec![num_arg(other)?]),
-    }
-}
-
-fn unary(ctx: &mut HashMapContext, name: &str, f: fn(f64) -> f64) {
-    let _ = ctx.set_function(
-        name.to_string(),
-        Function::new(move |a| Ok(Value::Float(f(num_arg(a)?)))),
-    );
-}
-
-/// A context with the seakeep functions.
+/// A context with the seakeep functions ([`Func`]).
 fn context() -> HashMapContext {
     let mut ctx = HashMapContext::new();
-    unary(&mut ctx, "sqrt", f64::sqrt);
-    unary(&mut ctx, "exp", f64::exp);
-    unary(&mut ctx, "ln", f64::ln);
-    unary(&mut ctx, "log10", f64::log10);
-    unary(&mut ctx, "sin", f64::sin);
-    unary(&mut ctx, "cos", f64::cos);
-    unary(&mut ctx, "tan", f64::tan);
-    unary(&mut ctx, "asin", f64::asin);
-    unary(&mut ctx, "acos", f64::acos);
-    unary(&mut ctx, "atan", f64::atan);
-    unary(&mut ctx, "abs", f64::abs);
-    unary(&mut ctx, "floor", f64::floor);
-    unary(&mut ctx, "ceil", f64::ceil);
-    unary(&mut ctx, "round", f64::round);
-    unary(&mut ctx, "deg", f64::to_degrees);
-    unary(&mut ctx, "rad", f64::to_radians);
-    unary(&mut ctx, "erf", statrs::function::erf::erf);
-    unary(&mut ctx, "norm_cdf", |x| {
-        0.5 * statrs::function::erf::erfc(-x / std::f64::consts::SQRT_2)
-    });
-    let two = |f: fn(f64, f64) -> f64| {
-        Function::new(move |a| {
-            let v = nums(a)?;
-            if v.len() != 2 {
-                return Err(EvalexprError::WrongFunctionArgumentAmount {
-                    expected: 2..=2,
-                    actual: v.len(),
-                });
-            }
-            Ok(Value::Float(f(v[0], v[1])))
-        })
-    };
-    let _ = ctx.set_function("atan2".into(), two(f64::atan2));
-    let _ = ctx.set_function("pow".into(), two(f64::powf));
-    let fold = |f: fn(f64, f64) -> f64| {
-        Function::new(move |a| {
-            let v = nums(a)?;
-            v.iter().copied().reduce(f).map(Value::Float).ok_or(
-                EvalexprError::WrongFunctionArgumentAmount {
-                    expected: 1..=usize::MAX,
-                    actual: 0,
-                },
-            )
-        })
-    };
-    let _ = ctx.set_function("min".into(), fold(f64::min));
-    let _ = ctx.set_function("max".into(), fold(f64::max));
-    let _ = ctx.set_function(
-        "pi".into(),
-        Function::new(|_| Ok(Value::Float(std::f64::consts::PI))),
-    );
+    for f in Func::ALL {
+        if let Some(function) = f.function() {
+            let _ = ctx.set_function(f.name().to_string(), function);
+        }
+    }
     ctx
 }
 

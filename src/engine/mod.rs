@@ -2,6 +2,7 @@
 //! the registry of models.
 
 pub mod formulas;
+pub mod functions;
 pub mod registry;
 
 /// A scalar quantity: a number or a boolean.

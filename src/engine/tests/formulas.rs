@@ -261,3 +261,52 @@ fn a_long_chain_of_formulas_evaluates_in_order_to_its_value() {
         .expect("the target");
     assert_eq!(v, Scalar::Number(4.0 + 19_999.0));
 }
+
+#[test]
+fn every_function_of_the_table_is_called_by_its_name_with_its_arity() {
+    use crate::engine::functions::Func;
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+    let mut names = std::collections::HashSet::new();
+    for f in Func::ALL {
+        assert!(names.insert(f.name()), "{} listed twice", f.name());
+        assert_eq!(Func::named(f.name()), Some(f));
+        // a value by hand for each (a match without a catch-all: a new function needs one)
+        let (args, want) = match f {
+            Func::Sqrt => ("4", 2.0),
+            Func::Exp => ("0", 1.0),
+            Func::Ln => ("1", 0.0),
+            Func::Log10 => ("100", 2.0),
+            Func::Pow => ("2, 3", 8.0),
+            Func::Sin => ("0", 0.0),
+            Func::Cos => ("0", 1.0),
+            Func::Tan => ("0", 0.0),
+            Func::Asin => ("1", FRAC_PI_2),
+            Func::Acos => ("1", 0.0),
+            Func::Atan => ("1", FRAC_PI_4),
+            Func::Atan2 => ("1, 1", FRAC_PI_4),
+            Func::Abs => ("-3", 3.0),
+            Func::Min => ("3, 1, 2", 1.0),
+            Func::Max => ("3, 1, 2", 3.0),
+            Func::Floor => ("1.5", 1.0),
+            Func::Ceil => ("1.5", 2.0),
+            Func::Round => ("2.5", 3.0),
+            Func::Deg => ("3.141592653589793", 180.0),
+            Func::Rad => ("180", PI),
+            Func::Erf => ("0", 0.0),
+            Func::NormCdf => ("0", 0.5),
+            Func::Pi => ("", PI),
+            Func::If => ("false, 1, 2", 2.0),
+        };
+        let call = format!("{}({args})", f.name());
+        let r = eval(&[("y", call.as_str())]).unwrap_or_else(|e| panic!("{call}: {e:?}"));
+        assert_eq!(r[0].1, Scalar::Number(want), "{call}");
+        // one argument too many is refused where the count is bounded
+        let (_, hi) = f.arity();
+        if hi != usize::MAX {
+            let extra = vec!["0.5"; hi + 1].join(", ");
+            let bad = format!("{}({extra})", f.name());
+            assert!(eval(&[("y", bad.as_str())]).is_err(), "{bad}");
+        }
+    }
+    assert_eq!(names.len(), Func::ALL.len());
+}
