@@ -23,4 +23,5 @@ pub mod json_schema;
 pub mod kinds;
 pub mod models;
 pub mod result_json;
+pub mod testing;
 pub mod workbook;

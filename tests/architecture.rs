@@ -311,7 +311,8 @@ fn layers_point_one_way() {
                 "cli",
             ],
         ),
-        ("api", &["batch", "cli"]),
+        ("api", &["batch", "cli", "testing"]),
+        ("testing", &["batch", "cli"]),
         ("batch", &["cli"]),
     ];
     let mut bad = Vec::new();

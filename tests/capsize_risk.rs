@@ -20,22 +20,14 @@ fn results(doc: &serde_json::Value, k: &str) -> f64 {
     doc["results"][k].as_f64().unwrap_or_else(|| panic!("{k}"))
 }
 
-/// Runs a capsize workbook (with extra arguments) and returns its JSON document.
-fn run_path(wb: &std::path::Path, extra: &[&str]) -> serde_json::Value {
-    let o = format!("{}/", wb.parent().expect("dir").display());
-    let mut args = vec![
-        "run",
-        wb.to_str().expect("utf8"),
-        "-o",
-        &o,
-        "--json",
-        "-",
-        "--quiet",
-    ];
-    args.extend_from_slice(extra);
-    let (code, out, err) = run(&args);
-    assert_eq!(code, 0, "{err}");
-    serde_json::from_str(&out).expect("json")
+/// Runs a capsize workbook (with side files: (name, path)) and returns its JSON document.
+fn run_path(wb: &std::path::Path, side: &[(&str, &std::path::Path)]) -> serde_json::Value {
+    side.iter()
+        .fold(seakeep::testing::Case::file(wb), |c, (n, p)| {
+            c.side_file(*n, *p)
+        })
+        .json()
+        .unwrap_or_else(|p| panic!("{p}"))
 }
 
 #[test]
@@ -57,7 +49,7 @@ fn csv_samples_give_the_same_answer_as_the_sheet() {
     let csv = dir.path().join("s.csv");
     write_csv(&csv, &other);
     let from_sheet = run_path(&sheet_wb, &[]);
-    let from_csv = run_path(&template_wb, &["--samples", csv.to_str().expect("utf8")]);
+    let from_csv = run_path(&template_wb, &[("samples", csv.as_path())]);
     let template_only = run_path(&template_wb, &[]);
     assert_eq!(from_sheet["results"], from_csv["results"]);
     assert_eq!(

@@ -7,18 +7,18 @@
 mod common;
 
 use seakeep::engine::Scalar;
-use seakeep::kinds::{self, RunOutput, TCell, Table};
+use seakeep::kinds::{RunOutput, TCell, Table};
+use seakeep::testing::Case;
 use seakeep::workbook::write::{
     chart_titles, ChartKind, ChartOut, Out, SeriesStyle, SheetOut, MAX_CHART_TITLE,
 };
-use seakeep::workbook::Book;
 
 fn run(stem: &str) -> RunOutput {
-    let book = Book::open(&common::root().join(format!("workbooks/{stem}.xlsx"))).expect("opens");
-    kinds::detect(&book)
-        .expect("kind")
-        .run(&book)
+    Case::file(common::root().join(format!("workbooks/{stem}.xlsx")))
+        .run()
         .expect("runs")
+        .output()
+        .clone()
 }
 
 /// Every chart of a run with the sheet it is on.

@@ -89,23 +89,15 @@ fn rao_rows(headings: &[f64], omegas: &[f64]) -> Vec<Vec<Out>> {
     rows
 }
 
-fn run_example(name: &str, extra: &[&str]) -> J {
-    let dir = tempfile::tempdir().expect("tmp");
-    let o = format!("{}/", dir.path().display());
-    let path = root().join("workbooks").join(name);
-    let mut args = vec![
-        "run",
-        path.to_str().expect("utf8"),
-        "-o",
-        &o,
-        "--json",
-        "-",
-        "--quiet",
-    ];
-    args.extend_from_slice(extra);
-    let (code, out, err) = run(&args);
-    assert_eq!(code, 0, "{err}");
-    serde_json::from_str(&out).expect("json")
+/// Runs a worked example (with side files: (name, path)) and returns its JSON document.
+fn run_example(name: &str, side: &[(&str, &std::path::Path)]) -> J {
+    side.iter()
+        .fold(
+            seakeep::testing::Case::file(root().join("workbooks").join(name)),
+            |c, (n, p)| c.side_file(*n, *p),
+        )
+        .json()
+        .unwrap_or_else(|p| panic!("{p}"))
 }
 
 #[test]
@@ -169,7 +161,7 @@ fn the_rao_table_from_csv_gives_the_same_results_as_the_sheet() {
     let a = run_example("operability_frigate_external_rao.xlsx", &[]);
     let b = run_example(
         "operability_frigate_external_rao.xlsx",
-        &["--rao", csv.to_str().expect("utf8")],
+        &[("rao", csv.as_path())],
     );
     assert_eq!(a["results"], b["results"]);
     assert_eq!(a["tables"]["limiting_hs"], b["tables"]["limiting_hs"]);
@@ -179,7 +171,7 @@ fn the_rao_table_from_csv_gives_the_same_results_as_the_sheet() {
     std::fs::write(&semi, text.replace(',', ";").replace('.', ",")).expect("write");
     let d = run_example(
         "operability_frigate_external_rao.xlsx",
-        &["--rao", semi.to_str().expect("utf8")],
+        &[("rao", semi.as_path())],
     );
     assert_eq!(a["results"], d["results"]);
     // The CSV replaces the sheet: doubled motions lower every mission's operability.
@@ -187,7 +179,7 @@ fn the_rao_table_from_csv_gives_the_same_results_as_the_sheet() {
     rao_csv(&doubled, 2.0);
     let c = run_example(
         "operability_frigate_external_rao.xlsx",
-        &["--rao", doubled.to_str().expect("utf8")],
+        &[("rao", doubled.as_path())],
     );
     let pct = |d: &J, k: &str| d["results"][k].as_f64().expect(k);
     for k in ["operability_transit_pct", "operability_all_pct"] {

@@ -5,6 +5,7 @@
 mod common;
 
 use seakeep::kinds;
+use seakeep::testing::Case;
 use seakeep::workbook::write::{Out, SheetOut};
 use seakeep::workbook::Book;
 use std::io::Read;
@@ -14,11 +15,7 @@ use common::examples;
 
 /// The whole output of a worked example, in process.
 fn run_example(path: &Path) -> kinds::RunOutput {
-    let book = Book::open(path).expect("opens");
-    kinds::detect(&book)
-        .expect("kind")
-        .run(&book)
-        .expect("runs")
+    Case::file(path).run().expect("runs").output().clone()
 }
 
 /// The result sheets of a worked example, in process.

@@ -152,24 +152,12 @@ pub fn list_rows(sheets: &[SheetOut], sheet: &str, key: &str) -> Vec<u32> {
     rows
 }
 
-/// Runs a workbook in-process through the library and returns the JSON document.
+/// Runs sheets in-process through the library (`seakeep::testing::Case`) and returns the JSON
+/// document.
 pub fn run_json(sheets: &[SheetOut]) -> serde_json::Value {
-    let dir = tempfile::tempdir().expect("tmp");
-    let p = dir.path().join("case.xlsx");
-    save(sheets, &p);
-    let json = dir.path().join("case.json");
-    let out = format!("{}/", dir.path().display());
-    let (code, _, err) = run(&[
-        "run",
-        p.to_str().expect("utf8"),
-        "-o",
-        &out,
-        "--json",
-        json.to_str().expect("utf8"),
-        "--quiet",
-    ]);
-    assert_eq!(code, 0, "{err}");
-    serde_json::from_str(&std::fs::read_to_string(json).expect("json")).expect("parse")
+    seakeep::testing::Case::sheets(sheets.to_vec())
+        .json()
+        .unwrap_or_else(|p| panic!("{p}"))
 }
 
 /// Runs a bad workbook: exit 2, the fragments in stderr, no output, input unchanged; returns
