@@ -19,8 +19,11 @@ mod ship {
     pub const LPP_M: Param = Param::new("lpp_m", "length between perpendiculars Lpp", "m", POS, D::Required).plausible(1.0, 500.0).on_summary();
     pub const BREADTH_M: Param = Param::new("breadth_m", "moulded waterline breadth B0", "m", POS, D::Required).plausible(0.1, 100.0).on_summary();
     pub const DRAUGHT_M: Param = Param::new("draught_m", "draught T", "m", POS, D::Required).plausible(0.01, 50.0).on_summary();
-    pub const DISPLACEMENT_T: Param = Param::new("displacement_t", "displacement Δ (C_B = Δ / (1.025 Lpp B0 T))", "t", POS, D::Computed("from block_coefficient")).or_given("block_coefficient").on_summary();
-    pub const BLOCK_COEFFICIENT: Param = Param::new("block_coefficient", "block coefficient C_B", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("from displacement_t")).or_given("displacement_t").plausible(0.1, 1.0).on_summary();
+    // the pair of which exactly one is given: each names the other by its constant
+    const DISPLACEMENT: &str = "displacement_t";
+    const CB: &str = "block_coefficient";
+    pub const DISPLACEMENT_T: Param = Param::new(DISPLACEMENT, "displacement Δ (C_B = Δ / (1.025 Lpp B0 T))", "t", POS, D::Computed("from block_coefficient")).or_given(CB).on_summary();
+    pub const BLOCK_COEFFICIENT: Param = Param::new(CB, "block coefficient C_B", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("from displacement_t")).or_given(DISPLACEMENT).plausible(0.1, 1.0).on_summary();
     pub const WATERPLANE_COEFFICIENT: Param = Param::new("waterplane_coefficient", "water-plane coefficient C_WP", "—", Ty::Number(Bound::Excl(0.0), Bound::Incl(1.0)), D::Computed("(1 + 2 C_B)/3"));
     pub const GM_M: Param = Param::new("gm_m", "transverse metacentric height GM (free-surface corrected)", "m", POS, D::Required).plausible(0.0, 50.0).on_summary();
     pub const KG_M: Param = Param::new("kg_m", "centre of gravity above the baseline KG", "m", POS, D::Required).plausible(0.0, 100.0).on_summary();

@@ -131,7 +131,7 @@ pub fn block_coefficient(
     // With displacement_t given, C_B follows a variant's changed length, breadth or draught.
     if !overrides.is_empty()
         && params.get(&DISPLACEMENT_T).is_some()
-        && !overrides.iter().any(|o| o.key == "block_coefficient")
+        && !overrides.iter().any(|o| o.key == BLOCK_COEFFICIENT.key)
     {
         params.remove(&BLOCK_COEFFICIENT);
     }
@@ -148,7 +148,7 @@ pub fn block_coefficient(
                 sheet,
                 "give displacement_t or block_coefficient (exactly one is required)",
             )
-            .with_key("block_coefficient")])
+            .with_key(BLOCK_COEFFICIENT.key)])
         }
         (Some(d), given) => {
             let cb = block_coefficient_from_displacement(d, l, b, t);
