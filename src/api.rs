@@ -313,37 +313,7 @@ pub fn run_watched(
     progress: &Progress,
 ) -> Result<Document, Problems> {
     let invalid = |kind, problems| Problems::Invalid { kind, problems };
-    // an input is read more than once (the reader, then its SHA-256): a named pipe or a
-    // device, which reads once or never ends, is refused before anything is read
-    if let Source::File(p) = &input.source {
-        if let Ok(m) = std::fs::metadata(p) {
-            if !m.is_file() && !m.is_dir() {
-                return Err(invalid(
-                    None,
-                    vec![Problem::general(format!(
-                        "{} is not a regular file (a pipe, a socket or a device): seakeep reads a workbook or a JSON document from a file; copy it to one first",
-                        p.display()
-                    ))],
-                ));
-            }
-        }
-    }
-    // a JSON input document is laid out as a workbook and read by the same reader; its
-    // problems are located by JSON pointer
-    let mut json_input = match &input.source {
-        Source::File(p) if crate::input_json::is_json(p) => {
-            Some(crate::input_json::open(p).map_err(|p| invalid(None, p))?)
-        }
-        Source::File(_) => None,
-        Source::Json { value, name } => {
-            Some(crate::input_json::book(value, name.clone()).map_err(|p| invalid(None, p))?)
-        }
-    };
-    let mut book = match (&input.source, json_input.as_mut()) {
-        (_, Some(j)) => std::mem::take(&mut j.book),
-        (Source::File(p), None) => Book::open(p).map_err(|p| invalid(None, vec![p]))?,
-        (Source::Json { .. }, None) => return Err(Problems::Internal("no document".into())),
-    };
+    let (mut json_input, mut book) = open_input(input)?;
     // a document names its kind: a missing signature sheet is then that kind's missing
     // sheet, not an unknown workbook
     let named = json_input
@@ -361,26 +331,7 @@ pub fn run_watched(
             )
         })?;
     for (name, path) in &input.side_files {
-        if !kind
-            .info()
-            .side_inputs
-            .iter()
-            .any(|s| s.name == name.as_str())
-        {
-            let owner = kinds::side_inputs()
-                .find(|(s, _)| s.name == name.as_str())
-                .map_or_else(
-                    || format!("no kind ('{name}' is not a side file)"),
-                    |(_, k)| format!("the {} kind", k.name()),
-                );
-            return Err(invalid(
-                Some(kind.name()),
-                vec![Problem::general(format!(
-                    "--{name} applies to {owner}, not to {}",
-                    kind.name()
-                ))],
-            ));
-        }
+        side_file_of(kind, name)?;
         book.side_files.insert(name.clone(), path.clone());
         if let Some(j) = json_input.as_mut() {
             j.doc.side_files.push((name.clone(), path.clone()));
@@ -419,6 +370,65 @@ pub fn run_watched(
         from_file: matches!(input.source, Source::File(_)),
         files_read,
         output,
+    })
+}
+
+/// The input opened: a workbook as a `Book`, a JSON input document laid out as one (with its
+/// JSON pointers); a pipe or a device refused before anything is read.
+fn open_input(input: &Input) -> Result<(Option<crate::input_json::JsonInput>, Book), Problems> {
+    let invalid = |kind, problems| Problems::Invalid { kind, problems };
+    // an input is read more than once (the reader, then its SHA-256): a named pipe or a
+    // device, which reads once or never ends, is refused before anything is read
+    if let Source::File(p) = &input.source {
+        if let Ok(m) = std::fs::metadata(p) {
+            if !m.is_file() && !m.is_dir() {
+                return Err(invalid(
+                    None,
+                    vec![Problem::general(format!(
+                        "{} is not a regular file (a pipe, a socket or a device): seakeep reads a workbook or a JSON document from a file; copy it to one first",
+                        p.display()
+                    ))],
+                ));
+            }
+        }
+    }
+    // a JSON input document is laid out as a workbook and read by the same reader; its
+    // problems are located by JSON pointer
+    let mut json_input = match &input.source {
+        Source::File(p) if crate::input_json::is_json(p) => {
+            Some(crate::input_json::open(p).map_err(|p| invalid(None, p))?)
+        }
+        Source::File(_) => None,
+        Source::Json { value, name } => {
+            Some(crate::input_json::book(value, name.clone()).map_err(|p| invalid(None, p))?)
+        }
+    };
+    let book = match (&input.source, json_input.as_mut()) {
+        (_, Some(j)) => std::mem::take(&mut j.book),
+        (Source::File(p), None) => Book::open(p).map_err(|p| invalid(None, vec![p]))?,
+        (Source::Json { .. }, None) => return Err(Problems::Internal("no document".into())),
+    };
+    Ok((json_input, book))
+}
+
+/// A side file's flag checked against the kind: `--rao` applies to the operability kind, not
+/// to the one run.
+fn side_file_of(kind: &'static dyn AnyKind, name: &str) -> Result<(), Problems> {
+    if kind.info().side_inputs.iter().any(|s| s.name == name) {
+        return Ok(());
+    }
+    let owner = kinds::side_inputs()
+        .find(|(s, _)| s.name == name)
+        .map_or_else(
+            || format!("no kind ('{name}' is not a side file)"),
+            |(_, k)| format!("the {} kind", k.name()),
+        );
+    Err(Problems::Invalid {
+        kind: Some(kind.name()),
+        problems: vec![Problem::general(format!(
+            "--{name} applies to {owner}, not to {}",
+            kind.name()
+        ))],
     })
 }
 

@@ -423,15 +423,9 @@ fn chunked<T: Sync>(
     Ok(())
 }
 
-/// The success document in the document's key order, with `tables` a placeholder (null), and
-/// `inputs` too unless `with_inputs`.
-fn success_head(
-    kind: &dyn AnyKind,
-    input: &Path,
-    sha256: J,
-    r: &RunOutput,
-    with_inputs: bool,
-) -> J {
+/// The results as JSON: values (a count as an integer), their unit, description and
+/// format, and the expected largest values beside the most probable peaks.
+fn result_maps(r: &RunOutput) -> (Map<String, J>, Map<String, J>, Map<String, J>) {
     let mut results = Map::new();
     for e in &r.results {
         let v = match (e.format == Fmt::Count, e.value) {
@@ -451,6 +445,43 @@ fn success_head(
             expected.insert(e.key.clone(), json!(x));
         }
     }
+    (results, result_info, expected)
+}
+
+/// One criterion of the Summary as JSON: what, limit, share, verdict, governing; against a
+/// required share of the time (operability) the level and whether it holds everywhere; a
+/// design criterion's value and margin (the stability criteria).
+fn criterion_json(c: &kinds::driver::types::Check) -> J {
+    let mut j = json!({
+        "criterion": c.what,
+        "limit": c.limit,
+        "share": c.share,
+        "pass": c.pass,
+        "governing": c.governing,
+    });
+    if let Some(q) = c.required {
+        j["required"] = json!(q);
+        j["holds_everywhere"] = json!(c.holds_everywhere());
+    }
+    if let Some(v) = c.value.filter(|v| v.is_finite()) {
+        j["value"] = json!(v);
+    }
+    if let Some(m) = c.margin.filter(|m| m.is_finite()) {
+        j["margin"] = json!(m);
+    }
+    j
+}
+
+/// The success document in the document's key order, with `tables` a placeholder (null), and
+/// `inputs` too unless `with_inputs`.
+fn success_head(
+    kind: &dyn AnyKind,
+    input: &Path,
+    sha256: J,
+    r: &RunOutput,
+    with_inputs: bool,
+) -> J {
+    let (results, result_info, expected) = result_maps(r);
     let log: Vec<J> = r
         .warnings
         .iter()
@@ -486,35 +517,7 @@ fn success_head(
                 J::Null
             },
         ),
-        (
-            "criteria",
-            r.checks
-                .iter()
-                .map(|c| {
-                    let mut j = json!({
-                        "criterion": c.what,
-                        "limit": c.limit,
-                        "share": c.share,
-                        "pass": c.pass,
-                        "governing": c.governing,
-                    });
-                    // a criterion judged against a required share of the time (operability),
-                    // and whether it holds in every condition beside that verdict
-                    if let Some(q) = c.required {
-                        j["required"] = json!(q);
-                        j["holds_everywhere"] = json!(c.holds_everywhere());
-                    }
-                    // a design criterion's value and margin (the stability criteria)
-                    if let Some(v) = c.value.filter(|v| v.is_finite()) {
-                        j["value"] = json!(v);
-                    }
-                    if let Some(m) = c.margin.filter(|m| m.is_finite()) {
-                        j["margin"] = json!(m);
-                    }
-                    j
-                })
-                .collect(),
-        ),
+        ("criteria", r.checks.iter().map(criterion_json).collect()),
         (
             "variants",
             r.variants

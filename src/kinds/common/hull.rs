@@ -208,26 +208,9 @@ fn read_offsets(ctx: &ReadCtx<'_>) -> Result<(Vec<Station>, Vec<StationAt>, Stri
             let prev_misplaced = misplaced;
             misplaced = false;
             if let Some(prev) = stations.last() {
-                if let Some((_, row)) = seen.iter().find(|(sx, _)| *sx == x) {
+                if let Some(p) = misplaced_station(r, (x, prev.x), &seen, &source) {
                     misplaced = true;
-                    problems.push(r.at(
-                        &offsets::X_M,
-                        &source,
-                        format!(
-                            "the station x {x} m is split: its rows must be together (it starts at {source}!{})",
-                            crate::workbook::address(*row, 0)
-                        ),
-                    ));
-                } else if x < prev.x {
-                    misplaced = true;
-                    problems.push(r.at(
-                        &offsets::X_M,
-                        &source,
-                        format!(
-                            "stations must be in increasing x: {x} m follows {} m",
-                            prev.x
-                        ),
-                    ));
+                    problems.push(p);
                 }
                 if prev.offsets.len() < 2 && !prev_misplaced {
                     if let Some(s) = at.last() {
@@ -300,6 +283,33 @@ fn read_offsets(ctx: &ReadCtx<'_>) -> Result<(Vec<Station>, Vec<StationAt>, Stri
         });
     }
     ok_unless(problems, (stations, at, source))
+}
+
+/// A new station at `x` after the station at `prev_x` that is misplaced: split (its first
+/// rows came earlier, at the row `seen` records) or out of increasing x.
+fn misplaced_station(
+    r: &Record,
+    (x, prev_x): (f64, f64),
+    seen: &[(f64, u32)],
+    source: &str,
+) -> Option<Problem> {
+    if let Some((_, row)) = seen.iter().find(|(sx, _)| *sx == x) {
+        return Some(r.at(
+            &offsets::X_M,
+            source,
+            format!(
+                "the station x {x} m is split: its rows must be together (it starts at {source}!{})",
+                crate::workbook::address(*row, 0)
+            ),
+        ));
+    }
+    (x < prev_x).then(|| {
+        r.at(
+            &offsets::X_M,
+            source,
+            format!("stations must be in increasing x: {x} m follows {prev_x} m"),
+        )
+    })
 }
 
 fn one_point(source: &str, s: &StationAt) -> Problem {

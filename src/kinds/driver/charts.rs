@@ -354,6 +354,10 @@ const CHARTS_BESIDE_AT_MOST: usize = 8;
 
 /// The names of the sheets [`table_with_charts`] makes for `t`.
 pub(super) fn table_sheet_names(t: &Table, charts: &[Chart]) -> Vec<String> {
+    // a table without charts is its one sheet (not built for a JSON-only run)
+    if charts.is_empty() {
+        return vec![t.name.clone()];
+    }
     table_with_charts(t, charts, "")
         .into_iter()
         .map(|s| s.name)
