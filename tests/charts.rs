@@ -21,6 +21,22 @@ fn run(stem: &str) -> RunOutput {
         .clone()
 }
 
+/// Every worked example's stem and run.
+fn every_example() -> Vec<(String, RunOutput)> {
+    common::examples()
+        .iter()
+        .map(|path| {
+            let stem = path
+                .file_stem()
+                .expect("stem")
+                .to_string_lossy()
+                .to_string();
+            let out = run(&stem);
+            (stem, out)
+        })
+        .collect()
+}
+
 /// Every chart of a run with the sheet it is on.
 fn charts(out: &RunOutput) -> Vec<(&SheetOut, &ChartOut)> {
     out.workbook
@@ -106,13 +122,7 @@ fn lines(out: &RunOutput, on: &SheetOut, ch: &ChartOut) -> Vec<(String, Vec<(f64
 #[test]
 fn no_chart_draws_a_series_that_is_zero_throughout() {
     let mut checked = 0;
-    for path in common::examples() {
-        let stem = path
-            .file_stem()
-            .expect("stem")
-            .to_string_lossy()
-            .to_string();
-        let out = run(&stem);
+    for (stem, out) in every_example() {
         for (s, ch) in charts(&out) {
             // a line per heading keeps its zero line (pitch in beam seas is zero: the heading
             // is there, its motion is not)
@@ -359,13 +369,7 @@ fn a_time_history_is_a_window_around_the_largest_roll_with_metres_on_their_own_a
 #[test]
 fn every_chart_title_is_one_line_with_the_condition_under_the_plot() {
     let mut checked = 0;
-    for path in common::examples() {
-        let stem = path
-            .file_stem()
-            .expect("stem")
-            .to_string_lossy()
-            .to_string();
-        let out = run(&stem);
+    for (stem, out) in every_example() {
         for (s, ch) in charts(&out) {
             let (title, x_title) = chart_titles(ch);
             assert!(
