@@ -357,6 +357,35 @@ fn read_cross(ctx: &ReadCtx<'_>) -> Result<Vec<f64>, Vec<Problem>> {
     ok_unless(problems, out)
 }
 
+/// GZ in each wave of `Waves for GZ` and the cross curves (displacement, heel, KN), at the
+/// regular heels (degrees).
+#[allow(clippy::type_complexity)]
+fn waves_and_cross(
+    c: &Condition,
+    input: &Input,
+    regular: &[f64],
+) -> Result<(Vec<(usize, LongWave, Vec<GzRow>)>, Vec<(f64, f64, f64)>), crate::models::ModelError> {
+    let lpp = c.afloat.lpp;
+    let regular_rad: Vec<f64> = regular.iter().map(|d| d.to_radians()).collect();
+    let mut in_waves = Vec::with_capacity(input.waves.len());
+    for (i, w) in input.waves.iter().enumerate() {
+        let rows = c
+            .curve(&regular_rad, Some(w))?
+            .iter()
+            .map(|r| gz_row(r, lpp))
+            .collect();
+        in_waves.push((i + 1, *w, rows));
+    }
+    let kn = cross_curves(&c.afloat, &input.cross, &regular_rad)?;
+    let mut cross = Vec::new();
+    for (j, h) in regular.iter().enumerate() {
+        for (i, d) in input.cross.iter().enumerate() {
+            cross.push((*d, *h, kn[i][j]));
+        }
+    }
+    Ok((in_waves, cross))
+}
+
 /// The warnings of deck edges under water upright: at each station whose deck edge the
 /// upright waterline `(draught at x_ref, trim slope)` is above.
 fn decks_under_water(input: &Input, (d, tau): (f64, f64), x_ref: f64) -> Vec<String> {
@@ -558,24 +587,7 @@ impl Kind for StabilityKind {
             .iter()
             .map(|r| gz_row(r, lpp))
             .collect();
-        let regular_rad: Vec<f64> = regular.iter().map(|d| d.to_radians()).collect();
-        let mut in_waves = Vec::with_capacity(input.waves.len());
-        for (i, w) in input.waves.iter().enumerate() {
-            let rows = c
-                .curve(&regular_rad, Some(w))
-                .map_err(fail)?
-                .iter()
-                .map(|r| gz_row(r, lpp))
-                .collect();
-            in_waves.push((i + 1, *w, rows));
-        }
-        let kn = cross_curves(a, &input.cross, &regular_rad).map_err(fail)?;
-        let mut cross = Vec::new();
-        for (j, h) in regular.iter().enumerate() {
-            for (i, d) in input.cross.iter().enumerate() {
-                cross.push((*d, *h, kn[i][j]));
-            }
-        }
+        let (in_waves, cross) = waves_and_cross(&c, input, &regular).map_err(fail)?;
         let hydrostatics = hydrostatics_table(&c, input, notes).map_err(fail)?;
         Ok(Output {
             level,
@@ -852,6 +864,22 @@ fn curves_of_form() -> Vec<Chart> {
     ]
 }
 
+/// The criteria's angles marked on the GZ chart, (name, heel in degrees): 30°, 40°, the
+/// downflooding angle, the deck-edge angle and the angle of vanishing stability.
+fn angle_marks(o: &Output) -> Vec<(String, f64)> {
+    let mut marks: Vec<(String, f64)> = vec![("30°".into(), 30.0), ("40°".into(), 40.0)];
+    if let Some(f) = o.downflooding {
+        marks.push((format!("φ_f {f:.1}°"), f));
+    }
+    if let Some(d) = o.deck_edge {
+        marks.push((format!("deck edge {d:.1}°"), d));
+    }
+    if let Some(v) = o.assessment.vanishing_deg {
+        marks.push((format!("vanishing {v:.1}°"), v));
+    }
+    marks
+}
+
 /// One line of the GZ chart: its name, points (heel in degrees, metres) and style.
 struct GzLine {
     name: String,
@@ -907,17 +935,7 @@ fn gz_chart_lines(input: &Input, o: &Output) -> Vec<GzLine> {
                 w[0].1 + f * (w[1].1 - w[0].1)
             })
     };
-    let mut marks: Vec<(String, f64)> = vec![("30°".into(), 30.0), ("40°".into(), 40.0)];
-    if let Some(f) = o.downflooding {
-        marks.push((format!("φ_f {f:.1}°"), f));
-    }
-    if let Some(d) = o.deck_edge {
-        marks.push((format!("deck edge {d:.1}°"), d));
-    }
-    if let Some(v) = a.vanishing_deg {
-        marks.push((format!("vanishing {v:.1}°"), v));
-    }
-    for (name, x) in marks.into_iter().filter(|(_, x)| *x <= end) {
+    for (name, x) in angle_marks(o).into_iter().filter(|(_, x)| *x <= end) {
         series.push(GzLine::new(
             name,
             vec![(x, 0.0), (x, gz_at(x))],

@@ -183,18 +183,25 @@ pub(super) fn limit_rows<'a>(
     out
 }
 
-/// The radar-chart data: operability by heading, one column per mission and speed, and one
-/// radar chart per mission with a series per speed. With headings on 0–180° and every
-/// location on the centreline, the other side is drawn mirrored (marked as such).
-pub(super) fn chart_sheet(
-    groups: &[String],
-    required: &[f64],
-    sp: &[Share],
-    hd: &[Share],
-    polar: &[Vec<Vec<f64>>],
-    mirrored: bool,
-) -> SheetOut {
-    let mut s = SheetOut::new("operability_chart");
+/// A radar chart of operability by heading for mission `name` (series, rows and anchor to be
+/// set): headings as categories in column A, percentages from 0 to 100.
+fn radar_chart(name: &str) -> ChartOut {
+    ChartOut {
+        kind: ChartKind::Radar,
+        title: format!("Operability by heading: {name} (%)"),
+        x_title: "heading μ (deg; 0 following, 180 head)".into(),
+        y_title: "operability %".into(),
+        x_col: 0,
+        // a percentage of the time: 0 to 100
+        y_range: (Some(0.0), Some(100.0)),
+        ..ChartOut::default()
+    }
+}
+
+/// The headings of the radar charts, sorted: (heading, index of the computed heading,
+/// mirrored), with the mirror images 360° − μ of the headings strictly between 0° and 180°
+/// when `mirrored`.
+fn radar_headings(hd: &[Share], mirrored: bool) -> Vec<(f64, usize, bool)> {
     let mut headings: Vec<(f64, usize, bool)> = hd
         .iter()
         .enumerate()
@@ -208,6 +215,37 @@ pub(super) fn chart_sheet(
         }
     }
     headings.sort_by(|a, b| a.0.total_cmp(&b.0));
+    headings
+}
+
+/// A column of the radar data at `(top, c)`: the mission's required level under the header
+/// `<name> required`, on every one of `n` headings.
+fn required_column(s: &mut SheetOut, (top, c): (u32, u16), name: &str, level: f64, n: usize) {
+    let title = format!("{name} required");
+    s.put(top, c, CellOut::new(title.as_str(), Fill::Guidance).bold());
+    for k in 0..n {
+        s.put(
+            top + 1 + k as u32,
+            c,
+            CellOut::new(level, Fill::Intermediate)
+                .format(crate::workbook::format::fixed(level, 1)),
+        );
+    }
+}
+
+/// The radar-chart data: operability by heading, one column per mission and speed, and one
+/// radar chart per mission with a series per speed. With headings on 0–180° and every
+/// location on the centreline, the other side is drawn mirrored (marked as such).
+pub(super) fn chart_sheet(
+    groups: &[String],
+    required: &[f64],
+    sp: &[Share],
+    hd: &[Share],
+    polar: &[Vec<Vec<f64>>],
+    mirrored: bool,
+) -> SheetOut {
+    let mut s = SheetOut::new("operability_chart");
+    let headings = radar_headings(hd, mirrored);
     let note = if mirrored {
         "Operability (%) by heading for each speed. Headings above 180° are the mirror images of the computed ones (centreline locations), for the picture only."
     } else {
@@ -244,38 +282,17 @@ pub(super) fn chart_sheet(
         // the required level: a dashed circle
         let mut styles = vec![SeriesStyle::Plain; series.len()];
         if let Some(level) = required.get(g).copied().filter(|r| r.is_finite()) {
-            let title = format!("{name} required");
-            s.put(top, c, CellOut::new(title.as_str(), Fill::Guidance).bold());
-            for k in 0..headings.len() {
-                s.put(
-                    top + 1 + k as u32,
-                    c,
-                    CellOut::new(level, Fill::Intermediate)
-                        .format(crate::workbook::format::fixed(level, 1)),
-                );
-            }
+            required_column(&mut s, (top, c), name, level, headings.len());
             series.push((format!("required {}", trimmed(level, 1)) + " %", c));
             styles.push(SeriesStyle::Criterion);
             c += 1;
         }
         charts.push(ChartOut {
-            kind: ChartKind::Radar,
-            title: format!("Operability by heading: {name} (%)"),
-            x_title: "heading μ (deg; 0 following, 180 head)".into(),
-            y_title: "operability %".into(),
-            x_col: 0,
             series,
-            rows: (top + 1, top + n),
-            log_y: false,
-            anchor: (top + 2 + n + 28 * g as u32, 0),
-            series_rows: Vec::new(),
-            data_sheet: None,
-            series_x: Vec::new(),
-            size: None,
-            // a percentage of the time: 0 to 100
-            y_range: (Some(0.0), Some(100.0)),
             styles,
-            ..ChartOut::default()
+            rows: (top + 1, top + n),
+            anchor: (top + 2 + n + 28 * g as u32, 0),
+            ..radar_chart(name)
         });
     }
     for (k, (h, _, _)) in headings.iter().enumerate() {
