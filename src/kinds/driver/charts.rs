@@ -194,7 +194,8 @@ impl Chart {
                 None => from_table.push((name.clone(), *i as u16, style_of(*i))),
             }
         }
-        own.extend(self.line_series(&xs[first..=last.min(xs.len().saturating_sub(1))], &ys));
+        // (an empty table draws no line: there is no x range to span)
+        own.extend(self.line_series(xs.get(first..=last).unwrap_or(&[]), &ys));
         let (x_title, x_range) = self.x_axis(t, &xs, (first, last));
         let out = ChartOut {
             kind: self.kind,

@@ -190,3 +190,21 @@ fn criteria_lines_span_what_is_drawn() {
     assert_eq!(ch.series_rows[1], (1, 2));
     assert!(ch.series_x[1] > 2 + 8, "right of the table and its chart");
 }
+
+#[test]
+fn an_empty_table_draws_no_chart_and_a_chart_without_series_no_line() {
+    let empty = table("exceedance", &["roll_deg", "q_annual"], Vec::new());
+    let chart = Chart {
+        log_y: true,
+        lines: vec![Line::at_x("capsize angle 70°", 70.0)],
+        ..lines_chart("roll_deg", &[("annual", "q_annual")])
+    };
+    assert!(chart.on(&empty).is_none());
+    let bare = Chart {
+        lines: vec![Line::at_y("level", 1.0)],
+        ..lines_chart("roll_deg", &[])
+    };
+    let (out, own) = bare.on(&empty).expect("a chart without series");
+    assert!(out.series.is_empty() && own.is_empty());
+    assert!(table_with_charts(&empty, &[chart, bare], "").len() == 1);
+}
