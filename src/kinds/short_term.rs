@@ -628,7 +628,7 @@ const ENERGY_SHARE: f64 = 0.01;
 /// The range of encounter frequencies over which the roll RAO is drawn: the ω_e of the wave
 /// frequencies where the roll response spectrum |RAO|²·S(ω) is at least [`ENERGY_SHARE`] of
 /// its peak, out to the next 0.5 rad/s on each side (`None` ends when the roll has no
-/// energy).
+/// energy; docs/WORKBOOKS.md §9).
 fn energetic_omega_e(o: &Output) -> (Option<f64>, Option<f64>) {
     let response: Vec<f64> = o
         .rao

@@ -8,6 +8,7 @@
 use super::sheets;
 use super::types::{TCell, Table};
 use super::units;
+use crate::kinds::common::scatter::trimmed;
 use crate::workbook::format;
 use crate::workbook::write::{self, CellOut, ChartKind, ChartOut, Fill, SeriesStyle, SheetOut};
 
@@ -115,18 +116,17 @@ struct OwnSeries {
     style: SeriesStyle,
 }
 
+/// A number as an axis title shows it: at most one decimal, none when it is whole.
+fn short(x: f64) -> String {
+    trimmed(x, 1)
+}
+
 /// A finite number of a table cell.
 fn value(c: &TCell) -> Option<f64> {
     match c {
         TCell::Number(x) if x.is_finite() => Some(*x),
         _ => None,
     }
-}
-
-/// A number as an axis title shows it: at most one decimal, none when it is whole.
-fn short(x: f64) -> String {
-    let s = format!("{x:.1}");
-    s.strip_suffix(".0").map_or(s.clone(), str::to_string)
 }
 
 /// The smallest and largest of some numbers (`None` when there are none).
