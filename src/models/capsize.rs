@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 /// The individual risk a year above which IMO's Formal Safety Assessment guidelines take a
 /// risk to crew as intolerable (MSC-MEPC.2/Circ.12/Rev.2, appendix 4): 10⁻³. Drawn on the
 /// exceedance chart for orientation: the annual capsize probability bounds the individual
-/// risk of capsize to a crew member from above (docs/models/capsize.md §5, the chart's levels [E]).
+/// risk of capsize to a crew member from above (docs/models/capsize.md §5, the chart's levels \[E\]).
 pub const RISK_INTOLERABLE_PER_YEAR: f64 = 1e-3;
 
 /// The individual risk a year below which the same guidelines take a risk as negligible:

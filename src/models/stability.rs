@@ -627,7 +627,7 @@ struct RollBack {
 /// φ_1 = 109 k X1 X2 √(r s) (deg), r = 0.73 + 0.6 (KG − d)/d, T_r = 2 C B / √GM with
 /// C = 0.373 + 0.023 B/d − 0.043 L_wl/100; X1(B/d), X2(C_B), k (bilge keels; 0.7 for a sharp
 /// bilge) and s(T_r) from the Code's tables (2008 IS Code, Part A, 2.3;
-/// docs/models/stability.md §3 [S]).
+/// docs/models/stability.md §3 \[S\]).
 fn roll_back(ship: &Particulars, w: &Wind) -> RollBack {
     let (d, b) = (ship.draught, ship.breadth);
     let x1 = X1.at(b / d);
