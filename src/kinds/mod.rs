@@ -86,7 +86,22 @@ pub trait AnyKind: Sync {
         overrides: &[driver::variants::Override],
         detail: driver::types::Detail,
         progress: &Progress,
-    ) -> Result<RunOutput, Vec<Problem>>;
+    ) -> Result<RunOutput, Vec<Problem>> {
+        self.evaluate_case(book, overrides, detail, progress)
+            .map(|ev| driver::present(ev, self.info()))
+    }
+    /// One case evaluated, not yet presented: its output and what its workbook is built
+    /// from ([`driver::present`] builds it, after the design variants add theirs).
+    ///
+    /// # Errors
+    /// Every input problem found.
+    fn evaluate_case(
+        &self,
+        book: &Book,
+        overrides: &[driver::variants::Override],
+        detail: driver::types::Detail,
+        progress: &Progress,
+    ) -> Result<driver::Evaluation, Vec<Problem>>;
     /// Runs the base case and every variant of the optional `Variants` sheet.
     ///
     /// # Errors
@@ -106,11 +121,10 @@ pub trait AnyKind: Sync {
         detail: driver::types::Detail,
         progress: &Progress,
     ) -> Result<RunOutput, Vec<Problem>> {
-        let mut out = driver::variants::run_with_variants(book, detail, &|b, o, d| {
-            self.evaluate_with(b, o, d, progress)
+        let ev = driver::variants::run_with_variants(book, detail, &|b, o, d| {
+            self.evaluate_case(b, o, d, progress)
         })?;
-        driver::finish(&mut out, self.info());
-        Ok(out)
+        Ok(driver::present(ev, self.info()))
     }
     /// The template workbook (example-filled, colour-coded).
     fn template(&self) -> Vec<SheetOut>;
@@ -126,13 +140,13 @@ impl<K: Kind> AnyKind for K {
             .map(|r| r.key)
             .collect()
     }
-    fn evaluate_with(
+    fn evaluate_case(
         &self,
         book: &Book,
         overrides: &[driver::variants::Override],
         detail: driver::types::Detail,
         progress: &Progress,
-    ) -> Result<RunOutput, Vec<Problem>> {
+    ) -> Result<driver::Evaluation, Vec<Problem>> {
         driver::evaluate_with::<K>(book, overrides, detail, progress)
     }
     fn template(&self) -> Vec<SheetOut> {

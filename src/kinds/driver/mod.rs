@@ -20,6 +20,7 @@ pub mod charts;
 pub mod columns;
 pub mod inputs;
 pub mod keep;
+pub mod present;
 pub mod progress;
 pub mod render;
 pub mod sheet_spec;
@@ -31,8 +32,11 @@ pub mod variants;
 use self::charts::{table_sheet_names, table_with_charts};
 pub use self::charts::{Chart, Line};
 use self::inputs::{InputDoc, MatrixDoc, SheetDoc};
+pub use self::present::present;
 use self::progress::Progress;
 use self::sheet_spec::{Override, Param, Params, Record, SheetSpec};
+use self::types::BookParts;
+pub use self::types::Evaluation;
 pub use self::types::{Detail, Fmt, Notes, SideInput, SideMode, SideOutput};
 use self::types::{KindInfo, ResultEntry, RunOutput, TCell, Table};
 use self::words::Word;
@@ -638,15 +642,18 @@ fn side_list(
     Ok((spec.name, recs, name))
 }
 
-/// Evaluates one case of kind `K`: the workbook with `overrides` applied.
+/// Evaluates one case of kind `K`: the workbook with `overrides` applied, presented.
 ///
 /// # Errors
 /// Every input problem found.
 pub fn evaluate<K: Kind>(book: &Book, overrides: &[Override]) -> Result<RunOutput, Vec<Problem>> {
     evaluate_with::<K>(book, overrides, Detail::Full, &Progress::new())
+        .map(|ev| present::present(ev, &K::INFO))
 }
 
-/// [`evaluate`] with the detail wanted, reporting to `progress`.
+/// Evaluates one case of kind `K` with the detail wanted, reporting to `progress`: its
+/// output and what its workbook is built from, for [`present::present`] (after the design
+/// variants have added theirs).
 ///
 /// # Errors
 /// Every input problem found.
@@ -655,7 +662,7 @@ pub fn evaluate_with<K: Kind>(
     overrides: &[Override],
     detail: Detail,
     progress: &Progress,
-) -> Result<RunOutput, Vec<Problem>> {
+) -> Result<Evaluation, Vec<Problem>> {
     let info = &K::INFO;
     let keys: Vec<&'static str> = <K::Output as Reported>::RESULTS
         .iter()
@@ -697,30 +704,55 @@ pub fn evaluate_with<K: Kind>(
         notes,
     };
     Ok(match detail {
-        Detail::Results => run.results_only(&ctx, info),
-        Detail::Json => run.json_only(book, &ctx, info),
-        Detail::Full | Detail::Workbook => run.with_workbook(book, &ctx, info, detail),
+        Detail::Results => Evaluation {
+            output: run.results_only(&ctx, info),
+            book: None,
+        },
+        Detail::Json | Detail::Full | Detail::Workbook => run.for_presentation(book, &ctx, detail),
     })
 }
 
-/// The result tables of the parts and the sheets after `Results` (each table with its charts).
-fn part_sheets(parts: Vec<Part>, chart_note: &str) -> (Vec<Table>, Vec<SheetOut>) {
-    let mut tables = Vec::new();
-    let mut after = Vec::new();
+/// The parts of a report laid out: the result tables (the JSON's), the names of the sheets
+/// after `Results` and, when built, those sheets.
+struct LaidOut {
+    tables: Vec<Table>,
+    sheets: Vec<SheetOut>,
+    names: Vec<String>,
+}
+
+/// Lays out the parts of a report, building their sheets (each table with its charts) when
+/// `build`: one walk for the JSON-only and the workbook runs, so that their tables and sheet
+/// names cannot drift apart.
+fn lay_out(parts: Vec<Part>, chart_note: &str, build: bool) -> LaidOut {
+    let mut out = LaidOut {
+        tables: Vec::new(),
+        sheets: Vec::new(),
+        names: Vec::new(),
+    };
     for part in parts {
         match part {
-            Part::Table(t, charts) => {
-                after.extend(table_with_charts(&t, &charts, chart_note));
-                tables.push(t);
+            Part::Table(t, charts) if build => {
+                let made = table_with_charts(&t, &charts, chart_note);
+                out.names.extend(made.iter().map(|s| s.name.clone()));
+                out.sheets.extend(made);
+                out.tables.push(t);
             }
-            Part::Sheet(s) => after.push(s),
+            Part::Table(t, charts) => {
+                out.names.extend(table_sheet_names(&t, &charts));
+                out.tables.push(t);
+            }
+            Part::Sheet(s) => {
+                out.names.push(s.name.clone());
+                out.sheets.extend(build.then_some(s));
+            }
             Part::Shown(t, s) => {
-                after.push(s);
-                tables.push(t);
+                out.names.push(s.name.clone());
+                out.sheets.extend(build.then_some(s));
+                out.tables.push(t);
             }
         }
     }
-    (tables, after)
+    out
 }
 
 /// What a run computed, before it is presented: the results (the kind's leading ones first),
@@ -747,37 +779,52 @@ impl Evaluated {
         }
     }
 
-    /// The tables, the headline keys and the Log lines of the workbook `run` would write,
-    /// without the workbook.
-    fn json_only(mut self, book: &Book, ctx: &ReadCtx<'_>, info: &KindInfo) -> RunOutput {
+    /// The output of a run with its tables, headline keys and Log lines (the JSON document's)
+    /// and, unless `detail` is [`Detail::Json`], what its workbook is built from: the sheets
+    /// after `Results`, the input as used, the user's other sheets and the Summary's facts.
+    fn for_presentation(mut self, book: &Book, ctx: &ReadCtx<'_>, detail: Detail) -> Evaluation {
+        let info = ctx.info;
+        let build = matches!(detail, Detail::Full | Detail::Workbook);
         flush_noise(&mut self.report.parts);
-        let mut tables = Vec::new();
-        let mut names = vec!["Summary".to_string(), "Results".to_string()];
-        for part in std::mem::take(&mut self.report.parts) {
-            match part {
-                Part::Table(t, charts) => {
-                    names.extend(table_sheet_names(&t, &charts));
-                    tables.push(t);
-                }
-                Part::Sheet(s) => names.push(s.name),
-                Part::Shown(t, s) => {
-                    names.push(s.name);
-                    tables.push(t);
-                }
-            }
+        let parts = std::mem::take(&mut self.report.parts);
+        let LaidOut {
+            tables,
+            sheets: mut after,
+            names,
+        } = lay_out(parts, &self.report.chart_note, build);
+        let mut echoes = if build { echo(ctx) } else { Vec::new() };
+        for s in after.iter_mut().chain(echoes.iter_mut()) {
+            mark_data_sheet(s);
         }
-        names.extend(echoed(ctx).map(|spec| spec.name.to_string()));
-        let taken: Vec<&str> = names
-            .iter()
-            .map(String::as_str)
+        let taken: Vec<&str> = ["Summary", "Results"]
+            .into_iter()
+            .chain(names.iter().map(String::as_str))
+            .chain(echoed(ctx).map(|spec| spec.name))
             .chain(SHEETS_ADDED_LATER)
             .collect();
-        extra_sheet_names(book, info, &taken, &mut self.notes.log);
-        RunOutput {
+        let others = if build {
+            extra_sheets(book, info, &taken, &mut self.notes.log)
+        } else {
+            extra_sheet_names(book, info, &taken, &mut self.notes.log);
+            Vec::new()
+        };
+        let headline: Vec<usize> =
+            sheets::headline(&self.results, self.n_leading, self.report.headline);
+        let parts = build.then(|| BookParts {
+            input_name: sheets::input_name(book),
+            ship: sheets::ship_lines(&ctx.params, info.sheets, &self.results),
+            condition: condition(ctx, info, &mut self.report),
+            headline: headline.clone(),
+            tables: after,
+            echoes,
+            others,
+            variants: None,
+        });
+        let output = RunOutput {
             faults: self.faults,
-            headline: sheets::headline(&self.results, self.n_leading, self.report.headline)
+            headline: headline
                 .iter()
-                .map(|r| r.key.clone())
+                .filter_map(|&i| self.results.get(i).map(|r| r.key.clone()))
                 .collect(),
             results: self.results,
             tables,
@@ -785,73 +832,15 @@ impl Evaluated {
             log: self.notes.log,
             defaults: defaults_applied(&ctx.params, info),
             checks: self.report.checks,
-            inputs: input_doc(ctx, info),
-            ..RunOutput::default()
-        }
-    }
-
-    /// The result workbook (Summary first, the results and their tables, the input as used,
-    /// the user's other sheets, the Log) with the tables and, for `Detail::Full`, the input
-    /// document.
-    fn with_workbook(
-        mut self,
-        book: &Book,
-        ctx: &ReadCtx<'_>,
-        info: &KindInfo,
-        detail: Detail,
-    ) -> RunOutput {
-        flush_noise(&mut self.report.parts);
-        let parts = std::mem::take(&mut self.report.parts);
-        let (tables, mut after) = part_sheets(parts, &self.report.chart_note);
-        // Summary first (the sheet the workbook opens on), the results and their tables,
-        // then the input as used (long echoes after the results), then the Log.
-        let mut echoes = echo(ctx);
-        for s in after.iter_mut().chain(echoes.iter_mut()) {
-            mark_data_sheet(s);
-        }
-        let input_name = sheets::input_name(book);
-        let condition = condition(ctx, info, &mut self.report);
-        let summary = sheets::SummaryParts {
-            kind: info,
-            input: &input_name,
-            ship: sheets::ship_lines(&ctx.params, info.sheets, &self.results),
-            condition: &condition,
-            headline: sheets::headline(&self.results, self.n_leading, self.report.headline),
-            checks: &self.report.checks,
-        };
-        let headline: Vec<String> = summary.headline.iter().map(|r| r.key.clone()).collect();
-        let mut workbook = vec![sheets::summary_sheet(&summary)];
-        workbook.push(sheets::results_sheet(
-            info,
-            &input_name,
-            &condition,
-            &self.results,
-        ));
-        workbook.extend(after);
-        workbook.extend(echoes);
-        let taken: Vec<String> = workbook.iter().map(|s| s.name.clone()).collect();
-        let taken: Vec<&str> = taken
-            .iter()
-            .map(String::as_str)
-            .chain(SHEETS_ADDED_LATER)
-            .collect();
-        workbook.extend(extra_sheets(book, info, &taken, &mut self.notes.log));
-        workbook.push(sheets::log_sheet(&self.notes.warnings, &self.notes.log));
-        RunOutput {
-            faults: self.faults,
-            results: self.results,
-            tables,
-            warnings: self.notes.warnings,
-            log: self.notes.log,
-            workbook,
-            headline,
-            defaults: defaults_applied(&ctx.params, info),
-            variants: Vec::new(),
-            checks: self.report.checks,
             inputs: match detail {
                 Detail::Full | Detail::Json => input_doc(ctx, info),
                 Detail::Workbook | Detail::Results => InputDoc::default(),
             },
+            ..RunOutput::default()
+        };
+        Evaluation {
+            output,
+            book: parts,
         }
     }
 }
@@ -981,47 +970,6 @@ fn mark_data_sheet(s: &mut SheetOut) {
     let rows = s.cells.iter().map(|(r, _, _)| *r).max().unwrap_or(0);
     if rows > 250 && s.print_rows.is_none() {
         s.print_rows = Some(DATA_SHEET_PRINT_ROWS);
-    }
-}
-
-/// The last steps on a whole result (variants included): the Excel limits, then the
-/// Summary's guide to the sheets as they finally are.
-pub fn finish(out: &mut RunOutput, info: &KindInfo) {
-    fit_workbook(out);
-    let inputs: Vec<&str> = info
-        .sheets
-        .iter()
-        .map(|s| s.name)
-        .chain([self::variants::VARIANTS_SHEET.name])
-        .collect();
-    sheets::append_guide(&mut out.workbook, &inputs, &out.warnings);
-}
-
-/// Makes the result workbook fit Excel's limits (long texts cut, cells beyond the grid left
-/// out) rather than fail after all the work; every change is a warning, in the Log too.
-pub fn fit_workbook(out: &mut RunOutput) {
-    // Only user text (echoed expressions, notes) grows that long: the input keeps it; Log
-    // lines are in the JSON in full.
-    let full = "the input workbook keeps the full text";
-    let (log, rest): (Vec<&mut SheetOut>, Vec<&mut SheetOut>) =
-        out.workbook.iter_mut().partition(|s| s.name == "Log");
-    let mut changes = Vec::new();
-    for s in rest {
-        changes.extend(crate::workbook::write::fit_excel_limits(
-            std::slice::from_mut(s),
-            full,
-        ));
-    }
-    if changes.is_empty() {
-        return;
-    }
-    out.warnings.extend(changes);
-    for s in log {
-        *s = sheets::log_sheet(&out.warnings, &out.log);
-        crate::workbook::write::fit_excel_limits(
-            std::slice::from_mut(s),
-            "the JSON document (--json) keeps the full text",
-        );
     }
 }
 

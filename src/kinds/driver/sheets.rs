@@ -348,30 +348,30 @@ pub fn list_summary(records: &[sheet_spec::Record]) -> String {
     }
 }
 
-/// The headline results: the first `leading` results (e.g. one per mission), then those
-/// whose key is in `keys`, in the kind's order.
-pub fn headline<'a>(
-    results: &'a [ResultEntry],
-    leading: usize,
-    keys: &[&str],
-) -> Vec<&'a ResultEntry> {
+/// The positions in `results` of the headline results: the first `leading` results (e.g.
+/// one per mission), then those whose key is in `keys`, in the kind's order.
+pub fn headline(results: &[ResultEntry], leading: usize, keys: &[&str]) -> Vec<usize> {
     results
         .iter()
         .enumerate()
         .filter(|(i, r)| *i < leading || keys.contains(&r.key.as_str()))
-        .map(|(_, r)| r)
+        .map(|(i, _)| i)
         .collect()
 }
 
-/// Appends to the `Summary` the warnings of the whole run (variants included) and a guide
-/// to every other sheet of the workbook as it finally is: the results, the result tables,
-/// the input as used, the Log.
+/// Appends to the `summary` the warnings of the whole run (variants included) and a guide
+/// to `others`, every other sheet of the workbook as it finally is: the results, the result
+/// tables, the input as used, the Log.
 ///
 /// `inputs` are the names of the kind's input sheets.
-pub fn append_guide(workbook: &mut [SheetOut], inputs: &[&str], warnings: &[String]) {
-    let guide: Vec<(String, String)> = workbook
+pub fn append_guide(
+    summary: &mut SheetOut,
+    others: &[SheetOut],
+    inputs: &[&str],
+    warnings: &[String],
+) {
+    let guide: Vec<(String, String)> = others
         .iter()
-        .skip(1)
         .map(|s| {
             let data = if s.print_rows.is_some() {
                 "; a data sheet: prints its first rows only"
@@ -398,9 +398,6 @@ pub fn append_guide(workbook: &mut [SheetOut], inputs: &[&str], warnings: &[Stri
             (s.name.clone(), what)
         })
         .collect();
-    let Some(summary) = workbook.iter_mut().find(|s| s.name == "Summary") else {
-        return;
-    };
     let mut row = summary.cells.iter().map(|(r, _, _)| *r).max().unwrap_or(0) + 2;
     let section = |s: &mut SheetOut, row: &mut u32, title: &str| {
         for c in 0..3 {

@@ -1,9 +1,9 @@
 //! The types every kind and the driver share: the result document's parts (scalar results,
 //! tables, notes), the static facts of a kind and its side inputs.
 
-use super::sheet_spec::SheetSpec;
+use super::sheet_spec::{Override, SheetSpec};
 use crate::engine::Scalar;
-use crate::workbook::write::SheetOut;
+use crate::workbook::write::{Out, SheetOut};
 
 /// The seakeep version written into results.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
@@ -409,4 +409,45 @@ impl Check {
     pub fn holds_everywhere(&self) -> Option<bool> {
         self.share.map(|s| s >= 1.0)
     }
+}
+
+/// One case evaluated: its output and, when its workbook is wanted, what the workbook is
+/// built from. [`super::present::present`] turns it into the run's [`RunOutput`].
+#[derive(Debug, Default)]
+pub struct Evaluation {
+    /// The results, tables, warnings and Log lines (the workbook not yet built).
+    pub(crate) output: RunOutput,
+    /// What the workbook is built from (`None`: no workbook wanted).
+    pub(crate) book: Option<BookParts>,
+}
+
+/// The parts of a result workbook that only the evaluation can make, and the facts of its
+/// Summary; with the design variants' listing and comparison when there are any.
+#[derive(Debug, Default)]
+pub(crate) struct BookParts {
+    /// The input file's name (Summary and `Results` titles).
+    pub(crate) input_name: String,
+    /// Ship particulars: label, value, unit.
+    pub(crate) ship: Vec<(String, Out, String)>,
+    /// The condition run.
+    pub(crate) condition: Vec<(String, String)>,
+    /// The Summary's headline results, as positions in the output's results.
+    pub(crate) headline: Vec<usize>,
+    /// The sheets after `Results`: the result tables with their charts, the kind's own.
+    pub(crate) tables: Vec<SheetOut>,
+    /// The input as used, one sheet per input sheet read.
+    pub(crate) echoes: Vec<SheetOut>,
+    /// The user's sheets the kind does not read, copied as values.
+    pub(crate) others: Vec<SheetOut>,
+    /// The design variants run, when there are any.
+    pub(crate) variants: Option<VariantsRun>,
+}
+
+/// The design variants of a run, for their sheets.
+#[derive(Debug)]
+pub(crate) struct VariantsRun {
+    /// Each variant's name and overrides, in the order of the `Variants` sheet.
+    pub(crate) listed: Vec<(String, Vec<Override>)>,
+    /// The comparison: every result of the base case and of each variant (JSON `variants`).
+    pub(crate) comparison: Table,
 }

@@ -5,7 +5,7 @@
 //! side and the deltas to the base.
 
 use super::sheet_spec::{col, Column, Content, List, SheetSpec, Ty};
-use super::types::{RunOutput, TCell, Table};
+use super::types::{Evaluation, RunOutput, TCell, Table};
 use crate::engine::Scalar;
 use crate::workbook::problem::ok_unless;
 use crate::workbook::{tables, Book, Problem, Value};
@@ -196,8 +196,9 @@ pub fn column_name(variant: &str) -> String {
 }
 
 /// How one case of a workbook is evaluated: the workbook and a variant's overrides.
-pub type Evaluate<'a> =
-    dyn Fn(&Book, &[Override], super::types::Detail) -> Result<RunOutput, Vec<Problem>> + Sync + 'a;
+pub type Evaluate<'a> = dyn Fn(&Book, &[Override], super::types::Detail) -> Result<Evaluation, Vec<Problem>>
+    + Sync
+    + 'a;
 
 /// The stack of the thread that hands the variants to the pool (a main thread's: it may
 /// evaluate one itself).
@@ -212,7 +213,7 @@ pub fn run_with_variants(
     book: &Book,
     detail: super::types::Detail,
     evaluate: &Evaluate<'_>,
-) -> Result<RunOutput, Vec<Problem>> {
+) -> Result<Evaluation, Vec<Problem>> {
     let variants = read(book);
     // The base case and the variants side by side: the base's report and workbook, built on
     // one thread, overlap the variants' models (each evaluation is independent, so the
@@ -241,7 +242,7 @@ pub fn run_with_variants(
         };
         (base, outs)
     });
-    let (variants, mut base) = match (variants, base) {
+    let (variants, mut ev) = match (variants, base) {
         (Ok(v), Ok(b)) => (v, b),
         (v, b) => {
             let mut p = Vec::new();
@@ -252,9 +253,10 @@ pub fn run_with_variants(
         }
     };
     if variants.is_empty() {
-        return Ok(base);
+        return Ok(ev);
     }
     let outs = outs?;
+    let base = &mut ev.output;
     base.variants = variants
         .iter()
         .map(|(name, o)| {
@@ -274,17 +276,17 @@ pub fn run_with_variants(
             &base.variants,
         ));
     }
-    let table = comparison(&variants, &base, &outs);
-    merge_notes(&mut base, &variants, &outs);
-    // Workbook: the comparison right after Results, the Variants echo with the other input
-    // echoes before the Log, and the Log refreshed.
-    if detail == super::types::Detail::Json {
-        base.tables.push(table);
-        return Ok(base);
+    let table = comparison(&variants, base, &outs);
+    merge_notes(base, &variants, &outs);
+    base.tables.push(table.clone());
+    // the workbook's sheets of the variants are built by the presentation step
+    if let Some(book) = &mut ev.book {
+        book.variants = Some(super::types::VariantsRun {
+            listed: variants,
+            comparison: table,
+        });
     }
-    add_sheets(&mut base, &variants, &table);
-    base.tables.push(table);
-    Ok(base)
+    Ok(ev)
 }
 
 /// The variants' faults and warnings (each named by its variant, a warning the base has
@@ -316,34 +318,23 @@ fn merge_notes(base: &mut RunOutput, variants: &[(String, Vec<Override>)], outs:
     ));
 }
 
-/// The workbook's variant sheets: the comparison right after `Results` (each row's unit
-/// beside its key), the `Variants` echo before the Log, and the Log refreshed.
-fn add_sheets(base: &mut RunOutput, variants: &[(String, Vec<Override>)], table: &Table) {
-    let results_at = base
-        .workbook
-        .iter()
-        .position(|s| s.name == "Results")
-        .unwrap_or(0);
-    // the columns are variant names, not quantities: the sheet shows each row's unit beside
-    // its key (the JSON table keeps its columns)
+/// The `Variants results` sheet: the comparison `table` with each row's unit beside its key
+/// (the JSON table keeps its columns: they are variant names, not quantities), each row in
+/// its result's format.
+pub(super) fn results_sheet(
+    variants: &[(String, Vec<Override>)],
+    table: &Table,
+    results: &[super::types::ResultEntry],
+) -> crate::workbook::write::SheetOut {
     let mut shown = table.clone();
     shown.columns.insert(1, "unit".into());
-    for (row, r) in shown.rows.iter_mut().zip(&base.results) {
+    for (row, r) in shown.rows.iter_mut().zip(results) {
         row.insert(1, TCell::Text(r.unit.clone()));
     }
     let mut sheet = super::sheets::table_sheet_headed(&shown, &given_header(variants), Vec::new());
     sheet.name = "Variants results".into();
-    row_formats(&mut sheet, &base.results);
-    base.workbook.insert(results_at + 1, sheet);
-    let log_at = base
-        .workbook
-        .iter()
-        .position(|s| s.name == "Log")
-        .unwrap_or(base.workbook.len());
-    base.workbook.insert(log_at, echo_sheet(variants));
-    if let Some(log) = base.workbook.iter_mut().find(|s| s.name == "Log") {
-        *log = super::sheets::log_sheet(&base.warnings, &base.log);
-    }
+    row_formats(&mut sheet, results);
+    sheet
 }
 
 /// Every variant, in parallel; a variant's problems are prefixed with its name.
@@ -352,7 +343,7 @@ fn run_variants(
     evaluate: &Evaluate<'_>,
     variants: &[(String, Vec<Override>)],
 ) -> Result<Vec<RunOutput>, Vec<Problem>> {
-    let runs: Vec<Result<RunOutput, Vec<Problem>>> = variants
+    let runs: Vec<Result<Evaluation, Vec<Problem>>> = variants
         .par_iter()
         // Only a variant's results, faults and warnings are compared: its workbook, tables and
         // input echo are never built, so 200 variants of a 100 × 100 scatter stay within the
@@ -363,7 +354,7 @@ fn run_variants(
     let mut outs = Vec::new();
     for ((name, _), r) in variants.iter().zip(runs) {
         match r {
-            Ok(o) => outs.push(o),
+            Ok(o) => outs.push(o.output),
             Err(ps) => problems.extend(ps.into_iter().map(|mut p| {
                 if !p.message.starts_with("variant '") {
                     p.message = format!("variant '{name}': {}", p.message);
@@ -447,7 +438,8 @@ fn row_formats(
     sheet.fit_widths();
 }
 
-fn echo_sheet(variants: &[(String, Vec<Override>)]) -> crate::workbook::write::SheetOut {
+/// The `Variants` sheet as used (the input echo of the variants run).
+pub(super) fn echo_sheet(variants: &[(String, Vec<Override>)]) -> crate::workbook::write::SheetOut {
     use crate::workbook::write::{CellOut, Fill, Out};
     let mut s = super::render::render(&VARIANTS_SHEET, super::render::Fillin::Template);
     let header = s
