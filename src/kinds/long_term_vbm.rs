@@ -631,9 +631,9 @@ impl Kind for LongTermVbm {
                 "vbm_sag_mnm",
                 "rule_hog_mnm",
                 "rule_sag_mnm",
-                "mp_over_rule_hog",
-                "mp_over_rule_sag",
             ],
+            // the worked example's plugin formulas
+            headline_formulas: &["mp_over_rule_hog", "mp_over_rule_sag"],
             ..Report::default()
         }
     }

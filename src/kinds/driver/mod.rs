@@ -217,8 +217,13 @@ pub struct Report {
     pub condition_tables: &'static [&'static str],
     /// Further condition lines of the kind's own, as label and text.
     pub condition: Vec<(String, String)>,
-    /// The result keys shown on the `Summary` (the leading results are always shown).
+    /// The result keys shown on the `Summary` (the leading results are always shown): each
+    /// names a result of the kind, or the run is an engine fault (a misspelt key fails every
+    /// test of the kind's worked example instead of silently leaving the Summary short).
     pub headline: &'static [&'static str],
+    /// The plugin formulas shown on the `Summary` when the `Formulas` sheet defines them (a
+    /// user may delete a worked example's formula).
+    pub headline_formulas: &'static [&'static str],
     /// The condition in a few words, appended to every chart title
     /// (e.g. "38 kn, μ 150°, Hs 2.5 m, Tz 6.5 s").
     pub chart_note: String,
@@ -689,7 +694,8 @@ pub fn evaluate_with<K: Kind>(
     );
     // Before the plugin formulas: a non-finite formula value is the user's input error,
     // reported by the formula evaluation with its cell; a model's is the engine's fault.
-    let faults = result_faults(&mut results);
+    let mut faults = result_faults(&mut results);
+    faults.extend(headline_faults(&results, report.headline));
     if let Some(set) = &ctx.formulas {
         let mut q = sheets::input_quantities(&ctx.params, info.sheets);
         K::formula_inputs(&input, &mut q);
@@ -808,8 +814,14 @@ impl Evaluated {
             extra_sheet_names(book, info, &taken, &mut self.notes.log);
             Vec::new()
         };
-        let headline: Vec<usize> =
-            sheets::headline(&self.results, self.n_leading, self.report.headline);
+        let keys: Vec<&str> = self
+            .report
+            .headline
+            .iter()
+            .chain(self.report.headline_formulas)
+            .copied()
+            .collect();
+        let headline: Vec<usize> = sheets::headline(&self.results, self.n_leading, &keys);
         let parts = build.then(|| BookParts {
             input_name: sheets::input_name(book),
             ship: sheets::ship_lines(&ctx.params, info.sheets, &self.results),
@@ -1094,6 +1106,15 @@ pub fn entry(
         format,
         expected: None,
     }
+}
+
+/// The headline keys that name no result of the kind (checked before the plugin formulas are
+/// added): each an engine fault.
+fn headline_faults(results: &[ResultEntry], keys: &[&str]) -> Vec<String> {
+    keys.iter()
+        .filter(|k| !results.iter().any(|r| r.key == **k))
+        .map(|k| format!("the Summary's headline names '{k}', which is no result of the kind"))
+        .collect()
 }
 
 /// The final check of every computed scalar result: a NaN or an infinity, or a probability

@@ -1224,6 +1224,7 @@ impl Kind for RollSimulation {
             },
             chart_note: String::new(),
             checks,
+            ..Report::default()
         }
     }
 

@@ -77,3 +77,39 @@ fn no_worked_example_has_a_fault() {
         assert!(out.faults.is_empty(), "{name}: {:?}", out.faults);
     }
 }
+
+/// A kind with `Faulty<false>`'s results whose Summary headline misspells a result key and
+/// names a plugin formula the example does not define.
+struct Headlined;
+
+const MISSPELT: &[&str] = &["half_hs"];
+
+impl Kind for Headlined {
+    type Input = f64;
+    type Output = Hs<false>;
+    const INFO: KindInfo = <ShortTerm as Kind>::INFO;
+    const OWN_FORMULAS: bool = true;
+
+    fn read(ctx: &mut ReadCtx<'_>) -> Result<f64, Vec<Problem>> {
+        ctx.num(&crate::kinds::common::keys::HS_M)
+    }
+    fn compute(hs: &f64, _notes: &mut Notes) -> Result<Hs<false>, Vec<Problem>> {
+        Ok(Hs(*hs))
+    }
+    fn report(_input: &f64, _out: &Hs<false>) -> Report {
+        Report {
+            headline: MISSPELT,
+            headline_formulas: &["a_formula_the_user_deleted"],
+            ..Report::default()
+        }
+    }
+}
+
+#[test]
+fn a_headline_key_that_names_no_result_is_a_fault_an_absent_formula_is_not() {
+    let out = evaluate::<Headlined>(&example(), &[]).expect("the input is valid");
+    assert_eq!(
+        out.faults,
+        ["the Summary's headline names 'half_hs', which is no result of the kind"]
+    );
+}
