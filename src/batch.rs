@@ -712,6 +712,12 @@ pub fn summary_workbook(rows: &[Row], shard: Option<Shard>, total: usize) -> Vec
     s.fit_widths();
     let mut book = vec![s];
     book.extend(kind_sheets(rows));
+    book.push(problems_sheet(rows));
+    book
+}
+
+/// The batch summary's `Problems` sheet: every error and warning of every input, one a row.
+fn problems_sheet(rows: &[Row]) -> SheetOut {
     let mut p = SheetOut::new("Problems");
     let lines: Vec<Vec<Out>> = rows
         .iter()
@@ -739,8 +745,7 @@ pub fn summary_workbook(rows: &[Row], shard: Option<Shard>, total: usize) -> Vec
         &lines,
         Fill::Result,
     );
-    book.push(p);
-    book
+    p
 }
 
 /// The file names of a summary: `batch_summary` or `batch_summary.K-of-N`.

@@ -819,8 +819,31 @@ fn succeeded(
     };
     // A new output folder (`-o new/dir/`) is made only now, and removed again if the outputs
     // cannot be written.
-    let new_dir = a
-        .output
+    let created = match new_output_folder(a.output) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e}; nothing was written");
+            return ExitCode::from(1);
+        }
+    };
+    if let Err(e) = commit_outputs(inputs, workbook, a.json, text, csv) {
+        for d in &created {
+            let _ = std::fs::remove_dir(d);
+        }
+        eprintln!("error: {e}; nothing was written");
+        return ExitCode::from(1);
+    }
+    if !a.quiet {
+        say_written(a, d, path);
+    }
+    ExitCode::SUCCESS
+}
+
+/// The folder of `-o new/dir/` (a path ending in a separator that does not exist) created,
+/// with every folder made for it, innermost first (to remove them again if the outputs cannot
+/// be written); nothing for any other output.
+fn new_output_folder(output: Option<&Path>) -> Result<Vec<PathBuf>, String> {
+    let new_dir = output
         .filter(|o| {
             let s = o.to_string_lossy();
             (s.ends_with('/') || s.ends_with(std::path::MAIN_SEPARATOR)) && !o.exists()
@@ -833,44 +856,36 @@ fn succeeded(
             .collect()
     });
     if let Some(d) = &new_dir {
-        if let Err(e) = std::fs::create_dir_all(d) {
-            eprintln!(
-                "error: cannot create the folder {}: {e}; nothing was written",
-                d.display()
-            );
-            return ExitCode::from(1);
+        std::fs::create_dir_all(d)
+            .map_err(|e| format!("cannot create the folder {}: {e}", d.display()))?;
+    }
+    Ok(created)
+}
+
+/// The console's account of a run that succeeded: the files written (or that the input is
+/// valid) and the headline results.
+fn say_written(a: &RunArgs<'_>, d: &crate::api::Document, path: Option<&Path>) {
+    let result = d.output();
+    match path {
+        Some(p) => eprintln!("wrote {}", p.display()),
+        None => eprintln!(
+            "{}: {} is valid ({} results)",
+            d.kind(),
+            a.input.display(),
+            result.results.len()
+        ),
+    }
+    if let Some(j) = a.json.filter(|j| *j != "-") {
+        eprintln!("wrote {j}");
+    }
+    for (_, p) in &a.csv_out {
+        eprintln!("wrote {}", p.display());
+    }
+    for key in &result.headline {
+        if let Some(e) = result.results.iter().find(|r| &r.key == key) {
+            eprintln!("  {}: {}", e.quantity, console_value(e));
         }
     }
-    if let Err(e) = commit_outputs(inputs, workbook, a.json, text, csv) {
-        for d in &created {
-            let _ = std::fs::remove_dir(d);
-        }
-        eprintln!("error: {e}; nothing was written");
-        return ExitCode::from(1);
-    }
-    if !a.quiet {
-        match path {
-            Some(p) => eprintln!("wrote {}", p.display()),
-            None => eprintln!(
-                "{}: {} is valid ({} results)",
-                d.kind(),
-                a.input.display(),
-                result.results.len()
-            ),
-        }
-        if let Some(j) = a.json.filter(|j| *j != "-") {
-            eprintln!("wrote {j}");
-        }
-        for (_, p) in &a.csv_out {
-            eprintln!("wrote {}", p.display());
-        }
-        for key in &result.headline {
-            if let Some(e) = result.results.iter().find(|r| &r.key == key) {
-                eprintln!("  {}: {}", e.quantity, console_value(e));
-            }
-        }
-    }
-    ExitCode::SUCCESS
 }
 
 /// A result as the console shows it: as its workbook format shows it, with its unit.

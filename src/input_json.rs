@@ -235,6 +235,43 @@ fn formulas(v: &J, pointer: &str, problems: &mut Vec<Problem>) -> Vec<[String; 4
         .collect()
 }
 
+/// One sheet of an input document (`o`, at JSON pointer `base`): its keys (compared without
+/// case, as in a workbook), rows, matrix or formulas.
+fn sheet_doc(
+    name: &str,
+    o: &serde_json::Map<String, J>,
+    base: &str,
+    problems: &mut Vec<Problem>,
+) -> SheetDoc {
+    let mut sheet = SheetDoc {
+        name: name.to_string(),
+        ..SheetDoc::default()
+    };
+    let mut spelt: Vec<&String> = Vec::new();
+    for (k, v) in o {
+        let p = format!("{base}/{}", pointer_token(k));
+        // keys are case-insensitive too: both spellings named
+        if let Some(first) = spelt.iter().find(|x| x.eq_ignore_ascii_case(k)) {
+            problems.push(at(
+                &p,
+                format!("the key '{k}' is the key '{first}' spelt in another case (keys are case-insensitive): give it once"),
+            ));
+            continue;
+        }
+        spelt.push(k);
+        match k.as_str() {
+            "rows" => sheet.rows = Some(rows(v, &p, problems)),
+            "matrix" => sheet.matrix = matrix(v, &p, problems),
+            "formulas" => sheet.formulas = Some(formulas(v, &p, problems)),
+            _ => {
+                let c = scalar(v, &p, problems);
+                sheet.params.push((k.to_lowercase(), c));
+            }
+        }
+    }
+    sheet
+}
+
 /// Reads an input document from JSON. Problems name their JSON pointer.
 ///
 /// # Errors
@@ -271,33 +308,7 @@ pub fn from_json(v: &J) -> Result<InputDoc, Vec<Problem>> {
                     problems.push(at(&base, "must be an object"));
                     continue;
                 };
-                let mut sheet = SheetDoc {
-                    name: name.clone(),
-                    ..SheetDoc::default()
-                };
-                let mut spelt: Vec<&String> = Vec::new();
-                for (k, v) in o {
-                    let p = format!("{base}/{}", pointer_token(k));
-                    // keys are case-insensitive too: both spellings named
-                    if let Some(first) = spelt.iter().find(|x| x.eq_ignore_ascii_case(k)) {
-                        problems.push(at(
-                            &p,
-                            format!("the key '{k}' is the key '{first}' spelt in another case (keys are case-insensitive): give it once"),
-                        ));
-                        continue;
-                    }
-                    spelt.push(k);
-                    match k.as_str() {
-                        "rows" => sheet.rows = Some(rows(v, &p, &mut problems)),
-                        "matrix" => sheet.matrix = matrix(v, &p, &mut problems),
-                        "formulas" => sheet.formulas = Some(formulas(v, &p, &mut problems)),
-                        _ => {
-                            let c = scalar(v, &p, &mut problems);
-                            sheet.params.push((k.to_lowercase(), c));
-                        }
-                    }
-                }
-                doc.sheets.push(sheet);
+                doc.sheets.push(sheet_doc(name, o, &base, &mut problems));
             }
         }
         _ => problems.push(at(

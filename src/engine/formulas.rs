@@ -673,6 +673,47 @@ fn set(ctx: &mut HashMapContext, name: &str, v: Value) {
     let _ = ctx.set_value(name.to_string(), v);
 }
 
+/// A cycle among the formulas not `done` by the ordering: a walk from the first of them
+/// along their remaining dependencies (`idx`: a name's formula) until a formula repeats, from
+/// that formula on.
+fn cycle_path(
+    formulas: &[Formula],
+    done: &[usize],
+    idx: &dyn Fn(&str) -> Option<usize>,
+) -> Vec<usize> {
+    let n = formulas.len();
+    // Walk from a remaining formula along remaining dependencies until a name repeats.
+    let mut left = vec![true; n];
+    for &i in done {
+        left[i] = false;
+    }
+    // some formula is left: fewer were done than there are
+    let first_left = left.iter().position(|l| *l).unwrap_or(0);
+    let mut on_path = vec![false; n];
+    let mut path: Vec<usize> = vec![first_left];
+    on_path[first_left] = true;
+    loop {
+        let cur = path[path.len() - 1];
+        let Some(next) = formulas[cur]
+            .deps
+            .iter()
+            .filter_map(|d| idx(d))
+            .find(|j| left[*j])
+        else {
+            break;
+        };
+        if on_path[next] {
+            if let Some(p) = path.iter().position(|x| *x == next) {
+                path.drain(..p);
+            }
+            break;
+        }
+        on_path[next] = true;
+        path.push(next);
+    }
+    path
+}
+
 /// Orders formulas so that each comes after the formulas it uses (Kahn's algorithm); a
 /// cycle is an error naming the formulas on it.
 fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<FormulaError>> {
@@ -710,35 +751,7 @@ fn order(formulas: Vec<Formula>) -> Result<Vec<Formula>, Vec<FormulaError>> {
         }
     }
     if done.len() < n {
-        // Walk from a remaining formula along remaining dependencies until a name repeats.
-        let mut left = vec![true; n];
-        for &i in &done {
-            left[i] = false;
-        }
-        // some formula is left: fewer were done than there are
-        let first_left = left.iter().position(|l| *l).unwrap_or(0);
-        let mut on_path = vec![false; n];
-        let mut path: Vec<usize> = vec![first_left];
-        on_path[first_left] = true;
-        loop {
-            let cur = path[path.len() - 1];
-            let Some(next) = formulas[cur]
-                .deps
-                .iter()
-                .filter_map(|d| idx(d))
-                .find(|j| left[*j])
-            else {
-                break;
-            };
-            if on_path[next] {
-                if let Some(p) = path.iter().position(|x| *x == next) {
-                    path.drain(..p);
-                }
-                break;
-            }
-            on_path[next] = true;
-            path.push(next);
-        }
+        let path = cycle_path(&formulas, &done, &idx);
         let cycle: Vec<&str> = path.iter().map(|i| names[*i].as_str()).collect();
         let first = &formulas[path[0]];
         let msg = format!(

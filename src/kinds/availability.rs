@@ -502,61 +502,18 @@ impl Kind for Availability {
             BY_TZ_COLUMNS,
             sc.tz.iter().copied().zip(o.a.by_tz[sel].iter().copied()),
         );
-        let gov = case.incidence.iter().enumerate().flat_map(|(hi, s)| {
-            let h = &s.value;
-            sc.hs.iter().flat_map(move |hs| {
-                sc.tz.iter().enumerate().map(move |(j, tz)| {
-                    let g = o.a.governing[sel][hi][j];
-                    let f = hs * o.a.peak_factor[j].0;
-                    GovRow {
-                        heading: *h,
-                        hs: *hs,
-                        tz: *tz,
-                        vertical: f * g.vertical,
-                        horizontal: f * g.horizontal,
-                        criterion: case.criterion,
-                    }
-                })
-            })
-        });
         let mode = if input.stabilised {
             "with active stabilisation"
         } else {
             "without active stabilisation"
         };
-        let chart = Chart {
-            kind: ChartKind::Columns,
-            title: format!("Availability by heading ({mode})"),
-            x_title: "heading μ (deg; 0 following, 180 head)".into(),
-            y_title: "availability".into(),
-            x: "heading_deg",
-            series: vec![("availability".into(), "availability")],
-            log_y: false,
-            anchor: (1, 5),
-            ..Chart::default()
-        };
+        let [by_heading_chart, by_tz_chart] = charts(mode);
         Report {
             leading: Vec::new(),
             parts: vec![
-                Part::Table(by_heading, vec![chart]),
-                Part::Table(
-                    by_tz,
-                    vec![Chart {
-                        kind: ChartKind::Lines,
-                        title: format!("Availability against the zero-crossing period ({mode})"),
-                        x_title: "Tz (s)".into(),
-                        y_title: "availability given Tz (—)".into(),
-                        x: "tz_s",
-                        series: vec![("availability".into(), "availability")],
-                        log_y: false,
-                        anchor: (1, 3),
-                        ..Chart::default()
-                    }],
-                ),
-                Part::Table(
-                    table("governing_acceleration", GOV_COLUMNS, gov),
-                    Vec::new(),
-                ),
+                Part::Table(by_heading, vec![by_heading_chart]),
+                Part::Table(by_tz, vec![by_tz_chart]),
+                Part::Table(governing_table(input, o), Vec::new()),
                 Part::Sheet(rao_chart_sheet(case.speed_kn, o)),
                 Part::Table(rao_table(o), Vec::new()),
                 Part::Sheet(grid_sheet(
@@ -589,6 +546,59 @@ impl Kind for Availability {
             ..Report::default()
         }
     }
+}
+
+/// The `governing_acceleration` table: per heading, Hs and Tz the significant vertical and
+/// horizontal accelerations of the governing location and the criterion judged.
+fn governing_table(input: &Input, o: &Output) -> Table {
+    let case = &input.case;
+    let (sc, sel) = (&case.scatter, o.sel);
+    let gov = case.incidence.iter().enumerate().flat_map(|(hi, s)| {
+        let h = &s.value;
+        sc.hs.iter().flat_map(move |hs| {
+            sc.tz.iter().enumerate().map(move |(j, tz)| {
+                let g = o.a.governing[sel][hi][j];
+                let f = hs * o.a.peak_factor[j].0;
+                GovRow {
+                    heading: *h,
+                    hs: *hs,
+                    tz: *tz,
+                    vertical: f * g.vertical,
+                    horizontal: f * g.horizontal,
+                    criterion: case.criterion,
+                }
+            })
+        })
+    });
+    table("governing_acceleration", GOV_COLUMNS, gov)
+}
+
+/// The charts of availability by heading and against Tz, `mode` (with or without active
+/// stabilisation) in their titles.
+fn charts(mode: &str) -> [Chart; 2] {
+    let by_heading = Chart {
+        kind: ChartKind::Columns,
+        title: format!("Availability by heading ({mode})"),
+        x_title: "heading μ (deg; 0 following, 180 head)".into(),
+        y_title: "availability".into(),
+        x: "heading_deg",
+        series: vec![("availability".into(), "availability")],
+        log_y: false,
+        anchor: (1, 5),
+        ..Chart::default()
+    };
+    let by_tz = Chart {
+        kind: ChartKind::Lines,
+        title: format!("Availability against the zero-crossing period ({mode})"),
+        x_title: "Tz (s)".into(),
+        y_title: "availability given Tz (—)".into(),
+        x: "tz_s",
+        series: vec![("availability".into(), "availability")],
+        log_y: false,
+        anchor: (1, 3),
+        ..Chart::default()
+    };
+    [by_heading, by_tz]
 }
 
 /// The `rao_used` table: per heading and ω the RAOs of both modes.

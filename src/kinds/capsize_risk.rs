@@ -406,6 +406,25 @@ fn bin_widths(h: &[Share]) -> Vec<f64> {
 /// times the study's 8 400 simulations.
 pub const MAX_SAMPLE_ROWS: usize = 10_000_000;
 
+/// The five numbers of a samples line, read from its fields `idx` (the columns `want`); or
+/// the first column (its position in `want`) that is not a finite number, with the message.
+fn sample_values(
+    record: &crate::workbook::csv::Record,
+    idx: &[usize],
+    want: &[&str],
+) -> Result<[f64; 5], (usize, String)> {
+    let mut vals = [0.0; 5];
+    let mut bad = None;
+    for (j, c) in idx.iter().enumerate() {
+        match record.fields.get(*c).map(|x| (x, x.parse::<f64>())) {
+            Some((_, Ok(x))) if x.is_finite() => vals[j] = x,
+            Some((t, _)) => bad = Some((j, format!("{} must be a number, found \"{t}\"", want[j]))),
+            None => bad = Some((j, format!("the line has no {} column", want[j]))),
+        }
+    }
+    bad.map_or(Ok(vals), Err)
+}
+
 /// Reads samples from a CSV with the `Samples` columns (any order), streaming, at most
 /// `max_rows` data rows.
 fn read_csv(
@@ -456,23 +475,9 @@ fn read_csv(
                 record.line
             ))]);
         }
-        let mut vals = [0.0; 5];
-        let mut bad = None;
-        for (j, c) in idx.iter().enumerate() {
-            match record.fields.get(*c).map(|x| (x, x.parse::<f64>())) {
-                Some((_, Ok(x))) if x.is_finite() => vals[j] = x,
-                Some((t, _)) => {
-                    bad = Some((j, format!("{} must be a number, found \"{t}\"", want[j])))
-                }
-                None => bad = Some((j, format!("the line has no {} column", want[j]))),
-            }
-        }
-        let r = match bad {
-            Some(b) => Err(b),
-            None => assign.key(vals[0], vals[1], vals[2], vals[3], vals[4]),
-        };
-        match r {
-            Ok(k) => {
+        let vals = sample_values(&record, &idx, &want);
+        match vals.and_then(|v| assign.key(v[0], v[1], v[2], v[3], v[4]).map(|k| (k, v))) {
+            Ok((k, vals)) => {
                 samples.entry(k).or_default().push(vals[4]);
                 n += 1;
             }
@@ -917,6 +922,30 @@ fn study_notes(case: &RiskCase, st: &Study, runs: &[Simulated], notes: &mut Note
     ));
 }
 
+/// The `simulated_samples` table: every simulation of the study with its condition.
+fn simulated_table(case: &RiskCase, sim: &[Simulated]) -> Table {
+    let rows = sim.iter().map(|x| SimRow {
+        speed_kn: case.speeds[x.key.0].value,
+        heading_deg: x.heading_deg,
+        hs_m: case.hs[x.key.2],
+        tp_s: case.tp[x.key.3],
+        run: *x,
+    });
+    table("simulated_samples", SIMULATED_COLUMNS, rows)
+}
+
+/// The `exceedance` table: for every whole degree to 90° the probability that the largest
+/// roll of the exposure exceeds it, and the annual probability.
+fn exceedance_table(case: &RiskCase, o: &Output) -> Table {
+    let rows = (0..=90).map(|d| {
+        let q = case.exceedance(&o.risk, d as f64);
+        let annual =
+            crate::models::capsize::annual(q.min(1.0), case.fraction_at_sea, case.exposure_h);
+        (d as f64, q, annual)
+    });
+    table("exceedance", EXCEEDANCE_COLUMNS, rows)
+}
+
 impl Kind for CapsizeRisk {
     type Input = Input;
     type Output = Output;
@@ -1082,12 +1111,6 @@ impl Kind for CapsizeRisk {
         let case = &input.case;
         let chart = exceedance_chart(case.capsize_angle);
         let cond = |c| Cond { case, c };
-        let exceedance = (0..=90).map(|d| {
-            let q = case.exceedance(&o.risk, d as f64);
-            let annual =
-                crate::models::capsize::annual(q.min(1.0), case.fraction_at_sea, case.exposure_h);
-            (d as f64, q, annual)
-        });
         let most_likely = o
             .top
             .iter()
@@ -1102,27 +1125,14 @@ impl Kind for CapsizeRisk {
                 ),
                 Vec::new(),
             ),
-            Part::Table(
-                table("exceedance", EXCEEDANCE_COLUMNS, exceedance),
-                vec![chart],
-            ),
+            Part::Table(exceedance_table(case, o), vec![chart]),
             Part::Table(
                 table("most_likely", &most_likely_columns(), most_likely),
                 Vec::new(),
             ),
         ];
         if let Some(sim) = &o.simulated {
-            let rows = sim.iter().map(|x| SimRow {
-                speed_kn: case.speeds[x.key.0].value,
-                heading_deg: x.heading_deg,
-                hs_m: case.hs[x.key.2],
-                tp_s: case.tp[x.key.3],
-                run: *x,
-            });
-            parts.push(Part::Table(
-                table("simulated_samples", SIMULATED_COLUMNS, rows),
-                Vec::new(),
-            ));
+            parts.push(Part::Table(simulated_table(case, sim), Vec::new()));
         }
         if let (Some(t), Some(h)) = (&o.hull, input.study.as_ref().and_then(|st| st.sim.hull())) {
             parts.extend(hull_kind::sim_parts(&h.condition, &h.level, t));

@@ -432,6 +432,60 @@ fn reported_heels(input: &Input, regular: &[f64], points: &[(f64, f64)]) -> Vec<
     heels
 }
 
+/// The stability kind's own lines of the condition: the hull and whether the weather
+/// criterion is evaluated.
+fn condition_lines(input: &Input) -> Vec<(String, String)> {
+    vec![
+        (
+            "hull".into(),
+            format!(
+                "{} stations from x {} to {} m ({}); the hull alone: no superstructure, no appendages",
+                input.stations.len(),
+                input.stations.first().map_or(0.0, |s| s.x),
+                input.stations.last().map_or(0.0, |s| s.x),
+                input.source
+            ),
+        ),
+        (
+            "weather criterion".into(),
+            if input.wind.is_some() {
+                "evaluated (IS Code 2.3)".into()
+            } else {
+                "not evaluated: no windage_area_m2 and windage_lever_m (is_code_ok covers 2.2 only)".into()
+            },
+        ),
+    ]
+}
+
+/// The upright condition's particulars: draught, trim, LCB, KB, BM, KM and GM (with the free
+/// surfaces, and solid with `kg_solid`).
+fn upright_of(c: &Condition, kg_solid: f64) -> Upright {
+    let up = &c.upright;
+    let kb = up.zb;
+    let bm = up.sums.it / up.volume;
+    Upright {
+        d: up.d,
+        trim: trim_m(up.tau, c.afloat.lpp),
+        lcb: up.xb,
+        kb,
+        bm,
+        km: kb + bm,
+        gm: kb + bm - c.kg_eff,
+        gm_solid: kb + bm - kg_solid,
+    }
+}
+
+/// The warning of a negative initial stability (`gm` ≤ 0), with the angle of loll if the
+/// curve has one.
+fn loll_warning(gm: f64, loll_deg: Option<f64>) -> Option<String> {
+    (gm <= 0.0).then(|| match loll_deg {
+        Some(l) => format!("negative initial stability: GM_eff = {gm:.3} m; the ship lolls to {l:.2}°"),
+        None => format!(
+            "negative initial stability: GM_eff = {gm:.3} m, and GZ stays negative up to the last heel (no angle of loll)"
+        ),
+    })
+}
+
 impl Kind for StabilityKind {
     type Input = Input;
     type Output = Output;
@@ -520,18 +574,7 @@ impl Kind for StabilityKind {
         let lpp = a.lpp;
         let level = a.particulars(c.level_draught).map_err(fail)?;
         let up = &c.upright;
-        let kb = up.zb;
-        let bm = up.sums.it / up.volume;
-        let upright = Upright {
-            d: up.d,
-            trim: trim_m(up.tau, lpp),
-            lcb: up.xb,
-            kb,
-            bm,
-            km: kb + bm,
-            gm: kb + bm - c.kg_eff,
-            gm_solid: kb + bm - input.loading.kg,
-        };
+        let upright = upright_of(&c, input.loading.kg);
         notes
             .warnings
             .extend(decks_under_water(input, (up.d, up.tau), a.x_ref));
@@ -565,18 +608,9 @@ impl Kind for StabilityKind {
         let assessment = stability::assess(&mut gz, &particulars, wind.as_ref(), input.heel_max)
             .map_err(fail)?;
         notes.warnings.extend(assessment.warnings.iter().cloned());
-        if upright.gm <= 0.0 {
-            notes.warnings.push(match assessment.loll_deg {
-                Some(l) => format!(
-                    "negative initial stability: GM_eff = {:.3} m; the ship lolls to {l:.2}°",
-                    upright.gm
-                ),
-                None => format!(
-                    "negative initial stability: GM_eff = {:.3} m, and GZ stays negative up to the last heel (no angle of loll)",
-                    upright.gm
-                ),
-            });
-        }
+        notes
+            .warnings
+            .extend(loll_warning(upright.gm, assessment.loll_deg));
         // the reported curve: the regular heels and the criteria's angles
         let regular = heel_grid(input.heel_max, input.heel_step);
         let heels = reported_heels(input, &regular, &assessment.points);
@@ -641,26 +675,7 @@ impl Kind for StabilityKind {
         }
         Report {
             parts,
-            condition: vec![
-                (
-                    "hull".into(),
-                    format!(
-                        "{} stations from x {} to {} m ({}); the hull alone: no superstructure, no appendages",
-                        input.stations.len(),
-                        input.stations.first().map_or(0.0, |s| s.x),
-                        input.stations.last().map_or(0.0, |s| s.x),
-                        input.source
-                    ),
-                ),
-                (
-                    "weather criterion".into(),
-                    if input.wind.is_some() {
-                        "evaluated (IS Code 2.3)".into()
-                    } else {
-                        "not evaluated: no windage_area_m2 and windage_lever_m (is_code_ok covers 2.2 only)".into()
-                    },
-                ),
-            ],
+            condition: condition_lines(input),
             condition_keys: &[
                 key::FREE_SURFACE_M,
                 key::LCG_M,

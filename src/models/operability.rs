@@ -1020,9 +1020,6 @@ impl OperabilityCase {
                 }
             }
         }
-        let mut groups: Vec<Vec<usize>> =
-            self.missions.iter().map(|m| m.criteria.clone()).collect();
-        groups.push((0..nc).collect());
         let mut out = Operability {
             total: Vec::new(),
             polar: Vec::new(),
@@ -1036,6 +1033,21 @@ impl OperabilityCase {
             coverage,
             calm_failures,
         };
+        self.fill_groups(&mut out, criterion_limits);
+        Ok(out)
+    }
+
+    /// The operability of every mission (its criteria together), of all criteria together
+    /// (the last group) and of each criterion alone, from the limiting Hs of each criterion
+    /// `criterion_limits[criterion][speed][heading][period]`, into `out`.
+    fn fill_groups(
+        &self,
+        out: &mut Operability,
+        criterion_limits: Vec<Vec<Vec<Vec<Option<f64>>>>>,
+    ) {
+        let mut groups: Vec<Vec<usize>> =
+            self.missions.iter().map(|m| m.criteria.clone()).collect();
+        groups.push((0..self.criteria.len()).collect());
         for g in &groups {
             let group = self.group(g, &criterion_limits);
             out.total.push(group.total);
@@ -1047,7 +1059,6 @@ impl OperabilityCase {
             .map(|ci| self.group(&[ci], &criterion_limits).total)
             .collect();
         out.criterion_limits = criterion_limits;
-        Ok(out)
     }
 
     /// The limiting Hs of every criterion at one (speed, heading) for every swept period,

@@ -778,6 +778,22 @@ fn time_step(ctx: &ReadCtx<'_>, t_n: f64, problems: &mut Vec<Problem>) -> f64 {
     }
 }
 
+/// The closed-form keys the simulator fixes: the excitation is the effective-slope moment of
+/// a long-crested sea; heave, pitch and the horizontal accelerations are not computed (the
+/// ship keys of those are not on the sheet, and the closed form gets fixed values for them).
+fn fix_closed_form_keys(ctx: &mut ReadCtx<'_>) {
+    for (key, value) in [
+        (&key::ROLL_MODEL, Val::Word("slope")),
+        (&key::SMITH_FACTOR, Val::Word("full")),
+        (&key::SPREADING, Val::Word("long-crested")),
+        (&key::PITCH_DAMPING_OFF, Val::Num(0.0)),
+        (&key::PITCH_DAMPING_ON, Val::Num(0.0)),
+        (&key::INCLUDE_GRAVITY, Val::Bool(false)),
+    ] {
+        ctx.params.set(key, value, Origin::Default);
+    }
+}
+
 /// Reads the ship, the seaway settings, the GZ curve and the roll equation of a simulation
 /// (docs/WORKBOOKS.md §6): everything but the conditions. The caller gives the risk threshold,
 /// the stop angle and the duration, whose keys differ between the kinds.
@@ -791,19 +807,7 @@ pub fn read_simulator(
     stop: f64,
     duration_s: f64,
 ) -> Result<Simulator, Vec<Problem>> {
-    // the excitation is the effective-slope moment of a long-crested sea; heave, pitch and
-    // the horizontal accelerations are not computed: the ship keys of those are not on the
-    // sheet, and the closed form gets fixed values for them
-    for (key, value) in [
-        (&key::ROLL_MODEL, Val::Word("slope")),
-        (&key::SMITH_FACTOR, Val::Word("full")),
-        (&key::SPREADING, Val::Word("long-crested")),
-        (&key::PITCH_DAMPING_OFF, Val::Num(0.0)),
-        (&key::PITCH_DAMPING_ON, Val::Num(0.0)),
-        (&key::INCLUDE_GRAVITY, Val::Bool(false)),
-    ] {
-        ctx.params.set(key, value, Origin::Default);
-    }
+    fix_closed_form_keys(ctx);
     let hull_sim = if hull::given(ctx) {
         Some(read_hull_sim(ctx, stop)?)
     } else {
@@ -827,26 +831,7 @@ pub fn read_simulator(
     let components = integer(ctx, &key::WAVE_COMPONENTS)?;
     let seed = integer(ctx, &key::RANDOM_SEED)?;
     let gm = ship.particulars().gm;
-    let (righting, table, curves) = match &hull_sim {
-        Some(_) => {
-            refuse_typed_gz(ctx, &mut problems);
-            if !problems.is_empty() {
-                return Err(problems);
-            }
-            // replaced by the hull's table before a run (Simulator::with_hull_table); GM
-            // alone sets the inertia
-            let r = Righting::linear(gm, stop.to_radians(), WaveGz::None, 1.0)
-                .map_err(|e| vec![ctx.model(&e)])?;
-            (r, Vec::new(), false)
-        }
-        None => {
-            let (r, table, curves) = typed_righting(ctx, stop, gm, &mut problems)?;
-            if !problems.is_empty() {
-                return Err(problems);
-            }
-            (r, table, curves)
-        }
-    };
+    let (righting, table, curves) = righting_of(ctx, hull_sim.is_some(), stop, gm, problems)?;
     let hull_sim = hull_sim.map(|mut h| {
         h.spec.seed = seed;
         h.spec.clip = ctx.params.num(&key::GZ_WAVE_CLIP).unwrap_or(1.5);
@@ -895,6 +880,33 @@ pub fn read_simulator(
 /// The typed righting arm, its table as read (heel, calm, crest, trough) and whether it has
 /// crest and trough curves.
 type TypedGz = (Righting, Vec<[f64; 4]>, bool);
+
+/// The righting of the simulation, with the problems found so far (`problems`, returned if
+/// any): the typed `GZ curve` (its table, and whether it has curves in waves), or with a hull
+/// a linear placeholder of `gm` that the hull's table replaces before a run
+/// (`Simulator::with_hull_table`; GM alone sets the inertia).
+fn righting_of(
+    ctx: &mut ReadCtx<'_>,
+    hull_given: bool,
+    stop: f64,
+    gm: f64,
+    mut problems: Vec<Problem>,
+) -> Result<TypedGz, Vec<Problem>> {
+    if hull_given {
+        refuse_typed_gz(ctx, &mut problems);
+        if !problems.is_empty() {
+            return Err(problems);
+        }
+        let r = Righting::linear(gm, stop.to_radians(), WaveGz::None, 1.0)
+            .map_err(|e| vec![ctx.model(&e)])?;
+        return Ok((r, Vec::new(), false));
+    }
+    let typed = typed_righting(ctx, stop, gm, &mut problems)?;
+    if !problems.is_empty() {
+        return Err(problems);
+    }
+    Ok(typed)
+}
 
 /// The typed righting arm: the `GZ curve` sheet and how it varies in waves, the initial slope
 /// warned against GM.
@@ -1066,13 +1078,9 @@ fn refuse_typed_gz(ctx: &ReadCtx<'_>, problems: &mut Vec<Problem>) {
     }
 }
 
-/// The hull of a simulation (docs/models/roll_sim.md §3): the offsets and the loading
-/// condition, the ship block's draught, breadth, C_WP and GM from the hull (a value typed in
-/// more than 2 % off is a problem naming both), and the table keys.
-///
-/// # Errors
-/// Every problem of the offsets and keys, located; a GM_eff that is not positive.
-fn read_hull_sim(ctx: &mut ReadCtx<'_>, stop: f64) -> Result<HullSim, Vec<Problem>> {
+/// With a hull, the loading keys: `displacement_t` given, `block_coefficient` blank (it
+/// follows from the hull).
+fn hull_loading_keys(ctx: &ReadCtx<'_>) -> Result<(), Vec<Problem>> {
     let mut problems = Vec::new();
     if ctx.params.num(&key::DISPLACEMENT_T).is_none() {
         problems.push(ctx.at(
@@ -1089,9 +1097,57 @@ fn read_hull_sim(ctx: &mut ReadCtx<'_>, stop: f64) -> Result<HullSim, Vec<Proble
             "'block_coefficient' with a hull: C_B follows from displacement_t and the hull's draught and breadth; leave block_coefficient blank",
         ));
     }
-    if !problems.is_empty() {
-        return Err(problems);
+    ok_unless(problems, ())
+}
+
+/// The ship keys that follow from the hull's upright condition `up` (draught, breadth, C_WP,
+/// GM), each refused if the user gave it (into `problems`); the LCG the hull's LCB `lcg`
+/// when not given.
+fn derived_from_hull(
+    ctx: &mut ReadCtx<'_>,
+    up: &hull::Upright,
+    lcg: f64,
+    problems: &mut Vec<Problem>,
+) {
+    hull::from_hull(
+        ctx,
+        &key::DRAUGHT_M,
+        "upright draught d",
+        up.draught,
+        problems,
+    );
+    hull::from_hull(
+        ctx,
+        &key::BREADTH_M,
+        "waterline breadth B",
+        up.breadth,
+        problems,
+    );
+    hull::from_hull(
+        ctx,
+        &key::WATERPLANE_COEFFICIENT,
+        "waterplane coefficient C_WP",
+        up.cwp,
+        problems,
+    );
+    hull::from_hull(ctx, &key::GM_M, "GM_eff", up.gm, problems);
+    if ctx.params.num(&key::LCG_M).is_none() {
+        ctx.params.set(
+            &key::LCG_M,
+            Val::Num(lcg),
+            Origin::Derived("from the hull: the LCB at Δ, level keel"),
+        );
     }
+}
+
+/// The hull of a simulation (docs/models/roll_sim.md §3): the offsets and the loading
+/// condition, the ship block's draught, breadth, C_WP and GM from the hull (a value typed in
+/// more than 2 % off is a problem naming both), and the table keys.
+///
+/// # Errors
+/// Every problem of the offsets and keys, located; a GM_eff that is not positive.
+fn read_hull_sim(ctx: &mut ReadCtx<'_>, stop: f64) -> Result<HullSim, Vec<Problem>> {
+    hull_loading_keys(ctx)?;
     let h = hull::read(ctx, &key::LPP_M)?;
     let loading = hull::loading(ctx, &h, [&key::DISPLACEMENT_T, &key::KG_M, &key::LCG_M])?;
     let located = |ctx: &ReadCtx<'_>, e: &crate::models::ModelError| {
@@ -1119,35 +1175,8 @@ fn read_hull_sim(ctx: &mut ReadCtx<'_>, stop: f64) -> Result<HullSim, Vec<Proble
             ),
         )]);
     }
-    hull::from_hull(
-        ctx,
-        &key::DRAUGHT_M,
-        "upright draught d",
-        up.draught,
-        &mut problems,
-    );
-    hull::from_hull(
-        ctx,
-        &key::BREADTH_M,
-        "waterline breadth B",
-        up.breadth,
-        &mut problems,
-    );
-    hull::from_hull(
-        ctx,
-        &key::WATERPLANE_COEFFICIENT,
-        "waterplane coefficient C_WP",
-        up.cwp,
-        &mut problems,
-    );
-    hull::from_hull(ctx, &key::GM_M, "GM_eff", up.gm, &mut problems);
-    if ctx.params.num(&key::LCG_M).is_none() {
-        ctx.params.set(
-            &key::LCG_M,
-            Val::Num(c.lcg),
-            Origin::Derived("from the hull: the LCB at Δ, level keel"),
-        );
-    }
+    let mut problems = Vec::new();
+    derived_from_hull(ctx, &up, c.lcg, &mut problems);
     let levels = ctx.num(&key::GZ_TABLE_LEVELS)?;
     if levels.fract() != 0.0 || levels % 2.0 == 0.0 {
         problems.push(ctx.at(

@@ -86,14 +86,7 @@ pub fn read(book: &Book) -> Result<Vec<(String, Vec<Override>)>, Vec<Problem>> {
             ));
             continue;
         }
-        let entry = match out.iter().position(|(n, _)| n.eq_ignore_ascii_case(&name)) {
-            Some(i) => &mut out[i],
-            None => {
-                out.push((name.clone(), Vec::new()));
-                let last = out.len() - 1;
-                &mut out[last]
-            }
-        };
+        let entry = variant_named(&mut out, &name);
         if let Some(first) = entry.1.iter().find(|o| o.key == key) {
             let m = format!(
                 "variant '{name}' sets '{key}' twice (also in row {})",
@@ -111,17 +104,36 @@ pub fn read(book: &Book) -> Result<Vec<(String, Vec<Override>)>, Vec<Problem>> {
         });
     }
     if out.len() > MAX_VARIANTS {
-        problems.push(Problem::sheet(
-            &sheet.name,
-            format!(
-                "{} variants; at most {MAX_VARIANTS} are run (split the study into several workbooks)",
-                out.len()
-            ),
-        ));
+        problems.push(too_many(&sheet.name, out.len()));
         return Err(problems);
     }
     problems.extend(column_collisions(&out, |row, m| at(row, cv, m)));
     ok_unless(problems, out)
+}
+
+/// The variant `name` of `out` (names compare without case), added empty if new.
+fn variant_named<'a>(
+    out: &'a mut Vec<(String, Vec<Override>)>,
+    name: &str,
+) -> &'a mut (String, Vec<Override>) {
+    let i = match out.iter().position(|(n, _)| n.eq_ignore_ascii_case(name)) {
+        Some(i) => i,
+        None => {
+            out.push((name.to_string(), Vec::new()));
+            out.len() - 1
+        }
+    };
+    &mut out[i]
+}
+
+/// The problem of `n` variants, more than [`MAX_VARIANTS`].
+fn too_many(sheet: &str, n: usize) -> Problem {
+    Problem::sheet(
+        sheet,
+        format!(
+            "{n} variants; at most {MAX_VARIANTS} are run (split the study into several workbooks)"
+        ),
+    )
 }
 
 /// A problem for every header cell of the variants table that is not one of `keys`.

@@ -434,6 +434,78 @@ struct RowsRead {
     depth: Option<f64>,
 }
 
+/// The time series to record: the condition and realisation (1-based) and every how many
+/// steps a sample is kept (default: every 0.5 s at time step `dt`).
+fn read_series(ctx: &ReadCtx<'_>, dt: f64) -> Result<(usize, u64, u64), Vec<Problem>> {
+    Ok((
+        integer(ctx, &key::SERIES_CONDITION)? as usize,
+        integer(ctx, &key::SERIES_REALISATION)?,
+        match ctx.params.num(&key::SERIES_EVERY) {
+            Some(x) => x.round().max(1.0) as u64,
+            None => (0.5 / dt).round().max(1.0) as u64,
+        },
+    ))
+}
+
+/// The Log lines of what a deterministic run does not use of `Conditions`: the design crests,
+/// and every row but the first's speed and heading.
+fn unused_by_a_train(conditions: &[Cond]) -> Vec<String> {
+    let mut log = Vec::new();
+    if conditions.iter().any(|c| c.design.is_some()) {
+        log.push("a deterministic run: the design crests of Conditions are not used (the wave train is the sea)".into());
+    }
+    if conditions.len() > 1 {
+        log.push(format!("a deterministic run: the speed and heading of the first Conditions row are used; its Hs, period and realisations and the other {} rows are not", conditions.len() - 1));
+    }
+    log
+}
+
+/// Every row of `Conditions` read ([`read_condition`]), their Log lines and warnings into
+/// the run's notes.
+fn read_conditions(
+    ctx: &mut ReadCtx<'_>,
+    rows: &RowsRead,
+    problems: &mut Vec<Problem>,
+) -> Vec<Cond> {
+    let mut conditions = Vec::new();
+    let (mut log, mut warnings) = (Vec::new(), Vec::new());
+    for r in ctx.list("Conditions") {
+        conditions.extend(read_condition(r, rows, problems, &mut log, &mut warnings));
+    }
+    ctx.notes.log.extend(log);
+    ctx.notes.warnings.extend(warnings);
+    conditions
+}
+
+/// The work budget of a run, before any simulation (steps × wave components): a
+/// deterministic run is one run over its record with at most half its samples as
+/// components; otherwise every realisation of every condition.
+fn planned_work(
+    sim: &Simulator,
+    deterministic: Option<&Deterministic>,
+    conditions: &[Cond],
+) -> f64 {
+    match deterministic {
+        Some(d) => {
+            let n = d.eta.len() as f64;
+            let components = (n / 2.0)
+                .floor()
+                .min(crate::models::wave_train::MAX_TRAIN_COMPONENTS as f64);
+            (n * d.dt / sim.settings.dt).ceil() * components
+        }
+        None => conditions
+            .iter()
+            .map(|k| {
+                let components = match k.seaway {
+                    SeawayKind::Regular => 1.0,
+                    SeawayKind::Irregular => sim.components() as f64,
+                };
+                sim.work(k.realisations as f64, components)
+            })
+            .sum(),
+    }
+}
+
 /// One `Conditions` row (docs/WORKBOOKS.md §6): speed, heading, sea state, realisations
 /// (blank: `default_realisations`; one for a regular wave), seaway and design crest; `None`
 /// when a required cell is missing (its problem added). A regular wave steeper than 1/7 is
@@ -647,30 +719,9 @@ fn group_velocity(omega: f64, k: f64, depth: Option<f64>) -> f64 {
     }
 }
 
-/// A deterministic run in the registered train (docs/models/wave_train.md §3, §6): one run over
-/// the record with the first condition's speed and heading; the Log gives the components
-/// kept and the window of validity.
-fn deterministic(
-    input: &Input,
-    det: &Deterministic,
-    notes: &mut Notes,
-) -> Result<Output, Vec<Problem>> {
-    let at_waves = |m: String| vec![Problem::sheet(&det.source, m)];
-    let train = WaveTrain::from_record(&det.eta, det.dt, det.omega_max, input.place.depth)
-        .map_err(|e| at_waves(e.message))?;
-    let peak = train
-        .components
-        .iter()
-        .max_by(|a, b| a.amplitude.norm().total_cmp(&b.amplitude.norm()))
-        .copied()
-        .ok_or_else(|| at_waves("the wave train has no components below omega_max_rad_s".into()))?;
-    let tp = 2.0 * PI / peak.omega;
-    if train.period < 2.0 * tp {
-        return Err(at_waves(format!(
-            "the wave train lasts {:.1} s, less than two peak periods (2 × {tp:.2} s)",
-            train.period
-        )));
-    }
+/// The warning of a lowered cut-off and the Log line of the train a deterministic run uses:
+/// its components, the variance dropped, the mean level, Hs, the peak period `tp`, the record.
+fn train_notes(det: &Deterministic, train: &WaveTrain, tp: f64, notes: &mut Notes) {
     let kept: f64 = train.variance - train.dropped_variance;
     if let Some(asked) = train.capped_from {
         notes.warnings.push(format!(
@@ -696,6 +747,34 @@ fn deterministic(
         det.dt,
         train.period
     ));
+}
+
+/// A deterministic run in the registered train (docs/models/wave_train.md §3, §6): one run over
+/// the record with the first condition's speed and heading; the Log gives the components
+/// kept and the window of validity.
+fn deterministic(
+    input: &Input,
+    det: &Deterministic,
+    notes: &mut Notes,
+) -> Result<Output, Vec<Problem>> {
+    let at_waves = |m: String| vec![Problem::sheet(&det.source, m)];
+    let train = WaveTrain::from_record(&det.eta, det.dt, det.omega_max, input.place.depth)
+        .map_err(|e| at_waves(e.message))?;
+    let peak = train
+        .components
+        .iter()
+        .max_by(|a, b| a.amplitude.norm().total_cmp(&b.amplitude.norm()))
+        .copied()
+        .ok_or_else(|| at_waves("the wave train has no components below omega_max_rad_s".into()))?;
+    let tp = 2.0 * PI / peak.omega;
+    if train.period < 2.0 * tp {
+        return Err(at_waves(format!(
+            "the wave train lasts {:.1} s, less than two peak periods (2 × {tp:.2} s)",
+            train.period
+        )));
+    }
+    let kept: f64 = train.variance - train.dropped_variance;
+    train_notes(det, &train, tp, notes);
     let first = input.conditions.first().copied().ok_or_else(|| {
         vec![Problem::sheet(
             "Conditions",
@@ -989,23 +1068,15 @@ impl Kind for RollSimulation {
             .as_ref()
             .ok()
             .map(|s| (s.ramp_s(), s.ramp_s() + s.duration_s()));
-        let mut conditions = Vec::new();
-        let (mut log, mut warnings) = (Vec::new(), Vec::new());
-        // a deterministic run takes the sea from its train: the first row's speed and heading
-        // only
-        let train = !ctx.list("Waves").is_empty();
-        for r in ctx.list("Conditions") {
-            let rows = RowsRead {
-                train,
-                default_realisations,
-                window,
-                depth: place.depth,
-            };
-            let row = read_condition(r, &rows, &mut problems, &mut log, &mut warnings);
-            conditions.extend(row);
-        }
-        ctx.notes.log.extend(log);
-        ctx.notes.warnings.extend(warnings);
+        let rows = RowsRead {
+            // a deterministic run takes the sea from its train: the first row's speed and
+            // heading only
+            train: !ctx.list("Waves").is_empty(),
+            default_realisations,
+            window,
+            depth: place.depth,
+        };
+        let conditions = read_conditions(ctx, &rows, &mut problems);
         if conditions.is_empty() && problems.is_empty() {
             problems.push(Problem::sheet(
                 "Conditions",
@@ -1019,11 +1090,8 @@ impl Kind for RollSimulation {
                 None
             }
         };
-        if deterministic.is_some() && conditions.iter().any(|c| c.design.is_some()) {
-            ctx.notes.log.push("a deterministic run: the design crests of Conditions are not used (the wave train is the sea)".into());
-        }
-        if deterministic.is_some() && conditions.len() > 1 {
-            ctx.notes.log.push(format!("a deterministic run: the speed and heading of the first Conditions row are used; its Hs, period and realisations and the other {} rows are not", conditions.len() - 1));
+        if deterministic.is_some() {
+            ctx.notes.log.extend(unused_by_a_train(&conditions));
         }
         let sim = match sim {
             Ok(sim) if problems.is_empty() => sim,
@@ -1034,37 +1102,12 @@ impl Kind for RollSimulation {
             }
         };
         let dt = sim.settings.dt;
-        // the work budget, before any simulation: a deterministic run is one run over its
-        // record with at most half its samples as components; otherwise every realisation of
-        // every condition
-        let work = match &deterministic {
-            Some(d) => {
-                let n = d.eta.len() as f64;
-                let components = (n / 2.0)
-                    .floor()
-                    .min(crate::models::wave_train::MAX_TRAIN_COMPONENTS as f64);
-                (n * d.dt / dt).ceil() * components
-            }
-            None => conditions
-                .iter()
-                .map(|k| {
-                    let components = match k.seaway {
-                        SeawayKind::Regular => 1.0,
-                        SeawayKind::Irregular => sim.components() as f64,
-                    };
-                    sim.work(k.realisations as f64, components)
-                })
-                .sum(),
-        };
-        sim.check_work(ctx, work, "the simulation")?;
-        let series = (
-            integer(ctx, &key::SERIES_CONDITION)? as usize,
-            integer(ctx, &key::SERIES_REALISATION)?,
-            match ctx.params.num(&key::SERIES_EVERY) {
-                Some(x) => x.round().max(1.0) as u64,
-                None => (0.5 / dt).round().max(1.0) as u64,
-            },
-        );
+        sim.check_work(
+            ctx,
+            planned_work(&sim, deterministic.as_ref(), &conditions),
+            "the simulation",
+        )?;
+        let series = read_series(ctx, dt)?;
         let particulars = sim.ship.particulars();
         let vertical_prismatic = ctx
             .params
