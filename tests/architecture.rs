@@ -392,3 +392,60 @@ fn no_kind_imports_another_kind() {
     let module = |m: &str| m.split("::").map(String::from).collect::<Vec<_>>();
     assert!(g[&module("kinds::capsize_risk")].contains(&module("kinds::common::simulator")));
 }
+
+/// The counts of `tools/fn_lengths.py` (the one measure, also the lister a newcomer runs):
+/// functions, over 80 lines, over 120 lines.
+fn function_lengths() -> [usize; 3] {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let out = std::process::Command::new("python3")
+        .arg(root.join("tools/fn_lengths.py"))
+        .arg(root.join("src"))
+        .args(["--over", "100000"])
+        .output()
+        .expect("python3 runs tools/fn_lengths.py");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    let last = text.lines().last().unwrap_or_default();
+    // "functions: N; over 80 lines: M; over 120 lines: K"
+    let n: Vec<usize> = last
+        .split(';')
+        .filter_map(|part| part.rsplit(':').next()?.trim().parse().ok())
+        .collect();
+    assert_eq!(n.len(), 3, "unexpected summary line: {last}");
+    [n[0], n[1], n[2]]
+}
+
+/// docs/ARCHITECTURE.md, "Checking the rules": no function over 120 lines and at most 2 %
+/// over 80 (test code excluded).
+#[test]
+fn functions_stay_short() {
+    let [all, over_80, over_120] = function_lengths();
+    assert!(all > 500, "only {all} functions found");
+    assert_eq!(
+        over_120, 0,
+        "functions over 120 lines: run tools/fn_lengths.py src --over 120"
+    );
+    assert!(
+        over_80 * 50 <= all,
+        "{over_80} of {all} functions over 80 lines, more than 2 %: run tools/fn_lengths.py src --over 80"
+    );
+}
+
+/// docs/ARCHITECTURE.md, "Checking the rules": no file in `src` over 1 500 lines.
+#[test]
+fn no_source_file_is_over_1500_lines() {
+    let mut files = Vec::new();
+    rust_files(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("src"),
+        &mut files,
+    );
+    assert!(files.len() > 50);
+    for f in files {
+        let n = std::fs::read_to_string(&f).expect("read").lines().count();
+        assert!(n <= 1500, "{}: {n} lines", f.display());
+    }
+}
