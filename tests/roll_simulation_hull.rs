@@ -394,10 +394,15 @@ fn typed_righting_arms_and_inconsistent_ship_keys_with_a_hull_are_located_errors
         &s,
         &[&at(&s, "trim_mode"), "with a hull only", "Hull offsets"],
     );
-    let mut s = barge(&[("breadth_m", 12.0), ("draught_m", 3.0)]);
-    set_param(&mut s, SHEET, "gm_m", Out::Blank);
-    run_bad(
-        &s,
-        &[&at(&s, "gm_m"), "has no value", "give the hull's offsets"],
-    );
+    // (each key declared required unless a hull is given)
+    let given = [("breadth_m", 12.0), ("draught_m", 3.0), ("gm_m", 1.5)];
+    for (blank, _) in given {
+        let others: Vec<(&str, f64)> = given.into_iter().filter(|(k, _)| *k != blank).collect();
+        let mut s = barge(&others);
+        set_param(&mut s, SHEET, blank, Out::Blank);
+        run_bad(
+            &s,
+            &[&at(&s, blank), "has no value", "give the hull's offsets"],
+        );
+    }
 }

@@ -337,8 +337,9 @@ const fn same(a: &str, b: &str) -> bool {
 }
 
 /// The ship rows with another example ship: the section title replaced and, for every
-/// `(key, example, note)` given, that key's template value, note and default (the default of
-/// the `Param` given: a kind may make a required key optional and say when it is needed; the
+/// `(key, example, note)` given, that key's template value, note, default and
+/// [`Param::unless_hull`] (those of the `Param` given: a kind may make a required key
+/// optional, or required unless a hull is given, and say when it is needed; the
 /// keys, labels, types and ranges stay those of [`SHIP_ROWS`]). `N` must be
 /// `SHIP_ROWS.len()`.
 pub const fn ship_rows_for<const N: usize>(
@@ -357,6 +358,7 @@ pub const fn ship_rows_for<const N: usize>(
                         p.example = examples[j].1;
                         p.note = examples[j].2;
                         p.default = examples[j].0.default;
+                        p.unless_hull = examples[j].0.unless_hull;
                     }
                     j += 1;
                 }

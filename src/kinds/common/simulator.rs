@@ -72,21 +72,18 @@ const UNUSED_SHIP_KEYS: &[Param] = &[
 /// The default of the ship keys a hull gives.
 const FROM_HULL: &str = "with a hull: the hull's at displacement_t (a value given must agree within 2 %); required without";
 
-/// The ship keys a hull gives, required without one.
-const HULL_GIVES: [&Param; 3] = [&key::BREADTH_M, &key::DRAUGHT_M, &key::GM_M];
-
 /// The ship rows with the capsize study's frigate (Table 2 of the study) as the example.
 #[rustfmt::skip]
 pub(crate) const FRIGATE: [Row; SHIP_ROWS.len() - UNUSED_SHIP_KEYS.len()] = ship_rows_except(
     "Ship (frigate of the capsize study, its Table 2)",
     &[
         (key::LPP_M, X::Num(124.5), "the study's frigate"),
-        (key::BREADTH_M.with_default(D::Computed(FROM_HULL)), X::Num(14.7), "the study's frigate"),
-        (key::DRAUGHT_M.with_default(D::Computed(FROM_HULL)), X::Num(4.64), "the study's frigate"),
+        (key::BREADTH_M.unless_hull(FROM_HULL), X::Num(14.7), "the study's frigate"),
+        (key::DRAUGHT_M.unless_hull(FROM_HULL), X::Num(4.64), "the study's frigate"),
         (key::DISPLACEMENT_T, X::Num(4077.0), "the study's frigate; required with a hull"),
         (key::BLOCK_COEFFICIENT, X::Empty, "from displacement_t"),
         (key::WATERPLANE_COEFFICIENT, X::Num(0.78), "assumed; with a hull, the hull's"),
-        (key::GM_M.with_default(D::Computed(FROM_HULL)), X::Num(1.224), "the study's frigate"),
+        (key::GM_M.unless_hull(FROM_HULL), X::Num(1.224), "the study's frigate"),
         (key::KG_M, X::Num(6.44), "the study's frigate"),
         (key::ROLL_PERIOD_S, X::Num(11.7), "the study's frigate"),
         (key::ROLL_ADDED_DAMPING_OFF, X::Num(0.1), "time-domain value (the S@S 1 and 2 belong to the full closed-form roll model)"),
@@ -1015,7 +1012,14 @@ fn ramp_length(t_n: f64, zeta: f64, notes: &mut Notes) -> f64 {
 
 fn refuse_hull_keys(ctx: &mut ReadCtx<'_>) -> Result<(), Vec<Problem>> {
     let mut problems = Vec::new();
-    for k in HULL_GIVES {
+    // the keys declared required unless a hull is given
+    let hull_gives: Vec<&Param> = ctx
+        .input_sheets()
+        .iter()
+        .flat_map(sheet_spec::params_of)
+        .filter(|p| p.unless_hull)
+        .collect();
+    for k in hull_gives {
         if ctx.params.num(k).is_none() {
             let blank = ctx.params.blank.iter().any(|b| b == k.key);
             let what = if blank {

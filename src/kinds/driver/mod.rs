@@ -469,6 +469,11 @@ impl<'a> ReadCtx<'a> {
         }
     }
 
+    /// The input sheets of the kind being read (their declarations).
+    pub fn input_sheets(&self) -> &'static [SheetSpec] {
+        self.info.sheets
+    }
+
     /// The workbook's own spelling of a sheet name.
     pub fn sheet_name(&self, name: &str) -> String {
         sheet_name(self.book, name)

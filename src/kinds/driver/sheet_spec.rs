@@ -94,6 +94,10 @@ pub struct Param {
     /// Required unless this other key is given (`displacement_t` or `block_coefficient`):
     /// the reader asks for one of the two with the other missing keys, at the key's cell.
     pub or_given: Option<&'static str>,
+    /// Required unless a hull is given, which then gives the value (a ship's draught,
+    /// breadth and GM in the roll simulator): the kind that reads a hull asks for it, at its
+    /// cell, when there is none.
+    pub unless_hull: bool,
 }
 
 impl Param {
@@ -116,6 +120,7 @@ impl Param {
             plausible: None,
             summary: false,
             or_given: None,
+            unless_hull: false,
         }
     }
     /// The same key, required unless `other` is given (exactly one of the two).
@@ -132,6 +137,13 @@ impl Param {
     /// The same key with another label (a kind's own wording).
     pub const fn label(mut self, label: &'static str) -> Self {
         self.label = label;
+        self
+    }
+    /// The same key, required unless a hull is given: `how` (the default shown) says what the
+    /// hull gives.
+    pub const fn unless_hull(mut self, how: &'static str) -> Self {
+        self.default = Default::Computed(how);
+        self.unless_hull = true;
         self
     }
     /// The same key with another default (a kind's own).
@@ -492,7 +504,6 @@ fn unit_words(unit: &str) -> &str {
     }
 }
 
-/// The expectation phrase of a type, e.g. "a positive number (metres)".
 pub fn expectation(ty: &Ty, unit: &str) -> String {
     let u = if unit.is_empty() || unit == "—" {
         String::new()
