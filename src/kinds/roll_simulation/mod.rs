@@ -4,6 +4,7 @@
 mod parts;
 mod types;
 use parts::*;
+use types::SeriesPick;
 pub use types::{Comparison, Input, Output};
 
 use super::common::hull::{self, HullTable, HULL_SIDE_INPUT};
@@ -436,15 +437,15 @@ struct RowsRead {
 
 /// The time series to record: the condition and realisation (1-based) and every how many
 /// steps a sample is kept (default: every 0.5 s at time step `dt`).
-fn read_series(ctx: &ReadCtx<'_>, dt: f64) -> Result<(usize, u64, u64), Vec<Problem>> {
-    Ok((
-        integer(ctx, &key::SERIES_CONDITION)? as usize,
-        integer(ctx, &key::SERIES_REALISATION)?,
-        match ctx.params.num(&key::SERIES_EVERY) {
+fn read_series(ctx: &ReadCtx<'_>, dt: f64) -> Result<SeriesPick, Vec<Problem>> {
+    Ok(SeriesPick {
+        condition: integer(ctx, &key::SERIES_CONDITION)? as usize,
+        realisation: integer(ctx, &key::SERIES_REALISATION)?,
+        every: match ctx.params.num(&key::SERIES_EVERY) {
             Some(x) => x.round().max(1.0) as u64,
             None => (0.5 / dt).round().max(1.0) as u64,
         },
-    ))
+    })
 }
 
 /// The Log lines of what a deterministic run does not use of `Conditions`: the design crests,
@@ -789,7 +790,7 @@ fn deterministic(
         ..first
     };
     let (lo, hi) = validity_window(input, det, &train, &cond, &peak, notes)?;
-    let (_, _, every) = input.series;
+    let every = input.series.every;
     let fail = |e: crate::models::ModelError| vec![Problem::general(e.to_string())];
     let zeta_train = match input.sim.hull() {
         Some(_) => input
@@ -1137,7 +1138,11 @@ impl Kind for RollSimulation {
             .enumerate()
             .flat_map(|(c, k)| (0..k.realisations).map(move |r| (c, r)))
             .collect();
-        let (sc, sr, every) = input.series;
+        let SeriesPick {
+            condition: sc,
+            realisation: sr,
+            every,
+        } = input.series;
         let sim = own.as_ref().unwrap_or(&input.sim);
         let progress = notes.progress.clone();
         // a stop asked for through the handle ends each realisation at its next look

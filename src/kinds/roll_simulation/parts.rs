@@ -85,7 +85,7 @@ pub(super) fn maxima_part(o: &Output) -> Part {
 
 /// The condition of the time series, for chart titles.
 pub(super) fn series_note(input: &Input, o: &Output) -> String {
-    let (sc, sr, _) = input.series;
+    let (sc, sr) = (input.series.condition, input.series.realisation);
     let deterministic = o
         .conditions
         .first()

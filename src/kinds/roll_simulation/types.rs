@@ -6,11 +6,22 @@ use crate::kinds::common::simulator::{Cond, Deterministic, Place, Simulator};
 use crate::models::roll_sim::{RunResult, Sample};
 use crate::models::stability::DesignCriteria;
 
+/// The time series to record: which run, and how often.
+#[derive(Debug, Clone, Copy)]
+pub struct SeriesPick {
+    /// The condition (1-based, a row of `Conditions`).
+    pub(super) condition: usize,
+    /// The realisation of that condition (1-based).
+    pub(super) realisation: u64,
+    /// A sample every this many time steps.
+    pub(super) every: u64,
+}
+
 /// The typed input.
 pub struct Input {
     pub(super) sim: Simulator,
     pub(super) conditions: Vec<Cond>,
-    pub(super) series: (usize, u64, u64),
+    pub(super) series: SeriesPick,
     pub(super) vertical_prismatic: f64,
     pub(super) deterministic: Option<Deterministic>,
     pub(super) place: Place,
