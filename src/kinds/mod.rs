@@ -91,7 +91,7 @@ pub trait AnyKind: Sync {
             .map(|ev| driver::present(ev, self.info()))
     }
     /// One case evaluated, not yet presented: its output and what its workbook is built
-    /// from ([`driver::present`] builds it, after the design variants add theirs).
+    /// from ([`driver::present()`] builds it, after the design variants add theirs).
     ///
     /// # Errors
     /// Every input problem found.

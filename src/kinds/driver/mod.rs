@@ -12,7 +12,9 @@
 //! Everything else is written once, here: the required sheets, the parameter tables with
 //! defaults, the list and matrix tables, side inputs that replace a sheet, the `Formulas`
 //! sheet, the input echo, the `Results` and `Log` sheets and the result document. Design
-//! variants ([`self::variants`]) call [`evaluate`] once per variant.
+//! variants ([`self::variants`]) call [`evaluate_with`] once per variant; the evaluation of
+//! the base case, with the variants' comparison added, is presented once by
+//! [`present::present`] (the one place the result workbook is put together).
 
 #[macro_use]
 pub mod words;
