@@ -337,10 +337,9 @@ const fn same(a: &str, b: &str) -> bool {
 }
 
 /// The ship rows with another example ship: the section title replaced and, for every
-/// `(key, example, note)` given, that key's template value, note, default and
-/// [`Param::unless_hull`] (those of the `Param` given: a kind may make a required key
-/// optional, or required unless a hull is given, and say when it is needed; the
-/// keys, labels, types and ranges stay those of [`SHIP_ROWS`]). `N` must be
+/// `(key, example, note)` given, that key's row the `Param` given (the kind's declaration of
+/// the shared key: it may make a required key optional, or required unless a hull is given,
+/// and say when it is needed) with that template value and note. `N` must be
 /// `SHIP_ROWS.len()`.
 pub const fn ship_rows_for<const N: usize>(
     title: &'static str,
@@ -355,10 +354,12 @@ pub const fn ship_rows_for<const N: usize>(
                 let mut j = 0;
                 while j < examples.len() {
                     if same(examples[j].0.key, p.key) {
-                        p.example = examples[j].1;
-                        p.note = examples[j].2;
-                        p.default = examples[j].0.default;
-                        p.unless_hull = examples[j].0.unless_hull;
+                        // the whole declaration, so that no property of it is dropped
+                        p = Param {
+                            example: examples[j].1,
+                            note: examples[j].2,
+                            ..examples[j].0
+                        };
                     }
                     j += 1;
                 }
