@@ -1272,3 +1272,37 @@ fn booleans_read_yes_or_no_in_every_result_workbook() {
     }
     assert!(seen > 0, "yes/no cells written");
 }
+
+/// The `Variants` echo is as wide as the variant names and keys entered, as every other list
+/// echo (its columns kept the template's header widths and cut "maximum likelihood").
+#[test]
+fn the_variants_echo_is_as_wide_as_its_names() {
+    let mut seen = 0;
+    for path in examples() {
+        let out = run_example(&path);
+        let Some(sheet) = out.workbook.iter().find(|s| s.name == "Variants") else {
+            continue;
+        };
+        let header = sheet
+            .cells
+            .iter()
+            .find(|(_, c, cell)| *c == 0 && cell.value == Out::Text("variant".into()))
+            .map(|(r, _, _)| *r)
+            .expect("the header");
+        for (_, c, cell) in sheet.cells.iter().filter(|(r, _, _)| *r > header) {
+            let Out::Text(t) = &cell.value else { continue };
+            let width = sheet
+                .widths
+                .iter()
+                .find(|(col, _)| col == c)
+                .map_or(8.43, |(_, w)| *w);
+            assert!(
+                width >= t.chars().count() as f64,
+                "{}: '{t}' in a column {width} wide",
+                path.display()
+            );
+            seen += 1;
+        }
+    }
+    assert!(seen >= 6, "only {seen} cells of Variants echoes checked");
+}

@@ -85,18 +85,7 @@ pub fn render(spec: &SheetSpec, fill: Fillin<'_>) -> SheetOut {
         render_list(&mut s, list_header_row, list, fill);
         if matches!(spec.content, Content::List(_)) {
             s.freeze = Some((list_header_row + 1, 0));
-            // a list alone: each column as wide as its header and values (at least 10), so
-            // that a sixth or later column's header is not cut; the guidance above overflows
-            let (head, list): (Vec<_>, Vec<_>) = std::mem::take(&mut s.cells)
-                .into_iter()
-                .partition(|(r, _, _)| *r < list_header_row);
-            s.cells = list;
-            s.fit_widths();
-            let list = std::mem::replace(&mut s.cells, head);
-            s.cells.extend(list);
-            for w in &mut s.widths {
-                w.1 = w.1.max(10.0);
-            }
+            fit_list_widths(&mut s, list_header_row);
         }
     }
     if let Content::Formulas = spec.content {
@@ -119,6 +108,22 @@ fn param_cell(p: &Param, fill: Fillin<'_>) -> (Out, Fill, String) {
             (Some(v), _) => (v.out(), Fill::Intermediate, "default applied".to_string()),
             (None, _) => (Out::Blank, Fill::Intermediate, "not used".to_string()),
         },
+    }
+}
+
+/// The widths of a sheet that holds a list alone: each column as wide as its header and
+/// values from `header` down (at least 10), so that a sixth or later column's header is not
+/// cut; the guidance above overflows.
+pub fn fit_list_widths(s: &mut SheetOut, header: u32) {
+    let (head, list): (Vec<_>, Vec<_>) = std::mem::take(&mut s.cells)
+        .into_iter()
+        .partition(|(r, _, _)| *r < header);
+    s.cells = list;
+    s.fit_widths();
+    let list = std::mem::replace(&mut s.cells, head);
+    s.cells.extend(list);
+    for w in &mut s.widths {
+        w.1 = w.1.max(10.0);
     }
 }
 

@@ -474,5 +474,7 @@ pub(super) fn echo_sheet(variants: &[(String, Vec<Override>)]) -> crate::workboo
             row += 1;
         }
     }
+    // as wide as the names and values entered, as every other list echo
+    super::render::fit_list_widths(&mut s, header);
     s
 }
